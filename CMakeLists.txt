@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.24)
+project(waymark VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(WAYMARK_BUILD_TESTS "Build the tests" ON)
+option(WAYMARK_BUILD_BENCH "Build waymark-bench" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Warnings are set per target through this interface library, never globally.
+add_library(waymark_warnings INTERFACE)
+target_compile_options(waymark_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DMTX REQUIRED IMPORTED_TARGET libdmtx)
+
+add_subdirectory(core)
+add_subdirectory(app/cli)
+
+if(WAYMARK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
