@@ -1,0 +1,13 @@
+# waymark-cli: a thin main over waymark_cli_lib, which the tests link.
+add_library(waymark_cli_lib STATIC
+  cli_args.cpp
+  cli_app.cpp
+  learn_command.cpp
+  scenario_command.cpp
+)
+target_include_directories(waymark_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(waymark_cli_lib PUBLIC waymark_core PRIVATE waymark_warnings)
+
+add_executable(waymark-cli main.cpp)
+target_link_libraries(waymark-cli PRIVATE waymark_cli_lib waymark_warnings)
+install(TARGETS waymark-cli RUNTIME DESTINATION bin)

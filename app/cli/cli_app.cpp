@@ -1,0 +1,66 @@
+#include "cli_app.hpp"
+
+#include "cli_args.hpp"
+#include "io/input_error.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace waymark::cli {
+namespace {
+
+constexpr const char* kUsage = R"(usage: waymark-cli COMMAND [ARGS...]
+
+Headless Waymark: every pipeline step, and simulation scenarios judged against ground truth.
+
+commands:
+  learn SCENARIO.json -o robot-map.json
+        drive the scenario's learning tour in simulation and write the robot map
+  scenario run SCENARIO.json --report report.json [--out DIR]
+        run a whole scenario and write its report (and the maps into DIR)
+
+Run 'waymark-cli COMMAND --help' for a command's options.
+Exit status: 0 done, 1 failed at run time, 2 bad input or usage.
+)";
+
+} // namespace
+
+ProgressFn progressPrinter(std::ostream& err) {
+    auto last = std::make_shared<int>(-1);
+    return [&err, last](double fraction, const std::string& what) {
+        const int tenth = static_cast<int>(fraction * 10.0 + 1e-9);
+        if (tenth == *last) return;
+        *last = tenth;
+        err << "[" << tenth * 10 << "%] " << what << '\n' << std::flush;
+    };
+}
+
+int runCli(const std::vector<std::string>& words, Io io) {
+    if (words.empty()) {
+        io.err << kUsage;
+        return kExitBadInput;
+    }
+    const std::string& command = words[0];
+    const std::vector<std::string> rest(words.begin() + 1, words.end());
+    try {
+        if (command == "--help" || command == "-h" || command == "help") {
+            io.out << kUsage;
+            return kExitOk;
+        }
+        if (command == "learn") return learnCommand(rest, io);
+        if (command == "scenario") return scenarioCommand(rest, io);
+        io.err << "waymark-cli: unknown command '" << command << "'\n" << kUsage;
+        return kExitBadInput;
+    } catch (const UsageError& e) {
+        io.err << "waymark-cli " << command << ": " << e.what() << " (see --help)\n";
+        return kExitBadInput;
+    } catch (const InputError& e) {
+        io.err << e.what() << '\n';
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        io.err << "waymark-cli " << command << ": error: " << e.what() << '\n';
+        return kExitFailed;
+    }
+}
+
+} // namespace waymark::cli

@@ -1,0 +1,31 @@
+#pragma once
+
+#include "sim/learning_run.hpp"
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace waymark::cli {
+
+// Exit statuses of every Waymark tool (DESIGN.md §5).
+enum ExitCode { kExitOk = 0, kExitFailed = 1, kExitBadInput = 2 };
+
+// Where a command writes: results to `out`, messages and progress to `err`.
+struct Io {
+    std::ostream& out;
+    std::ostream& err;
+};
+
+// Runs `waymark-cli` with the words after the program name; returns the exit status.
+int runCli(const std::vector<std::string>& words, Io io);
+
+// Returns a progress callback printing a line on `err` at every tenth of the work.
+ProgressFn progressPrinter(std::ostream& err);
+
+// `waymark-cli learn SCENARIO -o robot-map.json`.
+int learnCommand(const std::vector<std::string>& words, Io io);
+// `waymark-cli scenario run SCENARIO --report R.json [--out DIR]`.
+int scenarioCommand(const std::vector<std::string>& words, Io io);
+
+} // namespace waymark::cli

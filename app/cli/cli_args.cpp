@@ -1,0 +1,42 @@
+#include "cli_args.hpp"
+
+#include <algorithm>
+
+namespace waymark::cli {
+
+std::optional<std::string> Args::get(const std::string& name) const {
+    const auto it = options.find(name);
+    if (it == options.end()) return std::nullopt;
+    return it->second;
+}
+
+std::string Args::require(const std::string& name) const {
+    if (auto v = get(name)) return *v;
+    throw UsageError("missing option " + name);
+}
+
+Args parseArgs(const std::vector<std::string>& words, const std::vector<std::string>& valueOptions,
+               const std::vector<std::string>& flagOptions) {
+    Args args;
+    auto contains = [](const std::vector<std::string>& v, const std::string& s) {
+        return std::find(v.begin(), v.end(), s) != v.end();
+    };
+    for (size_t i = 0; i < words.size(); ++i) {
+        const std::string& w = words[i];
+        if (w == "--help" || w == "-h") {
+            args.help = true;
+        } else if (contains(valueOptions, w)) {
+            if (i + 1 >= words.size()) throw UsageError("option " + w + " needs a value");
+            args.options[w] = words[++i];
+        } else if (contains(flagOptions, w)) {
+            args.options[w] = "1";
+        } else if (w.size() > 1 && w[0] == '-') {
+            throw UsageError("unknown option " + w);
+        } else {
+            args.positional.push_back(w);
+        }
+    }
+    return args;
+}
+
+} // namespace waymark::cli

@@ -1,0 +1,44 @@
+#include "cli_app.hpp"
+#include "cli_args.hpp"
+
+#include "io/json_file.hpp"
+#include "io/scenario.hpp"
+#include "sim/scenario_runner.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+namespace waymark::cli {
+
+namespace {
+constexpr const char* kScenarioUsage = R"(usage: waymark-cli scenario run SCENARIO.json --report report.json [--out DIR]
+
+Runs a whole scenario in simulation and measures it against ground truth.
+  --report FILE   the report (JSON, DESIGN.md §3), written whole or not at all
+  --out DIR       also write robot-map.json into DIR (created if missing)
+)";
+} // namespace
+
+int scenarioCommand(const std::vector<std::string>& words, Io io) {
+    const Args args = parseArgs(words, {"--report", "--out"});
+    if (args.help || args.positional.empty()) {
+        if (!args.help) throw UsageError("expected 'run'");
+        io.out << kScenarioUsage;
+        return kExitOk;
+    }
+    if (args.positional[0] != "run") throw UsageError("unknown sub-command '" + args.positional[0] + "'");
+    if (args.positional.size() != 2) throw UsageError("expected one SCENARIO file");
+    const std::string reportPath = args.require("--report");
+
+    const Scenario scenario = loadScenario(args.positional[1]);
+    const ScenarioOutcome outcome = runScenario(scenario, {}, progressPrinter(io.err));
+    if (const auto dir = args.get("--out")) {
+        std::filesystem::create_directories(*dir);
+        saveRobotMap(outcome.learning.map, (std::filesystem::path(*dir) / "robot-map.json").string());
+    }
+    writeJsonFileAtomic(reportPath, outcome.report);
+    io.out << outcome.report.dump(2) << '\n';
+    return kExitOk;
+}
+
+} // namespace waymark::cli

@@ -1,0 +1,28 @@
+# waymark_core: the Qt-free library holding every algorithm, the simulator and the formats.
+add_library(waymark_core STATIC
+  io/input_error.cpp
+  io/json_file.cpp
+  io/json_fields.cpp
+  io/world.cpp
+  io/scenario.cpp
+  io/robot_map_io.cpp
+  sim/odometry_model.cpp
+  sim/diff_drive.cpp
+  sim/corridor_graph.cpp
+  sim/autopilot.cpp
+  sim/camera_model.cpp
+  sim/ceiling_camera.cpp
+  sim/learning_run.cpp
+  lights/light_detector.cpp
+  lights/pixel_ratio.cpp
+  lights/robot_map.cpp
+  lights/robot_map_builder.cpp
+  sim/learning_evaluation.cpp
+  io/sha256.cpp
+  sim/scenario_runner.cpp
+)
+target_include_directories(waymark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(waymark_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS} Boost::headers
+  PRIVATE waymark_warnings PkgConfig::DMTX OpenSSL::Crypto)
+target_include_directories(waymark_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,48 @@
+#pragma once
+
+#include "sim/camera_model.hpp"
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <string>
+
+namespace waymark {
+
+struct LightDetectorParams {
+    int min_pixels = 120;          // bright pixels needed for a light (paper §3)
+    double max_bright_fraction = 0.25; // more than this is glare or an over-exposed frame
+    double min_contrast = 40.0;    // grey levels between the bright and dark class means
+    double min_elongation = 2.0;   // a tube is long: ratio of its principal axes
+};
+
+// Why a frame holds no light, or that it holds one.
+enum class DetectionOutcome { Found, NoContrast, TooFewPixels, TooManyPixels, TouchesBorder,
+                              NotElongated };
+
+// Returns a short English name of the outcome, for logs.
+const char* toString(DetectionOutcome outcome);
+
+// One light found in an image, in undistorted (ideal pinhole) pixel coordinates.
+struct LightDetection {
+    Eigen::Vector2d centroid_px;
+    double angle_image = 0.0; // principal axis in image axes, modulo pi, in [-pi/2, pi/2)
+    double area_px = 0.0;     // area of the undistorted outline
+    double elongation = 0.0;  // ratio of the principal axes' lengths
+    int threshold = 0;        // the histogram-based threshold used for this image
+};
+
+struct DetectionResult {
+    DetectionOutcome outcome = DetectionOutcome::NoContrast;
+    std::optional<LightDetection> light;
+};
+
+// Finds the ceiling light in an 8-bit grey image as paper §3 describes: a histogram-based
+// (Otsu) threshold computed for this image, a minimum count of bright pixels, a shape that must
+// not touch the border, then centroid and orientation (modulo pi) from the moments of the
+// outline after undistortion.
+DetectionResult detectLight(const cv::Mat& gray, const CameraIntrinsics& camera,
+                            const LightDetectorParams& params = {});
+
+} // namespace waymark

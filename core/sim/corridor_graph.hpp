@@ -1,0 +1,22 @@
+#pragma once
+
+#include "io/world.hpp"
+
+#include <string>
+#include <vector>
+
+namespace waymark {
+
+// Returns the nodes of a shortest corridor path from `from` to `to` (both included), or an
+// empty vector when no corridor joins them.
+std::vector<std::string> shortestCorridorPath(const World& world, const std::string& from,
+                                              const std::string& to);
+
+// Returns the walk that visits `stops` in order, each consecutive pair joined by its shortest
+// corridor path. Throws std::invalid_argument naming the pair that no corridor joins.
+std::vector<std::string> expandWalk(const World& world, const std::vector<std::string>& stops);
+
+// Returns the length of the corridor edge between two nodes, or a negative value when none.
+double edgeLength(const World& world, const std::string& a, const std::string& b);
+
+} // namespace waymark

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Adds one GoogleTest executable linked to waymark_core, its cases registered with CTest.
+function(waymark_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE waymark_core GTest::gtest_main waymark_warnings)
+  target_compile_definitions(${name} PRIVATE
+    WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    WAYMARK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+waymark_add_test(geometry_test core/geometry/pose2_test.cpp)
+waymark_add_test(io_test core/io/world_test.cpp core/io/scenario_test.cpp core/io/json_file_test.cpp)
+waymark_add_test(sim_test core/sim/odometry_model_test.cpp core/sim/autopilot_test.cpp
+  core/sim/ceiling_camera_test.cpp)
+waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pixel_ratio_test.cpp
+  core/lights/robot_map_test.cpp)
+waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp)
+
+add_subdirectory(cli)
+
+if(WAYMARK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
