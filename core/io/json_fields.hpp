@@ -27,6 +27,10 @@ std::string describeJsonValue(const nlohmann::ordered_json& value);
 class JsonCursor {
   public:
     JsonCursor(const nlohmann::ordered_json& value, std::string source, std::string pointer = "");
+    // A cursor keeps a pointer to the value: a temporary (also one made by converting an
+    // nlohmann::json) would dangle at once, so it is refused at compile time.
+    JsonCursor(nlohmann::ordered_json&& value, std::string source,
+               std::string pointer = "") = delete;
 
     const nlohmann::ordered_json& value() const { return *value_; }
     const std::string& source() const { return source_; }

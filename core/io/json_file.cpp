@@ -33,7 +33,8 @@ std::string shortParseMessage(const std::string& what) {
 }
 
 // Converts the byte count nlohmann gives (position of the last character read, 1-based) into
-// a 1-based line and column.
+// a 1-based line and column. nlohmann reads a whole token before judging it, so the column is
+// that of the offending token's last character (the closing quote of an unexpected string).
 void lineAndColumn(const std::string& text, std::size_t byte, int& line, int& column) {
     std::size_t index = byte == 0 ? 0 : byte - 1;
     if (index > text.size())

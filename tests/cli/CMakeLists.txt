@@ -1,1 +1,33 @@
-# CLI tests
+# Command-line contract tests of waymark-cli (DESIGN.md §5): one CTest test per case of
+# cli_test.py, run against fixtures in data/. `cli_test.py --list` prints every case.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+
+# Registers cli_test.py case `case` as the CTest test cli.<case>.
+function(waymark_add_cli_test case)
+  add_test(NAME cli.${case}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
+            --cli $<TARGET_FILE:waymark-cli> --data ${CMAKE_CURRENT_SOURCE_DIR}/data ${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 120)
+endfunction()
+
+foreach(case IN ITEMS help learn.help scenario.help)
+  waymark_add_cli_test(${case})
+endforeach()
+
+foreach(case IN ITEMS no_arguments unknown_command learn_missing_output
+                      learn_output_without_value learn_unknown_option learn_no_scenario
+                      scenario_missing_report scenario_unknown_subcommand
+                      scenario_unknown_option)
+  waymark_add_cli_test(usage.${case})
+endforeach()
+
+# Fixtures data/bad/<name>.scenario.json (missing_scenario has none, on purpose).
+foreach(name IN ITEMS syntax_error wrong_format wrong_version negative_wheel_base
+                      unknown_tour_node bad_edge inline_bad_node missing_world missing_scenario)
+  waymark_add_cli_test(bad.learn.${name})
+  waymark_add_cli_test(bad.scenario.${name})
+endforeach()
+
+# A tiny world (two corridors, 26 m tour): about two seconds each.
+waymark_add_cli_test(learn.tiny)
+waymark_add_cli_test(scenario.run.tiny)

@@ -148,7 +148,7 @@ struct BadScenario {
 const BadScenario kBadScenarios[] = {
     {"MissingFile", nullptr, nullptr, "{src}: cannot open file: No such file or directory"},
     {"SyntaxError", nullptr, "{ \"format\": \"waymark-scenario\"\n  \"version\": 1 }",
-     "{src}: 2:3: syntax error while parsing object - unexpected string literal; expected '}'"},
+     "{src}: 2:11: syntax error while parsing object - unexpected string literal; expected '}'"},
     {"WrongFormat", R"([{"op": "replace", "path": "/format", "value": "waymark-world"}])", nullptr,
      "{src}: /format: expected \"waymark-scenario\", got \"waymark-world\""},
     {"UnknownVersion", R"([{"op": "replace", "path": "/version", "value": 0}])", nullptr,
@@ -297,8 +297,8 @@ TEST_P(BadScenarioTest, ReportsExactMessage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllFields, BadScenarioTest, ::testing::ValuesIn(kBadScenarios),
-                         [](const ::testing::TestParamInfo<BadScenario>& info) {
-                             return std::string(info.param.name);
+                         [](const ::testing::TestParamInfo<BadScenario>& p) {
+                             return std::string(p.param.name);
                          });
 
 TEST(BadScenarioTable, MessagesAreDistinct) {

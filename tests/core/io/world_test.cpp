@@ -202,7 +202,7 @@ TEST(WorldTest, LoadWorldReportsErrorsAgainstTheFile) {
         FAIL() << "no exception";
     } catch (const InputError& e) {
         EXPECT_EQ(e.line(), 5);
-        EXPECT_EQ(e.column(), 34);
+        EXPECT_EQ(e.column(), 37); // the closing quote of the unexpected "nodes"
     }
 }
 
@@ -231,7 +231,7 @@ struct BadWorld {
 const BadWorld kBadWorlds[] = {
     {"MissingFile", nullptr, nullptr, "cannot open file: No such file or directory"},
     {"SyntaxError", nullptr, "{\n  \"format\": \"waymark-world\",\n  \"version\": 1,,\n}",
-     "3:15: syntax error while parsing object key - unexpected ','; expected string literal"},
+     "3:16: syntax error while parsing object key - unexpected ','; expected string literal"},
     {"TopLevelArray", nullptr, "[]", "expected a JSON object at the top level, got array"},
     {"MissingFormat", R"([{"op": "remove", "path": "/format"}])", nullptr,
      "/format: missing required field"},
@@ -398,8 +398,8 @@ TEST_P(BadWorldTest, ReportsExactMessage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllFields, BadWorldTest, ::testing::ValuesIn(kBadWorlds),
-                         [](const ::testing::TestParamInfo<BadWorld>& info) {
-                             return std::string(info.param.name);
+                         [](const ::testing::TestParamInfo<BadWorld>& p) {
+                             return std::string(p.param.name);
                          });
 
 TEST(BadWorldTable, MessagesAreDistinct) {

@@ -1,1 +1,88 @@
+#include "lights/light_detector.hpp"
+#include "sim/ceiling_camera.hpp"
+
 #include <gtest/gtest.h>
+
+#include <random>
+
+using namespace waymark;
+
+namespace {
+World oneLight(double x, double y, double theta) {
+    World w;
+    w.ceiling.height = 2.6;
+    w.lights.push_back({"L1", x, y, theta, 1.2, 0.15});
+    return w;
+}
+} // namespace
+
+TEST(LightDetector, CentroidWithinOnePixelAndAngleWithinOneDegree) {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> ux(-0.5, 0.5), uy(-0.6, 0.6), ua(-kPi, kPi);
+    CeilingCamera cam({}, 3);
+    const CameraIntrinsics& k = cam.spec().intrinsics;
+    int tested = 0;
+    double worstPx = 0, worstDeg = 0;
+    while (tested < 60) {
+        const World w = oneLight(ux(rng), uy(rng), ua(rng));
+        const Pose2 robot(0, 0, 0);
+        const auto vis = cam.visibleLights(w, robot);
+        if (vis.empty() || !vis[0].inside) continue;
+        const DetectionResult r = detectLight(cam.render(w, robot), k);
+        ASSERT_EQ(r.outcome, DetectionOutcome::Found) << "light at " << w.lights[0].x << ","
+                                                      << w.lights[0].y;
+        worstPx = std::max(worstPx, (r.light->centroid_px - vis[0].centre_px).norm());
+        worstDeg = std::max(worstDeg, std::abs(halfTurnDiff(r.light->angle_image,
+                                                            vis[0].angle_image)) * 180 / kPi);
+        ++tested;
+    }
+    EXPECT_LT(worstPx, 1.0);
+    EXPECT_LT(worstDeg, 1.0);
+}
+
+TEST(LightDetector, NothingOnAnEmptyCeiling) {
+    World w = oneLight(30.0, 0.0, 0.0); // far out of view
+    CeilingCamera cam({}, 4);
+    for (int i = 0; i < 20; ++i) {
+        const auto r = detectLight(cam.render(w, Pose2()), cam.spec().intrinsics);
+        EXPECT_NE(r.outcome, DetectionOutcome::Found);
+        EXPECT_FALSE(r.light.has_value());
+    }
+}
+
+TEST(LightDetector, RejectsALightTouchingTheBorder) {
+    // The tube's centre 1.1 m ahead: its far end leaves the top of the image.
+    const World w = oneLight(1.1, 0.0, 0.0);
+    CeilingCamera cam({}, 4);
+    const auto vis = cam.visibleLights(w, Pose2());
+    ASSERT_EQ(vis.size(), 1u);
+    ASSERT_FALSE(vis[0].inside);
+    const auto r = detectLight(cam.render(w, Pose2()), cam.spec().intrinsics);
+    EXPECT_EQ(r.outcome, DetectionOutcome::TouchesBorder);
+}
+
+TEST(LightDetector, SunlitCeilingDefeatsTheThreshold) {
+    // The paper's failure case: a tube next to a sunny window cannot be binarised.
+    World w = oneLight(0.0, 0.3, 0.0);
+    w.windows.push_back({0.0, 1.0, 1.5, 1.2});
+    CeilingCamera cam({}, 4);
+    const auto r = detectLight(cam.render(w, Pose2()), cam.spec().intrinsics);
+    EXPECT_NE(r.outcome, DetectionOutcome::Found);
+}
+
+TEST(LightDetector, ThresholdFollowsExposure) {
+    const World w = oneLight(0.0, 0.0, 0.4);
+    CeilingCameraSpec dim;
+    dim.exposure = 0.55;
+    CeilingCamera bright({}, 2), dark(dim, 2);
+    const auto rb = detectLight(bright.render(w, Pose2()), bright.spec().intrinsics);
+    const auto rd = detectLight(dark.render(w, Pose2()), dark.spec().intrinsics);
+    ASSERT_TRUE(rb.light && rd.light);
+    EXPECT_LT(rd.light->threshold, rb.light->threshold);
+    EXPECT_LT((rb.light->centroid_px - rd.light->centroid_px).norm(), 0.5);
+}
+
+TEST(LightDetector, RejectsAWrongImageType) {
+    EXPECT_THROW(detectLight(cv::Mat(), CameraIntrinsics{}), std::invalid_argument);
+    EXPECT_THROW(detectLight(cv::Mat(10, 10, CV_32F), CameraIntrinsics{}), std::invalid_argument);
+}
