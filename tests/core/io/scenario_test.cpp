@@ -135,6 +135,19 @@ TEST(ScenarioTest, ErrorsInTheWorldFileNameTheWorldFile) {
     }
 }
 
+TEST(ScenarioTest, ShippedScenariosLoad) {
+    const fs::path dir = fs::path(WAYMARK_SOURCE_DIR) / "resources" / "scenarios";
+    int count = 0;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        if (e.path().extension() != ".json")
+            continue;
+        SCOPED_TRACE(e.path().string());
+        EXPECT_NO_THROW(loadScenario(e.path().string()));
+        ++count;
+    }
+    EXPECT_GT(count, 0);
+}
+
 // --- Bad input: every malformed field has its own message. "{src}" stands for the scenario
 // file and "{dir}" for its directory.
 
