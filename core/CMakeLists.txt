@@ -20,6 +20,15 @@ add_library(waymark_core STATIC
   sim/learning_evaluation.cpp
   io/sha256.cpp
   sim/scenario_runner.cpp
+  sim/user_map_evaluation.cpp
+  sim/route_from_via.cpp
+  io/user_map_io.cpp
+  io/geojson_export.cpp
+  lights/loop_closing.cpp
+  route/route_io.cpp
+  route/instance_graph.cpp
+  route/route_conversion.cpp
+  route/local_view.cpp
 )
 target_include_directories(waymark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_core

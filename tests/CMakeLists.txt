@@ -16,7 +16,7 @@ waymark_add_test(io_test core/io/world_test.cpp core/io/scenario_test.cpp core/i
 waymark_add_test(sim_test core/sim/odometry_model_test.cpp core/sim/autopilot_test.cpp
   core/sim/ceiling_camera_test.cpp)
 waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pixel_ratio_test.cpp
-  core/lights/robot_map_test.cpp)
+  core/lights/robot_map_test.cpp core/lights/loop_closing_test.cpp)
 waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp)
 
 add_subdirectory(cli)

@@ -4,6 +4,9 @@ add_library(waymark_cli_lib STATIC
   cli_app.cpp
   learn_command.cpp
   scenario_command.cpp
+  correct_command.cpp
+  route_command.cpp
+  export_command.cpp
 )
 target_include_directories(waymark_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_cli_lib PUBLIC waymark_core PRIVATE waymark_warnings)

@@ -16,6 +16,12 @@ Headless Waymark: every pipeline step, and simulation scenarios judged against g
 commands:
   learn SCENARIO.json -o robot-map.json
         drive the scenario's learning tour in simulation and write the robot map
+  correct robot-map.json -o user-map.json [--pairs F] [--pair A:B]
+        close the robot map's cycles and write the topologically correct user map
+  route convert --robot-map R --user-map U --route route.json -o mission.json
+        convert a user-map route into a robot mission, with jumps
+  export --geojson --robot-map R --user-map U [--route F]... -o map.geojson
+        the user map and routes as a Nav2 route graph (GeoJSON)
   scenario run SCENARIO.json --report report.json [--out DIR]
         run a whole scenario and write its report (and the maps into DIR)
 
@@ -49,6 +55,9 @@ int runCli(const std::vector<std::string>& words, Io io) {
         }
         if (command == "learn") return learnCommand(rest, io);
         if (command == "scenario") return scenarioCommand(rest, io);
+        if (command == "correct") return correctCommand(rest, io);
+        if (command == "route") return routeCommand(rest, io);
+        if (command == "export") return exportCommand(rest, io);
         io.err << "waymark-cli: unknown command '" << command << "'\n" << kUsage;
         return kExitBadInput;
     } catch (const UsageError& e) {

@@ -25,6 +25,12 @@ ProgressFn progressPrinter(std::ostream& err);
 
 // `waymark-cli learn SCENARIO -o robot-map.json`.
 int learnCommand(const std::vector<std::string>& words, Io io);
+// `waymark-cli correct ROBOT_MAP -o USER_MAP`.
+int correctCommand(const std::vector<std::string>& words, Io io);
+// `waymark-cli route convert ...`.
+int routeCommand(const std::vector<std::string>& words, Io io);
+// `waymark-cli export --geojson ...`.
+int exportCommand(const std::vector<std::string>& words, Io io);
 // `waymark-cli scenario run SCENARIO --report R.json [--out DIR]`.
 int scenarioCommand(const std::vector<std::string>& words, Io io);
 

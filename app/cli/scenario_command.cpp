@@ -15,7 +15,8 @@ constexpr const char* kScenarioUsage = R"(usage: waymark-cli scenario run SCENAR
 
 Runs a whole scenario in simulation and measures it against ground truth.
   --report FILE   the report (JSON, DESIGN.md §3), written whole or not at all
-  --out DIR       also write robot-map.json into DIR (created if missing)
+  --out DIR       also write robot-map.json, user-map.json, route-N.json and mission-N.json
+                  into DIR (created if missing)
 )";
 } // namespace
 
@@ -34,7 +35,15 @@ int scenarioCommand(const std::vector<std::string>& words, Io io) {
     const ScenarioOutcome outcome = runScenario(scenario, {}, progressPrinter(io.err));
     if (const auto dir = args.get("--out")) {
         std::filesystem::create_directories(*dir);
-        saveRobotMap(outcome.learning.map, (std::filesystem::path(*dir) / "robot-map.json").string());
+        const std::filesystem::path d(*dir);
+        saveRobotMap(outcome.learning.map, (d / "robot-map.json").string());
+        saveUserMap(outcome.user_map, (d / "user-map.json").string());
+        for (size_t i = 0; i < outcome.routes.size(); ++i) {
+            const std::string stem = "route-" + std::to_string(i + 1);
+            writeJsonFileAtomic((d / (stem + ".json")).string(), routeToJson(outcome.routes[i].route));
+            writeJsonFileAtomic((d / ("mission-" + std::to_string(i + 1) + ".json")).string(),
+                                missionToJson(outcome.routes[i].mission));
+        }
     }
     writeJsonFileAtomic(reportPath, outcome.report);
     io.out << outcome.report.dump(2) << '\n';

@@ -1,20 +1,33 @@
 #pragma once
 
+#include "lights/user_map.hpp"
+#include "route/route.hpp"
 #include "sim/learning_evaluation.hpp"
 #include "sim/learning_run.hpp"
+#include "sim/user_map_evaluation.hpp"
 
 #include <nlohmann/json.hpp>
 
 namespace waymark {
 
-// Everything a scenario run produced: the report of DESIGN.md §3 and the learned map.
+// One scenario route after conversion.
+struct ConvertedRoute {
+    Route route;
+    Mission mission;
+};
+
+// Everything a scenario run produced: the report of DESIGN.md §3 and the maps.
 struct ScenarioOutcome {
     nlohmann::ordered_json report;
     LearningRun learning;
     LearningFigures learning_figures;
+    UserMap user_map;
+    UserMapFigures user_map_figures;
+    std::vector<ConvertedRoute> routes;
 };
 
-// Runs a scenario in simulation (learning so far) and evaluates it against ground truth.
+// Runs a scenario in simulation — learning, loop closing from the crossing labels, route
+// conversion — and evaluates it against ground truth.
 ScenarioOutcome runScenario(const Scenario& scenario, const SimulationSettings& settings = {},
                             const ProgressFn& progress = {});
 

@@ -1,0 +1,291 @@
+#include "lights/loop_closing.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+namespace waymark {
+namespace {
+
+Eigen::Matrix2d rot(double a) { return Eigen::Rotation2Dd(a).toRotationMatrix(); }
+
+// Applies eq. 2 to one axis of the free segments so that their sum drops by `residual`:
+// positive and negative components are scaled apart. Where eq. 2 would reverse or nearly erase
+// components (an axis the free part barely moves along, e.g. a straight corridor's lateral
+// axis), the residual is instead spread over the free segments in proportion to their length.
+void scaleAxis(std::vector<Eigen::Vector2d>& d, const std::vector<char>& free, int axis,
+               double residual) {
+    if (std::abs(residual) < 1e-15) return;
+    double pos = 0, neg = 0, length = 0;
+    for (size_t i = 0; i < d.size(); ++i) {
+        if (!free[i]) continue;
+        (d[i][axis] > 0 ? pos : neg) += d[i][axis];
+        length += d[i].norm();
+    }
+    constexpr double kMinFactor = 0.5;
+    if (pos > 0 && neg < 0) {
+        const double kPos = 1 - residual / (2 * pos), kNeg = 1 - residual / (2 * neg);
+        if (kPos >= kMinFactor && kNeg >= kMinFactor) {
+            for (size_t i = 0; i < d.size(); ++i)
+                if (free[i]) d[i][axis] *= d[i][axis] > 0 ? kPos : kNeg;
+            return;
+        }
+    }
+    for (size_t i = 0; i < d.size(); ++i)
+        if (free[i]) d[i][axis] -= residual * d[i].norm() / length;
+}
+
+struct UnionFind {
+    std::vector<size_t> parent;
+    explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+    size_t find(size_t x) { return parent[x] == x ? x : parent[x] = find(parent[x]); }
+    void unite(size_t a, size_t b) {
+        a = find(a), b = find(b);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+};
+
+} // namespace
+
+std::vector<CyclePair> cyclesFromCrossings(const RobotMap& map) {
+    std::map<std::string, const RobotMapLight*> last;
+    std::vector<const RobotMapLight*> byRow;
+    for (const auto& l : map.lights) byRow.push_back(&l);
+    std::stable_sort(byRow.begin(), byRow.end(),
+                     [](auto* a, auto* b) { return a->index < b->index; });
+    std::vector<CyclePair> pairs;
+    for (const auto* l : byRow) {
+        if (!l->crossing) continue;
+        if (auto it = last.find(*l->crossing); it != last.end())
+            pairs.push_back({it->second->id, l->id});
+        last[*l->crossing] = l;
+    }
+    return pairs;
+}
+
+std::optional<ChainClosure> closeChain(
+    const ChainInput& in, int maxHalfTurns,
+    const std::function<Eigen::Vector2d(double endRotation)>& targetForRotation) {
+    auto& P = *in.points;
+    auto& H = *in.heading;
+    const auto& locked = *in.locked;
+    if (in.e <= in.s || in.e >= P.size()) return std::nullopt;
+    const size_t n = in.e - in.s;
+    std::vector<Eigen::Vector2d> seg(n);
+    std::vector<char> free(n);
+    double l = 0;
+    for (size_t i = 0; i < n; ++i) {
+        seg[i] = P[in.s + i + 1] - P[in.s + i];
+        free[i] = !(locked[in.s + i] && locked[in.s + i + 1]);
+        if (free[i]) l += seg[i].norm();
+    }
+    if (l <= 0) return std::nullopt;
+
+    // Eq. 1 for one p: the rotated segments' sum and the residual to the target.
+    auto rotated = [&](double total, std::vector<Eigen::Vector2d>* out, std::vector<double>* phi) {
+        const double k = total / l;
+        double theta = 0;
+        Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+        for (size_t i = 0; i < n; ++i) {
+            const Eigen::Vector2d d = rot(theta) * seg[i];
+            if (out) (*out)[i] = d;
+            sum += d;
+            if (free[i]) theta += k * seg[i].norm();
+            if (phi) (*phi)[i] = theta; // heading change of row s + i + 1
+        }
+        return sum;
+    };
+    const double base = in.thetaS - in.thetaE;
+    // The paper picks the p with the smallest end offset. Loops of symmetric shape also close
+    // for p that add whole turns spread along the cycle, so p is searched only where the heading
+    // change is one odometry can produce (maxDriftPerMetre * l), and always includes the least.
+    const double bound = in.maxDriftPerMetre * l;
+    int bestP = 0;
+    double bestOffset = INFINITY, leastRotation = INFINITY;
+    int leastP = 0;
+    for (int p = -maxHalfTurns; p <= maxHalfTurns; ++p)
+        if (std::abs(base + p * kPi) < leastRotation) leastRotation = std::abs(base + p * kPi), leastP = p;
+    for (int p = -maxHalfTurns; p <= maxHalfTurns; ++p) {
+        const double total = base + p * kPi;
+        if (std::abs(total) > bound && p != leastP) continue;
+        const Eigen::Vector2d residual = rotated(total, nullptr, nullptr) -
+                                         (targetForRotation(total) - P[in.s]);
+        if (residual.norm() < bestOffset - 1e-9) bestOffset = residual.norm(), bestP = p;
+    }
+    const double total = base + bestP * kPi;
+    std::vector<Eigen::Vector2d> d(n);
+    std::vector<double> phi(n);
+    const Eigen::Vector2d residual = rotated(total, &d, &phi) - (targetForRotation(total) - P[in.s]);
+    scaleAxis(d, free, 0, residual.x());
+    scaleAxis(d, free, 1, residual.y());
+
+    const Eigen::Vector2d oldEnd = P[in.e];
+    for (size_t i = 0; i < n; ++i) {
+        P[in.s + i + 1] = P[in.s + i] + d[i];
+        H[in.s + i + 1] = wrapAngle(H[in.s + i + 1] + phi[i]);
+    }
+    // Everything driven after the cycle stays attached to its end.
+    const Eigen::Matrix2d r = rot(total);
+    for (size_t j = in.e + 1; j < P.size(); ++j) {
+        P[j] = P[in.e] + r * (P[j] - oldEnd);
+        H[j] = wrapAngle(H[j] + total);
+    }
+    return ChainClosure{bestP, total, bestOffset};
+}
+
+UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
+                   const LoopClosingParams& params) {
+    std::map<std::string, size_t> lightIndex;
+    for (size_t i = 0; i < map.lights.size(); ++i) lightIndex[map.lights[i].id] = i;
+    const size_t rows = map.trajectory.size();
+    for (const auto& l : map.lights)
+        if (l.index >= rows) throw std::invalid_argument("light " + l.id + " names a missing row");
+
+    // Cycles in driven order, each as (earlier light, later light).
+    struct Cycle {
+        size_t a, b;
+    };
+    std::vector<Cycle> cycles;
+    for (const auto& p : pairs) {
+        const auto ia = lightIndex.find(p.first), ib = lightIndex.find(p.second);
+        if (ia == lightIndex.end() || ib == lightIndex.end())
+            throw std::invalid_argument("cycle " + p.first + " - " + p.second + ": unknown light " +
+                                        (ia == lightIndex.end() ? p.first : p.second));
+        size_t a = ia->second, b = ib->second;
+        if (map.lights[a].index > map.lights[b].index) std::swap(a, b);
+        if (a == b || map.lights[a].index == map.lights[b].index)
+            throw std::invalid_argument("cycle " + p.first + " - " + p.second +
+                                        ": both ends are the same record");
+        cycles.push_back({a, b});
+    }
+    std::stable_sort(cycles.begin(), cycles.end(), [&](const Cycle& x, const Cycle& y) {
+        return map.lights[x.b].index < map.lights[y.b].index;
+    });
+
+    std::vector<Eigen::Vector2d> P(rows);
+    std::vector<double> H(rows);
+    for (size_t i = 0; i < rows; ++i) P[i] = map.trajectory[i].pose.t, H[i] = map.trajectory[i].pose.theta;
+    // Each light relative to the robot pose it was recorded from.
+    std::vector<Pose2> rel(map.lights.size());
+    for (size_t i = 0; i < map.lights.size(); ++i)
+        rel[i] = map.trajectory[map.lights[i].index].pose.inverse() * map.lights[i].pose;
+    auto lightPose = [&](size_t i) {
+        const size_t row = map.lights[i].index;
+        return Pose2(P[row], H[row]) * rel[i];
+    };
+
+    std::vector<char> locked(rows, 0);
+    UserMap user;
+    user.robot_map_id = map.map_id;
+    UnionFind groups(map.lights.size());
+    std::vector<std::vector<size_t>> deadEndInteriors;
+    for (const auto& c : cycles) {
+        const size_t s = map.lights[c.a].index, e = map.lights[c.b].index;
+        const Pose2 ls = lightPose(c.a);
+        ChainInput in{&P, &H, &locked, s, e, wrapHalfTurn(ls.theta), wrapHalfTurn(lightPose(c.b).theta),
+                      params.max_heading_drift};
+        const Pose2 relE = rel[c.b];
+        const double headE = H[e];
+        const auto closure = closeChain(in, params.max_half_turns, [&](double rotation) {
+            return Eigen::Vector2d(ls.t - rot(headE + rotation) * relE.t);
+        });
+        ClosedCycle out{map.lights[c.a].id, map.lights[c.b].id, CycleKind::Loop, 0, 0, 0};
+        if (closure) {
+            out.p = closure->p;
+            out.heading_change = closure->rotation;
+            out.offset_m = closure->offset;
+            for (size_t i = s; i <= e; ++i) locked[i] = 1;
+            groups.unite(c.a, c.b);
+        } else {
+            throw std::runtime_error("cycle " + out.from + " - " + out.to +
+                                     " cannot be closed: no free segment can absorb the offset");
+        }
+        // Out and back along one corridor encloses (almost) no area.
+        double area = 0, length = 0;
+        for (size_t i = s; i < e; ++i) {
+            area += P[i].x() * P[i + 1].y() - P[i + 1].x() * P[i].y();
+            length += (P[i + 1] - P[i]).norm();
+        }
+        area += P[e].x() * P[s].y() - P[s].x() * P[e].y();
+        if (length > 0 && std::abs(area) / 2 / (length / 2) < params.dead_end_width) {
+            out.kind = CycleKind::DeadEnd;
+            std::vector<size_t> interior;
+            for (size_t i = 0; i < map.lights.size(); ++i)
+                if (map.lights[i].index > s && map.lights[i].index < e) interior.push_back(i);
+            std::sort(interior.begin(), interior.end(),
+                      [&](size_t x, size_t y) { return map.lights[x].index < map.lights[y].index; });
+            deadEndInteriors.push_back(interior);
+        }
+        user.cycles.push_back(out);
+    }
+
+    std::vector<Pose2> finalPose(map.lights.size());
+    for (size_t i = 0; i < map.lights.size(); ++i) finalPose[i] = lightPose(i);
+    auto alike = [&](size_t x, size_t y, double dist) {
+        return (finalPose[x].t - finalPose[y].t).norm() < dist &&
+               std::abs(halfTurnDiff(finalPose[x].theta, finalPose[y].theta)) < params.merge_angle;
+    };
+    // Dead ends: the way out and the way back pass the same lights in reverse order.
+    for (const auto& interior : deadEndInteriors) {
+        if (interior.size() < 2) continue;
+        size_t i = 0, j = interior.size() - 1;
+        while (i < j) {
+            if (alike(interior[i], interior[j], 2 * params.merge_distance)) {
+                groups.unite(interior[i], interior[j]);
+                ++i, --j;
+            } else if (i + 1 < j && alike(interior[i + 1], interior[j], 2 * params.merge_distance)) {
+                ++i; // a light seen only on the way out
+            } else {
+                --j; // ... or only on the way back
+            }
+        }
+    }
+    // Corridors driven twice in a cycle leave coinciding records: one light each.
+    for (size_t x = 0; x < map.lights.size(); ++x)
+        for (size_t y = x + 1; y < map.lights.size(); ++y)
+            if (groups.find(x) != groups.find(y) && alike(x, y, params.merge_distance))
+                groups.unite(x, y);
+
+    user.trajectory.resize(rows);
+    for (size_t i = 0; i < rows; ++i) user.trajectory[i] = {map.trajectory[i].t, Pose2(P[i], H[i])};
+    std::map<size_t, size_t> groupToUser;
+    std::vector<std::vector<size_t>> members;
+    std::vector<size_t> order(map.lights.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t x, size_t y) { return map.lights[x].index < map.lights[y].index; });
+    for (size_t i : order) {
+        const size_t g = groups.find(i);
+        if (!groupToUser.count(g)) {
+            groupToUser[g] = members.size();
+            members.emplace_back();
+        }
+        members[groupToUser[g]].push_back(i);
+    }
+    for (size_t u = 0; u < members.size(); ++u) {
+        UserLight light;
+        light.id = "u" + std::to_string(u + 1);
+        Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+        Eigen::Vector2d doubled = Eigen::Vector2d::Zero(); // mean of orientations modulo pi
+        std::map<std::string, int> truthVotes;
+        for (size_t i : members[u]) {
+            sum += finalPose[i].t;
+            doubled += Eigen::Vector2d(std::cos(2 * finalPose[i].theta), std::sin(2 * finalPose[i].theta));
+            light.instances.push_back(map.lights[i].id);
+            if (map.lights[i].truth) ++truthVotes[*map.lights[i].truth];
+        }
+        light.pose = Pose2(sum / members[u].size(),
+                           wrapHalfTurn(0.5 * std::atan2(doubled.y(), doubled.x())));
+        int best = 0;
+        for (const auto& [id, votes] : truthVotes)
+            if (votes > best) best = votes, light.truth = id;
+        user.lights.push_back(light);
+    }
+    return user;
+}
+
+} // namespace waymark

@@ -1,0 +1,68 @@
+#pragma once
+
+#include "lights/robot_map.hpp"
+#include "lights/user_map.hpp"
+
+#include <string>
+#include <functional>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace waymark {
+
+// Two robot-map light records of one physical light: the extremities of a cycle.
+struct CyclePair {
+    std::string first, second;
+};
+
+struct LoopClosingParams {
+    int max_half_turns = 4;         // p is searched in [-max, max] ...
+    double max_heading_drift = 0.05; // ... where |heading change| <= this * cycle length (rad/m)
+    double merge_distance = 1.0;    // instances closer than this after closing are one light
+    double merge_angle = 0.35;      // ... and oriented alike within this (rad, modulo pi)
+    double dead_end_width = 1.5;    // a cycle enclosing less mean width than this is out-and-back
+};
+
+// Returns the cycles implied by the operator's crossing labels: every record of a label after
+// the first pairs with the label's previous record.
+std::vector<CyclePair> cyclesFromCrossings(const RobotMap& map);
+
+// Returns the user map of paper §4.1.2: cycles are sorted in the order they were driven (by the
+// row of their later extremity) and closed one by one, first spreading the heading error along
+// the cycle (eq. 1, the half-turn count p chosen by the smallest remaining offset), then
+// removing the remaining offset by scaling positive and negative x and y components apart
+// (eq. 2). Rows of closed cycles are marked: later cycles move them only rigidly. Dead-end
+// loops merge their lights in reverse order; any instances left coinciding are merged too.
+// Throws std::invalid_argument naming a pair that is not two records of the map.
+UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
+                   const LoopClosingParams& params = {});
+
+// --- The two steps on their own, on a chain of points (exposed for tests and benchmarks).
+
+// Result of closing one chain of points.
+struct ChainClosure {
+    int p = 0;
+    double rotation = 0.0; // total heading change K * l
+    double offset = 0.0;   // |residual| removed by eq. 2
+};
+
+// Closes the chain points[s..e] so that its end lands on `target` (a function of the rotation
+// applied at the end, as the target depends on the corrected end heading), rotating free
+// segments by eq. 1 with K = (thetaS - thetaE + p pi) / l and scaling them by eq. 2. Segments
+// whose both ends are in `locked` are only rotated rigidly by the running angle. Rows after e
+// are moved rigidly with the end. `heading` holds each row's heading and is updated alike.
+// Returns nullopt when the free segments cannot absorb the offset.
+struct ChainInput {
+    std::vector<Eigen::Vector2d>* points;
+    std::vector<double>* heading;
+    const std::vector<char>* locked;
+    size_t s, e;
+    double thetaS, thetaE; // orientations of the extremity lights, modulo pi
+    double maxDriftPerMetre = 0.05;
+};
+std::optional<ChainClosure> closeChain(
+    const ChainInput& in, int maxHalfTurns,
+    const std::function<Eigen::Vector2d(double endRotation)>& targetForRotation);
+
+} // namespace waymark

@@ -1,0 +1,137 @@
+#include "route/route_conversion.hpp"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <limits>
+
+namespace waymark {
+namespace {
+
+using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property,
+                                    boost::property<boost::edge_weight_t, double>>;
+
+// The instance graph as a Boost graph with one extra source vertex (index n) joined to the
+// allowed start records.
+struct Search {
+    std::vector<size_t> pred;
+    std::vector<double> dist;
+};
+
+Search shortestFrom(const InstanceGraph& g, const std::vector<size_t>& sources) {
+    const size_t n = g.size();
+    Graph bg(n + 1);
+    for (size_t u = 0; u < n; ++u)
+        for (const auto& e : g.edges(u)) boost::add_edge(u, e.to, e.length, bg);
+    for (size_t s : sources) boost::add_edge(n, s, 0.0, bg);
+    Search out{std::vector<size_t>(n + 1), std::vector<double>(n + 1)};
+    boost::dijkstra_shortest_paths(bg, n, boost::predecessor_map(out.pred.data()).distance_map(out.dist.data()));
+    return out;
+}
+
+bool isJump(const InstanceGraph& g, size_t a, size_t b) {
+    bool chain = false, jump = false;
+    for (const auto& e : g.edges(a))
+        if (e.to == b) (e.jump ? jump : chain) = true;
+    return jump && !chain;
+}
+
+} // namespace
+
+RouteError::RouteError(int waypoint, const std::string& problem)
+    : std::runtime_error(waypoint > 0 ? "waypoint " + std::to_string(waypoint) + ": " + problem
+                                      : problem),
+      waypoint_(waypoint) {}
+
+Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& user,
+                     const ConversionParams& params) {
+    if (route.waypoints.size() < 2)
+        throw RouteError(0, "route \"" + route.name + "\" needs at least two waypoints, has " +
+                                std::to_string(route.waypoints.size()));
+    std::unique_ptr<InstanceGraph> graphPtr;
+    try {
+        graphPtr = std::make_unique<InstanceGraph>(robot, user, params.jump_cost);
+    } catch (const std::invalid_argument& e) {
+        throw RouteError(0, e.what());
+    }
+    const InstanceGraph& g = *graphPtr;
+
+    // The records each waypoint may use.
+    std::vector<std::vector<size_t>> allowed;
+    for (size_t i = 0; i < route.waypoints.size(); ++i) {
+        const Waypoint& w = route.waypoints[i];
+        const int number = static_cast<int>(i + 1);
+        if (!user.findLight(w.light))
+            throw RouteError(number, "unknown user-map light \"" + w.light + "\"");
+        if (w.instance) {
+            const size_t k = g.indexOf(*w.instance);
+            if (k == InstanceGraph::npos)
+                throw RouteError(number, "unknown robot-map light \"" + *w.instance + "\"");
+            if (g.userLightOf(k) != w.light)
+                throw RouteError(number, "robot-map light \"" + *w.instance +
+                                             "\" is not an instance of \"" + w.light + "\"");
+            allowed.push_back({k});
+        } else {
+            allowed.push_back(g.instancesOf(w.light));
+        }
+    }
+
+    Mission mission;
+    mission.map_id = robot.map_id;
+    mission.name = route.name;
+    Eigen::Vector2d cursor; // where the robot is, in the chart of record `at`
+    size_t at = InstanceGraph::npos;
+    auto addSegment = [&](const Eigen::Vector2d& to) {
+        if ((to - cursor).norm() > 1e-6) mission.steps.push_back(SegmentStep{cursor, to});
+        cursor = to;
+    };
+
+    for (size_t i = 0; i + 1 < route.waypoints.size(); ++i) {
+        const std::vector<size_t> sources = at == InstanceGraph::npos ? allowed[i] : std::vector<size_t>{at};
+        const Search s = shortestFrom(g, sources);
+        size_t target = InstanceGraph::npos;
+        double best = std::numeric_limits<double>::infinity();
+        for (size_t t : allowed[i + 1])
+            if (s.dist[t] < best) best = s.dist[t], target = t;
+        if (target == InstanceGraph::npos || !std::isfinite(best))
+            throw RouteError(static_cast<int>(i + 2),
+                             "no mapped corridor joins light \"" + route.waypoints[i].light +
+                                 "\" (waypoint " + std::to_string(i + 1) + ") and light \"" +
+                                 route.waypoints[i + 1].light + "\"");
+        std::vector<size_t> path;
+        for (size_t v = target; v != g.size(); v = s.pred[v]) path.push_back(v);
+        std::reverse(path.begin(), path.end());
+
+        if (at == InstanceGraph::npos) {
+            at = path.front();
+            cursor = g.pose(at).t + route.waypoints[i].offset;
+        }
+        for (size_t k = 1; k < path.size(); ++k) {
+            const size_t a = path[k - 1], b = path[k];
+            if (isJump(g, a, b)) {
+                // Drive to the light itself (unless standing at the waypoint on it), re-attach.
+                if (k > 1) addSegment(g.pose(a).t);
+                const Pose2 j = g.jumpTransform(a, b);
+                mission.steps.push_back(JumpStep{g.id(a), g.id(b), g.jumpRotation(a, b)});
+                cursor = j * cursor;
+            } else if (k + 1 < path.size() && !isJump(g, b, path[k + 1])) {
+                // A path light where the corridor turns becomes a segment vertex.
+                const Eigen::Vector2d in = g.pose(b).t - g.pose(a).t;
+                const Eigen::Vector2d out = g.pose(path[k + 1]).t - g.pose(b).t;
+                const double turn = std::abs(std::atan2(in.x() * out.y() - in.y() * out.x(), in.dot(out)));
+                if (turn > params.corner_angle) addSegment(g.pose(b).t);
+            }
+            at = b;
+        }
+        addSegment(g.pose(target).t + route.waypoints[i + 1].offset);
+        at = target;
+    }
+    if (mission.counts().first == 0)
+        throw RouteError(0, "route \"" + route.name + "\" does not move: all its waypoints coincide");
+    return mission;
+}
+
+} // namespace waymark
