@@ -1,8 +1,6 @@
 #include "lights/loop_closing.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -130,11 +128,13 @@ std::optional<ChainClosure> closeChain(
     }
     // Everything driven after the cycle stays attached to its end.
     const Eigen::Matrix2d r = rot(total);
-    for (size_t j = in.e + 1; j < P.size(); ++j) {
-        P[j] = P[in.e] + r * (P[j] - oldEnd);
-        H[j] = wrapAngle(H[j] + total);
-    }
-    return ChainClosure{bestP, total, bestOffset};
+    const Pose2 suffix(P[in.e] - r * oldEnd, total);
+    if (in.moveSuffix)
+        for (size_t j = in.e + 1; j < P.size(); ++j) {
+            P[j] = suffix * P[j];
+            H[j] = wrapAngle(H[j] + total);
+        }
+    return ChainClosure{bestP, total, bestOffset, suffix};
 }
 
 UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
@@ -178,16 +178,31 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         return Pose2(P[row], H[row]) * rel[i];
     };
 
+    std::vector<size_t> byRow(map.lights.size()); // light indices sorted by trajectory row
+    std::iota(byRow.begin(), byRow.end(), 0);
+    std::stable_sort(byRow.begin(), byRow.end(),
+                     [&](size_t x, size_t y) { return map.lights[x].index < map.lights[y].index; });
     std::vector<char> locked(rows, 0);
     UserMap user;
     user.robot_map_id = map.map_id;
     UnionFind groups(map.lights.size());
     std::vector<std::vector<size_t>> deadEndInteriors;
+    // Rows after the last closed cycle owe it a rigid motion; it is applied lazily, once per
+    // row, so that N rows and C cycles cost O(N + sum of cycle lengths), not O(N C).
+    Pose2 pending;
+    size_t materialised = 0; // rows [0, materialised) are up to date
+    auto materialise = [&](size_t upTo) {
+        for (; materialised < std::min(upTo, rows); ++materialised) {
+            P[materialised] = pending * P[materialised];
+            H[materialised] = wrapAngle(H[materialised] + pending.theta);
+        }
+    };
     for (const auto& c : cycles) {
         const size_t s = map.lights[c.a].index, e = map.lights[c.b].index;
+        materialise(e + 1);
         const Pose2 ls = lightPose(c.a);
         ChainInput in{&P, &H, &locked, s, e, wrapHalfTurn(ls.theta), wrapHalfTurn(lightPose(c.b).theta),
-                      params.max_heading_drift};
+                      params.max_heading_drift, false};
         const Pose2 relE = rel[c.b];
         const double headE = H[e];
         const auto closure = closeChain(in, params.max_half_turns, [&](double rotation) {
@@ -200,6 +215,7 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
             out.offset_m = closure->offset;
             for (size_t i = s; i <= e; ++i) locked[i] = 1;
             groups.unite(c.a, c.b);
+            pending = closure->suffix * pending;
         } else {
             throw std::runtime_error("cycle " + out.from + " - " + out.to +
                                      " cannot be closed: no free segment can absorb the offset");
@@ -213,16 +229,18 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         area += P[e].x() * P[s].y() - P[s].x() * P[e].y();
         if (length > 0 && std::abs(area) / 2 / (length / 2) < params.dead_end_width) {
             out.kind = CycleKind::DeadEnd;
-            std::vector<size_t> interior;
-            for (size_t i = 0; i < map.lights.size(); ++i)
-                if (map.lights[i].index > s && map.lights[i].index < e) interior.push_back(i);
-            std::sort(interior.begin(), interior.end(),
-                      [&](size_t x, size_t y) { return map.lights[x].index < map.lights[y].index; });
-            deadEndInteriors.push_back(interior);
+            const auto first = std::upper_bound(byRow.begin(), byRow.end(), s, [&](size_t row, size_t i) {
+                return row < map.lights[i].index;
+            });
+            const auto last = std::lower_bound(byRow.begin(), byRow.end(), e, [&](size_t i, size_t row) {
+                return map.lights[i].index < row;
+            });
+            deadEndInteriors.emplace_back(first, std::max(first, last));
         }
         user.cycles.push_back(out);
     }
 
+    materialise(rows);
     std::vector<Pose2> finalPose(map.lights.size());
     for (size_t i = 0; i < map.lights.size(); ++i) finalPose[i] = lightPose(i);
     auto alike = [&](size_t x, size_t y, double dist) {
@@ -245,10 +263,24 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         }
     }
     // Corridors driven twice in a cycle leave coinciding records: one light each.
-    for (size_t x = 0; x < map.lights.size(); ++x)
-        for (size_t y = x + 1; y < map.lights.size(); ++y)
-            if (groups.find(x) != groups.find(y) && alike(x, y, params.merge_distance))
-                groups.unite(x, y);
+    // A grid of merge_distance cells: only neighbouring cells can hold coinciding records.
+    std::map<std::pair<long, long>, std::vector<size_t>> grid;
+    auto cellOf = [&](const Eigen::Vector2d& p) {
+        return std::pair<long, long>{static_cast<long>(std::floor(p.x() / params.merge_distance)),
+                                     static_cast<long>(std::floor(p.y() / params.merge_distance))};
+    };
+    for (size_t x = 0; x < map.lights.size(); ++x) grid[cellOf(finalPose[x].t)].push_back(x);
+    for (size_t x = 0; x < map.lights.size(); ++x) {
+        const auto [cx, cy] = cellOf(finalPose[x].t);
+        for (long dx = -1; dx <= 1; ++dx)
+            for (long dy = -1; dy <= 1; ++dy) {
+                const auto it = grid.find({cx + dx, cy + dy});
+                if (it == grid.end()) continue;
+                for (size_t y : it->second)
+                    if (y > x && groups.find(x) != groups.find(y) && alike(x, y, params.merge_distance))
+                        groups.unite(x, y);
+            }
+    }
 
     user.trajectory.resize(rows);
     for (size_t i = 0; i < rows; ++i) user.trajectory[i] = {map.trajectory[i].t, Pose2(P[i], H[i])};

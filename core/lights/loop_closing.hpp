@@ -45,6 +45,7 @@ struct ChainClosure {
     int p = 0;
     double rotation = 0.0; // total heading change K * l
     double offset = 0.0;   // |residual| removed by eq. 2
+    Pose2 suffix;          // the rigid motion that keeps rows after e attached to the end
 };
 
 // Closes the chain points[s..e] so that its end lands on `target` (a function of the rotation
@@ -60,6 +61,7 @@ struct ChainInput {
     size_t s, e;
     double thetaS, thetaE; // orientations of the extremity lights, modulo pi
     double maxDriftPerMetre = 0.05;
+    bool moveSuffix = true; // false: leave rows after e alone, the caller applies `suffix`
 };
 std::optional<ChainClosure> closeChain(
     const ChainInput& in, int maxHalfTurns,
