@@ -22,6 +22,7 @@ add_library(waymark_core STATIC
   sim/scenario_runner.cpp
   sim/user_map_evaluation.cpp
   sim/route_from_via.cpp
+  sim/route_drive.cpp
   io/user_map_io.cpp
   io/geojson_export.cpp
   lights/loop_closing.cpp
@@ -29,6 +30,14 @@ add_library(waymark_core STATIC
   route/instance_graph.cpp
   route/route_conversion.cpp
   route/local_view.cpp
+  nav/pose_estimator.cpp
+  nav/light_localizer.cpp
+  nav/segment_tracker.cpp
+  nav/mission_executor.cpp
+  robot/sim_backend.cpp
+  robot/robot_runtime.cpp
+  protocol/frame_codec.cpp
+  protocol/messages.cpp
 )
 target_include_directories(waymark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_core

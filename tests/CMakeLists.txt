@@ -14,10 +14,13 @@ endfunction()
 waymark_add_test(geometry_test core/geometry/pose2_test.cpp)
 waymark_add_test(io_test core/io/world_test.cpp core/io/scenario_test.cpp core/io/json_file_test.cpp)
 waymark_add_test(sim_test core/sim/odometry_model_test.cpp core/sim/autopilot_test.cpp
-  core/sim/ceiling_camera_test.cpp)
+  core/sim/ceiling_camera_test.cpp core/sim/user_map_evaluation_test.cpp)
 waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pixel_ratio_test.cpp
   core/lights/robot_map_test.cpp core/lights/loop_closing_test.cpp)
+target_include_directories(lights_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp)
+target_include_directories(route_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+waymark_add_test(protocol_test core/protocol/frame_codec_test.cpp core/protocol/messages_test.cpp)
 
 add_subdirectory(cli)
 

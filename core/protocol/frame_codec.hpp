@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -52,7 +53,7 @@ class FrameDecoder {
     void checkHeader();
 
     std::string buffer_;
-    std::size_t read_ = 0; // bytes of buffer_ already consumed
+    std::size_t read_ = 0;               // bytes of buffer_ already consumed
     std::optional<std::size_t> pending_; // validated length of the frame at read_
     std::optional<FrameError> error_;
 };

@@ -28,6 +28,8 @@ struct Route {
 // Drive straight from `from` to `to` (robot-map coordinates).
 struct SegmentStep {
     Eigen::Vector2d from, to;
+    std::optional<int> waypoint; // the route waypoint (0-based) this segment ends at, if any
+    std::vector<std::string> lights; // map lights the segment passes (its landmarks), in order
 };
 
 // Re-attach the pose from record `from_light` to record `to_light` of the same physical light:

@@ -82,13 +82,57 @@ Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& u
     Mission mission;
     mission.map_id = robot.map_id;
     mission.name = route.name;
-    Eigen::Vector2d cursor; // where the robot is, in the chart of record `at`
-    size_t at = InstanceGraph::npos;
-    auto addSegment = [&](const Eigen::Vector2d& to) {
-        if ((to - cursor).norm() > 1e-6) mission.steps.push_back(SegmentStep{cursor, to});
-        cursor = to;
+
+    // A run of points in one chart: where the robot is, then the lights its path passes. It is
+    // flushed into segments at a jump and at each waypoint: the polyline is simplified so that
+    // no passed light lies further than `chain_tolerance` from its segment. The learned path
+    // bends with the odometry drift; straight segments across it would leave the lights (and
+    // the corridor) behind.
+    struct RunPoint {
+        Eigen::Vector2d p;
+        std::string light; // empty for a waypoint that is no light
+    };
+    std::vector<RunPoint> run;
+    auto flush = [&](std::optional<int> waypoint) {
+        if (run.size() < 2) return;
+        std::vector<char> keep(run.size(), 0);
+        keep.front() = keep.back() = 1;
+        std::vector<std::pair<size_t, size_t>> stack{{0, run.size() - 1}};
+        while (!stack.empty()) {
+            const auto [a, b] = stack.back();
+            stack.pop_back();
+            const Eigen::Vector2d d = run[b].p - run[a].p;
+            double worst = -1;
+            size_t at = a;
+            for (size_t k = a + 1; k < b; ++k) {
+                const Eigen::Vector2d r = run[k].p - run[a].p;
+                const double dist = d.norm() > 1e-9 ? std::abs(d.x() * r.y() - d.y() * r.x()) / d.norm()
+                                                    : r.norm();
+                if (dist > worst) worst = dist, at = k;
+            }
+            if (worst > params.chain_tolerance) {
+                keep[at] = 1;
+                stack.push_back({a, at});
+                stack.push_back({at, b});
+            }
+        }
+        size_t from = 0;
+        for (size_t k = 1; k < run.size(); ++k) {
+            if (!keep[k]) continue;
+            SegmentStep seg{run[from].p, run[k].p, std::nullopt, {}};
+            for (size_t j = from; j <= k; ++j)
+                if (!run[j].light.empty()) seg.lights.push_back(run[j].light);
+            if (k + 1 == run.size()) seg.waypoint = waypoint;
+            if ((seg.to - seg.from).norm() > 1e-6)
+                mission.steps.push_back(std::move(seg));
+            else if (waypoint && k + 1 == run.size() && !mission.steps.empty())
+                if (auto* last = std::get_if<SegmentStep>(&mission.steps.back())) last->waypoint = waypoint;
+            from = k;
+        }
+        run = {run.back()};
     };
 
+    size_t at = InstanceGraph::npos;
     for (size_t i = 0; i + 1 < route.waypoints.size(); ++i) {
         const std::vector<size_t> sources = at == InstanceGraph::npos ? allowed[i] : std::vector<size_t>{at};
         const Search s = shortestFrom(g, sources);
@@ -107,27 +151,30 @@ Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& u
 
         if (at == InstanceGraph::npos) {
             at = path.front();
-            cursor = g.pose(at).t + route.waypoints[i].offset;
+            run = {{g.pose(at).t + route.waypoints[i].offset, ""}};
         }
+        // The light the leg starts from is a landmark of its first segment.
+        if (run.size() == 1 && run.front().light.empty()) run.front().light = g.id(at);
         for (size_t k = 1; k < path.size(); ++k) {
             const size_t a = path[k - 1], b = path[k];
             if (isJump(g, a, b)) {
                 // Drive to the light itself (unless standing at the waypoint on it), re-attach.
-                if (k > 1) addSegment(g.pose(a).t);
-                const Pose2 j = g.jumpTransform(a, b);
+                if (k > 1) run.push_back({g.pose(a).t, g.id(a)});
+                flush(std::nullopt);
                 mission.steps.push_back(JumpStep{g.id(a), g.id(b), g.jumpRotation(a, b)});
-                cursor = j * cursor;
-            } else if (k + 1 < path.size() && !isJump(g, b, path[k + 1])) {
-                // A path light where the corridor turns becomes a segment vertex.
-                const Eigen::Vector2d in = g.pose(b).t - g.pose(a).t;
-                const Eigen::Vector2d out = g.pose(path[k + 1]).t - g.pose(b).t;
-                const double turn = std::abs(std::atan2(in.x() * out.y() - in.y() * out.x(), in.dot(out)));
-                if (turn > params.corner_angle) addSegment(g.pose(b).t);
+                run = {{g.jumpTransform(a, b) * run.back().p, g.id(b)}};
+            } else {
+                run.push_back({g.pose(b).t, g.id(b)});
             }
             at = b;
         }
-        addSegment(g.pose(target).t + route.waypoints[i + 1].offset);
-        at = target;
+        const Eigen::Vector2d end = g.pose(target).t + route.waypoints[i + 1].offset;
+        if (route.waypoints[i + 1].offset.norm() > 1e-9) {
+            run.push_back({end, ""});
+        } else if (run.size() == 1) {
+            run.push_back({end, g.id(target)}); // same light twice: nothing to drive
+        }
+        flush(static_cast<int>(i + 1));
     }
     if (mission.counts().first == 0)
         throw RouteError(0, "route \"" + route.name + "\" does not move: all its waypoints coincide");

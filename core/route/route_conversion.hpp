@@ -19,14 +19,15 @@ private:
 
 struct ConversionParams {
     double jump_cost = 2.0;    // metres a jump is worth when choosing records
-    double corner_angle = 0.35; // rad: a path light where the corridor turns more becomes a vertex
+    double chain_tolerance = 0.15; // m: no passed light lies further than this from its segment
 };
 
 // Converts a user-map route into a robot mission (paper §4.2): each waypoint's record is the
 // one given or the one reached most cheaply; between waypoints the shortest path over the
-// instance graph gives straight segments in robot-map coordinates (split where the corridor
-// turns), and a jump wherever the path passes from one record of a light to another.
-// Throws RouteError for an impossible route.
+// instance graph gives straight segments in robot-map coordinates (the chain of passed lights,
+// simplified to `chain_tolerance`), and a jump wherever the path passes from one record of a
+// light to another. Each segment lists its landmark lights. Throws RouteError for an
+// impossible route.
 Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& user,
                      const ConversionParams& params = {});
 

@@ -74,11 +74,14 @@ nlohmann::ordered_json missionToJson(const Mission& m) {
     j["name"] = m.name;
     auto& steps = j["steps"] = nlohmann::ordered_json::array();
     for (const auto& s : m.steps) {
-        if (const auto* seg = std::get_if<SegmentStep>(&s))
-            steps.push_back({{"kind", "segment"},
-                             {"from", {q(seg->from.x()), q(seg->from.y())}},
-                             {"to", {q(seg->to.x()), q(seg->to.y())}}});
-        else {
+        if (const auto* seg = std::get_if<SegmentStep>(&s)) {
+            nlohmann::ordered_json o{{"kind", "segment"},
+                                     {"from", {q(seg->from.x()), q(seg->from.y())}},
+                                     {"to", {q(seg->to.x()), q(seg->to.y())}}};
+            if (seg->waypoint) o["waypoint"] = *seg->waypoint;
+            if (!seg->lights.empty()) o["lights"] = seg->lights;
+            steps.push_back(std::move(o));
+        } else {
             const auto& jump = std::get<JumpStep>(s);
             steps.push_back({{"kind", "jump"},
                              {"from_light", jump.from_light},
@@ -102,8 +105,16 @@ Mission parseMission(const nlohmann::ordered_json& j, const std::string& source)
         item.expectObject();
         const std::string kind = item.requireString("kind");
         if (kind == "segment") {
-            item.rejectUnknownKeys({"kind", "from", "to"});
-            m.steps.push_back(SegmentStep{readPair(item.child("from")), readPair(item.child("to"))});
+            item.rejectUnknownKeys({"kind", "from", "to", "waypoint", "lights"});
+            SegmentStep seg{readPair(item.child("from")), readPair(item.child("to")), std::nullopt, {}};
+            if (const auto lights = item.optionalArray("lights"))
+                for (const auto& l : lights->items()) seg.lights.push_back(l.string());
+            if (item.has("waypoint")) {
+                const auto w = item.requireInteger("waypoint");
+                if (w < 0) item.failAt("waypoint", "must be >= 0, got " + std::to_string(w));
+                seg.waypoint = static_cast<int>(w);
+            }
+            m.steps.push_back(seg);
         } else if (kind == "jump") {
             item.rejectUnknownKeys({"kind", "from_light", "to_light", "rotation"});
             m.steps.push_back(JumpStep{item.requireNonEmptyString("from_light"),

@@ -3,6 +3,8 @@
 #include "geometry/pose2.hpp"
 #include "sim/odometry_model.hpp"
 
+#include <algorithm>
+
 namespace waymark {
 
 // A simulated differential-drive robot: the true pose moves exactly as commanded, the odometry
@@ -19,6 +21,8 @@ public:
     // Resets the odometry estimate (as an operator telling the robot where it is).
     void setOdometryPose(const Pose2& p) { odom_ = p; }
     double time() const { return time_; }
+    // Moves the clock forward to t without moving (a robot carried while time passes).
+    void advanceClock(double t) { time_ = std::max(time_, t); }
     // Returns the true distance travelled by the robot centre, metres.
     double distanceTravelled() const { return distance_; }
 

@@ -1,11 +1,10 @@
 #include "sim/learning_run.hpp"
 
-#include "sim/autopilot.hpp"
+#include "robot/robot_runtime.hpp"
+#include "robot/sim_backend.hpp"
 #include "sim/corridor_graph.hpp"
-#include "sim/diff_drive.hpp"
 
 #include <map>
-#include <optional>
 #include <stdexcept>
 
 namespace waymark {
@@ -21,72 +20,48 @@ std::set<std::string> crossingNodes(const World& world, const std::vector<std::s
 
 LearningRun runLearningSimulation(const Scenario& scenario, const SimulationSettings& settings,
                                   const ProgressFn& progress) {
-    const World& world = scenario.world;
     LearningRun run;
-    run.walk = expandWalk(world, scenario.learn.tour);
-    const std::set<std::string> crossings =
-        scenario.learn.mark_crossings ? crossingNodes(world, run.walk) : std::set<std::string>{};
-
-    // Independent streams for odometry noise and sensor noise, both from the scenario seed.
-    DiffDriveRobot robot(scenario.robot, walkStartPose(world, run.walk), scenario.seed);
-    CeilingCamera camera(settings.camera, scenario.seed * 2654435761u + 1u);
-    RobotMapBuilder builder(settings.camera.intrinsics, settings.builder);
-    AutopilotParams pilot;
-    pilot.speed = scenario.robot.speed;
-    Autopilot autopilot(world, run.walk, pilot);
-
+    run.walk = expandWalk(scenario.world, scenario.learn.tour);
     double walkLength = 0;
     for (size_t i = 1; i < run.walk.size(); ++i)
-        walkLength += (world.nodes.at(run.walk[i]) - world.nodes.at(run.walk[i - 1])).norm();
-    // Generous: driving plus a half turn at every node, three times over.
-    const double maxTime = 3.0 * (walkLength / pilot.speed +
-                                  run.walk.size() * kPi / (0.1 * pilot.max_turn_rate)) + 60.0;
+        walkLength += (scenario.world.nodes.at(run.walk[i]) - scenario.world.nodes.at(run.walk[i - 1])).norm();
 
-    auto syncTruth = [&] {
-        while (run.truth_rows.size() < builder.rowCount()) run.truth_rows.push_back(robot.truePose());
-    };
-    builder.addOdometry(0.0, robot.odometryPose());
-    syncTruth();
+    // The same runtime the daemon runs, on the simulated robot: learning here is what it is there.
+    auto backend = std::make_unique<SimBackend>(scenario, scenario.seed, settings.camera);
+    SimBackend* sim = backend.get();
+    RuntimeConfig config;
+    config.dt = settings.dt;
+    config.camera_period = settings.camera_period;
+    config.builder = settings.builder;
+    config.seed = scenario.seed;
+    RobotRuntime runtime(std::move(backend), config);
+    if (auto e = runtime.startLearning("lights")) throw std::runtime_error(e->message);
+    if (auto e = runtime.startTour(scenario.learn.tour)) throw std::runtime_error(e->message);
 
-    std::optional<std::string> pendingMark;
-    double nextFrame = 0.0;
-    int lastReported = -1;
-    auto frame = [&] {
-        builder.addFrame(camera.render(world, robot.truePose()));
-        syncTruth();
-        for (const auto& v : camera.visibleLights(world, robot.truePose()))
-            if (v.inside) run.world_lights_passed.insert(v.id);
-        ++run.frames;
-        if (pendingMark) {
-            builder.markCrossing(*pendingMark);
-            pendingMark.reset();
-        }
-    };
-    while (true) {
-        if (auto node = autopilot.takeArrival(); node && crossings.count(*node)) pendingMark = node;
-        if (robot.time() >= nextFrame - 1e-9) {
-            frame();
-            nextFrame += settings.camera_period;
-        }
-        if (autopilot.done() && !pendingMark) break;
-        if (robot.time() > maxTime)
+    const double maxTime = 3.0 * (walkLength / scenario.robot.speed + run.walk.size() * 60.0) + 60.0;
+    int lastPct = -1;
+    while (runtime.tourRunning()) {
+        runtime.tick();
+        if (runtime.time() > maxTime)
             throw std::runtime_error("learning tour did not finish in simulated time (stuck?)");
-        const DriveCommand cmd = autopilot.update(robot.truePose());
-        robot.step(cmd.v, cmd.w, settings.dt);
-        builder.addOdometry(robot.time(), robot.odometryPose());
-        syncTruth();
         if (progress && walkLength > 0) {
-            const int pct = static_cast<int>(100.0 * autopilot.leg() / (run.walk.size() - 1));
-            if (pct != lastReported) {
-                lastReported = pct;
-                progress(pct / 100.0, "learning: leg " + std::to_string(std::min(autopilot.leg() + 1, run.walk.size() - 1)) + "/" +
-                                          std::to_string(run.walk.size() - 1));
+            const int pct = std::min(99, static_cast<int>(100.0 * sim->distanceTravelled() / walkLength));
+            if (pct != lastPct) {
+                lastPct = pct;
+                progress(pct / 100.0, "learning: " + std::to_string(static_cast<int>(sim->distanceTravelled())) +
+                                          " of " + std::to_string(static_cast<int>(walkLength)) + " m");
             }
         }
     }
-    run.map = builder.finish();
-    run.distance_m = robot.distanceTravelled();
-    run.duration_s = robot.time();
+    // One more camera period so the label given at the last node lands on its light.
+    for (double t = 0; t <= config.camera_period + config.dt; t += config.dt) runtime.tick();
+    std::string mapId;
+    if (auto e = runtime.stopLearning(mapId)) throw std::runtime_error(e->message);
+    run.map = *runtime.map();
+    for (const auto& row : run.map.trajectory) run.truth_rows.push_back(sim->truePoseAt(row.t));
+    run.world_lights_passed = sim->worldLightsPassed();
+    run.distance_m = sim->distanceTravelled();
+    run.duration_s = runtime.time();
     if (progress) progress(1.0, "learning: done");
     return run;
 }

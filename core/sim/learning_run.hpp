@@ -31,7 +31,6 @@ struct LearningRun {
     std::set<std::string> world_lights_passed;
     double distance_m = 0.0; // true distance driven
     double duration_s = 0.0;
-    size_t frames = 0;
 };
 
 // Returns the nodes the simulated operator labels while learning: with mark_crossings, every

@@ -2,6 +2,7 @@
 
 #include "lights/loop_closing.hpp"
 #include "route/route_conversion.hpp"
+#include "sim/route_drive.hpp"
 #include "sim/route_from_via.hpp"
 
 #include <chrono>
@@ -36,10 +37,22 @@ ScenarioOutcome runScenario(const Scenario& scenario, const SimulationSettings& 
                                 out.learning.truth_rows);
         cr.mission = convertRoute(cr.route, out.learning.map, out.user_map);
         const auto [segments, jumps] = cr.mission.counts();
+        const unsigned seed = scenario.seed + 1000u * static_cast<unsigned>(routes.size() + 1);
+        if (progress) progress(0.0, "route \"" + sr.name + "\": driving");
+        cr.with = driveMissionInSimulation(scenario, out.learning.map, cr.mission, sr, true, seed, settings);
+        if (progress) progress(0.5, "route \"" + sr.name + "\": driving on odometry only");
+        cr.without = driveMissionInSimulation(scenario, out.learning.map, cr.mission, sr, false, seed, settings);
         routes.push_back({{"name", sr.name},
                           {"segments", segments},
                           {"jumps", jumps},
-                          {"length_m", cr.mission.length()}});
+                          {"length_m", cr.mission.length()},
+                          {"reached", cr.with.reached},
+                          {"arrival_error_m", cr.with.arrival_error_m},
+                          {"max_waypoint_error_m", cr.with.max_waypoint_error_m},
+                          {"corrections", cr.with.corrections},
+                          {"odometry_only_arrival_error_m", cr.without.arrival_error_m},
+                          {"duration_s", cr.with.duration_s},
+                          {"end_state", cr.with.end_state}});
         out.routes.push_back(std::move(cr));
     }
     return out;

@@ -4,6 +4,7 @@
 #include "route/route.hpp"
 #include "sim/learning_evaluation.hpp"
 #include "sim/learning_run.hpp"
+#include "sim/route_drive.hpp"
 #include "sim/user_map_evaluation.hpp"
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@ namespace waymark {
 struct ConvertedRoute {
     Route route;
     Mission mission;
+    RouteDriveResult with, without; // driven with light corrections, and on odometry only
 };
 
 // Everything a scenario run produced: the report of DESIGN.md §3 and the maps.

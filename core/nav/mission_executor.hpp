@@ -1,0 +1,68 @@
+#pragma once
+
+#include "lights/robot_map.hpp"
+#include "nav/pose_estimator.hpp"
+#include "nav/segment_tracker.hpp"
+#include "route/route.hpp"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace waymark {
+
+struct NavParams {
+    TrackerParams tracker;
+    bool corrections = true;        // false: odometry only (the report's baseline)
+    double view_ahead = 0.5;        // m: images are processed while the estimate puts a mapped
+    double view_side = 0.8;         //    light within this box around the robot (in full view)
+    double candidate_corridor = 1.5; // m: lights this close to a segment are its landmarks
+    double position_gain = 0.9;     // fusion gains of the absolute pose from a light
+    double heading_gain = 0.8;
+    double gate_distance = 1.0;     // m: a light pose further from the estimate is rejected
+    double gate_angle = 0.35;       // rad
+};
+
+enum class MissionState { Running, Done, Failed };
+
+// Executes a mission's steps on the pose estimate (paper §5): segment tracking, jumps that
+// re-attach the estimate from one light record to another, and the choice of when an image is
+// worth processing (a mapped light of the current segment is near and not used yet).
+class MissionExecutor {
+public:
+    MissionExecutor(const Mission& mission, const RobotMap& map, NavParams params = {});
+
+    // Returns the command for this control step, performing jumps on `estimator` as reached.
+    TrackerOutput control(PoseEstimator& estimator);
+    // Returns the map light an image should look for now, or nothing.
+    std::optional<size_t> wantedLight(const Pose2& estimate) const;
+    // Records that light `k` corrected the pose (it is not looked for again on this pass).
+    void markUsed(size_t k) { used_.push_back(k); }
+    // Returns the waypoint index reached since the last call (segments carrying one).
+    std::optional<int> takeReachedWaypoint();
+
+    MissionState state() const { return state_; }
+    size_t step() const { return step_; }
+    // Returns the fraction of segment length done, 0..1.
+    double progress() const;
+    const NavParams& params() const { return params_; }
+
+private:
+    void beginStep(PoseEstimator& estimator);
+
+    const Mission& mission_;
+    const RobotMap& map_;
+    NavParams params_;
+    size_t step_ = 0;
+    bool stepStarted_ = false;
+    std::unique_ptr<SegmentTracker> tracker_;
+    std::vector<size_t> candidates_, used_;
+    double doneLength_ = 0, totalLength_ = 0, currentAlong_ = 0;
+    std::optional<int> reached_;
+    MissionState state_ = MissionState::Running;
+};
+
+// Returns the robot-map light whose id is `id`, as an index, or nothing.
+std::optional<size_t> findLightIndex(const RobotMap& map, const std::string& id);
+
+} // namespace waymark

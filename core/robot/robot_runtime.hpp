@@ -1,0 +1,136 @@
+#pragma once
+
+#include "lights/robot_map_builder.hpp"
+#include "nav/mission_executor.hpp"
+#include "nav/pose_estimator.hpp"
+#include "robot/robot_backend.hpp"
+#include "route/route.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+
+namespace waymark {
+
+enum class RobotState { Idle, Learning, Navigating, Paused, Stopped };
+
+// Returns "idle", "learning", "navigating", "paused" or "stopped".
+const char* toString(RobotState state);
+
+struct RuntimeConfig {
+    double dt = 0.05;              // control period, s of robot time
+    double camera_period = 0.2;    // s between ceiling images
+    double delay_min = 0.10;       // image processing delay, s (a real camera pipeline: 100-200 ms)
+    double delay_max = 0.20;
+    double teleop_timeout = 0.5;   // s without teleop before the robot stops
+    double start_tolerance = 1.0;  // m: mission.start refuses when the estimate is further away
+    unsigned seed = 1;
+    NavParams nav;
+    RobotMapBuilderParams builder;
+};
+
+// A refused command: a protocol error code (docs/protocol.md) and a message.
+struct CommandError {
+    std::string code, message;
+};
+using CommandResult = std::optional<CommandError>; // nothing = accepted
+
+// Something the runtime reports without being asked (becomes an `event.*` message).
+struct RuntimeEvent {
+    std::string type; // "event.mission", "event.learn", "event.log"
+    nlohmann::ordered_json body;
+};
+
+// Telemetry snapshot (DESIGN.md §4 event.telemetry).
+struct Telemetry {
+    double t = 0;
+    RobotState state = RobotState::Idle;
+    Pose2 pose;
+    double v = 0, w = 0;
+    std::string mission_id;
+    size_t step = 0;
+    double progress = 0;
+    int corrections = 0;
+    std::optional<Pose2> truth_pose;
+};
+
+// The on-robot runtime, Qt-free: the state machine learning / navigating / paused / stopped, one
+// control step per tick, map learning, missions accepted whole, navigation with light
+// corrections fused retroactively, the teleop watchdog.
+class RobotRuntime {
+public:
+    RobotRuntime(std::unique_ptr<RobotBackend> backend, RuntimeConfig config = {});
+
+    // Advances the robot by one control period.
+    void tick();
+
+    CommandResult startLearning(const std::string& modality);
+    CommandResult markCrossing(const std::string& label);
+    CommandResult teleop(double v, double w);
+    CommandResult startTour(const std::vector<std::string>& via);
+    // Ends learning; on success `mapId` is the new map's id.
+    CommandResult stopLearning(std::string& mapId);
+    // Installs a map learned elsewhere (e.g. loaded from a file); missions are cleared.
+    void setMap(const RobotMap& map);
+    // Sets the pose estimate (the operator telling the robot where it stands); not while moving.
+    CommandResult setPose(const Pose2& pose);
+    // Verifies and stores a mission (checksum, schema, map id); `missionId` names it.
+    CommandResult uploadMission(const std::string& missionJson, const std::string& sha256,
+                                std::string& missionId);
+    CommandResult startMission(const std::string& missionId);
+    CommandResult pause();
+    CommandResult resume();
+    CommandResult abort();
+    // Stops everything at once; the state is `stopped` until a new command starts something.
+    void estop();
+    // The controller's connection dropped: a moving robot stops.
+    void controllerLost();
+
+    RobotState state() const { return state_; }
+    Telemetry telemetry() const;
+    const std::optional<RobotMap>& map() const { return map_; }
+    std::vector<RuntimeEvent> takeEvents();
+    RobotBackend& backend() { return *backend_; }
+    const Mission* mission(const std::string& id) const;
+    int corrections() const { return corrections_; }
+    double time() const { return backend_->time(); }
+    bool tourRunning() const { return tourRunning_; }
+
+private:
+    struct PendingImage {
+        double t, ready;
+        size_t light;
+        cv::Mat image;
+    };
+    void log(const std::string& level, const std::string& message);
+    void finishMission(const std::string& state, const std::string& reason);
+    void tickLearning();
+    void tickNavigating();
+
+    std::unique_ptr<RobotBackend> backend_;
+    RuntimeConfig config_;
+    RobotState state_ = RobotState::Idle;
+    std::optional<RobotMap> map_;
+    std::unique_ptr<RobotMapBuilder> builder_;
+    bool tourRunning_ = false;
+    std::optional<std::string> pendingMark_;
+    double teleopV_ = 0, teleopW_ = 0, teleopAt_ = -1e9;
+    double nextCapture_ = 0;
+    PoseEstimator estimator_;
+    std::map<std::string, Mission> missions_;
+    int nextMission_ = 1;
+    std::string activeMission_;
+    std::unique_ptr<MissionExecutor> executor_;
+    std::deque<PendingImage> pending_;
+    int corrections_ = 0;
+    double lastV_ = 0, lastW_ = 0;
+    std::mt19937 rng_;
+    std::vector<RuntimeEvent> events_;
+};
+
+} // namespace waymark

@@ -1,0 +1,54 @@
+#pragma once
+
+#include "io/scenario.hpp"
+#include "robot/robot_backend.hpp"
+#include "sim/autopilot.hpp"
+#include "sim/ceiling_camera.hpp"
+#include "sim/diff_drive.hpp"
+
+#include <memory>
+#include <set>
+
+namespace waymark {
+
+// The simulated robot of a scenario: differential drive with the scenario's odometry error, the
+// rendered ceiling camera, and a simulated operator who drives tours and labels crossings. It
+// also keeps the ground truth that only evaluation reads.
+class SimBackend : public RobotBackend {
+public:
+    SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpec camera = {});
+
+    void drive(double v, double w, double dt) override;
+    double time() const override { return robot_->time(); }
+    Pose2 odometry() const override { return robot_->odometryPose(); }
+    CeilingImage captureCeiling() override;
+    const CameraIntrinsics& camera() const override { return camera_.spec().intrinsics; }
+
+    bool simulated() const override { return true; }
+    std::optional<Pose2> truePose() const override { return robot_->truePose(); }
+    bool startTour(const std::vector<std::string>& via, std::string& error) override;
+    std::optional<std::pair<double, double>> tourCommand() override;
+    std::optional<std::string> takeTourMark() override;
+
+    // Puts the robot at a true pose (a person carrying it); odometry is unchanged.
+    void place(const Pose2& truePose);
+
+    // --- Ground truth for evaluation.
+    // Returns the true pose at robot time t (the latest drive step not after t).
+    Pose2 truePoseAt(double t) const;
+    const std::set<std::string>& worldLightsPassed() const { return passed_; }
+    double distanceTravelled() const { return robot_->distanceTravelled(); }
+    const World& world() const { return scenario_.world; }
+
+private:
+    Scenario scenario_;
+    std::unique_ptr<DiffDriveRobot> robot_;
+    CeilingCamera camera_;
+    std::unique_ptr<Autopilot> autopilot_;
+    std::set<std::string> crossings_;
+    std::optional<std::string> pendingMark_;
+    std::vector<std::pair<double, Pose2>> truth_;
+    std::set<std::string> passed_;
+};
+
+} // namespace waymark
