@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(WAYMARK_BUILD_TESTS "Build the tests" ON)
 option(WAYMARK_BUILD_BENCH "Build waymark-bench" ON)
+option(WAYMARK_BUILD_STUDIO "Build the studio (waymark) and its widgets" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -26,8 +27,17 @@ find_package(OpenSSL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DMTX REQUIRED IMPORTED_TARGET libdmtx)
 
+find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets Network Test PrintSupport LinguistTools)
+find_package(QCustomPlotQt6 REQUIRED)
+qt_standard_project_setup()
+
 add_subdirectory(core)
 add_subdirectory(app/cli)
+add_subdirectory(app/robotd)
+if(WAYMARK_BUILD_STUDIO)
+  add_subdirectory(widgets)
+  add_subdirectory(app/studio)
+endif()
 
 if(WAYMARK_BUILD_TESTS)
   enable_testing()

@@ -19,10 +19,16 @@ waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pix
   core/lights/robot_map_test.cpp core/lights/loop_closing_test.cpp)
 target_include_directories(lights_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp)
+waymark_add_test(route_test core/route/route_conversion_test.cpp core/route/local_view_test.cpp
+  core/route/route_io_test.cpp)
 target_include_directories(route_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 waymark_add_test(protocol_test core/protocol/frame_codec_test.cpp core/protocol/messages_test.cpp)
 
+if(WAYMARK_BUILD_STUDIO)
+  add_subdirectory(studio)
+endif()
 add_subdirectory(cli)
+add_subdirectory(daemon)
 
 if(WAYMARK_BUILD_BENCH)
   add_subdirectory(bench)

@@ -66,7 +66,8 @@ RobotMap parseRobotMap(const nlohmann::ordered_json& j, const std::string& sourc
     root.rejectUnknownKeys(
         {"format", "version", "map_id", "metres_per_pixel", "trajectory", "lights"});
     RobotMap map;
-    map.metres_per_pixel = root.optionalPositive("metres_per_pixel", 0.0);
+    // 0 is written by a map whose camera was never calibrated (no light seen twice).
+    map.metres_per_pixel = root.optionalNonNegative("metres_per_pixel", 0.0);
     const JsonCursor traj = root.requireArray("trajectory");
     if (traj.size() == 0)
         traj.fail("the trajectory is empty");

@@ -187,6 +187,19 @@ void readBody(const JsonCursor& c, TelemetrySubscribe& b) {
                ", got " + r.value().dump());
 }
 
+void readBody(const JsonCursor& c, PoseSet& b) {
+    c.rejectUnknownKeys({"type", "id", "x", "y", "theta"});
+    b.x = c.requireNumber("x");
+    b.y = c.requireNumber("y");
+    b.theta = c.requireNumber("theta");
+}
+void readBody(const JsonCursor& c, SimPlace& b) {
+    c.rejectUnknownKeys({"type", "id", "x", "y", "theta"});
+    b.x = c.requireNumber("x");
+    b.y = c.requireNumber("y");
+    b.theta = c.requireNumber("theta");
+}
+
 // --- Request bodies: serialization.
 
 void writeBody(Json& j, const Hello& b) {
@@ -221,6 +234,16 @@ void writeBody(Json& j, const MissionStart& b) {
 }
 void writeBody(Json& j, const TelemetrySubscribe& b) {
     j["rate_hz"] = b.rate_hz;
+}
+void writeBody(Json& j, const PoseSet& b) {
+    j["x"] = b.x;
+    j["y"] = b.y;
+    j["theta"] = b.theta;
+}
+void writeBody(Json& j, const SimPlace& b) {
+    j["x"] = b.x;
+    j["y"] = b.y;
+    j["theta"] = b.theta;
 }
 // Bodies without fields.
 template <class T> void writeBody(Json&, const T&) {}

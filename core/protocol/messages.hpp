@@ -135,9 +135,25 @@ struct TelemetrySubscribe {
     bool operator==(const TelemetrySubscribe&) const = default;
 };
 
+// Sets the robot's pose estimate (robot-map frame): the operator telling the robot where it is.
+struct PoseSet {
+    static constexpr std::string_view kType = "pose.set";
+    static constexpr bool kCommand = true;
+    double x = 0.0, y = 0.0, theta = 0.0;
+    bool operator==(const PoseSet&) const = default;
+};
+// Simulation only: carries the simulated robot to a true pose in the world (odometry unchanged).
+struct SimPlace {
+    static constexpr std::string_view kType = "sim.place";
+    static constexpr bool kCommand = true;
+    double x = 0.0, y = 0.0, theta = 0.0;
+    bool operator==(const SimPlace&) const = default;
+};
+
 using RequestBody = std::variant<Hello, StatusRequest, MapGet, LearnStart, LearnMark, Teleop,
                                  LearnTour, LearnStop, MissionUpload, MissionStart, MissionPause,
-                                 MissionResume, MissionAbort, Estop, TelemetrySubscribe>;
+                                 MissionResume, MissionAbort, Estop, TelemetrySubscribe, PoseSet,
+                                 SimPlace>;
 
 // Returns the wire type of `body` ("hello", "learn.start", ...).
 std::string_view requestType(const RequestBody& body);

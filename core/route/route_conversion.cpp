@@ -140,7 +140,8 @@ Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& u
         double best = std::numeric_limits<double>::infinity();
         for (size_t t : allowed[i + 1])
             if (s.dist[t] < best) best = s.dist[t], target = t;
-        if (target == InstanceGraph::npos || !std::isfinite(best))
+        // Boost marks unreachable records with the largest double, not infinity.
+        if (target == InstanceGraph::npos || !(best < std::numeric_limits<double>::max() / 2))
             throw RouteError(static_cast<int>(i + 2),
                              "no mapped corridor joins light \"" + route.waypoints[i].light +
                                  "\" (waypoint " + std::to_string(i + 1) + ") and light \"" +

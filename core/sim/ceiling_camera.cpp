@@ -43,8 +43,9 @@ CeilingCamera::CeilingCamera(CeilingCameraSpec spec, unsigned seed)
     for (int v = 0; v < c.height; ++v)
         for (int u = 0; u < c.width; ++u) {
             const auto& p = ideal[static_cast<size_t>(v) * c.width + u];
-            mapX_.at<float>(v, u) = static_cast<float>(p.x);
-            mapY_.at<float>(v, u) = static_cast<float>(p.y);
+            // The ideal image carries a margin of width/4 on every side.
+            mapX_.at<float>(v, u) = static_cast<float>(p.x + c.width / 4);
+            mapY_.at<float>(v, u) = static_cast<float>(p.y + c.width / 4);
             const double r2 = ((u - c.cx) * (u - c.cx) + (v - c.cy) * (v - c.cy)) / rmax2;
             vignette_.at<float>(v, u) = static_cast<float>(1.0 - spec_.vignetting * r2);
         }
@@ -93,8 +94,11 @@ cv::Mat CeilingCamera::render(const World& world, const Pose2& truePose) {
     // The ideal image is rendered with a margin so that distortion pulls in content from
     // outside the frame.
     const int margin = c.width / 4;
-    cv::Mat ideal(c.height + 2 * margin, c.width + 2 * margin, CV_32F,
-                  cv::Scalar(spec_.ceiling_level));
+    // Frame buffers are members, reused: fresh multi-megabyte allocations per frame cost page
+    // faults that made rendering 15x slower in a long-running process.
+    cv::Mat& ideal = ideal_;
+    ideal.create(c.height + 2 * margin, c.width + 2 * margin, CV_32F);
+    ideal.setTo(cv::Scalar(spec_.ceiling_level));
     const Eigen::Vector2d offset(margin, margin);
 
     if (spec_.glare) {
@@ -102,7 +106,8 @@ cv::Mat CeilingCamera::render(const World& world, const Pose2& truePose) {
             const Eigen::Vector2d centre = ceilingToPixel(toRobot * Eigen::Vector2d(w.x, w.y), r, c);
             const double sigma = w.radius / r;
             if ((centre - Eigen::Vector2d(c.cx, c.cy)).norm() > 4 * sigma + c.width) continue;
-            cv::Mat blob(ideal.size(), CV_32F);
+            cv::Mat& blob = blob_;
+            blob.create(ideal.size(), CV_32F);
             for (int v = 0; v < blob.rows; ++v) {
                 auto* row = blob.ptr<float>(v);
                 for (int u = 0; u < blob.cols; ++u) {
@@ -116,7 +121,9 @@ cv::Mat CeilingCamera::render(const World& world, const Pose2& truePose) {
     }
 
     // Anti-aliased filling only works on 8-bit images: draw coverage there, then blend.
-    cv::Mat coverage(ideal.size(), CV_8U, cv::Scalar(0));
+    cv::Mat& coverage = coverage_;
+    coverage.create(ideal.size(), CV_8U);
+    coverage.setTo(cv::Scalar(0));
     const auto scale = static_cast<double>(1 << kShift);
     for (const auto& light : world.lights) {
         const Pose2 inRobot = toRobot * Pose2(light.x, light.y, light.theta);
@@ -133,18 +140,16 @@ cv::Mat CeilingCamera::render(const World& world, const Pose2& truePose) {
         }
         cv::fillConvexPoly(coverage, poly, cv::Scalar(255), cv::LINE_AA, kShift);
     }
-    cv::Mat coverageF;
-    coverage.convertTo(coverageF, CV_32F, (spec_.light_level - spec_.ceiling_level) / 255.0);
-    ideal += coverageF;
+    coverage.convertTo(coverageF_, CV_32F, (spec_.light_level - spec_.ceiling_level) / 255.0);
+    ideal += coverageF_;
 
-    cv::Mat mx = mapX_ + static_cast<float>(margin), my = mapY_ + static_cast<float>(margin);
-    cv::Mat distorted;
-    cv::remap(ideal, distorted, mx, my, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    cv::Mat& distorted = distorted_;
+    cv::remap(ideal, distorted, mapX_, mapY_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     if (spec_.blur_sigma > 0) cv::GaussianBlur(distorted, distorted, {0, 0}, spec_.blur_sigma);
-    distorted = distorted.mul(vignette_) * spec_.exposure;
-    cv::Mat noise(distorted.size(), CV_32F);
-    rng_.fill(noise, cv::RNG::NORMAL, 0.0, spec_.noise_sd);
-    distorted += noise;
+    cv::multiply(distorted, vignette_, distorted, spec_.exposure);
+    noise_.create(distorted.size(), CV_32F);
+    rng_.fill(noise_, cv::RNG::NORMAL, 0.0, spec_.noise_sd);
+    distorted += noise_;
     cv::Mat out;
     distorted.convertTo(out, CV_8U); // saturates
     return out;

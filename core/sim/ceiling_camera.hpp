@@ -54,6 +54,7 @@ private:
     CeilingCameraSpec spec_;
     cv::RNG rng_;
     cv::Mat mapX_, mapY_, vignette_;
+    cv::Mat ideal_, blob_, coverage_, coverageF_, distorted_, noise_; // reused frame buffers
 };
 
 } // namespace waymark

@@ -2,6 +2,8 @@
 # so that it keeps compiling, but never registered with CTest: speed is not asserted in tests.
 find_package(benchmark REQUIRED)
 
-add_executable(waymark-bench light_detection_bench.cpp)
+add_executable(waymark-bench light_detection_bench.cpp close_loops_bench.cpp)
+# close_loops_bench.cpp generates its maps with the tests' tests/core/lights/synthetic_maps.hpp.
+target_include_directories(waymark-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
 target_link_libraries(waymark-bench PRIVATE waymark_core benchmark::benchmark
   benchmark::benchmark_main waymark_warnings)

@@ -31,3 +31,14 @@ endforeach()
 # A tiny world (two corridors, 26 m tour): about two seconds each.
 waymark_add_cli_test(learn.tiny)
 waymark_add_cli_test(scenario.run.tiny)
+
+# correct, route convert and export on the tiny scenario's maps (each case learns it first).
+foreach(case IN ITEMS correct.help correct.tiny correct.manual_pairs correct.unknown_pair
+                      correct.same_record correct.damaged_map route.help route.convert.tiny
+                      route.convert.bad_route_file export.geojson export.needs_a_format)
+  waymark_add_cli_test(${case})
+endforeach()
+foreach(kind IN ITEMS one_waypoint unknown_light unknown_instance foreign_instance does_not_move
+                      other_robot_map)
+  waymark_add_cli_test(route.convert.refused.${kind})
+endforeach()

@@ -94,7 +94,7 @@ def expect_nothing_written(ctx, run):
 def case_help(ctx):
     run = ctx.run("--help")
     expect_usage_on_stdout(run)
-    for command in ("learn", "scenario run"):
+    for command in ("learn", "correct", "route convert", "export --geojson", "scenario run"):
         expect_in(command, run.out, "the usage", run)
 
 
@@ -292,13 +292,359 @@ def case_scenario_run_tiny(ctx):
           run)
 
 
+# --- correct, route convert, export (maps learned from the tiny scenario) --------------------
+
+def learned_map(ctx):
+    """Learns the tiny scenario into robot-map.json; returns (path, map object)."""
+    path = ctx.out("robot-map.json")
+    run = ctx.run("learn", TINY, "-o", path)
+    expect_exit(run, EXIT_OK)
+    return path, load_json(path, run)
+
+
+def corrected_map(ctx):
+    """Learns and corrects the tiny scenario; returns (robot path, robot map, user path, user map)."""
+    robot_path, robot = learned_map(ctx)
+    user_path = ctx.out("user-map.json")
+    run = ctx.run("correct", robot_path, "-o", user_path)
+    expect_exit(run, EXIT_OK)
+    return robot_path, robot, user_path, load_json(user_path, run)
+
+
+def write_json(path, obj):
+    with open(path, "w", encoding="utf-8") as f:
+        json.dump(obj, f)
+    return path
+
+
+def expect_files(ctx, names, run):
+    left = sorted(os.listdir(ctx.work))
+    check(left == sorted(names), f"expected exactly {sorted(names)} in the output directory, "
+          f"found {left}", run)
+
+
+def expect_last_line(run, expected):
+    lines = run.err.splitlines()
+    check(lines and lines[-1] == expected,
+          f"expected the last line of stderr to be exactly:\n    {expected!r}", run)
+
+
+def user_light(user, truth):
+    for light in user["lights"]:
+        if light.get("truth") == truth:
+            return light
+    raise CheckFailed(f"the user map has no light of {truth}")
+
+
+def records_of(robot, truth):
+    return [l for l in robot["lights"] if l["truth"] == truth]
+
+
+def check_user_map(u, robot, run, where):
+    def ok(cond, what):
+        check(cond, f"{where}: {what}", run)
+
+    ok(u.get("format") == "waymark-user-map", f"format is {u.get('format')!r}")
+    ok(u.get("version") == 1, f"version is {u.get('version')!r}")
+    ok(u.get("robot_map_id") == robot["map_id"], "robot_map_id is not the robot map's map_id")
+    ok(len(u.get("trajectory", [])) == len(robot["trajectory"]),
+       "the trajectory does not have the robot map's rows")
+    for i, row in enumerate(u["trajectory"]):
+        ok(isinstance(row, list) and len(row) == 4 and all(is_number(v) for v in row),
+           f"/trajectory/{i} is not [t, x, y, theta]")
+        ok(row[0] == robot["trajectory"][i][0], f"/trajectory/{i}: time differs from the robot map")
+    instances = []
+    for i, light in enumerate(u["lights"]):
+        for key in ("id", "x", "y", "theta", "instances"):
+            ok(key in light, f"/lights/{i} has no {key!r}")
+        ok(isinstance(light["instances"], list) and light["instances"],
+           f"/lights/{i}/instances is empty")
+        instances += light["instances"]
+    ok(sorted(instances) == sorted(l["id"] for l in robot["lights"]),
+       "the user lights do not hold every robot-map record exactly once")
+    for i, c in enumerate(u.get("cycles", [])):
+        ok(c.get("kind") in ("loop", "dead-end"), f"/cycles/{i}/kind is {c.get('kind')!r}")
+        ok(isinstance(c.get("p"), int), f"/cycles/{i}/p is not an integer")
+        ok(is_number(c.get("heading_change")) and is_number(c.get("offset_m"))
+           and c["offset_m"] >= 0, f"/cycles/{i}: heading_change or offset_m is not a number")
+
+
+def case_correct_tiny(ctx):
+    robot_path, robot = learned_map(ctx)
+    user_path = ctx.out("user-map.json")
+    run = ctx.run("correct", robot_path, "-o", user_path)
+    expect_exit(run, EXIT_OK)
+    u = load_json(user_path, run)
+    check_user_map(u, robot, run, user_path)
+    # The tour A-B-C-B: B's two records close the dead end B-C-B.
+    b = [l["id"] for l in records_of(robot, "N:B")]
+    check(len(b) == 2, f"expected two records of N:B, got {b}", run)
+    check([(c["from"], c["to"], c["kind"]) for c in u["cycles"]] == [(b[0], b[1], "dead-end")],
+          f"expected the one cycle {b[0]} - {b[1]} (dead-end), got {u['cycles']}", run)
+    # One user light per physical light.
+    truths = [l["truth"] for l in u["lights"]]
+    check(sorted(truths) == sorted(set(l["truth"] for l in robot["lights"])),
+          f"expected one user light per world light, got {truths}", run)
+    expect_in("closed 1 cycles", run.err, "stderr", run)
+    expect_files(ctx, ["robot-map.json", "user-map.json"], run)
+
+
+def case_correct_manual_pairs(ctx):
+    robot_path, robot, _, from_labels = corrected_map(ctx)
+    b = [l["id"] for l in records_of(robot, "N:B")]
+    # Reversed on purpose: the record driven first becomes `from`.
+    pairs = write_json(ctx.out("pairs.json"), {"pairs": [[b[1], b[0]]]})
+    for extra in (["--pair", f"{b[0]}:{b[1]}"], ["--pairs", pairs]):
+        out = ctx.out("manual.json")
+        run = ctx.run("correct", robot_path, "-o", out, "--no-crossings", *extra)
+        expect_exit(run, EXIT_OK)
+        manual = load_json(out, run)
+        check(manual == from_labels, "a pair given by hand should close like the crossing labels",
+              run)
+    run = ctx.run("correct", robot_path, "-o", ctx.out("none.json"), "--no-crossings")
+    expect_exit(run, EXIT_OK)
+    none = load_json(ctx.out("none.json"), run)
+    check(none["cycles"] == [], f"--no-crossings without pairs closed {none['cycles']}", run)
+
+
+def case_correct_unknown_pair(ctx):
+    robot_path, _ = learned_map(ctx)
+    run = ctx.run("correct", robot_path, "-o", ctx.out("user-map.json"), "--pair", "l1:nope")
+    expect_exit(run, EXIT_BAD_INPUT)
+    expect_last_line(run, f"waymark-cli correct: {robot_path}: cycle l1 - nope: unknown light nope")
+    expect_files(ctx, ["robot-map.json"], run)
+
+
+def case_correct_same_record(ctx):
+    robot_path, _ = learned_map(ctx)
+    run = ctx.run("correct", robot_path, "-o", ctx.out("user-map.json"), "--pair", "l2:l2")
+    expect_exit(run, EXIT_BAD_INPUT)
+    expect_last_line(run, f"waymark-cli correct: {robot_path}: cycle l2 - l2: both ends are the "
+                          "same record")
+    expect_files(ctx, ["robot-map.json"], run)
+
+
+def case_correct_damaged_map(ctx):
+    robot_path, robot = learned_map(ctx)
+    robot["lights"][0]["x"] += 0.5
+    write_json(robot_path, robot)
+    run = ctx.run("correct", robot_path, "-o", ctx.out("user-map.json"))
+    expect_exit(run, EXIT_BAD_INPUT)
+    expect_last_line(run, f"{robot_path}: /map_id: does not match the content (file edited or "
+                          "damaged?)")
+    expect_files(ctx, ["robot-map.json"], run)
+
+
+def case_correct_help(ctx):
+    run = ctx.run("correct", "--help")
+    expect_usage_on_stdout(run)
+    expect_in("usage: waymark-cli correct robot-map.json -o user-map.json", run.out, "stdout", run)
+
+
+def make_route(ctx, name, waypoints, file="route.json"):
+    return write_json(ctx.out(file), {"format": "waymark-route", "version": 1, "name": name,
+                                      "waypoints": waypoints})
+
+
+def convert(ctx, robot_path, user_path, route_path):
+    return ctx.run("route", "convert", "--robot-map", robot_path, "--user-map", user_path,
+                   "--route", route_path, "-o", ctx.out("mission.json"))
+
+
+def case_route_convert_tiny(ctx):
+    robot_path, robot, user_path, user = corrected_map(ctx)
+    c, a = user_light(user, "N:C"), user_light(user, "N:A")
+    route = make_route(ctx, "C to A", [{"light": c["id"], "instance": None, "offset": [0, 0]},
+                                       {"light": a["id"], "offset": [0.5, 0]}])
+    run = convert(ctx, robot_path, user_path, route)
+    expect_exit(run, EXIT_OK)
+    m = load_json(ctx.out("mission.json"), run)
+    check(m.get("format") == "waymark-mission" and m.get("version") == 1,
+          f"not a waymark-mission v1: {m.get('format')!r} {m.get('version')!r}", run)
+    check(m.get("map_id") == robot["map_id"], "mission map_id is not the robot map's", run)
+    check(m.get("name") == "C to A", f"mission name is {m.get('name')!r}", run)
+    steps = m.get("steps", [])
+    segments = [s for s in steps if s.get("kind") == "segment"]
+    check(segments and all(s["kind"] in ("segment", "jump") for s in steps),
+          f"unexpected steps {steps}", run)
+    rc, ra = records_of(robot, "N:C")[0], records_of(robot, "N:A")[0]
+
+    def near(p, x, y):
+        return abs(p[0] - x) < 1e-5 and abs(p[1] - y) < 1e-5
+
+    check(near(segments[0]["from"], rc["x"], rc["y"]),
+          f"the first segment should start at the record of C {rc['x'], rc['y']}", run)
+    check(near(segments[-1]["to"], ra["x"] + 0.5, ra["y"]),
+          f"the last segment should end 0.5 m past the record of A {ra['x'], ra['y']}", run)
+    for prev, nxt in zip(segments, segments[1:]):
+        check(near(nxt["from"], *prev["to"]), f"segments do not chain: {prev} then {nxt}", run)
+    expect_in('mission "C to A": ', run.err, "stderr", run)
+    expect_files(ctx, ["robot-map.json", "user-map.json", "route.json", "mission.json"], run)
+
+
+def route_refusal(kind):
+    """A route convert refused: exit 2, the route file and the problem on stderr, no mission."""
+    def case(ctx):
+        robot_path, robot, user_path, user = corrected_map(ctx)
+        c, a = user_light(user, "N:C"), user_light(user, "N:A")
+        wc, wa = {"light": c["id"]}, {"light": a["id"]}
+        files = ["robot-map.json", "user-map.json", "route.json"]
+        if kind == "one_waypoint":
+            route, message = make_route(ctx, "r", [wc]), 'route "r" needs at least two waypoints, has 1'
+        elif kind == "unknown_light":
+            route = make_route(ctx, "r", [wc, {"light": "u999"}])
+            message = 'waypoint 2: unknown user-map light "u999"'
+        elif kind == "unknown_instance":
+            route = make_route(ctx, "r", [{"light": c["id"], "instance": "l999"}, wa])
+            message = 'waypoint 1: unknown robot-map light "l999"'
+        elif kind == "foreign_instance":
+            other = a["instances"][0]
+            route = make_route(ctx, "r", [wc, {"light": c["id"], "instance": other}])
+            message = f'waypoint 2: robot-map light "{other}" is not an instance of "{c["id"]}"'
+        elif kind == "does_not_move":
+            route = make_route(ctx, "r", [wc, wc])
+            message = 'route "r" does not move: all its waypoints coincide'
+        elif kind == "other_robot_map":
+            # Another robot map: the same drive with one record moved (map_id left out, so the
+            # reader computes it).
+            robot["lights"][0]["x"] += 0.5
+            del robot["map_id"]
+            robot_path = write_json(ctx.out("other-robot-map.json"), robot)
+            run = ctx.run("correct", robot_path, "-o", ctx.out("other-user-map.json"))
+            expect_exit(run, EXIT_OK)
+            new_id = load_json(ctx.out("other-user-map.json"), run)["robot_map_id"]
+            files += ["other-robot-map.json", "other-user-map.json"]
+            route = make_route(ctx, "r", [wc, wa])
+            message = ("the user map was made from another robot map (" +
+                       user["robot_map_id"][:12] + "\u2026, this one is " + new_id[:12] + "\u2026)")
+        else:
+            raise CheckFailed(f"unknown refusal {kind}")
+        run = convert(ctx, robot_path, user_path, route)
+        expect_exit(run, EXIT_BAD_INPUT)
+        expect_last_line(run, f"{route}: {message}")
+        expect_files(ctx, files, run)
+    return case
+
+
+ROUTE_REFUSALS = ["one_waypoint", "unknown_light", "unknown_instance", "foreign_instance",
+                  "does_not_move", "other_robot_map"]
+
+
+def case_route_convert_bad_route_file(ctx):
+    robot_path, _, user_path, _ = corrected_map(ctx)
+    route = write_json(ctx.out("route.json"), {"format": "waymark-route", "version": 1,
+                                               "name": "r", "waypoints": [{"light": ""}]})
+    run = convert(ctx, robot_path, user_path, route)
+    expect_exit(run, EXIT_BAD_INPUT)
+    expect_last_line(run, f"{route}: /waypoints/0/light: must not be empty")
+    expect_files(ctx, ["robot-map.json", "user-map.json", "route.json"], run)
+
+
+def case_route_help(ctx):
+    run = ctx.run("route", "--help")
+    expect_usage_on_stdout(run)
+    expect_in("usage: waymark-cli route convert --robot-map R --user-map U --route", run.out,
+              "stdout", run)
+
+
+def case_export_geojson(ctx):
+    robot_path, _, user_path, user = corrected_map(ctx)
+    c, a = user_light(user, "N:C"), user_light(user, "N:A")
+    route = make_route(ctx, "C to A", [{"light": c["id"]}, {"light": a["id"]}])
+    out = ctx.out("map.geojson")
+    run = ctx.run("export", "--geojson", "--robot-map", robot_path, "--user-map", user_path,
+                  "--route", route, "-o", out)
+    expect_exit(run, EXIT_OK)
+    g = load_json(out, run)
+    check(g.get("type") == "FeatureCollection", f"type is {g.get('type')!r}", run)
+    features = g.get("features")
+    check(isinstance(features, list) and features, "no features", run)
+
+    def is_int(v):
+        return isinstance(v, int) and not isinstance(v, bool)
+
+    def is_position(p):
+        return isinstance(p, list) and len(p) == 2 and all(is_number(v) for v in p)
+
+    nodes, edges, routes = {}, [], []
+    for i, f in enumerate(features):
+        at = f"/features/{i}"
+        check(f.get("type") == "Feature", f"{at}/type is {f.get('type')!r}", run)
+        geometry, props = f.get("geometry", {}), f.get("properties")
+        check(isinstance(props, dict), f"{at} has no properties object", run)
+        kind = geometry.get("type")
+        if kind == "Point":
+            check(is_position(geometry.get("coordinates")), f"{at}: bad Point coordinates", run)
+            check(is_int(props.get("id")), f"{at}: Point id {props.get('id')!r} is not an integer",
+                  run)
+            check(props["id"] not in nodes, f"{at}: node id {props['id']} used twice", run)
+            nodes[props["id"]] = (geometry["coordinates"], props)
+        elif kind == "MultiLineString":
+            lines = geometry.get("coordinates")
+            check(isinstance(lines, list) and lines and
+                  all(isinstance(l, list) and len(l) >= 2 and all(is_position(p) for p in l)
+                      for l in lines), f"{at}: bad MultiLineString coordinates", run)
+            for key in ("id", "startid", "endid"):
+                check(is_int(props.get(key)), f"{at}: {key} {props.get(key)!r} is not an integer",
+                      run)
+            edges.append((at, lines, props))
+        elif kind == "LineString":
+            check(isinstance(geometry.get("coordinates"), list) and
+                  all(is_position(p) for p in geometry["coordinates"]),
+                  f"{at}: bad LineString coordinates", run)
+            routes.append(props)
+        else:
+            raise CheckFailed(f"{at}: unexpected geometry {kind!r}\n{run.describe()}")
+    check(len(nodes) == len(user["lights"]), f"{len(nodes)} Point features for "
+          f"{len(user['lights'])} user lights", run)
+    check(sorted(p["name"] for _, p in nodes.values()) == sorted(l["id"] for l in user["lights"]),
+          "Point names are not the user light ids", run)
+    check(edges, "no MultiLineString edges", run)
+    edge_ids = set()
+    for at, lines, props in edges:
+        check(props["startid"] in nodes and props["endid"] in nodes,
+              f"{at}: startid/endid {props['startid']}/{props['endid']} name no node", run)
+        check(props["startid"] != props["endid"], f"{at}: an edge from a node to itself", run)
+        check(props["id"] not in nodes and props["id"] not in edge_ids,
+              f"{at}: edge id {props['id']} clashes with another id", run)
+        edge_ids.add(props["id"])
+        start, end = nodes[props["startid"]][0], nodes[props["endid"]][0]
+        check(lines[0][0] == start and lines[-1][-1] == end,
+              f"{at}: the line does not run from node {props['startid']} to {props['endid']}", run)
+    # Nav2 edges are directed: every corridor both ways.
+    pairs = {(p["startid"], p["endid"]) for _, _, p in edges}
+    check(all((b, a) in pairs for a, b in pairs), "edges are not given in both directions", run)
+    check([r.get("route") for r in routes] == ["C to A"], f"route features: {routes}", run)
+
+
+def case_export_needs_a_format(ctx):
+    robot_path, _, user_path, _ = corrected_map(ctx)
+    run = ctx.run("export", "--robot-map", robot_path, "--user-map", user_path,
+                  "-o", ctx.out("map.geojson"))
+    expect_exit(run, EXIT_BAD_INPUT)
+    expect_in("waymark-cli export: choose a format: --geojson", run.err, "stderr", run)
+    expect_files(ctx, ["robot-map.json", "user-map.json"], run)
+
+
 CASES = {
     "help": case_help,
     "learn.help": case_learn_help,
     "scenario.help": case_scenario_help,
     "learn.tiny": case_learn_tiny,
     "scenario.run.tiny": case_scenario_run_tiny,
+    "correct.help": case_correct_help,
+    "correct.tiny": case_correct_tiny,
+    "correct.manual_pairs": case_correct_manual_pairs,
+    "correct.unknown_pair": case_correct_unknown_pair,
+    "correct.same_record": case_correct_same_record,
+    "correct.damaged_map": case_correct_damaged_map,
+    "route.help": case_route_help,
+    "route.convert.tiny": case_route_convert_tiny,
+    "route.convert.bad_route_file": case_route_convert_bad_route_file,
+    "export.geojson": case_export_geojson,
+    "export.needs_a_format": case_export_needs_a_format,
 }
+CASES.update({f"route.convert.refused.{kind}": route_refusal(kind) for kind in ROUTE_REFUSALS})
 CASES.update({name: usage_error(*spec) for name, spec in USAGE_CASES.items()})
 CASES.update({f"bad.learn.{name}": bad_learn(name) for name in BAD_INPUTS})
 CASES.update({f"bad.scenario.{name}": bad_scenario_run(name) for name in BAD_INPUTS})

@@ -1,8 +1,11 @@
 #include "lights/loop_closing.hpp"
+#include "lights/synthetic_maps.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <random>
+#include <set>
 
 using namespace waymark;
 
@@ -98,4 +101,353 @@ TEST(LoopClosing, LongDriftNeedsAHalfTurnCount) {
     EXPECT_NEAR(u.cycles[0].heading_change, -1.6, 1e-9);
     for (size_t i = 0; i < s.truth.size(); ++i)
         ASSERT_LT((u.trajectory[i].pose.t - s.truth[i]).norm(), 1e-9) << "row " << i;
+}
+
+// --- Properties on synthetic corridor maps (synthetic_maps.hpp) ------------------------------
+
+namespace {
+
+namespace syn = waymark::synthetic;
+
+// Expects the two records of every closed cycle to coincide after closing.
+void expectCycleExtremitiesCoincide(const RobotMap& robot, const UserMap& user,
+                                    const std::string& what) {
+    for (const auto& c : user.cycles) {
+        const Pose2 a = syn::correctedPose(robot, user, syn::indexOfRecord(robot, c.from));
+        const Pose2 b = syn::correctedPose(robot, user, syn::indexOfRecord(robot, c.to));
+        EXPECT_LT((a.t - b.t).norm(), 1e-6) << what << ": cycle " << c.from << " - " << c.to;
+        EXPECT_LT(std::abs(halfTurnDiff(a.theta, b.theta)), 1e-6)
+            << what << ": cycle " << c.from << " - " << c.to;
+        EXPECT_EQ(user.lightOfInstance(c.from), user.lightOfInstance(c.to)) << what;
+    }
+}
+
+// A random star-shaped polygon of 3..7 corners around the origin, 8..25 m from it.
+syn::Corridors randomPolygon(std::mt19937& rng, int& corners) {
+    std::uniform_int_distribution<int> count(3, 7);
+    corners = count(rng);
+    std::uniform_real_distribution<double> radius(8, 25), jitter(0.0, 1.0);
+    std::vector<double> angles;
+    const double gap = 2 * kPi / corners;
+    for (int k = 0; k < corners; ++k) angles.push_back(k * gap + (0.15 + 0.7 * jitter(rng)) * gap);
+    syn::Corridors c;
+    for (int k = 0; k < corners; ++k) {
+        const double r = radius(rng);
+        c.node("P" + std::to_string(k), r * std::cos(angles[k]), r * std::sin(angles[k]));
+    }
+    for (int k = 0; k < corners; ++k)
+        c.edge("P" + std::to_string(k), "P" + std::to_string((k + 1) % corners));
+    return c;
+}
+
+std::vector<std::pair<size_t, size_t>> rowPairs(size_t from, size_t to, size_t stride) {
+    std::vector<std::pair<size_t, size_t>> out;
+    for (size_t i = from; i <= to; i += stride)
+        for (size_t j = i + stride; j <= to; j += stride) out.push_back({i, j});
+    return out;
+}
+
+} // namespace
+
+TEST(LoopClosing, RandomDriftsCloseEveryCycleExactly) {
+    std::mt19937 rng(20240611);
+    std::uniform_real_distribution<double> bias(-0.03, 0.03), noise(0.0, 0.004), uniform(0, 1);
+    for (int trial = 0; trial < 50; ++trial) {
+        int corners = 0;
+        const syn::Corridors c = randomPolygon(rng, corners);
+        const int laps = uniform(rng) < 0.5 ? 1 : 2;
+        std::vector<std::string> walk;
+        for (int lap = 0; lap < laps; ++lap)
+            for (int k = 0; k < corners; ++k) walk.push_back("P" + std::to_string(k));
+        walk.push_back("P0");
+        syn::DriveParams params;
+        params.bias = bias(rng);
+        params.heading_noise = noise(rng);
+        params.distance_noise = noise(rng);
+        params.seed = static_cast<unsigned>(trial + 1);
+        params.crossings = {"P0"};
+        const syn::Drive d = syn::drive(c, walk, params);
+        const std::string what = "trial " + std::to_string(trial) + " (" + std::to_string(corners) +
+                                 " corners, " + std::to_string(laps) + " laps, bias " +
+                                 std::to_string(params.bias) + ")";
+        const auto pairs = cyclesFromCrossings(d.map);
+        ASSERT_EQ(pairs.size(), static_cast<size_t>(laps)) << what;
+        UserMap u;
+        ASSERT_NO_THROW(u = closeLoops(d.map, pairs)) << what;
+        ASSERT_EQ(u.cycles.size(), pairs.size()) << what;
+        expectCycleExtremitiesCoincide(d.map, u, what);
+        // Every record of the start corner is one user light.
+        const auto starts = syn::recordsOf(d.map, "N:P0");
+        ASSERT_EQ(starts.size(), static_cast<size_t>(laps + 1)) << what;
+        for (const auto& id : starts)
+            EXPECT_EQ(u.lightOfInstance(id), u.lightOfInstance(starts.front())) << what;
+    }
+}
+
+TEST(LoopClosing, LaterCycleMovesAnEnclosedClosedCycleOnlyRigidly) {
+    // X -> A, a square A B C D A, then back to X the other way round: the cycle of X encloses
+    // the cycle of A, which is closed first.
+    syn::Corridors c;
+    c.node("X", 0, -10), c.node("A", 0, 0), c.node("B", 10, 0), c.node("C", 10, 10);
+    c.node("D", 0, 10), c.node("W", -10, 0), c.node("V", -10, -10);
+    for (auto [a, b] : {std::pair{"X", "A"}, {"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"},
+                        {"A", "W"}, {"W", "V"}, {"V", "X"}})
+        c.edge(a, b);
+    syn::DriveParams params;
+    params.bias = 0.012;
+    params.heading_noise = 0.002;
+    params.crossings = {"A", "X"};
+    const syn::Drive d = syn::drive(c, {"X", "A", "B", "C", "D", "A", "W", "V", "X"}, params);
+    const auto pairs = cyclesFromCrossings(d.map);
+    ASSERT_EQ(pairs.size(), 2u);
+    const auto a = syn::recordsOf(d.map, "N:A");
+    ASSERT_EQ(a.size(), 2u);
+    ASSERT_EQ(pairs[0].first, a[0]);
+    ASSERT_EQ(pairs[0].second, a[1]);
+
+    const UserMap first = closeLoops(d.map, {pairs[0]});
+    const UserMap both = closeLoops(d.map, pairs);
+    ASSERT_EQ(both.cycles.size(), 2u);
+    expectCycleExtremitiesCoincide(d.map, both, "enclosing");
+    // The enclosing cycle really moved things: the end of the walk is not where closing only
+    // the first cycle left it.
+    ASSERT_GT((first.trajectory.back().pose.t - both.trajectory.back().pose.t).norm(), 0.5);
+
+    const size_t s = d.map.findLight(a[0])->index, e = d.map.findLight(a[1])->index;
+    for (const auto& [i, j] : rowPairs(s, e, 3)) {
+        const double before = (first.trajectory[i].pose.t - first.trajectory[j].pose.t).norm();
+        const double after = (both.trajectory[i].pose.t - both.trajectory[j].pose.t).norm();
+        ASSERT_NEAR(before, after, 1e-9) << "rows " << i << ", " << j;
+        const double turnBefore = angleDiff(first.trajectory[i].pose.theta, first.trajectory[j].pose.theta);
+        const double turnAfter = angleDiff(both.trajectory[i].pose.theta, both.trajectory[j].pose.theta);
+        ASSERT_NEAR(angleDiff(turnBefore, turnAfter), 0.0, 1e-9) << "rows " << i << ", " << j;
+    }
+}
+
+TEST(LoopClosing, CycleClosedFirstAtTheStartOfALaterOneStaysInPlace) {
+    // A figure eight through A: a square on the right, then one below-left. The pairs (A1, A2)
+    // and (A1, A3) are given by hand; the second cycle starts with the first.
+    syn::Corridors c;
+    c.node("A", 0, 0), c.node("B", 10, 0), c.node("C", 10, 10), c.node("D", 0, 10);
+    c.node("S", 0, -12), c.node("T", -12, -12), c.node("W", -12, 0);
+    for (auto [x, y] : {std::pair{"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"}, {"A", "S"},
+                        {"S", "T"}, {"T", "W"}, {"W", "A"}})
+        c.edge(x, y);
+    syn::DriveParams params;
+    params.bias = -0.015;
+    params.heading_noise = 0.002;
+    params.distance_noise = 0.002;
+    const syn::Drive d = syn::drive(c, {"A", "B", "C", "D", "A", "S", "T", "W", "A"}, params);
+    const auto a = syn::recordsOf(d.map, "N:A");
+    ASSERT_EQ(a.size(), 3u);
+
+    const UserMap first = closeLoops(d.map, {{a[0], a[1]}});
+    const UserMap both = closeLoops(d.map, {{a[0], a[1]}, {a[0], a[2]}});
+    ASSERT_EQ(both.cycles.size(), 2u);
+    expectCycleExtremitiesCoincide(d.map, both, "figure eight");
+    ASSERT_GT((first.trajectory.back().pose.t - both.trajectory.back().pose.t).norm(), 0.5);
+    const size_t e = d.map.findLight(a[1])->index;
+    for (size_t i = 0; i <= e; ++i) {
+        ASSERT_LT((first.trajectory[i].pose.t - both.trajectory[i].pose.t).norm(), 1e-9) << "row " << i;
+        ASSERT_NEAR(angleDiff(first.trajectory[i].pose.theta, both.trajectory[i].pose.theta), 0.0, 1e-9)
+            << "row " << i;
+    }
+    for (const auto& [i, j] : rowPairs(0, e, 4))
+        ASSERT_NEAR((first.trajectory[i].pose.t - first.trajectory[j].pose.t).norm(),
+                    (both.trajectory[i].pose.t - both.trajectory[j].pose.t).norm(), 1e-9);
+    // The three records are one light.
+    EXPECT_EQ(both.lightOfInstance(a[0])->instances.size(), 3u);
+}
+
+TEST(LoopClosing, OrderOfIndependentCyclesDoesNotMatter) {
+    // Two squares joined by a corridor, each closed at its own corner.
+    syn::Corridors c;
+    c.node("A", 0, 0), c.node("B", 10, 0), c.node("C", 10, 10), c.node("D", 0, 10);
+    c.node("E", 30, 0), c.node("F", 40, 0), c.node("G", 40, 12), c.node("H", 30, 12);
+    for (auto [x, y] : {std::pair{"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"}, {"A", "E"},
+                        {"E", "F"}, {"F", "G"}, {"G", "H"}, {"H", "E"}})
+        c.edge(x, y);
+    syn::DriveParams params;
+    params.bias = 0.01;
+    params.heading_noise = 0.003;
+    params.distance_noise = 0.003;
+    params.seed = 5;
+    params.crossings = {"A", "E"};
+    const syn::Drive d =
+        syn::drive(c, {"A", "B", "C", "D", "A", "E", "F", "G", "H", "E"}, params);
+    const auto pairs = cyclesFromCrossings(d.map);
+    ASSERT_EQ(pairs.size(), 2u);
+    const UserMap forwards = closeLoops(d.map, {pairs[0], pairs[1]});
+    const UserMap backwards = closeLoops(d.map, {pairs[1], pairs[0]});
+    EXPECT_EQ(userMapToJson(forwards).dump(), userMapToJson(backwards).dump());
+    ASSERT_EQ(forwards.trajectory.size(), backwards.trajectory.size());
+    for (size_t i = 0; i < forwards.trajectory.size(); ++i) {
+        ASSERT_EQ(forwards.trajectory[i].pose.t, backwards.trajectory[i].pose.t) << "row " << i;
+        ASSERT_EQ(forwards.trajectory[i].pose.theta, backwards.trajectory[i].pose.theta) << "row " << i;
+    }
+    // Closed in driven order whatever the order given.
+    ASSERT_EQ(backwards.cycles.size(), 2u);
+    EXPECT_EQ(backwards.cycles[0].from, pairs[0].first);
+    EXPECT_EQ(backwards.cycles[1].from, pairs[1].first);
+    expectCycleExtremitiesCoincide(d.map, forwards, "two squares");
+}
+
+namespace {
+
+// Out and back along a 20 m dead end A - B with lights every 5 m.
+syn::Drive deadEndWalk() {
+    syn::Corridors c;
+    c.node("A", 0, 0), c.node("B", 20, 0);
+    c.edge("A", "B");
+    syn::DriveParams params;
+    params.bias = 0.01;
+    params.heading_noise = 0.003;
+    params.distance_noise = 0.003;
+    params.seed = 11;
+    params.crossings = {"A"};
+    return syn::drive(c, {"A", "B", "A"}, params);
+}
+
+// Expects one user light per physical light, each holding only records of that light.
+void expectOneUserLightPerPhysicalLight(const syn::Drive& d, const UserMap& u) {
+    std::set<std::string> truths;
+    for (const auto& l : d.map.lights) truths.insert(*l.truth);
+    EXPECT_EQ(u.lights.size(), truths.size());
+    std::set<std::string> seen;
+    for (const auto& ul : u.lights) {
+        ASSERT_FALSE(ul.instances.empty());
+        const std::string truth = *d.map.findLight(ul.instances.front())->truth;
+        EXPECT_TRUE(seen.insert(truth).second) << "two user lights for " << truth;
+        for (const auto& i : ul.instances)
+            EXPECT_EQ(*d.map.findLight(i)->truth, truth) << ul.id << " mixes " << i;
+        EXPECT_EQ(ul.truth, truth);
+    }
+}
+
+} // namespace
+
+TEST(LoopClosing, DeadEndMergesDuplicatedLightsInReverseOrder) {
+    const syn::Drive d = deadEndWalk();
+    ASSERT_EQ(d.map.lights.size(), 9u); // A, 3 lights, B at the turn, 3 lights, A
+    // Uncorrected, the way back has drifted away from the way out.
+    ASSERT_GT((d.map.lights.front().pose.t - d.map.lights.back().pose.t).norm(), 0.5);
+    const UserMap u = closeLoops(d.map, cyclesFromCrossings(d.map));
+    ASSERT_EQ(u.cycles.size(), 1u);
+    EXPECT_EQ(u.cycles[0].kind, CycleKind::DeadEnd);
+    expectCycleExtremitiesCoincide(d.map, u, "dead end");
+    expectOneUserLightPerPhysicalLight(d, u);
+    EXPECT_EQ(u.lights.size(), 5u);
+    // Interior records r1..r7: the way back passes them in reverse order.
+    const auto& l = d.map.lights;
+    for (size_t k = 1; k <= 3; ++k) {
+        EXPECT_EQ(u.lightOfInstance(l[k].id), u.lightOfInstance(l[8 - k].id)) << l[k].id;
+        EXPECT_EQ(u.lightOfInstance(l[k].id)->instances,
+                  (std::vector<std::string>{l[k].id, l[8 - k].id}));
+    }
+    EXPECT_EQ(u.lightOfInstance(l[4].id)->instances, std::vector<std::string>{l[4].id});
+}
+
+TEST(LoopClosing, DeadEndSkipsALightMissedOnTheWayBack) {
+    syn::Drive d = deadEndWalk();
+    // The middle light is not seen on the way back.
+    const auto middle = syn::recordsOf(d.map, "E:A-B:2");
+    ASSERT_EQ(middle.size(), 2u);
+    std::erase_if(d.map.lights, [&](const RobotMapLight& l) { return l.id == middle[1]; });
+    d.map.map_id = computeMapId(d.map);
+    const UserMap u = closeLoops(d.map, cyclesFromCrossings(d.map));
+    ASSERT_EQ(u.cycles.size(), 1u);
+    EXPECT_EQ(u.cycles[0].kind, CycleKind::DeadEnd);
+    expectOneUserLightPerPhysicalLight(d, u);
+    EXPECT_EQ(u.lightOfInstance(middle[0])->instances, std::vector<std::string>{middle[0]});
+}
+
+TEST(LoopClosing, SquareIsALoopNotADeadEnd) {
+    syn::Corridors c;
+    c.node("A", 0, 0), c.node("B", 10, 0), c.node("C", 10, 10), c.node("D", 0, 10);
+    for (auto [x, y] : {std::pair{"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"}}) c.edge(x, y);
+    syn::DriveParams params;
+    params.bias = 0.01;
+    params.crossings = {"A"};
+    const syn::Drive d = syn::drive(c, {"A", "B", "C", "D", "A"}, params);
+    const UserMap u = closeLoops(d.map, cyclesFromCrossings(d.map));
+    ASSERT_EQ(u.cycles.size(), 1u);
+    EXPECT_EQ(u.cycles[0].kind, CycleKind::Loop);
+    expectOneUserLightPerPhysicalLight(d, u);
+}
+
+TEST(LoopClosing, ManualPairClosesLikeACrossingLabelPair) {
+    syn::Corridors c;
+    c.node("A", 0, 0), c.node("B", 15, 0), c.node("C", 15, 10), c.node("D", 0, 10);
+    for (auto [x, y] : {std::pair{"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"}}) c.edge(x, y);
+    syn::DriveParams params;
+    params.bias = -0.02;
+    params.heading_noise = 0.002;
+    params.distance_noise = 0.002;
+    params.seed = 3;
+    params.crossings = {"A"};
+    const syn::Drive labelled = syn::drive(c, {"A", "B", "C", "D", "A"}, params);
+    params.crossings.clear();
+    const syn::Drive plain = syn::drive(c, {"A", "B", "C", "D", "A"}, params);
+    ASSERT_TRUE(cyclesFromCrossings(plain.map).empty());
+    const auto a = syn::recordsOf(plain.map, "N:A");
+    ASSERT_EQ(a.size(), 2u);
+
+    const UserMap fromLabels = closeLoops(labelled.map, cyclesFromCrossings(labelled.map));
+    for (const CyclePair& pair : {CyclePair{a[0], a[1]}, CyclePair{a[1], a[0]}}) {
+        const UserMap manual = closeLoops(plain.map, {pair});
+        // The maps differ only by their labels, hence by their ids.
+        auto j1 = userMapToJson(fromLabels), j2 = userMapToJson(manual);
+        EXPECT_EQ(j1["robot_map_id"], labelled.map.map_id);
+        EXPECT_EQ(j2["robot_map_id"], plain.map.map_id);
+        j1.erase("robot_map_id"), j2.erase("robot_map_id");
+        EXPECT_EQ(j1.dump(), j2.dump()) << "pair " << pair.first << " - " << pair.second;
+        ASSERT_EQ(manual.cycles.size(), 1u);
+        EXPECT_EQ(manual.cycles[0].from, a[0]); // `from` is the record driven first
+        EXPECT_EQ(manual.cycles[0].to, a[1]);
+    }
+}
+
+TEST(LoopClosing, BadPairsAreRefusedWithTheirName) {
+    const Synthetic s = drivePolygon(kSquare, 0.01);
+    auto message = [&](const std::vector<CyclePair>& pairs) -> std::string {
+        try {
+            closeLoops(s.map, pairs);
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+        return "(no std::invalid_argument)";
+    };
+    EXPECT_EQ(message({{"l1", "l99"}}), "cycle l1 - l99: unknown light l99");
+    EXPECT_EQ(message({{"nope", "l5"}}), "cycle nope - l5: unknown light nope");
+    EXPECT_EQ(message({{"l1", "l5"}, {"l2", ""}}), "cycle l2 - : unknown light ");
+    EXPECT_EQ(message({{"l3", "l3"}}), "cycle l3 - l3: both ends are the same record");
+}
+
+TEST(LoopClosing, CyclesFromCrossingsPairsEachRevisitWithThePreviousRecord) {
+    RobotMap map;
+    for (int i = 0; i < 50; ++i) map.trajectory.push_back({i * 0.25, Pose2(i * 0.1, 0, 0)});
+    auto light = [&](const std::string& id, size_t row, std::optional<std::string> crossing) {
+        RobotMapLight l;
+        l.id = id;
+        l.index = row;
+        l.pose = Pose2(row * 0.1, 0, 0);
+        l.crossing = std::move(crossing);
+        return l;
+    };
+    // Listed out of row order on purpose: pairing follows the rows.
+    map.lights = {light("b2", 30, "B"), light("a1", 0, "A"),  light("x1", 5, std::nullopt),
+                  light("a3", 40, "A"), light("b1", 10, "B"), light("a2", 20, "A"),
+                  light("x2", 15, std::nullopt)};
+    map.map_id = computeMapId(map);
+    const auto pairs = cyclesFromCrossings(map);
+    ASSERT_EQ(pairs.size(), 3u);
+    EXPECT_EQ(pairs[0].first, "a1");
+    EXPECT_EQ(pairs[0].second, "a2");
+    EXPECT_EQ(pairs[1].first, "b1");
+    EXPECT_EQ(pairs[1].second, "b2");
+    EXPECT_EQ(pairs[2].first, "a2");
+    EXPECT_EQ(pairs[2].second, "a3");
+    // No labels, no cycles.
+    for (auto& l : map.lights) l.crossing.reset();
+    EXPECT_TRUE(cyclesFromCrossings(map).empty());
 }

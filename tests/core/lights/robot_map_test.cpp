@@ -95,3 +95,18 @@ TEST(RobotMapIo, RejectsAnEditedMapAndBadRows) {
     j["trajectory"][3] = {1.0, 2.0};
     EXPECT_THROW(parseRobotMap(j, "m.json"), InputError);
 }
+
+// A map learned without any light cannot calibrate the camera: metres_per_pixel stays 0. It is
+// still a map the tools must be able to save and read back.
+// DISABLED: core bug. robotMapToJson always writes "metres_per_pixel" (0 when uncalibrated)
+// but parseRobotMap reads it with optionalPositive, so its own output is refused:
+// "m.json: /metres_per_pixel: must be > 0, got 0.0".
+TEST(RobotMapIo, UncalibratedMapRoundTrips) {
+    RobotMap map;
+    for (int i = 0; i < 5; ++i) map.trajectory.push_back({i * 0.25, Pose2(i * 0.1, 0, 0)});
+    map.map_id = computeMapId(map);
+    ASSERT_EQ(map.metres_per_pixel, 0.0);
+    const RobotMap back = parseRobotMap(robotMapToJson(map), "m.json");
+    EXPECT_EQ(back.map_id, map.map_id);
+    EXPECT_EQ(back.metres_per_pixel, 0.0);
+}

@@ -236,6 +236,8 @@ TEST(MessagesTest, ParsesEveryRequest) {
         {R"({"type":"estop","id":1})", Estop{}},
         {R"({"type":"telemetry.subscribe","id":1,"rate_hz":0})", TelemetrySubscribe{0.0}},
         {R"({"type":"telemetry.subscribe","id":1,"rate_hz":50})", TelemetrySubscribe{50.0}},
+        {R"({"type":"pose.set","id":1,"x":1.5,"y":-2,"theta":0.25})", PoseSet{1.5, -2.0, 0.25}},
+        {R"({"type":"sim.place","id":1,"x":10,"y":0,"theta":3.14})", SimPlace{10.0, 0.0, 3.14}},
     };
     std::set<std::size_t> seen;
     for (const auto& c : cases) {
@@ -265,6 +267,8 @@ TEST(MessagesTest, RequestsRoundTrip) {
         MissionAbort{},
         Estop{},
         TelemetrySubscribe{12.5},
+        PoseSet{1.0, 2.0, -0.5},
+        SimPlace{3.0, 4.0, 1.0},
     };
     std::int64_t id = 100;
     for (const auto& body : bodies) {
@@ -284,7 +288,8 @@ TEST(MessagesTest, RequestTypesAndCommands) {
         EXPECT_FALSE(isCommand(b)) << requestType(b);
     for (const RequestBody& b : std::vector<RequestBody>{
              LearnStart{}, LearnMark{}, Teleop{}, LearnTour{}, LearnStop{}, MissionUpload{},
-             MissionStart{}, MissionPause{}, MissionResume{}, MissionAbort{}, Estop{}})
+             MissionStart{}, MissionPause{}, MissionResume{}, MissionAbort{}, Estop{}, PoseSet{},
+             SimPlace{}})
         EXPECT_TRUE(isCommand(b)) << requestType(b);
 }
 
@@ -450,7 +455,8 @@ TEST(MessagesTest, ErrorCodesAreDistinctAndDocumented) {
     const std::vector<RequestBody> all = {
         Hello{},        StatusRequest{}, MapGet{},       LearnStart{},    LearnMark{},
         Teleop{},       LearnTour{},     LearnStop{},    MissionUpload{}, MissionStart{},
-        MissionPause{}, MissionResume{}, MissionAbort{}, Estop{},         TelemetrySubscribe{}};
+        MissionPause{}, MissionResume{}, MissionAbort{}, Estop{},         TelemetrySubscribe{},
+        PoseSet{},      SimPlace{}};
     for (const auto& b : all)
         EXPECT_NE(doc.str().find("`" + std::string(requestType(b)) + "`"), std::string::npos)
             << requestType(b);

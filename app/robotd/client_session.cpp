@@ -1,0 +1,181 @@
+#include "client_session.hpp"
+
+#include "protocol/error_codes.hpp"
+#include "robot/sim_backend.hpp"
+#include "robot_server.hpp"
+
+#include <cmath>
+
+namespace waymark::robotd {
+
+namespace errc = protocol::errc;
+
+ClientSession::ClientSession(QTcpSocket* socket, RobotServer* server)
+    : QObject(server), socket_(socket), server_(server) {
+    socket->setParent(this);
+    connect(socket, &QTcpSocket::readyRead, this, &ClientSession::onReadyRead);
+    connect(socket, &QTcpSocket::disconnected, this, &ClientSession::closed);
+    connect(&telemetry_, &QTimer::timeout, this, &ClientSession::sendTelemetry);
+}
+
+ClientSession::~ClientSession() = default;
+
+void ClientSession::sendPayload(const std::string& payload) {
+    if (!socket_ || closing_ || socket_->state() != QAbstractSocket::ConnectedState) return;
+    const std::string frame = protocol::encodeFrame(payload);
+    socket_->write(frame.data(), static_cast<qint64>(frame.size()));
+}
+
+void ClientSession::reply(std::int64_t id, const nlohmann::ordered_json& fields) {
+    sendPayload(protocol::makeReply(id, fields));
+}
+
+void ClientSession::fail(std::optional<std::int64_t> id, std::string_view code, const std::string& message) {
+    sendPayload(protocol::makeError(id, code, message));
+}
+
+void ClientSession::closeAfterError(std::string_view code, const std::string& message) {
+    fail(std::nullopt, code, message);
+    server_->log("closing a connection: " + QString::fromStdString(std::string(code) + ": " + message));
+    closing_ = true;
+    telemetry_.stop();
+    if (socket_) socket_->disconnectFromHost(); // flushes the error reply first
+}
+
+void ClientSession::onReadyRead() {
+    if (!socket_ || closing_) return;
+    const QByteArray bytes = socket_->readAll();
+    decoder_.feed(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+    while (!closing_) {
+        const auto payload = decoder_.next();
+        if (!payload) break;
+        const protocol::RequestParse parsed = protocol::parseRequest(*payload);
+        if (const auto* err = std::get_if<protocol::ProtocolError>(&parsed)) {
+            if (err->code == errc::kBadJson) {
+                closeAfterError(err->code, err->message);
+                return;
+            }
+            fail(err->id, err->code, err->message);
+            continue;
+        }
+        handle(std::get<protocol::Request>(parsed));
+    }
+    if (const auto& e = decoder_.error(); e && !closing_) closeAfterError(e->code, e->message);
+}
+
+void ClientSession::sendTelemetry() {
+    const Telemetry t = server_->runtime().telemetry();
+    nlohmann::ordered_json body{{"t", t.t},
+                                {"state", toString(t.state)},
+                                {"pose", {{"x", t.pose.x()}, {"y", t.pose.y()}, {"theta", t.pose.theta}}},
+                                {"velocity", {{"v", t.v}, {"w", t.w}}}};
+    if (!t.mission_id.empty())
+        body["mission"] = {{"id", t.mission_id}, {"step", t.step}, {"progress", t.progress}};
+    else
+        body["mission"] = nullptr;
+    body["corrections"] = t.corrections;
+    if (t.truth_pose)
+        body["truth_pose"] = {{"x", t.truth_pose->x()}, {"y", t.truth_pose->y()}, {"theta", t.truth_pose->theta}};
+    sendPayload(protocol::makeEvent("event.telemetry", body));
+}
+
+void ClientSession::handle(const protocol::Request& request) {
+    using namespace protocol;
+    const auto id = request.id;
+    RobotRuntime& rt = server_->runtime();
+    auto done = [&](const CommandResult& r, nlohmann::ordered_json fields = nlohmann::ordered_json::object()) {
+        if (r)
+            fail(id, r->code, r->message);
+        else
+            reply(id, fields);
+    };
+
+    if (const auto* hello = std::get_if<Hello>(&request.body)) {
+        if (role_) return fail(id, errc::kBadState, "hello was already said on this connection");
+        if (hello->protocol != kProtocolVersion)
+            return fail(id, errc::kProtocolVersion,
+                        "this robot speaks protocol " + std::to_string(kProtocolVersion) + ", not " +
+                            std::to_string(hello->protocol));
+        const std::string& token = server_->options().token.toStdString();
+        if (!token.empty() && hello->token.value_or("") != token)
+            return fail(id, errc::kUnauthorized, hello->token ? "wrong token" : "this robot requires a token");
+        if (hello->role == Role::Controller && !server_->claimController(this))
+            return fail(id, errc::kBusy, "another controller is connected; connect as an observer");
+        role_ = hello->role;
+        server_->log(QString::fromStdString("hello from \"" + hello->client + "\" as " +
+                                            std::string(toString(hello->role))));
+        return reply(id, toFields(HelloReply{kProtocolVersion, "waymarkd", hello->role,
+                                             rt.backend().simulated()}));
+    }
+    if (!role_) return fail(id, errc::kNotHello, "say hello first");
+    if (isCommand(request.body) && role_ != Role::Controller)
+        return fail(id, errc::kForbidden, "observers may not send commands");
+
+    std::visit(
+        [&](const auto& body) {
+            using T = std::decay_t<decltype(body)>;
+            if constexpr (std::is_same_v<T, StatusRequest>) {
+                const Telemetry t = rt.telemetry();
+                nlohmann::ordered_json f{{"state", toString(t.state)},
+                                         {"pose", {{"x", t.pose.x()}, {"y", t.pose.y()}, {"theta", t.pose.theta}}},
+                                         {"map_id", rt.map() ? nlohmann::ordered_json(rt.map()->map_id) : nullptr}};
+                if (!t.mission_id.empty())
+                    f["mission"] = {{"id", t.mission_id}, {"step", t.step}, {"progress", t.progress}};
+                else
+                    f["mission"] = nullptr;
+                reply(id, f);
+            } else if constexpr (std::is_same_v<T, MapGet>) {
+                if (!rt.map()) return fail(id, errc::kNoMap, "the robot has no map: learn one first");
+                reply(id, {{"map", robotMapToJson(*rt.map())}});
+            } else if constexpr (std::is_same_v<T, LearnStart>) {
+                done(rt.startLearning(body.modality));
+            } else if constexpr (std::is_same_v<T, LearnMark>) {
+                if (!body.crossing) return fail(id, errc::kBadRequest, "learn.mark: the lights modality needs \"crossing\"");
+                done(rt.markCrossing(*body.crossing));
+            } else if constexpr (std::is_same_v<T, Teleop>) {
+                done(rt.teleop(body.v, body.w));
+            } else if constexpr (std::is_same_v<T, LearnTour>) {
+                done(rt.startTour(body.via));
+            } else if constexpr (std::is_same_v<T, LearnStop>) {
+                std::string mapId;
+                const auto r = rt.stopLearning(mapId);
+                done(r, {{"map_id", mapId}});
+            } else if constexpr (std::is_same_v<T, MissionUpload>) {
+                std::string missionId;
+                const auto r = rt.uploadMission(body.mission_json, body.sha256, missionId);
+                done(r, {{"mission_id", missionId}});
+            } else if constexpr (std::is_same_v<T, MissionStart>) {
+                done(rt.startMission(body.mission_id));
+            } else if constexpr (std::is_same_v<T, MissionPause>) {
+                done(rt.pause());
+            } else if constexpr (std::is_same_v<T, MissionResume>) {
+                done(rt.resume());
+            } else if constexpr (std::is_same_v<T, MissionAbort>) {
+                done(rt.abort());
+            } else if constexpr (std::is_same_v<T, Estop>) {
+                rt.estop();
+                server_->log("EMERGENCY STOP");
+                reply(id);
+            } else if constexpr (std::is_same_v<T, TelemetrySubscribe>) {
+                if (body.rate_hz <= 0)
+                    telemetry_.stop();
+                else
+                    telemetry_.start(std::max(1, static_cast<int>(std::lround(1000.0 / body.rate_hz))));
+                reply(id);
+            } else if constexpr (std::is_same_v<T, PoseSet>) {
+                done(rt.setPose(Pose2(body.x, body.y, body.theta)));
+            } else if constexpr (std::is_same_v<T, SimPlace>) {
+                auto* sim = dynamic_cast<SimBackend*>(&rt.backend());
+                if (!sim) return fail(id, errc::kNotSimulated, "sim.place needs a simulated robot");
+                if (rt.state() == waymark::RobotState::Navigating || rt.state() == waymark::RobotState::Learning)
+                    return fail(id, errc::kBadState, "cannot carry the robot while it drives");
+                sim->place(Pose2(body.x, body.y, body.theta));
+                reply(id);
+            } else {
+                fail(id, errc::kUnknownType, "unhandled request");
+            }
+        },
+        request.body);
+}
+
+} // namespace waymark::robotd

@@ -1,0 +1,97 @@
+#include "robot_server.hpp"
+
+#include "client_session.hpp"
+#include "protocol/messages.hpp"
+
+#include <QDateTime>
+#include <QFile>
+#include <QTcpSocket>
+
+#include <cstdio>
+
+namespace waymark::robotd {
+
+RobotServer::RobotServer(std::unique_ptr<RobotRuntime> runtime, DaemonOptions options, QObject* parent)
+    : QObject(parent), runtime_(std::move(runtime)), options_(std::move(options)) {
+    connect(&server_, &QTcpServer::newConnection, this, &RobotServer::onNewConnection);
+    connect(&timer_, &QTimer::timeout, this, &RobotServer::step);
+}
+
+RobotServer::~RobotServer() = default;
+
+bool RobotServer::listen(QString& error) {
+    if (!server_.listen(options_.address, options_.port)) {
+        error = "cannot listen on " + options_.address.toString() + ":" + QString::number(options_.port) +
+                ": " + server_.errorString();
+        return false;
+    }
+    if (!options_.portFile.isEmpty()) {
+        QFile f(options_.portFile);
+        if (f.open(QIODevice::WriteOnly | QIODevice::Truncate)) f.write(QByteArray::number(port()) + "\n");
+    }
+    log("listening on " + options_.address.toString() + ":" + QString::number(port()) +
+        (options_.token.isEmpty() ? " (no token)" : " (token required)") + ", speed x" +
+        QString::number(options_.speed));
+    clock_.start();
+    lastMs_ = 0;
+    timer_.start(20);
+    return true;
+}
+
+void RobotServer::log(const QString& line) const {
+    const QString stamp = QDateTime::currentDateTime().toString("hh:mm:ss.zzz");
+    std::fprintf(stderr, "waymarkd %s %s\n", qPrintable(stamp), qPrintable(line));
+    std::fflush(stderr);
+}
+
+bool RobotServer::claimController(ClientSession* session) {
+    if (controller_ && controller_ != session) return false;
+    controller_ = session;
+    return true;
+}
+
+void RobotServer::broadcast(const std::string& frame) {
+    for (ClientSession* s : sessions_)
+        if (s->greeted()) s->sendPayload(frame);
+}
+
+void RobotServer::onNewConnection() {
+    while (QTcpSocket* socket = server_.nextPendingConnection()) {
+        auto* session = new ClientSession(socket, this);
+        sessions_.append(session);
+        connect(session, &ClientSession::closed, this, [this, session] { onSessionClosed(session); });
+        log("connection from " + socket->peerAddress().toString() + ":" + QString::number(socket->peerPort()));
+    }
+}
+
+void RobotServer::onSessionClosed(ClientSession* session) {
+    sessions_.removeAll(session);
+    if (controller_ == session) {
+        controller_ = nullptr;
+        // A robot must not keep moving for a controller that is gone.
+        runtime_->controllerLost();
+        log("controller disconnected: robot stopped if it was moving");
+    }
+    session->deleteLater();
+}
+
+void RobotServer::step() {
+    // Run the robot clock at `speed` times the wall clock, in whole control periods.
+    const qint64 now = clock_.elapsed();
+    budget_ += (now - lastMs_) / 1000.0 * options_.speed;
+    lastMs_ = now;
+    const double dt = 0.05;
+    int ticks = 0;
+    while (budget_ >= dt && ticks < 400) {
+        runtime_->tick();
+        budget_ -= dt;
+        ++ticks;
+        for (const auto& ev : runtime_->takeEvents()) {
+            if (ev.type == "event.log") log(QString::fromStdString(ev.body.value("message", "")));
+            broadcast(protocol::makeEvent(ev.type, ev.body));
+        }
+    }
+    if (ticks == 400) budget_ = 0; // the machine cannot keep up: drop the backlog
+}
+
+} // namespace waymark::robotd

@@ -1,0 +1,58 @@
+#pragma once
+
+#include "daemon_options.hpp"
+#include "robot/robot_runtime.hpp"
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTcpServer>
+#include <QTimer>
+
+#include <memory>
+#include <string>
+
+namespace waymark::robotd {
+
+class ClientSession;
+
+// The daemon: a QTcpServer whose sessions speak docs/protocol.md to one RobotRuntime, which a
+// timer steps on the (possibly sped-up) robot clock. One controller at a time; any number of
+// observers; events go to every session that said hello.
+class RobotServer : public QObject {
+    Q_OBJECT
+public:
+    RobotServer(std::unique_ptr<RobotRuntime> runtime, DaemonOptions options, QObject* parent = nullptr);
+    ~RobotServer() override;
+
+    // Starts listening; false with `error` set when the address cannot be bound.
+    bool listen(QString& error);
+    quint16 port() const { return server_.serverPort(); }
+
+    RobotRuntime& runtime() { return *runtime_; }
+    const DaemonOptions& options() const { return options_; }
+    // The session holding the controller role, or nullptr.
+    ClientSession* controller() const { return controller_; }
+    // Claims the controller role for `session`; false when another session holds it.
+    bool claimController(ClientSession* session);
+    // Forwards runtime events to every session.
+    void broadcast(const std::string& frame);
+    // Writes a log line on stderr.
+    void log(const QString& line) const;
+
+private:
+    void onNewConnection();
+    void onSessionClosed(ClientSession* session);
+    void step();
+
+    std::unique_ptr<RobotRuntime> runtime_;
+    DaemonOptions options_;
+    QTcpServer server_;
+    QTimer timer_;
+    QElapsedTimer clock_;
+    double budget_ = 0.0;
+    qint64 lastMs_ = 0;
+    QList<ClientSession*> sessions_;
+    ClientSession* controller_ = nullptr;
+};
+
+} // namespace waymark::robotd

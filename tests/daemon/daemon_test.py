@@ -1,0 +1,357 @@
+"""Daemon tests: waymarkd started for real, spoken to over TCP with waymark_client.py.
+
+Usage: daemon_test.py --daemon PATH --scenario PATH CASE
+Each case starts its own daemon on a free loopback port and, where it makes sense, checks at
+the end that the daemon still serves a fresh client.
+"""
+import argparse
+import json
+import math
+import os
+import socket
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from waymark_client import Client, ProtocolError  # noqa: E402
+
+ARGS = None
+
+
+class Daemon:
+    def __init__(self, extra=(), speed=50):
+        self.dir = tempfile.mkdtemp(prefix="waymarkd-test-")
+        port_file = os.path.join(self.dir, "port")
+        self.log = open(os.path.join(self.dir, "log"), "w+")
+        self.proc = subprocess.Popen(
+            [ARGS.daemon, "--sim", ARGS.scenario, "--listen", "127.0.0.1:0", "--port-file", port_file,
+             "--speed", str(speed), *extra],
+            stdout=self.log, stderr=subprocess.STDOUT)
+        deadline = time.monotonic() + 30
+        while not (os.path.exists(port_file) and open(port_file).read().strip()):
+            if self.proc.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError("waymarkd did not start:\n" + self.output())
+            time.sleep(0.05)
+        self.port = int(open(port_file).read())
+
+    def output(self):
+        self.log.flush()
+        self.log.seek(0)
+        return self.log.read()
+
+    def client(self):
+        return Client("127.0.0.1", self.port)
+
+    def stop(self):
+        self.proc.terminate()
+        try:
+            rc = self.proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            raise AssertionError("waymarkd ignored SIGTERM")
+        return rc
+
+
+def expect(cond, what, daemon=None):
+    if not cond:
+        raise AssertionError(what + ("\n--- daemon log ---\n" + daemon.output() if daemon else ""))
+
+
+def expect_error(fn, code, daemon=None):
+    try:
+        fn()
+    except ProtocolError as e:
+        expect(e.code == code, f"expected error {code}, got {e.code}: {e.message}", daemon)
+        return e
+    raise AssertionError(f"expected error {code}, got success")
+
+
+def still_serves(d):
+    c = d.client()
+    c.hello(role="observer", client="after")
+    st = c.request("status")
+    expect(st["state"] in ("idle", "learning", "navigating", "paused", "stopped"), "status works", d)
+    c.close()
+
+
+def read_close_error(c):
+    """Reads until the robot closes; returns the error replies seen."""
+    errors = []
+    while True:
+        try:
+            m = c.read_message()
+        except (ConnectionResetError, socket.timeout):
+            break
+        if m is None:
+            break
+        if m.get("type") == "reply" and not m["ok"]:
+            errors.append(m)
+    return errors
+
+
+def learn(c):
+    """Learns the scenario's tour; returns the robot map."""
+    c.request("learn.start", modality="lights")
+    scenario = json.load(open(ARGS.scenario))
+    c.request("learn.tour", via=scenario["learn"]["tour"])
+    c.wait_event(lambda e: e["type"] == "event.learn" and e.get("state") == "tour-done", timeout=300)
+    map_id = c.request("learn.stop")["map_id"]
+    m = c.request("map.get")["map"]
+    expect(m["map_id"] == map_id and m["format"] == "waymark-robot-map", "map.get returns the map")
+    return m
+
+
+def back_mission(c, m, far=False):
+    """A mission from the robot's pose estimate back to the light recorded 3 records before the
+    last one: a corridor the robot has just driven."""
+    st = c.request("status")
+    x, y = st["pose"]["x"], st["pose"]["y"]
+    target = m["lights"][-3]
+    start = [x + 50.0, y] if far else [x, y]
+    return {"format": "waymark-mission", "version": 1, "map_id": m["map_id"], "name": "back",
+            "steps": [{"kind": "segment", "from": start, "to": [target["x"], target["y"]]}]}
+
+
+# --- Cases -----------------------------------------------------------------------------------
+
+def case_garbage_bytes():
+    d = Daemon()
+    try:
+        c = d.client()
+        c.send_raw(b"GET / HTTP/1.1\r\nHost: x\r\n\r\n")
+        errs = read_close_error(c)
+        expect(errs and errs[0]["error"]["code"] == "frame-too-large" and errs[0]["re"] is None,
+               f"garbage gets frame-too-large then close: {errs}", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_oversized_length():
+    d = Daemon()
+    try:
+        c = d.client()
+        c.send_raw(struct.pack(">I", 16 * 1024 * 1024 + 1) + b"{}")
+        errs = read_close_error(c)
+        expect(errs and errs[0]["error"]["code"] == "frame-too-large", f"oversized: {errs}", d)
+        c2 = d.client()
+        c2.send_raw(struct.pack(">I", 0))
+        errs = read_close_error(c2)
+        expect(errs and errs[0]["error"]["code"] == "bad-frame", f"zero length: {errs}", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_invalid_json():
+    d = Daemon()
+    try:
+        c = d.client()
+        payload = b'{"type": "status", "id": '
+        c.send_raw(struct.pack(">I", len(payload)) + payload)
+        errs = read_close_error(c)
+        expect(errs and errs[0]["error"]["code"] == "bad-json", f"invalid json: {errs}", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_unknown_type():
+    d = Daemon()
+    try:
+        c = d.client()
+        c.hello()
+        e = expect_error(lambda: c.request("fly.to.moon"), "unknown-type", d)
+        expect("fly.to.moon" in e.message, "the message names the type", d)
+        c.request("status")  # the connection stays usable
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_request_before_hello():
+    d = Daemon()
+    try:
+        c = d.client()
+        expect_error(lambda: c.request("status"), "not-hello", d)
+        c.hello()
+        c.request("status")
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_second_controller_busy():
+    d = Daemon()
+    try:
+        a = d.client()
+        a.hello(role="controller", client="first")
+        b = d.client()
+        expect_error(lambda: b.hello(role="controller", client="second"), "busy", d)
+        b.hello(role="observer", client="second")  # may stay as an observer
+        a.request("status")
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_observer_forbidden():
+    d = Daemon()
+    try:
+        o = d.client()
+        o.hello(role="observer")
+        for t, f in [("learn.start", {"modality": "lights"}), ("estop", {}), ("teleop", {"v": 0.1, "w": 0})]:
+            expect_error(lambda: o.request(t, **f), "forbidden", d)
+        o.request("status")
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_token_required():
+    tok = tempfile.NamedTemporaryFile("w", delete=False)
+    tok.write("s3cret\n")
+    tok.close()
+    d = Daemon(extra=["--token-file", tok.name])
+    try:
+        c = d.client()
+        expect_error(lambda: c.hello(), "unauthorized", d)
+        expect_error(lambda: c.hello(token="wrong"), "unauthorized", d)
+        c.hello(token="s3cret")
+        c.request("status")
+    finally:
+        d.stop()
+    # Beyond loopback without a token the daemon refuses to start.
+    p = subprocess.run([ARGS.daemon, "--sim", ARGS.scenario, "--listen", "0.0.0.0:0"],
+                       capture_output=True, text=True, timeout=30)
+    expect(p.returncode == 2 and "requires --token-file" in p.stderr, f"refused: {p.stderr}")
+
+
+def case_wrong_checksum():
+    d = Daemon()
+    try:
+        c = d.client()
+        c.hello()
+        m = learn(c)
+        text = json.dumps(back_mission(c, m))
+        expect_error(lambda: c.request("mission.upload", mission_json=text, sha256="0" * 64), "checksum", d)
+        expect(c.request("status")["mission"] is None, "nothing was stored", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_map_mismatch():
+    d = Daemon()
+    try:
+        c = d.client()
+        c.hello()
+        m = learn(c)
+        mission = back_mission(c, m)
+        mission["map_id"] = "f" * 64
+        expect_error(lambda: c.upload_mission(mission), "map-mismatch", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_not_at_start():
+    d = Daemon()
+    try:
+        c = d.client()
+        c.hello()
+        m = learn(c)
+        mid = c.upload_mission(back_mission(c, m, far=True))
+        expect_error(lambda: c.request("mission.start", mission_id=mid), "not-at-start", d)
+        expect(c.request("status")["state"] == "idle", "still idle", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_controller_disconnect_stops():
+    d = Daemon(speed=5)
+    try:
+        c = d.client()
+        c.hello()
+        m = learn(c)
+        mid = c.upload_mission(back_mission(c, m))
+        c.request("mission.start", mission_id=mid)
+        c.request("telemetry.subscribe", rate_hz=20)
+        c.wait_event(lambda e: e["type"] == "event.telemetry" and e["velocity"]["v"] > 0.05, timeout=60)
+        c.close()
+        o = d.client()
+        o.hello(role="observer")
+        o.request("telemetry.subscribe", rate_hz=20)
+        ev = o.wait_event(lambda e: e["type"] == "event.telemetry", timeout=30)
+        expect(ev["state"] == "stopped" and ev["velocity"]["v"] == 0 and ev["velocity"]["w"] == 0,
+               f"robot stopped: {ev}", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_twenty_observers():
+    d = Daemon()
+    try:
+        obs = []
+        for i in range(20):
+            c = d.client()
+            c.hello(role="observer", client=f"obs{i}")
+            c.request("telemetry.subscribe", rate_hz=20)
+            obs.append(c)
+        for c in obs:
+            for _ in range(3):
+                ev = c.wait_event(lambda e: e["type"] == "event.telemetry", timeout=30)
+                expect("pose" in ev and "t" in ev, "telemetry has pose and time", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_full_mission():
+    """The whole loop: learn a tour, download the map, upload a mission, follow it to the end."""
+    d = Daemon()
+    try:
+        c = d.client()
+        hello = c.hello()
+        expect(hello["simulation"] is True, "simulated robot", d)
+        m = learn(c)
+        expect(len(m["lights"]) >= 5 and len(m["trajectory"]) > 100, "a real map", d)
+        mid = c.upload_mission(back_mission(c, m))
+        c.request("mission.start", mission_id=mid)
+        c.request("telemetry.subscribe", rate_hz=10)
+        done = c.wait_event(lambda e: e["type"] == "event.mission" and e["state"] in ("done", "failed", "aborted"),
+                            timeout=300)
+        expect(done["state"] == "done", f"mission done: {done}", d)
+        target = m["lights"][-3]
+        st = c.request("status")
+        err = math.hypot(st["pose"]["x"] - target["x"], st["pose"]["y"] - target["y"])
+        expect(err < 0.25, f"estimate at the goal ({err:.3f} m)", d)
+        rc = d.stop()
+        expect(rc == 0, f"clean exit on SIGTERM (rc {rc})", d)
+    finally:
+        if d.proc.poll() is None:
+            d.stop()
+
+
+CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
+
+if __name__ == "__main__":
+    p = argparse.ArgumentParser()
+    p.add_argument("--daemon", required=True)
+    p.add_argument("--scenario", required=True)
+    p.add_argument("case", nargs="?")
+    p.add_argument("--list", action="store_true")
+    ARGS = p.parse_args()
+    if ARGS.list:
+        print("\n".join(CASES))
+        sys.exit(0)
+    if ARGS.case not in CASES:
+        print("unknown case", ARGS.case, file=sys.stderr)
+        sys.exit(2)
+    CASES[ARGS.case]()
+    print("ok", ARGS.case)
