@@ -22,6 +22,7 @@ waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp)
 waymark_add_test(route_test core/route/route_conversion_test.cpp core/route/local_view_test.cpp
   core/route/route_io_test.cpp)
 target_include_directories(route_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+waymark_add_test(nav_test core/nav/pose_estimator_test.cpp core/nav/navigation_test.cpp)
 waymark_add_test(protocol_test core/protocol/frame_codec_test.cpp core/protocol/messages_test.cpp)
 
 if(WAYMARK_BUILD_STUDIO)

@@ -7,6 +7,8 @@ add_library(waymark_cli_lib STATIC
   correct_command.cpp
   route_command.cpp
   export_command.cpp
+  robot_client.cpp
+  remote_scenario.cpp
 )
 target_include_directories(waymark_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_cli_lib PUBLIC waymark_core PRIVATE waymark_warnings)

@@ -3,6 +3,8 @@
 
 #include "io/json_file.hpp"
 #include "io/scenario.hpp"
+#include "remote_scenario.hpp"
+#include "robot_client.hpp"
 #include "sim/scenario_runner.hpp"
 
 #include <filesystem>
@@ -15,13 +17,15 @@ constexpr const char* kScenarioUsage = R"(usage: waymark-cli scenario run SCENAR
 
 Runs a whole scenario in simulation and measures it against ground truth.
   --report FILE   the report (JSON, DESIGN.md §3), written whole or not at all
+  --robot H:P     drive a running `waymarkd --sim` over TCP instead of the in-process
+                  simulation (figures that need ground truth the robot keeps are null)
   --out DIR       also write robot-map.json, user-map.json, route-N.json and mission-N.json
                   into DIR (created if missing)
 )";
 } // namespace
 
 int scenarioCommand(const std::vector<std::string>& words, Io io) {
-    const Args args = parseArgs(words, {"--report", "--out"});
+    const Args args = parseArgs(words, {"--report", "--out", "--robot"});
     if (args.help || args.positional.empty()) {
         if (!args.help) throw UsageError("expected 'run'");
         io.out << kScenarioUsage;
@@ -32,7 +36,13 @@ int scenarioCommand(const std::vector<std::string>& words, Io io) {
     const std::string reportPath = args.require("--report");
 
     const Scenario scenario = loadScenario(args.positional[1]);
-    const ScenarioOutcome outcome = runScenario(scenario, {}, progressPrinter(io.err));
+    ScenarioOutcome outcome;
+    if (const auto robot = args.get("--robot")) {
+        RobotClient client(*robot);
+        outcome = runScenarioOnRobot(scenario, client, progressPrinter(io.err));
+    } else {
+        outcome = runScenario(scenario, {}, progressPrinter(io.err));
+    }
     if (const auto dir = args.get("--out")) {
         std::filesystem::create_directories(*dir);
         const std::filesystem::path d(*dir);

@@ -87,7 +87,8 @@ void RobotServer::step() {
         budget_ -= dt;
         ++ticks;
         for (const auto& ev : runtime_->takeEvents()) {
-            if (ev.type == "event.log") log(QString::fromStdString(ev.body.value("message", "")));
+            if (ev.type == "event.log" && ev.body.value("level", "") != "debug")
+                log(QString::fromStdString(ev.body.value("message", "")));
             broadcast(protocol::makeEvent(ev.type, ev.body));
         }
     }

@@ -18,11 +18,29 @@ TrackerOutput SegmentTracker::update(const Pose2& estimate) {
     out.lateral = dir_.x() * rel.y() - dir_.y() * rel.x();
     out.remaining = length_ - out.along;
     const double lineHeading = std::atan2(dir_.y(), dir_.x());
-    if (precise_ && out.remaining < -params_.arrive_tolerance && !turning_) {
-        // Overshot (a correction moved the estimate past the waypoint): back up along the line.
-        out.v = -std::max(0.03, std::min(params_.reverse_speed, -out.remaining));
-        out.w = std::clamp(params_.heading_gain * angleDiff(lineHeading, estimate.theta),
-                           -params_.max_turn_rate, params_.max_turn_rate);
+    if (precise_ && !turning_ && out.remaining < params_.capture_distance) {
+        // Final approach to a waypoint: aim at the point itself, so that a correction seen just
+        // before it (moving the estimate sideways or past it) is still driven out.
+        const Eigen::Vector2d toGoal = from_ + dir_ * length_ - estimate.t;
+        const double dist = toGoal.norm();
+        if (dist <= params_.arrive_tolerance) {
+            out.arrived = true;
+            return out;
+        }
+        double bearing = std::atan2(toGoal.y(), toGoal.x());
+        const bool backwards = std::abs(angleDiff(bearing, estimate.theta)) > kPi / 2;
+        if (backwards) bearing = wrapAngle(bearing + kPi); // back up rather than turn round
+        const double error = angleDiff(bearing, estimate.theta);
+        // Within a few centimetres the bearing is noise: creep straight along the heading.
+        const double w = dist < 0.1 ? 0.0 : std::clamp(params_.heading_gain * error, -params_.max_turn_rate,
+                                                        params_.max_turn_rate);
+        const double v = std::abs(error) > 0.5 && dist >= 0.1 ? 0.0
+                                                              : std::min(params_.reverse_speed, dist);
+        out.v = backwards ? -v : v;
+        out.w = w;
+        // Along the heading the distance left is what can still be closed.
+        const double along = toGoal.dot(Eigen::Vector2d(std::cos(estimate.theta), std::sin(estimate.theta)));
+        if (dist < 0.1 && std::abs(along) <= params_.arrive_tolerance) out.arrived = true;
         return out;
     }
     if (out.remaining <= params_.arrive_tolerance) {

@@ -11,7 +11,8 @@ struct TrackerParams {
     double lateral_gain = 1.0;   // 1/m: how hard the desired heading leans back to the line
     double turn_in_place = 0.35; // rad: larger heading errors at a segment start turn on the spot
     double arrive_tolerance = 0.01; // m of along-track distance left that counts as arrived
-    double reverse_speed = 0.1;     // m/s backing up to a waypoint a late correction overshot
+    double reverse_speed = 0.1;     // m/s on the final approach to a waypoint (either way)
+    double capture_distance = 0.6;  // m before a waypoint where the final approach starts
 };
 
 // The velocity command and where the robot stands on the segment.
@@ -26,8 +27,8 @@ struct TrackerOutput {
 // line, slowing over the last half metre. Stateful only in the initial turn.
 class SegmentTracker {
 public:
-    // `precise`: the end is a waypoint; when a correction reveals the robot has passed it, the
-    // robot backs up to it instead of counting it reached.
+    // `precise`: the end is a waypoint; the last `capture_distance` aims at the point itself,
+    // backing up when a late correction shows it was passed.
     SegmentTracker(const Eigen::Vector2d& from, const Eigen::Vector2d& to, TrackerParams params = {},
                    bool precise = false);
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geometry/pose2.hpp"
+#include "lights/robot_map.hpp"
 #include "sim/camera_model.hpp"
 
 #include <opencv2/core.hpp>
@@ -51,6 +52,8 @@ public:
     virtual std::optional<std::pair<double, double>> tourCommand() { return std::nullopt; }
     // Returns a crossing label the simulated operator gives now, if any.
     virtual std::optional<std::string> takeTourMark() { return std::nullopt; }
+    // Fills each light's `truth` (the world light it came from) in a map just learned.
+    virtual void labelTruth(RobotMap& map) const { (void)map; }
 };
 
 } // namespace waymark

@@ -9,7 +9,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace waymark {
 
@@ -103,9 +102,10 @@ void RobotRuntime::tickNavigating() {
             log("warning", "light " + light.id + " seen where it should not be: ignored");
             continue;
         }
-        if (std::getenv("WM_NAV_DEBUG"))
-            fprintf(stderr, "t=%.2f light %s est(%.2f,%.2f,%.3f) meas(%.2f,%.2f,%.3f)\n", img.t, light.id.c_str(),
-                    then->x(), then->y(), then->theta, measured.x(), measured.y(), measured.theta);
+        char line[160];
+        std::snprintf(line, sizeof line, "light %s: estimate (%.2f, %.2f, %.3f) corrected toward (%.2f, %.2f, %.3f)",
+                      light.id.c_str(), then->x(), then->y(), then->theta, measured.x(), measured.y(), measured.theta);
+        log("debug", line);
         estimator_.fuse(img.t, measured, nav.position_gain, nav.heading_gain);
         executor_->markUsed(img.light);
         ++corrections_;
@@ -187,6 +187,7 @@ CommandResult RobotRuntime::stopLearning(std::string& mapId) {
     RobotMap map;
     try {
         map = builder_->finish();
+        backend_->labelTruth(map); // simulation only: which world light each record is
     } catch (const std::exception& e) {
         state_ = RobotState::Idle;
         return CommandError{"learning-failed", e.what()};

@@ -1,6 +1,7 @@
 #include "robot/sim_backend.hpp"
 
 #include "sim/corridor_graph.hpp"
+#include "sim/learning_evaluation.hpp"
 #include "sim/learning_run.hpp"
 
 #include <algorithm>
@@ -84,6 +85,13 @@ std::optional<std::pair<double, double>> SimBackend::tourCommand() {
     }
     const DriveCommand c = autopilot_->update(robot_->truePose());
     return std::pair{c.v, c.w};
+}
+
+void SimBackend::labelTruth(RobotMap& map) const {
+    std::vector<Pose2> rows;
+    rows.reserve(map.trajectory.size());
+    for (const auto& row : map.trajectory) rows.push_back(truePoseAt(row.t));
+    assignTruth(map, rows, scenario_.world);
 }
 
 std::optional<std::string> SimBackend::takeTourMark() {

@@ -29,6 +29,7 @@ public:
     bool startTour(const std::vector<std::string>& via, std::string& error) override;
     std::optional<std::pair<double, double>> tourCommand() override;
     std::optional<std::string> takeTourMark() override;
+    void labelTruth(RobotMap& map) const override;
 
     // Puts the robot at a true pose (a person carrying it); odometry is unchanged.
     void place(const Pose2& truePose);

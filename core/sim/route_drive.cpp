@@ -8,8 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 namespace waymark {
@@ -75,10 +73,6 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
     r.corrections = runtime.corrections();
     r.arrival_error_m = (sim->truePose()->t - goal).norm();
     r.reached = r.end_state == "done" && r.arrival_error_m <= 0.5;
-    if (std::getenv("WM_NAV_DEBUG"))
-        fprintf(stderr, "end: est(%.3f,%.3f,%.3f) truth(%.3f,%.3f,%.3f) goal(%.3f,%.3f)\n",
-                runtime.telemetry().pose.x(), runtime.telemetry().pose.y(), runtime.telemetry().pose.theta,
-                sim->truePose()->x(), sim->truePose()->y(), sim->truePose()->theta, goal.x(), goal.y());
     return r;
 }
 

@@ -38,7 +38,11 @@ Route routeFromVia(const ScenarioRoute& route, const World& world, const RobotMa
             // Express the world offset in the chart of one record: rotate by that row's heading
             // error (true heading to odometry heading).
             const RobotMapLight* inst = robot.findLight(best->instances.front());
-            const double err = robot.trajectory[inst->index].pose.theta - truthRows.at(inst->index).theta;
+            // Without true poses (a remote robot), the record's orientation against its world
+            // light's gives the chart's rotation, modulo pi: drift stays well below pi/2.
+            const double err = truthRows.empty()
+                                   ? halfTurnDiff(inst->pose.theta, bestWorld->theta)
+                                   : robot.trajectory[inst->index].pose.theta - truthRows.at(inst->index).theta;
             w.instance = inst->id;
             w.offset = Eigen::Rotation2Dd(err) * (p - Eigen::Vector2d(bestWorld->x, bestWorld->y));
         }

@@ -338,12 +338,31 @@ def case_full_mission():
             d.stop()
 
 
+def case_cli_scenario_over_tcp():
+    """waymark-cli scenario run --robot drives a running daemon through a whole scenario."""
+    d = Daemon(speed=100)
+    try:
+        report = os.path.join(d.dir, "report.json")
+        p = subprocess.run([ARGS.cli, "scenario", "run", ARGS.scenario, "--robot", f"127.0.0.1:{d.port}",
+                            "--report", report], capture_output=True, text=True, timeout=280)
+        expect(p.returncode == 0, f"cli exit {p.returncode}: {p.stderr}", d)
+        r = json.load(open(report))
+        expect(r["robot"] == "remote" and r["learning"]["light_instances"] > 0, f"report: {r}", d)
+        for route in r["routes"]:
+            expect(route["end_state"] == "done" and route["reached"], f"route: {route}", d)
+            expect(route["arrival_error_m"] < 0.3, f"arrival: {route}", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 if __name__ == "__main__":
     p = argparse.ArgumentParser()
     p.add_argument("--daemon", required=True)
     p.add_argument("--scenario", required=True)
+    p.add_argument("--cli", default="waymark-cli")
     p.add_argument("case", nargs="?")
     p.add_argument("--list", action="store_true")
     ARGS = p.parse_args()

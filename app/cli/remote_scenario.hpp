@@ -1,0 +1,18 @@
+#pragma once
+
+#include "io/scenario.hpp"
+#include "robot_client.hpp"
+#include "sim/learning_run.hpp"
+#include "sim/scenario_runner.hpp"
+
+namespace waymark::cli {
+
+// Runs a scenario against a running `waymarkd --sim` over TCP, as an operator at the studio
+// would: learns the tour, downloads the map, closes loops, converts every route, places the
+// robot at the route's start (sim.place), tells it its pose (pose.set), uploads and drives.
+// Figures that need ground truth the robot does not send (world lights passed, odometry-only
+// drives) are null in the report.
+ScenarioOutcome runScenarioOnRobot(const Scenario& scenario, RobotClient& robot,
+                                   const ProgressFn& progress);
+
+} // namespace waymark::cli
