@@ -8,7 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(WAYMARK_BUILD_TESTS "Build the tests" ON)
 option(WAYMARK_BUILD_BENCH "Build waymark-bench" ON)
-option(WAYMARK_BUILD_STUDIO "Build the studio (waymark) and its widgets" OFF)
+option(WAYMARK_BUILD_STUDIO "Build the studio (waymark) and its widgets" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

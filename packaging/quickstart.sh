@@ -20,10 +20,15 @@ cmake --build "$build" -j "$jobs"
 if [ "$mode" = test ]; then
   export QT_QPA_PLATFORM=offscreen
   ctest --test-dir "$build" --output-on-failure -j "$jobs"
+elif [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
+  # The studio starts a simulated robot (waymarkd --sim) and drives its learning tour.
+  exec "$build/app/studio/waymark" --demo
 else
+  echo "quickstart: no display (DISPLAY/WAYLAND_DISPLAY unset): running the demo scenario headless." >&2
+  echo "quickstart: on a desktop this command opens the studio: $build/app/studio/waymark --demo" >&2
   out="${TMPDIR:-/tmp}/waymark-demo"
   mkdir -p "$out"
   "$build/app/cli/waymark-cli" scenario run "$root/resources/scenarios/tsukuba.scenario.json" \
     --report "$out/report.json" --out "$out"
-  echo "demo: report and robot map written to $out"
+  echo "demo: report and maps written to $out"
 fi

@@ -23,7 +23,7 @@ struct LocalViewLight {
 // reach appears once, through the record reached first from the anchor's; across a jump the
 // geometry is re-attached so the corridors join as they do in the building.
 struct LocalView {
-    Eigen::Vector2d centre, half_size;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero(), half_size = Eigen::Vector2d::Zero();
     std::string anchor_light, anchor_instance;
     std::vector<LocalViewLight> lights;
     std::vector<std::vector<Eigen::Vector2d>> trajectory; // polylines, user-map coordinates

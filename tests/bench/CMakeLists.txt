@@ -2,8 +2,10 @@
 # so that it keeps compiling, but never registered with CTest: speed is not asserted in tests.
 find_package(benchmark REQUIRED)
 
-add_executable(waymark-bench light_detection_bench.cpp close_loops_bench.cpp)
+add_executable(waymark-bench light_detection_bench.cpp close_loops_bench.cpp protocol_bench.cpp)
 # close_loops_bench.cpp generates its maps with the tests' tests/core/lights/synthetic_maps.hpp.
 target_include_directories(waymark-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
-target_link_libraries(waymark-bench PRIVATE waymark_core benchmark::benchmark
+target_compile_definitions(waymark-bench PRIVATE WAYMARKD_PATH="$<TARGET_FILE:waymarkd>"
+  WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(waymark-bench PRIVATE waymark_core waymark_cli_lib benchmark::benchmark
   benchmark::benchmark_main waymark_warnings)

@@ -1,0 +1,44 @@
+# waymark: the operator studio, a thin main over waymark_studio_lib (document, undo commands,
+# robot link, demo session, main window).
+add_library(waymark_studio_lib STATIC
+  project_file.hpp project_file.cpp
+  project_document.hpp project_document.cpp
+  undo_commands.hpp undo_commands.cpp
+  robot_link.hpp robot_link.cpp
+  demo_session.hpp demo_session.cpp
+  robot_console.hpp robot_console.cpp
+  main_window.hpp main_window.cpp
+  studio_app.hpp studio_app.cpp
+)
+target_include_directories(waymark_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(waymark_studio_lib
+  PUBLIC waymark_widgets waymark_core Qt6::Widgets Qt6::Network
+  PRIVATE waymark_warnings)
+# Bundled worlds and scenarios: the source tree while developing, <prefix>/share/waymark when
+# installed (DemoSession::resourceDir).
+target_compile_definitions(waymark_studio_lib PRIVATE
+  WAYMARK_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
+  WAYMARK_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/waymark")
+
+add_executable(waymark main.cpp)
+target_link_libraries(waymark PRIVATE waymark_studio_lib waymark_warnings)
+
+# Translations, embedded under :/i18n. `cmake --build . --target update_translations` runs
+# lupdate over the studio and widget sources.
+get_target_property(_studio_sources waymark_studio_lib SOURCES)
+get_target_property(_widget_sources waymark_widgets SOURCES)
+set(_lupdate_sources)
+foreach(s IN LISTS _studio_sources)
+  list(APPEND _lupdate_sources ${CMAKE_CURRENT_SOURCE_DIR}/${s})
+endforeach()
+foreach(s IN LISTS _widget_sources)
+  list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/widgets/${s})
+endforeach()
+qt_add_translations(waymark
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/waymark_fr.ts
+           ${PROJECT_SOURCE_DIR}/translations/waymark_ja.ts
+  SOURCES ${_lupdate_sources})
+
+install(TARGETS waymark RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/worlds ${PROJECT_SOURCE_DIR}/resources/scenarios
+        DESTINATION share/waymark)

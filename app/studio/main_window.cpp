@@ -1,0 +1,560 @@
+#include "main_window.hpp"
+
+#include "demo_session.hpp"
+#include "project_document.hpp"
+#include "robot_console.hpp"
+#include "robot_link.hpp"
+
+#include "local_view_widget.hpp"
+#include "map_items.hpp"
+#include "map_scenes.hpp"
+#include "map_view.hpp"
+#include "route_models.hpp"
+#include "telemetry_plot.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTableView>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace waymark::studio {
+
+using namespace waymark::protocol;
+
+namespace {
+constexpr int kMaxRecentFiles = 8;
+QString fileFilter() { return QObject::tr("Waymark projects (*.waymark);;All files (*)"); }
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), doc_(new ProjectDocument(this)), link_(new RobotLink(this)),
+      userScene_(new widgets::UserMapScene(this)), robotScene_(new widgets::RobotMapScene(this)) {
+    setObjectName(QStringLiteral("MainWindow"));
+    userView_ = new widgets::MapView;
+    userView_->setObjectName(QStringLiteral("userMapView"));
+    userView_->setScene(userScene_);
+    userView_->setBackgroundBrush(QColor(250, 250, 246));
+    setCentralWidget(userView_);
+
+    buildDocks();
+    buildActions();
+
+    connectionLabel_ = new QLabel(tr("Disconnected"));
+    stateLabel_ = new QLabel(tr("Robot: —"));
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 100);
+    progress_->setMaximumWidth(220);
+    progress_->setFormat(tr("Mission %p%"));
+    progress_->setValue(0);
+    statusBar()->addPermanentWidget(connectionLabel_);
+    statusBar()->addPermanentWidget(stateLabel_);
+    statusBar()->addPermanentWidget(progress_);
+
+    connect(doc_, &ProjectDocument::mapsChanged, this, &MainWindow::refreshMaps);
+    connect(doc_, &ProjectDocument::routesChanged, this, &MainWindow::refreshRoute);
+    connect(doc_, &ProjectDocument::missionChanged, this, &MainWindow::refreshMission);
+    connect(doc_, &ProjectDocument::localViewChanged, this, &MainWindow::refreshLocalView);
+    connect(doc_, &ProjectDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &ProjectDocument::filePathChanged, this, &MainWindow::updateTitle);
+
+    connect(localView_, &widgets::LocalViewWidget::waypointRequested, doc_,
+            [this](const Waypoint& w) { doc_->addWaypoint(w); });
+    connect(localView_, &widgets::LocalViewWidget::observationMoveRequested, doc_,
+            &ProjectDocument::setObservationPoint);
+    connect(userScene_->frame(), &widgets::LocalViewFrameItem::moveRequested, doc_,
+            &ProjectDocument::setObservationPoint);
+    connect(userView_, &widgets::MapView::sceneClicked, doc_,
+            [this](QPointF p) { doc_->setObservationPoint(p); });
+    connect(robotView_, &widgets::MapView::sceneClicked, this, &MainWindow::onRobotMapClicked);
+    connect(routeModel_, &widgets::RouteTableModel::offsetEditRequested, doc_,
+            [this](int row, QPointF o) { doc_->setWaypointOffset(row, {o.x(), o.y()}); });
+
+    // The robot.
+    connect(link_, &RobotLink::stateChanged, this, [this](RobotLink::State s) {
+        switch (s) {
+        case RobotLink::State::Disconnected: connectionLabel_->setText(tr("Disconnected")); break;
+        case RobotLink::State::Connecting: connectionLabel_->setText(tr("Connecting…")); break;
+        case RobotLink::State::Connected:
+            connectionLabel_->setText(tr("Connected to %1").arg(link_->serverName()));
+            break;
+        }
+    });
+    connect(link_, &RobotLink::disconnected, this,
+            [this](const QString& why) { log(QStringLiteral("info"), tr("Disconnected: %1").arg(why)); });
+    connect(link_, &RobotLink::connected, this, [this](const QString& server, bool sim) {
+        log(QStringLiteral("info"), sim ? tr("Connected to %1 (simulation)").arg(server)
+                                        : tr("Connected to %1").arg(server));
+        link_->send(TelemetrySubscribe{5.0});
+    });
+    connect(link_, &RobotLink::requestFailed, this,
+            [this](const QString& type, const QString& code, const QString& message) {
+                showMessage(tr("%1 refused (%2): %3").arg(type, code, message), true);
+            });
+    connect(link_, &RobotLink::logReceived, this, &MainWindow::log);
+    connect(link_, &RobotLink::missionEventReceived, this, [this](const MissionEvent& e) {
+        const QString state = QString::fromUtf8(toString(e.state).data());
+        log(QStringLiteral("info"), e.reason.empty()
+                                        ? tr("Mission %1: %2").arg(QString::fromStdString(e.id), state)
+                                        : tr("Mission %1: %2 (%3)").arg(QString::fromStdString(e.id), state,
+                                                                        QString::fromStdString(e.reason)));
+        if (e.state == MissionState::Done) progress_->setValue(100);
+    });
+    connect(link_, &RobotLink::telemetryReceived, this, [this](const TelemetryEvent& e) {
+        const Pose2 estimate(e.pose.x, e.pose.y, e.pose.theta);
+        std::optional<Pose2> truth;
+        std::optional<double> error;
+        if (e.truth_pose) {
+            truth = Pose2(e.truth_pose->x, e.truth_pose->y, e.truth_pose->theta);
+            error = std::hypot(e.pose.x - e.truth_pose->x, e.pose.y - e.truth_pose->y);
+        }
+        robotScene_->setRobotPose(estimate, truth);
+        userScene_->setRobotPose(doc_->robotPoseOnUserMap(estimate));
+        plot_->addSample(e.t, error, static_cast<double>(e.corrections.value_or(0)),
+                         std::abs(e.velocity.v));
+        stateLabel_->setText(tr("Robot: %1").arg(QString::fromUtf8(toString(e.state).data())));
+        if (e.mission) progress_->setValue(static_cast<int>(std::lround(100 * e.mission->progress)));
+    });
+    connect(console_, &RobotConsole::message, this, [this](const QString& m) { showMessage(m); });
+
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    rebuildRecentMenu();
+    refreshMaps();
+    refreshRoute();
+    refreshMission();
+    refreshLocalView();
+    updateTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+    auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+
+    localView_ = new widgets::LocalViewWidget;
+    localView_->setObjectName(QStringLiteral("localView"));
+    localView_->setMinimumSize(320, 260);
+    auto* localDock = dock(tr("Local view"), QStringLiteral("localViewDock"), localView_, Qt::RightDockWidgetArea);
+
+    // Robot map with the converted mission and its steps.
+    robotView_ = new widgets::MapView;
+    robotView_->setObjectName(QStringLiteral("robotMapView"));
+    robotView_->setScene(robotScene_);
+    robotView_->setBackgroundBrush(QColor(246, 246, 250));
+    stepsModel_ = new widgets::MissionStepsModel(this);
+    stepsTable_ = new QTableView;
+    stepsTable_->setModel(stepsModel_);
+    stepsTable_->verticalHeader()->hide();
+    stepsTable_->horizontalHeader()->setStretchLastSection(true);
+    auto* pickPair = new QPushButton(tr("Pick loop pair…"));
+    pickPair->setToolTip(tr("Click two records of one physical light in the robot map"));
+    pairs_ = new QListWidget;
+    pairs_->setMaximumHeight(70);
+    auto* removePair = new QPushButton(tr("Remove pair"));
+    connect(pickPair, &QPushButton::clicked, this, [this] {
+        pickingPair_ = true;
+        pairFirst_.clear();
+        showMessage(tr("Click the first record of the light in the robot map."));
+    });
+    connect(removePair, &QPushButton::clicked, this, [this] { doc_->removeLoopPair(pairs_->currentRow()); });
+    auto* robotPanel = new QWidget;
+    auto* rl = new QVBoxLayout(robotPanel);
+    rl->setContentsMargins(2, 2, 2, 2);
+    auto* split = new QSplitter(Qt::Vertical);
+    split->addWidget(robotView_);
+    split->addWidget(stepsTable_);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 1);
+    rl->addWidget(split, 1);
+    auto* pairRow = new QHBoxLayout;
+    pairRow->addWidget(pickPair);
+    pairRow->addWidget(removePair);
+    rl->addLayout(pairRow);
+    rl->addWidget(pairs_);
+    auto* robotDock = dock(tr("Robot map"), QStringLiteral("robotMapDock"), robotPanel, Qt::RightDockWidgetArea);
+    tabifyDockWidget(localDock, robotDock);
+    localDock->raise();
+
+    // Route table.
+    routeModel_ = new widgets::RouteTableModel(this);
+    routeTable_ = new QTableView;
+    routeTable_->setObjectName(QStringLiteral("routeTable"));
+    routeTable_->setModel(routeModel_);
+    routeTable_->verticalHeader()->hide();
+    routeTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    routeTable_->setSelectionMode(QAbstractItemView::SingleSelection);
+    routeTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    routeTable_->horizontalHeader()->setStretchLastSection(true);
+    routeCombo_ = new QComboBox;
+    routeName_ = new QLineEdit;
+    routeName_->setPlaceholderText(tr("route name"));
+    auto* addRoute = new QPushButton(tr("New route"));
+    auto* up = new QPushButton(tr("Up"));
+    auto* down = new QPushButton(tr("Down"));
+    auto* del = new QPushButton(tr("Delete"));
+    connect(routeCombo_, &QComboBox::activated, doc_, &ProjectDocument::setCurrentRoute);
+    connect(routeName_, &QLineEdit::editingFinished, this, [this] { doc_->renameRoute(routeName_->text()); });
+    connect(addRoute, &QPushButton::clicked, this,
+            [this] { doc_->addRoute(tr("Route %1").arg(doc_->routes().size() + 1)); });
+    auto selectedRow = [this] {
+        const auto rows = routeTable_->selectionModel()->selectedRows();
+        return rows.isEmpty() ? -1 : rows.front().row();
+    };
+    connect(up, &QPushButton::clicked, this, [this, selectedRow] {
+        const int r = selectedRow();
+        doc_->moveWaypoint(r, r - 1);
+        if (r > 0) routeTable_->selectRow(r - 1);
+    });
+    connect(down, &QPushButton::clicked, this, [this, selectedRow] {
+        const int r = selectedRow();
+        doc_->moveWaypoint(r, r + 1);
+        if (r >= 0) routeTable_->selectRow(r + 1);
+    });
+    connect(del, &QPushButton::clicked, this, [this, selectedRow] { doc_->deleteWaypoint(selectedRow()); });
+    auto* routePanel = new QWidget;
+    auto* vl = new QVBoxLayout(routePanel);
+    vl->setContentsMargins(2, 2, 2, 2);
+    auto* top = new QHBoxLayout;
+    top->addWidget(routeCombo_, 1);
+    top->addWidget(routeName_, 1);
+    top->addWidget(addRoute);
+    vl->addLayout(top);
+    vl->addWidget(routeTable_, 1);
+    auto* bottom = new QHBoxLayout;
+    bottom->addWidget(up);
+    bottom->addWidget(down);
+    bottom->addWidget(del);
+    bottom->addStretch(1);
+    vl->addLayout(bottom);
+    auto* routeDock = dock(tr("Route"), QStringLiteral("routeDock"), routePanel, Qt::LeftDockWidgetArea);
+
+    console_ = new RobotConsole(link_, doc_);
+    console_->setObjectName(QStringLiteral("robotConsole"));
+    auto* consoleDock = dock(tr("Robot console"), QStringLiteral("consoleDock"), console_, Qt::LeftDockWidgetArea);
+    tabifyDockWidget(routeDock, consoleDock);
+    routeDock->raise();
+
+    plot_ = new widgets::TelemetryPlot;
+    auto* plotDock = dock(tr("Telemetry"), QStringLiteral("telemetryDock"), plot_, Qt::BottomDockWidgetArea);
+    log_ = new QPlainTextEdit;
+    log_->setReadOnly(true);
+    log_->setMaximumBlockCount(2000);
+    auto* logDock = dock(tr("Log"), QStringLiteral("logDock"), log_, Qt::BottomDockWidgetArea);
+    splitDockWidget(plotDock, logDock, Qt::Horizontal);
+    resize(1400, 900);
+    resizeDocks({routeDock}, {380}, Qt::Horizontal);
+    resizeDocks({localDock}, {480}, Qt::Horizontal);
+    resizeDocks({plotDock}, {200}, Qt::Vertical);
+    resizeDocks({plotDock, logDock}, {820, 580}, Qt::Horizontal);
+}
+
+void MainWindow::buildActions() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* newAct = file->addAction(tr("&New"), this, [this] {
+        if (maybeSave()) doc_->newProject();
+    });
+    newAct->setShortcut(QKeySequence::New);
+    QAction* openAct = file->addAction(tr("&Open…"), this, [this] {
+        if (!maybeSave()) return;
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), {}, fileFilter());
+        if (!path.isEmpty()) openProject(path);
+    });
+    openAct->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    QAction* saveAct = file->addAction(tr("&Save"), this, [this] { save(); });
+    saveAct->setShortcut(QKeySequence::Save);
+    QAction* saveAsAct = file->addAction(tr("Save &As…"), this, [this] { saveAs(); });
+    saveAsAct->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(tr("&Fit maps"), this, [this] {
+        userView_->fitToContent();
+        robotView_->fitToContent();
+    });
+    view->addSeparator();
+    for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+
+    QMenu* robot = menuBar()->addMenu(tr("&Robot"));
+    QAction* estop = new QAction(tr("E-STOP"), this);
+    estop->setShortcut(QKeySequence(Qt::Key_Escape));
+    estop->setToolTip(tr("Emergency stop: the robot stops at once (Esc)"));
+    connect(estop, &QAction::triggered, this, [this] {
+        if (link_->send(Estop{}) < 0) showMessage(tr("E-STOP: not connected to a robot"), true);
+        else log(QStringLiteral("warning"), tr("E-STOP sent"));
+    });
+    robot->addAction(estop);
+
+    QToolBar* bar = addToolBar(tr("Main"));
+    bar->setObjectName(QStringLiteral("mainToolBar"));
+    bar->setMovable(false);
+    bar->addAction(newAct);
+    bar->addAction(openAct);
+    bar->addAction(saveAct);
+    bar->addSeparator();
+    bar->addAction(undo);
+    bar->addAction(redo);
+    bar->addSeparator();
+    bar->addAction(estop);
+    if (QWidget* w = bar->widgetForAction(estop)) {
+        w->setObjectName(QStringLiteral("estopButton"));
+        w->setStyleSheet(QStringLiteral(
+            "QToolButton { background: #c62828; color: white; font-weight: bold; padding: 4px 14px; "
+            "border-radius: 4px; } QToolButton:pressed { background: #8e0000; }"));
+    }
+}
+
+bool MainWindow::openProject(const QString& path) {
+    QString error;
+    if (!doc_->open(path, &error)) {
+        showMessage(error, true);
+        return false;
+    }
+    addRecentFile(path);
+    showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
+    userView_->fitToContent();
+    robotView_->fitToContent();
+    return true;
+}
+
+bool MainWindow::saveProjectAs(const QString& path) {
+    QString error;
+    if (!doc_->save(path, &error)) {
+        showMessage(error, true);
+        return false;
+    }
+    addRecentFile(path);
+    showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()));
+    return true;
+}
+
+bool MainWindow::save() {
+    if (doc_->filePath().isEmpty()) return saveAs();
+    return saveProjectAs(doc_->filePath());
+}
+
+bool MainWindow::saveAs() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save project"), doc_->filePath(), fileFilter());
+    if (path.isEmpty()) return false;
+    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".waymark");
+    return saveProjectAs(path);
+}
+
+bool MainWindow::maybeSave() {
+    if (!doc_->isModified()) return true;
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved changes"), tr("The project has unsaved changes. Save them?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    event->accept();
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    QSettings settings;
+    QStringList files = settings.value(QStringLiteral("recentFiles")).toStringList();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    files.removeAll(abs);
+    files.prepend(abs);
+    while (files.size() > kMaxRecentFiles) files.removeLast();
+    settings.setValue(QStringLiteral("recentFiles"), files);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    if (!recentMenu_) return;
+    recentMenu_->clear();
+    const QStringList files = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    for (const QString& f : files)
+        recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] {
+            if (maybeSave()) openProject(f);
+        })->setToolTip(f);
+    recentMenu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::updateTitle() {
+    const QString name = doc_->filePath().isEmpty() ? tr("untitled") : QFileInfo(doc_->filePath()).fileName();
+    setWindowTitle(tr("%1[*] — Waymark").arg(name));
+    setWindowModified(doc_->isModified());
+}
+
+void MainWindow::showMessage(const QString& text, bool error) {
+    lastMessage_ = text;
+    statusBar()->showMessage(text, error ? 0 : 8000);
+    log(error ? QStringLiteral("error") : QStringLiteral("info"), text);
+}
+
+void MainWindow::log(const QString& level, const QString& text) {
+    log_->appendPlainText(QStringLiteral("%1 [%2] %3")
+                              .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")), level, text));
+}
+
+// --- Refresh from the document
+
+void MainWindow::refreshMaps() {
+    userScene_->setMaps(doc_->userMap(), doc_->robotMap());
+    robotScene_->setMaps(doc_->robotMap(), doc_->userMap());
+    userView_->fitToContent();
+    robotView_->fitToContent();
+    // Once more after the layout settled (docks may still be resizing).
+    QTimer::singleShot(0, this, [this] {
+        userView_->fitToContent();
+        robotView_->fitToContent();
+    });
+    refreshPairs();
+}
+
+void MainWindow::refreshPairs() {
+    pairs_->clear();
+    for (const auto& p : doc_->state().loop_pairs)
+        pairs_->addItem(QStringLiteral("%1 ↔ %2").arg(QString::fromStdString(p.first), QString::fromStdString(p.second)));
+}
+
+void MainWindow::refreshRoute() {
+    routeCombo_->clear();
+    for (const auto& r : doc_->routes()) routeCombo_->addItem(QString::fromStdString(r.name));
+    routeCombo_->setCurrentIndex(doc_->currentRouteIndex());
+    const Route* route = doc_->currentRoute();
+    routeName_->setText(route ? QString::fromStdString(route->name) : QString());
+    routeName_->setEnabled(route != nullptr);
+    routeModel_->setRoute(route);
+    std::vector<QPointF> points;
+    if (route)
+        for (const auto& w : route->waypoints)
+            if (auto p = doc_->waypointOnUserMap(w)) points.push_back(*p);
+    userScene_->setRoute(points);
+    localView_->showView(doc_->localView(), doc_->graph(), route);
+}
+
+void MainWindow::refreshMission() {
+    const auto& mission = doc_->mission();
+    robotScene_->setMission(mission ? &*mission : nullptr);
+    stepsModel_->setMission(mission ? &*mission : nullptr);
+    std::vector<QPointF> jumps;
+    if (mission && doc_->userMap())
+        for (const auto& step : mission->steps)
+            if (const auto* j = std::get_if<JumpStep>(&step))
+                if (const auto* l = doc_->userMap()->lightOfInstance(j->from_light))
+                    jumps.emplace_back(l->pose.x(), l->pose.y());
+    userScene_->setJumps(jumps);
+    if (mission) {
+        const auto [segments, nj] = mission->counts();
+        statusBar()->showMessage(tr("Mission: %1 segments, %2 jumps, %3 m")
+                                     .arg(segments)
+                                     .arg(nj)
+                                     .arg(mission->length(), 0, 'f', 1));
+    } else if (doc_->robotMap()) {
+        lastMessage_ = doc_->conversionError();
+        statusBar()->showMessage(doc_->conversionError());
+    }
+}
+
+void MainWindow::refreshLocalView() {
+    const LocalView& v = doc_->localView();
+    userScene_->frame()->setVisible(doc_->userMap() != nullptr);
+    userScene_->frame()->setFrame(QPointF(v.centre.x(), v.centre.y()),
+                                  QSizeF(v.half_size.x(), v.half_size.y()));
+    localView_->showView(v, doc_->graph(), doc_->currentRoute());
+}
+
+void MainWindow::onRobotMapClicked(QPointF point) {
+    if (!pickingPair_) return;
+    const QString id = QString::fromStdString(doc_->nearestRecord(point));
+    if (id.isEmpty()) {
+        showMessage(tr("No light record there; click closer to a light."));
+        return;
+    }
+    if (pairFirst_.isEmpty()) {
+        pairFirst_ = id;
+        showMessage(tr("First record %1; now click the other record of the same light.").arg(id));
+        return;
+    }
+    pickingPair_ = false;
+    QString error;
+    if (doc_->addLoopPair({pairFirst_.toStdString(), id.toStdString()}, &error))
+        showMessage(tr("Loop %1–%2 closed; user map recomputed.").arg(pairFirst_, id));
+    else
+        showMessage(tr("Cannot close the loop %1–%2: %3").arg(pairFirst_, id, error), true);
+    pairFirst_.clear();
+}
+
+// --- Demo
+
+void MainWindow::startDemo(double speed) {
+    delete demo_;
+    demo_ = new DemoSession(link_, this);
+    const QString scenario = DemoSession::resourceDir() + QStringLiteral("/scenarios/tsukuba.scenario.json");
+    progress_->setFormat(tr("Learning %p%"));
+    connect(demo_, &DemoSession::progress, this, [this](int percent, const QString& text) {
+        progress_->setValue(percent);
+        statusBar()->showMessage(text);
+    });
+    connect(demo_, &DemoSession::failed, this, [this](const QString& m) {
+        showMessage(tr("Demo: %1").arg(m), true);
+    });
+    connect(demo_, &DemoSession::mapLearned, this, [this] {
+        doc_->setLearnedMap(demo_->robotMap());
+        console_->setEndpoint(QStringLiteral("127.0.0.1"), demo_->port());
+        progress_->setFormat(tr("Mission %p%"));
+        progress_->setValue(0);
+        showMessage(tr("Demo: map learned (%1 light records, %2 lights after loop closing). "
+                       "Click in the local view to add waypoints.")
+                        .arg(doc_->robotMap()->lights.size())
+                        .arg(doc_->userMap()->lights.size()));
+    });
+    QString error;
+    if (!demo_->start(scenario, speed, &error)) showMessage(tr("Demo: %1").arg(error), true);
+}
+
+} // namespace waymark::studio

@@ -1,0 +1,101 @@
+#pragma once
+
+#include <QMainWindow>
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QMenu;
+class QPlainTextEdit;
+class QProgressBar;
+class QTableView;
+
+namespace waymark::widgets {
+class LocalViewWidget;
+class MapView;
+class MissionStepsModel;
+class RobotMapScene;
+class RouteTableModel;
+class TelemetryPlot;
+class UserMapScene;
+} // namespace waymark::widgets
+
+namespace waymark::studio {
+
+class DemoSession;
+class ProjectDocument;
+class RobotConsole;
+class RobotLink;
+
+// The studio window: the user map (central) with the local-view frame, and docks for the local
+// view, the robot map with the converted mission, the route table, telemetry, the robot console
+// and the log. It wires views to the document; the views themselves only draw and request.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    ProjectDocument* document() const { return doc_; }
+    RobotLink* link() const { return link_; }
+    widgets::LocalViewWidget* localView() const { return localView_; }
+    widgets::MapView* userMapView() const { return userView_; }
+    QTableView* routeTable() const { return routeTable_; }
+    // Opens `path`; on failure shows the error (status bar and log) and returns false.
+    bool openProject(const QString& path);
+    bool saveProjectAs(const QString& path);
+    // Runs the demo: simulated robot, learning tour, maps. `speed` is the simulation speed-up.
+    void startDemo(double speed);
+    // The last error or notice shown in the status bar.
+    QString lastMessage() const { return lastMessage_; }
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildActions();
+    void buildDocks();
+    void refreshMaps();
+    void refreshRoute();
+    void refreshMission();
+    void refreshLocalView();
+    void refreshPairs();
+    void updateTitle();
+    void showMessage(const QString& text, bool error = false);
+    void log(const QString& level, const QString& text);
+    bool maybeSave();
+    bool save();
+    bool saveAs();
+    void addRecentFile(const QString& path);
+    void rebuildRecentMenu();
+    void onRobotMapClicked(QPointF point);
+
+    ProjectDocument* doc_;
+    RobotLink* link_;
+    DemoSession* demo_ = nullptr;
+    widgets::UserMapScene* userScene_;
+    widgets::RobotMapScene* robotScene_;
+    widgets::MapView* userView_;
+    widgets::MapView* robotView_;
+    widgets::LocalViewWidget* localView_;
+    widgets::RouteTableModel* routeModel_;
+    widgets::MissionStepsModel* stepsModel_;
+    widgets::TelemetryPlot* plot_;
+    RobotConsole* console_;
+    QTableView* routeTable_;
+    QTableView* stepsTable_;
+    QComboBox* routeCombo_;
+    QLineEdit* routeName_;
+    QListWidget* pairs_;
+    QPlainTextEdit* log_;
+    QLabel* connectionLabel_;
+    QLabel* stateLabel_;
+    QProgressBar* progress_;
+    QMenu* recentMenu_ = nullptr;
+    QString pairFirst_;
+    bool pickingPair_ = false;
+    QString lastMessage_;
+};
+
+} // namespace waymark::studio

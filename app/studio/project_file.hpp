@@ -1,0 +1,44 @@
+#pragma once
+
+#include "lights/loop_closing.hpp"
+#include "lights/robot_map.hpp"
+#include "lights/user_map.hpp"
+#include "route/route.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace waymark::studio {
+
+// Where the local view looks (saved with the project).
+struct ViewSettings {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    Eigen::Vector2d half_size{12.0, 9.0};
+    std::optional<std::string> anchor_instance;
+};
+
+// Everything a `.waymark` project file holds.
+struct ProjectData {
+    std::optional<RobotMap> robot;
+    std::optional<UserMap> user;
+    std::vector<CyclePair> loop_pairs; // picked in the studio, beside the crossing labels
+    std::vector<Route> routes;
+    int current_route = 0;
+    ViewSettings view;
+};
+
+inline constexpr int kProjectVersion = 1;
+
+// Returns the project as JSON text of format waymark-project version 1; the maps and routes are
+// embedded as the objects of docs/formats.md.
+std::string projectToJsonText(const ProjectData& project);
+
+// Parses project text; `source` names the file in messages. Checks that the user map belongs to
+// the robot map and that routes and pairs name known lights. Throws InputError
+// ("file: /robot_map/lights/3/x: expected a number, got string").
+ProjectData parseProject(const std::string& text, const std::string& source);
+
+} // namespace waymark::studio

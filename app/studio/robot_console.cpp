@@ -1,0 +1,207 @@
+#include "robot_console.hpp"
+
+#include "project_document.hpp"
+#include "robot_link.hpp"
+
+#include "io/sha256.hpp"
+
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTimer>
+#include <QVBoxLayout>
+
+namespace waymark::studio {
+
+using namespace waymark::protocol;
+
+namespace {
+constexpr double kTeleopSpeed = 0.4; // m/s
+constexpr double kTeleopTurn = 0.6;  // rad/s
+} // namespace
+
+RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* parent)
+    : QWidget(parent), link_(link), doc_(doc), teleopTimer_(new QTimer(this)) {
+    setFocusPolicy(Qt::StrongFocus);
+    auto* layout = new QVBoxLayout(this);
+
+    auto* connection = new QGroupBox(tr("Connection"));
+    auto* form = new QFormLayout(connection);
+    host_ = new QLineEdit(QStringLiteral("127.0.0.1"));
+    port_ = new QSpinBox;
+    port_->setRange(1, 65535);
+    port_->setValue(7600);
+    token_ = new QLineEdit;
+    token_->setEchoMode(QLineEdit::Password);
+    token_->setPlaceholderText(tr("none on loopback"));
+    form->addRow(tr("Host"), host_);
+    form->addRow(tr("Port"), port_);
+    form->addRow(tr("Token"), token_);
+    auto* buttons = new QHBoxLayout;
+    connect_ = new QPushButton(tr("Connect"));
+    disconnect_ = new QPushButton(tr("Disconnect"));
+    buttons->addWidget(connect_);
+    buttons->addWidget(disconnect_);
+    form->addRow(buttons);
+    layout->addWidget(connection);
+
+    auto* learning = new QGroupBox(tr("Learning"));
+    auto* lg = new QGridLayout(learning);
+    learnStart_ = new QPushButton(tr("Start learning"));
+    learnStop_ = new QPushButton(tr("Stop and fetch map"));
+    crossing_ = new QLineEdit;
+    crossing_->setPlaceholderText(tr("crossing label"));
+    mark_ = new QPushButton(tr("Mark crossing"));
+    lg->addWidget(learnStart_, 0, 0);
+    lg->addWidget(learnStop_, 0, 1);
+    lg->addWidget(crossing_, 1, 0);
+    lg->addWidget(mark_, 1, 1);
+    auto* hint = new QLabel(tr("Teleop: click here, then drive with the arrow keys."));
+    hint->setWordWrap(true);
+    lg->addWidget(hint, 2, 0, 1, 2);
+    layout->addWidget(learning);
+
+    auto* mission = new QGroupBox(tr("Mission"));
+    auto* mg = new QGridLayout(mission);
+    setPose_ = new QPushButton(tr("Robot is at route start"));
+    setPose_->setToolTip(tr("Tell the robot its pose is the start of the converted mission"));
+    upload_ = new QPushButton(tr("Upload"));
+    start_ = new QPushButton(tr("Start"));
+    pause_ = new QPushButton(tr("Pause"));
+    resume_ = new QPushButton(tr("Resume"));
+    abort_ = new QPushButton(tr("Abort"));
+    mg->addWidget(setPose_, 0, 0, 1, 3);
+    mg->addWidget(upload_, 1, 0);
+    mg->addWidget(start_, 1, 1);
+    mg->addWidget(pause_, 2, 0);
+    mg->addWidget(resume_, 2, 1);
+    mg->addWidget(abort_, 2, 2);
+    layout->addWidget(mission);
+    layout->addStretch(1);
+
+    connect(connect_, &QPushButton::clicked, this, [this] {
+        link_->connectToRobot(host_->text(), static_cast<quint16>(port_->value()), token_->text());
+    });
+    connect(disconnect_, &QPushButton::clicked, link_, &RobotLink::disconnectFromRobot);
+    connect(learnStart_, &QPushButton::clicked, this, [this] { link_->send(LearnStart{"lights"}); });
+    connect(learnStop_, &QPushButton::clicked, this, [this] {
+        link_->send(LearnStop{}, [this](const Reply& r) {
+            if (!r.ok) return;
+            link_->send(MapGet{}, [this](const Reply& m) {
+                if (!m.ok) return;
+                try {
+                    doc_->setLearnedMap(parseRobotMap(parseMapGetReply(m.fields).map, "map.get"));
+                    emit message(tr("Robot map received."));
+                } catch (const std::exception& e) {
+                    emit message(QString::fromUtf8(e.what()));
+                }
+            });
+        });
+    });
+    connect(mark_, &QPushButton::clicked, this, [this] {
+        if (crossing_->text().trimmed().isEmpty()) return;
+        LearnMark mark;
+        mark.crossing = crossing_->text().trimmed().toStdString();
+        link_->send(mark);
+    });
+    connect(setPose_, &QPushButton::clicked, this, &RobotConsole::setPoseToStart);
+    connect(upload_, &QPushButton::clicked, this, &RobotConsole::uploadMission);
+    connect(start_, &QPushButton::clicked, this, [this] {
+        if (!missionId_.isEmpty()) link_->send(MissionStart{missionId_.toStdString()});
+    });
+    connect(pause_, &QPushButton::clicked, this, [this] { link_->send(MissionPause{}); });
+    connect(resume_, &QPushButton::clicked, this, [this] { link_->send(MissionResume{}); });
+    connect(abort_, &QPushButton::clicked, this, [this] { link_->send(MissionAbort{}); });
+    connect(link_, &RobotLink::stateChanged, this, &RobotConsole::updateEnabled);
+    connect(doc_, &ProjectDocument::missionChanged, this, &RobotConsole::updateEnabled);
+    teleopTimer_->setInterval(200); // the robot stops without a teleop for 0.5 s
+    connect(teleopTimer_, &QTimer::timeout, this, &RobotConsole::sendTeleop);
+    updateEnabled();
+}
+
+void RobotConsole::setEndpoint(const QString& host, quint16 port) {
+    host_->setText(host);
+    port_->setValue(port);
+}
+
+void RobotConsole::updateEnabled() {
+    const bool on = link_->state() == RobotLink::State::Connected;
+    const bool idle = link_->state() == RobotLink::State::Disconnected;
+    connect_->setEnabled(idle);
+    disconnect_->setEnabled(!idle);
+    for (QPushButton* b : {learnStart_, learnStop_, mark_, start_, pause_, resume_, abort_})
+        b->setEnabled(on);
+    upload_->setEnabled(on && doc_->mission().has_value());
+    setPose_->setEnabled(on && doc_->mission().has_value());
+    start_->setEnabled(on && !missionId_.isEmpty());
+}
+
+void RobotConsole::uploadMission() {
+    if (!doc_->mission()) return;
+    const std::string text = missionToJson(*doc_->mission()).dump();
+    link_->send(MissionUpload{text, sha256Hex(text)}, [this](const Reply& r) {
+        if (!r.ok) return;
+        try {
+            missionId_ = QString::fromStdString(parseMissionUploadReply(r.fields).mission_id);
+            emit message(tr("Mission uploaded as %1.").arg(missionId_));
+        } catch (const std::exception& e) {
+            emit message(QString::fromUtf8(e.what()));
+        }
+        updateEnabled();
+    });
+}
+
+void RobotConsole::setPoseToStart() {
+    if (!doc_->mission()) return;
+    for (const auto& step : doc_->mission()->steps)
+        if (const auto* s = std::get_if<SegmentStep>(&step)) {
+            const Eigen::Vector2d d = s->to - s->from;
+            link_->send(PoseSet{s->from.x(), s->from.y(), std::atan2(d.y(), d.x())});
+            return;
+        }
+}
+
+void RobotConsole::keyPressEvent(QKeyEvent* event) {
+    if (event->isAutoRepeat()) return;
+    switch (event->key()) {
+    case Qt::Key_Up: v_ = kTeleopSpeed; break;
+    case Qt::Key_Down: v_ = -kTeleopSpeed; break;
+    case Qt::Key_Left: w_ = kTeleopTurn; break;
+    case Qt::Key_Right: w_ = -kTeleopTurn; break;
+    default: QWidget::keyPressEvent(event); return;
+    }
+    sendTeleop();
+    teleopTimer_->start();
+}
+
+void RobotConsole::keyReleaseEvent(QKeyEvent* event) {
+    if (event->isAutoRepeat()) return;
+    switch (event->key()) {
+    case Qt::Key_Up:
+    case Qt::Key_Down: v_ = 0; break;
+    case Qt::Key_Left:
+    case Qt::Key_Right: w_ = 0; break;
+    default: QWidget::keyReleaseEvent(event); return;
+    }
+    if (v_ == 0 && w_ == 0) stopTeleop();
+}
+
+void RobotConsole::focusOutEvent(QFocusEvent* event) {
+    QWidget::focusOutEvent(event);
+    if (teleopTimer_->isActive()) stopTeleop();
+}
+
+void RobotConsole::sendTeleop() { link_->send(Teleop{v_, w_}); }
+
+void RobotConsole::stopTeleop() {
+    teleopTimer_->stop();
+    v_ = w_ = 0;
+    link_->send(Teleop{0, 0});
+}
+
+} // namespace waymark::studio

@@ -1,0 +1,79 @@
+#pragma once
+
+#include "protocol/frame_codec.hpp"
+#include "protocol/messages.hpp"
+
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+
+#include <functional>
+#include <map>
+
+class QTcpSocket;
+
+Q_DECLARE_METATYPE(waymark::protocol::TelemetryEvent)
+Q_DECLARE_METATYPE(waymark::protocol::MissionEvent)
+Q_DECLARE_METATYPE(waymark::protocol::LearnEvent)
+
+namespace waymark::studio {
+
+// The studio's client of the robot protocol (docs/protocol.md): one TCP connection, hello as
+// controller (or observer), numbered requests whose replies are matched by id, events turned
+// into signals.
+class RobotLink : public QObject {
+    Q_OBJECT
+public:
+    enum class State { Disconnected, Connecting, Connected };
+    Q_ENUM(State)
+    using ReplyHandler = std::function<void(const protocol::Reply&)>;
+
+    explicit RobotLink(QObject* parent = nullptr);
+    ~RobotLink() override;
+
+    // Connects and says hello; connected() follows once the robot accepted it.
+    void connectToRobot(const QString& host, quint16 port, const QString& token = {},
+                        protocol::Role role = protocol::Role::Controller);
+    void disconnectFromRobot();
+    State state() const { return state_; }
+    bool isSimulation() const { return simulation_; }
+    QString serverName() const { return server_; }
+
+    // Sends a request (only once connected); `onReply` gets its reply, ok or not. A failed reply
+    // is also reported through requestFailed. Returns the request id, or -1 when not connected.
+    qint64 send(const protocol::RequestBody& body, ReplyHandler onReply = {});
+
+signals:
+    void stateChanged(waymark::studio::RobotLink::State state);
+    void connected(const QString& server, bool simulation);
+    void disconnected(const QString& reason);
+    void requestFailed(const QString& type, const QString& code, const QString& message);
+    void telemetryReceived(const waymark::protocol::TelemetryEvent& event);
+    void missionEventReceived(const waymark::protocol::MissionEvent& event);
+    void learnEventReceived(const waymark::protocol::LearnEvent& event);
+    void logReceived(const QString& level, const QString& message);
+
+private:
+    void setState(State s);
+    void onReadyRead();
+    void handle(const std::string& payload);
+    void dropConnection(const QString& reason);
+    qint64 sendRaw(const protocol::RequestBody& body, ReplyHandler onReply);
+
+    QTcpSocket* socket_;
+    protocol::FrameDecoder decoder_;
+    State state_ = State::Disconnected;
+    std::int64_t nextId_ = 1;
+    struct Pending {
+        std::string type;
+        ReplyHandler handler;
+    };
+    std::map<std::int64_t, Pending> pending_;
+    QString token_;
+    protocol::Role role_ = protocol::Role::Controller;
+    QString server_;
+    bool simulation_ = false;
+    QString dropReason_;
+};
+
+} // namespace waymark::studio

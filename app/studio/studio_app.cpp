@@ -1,0 +1,79 @@
+#include "studio_app.hpp"
+
+#include "main_window.hpp"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QTimer>
+#include <QTranslator>
+
+#include <cstdio>
+
+namespace waymark::studio {
+
+int runStudio(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Waymark"));
+    QApplication::setApplicationName(QStringLiteral("waymark"));
+    QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+
+    // The language comes before the parser so that --help is translated too.
+    QString lang;
+    const QStringList args = app.arguments();
+    if (const qsizetype k = args.indexOf(QStringLiteral("--lang")); k >= 0 && k + 1 < args.size())
+        lang = args[k + 1];
+    const QLocale locale = lang.isEmpty() ? QLocale::system() : QLocale(lang);
+    QLocale::setDefault(locale);
+    auto* qtTr = new QTranslator(&app);
+    if (qtTr->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                   QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        QApplication::installTranslator(qtTr);
+    auto* ours = new QTranslator(&app);
+    if (ours->load(locale, QStringLiteral("waymark"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+        QApplication::installTranslator(ours);
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QApplication::translate(
+        "main", "Waymark studio: map editor and mission console for landmark robots."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption demo(QStringLiteral("demo"),
+                                  QApplication::translate("main", "Start a simulated robot, learn its map and connect."));
+    const QCommandLineOption speed(QStringLiteral("speed"),
+                                   QApplication::translate("main", "Simulation speed-up for --demo (default 10)."),
+                                   QStringLiteral("X"), QStringLiteral("10"));
+    const QCommandLineOption langOpt(QStringLiteral("lang"),
+                                     QApplication::translate("main", "User interface language (fr, ja, en)."),
+                                     QStringLiteral("xx"));
+    parser.addOptions({demo, speed, langOpt});
+    parser.addPositionalArgument(QStringLiteral("project"),
+                                 QApplication::translate("main", "A .waymark project to open."),
+                                 QStringLiteral("[PROJECT.waymark]"));
+    if (!parser.parse(args)) {
+        std::fprintf(stderr, "waymark: %s\n", qPrintable(parser.errorText()));
+        return 2;
+    }
+    if (parser.isSet(QStringLiteral("help"))) parser.showHelp(0);
+    if (parser.isSet(QStringLiteral("version"))) parser.showVersion();
+    bool ok = false;
+    const double speedUp = parser.value(speed).toDouble(&ok);
+    if (!ok || speedUp <= 0 || speedUp > 1000) {
+        std::fprintf(stderr, "waymark: --speed: expected a number in (0, 1000]\n");
+        return 2;
+    }
+    if (parser.positionalArguments().size() > 1) {
+        std::fprintf(stderr, "waymark: at most one project file\n");
+        return 2;
+    }
+
+    MainWindow window;
+    window.show();
+    if (!parser.positionalArguments().isEmpty()) window.openProject(parser.positionalArguments().front());
+    if (parser.isSet(demo))
+        QTimer::singleShot(0, &window, [&window, speedUp] { window.startDemo(speedUp); });
+    return app.exec();
+}
+
+} // namespace waymark::studio

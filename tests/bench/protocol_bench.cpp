@@ -1,0 +1,96 @@
+// ProtocolRoundTrip and MissionUpload/10000: a real waymarkd on loopback, spoken to with the
+// CLI's blocking client. The daemon is started once per process and learns the tiny scenario.
+#include "io/sha256.hpp"
+#include "robot_client.hpp"
+#include "route/route.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace {
+
+using namespace waymark;
+
+// A waymarkd child process on a free loopback port.
+struct Daemon {
+    pid_t pid = -1;
+    std::string port;
+    nlohmann::ordered_json map;
+
+    Daemon() {
+        const std::string portFile = "/tmp/waymark-bench-port-" + std::to_string(::getpid());
+        std::remove(portFile.c_str());
+        pid = ::fork();
+        if (pid == 0) {
+            std::freopen("/dev/null", "w", stderr);
+            ::execl(WAYMARKD_PATH, "waymarkd", "--sim", WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json",
+                    "--listen", "127.0.0.1:0", "--port-file", portFile.c_str(), "--speed", "200", nullptr);
+            ::_exit(127);
+        }
+        for (int i = 0; i < 300 && port.empty(); ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            std::ifstream f(portFile);
+            std::getline(f, port);
+        }
+        std::remove(portFile.c_str());
+    }
+    ~Daemon() {
+        if (pid > 0) {
+            ::kill(pid, SIGTERM);
+            ::waitpid(pid, nullptr, 0);
+        }
+    }
+};
+
+Daemon& daemon() {
+    static Daemon d;
+    return d;
+}
+
+std::unique_ptr<cli::RobotClient> controller() {
+    auto c = std::make_unique<cli::RobotClient>("127.0.0.1:" + daemon().port);
+    c->request("hello", {{"protocol", 1}, {"client", "bench"}, {"role", "controller"}});
+    return c;
+}
+
+void ProtocolRoundTrip(benchmark::State& state) {
+    if (daemon().port.empty()) return state.SkipWithError("waymarkd did not start");
+    auto c = std::make_unique<cli::RobotClient>("127.0.0.1:" + daemon().port);
+    c->request("hello", {{"protocol", 1}, {"client", "bench"}, {"role", "observer"}});
+    for (auto _ : state) benchmark::DoNotOptimize(c->request("status"));
+}
+BENCHMARK(ProtocolRoundTrip)->Unit(benchmark::kMicrosecond);
+
+void MissionUpload(benchmark::State& state) {
+    if (daemon().port.empty()) return state.SkipWithError("waymarkd did not start");
+    auto c = controller();
+    if (daemon().map.is_null()) {
+        c->request("learn.start", {{"modality", "lights"}});
+        c->request("learn.tour", {{"via", {"A", "B", "C", "B"}}});
+        c->waitEvent([](const auto& e) { return e["type"] == "event.learn"; });
+        c->request("learn.stop");
+        daemon().map = c->request("map.get")["map"];
+    }
+    Mission m;
+    m.map_id = daemon().map["map_id"];
+    m.name = "bench";
+    const auto steps = static_cast<int>(state.range(0));
+    for (int i = 0; i < steps; ++i)
+        m.steps.push_back(SegmentStep{{0.1 * i, 0.0}, {0.1 * (i + 1), 0.0}, std::nullopt, {}});
+    const std::string text = missionToJson(m).dump();
+    const std::string digest = sha256Hex(text);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(c->request("mission.upload", {{"mission_json", text}, {"sha256", digest}}));
+    state.counters["bytes"] = static_cast<double>(text.size());
+}
+BENCHMARK(MissionUpload)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+} // namespace

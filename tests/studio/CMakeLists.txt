@@ -1,0 +1,21 @@
+# Widget and studio tests (QTest), run offscreen with settings in a temporary directory.
+# The sample maps come from the synthetic drives of tests/core (header-only).
+
+# Adds one QTest executable `name` registered as the CTest test studio.<name>.
+function(waymark_add_qt_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE waymark_studio_lib Qt6::Test waymark_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+  target_compile_definitions(${name} PRIVATE WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME studio.${name} COMMAND ${name})
+  set_tests_properties(studio.${name} PROPERTIES
+    LABELS studio TIMEOUT 180
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;WAYMARKD=$<TARGET_FILE:waymarkd>")
+endfunction()
+
+waymark_add_qt_test(widgets_test widgets_test.cpp)
+waymark_add_qt_test(studio_test studio_test.cpp)
+waymark_add_qt_test(robot_link_test robot_link_test.cpp)
+add_dependencies(robot_link_test waymarkd)
+waymark_add_qt_test(console_test console_test.cpp)
+add_dependencies(console_test waymarkd)

@@ -1,0 +1,108 @@
+// RobotLink against a real simulated robot: waymarkd --sim on a free loopback port (the path
+// comes from $WAYMARKD, set by CTest). Waits are for socket events only, with generous limits.
+#include "robot_link.hpp"
+
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace waymark;
+using namespace waymark::protocol;
+using namespace waymark::studio;
+
+class RobotLinkTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void cleanupTestCase();
+    void helloStatusAndTelemetry();
+    void refusedRequestsReportTheirCode();
+    void secondControllerIsBusy();
+
+private:
+    QProcess daemon_;
+    QTemporaryDir dir_;
+    quint16 port_ = 0;
+};
+
+void RobotLinkTest::initTestCase() {
+    const QString exe = qEnvironmentVariable("WAYMARKD");
+    if (exe.isEmpty()) QSKIP("WAYMARKD not set");
+    const QString portFile = dir_.filePath(QStringLiteral("port"));
+    daemon_.setProcessChannelMode(QProcess::ForwardedChannels);
+    daemon_.start(exe, {QStringLiteral("--sim"),
+                        QStringLiteral(WAYMARK_SOURCE_DIR "/resources/scenarios/ladder.scenario.json"),
+                        QStringLiteral("--listen"), QStringLiteral("127.0.0.1:0"),
+                        QStringLiteral("--port-file"), portFile});
+    QVERIFY(daemon_.waitForStarted(10000));
+    // The port file appears once the daemon listens.
+    QTRY_VERIFY_WITH_TIMEOUT(QFile(portFile).size() > 0, 30000);
+    QFile f(portFile);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    port_ = static_cast<quint16>(f.readAll().trimmed().toUInt());
+    QVERIFY(port_ > 0);
+}
+
+void RobotLinkTest::cleanupTestCase() {
+    if (daemon_.state() != QProcess::NotRunning) {
+        daemon_.kill();
+        daemon_.waitForFinished(5000);
+    }
+}
+
+void RobotLinkTest::helloStatusAndTelemetry() {
+    RobotLink link;
+    QSignalSpy connected(&link, &RobotLink::connected);
+    link.connectToRobot(QStringLiteral("127.0.0.1"), port_);
+    QVERIFY(connected.wait(20000));
+    QCOMPARE(link.state(), RobotLink::State::Connected);
+    QVERIFY(link.isSimulation());
+
+    std::optional<Reply> status;
+    QVERIFY(link.send(StatusRequest{}, [&](const Reply& r) { status = r; }) > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(status.has_value(), 20000);
+    QVERIFY(status->ok);
+    QVERIFY(parseStatusReply(status->fields).state == RobotState::Idle);
+
+    QSignalSpy telemetry(&link, &RobotLink::telemetryReceived);
+    link.send(TelemetrySubscribe{20.0});
+    QVERIFY(telemetry.wait(20000));
+    const auto event = telemetry.at(0).at(0).value<TelemetryEvent>();
+    QVERIFY(event.truth_pose.has_value());
+
+    QSignalSpy gone(&link, &RobotLink::disconnected);
+    link.disconnectFromRobot();
+    QVERIFY(gone.count() == 1 || gone.wait(20000));
+    QCOMPARE(link.state(), RobotLink::State::Disconnected);
+    QCOMPARE(link.send(StatusRequest{}), qint64(-1));
+}
+
+void RobotLinkTest::refusedRequestsReportTheirCode() {
+    RobotLink link;
+    QSignalSpy connected(&link, &RobotLink::connected);
+    link.connectToRobot(QStringLiteral("127.0.0.1"), port_);
+    QVERIFY(connected.wait(20000));
+    QSignalSpy failed(&link, &RobotLink::requestFailed);
+    bool replied = false;
+    link.send(MissionPause{}, [&](const Reply& r) { replied = !r.ok; });
+    QVERIFY(failed.wait(20000));
+    QVERIFY(replied);
+    QCOMPARE(failed.at(0).at(0).toString(), QStringLiteral("mission.pause"));
+    QCOMPARE(failed.at(0).at(1).toString(), QStringLiteral("bad-state"));
+}
+
+void RobotLinkTest::secondControllerIsBusy() {
+    RobotLink first, second;
+    QSignalSpy ok(&first, &RobotLink::connected);
+    first.connectToRobot(QStringLiteral("127.0.0.1"), port_);
+    QVERIFY(ok.wait(20000));
+    QSignalSpy refused(&second, &RobotLink::disconnected);
+    second.connectToRobot(QStringLiteral("127.0.0.1"), port_);
+    QVERIFY(refused.wait(20000));
+    QVERIFY(refused.at(0).at(0).toString().contains(QStringLiteral("controller")));
+    QCOMPARE(second.state(), RobotLink::State::Disconnected);
+}
+
+QTEST_MAIN(RobotLinkTest)
+#include "robot_link_test.moc"

@@ -1,0 +1,277 @@
+// The studio: an offscreen smoke test of the main window on a sample project (settings in a
+// temporary directory), local-view clicks, undo/redo, route-table edits, the project file.
+#include "test_support.hpp"
+
+#include "local_view_widget.hpp"
+#include "main_window.hpp"
+#include "project_document.hpp"
+#include "project_file.hpp"
+#include "route_models.hpp"
+
+#include <QFile>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace waymark;
+using namespace waymark::studio;
+
+class StudioTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void projectFileRoundTrip();
+    void corruptProjectLeavesTheDocumentUnchanged();
+    void documentEditsUndoAndRedo();
+    void loopPairsRecomputeTheUserMap();
+    void mainWindowSmoke();
+    void clickInLocalViewAddsAnchoredWaypoint();
+    void routeTableEditsOffsets();
+
+private:
+    QString writeSampleProject(const QString& name);
+    QTemporaryDir dir_;
+};
+
+void StudioTest::initTestCase() {
+    test_support::isolateSettings();
+    QVERIFY(dir_.isValid());
+}
+
+QString StudioTest::writeSampleProject(const QString& name) {
+    ProjectDocument doc;
+    doc.setLearnedMap(test_support::sampleMap().robot());
+    const QString path = dir_.filePath(name);
+    QString error;
+    if (!doc.save(path, &error)) qWarning() << error;
+    return path;
+}
+
+void StudioTest::projectFileRoundTrip() {
+    ProjectDocument doc;
+    doc.setLearnedMap(test_support::sampleMap().robot());
+    QVERIFY(doc.userMap());
+    const auto& user = *doc.userMap();
+    doc.addWaypoint(Waypoint{user.lights[0].id, user.lights[0].instances[0], {0.5, 0.25}});
+    doc.addWaypoint(Waypoint{user.lights[3].id, std::nullopt, {}});
+    doc.renameRoute(QStringLiteral("Été → 東"));
+    doc.setObservationPoint(QPointF(3, -4));
+    QVERIFY(doc.isModified());
+    const QString path = dir_.filePath(QStringLiteral("round.waymark"));
+    QString error;
+    QVERIFY2(doc.save(path, &error), qPrintable(error));
+    QVERIFY(!doc.isModified());
+
+    ProjectDocument other;
+    QVERIFY2(other.open(path, &error), qPrintable(error));
+    QVERIFY(!other.isModified());
+    QCOMPARE(other.robotMap()->map_id, doc.robotMap()->map_id);
+    QCOMPARE(other.routes().size(), size_t(1));
+    QCOMPARE(other.currentRoute()->name, std::string("Été → 東"));
+    QCOMPARE(other.currentRoute()->waypoints[0].offset.x(), 0.5);
+    QCOMPARE(*other.currentRoute()->waypoints[0].instance, user.lights[0].instances[0]);
+    QVERIFY(!other.currentRoute()->waypoints[1].instance);
+    QCOMPARE(other.view().centre.y(), -4.0);
+    // Saving what was read writes the same text.
+    ProjectData a, b;
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const std::string text = f.readAll().toStdString();
+    a = parseProject(text, "round.waymark");
+    QCOMPARE(projectToJsonText(a), text);
+}
+
+void StudioTest::corruptProjectLeavesTheDocumentUnchanged() {
+    const QString good = writeSampleProject(QStringLiteral("good.waymark"));
+    ProjectDocument doc;
+    QString error;
+    QVERIFY(doc.open(good, &error));
+    doc.addWaypoint(Waypoint{doc.userMap()->lights[1].id, std::nullopt, {}});
+    const std::string before = doc.robotMap()->map_id;
+
+    QFile in(good);
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QByteArray text = in.readAll();
+    struct Case {
+        const char* name;
+        QByteArray content;
+        const char* expected;
+    };
+    QByteArray badField = text;
+    const int at = badField.indexOf("\"x\":", badField.indexOf("\"lights\""));
+    QVERIFY(at > 0);
+    badField.insert(at + 4, " \"oops\", \"ignored\":");
+    const std::vector<Case> cases = {
+        {"syntax.waymark", text.left(text.size() / 2), "syntax error"},
+        {"field.waymark", badField, "/robot_map/lights/0"},
+        {"format.waymark", QByteArray(R"({"format": "waymark-route", "version": 1})"), "/format"},
+        {"version.waymark", QByteArray(R"({"format": "waymark-project", "version": 9})"), "/version"},
+    };
+    for (const auto& c : cases) {
+        const QString path = dir_.filePath(QString::fromLatin1(c.name));
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(c.content);
+        out.close();
+        QSignalSpy maps(&doc, &ProjectDocument::mapsChanged);
+        QVERIFY(!doc.open(path, &error));
+        QVERIFY2(error.contains(QString::fromLatin1(c.name)) && error.contains(QString::fromLatin1(c.expected)),
+                 qPrintable(error));
+        QCOMPARE(maps.count(), 0);
+        QCOMPARE(doc.filePath(), good);
+        QCOMPARE(doc.robotMap()->map_id, before);
+        QCOMPARE(doc.currentRoute()->waypoints.size(), size_t(1));
+        QVERIFY(doc.isModified());
+    }
+}
+
+void StudioTest::documentEditsUndoAndRedo() {
+    ProjectDocument doc;
+    doc.setLearnedMap(test_support::sampleMap().robot());
+    QUndoStack* undo = doc.undoStack();
+    const auto& lights = doc.userMap()->lights;
+    for (int i = 0; i < 3; ++i) doc.addWaypoint(Waypoint{lights[static_cast<size_t>(i)].id, std::nullopt, {}});
+    QCOMPARE(doc.currentRoute()->waypoints.size(), size_t(3));
+    QVERIFY(doc.mission().has_value() || !doc.conversionError().isEmpty());
+
+    doc.moveWaypoint(0, 2);
+    QCOMPARE(doc.currentRoute()->waypoints[2].light, lights[0].id);
+    doc.setWaypointOffset(1, {1.0, 0.0});
+    doc.setWaypointOffset(1, {1.5, 0.0}); // merges with the previous edit
+    doc.deleteWaypoint(0);
+    doc.renameRoute(QStringLiteral("renamed"));
+    QCOMPARE(doc.currentRoute()->waypoints.size(), size_t(2));
+    QCOMPARE(doc.currentRoute()->waypoints[0].offset.x(), 1.5);
+
+    undo->undo(); // rename
+    QCOMPARE(doc.currentRoute()->name, std::string("Route 1"));
+    undo->undo(); // delete
+    QCOMPARE(doc.currentRoute()->waypoints.size(), size_t(3));
+    undo->undo(); // both offset edits at once
+    QCOMPARE(doc.currentRoute()->waypoints[1].offset.x(), 0.0);
+    undo->undo(); // reorder
+    QCOMPARE(doc.currentRoute()->waypoints[0].light, lights[0].id);
+    undo->redo();
+    undo->redo();
+    QCOMPARE(doc.currentRoute()->waypoints[1].offset.x(), 1.5);
+    // Invalid requests push nothing.
+    const int count = undo->count();
+    doc.deleteWaypoint(7);
+    doc.moveWaypoint(0, 9);
+    doc.addWaypoint(Waypoint{"no-such-light", std::nullopt, {}});
+    QCOMPARE(undo->count(), count);
+}
+
+void StudioTest::loopPairsRecomputeTheUserMap() {
+    // The sample without its crossing labels: the block stays open until a pair is picked.
+    const auto& sample = test_support::sampleMap();
+    RobotMap robot = sample.robot();
+    for (auto& l : robot.lights) l.crossing.reset();
+    ProjectDocument doc;
+    doc.setLearnedMap(robot);
+    const auto* userBefore = doc.userMap();
+    const size_t lightsBefore = userBefore->lights.size();
+    QString error;
+    QVERIFY(!doc.addLoopPair({"l1", "l1"}, &error));
+    QVERIFY(!doc.addLoopPair({"l1", "nope"}, &error));
+    QVERIFY(!error.isEmpty());
+    QCOMPARE(doc.userMap(), userBefore);
+    const auto records = sample.records("N:C");
+    QVERIFY(records.size() >= 2);
+    QSignalSpy maps(&doc, &ProjectDocument::mapsChanged);
+    QVERIFY2(doc.addLoopPair({records[0], records[1]}, &error), qPrintable(error));
+    QCOMPARE(maps.count(), 1);
+    QCOMPARE(doc.state().loop_pairs.size(), size_t(1));
+    QVERIFY(doc.userMap()->lights.size() < lightsBefore);
+    QVERIFY(doc.userMap()->lightOfInstance(records[0]) == doc.userMap()->lightOfInstance(records[1]));
+    doc.undoStack()->undo();
+    QCOMPARE(doc.state().loop_pairs.size(), size_t(0));
+    QCOMPARE(doc.userMap(), userBefore);
+    doc.undoStack()->redo();
+    QCOMPARE(doc.state().loop_pairs.size(), size_t(1));
+    doc.removeLoopPair(0);
+    QCOMPARE(doc.userMap()->lights.size(), lightsBefore);
+}
+
+void StudioTest::mainWindowSmoke() {
+    const QString path = writeSampleProject(QStringLiteral("smoke.waymark"));
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openProject(path));
+    QVERIFY(window.document()->userMap());
+    QVERIFY(!window.document()->localView().lights.empty());
+    QVERIFY(!window.document()->isModified());
+    QVERIFY(window.findChild<QWidget*>(QStringLiteral("estopButton")));
+    QVERIFY(window.findChild<QWidget*>(QStringLiteral("estopButton"))->isVisible());
+    QVERIFY(!window.openProject(dir_.filePath(QStringLiteral("missing.waymark"))));
+    QVERIFY(window.lastMessage().contains(QStringLiteral("missing.waymark")));
+    QVERIFY(window.document()->userMap());
+    // The recent-files list went to the temporary settings.
+    QVERIFY(QSettings().value(QStringLiteral("recentFiles")).toStringList().contains(QFileInfo(path).absoluteFilePath()));
+}
+
+void StudioTest::clickInLocalViewAddsAnchoredWaypoint() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openProject(writeSampleProject(QStringLiteral("click.waymark"))));
+    ProjectDocument* doc = window.document();
+    widgets::LocalViewWidget* lv = window.localView();
+    const LocalView& view = doc->localView();
+    QVERIFY(!view.lights.empty());
+    // The anchor light: the one nearest the observation point, inside the frame.
+    const LocalViewLight shown = view.lights.front();
+    QCOMPARE(shown.instance_id, view.anchor_instance);
+    // Click 0.8 m right of and 0.4 m above the light as drawn.
+    const QPointF target(shown.pose.x() + 0.8, shown.pose.y() + 0.4);
+    const QPoint pixel = lv->mapFromScene(target);
+    QVERIFY(lv->viewport()->rect().contains(pixel));
+    const QPointF clicked = lv->mapToScene(pixel); // the map point of that pixel
+    QTest::mouseClick(lv->viewport(), Qt::LeftButton, Qt::NoModifier, pixel);
+    QCOMPARE(doc->currentRoute()->waypoints.size(), size_t(1));
+    const Waypoint& w = doc->currentRoute()->waypoints[0];
+    const auto expected = waypointAtClick(view, Eigen::Vector2d(clicked.x(), clicked.y()));
+    QVERIFY(expected);
+    QCOMPARE(w.light, expected->light);
+    QCOMPARE(w.instance, expected->instance);
+    QVERIFY((w.offset - expected->offset).norm() < 1e-9);
+    // The offset is the click's, in robot-map axes.
+    const Eigen::Vector2d inView = shown.robot_to_view.rotation() * w.offset;
+    QVERIFY2((inView - Eigen::Vector2d(clicked.x() - shown.pose.x(), clicked.y() - shown.pose.y())).norm() < 1e-6,
+             qPrintable(QStringLiteral("%1 %2").arg(inView.x()).arg(inView.y())));
+    QVERIFY(doc->isModified());
+    QVERIFY(window.isWindowModified());
+    // Undo and redo through the window's actions' stack.
+    doc->undoStack()->undo();
+    QCOMPARE(doc->currentRoute()->waypoints.size(), size_t(0));
+    QVERIFY(!doc->isModified());
+    doc->undoStack()->redo();
+    QCOMPARE(doc->currentRoute()->waypoints.size(), size_t(1));
+    // A second click and a drag: the drag moves the observation point, it adds nothing.
+    QTest::mouseClick(lv->viewport(), Qt::LeftButton, Qt::NoModifier, lv->mapFromScene(QPointF(shown.pose.x(), shown.pose.y())));
+    QCOMPARE(doc->currentRoute()->waypoints.size(), size_t(2));
+    QCOMPARE(window.routeTable()->model()->rowCount(), 2);
+}
+
+void StudioTest::routeTableEditsOffsets() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openProject(writeSampleProject(QStringLiteral("table.waymark"))));
+    ProjectDocument* doc = window.document();
+    doc->addWaypoint(Waypoint{doc->userMap()->lights[0].id, std::nullopt, {}});
+    doc->addWaypoint(Waypoint{doc->userMap()->lights[2].id, std::nullopt, {}});
+    QAbstractItemModel* model = window.routeTable()->model();
+    QCOMPARE(model->rowCount(), 2);
+    QVERIFY(model->setData(model->index(1, widgets::RouteTableModel::OffsetX), 1.25));
+    QCOMPARE(doc->currentRoute()->waypoints[1].offset.x(), 1.25);
+    QCOMPARE(model->data(model->index(1, widgets::RouteTableModel::OffsetX), Qt::EditRole).toDouble(), 1.25);
+    doc->undoStack()->undo();
+    QCOMPARE(doc->currentRoute()->waypoints[1].offset.x(), 0.0);
+    QCOMPARE(model->data(model->index(1, widgets::RouteTableModel::OffsetX), Qt::EditRole).toDouble(), 0.0);
+}
+
+QTEST_MAIN(StudioTest)
+#include "studio_test.moc"

@@ -1,0 +1,812 @@
+<?xml version='1.0' encoding='utf-8'?>
+<!DOCTYPE TS>
+<TS version="2.1" language="fr">
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="50" />
+        <source>Waymark projects (*.waymark);;All files (*)</source>
+        <translation>Projets Waymark (*.waymark);;Tous les fichiers (*)</translation>
+    </message>
+</context>
+<context>
+    <name>UndoCommands</name>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="35" />
+        <source>Add waypoint</source>
+        <translation>Ajouter un point de passage</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="41" />
+        <source>Move waypoint %1</source>
+        <translation>Déplacer le point de passage %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="54" />
+        <source>Delete waypoint %1</source>
+        <translation>Supprimer le point de passage %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="60" />
+        <source>Reorder waypoints</source>
+        <translation>Réordonner les points de passage</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="68" />
+        <source>Rename route</source>
+        <translation>Renommer l’itinéraire</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="73" />
+        <source>Add route</source>
+        <translation>Ajouter un itinéraire</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="79" />
+        <source>Delete route</source>
+        <translation>Supprimer l’itinéraire</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="98" />
+        <source>Use learned map</source>
+        <translation>Utiliser la carte apprise</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="103" />
+        <source>Route 1</source>
+        <translation>Itinéraire 1</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="38" />
+        <source>Waymark studio: map editor and mission console for landmark robots.</source>
+        <translation>Waymark studio : éditeur de cartes et console de mission pour robots à amers.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="43" />
+        <source>Start a simulated robot, learn its map and connect.</source>
+        <translation>Démarrer un robot simulé, apprendre sa carte et se connecter.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="45" />
+        <source>Simulation speed-up for --demo (default 10).</source>
+        <translation>Accélération de la simulation pour --demo (10 par défaut).</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="48" />
+        <source>User interface language (fr, ja, en).</source>
+        <translation>Langue de l’interface (fr, ja, en).</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="52" />
+        <source>A .waymark project to open.</source>
+        <translation>Un projet .waymark à ouvrir.</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::DemoSession</name>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="74" />
+        <source>waymarkd not found (looked next to waymark, in ../robotd and on PATH; set WAYMARKD to its path)</source>
+        <translation>waymarkd introuvable (cherché à côté de waymark, dans ../robotd et dans le PATH ; indiquez son chemin dans WAYMARKD)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="84" />
+        <source>the simulated robot stopped (exit status %1)</source>
+        <translation>le robot simulé s’est arrêté (code de sortie %1)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="90" />
+        <source>cannot start %1: %2</source>
+        <translation>impossible de démarrer %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="93" />
+        <source>Starting the simulated robot…</source>
+        <translation>Démarrage du robot simulé…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="104" />
+        <source>Learning the map: %1 of %2 m driven</source>
+        <translation>Apprentissage de la carte : %1 m parcourus sur %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="110" />
+        <source>Tour done; building the robot map…</source>
+        <translation>Parcours terminé ; construction de la carte du robot…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="112" />
+        <source>learning failed: %1</source>
+        <translation>échec de l’apprentissage : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="114" />
+        <source>cannot fetch the map: %1</source>
+        <translation>impossible de récupérer la carte : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="121" />
+        <source>Map learned: %1 light records</source>
+        <translation>Carte apprise : %1 enregistrements de lampes</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="133" />
+        <source>the simulated robot did not start listening</source>
+        <translation>le robot simulé n’a pas commencé à écouter</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="141" />
+        <source>Connecting to the simulated robot on port %1…</source>
+        <translation>Connexion au robot simulé sur le port %1…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="149" />
+        <source>learn.start refused: %1</source>
+        <translation>learn.start refusé : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="151" />
+        <source>Learning the map…</source>
+        <translation>Apprentissage de la carte…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="154" />
+        <source>learn.tour refused: %1</source>
+        <translation>learn.tour refusé : %1</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::MainWindow</name>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="66" />
+        <location filename="../app/studio/main_window.cpp" line="99" />
+        <source>Disconnected</source>
+        <translation>Déconnecté</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="67" />
+        <source>Robot: —</source>
+        <translation>Robot : —</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="71" />
+        <location filename="../app/studio/main_window.cpp" line="549" />
+        <source>Mission %p%</source>
+        <translation>Mission %p %</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="100" />
+        <source>Connecting…</source>
+        <translation>Connexion…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="102" />
+        <location filename="../app/studio/main_window.cpp" line="110" />
+        <source>Connected to %1</source>
+        <translation>Connecté à %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="107" />
+        <source>Disconnected: %1</source>
+        <translation>Déconnecté : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="109" />
+        <source>Connected to %1 (simulation)</source>
+        <translation>Connecté à %1 (simulation)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="115" />
+        <source>%1 refused (%2): %3</source>
+        <translation>%1 refusé (%2) : %3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="121" />
+        <source>Mission %1: %2</source>
+        <translation>Mission %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="122" />
+        <source>Mission %1: %2 (%3)</source>
+        <translation>Mission %1 : %2 (%3)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="138" />
+        <source>Robot: %1</source>
+        <translation>Robot : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="168" />
+        <source>Local view</source>
+        <translation>Vue locale</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="180" />
+        <source>Pick loop pair…</source>
+        <translation>Choisir une paire de boucle…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="181" />
+        <source>Click two records of one physical light in the robot map</source>
+        <translation>Cliquez deux enregistrements d’une même lampe dans la carte du robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="184" />
+        <source>Remove pair</source>
+        <translation>Retirer la paire</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="188" />
+        <source>Click the first record of the light in the robot map.</source>
+        <translation>Cliquez le premier enregistrement de la lampe dans la carte du robot.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="205" />
+        <source>Robot map</source>
+        <translation>Carte du robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="221" />
+        <source>route name</source>
+        <translation>nom de l’itinéraire</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="222" />
+        <source>New route</source>
+        <translation>Nouvel itinéraire</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="223" />
+        <source>Up</source>
+        <translation>Monter</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="224" />
+        <source>Down</source>
+        <translation>Descendre</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="225" />
+        <source>Delete</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="229" />
+        <source>Route %1</source>
+        <translation>Itinéraire %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="260" />
+        <source>Route</source>
+        <translation>Itinéraire</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="264" />
+        <source>Robot console</source>
+        <translation>Console du robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="269" />
+        <source>Telemetry</source>
+        <translation>Télémétrie</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="273" />
+        <source>Log</source>
+        <translation>Journal</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="283" />
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="284" />
+        <source>&amp;New</source>
+        <translation>&amp;Nouveau</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="288" />
+        <source>&amp;Open…</source>
+        <translation>&amp;Ouvrir…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="290" />
+        <source>Open project</source>
+        <translation>Ouvrir un projet</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="294" />
+        <source>Open &amp;Recent</source>
+        <translation>Fichiers &amp;récents</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="295" />
+        <source>&amp;Save</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="297" />
+        <source>Save &amp;As…</source>
+        <translation>Enregistrer &amp;sous…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="300" />
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="303" />
+        <source>&amp;Edit</source>
+        <translation>É&amp;dition</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="304" />
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="306" />
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="311" />
+        <source>&amp;View</source>
+        <translation>&amp;Affichage</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="312" />
+        <source>&amp;Fit maps</source>
+        <translation>&amp;Ajuster les cartes</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="319" />
+        <source>&amp;Robot</source>
+        <translation>&amp;Robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="320" />
+        <source>E-STOP</source>
+        <translation>ARRÊT D’URGENCE</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="322" />
+        <source>Emergency stop: the robot stops at once (Esc)</source>
+        <translation>Arrêt d’urgence : le robot s’arrête immédiatement (Échap)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="324" />
+        <source>E-STOP: not connected to a robot</source>
+        <translation>Arrêt d’urgence : aucun robot connecté</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="325" />
+        <source>E-STOP sent</source>
+        <translation>Arrêt d’urgence envoyé</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="329" />
+        <source>Main</source>
+        <translation>Principale</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="355" />
+        <source>Opened %1</source>
+        <translation>%1 ouvert</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="368" />
+        <source>Saved %1</source>
+        <translation>%1 enregistré</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="378" />
+        <source>Save project</source>
+        <translation>Enregistrer le projet</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="387" />
+        <source>Unsaved changes</source>
+        <translation>Modifications non enregistrées</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="387" />
+        <source>The project has unsaved changes. Save them?</source>
+        <translation>Le projet a des modifications non enregistrées. Les enregistrer ?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="427" />
+        <source>untitled</source>
+        <translation>sans titre</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="428" />
+        <source>%1[*] — Waymark</source>
+        <translation>%1[*] — Waymark</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="493" />
+        <source>Mission: %1 segments, %2 jumps, %3 m</source>
+        <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="515" />
+        <source>No light record there; click closer to a light.</source>
+        <translation>Aucun enregistrement de lampe ici ; cliquez plus près d’une lampe.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="520" />
+        <source>First record %1; now click the other record of the same light.</source>
+        <translation>Premier enregistrement %1 ; cliquez maintenant l’autre enregistrement de la même lampe.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="526" />
+        <source>Loop %1–%2 closed; user map recomputed.</source>
+        <translation>Boucle %1–%2 fermée ; carte utilisateur recalculée.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="528" />
+        <source>Cannot close the loop %1–%2: %3</source>
+        <translation>Impossible de fermer la boucle %1–%2 : %3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="538" />
+        <source>Learning %p%</source>
+        <translation>Apprentissage %p %</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="544" />
+        <location filename="../app/studio/main_window.cpp" line="557" />
+        <source>Demo: %1</source>
+        <translation>Démo : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="551" />
+        <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
+        <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::ProjectDocument</name>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="44" />
+        <source>%1: cannot open: %2</source>
+        <translation>%1 : impossible d’ouvrir : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="55" />
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="66" />
+        <source>%1: /loop_pairs: %2</source>
+        <translation>%1 : /loop_pairs : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="74" />
+        <source>%1: /user_map: %2</source>
+        <translation>%1 : /user_map : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="103" />
+        <source>%1: cannot save: %2</source>
+        <translation>%1 : impossible d’enregistrer : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="161" />
+        <source>No map yet: learn one or open a project.</source>
+        <translation>Pas encore de carte : apprenez-en une ou ouvrez un projet.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="163" />
+        <source>No route.</source>
+        <translation>Pas d’itinéraire.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="165" />
+        <source>Route "%1": click at least two waypoints in the local view.</source>
+        <translation>Itinéraire « %1 » : cliquez au moins deux points de passage dans la vue locale.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="171" />
+        <location filename="../app/studio/project_document.cpp" line="173" />
+        <source>Cannot convert the route: %1</source>
+        <translation>Impossible de convertir l’itinéraire : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="218" />
+        <source>Route %1</source>
+        <translation>Itinéraire %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="260" />
+        <source>No robot map.</source>
+        <translation>Pas de carte du robot.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="264" />
+        <source>Pick two different light records.</source>
+        <translation>Choisissez deux enregistrements de lampe différents.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="271" />
+        <source>Close loop %1–%2</source>
+        <translation>Fermer la boucle %1–%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="286" />
+        <source>Remove loop pair</source>
+        <translation>Retirer la paire de boucle</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::RobotConsole</name>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="33" />
+        <source>Connection</source>
+        <translation>Connexion</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="41" />
+        <source>none on loopback</source>
+        <translation>aucun en boucle locale</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="42" />
+        <source>Host</source>
+        <translation>Hôte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="43" />
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="44" />
+        <source>Token</source>
+        <translation>Jeton</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="46" />
+        <source>Connect</source>
+        <translation>Connecter</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="47" />
+        <source>Disconnect</source>
+        <translation>Déconnecter</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="53" />
+        <source>Learning</source>
+        <translation>Apprentissage</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="55" />
+        <source>Start learning</source>
+        <translation>Démarrer l’apprentissage</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="56" />
+        <source>Stop and fetch map</source>
+        <translation>Arrêter et récupérer la carte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="58" />
+        <source>crossing label</source>
+        <translation>nom du croisement</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="59" />
+        <source>Mark crossing</source>
+        <translation>Marquer le croisement</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="64" />
+        <source>Teleop: click here, then drive with the arrow keys.</source>
+        <translation>Téléopération : cliquez ici, puis conduisez avec les flèches.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="69" />
+        <source>Mission</source>
+        <translation>Mission</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="71" />
+        <source>Robot is at route start</source>
+        <translation>Le robot est au départ de l’itinéraire</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="72" />
+        <source>Tell the robot its pose is the start of the converted mission</source>
+        <translation>Indiquer au robot que sa pose est le départ de la mission convertie</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="73" />
+        <source>Upload</source>
+        <translation>Envoyer</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="74" />
+        <source>Start</source>
+        <translation>Démarrer</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="75" />
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="76" />
+        <source>Resume</source>
+        <translation>Reprendre</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="77" />
+        <source>Abort</source>
+        <translation>Abandonner</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="99" />
+        <source>Robot map received.</source>
+        <translation>Carte du robot reçue.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="151" />
+        <source>Mission uploaded as %1.</source>
+        <translation>Mission envoyée sous le nom %1.</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::RobotLink</name>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="21" />
+        <source>robot refused hello: %1</source>
+        <translation>le robot a refusé hello : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="30" />
+        <source>bad hello reply: %1</source>
+        <translation>réponse à hello invalide : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="39" />
+        <source>connection closed by the robot</source>
+        <translation>connexion fermée par le robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="79" />
+        <location filename="../app/studio/robot_link.cpp" line="87" />
+        <source>disconnected</source>
+        <translation>déconnecté</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="123" />
+        <source>unreadable data from the robot: %1</source>
+        <translation>données illisibles du robot : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="132" />
+        <source>robot error: %1</source>
+        <translation>erreur du robot : %1</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::LocalViewWidget</name>
+    <message>
+        <location filename="../widgets/local_view_widget.cpp" line="48" />
+        <source>%1 (record %2)</source>
+        <translation>%1 (enregistrement %2)</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::MissionStepsModel</name>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="114" />
+        <source>segment</source>
+        <translation>segment</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="125" />
+        <source>jump</source>
+        <translation>saut</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="128" />
+        <source>rotation %1°</source>
+        <translation>rotation %1°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="137" />
+        <source>#</source>
+        <translation>n°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="138" />
+        <source>Step</source>
+        <translation>Étape</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="139" />
+        <source>From</source>
+        <translation>De</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="140" />
+        <source>To</source>
+        <translation>À</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="141" />
+        <source>Landmarks</source>
+        <translation>Amers</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::RouteTableModel</name>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="47" />
+        <source>(any)</source>
+        <translation>(au choix)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="60" />
+        <source>#</source>
+        <translation>n°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="61" />
+        <source>Light</source>
+        <translation>Lampe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="62" />
+        <source>Instance</source>
+        <translation>Enregistrement</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="63" />
+        <source>Offset x (m)</source>
+        <translation>Décalage x (m)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="64" />
+        <source>Offset y (m)</source>
+        <translation>Décalage y (m)</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::TelemetryPlot</name>
+    <message>
+        <location filename="../widgets/telemetry_plot.cpp" line="25" />
+        <source>robot time (s)</source>
+        <translation>temps du robot (s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/telemetry_plot.cpp" line="26" />
+        <source>m, m/s</source>
+        <translation>m, m/s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/telemetry_plot.cpp" line="28" />
+        <location filename="../widgets/telemetry_plot.cpp" line="36" />
+        <source>corrections</source>
+        <translation>corrections</translation>
+    </message>
+    <message>
+        <location filename="../widgets/telemetry_plot.cpp" line="30" />
+        <source>pose error (m)</source>
+        <translation>erreur de pose (m)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/telemetry_plot.cpp" line="33" />
+        <source>speed (m/s)</source>
+        <translation>vitesse (m/s)</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,812 @@
+<?xml version='1.0' encoding='utf-8'?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ja">
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="50" />
+        <source>Waymark projects (*.waymark);;All files (*)</source>
+        <translation>Waymark プロジェクト (*.waymark);;すべてのファイル (*)</translation>
+    </message>
+</context>
+<context>
+    <name>UndoCommands</name>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="35" />
+        <source>Add waypoint</source>
+        <translation>経由点を追加</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="41" />
+        <source>Move waypoint %1</source>
+        <translation>経由点 %1 を移動</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="54" />
+        <source>Delete waypoint %1</source>
+        <translation>経由点 %1 を削除</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="60" />
+        <source>Reorder waypoints</source>
+        <translation>経由点を並べ替え</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="68" />
+        <source>Rename route</source>
+        <translation>ルート名を変更</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="73" />
+        <source>Add route</source>
+        <translation>ルートを追加</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="79" />
+        <source>Delete route</source>
+        <translation>ルートを削除</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="98" />
+        <source>Use learned map</source>
+        <translation>学習した地図を使用</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="103" />
+        <source>Route 1</source>
+        <translation>ルート 1</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="38" />
+        <source>Waymark studio: map editor and mission console for landmark robots.</source>
+        <translation>Waymark スタジオ：ランドマーク型ロボットの地図エディタとミッションコンソール。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="43" />
+        <source>Start a simulated robot, learn its map and connect.</source>
+        <translation>模擬ロボットを起動し、地図を学習して接続します。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="45" />
+        <source>Simulation speed-up for --demo (default 10).</source>
+        <translation>--demo のシミュレーション倍速（既定値 10）。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="48" />
+        <source>User interface language (fr, ja, en).</source>
+        <translation>表示言語（fr、ja、en）。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="52" />
+        <source>A .waymark project to open.</source>
+        <translation>開く .waymark プロジェクト。</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::DemoSession</name>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="74" />
+        <source>waymarkd not found (looked next to waymark, in ../robotd and on PATH; set WAYMARKD to its path)</source>
+        <translation>waymarkd が見つかりません（waymark と同じ場所、../robotd、PATH を探しました。WAYMARKD にパスを設定してください）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="84" />
+        <source>the simulated robot stopped (exit status %1)</source>
+        <translation>模擬ロボットが停止しました（終了コード %1）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="90" />
+        <source>cannot start %1: %2</source>
+        <translation>%1 を起動できません：%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="93" />
+        <source>Starting the simulated robot…</source>
+        <translation>模擬ロボットを起動中…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="104" />
+        <source>Learning the map: %1 of %2 m driven</source>
+        <translation>地図を学習中：%2 m 中 %1 m 走行</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="110" />
+        <source>Tour done; building the robot map…</source>
+        <translation>走行完了。ロボット地図を作成中…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="112" />
+        <source>learning failed: %1</source>
+        <translation>学習に失敗しました：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="114" />
+        <source>cannot fetch the map: %1</source>
+        <translation>地図を取得できません：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="121" />
+        <source>Map learned: %1 light records</source>
+        <translation>地図を学習しました：照明の記録 %1 件</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="133" />
+        <source>the simulated robot did not start listening</source>
+        <translation>模擬ロボットが待ち受けを開始しませんでした</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="141" />
+        <source>Connecting to the simulated robot on port %1…</source>
+        <translation>ポート %1 の模擬ロボットに接続中…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="149" />
+        <source>learn.start refused: %1</source>
+        <translation>learn.start が拒否されました：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="151" />
+        <source>Learning the map…</source>
+        <translation>地図を学習中…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="154" />
+        <source>learn.tour refused: %1</source>
+        <translation>learn.tour が拒否されました：%1</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::MainWindow</name>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="66" />
+        <location filename="../app/studio/main_window.cpp" line="99" />
+        <source>Disconnected</source>
+        <translation>未接続</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="67" />
+        <source>Robot: —</source>
+        <translation>ロボット：—</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="71" />
+        <location filename="../app/studio/main_window.cpp" line="549" />
+        <source>Mission %p%</source>
+        <translation>ミッション %p%</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="100" />
+        <source>Connecting…</source>
+        <translation>接続中…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="102" />
+        <location filename="../app/studio/main_window.cpp" line="110" />
+        <source>Connected to %1</source>
+        <translation>%1 に接続済み</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="107" />
+        <source>Disconnected: %1</source>
+        <translation>切断されました：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="109" />
+        <source>Connected to %1 (simulation)</source>
+        <translation>%1 に接続済み（シミュレーション）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="115" />
+        <source>%1 refused (%2): %3</source>
+        <translation>%1 が拒否されました（%2）：%3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="121" />
+        <source>Mission %1: %2</source>
+        <translation>ミッション %1：%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="122" />
+        <source>Mission %1: %2 (%3)</source>
+        <translation>ミッション %1：%2（%3）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="138" />
+        <source>Robot: %1</source>
+        <translation>ロボット：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="168" />
+        <source>Local view</source>
+        <translation>ローカルビュー</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="180" />
+        <source>Pick loop pair…</source>
+        <translation>ループの組を選ぶ…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="181" />
+        <source>Click two records of one physical light in the robot map</source>
+        <translation>ロボット地図で同じ照明の記録を 2 つクリックしてください</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="184" />
+        <source>Remove pair</source>
+        <translation>組を削除</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="188" />
+        <source>Click the first record of the light in the robot map.</source>
+        <translation>ロボット地図で照明の 1 つ目の記録をクリックしてください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="205" />
+        <source>Robot map</source>
+        <translation>ロボット地図</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="221" />
+        <source>route name</source>
+        <translation>ルート名</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="222" />
+        <source>New route</source>
+        <translation>新しいルート</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="223" />
+        <source>Up</source>
+        <translation>上へ</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="224" />
+        <source>Down</source>
+        <translation>下へ</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="225" />
+        <source>Delete</source>
+        <translation>削除</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="229" />
+        <source>Route %1</source>
+        <translation>ルート %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="260" />
+        <source>Route</source>
+        <translation>ルート</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="264" />
+        <source>Robot console</source>
+        <translation>ロボットコンソール</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="269" />
+        <source>Telemetry</source>
+        <translation>テレメトリ</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="273" />
+        <source>Log</source>
+        <translation>ログ</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="283" />
+        <source>&amp;File</source>
+        <translation>ファイル(&amp;F)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="284" />
+        <source>&amp;New</source>
+        <translation>新規(&amp;N)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="288" />
+        <source>&amp;Open…</source>
+        <translation>開く(&amp;O)…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="290" />
+        <source>Open project</source>
+        <translation>プロジェクトを開く</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="294" />
+        <source>Open &amp;Recent</source>
+        <translation>最近使ったファイル(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="295" />
+        <source>&amp;Save</source>
+        <translation>保存(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="297" />
+        <source>Save &amp;As…</source>
+        <translation>名前を付けて保存(&amp;A)…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="300" />
+        <source>&amp;Quit</source>
+        <translation>終了(&amp;Q)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="303" />
+        <source>&amp;Edit</source>
+        <translation>編集(&amp;E)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="304" />
+        <source>&amp;Undo</source>
+        <translation>元に戻す(&amp;U)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="306" />
+        <source>&amp;Redo</source>
+        <translation>やり直し(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="311" />
+        <source>&amp;View</source>
+        <translation>表示(&amp;V)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="312" />
+        <source>&amp;Fit maps</source>
+        <translation>地図を全体表示(&amp;F)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="319" />
+        <source>&amp;Robot</source>
+        <translation>ロボット(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="320" />
+        <source>E-STOP</source>
+        <translation>非常停止</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="322" />
+        <source>Emergency stop: the robot stops at once (Esc)</source>
+        <translation>非常停止：ロボットを直ちに停止します（Esc）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="324" />
+        <source>E-STOP: not connected to a robot</source>
+        <translation>非常停止：ロボットに接続されていません</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="325" />
+        <source>E-STOP sent</source>
+        <translation>非常停止を送信しました</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="329" />
+        <source>Main</source>
+        <translation>メイン</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="355" />
+        <source>Opened %1</source>
+        <translation>%1 を開きました</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="368" />
+        <source>Saved %1</source>
+        <translation>%1 を保存しました</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="378" />
+        <source>Save project</source>
+        <translation>プロジェクトを保存</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="387" />
+        <source>Unsaved changes</source>
+        <translation>未保存の変更</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="387" />
+        <source>The project has unsaved changes. Save them?</source>
+        <translation>プロジェクトに未保存の変更があります。保存しますか？</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="427" />
+        <source>untitled</source>
+        <translation>無題</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="428" />
+        <source>%1[*] — Waymark</source>
+        <translation>%1[*] — Waymark</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="493" />
+        <source>Mission: %1 segments, %2 jumps, %3 m</source>
+        <translation>ミッション：区間 %1、ジャンプ %2、%3 m</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="515" />
+        <source>No light record there; click closer to a light.</source>
+        <translation>そこには照明の記録がありません。照明の近くをクリックしてください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="520" />
+        <source>First record %1; now click the other record of the same light.</source>
+        <translation>1 つ目の記録は %1 です。同じ照明のもう一方の記録をクリックしてください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="526" />
+        <source>Loop %1–%2 closed; user map recomputed.</source>
+        <translation>ループ %1–%2 を閉じ、ユーザー地図を再計算しました。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="528" />
+        <source>Cannot close the loop %1–%2: %3</source>
+        <translation>ループ %1–%2 を閉じられません：%3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="538" />
+        <source>Learning %p%</source>
+        <translation>学習 %p%</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="544" />
+        <location filename="../app/studio/main_window.cpp" line="557" />
+        <source>Demo: %1</source>
+        <translation>デモ：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="551" />
+        <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
+        <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::ProjectDocument</name>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="44" />
+        <source>%1: cannot open: %2</source>
+        <translation>%1：開けません：%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="55" />
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="66" />
+        <source>%1: /loop_pairs: %2</source>
+        <translation>%1：/loop_pairs：%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="74" />
+        <source>%1: /user_map: %2</source>
+        <translation>%1：/user_map：%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="103" />
+        <source>%1: cannot save: %2</source>
+        <translation>%1：保存できません：%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="161" />
+        <source>No map yet: learn one or open a project.</source>
+        <translation>地図がありません。学習するかプロジェクトを開いてください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="163" />
+        <source>No route.</source>
+        <translation>ルートがありません。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="165" />
+        <source>Route "%1": click at least two waypoints in the local view.</source>
+        <translation>ルート「%1」：ローカルビューで経由点を 2 つ以上クリックしてください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="171" />
+        <location filename="../app/studio/project_document.cpp" line="173" />
+        <source>Cannot convert the route: %1</source>
+        <translation>ルートを変換できません：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="218" />
+        <source>Route %1</source>
+        <translation>ルート %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="260" />
+        <source>No robot map.</source>
+        <translation>ロボット地図がありません。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="264" />
+        <source>Pick two different light records.</source>
+        <translation>異なる照明の記録を 2 つ選んでください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="271" />
+        <source>Close loop %1–%2</source>
+        <translation>ループ %1–%2 を閉じる</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="286" />
+        <source>Remove loop pair</source>
+        <translation>ループの組を削除</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::RobotConsole</name>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="33" />
+        <source>Connection</source>
+        <translation>接続</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="41" />
+        <source>none on loopback</source>
+        <translation>ループバックでは不要</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="42" />
+        <source>Host</source>
+        <translation>ホスト</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="43" />
+        <source>Port</source>
+        <translation>ポート</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="44" />
+        <source>Token</source>
+        <translation>トークン</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="46" />
+        <source>Connect</source>
+        <translation>接続</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="47" />
+        <source>Disconnect</source>
+        <translation>切断</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="53" />
+        <source>Learning</source>
+        <translation>学習</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="55" />
+        <source>Start learning</source>
+        <translation>学習を開始</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="56" />
+        <source>Stop and fetch map</source>
+        <translation>停止して地図を取得</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="58" />
+        <source>crossing label</source>
+        <translation>交差点の名前</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="59" />
+        <source>Mark crossing</source>
+        <translation>交差点を記録</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="64" />
+        <source>Teleop: click here, then drive with the arrow keys.</source>
+        <translation>遠隔操作：ここをクリックし、矢印キーで操縦します。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="69" />
+        <source>Mission</source>
+        <translation>ミッション</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="71" />
+        <source>Robot is at route start</source>
+        <translation>ロボットはルートの始点にいる</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="72" />
+        <source>Tell the robot its pose is the start of the converted mission</source>
+        <translation>変換したミッションの始点を現在の姿勢としてロボットに設定します</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="73" />
+        <source>Upload</source>
+        <translation>アップロード</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="74" />
+        <source>Start</source>
+        <translation>開始</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="75" />
+        <source>Pause</source>
+        <translation>一時停止</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="76" />
+        <source>Resume</source>
+        <translation>再開</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="77" />
+        <source>Abort</source>
+        <translation>中止</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="99" />
+        <source>Robot map received.</source>
+        <translation>ロボット地図を受信しました。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="151" />
+        <source>Mission uploaded as %1.</source>
+        <translation>ミッションを %1 としてアップロードしました。</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::RobotLink</name>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="21" />
+        <source>robot refused hello: %1</source>
+        <translation>ロボットが hello を拒否しました：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="30" />
+        <source>bad hello reply: %1</source>
+        <translation>hello の応答が不正です：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="39" />
+        <source>connection closed by the robot</source>
+        <translation>ロボットが接続を閉じました</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="79" />
+        <location filename="../app/studio/robot_link.cpp" line="87" />
+        <source>disconnected</source>
+        <translation>切断されました</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="123" />
+        <source>unreadable data from the robot: %1</source>
+        <translation>ロボットから読めないデータ：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="132" />
+        <source>robot error: %1</source>
+        <translation>ロボットのエラー：%1</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::LocalViewWidget</name>
+    <message>
+        <location filename="../widgets/local_view_widget.cpp" line="48" />
+        <source>%1 (record %2)</source>
+        <translation>%1（記録 %2）</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::MissionStepsModel</name>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="114" />
+        <source>segment</source>
+        <translation>区間</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="125" />
+        <source>jump</source>
+        <translation>ジャンプ</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="128" />
+        <source>rotation %1°</source>
+        <translation>回転 %1°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="137" />
+        <source>#</source>
+        <translation>番号</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="138" />
+        <source>Step</source>
+        <translation>ステップ</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="139" />
+        <source>From</source>
+        <translation>始点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="140" />
+        <source>To</source>
+        <translation>終点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="141" />
+        <source>Landmarks</source>
+        <translation>ランドマーク</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::RouteTableModel</name>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="47" />
+        <source>(any)</source>
+        <translation>（任意）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="60" />
+        <source>#</source>
+        <translation>番号</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="61" />
+        <source>Light</source>
+        <translation>照明</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="62" />
+        <source>Instance</source>
+        <translation>記録</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="63" />
+        <source>Offset x (m)</source>
+        <translation>オフセット x (m)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/route_models.cpp" line="64" />
+        <source>Offset y (m)</source>
+        <translation>オフセット y (m)</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::TelemetryPlot</name>
+    <message>
+        <location filename="../widgets/telemetry_plot.cpp" line="25" />
+        <source>robot time (s)</source>
+        <translation>ロボット時刻 (s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/telemetry_plot.cpp" line="26" />
+        <source>m, m/s</source>
+        <translation>m、m/s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/telemetry_plot.cpp" line="28" />
+        <location filename="../widgets/telemetry_plot.cpp" line="36" />
+        <source>corrections</source>
+        <translation>補正</translation>
+    </message>
+    <message>
+        <location filename="../widgets/telemetry_plot.cpp" line="30" />
+        <source>pose error (m)</source>
+        <translation>姿勢誤差 (m)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/telemetry_plot.cpp" line="33" />
+        <source>speed (m/s)</source>
+        <translation>速度 (m/s)</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,15 @@
+# waymark_widgets: Qt views over core data (map views and their scene items, the local view,
+# the telemetry plot, table models). No sockets, no files.
+add_library(waymark_widgets STATIC
+  map_view.hpp map_view.cpp
+  trajectory_item.hpp trajectory_item.cpp
+  map_items.hpp map_items.cpp
+  map_scenes.hpp map_scenes.cpp
+  local_view_widget.hpp local_view_widget.cpp
+  telemetry_plot.hpp telemetry_plot.cpp
+  route_models.hpp route_models.cpp
+)
+target_include_directories(waymark_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(waymark_widgets
+  PUBLIC waymark_core Qt6::Widgets
+  PRIVATE QCustomPlotQt6::QCustomPlotQt6 waymark_warnings)

@@ -1,0 +1,92 @@
+#include "local_view_widget.hpp"
+
+#include "map_items.hpp"
+#include "trajectory_item.hpp"
+
+#include <QGraphicsRectItem>
+#include <QGraphicsScene>
+#include <QPen>
+
+namespace waymark::widgets {
+
+namespace {
+QPointF toQt(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
+} // namespace
+
+LocalViewWidget::LocalViewWidget(QWidget* parent) : MapView(parent), scene_(new QGraphicsScene(this)) {
+    setScene(scene_);
+    setBackgroundBrush(QColor(250, 250, 246));
+    connect(this, &MapView::sceneClicked, this, [this](QPointF p) { onClicked(p); });
+    connect(this, &MapView::panFinished, this,
+            [this](QPointF centre) { emit observationMoveRequested(centre); });
+}
+
+void LocalViewWidget::showView(const LocalView& view, const InstanceGraph* graph,
+                               const Route* route) {
+    view_ = view;
+    scene_->clear();
+    const QRectF frame(toQt(view.centre - view.half_size), toQt(view.centre + view.half_size));
+    // Room to drag the window beyond its frame.
+    scene_->setSceneRect(frame.adjusted(-frame.width(), -frame.height(), frame.width(),
+                                        frame.height()));
+    auto* border = scene_->addRect(frame);
+    QPen framePen(palette::kRoute.darker(120), 1.5, Qt::DashLine);
+    framePen.setCosmetic(true);
+    border->setPen(framePen);
+
+    for (const auto& line : view.trajectory) {
+        std::vector<QPointF> pts;
+        pts.reserve(line.size());
+        for (const auto& p : line) pts.push_back(toQt(p));
+        auto* item = new TrajectoryItem(std::move(pts));
+        item->setPenWidth(2.0);
+        scene_->addItem(item);
+    }
+    for (const auto& l : view.lights) {
+        auto* item = new LightItem(l.pose.x(), l.pose.y(), l.pose.theta, palette::kLight,
+                                   QString::fromStdString(l.user_light));
+        item->setToolTip(tr("%1 (record %2)")
+                             .arg(QString::fromStdString(l.user_light),
+                                  QString::fromStdString(l.instance_id)));
+        scene_->addItem(item);
+    }
+    if (graph && route) {
+        std::optional<QPointF> previous;
+        for (size_t i = 0; i < route->waypoints.size(); ++i) {
+            const auto at = waypointInView(view, *graph, route->waypoints[i]);
+            if (at) {
+                if (previous) {
+                    QPen pen(palette::kRoute, 2.5);
+                    pen.setCosmetic(true);
+                    scene_->addLine(QLineF(*previous, toQt(*at)), pen)->setZValue(18);
+                }
+                scene_->addItem(new WaypointDotItem(toQt(*at), static_cast<int>(i + 1)));
+                previous = toQt(*at);
+            } else {
+                previous.reset();
+            }
+        }
+    }
+    if (frame != shownFrame_) {
+        shownFrame_ = frame;
+        fitInView(frame, Qt::KeepAspectRatio);
+    }
+}
+
+std::optional<QPointF> LocalViewWidget::lightPosition(const std::string& userLight) const {
+    for (const auto& l : view_.lights)
+        if (l.user_light == userLight) return toQt(l.pose.t);
+    return std::nullopt;
+}
+
+void LocalViewWidget::resizeEvent(QResizeEvent* event) {
+    MapView::resizeEvent(event);
+    if (!shownFrame_.isEmpty()) fitInView(shownFrame_, Qt::KeepAspectRatio);
+}
+
+void LocalViewWidget::onClicked(QPointF scenePos) {
+    if (auto wp = waypointAtClick(view_, Eigen::Vector2d(scenePos.x(), scenePos.y())))
+        emit waypointRequested(*wp);
+}
+
+} // namespace waymark::widgets

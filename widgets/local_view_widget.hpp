@@ -1,0 +1,44 @@
+#pragma once
+
+#include "map_view.hpp"
+#include "route/local_view.hpp"
+
+#include <QMetaType>
+
+#include <optional>
+
+Q_DECLARE_METATYPE(waymark::Waypoint)
+
+namespace waymark::widgets {
+
+// The local view of paper §4.2 (Fig. 5, 6b): user-map topology with robot-map geometry, placed
+// at the anchor light. It draws a core LocalView, the route's waypoints and segments that fall
+// in it, and turns input into requests: a click asks for a waypoint (waypointAtClick), a drag
+// asks to move the observation point. It never changes the route itself.
+class LocalViewWidget : public MapView {
+    Q_OBJECT
+public:
+    explicit LocalViewWidget(QWidget* parent = nullptr);
+
+    // Shows `view`; `graph` and `route` (both may be null) place the route's waypoints.
+    void showView(const LocalView& view, const InstanceGraph* graph, const Route* route);
+    const LocalView& view() const { return view_; }
+    // Returns where the user light `userLight` is drawn, if it is shown.
+    std::optional<QPointF> lightPosition(const std::string& userLight) const;
+
+signals:
+    void waypointRequested(waymark::Waypoint waypoint);
+    void observationMoveRequested(QPointF centre);
+
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
+private:
+    void onClicked(QPointF scenePos);
+
+    QGraphicsScene* scene_;
+    LocalView view_;
+    QRectF shownFrame_;
+};
+
+} // namespace waymark::widgets

@@ -1,0 +1,222 @@
+#include "map_scenes.hpp"
+
+#include "map_items.hpp"
+#include "trajectory_item.hpp"
+
+#include <QGraphicsPathItem>
+#include <QPainterPath>
+#include <QPen>
+
+#include <map>
+#include <set>
+
+namespace waymark::widgets {
+
+namespace {
+
+// Room to pan around the content, metres.
+constexpr double kPanMargin = 60.0;
+
+QGraphicsPathItem* makePolyline(const std::vector<QPointF>& points, const QColor& color,
+                                double width, Qt::PenStyle style = Qt::SolidLine) {
+    QPainterPath path;
+    for (size_t i = 0; i < points.size(); ++i) {
+        if (i == 0) path.moveTo(points[i]);
+        else path.lineTo(points[i]);
+    }
+    auto* item = new QGraphicsPathItem(path);
+    QPen pen(color, width, style, Qt::RoundCap, Qt::RoundJoin);
+    pen.setCosmetic(true);
+    item->setPen(pen);
+    item->setZValue(18);
+    return item;
+}
+
+QRectF contentRect(const QGraphicsScene& scene) {
+    QRectF r = scene.itemsBoundingRect();
+    return r.adjusted(-kPanMargin, -kPanMargin, kPanMargin, kPanMargin);
+}
+
+} // namespace
+
+std::vector<QPointF> trajectoryPoints(const std::vector<TrajectoryPoint>& rows) {
+    std::vector<QPointF> out;
+    out.reserve(rows.size());
+    for (const auto& r : rows) out.emplace_back(r.pose.x(), r.pose.y());
+    return out;
+}
+
+// --- UserMapScene
+
+UserMapScene::UserMapScene(QObject* parent) : QGraphicsScene(parent) {
+    frame_ = new LocalViewFrameItem;
+    frame_->setVisible(false);
+    addItem(frame_);
+    robot_ = new RobotPoseItem(false);
+    robot_->setVisible(false);
+    addItem(robot_);
+}
+
+void UserMapScene::clearLayer(std::vector<QGraphicsItem*>& layer) {
+    for (QGraphicsItem* item : layer) delete item;
+    layer.clear();
+}
+
+void UserMapScene::updateSceneRect() { setSceneRect(contentRect(*this)); }
+
+void UserMapScene::setMaps(const UserMap* user, const RobotMap* robot) {
+    delete trajectory_;
+    trajectory_ = nullptr;
+    clearLayer(lights_);
+    if (user) {
+        trajectory_ = new TrajectoryItem(trajectoryPoints(user->trajectory));
+        addItem(trajectory_);
+        for (const auto& l : user->lights) {
+            QString label = QString::fromStdString(l.id);
+            std::set<std::string> crossings;
+            if (robot) {
+                for (const auto& inst : l.instances)
+                    if (const auto* r = robot->findLight(inst); r && r->crossing)
+                        crossings.insert(*r->crossing);
+            }
+            for (const auto& c : crossings) label += QStringLiteral(" [%1]").arg(QString::fromStdString(c));
+            auto* item = new LightItem(l.pose.x(), l.pose.y(), l.pose.theta,
+                                       l.instances.size() > 1 ? palette::kRepeatedLight
+                                                              : palette::kLight,
+                                       label);
+            item->setToolTip(QString::fromStdString(l.id));
+            addItem(item);
+            lights_.push_back(item);
+        }
+    }
+    updateSceneRect();
+}
+
+void UserMapScene::setRoute(const std::vector<QPointF>& waypoints) {
+    clearLayer(route_);
+    if (waypoints.size() > 1) {
+        auto* line = makePolyline(waypoints, palette::kRoute, 2.5, Qt::DashLine);
+        addItem(line);
+        route_.push_back(line);
+    }
+    for (size_t i = 0; i < waypoints.size(); ++i) {
+        auto* blob = new FuzzyWaypointItem(waypoints[i], static_cast<int>(i + 1));
+        addItem(blob);
+        route_.push_back(blob);
+    }
+}
+
+void UserMapScene::setJumps(const std::vector<QPointF>& places) {
+    clearLayer(jumps_);
+    for (const QPointF& p : places) {
+        auto* item = new JumpMarkerItem(p, p);
+        addItem(item);
+        jumps_.push_back(item);
+    }
+}
+
+void UserMapScene::setRobotPose(const std::optional<Pose2>& pose) {
+    robot_->setVisible(pose.has_value());
+    if (pose) robot_->setPose(pose->x(), pose->y(), pose->theta);
+}
+
+// --- RobotMapScene
+
+RobotMapScene::RobotMapScene(QObject* parent) : QGraphicsScene(parent) {
+    ghost_ = new RobotPoseItem(true);
+    ghost_->setVisible(false);
+    addItem(ghost_);
+    pose_ = new RobotPoseItem(false);
+    pose_->setVisible(false);
+    addItem(pose_);
+}
+
+void RobotMapScene::updateSceneRect() { setSceneRect(contentRect(*this)); }
+
+void RobotMapScene::setMaps(const RobotMap* robot, const UserMap* user) {
+    robot_ = robot;
+    delete trajectory_;
+    trajectory_ = nullptr;
+    for (QGraphicsItem* item : lights_) delete item;
+    lights_.clear();
+    setMission(nullptr);
+    if (robot) {
+        trajectory_ = new TrajectoryItem(trajectoryPoints(robot->trajectory));
+        trajectory_->setColor(QColor(120, 120, 120));
+        addItem(trajectory_);
+        std::set<std::string> repeated;
+        if (user)
+            for (const auto& l : user->lights)
+                if (l.instances.size() > 1) repeated.insert(l.instances.begin(), l.instances.end());
+        for (const auto& l : robot->lights) {
+            QString label = QString::fromStdString(l.id);
+            if (l.crossing) label += QStringLiteral(" [%1]").arg(QString::fromStdString(*l.crossing));
+            auto* item = new LightItem(l.pose.x(), l.pose.y(), l.pose.theta,
+                                       repeated.count(l.id) ? palette::kRepeatedLight
+                                                            : palette::kLight,
+                                       label);
+            addItem(item);
+            lights_.push_back(item);
+        }
+    }
+    updateSceneRect();
+}
+
+void RobotMapScene::setMission(const Mission* mission) {
+    for (QGraphicsItem* item : mission_) delete item;
+    mission_.clear();
+    if (!mission || !robot_) return;
+    std::vector<QPointF> run;
+    auto flush = [&] {
+        if (run.size() > 1) {
+            auto* line = makePolyline(run, palette::kRoute, 3.0);
+            addItem(line);
+            mission_.push_back(line);
+        }
+        run.clear();
+    };
+    for (const auto& step : mission->steps) {
+        if (const auto* s = std::get_if<SegmentStep>(&step)) {
+            const QPointF a(s->from.x(), s->from.y()), b(s->to.x(), s->to.y());
+            if (run.empty() || run.back() != a) {
+                flush();
+                run.push_back(a);
+            }
+            run.push_back(b);
+            if (s->waypoint) {
+                auto* dot = new WaypointDotItem(b, *s->waypoint + 1);
+                addItem(dot);
+                mission_.push_back(dot);
+            }
+        } else if (const auto* j = std::get_if<JumpStep>(&step)) {
+            flush();
+            const auto* a = robot_->findLight(j->from_light);
+            const auto* b = robot_->findLight(j->to_light);
+            if (a && b) {
+                auto* marker = new JumpMarkerItem(QPointF(a->pose.x(), a->pose.y()),
+                                                  QPointF(b->pose.x(), b->pose.y()));
+                addItem(marker);
+                mission_.push_back(marker);
+            }
+        }
+    }
+    flush();
+    // The start of the mission: waypoint 1.
+    for (const auto& step : mission->steps)
+        if (const auto* s = std::get_if<SegmentStep>(&step)) {
+            auto* dot = new WaypointDotItem(QPointF(s->from.x(), s->from.y()), 1);
+            addItem(dot);
+            mission_.push_back(dot);
+            break;
+        }
+}
+
+void RobotMapScene::setRobotPose(const std::optional<Pose2>& estimate,
+                                 const std::optional<Pose2>& truth) {
+    pose_->setVisible(estimate.has_value());
+    if (estimate) pose_->setPose(estimate->x(), estimate->y(), estimate->theta);
+    ghost_->setVisible(truth.has_value());
+    if (truth) ghost_->setPose(truth->x(), truth->y(), truth->theta);
+}
+
+} // namespace waymark::widgets

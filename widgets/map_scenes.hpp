@@ -1,0 +1,73 @@
+#pragma once
+
+#include "lights/robot_map.hpp"
+#include "lights/user_map.hpp"
+#include "route/route.hpp"
+
+#include <QGraphicsScene>
+#include <QPointF>
+
+#include <optional>
+#include <vector>
+
+namespace waymark::widgets {
+
+class LocalViewFrameItem;
+class RobotPoseItem;
+class TrajectoryItem;
+
+// Builds the user-map scene (paper Fig. 6a) from plain data: corrected trajectory, one light per
+// physical light, the route as fuzzy points joined by a line, jump markers, the local-view frame
+// and the robot. Each setter replaces only its own layer.
+class UserMapScene : public QGraphicsScene {
+    Q_OBJECT
+public:
+    explicit UserMapScene(QObject* parent = nullptr);
+
+    // `robot` supplies the crossing labels of the instances. Pass nothing to clear.
+    void setMaps(const UserMap* user, const RobotMap* robot);
+    // The route's waypoints where they fall on the user map, in order.
+    void setRoute(const std::vector<QPointF>& waypoints);
+    // Places of the user lights where the converted mission jumps.
+    void setJumps(const std::vector<QPointF>& places);
+    void setRobotPose(const std::optional<Pose2>& pose);
+    LocalViewFrameItem* frame() const { return frame_; }
+    TrajectoryItem* trajectory() const { return trajectory_; }
+
+private:
+    void clearLayer(std::vector<QGraphicsItem*>& layer);
+    void updateSceneRect();
+
+    TrajectoryItem* trajectory_ = nullptr;
+    std::vector<QGraphicsItem*> lights_, route_, jumps_;
+    LocalViewFrameItem* frame_ = nullptr;
+    RobotPoseItem* robot_ = nullptr;
+};
+
+// Builds the robot-map scene (paper Fig. 6c): the raw odometry trajectory, every light record
+// (records of a light seen several times stand out), the converted mission with its jumps,
+// the robot's pose estimate and, in simulation, its true pose as a ghost.
+class RobotMapScene : public QGraphicsScene {
+    Q_OBJECT
+public:
+    explicit RobotMapScene(QObject* parent = nullptr);
+
+    // `user` tells which records share a physical light. Pass nothing to clear.
+    void setMaps(const RobotMap* robot, const UserMap* user);
+    void setMission(const Mission* mission);
+    void setRobotPose(const std::optional<Pose2>& estimate, const std::optional<Pose2>& truth);
+
+private:
+    void updateSceneRect();
+
+    TrajectoryItem* trajectory_ = nullptr;
+    std::vector<QGraphicsItem*> lights_, mission_;
+    const RobotMap* robot_ = nullptr;
+    RobotPoseItem* pose_ = nullptr;
+    RobotPoseItem* ghost_ = nullptr;
+};
+
+// Returns the trajectory rows as points.
+std::vector<QPointF> trajectoryPoints(const std::vector<TrajectoryPoint>& rows);
+
+} // namespace waymark::widgets

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <QGraphicsView>
+#include <QPointF>
+
+namespace waymark::widgets {
+
+// A map view in metres with the y axis up. It only zooms around the cursor (wheel) and pans
+// (middle drag, or left drag on empty space); a left click that does not drag is reported as
+// sceneClicked so that owners can turn it into a request. Items flagged movable or selectable
+// receive the mouse themselves.
+class MapView : public QGraphicsView {
+    Q_OBJECT
+public:
+    explicit MapView(QWidget* parent = nullptr);
+
+    // Scales and scrolls so that every item of the scene is visible, with a small margin.
+    void fitToContent();
+    // Returns the current zoom in pixels per metre.
+    double pixelsPerMetre() const;
+
+signals:
+    // A left click at `scenePos` (map coordinates) that did not pan.
+    void sceneClicked(QPointF scenePos, Qt::KeyboardModifiers modifiers);
+    // A pan by dragging ended; `sceneCentre` is the map point now at the viewport's centre.
+    void panFinished(QPointF sceneCentre);
+
+protected:
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+
+private:
+    bool itemWantsMouse(const QPoint& viewPos) const;
+
+    enum class Gesture { None, MaybeClick, Panning, ItemDrag };
+    Gesture gesture_ = Gesture::None;
+    QPoint pressPos_, lastPos_;
+    Qt::MouseButton pressButton_ = Qt::NoButton;
+};
+
+} // namespace waymark::widgets
