@@ -79,18 +79,7 @@ ScenarioOutcome runScenarioOnRobot(const Scenario& scenario, RobotClient& robot,
         }
         cr.with.corrections = tel.value("corrections", 0);
         cr.with.reached = cr.with.end_state == "done" && cr.with.arrival_error_m <= 0.5;
-        const auto [segments, jumps] = cr.mission.counts();
-        routes.push_back({{"name", sr.name},
-                          {"segments", segments},
-                          {"jumps", jumps},
-                          {"length_m", cr.mission.length()},
-                          {"reached", cr.with.reached},
-                          {"arrival_error_m", cr.with.arrival_error_m},
-                          {"max_waypoint_error_m", nullptr},
-                          {"corrections", cr.with.corrections},
-                          {"odometry_only_arrival_error_m", nullptr},
-                          {"duration_s", nullptr},
-                          {"end_state", cr.with.end_state}});
+        routes.push_back(routeReport(sr.name, cr, false, false));
         out.routes.push_back(std::move(cr));
     }
     return out;

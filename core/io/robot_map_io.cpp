@@ -3,6 +3,7 @@
 #include "io/json_fields.hpp"
 #include "io/json_file.hpp"
 #include "io/sha256.hpp"
+#include "io/trajectory_json.hpp"
 #include "lights/robot_map.hpp"
 
 #include <cmath>
@@ -13,23 +14,13 @@ namespace {
 
 constexpr const char* kFormat = "waymark-robot-map";
 
-// Rounds to a micrometre / microradian: files stay compact, and rounding twice changes nothing,
-// so a map read back hashes to the same map_id.
-double q(double v) {
-    return std::round(v * 1e6) / 1e6;
-}
-
 nlohmann::ordered_json contentJson(const RobotMap& map) {
-    nlohmann::ordered_json traj = nlohmann::ordered_json::array();
-    for (const auto& p : map.trajectory)
-        traj.push_back({q(p.t), q(p.pose.x()), q(p.pose.y()), q(p.pose.theta)});
+    nlohmann::ordered_json traj = trajectoryToJson(map.trajectory);
     nlohmann::ordered_json lights = nlohmann::ordered_json::array();
     for (const auto& l : map.lights) {
         nlohmann::ordered_json o;
         o["id"] = l.id;
-        o["x"] = q(l.pose.x());
-        o["y"] = q(l.pose.y());
-        o["theta"] = q(l.pose.theta);
+        putLightPose(o, l.pose);
         o["index"] = l.index;
         o["crossing"] = l.crossing ? nlohmann::ordered_json(*l.crossing) : nullptr;
         if (l.truth)

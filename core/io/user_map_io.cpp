@@ -2,6 +2,7 @@
 #include "io/input_error.hpp"
 #include "io/json_fields.hpp"
 #include "io/json_file.hpp"
+#include "io/trajectory_json.hpp"
 #include "lights/user_map.hpp"
 
 #include <cmath>
@@ -12,7 +13,7 @@ namespace {
 
 constexpr const char* kFormat = "waymark-user-map";
 
-double q(double v) { return std::round(v * 1e6) / 1e6; }
+double q(double v) { return roundMicro(v); }
 
 } // namespace
 
@@ -36,16 +37,12 @@ nlohmann::ordered_json userMapToJson(const UserMap& map) {
     j["format"] = kFormat;
     j["version"] = 1;
     j["robot_map_id"] = map.robot_map_id;
-    auto& traj = j["trajectory"] = nlohmann::ordered_json::array();
-    for (const auto& p : map.trajectory)
-        traj.push_back({q(p.t), q(p.pose.x()), q(p.pose.y()), q(p.pose.theta)});
+    j["trajectory"] = trajectoryToJson(map.trajectory);
     auto& lights = j["lights"] = nlohmann::ordered_json::array();
     for (const auto& l : map.lights) {
         nlohmann::ordered_json o;
         o["id"] = l.id;
-        o["x"] = q(l.pose.x());
-        o["y"] = q(l.pose.y());
-        o["theta"] = q(l.pose.theta);
+        putLightPose(o, l.pose);
         o["instances"] = l.instances;
         if (l.truth) o["truth"] = *l.truth;
         lights.push_back(std::move(o));

@@ -28,6 +28,11 @@ struct ScenarioOutcome {
     std::vector<ConvertedRoute> routes;
 };
 
+// Returns a route's entry of the report's `routes` section; figures the run could not measure
+// (`measured` false for each of odometry-only / waypoint errors / duration) are null.
+nlohmann::ordered_json routeReport(const std::string& name, const ConvertedRoute& route,
+                                   bool withOdometryOnly = true, bool withTimings = true);
+
 // Runs a scenario in simulation — learning, loop closing from the crossing labels, route
 // conversion — and evaluates it against ground truth.
 ScenarioOutcome runScenario(const Scenario& scenario, const SimulationSettings& settings = {},
