@@ -40,19 +40,32 @@ QPen cosmeticPen(const QColor& c, double width, Qt::PenStyle style = Qt::SolidLi
 LightItem::LightItem(double x, double y, double theta, const QColor& color, const QString& label,
                      QGraphicsItem* parent)
     : QGraphicsItem(parent), color_(color),
-      half_(kLength / 2 * std::cos(theta), kLength / 2 * std::sin(theta)) {
+      half_(kLength / 2 * std::cos(theta), kLength / 2 * std::sin(theta)), label_(label) {
     setPos(x, y);
     setZValue(10);
-    addLabel(this, label, color.darker(170), 5, -16);
+    setFlag(ItemUsesExtendedStyleOption, true);
 }
 
 QRectF LightItem::boundingRect() const {
-    return QRectF(-kLength / 2 - 0.3, -kLength / 2 - 0.3, kLength + 0.6, kLength + 0.6);
+    // Room for the label at the zooms where it is drawn (kLabelZoom px/m and more).
+    return QRectF(-kLength / 2 - 0.3, -kLength / 2 - 2.5, kLength + 6.0, kLength + 2.8);
 }
 
-void LightItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
+void LightItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) {
     painter->setPen(cosmeticPen(color_, 5));
     painter->drawLine(-half_, half_);
+    // Labels only where they can be read: thousands of text items made a large map's frame
+    // take 100 ms (StudioRender/1M), and zoomed out they only overlap.
+    if (label_.isEmpty() || option->levelOfDetailFromTransform(painter->worldTransform()) < kLabelZoom) return;
+    const QPointF at = painter->worldTransform().map(QPointF(0, 0));
+    painter->save();
+    painter->resetTransform();
+    QFont f = painter->font();
+    f.setPointSizeF(8.0);
+    painter->setFont(f);
+    painter->setPen(color_.darker(170));
+    painter->drawText(at + QPointF(5, -6), label_);
+    painter->restore();
 }
 
 // --- FuzzyWaypointItem

@@ -25,9 +25,11 @@ public:
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
     static constexpr double kLength = 1.2; // metres, the tube length of the sample worlds
+    static constexpr double kLabelZoom = 4.0; // px per metre from which labels are drawn
 private:
     QColor color_;
     QPointF half_; // half the bar, along the light's orientation
+    QString label_;
 };
 
 // A route point on the user map: a fuzzy blob (paper §4.2: the user map gives no exact

@@ -65,8 +65,19 @@ void TrajectoryItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
     pen.setJoinStyle(Qt::RoundJoin);
     painter->setPen(pen);
     painter->setBrush(Qt::NoBrush);
-    // Draw only the runs that touch the exposed area.
-    const QRectF exposed = option->exposedRect.adjusted(-1, -1, 1, 1);
+    // Draw only the runs that touch the exposed area, clipped to what the device shows:
+    // QGraphicsView::render() exposes the whole item, and rasterising a million off-screen
+    // segments at a deep zoom costs a second per frame.
+    QRectF exposed = option->exposedRect;
+    bool invertible = false;
+    const QTransform toItem = painter->worldTransform().inverted(&invertible);
+    if (invertible && painter->device()) {
+        const QRectF deviceRect = painter->hasClipping() ? painter->clipBoundingRect()
+                                                         : toItem.mapRect(QRectF(0, 0, painter->device()->width(), painter->device()->height()));
+        exposed = exposed.intersected(deviceRect);
+    }
+    const double slack = lod > 0 ? 2.0 / lod : 1.0; // two pixels, in item units
+    exposed.adjust(-slack, -slack, slack, slack);
     size_t runStart = 0;
     bool inRun = false;
     for (size_t i = 0; i + 1 < pts.size(); ++i) {

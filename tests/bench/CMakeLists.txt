@@ -3,6 +3,10 @@
 find_package(benchmark REQUIRED)
 
 add_executable(waymark-bench light_detection_bench.cpp close_loops_bench.cpp protocol_bench.cpp)
+if(WAYMARK_BUILD_STUDIO)
+  target_sources(waymark-bench PRIVATE studio_render_bench.cpp)
+  target_link_libraries(waymark-bench PRIVATE waymark_widgets Qt6::Widgets)
+endif()
 # close_loops_bench.cpp generates its maps with the tests' tests/core/lights/synthetic_maps.hpp.
 target_include_directories(waymark-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
 target_compile_definitions(waymark-bench PRIVATE WAYMARKD_PATH="$<TARGET_FILE:waymarkd>"
