@@ -1,0 +1,130 @@
+#include "io/scenario.hpp"
+#include "io/sha256.hpp"
+#include "robot/robot_runtime.hpp"
+#include "robot/sim_backend.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace waymark;
+
+namespace {
+
+Scenario tiny() { return loadScenario(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json"); }
+
+std::unique_ptr<RobotRuntime> runtime(const Scenario& s) {
+    return std::make_unique<RobotRuntime>(std::make_unique<SimBackend>(s, s.seed), RuntimeConfig{});
+}
+
+void ticks(RobotRuntime& rt, double seconds) {
+    for (int i = 0; i < static_cast<int>(seconds / 0.05); ++i) rt.tick();
+}
+
+// Learns the tiny tour; returns the map id.
+std::string learn(RobotRuntime& rt, const Scenario& s) {
+    EXPECT_FALSE(rt.startLearning("lights"));
+    EXPECT_FALSE(rt.startTour(s.learn.tour));
+    for (int i = 0; i < 100000 && rt.tourRunning(); ++i) rt.tick();
+    ticks(rt, 0.5);
+    std::string id;
+    EXPECT_FALSE(rt.stopLearning(id));
+    return id;
+}
+
+// A mission from the robot's estimate 6 m back along the corridor it came down.
+std::string mission(RobotRuntime& rt, std::string mapId, double dx = 0.0) {
+    const Pose2 p = rt.telemetry().pose;
+    const Eigen::Vector2d to = p * Eigen::Vector2d(-6.0, 0.0);
+    Mission m;
+    m.map_id = std::move(mapId);
+    m.steps.push_back(SegmentStep{p.t + Eigen::Vector2d(dx, 0), to, 0, {}});
+    return missionToJson(m).dump();
+}
+
+} // namespace
+
+TEST(RobotRuntime, TeleopWatchdogStopsTheRobot) {
+    const Scenario s = tiny();
+    auto rt = runtime(s);
+    ASSERT_FALSE(rt->startLearning("lights"));
+    ASSERT_FALSE(rt->teleop(0.3, 0.0));
+    ticks(*rt, 0.3);
+    EXPECT_DOUBLE_EQ(rt->telemetry().v, 0.3); // still obeying within 0.5 s
+    ticks(*rt, 0.4);
+    EXPECT_DOUBLE_EQ(rt->telemetry().v, 0.0); // no teleop for 0.5 s: stopped
+    const Pose2 before = *rt->backend().truePose();
+    ticks(*rt, 1.0);
+    EXPECT_LT((rt->backend().truePose()->t - before.t).norm(), 1e-9);
+}
+
+TEST(RobotRuntime, MissionsAreAcceptedWholeOrNotAtAll) {
+    const Scenario s = tiny();
+    auto rt = runtime(s);
+    std::string id;
+    EXPECT_EQ(rt->uploadMission("{}", sha256Hex("{}"), id)->code, "bad-mission");
+    const std::string mapId = learn(*rt, s);
+    const std::string text = mission(*rt, mapId);
+    EXPECT_EQ(rt->uploadMission(text, sha256Hex(text + " "), id)->code, "checksum");
+    const std::string other = mission(*rt, std::string(64, 'a'));
+    EXPECT_EQ(rt->uploadMission(other, sha256Hex(other), id)->code, "map-mismatch");
+    const std::string truncated = text.substr(0, text.size() / 2);
+    const auto bad = rt->uploadMission(truncated, sha256Hex(truncated), id);
+    ASSERT_TRUE(bad);
+    EXPECT_EQ(bad->code, "bad-mission");
+    EXPECT_NE(bad->message.find("mission_json"), std::string::npos);
+    EXPECT_TRUE(id.empty());
+    EXPECT_EQ(rt->startMission("m1")->code, "unknown-mission"); // nothing was stored
+    ASSERT_FALSE(rt->uploadMission(text, sha256Hex(text), id));
+    EXPECT_EQ(id, "m1");
+    const std::string far = mission(*rt, mapId, 5.0);
+    std::string farId;
+    ASSERT_FALSE(rt->uploadMission(far, sha256Hex(far), farId));
+    EXPECT_EQ(rt->startMission(farId)->code, "not-at-start");
+    EXPECT_EQ(rt->state(), RobotState::Idle);
+}
+
+TEST(RobotRuntime, PauseResumeAbortAndEstop) {
+    const Scenario s = tiny();
+    auto rt = runtime(s);
+    const std::string mapId = learn(*rt, s);
+    const std::string text = mission(*rt, mapId);
+    std::string id;
+    ASSERT_FALSE(rt->uploadMission(text, sha256Hex(text), id));
+    ASSERT_FALSE(rt->startMission(id));
+    EXPECT_EQ(rt->state(), RobotState::Navigating);
+    ticks(*rt, 8.0); // turn round and drive a little
+    ASSERT_FALSE(rt->pause());
+    ticks(*rt, 0.1);
+    const Pose2 paused = *rt->backend().truePose();
+    ticks(*rt, 2.0);
+    EXPECT_LT((rt->backend().truePose()->t - paused.t).norm(), 1e-9);
+    EXPECT_EQ(rt->pause()->code, "bad-state");
+    ASSERT_FALSE(rt->resume());
+    ticks(*rt, 2.0);
+    EXPECT_GT((rt->backend().truePose()->t - paused.t).norm(), 0.1);
+    ASSERT_FALSE(rt->abort());
+    EXPECT_EQ(rt->state(), RobotState::Idle);
+    bool aborted = false;
+    for (const auto& e : rt->takeEvents())
+        if (e.type == "event.mission" && e.body.value("state", "") == "aborted") aborted = true;
+    EXPECT_TRUE(aborted);
+    rt->estop();
+    EXPECT_EQ(rt->state(), RobotState::Stopped);
+    ticks(*rt, 1.0);
+    EXPECT_DOUBLE_EQ(rt->telemetry().v, 0.0);
+}
+
+TEST(RobotRuntime, ControllerLossStopsAMovingRobot) {
+    const Scenario s = tiny();
+    auto rt = runtime(s);
+    const std::string mapId = learn(*rt, s);
+    const std::string text = mission(*rt, mapId);
+    std::string id;
+    ASSERT_FALSE(rt->uploadMission(text, sha256Hex(text), id));
+    ASSERT_FALSE(rt->startMission(id));
+    ticks(*rt, 8.0);
+    rt->controllerLost();
+    EXPECT_EQ(rt->state(), RobotState::Stopped);
+    const Pose2 at = *rt->backend().truePose();
+    ticks(*rt, 2.0);
+    EXPECT_LT((rt->backend().truePose()->t - at.t).norm(), 1e-9);
+}
