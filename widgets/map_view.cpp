@@ -27,10 +27,26 @@ MapView::MapView(QWidget* parent) : QGraphicsView(parent) {
     setTransform(QTransform::fromScale(20.0, -20.0));
 }
 
+void MapView::showEvent(QShowEvent* event) {
+    QGraphicsView::showEvent(event);
+    if (fitPending_) fitToContent();
+}
+
+void MapView::resizeEvent(QResizeEvent* event) {
+    QGraphicsView::resizeEvent(event);
+    if (fitPending_) fitToContent();
+}
+
 double MapView::pixelsPerMetre() const { return std::hypot(transform().m11(), transform().m12()); }
 
 void MapView::fitToContent() {
     if (!scene()) return;
+    // A view in a hidden tab has no real size yet: fit when it is shown.
+    if (!isVisible() || viewport()->width() < 50 || viewport()->height() < 50) {
+        fitPending_ = true;
+        return;
+    }
+    fitPending_ = false;
     // Items drawn in pixels (labels, markers) have no extent in metres: leave them out.
     QRectF r;
     for (QGraphicsItem* item : scene()->items()) {

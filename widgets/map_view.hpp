@@ -27,11 +27,14 @@ signals:
 
 protected:
     void wheelEvent(QWheelEvent* event) override;
+    void showEvent(QShowEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
 
 private:
+    bool fitPending_ = false;
     bool itemWantsMouse(const QPoint& viewPos) const;
 
     enum class Gesture { None, MaybeClick, Panning, ItemDrag };

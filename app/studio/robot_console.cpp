@@ -118,6 +118,9 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     connect(resume_, &QPushButton::clicked, this, [this] { link_->send(MissionResume{}); });
     connect(abort_, &QPushButton::clicked, this, [this] { link_->send(MissionAbort{}); });
     connect(link_, &RobotLink::stateChanged, this, &RobotConsole::updateEnabled);
+    connect(link_, &RobotLink::telemetryReceived, this,
+            [this](const TelemetryEvent& t) { lastHeading_ = t.pose.theta; });
+    connect(link_, &RobotLink::disconnected, this, [this] { lastHeading_.reset(); });
     connect(doc_, &ProjectDocument::missionChanged, this, &RobotConsole::updateEnabled);
     teleopTimer_->setInterval(200); // the robot stops without a teleop for 0.5 s
     connect(teleopTimer_, &QTimer::timeout, this, &RobotConsole::sendTeleop);
@@ -160,8 +163,13 @@ void RobotConsole::setPoseToStart() {
     if (!doc_->mission()) return;
     for (const auto& step : doc_->mission()->steps)
         if (const auto* s = std::get_if<SegmentStep>(&step)) {
+            // The operator vouches for the position; the robot's own heading estimate (its
+            // odometry since learning) is kept when there is one: a robot standing at the start
+            // facing away from the route would otherwise be told a heading off by pi, which no
+            // light can correct (tubes are symmetric).
             const Eigen::Vector2d d = s->to - s->from;
-            link_->send(PoseSet{s->from.x(), s->from.y(), std::atan2(d.y(), d.x())});
+            const double heading = lastHeading_ ? *lastHeading_ : std::atan2(d.y(), d.x());
+            link_->send(PoseSet{s->from.x(), s->from.y(), heading});
             return;
         }
 }

@@ -2,6 +2,8 @@
 
 #include <QWidget>
 
+#include <optional>
+
 class QLineEdit;
 class QPushButton;
 class QSpinBox;
@@ -49,6 +51,7 @@ private:
     QTimer* teleopTimer_;
     double v_ = 0.0, w_ = 0.0;
     QString missionId_;
+    std::optional<double> lastHeading_; // the robot's heading estimate from telemetry
 };
 
 } // namespace waymark::studio
