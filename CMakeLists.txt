@@ -20,7 +20,7 @@ add_library(waymark_warnings INTERFACE)
 target_compile_options(waymark_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(OpenSSL REQUIRED)

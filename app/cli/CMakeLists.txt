@@ -9,6 +9,7 @@ add_library(waymark_cli_lib STATIC
   export_command.cpp
   robot_client.cpp
   remote_scenario.cpp
+  markers_command.cpp calibrate_command.cpp
 )
 target_include_directories(waymark_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_cli_lib PUBLIC waymark_core PRIVATE waymark_warnings)

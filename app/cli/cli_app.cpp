@@ -24,6 +24,10 @@ commands:
         the user map and routes as a Nav2 route graph (GeoJSON)
   scenario run SCENARIO.json --report report.json [--out DIR]
         run a whole scenario and write its report (and the maps into DIR)
+  markers detect IMAGE...
+        read the DataMatrix codes of images, one JSON line per image
+  calibrate IMAGE... --board 9x6 --square 0.025 -o camera.yaml
+        camera intrinsics from chessboard views, as OpenCV FileStorage YAML
 
 Run 'waymark-cli COMMAND --help' for a command's options.
 Exit status: 0 done, 1 failed at run time, 2 bad input or usage.
@@ -58,6 +62,8 @@ int runCli(const std::vector<std::string>& words, Io io) {
         if (command == "correct") return correctCommand(rest, io);
         if (command == "route") return routeCommand(rest, io);
         if (command == "export") return exportCommand(rest, io);
+        if (command == "markers") return markersCommand(rest, io);
+        if (command == "calibrate") return calibrateCommand(rest, io);
         io.err << "waymark-cli: unknown command '" << command << "'\n" << kUsage;
         return kExitBadInput;
     } catch (const UsageError& e) {

@@ -33,5 +33,9 @@ int routeCommand(const std::vector<std::string>& words, Io io);
 int exportCommand(const std::vector<std::string>& words, Io io);
 // `waymark-cli scenario run SCENARIO --report R.json [--out DIR]`.
 int scenarioCommand(const std::vector<std::string>& words, Io io);
+// `waymark-cli markers detect IMAGE...`.
+int markersCommand(const std::vector<std::string>& words, Io io);
+// `waymark-cli calibrate IMAGES... --board 9x6 --square 0.025 -o camera.yaml`.
+int calibrateCommand(const std::vector<std::string>& words, Io io);
 
 } // namespace waymark::cli

@@ -1,0 +1,345 @@
+#include "markers/code_detector.hpp"
+
+#include "markers/code_corner_refiner.hpp"
+
+#include <dmtx.h>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace waymark {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kGroupSeparator = 0x1D;
+
+double msSince(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// libdmtx objects freed on every path out of a decode attempt.
+struct DmtxSession {
+    DmtxImage* image = nullptr;
+    DmtxDecode* decode = nullptr;
+    ~DmtxSession() {
+        if (decode)
+            dmtxDecodeDestroy(&decode);
+        if (image)
+            dmtxImageDestroy(&image);
+    }
+};
+
+struct RegionGuard {
+    DmtxRegion* region;
+    ~RegionGuard() {
+        if (region)
+            dmtxRegionDestroy(&region);
+    }
+};
+
+struct MessageGuard {
+    DmtxMessage* message;
+    ~MessageGuard() {
+        if (message)
+            dmtxMessageDestroy(&message);
+    }
+};
+
+// Where a crop sits in the full image: full = offset + (crop pixel + 0.5) * scale - 0.5, so
+// pixel centres stay at integers through a resize.
+struct CropFrame {
+    cv::Point2d offset;
+    double scale = 1.0;
+};
+
+bool insidePolygon(const std::array<Eigen::Vector2d, 4>& poly, const Eigen::Vector2d& p) {
+    std::vector<cv::Point2f> pts;
+    for (const auto& c : poly)
+        pts.emplace_back(float(c.x()), float(c.y()));
+    return cv::pointPolygonTest(pts, cv::Point2f(float(p.x()), float(p.y())), false) >= 0;
+}
+
+Eigen::Vector2d centreOf(const std::array<Eigen::Vector2d, 4>& corners) {
+    return (corners[0] + corners[1] + corners[2] + corners[3]) / 4.0;
+}
+
+bool alreadyFound(const std::vector<DetectedCode>& codes, const DetectedCode& code) {
+    const Eigen::Vector2d c = centreOf(code.corners);
+    for (const auto& other : codes)
+        if (insidePolygon(other.corners, c))
+            return true;
+    return false;
+}
+
+// Runs libdmtx on an 8-bit crop until `deadline`, appending new codes to `codes`. Stops after
+// `maxNew` codes (0: until libdmtx finds no more regions).
+void decodeCrop(const cv::Mat& crop, const CropFrame& frame, Clock::time_point deadline, int maxNew,
+                double score, std::vector<DetectedCode>& codes) {
+    // dmtxImageCreate keeps the pointer: the buffer must be continuous and outlive the session.
+    cv::Mat pixels = crop.isContinuous() ? crop : crop.clone();
+    DmtxSession s;
+    s.image = dmtxImageCreate(pixels.data, pixels.cols, pixels.rows, DmtxPack8bppK);
+    if (!s.image)
+        return;
+    s.decode = dmtxDecodeCreate(s.image, 1);
+    if (!s.decode)
+        return;
+    // FNC1 as GS (ASCII 29), the GS1 field separator; without this libdmtx drops it.
+    dmtxDecodeSetProp(s.decode, DmtxPropFnc1, kGroupSeparator);
+    int found = 0;
+    while (maxNew == 0 || found < maxNew) {
+        const auto leftMs =
+            std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+        if (leftMs <= 0)
+            return;
+        DmtxTime timeout = dmtxTimeAdd(dmtxTimeNow(), long(leftMs));
+        RegionGuard reg{dmtxRegionFindNext(s.decode, &timeout)};
+        if (!reg.region)
+            return; // no more regions, or out of time
+        MessageGuard msg{dmtxDecodeMatrixRegion(s.decode, reg.region, DmtxUndefined)};
+        if (!msg.message)
+            continue;
+        DetectedCode code;
+        code.label.assign(reinterpret_cast<const char*>(msg.message->output),
+                          size_t(std::max(0, msg.message->outputIdx)));
+        // A leading FNC1 only flags GS1 data; it is not part of the text.
+        if (!code.label.empty() && code.label[0] == char(kGroupSeparator))
+            code.label.erase(0, 1);
+        code.score = score;
+        code.rows = reg.region->symbolRows;
+        code.cols = reg.region->symbolCols;
+        // fit2raw maps libdmtx's unit grid (origin at the L corner) to raw pixels, whose y axis
+        // points up from the bottom row (DmtxFlipNone).
+        const double unit[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        for (int i = 0; i < 4; ++i) {
+            DmtxVector2 in{unit[i][0], unit[i][1]}, raw{0, 0};
+            dmtxMatrix3VMultiply(&raw, &in, reg.region->fit2raw);
+            const double col = raw.X, row = (pixels.rows - 1) - raw.Y;
+            code.corners[size_t(i)] = {frame.offset.x + (col + 0.5) * frame.scale - 0.5,
+                                       frame.offset.y + (row + 0.5) * frame.scale - 0.5};
+        }
+        if (alreadyFound(codes, code))
+            continue;
+        codes.push_back(std::move(code));
+        ++found;
+    }
+}
+
+// One way of presenting an image region to libdmtx.
+struct CropVariant {
+    double zoom = 1.0; // extra scale after fitting the longest side (2: twice as large)
+    double blur = 0.0; // Gaussian sigma in crop pixels; softens jagged 1-bit scans
+    int pad_px = 0;    // bright border added around the crop: a quiet zone when the code
+                       // touches the region's edge
+};
+
+// Returns `roi` of `gray` scaled so its longest side is at most maxSide (then times
+// variant.zoom), blurred and padded as `variant` says, with the frame mapping it back.
+cv::Mat cropForDmtx(const cv::Mat& gray, const cv::Rect& roi, int maxSide,
+                    const CropVariant& variant, CropFrame& frame) {
+    const int longest = std::max(roi.width, roi.height);
+    const double fit = longest > maxSide ? double(maxSide) / longest : 1.0;
+    const double k = fit * variant.zoom;
+    cv::Mat crop = gray(roi);
+    double sx = 1.0, sy = 1.0;
+    if (std::abs(k - 1.0) > 1e-9) {
+        cv::Mat resized;
+        const cv::Size size(std::max(1, int(std::lround(roi.width * k))),
+                            std::max(1, int(std::lround(roi.height * k))));
+        cv::resize(crop, resized, size, 0, 0, k < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+        sx = double(roi.width) / size.width;
+        sy = double(roi.height) / size.height;
+        crop = resized;
+    }
+    if (variant.blur > 0) {
+        cv::Mat blurred;
+        cv::GaussianBlur(crop, blurred, cv::Size(), variant.blur);
+        crop = blurred;
+    }
+    // Size rounding makes the two axes' scales differ a little; one mean scale is within a
+    // fraction of a pixel over a crop.
+    frame.scale = 0.5 * (sx + sy);
+    frame.offset = {double(roi.x) - variant.pad_px * frame.scale,
+                    double(roi.y) - variant.pad_px * frame.scale};
+    if (variant.pad_px > 0) {
+        double lo = 0, hi = 255;
+        cv::minMaxLoc(crop, &lo, &hi);
+        cv::Mat padded;
+        cv::copyMakeBorder(crop, padded, variant.pad_px, variant.pad_px, variant.pad_px,
+                           variant.pad_px, cv::BORDER_CONSTANT, cv::Scalar(hi));
+        crop = padded;
+    }
+    return crop;
+}
+
+// The grey-level spread (10th to 90th percentile) of a region and its fraction of dark
+// pixels: a code is high-contrast and roughly half dark.
+void histogramStats(const cv::Mat& roi, double& contrast, double& darkFraction) {
+    int hist[256] = {0};
+    for (int y = 0; y < roi.rows; ++y) {
+        const uchar* p = roi.ptr<uchar>(y);
+        for (int x = 0; x < roi.cols; ++x)
+            ++hist[p[x]];
+    }
+    const double n = double(roi.total());
+    double acc = 0;
+    int p10 = 0, p90 = 255;
+    bool have10 = false;
+    for (int v = 0; v < 256; ++v) {
+        acc += hist[v];
+        if (!have10 && acc >= 0.1 * n) {
+            p10 = v;
+            have10 = true;
+        }
+        if (acc >= 0.9 * n) {
+            p90 = v;
+            break;
+        }
+    }
+    contrast = p90 - p10;
+    const int mid = (p10 + p90) / 2;
+    double dark = 0;
+    for (int v = 0; v <= mid; ++v)
+        dark += hist[v];
+    darkFraction = dark / n;
+}
+
+cv::Mat toGray(const cv::Mat& image) {
+    if (image.type() == CV_8UC1)
+        return image;
+    cv::Mat gray;
+    if (image.channels() == 3)
+        cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+    else if (image.channels() == 4)
+        cv::cvtColor(image, gray, cv::COLOR_BGRA2GRAY);
+    else
+        image.convertTo(gray, CV_8U);
+    return gray;
+}
+
+} // namespace
+
+std::vector<CodeCandidate> findCodeCandidates(const cv::Mat& image,
+                                              const CodeDetectorParams& params) {
+    const cv::Mat gray = toGray(image);
+    std::vector<CodeCandidate> out;
+    if (gray.empty())
+        return out;
+    cv::Mat edges;
+    cv::Canny(gray, edges, params.canny_low, params.canny_high);
+    // Module edges are a few pixels apart: dilation fuses a symbol into one solid blob.
+    cv::dilate(edges, edges, cv::Mat(), cv::Point(-1, -1), params.dilate_iterations);
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(edges, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    const double maxW = params.max_side_fraction * gray.cols;
+    const double maxH = params.max_side_fraction * gray.rows;
+    for (const auto& contour : contours) {
+        const cv::Rect box = cv::boundingRect(contour);
+        if (std::min(box.width, box.height) < params.min_side_px)
+            continue;
+        if (box.width > maxW && box.height > maxH)
+            continue;
+        // The rotated rectangle keeps squareness and fill independent of the code's rotation.
+        const cv::RotatedRect rr = cv::minAreaRect(contour);
+        const double lo = std::min(rr.size.width, rr.size.height);
+        const double hi = std::max(rr.size.width, rr.size.height);
+        if (hi <= 0)
+            continue;
+        const double square = lo / hi;
+        if (square < params.min_square_ratio)
+            continue;
+        const double fill = cv::contourArea(contour) / (lo * hi);
+        if (fill < params.min_fill)
+            continue;
+        double contrast = 0, dark = 0;
+        histogramStats(gray(box), contrast, dark);
+        if (contrast < params.min_contrast)
+            continue;
+        const double size = std::min(1.0, lo / 40.0);
+        const double hist = std::min(1.0, contrast / 100.0) * (1.0 - std::abs(dark - 0.5));
+        out.push_back({box, size * square * std::min(1.0, fill) * hist});
+    }
+    std::sort(out.begin(), out.end(),
+              [](const CodeCandidate& a, const CodeCandidate& b) { return a.score > b.score; });
+    return out;
+}
+
+CodeDetectionResult detectCodes(const cv::Mat& image, const CodeDetectorParams& params) {
+    const auto t0 = Clock::now();
+    CodeDetectionResult result;
+    const cv::Mat gray = toGray(image);
+    if (gray.empty())
+        return result;
+    const auto enough = [&] {
+        return params.max_codes > 0 && int(result.codes.size()) >= params.max_codes;
+    };
+
+    const std::vector<CodeCandidate> candidates = findCodeCandidates(gray, params);
+    const auto deadline =
+        t0 + std::chrono::microseconds(std::int64_t(params.time_budget_ms * 1000.0));
+    const cv::Rect whole(0, 0, gray.cols, gray.rows);
+    for (const auto& cand : candidates) {
+        if (result.candidates_tried >= params.max_candidates || enough() ||
+            Clock::now() >= deadline)
+            break;
+        const Eigen::Vector2d centre(cand.box.x + 0.5 * cand.box.width,
+                                     cand.box.y + 0.5 * cand.box.height);
+        // A region inside a code already read is that code again (or part of it).
+        bool seen = false;
+        for (const auto& c : result.codes)
+            seen = seen || insidePolygon(c.corners, centre);
+        if (seen)
+            continue;
+        // libdmtx needs a quiet zone around the symbol to find its finder pattern.
+        const int margin =
+            std::max(4, int(params.margin_fraction * std::max(cand.box.width, cand.box.height)));
+        const cv::Rect roi = cv::Rect(cand.box.x - margin, cand.box.y - margin,
+                                      cand.box.width + 2 * margin, cand.box.height + 2 * margin) &
+                             whole;
+        CropFrame frame;
+        // Regions clipped by the image border lose their quiet zone: pad them back.
+        const bool clipped =
+            roi.width < cand.box.width + 2 * margin || roi.height < cand.box.height + 2 * margin;
+        const CropVariant variant{1.0, 0.0, clipped ? margin : 0};
+        const cv::Mat crop = cropForDmtx(gray, roi, params.max_crop_side_px, variant, frame);
+        ++result.candidates_tried;
+        decodeCrop(crop, frame, deadline, 1, cand.score, result.codes);
+    }
+
+    if (result.codes.empty() && params.whole_image_fallback) {
+        // libdmtx's edge following is sensitive to module size and to jagged edges: what one
+        // presentation misses another often reads. Cheapest first; each gets a slice of the
+        // budget, and time a variant leaves unused passes to the next ones.
+        const int longest = std::max(gray.cols, gray.rows);
+        const int pad = std::max(8, longest / 16);
+        std::vector<CropVariant> variants{{1.0, 0.0, pad}, {1.0, 1.0, pad}, {0.5, 0.0, pad / 2}};
+        if (longest <= 400)
+            variants.push_back({2.0, 0.0, 2 * pad}); // small modules
+        variants.push_back({1.0 / 3.0, 0.0, pad / 3});
+        const auto fallbackStart = Clock::now();
+        for (size_t i = 0; i < variants.size() && result.codes.empty(); ++i) {
+            const double spentMs = msSince(fallbackStart);
+            const double sliceMs =
+                (params.fallback_budget_ms - spentMs) / double(variants.size() - i);
+            if (sliceMs <= 1.0)
+                break;
+            CropFrame frame;
+            const cv::Mat crop =
+                cropForDmtx(gray, whole, params.fallback_max_side_px, variants[i], frame);
+            ++result.candidates_tried;
+            decodeCrop(crop, frame,
+                       Clock::now() + std::chrono::microseconds(std::int64_t(sliceMs * 1000)),
+                       std::max(0, params.max_codes), 0.0, result.codes);
+        }
+    }
+    if (params.refine_corners)
+        for (auto& code : result.codes)
+            code.corners = refineCodeCorners(gray, code.corners, code.rows, code.cols);
+    result.ms = msSince(t0);
+    return result;
+}
+
+} // namespace waymark

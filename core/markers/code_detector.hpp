@@ -1,0 +1,70 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace waymark {
+
+struct CodeDetectorParams {
+    double time_budget_ms = 150.0; // libdmtx time over all candidate regions of one image
+    int max_candidates = 12;       // best-scored regions handed to libdmtx, at most
+    int max_codes = 0;             // stop after this many codes (0: no limit)
+    double canny_low = 40.0, canny_high = 120.0;
+    int dilate_iterations = 2;       // 3x3 dilations closing the gaps between module edges
+    int min_side_px = 12;            // a 10x10 symbol needs at least ~1 px per module
+    double max_side_fraction = 0.95; // regions larger than this fraction of the image are clutter
+    double min_square_ratio = 0.35;  // short/long side of the region's rotated rectangle
+    double min_fill = 0.45;          // blob area over its rotated rectangle's area
+    double min_contrast = 30.0;      // grey levels between the 10th and 90th percentiles
+    double margin_fraction = 0.25;   // crop margin around a region, as a fraction of its side
+    int max_crop_side_px = 360;      // larger crops are shrunk: libdmtx time grows with area
+    // Whole-image pass when no candidate decodes, so that photographs whose code is not one
+    // clean blob (touching clutter, very large modules) still read.
+    bool whole_image_fallback = true;
+    bool refine_corners = true;         // sub-pixel corners from the symbol's edges (libdmtx's are
+                                        // off by a fraction of a module)
+    double fallback_budget_ms = 1000.0; // the paper's one-second libdmtx timeout
+    int fallback_max_side_px = 640;     // the whole image is downscaled to this longest side
+};
+
+// One decoded DataMatrix symbol. `corners` are full-image pixel coordinates (pixel centres at
+// integers, as OpenCV) in libdmtx's fitted-grid order: [0] the corner where the two solid
+// finder bars meet (the "L" corner), [1] the far end of the solid bar that runs along the
+// symbol's bottom, [2] the corner opposite the L corner, [3] the far end of the solid left bar.
+// On screen, for an upright symbol: bottom-left, bottom-right, top-right, top-left, i.e.
+// counter-clockwise as a person sees it.
+struct DetectedCode {
+    std::string label; // the decoded text, byte for byte
+    std::array<Eigen::Vector2d, 4> corners;
+    double score = 0.0;     // preprocessing score of the region it was read in (0 for fallback)
+    int rows = 0, cols = 0; // modules of the symbol, finder pattern included (10x10, ...)
+};
+
+struct CodeDetectionResult {
+    std::vector<DetectedCode> codes;
+    double ms = 0.0;          // wall-clock time of the whole call
+    int candidates_tried = 0; // regions handed to libdmtx (the fallback pass counts as one)
+};
+
+// A region the preprocessing found, with its score (exposed for tests and benchmarks).
+struct CodeCandidate {
+    cv::Rect box;       // axis-aligned bounding box in image pixels
+    double score = 0.0; // higher first; in (0, 1]
+};
+
+// Returns the regions of an 8-bit grey image that look like a code, best first: Canny edges,
+// dilation, the bounding box of each external contour, scored by size, squareness, fill and
+// grey-level contrast (paper §III-A a).
+std::vector<CodeCandidate> findCodeCandidates(const cv::Mat& gray,
+                                              const CodeDetectorParams& params = {});
+
+// Reads the DataMatrix codes of an 8-bit grey (or BGR) image: libdmtx on the best candidate
+// regions within params.time_budget_ms, then, when none decodes, whole-image passes within
+// params.fallback_budget_ms; corners refined on the symbol's edges.
+CodeDetectionResult detectCodes(const cv::Mat& gray, const CodeDetectorParams& params = {});
+
+} // namespace waymark

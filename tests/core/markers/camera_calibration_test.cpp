@@ -1,0 +1,91 @@
+#include "code_render.hpp"
+#include "markers/camera_calibration.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+using namespace waymark;
+using namespace waymark::testing;
+
+namespace {
+
+CameraIntrinsics trueCamera() {
+    CameraIntrinsics c;
+    c.width = 1280;
+    c.height = 960;
+    c.fx = 1085.0;
+    c.fy = 1078.0;
+    c.cx = 652.0;
+    c.cy = 471.0;
+    c.k1 = -0.12;
+    c.k2 = 0.03;
+    c.p1 = c.p2 = c.k3 = 0;
+    return c;
+}
+
+// Board views spread over the image at various tilts, as a person waving a board would give.
+std::vector<cv::Mat> boardViews(const CameraIntrinsics& cam, const ChessboardSpec& board, int n) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> tilt(-0.5, 0.5), spin(-0.3, 0.3), dist(0.45, 0.8),
+        off(-0.09, 0.09);
+    std::vector<cv::Mat> views;
+    const double w = (board.cols - 1) * board.square_m, h = (board.rows - 1) * board.square_m;
+    while (int(views.size()) < n) {
+        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+        t.linear() = (Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitX()) *
+                      Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitY()) *
+                      Eigen::AngleAxisd(spin(rng), Eigen::Vector3d::UnitZ()))
+                         .toRotationMatrix();
+        // Board centre placed on the optical axis (plus an offset), then the origin corner.
+        const Eigen::Vector3d centre(off(rng), off(rng), dist(rng));
+        t.translation() = centre - t.linear() * Eigen::Vector3d(0.5 * w, 0.5 * h, 0);
+        views.push_back(renderChessboard(board.cols, board.rows, board.square_m, t, cam));
+    }
+    return views;
+}
+
+} // namespace
+
+// Calibration from rendered views recovers the simulator's fx, fy, cx, cy within 1%.
+TEST(CameraCalibration, RecoversRenderedIntrinsics) {
+    const CameraIntrinsics truth = trueCamera();
+    const ChessboardSpec board{9, 6, 0.025};
+    std::vector<std::vector<cv::Point2f>> corners;
+    for (const cv::Mat& view : boardViews(truth, board, 12))
+        if (auto c = findChessboard(view, board))
+            corners.push_back(*c);
+    ASSERT_GE(corners.size(), 10u);
+    const CalibrationResult r = calibrateFromViews(corners, {truth.width, truth.height}, board);
+    EXPECT_NEAR(r.camera.fx, truth.fx, 0.01 * truth.fx);
+    EXPECT_NEAR(r.camera.fy, truth.fy, 0.01 * truth.fy);
+    EXPECT_NEAR(r.camera.cx, truth.cx, 0.01 * truth.cx);
+    EXPECT_NEAR(r.camera.cy, truth.cy, 0.01 * truth.cy);
+    EXPECT_NEAR(r.camera.k1, truth.k1, 0.03);
+    EXPECT_LT(r.rms_px, 0.5);
+
+    // The YAML round-trips through OpenCV FileStorage with the field names tools expect.
+    const std::string yaml = cameraYaml(r);
+    EXPECT_NE(yaml.find("camera_matrix: !!opencv-matrix"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("distortion_coefficients: !!opencv-matrix"), std::string::npos);
+    EXPECT_NE(yaml.find("image_width: 1280"), std::string::npos);
+    const auto path = std::filesystem::temp_directory_path() / "waymark_camera_test.yaml";
+    { std::ofstream(path) << yaml; }
+    const CameraIntrinsics back = readCameraYaml(path.string());
+    std::filesystem::remove(path);
+    EXPECT_DOUBLE_EQ(back.fx, r.camera.fx);
+    EXPECT_DOUBLE_EQ(back.cy, r.camera.cy);
+    EXPECT_DOUBLE_EQ(back.k1, r.camera.k1);
+    EXPECT_EQ(back.width, 1280);
+    EXPECT_EQ(back.height, 960);
+}
+
+// No board, no corners; too few views is refused.
+TEST(CameraCalibration, RefusesMissingBoardsAndTooFewViews) {
+    const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(128));
+    EXPECT_FALSE(findChessboard(blank, {}).has_value());
+    EXPECT_THROW(calibrateFromViews({}, {640, 480}, {}), std::invalid_argument);
+}

@@ -1,0 +1,181 @@
+#include "code_render.hpp"
+#include "markers/code_detector.hpp"
+
+#include <dmtx.h>
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+
+using namespace waymark;
+using namespace waymark::testing;
+
+namespace {
+
+// A similarity (rotation, scale, translation) with a mild perspective tilt, from symbol pixels
+// to image pixels, centred at `centre`.
+cv::Matx33d placement(const SymbolImage& s, double angle, double scale, cv::Point2d centre,
+                      double tiltX, double tiltY) {
+    const double c = std::cos(angle) * scale, d = std::sin(angle) * scale;
+    const cv::Matx33d toOrigin(1, 0, -0.5 * s.pixels.cols, 0, 1, -0.5 * s.pixels.rows, 0, 0, 1);
+    const cv::Matx33d tilt(1, 0, 0, 0, 1, 0, tiltX, tiltY, 1);
+    const cv::Matx33d rot(c, -d, centre.x, d, c, centre.y, 0, 0, 1);
+    return rot * tilt * toOrigin;
+}
+
+double worstCornerError(const DetectedCode& code, const std::array<Eigen::Vector2d, 4>& truth) {
+    double worst = 0;
+    for (size_t i = 0; i < 4; ++i)
+        worst = std::max(worst, (code.corners[i] - truth[i]).norm());
+    return worst;
+}
+
+std::string readText(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+} // namespace
+
+// Corners come back in libdmtx's fitted order (L corner first), each within 2 px, for 10x10
+// symbols at any rotation, several scales, tilt, blur and noise.
+TEST(CodeDetector, Reads10x10SymbolsWithCornersInOrder) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> angle(-CV_PI, CV_PI), scale(0.6, 1.6), tilt(-4e-4, 4e-4),
+        pos(-60, 60);
+    const SymbolImage sym = encodeSymbol("A01", DmtxSymbol10x10, 6);
+    ASSERT_EQ(sym.rows, 10);
+    double worst = 0;
+    for (int i = 0; i < 40; ++i) {
+        const cv::Matx33d h = placement(sym, angle(rng), scale(rng),
+                                        {320 + pos(rng), 240 + pos(rng)}, tilt(rng), tilt(rng));
+        const RenderedCode r = renderSymbol(sym, h, {640, 480}, 2, 0.8, 4.0, unsigned(i));
+        const CodeDetectionResult res = detectCodes(r.image);
+        ASSERT_EQ(res.codes.size(), 1u) << "render " << i;
+        EXPECT_EQ(res.codes[0].label, "A01");
+        const double err = worstCornerError(res.codes[0], r.corners);
+        EXPECT_LT(err, 2.0) << "render " << i;
+        worst = std::max(worst, err);
+    }
+    RecordProperty("worst_corner_error_px", std::to_string(worst));
+}
+
+// Larger and rectangular symbols read the same way (the brief: any symbol size).
+TEST(CodeDetector, ReadsOtherSymbolSizes) {
+    struct Case {
+        int size;
+        const char* text;
+        int module;
+    };
+    const Case cases[] = {{DmtxSymbol12x12, "B17", 5},
+                          {DmtxSymbol16x16, "corridor-7", 5},
+                          {DmtxSymbol24x24, "Waymark observation point 12", 4},
+                          {DmtxSymbol32x32, "The quick brown fox jumps over the lazy dog 0123", 4},
+                          {DmtxSymbol8x18, "R2D2", 5},
+                          {DmtxSymbol16x36, "rectangular symbol", 4}};
+    int i = 0;
+    for (const Case& c : cases) {
+        const SymbolImage sym = encodeSymbol(c.text, c.size, c.module);
+        const cv::Matx33d h = placement(sym, 0.4 + 0.9 * i, 1.0, {330, 250}, 2e-4, -1e-4);
+        const RenderedCode r = renderSymbol(sym, h, {640, 480}, 2, 0.7, 3.0, unsigned(100 + i));
+        const CodeDetectionResult res = detectCodes(r.image);
+        ASSERT_EQ(res.codes.size(), 1u) << c.text;
+        EXPECT_EQ(res.codes[0].label, c.text);
+        EXPECT_LT(worstCornerError(res.codes[0], r.corners), 2.0) << c.text;
+        ++i;
+    }
+}
+
+// The candidate regions alone (no whole-image pass) find small codes in a robot-sized frame,
+// and several codes of one frame are all read.
+TEST(CodeDetector, CandidatesFindSeveralCodesInALargeFrame) {
+    const SymbolImage a = encodeSymbol("A01", DmtxSymbol10x10, 4);
+    const SymbolImage b = encodeSymbol("A02", DmtxSymbol10x10, 4);
+    RenderedCode ra =
+        renderSymbol(a, placement(a, 0.3, 1.0, {300, 400}, 0, 0), {1280, 960}, 2, 0.8, 3.0, 1);
+    // Paste the second code into the first frame: render it on its own and copy its square.
+    const RenderedCode rb =
+        renderSymbol(b, placement(b, -0.8, 1.2, {900, 600}, 3e-4, 0), {1280, 960}, 2, 0.8, 3.0, 2);
+    const cv::Rect second(820, 520, 160, 160);
+    rb.image(second).copyTo(ra.image(second));
+    CodeDetectorParams params;
+    params.whole_image_fallback = false;
+    const CodeDetectionResult res = detectCodes(ra.image, params);
+    ASSERT_EQ(res.codes.size(), 2u);
+    std::set<std::string> labels;
+    for (const auto& c : res.codes) {
+        labels.insert(c.label);
+        const auto& truth = c.label == "A01" ? ra.corners : rb.corners;
+        EXPECT_LT(worstCornerError(c, truth), 2.0) << c.label;
+        EXPECT_GT(c.score, 0.0);
+    }
+    EXPECT_EQ(labels, (std::set<std::string>{"A01", "A02"}));
+    EXPECT_GE(res.candidates_tried, 2);
+    EXPECT_GT(res.ms, 0.0);
+}
+
+// A frame with edges, boxes, discs and text but no code yields no code.
+TEST(CodeDetector, NoCodeInAClutteredFrameWithoutOne) {
+    cv::Mat img(480, 640, CV_8UC1, cv::Scalar(150));
+    cv::rectangle(img, {50, 50, 120, 110}, cv::Scalar(30), cv::FILLED);
+    cv::rectangle(img, {250, 60, 90, 90}, cv::Scalar(20), 4);
+    cv::circle(img, {480, 120}, 50, cv::Scalar(40), cv::FILLED);
+    cv::putText(img, "EXIT 12", {60, 330}, cv::FONT_HERSHEY_SIMPLEX, 2.0, cv::Scalar(10), 5);
+    for (int x = 0; x < 640; x += 12)
+        cv::line(img, {x, 400}, {x, 470}, cv::Scalar(x % 24 ? 20 : 230), 5);
+    cv::Mat noise(img.size(), CV_8UC1);
+    cv::randn(noise, 0, 5);
+    img += noise;
+    const CodeDetectionResult res = detectCodes(img);
+    EXPECT_TRUE(res.codes.empty());
+    EXPECT_GE(res.candidates_tried, 1);
+    // An empty or uniform image is not an error either.
+    EXPECT_TRUE(detectCodes(cv::Mat()).codes.empty());
+    EXPECT_TRUE(detectCodes(cv::Mat(100, 100, CV_8UC1, cv::Scalar(128))).codes.empty());
+}
+
+// The candidate scores favour the code over distractors: it comes first.
+TEST(CodeDetector, CodeRegionScoresAboveDistractors) {
+    const SymbolImage sym = encodeSymbol("A05", DmtxSymbol10x10, 5);
+    RenderedCode r =
+        renderSymbol(sym, placement(sym, 0.2, 1.0, {450, 300}, 0, 0), {640, 480}, 2, 0.8, 3.0, 9);
+    cv::rectangle(r.image, {40, 40, 150, 40}, cv::Scalar(20), cv::FILLED); // elongated
+    cv::rectangle(r.image, {60, 200, 80, 80}, cv::Scalar(40), 2);          // hollow square
+    const auto candidates = findCodeCandidates(r.image);
+    ASSERT_FALSE(candidates.empty());
+    const cv::Rect& best = candidates[0].box;
+    EXPECT_TRUE(best.contains({450, 300})) << best;
+}
+
+// Real photographs and scans (zxing-cpp samples, tests/data/markers/photos): the decoded text
+// equals the .txt beside each image.
+TEST(CodeDetector, ReadsPhotographs) {
+    const std::filesystem::path dir =
+        std::filesystem::path(WAYMARK_TEST_DATA_DIR) / "markers" / "photos";
+    int tested = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() != ".png")
+            continue;
+        const cv::Mat gray = cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE);
+        ASSERT_FALSE(gray.empty()) << entry.path();
+        std::filesystem::path txt = entry.path();
+        txt.replace_extension(".txt");
+        const std::string expected = readText(txt);
+        // A generous whole-image budget: the variants must not run out of time when the test
+        // machine is busy.
+        CodeDetectorParams params;
+        params.fallback_budget_ms = 4000;
+        const CodeDetectionResult res = detectCodes(gray, params);
+        ASSERT_EQ(res.codes.size(), 1u) << entry.path().filename();
+        EXPECT_EQ(res.codes[0].label, expected) << entry.path().filename();
+        ++tested;
+    }
+    EXPECT_GE(tested, 5);
+}
