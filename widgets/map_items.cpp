@@ -52,11 +52,15 @@ QRectF LightItem::boundingRect() const {
 }
 
 void LightItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) {
+    const double lod = option->levelOfDetailFromTransform(painter->worldTransform());
+    // Below half a pixel per metre a tube is less than a pixel: thousands of them would only
+    // smear the trajectory and cost the frame (StudioRender/1M).
+    if (lod < kMinZoom) return;
     painter->setPen(cosmeticPen(color_, 5));
     painter->drawLine(-half_, half_);
     // Labels only where they can be read: thousands of text items made a large map's frame
     // take 100 ms (StudioRender/1M), and zoomed out they only overlap.
-    if (label_.isEmpty() || option->levelOfDetailFromTransform(painter->worldTransform()) < kLabelZoom) return;
+    if (label_.isEmpty() || lod < kLabelZoom) return;
     const QPointF at = painter->worldTransform().map(QPointF(0, 0));
     painter->save();
     painter->resetTransform();

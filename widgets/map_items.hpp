@@ -26,6 +26,7 @@ public:
 
     static constexpr double kLength = 1.2; // metres, the tube length of the sample worlds
     static constexpr double kLabelZoom = 4.0; // px per metre from which labels are drawn
+    static constexpr double kMinZoom = 0.5;   // px per metre from which the tube is drawn
 private:
     QColor color_;
     QPointF half_; // half the bar, along the light's orientation

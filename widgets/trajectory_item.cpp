@@ -52,6 +52,18 @@ const std::vector<QPointF>& TrajectoryItem::decimated(double pixelsPerMetre) con
         last = p;
     }
     if (points_.size() > 1) cache_.push_back(points_.back());
+    // Bounds of consecutive blocks (sharing their end point) let paint() skip off-screen runs
+    // without touching every point: a deep zoom keeps nearly all of a million points.
+    blockBounds_.clear();
+    for (size_t b = 0; b + 1 < cache_.size(); b += kBlock) {
+        const size_t end = std::min(cache_.size() - 1, b + kBlock);
+        double x0 = cache_[b].x(), x1 = x0, y0 = cache_[b].y(), y1 = y0;
+        for (size_t i = b + 1; i <= end; ++i) {
+            x0 = std::min(x0, cache_[i].x()), x1 = std::max(x1, cache_[i].x());
+            y0 = std::min(y0, cache_[i].y()), y1 = std::max(y1, cache_[i].y());
+        }
+        blockBounds_.push_back(QRectF(QPointF(x0, y0), QPointF(x1, y1)));
+    }
     return cache_;
 }
 
@@ -81,6 +93,13 @@ void TrajectoryItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
     size_t runStart = 0;
     bool inRun = false;
     for (size_t i = 0; i + 1 < pts.size(); ++i) {
+        if (i % kBlock == 0 && !inRun) {
+            const QRectF& block = blockBounds_[i / kBlock];
+            if (!exposed.intersects(block.adjusted(-1e-6, -1e-6, 1e-6, 1e-6))) {
+                i += kBlock - 1; // the whole block is off screen
+                continue;
+            }
+        }
         const QRectF seg = QRectF(pts[i], pts[i + 1]).normalized();
         const bool visible = exposed.intersects(seg.adjusted(-1e-6, -1e-6, 1e-6, 1e-6));
         if (visible && !inRun) runStart = i, inRun = true;

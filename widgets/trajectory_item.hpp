@@ -32,6 +32,8 @@ private:
     double penWidth_ = 1.5;
     mutable int cachedLevel_ = -1000;
     mutable std::vector<QPointF> cache_;
+    mutable std::vector<QRectF> blockBounds_; // of cache_, kBlock segments each
+    static constexpr size_t kBlock = 512;
 };
 
 } // namespace waymark::widgets

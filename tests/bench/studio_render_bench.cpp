@@ -53,6 +53,8 @@ void StudioRender(benchmark::State& state) {
     MapView view;
     view.setScene(&scene);
     view.resize(1280, 800);
+    view.show(); // a hidden view defers fitting until shown
+    QCoreApplication::processEvents();
     view.fitToContent();
     const double zoom[] = {1.0, 10.0, 100.0};
     view.scale(zoom[state.range(0)], zoom[state.range(0)]);
@@ -80,6 +82,8 @@ void TrajectoryOnly(benchmark::State& state) {
     MapView view;
     view.setScene(&scene);
     view.resize(1280, 800);
+    view.show(); // a hidden view defers fitting until shown
+    QCoreApplication::processEvents();
     view.fitToContent();
     const double zoom[] = {1.0, 10.0, 100.0};
     view.scale(zoom[state.range(0)], zoom[state.range(0)]);
