@@ -34,7 +34,8 @@ void MapView::showEvent(QShowEvent* event) {
 
 void MapView::resizeEvent(QResizeEvent* event) {
     QGraphicsView::resizeEvent(event);
-    if (fitPending_) fitToContent();
+    // Until the user zooms or pans, the view keeps showing the whole map as docks settle.
+    if (fitPending_ || autoFit_) fitToContent();
 }
 
 double MapView::pixelsPerMetre() const { return std::hypot(transform().m11(), transform().m12()); }
@@ -47,6 +48,7 @@ void MapView::fitToContent() {
         return;
     }
     fitPending_ = false;
+    autoFit_ = true;
     // Items drawn in pixels (labels, markers) have no extent in metres: leave them out.
     QRectF r;
     for (QGraphicsItem* item : scene()->items()) {
@@ -62,6 +64,7 @@ void MapView::fitToContent() {
 }
 
 void MapView::wheelEvent(QWheelEvent* event) {
+    autoFit_ = false;
     const double steps = event->angleDelta().y() / 120.0;
     if (steps == 0) return;
     const double ppm = pixelsPerMetre();
@@ -94,6 +97,7 @@ void MapView::mousePressEvent(QMouseEvent* event) {
     pressButton_ = event->button();
     if (event->button() == Qt::MiddleButton) {
         gesture_ = Gesture::Panning;
+        autoFit_ = false;
         viewport()->setCursor(Qt::ClosedHandCursor);
         event->accept();
         return;
@@ -115,6 +119,7 @@ void MapView::mouseMoveEvent(QMouseEvent* event) {
     if (gesture_ == Gesture::MaybeClick &&
         (event->pos() - pressPos_).manhattanLength() > kClickSlop) {
         gesture_ = Gesture::Panning;
+        autoFit_ = false;
         viewport()->setCursor(Qt::ClosedHandCursor);
     }
     if (gesture_ == Gesture::Panning) {

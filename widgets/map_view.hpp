@@ -35,6 +35,7 @@ protected:
 
 private:
     bool fitPending_ = false;
+    bool autoFit_ = false; // refit on resize until the user zooms or pans
     bool itemWantsMouse(const QPoint& viewPos) const;
 
     enum class Gesture { None, MaybeClick, Panning, ItemDrag };
