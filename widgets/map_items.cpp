@@ -68,7 +68,15 @@ void LightItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
     f.setPointSizeF(8.0);
     painter->setFont(f);
     painter->setPen(color_.darker(170));
-    painter->drawText(at + QPointF(5, -6), label_);
+    // A crossing tag goes on a line of its own above the id: side by side, "u18 [C]" ran
+    // into the next light's label five metres on.
+    const int tag = label_.indexOf(QStringLiteral(" ["));
+    if (tag > 0) {
+        painter->drawText(at + QPointF(5, -6), label_.left(tag));
+        painter->drawText(at + QPointF(5, -17), label_.mid(tag + 1));
+    } else {
+        painter->drawText(at + QPointF(5, -6), label_);
+    }
     painter->restore();
 }
 
