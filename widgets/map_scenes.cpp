@@ -49,6 +49,9 @@ std::vector<QPointF> trajectoryPoints(const std::vector<TrajectoryPoint>& rows) 
 // --- UserMapScene
 
 UserMapScene::UserMapScene(QObject* parent) : QGraphicsScene(parent) {
+    // Items under half a pixel are skipped before paint is called: a zoomed-out map of
+    // 16k lights spent 12 ms a frame visiting items that draw nothing.
+    setMinimumRenderSize(0.5);
     frame_ = new LocalViewFrameItem;
     frame_->setVisible(false);
     addItem(frame_);
@@ -123,6 +126,9 @@ void UserMapScene::setRobotPose(const std::optional<Pose2>& pose) {
 // --- RobotMapScene
 
 RobotMapScene::RobotMapScene(QObject* parent) : QGraphicsScene(parent) {
+    // Items under half a pixel are skipped before paint is called: a zoomed-out map of
+    // 16k lights spent 12 ms a frame visiting items that draw nothing.
+    setMinimumRenderSize(0.5);
     ghost_ = new RobotPoseItem(true);
     ghost_->setVisible(false);
     addItem(ghost_);
