@@ -10,10 +10,13 @@
 namespace waymark::widgets {
 
 namespace {
-QPointF toQt(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
+QPointF toQt(const Eigen::Vector2d& v) {
+    return {v.x(), v.y()};
+}
 } // namespace
 
-LocalViewWidget::LocalViewWidget(QWidget* parent) : MapView(parent), scene_(new QGraphicsScene(this)) {
+LocalViewWidget::LocalViewWidget(QWidget* parent)
+    : MapView(parent), scene_(new QGraphicsScene(this)) {
     setScene(scene_);
     setBackgroundBrush(QColor(250, 250, 246));
     connect(this, &MapView::sceneClicked, this, [this](QPointF p) { onClicked(p); });
@@ -27,8 +30,8 @@ void LocalViewWidget::showView(const LocalView& view, const InstanceGraph* graph
     scene_->clear();
     const QRectF frame(toQt(view.centre - view.half_size), toQt(view.centre + view.half_size));
     // Room to drag the window beyond its frame.
-    scene_->setSceneRect(frame.adjusted(-frame.width(), -frame.height(), frame.width(),
-                                        frame.height()));
+    scene_->setSceneRect(
+        frame.adjusted(-frame.width(), -frame.height(), frame.width(), frame.height()));
     auto* border = scene_->addRect(frame);
     QPen framePen(palette::kRoute.darker(120), 1.5, Qt::DashLine);
     framePen.setCosmetic(true);
@@ -37,7 +40,8 @@ void LocalViewWidget::showView(const LocalView& view, const InstanceGraph* graph
     for (const auto& line : view.trajectory) {
         std::vector<QPointF> pts;
         pts.reserve(line.size());
-        for (const auto& p : line) pts.push_back(toQt(p));
+        for (const auto& p : line)
+            pts.push_back(toQt(p));
         auto* item = new TrajectoryItem(std::move(pts));
         item->setPenWidth(2.0);
         scene_->addItem(item);
@@ -45,9 +49,9 @@ void LocalViewWidget::showView(const LocalView& view, const InstanceGraph* graph
     for (const auto& l : view.lights) {
         auto* item = new LightItem(l.pose.x(), l.pose.y(), l.pose.theta, palette::kLight,
                                    QString::fromStdString(l.user_light));
-        item->setToolTip(tr("%1 (record %2)")
-                             .arg(QString::fromStdString(l.user_light),
-                                  QString::fromStdString(l.instance_id)));
+        item->setToolTip(
+            tr("%1 (record %2)")
+                .arg(QString::fromStdString(l.user_light), QString::fromStdString(l.instance_id)));
         scene_->addItem(item);
     }
     if (graph && route) {
@@ -75,13 +79,15 @@ void LocalViewWidget::showView(const LocalView& view, const InstanceGraph* graph
 
 std::optional<QPointF> LocalViewWidget::lightPosition(const std::string& userLight) const {
     for (const auto& l : view_.lights)
-        if (l.user_light == userLight) return toQt(l.pose.t);
+        if (l.user_light == userLight)
+            return toQt(l.pose.t);
     return std::nullopt;
 }
 
 void LocalViewWidget::resizeEvent(QResizeEvent* event) {
     MapView::resizeEvent(event);
-    if (!shownFrame_.isEmpty()) fitInView(shownFrame_, Qt::KeepAspectRatio);
+    if (!shownFrame_.isEmpty())
+        fitInView(shownFrame_, Qt::KeepAspectRatio);
 }
 
 void LocalViewWidget::onClicked(QPointF scenePos) {

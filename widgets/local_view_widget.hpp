@@ -17,7 +17,7 @@ namespace waymark::widgets {
 // asks to move the observation point. It never changes the route itself.
 class LocalViewWidget : public MapView {
     Q_OBJECT
-public:
+  public:
     explicit LocalViewWidget(QWidget* parent = nullptr);
 
     // Shows `view`; `graph` and `route` (both may be null) place the route's waypoints.
@@ -26,14 +26,14 @@ public:
     // Returns where the user light `userLight` is drawn, if it is shown.
     std::optional<QPointF> lightPosition(const std::string& userLight) const;
 
-signals:
+  signals:
     void waypointRequested(waymark::Waypoint waypoint);
     void observationMoveRequested(QPointF centre);
 
-protected:
+  protected:
     void resizeEvent(QResizeEvent* event) override;
 
-private:
+  private:
     void onClicked(QPointF scenePos);
 
     QGraphicsScene* scene_;

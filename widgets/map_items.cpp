@@ -13,9 +13,10 @@ namespace waymark::widgets {
 namespace {
 
 // Adds an upright text label to `parent`, `dx`, `dy` pixels from its origin.
-void addLabel(QGraphicsItem* parent, const QString& text, const QColor& color, double dx,
-              double dy, bool bold = false) {
-    if (text.isEmpty()) return;
+void addLabel(QGraphicsItem* parent, const QString& text, const QColor& color, double dx, double dy,
+              bool bold = false) {
+    if (text.isEmpty())
+        return;
     auto* label = new QGraphicsSimpleTextItem(text, parent);
     QFont f = label->font();
     f.setPointSizeF(8.0);
@@ -55,12 +56,14 @@ void LightItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
     const double lod = option->levelOfDetailFromTransform(painter->worldTransform());
     // Below half a pixel per metre a tube is less than a pixel: thousands of them would only
     // smear the trajectory and cost the frame (StudioRender/1M).
-    if (lod < kMinZoom) return;
+    if (lod < kMinZoom)
+        return;
     painter->setPen(cosmeticPen(color_, 5));
     painter->drawLine(-half_, half_);
     // Labels only where they can be read: thousands of text items made a large map's frame
     // take 100 ms (StudioRender/1M), and zoomed out they only overlap.
-    if (label_.isEmpty() || lod < kLabelZoom) return;
+    if (label_.isEmpty() || lod < kLabelZoom)
+        return;
     const QPointF at = painter->worldTransform().map(QPointF(0, 0));
     painter->save();
     painter->resetTransform();
@@ -117,7 +120,9 @@ WaypointDotItem::WaypointDotItem(const QPointF& centre, int number, QGraphicsIte
     addLabel(this, QString::number(number), palette::kRoute.darker(160), 6, -18, true);
 }
 
-QRectF WaypointDotItem::boundingRect() const { return QRectF(-6, -6, 12, 12); }
+QRectF WaypointDotItem::boundingRect() const {
+    return QRectF(-6, -6, 12, 12);
+}
 
 void WaypointDotItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
     painter->setPen(QPen(Qt::white, 1.5));
@@ -159,7 +164,9 @@ void RobotPoseItem::setPose(double x, double y, double theta) {
     setRotation(theta * 180.0 / M_PI);
 }
 
-QRectF RobotPoseItem::boundingRect() const { return QRectF(-0.5, -0.5, 1.3, 1.0); }
+QRectF RobotPoseItem::boundingRect() const {
+    return QRectF(-0.5, -0.5, 1.3, 1.0);
+}
 
 void RobotPoseItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
     const QPointF tri[3] = {QPointF(0.7, 0), QPointF(-0.4, 0.4), QPointF(-0.4, -0.4)};

@@ -21,8 +21,10 @@ QGraphicsPathItem* makePolyline(const std::vector<QPointF>& points, const QColor
                                 double width, Qt::PenStyle style = Qt::SolidLine) {
     QPainterPath path;
     for (size_t i = 0; i < points.size(); ++i) {
-        if (i == 0) path.moveTo(points[i]);
-        else path.lineTo(points[i]);
+        if (i == 0)
+            path.moveTo(points[i]);
+        else
+            path.lineTo(points[i]);
     }
     auto* item = new QGraphicsPathItem(path);
     QPen pen(color, width, style, Qt::RoundCap, Qt::RoundJoin);
@@ -42,7 +44,8 @@ QRectF contentRect(const QGraphicsScene& scene) {
 std::vector<QPointF> trajectoryPoints(const std::vector<TrajectoryPoint>& rows) {
     std::vector<QPointF> out;
     out.reserve(rows.size());
-    for (const auto& r : rows) out.emplace_back(r.pose.x(), r.pose.y());
+    for (const auto& r : rows)
+        out.emplace_back(r.pose.x(), r.pose.y());
     return out;
 }
 
@@ -61,11 +64,14 @@ UserMapScene::UserMapScene(QObject* parent) : QGraphicsScene(parent) {
 }
 
 void UserMapScene::clearLayer(std::vector<QGraphicsItem*>& layer) {
-    for (QGraphicsItem* item : layer) delete item;
+    for (QGraphicsItem* item : layer)
+        delete item;
     layer.clear();
 }
 
-void UserMapScene::updateSceneRect() { setSceneRect(contentRect(*this)); }
+void UserMapScene::updateSceneRect() {
+    setSceneRect(contentRect(*this));
+}
 
 void UserMapScene::setMaps(const UserMap* user, const RobotMap* robot) {
     delete trajectory_;
@@ -82,11 +88,11 @@ void UserMapScene::setMaps(const UserMap* user, const RobotMap* robot) {
                     if (const auto* r = robot->findLight(inst); r && r->crossing)
                         crossings.insert(*r->crossing);
             }
-            for (const auto& c : crossings) label += QStringLiteral(" [%1]").arg(QString::fromStdString(c));
-            auto* item = new LightItem(l.pose.x(), l.pose.y(), l.pose.theta,
-                                       l.instances.size() > 1 ? palette::kRepeatedLight
-                                                              : palette::kLight,
-                                       label);
+            for (const auto& c : crossings)
+                label += QStringLiteral(" [%1]").arg(QString::fromStdString(c));
+            auto* item = new LightItem(
+                l.pose.x(), l.pose.y(), l.pose.theta,
+                l.instances.size() > 1 ? palette::kRepeatedLight : palette::kLight, label);
             item->setToolTip(QString::fromStdString(l.id));
             addItem(item);
             lights_.push_back(item);
@@ -120,7 +126,8 @@ void UserMapScene::setJumps(const std::vector<QPointF>& places) {
 
 void UserMapScene::setRobotPose(const std::optional<Pose2>& pose) {
     robot_->setVisible(pose.has_value());
-    if (pose) robot_->setPose(pose->x(), pose->y(), pose->theta);
+    if (pose)
+        robot_->setPose(pose->x(), pose->y(), pose->theta);
 }
 
 // --- RobotMapScene
@@ -137,13 +144,16 @@ RobotMapScene::RobotMapScene(QObject* parent) : QGraphicsScene(parent) {
     addItem(pose_);
 }
 
-void RobotMapScene::updateSceneRect() { setSceneRect(contentRect(*this)); }
+void RobotMapScene::updateSceneRect() {
+    setSceneRect(contentRect(*this));
+}
 
 void RobotMapScene::setMaps(const RobotMap* robot, const UserMap* user) {
     robot_ = robot;
     delete trajectory_;
     trajectory_ = nullptr;
-    for (QGraphicsItem* item : lights_) delete item;
+    for (QGraphicsItem* item : lights_)
+        delete item;
     lights_.clear();
     setMission(nullptr);
     if (robot) {
@@ -153,14 +163,15 @@ void RobotMapScene::setMaps(const RobotMap* robot, const UserMap* user) {
         std::set<std::string> repeated;
         if (user)
             for (const auto& l : user->lights)
-                if (l.instances.size() > 1) repeated.insert(l.instances.begin(), l.instances.end());
+                if (l.instances.size() > 1)
+                    repeated.insert(l.instances.begin(), l.instances.end());
         for (const auto& l : robot->lights) {
             QString label = QString::fromStdString(l.id);
-            if (l.crossing) label += QStringLiteral(" [%1]").arg(QString::fromStdString(*l.crossing));
-            auto* item = new LightItem(l.pose.x(), l.pose.y(), l.pose.theta,
-                                       repeated.count(l.id) ? palette::kRepeatedLight
-                                                            : palette::kLight,
-                                       label);
+            if (l.crossing)
+                label += QStringLiteral(" [%1]").arg(QString::fromStdString(*l.crossing));
+            auto* item = new LightItem(
+                l.pose.x(), l.pose.y(), l.pose.theta,
+                repeated.count(l.id) ? palette::kRepeatedLight : palette::kLight, label);
             addItem(item);
             lights_.push_back(item);
         }
@@ -169,9 +180,11 @@ void RobotMapScene::setMaps(const RobotMap* robot, const UserMap* user) {
 }
 
 void RobotMapScene::setMission(const Mission* mission) {
-    for (QGraphicsItem* item : mission_) delete item;
+    for (QGraphicsItem* item : mission_)
+        delete item;
     mission_.clear();
-    if (!mission || !robot_) return;
+    if (!mission || !robot_)
+        return;
     std::vector<QPointF> run;
     auto flush = [&] {
         if (run.size() > 1) {
@@ -220,9 +233,11 @@ void RobotMapScene::setMission(const Mission* mission) {
 void RobotMapScene::setRobotPose(const std::optional<Pose2>& estimate,
                                  const std::optional<Pose2>& truth) {
     pose_->setVisible(estimate.has_value());
-    if (estimate) pose_->setPose(estimate->x(), estimate->y(), estimate->theta);
+    if (estimate)
+        pose_->setPose(estimate->x(), estimate->y(), estimate->theta);
     ghost_->setVisible(truth.has_value());
-    if (truth) ghost_->setPose(truth->x(), truth->y(), truth->theta);
+    if (truth)
+        ghost_->setPose(truth->x(), truth->y(), truth->theta);
 }
 
 } // namespace waymark::widgets

@@ -21,7 +21,7 @@ class TrajectoryItem;
 // and the robot. Each setter replaces only its own layer.
 class UserMapScene : public QGraphicsScene {
     Q_OBJECT
-public:
+  public:
     explicit UserMapScene(QObject* parent = nullptr);
 
     // `robot` supplies the crossing labels of the instances. Pass nothing to clear.
@@ -34,7 +34,7 @@ public:
     LocalViewFrameItem* frame() const { return frame_; }
     TrajectoryItem* trajectory() const { return trajectory_; }
 
-private:
+  private:
     void clearLayer(std::vector<QGraphicsItem*>& layer);
     void updateSceneRect();
 
@@ -49,7 +49,7 @@ private:
 // the robot's pose estimate and, in simulation, its true pose as a ghost.
 class RobotMapScene : public QGraphicsScene {
     Q_OBJECT
-public:
+  public:
     explicit RobotMapScene(QObject* parent = nullptr);
 
     // `user` tells which records share a physical light. Pass nothing to clear.
@@ -57,7 +57,7 @@ public:
     void setMission(const Mission* mission);
     void setRobotPose(const std::optional<Pose2>& estimate, const std::optional<Pose2>& truth);
 
-private:
+  private:
     void updateSceneRect();
 
     TrajectoryItem* trajectory_ = nullptr;

@@ -11,7 +11,7 @@
 namespace waymark::widgets {
 
 namespace {
-constexpr int kClickSlop = 4;            // pixels a click may move before it becomes a pan
+constexpr int kClickSlop = 4; // pixels a click may move before it becomes a pan
 constexpr double kMinPixelsPerMetre = 0.02;
 constexpr double kMaxPixelsPerMetre = 5000.0;
 } // namespace
@@ -29,19 +29,24 @@ MapView::MapView(QWidget* parent) : QGraphicsView(parent) {
 
 void MapView::showEvent(QShowEvent* event) {
     QGraphicsView::showEvent(event);
-    if (fitPending_) fitToContent();
+    if (fitPending_)
+        fitToContent();
 }
 
 void MapView::resizeEvent(QResizeEvent* event) {
     QGraphicsView::resizeEvent(event);
     // Until the user zooms or pans, the view keeps showing the whole map as docks settle.
-    if (fitPending_ || autoFit_) fitToContent();
+    if (fitPending_ || autoFit_)
+        fitToContent();
 }
 
-double MapView::pixelsPerMetre() const { return std::hypot(transform().m11(), transform().m12()); }
+double MapView::pixelsPerMetre() const {
+    return std::hypot(transform().m11(), transform().m12());
+}
 
 void MapView::fitToContent() {
-    if (!scene()) return;
+    if (!scene())
+        return;
     // A view in a hidden tab has no real size yet: fit when it is shown.
     if (!isVisible() || viewport()->width() < 50 || viewport()->height() < 50) {
         fitPending_ = true;
@@ -57,7 +62,8 @@ void MapView::fitToContent() {
             continue;
         r = r.united(item->sceneBoundingRect());
     }
-    if (r.isEmpty()) return;
+    if (r.isEmpty())
+        return;
     const double margin = 0.05 * std::max(r.width(), r.height()) + 0.5;
     r.adjust(-margin, -margin, margin, margin);
     fitInView(r, Qt::KeepAspectRatio);
@@ -66,7 +72,8 @@ void MapView::fitToContent() {
 void MapView::wheelEvent(QWheelEvent* event) {
     autoFit_ = false;
     const double steps = event->angleDelta().y() / 120.0;
-    if (steps == 0) return;
+    if (steps == 0)
+        return;
     const double ppm = pixelsPerMetre();
     const double factor =
         std::clamp(ppm * std::pow(1.25, steps), kMinPixelsPerMetre, kMaxPixelsPerMetre) / ppm;

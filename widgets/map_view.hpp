@@ -11,7 +11,7 @@ namespace waymark::widgets {
 // receive the mouse themselves.
 class MapView : public QGraphicsView {
     Q_OBJECT
-public:
+  public:
     explicit MapView(QWidget* parent = nullptr);
 
     // Scales and scrolls so that every item of the scene is visible, with a small margin.
@@ -19,13 +19,13 @@ public:
     // Returns the current zoom in pixels per metre.
     double pixelsPerMetre() const;
 
-signals:
+  signals:
     // A left click at `scenePos` (map coordinates) that did not pan.
     void sceneClicked(QPointF scenePos, Qt::KeyboardModifiers modifiers);
     // A pan by dragging ended; `sceneCentre` is the map point now at the viewport's centre.
     void panFinished(QPointF sceneCentre);
 
-protected:
+  protected:
     void wheelEvent(QWheelEvent* event) override;
     void showEvent(QShowEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
@@ -33,7 +33,7 @@ protected:
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
 
-private:
+  private:
     bool fitPending_ = false;
     bool autoFit_ = false; // refit on resize until the user zooms or pans
     bool itemWantsMouse(const QPoint& viewPos) const;

@@ -12,7 +12,7 @@ namespace waymark::widgets {
 // it (as an undoable command) and then calls setRoute.
 class RouteTableModel : public QAbstractTableModel {
     Q_OBJECT
-public:
+  public:
     enum Column { Number, Light, Instance, OffsetX, OffsetY, ColumnCount };
 
     explicit RouteTableModel(QObject* parent = nullptr);
@@ -28,17 +28,17 @@ public:
     Qt::ItemFlags flags(const QModelIndex& index) const override;
     bool setData(const QModelIndex& index, const QVariant& value, int role = Qt::EditRole) override;
 
-signals:
+  signals:
     void offsetEditRequested(int row, QPointF offset);
 
-private:
+  private:
     std::vector<Waypoint> waypoints_;
 };
 
 // The steps of a converted mission, read-only: #, kind, from, to, landmarks.
 class MissionStepsModel : public QAbstractTableModel {
     Q_OBJECT
-public:
+  public:
     enum Column { Number, Kind, From, To, Landmarks, ColumnCount };
 
     explicit MissionStepsModel(QObject* parent = nullptr);
@@ -50,7 +50,7 @@ public:
     QVariant headerData(int section, Qt::Orientation orientation,
                         int role = Qt::DisplayRole) const override;
 
-private:
+  private:
     std::vector<MissionStep> steps_;
 };
 

@@ -48,9 +48,13 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent), d_(std::make_un
 
 TelemetryPlot::~TelemetryPlot() = default;
 
-void TelemetryPlot::setWindow(double seconds) { d_->window = seconds; }
+void TelemetryPlot::setWindow(double seconds) {
+    d_->window = seconds;
+}
 
-int TelemetryPlot::sampleCount() const { return d_->samples; }
+int TelemetryPlot::sampleCount() const {
+    return d_->samples;
+}
 
 void TelemetryPlot::clear() {
     d_->error->data()->clear();
@@ -62,7 +66,8 @@ void TelemetryPlot::clear() {
 
 void TelemetryPlot::addSample(double t, std::optional<double> poseErrorM, double corrections,
                               double speed) {
-    if (poseErrorM) d_->error->addData(t, *poseErrorM);
+    if (poseErrorM)
+        d_->error->addData(t, *poseErrorM);
     d_->speed->addData(t, speed);
     d_->corrections->addData(t, corrections);
     ++d_->samples;

@@ -11,7 +11,7 @@ namespace waymark::widgets {
 // speed. Wraps the plotting library so that nothing else includes it.
 class TelemetryPlot : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit TelemetryPlot(QWidget* parent = nullptr);
     ~TelemetryPlot() override;
 
@@ -23,7 +23,7 @@ public:
     // Seconds of history kept and shown.
     void setWindow(double seconds);
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> d_;
 };

@@ -38,20 +38,24 @@ QRectF TrajectoryItem::boundingRect() const {
 const std::vector<QPointF>& TrajectoryItem::decimated(double pixelsPerMetre) const {
     // Cache per power-of-two zoom level; the grid is half a pixel at the finest scale of it.
     const int level = static_cast<int>(std::floor(std::log2(std::max(pixelsPerMetre, 1e-9))));
-    if (level == cachedLevel_) return cache_;
+    if (level == cachedLevel_)
+        return cache_;
     cachedLevel_ = level;
     cache_.clear();
     const double cell = 0.5 / std::ldexp(1.0, level + 1); // metres per half pixel
-    if (points_.empty()) return cache_;
+    if (points_.empty())
+        return cache_;
     cache_.push_back(points_.front());
     QPointF last = points_.front();
     for (size_t i = 1; i + 1 < points_.size(); ++i) {
         const QPointF& p = points_[i];
-        if (std::abs(p.x() - last.x()) < cell && std::abs(p.y() - last.y()) < cell) continue;
+        if (std::abs(p.x() - last.x()) < cell && std::abs(p.y() - last.y()) < cell)
+            continue;
         cache_.push_back(p);
         last = p;
     }
-    if (points_.size() > 1) cache_.push_back(points_.back());
+    if (points_.size() > 1)
+        cache_.push_back(points_.back());
     // Bounds of consecutive blocks (sharing their end point) let paint() skip off-screen runs
     // without touching every point: a deep zoom keeps nearly all of a million points.
     blockBounds_.clear();
@@ -70,7 +74,8 @@ const std::vector<QPointF>& TrajectoryItem::decimated(double pixelsPerMetre) con
 void TrajectoryItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) {
     const double lod = option->levelOfDetailFromTransform(painter->worldTransform());
     const std::vector<QPointF>& pts = decimated(lod);
-    if (pts.size() < 2) return;
+    if (pts.size() < 2)
+        return;
     QPen pen(color_, penWidth_);
     pen.setCosmetic(true);
     pen.setCapStyle(Qt::RoundCap);
@@ -84,8 +89,10 @@ void TrajectoryItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
     bool invertible = false;
     const QTransform toItem = painter->worldTransform().inverted(&invertible);
     if (invertible && painter->device()) {
-        const QRectF deviceRect = painter->hasClipping() ? painter->clipBoundingRect()
-                                                         : toItem.mapRect(QRectF(0, 0, painter->device()->width(), painter->device()->height()));
+        const QRectF deviceRect = painter->hasClipping()
+                                      ? painter->clipBoundingRect()
+                                      : toItem.mapRect(QRectF(0, 0, painter->device()->width(),
+                                                              painter->device()->height()));
         exposed = exposed.intersected(deviceRect);
     }
     const double slack = lod > 0 ? 2.0 / lod : 1.0; // two pixels, in item units
@@ -102,7 +109,8 @@ void TrajectoryItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
         }
         const QRectF seg = QRectF(pts[i], pts[i + 1]).normalized();
         const bool visible = exposed.intersects(seg.adjusted(-1e-6, -1e-6, 1e-6, 1e-6));
-        if (visible && !inRun) runStart = i, inRun = true;
+        if (visible && !inRun)
+            runStart = i, inRun = true;
         if (!visible && inRun) {
             painter->drawPolyline(pts.data() + runStart, static_cast<int>(i - runStart + 1));
             inRun = false;

@@ -12,7 +12,7 @@ namespace waymark::widgets {
 // scale it draws only the points that land on distinct pixels, so a million-point trajectory
 // costs one pass per zoom level and then a short polyline per frame.
 class TrajectoryItem : public QGraphicsItem {
-public:
+  public:
     explicit TrajectoryItem(std::vector<QPointF> points, QGraphicsItem* parent = nullptr);
 
     void setColor(const QColor& color);
@@ -22,10 +22,9 @@ public:
     const std::vector<QPointF>& decimated(double pixelsPerMetre) const;
 
     QRectF boundingRect() const override;
-    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
-               QWidget* widget) override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
-private:
+  private:
     std::vector<QPointF> points_;
     QRectF bounds_;
     QColor color_{90, 90, 90};

@@ -39,7 +39,8 @@ ProgressFn progressPrinter(std::ostream& err) {
     auto last = std::make_shared<int>(-1);
     return [&err, last](double fraction, const std::string& what) {
         const int tenth = static_cast<int>(fraction * 10.0 + 1e-9);
-        if (tenth == *last) return;
+        if (tenth == *last)
+            return;
         *last = tenth;
         err << "[" << tenth * 10 << "%] " << what << '\n' << std::flush;
     };
@@ -57,13 +58,20 @@ int runCli(const std::vector<std::string>& words, Io io) {
             io.out << kUsage;
             return kExitOk;
         }
-        if (command == "learn") return learnCommand(rest, io);
-        if (command == "scenario") return scenarioCommand(rest, io);
-        if (command == "correct") return correctCommand(rest, io);
-        if (command == "route") return routeCommand(rest, io);
-        if (command == "export") return exportCommand(rest, io);
-        if (command == "markers") return markersCommand(rest, io);
-        if (command == "calibrate") return calibrateCommand(rest, io);
+        if (command == "learn")
+            return learnCommand(rest, io);
+        if (command == "scenario")
+            return scenarioCommand(rest, io);
+        if (command == "correct")
+            return correctCommand(rest, io);
+        if (command == "route")
+            return routeCommand(rest, io);
+        if (command == "export")
+            return exportCommand(rest, io);
+        if (command == "markers")
+            return markersCommand(rest, io);
+        if (command == "calibrate")
+            return calibrateCommand(rest, io);
         io.err << "waymark-cli: unknown command '" << command << "'\n" << kUsage;
         return kExitBadInput;
     } catch (const UsageError& e) {

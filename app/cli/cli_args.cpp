@@ -6,12 +6,14 @@ namespace waymark::cli {
 
 std::optional<std::string> Args::get(const std::string& name) const {
     const auto it = options.find(name);
-    if (it == options.end()) return std::nullopt;
+    if (it == options.end())
+        return std::nullopt;
     return it->second;
 }
 
 std::string Args::require(const std::string& name) const {
-    if (auto v = get(name)) return *v;
+    if (auto v = get(name))
+        return *v;
     throw UsageError("missing option " + name);
 }
 
@@ -26,7 +28,8 @@ Args parseArgs(const std::vector<std::string>& words, const std::vector<std::str
         if (w == "--help" || w == "-h") {
             args.help = true;
         } else if (contains(valueOptions, w)) {
-            if (i + 1 >= words.size()) throw UsageError("option " + w + " needs a value");
+            if (i + 1 >= words.size())
+                throw UsageError("option " + w + " needs a value");
             args.options[w] = words[++i];
         } else if (contains(flagOptions, w)) {
             args.options[w] = "1";

@@ -11,7 +11,8 @@
 namespace waymark::cli {
 
 namespace {
-constexpr const char* kCorrectUsage = R"(usage: waymark-cli correct robot-map.json -o user-map.json [--pairs pairs.json] [--no-crossings]
+constexpr const char* kCorrectUsage =
+    R"(usage: waymark-cli correct robot-map.json -o user-map.json [--pairs pairs.json] [--no-crossings]
 
 Closes the robot map's open cycles (paper §4.1.2) and writes the user map.
 Cycles come from the crossing labels given while learning (each revisit of a label closes the
@@ -29,7 +30,8 @@ std::vector<CyclePair> loadPairs(const std::string& path) {
     std::vector<CyclePair> out;
     for (const auto& item : root.requireArray("pairs").items()) {
         item.expectArray();
-        if (item.size() != 2) item.fail("expected [first, second]");
+        if (item.size() != 2)
+            item.fail("expected [first, second]");
         out.push_back({item.at(0).string(), item.at(1).string()});
     }
     return out;
@@ -42,11 +44,13 @@ int correctCommand(const std::vector<std::string>& words, Io io) {
         io.out << kCorrectUsage;
         return kExitOk;
     }
-    if (args.positional.size() != 1) throw UsageError("expected one robot-map file");
+    if (args.positional.size() != 1)
+        throw UsageError("expected one robot-map file");
     const std::string output = args.require("-o");
     const RobotMap robot = loadRobotMap(args.positional[0]);
     std::vector<CyclePair> pairs;
-    if (!args.get("--no-crossings")) pairs = cyclesFromCrossings(robot);
+    if (!args.get("--no-crossings"))
+        pairs = cyclesFromCrossings(robot);
     if (const auto f = args.get("--pairs")) {
         const auto more = loadPairs(*f);
         pairs.insert(pairs.end(), more.begin(), more.end());
@@ -58,7 +62,8 @@ int correctCommand(const std::vector<std::string>& words, Io io) {
             const std::string one = rest.substr(0, comma);
             rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
             const auto colon = one.find(':');
-            if (colon == std::string::npos) throw UsageError("--pair expects FIRST:SECOND, got " + one);
+            if (colon == std::string::npos)
+                throw UsageError("--pair expects FIRST:SECOND, got " + one);
             pairs.push_back({one.substr(0, colon), one.substr(colon + 1)});
         }
     }
@@ -70,10 +75,12 @@ int correctCommand(const std::vector<std::string>& words, Io io) {
         io.err << "waymark-cli correct: " << args.positional[0] << ": " << e.what() << '\n';
         return kExitBadInput;
     }
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     saveUserMap(user, output);
-    io.err << "closed " << user.cycles.size() << " cycles in " << ms << " ms: " << robot.lights.size()
-           << " records -> " << user.lights.size() << " user lights\n";
+    io.err << "closed " << user.cycles.size() << " cycles in " << ms
+           << " ms: " << robot.lights.size() << " records -> " << user.lights.size()
+           << " user lights\n";
     return kExitOk;
 }
 

@@ -11,7 +11,8 @@
 namespace waymark::cli {
 
 namespace {
-constexpr const char* kExportUsage = R"(usage: waymark-cli export --geojson --robot-map R --user-map U [--route F]... -o map.geojson
+constexpr const char* kExportUsage =
+    R"(usage: waymark-cli export --geojson --robot-map R --user-map U [--route F]... -o map.geojson
 
 Writes the user map and its routes as GeoJSON in the Nav2 route-graph convention (nodes are
 Point features with "id", edges MultiLineString features with "id", "startid", "endid"), for
@@ -33,12 +34,15 @@ int exportCommand(const std::vector<std::string>& words, Io io) {
         io.out << kExportUsage;
         return kExitOk;
     }
-    if (!args.get("--geojson")) throw UsageError("choose a format: --geojson");
-    if (!args.positional.empty()) throw UsageError("unexpected argument " + args.positional[0]);
+    if (!args.get("--geojson"))
+        throw UsageError("choose a format: --geojson");
+    if (!args.positional.empty())
+        throw UsageError("unexpected argument " + args.positional[0]);
     const RobotMap robot = loadRobotMap(args.require("--robot-map"));
     const UserMap user = loadUserMap(args.require("--user-map"));
     std::vector<Route> loaded;
-    for (const auto& r : routes) loaded.push_back(loadRoute(r));
+    for (const auto& r : routes)
+        loaded.push_back(loadRoute(r));
     const std::string output = args.require("-o");
     nlohmann::ordered_json geo;
     try {

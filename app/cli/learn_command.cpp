@@ -24,16 +24,18 @@ int learnCommand(const std::vector<std::string>& words, Io io) {
         io.out << kLearnUsage;
         return kExitOk;
     }
-    if (args.positional.size() != 1) throw UsageError("expected one SCENARIO file");
+    if (args.positional.size() != 1)
+        throw UsageError("expected one SCENARIO file");
     const auto output = args.get("-o") ? args.get("-o") : args.get("--output");
-    if (!output) throw UsageError("missing option -o FILE");
+    if (!output)
+        throw UsageError("missing option -o FILE");
 
     const Scenario scenario = loadScenario(args.positional[0]);
     LearningRun run = runLearningSimulation(scenario, {}, progressPrinter(io.err));
     assignTruth(run.map, run.truth_rows, scenario.world);
     saveRobotMap(run.map, *output);
-    io.err << "learned " << run.map.lights.size() << " light records over " << run.map.trajectory.size()
-           << " trajectory rows; map_id " << run.map.map_id << '\n';
+    io.err << "learned " << run.map.lights.size() << " light records over "
+           << run.map.trajectory.size() << " trajectory rows; map_id " << run.map.map_id << '\n';
     return kExitOk;
 }
 

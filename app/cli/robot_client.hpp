@@ -23,7 +23,7 @@ struct RobotError : std::runtime_error {
 // A blocking client of docs/protocol.md over a plain POSIX socket (the CLI and the benchmarks
 // stay Qt-free). Events that arrive while waiting for a reply are queued for waitEvent().
 class RobotClient {
-public:
+  public:
     // Connects to "HOST:PORT"; throws std::runtime_error with the reason.
     explicit RobotClient(const std::string& hostPort);
     ~RobotClient();
@@ -31,13 +31,15 @@ public:
     RobotClient& operator=(const RobotClient&) = delete;
 
     // Sends a request and returns the reply object; throws RobotError when it says ok: false.
-    nlohmann::ordered_json request(const std::string& type,
-                                   nlohmann::ordered_json fields = nlohmann::ordered_json::object());
+    nlohmann::ordered_json
+    request(const std::string& type,
+            nlohmann::ordered_json fields = nlohmann::ordered_json::object());
     // Returns the first event (queued or new) for which `match` holds; throws on timeout.
-    nlohmann::ordered_json waitEvent(const std::function<bool(const nlohmann::ordered_json&)>& match,
-                                     std::chrono::seconds timeout = std::chrono::seconds(600));
+    nlohmann::ordered_json
+    waitEvent(const std::function<bool(const nlohmann::ordered_json&)>& match,
+              std::chrono::seconds timeout = std::chrono::seconds(600));
 
-private:
+  private:
     nlohmann::ordered_json readMessage(std::chrono::steady_clock::time_point deadline);
 
     int fd_ = -1;

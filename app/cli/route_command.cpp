@@ -9,7 +9,8 @@
 namespace waymark::cli {
 
 namespace {
-constexpr const char* kRouteUsage = R"(usage: waymark-cli route convert --robot-map R --user-map U --route route.json -o mission.json
+constexpr const char* kRouteUsage =
+    R"(usage: waymark-cli route convert --robot-map R --user-map U --route route.json -o mission.json
 
 Converts a route drawn on the user map into a mission in robot-map coordinates (paper §4.2),
 with a jump wherever the route passes between two records of one light.

@@ -13,7 +13,8 @@
 namespace waymark::cli {
 
 namespace {
-constexpr const char* kScenarioUsage = R"(usage: waymark-cli scenario run SCENARIO.json --report report.json [--out DIR]
+constexpr const char* kScenarioUsage =
+    R"(usage: waymark-cli scenario run SCENARIO.json --report report.json [--out DIR]
 
 Runs a whole scenario in simulation and measures it against ground truth.
   --report FILE   the report (JSON, DESIGN.md §3), written whole or not at all
@@ -27,12 +28,15 @@ Runs a whole scenario in simulation and measures it against ground truth.
 int scenarioCommand(const std::vector<std::string>& words, Io io) {
     const Args args = parseArgs(words, {"--report", "--out", "--robot"});
     if (args.help || args.positional.empty()) {
-        if (!args.help) throw UsageError("expected 'run'");
+        if (!args.help)
+            throw UsageError("expected 'run'");
         io.out << kScenarioUsage;
         return kExitOk;
     }
-    if (args.positional[0] != "run") throw UsageError("unknown sub-command '" + args.positional[0] + "'");
-    if (args.positional.size() != 2) throw UsageError("expected one SCENARIO file");
+    if (args.positional[0] != "run")
+        throw UsageError("unknown sub-command '" + args.positional[0] + "'");
+    if (args.positional.size() != 2)
+        throw UsageError("expected one SCENARIO file");
     const std::string reportPath = args.require("--report");
 
     const Scenario scenario = loadScenario(args.positional[1]);
@@ -50,7 +54,8 @@ int scenarioCommand(const std::vector<std::string>& words, Io io) {
         saveUserMap(outcome.user_map, (d / "user-map.json").string());
         for (size_t i = 0; i < outcome.routes.size(); ++i) {
             const std::string stem = "route-" + std::to_string(i + 1);
-            writeJsonFileAtomic((d / (stem + ".json")).string(), routeToJson(outcome.routes[i].route));
+            writeJsonFileAtomic((d / (stem + ".json")).string(),
+                                routeToJson(outcome.routes[i].route));
             writeJsonFileAtomic((d / ("mission-" + std::to_string(i + 1) + ".json")).string(),
                                 missionToJson(outcome.routes[i].mission));
         }

@@ -21,7 +21,8 @@ ClientSession::ClientSession(QTcpSocket* socket, RobotServer* server)
 ClientSession::~ClientSession() = default;
 
 void ClientSession::sendPayload(const std::string& payload) {
-    if (!socket_ || closing_ || socket_->state() != QAbstractSocket::ConnectedState) return;
+    if (!socket_ || closing_ || socket_->state() != QAbstractSocket::ConnectedState)
+        return;
     const std::string frame = protocol::encodeFrame(payload);
     socket_->write(frame.data(), static_cast<qint64>(frame.size()));
 }
@@ -30,25 +31,30 @@ void ClientSession::reply(std::int64_t id, const nlohmann::ordered_json& fields)
     sendPayload(protocol::makeReply(id, fields));
 }
 
-void ClientSession::fail(std::optional<std::int64_t> id, std::string_view code, const std::string& message) {
+void ClientSession::fail(std::optional<std::int64_t> id, std::string_view code,
+                         const std::string& message) {
     sendPayload(protocol::makeError(id, code, message));
 }
 
 void ClientSession::closeAfterError(std::string_view code, const std::string& message) {
     fail(std::nullopt, code, message);
-    server_->log("closing a connection: " + QString::fromStdString(std::string(code) + ": " + message));
+    server_->log("closing a connection: " +
+                 QString::fromStdString(std::string(code) + ": " + message));
     closing_ = true;
     telemetry_.stop();
-    if (socket_) socket_->disconnectFromHost(); // flushes the error reply first
+    if (socket_)
+        socket_->disconnectFromHost(); // flushes the error reply first
 }
 
 void ClientSession::onReadyRead() {
-    if (!socket_ || closing_) return;
+    if (!socket_ || closing_)
+        return;
     const QByteArray bytes = socket_->readAll();
     decoder_.feed(bytes.constData(), static_cast<std::size_t>(bytes.size()));
     while (!closing_) {
         const auto payload = decoder_.next();
-        if (!payload) break;
+        if (!payload)
+            break;
         const protocol::RequestParse parsed = protocol::parseRequest(*payload);
         if (const auto* err = std::get_if<protocol::ProtocolError>(&parsed)) {
             if (err->code == errc::kBadJson) {
@@ -60,22 +66,25 @@ void ClientSession::onReadyRead() {
         }
         handle(std::get<protocol::Request>(parsed));
     }
-    if (const auto& e = decoder_.error(); e && !closing_) closeAfterError(e->code, e->message);
+    if (const auto& e = decoder_.error(); e && !closing_)
+        closeAfterError(e->code, e->message);
 }
 
 void ClientSession::sendTelemetry() {
     const Telemetry t = server_->runtime().telemetry();
-    nlohmann::ordered_json body{{"t", t.t},
-                                {"state", toString(t.state)},
-                                {"pose", {{"x", t.pose.x()}, {"y", t.pose.y()}, {"theta", t.pose.theta}}},
-                                {"velocity", {{"v", t.v}, {"w", t.w}}}};
+    nlohmann::ordered_json body{
+        {"t", t.t},
+        {"state", toString(t.state)},
+        {"pose", {{"x", t.pose.x()}, {"y", t.pose.y()}, {"theta", t.pose.theta}}},
+        {"velocity", {{"v", t.v}, {"w", t.w}}}};
     if (!t.mission_id.empty())
         body["mission"] = {{"id", t.mission_id}, {"step", t.step}, {"progress", t.progress}};
     else
         body["mission"] = nullptr;
     body["corrections"] = t.corrections;
     if (t.truth_pose)
-        body["truth_pose"] = {{"x", t.truth_pose->x()}, {"y", t.truth_pose->y()}, {"theta", t.truth_pose->theta}};
+        body["truth_pose"] = {
+            {"x", t.truth_pose->x()}, {"y", t.truth_pose->y()}, {"theta", t.truth_pose->theta}};
     sendPayload(protocol::makeEvent("event.telemetry", body));
 }
 
@@ -83,7 +92,8 @@ void ClientSession::handle(const protocol::Request& request) {
     using namespace protocol;
     const auto id = request.id;
     RobotRuntime& rt = server_->runtime();
-    auto done = [&](const CommandResult& r, nlohmann::ordered_json fields = nlohmann::ordered_json::object()) {
+    auto done = [&](const CommandResult& r,
+                    nlohmann::ordered_json fields = nlohmann::ordered_json::object()) {
         if (r)
             fail(id, r->code, r->message);
         else
@@ -91,14 +101,16 @@ void ClientSession::handle(const protocol::Request& request) {
     };
 
     if (const auto* hello = std::get_if<Hello>(&request.body)) {
-        if (role_) return fail(id, errc::kBadState, "hello was already said on this connection");
+        if (role_)
+            return fail(id, errc::kBadState, "hello was already said on this connection");
         if (hello->protocol != kProtocolVersion)
             return fail(id, errc::kProtocolVersion,
-                        "this robot speaks protocol " + std::to_string(kProtocolVersion) + ", not " +
-                            std::to_string(hello->protocol));
+                        "this robot speaks protocol " + std::to_string(kProtocolVersion) +
+                            ", not " + std::to_string(hello->protocol));
         const std::string& token = server_->options().token.toStdString();
         if (!token.empty() && hello->token.value_or("") != token)
-            return fail(id, errc::kUnauthorized, hello->token ? "wrong token" : "this robot requires a token");
+            return fail(id, errc::kUnauthorized,
+                        hello->token ? "wrong token" : "this robot requires a token");
         if (hello->role == Role::Controller && !server_->claimController(this))
             return fail(id, errc::kBusy, "another controller is connected; connect as an observer");
         role_ = hello->role;
@@ -107,7 +119,8 @@ void ClientSession::handle(const protocol::Request& request) {
         return reply(id, toFields(HelloReply{kProtocolVersion, "waymarkd", hello->role,
                                              rt.backend().simulated()}));
     }
-    if (!role_) return fail(id, errc::kNotHello, "say hello first");
+    if (!role_)
+        return fail(id, errc::kNotHello, "say hello first");
     if (isCommand(request.body) && role_ != Role::Controller)
         return fail(id, errc::kForbidden, "observers may not send commands");
 
@@ -116,21 +129,26 @@ void ClientSession::handle(const protocol::Request& request) {
             using T = std::decay_t<decltype(body)>;
             if constexpr (std::is_same_v<T, StatusRequest>) {
                 const Telemetry t = rt.telemetry();
-                nlohmann::ordered_json f{{"state", toString(t.state)},
-                                         {"pose", {{"x", t.pose.x()}, {"y", t.pose.y()}, {"theta", t.pose.theta}}},
-                                         {"map_id", rt.map() ? nlohmann::ordered_json(rt.map()->map_id) : nullptr}};
+                nlohmann::ordered_json f{
+                    {"state", toString(t.state)},
+                    {"pose", {{"x", t.pose.x()}, {"y", t.pose.y()}, {"theta", t.pose.theta}}},
+                    {"map_id", rt.map() ? nlohmann::ordered_json(rt.map()->map_id) : nullptr}};
                 if (!t.mission_id.empty())
-                    f["mission"] = {{"id", t.mission_id}, {"step", t.step}, {"progress", t.progress}};
+                    f["mission"] = {
+                        {"id", t.mission_id}, {"step", t.step}, {"progress", t.progress}};
                 else
                     f["mission"] = nullptr;
                 reply(id, f);
             } else if constexpr (std::is_same_v<T, MapGet>) {
-                if (!rt.map()) return fail(id, errc::kNoMap, "the robot has no map: learn one first");
+                if (!rt.map())
+                    return fail(id, errc::kNoMap, "the robot has no map: learn one first");
                 reply(id, {{"map", robotMapToJson(*rt.map())}});
             } else if constexpr (std::is_same_v<T, LearnStart>) {
                 done(rt.startLearning(body.modality));
             } else if constexpr (std::is_same_v<T, LearnMark>) {
-                if (!body.crossing) return fail(id, errc::kBadRequest, "learn.mark: the lights modality needs \"crossing\"");
+                if (!body.crossing)
+                    return fail(id, errc::kBadRequest,
+                                "learn.mark: the lights modality needs \"crossing\"");
                 done(rt.markCrossing(*body.crossing));
             } else if constexpr (std::is_same_v<T, Teleop>) {
                 done(rt.teleop(body.v, body.w));
@@ -160,14 +178,17 @@ void ClientSession::handle(const protocol::Request& request) {
                 if (body.rate_hz <= 0)
                     telemetry_.stop();
                 else
-                    telemetry_.start(std::max(1, static_cast<int>(std::lround(1000.0 / body.rate_hz))));
+                    telemetry_.start(
+                        std::max(1, static_cast<int>(std::lround(1000.0 / body.rate_hz))));
                 reply(id);
             } else if constexpr (std::is_same_v<T, PoseSet>) {
                 done(rt.setPose(Pose2(body.x, body.y, body.theta)));
             } else if constexpr (std::is_same_v<T, SimPlace>) {
                 auto* sim = dynamic_cast<SimBackend*>(&rt.backend());
-                if (!sim) return fail(id, errc::kNotSimulated, "sim.place needs a simulated robot");
-                if (rt.state() == waymark::RobotState::Navigating || rt.state() == waymark::RobotState::Learning)
+                if (!sim)
+                    return fail(id, errc::kNotSimulated, "sim.place needs a simulated robot");
+                if (rt.state() == waymark::RobotState::Navigating ||
+                    rt.state() == waymark::RobotState::Learning)
                     return fail(id, errc::kBadState, "cannot carry the robot while it drives");
                 sim->place(Pose2(body.x, body.y, body.theta));
                 reply(id);

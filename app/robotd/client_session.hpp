@@ -17,7 +17,7 @@ class RobotServer;
 // serving everyone else.
 class ClientSession : public QObject {
     Q_OBJECT
-public:
+  public:
     ClientSession(QTcpSocket* socket, RobotServer* server);
     ~ClientSession() override;
 
@@ -25,13 +25,14 @@ public:
     // Sends one frame holding `payload` (JSON text).
     void sendPayload(const std::string& payload);
 
-signals:
+  signals:
     void closed();
 
-private:
+  private:
     void onReadyRead();
     void handle(const protocol::Request& request);
-    void reply(std::int64_t id, const nlohmann::ordered_json& fields = nlohmann::ordered_json::object());
+    void reply(std::int64_t id,
+               const nlohmann::ordered_json& fields = nlohmann::ordered_json::object());
     void fail(std::optional<std::int64_t> id, std::string_view code, const std::string& message);
     void closeAfterError(std::string_view code, const std::string& message);
     void sendTelemetry();

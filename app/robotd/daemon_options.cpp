@@ -14,11 +14,16 @@ std::optional<DaemonOptions> parseDaemonOptions(const QStringList& arguments, QS
     parser.addHelpOption();
     const QCommandLineOption sim("sim", "Simulate the robot of SCENARIO (a waymark-scenario file).",
                                  "SCENARIO");
-    const QCommandLineOption listen("listen", "Address and port to listen on (default 127.0.0.1:7600; "
-                                              "port 0 picks a free one).", "HOST:PORT");
-    const QCommandLineOption tokenFile("token-file", "File holding the token clients must give "
-                                                     "(required beyond loopback).", "F");
-    const QCommandLineOption speed("speed", "Simulated seconds per wall-clock second (default 1).", "X");
+    const QCommandLineOption listen("listen",
+                                    "Address and port to listen on (default 127.0.0.1:7600; "
+                                    "port 0 picks a free one).",
+                                    "HOST:PORT");
+    const QCommandLineOption tokenFile("token-file",
+                                       "File holding the token clients must give "
+                                       "(required beyond loopback).",
+                                       "F");
+    const QCommandLineOption speed("speed", "Simulated seconds per wall-clock second (default 1).",
+                                   "X");
     const QCommandLineOption portFile("port-file", "Write the port actually bound to F.", "F");
     parser.addOptions({sim, listen, tokenFile, speed, portFile});
     helpText = parser.helpText();

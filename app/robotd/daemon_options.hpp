@@ -10,13 +10,13 @@ namespace waymark::robotd {
 
 // The command line of waymarkd (DESIGN.md §5).
 struct DaemonOptions {
-    QString scenario;             // --sim SCENARIO.json
+    QString scenario; // --sim SCENARIO.json
     QHostAddress address = QHostAddress::LocalHost;
-    quint16 port = 7600;          // 0: any free port (see --port-file)
-    QString tokenFile;            // --token-file F
-    QString token;                // read from tokenFile
-    double speed = 1.0;           // --speed X: simulated seconds per wall second
-    QString portFile;             // --port-file F: the port actually bound is written there
+    quint16 port = 7600; // 0: any free port (see --port-file)
+    QString tokenFile;   // --token-file F
+    QString token;       // read from tokenFile
+    double speed = 1.0;  // --speed X: simulated seconds per wall second
+    QString portFile;    // --port-file F: the port actually bound is written there
 };
 
 // Parses waymarkd's arguments. Returns the options, or nothing with `error` set (usage or a

@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
     RuntimeConfig config;
     config.seed = scenario.seed;
     config.nav.tracker.speed = scenario.robot.speed;
-    auto runtime = std::make_unique<RobotRuntime>(std::make_unique<SimBackend>(scenario, scenario.seed), config);
+    auto runtime = std::make_unique<RobotRuntime>(
+        std::make_unique<SimBackend>(scenario, scenario.seed), config);
     robotd::RobotServer server(std::move(runtime), *options);
     if (!server.listen(error)) {
         std::fprintf(stderr, "waymarkd: %s\n", qPrintable(error));

@@ -11,7 +11,8 @@
 
 namespace waymark::robotd {
 
-RobotServer::RobotServer(std::unique_ptr<RobotRuntime> runtime, DaemonOptions options, QObject* parent)
+RobotServer::RobotServer(std::unique_ptr<RobotRuntime> runtime, DaemonOptions options,
+                         QObject* parent)
     : QObject(parent), runtime_(std::move(runtime)), options_(std::move(options)) {
     connect(&server_, &QTcpServer::newConnection, this, &RobotServer::onNewConnection);
     connect(&timer_, &QTimer::timeout, this, &RobotServer::step);
@@ -21,13 +22,14 @@ RobotServer::~RobotServer() = default;
 
 bool RobotServer::listen(QString& error) {
     if (!server_.listen(options_.address, options_.port)) {
-        error = "cannot listen on " + options_.address.toString() + ":" + QString::number(options_.port) +
-                ": " + server_.errorString();
+        error = "cannot listen on " + options_.address.toString() + ":" +
+                QString::number(options_.port) + ": " + server_.errorString();
         return false;
     }
     if (!options_.portFile.isEmpty()) {
         QFile f(options_.portFile);
-        if (f.open(QIODevice::WriteOnly | QIODevice::Truncate)) f.write(QByteArray::number(port()) + "\n");
+        if (f.open(QIODevice::WriteOnly | QIODevice::Truncate))
+            f.write(QByteArray::number(port()) + "\n");
     }
     log("listening on " + options_.address.toString() + ":" + QString::number(port()) +
         (options_.token.isEmpty() ? " (no token)" : " (token required)") + ", speed x" +
@@ -45,22 +47,26 @@ void RobotServer::log(const QString& line) const {
 }
 
 bool RobotServer::claimController(ClientSession* session) {
-    if (controller_ && controller_ != session) return false;
+    if (controller_ && controller_ != session)
+        return false;
     controller_ = session;
     return true;
 }
 
 void RobotServer::broadcast(const std::string& frame) {
     for (ClientSession* s : sessions_)
-        if (s->greeted()) s->sendPayload(frame);
+        if (s->greeted())
+            s->sendPayload(frame);
 }
 
 void RobotServer::onNewConnection() {
     while (QTcpSocket* socket = server_.nextPendingConnection()) {
         auto* session = new ClientSession(socket, this);
         sessions_.append(session);
-        connect(session, &ClientSession::closed, this, [this, session] { onSessionClosed(session); });
-        log("connection from " + socket->peerAddress().toString() + ":" + QString::number(socket->peerPort()));
+        connect(session, &ClientSession::closed, this,
+                [this, session] { onSessionClosed(session); });
+        log("connection from " + socket->peerAddress().toString() + ":" +
+            QString::number(socket->peerPort()));
     }
 }
 
@@ -92,7 +98,8 @@ void RobotServer::step() {
             broadcast(protocol::makeEvent(ev.type, ev.body));
         }
     }
-    if (ticks == 400) budget_ = 0; // the machine cannot keep up: drop the backlog
+    if (ticks == 400)
+        budget_ = 0; // the machine cannot keep up: drop the backlog
 }
 
 } // namespace waymark::robotd

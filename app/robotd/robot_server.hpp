@@ -20,8 +20,9 @@ class ClientSession;
 // observers; events go to every session that said hello.
 class RobotServer : public QObject {
     Q_OBJECT
-public:
-    RobotServer(std::unique_ptr<RobotRuntime> runtime, DaemonOptions options, QObject* parent = nullptr);
+  public:
+    RobotServer(std::unique_ptr<RobotRuntime> runtime, DaemonOptions options,
+                QObject* parent = nullptr);
     ~RobotServer() override;
 
     // Starts listening; false with `error` set when the address cannot be bound.
@@ -39,7 +40,7 @@ public:
     // Writes a log line on stderr.
     void log(const QString& line) const;
 
-private:
+  private:
     void onNewConnection();
     void onSessionClosed(ClientSession* session);
     void step();

@@ -17,11 +17,13 @@ void onSignal(int sig) {
 } // namespace
 
 UnixSignals::UnixSignals(QObject* parent) : QObject(parent) {
-    if (g_fds[0] < 0 && ::socketpair(AF_UNIX, SOCK_STREAM, 0, g_fds) != 0) return;
+    if (g_fds[0] < 0 && ::socketpair(AF_UNIX, SOCK_STREAM, 0, g_fds) != 0)
+        return;
     auto* notifier = new QSocketNotifier(g_fds[1], QSocketNotifier::Read, this);
     connect(notifier, &QSocketNotifier::activated, this, [this] {
         char c = 0;
-        if (::read(g_fds[1], &c, 1) == 1) emit terminate(c);
+        if (::read(g_fds[1], &c, 1) == 1)
+            emit terminate(c);
     });
     struct sigaction sa {};
     sa.sa_handler = onSignal;

@@ -8,10 +8,10 @@ namespace waymark::robotd {
 // a signal handler may only write to a file descriptor).
 class UnixSignals : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit UnixSignals(QObject* parent = nullptr);
 
-signals:
+  signals:
     void terminate(int signal);
 };
 

@@ -40,20 +40,25 @@ DemoSession::~DemoSession() {
 
 QString DemoSession::findDaemon() {
     const QString env = qEnvironmentVariable("WAYMARKD");
-    if (!env.isEmpty() && QFileInfo(env).isExecutable()) return env;
+    if (!env.isEmpty() && QFileInfo(env).isExecutable())
+        return env;
     const QString dir = QCoreApplication::applicationDirPath();
     for (const QString& candidate : {dir + "/waymarkd", dir + "/../robotd/waymarkd"})
-        if (QFileInfo(candidate).isExecutable()) return QFileInfo(candidate).canonicalFilePath();
+        if (QFileInfo(candidate).isExecutable())
+            return QFileInfo(candidate).canonicalFilePath();
     return QStandardPaths::findExecutable(QStringLiteral("waymarkd"));
 }
 
 QString DemoSession::resourceDir() {
     const QString env = qEnvironmentVariable("WAYMARK_RESOURCE_DIR");
-    if (!env.isEmpty() && QDir(env).exists()) return env;
+    if (!env.isEmpty() && QDir(env).exists())
+        return env;
     const QString source = QStringLiteral(WAYMARK_RESOURCE_DIR);
-    if (!source.isEmpty() && QDir(source).exists()) return source;
+    if (!source.isEmpty() && QDir(source).exists())
+        return source;
     const QString installed = QCoreApplication::applicationDirPath() + "/../share/waymark";
-    if (QDir(installed).exists()) return QDir(installed).canonicalPath();
+    if (QDir(installed).exists())
+        return QDir(installed).canonicalPath();
     return QStringLiteral(WAYMARK_INSTALL_DATA_DIR);
 }
 
@@ -65,7 +70,8 @@ bool DemoSession::start(const QString& scenarioPath, double speed, QString* erro
         for (size_t i = 1; i < walk.size(); ++i)
             tourLength_ += edgeLength(scenario.world, walk[i - 1], walk[i]);
     } catch (const std::exception& e) {
-        if (error) *error = QString::fromUtf8(e.what());
+        if (error)
+            *error = QString::fromUtf8(e.what());
         return false;
     }
     const QString daemon = findDaemon();
@@ -81,13 +87,15 @@ bool DemoSession::start(const QString& scenarioPath, double speed, QString* erro
     process_->setProcessChannelMode(QProcess::ForwardedErrorChannel);
     process_->setStandardOutputFile(QProcess::nullDevice());
     connect(process_, &QProcess::finished, this, [this](int code, QProcess::ExitStatus) {
-        if (!finished_) fail(tr("the simulated robot stopped (exit status %1)").arg(code));
+        if (!finished_)
+            fail(tr("the simulated robot stopped (exit status %1)").arg(code));
     });
     process_->start(daemon, {QStringLiteral("--sim"), scenarioPath, QStringLiteral("--listen"),
                              QStringLiteral("127.0.0.1:0"), QStringLiteral("--port-file"), portFile,
                              QStringLiteral("--speed"), QString::number(speed)});
     if (!process_->waitForStarted(5000)) {
-        if (error) *error = tr("cannot start %1: %2").arg(daemon, process_->errorString());
+        if (error)
+            *error = tr("cannot start %1: %2").arg(daemon, process_->errorString());
         return false;
     }
     emit progress(0, tr("Starting the simulated robot…"));
@@ -97,21 +105,30 @@ bool DemoSession::start(const QString& scenarioPath, double speed, QString* erro
     poll_->start();
     connect(link_, &RobotLink::connected, this, &DemoSession::onConnected);
     connect(link_, &RobotLink::telemetryReceived, this, [this](const TelemetryEvent& e) {
-        if (!learning_) return;
-        if (haveLast_) driven_ += std::hypot(e.pose.x - lastX_, e.pose.y - lastY_);
+        if (!learning_)
+            return;
+        if (haveLast_)
+            driven_ += std::hypot(e.pose.x - lastX_, e.pose.y - lastY_);
         lastX_ = e.pose.x, lastY_ = e.pose.y, haveLast_ = true;
-        const int percent = tourLength_ > 0 ? static_cast<int>(std::min(99.0, 100.0 * driven_ / tourLength_)) : 0;
+        const int percent =
+            tourLength_ > 0 ? static_cast<int>(std::min(99.0, 100.0 * driven_ / tourLength_)) : 0;
         emit progress(percent, tr("Learning the map: %1 of %2 m driven")
-                                   .arg(static_cast<int>(driven_)).arg(static_cast<int>(tourLength_)));
+                                   .arg(static_cast<int>(driven_))
+                                   .arg(static_cast<int>(tourLength_)));
     });
     connect(link_, &RobotLink::learnEventReceived, this, [this](const LearnEvent& e) {
-        if (!learning_ || e.state != "tour-done") return;
+        if (!learning_ || e.state != "tour-done")
+            return;
         learning_ = false;
         emit progress(99, tr("Tour done; building the robot map…"));
         link_->send(LearnStop{}, [this](const Reply& r) {
-            if (!r.ok) return fail(tr("learning failed: %1").arg(QString::fromStdString(r.error->message)));
+            if (!r.ok)
+                return fail(
+                    tr("learning failed: %1").arg(QString::fromStdString(r.error->message)));
             link_->send(MapGet{}, [this](const Reply& m) {
-                if (!m.ok) return fail(tr("cannot fetch the map: %1").arg(QString::fromStdString(m.error->message)));
+                if (!m.ok)
+                    return fail(tr("cannot fetch the map: %1")
+                                    .arg(QString::fromStdString(m.error->message)));
                 try {
                     map_ = parseRobotMap(parseMapGetReply(m.fields).map, "map.get");
                 } catch (const std::exception& ex) {
@@ -132,10 +149,12 @@ void DemoSession::pollPortFile() {
         poll_->stop();
         return fail(tr("the simulated robot did not start listening"));
     }
-    if (!f.open(QIODevice::ReadOnly)) return;
+    if (!f.open(QIODevice::ReadOnly))
+        return;
     bool ok = false;
     const int port = QString::fromUtf8(f.readAll()).trimmed().toInt(&ok);
-    if (!ok || port <= 0) return;
+    if (!ok || port <= 0)
+        return;
     poll_->stop();
     port_ = static_cast<quint16>(port);
     emit progress(0, tr("Connecting to the simulated robot on port %1…").arg(port_));
@@ -146,17 +165,21 @@ void DemoSession::onConnected() {
     disconnect(link_, &RobotLink::connected, this, &DemoSession::onConnected);
     link_->send(TelemetrySubscribe{5.0});
     link_->send(LearnStart{"lights"}, [this](const Reply& r) {
-        if (!r.ok) return fail(tr("learn.start refused: %1").arg(QString::fromStdString(r.error->message)));
+        if (!r.ok)
+            return fail(
+                tr("learn.start refused: %1").arg(QString::fromStdString(r.error->message)));
         learning_ = true;
         emit progress(0, tr("Learning the map…"));
     });
     link_->send(LearnTour{tour_}, [this](const Reply& r) {
-        if (!r.ok) fail(tr("learn.tour refused: %1").arg(QString::fromStdString(r.error->message)));
+        if (!r.ok)
+            fail(tr("learn.tour refused: %1").arg(QString::fromStdString(r.error->message)));
     });
 }
 
 void DemoSession::fail(const QString& message) {
-    if (finished_) return;
+    if (finished_)
+        return;
     finished_ = true;
     learning_ = false;
     emit failed(message);

@@ -21,7 +21,7 @@ class RobotLink;
 // robot map. The daemon is killed when the session is destroyed.
 class DemoSession : public QObject {
     Q_OBJECT
-public:
+  public:
     DemoSession(RobotLink* link, QObject* parent = nullptr);
     ~DemoSession() override;
 
@@ -39,12 +39,12 @@ public:
     const RobotMap& robotMap() const { return map_; }
     quint16 port() const { return port_; }
 
-signals:
+  signals:
     void progress(int percent, const QString& text);
     void mapLearned();
     void failed(const QString& message);
 
-private:
+  private:
     void onConnected();
     void fail(const QString& message);
     void pollPortFile();

@@ -47,7 +47,9 @@ using namespace waymark::protocol;
 
 namespace {
 constexpr int kMaxRecentFiles = 8;
-QString fileFilter() { return QObject::tr("Waymark projects (*.waymark);;All files (*)"); }
+QString fileFilter() {
+    return QObject::tr("Waymark projects (*.waymark);;All files (*)");
+}
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -91,20 +93,27 @@ MainWindow::MainWindow(QWidget* parent)
             [this](QPointF p) { doc_->setObservationPoint(p); });
     connect(robotView_, &widgets::MapView::sceneClicked, this, &MainWindow::onRobotMapClicked);
     connect(routeModel_, &widgets::RouteTableModel::offsetEditRequested, doc_,
-            [this](int row, QPointF o) { doc_->setWaypointOffset(row, {o.x(), o.y()}); });
+            [this](int row, QPointF o) {
+                doc_->setWaypointOffset(row, {o.x(), o.y()});
+            });
 
     // The robot.
     connect(link_, &RobotLink::stateChanged, this, [this](RobotLink::State s) {
         switch (s) {
-        case RobotLink::State::Disconnected: connectionLabel_->setText(tr("Disconnected")); break;
-        case RobotLink::State::Connecting: connectionLabel_->setText(tr("Connecting…")); break;
+        case RobotLink::State::Disconnected:
+            connectionLabel_->setText(tr("Disconnected"));
+            break;
+        case RobotLink::State::Connecting:
+            connectionLabel_->setText(tr("Connecting…"));
+            break;
         case RobotLink::State::Connected:
             connectionLabel_->setText(tr("Connected to %1").arg(link_->serverName()));
             break;
         }
     });
-    connect(link_, &RobotLink::disconnected, this,
-            [this](const QString& why) { log(QStringLiteral("info"), tr("Disconnected: %1").arg(why)); });
+    connect(link_, &RobotLink::disconnected, this, [this](const QString& why) {
+        log(QStringLiteral("info"), tr("Disconnected: %1").arg(why));
+    });
     connect(link_, &RobotLink::connected, this, [this](const QString& server, bool sim) {
         log(QStringLiteral("info"), sim ? tr("Connected to %1 (simulation)").arg(server)
                                         : tr("Connected to %1").arg(server));
@@ -117,11 +126,13 @@ MainWindow::MainWindow(QWidget* parent)
     connect(link_, &RobotLink::logReceived, this, &MainWindow::log);
     connect(link_, &RobotLink::missionEventReceived, this, [this](const MissionEvent& e) {
         const QString state = QString::fromUtf8(toString(e.state).data());
-        log(QStringLiteral("info"), e.reason.empty()
-                                        ? tr("Mission %1: %2").arg(QString::fromStdString(e.id), state)
-                                        : tr("Mission %1: %2 (%3)").arg(QString::fromStdString(e.id), state,
-                                                                        QString::fromStdString(e.reason)));
-        if (e.state == MissionState::Done) progress_->setValue(100);
+        log(QStringLiteral("info"),
+            e.reason.empty()
+                ? tr("Mission %1: %2").arg(QString::fromStdString(e.id), state)
+                : tr("Mission %1: %2 (%3)")
+                      .arg(QString::fromStdString(e.id), state, QString::fromStdString(e.reason)));
+        if (e.state == MissionState::Done)
+            progress_->setValue(100);
     });
     connect(link_, &RobotLink::telemetryReceived, this, [this](const TelemetryEvent& e) {
         const Pose2 estimate(e.pose.x, e.pose.y, e.pose.theta);
@@ -136,7 +147,8 @@ MainWindow::MainWindow(QWidget* parent)
         plot_->addSample(e.t, error, static_cast<double>(e.corrections.value_or(0)),
                          std::abs(e.velocity.v));
         stateLabel_->setText(tr("Robot: %1").arg(QString::fromUtf8(toString(e.state).data())));
-        if (e.mission) progress_->setValue(static_cast<int>(std::lround(100 * e.mission->progress)));
+        if (e.mission)
+            progress_->setValue(static_cast<int>(std::lround(100 * e.mission->progress)));
     });
     connect(console_, &RobotConsole::message, this, [this](const QString& m) { showMessage(m); });
 
@@ -154,7 +166,8 @@ MainWindow::MainWindow(QWidget* parent)
 MainWindow::~MainWindow() = default;
 
 void MainWindow::buildDocks() {
-    auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
+    auto dock = [this](const QString& title, const QString& name, QWidget* w,
+                       Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
         d->setWidget(w);
@@ -165,7 +178,8 @@ void MainWindow::buildDocks() {
     localView_ = new widgets::LocalViewWidget;
     localView_->setObjectName(QStringLiteral("localView"));
     localView_->setMinimumSize(320, 260);
-    auto* localDock = dock(tr("Local view"), QStringLiteral("localViewDock"), localView_, Qt::RightDockWidgetArea);
+    auto* localDock = dock(tr("Local view"), QStringLiteral("localViewDock"), localView_,
+                           Qt::RightDockWidgetArea);
 
     // Robot map with the converted mission and its steps.
     robotView_ = new widgets::MapView;
@@ -187,7 +201,8 @@ void MainWindow::buildDocks() {
         pairFirst_.clear();
         showMessage(tr("Click the first record of the light in the robot map."));
     });
-    connect(removePair, &QPushButton::clicked, this, [this] { doc_->removeLoopPair(pairs_->currentRow()); });
+    connect(removePair, &QPushButton::clicked, this,
+            [this] { doc_->removeLoopPair(pairs_->currentRow()); });
     auto* robotPanel = new QWidget;
     auto* rl = new QVBoxLayout(robotPanel);
     rl->setContentsMargins(2, 2, 2, 2);
@@ -202,7 +217,8 @@ void MainWindow::buildDocks() {
     pairRow->addWidget(removePair);
     rl->addLayout(pairRow);
     rl->addWidget(pairs_);
-    auto* robotDock = dock(tr("Robot map"), QStringLiteral("robotMapDock"), robotPanel, Qt::RightDockWidgetArea);
+    auto* robotDock =
+        dock(tr("Robot map"), QStringLiteral("robotMapDock"), robotPanel, Qt::RightDockWidgetArea);
     tabifyDockWidget(localDock, robotDock);
     localDock->raise();
 
@@ -224,7 +240,8 @@ void MainWindow::buildDocks() {
     auto* down = new QPushButton(tr("Down"));
     auto* del = new QPushButton(tr("Delete"));
     connect(routeCombo_, &QComboBox::activated, doc_, &ProjectDocument::setCurrentRoute);
-    connect(routeName_, &QLineEdit::editingFinished, this, [this] { doc_->renameRoute(routeName_->text()); });
+    connect(routeName_, &QLineEdit::editingFinished, this,
+            [this] { doc_->renameRoute(routeName_->text()); });
     connect(addRoute, &QPushButton::clicked, this,
             [this] { doc_->addRoute(tr("Route %1").arg(doc_->routes().size() + 1)); });
     auto selectedRow = [this] {
@@ -234,14 +251,17 @@ void MainWindow::buildDocks() {
     connect(up, &QPushButton::clicked, this, [this, selectedRow] {
         const int r = selectedRow();
         doc_->moveWaypoint(r, r - 1);
-        if (r > 0) routeTable_->selectRow(r - 1);
+        if (r > 0)
+            routeTable_->selectRow(r - 1);
     });
     connect(down, &QPushButton::clicked, this, [this, selectedRow] {
         const int r = selectedRow();
         doc_->moveWaypoint(r, r + 1);
-        if (r >= 0) routeTable_->selectRow(r + 1);
+        if (r >= 0)
+            routeTable_->selectRow(r + 1);
     });
-    connect(del, &QPushButton::clicked, this, [this, selectedRow] { doc_->deleteWaypoint(selectedRow()); });
+    connect(del, &QPushButton::clicked, this,
+            [this, selectedRow] { doc_->deleteWaypoint(selectedRow()); });
     auto* routePanel = new QWidget;
     auto* vl = new QVBoxLayout(routePanel);
     vl->setContentsMargins(2, 2, 2, 2);
@@ -257,16 +277,19 @@ void MainWindow::buildDocks() {
     bottom->addWidget(del);
     bottom->addStretch(1);
     vl->addLayout(bottom);
-    auto* routeDock = dock(tr("Route"), QStringLiteral("routeDock"), routePanel, Qt::LeftDockWidgetArea);
+    auto* routeDock =
+        dock(tr("Route"), QStringLiteral("routeDock"), routePanel, Qt::LeftDockWidgetArea);
 
     console_ = new RobotConsole(link_, doc_);
     console_->setObjectName(QStringLiteral("robotConsole"));
-    auto* consoleDock = dock(tr("Robot console"), QStringLiteral("consoleDock"), console_, Qt::LeftDockWidgetArea);
+    auto* consoleDock =
+        dock(tr("Robot console"), QStringLiteral("consoleDock"), console_, Qt::LeftDockWidgetArea);
     tabifyDockWidget(routeDock, consoleDock);
     routeDock->raise();
 
     plot_ = new widgets::TelemetryPlot;
-    auto* plotDock = dock(tr("Telemetry"), QStringLiteral("telemetryDock"), plot_, Qt::BottomDockWidgetArea);
+    auto* plotDock =
+        dock(tr("Telemetry"), QStringLiteral("telemetryDock"), plot_, Qt::BottomDockWidgetArea);
     log_ = new QPlainTextEdit;
     log_->setReadOnly(true);
     log_->setMaximumBlockCount(2000);
@@ -282,13 +305,17 @@ void MainWindow::buildDocks() {
 void MainWindow::buildActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* newAct = file->addAction(tr("&New"), this, [this] {
-        if (maybeSave()) doc_->newProject();
+        if (maybeSave())
+            doc_->newProject();
     });
     newAct->setShortcut(QKeySequence::New);
     QAction* openAct = file->addAction(tr("&Open…"), this, [this] {
-        if (!maybeSave()) return;
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), {}, fileFilter());
-        if (!path.isEmpty()) openProject(path);
+        if (!maybeSave())
+            return;
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open project"), {}, fileFilter());
+        if (!path.isEmpty())
+            openProject(path);
     });
     openAct->setShortcut(QKeySequence::Open);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
@@ -314,15 +341,18 @@ void MainWindow::buildActions() {
         robotView_->fitToContent();
     });
     view->addSeparator();
-    for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        view->addAction(d->toggleViewAction());
 
     QMenu* robot = menuBar()->addMenu(tr("&Robot"));
     QAction* estop = new QAction(tr("E-STOP"), this);
     estop->setShortcut(QKeySequence(Qt::Key_Escape));
     estop->setToolTip(tr("Emergency stop: the robot stops at once (Esc)"));
     connect(estop, &QAction::triggered, this, [this] {
-        if (link_->send(Estop{}) < 0) showMessage(tr("E-STOP: not connected to a robot"), true);
-        else log(QStringLiteral("warning"), tr("E-STOP sent"));
+        if (link_->send(Estop{}) < 0)
+            showMessage(tr("E-STOP: not connected to a robot"), true);
+        else
+            log(QStringLiteral("warning"), tr("E-STOP sent"));
     });
     robot->addAction(estop);
 
@@ -339,9 +369,10 @@ void MainWindow::buildActions() {
     bar->addAction(estop);
     if (QWidget* w = bar->widgetForAction(estop)) {
         w->setObjectName(QStringLiteral("estopButton"));
-        w->setStyleSheet(QStringLiteral(
-            "QToolButton { background: #c62828; color: white; font-weight: bold; padding: 4px 14px; "
-            "border-radius: 4px; } QToolButton:pressed { background: #8e0000; }"));
+        w->setStyleSheet(
+            QStringLiteral("QToolButton { background: #c62828; color: white; font-weight: bold; "
+                           "padding: 4px 14px; "
+                           "border-radius: 4px; } QToolButton:pressed { background: #8e0000; }"));
     }
 }
 
@@ -370,23 +401,29 @@ bool MainWindow::saveProjectAs(const QString& path) {
 }
 
 bool MainWindow::save() {
-    if (doc_->filePath().isEmpty()) return saveAs();
+    if (doc_->filePath().isEmpty())
+        return saveAs();
     return saveProjectAs(doc_->filePath());
 }
 
 bool MainWindow::saveAs() {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save project"), doc_->filePath(), fileFilter());
-    if (path.isEmpty()) return false;
-    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".waymark");
+    QString path =
+        QFileDialog::getSaveFileName(this, tr("Save project"), doc_->filePath(), fileFilter());
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".waymark");
     return saveProjectAs(path);
 }
 
 bool MainWindow::maybeSave() {
-    if (!doc_->isModified()) return true;
+    if (!doc_->isModified())
+        return true;
     const auto answer = QMessageBox::warning(
         this, tr("Unsaved changes"), tr("The project has unsaved changes. Save them?"),
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Save) return save();
+    if (answer == QMessageBox::Save)
+        return save();
     return answer == QMessageBox::Discard;
 }
 
@@ -407,24 +444,31 @@ void MainWindow::addRecentFile(const QString& path) {
     const QString abs = QFileInfo(path).absoluteFilePath();
     files.removeAll(abs);
     files.prepend(abs);
-    while (files.size() > kMaxRecentFiles) files.removeLast();
+    while (files.size() > kMaxRecentFiles)
+        files.removeLast();
     settings.setValue(QStringLiteral("recentFiles"), files);
     rebuildRecentMenu();
 }
 
 void MainWindow::rebuildRecentMenu() {
-    if (!recentMenu_) return;
+    if (!recentMenu_)
+        return;
     recentMenu_->clear();
     const QStringList files = QSettings().value(QStringLiteral("recentFiles")).toStringList();
     for (const QString& f : files)
-        recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] {
-            if (maybeSave()) openProject(f);
-        })->setToolTip(f);
+        recentMenu_
+            ->addAction(QFileInfo(f).fileName(), this,
+                        [this, f] {
+                            if (maybeSave())
+                                openProject(f);
+                        })
+            ->setToolTip(f);
     recentMenu_->setEnabled(!files.isEmpty());
 }
 
 void MainWindow::updateTitle() {
-    const QString name = doc_->filePath().isEmpty() ? tr("untitled") : QFileInfo(doc_->filePath()).fileName();
+    const QString name =
+        doc_->filePath().isEmpty() ? tr("untitled") : QFileInfo(doc_->filePath()).fileName();
     setWindowTitle(tr("%1[*] — Waymark").arg(name));
     setWindowModified(doc_->isModified());
 }
@@ -436,8 +480,9 @@ void MainWindow::showMessage(const QString& text, bool error) {
 }
 
 void MainWindow::log(const QString& level, const QString& text) {
-    log_->appendPlainText(QStringLiteral("%1 [%2] %3")
-                              .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")), level, text));
+    log_->appendPlainText(
+        QStringLiteral("%1 [%2] %3")
+            .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")), level, text));
 }
 
 // --- Refresh from the document
@@ -458,12 +503,14 @@ void MainWindow::refreshMaps() {
 void MainWindow::refreshPairs() {
     pairs_->clear();
     for (const auto& p : doc_->state().loop_pairs)
-        pairs_->addItem(QStringLiteral("%1 ↔ %2").arg(QString::fromStdString(p.first), QString::fromStdString(p.second)));
+        pairs_->addItem(QStringLiteral("%1 ↔ %2").arg(QString::fromStdString(p.first),
+                                                      QString::fromStdString(p.second)));
 }
 
 void MainWindow::refreshRoute() {
     routeCombo_->clear();
-    for (const auto& r : doc_->routes()) routeCombo_->addItem(QString::fromStdString(r.name));
+    for (const auto& r : doc_->routes())
+        routeCombo_->addItem(QString::fromStdString(r.name));
     routeCombo_->setCurrentIndex(doc_->currentRouteIndex());
     const Route* route = doc_->currentRoute();
     routeName_->setText(route ? QString::fromStdString(route->name) : QString());
@@ -472,7 +519,8 @@ void MainWindow::refreshRoute() {
     std::vector<QPointF> points;
     if (route)
         for (const auto& w : route->waypoints)
-            if (auto p = doc_->waypointOnUserMap(w)) points.push_back(*p);
+            if (auto p = doc_->waypointOnUserMap(w))
+                points.push_back(*p);
     userScene_->setRoute(points);
     localView_->showView(doc_->localView(), doc_->graph(), route);
 }
@@ -509,7 +557,8 @@ void MainWindow::refreshLocalView() {
 }
 
 void MainWindow::onRobotMapClicked(QPointF point) {
-    if (!pickingPair_) return;
+    if (!pickingPair_)
+        return;
     const QString id = QString::fromStdString(doc_->nearestRecord(point));
     if (id.isEmpty()) {
         showMessage(tr("No light record there; click closer to a light."));
@@ -534,15 +583,15 @@ void MainWindow::onRobotMapClicked(QPointF point) {
 void MainWindow::startDemo(double speed) {
     delete demo_;
     demo_ = new DemoSession(link_, this);
-    const QString scenario = DemoSession::resourceDir() + QStringLiteral("/scenarios/tsukuba.scenario.json");
+    const QString scenario =
+        DemoSession::resourceDir() + QStringLiteral("/scenarios/tsukuba.scenario.json");
     progress_->setFormat(tr("Learning %p%"));
     connect(demo_, &DemoSession::progress, this, [this](int percent, const QString& text) {
         progress_->setValue(percent);
         statusBar()->showMessage(text);
     });
-    connect(demo_, &DemoSession::failed, this, [this](const QString& m) {
-        showMessage(tr("Demo: %1").arg(m), true);
-    });
+    connect(demo_, &DemoSession::failed, this,
+            [this](const QString& m) { showMessage(tr("Demo: %1").arg(m), true); });
     connect(demo_, &DemoSession::mapLearned, this, [this] {
         doc_->setLearnedMap(demo_->robotMap());
         console_->setEndpoint(QStringLiteral("127.0.0.1"), demo_->port());
@@ -554,7 +603,8 @@ void MainWindow::startDemo(double speed) {
                         .arg(doc_->userMap()->lights.size()));
     });
     QString error;
-    if (!demo_->start(scenario, speed, &error)) showMessage(tr("Demo: %1").arg(error), true);
+    if (!demo_->start(scenario, speed, &error))
+        showMessage(tr("Demo: %1").arg(error), true);
 }
 
 } // namespace waymark::studio

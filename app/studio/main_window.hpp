@@ -33,7 +33,7 @@ class RobotLink;
 // and the log. It wires views to the document; the views themselves only draw and request.
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
@@ -50,10 +50,10 @@ public:
     // The last error or notice shown in the status bar.
     QString lastMessage() const { return lastMessage_; }
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* event) override;
 
-private:
+  private:
     void buildActions();
     void buildDocks();
     void refreshMaps();

@@ -23,7 +23,8 @@ ProjectDocument::~ProjectDocument() = default;
 
 const Route* ProjectDocument::currentRoute() const {
     const int k = state_.current_route;
-    if (k < 0 || k >= static_cast<int>(state_.routes.size())) return nullptr;
+    if (k < 0 || k >= static_cast<int>(state_.routes.size()))
+        return nullptr;
     return &state_.routes[static_cast<size_t>(k)];
 }
 
@@ -41,7 +42,8 @@ bool ProjectDocument::open(const QString& path, QString* error) {
     QFile file(path);
     const std::string source = QFileInfo(path).fileName().toStdString();
     if (!file.open(QIODevice::ReadOnly)) {
-        if (error) *error = tr("%1: cannot open: %2").arg(path, file.errorString());
+        if (error)
+            *error = tr("%1: cannot open: %2").arg(path, file.errorString());
         return false;
     }
     const QByteArray bytes = file.readAll();
@@ -49,21 +51,27 @@ bool ProjectDocument::open(const QString& path, QString* error) {
     try {
         data = parseProject(bytes.toStdString(), source);
     } catch (const InputError& e) {
-        if (error) *error = QString::fromStdString(e.what());
+        if (error)
+            *error = QString::fromStdString(e.what());
         return false;
     } catch (const std::exception& e) {
-        if (error) *error = tr("%1: %2").arg(QString::fromStdString(source), QString::fromUtf8(e.what()));
+        if (error)
+            *error = tr("%1: %2").arg(QString::fromStdString(source), QString::fromUtf8(e.what()));
         return false;
     }
     // Build everything first, so that a failure leaves the open project as it was.
     EditState s;
-    if (data.robot) s.robot = std::make_shared<RobotMap>(std::move(*data.robot));
-    if (data.user) s.user = std::make_shared<UserMap>(std::move(*data.user));
+    if (data.robot)
+        s.robot = std::make_shared<RobotMap>(std::move(*data.robot));
+    if (data.user)
+        s.user = std::make_shared<UserMap>(std::move(*data.user));
     if (s.robot && !s.user) {
         try {
             s.user = std::make_shared<UserMap>(computeUserMap(*s.robot, data.loop_pairs));
         } catch (const std::exception& e) {
-            if (error) *error = tr("%1: /loop_pairs: %2").arg(QString::fromStdString(source), QString::fromUtf8(e.what()));
+            if (error)
+                *error = tr("%1: /loop_pairs: %2")
+                             .arg(QString::fromStdString(source), QString::fromUtf8(e.what()));
             return false;
         }
     }
@@ -71,7 +79,9 @@ bool ProjectDocument::open(const QString& path, QString* error) {
         try {
             InstanceGraph check(*s.robot, *s.user);
         } catch (const std::exception& e) {
-            if (error) *error = tr("%1: /user_map: %2").arg(QString::fromStdString(source), QString::fromUtf8(e.what()));
+            if (error)
+                *error = tr("%1: /user_map: %2")
+                             .arg(QString::fromStdString(source), QString::fromUtf8(e.what()));
             return false;
         }
     }
@@ -89,8 +99,10 @@ bool ProjectDocument::open(const QString& path, QString* error) {
 
 bool ProjectDocument::save(const QString& path, QString* error) {
     ProjectData data;
-    if (state_.robot) data.robot = *state_.robot;
-    if (state_.user) data.user = *state_.user;
+    if (state_.robot)
+        data.robot = *state_.robot;
+    if (state_.user)
+        data.user = *state_.user;
     data.loop_pairs = state_.loop_pairs;
     data.routes = state_.routes;
     data.current_route = state_.current_route;
@@ -98,9 +110,11 @@ bool ProjectDocument::save(const QString& path, QString* error) {
     const std::string text = projectToJsonText(data);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) ||
-        file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
+        file.write(text.data(), static_cast<qint64>(text.size())) !=
+            static_cast<qint64>(text.size()) ||
         !file.commit()) {
-        if (error) *error = tr("%1: cannot save: %2").arg(path, file.errorString());
+        if (error)
+            *error = tr("%1: cannot save: %2").arg(path, file.errorString());
         return false;
     }
     path_ = path;
@@ -109,7 +123,8 @@ bool ProjectDocument::save(const QString& path, QString* error) {
     return true;
 }
 
-UserMap ProjectDocument::computeUserMap(const RobotMap& robot, const std::vector<CyclePair>& pairs) {
+UserMap ProjectDocument::computeUserMap(const RobotMap& robot,
+                                        const std::vector<CyclePair>& pairs) {
     std::vector<CyclePair> all = cyclesFromCrossings(robot);
     all.insert(all.end(), pairs.begin(), pairs.end());
     return closeLoops(robot, all);
@@ -129,7 +144,8 @@ void ProjectDocument::applyState(const EditState& state) {
 void ProjectDocument::rebuildDerived(bool maps) {
     if (maps) {
         graph_.reset();
-        if (state_.robot && state_.user) graph_ = std::make_unique<InstanceGraph>(*state_.robot, *state_.user);
+        if (state_.robot && state_.user)
+            graph_ = std::make_unique<InstanceGraph>(*state_.robot, *state_.user);
         if (state_.user && !state_.user->lights.empty() && view_.centre.isZero()) {
             view_.centre = state_.user->lights.front().pose.t;
         }
@@ -177,109 +193,132 @@ void ProjectDocument::recomputeMission() {
 }
 
 std::optional<QPointF> ProjectDocument::waypointOnUserMap(const Waypoint& w) const {
-    if (!graph_) return std::nullopt;
+    if (!graph_)
+        return std::nullopt;
     const UserLight* light = state_.user->findLight(w.light);
-    if (!light || light->instances.empty()) return std::nullopt;
+    if (!light || light->instances.empty())
+        return std::nullopt;
     size_t k = graph_->indexOf(w.instance ? *w.instance : light->instances.front());
-    if (k == InstanceGraph::npos) k = graph_->indexOf(light->instances.front());
-    if (k == InstanceGraph::npos) return std::nullopt;
+    if (k == InstanceGraph::npos)
+        k = graph_->indexOf(light->instances.front());
+    if (k == InstanceGraph::npos)
+        return std::nullopt;
     const Eigen::Vector2d p = light->pose.t + graph_->toUserMap(k).rotation() * w.offset;
     return QPointF(p.x(), p.y());
 }
 
 std::string ProjectDocument::nearestRecord(const QPointF& point, double maxDistance) const {
-    if (!state_.robot) return {};
+    if (!state_.robot)
+        return {};
     std::string best;
     double bestD = maxDistance;
     for (const auto& l : state_.robot->lights) {
         const double d = std::hypot(l.pose.x() - point.x(), l.pose.y() - point.y());
-        if (d <= bestD) bestD = d, best = l.id;
+        if (d <= bestD)
+            bestD = d, best = l.id;
     }
     return best;
 }
 
 std::optional<Pose2> ProjectDocument::robotPoseOnUserMap(const Pose2& pose) const {
-    if (!graph_ || graph_->size() == 0) return std::nullopt;
+    if (!graph_ || graph_->size() == 0)
+        return std::nullopt;
     size_t best = 0;
     double bestD = std::numeric_limits<double>::infinity();
     for (size_t k = 0; k < graph_->size(); ++k) {
         const double d = (graph_->pose(k).t - pose.t).squaredNorm();
-        if (d < bestD) bestD = d, best = k;
+        if (d < bestD)
+            bestD = d, best = k;
     }
     return graph_->toUserMap(best) * pose;
 }
 
 // --- Edits
 
-void ProjectDocument::push(QUndoCommand* command) { undo_.push(command); }
+void ProjectDocument::push(QUndoCommand* command) {
+    undo_.push(command);
+}
 
 void ProjectDocument::addWaypoint(const Waypoint& waypoint) {
-    if (!state_.user || !state_.user->findLight(waypoint.light)) return;
-    if (!currentRoute()) push(new AddRouteCommand(this, tr("Route %1").arg(state_.routes.size() + 1)));
+    if (!state_.user || !state_.user->findLight(waypoint.light))
+        return;
+    if (!currentRoute())
+        push(new AddRouteCommand(this, tr("Route %1").arg(state_.routes.size() + 1)));
     push(new AddWaypointCommand(this, waypoint));
 }
 
 void ProjectDocument::setWaypointOffset(int row, const Eigen::Vector2d& offset) {
     const Route* r = currentRoute();
-    if (!r || row < 0 || row >= static_cast<int>(r->waypoints.size())) return;
-    if (r->waypoints[static_cast<size_t>(row)].offset == offset) return;
+    if (!r || row < 0 || row >= static_cast<int>(r->waypoints.size()))
+        return;
+    if (r->waypoints[static_cast<size_t>(row)].offset == offset)
+        return;
     push(new SetWaypointOffsetCommand(this, row, offset));
 }
 
 void ProjectDocument::deleteWaypoint(int row) {
     const Route* r = currentRoute();
-    if (!r || row < 0 || row >= static_cast<int>(r->waypoints.size())) return;
+    if (!r || row < 0 || row >= static_cast<int>(r->waypoints.size()))
+        return;
     push(new DeleteWaypointCommand(this, row));
 }
 
 void ProjectDocument::moveWaypoint(int from, int to) {
     const Route* r = currentRoute();
     const int n = r ? static_cast<int>(r->waypoints.size()) : 0;
-    if (from < 0 || from >= n || to < 0 || to >= n || from == to) return;
+    if (from < 0 || from >= n || to < 0 || to >= n || from == to)
+        return;
     push(new MoveWaypointCommand(this, from, to));
 }
 
 void ProjectDocument::renameRoute(const QString& name) {
     const Route* r = currentRoute();
-    if (!r || name.trimmed().isEmpty() || r->name == name.toStdString()) return;
+    if (!r || name.trimmed().isEmpty() || r->name == name.toStdString())
+        return;
     push(new RenameRouteCommand(this, name));
 }
 
 void ProjectDocument::addRoute(const QString& name) {
-    if (name.trimmed().isEmpty()) return;
+    if (name.trimmed().isEmpty())
+        return;
     push(new AddRouteCommand(this, name));
 }
 
 void ProjectDocument::deleteRoute(int index) {
-    if (index < 0 || index >= static_cast<int>(state_.routes.size())) return;
+    if (index < 0 || index >= static_cast<int>(state_.routes.size()))
+        return;
     push(new DeleteRouteCommand(this, index));
 }
 
 bool ProjectDocument::addLoopPair(const CyclePair& pair, QString* error) {
     if (!state_.robot) {
-        if (error) *error = tr("No robot map.");
+        if (error)
+            *error = tr("No robot map.");
         return false;
     }
     if (pair.first == pair.second) {
-        if (error) *error = tr("Pick two different light records.");
+        if (error)
+            *error = tr("Pick two different light records.");
         return false;
     }
     std::vector<CyclePair> pairs = state_.loop_pairs;
     pairs.push_back(pair);
     try {
-        push(new LoopPairsCommand(this, pairs,
-                                  tr("Close loop %1–%2")
-                                      .arg(QString::fromStdString(pair.first),
-                                           QString::fromStdString(pair.second))));
+        push(new LoopPairsCommand(
+            this, pairs,
+            tr("Close loop %1–%2")
+                .arg(QString::fromStdString(pair.first), QString::fromStdString(pair.second))));
     } catch (const std::exception& e) {
-        if (error) *error = QString::fromUtf8(e.what());
+        if (error)
+            *error = QString::fromUtf8(e.what());
         return false;
     }
     return true;
 }
 
 void ProjectDocument::removeLoopPair(int index) {
-    if (index < 0 || index >= static_cast<int>(state_.loop_pairs.size())) return;
+    if (index < 0 || index >= static_cast<int>(state_.loop_pairs.size()))
+        return;
     std::vector<CyclePair> pairs = state_.loop_pairs;
     pairs.erase(pairs.begin() + index);
     try {
@@ -297,7 +336,8 @@ void ProjectDocument::setLearnedMap(const RobotMap& robot) {
 // --- Navigation
 
 void ProjectDocument::setCurrentRoute(int index) {
-    if (index < 0 || index >= static_cast<int>(state_.routes.size()) || index == state_.current_route)
+    if (index < 0 || index >= static_cast<int>(state_.routes.size()) ||
+        index == state_.current_route)
         return;
     state_.current_route = index;
     emit routesChanged();
@@ -314,7 +354,8 @@ void ProjectDocument::setObservationPoint(const QPointF& centre) {
 }
 
 void ProjectDocument::setViewHalfSize(const QSizeF& halfSize) {
-    if (halfSize.width() <= 0 || halfSize.height() <= 0) return;
+    if (halfSize.width() <= 0 || halfSize.height() <= 0)
+        return;
     view_.half_size = Eigen::Vector2d(halfSize.width(), halfSize.height());
     recomputeLocalView();
 }

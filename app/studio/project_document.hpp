@@ -30,7 +30,7 @@ struct EditState {
 // Views read it and request edits; every edit goes through the undo stack (undo_commands.hpp).
 class ProjectDocument : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit ProjectDocument(QObject* parent = nullptr);
     ~ProjectDocument() override;
 
@@ -94,7 +94,7 @@ public:
     // For undo commands: installs `state`, rebuilding what derives from it, and notifies.
     void applyState(const EditState& state);
 
-signals:
+  signals:
     void mapsChanged();   // robot map, user map or loop pairs; everything else refreshes too
     void routesChanged(); // the routes or the current route
     void missionChanged();
@@ -102,7 +102,7 @@ signals:
     void modifiedChanged(bool modified);
     void filePathChanged(const QString& path);
 
-private:
+  private:
     void rebuildDerived(bool mapsChanged);
     void recomputeLocalView();
     void recomputeMission();

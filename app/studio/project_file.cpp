@@ -12,11 +12,14 @@ using nlohmann::ordered_json;
 
 namespace {
 
-ordered_json vec(const Eigen::Vector2d& v) { return ordered_json::array({v.x(), v.y()}); }
+ordered_json vec(const Eigen::Vector2d& v) {
+    return ordered_json::array({v.x(), v.y()});
+}
 
 Eigen::Vector2d readVec(const JsonCursor& c) {
     c.expectArray();
-    if (c.size() != 2) c.fail("expected two numbers");
+    if (c.size() != 2)
+        c.fail("expected two numbers");
     return {c.at(0).number(), c.at(1).number()};
 }
 
@@ -38,10 +41,12 @@ std::string projectToJsonText(const ProjectData& p) {
     j["robot_map"] = p.robot ? robotMapToJson(*p.robot) : ordered_json(nullptr);
     j["user_map"] = p.user ? userMapToJson(*p.user) : ordered_json(nullptr);
     ordered_json pairs = ordered_json::array();
-    for (const auto& pair : p.loop_pairs) pairs.push_back({pair.first, pair.second});
+    for (const auto& pair : p.loop_pairs)
+        pairs.push_back({pair.first, pair.second});
     j["loop_pairs"] = pairs;
     ordered_json routes = ordered_json::array();
-    for (const auto& r : p.routes) routes.push_back(routeToJson(r));
+    for (const auto& r : p.routes)
+        routes.push_back(routeToJson(r));
     j["routes"] = routes;
     j["current_route"] = p.current_route;
     ordered_json view;
@@ -64,15 +69,18 @@ ProjectData parseProject(const std::string& text, const std::string& source) {
         p.robot = embedded(source, "/robot_map",
                            [&] { return parseRobotMap(j.at("robot_map"), source); });
     if (root.has("user_map") && !j.at("user_map").is_null()) {
-        if (!p.robot) root.failAt("user_map", "a user map needs the robot map it was made from");
-        p.user = embedded(source, "/user_map", [&] { return parseUserMap(j.at("user_map"), source); });
+        if (!p.robot)
+            root.failAt("user_map", "a user map needs the robot map it was made from");
+        p.user =
+            embedded(source, "/user_map", [&] { return parseUserMap(j.at("user_map"), source); });
         if (p.user->robot_map_id != p.robot->map_id)
             root.child("user_map").failAt("robot_map_id", "does not match the robot map's map_id");
     }
     if (auto pairs = root.optionalArray("loop_pairs")) {
         for (const auto& item : pairs->items()) {
             item.expectArray();
-            if (item.size() != 2) item.fail("expected two robot-map light ids");
+            if (item.size() != 2)
+                item.fail("expected two robot-map light ids");
             CyclePair pair{item.at(0).string(), item.at(1).string()};
             for (size_t k = 0; k < 2; ++k) {
                 const std::string& id = k == 0 ? pair.first : pair.second;
@@ -84,8 +92,8 @@ ProjectData parseProject(const std::string& text, const std::string& source) {
     }
     if (auto routes = root.optionalArray("routes")) {
         for (const auto& item : routes->items()) {
-            Route r = embedded(source, item.pointer(),
-                               [&] { return parseRoute(item.value(), source); });
+            Route r =
+                embedded(source, item.pointer(), [&] { return parseRoute(item.value(), source); });
             for (size_t w = 0; w < r.waypoints.size(); ++w) {
                 const auto& wp = r.waypoints[w];
                 const std::string at = "/waypoints/" + std::to_string(w);

@@ -88,12 +88,15 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
         link_->connectToRobot(host_->text(), static_cast<quint16>(port_->value()), token_->text());
     });
     connect(disconnect_, &QPushButton::clicked, link_, &RobotLink::disconnectFromRobot);
-    connect(learnStart_, &QPushButton::clicked, this, [this] { link_->send(LearnStart{"lights"}); });
+    connect(learnStart_, &QPushButton::clicked, this,
+            [this] { link_->send(LearnStart{"lights"}); });
     connect(learnStop_, &QPushButton::clicked, this, [this] {
         link_->send(LearnStop{}, [this](const Reply& r) {
-            if (!r.ok) return;
+            if (!r.ok)
+                return;
             link_->send(MapGet{}, [this](const Reply& m) {
-                if (!m.ok) return;
+                if (!m.ok)
+                    return;
                 try {
                     doc_->setLearnedMap(parseRobotMap(parseMapGetReply(m.fields).map, "map.get"));
                     emit message(tr("Robot map received."));
@@ -104,7 +107,8 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
         });
     });
     connect(mark_, &QPushButton::clicked, this, [this] {
-        if (crossing_->text().trimmed().isEmpty()) return;
+        if (crossing_->text().trimmed().isEmpty())
+            return;
         LearnMark mark;
         mark.crossing = crossing_->text().trimmed().toStdString();
         link_->send(mark);
@@ -112,7 +116,8 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     connect(setPose_, &QPushButton::clicked, this, &RobotConsole::setPoseToStart);
     connect(upload_, &QPushButton::clicked, this, &RobotConsole::uploadMission);
     connect(start_, &QPushButton::clicked, this, [this] {
-        if (!missionId_.isEmpty()) link_->send(MissionStart{missionId_.toStdString()});
+        if (!missionId_.isEmpty())
+            link_->send(MissionStart{missionId_.toStdString()});
     });
     connect(pause_, &QPushButton::clicked, this, [this] { link_->send(MissionPause{}); });
     connect(resume_, &QPushButton::clicked, this, [this] { link_->send(MissionResume{}); });
@@ -145,10 +150,12 @@ void RobotConsole::updateEnabled() {
 }
 
 void RobotConsole::uploadMission() {
-    if (!doc_->mission()) return;
+    if (!doc_->mission())
+        return;
     const std::string text = missionToJson(*doc_->mission()).dump();
     link_->send(MissionUpload{text, sha256Hex(text)}, [this](const Reply& r) {
-        if (!r.ok) return;
+        if (!r.ok)
+            return;
         try {
             missionId_ = QString::fromStdString(parseMissionUploadReply(r.fields).mission_id);
             emit message(tr("Mission uploaded as %1.").arg(missionId_));
@@ -160,7 +167,8 @@ void RobotConsole::uploadMission() {
 }
 
 void RobotConsole::setPoseToStart() {
-    if (!doc_->mission()) return;
+    if (!doc_->mission())
+        return;
     for (const auto& step : doc_->mission()->steps)
         if (const auto* s = std::get_if<SegmentStep>(&step)) {
             // The operator vouches for the position; the robot's own heading estimate (its
@@ -175,36 +183,58 @@ void RobotConsole::setPoseToStart() {
 }
 
 void RobotConsole::keyPressEvent(QKeyEvent* event) {
-    if (event->isAutoRepeat()) return;
+    if (event->isAutoRepeat())
+        return;
     switch (event->key()) {
-    case Qt::Key_Up: v_ = kTeleopSpeed; break;
-    case Qt::Key_Down: v_ = -kTeleopSpeed; break;
-    case Qt::Key_Left: w_ = kTeleopTurn; break;
-    case Qt::Key_Right: w_ = -kTeleopTurn; break;
-    default: QWidget::keyPressEvent(event); return;
+    case Qt::Key_Up:
+        v_ = kTeleopSpeed;
+        break;
+    case Qt::Key_Down:
+        v_ = -kTeleopSpeed;
+        break;
+    case Qt::Key_Left:
+        w_ = kTeleopTurn;
+        break;
+    case Qt::Key_Right:
+        w_ = -kTeleopTurn;
+        break;
+    default:
+        QWidget::keyPressEvent(event);
+        return;
     }
     sendTeleop();
     teleopTimer_->start();
 }
 
 void RobotConsole::keyReleaseEvent(QKeyEvent* event) {
-    if (event->isAutoRepeat()) return;
+    if (event->isAutoRepeat())
+        return;
     switch (event->key()) {
     case Qt::Key_Up:
-    case Qt::Key_Down: v_ = 0; break;
+    case Qt::Key_Down:
+        v_ = 0;
+        break;
     case Qt::Key_Left:
-    case Qt::Key_Right: w_ = 0; break;
-    default: QWidget::keyReleaseEvent(event); return;
+    case Qt::Key_Right:
+        w_ = 0;
+        break;
+    default:
+        QWidget::keyReleaseEvent(event);
+        return;
     }
-    if (v_ == 0 && w_ == 0) stopTeleop();
+    if (v_ == 0 && w_ == 0)
+        stopTeleop();
 }
 
 void RobotConsole::focusOutEvent(QFocusEvent* event) {
     QWidget::focusOutEvent(event);
-    if (teleopTimer_->isActive()) stopTeleop();
+    if (teleopTimer_->isActive())
+        stopTeleop();
 }
 
-void RobotConsole::sendTeleop() { link_->send(Teleop{v_, w_}); }
+void RobotConsole::sendTeleop() {
+    link_->send(Teleop{v_, w_});
+}
 
 void RobotConsole::stopTeleop() {
     teleopTimer_->stop();

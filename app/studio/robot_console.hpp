@@ -19,21 +19,21 @@ class RobotLink;
 // the route's start, upload, start, pause, resume, abort).
 class RobotConsole : public QWidget {
     Q_OBJECT
-public:
+  public:
     RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* parent = nullptr);
     // The id the robot gave the last uploaded mission (empty when none).
     QString missionId() const { return missionId_; }
     void setEndpoint(const QString& host, quint16 port);
 
-signals:
+  signals:
     void message(const QString& text);
 
-protected:
+  protected:
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
     void focusOutEvent(QFocusEvent* event) override;
 
-private:
+  private:
     void updateEnabled();
     void sendTeleop();
     void stopTeleop();

@@ -15,7 +15,8 @@ RobotLink::RobotLink(QObject* parent) : QObject(parent), socket_(new QTcpSocket(
         Hello hello;
         hello.client = "waymark-studio " + QCoreApplication::applicationVersion().toStdString();
         hello.role = role_;
-        if (!token_.isEmpty()) hello.token = token_.toStdString();
+        if (!token_.isEmpty())
+            hello.token = token_.toStdString();
         sendRaw(hello, [this](const Reply& reply) {
             if (!reply.ok) {
                 dropConnection(tr("robot refused hello: %1")
@@ -36,7 +37,8 @@ RobotLink::RobotLink(QObject* parent) : QObject(parent), socket_(new QTcpSocket(
     });
     connect(socket_, &QTcpSocket::readyRead, this, &RobotLink::onReadyRead);
     connect(socket_, &QTcpSocket::disconnected, this, [this] {
-        const QString reason = dropReason_.isEmpty() ? tr("connection closed by the robot") : dropReason_;
+        const QString reason =
+            dropReason_.isEmpty() ? tr("connection closed by the robot") : dropReason_;
         dropReason_.clear();
         pending_.clear();
         setState(State::Disconnected);
@@ -59,13 +61,15 @@ RobotLink::~RobotLink() {
 }
 
 void RobotLink::setState(State s) {
-    if (s == state_) return;
+    if (s == state_)
+        return;
     state_ = s;
     emit stateChanged(s);
 }
 
 void RobotLink::connectToRobot(const QString& host, quint16 port, const QString& token, Role role) {
-    if (state_ != State::Disconnected) disconnectFromRobot();
+    if (state_ != State::Disconnected)
+        disconnectFromRobot();
     token_ = token;
     role_ = role;
     decoder_ = FrameDecoder();
@@ -75,7 +79,8 @@ void RobotLink::connectToRobot(const QString& host, quint16 port, const QString&
 }
 
 void RobotLink::disconnectFromRobot() {
-    if (state_ == State::Disconnected) return;
+    if (state_ == State::Disconnected)
+        return;
     dropReason_ = tr("disconnected");
     if (socket_->state() == QAbstractSocket::ConnectedState) {
         socket_->disconnectFromHost();
@@ -100,7 +105,8 @@ void RobotLink::dropConnection(const QString& reason) {
 }
 
 qint64 RobotLink::send(const RequestBody& body, ReplyHandler onReply) {
-    if (state_ != State::Connected) return -1;
+    if (state_ != State::Connected)
+        return -1;
     return sendRaw(body, std::move(onReply));
 }
 
@@ -117,7 +123,8 @@ void RobotLink::onReadyRead() {
     decoder_.feed(bytes.constData(), static_cast<size_t>(bytes.size()));
     while (auto payload = decoder_.next()) {
         handle(*payload);
-        if (state_ == State::Disconnected) return;
+        if (state_ == State::Disconnected)
+            return;
     }
     if (decoder_.error())
         dropConnection(tr("unreadable data from the robot: %1")
@@ -129,26 +136,32 @@ void RobotLink::handle(const std::string& payload) {
     if (const auto* reply = std::get_if<Reply>(&parsed)) {
         if (!reply->re) {
             // The robot could not read what we sent and closes the connection.
-            dropConnection(tr("robot error: %1").arg(QString::fromStdString(
-                reply->error ? reply->error->message : std::string("unknown"))));
+            dropConnection(tr("robot error: %1")
+                               .arg(QString::fromStdString(reply->error ? reply->error->message
+                                                                        : std::string("unknown"))));
             return;
         }
         auto it = pending_.find(*reply->re);
-        if (it == pending_.end()) return;
+        if (it == pending_.end())
+            return;
         Pending p = std::move(it->second);
         pending_.erase(it);
         if (!reply->ok && reply->error)
             emit requestFailed(QString::fromStdString(p.type),
                                QString::fromStdString(reply->error->code),
                                QString::fromStdString(reply->error->message));
-        if (p.handler) p.handler(*reply);
+        if (p.handler)
+            p.handler(*reply);
     } else if (const auto* event = std::get_if<Event>(&parsed)) {
         std::visit(
             [this](const auto& e) {
                 using T = std::decay_t<decltype(e)>;
-                if constexpr (std::is_same_v<T, TelemetryEvent>) emit telemetryReceived(e);
-                else if constexpr (std::is_same_v<T, MissionEvent>) emit missionEventReceived(e);
-                else if constexpr (std::is_same_v<T, LearnEvent>) emit learnEventReceived(e);
+                if constexpr (std::is_same_v<T, TelemetryEvent>)
+                    emit telemetryReceived(e);
+                else if constexpr (std::is_same_v<T, MissionEvent>)
+                    emit missionEventReceived(e);
+                else if constexpr (std::is_same_v<T, LearnEvent>)
+                    emit learnEventReceived(e);
                 else if constexpr (std::is_same_v<T, LogEvent>)
                     emit logReceived(QString::fromUtf8(toString(e.level).data(),
                                                        static_cast<int>(toString(e.level).size())),

@@ -23,7 +23,7 @@ namespace waymark::studio {
 // into signals.
 class RobotLink : public QObject {
     Q_OBJECT
-public:
+  public:
     enum class State { Disconnected, Connecting, Connected };
     Q_ENUM(State)
     using ReplyHandler = std::function<void(const protocol::Reply&)>;
@@ -43,7 +43,7 @@ public:
     // is also reported through requestFailed. Returns the request id, or -1 when not connected.
     qint64 send(const protocol::RequestBody& body, ReplyHandler onReply = {});
 
-signals:
+  signals:
     void stateChanged(waymark::studio::RobotLink::State state);
     void connected(const QString& server, bool simulation);
     void disconnected(const QString& reason);
@@ -53,7 +53,7 @@ signals:
     void learnEventReceived(const waymark::protocol::LearnEvent& event);
     void logReceived(const QString& level, const QString& message);
 
-private:
+  private:
     void setState(State s);
     void onReadyRead();
     void handle(const std::string& payload);

@@ -31,7 +31,8 @@ int runStudio(int argc, char** argv) {
                    QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         QApplication::installTranslator(qtTr);
     auto* ours = new QTranslator(&app);
-    if (ours->load(locale, QStringLiteral("waymark"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+    if (ours->load(locale, QStringLiteral("waymark"), QStringLiteral("_"),
+                   QStringLiteral(":/i18n")))
         QApplication::installTranslator(ours);
 
     QCommandLineParser parser;
@@ -39,14 +40,17 @@ int runStudio(int argc, char** argv) {
         "main", "Waymark studio: map editor and mission console for landmark robots."));
     parser.addHelpOption();
     parser.addVersionOption();
-    const QCommandLineOption demo(QStringLiteral("demo"),
-                                  QApplication::translate("main", "Start a simulated robot, learn its map and connect."));
-    const QCommandLineOption speed(QStringLiteral("speed"),
-                                   QApplication::translate("main", "Simulation speed-up for --demo (default 10)."),
-                                   QStringLiteral("X"), QStringLiteral("10"));
-    const QCommandLineOption langOpt(QStringLiteral("lang"),
-                                     QApplication::translate("main", "User interface language (fr, ja, en)."),
-                                     QStringLiteral("xx"));
+    const QCommandLineOption demo(
+        QStringLiteral("demo"),
+        QApplication::translate("main", "Start a simulated robot, learn its map and connect."));
+    const QCommandLineOption speed(
+        QStringLiteral("speed"),
+        QApplication::translate("main", "Simulation speed-up for --demo (default 10)."),
+        QStringLiteral("X"), QStringLiteral("10"));
+    const QCommandLineOption langOpt(
+        QStringLiteral("lang"),
+        QApplication::translate("main", "User interface language (fr, ja, en)."),
+        QStringLiteral("xx"));
     parser.addOptions({demo, speed, langOpt});
     parser.addPositionalArgument(QStringLiteral("project"),
                                  QApplication::translate("main", "A .waymark project to open."),
@@ -55,8 +59,10 @@ int runStudio(int argc, char** argv) {
         std::fprintf(stderr, "waymark: %s\n", qPrintable(parser.errorText()));
         return 2;
     }
-    if (parser.isSet(QStringLiteral("help"))) parser.showHelp(0);
-    if (parser.isSet(QStringLiteral("version"))) parser.showVersion();
+    if (parser.isSet(QStringLiteral("help")))
+        parser.showHelp(0);
+    if (parser.isSet(QStringLiteral("version")))
+        parser.showVersion();
     bool ok = false;
     const double speedUp = parser.value(speed).toDouble(&ok);
     if (!ok || speedUp <= 0 || speedUp > 1000) {
@@ -70,7 +76,8 @@ int runStudio(int argc, char** argv) {
 
     MainWindow window;
     window.show();
-    if (!parser.positionalArguments().isEmpty()) window.openProject(parser.positionalArguments().front());
+    if (!parser.positionalArguments().isEmpty())
+        window.openProject(parser.positionalArguments().front());
     if (parser.isSet(demo))
         QTimer::singleShot(0, &window, [&window, speedUp] { window.startDemo(speedUp); });
     return app.exec();

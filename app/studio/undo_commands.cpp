@@ -6,7 +6,9 @@ namespace waymark::studio {
 
 namespace {
 
-Route& currentRoute(EditState& s) { return s.routes.at(static_cast<size_t>(s.current_route)); }
+Route& currentRoute(EditState& s) {
+    return s.routes.at(static_cast<size_t>(s.current_route));
+}
 
 // Re-anchors waypoints on the lights of `user` that hold their records.
 void remapWaypoints(std::vector<Route>& routes, const UserMap* before, const UserMap& after) {
@@ -17,7 +19,8 @@ void remapWaypoints(std::vector<Route>& routes, const UserMap* before, const Use
                 if (const auto* l = before->findLight(w.light); l && !l->instances.empty())
                     record = l->instances.front();
             if (record)
-                if (const auto* l = after.lightOfInstance(*record)) w.light = l->id;
+                if (const auto* l = after.lightOfInstance(*record))
+                    w.light = l->id;
         }
 }
 
@@ -28,36 +31,47 @@ EditStateCommand::EditStateCommand(ProjectDocument* doc, EditState after, const 
     setText(text);
 }
 
-void EditStateCommand::redo() { doc_->applyState(after_); }
-void EditStateCommand::undo() { doc_->applyState(before_); }
+void EditStateCommand::redo() {
+    doc_->applyState(after_);
+}
+void EditStateCommand::undo() {
+    doc_->applyState(before_);
+}
 
 AddWaypointCommand::AddWaypointCommand(ProjectDocument* doc, const Waypoint& waypoint)
-    : EditStateCommand(doc, doc->state(), QCoreApplication::translate("UndoCommands", "Add waypoint")) {
+    : EditStateCommand(doc, doc->state(),
+                       QCoreApplication::translate("UndoCommands", "Add waypoint")) {
     currentRoute(after_).waypoints.push_back(waypoint);
 }
 
 SetWaypointOffsetCommand::SetWaypointOffsetCommand(ProjectDocument* doc, int row,
                                                    const Eigen::Vector2d& offset)
-    : EditStateCommand(doc, doc->state(), QCoreApplication::translate("UndoCommands", "Move waypoint %1").arg(row + 1)),
+    : EditStateCommand(
+          doc, doc->state(),
+          QCoreApplication::translate("UndoCommands", "Move waypoint %1").arg(row + 1)),
       route_(doc->currentRouteIndex()), row_(row) {
     currentRoute(after_).waypoints.at(static_cast<size_t>(row)).offset = offset;
 }
 
 bool SetWaypointOffsetCommand::mergeWith(const QUndoCommand* other) {
     const auto* o = static_cast<const SetWaypointOffsetCommand*>(other);
-    if (o->route_ != route_ || o->row_ != row_) return false;
+    if (o->route_ != route_ || o->row_ != row_)
+        return false;
     after_ = o->after_;
     return true;
 }
 
 DeleteWaypointCommand::DeleteWaypointCommand(ProjectDocument* doc, int row)
-    : EditStateCommand(doc, doc->state(), QCoreApplication::translate("UndoCommands", "Delete waypoint %1").arg(row + 1)) {
+    : EditStateCommand(
+          doc, doc->state(),
+          QCoreApplication::translate("UndoCommands", "Delete waypoint %1").arg(row + 1)) {
     auto& w = currentRoute(after_).waypoints;
     w.erase(w.begin() + row);
 }
 
 MoveWaypointCommand::MoveWaypointCommand(ProjectDocument* doc, int from, int to)
-    : EditStateCommand(doc, doc->state(), QCoreApplication::translate("UndoCommands", "Reorder waypoints")) {
+    : EditStateCommand(doc, doc->state(),
+                       QCoreApplication::translate("UndoCommands", "Reorder waypoints")) {
     auto& w = currentRoute(after_).waypoints;
     const Waypoint moved = w.at(static_cast<size_t>(from));
     w.erase(w.begin() + from);
@@ -65,18 +79,21 @@ MoveWaypointCommand::MoveWaypointCommand(ProjectDocument* doc, int from, int to)
 }
 
 RenameRouteCommand::RenameRouteCommand(ProjectDocument* doc, const QString& name)
-    : EditStateCommand(doc, doc->state(), QCoreApplication::translate("UndoCommands", "Rename route")) {
+    : EditStateCommand(doc, doc->state(),
+                       QCoreApplication::translate("UndoCommands", "Rename route")) {
     currentRoute(after_).name = name.toStdString();
 }
 
 AddRouteCommand::AddRouteCommand(ProjectDocument* doc, const QString& name)
-    : EditStateCommand(doc, doc->state(), QCoreApplication::translate("UndoCommands", "Add route")) {
+    : EditStateCommand(doc, doc->state(),
+                       QCoreApplication::translate("UndoCommands", "Add route")) {
     after_.routes.push_back(Route{name.toStdString(), {}});
     after_.current_route = static_cast<int>(after_.routes.size()) - 1;
 }
 
 DeleteRouteCommand::DeleteRouteCommand(ProjectDocument* doc, int index)
-    : EditStateCommand(doc, doc->state(), QCoreApplication::translate("UndoCommands", "Delete route")) {
+    : EditStateCommand(doc, doc->state(),
+                       QCoreApplication::translate("UndoCommands", "Delete route")) {
     after_.routes.erase(after_.routes.begin() + index);
     after_.current_route = std::clamp(after_.current_route, 0,
                                       std::max(0, static_cast<int>(after_.routes.size()) - 1));
@@ -95,17 +112,20 @@ LoopPairsCommand::LoopPairsCommand(ProjectDocument* doc, std::vector<CyclePair> 
 }
 
 ReplaceMapsCommand::ReplaceMapsCommand(ProjectDocument* doc, const RobotMap& robot)
-    : EditStateCommand(doc, doc->state(), QCoreApplication::translate("UndoCommands", "Use learned map")) {
+    : EditStateCommand(doc, doc->state(),
+                       QCoreApplication::translate("UndoCommands", "Use learned map")) {
     const bool sameMap = before_.robot && before_.robot->map_id == robot.map_id;
     after_.robot = std::make_shared<RobotMap>(robot);
     if (!sameMap) {
         after_.loop_pairs.clear();
-        after_.routes = {Route{QCoreApplication::translate("UndoCommands", "Route 1").toStdString(), {}}};
+        after_.routes = {
+            Route{QCoreApplication::translate("UndoCommands", "Route 1").toStdString(), {}}};
         after_.current_route = 0;
     }
     after_.user = std::make_shared<UserMap>(
         ProjectDocument::computeUserMap(*after_.robot, after_.loop_pairs));
-    if (sameMap) remapWaypoints(after_.routes, before_.user.get(), *after_.user);
+    if (sameMap)
+        remapWaypoints(after_.routes, before_.user.get(), *after_.user);
 }
 
 } // namespace waymark::studio

@@ -9,61 +9,61 @@ namespace waymark::studio {
 // An edit of the project as the states before and after it; redo and undo install one or the
 // other. The subclasses below say what each edit is and build its "after" state.
 class EditStateCommand : public QUndoCommand {
-public:
+  public:
     EditStateCommand(ProjectDocument* doc, EditState after, const QString& text);
     void redo() override;
     void undo() override;
 
-protected:
+  protected:
     ProjectDocument* doc_;
     EditState before_, after_;
 };
 
 class AddWaypointCommand : public EditStateCommand {
-public:
+  public:
     AddWaypointCommand(ProjectDocument* doc, const Waypoint& waypoint);
 };
 
 // Successive edits of one waypoint's offset merge into one step.
 class SetWaypointOffsetCommand : public EditStateCommand {
-public:
+  public:
     SetWaypointOffsetCommand(ProjectDocument* doc, int row, const Eigen::Vector2d& offset);
     int id() const override { return 1; }
     bool mergeWith(const QUndoCommand* other) override;
 
-private:
+  private:
     int route_, row_;
 };
 
 class DeleteWaypointCommand : public EditStateCommand {
-public:
+  public:
     DeleteWaypointCommand(ProjectDocument* doc, int row);
 };
 
 class MoveWaypointCommand : public EditStateCommand {
-public:
+  public:
     MoveWaypointCommand(ProjectDocument* doc, int from, int to);
 };
 
 class RenameRouteCommand : public EditStateCommand {
-public:
+  public:
     RenameRouteCommand(ProjectDocument* doc, const QString& name);
 };
 
 class AddRouteCommand : public EditStateCommand {
-public:
+  public:
     AddRouteCommand(ProjectDocument* doc, const QString& name);
 };
 
 class DeleteRouteCommand : public EditStateCommand {
-public:
+  public:
     DeleteRouteCommand(ProjectDocument* doc, int index);
 };
 
 // Adding or removing a loop pair recomputes the user map (closeLoops over the crossing cycles
 // and the pairs); waypoints follow their records onto the new user lights.
 class LoopPairsCommand : public EditStateCommand {
-public:
+  public:
     // Throws std::invalid_argument when the pairs cannot be closed.
     LoopPairsCommand(ProjectDocument* doc, std::vector<CyclePair> pairs, const QString& text);
 };
@@ -71,7 +71,7 @@ public:
 // A newly learned robot map replaces the maps; routes of the old map are kept only when the map
 // is the same.
 class ReplaceMapsCommand : public EditStateCommand {
-public:
+  public:
     ReplaceMapsCommand(ProjectDocument* doc, const RobotMap& robot);
 };
 

@@ -47,6 +47,8 @@ struct Pose2 {
 };
 
 // Returns the pose of `b` relative to `a`: a.inverse() * b.
-inline Pose2 relativePose(const Pose2& a, const Pose2& b) { return a.inverse() * b; }
+inline Pose2 relativePose(const Pose2& a, const Pose2& b) {
+    return a.inverse() * b;
+}
 
 } // namespace waymark

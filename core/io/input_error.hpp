@@ -9,7 +9,7 @@ namespace waymark {
 // "<source>: <line>:<col>: <field pointer>: <what is wrong>" (parts that are unknown are left
 // out), e.g. "ladder.world.json: /corridors/nodes/B/1: expected a number, got string".
 class InputError : public std::runtime_error {
-public:
+  public:
     InputError(std::string source, std::string pointer, std::string problem, int line = 0,
                int column = 0);
 
@@ -19,7 +19,7 @@ public:
     int line() const { return line_; }
     int column() const { return column_; }
 
-private:
+  private:
     std::string source_, pointer_, problem_;
     int line_ = 0, column_ = 0;
 };

@@ -13,22 +13,28 @@ namespace {
 
 constexpr const char* kFormat = "waymark-user-map";
 
-double q(double v) { return roundMicro(v); }
+double q(double v) {
+    return roundMicro(v);
+}
 
 } // namespace
 
-const char* toString(CycleKind kind) { return kind == CycleKind::Loop ? "loop" : "dead-end"; }
+const char* toString(CycleKind kind) {
+    return kind == CycleKind::Loop ? "loop" : "dead-end";
+}
 
 const UserLight* UserMap::findLight(const std::string& id) const {
     for (const auto& l : lights)
-        if (l.id == id) return &l;
+        if (l.id == id)
+            return &l;
     return nullptr;
 }
 
 const UserLight* UserMap::lightOfInstance(const std::string& instance) const {
     for (const auto& l : lights)
         for (const auto& i : l.instances)
-            if (i == instance) return &l;
+            if (i == instance)
+                return &l;
     return nullptr;
 }
 
@@ -44,13 +50,18 @@ nlohmann::ordered_json userMapToJson(const UserMap& map) {
         o["id"] = l.id;
         putLightPose(o, l.pose);
         o["instances"] = l.instances;
-        if (l.truth) o["truth"] = *l.truth;
+        if (l.truth)
+            o["truth"] = *l.truth;
         lights.push_back(std::move(o));
     }
     auto& cycles = j["cycles"] = nlohmann::ordered_json::array();
     for (const auto& c : map.cycles)
-        cycles.push_back({{"from", c.from}, {"to", c.to}, {"kind", toString(c.kind)}, {"p", c.p},
-                          {"heading_change", q(c.heading_change)}, {"offset_m", q(c.offset_m)}});
+        cycles.push_back({{"from", c.from},
+                          {"to", c.to},
+                          {"kind", toString(c.kind)},
+                          {"p", c.p},
+                          {"heading_change", q(c.heading_change)},
+                          {"offset_m", q(c.offset_m)}});
     return j;
 }
 
@@ -64,8 +75,8 @@ UserMap parseUserMap(const nlohmann::ordered_json& j, const std::string& source)
         row.expectArray();
         if (row.size() != 4)
             row.fail("expected [t, x, y, theta], got " + std::to_string(row.size()) + " values");
-        map.trajectory.push_back(
-            {row.at(0).number(), Pose2(row.at(1).number(), row.at(2).number(), row.at(3).number())});
+        map.trajectory.push_back({row.at(0).number(), Pose2(row.at(1).number(), row.at(2).number(),
+                                                            row.at(3).number())});
     }
     std::set<std::string> ids, instances;
     for (const auto& item : root.requireArray("lights").items()) {
@@ -73,10 +84,13 @@ UserMap parseUserMap(const nlohmann::ordered_json& j, const std::string& source)
         item.rejectUnknownKeys({"id", "x", "y", "theta", "instances", "truth"});
         UserLight l;
         l.id = item.requireNonEmptyString("id");
-        if (!ids.insert(l.id).second) item.failAt("id", "duplicate light id \"" + l.id + "\"");
-        l.pose = Pose2(item.requireNumber("x"), item.requireNumber("y"), item.requireNumber("theta"));
+        if (!ids.insert(l.id).second)
+            item.failAt("id", "duplicate light id \"" + l.id + "\"");
+        l.pose =
+            Pose2(item.requireNumber("x"), item.requireNumber("y"), item.requireNumber("theta"));
         const JsonCursor inst = item.requireArray("instances");
-        if (inst.size() == 0) inst.fail("a user light needs at least one robot-map instance");
+        if (inst.size() == 0)
+            inst.fail("a user light needs at least one robot-map instance");
         for (const auto& i : inst.items()) {
             const std::string id = i.string();
             if (!instances.insert(id).second)
@@ -110,7 +124,9 @@ UserMap parseUserMap(const nlohmann::ordered_json& j, const std::string& source)
     return map;
 }
 
-UserMap loadUserMap(const std::string& path) { return parseUserMap(readOrderedJsonFile(path), path); }
+UserMap loadUserMap(const std::string& path) {
+    return parseUserMap(readOrderedJsonFile(path), path);
+}
 
 void saveUserMap(const UserMap& map, const std::string& path) {
     writeJsonFileAtomic(path, userMapToJson(map));

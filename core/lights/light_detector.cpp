@@ -11,12 +11,18 @@ namespace waymark {
 
 const char* toString(DetectionOutcome outcome) {
     switch (outcome) {
-    case DetectionOutcome::Found: return "found";
-    case DetectionOutcome::NoContrast: return "no contrast";
-    case DetectionOutcome::TooFewPixels: return "too few bright pixels";
-    case DetectionOutcome::TooManyPixels: return "too many bright pixels";
-    case DetectionOutcome::TouchesBorder: return "touches the border";
-    case DetectionOutcome::NotElongated: return "not elongated";
+    case DetectionOutcome::Found:
+        return "found";
+    case DetectionOutcome::NoContrast:
+        return "no contrast";
+    case DetectionOutcome::TooFewPixels:
+        return "too few bright pixels";
+    case DetectionOutcome::TooManyPixels:
+        return "too many bright pixels";
+    case DetectionOutcome::TouchesBorder:
+        return "touches the border";
+    case DetectionOutcome::NotElongated:
+        return "not elongated";
     }
     return "?";
 }
@@ -28,14 +34,16 @@ DetectionResult detectLight(const cv::Mat& gray, const CameraIntrinsics& camera,
     DetectionResult result;
 
     cv::Mat binary;
-    const double threshold = cv::threshold(gray, binary, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+    const double threshold =
+        cv::threshold(gray, binary, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
     // Otsu always splits the histogram; on a frame without a light it splits the noise, so the
     // two classes must also be far apart.
     const double bright = cv::mean(gray, binary)[0];
     cv::Mat darkMask;
     cv::bitwise_not(binary, darkMask);
     const double dark = cv::mean(gray, darkMask)[0];
-    if (bright - dark < params.min_contrast) return result;
+    if (bright - dark < params.min_contrast)
+        return result;
 
     const int count = cv::countNonZero(binary);
     if (count < params.min_pixels) {
@@ -52,14 +60,17 @@ DetectionResult detectLight(const cv::Mat& gray, const CameraIntrinsics& camera,
     int best = -1, bestArea = 0;
     for (int i = 1; i < n; ++i) {
         const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-        if (area > bestArea) bestArea = area, best = i;
+        if (area > bestArea)
+            bestArea = area, best = i;
     }
     if (best < 0 || bestArea < params.min_pixels) {
         result.outcome = DetectionOutcome::TooFewPixels;
         return result;
     }
-    const int left = stats.at<int>(best, cv::CC_STAT_LEFT), top = stats.at<int>(best, cv::CC_STAT_TOP);
-    const int w = stats.at<int>(best, cv::CC_STAT_WIDTH), h = stats.at<int>(best, cv::CC_STAT_HEIGHT);
+    const int left = stats.at<int>(best, cv::CC_STAT_LEFT),
+              top = stats.at<int>(best, cv::CC_STAT_TOP);
+    const int w = stats.at<int>(best, cv::CC_STAT_WIDTH),
+              h = stats.at<int>(best, cv::CC_STAT_HEIGHT);
     if (left == 0 || top == 0 || left + w >= gray.cols || top + h >= gray.rows) {
         result.outcome = DetectionOutcome::TouchesBorder;
         return result;
@@ -72,7 +83,8 @@ DetectionResult detectLight(const cv::Mat& gray, const CameraIntrinsics& camera,
     cv::findContours(blob, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
     size_t biggest = 0;
     for (size_t i = 1; i < contours.size(); ++i)
-        if (contours[i].size() > contours[biggest].size()) biggest = i;
+        if (contours[i].size() > contours[biggest].size())
+            biggest = i;
     std::vector<cv::Point2d> outline(contours[biggest].begin(), contours[biggest].end());
     const auto ideal = undistortPixels(outline, camera);
     std::vector<cv::Point2f> idealF(ideal.begin(), ideal.end());

@@ -11,15 +11,21 @@
 namespace waymark {
 
 struct LightDetectorParams {
-    int min_pixels = 120;          // bright pixels needed for a light (paper §3)
+    int min_pixels = 120;              // bright pixels needed for a light (paper §3)
     double max_bright_fraction = 0.25; // more than this is glare or an over-exposed frame
-    double min_contrast = 40.0;    // grey levels between the bright and dark class means
-    double min_elongation = 2.0;   // a tube is long: ratio of its principal axes
+    double min_contrast = 40.0;        // grey levels between the bright and dark class means
+    double min_elongation = 2.0;       // a tube is long: ratio of its principal axes
 };
 
 // Why a frame holds no light, or that it holds one.
-enum class DetectionOutcome { Found, NoContrast, TooFewPixels, TooManyPixels, TouchesBorder,
-                              NotElongated };
+enum class DetectionOutcome {
+    Found,
+    NoContrast,
+    TooFewPixels,
+    TooManyPixels,
+    TouchesBorder,
+    NotElongated
+};
 
 // Returns a short English name of the outcome, for logs.
 const char* toString(DetectionOutcome outcome);

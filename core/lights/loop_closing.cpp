@@ -9,7 +9,9 @@
 namespace waymark {
 namespace {
 
-Eigen::Matrix2d rot(double a) { return Eigen::Rotation2Dd(a).toRotationMatrix(); }
+Eigen::Matrix2d rot(double a) {
+    return Eigen::Rotation2Dd(a).toRotationMatrix();
+}
 
 // Applies eq. 2 to one axis of the free segments so that their sum drops by `residual`:
 // positive and negative components are scaled apart. Where eq. 2 would reverse or nearly erase
@@ -17,10 +19,12 @@ Eigen::Matrix2d rot(double a) { return Eigen::Rotation2Dd(a).toRotationMatrix();
 // axis), the residual is instead spread over the free segments in proportion to their length.
 void scaleAxis(std::vector<Eigen::Vector2d>& d, const std::vector<char>& free, int axis,
                double residual) {
-    if (std::abs(residual) < 1e-15) return;
+    if (std::abs(residual) < 1e-15)
+        return;
     double pos = 0, neg = 0, length = 0;
     for (size_t i = 0; i < d.size(); ++i) {
-        if (!free[i]) continue;
+        if (!free[i])
+            continue;
         (d[i][axis] > 0 ? pos : neg) += d[i][axis];
         length += d[i].norm();
     }
@@ -29,12 +33,14 @@ void scaleAxis(std::vector<Eigen::Vector2d>& d, const std::vector<char>& free, i
         const double kPos = 1 - residual / (2 * pos), kNeg = 1 - residual / (2 * neg);
         if (kPos >= kMinFactor && kNeg >= kMinFactor) {
             for (size_t i = 0; i < d.size(); ++i)
-                if (free[i]) d[i][axis] *= d[i][axis] > 0 ? kPos : kNeg;
+                if (free[i])
+                    d[i][axis] *= d[i][axis] > 0 ? kPos : kNeg;
             return;
         }
     }
     for (size_t i = 0; i < d.size(); ++i)
-        if (free[i]) d[i][axis] -= residual * d[i].norm() / length;
+        if (free[i])
+            d[i][axis] -= residual * d[i].norm() / length;
 }
 
 struct UnionFind {
@@ -43,7 +49,8 @@ struct UnionFind {
     size_t find(size_t x) { return parent[x] == x ? x : parent[x] = find(parent[x]); }
     void unite(size_t a, size_t b) {
         a = find(a), b = find(b);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        if (a != b)
+            parent[std::max(a, b)] = std::min(a, b);
     }
 };
 
@@ -52,12 +59,14 @@ struct UnionFind {
 std::vector<CyclePair> cyclesFromCrossings(const RobotMap& map) {
     std::map<std::string, const RobotMapLight*> last;
     std::vector<const RobotMapLight*> byRow;
-    for (const auto& l : map.lights) byRow.push_back(&l);
+    for (const auto& l : map.lights)
+        byRow.push_back(&l);
     std::stable_sort(byRow.begin(), byRow.end(),
                      [](auto* a, auto* b) { return a->index < b->index; });
     std::vector<CyclePair> pairs;
     for (const auto* l : byRow) {
-        if (!l->crossing) continue;
+        if (!l->crossing)
+            continue;
         if (auto it = last.find(*l->crossing); it != last.end())
             pairs.push_back({it->second->id, l->id});
         last[*l->crossing] = l;
@@ -65,13 +74,14 @@ std::vector<CyclePair> cyclesFromCrossings(const RobotMap& map) {
     return pairs;
 }
 
-std::optional<ChainClosure> closeChain(
-    const ChainInput& in, int maxHalfTurns,
-    const std::function<Eigen::Vector2d(double endRotation)>& targetForRotation) {
+std::optional<ChainClosure>
+closeChain(const ChainInput& in, int maxHalfTurns,
+           const std::function<Eigen::Vector2d(double endRotation)>& targetForRotation) {
     auto& P = *in.points;
     auto& H = *in.heading;
     const auto& locked = *in.locked;
-    if (in.e <= in.s || in.e >= P.size()) return std::nullopt;
+    if (in.e <= in.s || in.e >= P.size())
+        return std::nullopt;
     const size_t n = in.e - in.s;
     std::vector<Eigen::Vector2d> seg(n);
     std::vector<char> free(n);
@@ -79,9 +89,11 @@ std::optional<ChainClosure> closeChain(
     for (size_t i = 0; i < n; ++i) {
         seg[i] = P[in.s + i + 1] - P[in.s + i];
         free[i] = !(locked[in.s + i] && locked[in.s + i + 1]);
-        if (free[i]) l += seg[i].norm();
+        if (free[i])
+            l += seg[i].norm();
     }
-    if (l <= 0) return std::nullopt;
+    if (l <= 0)
+        return std::nullopt;
 
     // Eq. 1 for one p: the rotated segments' sum and the residual to the target.
     auto rotated = [&](double total, std::vector<Eigen::Vector2d>* out, std::vector<double>* phi) {
@@ -90,10 +102,13 @@ std::optional<ChainClosure> closeChain(
         Eigen::Vector2d sum = Eigen::Vector2d::Zero();
         for (size_t i = 0; i < n; ++i) {
             const Eigen::Vector2d d = rot(theta) * seg[i];
-            if (out) (*out)[i] = d;
+            if (out)
+                (*out)[i] = d;
             sum += d;
-            if (free[i]) theta += k * seg[i].norm();
-            if (phi) (*phi)[i] = theta; // heading change of row s + i + 1
+            if (free[i])
+                theta += k * seg[i].norm();
+            if (phi)
+                (*phi)[i] = theta; // heading change of row s + i + 1
         }
         return sum;
     };
@@ -106,18 +121,22 @@ std::optional<ChainClosure> closeChain(
     double bestOffset = INFINITY, leastRotation = INFINITY;
     int leastP = 0;
     for (int p = -maxHalfTurns; p <= maxHalfTurns; ++p)
-        if (std::abs(base + p * kPi) < leastRotation) leastRotation = std::abs(base + p * kPi), leastP = p;
+        if (std::abs(base + p * kPi) < leastRotation)
+            leastRotation = std::abs(base + p * kPi), leastP = p;
     for (int p = -maxHalfTurns; p <= maxHalfTurns; ++p) {
         const double total = base + p * kPi;
-        if (std::abs(total) > bound && p != leastP) continue;
-        const Eigen::Vector2d residual = rotated(total, nullptr, nullptr) -
-                                         (targetForRotation(total) - P[in.s]);
-        if (residual.norm() < bestOffset - 1e-9) bestOffset = residual.norm(), bestP = p;
+        if (std::abs(total) > bound && p != leastP)
+            continue;
+        const Eigen::Vector2d residual =
+            rotated(total, nullptr, nullptr) - (targetForRotation(total) - P[in.s]);
+        if (residual.norm() < bestOffset - 1e-9)
+            bestOffset = residual.norm(), bestP = p;
     }
     const double total = base + bestP * kPi;
     std::vector<Eigen::Vector2d> d(n);
     std::vector<double> phi(n);
-    const Eigen::Vector2d residual = rotated(total, &d, &phi) - (targetForRotation(total) - P[in.s]);
+    const Eigen::Vector2d residual =
+        rotated(total, &d, &phi) - (targetForRotation(total) - P[in.s]);
     scaleAxis(d, free, 0, residual.x());
     scaleAxis(d, free, 1, residual.y());
 
@@ -140,10 +159,12 @@ std::optional<ChainClosure> closeChain(
 UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
                    const LoopClosingParams& params) {
     std::map<std::string, size_t> lightIndex;
-    for (size_t i = 0; i < map.lights.size(); ++i) lightIndex[map.lights[i].id] = i;
+    for (size_t i = 0; i < map.lights.size(); ++i)
+        lightIndex[map.lights[i].id] = i;
     const size_t rows = map.trajectory.size();
     for (const auto& l : map.lights)
-        if (l.index >= rows) throw std::invalid_argument("light " + l.id + " names a missing row");
+        if (l.index >= rows)
+            throw std::invalid_argument("light " + l.id + " names a missing row");
 
     // Cycles in driven order, each as (earlier light, later light).
     struct Cycle {
@@ -156,7 +177,8 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
             throw std::invalid_argument("cycle " + p.first + " - " + p.second + ": unknown light " +
                                         (ia == lightIndex.end() ? p.first : p.second));
         size_t a = ia->second, b = ib->second;
-        if (map.lights[a].index > map.lights[b].index) std::swap(a, b);
+        if (map.lights[a].index > map.lights[b].index)
+            std::swap(a, b);
         if (a == b || map.lights[a].index == map.lights[b].index)
             throw std::invalid_argument("cycle " + p.first + " - " + p.second +
                                         ": both ends are the same record");
@@ -168,7 +190,8 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
 
     std::vector<Eigen::Vector2d> P(rows);
     std::vector<double> H(rows);
-    for (size_t i = 0; i < rows; ++i) P[i] = map.trajectory[i].pose.t, H[i] = map.trajectory[i].pose.theta;
+    for (size_t i = 0; i < rows; ++i)
+        P[i] = map.trajectory[i].pose.t, H[i] = map.trajectory[i].pose.theta;
     // Each light relative to the robot pose it was recorded from.
     std::vector<Pose2> rel(map.lights.size());
     for (size_t i = 0; i < map.lights.size(); ++i)
@@ -201,8 +224,15 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         const size_t s = map.lights[c.a].index, e = map.lights[c.b].index;
         materialise(e + 1);
         const Pose2 ls = lightPose(c.a);
-        ChainInput in{&P, &H, &locked, s, e, wrapHalfTurn(ls.theta), wrapHalfTurn(lightPose(c.b).theta),
-                      params.max_heading_drift, false};
+        ChainInput in{&P,
+                      &H,
+                      &locked,
+                      s,
+                      e,
+                      wrapHalfTurn(ls.theta),
+                      wrapHalfTurn(lightPose(c.b).theta),
+                      params.max_heading_drift,
+                      false};
         const Pose2 relE = rel[c.b];
         const double headE = H[e];
         const auto closure = closeChain(in, params.max_half_turns, [&](double rotation) {
@@ -213,7 +243,8 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
             out.p = closure->p;
             out.heading_change = closure->rotation;
             out.offset_m = closure->offset;
-            for (size_t i = s; i <= e; ++i) locked[i] = 1;
+            for (size_t i = s; i <= e; ++i)
+                locked[i] = 1;
             groups.unite(c.a, c.b);
             pending = closure->suffix * pending;
         } else {
@@ -229,12 +260,12 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         area += P[e].x() * P[s].y() - P[s].x() * P[e].y();
         if (length > 0 && std::abs(area) / 2 / (length / 2) < params.dead_end_width) {
             out.kind = CycleKind::DeadEnd;
-            const auto first = std::upper_bound(byRow.begin(), byRow.end(), s, [&](size_t row, size_t i) {
-                return row < map.lights[i].index;
-            });
-            const auto last = std::lower_bound(byRow.begin(), byRow.end(), e, [&](size_t i, size_t row) {
-                return map.lights[i].index < row;
-            });
+            const auto first =
+                std::upper_bound(byRow.begin(), byRow.end(), s,
+                                 [&](size_t row, size_t i) { return row < map.lights[i].index; });
+            const auto last =
+                std::lower_bound(byRow.begin(), byRow.end(), e,
+                                 [&](size_t i, size_t row) { return map.lights[i].index < row; });
             deadEndInteriors.emplace_back(first, std::max(first, last));
         }
         user.cycles.push_back(out);
@@ -242,20 +273,23 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
 
     materialise(rows);
     std::vector<Pose2> finalPose(map.lights.size());
-    for (size_t i = 0; i < map.lights.size(); ++i) finalPose[i] = lightPose(i);
+    for (size_t i = 0; i < map.lights.size(); ++i)
+        finalPose[i] = lightPose(i);
     auto alike = [&](size_t x, size_t y, double dist) {
         return (finalPose[x].t - finalPose[y].t).norm() < dist &&
                std::abs(halfTurnDiff(finalPose[x].theta, finalPose[y].theta)) < params.merge_angle;
     };
     // Dead ends: the way out and the way back pass the same lights in reverse order.
     for (const auto& interior : deadEndInteriors) {
-        if (interior.size() < 2) continue;
+        if (interior.size() < 2)
+            continue;
         size_t i = 0, j = interior.size() - 1;
         while (i < j) {
             if (alike(interior[i], interior[j], 2 * params.merge_distance)) {
                 groups.unite(interior[i], interior[j]);
                 ++i, --j;
-            } else if (i + 1 < j && alike(interior[i + 1], interior[j], 2 * params.merge_distance)) {
+            } else if (i + 1 < j &&
+                       alike(interior[i + 1], interior[j], 2 * params.merge_distance)) {
                 ++i; // a light seen only on the way out
             } else {
                 --j; // ... or only on the way back
@@ -269,21 +303,25 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         return std::pair<long, long>{static_cast<long>(std::floor(p.x() / params.merge_distance)),
                                      static_cast<long>(std::floor(p.y() / params.merge_distance))};
     };
-    for (size_t x = 0; x < map.lights.size(); ++x) grid[cellOf(finalPose[x].t)].push_back(x);
+    for (size_t x = 0; x < map.lights.size(); ++x)
+        grid[cellOf(finalPose[x].t)].push_back(x);
     for (size_t x = 0; x < map.lights.size(); ++x) {
         const auto [cx, cy] = cellOf(finalPose[x].t);
         for (long dx = -1; dx <= 1; ++dx)
             for (long dy = -1; dy <= 1; ++dy) {
                 const auto it = grid.find({cx + dx, cy + dy});
-                if (it == grid.end()) continue;
+                if (it == grid.end())
+                    continue;
                 for (size_t y : it->second)
-                    if (y > x && groups.find(x) != groups.find(y) && alike(x, y, params.merge_distance))
+                    if (y > x && groups.find(x) != groups.find(y) &&
+                        alike(x, y, params.merge_distance))
                         groups.unite(x, y);
             }
     }
 
     user.trajectory.resize(rows);
-    for (size_t i = 0; i < rows; ++i) user.trajectory[i] = {map.trajectory[i].t, Pose2(P[i], H[i])};
+    for (size_t i = 0; i < rows; ++i)
+        user.trajectory[i] = {map.trajectory[i].t, Pose2(P[i], H[i])};
     std::map<size_t, size_t> groupToUser;
     std::vector<std::vector<size_t>> members;
     std::vector<size_t> order(map.lights.size());
@@ -306,15 +344,18 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         std::map<std::string, int> truthVotes;
         for (size_t i : members[u]) {
             sum += finalPose[i].t;
-            doubled += Eigen::Vector2d(std::cos(2 * finalPose[i].theta), std::sin(2 * finalPose[i].theta));
+            doubled +=
+                Eigen::Vector2d(std::cos(2 * finalPose[i].theta), std::sin(2 * finalPose[i].theta));
             light.instances.push_back(map.lights[i].id);
-            if (map.lights[i].truth) ++truthVotes[*map.lights[i].truth];
+            if (map.lights[i].truth)
+                ++truthVotes[*map.lights[i].truth];
         }
         light.pose = Pose2(sum / members[u].size(),
                            wrapHalfTurn(0.5 * std::atan2(doubled.y(), doubled.x())));
         int best = 0;
         for (const auto& [id, votes] : truthVotes)
-            if (votes > best) best = votes, light.truth = id;
+            if (votes > best)
+                best = votes, light.truth = id;
         user.lights.push_back(light);
     }
     return user;

@@ -3,9 +3,9 @@
 #include "lights/robot_map.hpp"
 #include "lights/user_map.hpp"
 
-#include <string>
 #include <functional>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -17,11 +17,11 @@ struct CyclePair {
 };
 
 struct LoopClosingParams {
-    int max_half_turns = 4;         // p is searched in [-max, max] ...
+    int max_half_turns = 4;          // p is searched in [-max, max] ...
     double max_heading_drift = 0.05; // ... where |heading change| <= this * cycle length (rad/m)
-    double merge_distance = 1.0;    // instances closer than this after closing are one light
-    double merge_angle = 0.35;      // ... and oriented alike within this (rad, modulo pi)
-    double dead_end_width = 1.5;    // a cycle enclosing less mean width than this is out-and-back
+    double merge_distance = 1.0;     // instances closer than this after closing are one light
+    double merge_angle = 0.35;       // ... and oriented alike within this (rad, modulo pi)
+    double dead_end_width = 1.5;     // a cycle enclosing less mean width than this is out-and-back
 };
 
 // Returns the cycles implied by the operator's crossing labels: every record of a label after
@@ -63,8 +63,8 @@ struct ChainInput {
     double maxDriftPerMetre = 0.05;
     bool moveSuffix = true; // false: leave rows after e alone, the caller applies `suffix`
 };
-std::optional<ChainClosure> closeChain(
-    const ChainInput& in, int maxHalfTurns,
-    const std::function<Eigen::Vector2d(double endRotation)>& targetForRotation);
+std::optional<ChainClosure>
+closeChain(const ChainInput& in, int maxHalfTurns,
+           const std::function<Eigen::Vector2d(double endRotation)>& targetForRotation);
 
 } // namespace waymark

@@ -9,9 +9,11 @@ std::optional<double> metresPerPixelFromTwoViews(const Eigen::Vector2d& pixelA, 
     const Eigen::Vector2d qa = a.rotation() * pixelToRobotAxes(pixelA, camera);
     const Eigen::Vector2d qb = b.rotation() * pixelToRobotAxes(pixelB, camera);
     const Eigen::Vector2d d = qa - qb; // r * d = b.t - a.t
-    if (d.norm() < minParallaxPx) return std::nullopt;
+    if (d.norm() < minParallaxPx)
+        return std::nullopt;
     const double r = d.dot(b.t - a.t) / d.squaredNorm();
-    if (!(r > 0)) return std::nullopt;
+    if (!(r > 0))
+        return std::nullopt;
     return r;
 }
 

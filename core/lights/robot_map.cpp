@@ -4,7 +4,8 @@ namespace waymark {
 
 const RobotMapLight* RobotMap::findLight(const std::string& id) const {
     for (const auto& l : lights)
-        if (l.id == id) return &l;
+        if (l.id == id)
+            return &l;
     return nullptr;
 }
 

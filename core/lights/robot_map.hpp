@@ -19,8 +19,8 @@ struct TrajectoryPoint {
 // One light record of the robot map: a physical light passed twice is recorded twice.
 struct RobotMapLight {
     std::string id;
-    Pose2 pose;       // theta modulo pi, in [-pi/2, pi/2)
-    size_t index = 0; // trajectory row the light was recorded at
+    Pose2 pose;                          // theta modulo pi, in [-pi/2, pi/2)
+    size_t index = 0;                    // trajectory row the light was recorded at
     std::optional<std::string> crossing; // the operator's label
     std::optional<std::string> truth;    // world light id, simulation only
 };

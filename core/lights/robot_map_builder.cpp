@@ -30,12 +30,15 @@ size_t RobotMapBuilder::addOdometry(double t, const Pose2& odometry) {
 }
 
 DetectionOutcome RobotMapBuilder::addFrame(const cv::Mat& image) {
-    if (!haveLatest_) throw std::logic_error("RobotMapBuilder: a frame before any odometry");
+    if (!haveLatest_)
+        throw std::logic_error("RobotMapBuilder: a frame before any odometry");
     const size_t frame = frames_++;
     const DetectionResult det = detectLight(image, camera_, params_.detector);
-    if (trackOpen_ && frame - tracks_.back().lastFrame > static_cast<size_t>(params_.max_gap_frames))
+    if (trackOpen_ &&
+        frame - tracks_.back().lastFrame > static_cast<size_t>(params_.max_gap_frames))
         trackOpen_ = false;
-    if (!det.light) return det.outcome;
+    if (!det.light)
+        return det.outcome;
 
     // A light's row must be the exact pose it was seen from: record that sample.
     if (!latestRecorded_) {
@@ -46,7 +49,8 @@ DetectionOutcome RobotMapBuilder::addFrame(const cv::Mat& image) {
     Observation obs{row, latest_.pose, *det.light};
     if (trackOpen_) {
         const auto& prev = tracks_.back().observations.back().light.centroid_px;
-        if ((prev - obs.light.centroid_px).norm() > params_.max_jump_px) trackOpen_ = false;
+        if ((prev - obs.light.centroid_px).norm() > params_.max_jump_px)
+            trackOpen_ = false;
     }
     if (!trackOpen_) {
         tracks_.emplace_back();
@@ -58,7 +62,8 @@ DetectionOutcome RobotMapBuilder::addFrame(const cv::Mat& image) {
 }
 
 bool RobotMapBuilder::markCrossing(const std::string& label) {
-    if (tracks_.empty()) return false;
+    if (tracks_.empty())
+        return false;
     tracks_.back().crossing = label;
     return true;
 }
@@ -68,20 +73,23 @@ std::optional<double> calibrateMetresPerPixel(
     const CameraIntrinsics& camera, double minParallaxPx) {
     std::vector<double> estimates;
     for (const auto& views : viewsPerLight) {
-        if (views.size() < 2) continue;
+        if (views.size() < 2)
+            continue;
         // The two views furthest apart in the image give the best-conditioned estimate.
         size_t bi = 0, bj = 0;
         double best = 0;
         for (size_t i = 0; i < views.size(); ++i)
             for (size_t j = i + 1; j < views.size(); j += std::max<size_t>(1, views.size() / 16)) {
                 const double d = (views[i].first - views[j].first).norm();
-                if (d > best) best = d, bi = i, bj = j;
+                if (d > best)
+                    best = d, bi = i, bj = j;
             }
         if (auto r = metresPerPixelFromTwoViews(views[bi].first, views[bi].second, views[bj].first,
                                                 views[bj].second, camera, minParallaxPx))
             estimates.push_back(*r);
     }
-    if (estimates.empty()) return std::nullopt;
+    if (estimates.empty())
+        return std::nullopt;
     std::nth_element(estimates.begin(), estimates.begin() + estimates.size() / 2, estimates.end());
     return estimates[estimates.size() / 2];
 }
@@ -91,7 +99,8 @@ RobotMap RobotMapBuilder::finish() const {
     map.trajectory = trajectory_;
     std::vector<const Track*> kept;
     for (const auto& t : tracks_)
-        if (static_cast<int>(t.observations.size()) >= params_.min_observations) kept.push_back(&t);
+        if (static_cast<int>(t.observations.size()) >= params_.min_observations)
+            kept.push_back(&t);
 
     double ratio = 0;
     if (params_.metres_per_pixel) {
@@ -100,7 +109,8 @@ RobotMap RobotMapBuilder::finish() const {
         std::vector<std::vector<std::pair<Eigen::Vector2d, Pose2>>> views;
         for (const Track* t : kept) {
             auto& v = views.emplace_back();
-            for (const auto& o : t->observations) v.emplace_back(o.light.centroid_px, o.odometry);
+            for (const auto& o : t->observations)
+                v.emplace_back(o.light.centroid_px, o.odometry);
         }
         const auto r = calibrateMetresPerPixel(views, camera_, params_.min_parallax_px);
         if (!r && !kept.empty())
@@ -117,10 +127,11 @@ RobotMap RobotMapBuilder::finish() const {
         double bestDist = 1e18;
         for (const auto& o : t->observations) {
             const double d = (o.light.centroid_px - Eigen::Vector2d(camera_.cx, camera_.cy)).norm();
-            if (d < bestDist) bestDist = d, best = &o;
+            if (d < bestDist)
+                bestDist = d, best = &o;
         }
-        const Pose2 rel = lightInRobotFrame(best->light.centroid_px, best->light.angle_image,
-                                            camera_, ratio);
+        const Pose2 rel =
+            lightInRobotFrame(best->light.centroid_px, best->light.angle_image, camera_, ratio);
         const Pose2 inMap = best->odometry * rel;
         RobotMapLight light;
         light.id = "l" + std::to_string(next++);

@@ -13,10 +13,10 @@ namespace waymark {
 
 struct RobotMapBuilderParams {
     LightDetectorParams detector;
-    int min_observations = 2;      // a light must be seen in this many frames in a row
-    double max_jump_px = 80.0;     // a larger centroid jump between frames starts a new light
-    int max_gap_frames = 1;        // frames without detection a track survives
-    double min_parallax_px = 30.0; // views this far apart calibrate the metres-per-pixel ratio
+    int min_observations = 2;         // a light must be seen in this many frames in a row
+    double max_jump_px = 80.0;        // a larger centroid jump between frames starts a new light
+    int max_gap_frames = 1;           // frames without detection a track survives
+    double min_parallax_px = 30.0;    // views this far apart calibrate the metres-per-pixel ratio
     double trajectory_spacing = 0.05; // metres (or 0.05 rad) between recorded trajectory rows
     std::optional<double> metres_per_pixel; // known ratio: skip calibration
 };
@@ -26,7 +26,7 @@ struct RobotMapBuilderParams {
 // the same light, and records each light once per pass with its trajectory row and the
 // operator's crossing label.
 class RobotMapBuilder {
-public:
+  public:
     RobotMapBuilder(CameraIntrinsics camera, RobotMapBuilderParams params = {});
 
     // Records an odometry sample; returns the trajectory row the next frames refer to.
@@ -48,7 +48,7 @@ public:
     size_t rowCount() const { return trajectory_.size(); }
     size_t trackCount() const { return tracks_.size(); }
 
-private:
+  private:
     struct Observation {
         size_t row;     // trajectory row of the frame
         Pose2 odometry; // odometry pose of the frame (exact, not the thinned trajectory)

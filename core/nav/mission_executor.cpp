@@ -7,18 +7,22 @@ namespace waymark {
 
 std::optional<size_t> findLightIndex(const RobotMap& map, const std::string& id) {
     for (size_t i = 0; i < map.lights.size(); ++i)
-        if (map.lights[i].id == id) return i;
+        if (map.lights[i].id == id)
+            return i;
     return std::nullopt;
 }
 
 MissionExecutor::MissionExecutor(const Mission& mission, const RobotMap& map, NavParams params)
     : mission_(mission), map_(map), params_(params), totalLength_(mission.length()) {
-    if (mission_.steps.empty()) state_ = MissionState::Done;
+    if (mission_.steps.empty())
+        state_ = MissionState::Done;
 }
 
 double MissionExecutor::progress() const {
-    if (state_ == MissionState::Done) return 1.0;
-    return totalLength_ > 0 ? std::clamp((doneLength_ + currentAlong_) / totalLength_, 0.0, 1.0) : 0.0;
+    if (state_ == MissionState::Done)
+        return 1.0;
+    return totalLength_ > 0 ? std::clamp((doneLength_ + currentAlong_) / totalLength_, 0.0, 1.0)
+                            : 0.0;
 }
 
 std::optional<int> MissionExecutor::takeReachedWaypoint() {
@@ -33,7 +37,8 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
     used_.clear();
     const MissionStep& s = mission_.steps[step_];
     if (const auto* jump = std::get_if<JumpStep>(&s)) {
-        const auto a = findLightIndex(map_, jump->from_light), b = findLightIndex(map_, jump->to_light);
+        const auto a = findLightIndex(map_, jump->from_light),
+                   b = findLightIndex(map_, jump->to_light);
         if (!a || !b) {
             state_ = MissionState::Failed;
             return;
@@ -41,18 +46,21 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
         const Pose2& la = map_.lights[*a].pose;
         const Pose2& lb = map_.lights[*b].pose;
         // The exact phase when the mission carries it, else the lights' difference modulo pi.
-        const double r = std::isnan(jump->rotation) ? halfTurnDiff(lb.theta, la.theta) : jump->rotation;
+        const double r =
+            std::isnan(jump->rotation) ? halfTurnDiff(lb.theta, la.theta) : jump->rotation;
         const Eigen::Vector2d t = lb.t - Eigen::Rotation2Dd(r) * la.t;
         estimator.applyTransform(Pose2(t, r));
         return;
     }
     const auto& seg = std::get<SegmentStep>(s);
-    tracker_ = std::make_unique<SegmentTracker>(seg.from, seg.to, params_.tracker, seg.waypoint.has_value());
+    tracker_ = std::make_unique<SegmentTracker>(seg.from, seg.to, params_.tracker,
+                                                seg.waypoint.has_value());
     // The mission names the segment's landmarks (the records its path passes); other records
     // near the line may belong to another pass, in another chart, and would mislead.
     if (!seg.lights.empty()) {
         for (const auto& id : seg.lights)
-            if (const auto k = findLightIndex(map_, id)) candidates_.push_back(*k);
+            if (const auto k = findLightIndex(map_, id))
+                candidates_.push_back(*k);
         return;
     }
     const Eigen::Vector2d d = seg.to - seg.from;
@@ -60,7 +68,8 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
     for (size_t i = 0; i < map_.lights.size(); ++i) {
         const Eigen::Vector2d rel = map_.lights[i].pose.t - seg.from;
         const double along = len > 0 ? rel.dot(d) / len : 0.0;
-        const double lateral = len > 0 ? std::abs(d.x() * rel.y() - d.y() * rel.x()) / len : rel.norm();
+        const double lateral =
+            len > 0 ? std::abs(d.x() * rel.y() - d.y() * rel.x()) / len : rel.norm();
         if (along > -1.0 && along < len + 1.0 && lateral < params_.candidate_corridor)
             candidates_.push_back(i);
     }
@@ -69,35 +78,44 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
 TrackerOutput MissionExecutor::control(PoseEstimator& estimator) {
     TrackerOutput out;
     while (state_ == MissionState::Running) {
-        if (!stepStarted_) beginStep(estimator);
-        if (state_ != MissionState::Running) break;
+        if (!stepStarted_)
+            beginStep(estimator);
+        if (state_ != MissionState::Running)
+            break;
         const MissionStep& s = mission_.steps[step_];
         if (std::holds_alternative<SegmentStep>(s)) {
             out = tracker_->update(estimator.pose());
             currentAlong_ = std::clamp(out.along, 0.0, tracker_->length());
-            if (!out.arrived) return out;
+            if (!out.arrived)
+                return out;
             doneLength_ += tracker_->length();
             currentAlong_ = 0;
-            if (const auto& wp = std::get<SegmentStep>(s).waypoint) reached_ = *wp;
+            if (const auto& wp = std::get<SegmentStep>(s).waypoint)
+                reached_ = *wp;
         }
         ++step_;
         stepStarted_ = false;
-        if (step_ >= mission_.steps.size()) state_ = MissionState::Done;
+        if (step_ >= mission_.steps.size())
+            state_ = MissionState::Done;
     }
     return {};
 }
 
 std::optional<size_t> MissionExecutor::wantedLight(const Pose2& estimate) const {
-    if (!params_.corrections || state_ != MissionState::Running) return std::nullopt;
+    if (!params_.corrections || state_ != MissionState::Running)
+        return std::nullopt;
     // A mapped light is worth an image when the estimate puts it well inside the camera's view.
     std::optional<size_t> best;
     double bestD = 1e18;
     const Pose2 toRobot = estimate.inverse();
     for (size_t k : candidates_) {
-        if (std::find(used_.begin(), used_.end(), k) != used_.end()) continue;
+        if (std::find(used_.begin(), used_.end(), k) != used_.end())
+            continue;
         const Eigen::Vector2d rel = toRobot * map_.lights[k].pose.t;
-        if (std::abs(rel.x()) > params_.view_ahead || std::abs(rel.y()) > params_.view_side) continue;
-        if (rel.norm() < bestD) bestD = rel.norm(), best = k;
+        if (std::abs(rel.x()) > params_.view_ahead || std::abs(rel.y()) > params_.view_side)
+            continue;
+        if (rel.norm() < bestD)
+            bestD = rel.norm(), best = k;
     }
     return best;
 }

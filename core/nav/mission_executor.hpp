@@ -13,14 +13,14 @@ namespace waymark {
 
 struct NavParams {
     TrackerParams tracker;
-    bool corrections = true;        // false: odometry only (the report's baseline)
-    double view_ahead = 0.5;        // m: images are processed while the estimate puts a mapped
-    double view_side = 0.8;         //    light within this box around the robot (in full view)
+    bool corrections = true;         // false: odometry only (the report's baseline)
+    double view_ahead = 0.5;         // m: images are processed while the estimate puts a mapped
+    double view_side = 0.8;          //    light within this box around the robot (in full view)
     double candidate_corridor = 1.5; // m: lights this close to a segment are its landmarks
-    double position_gain = 0.9;     // fusion gains of the absolute pose from a light
+    double position_gain = 0.9;      // fusion gains of the absolute pose from a light
     double heading_gain = 0.8;
-    double gate_distance = 1.0;     // m: a light pose further from the estimate is rejected
-    double gate_angle = 0.35;       // rad
+    double gate_distance = 1.0; // m: a light pose further from the estimate is rejected
+    double gate_angle = 0.35;   // rad
 };
 
 enum class MissionState { Running, Done, Failed };
@@ -29,7 +29,7 @@ enum class MissionState { Running, Done, Failed };
 // re-attach the estimate from one light record to another, and the choice of when an image is
 // worth processing (a mapped light of the current segment is near and not used yet).
 class MissionExecutor {
-public:
+  public:
     MissionExecutor(const Mission& mission, const RobotMap& map, NavParams params = {});
 
     // Returns the command for this control step, performing jumps on `estimator` as reached.
@@ -47,7 +47,7 @@ public:
     double progress() const;
     const NavParams& params() const { return params_; }
 
-private:
+  private:
     void beginStep(PoseEstimator& estimator);
 
     const Mission& mission_;

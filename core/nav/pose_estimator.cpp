@@ -6,7 +6,8 @@ PoseEstimator::PoseEstimator(double historySeconds) : historySeconds_(historySec
 
 void PoseEstimator::addOdometry(double t, const Pose2& odometry) {
     history_.push_back({t, odometry});
-    while (history_.size() > 2 && history_.front().t < t - historySeconds_) history_.pop_front();
+    while (history_.size() > 2 && history_.front().t < t - historySeconds_)
+        history_.pop_front();
 }
 
 void PoseEstimator::setPose(const Pose2& pose) {
@@ -14,7 +15,9 @@ void PoseEstimator::setPose(const Pose2& pose) {
     correction_ = pose * odo.inverse();
 }
 
-void PoseEstimator::applyTransform(const Pose2& jump) { correction_ = jump * correction_; }
+void PoseEstimator::applyTransform(const Pose2& jump) {
+    correction_ = jump * correction_;
+}
 
 Pose2 PoseEstimator::pose() const {
     return correction_ * (history_.empty() ? Pose2() : history_.back().odometry);
@@ -38,13 +41,15 @@ std::optional<Pose2> PoseEstimator::odometryAt(double t) const {
 
 std::optional<Pose2> PoseEstimator::poseAt(double t) const {
     const auto odo = odometryAt(t);
-    if (!odo) return std::nullopt;
+    if (!odo)
+        return std::nullopt;
     return correction_ * *odo;
 }
 
 bool PoseEstimator::fuse(double t, const Pose2& measured, double positionGain, double headingGain) {
     const auto odo = odometryAt(t);
-    if (!odo) return false;
+    if (!odo)
+        return false;
     const Pose2 then = correction_ * *odo;
     const Pose2 fused(then.t + positionGain * (measured.t - then.t),
                       wrapAngle(then.theta + headingGain * angleDiff(measured.theta, then.theta)));

@@ -12,7 +12,7 @@ namespace waymark {
 // from an image taken at time t is fused with the estimate *at t*, and the odometry recorded
 // since t is replayed on top.
 class PoseEstimator {
-public:
+  public:
     // `historySeconds`: how far back late measurements may refer.
     explicit PoseEstimator(double historySeconds = 5.0);
 
@@ -31,7 +31,7 @@ public:
     bool fuse(double t, const Pose2& measured, double positionGain = 1.0, double headingGain = 1.0);
     double latestTime() const { return history_.empty() ? 0.0 : history_.back().t; }
 
-private:
+  private:
     struct Sample {
         double t;
         Pose2 odometry;

@@ -29,18 +29,22 @@ TrackerOutput SegmentTracker::update(const Pose2& estimate) {
         }
         double bearing = std::atan2(toGoal.y(), toGoal.x());
         const bool backwards = std::abs(angleDiff(bearing, estimate.theta)) > kPi / 2;
-        if (backwards) bearing = wrapAngle(bearing + kPi); // back up rather than turn round
+        if (backwards)
+            bearing = wrapAngle(bearing + kPi); // back up rather than turn round
         const double error = angleDiff(bearing, estimate.theta);
         // Within a few centimetres the bearing is noise: creep straight along the heading.
-        const double w = dist < 0.1 ? 0.0 : std::clamp(params_.heading_gain * error, -params_.max_turn_rate,
-                                                        params_.max_turn_rate);
-        const double v = std::abs(error) > 0.5 && dist >= 0.1 ? 0.0
-                                                              : std::min(params_.reverse_speed, dist);
+        const double w = dist < 0.1 ? 0.0
+                                    : std::clamp(params_.heading_gain * error,
+                                                 -params_.max_turn_rate, params_.max_turn_rate);
+        const double v =
+            std::abs(error) > 0.5 && dist >= 0.1 ? 0.0 : std::min(params_.reverse_speed, dist);
         out.v = backwards ? -v : v;
         out.w = w;
         // Along the heading the distance left is what can still be closed.
-        const double along = toGoal.dot(Eigen::Vector2d(std::cos(estimate.theta), std::sin(estimate.theta)));
-        if (dist < 0.1 && std::abs(along) <= params_.arrive_tolerance) out.arrived = true;
+        const double along =
+            toGoal.dot(Eigen::Vector2d(std::cos(estimate.theta), std::sin(estimate.theta)));
+        if (dist < 0.1 && std::abs(along) <= params_.arrive_tolerance)
+            out.arrived = true;
         return out;
     }
     if (out.remaining <= params_.arrive_tolerance) {
@@ -49,7 +53,8 @@ TrackerOutput SegmentTracker::update(const Pose2& estimate) {
     }
     const double desired = lineHeading - std::atan(params_.lateral_gain * out.lateral);
     const double error = angleDiff(desired, estimate.theta);
-    if (turning_ && std::abs(error) < 0.03) turning_ = false;
+    if (turning_ && std::abs(error) < 0.03)
+        turning_ = false;
     if (turning_ && std::abs(error) > params_.turn_in_place * 0.2) {
         const double w = std::clamp(2.0 * error, -params_.max_turn_rate, params_.max_turn_rate);
         out.w = std::abs(w) < 0.05 ? std::copysign(0.05, error) : w;

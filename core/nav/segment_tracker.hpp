@@ -26,18 +26,18 @@ struct TrackerOutput {
 // tracking, paper §5): turns on the spot when badly aligned, else steers the heading toward the
 // line, slowing over the last half metre. Stateful only in the initial turn.
 class SegmentTracker {
-public:
+  public:
     // `precise`: the end is a waypoint; the last `capture_distance` aims at the point itself,
     // backing up when a late correction shows it was passed.
-    SegmentTracker(const Eigen::Vector2d& from, const Eigen::Vector2d& to, TrackerParams params = {},
-                   bool precise = false);
+    SegmentTracker(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                   TrackerParams params = {}, bool precise = false);
 
     // Returns the command for the current estimate.
     TrackerOutput update(const Pose2& estimate);
 
     double length() const { return length_; }
 
-private:
+  private:
     Eigen::Vector2d from_, dir_;
     double length_;
     TrackerParams params_;

@@ -150,10 +150,10 @@ struct SimPlace {
     bool operator==(const SimPlace&) const = default;
 };
 
-using RequestBody = std::variant<Hello, StatusRequest, MapGet, LearnStart, LearnMark, Teleop,
-                                 LearnTour, LearnStop, MissionUpload, MissionStart, MissionPause,
-                                 MissionResume, MissionAbort, Estop, TelemetrySubscribe, PoseSet,
-                                 SimPlace>;
+using RequestBody =
+    std::variant<Hello, StatusRequest, MapGet, LearnStart, LearnMark, Teleop, LearnTour, LearnStop,
+                 MissionUpload, MissionStart, MissionPause, MissionResume, MissionAbort, Estop,
+                 TelemetrySubscribe, PoseSet, SimPlace>;
 
 // Returns the wire type of `body` ("hello", "learn.start", ...).
 std::string_view requestType(const RequestBody& body);

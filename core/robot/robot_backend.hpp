@@ -23,7 +23,7 @@ struct CeilingImage {
 // camera (see docs/robot-backends.md): drive() sends the command and returns after dt of robot
 // time, odometry() is the base's integrated wheel odometry, captureCeiling() grabs a frame.
 class RobotBackend {
-public:
+  public:
     virtual ~RobotBackend() = default;
 
     // Drives at (v m/s, w rad/s) for dt seconds of robot time.

@@ -14,11 +14,16 @@ namespace waymark {
 
 const char* toString(RobotState state) {
     switch (state) {
-    case RobotState::Idle: return "idle";
-    case RobotState::Learning: return "learning";
-    case RobotState::Navigating: return "navigating";
-    case RobotState::Paused: return "paused";
-    case RobotState::Stopped: return "stopped";
+    case RobotState::Idle:
+        return "idle";
+    case RobotState::Learning:
+        return "learning";
+    case RobotState::Navigating:
+        return "navigating";
+    case RobotState::Paused:
+        return "paused";
+    case RobotState::Stopped:
+        return "stopped";
     }
     return "?";
 }
@@ -54,21 +59,25 @@ void RobotRuntime::tick() {
                 events_.push_back({"event.learn", {{"state", "tour-done"}}});
                 log("info", "learning tour done");
             }
-            if (auto mark = backend_->takeTourMark()) pendingMark_ = mark;
+            if (auto mark = backend_->takeTourMark())
+                pendingMark_ = mark;
         } else if (backend_->time() - teleopAt_ <= config_.teleop_timeout) {
             v = teleopV_, w = teleopW_;
         }
     } else if (state_ == RobotState::Navigating && executor_) {
         const TrackerOutput out = executor_->control(estimator_);
         v = out.v, w = out.w;
-    } else if (state_ == RobotState::Idle && backend_->time() - teleopAt_ <= config_.teleop_timeout) {
+    } else if (state_ == RobotState::Idle &&
+               backend_->time() - teleopAt_ <= config_.teleop_timeout) {
         v = teleopV_, w = teleopW_;
     }
     backend_->drive(v, w, config_.dt);
     lastV_ = v, lastW_ = w;
     estimator_.addOdometry(backend_->time(), backend_->odometry());
-    if (state_ == RobotState::Learning) tickLearning();
-    if (state_ == RobotState::Navigating) tickNavigating();
+    if (state_ == RobotState::Learning)
+        tickLearning();
+    if (state_ == RobotState::Navigating)
+        tickNavigating();
 }
 
 void RobotRuntime::tickLearning() {
@@ -90,9 +99,11 @@ void RobotRuntime::tickNavigating() {
     while (!pending_.empty() && pending_.front().ready <= now + 1e-9) {
         PendingImage img = std::move(pending_.front());
         pending_.pop_front();
-        const DetectionResult det = detectLight(img.image, backend_->camera(), config_.builder.detector);
+        const DetectionResult det =
+            detectLight(img.image, backend_->camera(), config_.builder.detector);
         const auto then = estimator_.poseAt(img.t);
-        if (!det.light || !then) continue; // no light found: carry on with odometry
+        if (!det.light || !then)
+            continue; // no light found: carry on with odometry
         const RobotMapLight& light = map_->lights[img.light];
         const Pose2 measured = poseFromLight(light.pose, *det.light, backend_->camera(),
                                              map_->metres_per_pixel, then->theta);
@@ -103,15 +114,18 @@ void RobotRuntime::tickNavigating() {
             continue;
         }
         char line[160];
-        std::snprintf(line, sizeof line, "light %s: estimate (%.2f, %.2f, %.3f) corrected toward (%.2f, %.2f, %.3f)",
-                      light.id.c_str(), then->x(), then->y(), then->theta, measured.x(), measured.y(), measured.theta);
+        std::snprintf(line, sizeof line,
+                      "light %s: estimate (%.2f, %.2f, %.3f) corrected toward (%.2f, %.2f, %.3f)",
+                      light.id.c_str(), then->x(), then->y(), then->theta, measured.x(),
+                      measured.y(), measured.theta);
         log("debug", line);
         estimator_.fuse(img.t, measured, nav.position_gain, nav.heading_gain);
         executor_->markUsed(img.light);
         ++corrections_;
     }
     if (const auto wp = executor_->takeReachedWaypoint())
-        events_.push_back({"event.mission", {{"id", activeMission_}, {"state", "running"}, {"waypoint", *wp}}});
+        events_.push_back(
+            {"event.mission", {{"id", activeMission_}, {"state", "running"}, {"waypoint", *wp}}});
     if (executor_->state() == MissionState::Done) {
         finishMission("done", "");
         return;
@@ -132,10 +146,11 @@ void RobotRuntime::tickNavigating() {
 
 void RobotRuntime::finishMission(const std::string& state, const std::string& reason) {
     nlohmann::ordered_json body{{"id", activeMission_}, {"state", state}};
-    if (!reason.empty()) body["reason"] = reason;
+    if (!reason.empty())
+        body["reason"] = reason;
     events_.push_back({"event.mission", body});
-    log(state == "done" ? "info" : "warning", "mission " + activeMission_ + " " + state +
-                                                  (reason.empty() ? "" : ": " + reason));
+    log(state == "done" ? "info" : "warning",
+        "mission " + activeMission_ + " " + state + (reason.empty() ? "" : ": " + reason));
     executor_.reset();
     pending_.clear();
     state_ = state == "done" || state == "aborted" ? RobotState::Idle : RobotState::Stopped;
@@ -143,9 +158,11 @@ void RobotRuntime::finishMission(const std::string& state, const std::string& re
 
 CommandResult RobotRuntime::startLearning(const std::string& modality) {
     if (modality != "lights")
-        return CommandError{"bad-request", "modality \"" + modality + "\" is not supported (lights)"};
+        return CommandError{"bad-request",
+                            "modality \"" + modality + "\" is not supported (lights)"};
     if (state_ != RobotState::Idle && state_ != RobotState::Stopped)
-        return CommandError{"bad-state", std::string("cannot start learning while ") + toString(state_)};
+        return CommandError{"bad-state",
+                            std::string("cannot start learning while ") + toString(state_)};
     builder_ = std::make_unique<RobotMapBuilder>(backend_->camera(), config_.builder);
     builder_->addOdometry(backend_->time(), backend_->odometry());
     nextCapture_ = backend_->time();
@@ -157,16 +174,20 @@ CommandResult RobotRuntime::startLearning(const std::string& modality) {
 }
 
 CommandResult RobotRuntime::markCrossing(const std::string& label) {
-    if (state_ != RobotState::Learning) return CommandError{"bad-state", "not learning"};
-    if (label.empty()) return CommandError{"bad-request", "learn.mark: empty crossing label"};
+    if (state_ != RobotState::Learning)
+        return CommandError{"bad-state", "not learning"};
+    if (label.empty())
+        return CommandError{"bad-request", "learn.mark: empty crossing label"};
     if (!builder_->markCrossing(label))
-        return CommandError{"bad-state", "no light seen yet: drive under the crossing's light first"};
+        return CommandError{"bad-state",
+                            "no light seen yet: drive under the crossing's light first"};
     return std::nullopt;
 }
 
 CommandResult RobotRuntime::teleop(double v, double w) {
     if (state_ != RobotState::Learning && state_ != RobotState::Idle)
-        return CommandError{"bad-state", std::string("teleop is refused while ") + toString(state_)};
+        return CommandError{"bad-state",
+                            std::string("teleop is refused while ") + toString(state_)};
     if (std::abs(v) > 1.0 || std::abs(w) > 2.0)
         return CommandError{"bad-request", "teleop: |v| <= 1 m/s and |w| <= 2 rad/s"};
     teleopV_ = v, teleopW_ = w, teleopAt_ = backend_->time();
@@ -174,16 +195,20 @@ CommandResult RobotRuntime::teleop(double v, double w) {
 }
 
 CommandResult RobotRuntime::startTour(const std::vector<std::string>& via) {
-    if (state_ != RobotState::Learning) return CommandError{"bad-state", "learn.tour needs learning"};
-    if (!backend_->simulated()) return CommandError{"not-simulated", "learn.tour needs a simulated robot"};
+    if (state_ != RobotState::Learning)
+        return CommandError{"bad-state", "learn.tour needs learning"};
+    if (!backend_->simulated())
+        return CommandError{"not-simulated", "learn.tour needs a simulated robot"};
     std::string error;
-    if (!backend_->startTour(via, error)) return CommandError{"bad-request", "learn.tour: " + error};
+    if (!backend_->startTour(via, error))
+        return CommandError{"bad-request", "learn.tour: " + error};
     tourRunning_ = true;
     return std::nullopt;
 }
 
 CommandResult RobotRuntime::stopLearning(std::string& mapId) {
-    if (state_ != RobotState::Learning) return CommandError{"bad-state", "not learning"};
+    if (state_ != RobotState::Learning)
+        return CommandError{"bad-state", "not learning"};
     RobotMap map;
     try {
         map = builder_->finish();
@@ -209,7 +234,8 @@ void RobotRuntime::setMap(const RobotMap& map) {
 
 CommandResult RobotRuntime::setPose(const Pose2& pose) {
     if (state_ == RobotState::Navigating || state_ == RobotState::Learning)
-        return CommandError{"bad-state", std::string("cannot set the pose while ") + toString(state_)};
+        return CommandError{"bad-state",
+                            std::string("cannot set the pose while ") + toString(state_)};
     estimator_.setPose(pose);
     return std::nullopt;
 }
@@ -227,17 +253,20 @@ CommandResult RobotRuntime::uploadMission(const std::string& missionJson, const 
     } catch (const InputError& e) {
         return CommandError{"bad-mission", e.what()};
     }
-    if (!map_) return CommandError{"no-map", "the robot has no map: learn one first"};
+    if (!map_)
+        return CommandError{"no-map", "the robot has no map: learn one first"};
     if (m.map_id != map_->map_id)
         return CommandError{"map-mismatch", "the mission is for map " + m.map_id.substr(0, 12) +
-                                                "…, the robot's map is " + map_->map_id.substr(0, 12) + "…"};
+                                                "…, the robot's map is " +
+                                                map_->map_id.substr(0, 12) + "…"};
     for (size_t i = 0; i < m.steps.size(); ++i)
         if (const auto* j = std::get_if<JumpStep>(&m.steps[i]))
             for (const auto& id : {j->from_light, j->to_light})
                 if (!map_->findLight(id))
                     return CommandError{"bad-mission", "mission_json: /steps/" + std::to_string(i) +
                                                            ": unknown light \"" + id + "\""};
-    if (m.counts().first == 0) return CommandError{"bad-mission", "mission_json: no segment to drive"};
+    if (m.counts().first == 0)
+        return CommandError{"bad-mission", "mission_json: no segment to drive"};
     missionId = "m" + std::to_string(nextMission_++);
     missions_[missionId] = std::move(m);
     return std::nullopt;
@@ -245,12 +274,15 @@ CommandResult RobotRuntime::uploadMission(const std::string& missionJson, const 
 
 CommandResult RobotRuntime::startMission(const std::string& missionId) {
     const auto it = missions_.find(missionId);
-    if (it == missions_.end()) return CommandError{"unknown-mission", "no mission \"" + missionId + "\""};
+    if (it == missions_.end())
+        return CommandError{"unknown-mission", "no mission \"" + missionId + "\""};
     if (state_ != RobotState::Idle && state_ != RobotState::Stopped)
-        return CommandError{"bad-state", std::string("cannot start a mission while ") + toString(state_)};
+        return CommandError{"bad-state",
+                            std::string("cannot start a mission while ") + toString(state_)};
     const SegmentStep* first = nullptr;
     for (const auto& s : it->second.steps)
-        if ((first = std::get_if<SegmentStep>(&s))) break;
+        if ((first = std::get_if<SegmentStep>(&s)))
+            break;
     const double d = (estimator_.pose().t - first->from).norm();
     if (d > config_.start_tolerance)
         return CommandError{"not-at-start", "the pose estimate is " + std::to_string(d) +
@@ -267,14 +299,16 @@ CommandResult RobotRuntime::startMission(const std::string& missionId) {
 }
 
 CommandResult RobotRuntime::pause() {
-    if (state_ != RobotState::Navigating) return CommandError{"bad-state", "no mission is running"};
+    if (state_ != RobotState::Navigating)
+        return CommandError{"bad-state", "no mission is running"};
     state_ = RobotState::Paused;
     pending_.clear(); // images in flight refer to a motion that stopped; take new ones
     return std::nullopt;
 }
 
 CommandResult RobotRuntime::resume() {
-    if (state_ != RobotState::Paused) return CommandError{"bad-state", "no mission is paused"};
+    if (state_ != RobotState::Paused)
+        return CommandError{"bad-state", "no mission is paused"};
     state_ = RobotState::Navigating;
     return std::nullopt;
 }
@@ -287,7 +321,8 @@ CommandResult RobotRuntime::abort() {
 }
 
 void RobotRuntime::estop() {
-    if (executor_) finishMission("aborted", "emergency stop");
+    if (executor_)
+        finishMission("aborted", "emergency stop");
     tourRunning_ = false;
     teleopAt_ = -1e9;
     if (state_ == RobotState::Learning) {
@@ -303,7 +338,8 @@ void RobotRuntime::controllerLost() {
         state_ = RobotState::Stopped;
     }
     teleopAt_ = -1e9;
-    if (tourRunning_) tourRunning_ = false;
+    if (tourRunning_)
+        tourRunning_ = false;
 }
 
 Telemetry RobotRuntime::telemetry() const {
@@ -313,7 +349,8 @@ Telemetry RobotRuntime::telemetry() const {
     t.pose = estimator_.pose();
     t.v = lastV_, t.w = lastW_;
     t.mission_id = activeMission_;
-    if (executor_) t.step = executor_->step(), t.progress = executor_->progress();
+    if (executor_)
+        t.step = executor_->step(), t.progress = executor_->progress();
     t.corrections = corrections_;
     t.truth_pose = backend_->truePose();
     return t;

@@ -23,12 +23,12 @@ enum class RobotState { Idle, Learning, Navigating, Paused, Stopped };
 const char* toString(RobotState state);
 
 struct RuntimeConfig {
-    double dt = 0.05;              // control period, s of robot time
-    double camera_period = 0.2;    // s between ceiling images
-    double delay_min = 0.10;       // image processing delay, s (a real camera pipeline: 100-200 ms)
+    double dt = 0.05;           // control period, s of robot time
+    double camera_period = 0.2; // s between ceiling images
+    double delay_min = 0.10;    // image processing delay, s (a real camera pipeline: 100-200 ms)
     double delay_max = 0.20;
-    double teleop_timeout = 0.5;   // s without teleop before the robot stops
-    double start_tolerance = 1.0;  // m: mission.start refuses when the estimate is further away
+    double teleop_timeout = 0.5;  // s without teleop before the robot stops
+    double start_tolerance = 1.0; // m: mission.start refuses when the estimate is further away
     unsigned seed = 1;
     NavParams nav;
     RobotMapBuilderParams builder;
@@ -63,7 +63,7 @@ struct Telemetry {
 // control step per tick, map learning, missions accepted whole, navigation with light
 // corrections fused retroactively, the teleop watchdog.
 class RobotRuntime {
-public:
+  public:
     RobotRuntime(std::unique_ptr<RobotBackend> backend, RuntimeConfig config = {});
 
     // Advances the robot by one control period.
@@ -101,7 +101,7 @@ public:
     double time() const { return backend_->time(); }
     bool tourRunning() const { return tourRunning_; }
 
-private:
+  private:
     struct PendingImage {
         double t, ready;
         size_t light;

@@ -11,8 +11,9 @@ namespace waymark {
 SimBackend::SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpec camera)
     : scenario_(scenario), camera_(std::move(camera), seed * 2654435761u + 1u) {
     const auto& tour = scenario_.learn.tour;
-    const Pose2 start = tour.size() >= 2 ? walkStartPose(scenario_.world, expandWalk(scenario_.world, tour))
-                                         : Pose2();
+    const Pose2 start = tour.size() >= 2
+                            ? walkStartPose(scenario_.world, expandWalk(scenario_.world, tour))
+                            : Pose2();
     robot_ = std::make_unique<DiffDriveRobot>(scenario_.robot, start, seed);
     truth_.push_back({0.0, start});
 }
@@ -24,7 +25,8 @@ void SimBackend::drive(double v, double w, double dt) {
 
 CeilingImage SimBackend::captureCeiling() {
     for (const auto& vis : camera_.visibleLights(scenario_.world, robot_->truePose()))
-        if (vis.inside) passed_.insert(vis.id);
+        if (vis.inside)
+            passed_.insert(vis.id);
     return {robot_->time(), camera_.render(scenario_.world, robot_->truePose())};
 }
 
@@ -42,7 +44,8 @@ void SimBackend::place(const Pose2& truePose) {
 Pose2 SimBackend::truePoseAt(double t) const {
     auto it = std::upper_bound(truth_.begin(), truth_.end(), t + 1e-9,
                                [](double x, const auto& s) { return x < s.first; });
-    if (it == truth_.begin()) return truth_.front().second;
+    if (it == truth_.begin())
+        return truth_.front().second;
     return std::prev(it)->second;
 }
 
@@ -69,7 +72,7 @@ bool SimBackend::startTour(const std::vector<std::string>& via, std::string& err
         return false;
     }
     crossings_ = scenario_.learn.mark_crossings ? crossingNodes(scenario_.world, walk)
-                                               : std::set<std::string>{};
+                                                : std::set<std::string>{};
     AutopilotParams pilot;
     pilot.speed = scenario_.robot.speed;
     autopilot_ = std::make_unique<Autopilot>(scenario_.world, walk, pilot);
@@ -77,8 +80,10 @@ bool SimBackend::startTour(const std::vector<std::string>& via, std::string& err
 }
 
 std::optional<std::pair<double, double>> SimBackend::tourCommand() {
-    if (!autopilot_) return std::nullopt;
-    if (auto node = autopilot_->takeArrival(); node && crossings_.count(*node)) pendingMark_ = node;
+    if (!autopilot_)
+        return std::nullopt;
+    if (auto node = autopilot_->takeArrival(); node && crossings_.count(*node))
+        pendingMark_ = node;
     if (autopilot_->done()) {
         autopilot_.reset();
         return std::nullopt;
@@ -90,7 +95,8 @@ std::optional<std::pair<double, double>> SimBackend::tourCommand() {
 void SimBackend::labelTruth(RobotMap& map) const {
     std::vector<Pose2> rows;
     rows.reserve(map.trajectory.size());
-    for (const auto& row : map.trajectory) rows.push_back(truePoseAt(row.t));
+    for (const auto& row : map.trajectory)
+        rows.push_back(truePoseAt(row.t));
     assignTruth(map, rows, scenario_.world);
 }
 

@@ -15,7 +15,7 @@ namespace waymark {
 // rendered ceiling camera, and a simulated operator who drives tours and labels crossings. It
 // also keeps the ground truth that only evaluation reads.
 class SimBackend : public RobotBackend {
-public:
+  public:
     SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpec camera = {});
 
     void drive(double v, double w, double dt) override;
@@ -41,7 +41,7 @@ public:
     double distanceTravelled() const { return robot_->distanceTravelled(); }
     const World& world() const { return scenario_.world; }
 
-private:
+  private:
     Scenario scenario_;
     std::unique_ptr<DiffDriveRobot> robot_;
     CeilingCamera camera_;

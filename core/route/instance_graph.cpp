@@ -16,13 +16,15 @@ InstanceGraph::InstanceGraph(const RobotMap& robot, const UserMap& user, double 
     if (user.trajectory.size() != robot.trajectory.size())
         throw std::invalid_argument("the user map's trajectory does not match the robot map's");
     std::map<std::string, size_t> index;
-    for (size_t i = 0; i < robot.lights.size(); ++i) index[robot.lights[i].id] = i;
+    for (size_t i = 0; i < robot.lights.size(); ++i)
+        index[robot.lights[i].id] = i;
     std::map<std::string, std::vector<size_t>> members;
     for (const auto& ul : user.lights)
         for (const auto& inst : ul.instances) {
             const auto it = index.find(inst);
             if (it == index.end())
-                throw std::invalid_argument("user light " + ul.id + " names unknown record " + inst);
+                throw std::invalid_argument("user light " + ul.id + " names unknown record " +
+                                            inst);
             userOf_[it->second] = ul.id;
             members[ul.id].push_back(it->second);
         }
@@ -45,19 +47,22 @@ InstanceGraph::InstanceGraph(const RobotMap& robot, const UserMap& user, double 
     for (const auto& [light, list] : members)
         for (size_t x : list)
             for (size_t y : list)
-                if (x != y) adjacency_[x].push_back({y, true, jumpCost});
+                if (x != y)
+                    adjacency_[x].push_back({y, true, jumpCost});
 }
 
 size_t InstanceGraph::indexOf(const std::string& id) const {
     for (size_t i = 0; i < robot_.lights.size(); ++i)
-        if (robot_.lights[i].id == id) return i;
+        if (robot_.lights[i].id == id)
+            return i;
     return npos;
 }
 
 std::vector<size_t> InstanceGraph::instancesOf(const std::string& userLight) const {
     std::vector<size_t> out;
     for (size_t i = 0; i < userOf_.size(); ++i)
-        if (userOf_[i] == userLight) out.push_back(i);
+        if (userOf_[i] == userLight)
+            out.push_back(i);
     return out;
 }
 

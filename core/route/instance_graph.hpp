@@ -13,7 +13,7 @@ namespace waymark {
 // a *jump* edge joins two records of one physical light (crossing it means re-attaching the pose
 // from one record to the other). Routes and the local view are searched on it.
 class InstanceGraph {
-public:
+  public:
     struct Edge {
         size_t to;
         bool jump;
@@ -46,7 +46,7 @@ public:
 
     static constexpr size_t npos = static_cast<size_t>(-1);
 
-private:
+  private:
     const RobotMap& robot_;
     const UserMap& user_;
     std::vector<std::vector<Edge>> adjacency_;

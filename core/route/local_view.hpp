@@ -13,7 +13,7 @@ namespace waymark {
 struct LocalViewLight {
     size_t instance = 0;
     std::string instance_id, user_light;
-    Pose2 pose;         // where it is drawn, user-map coordinates
+    Pose2 pose;          // where it is drawn, user-map coordinates
     Pose2 robot_to_view; // maps this record's robot-map neighbourhood into the view
     double graph_distance = 0.0;
 };

@@ -28,7 +28,7 @@ struct Route {
 // Drive straight from `from` to `to` (robot-map coordinates).
 struct SegmentStep {
     Eigen::Vector2d from, to;
-    std::optional<int> waypoint; // the route waypoint (0-based) this segment ends at, if any
+    std::optional<int> waypoint;     // the route waypoint (0-based) this segment ends at, if any
     std::vector<std::string> lights; // map lights the segment passes (its landmarks), in order
 };
 

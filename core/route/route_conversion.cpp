@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <limits>
+#include <memory>
 
 namespace waymark {
 namespace {
@@ -25,17 +25,21 @@ Search shortestFrom(const InstanceGraph& g, const std::vector<size_t>& sources) 
     const size_t n = g.size();
     Graph bg(n + 1);
     for (size_t u = 0; u < n; ++u)
-        for (const auto& e : g.edges(u)) boost::add_edge(u, e.to, e.length, bg);
-    for (size_t s : sources) boost::add_edge(n, s, 0.0, bg);
+        for (const auto& e : g.edges(u))
+            boost::add_edge(u, e.to, e.length, bg);
+    for (size_t s : sources)
+        boost::add_edge(n, s, 0.0, bg);
     Search out{std::vector<size_t>(n + 1), std::vector<double>(n + 1)};
-    boost::dijkstra_shortest_paths(bg, n, boost::predecessor_map(out.pred.data()).distance_map(out.dist.data()));
+    boost::dijkstra_shortest_paths(
+        bg, n, boost::predecessor_map(out.pred.data()).distance_map(out.dist.data()));
     return out;
 }
 
 bool isJump(const InstanceGraph& g, size_t a, size_t b) {
     bool chain = false, jump = false;
     for (const auto& e : g.edges(a))
-        if (e.to == b) (e.jump ? jump : chain) = true;
+        if (e.to == b)
+            (e.jump ? jump : chain) = true;
     return jump && !chain;
 }
 
@@ -94,7 +98,8 @@ Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& u
     };
     std::vector<RunPoint> run;
     auto flush = [&](std::optional<int> waypoint) {
-        if (run.size() < 2) return;
+        if (run.size() < 2)
+            return;
         std::vector<char> keep(run.size(), 0);
         keep.front() = keep.back() = 1;
         std::vector<std::pair<size_t, size_t>> stack{{0, run.size() - 1}};
@@ -106,9 +111,10 @@ Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& u
             size_t at = a;
             for (size_t k = a + 1; k < b; ++k) {
                 const Eigen::Vector2d r = run[k].p - run[a].p;
-                const double dist = d.norm() > 1e-9 ? std::abs(d.x() * r.y() - d.y() * r.x()) / d.norm()
-                                                    : r.norm();
-                if (dist > worst) worst = dist, at = k;
+                const double dist =
+                    d.norm() > 1e-9 ? std::abs(d.x() * r.y() - d.y() * r.x()) / d.norm() : r.norm();
+                if (dist > worst)
+                    worst = dist, at = k;
             }
             if (worst > params.chain_tolerance) {
                 keep[at] = 1;
@@ -118,15 +124,19 @@ Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& u
         }
         size_t from = 0;
         for (size_t k = 1; k < run.size(); ++k) {
-            if (!keep[k]) continue;
+            if (!keep[k])
+                continue;
             SegmentStep seg{run[from].p, run[k].p, std::nullopt, {}};
             for (size_t j = from; j <= k; ++j)
-                if (!run[j].light.empty()) seg.lights.push_back(run[j].light);
-            if (k + 1 == run.size()) seg.waypoint = waypoint;
+                if (!run[j].light.empty())
+                    seg.lights.push_back(run[j].light);
+            if (k + 1 == run.size())
+                seg.waypoint = waypoint;
             if ((seg.to - seg.from).norm() > 1e-6)
                 mission.steps.push_back(std::move(seg));
             else if (waypoint && k + 1 == run.size() && !mission.steps.empty())
-                if (auto* last = std::get_if<SegmentStep>(&mission.steps.back())) last->waypoint = waypoint;
+                if (auto* last = std::get_if<SegmentStep>(&mission.steps.back()))
+                    last->waypoint = waypoint;
             from = k;
         }
         run = {run.back()};
@@ -134,12 +144,14 @@ Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& u
 
     size_t at = InstanceGraph::npos;
     for (size_t i = 0; i + 1 < route.waypoints.size(); ++i) {
-        const std::vector<size_t> sources = at == InstanceGraph::npos ? allowed[i] : std::vector<size_t>{at};
+        const std::vector<size_t> sources =
+            at == InstanceGraph::npos ? allowed[i] : std::vector<size_t>{at};
         const Search s = shortestFrom(g, sources);
         size_t target = InstanceGraph::npos;
         double best = std::numeric_limits<double>::infinity();
         for (size_t t : allowed[i + 1])
-            if (s.dist[t] < best) best = s.dist[t], target = t;
+            if (s.dist[t] < best)
+                best = s.dist[t], target = t;
         // Boost marks unreachable records with the largest double, not infinity.
         if (target == InstanceGraph::npos || !(best < std::numeric_limits<double>::max() / 2))
             throw RouteError(static_cast<int>(i + 2),
@@ -147,7 +159,8 @@ Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& u
                                  "\" (waypoint " + std::to_string(i + 1) + ") and light \"" +
                                  route.waypoints[i + 1].light + "\"");
         std::vector<size_t> path;
-        for (size_t v = target; v != g.size(); v = s.pred[v]) path.push_back(v);
+        for (size_t v = target; v != g.size(); v = s.pred[v])
+            path.push_back(v);
         std::reverse(path.begin(), path.end());
 
         if (at == InstanceGraph::npos) {
@@ -155,12 +168,14 @@ Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& u
             run = {{g.pose(at).t + route.waypoints[i].offset, ""}};
         }
         // The light the leg starts from is a landmark of its first segment.
-        if (run.size() == 1 && run.front().light.empty()) run.front().light = g.id(at);
+        if (run.size() == 1 && run.front().light.empty())
+            run.front().light = g.id(at);
         for (size_t k = 1; k < path.size(); ++k) {
             const size_t a = path[k - 1], b = path[k];
             if (isJump(g, a, b)) {
                 // Drive to the light itself (unless standing at the waypoint on it), re-attach.
-                if (k > 1) run.push_back({g.pose(a).t, g.id(a)});
+                if (k > 1)
+                    run.push_back({g.pose(a).t, g.id(a)});
                 flush(std::nullopt);
                 mission.steps.push_back(JumpStep{g.id(a), g.id(b), g.jumpRotation(a, b)});
                 run = {{g.jumpTransform(a, b) * run.back().p, g.id(b)}};
@@ -178,7 +193,8 @@ Mission convertRoute(const Route& route, const RobotMap& robot, const UserMap& u
         flush(static_cast<int>(i + 1));
     }
     if (mission.counts().first == 0)
-        throw RouteError(0, "route \"" + route.name + "\" does not move: all its waypoints coincide");
+        throw RouteError(0,
+                         "route \"" + route.name + "\" does not move: all its waypoints coincide");
     return mission;
 }
 

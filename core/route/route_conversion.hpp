@@ -9,16 +9,16 @@ namespace waymark {
 
 // An impossible route: the message names the waypoint (1-based) and what is wrong.
 class RouteError : public std::runtime_error {
-public:
+  public:
     RouteError(int waypoint, const std::string& problem);
     int waypoint() const { return waypoint_; }
 
-private:
+  private:
     int waypoint_;
 };
 
 struct ConversionParams {
-    double jump_cost = 2.0;    // metres a jump is worth when choosing records
+    double jump_cost = 2.0;        // metres a jump is worth when choosing records
     double chain_tolerance = 0.15; // m: no passed light lies further than this from its segment
 };
 

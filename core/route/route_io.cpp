@@ -9,11 +9,14 @@
 namespace waymark {
 namespace {
 
-double q(double v) { return std::round(v * 1e6) / 1e6; }
+double q(double v) {
+    return std::round(v * 1e6) / 1e6;
+}
 
 Eigen::Vector2d readPair(const JsonCursor& c) {
     c.expectArray();
-    if (c.size() != 2) c.fail("expected [x, y], got " + std::to_string(c.size()) + " values");
+    if (c.size() != 2)
+        c.fail("expected [x, y], got " + std::to_string(c.size()) + " values");
     return {c.at(0).number(), c.at(1).number()};
 }
 
@@ -21,14 +24,16 @@ Eigen::Vector2d readPair(const JsonCursor& c) {
 
 std::pair<int, int> Mission::counts() const {
     int segments = 0, jumps = 0;
-    for (const auto& s : steps) (std::holds_alternative<SegmentStep>(s) ? segments : jumps)++;
+    for (const auto& s : steps)
+        (std::holds_alternative<SegmentStep>(s) ? segments : jumps)++;
     return {segments, jumps};
 }
 
 double Mission::length() const {
     double l = 0;
     for (const auto& s : steps)
-        if (const auto* seg = std::get_if<SegmentStep>(&s)) l += (seg->to - seg->from).norm();
+        if (const auto* seg = std::get_if<SegmentStep>(&s))
+            l += (seg->to - seg->from).norm();
     return l;
 }
 
@@ -58,13 +63,16 @@ Route parseRoute(const nlohmann::ordered_json& j, const std::string& source) {
         w.light = item.requireNonEmptyString("light");
         if (item.has("instance") && !item.child("instance").value().is_null())
             w.instance = item.requireNonEmptyString("instance");
-        if (item.has("offset")) w.offset = readPair(item.child("offset"));
+        if (item.has("offset"))
+            w.offset = readPair(item.child("offset"));
         r.waypoints.push_back(std::move(w));
     }
     return r;
 }
 
-Route loadRoute(const std::string& path) { return parseRoute(readOrderedJsonFile(path), path); }
+Route loadRoute(const std::string& path) {
+    return parseRoute(readOrderedJsonFile(path), path);
+}
 
 nlohmann::ordered_json missionToJson(const Mission& m) {
     nlohmann::ordered_json j;
@@ -78,8 +86,10 @@ nlohmann::ordered_json missionToJson(const Mission& m) {
             nlohmann::ordered_json o{{"kind", "segment"},
                                      {"from", {q(seg->from.x()), q(seg->from.y())}},
                                      {"to", {q(seg->to.x()), q(seg->to.y())}}};
-            if (seg->waypoint) o["waypoint"] = *seg->waypoint;
-            if (!seg->lights.empty()) o["lights"] = seg->lights;
+            if (seg->waypoint)
+                o["waypoint"] = *seg->waypoint;
+            if (!seg->lights.empty())
+                o["lights"] = seg->lights;
             steps.push_back(std::move(o));
         } else {
             const auto& jump = std::get<JumpStep>(s);
@@ -100,18 +110,22 @@ Mission parseMission(const nlohmann::ordered_json& j, const std::string& source)
     m.map_id = root.requireNonEmptyString("map_id");
     m.name = root.optionalString("name", "");
     const JsonCursor steps = root.requireArray("steps");
-    if (steps.size() == 0) steps.fail("a mission needs at least one step");
+    if (steps.size() == 0)
+        steps.fail("a mission needs at least one step");
     for (const auto& item : steps.items()) {
         item.expectObject();
         const std::string kind = item.requireString("kind");
         if (kind == "segment") {
             item.rejectUnknownKeys({"kind", "from", "to", "waypoint", "lights"});
-            SegmentStep seg{readPair(item.child("from")), readPair(item.child("to")), std::nullopt, {}};
+            SegmentStep seg{
+                readPair(item.child("from")), readPair(item.child("to")), std::nullopt, {}};
             if (const auto lights = item.optionalArray("lights"))
-                for (const auto& l : lights->items()) seg.lights.push_back(l.string());
+                for (const auto& l : lights->items())
+                    seg.lights.push_back(l.string());
             if (item.has("waypoint")) {
                 const auto w = item.requireInteger("waypoint");
-                if (w < 0) item.failAt("waypoint", "must be >= 0, got " + std::to_string(w));
+                if (w < 0)
+                    item.failAt("waypoint", "must be >= 0, got " + std::to_string(w));
                 seg.waypoint = static_cast<int>(w);
             }
             m.steps.push_back(seg);
@@ -127,6 +141,8 @@ Mission parseMission(const nlohmann::ordered_json& j, const std::string& source)
     return m;
 }
 
-Mission loadMission(const std::string& path) { return parseMission(readOrderedJsonFile(path), path); }
+Mission loadMission(const std::string& path) {
+    return parseMission(readOrderedJsonFile(path), path);
+}
 
 } // namespace waymark

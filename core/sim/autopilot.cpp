@@ -7,7 +7,8 @@
 namespace waymark {
 
 Pose2 walkStartPose(const World& world, const std::vector<std::string>& walk) {
-    if (walk.size() < 2) throw std::invalid_argument("a walk needs at least two nodes");
+    if (walk.size() < 2)
+        throw std::invalid_argument("a walk needs at least two nodes");
     const Eigen::Vector2d a = world.nodes.at(walk[0]);
     const Eigen::Vector2d d = world.nodes.at(walk[1]) - a;
     return {a, std::atan2(d.y(), d.x())};
@@ -15,7 +16,8 @@ Pose2 walkStartPose(const World& world, const std::vector<std::string>& walk) {
 
 Autopilot::Autopilot(const World& world, std::vector<std::string> walk, AutopilotParams params)
     : world_(world), walk_(std::move(walk)), params_(params) {
-    if (walk_.empty()) throw std::invalid_argument("empty walk");
+    if (walk_.empty())
+        throw std::invalid_argument("empty walk");
     arrival_ = walk_.front();
 }
 
@@ -26,7 +28,8 @@ std::optional<std::string> Autopilot::takeArrival() {
 }
 
 DriveCommand Autopilot::update(const Pose2& pose) {
-    if (done()) return {};
+    if (done())
+        return {};
     const Eigen::Vector2d a = world_.nodes.at(walk_[leg_]);
     const Eigen::Vector2d b = world_.nodes.at(walk_[leg_ + 1]);
     const Eigen::Vector2d dir = (b - a).normalized();
@@ -37,8 +40,8 @@ DriveCommand Autopilot::update(const Pose2& pose) {
         if (std::abs(headingError) < params_.aligned_tolerance) {
             turning_ = false;
         } else {
-            const double w = std::clamp(2.0 * headingError, -params_.max_turn_rate,
-                                        params_.max_turn_rate);
+            const double w =
+                std::clamp(2.0 * headingError, -params_.max_turn_rate, params_.max_turn_rate);
             // Never creep slower than a tenth of the maximum rate: the turn must finish.
             const double minRate = 0.1 * params_.max_turn_rate;
             return {0.0, std::abs(w) < minRate ? std::copysign(minRate, headingError) : w};

@@ -27,7 +27,7 @@ struct DriveCommand {
 // round at dead ends), then follows the centre line to the next node. It steers from the true
 // pose because it stands for the person guiding the robot, not for a navigation algorithm.
 class Autopilot {
-public:
+  public:
     Autopilot(const World& world, std::vector<std::string> walk, AutopilotParams params = {});
 
     // Returns the command for the current true pose; {0, 0} once the walk is done.
@@ -41,7 +41,7 @@ public:
     size_t leg() const { return leg_; }
     const std::vector<std::string>& walk() const { return walk_; }
 
-private:
+  private:
     const World& world_;
     std::vector<std::string> walk_;
     AutopilotParams params_;

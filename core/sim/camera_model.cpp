@@ -8,14 +8,15 @@ namespace waymark {
 
 std::vector<cv::Point2d> undistortPixels(const std::vector<cv::Point2d>& distorted,
                                          const CameraIntrinsics& camera) {
-    if (distorted.empty()) return {};
+    if (distorted.empty())
+        return {};
     std::vector<cv::Point2d> out;
     const cv::Mat k(camera.cameraMatrix());
     // More iterations than OpenCV's default 5: the renderer and the detector both rely on this
     // inverse, and the default leaves sub-pixel errors at the image corners.
-    cv::undistortPoints(distorted, out, k, camera.distortion(), cv::noArray(), k,
-                        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30,
-                                         1e-9));
+    cv::undistortPoints(
+        distorted, out, k, camera.distortion(), cv::noArray(), k,
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 1e-9));
     return out;
 }
 

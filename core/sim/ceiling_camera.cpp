@@ -34,7 +34,8 @@ CeilingCamera::CeilingCamera(CeilingCameraSpec spec, unsigned seed)
     std::vector<cv::Point2d> grid;
     grid.reserve(static_cast<size_t>(c.width) * c.height);
     for (int v = 0; v < c.height; ++v)
-        for (int u = 0; u < c.width; ++u) grid.emplace_back(u, v);
+        for (int u = 0; u < c.width; ++u)
+            grid.emplace_back(u, v);
     const auto ideal = undistortPixels(grid, c);
     mapX_.create(c.height, c.width, CV_32F);
     mapY_.create(c.height, c.width, CV_32F);
@@ -103,17 +104,19 @@ cv::Mat CeilingCamera::render(const World& world, const Pose2& truePose) {
 
     if (spec_.glare) {
         for (const auto& w : world.windows) {
-            const Eigen::Vector2d centre = ceilingToPixel(toRobot * Eigen::Vector2d(w.x, w.y), r, c);
+            const Eigen::Vector2d centre =
+                ceilingToPixel(toRobot * Eigen::Vector2d(w.x, w.y), r, c);
             const double sigma = w.radius / r;
-            if ((centre - Eigen::Vector2d(c.cx, c.cy)).norm() > 4 * sigma + c.width) continue;
+            if ((centre - Eigen::Vector2d(c.cx, c.cy)).norm() > 4 * sigma + c.width)
+                continue;
             cv::Mat& blob = blob_;
             blob.create(ideal.size(), CV_32F);
             for (int v = 0; v < blob.rows; ++v) {
                 auto* row = blob.ptr<float>(v);
                 for (int u = 0; u < blob.cols; ++u) {
                     const double du = u - margin - centre.x(), dv = v - margin - centre.y();
-                    row[u] = static_cast<float>(w.intensity * 255.0 *
-                                                std::exp(-(du * du + dv * dv) / (2 * sigma * sigma)));
+                    row[u] = static_cast<float>(
+                        w.intensity * 255.0 * std::exp(-(du * du + dv * dv) / (2 * sigma * sigma)));
                 }
             }
             ideal += blob;
@@ -127,7 +130,8 @@ cv::Mat CeilingCamera::render(const World& world, const Pose2& truePose) {
     const auto scale = static_cast<double>(1 << kShift);
     for (const auto& light : world.lights) {
         const Pose2 inRobot = toRobot * Pose2(light.x, light.y, light.theta);
-        if (inRobot.t.norm() / r > c.width + c.height) continue;
+        if (inRobot.t.norm() / r > c.width + c.height)
+            continue;
         const Eigen::Vector2d along(std::cos(inRobot.theta), std::sin(inRobot.theta));
         const Eigen::Vector2d side(-along.y(), along.x());
         std::vector<cv::Point> poly;
@@ -145,7 +149,8 @@ cv::Mat CeilingCamera::render(const World& world, const Pose2& truePose) {
 
     cv::Mat& distorted = distorted_;
     cv::remap(ideal, distorted, mapX_, mapY_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    if (spec_.blur_sigma > 0) cv::GaussianBlur(distorted, distorted, {0, 0}, spec_.blur_sigma);
+    if (spec_.blur_sigma > 0)
+        cv::GaussianBlur(distorted, distorted, {0, 0}, spec_.blur_sigma);
     cv::multiply(distorted, vignette_, distorted, spec_.exposure);
     noise_.create(distorted.size(), CV_32F);
     rng_.fill(noise_, cv::RNG::NORMAL, 0.0, spec_.noise_sd);

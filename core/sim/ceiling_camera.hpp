@@ -15,14 +15,14 @@ namespace waymark {
 // The upward camera's optics and sensor, as the simulator renders them.
 struct CeilingCameraSpec {
     CameraIntrinsics intrinsics;
-    double mount_height = 0.40;   // camera above the floor, metres
-    double exposure = 1.0;        // gain on scene brightness
-    double ceiling_level = 60.0;  // grey level of the lit ceiling at exposure 1
-    double light_level = 245.0;   // grey level of a tube at exposure 1 (the sensor saturates)
-    double noise_sd = 4.0;        // sensor noise, grey levels
-    double vignetting = 0.35;     // brightness lost at the image corners, fraction
-    double blur_sigma = 0.8;      // optics blur, pixels
-    bool glare = true;            // render sunlit windows of the world
+    double mount_height = 0.40;  // camera above the floor, metres
+    double exposure = 1.0;       // gain on scene brightness
+    double ceiling_level = 60.0; // grey level of the lit ceiling at exposure 1
+    double light_level = 245.0;  // grey level of a tube at exposure 1 (the sensor saturates)
+    double noise_sd = 4.0;       // sensor noise, grey levels
+    double vignetting = 0.35;    // brightness lost at the image corners, fraction
+    double blur_sigma = 0.8;     // optics blur, pixels
+    bool glare = true;           // render sunlit windows of the world
 };
 
 // A world light as the camera sees it: its ideal (undistorted) image and whether it is whole.
@@ -36,7 +36,7 @@ struct VisibleLight {
 // Renders what an upward camera on the robot sees of the world's ceiling lights, with lens
 // distortion, exposure, noise, vignetting and window glare. Deterministic for a given seed.
 class CeilingCamera {
-public:
+  public:
     CeilingCamera(CeilingCameraSpec spec, unsigned seed);
 
     // Returns the 8-bit grey image seen from the robot pose `truePose` in `world`.
@@ -50,7 +50,7 @@ public:
 
     const CeilingCameraSpec& spec() const { return spec_; }
 
-private:
+  private:
     CeilingCameraSpec spec_;
     cv::RNG rng_;
     cv::Mat mapX_, mapY_, vignette_;

@@ -9,8 +9,9 @@
 namespace waymark {
 namespace {
 
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                    boost::property<boost::edge_weight_t, double>>;
+using Graph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                          boost::property<boost::edge_weight_t, double>>;
 
 struct IndexedGraph {
     Graph graph;
@@ -36,8 +37,10 @@ IndexedGraph buildGraph(const World& world) {
 
 std::vector<std::string> shortestCorridorPath(const World& world, const std::string& from,
                                               const std::string& to) {
-    if (!world.nodes.count(from) || !world.nodes.count(to)) return {};
-    if (from == to) return {from};
+    if (!world.nodes.count(from) || !world.nodes.count(to))
+        return {};
+    if (from == to)
+        return {from};
     const IndexedGraph g = buildGraph(world);
     const auto n = boost::num_vertices(g.graph);
     std::vector<Graph::vertex_descriptor> pred(n);
@@ -46,9 +49,11 @@ std::vector<std::string> shortestCorridorPath(const World& world, const std::str
     boost::dijkstra_shortest_paths(g.graph, src,
                                    boost::predecessor_map(pred.data()).distance_map(dist.data()));
     auto v = static_cast<Graph::vertex_descriptor>(g.index.at(to));
-    if (pred[v] == v) return {};
+    if (pred[v] == v)
+        return {};
     std::vector<std::string> path;
-    for (; v != src; v = pred[v]) path.push_back(g.names[v]);
+    for (; v != src; v = pred[v])
+        path.push_back(g.names[v]);
     path.push_back(from);
     std::reverse(path.begin(), path.end());
     return path;

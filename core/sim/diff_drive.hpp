@@ -10,7 +10,7 @@ namespace waymark {
 // A simulated differential-drive robot: the true pose moves exactly as commanded, the odometry
 // estimate integrates the encoder readings of the odometry model.
 class DiffDriveRobot {
-public:
+  public:
     DiffDriveRobot(const RobotSpec& spec, const Pose2& start, unsigned seed);
 
     // Advances time by dt seconds at linear speed v (m/s) and angular speed w (rad/s).
@@ -26,7 +26,7 @@ public:
     // Returns the true distance travelled by the robot centre, metres.
     double distanceTravelled() const { return distance_; }
 
-private:
+  private:
     RobotSpec spec_;
     OdometryModel odometry_;
     Pose2 truth_, odom_;

@@ -13,8 +13,8 @@ namespace waymark {
 
 // How the simulator steps time and which camera it uses.
 struct SimulationSettings {
-    double dt = 0.05;            // control and odometry period, s
-    double camera_period = 0.2;  // one ceiling image every this many seconds
+    double dt = 0.05;           // control and odometry period, s
+    double camera_period = 0.2; // one ceiling image every this many seconds
     CeilingCameraSpec camera;
     RobotMapBuilderParams builder;
 };
@@ -26,8 +26,8 @@ using ProgressFn = std::function<void(double fraction, const std::string& what)>
 // evaluation (the true pose of every trajectory row, the world lights the camera passed).
 struct LearningRun {
     RobotMap map;
-    std::vector<std::string> walk;  // the tour expanded into corridor nodes
-    std::vector<Pose2> truth_rows;  // true pose per map trajectory row (evaluation only)
+    std::vector<std::string> walk; // the tour expanded into corridor nodes
+    std::vector<Pose2> truth_rows; // true pose per map trajectory row (evaluation only)
     std::set<std::string> world_lights_passed;
     double distance_m = 0.0; // true distance driven
     double duration_s = 0.0;

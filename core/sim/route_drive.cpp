@@ -16,7 +16,8 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
                                           const Mission& mission, const ScenarioRoute& route,
                                           bool corrections, unsigned seed,
                                           const SimulationSettings& settings) {
-    if (route.via.size() < 2) throw std::invalid_argument("a route needs two via items");
+    if (route.via.size() < 2)
+        throw std::invalid_argument("a route needs two via items");
     const Eigen::Vector2d start = viaPoint(route.via[0], scenario.world);
     const Eigen::Vector2d toward = viaPoint(route.via[1], scenario.world);
     const Eigen::Vector2d goal = viaPoint(route.via.back(), scenario.world);
@@ -36,15 +37,19 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
 
     const SegmentStep* first = nullptr;
     for (const auto& s : mission.steps)
-        if ((first = std::get_if<SegmentStep>(&s))) break;
-    if (!first) throw std::invalid_argument("mission without segments");
+        if ((first = std::get_if<SegmentStep>(&s)))
+            break;
+    if (!first)
+        throw std::invalid_argument("mission without segments");
     const Eigen::Vector2d d = first->to - first->from;
     runtime.setPose(Pose2(first->from, std::atan2(d.y(), d.x())));
 
     const std::string text = missionToJson(mission).dump();
     std::string id;
-    if (auto e = runtime.uploadMission(text, sha256Hex(text), id)) throw std::runtime_error(e->message);
-    if (auto e = runtime.startMission(id)) throw std::runtime_error(e->message);
+    if (auto e = runtime.uploadMission(text, sha256Hex(text), id))
+        throw std::runtime_error(e->message);
+    if (auto e = runtime.startMission(id))
+        throw std::runtime_error(e->message);
 
     RouteDriveResult r;
     const double t0 = runtime.time();
@@ -54,12 +59,15 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
     while (running && runtime.time() - t0 < limit) {
         runtime.tick();
         for (const auto& ev : runtime.takeEvents()) {
-            if (ev.type != "event.mission") continue;
+            if (ev.type != "event.mission")
+                continue;
             if (ev.body.contains("waypoint")) {
                 const int k = ev.body["waypoint"].get<int>();
                 if (k >= 0 && static_cast<size_t>(k) < route.via.size()) {
-                    const Eigen::Vector2d w = viaPoint(route.via[static_cast<size_t>(k)], scenario.world);
-                    r.max_waypoint_error_m = std::max(r.max_waypoint_error_m, (sim->truePose()->t - w).norm());
+                    const Eigen::Vector2d w =
+                        viaPoint(route.via[static_cast<size_t>(k)], scenario.world);
+                    r.max_waypoint_error_m =
+                        std::max(r.max_waypoint_error_m, (sim->truePose()->t - w).norm());
                 }
             }
             const std::string state = ev.body.value("state", "");

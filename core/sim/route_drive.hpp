@@ -11,12 +11,12 @@ namespace waymark {
 
 // How one simulated drive of a mission went, measured against ground truth.
 struct RouteDriveResult {
-    bool reached = false;           // the mission finished and the robot stands within 0.5 m of the goal
-    std::string end_state;          // done, failed, aborted or timeout
-    double arrival_error_m = 0.0;   // true final position to the goal in the world
+    bool reached = false;  // the mission finished and the robot stands within 0.5 m of the goal
+    std::string end_state; // done, failed, aborted or timeout
+    double arrival_error_m = 0.0;      // true final position to the goal in the world
     double max_waypoint_error_m = 0.0; // worst true distance to a waypoint as it was reached
-    int corrections = 0;            // light corrections fused
-    double duration_s = 0.0;        // robot time from start to the end
+    int corrections = 0;               // light corrections fused
+    double duration_s = 0.0;           // robot time from start to the end
 };
 
 // Drives `mission` with a fresh simulated robot of the scenario on `map`: the robot is put at the

@@ -7,7 +7,8 @@ namespace waymark {
 
 Eigen::Vector2d viaPoint(const ViaItem& item, const World& world) {
     const Eigen::Vector2d a = world.nodes.at(item.node);
-    if (!item.isPoint()) return a;
+    if (!item.isPoint())
+        return a;
     const Eigen::Vector2d b = world.nodes.at(*item.toward);
     return a + item.distance * (b - a).normalized();
 }
@@ -23,11 +24,14 @@ Route routeFromVia(const ScenarioRoute& route, const World& world, const RobotMa
         const WorldLight* bestWorld = nullptr;
         double bestD = std::numeric_limits<double>::infinity();
         for (const auto& ul : user.lights) {
-            if (!ul.truth) continue;
+            if (!ul.truth)
+                continue;
             const WorldLight* w = world.findLight(*ul.truth);
-            if (!w) continue;
+            if (!w)
+                continue;
             const double d = (Eigen::Vector2d(w->x, w->y) - p).norm();
-            if (d < bestD) bestD = d, best = &ul, bestWorld = w;
+            if (d < bestD)
+                bestD = d, best = &ul, bestWorld = w;
         }
         if (!best || (!item.isPoint() && bestD > 1.0))
             throw std::runtime_error("route \"" + route.name + "\": no mapped light near node " +
@@ -40,9 +44,9 @@ Route routeFromVia(const ScenarioRoute& route, const World& world, const RobotMa
             const RobotMapLight* inst = robot.findLight(best->instances.front());
             // Without true poses (a remote robot), the record's orientation against its world
             // light's gives the chart's rotation, modulo pi: drift stays well below pi/2.
-            const double err = truthRows.empty()
-                                   ? halfTurnDiff(inst->pose.theta, bestWorld->theta)
-                                   : robot.trajectory[inst->index].pose.theta - truthRows.at(inst->index).theta;
+            const double err = truthRows.empty() ? halfTurnDiff(inst->pose.theta, bestWorld->theta)
+                                                 : robot.trajectory[inst->index].pose.theta -
+                                                       truthRows.at(inst->index).theta;
             w.instance = inst->id;
             w.offset = Eigen::Rotation2Dd(err) * (p - Eigen::Vector2d(bestWorld->x, bestWorld->y));
         }

@@ -14,17 +14,19 @@ nlohmann::ordered_json routeReport(const std::string& name, const ConvertedRoute
                                    bool withOdometryOnly, bool withTimings) {
     const auto [segments, jumps] = cr.mission.counts();
     using json = nlohmann::ordered_json;
-    return {{"name", name},
-            {"segments", segments},
-            {"jumps", jumps},
-            {"length_m", cr.mission.length()},
-            {"reached", cr.with.reached},
-            {"arrival_error_m", cr.with.arrival_error_m},
-            {"max_waypoint_error_m", withTimings ? json(cr.with.max_waypoint_error_m) : json(nullptr)},
-            {"corrections", cr.with.corrections},
-            {"odometry_only_arrival_error_m", withOdometryOnly ? json(cr.without.arrival_error_m) : json(nullptr)},
-            {"duration_s", withTimings ? json(cr.with.duration_s) : json(nullptr)},
-            {"end_state", cr.with.end_state}};
+    return {
+        {"name", name},
+        {"segments", segments},
+        {"jumps", jumps},
+        {"length_m", cr.mission.length()},
+        {"reached", cr.with.reached},
+        {"arrival_error_m", cr.with.arrival_error_m},
+        {"max_waypoint_error_m", withTimings ? json(cr.with.max_waypoint_error_m) : json(nullptr)},
+        {"corrections", cr.with.corrections},
+        {"odometry_only_arrival_error_m",
+         withOdometryOnly ? json(cr.without.arrival_error_m) : json(nullptr)},
+        {"duration_s", withTimings ? json(cr.with.duration_s) : json(nullptr)},
+        {"end_state", cr.with.end_state}};
 }
 
 ScenarioOutcome runScenario(const Scenario& scenario, const SimulationSettings& settings,
@@ -54,10 +56,14 @@ ScenarioOutcome runScenario(const Scenario& scenario, const SimulationSettings& 
                                 out.learning.truth_rows);
         cr.mission = convertRoute(cr.route, out.learning.map, out.user_map);
         const unsigned seed = scenario.seed + 1000u * static_cast<unsigned>(routes.size() + 1);
-        if (progress) progress(0.0, "route \"" + sr.name + "\": driving");
-        cr.with = driveMissionInSimulation(scenario, out.learning.map, cr.mission, sr, true, seed, settings);
-        if (progress) progress(0.5, "route \"" + sr.name + "\": driving on odometry only");
-        cr.without = driveMissionInSimulation(scenario, out.learning.map, cr.mission, sr, false, seed, settings);
+        if (progress)
+            progress(0.0, "route \"" + sr.name + "\": driving");
+        cr.with = driveMissionInSimulation(scenario, out.learning.map, cr.mission, sr, true, seed,
+                                           settings);
+        if (progress)
+            progress(0.5, "route \"" + sr.name + "\": driving on odometry only");
+        cr.without = driveMissionInSimulation(scenario, out.learning.map, cr.mission, sr, false,
+                                              seed, settings);
         routes.push_back(routeReport(sr.name, cr));
         out.routes.push_back(std::move(cr));
     }

@@ -13,13 +13,16 @@ UserMapFigures evaluateUserMap(const UserMap& map, const World& world, double ti
     f.lights = static_cast<int>(map.lights.size());
     f.cycles_closed = static_cast<int>(map.cycles.size());
     for (const auto& c : map.cycles)
-        if (c.kind == CycleKind::DeadEnd) ++f.dead_ends;
+        if (c.kind == CycleKind::DeadEnd)
+            ++f.dead_ends;
     f.time_ms = timeMs;
     std::map<std::string, int> perWorldLight;
     std::vector<Eigen::Vector2d> mapped, truth;
     for (const auto& l : map.lights) {
-        if (!l.truth) continue;
-        if (perWorldLight[*l.truth]++ > 0) ++f.duplicate_lights_left;
+        if (!l.truth)
+            continue;
+        if (perWorldLight[*l.truth]++ > 0)
+            ++f.duplicate_lights_left;
         if (const WorldLight* w = world.findLight(*l.truth)) {
             mapped.push_back(l.pose.t);
             truth.emplace_back(w->x, w->y);
@@ -27,11 +30,13 @@ UserMapFigures evaluateUserMap(const UserMap& map, const World& world, double ti
     }
     if (mapped.size() >= 2) {
         Eigen::Matrix2Xd src(2, mapped.size()), dst(2, truth.size());
-        for (size_t i = 0; i < mapped.size(); ++i) src.col(i) = mapped[i], dst.col(i) = truth[i];
+        for (size_t i = 0; i < mapped.size(); ++i)
+            src.col(i) = mapped[i], dst.col(i) = truth[i];
         const Eigen::Matrix3d t = Eigen::umeyama(src, dst, true);
         double sum = 0;
         for (size_t i = 0; i < mapped.size(); ++i) {
-            const Eigen::Vector2d p = t.topLeftCorner<2, 2>() * src.col(i) + t.topRightCorner<2, 1>();
+            const Eigen::Vector2d p =
+                t.topLeftCorner<2, 2>() * src.col(i) + t.topRightCorner<2, 1>();
             sum += (p - dst.col(i)).squaredNorm();
         }
         f.rms_error_m = std::sqrt(sum / mapped.size());
@@ -40,12 +45,10 @@ UserMapFigures evaluateUserMap(const UserMap& map, const World& world, double ti
 }
 
 nlohmann::ordered_json toJson(const UserMapFigures& f) {
-    return nlohmann::ordered_json{{"lights", f.lights},
-                                  {"cycles_closed", f.cycles_closed},
-                                  {"dead_ends", f.dead_ends},
-                                  {"duplicate_lights_left", f.duplicate_lights_left},
-                                  {"rms_error_m", f.rms_error_m},
-                                  {"time_ms", f.time_ms}};
+    return nlohmann::ordered_json{
+        {"lights", f.lights},           {"cycles_closed", f.cycles_closed},
+        {"dead_ends", f.dead_ends},     {"duplicate_lights_left", f.duplicate_lights_left},
+        {"rms_error_m", f.rms_error_m}, {"time_ms", f.time_ms}};
 }
 
 } // namespace waymark

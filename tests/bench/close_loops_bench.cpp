@@ -36,7 +36,8 @@ syn::Drive corridorNetwork(int features, int blockEvery, size_t rows, unsigned s
         if ((k + 1) % blockEvery == 0) {
             const std::string b = "K" + std::to_string(k), u = "U" + std::to_string(k),
                               v = "V" + std::to_string(k);
-            c.node(b, x + blockW, 0), c.node(u, x + blockW, side * blockH), c.node(v, x, side * blockH);
+            c.node(b, x + blockW, 0), c.node(u, x + blockW, side * blockH),
+                c.node(v, x, side * blockH);
             c.edge(j, b), c.edge(b, u), c.edge(u, v), c.edge(v, j);
             walk.insert(walk.end(), {j, b, u, v, j, b});
             x += blockW;
@@ -78,7 +79,8 @@ const syn::Drive& millionRows() {
 void closeLoopsOn(benchmark::State& state, const syn::Drive& d) {
     const UserMap check = closeLoops(d.map, cyclesFromCrossings(d.map));
     int deadEnds = 0;
-    for (const auto& c : check.cycles) deadEnds += c.kind == CycleKind::DeadEnd;
+    for (const auto& c : check.cycles)
+        deadEnds += c.kind == CycleKind::DeadEnd;
     for (auto _ : state) {
         UserMap u = closeLoops(d.map, cyclesFromCrossings(d.map));
         benchmark::DoNotOptimize(u.trajectory.data());
@@ -91,8 +93,12 @@ void closeLoopsOn(benchmark::State& state, const syn::Drive& d) {
     state.counters["metres"] = d.distance;
 }
 
-void closeLoopsTsukubaScale(benchmark::State& state) { closeLoopsOn(state, tsukubaScale()); }
-void closeLoopsMillion(benchmark::State& state) { closeLoopsOn(state, millionRows()); }
+void closeLoopsTsukubaScale(benchmark::State& state) {
+    closeLoopsOn(state, tsukubaScale());
+}
+void closeLoopsMillion(benchmark::State& state) {
+    closeLoopsOn(state, millionRows());
+}
 
 BENCHMARK(closeLoopsTsukubaScale)->Name("CloseLoops/TsukubaScale")->Unit(benchmark::kMillisecond);
 BENCHMARK(closeLoopsMillion)->Name("CloseLoops/1M")->Unit(benchmark::kMillisecond);

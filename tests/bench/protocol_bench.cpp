@@ -31,8 +31,9 @@ struct Daemon {
         pid = ::fork();
         if (pid == 0) {
             std::freopen("/dev/null", "w", stderr);
-            ::execl(WAYMARKD_PATH, "waymarkd", "--sim", WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json",
-                    "--listen", "127.0.0.1:0", "--port-file", portFile.c_str(), "--speed", "200", nullptr);
+            ::execl(WAYMARKD_PATH, "waymarkd", "--sim",
+                    WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json", "--listen",
+                    "127.0.0.1:0", "--port-file", portFile.c_str(), "--speed", "200", nullptr);
             ::_exit(127);
         }
         for (int i = 0; i < 300 && port.empty(); ++i) {
@@ -62,15 +63,18 @@ std::unique_ptr<cli::RobotClient> controller() {
 }
 
 void ProtocolRoundTrip(benchmark::State& state) {
-    if (daemon().port.empty()) return state.SkipWithError("waymarkd did not start");
+    if (daemon().port.empty())
+        return state.SkipWithError("waymarkd did not start");
     auto c = std::make_unique<cli::RobotClient>("127.0.0.1:" + daemon().port);
     c->request("hello", {{"protocol", 1}, {"client", "bench"}, {"role", "observer"}});
-    for (auto _ : state) benchmark::DoNotOptimize(c->request("status"));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(c->request("status"));
 }
 BENCHMARK(ProtocolRoundTrip)->Unit(benchmark::kMicrosecond);
 
 void MissionUpload(benchmark::State& state) {
-    if (daemon().port.empty()) return state.SkipWithError("waymarkd did not start");
+    if (daemon().port.empty())
+        return state.SkipWithError("waymarkd did not start");
     auto c = controller();
     if (daemon().map.is_null()) {
         c->request("learn.start", {{"modality", "lights"}});
@@ -88,7 +92,8 @@ void MissionUpload(benchmark::State& state) {
     const std::string text = missionToJson(m).dump();
     const std::string digest = sha256Hex(text);
     for (auto _ : state)
-        benchmark::DoNotOptimize(c->request("mission.upload", {{"mission_json", text}, {"sha256", digest}}));
+        benchmark::DoNotOptimize(
+            c->request("mission.upload", {{"mission_json", text}, {"sha256", digest}}));
     state.counters["bytes"] = static_cast<double>(text.size());
 }
 BENCHMARK(MissionUpload)->Arg(10000)->Unit(benchmark::kMillisecond);

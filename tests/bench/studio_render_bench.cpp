@@ -66,7 +66,12 @@ void StudioRender(benchmark::State& state) {
     state.SetLabel(std::to_string(map.trajectory.size()) + " rows, zoom x" +
                    std::to_string(static_cast<int>(zoom[state.range(0)])));
 }
-BENCHMARK(StudioRender)->Name("StudioRender/1M")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(StudioRender)
+    ->Name("StudioRender/1M")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond);
 
 } // namespace
 
@@ -76,7 +81,8 @@ void TrajectoryOnly(benchmark::State& state) {
     app();
     static const RobotMap map = bigMap();
     std::vector<QPointF> pts;
-    for (const auto& r : map.trajectory) pts.emplace_back(r.pose.x(), -r.pose.y());
+    for (const auto& r : map.trajectory)
+        pts.emplace_back(r.pose.x(), -r.pose.y());
     QGraphicsScene scene;
     scene.addItem(new TrajectoryItem(std::move(pts)));
     MapView view;
@@ -93,5 +99,10 @@ void TrajectoryOnly(benchmark::State& state) {
         view.render(&painter);
     }
 }
-BENCHMARK(TrajectoryOnly)->Name("StudioRender/TrajectoryOnly1M")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(TrajectoryOnly)
+    ->Name("StudioRender/TrajectoryOnly1M")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond);
 } // namespace

@@ -5,8 +5,8 @@
 #include "robot_console.hpp"
 #include "robot_link.hpp"
 
-#include <QPushButton>
 #include <QProcess>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -17,12 +17,12 @@ using namespace waymark::studio;
 
 class ConsoleTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase();
     void cleanupTestCase();
     void learnUploadAndDriveFromTheConsole();
 
-private:
+  private:
     QPushButton* button(QWidget& parent, const QString& text);
     QProcess daemon_;
     QTemporaryDir dir_;
@@ -31,7 +31,8 @@ private:
 
 QPushButton* ConsoleTest::button(QWidget& parent, const QString& text) {
     for (auto* b : parent.findChildren<QPushButton*>())
-        if (b->text() == text) return b;
+        if (b->text() == text)
+            return b;
     return nullptr;
 }
 
@@ -40,9 +41,11 @@ void ConsoleTest::initTestCase() {
     QVERIFY2(!exe.isEmpty(), "WAYMARKD not set");
     const QString portFile = dir_.filePath(QStringLiteral("port"));
     daemon_.setProcessChannelMode(QProcess::ForwardedChannels);
-    daemon_.start(exe, {QStringLiteral("--sim"), QStringLiteral(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json"),
-                        QStringLiteral("--listen"), QStringLiteral("127.0.0.1:0"), QStringLiteral("--port-file"),
-                        portFile, QStringLiteral("--speed"), QStringLiteral("50")});
+    daemon_.start(exe, {QStringLiteral("--sim"),
+                        QStringLiteral(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json"),
+                        QStringLiteral("--listen"), QStringLiteral("127.0.0.1:0"),
+                        QStringLiteral("--port-file"), portFile, QStringLiteral("--speed"),
+                        QStringLiteral("50")});
     QVERIFY(daemon_.waitForStarted(10000));
     QTRY_VERIFY_WITH_TIMEOUT(QFile(portFile).size() > 0, 30000);
     QFile f(portFile);
@@ -101,7 +104,8 @@ void ConsoleTest::learnUploadAndDriveFromTheConsole() {
     auto finished = [&] {
         for (const auto& args : missions) {
             const auto e = args.at(0).value<MissionEvent>();
-            if (e.state != MissionState::Running) return true;
+            if (e.state != MissionState::Running)
+                return true;
         }
         return false;
     };

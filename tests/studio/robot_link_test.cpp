@@ -13,14 +13,14 @@ using namespace waymark::studio;
 
 class RobotLinkTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase();
     void cleanupTestCase();
     void helloStatusAndTelemetry();
     void refusedRequestsReportTheirCode();
     void secondControllerIsBusy();
 
-private:
+  private:
     QProcess daemon_;
     QTemporaryDir dir_;
     quint16 port_ = 0;
@@ -28,13 +28,15 @@ private:
 
 void RobotLinkTest::initTestCase() {
     const QString exe = qEnvironmentVariable("WAYMARKD");
-    if (exe.isEmpty()) QSKIP("WAYMARKD not set");
+    if (exe.isEmpty())
+        QSKIP("WAYMARKD not set");
     const QString portFile = dir_.filePath(QStringLiteral("port"));
     daemon_.setProcessChannelMode(QProcess::ForwardedChannels);
-    daemon_.start(exe, {QStringLiteral("--sim"),
-                        QStringLiteral(WAYMARK_SOURCE_DIR "/resources/scenarios/ladder.scenario.json"),
-                        QStringLiteral("--listen"), QStringLiteral("127.0.0.1:0"),
-                        QStringLiteral("--port-file"), portFile});
+    daemon_.start(exe,
+                  {QStringLiteral("--sim"),
+                   QStringLiteral(WAYMARK_SOURCE_DIR "/resources/scenarios/ladder.scenario.json"),
+                   QStringLiteral("--listen"), QStringLiteral("127.0.0.1:0"),
+                   QStringLiteral("--port-file"), portFile});
     QVERIFY(daemon_.waitForStarted(10000));
     // The port file appears once the daemon listens.
     QTRY_VERIFY_WITH_TIMEOUT(QFile(portFile).size() > 0, 30000);

@@ -19,7 +19,7 @@ using namespace waymark::studio;
 
 class StudioTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase();
     void projectFileRoundTrip();
     void corruptProjectLeavesTheDocumentUnchanged();
@@ -29,7 +29,7 @@ private slots:
     void clickInLocalViewAddsAnchoredWaypoint();
     void routeTableEditsOffsets();
 
-private:
+  private:
     QString writeSampleProject(const QString& name);
     QTemporaryDir dir_;
 };
@@ -44,7 +44,8 @@ QString StudioTest::writeSampleProject(const QString& name) {
     doc.setLearnedMap(test_support::sampleMap().robot());
     const QString path = dir_.filePath(name);
     QString error;
-    if (!doc.save(path, &error)) qWarning() << error;
+    if (!doc.save(path, &error))
+        qWarning() << error;
     return path;
 }
 
@@ -106,7 +107,8 @@ void StudioTest::corruptProjectLeavesTheDocumentUnchanged() {
         {"syntax.waymark", text.left(text.size() / 2), "syntax error"},
         {"field.waymark", badField, "/robot_map/lights/0"},
         {"format.waymark", QByteArray(R"({"format": "waymark-route", "version": 1})"), "/format"},
-        {"version.waymark", QByteArray(R"({"format": "waymark-project", "version": 9})"), "/version"},
+        {"version.waymark", QByteArray(R"({"format": "waymark-project", "version": 9})"),
+         "/version"},
     };
     for (const auto& c : cases) {
         const QString path = dir_.filePath(QString::fromLatin1(c.name));
@@ -116,7 +118,8 @@ void StudioTest::corruptProjectLeavesTheDocumentUnchanged() {
         out.close();
         QSignalSpy maps(&doc, &ProjectDocument::mapsChanged);
         QVERIFY(!doc.open(path, &error));
-        QVERIFY2(error.contains(QString::fromLatin1(c.name)) && error.contains(QString::fromLatin1(c.expected)),
+        QVERIFY2(error.contains(QString::fromLatin1(c.name)) &&
+                     error.contains(QString::fromLatin1(c.expected)),
                  qPrintable(error));
         QCOMPARE(maps.count(), 0);
         QCOMPARE(doc.filePath(), good);
@@ -131,7 +134,8 @@ void StudioTest::documentEditsUndoAndRedo() {
     doc.setLearnedMap(test_support::sampleMap().robot());
     QUndoStack* undo = doc.undoStack();
     const auto& lights = doc.userMap()->lights;
-    for (int i = 0; i < 3; ++i) doc.addWaypoint(Waypoint{lights[static_cast<size_t>(i)].id, std::nullopt, {}});
+    for (int i = 0; i < 3; ++i)
+        doc.addWaypoint(Waypoint{lights[static_cast<size_t>(i)].id, std::nullopt, {}});
     QCOMPARE(doc.currentRoute()->waypoints.size(), size_t(3));
     QVERIFY(doc.mission().has_value() || !doc.conversionError().isEmpty());
 
@@ -167,7 +171,8 @@ void StudioTest::loopPairsRecomputeTheUserMap() {
     // The sample without its crossing labels: the block stays open until a pair is picked.
     const auto& sample = test_support::sampleMap();
     RobotMap robot = sample.robot();
-    for (auto& l : robot.lights) l.crossing.reset();
+    for (auto& l : robot.lights)
+        l.crossing.reset();
     ProjectDocument doc;
     doc.setLearnedMap(robot);
     const auto* userBefore = doc.userMap();
@@ -184,7 +189,8 @@ void StudioTest::loopPairsRecomputeTheUserMap() {
     QCOMPARE(maps.count(), 1);
     QCOMPARE(doc.state().loop_pairs.size(), size_t(1));
     QVERIFY(doc.userMap()->lights.size() < lightsBefore);
-    QVERIFY(doc.userMap()->lightOfInstance(records[0]) == doc.userMap()->lightOfInstance(records[1]));
+    QVERIFY(doc.userMap()->lightOfInstance(records[0]) ==
+            doc.userMap()->lightOfInstance(records[1]));
     doc.undoStack()->undo();
     QCOMPARE(doc.state().loop_pairs.size(), size_t(0));
     QCOMPARE(doc.userMap(), userBefore);
@@ -209,7 +215,10 @@ void StudioTest::mainWindowSmoke() {
     QVERIFY(window.lastMessage().contains(QStringLiteral("missing.waymark")));
     QVERIFY(window.document()->userMap());
     // The recent-files list went to the temporary settings.
-    QVERIFY(QSettings().value(QStringLiteral("recentFiles")).toStringList().contains(QFileInfo(path).absoluteFilePath()));
+    QVERIFY(QSettings()
+                .value(QStringLiteral("recentFiles"))
+                .toStringList()
+                .contains(QFileInfo(path).absoluteFilePath()));
 }
 
 void StudioTest::clickInLocalViewAddsAnchoredWaypoint() {
@@ -239,7 +248,8 @@ void StudioTest::clickInLocalViewAddsAnchoredWaypoint() {
     QVERIFY((w.offset - expected->offset).norm() < 1e-9);
     // The offset is the click's, in robot-map axes.
     const Eigen::Vector2d inView = shown.robot_to_view.rotation() * w.offset;
-    QVERIFY2((inView - Eigen::Vector2d(clicked.x() - shown.pose.x(), clicked.y() - shown.pose.y())).norm() < 1e-6,
+    QVERIFY2((inView - Eigen::Vector2d(clicked.x() - shown.pose.x(), clicked.y() - shown.pose.y()))
+                     .norm() < 1e-6,
              qPrintable(QStringLiteral("%1 %2").arg(inView.x()).arg(inView.y())));
     QVERIFY(doc->isModified());
     QVERIFY(window.isWindowModified());
@@ -250,7 +260,8 @@ void StudioTest::clickInLocalViewAddsAnchoredWaypoint() {
     doc->undoStack()->redo();
     QCOMPARE(doc->currentRoute()->waypoints.size(), size_t(1));
     // A second click and a drag: the drag moves the observation point, it adds nothing.
-    QTest::mouseClick(lv->viewport(), Qt::LeftButton, Qt::NoModifier, lv->mapFromScene(QPointF(shown.pose.x(), shown.pose.y())));
+    QTest::mouseClick(lv->viewport(), Qt::LeftButton, Qt::NoModifier,
+                      lv->mapFromScene(QPointF(shown.pose.x(), shown.pose.y())));
     QCOMPARE(doc->currentRoute()->waypoints.size(), size_t(2));
     QCOMPARE(window.routeTable()->model()->rowCount(), 2);
 }
@@ -267,10 +278,14 @@ void StudioTest::routeTableEditsOffsets() {
     QCOMPARE(model->rowCount(), 2);
     QVERIFY(model->setData(model->index(1, widgets::RouteTableModel::OffsetX), 1.25));
     QCOMPARE(doc->currentRoute()->waypoints[1].offset.x(), 1.25);
-    QCOMPARE(model->data(model->index(1, widgets::RouteTableModel::OffsetX), Qt::EditRole).toDouble(), 1.25);
+    QCOMPARE(
+        model->data(model->index(1, widgets::RouteTableModel::OffsetX), Qt::EditRole).toDouble(),
+        1.25);
     doc->undoStack()->undo();
     QCOMPARE(doc->currentRoute()->waypoints[1].offset.x(), 0.0);
-    QCOMPARE(model->data(model->index(1, widgets::RouteTableModel::OffsetX), Qt::EditRole).toDouble(), 0.0);
+    QCOMPARE(
+        model->data(model->index(1, widgets::RouteTableModel::OffsetX), Qt::EditRole).toDouble(),
+        0.0);
 }
 
 QTEST_MAIN(StudioTest)

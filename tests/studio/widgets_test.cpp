@@ -21,7 +21,7 @@ using namespace waymark::widgets;
 
 class WidgetsTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void trajectoryDecimatesToThePixelGrid();
     void trajectoryOfAMillionPointsRenders();
     void wheelZoomKeepsThePointUnderTheCursor();
@@ -71,7 +71,8 @@ void WidgetsTest::trajectoryOfAMillionPointsRenders() {
     // Drawn: some pixels are not white; and what was drawn is far fewer points than rows.
     int dark = 0;
     for (int y = 0; y < 400; y += 2)
-        for (int x = 0; x < 400; x += 2) dark += image.pixelColor(x, y) != QColor(Qt::white);
+        for (int x = 0; x < 400; x += 2)
+            dark += image.pixelColor(x, y) != QColor(Qt::white);
     QVERIFY(dark > 100);
     const double ppm = 400.0 / item->boundingRect().width();
     QVERIFY(item->decimated(ppm).size() < 20000);
@@ -94,7 +95,11 @@ void WidgetsTest::wheelZoomKeepsThePointUnderTheCursor() {
     QVERIFY(view.pixelsPerMetre() > ppm * 1.5);
     const QPointF after = view.mapToScene(cursor);
     QVERIFY2((after - before).manhattanLength() < 3.0 / view.pixelsPerMetre(),
-             qPrintable(QStringLiteral("%1,%2 -> %3,%4").arg(before.x()).arg(before.y()).arg(after.x()).arg(after.y())));
+             qPrintable(QStringLiteral("%1,%2 -> %3,%4")
+                            .arg(before.x())
+                            .arg(before.y())
+                            .arg(after.x())
+                            .arg(after.y())));
     // y is up: a point above the origin is drawn higher on screen.
     QVERIFY(view.mapFromScene(QPointF(0, 5)).y() < view.mapFromScene(QPointF(0, 0)).y());
 }
@@ -114,7 +119,8 @@ void WidgetsTest::fitToContentShowsEverything() {
 
 void WidgetsTest::routeModelRequestsOffsetEdits() {
     RouteTableModel model;
-    Route route{"r", {Waypoint{"u1", std::string("l1"), {0.5, -0.25}}, Waypoint{"u2", std::nullopt, {}}}};
+    Route route{
+        "r", {Waypoint{"u1", std::string("l1"), {0.5, -0.25}}, Waypoint{"u2", std::nullopt, {}}}};
     model.setRoute(&route);
     QCOMPARE(model.rowCount(), 2);
     QCOMPARE(model.data(model.index(0, RouteTableModel::Light)).toString(), QStringLiteral("u1"));
@@ -140,7 +146,8 @@ void WidgetsTest::missionModelListsSegmentsAndJumps() {
     model.setMission(&m);
     QCOMPARE(model.rowCount(), 2);
     QCOMPARE(model.data(model.index(1, MissionStepsModel::From)).toString(), QStringLiteral("l2"));
-    QCOMPARE(model.data(model.index(0, MissionStepsModel::Landmarks)).toString(), QStringLiteral("l1, l2"));
+    QCOMPARE(model.data(model.index(0, MissionStepsModel::Landmarks)).toString(),
+             QStringLiteral("l1, l2"));
 }
 
 QTEST_MAIN(WidgetsTest)

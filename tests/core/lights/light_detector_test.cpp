@@ -27,13 +27,14 @@ TEST(LightDetector, CentroidWithinOnePixelAndAngleWithinOneDegree) {
         const World w = oneLight(ux(rng), uy(rng), ua(rng));
         const Pose2 robot(0, 0, 0);
         const auto vis = cam.visibleLights(w, robot);
-        if (vis.empty() || !vis[0].inside) continue;
+        if (vis.empty() || !vis[0].inside)
+            continue;
         const DetectionResult r = detectLight(cam.render(w, robot), k);
-        ASSERT_EQ(r.outcome, DetectionOutcome::Found) << "light at " << w.lights[0].x << ","
-                                                      << w.lights[0].y;
+        ASSERT_EQ(r.outcome, DetectionOutcome::Found)
+            << "light at " << w.lights[0].x << "," << w.lights[0].y;
         worstPx = std::max(worstPx, (r.light->centroid_px - vis[0].centre_px).norm());
-        worstDeg = std::max(worstDeg, std::abs(halfTurnDiff(r.light->angle_image,
-                                                            vis[0].angle_image)) * 180 / kPi);
+        worstDeg = std::max(
+            worstDeg, std::abs(halfTurnDiff(r.light->angle_image, vis[0].angle_image)) * 180 / kPi);
         ++tested;
     }
     EXPECT_LT(worstPx, 1.0);

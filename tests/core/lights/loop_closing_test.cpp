@@ -41,7 +41,8 @@ Synthetic drivePolygon(const std::vector<Eigen::Vector2d>& corners, double bias,
         l.index = row;
         const double odoHeading = s.map.trajectory[row].pose.theta;
         l.pose = Pose2(odo, wrapHalfTurn(odoHeading));
-        if (!names.empty()) l.crossing = names[c];
+        if (!names.empty())
+            l.crossing = names[c];
         s.map.lights.push_back(l);
         for (int i = 1; i <= n; ++i) {
             const Eigen::Vector2d d = (b - a) / n;
@@ -60,8 +61,10 @@ Synthetic drivePolygon(const std::vector<Eigen::Vector2d>& corners, double bias,
     // Orientation of the light as a second pass would see it: along the first side.
     const Eigen::Vector2d first = corners[1] - corners[0];
     const double firstHeading = std::atan2(first.y(), first.x());
-    l.pose = Pose2(odo, wrapHalfTurn(s.map.trajectory[row].pose.theta + (firstHeading - lastHeading)));
-    if (!names.empty()) l.crossing = names.back();
+    l.pose =
+        Pose2(odo, wrapHalfTurn(s.map.trajectory[row].pose.theta + (firstHeading - lastHeading)));
+    if (!names.empty())
+        l.crossing = names.back();
     s.map.lights.push_back(l);
     s.map.map_id = computeMapId(s.map);
     return s;
@@ -129,7 +132,8 @@ syn::Corridors randomPolygon(std::mt19937& rng, int& corners) {
     std::uniform_real_distribution<double> radius(8, 25), jitter(0.0, 1.0);
     std::vector<double> angles;
     const double gap = 2 * kPi / corners;
-    for (int k = 0; k < corners; ++k) angles.push_back(k * gap + (0.15 + 0.7 * jitter(rng)) * gap);
+    for (int k = 0; k < corners; ++k)
+        angles.push_back(k * gap + (0.15 + 0.7 * jitter(rng)) * gap);
     syn::Corridors c;
     for (int k = 0; k < corners; ++k) {
         const double r = radius(rng);
@@ -143,7 +147,8 @@ syn::Corridors randomPolygon(std::mt19937& rng, int& corners) {
 std::vector<std::pair<size_t, size_t>> rowPairs(size_t from, size_t to, size_t stride) {
     std::vector<std::pair<size_t, size_t>> out;
     for (size_t i = from; i <= to; i += stride)
-        for (size_t j = i + stride; j <= to; j += stride) out.push_back({i, j});
+        for (size_t j = i + stride; j <= to; j += stride)
+            out.push_back({i, j});
     return out;
 }
 
@@ -158,7 +163,8 @@ TEST(LoopClosing, RandomDriftsCloseEveryCycleExactly) {
         const int laps = uniform(rng) < 0.5 ? 1 : 2;
         std::vector<std::string> walk;
         for (int lap = 0; lap < laps; ++lap)
-            for (int k = 0; k < corners; ++k) walk.push_back("P" + std::to_string(k));
+            for (int k = 0; k < corners; ++k)
+                walk.push_back("P" + std::to_string(k));
         walk.push_back("P0");
         syn::DriveParams params;
         params.bias = bias(rng);
@@ -190,8 +196,14 @@ TEST(LoopClosing, LaterCycleMovesAnEnclosedClosedCycleOnlyRigidly) {
     syn::Corridors c;
     c.node("X", 0, -10), c.node("A", 0, 0), c.node("B", 10, 0), c.node("C", 10, 10);
     c.node("D", 0, 10), c.node("W", -10, 0), c.node("V", -10, -10);
-    for (auto [a, b] : {std::pair{"X", "A"}, {"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"},
-                        {"A", "W"}, {"W", "V"}, {"V", "X"}})
+    for (auto [a, b] : {std::pair{"X", "A"},
+                        {"A", "B"},
+                        {"B", "C"},
+                        {"C", "D"},
+                        {"D", "A"},
+                        {"A", "W"},
+                        {"W", "V"},
+                        {"V", "X"}})
         c.edge(a, b);
     syn::DriveParams params;
     params.bias = 0.012;
@@ -218,8 +230,10 @@ TEST(LoopClosing, LaterCycleMovesAnEnclosedClosedCycleOnlyRigidly) {
         const double before = (first.trajectory[i].pose.t - first.trajectory[j].pose.t).norm();
         const double after = (both.trajectory[i].pose.t - both.trajectory[j].pose.t).norm();
         ASSERT_NEAR(before, after, 1e-9) << "rows " << i << ", " << j;
-        const double turnBefore = angleDiff(first.trajectory[i].pose.theta, first.trajectory[j].pose.theta);
-        const double turnAfter = angleDiff(both.trajectory[i].pose.theta, both.trajectory[j].pose.theta);
+        const double turnBefore =
+            angleDiff(first.trajectory[i].pose.theta, first.trajectory[j].pose.theta);
+        const double turnAfter =
+            angleDiff(both.trajectory[i].pose.theta, both.trajectory[j].pose.theta);
         ASSERT_NEAR(angleDiff(turnBefore, turnAfter), 0.0, 1e-9) << "rows " << i << ", " << j;
     }
 }
@@ -230,8 +244,14 @@ TEST(LoopClosing, CycleClosedFirstAtTheStartOfALaterOneStaysInPlace) {
     syn::Corridors c;
     c.node("A", 0, 0), c.node("B", 10, 0), c.node("C", 10, 10), c.node("D", 0, 10);
     c.node("S", 0, -12), c.node("T", -12, -12), c.node("W", -12, 0);
-    for (auto [x, y] : {std::pair{"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"}, {"A", "S"},
-                        {"S", "T"}, {"T", "W"}, {"W", "A"}})
+    for (auto [x, y] : {std::pair{"A", "B"},
+                        {"B", "C"},
+                        {"C", "D"},
+                        {"D", "A"},
+                        {"A", "S"},
+                        {"S", "T"},
+                        {"T", "W"},
+                        {"W", "A"}})
         c.edge(x, y);
     syn::DriveParams params;
     params.bias = -0.015;
@@ -248,8 +268,10 @@ TEST(LoopClosing, CycleClosedFirstAtTheStartOfALaterOneStaysInPlace) {
     ASSERT_GT((first.trajectory.back().pose.t - both.trajectory.back().pose.t).norm(), 0.5);
     const size_t e = d.map.findLight(a[1])->index;
     for (size_t i = 0; i <= e; ++i) {
-        ASSERT_LT((first.trajectory[i].pose.t - both.trajectory[i].pose.t).norm(), 1e-9) << "row " << i;
-        ASSERT_NEAR(angleDiff(first.trajectory[i].pose.theta, both.trajectory[i].pose.theta), 0.0, 1e-9)
+        ASSERT_LT((first.trajectory[i].pose.t - both.trajectory[i].pose.t).norm(), 1e-9)
+            << "row " << i;
+        ASSERT_NEAR(angleDiff(first.trajectory[i].pose.theta, both.trajectory[i].pose.theta), 0.0,
+                    1e-9)
             << "row " << i;
     }
     for (const auto& [i, j] : rowPairs(0, e, 4))
@@ -264,8 +286,15 @@ TEST(LoopClosing, OrderOfIndependentCyclesDoesNotMatter) {
     syn::Corridors c;
     c.node("A", 0, 0), c.node("B", 10, 0), c.node("C", 10, 10), c.node("D", 0, 10);
     c.node("E", 30, 0), c.node("F", 40, 0), c.node("G", 40, 12), c.node("H", 30, 12);
-    for (auto [x, y] : {std::pair{"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"}, {"A", "E"},
-                        {"E", "F"}, {"F", "G"}, {"G", "H"}, {"H", "E"}})
+    for (auto [x, y] : {std::pair{"A", "B"},
+                        {"B", "C"},
+                        {"C", "D"},
+                        {"D", "A"},
+                        {"A", "E"},
+                        {"E", "F"},
+                        {"F", "G"},
+                        {"G", "H"},
+                        {"H", "E"}})
         c.edge(x, y);
     syn::DriveParams params;
     params.bias = 0.01;
@@ -273,8 +302,7 @@ TEST(LoopClosing, OrderOfIndependentCyclesDoesNotMatter) {
     params.distance_noise = 0.003;
     params.seed = 5;
     params.crossings = {"A", "E"};
-    const syn::Drive d =
-        syn::drive(c, {"A", "B", "C", "D", "A", "E", "F", "G", "H", "E"}, params);
+    const syn::Drive d = syn::drive(c, {"A", "B", "C", "D", "A", "E", "F", "G", "H", "E"}, params);
     const auto pairs = cyclesFromCrossings(d.map);
     ASSERT_EQ(pairs.size(), 2u);
     const UserMap forwards = closeLoops(d.map, {pairs[0], pairs[1]});
@@ -283,7 +311,8 @@ TEST(LoopClosing, OrderOfIndependentCyclesDoesNotMatter) {
     ASSERT_EQ(forwards.trajectory.size(), backwards.trajectory.size());
     for (size_t i = 0; i < forwards.trajectory.size(); ++i) {
         ASSERT_EQ(forwards.trajectory[i].pose.t, backwards.trajectory[i].pose.t) << "row " << i;
-        ASSERT_EQ(forwards.trajectory[i].pose.theta, backwards.trajectory[i].pose.theta) << "row " << i;
+        ASSERT_EQ(forwards.trajectory[i].pose.theta, backwards.trajectory[i].pose.theta)
+            << "row " << i;
     }
     // Closed in driven order whatever the order given.
     ASSERT_EQ(backwards.cycles.size(), 2u);
@@ -311,7 +340,8 @@ syn::Drive deadEndWalk() {
 // Expects one user light per physical light, each holding only records of that light.
 void expectOneUserLightPerPhysicalLight(const syn::Drive& d, const UserMap& u) {
     std::set<std::string> truths;
-    for (const auto& l : d.map.lights) truths.insert(*l.truth);
+    for (const auto& l : d.map.lights)
+        truths.insert(*l.truth);
     EXPECT_EQ(u.lights.size(), truths.size());
     std::set<std::string> seen;
     for (const auto& ul : u.lights) {
@@ -364,7 +394,8 @@ TEST(LoopClosing, DeadEndSkipsALightMissedOnTheWayBack) {
 TEST(LoopClosing, SquareIsALoopNotADeadEnd) {
     syn::Corridors c;
     c.node("A", 0, 0), c.node("B", 10, 0), c.node("C", 10, 10), c.node("D", 0, 10);
-    for (auto [x, y] : {std::pair{"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"}}) c.edge(x, y);
+    for (auto [x, y] : {std::pair{"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"}})
+        c.edge(x, y);
     syn::DriveParams params;
     params.bias = 0.01;
     params.crossings = {"A"};
@@ -378,7 +409,8 @@ TEST(LoopClosing, SquareIsALoopNotADeadEnd) {
 TEST(LoopClosing, ManualPairClosesLikeACrossingLabelPair) {
     syn::Corridors c;
     c.node("A", 0, 0), c.node("B", 15, 0), c.node("C", 15, 10), c.node("D", 0, 10);
-    for (auto [x, y] : {std::pair{"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"}}) c.edge(x, y);
+    for (auto [x, y] : {std::pair{"A", "B"}, {"B", "C"}, {"C", "D"}, {"D", "A"}})
+        c.edge(x, y);
     syn::DriveParams params;
     params.bias = -0.02;
     params.heading_noise = 0.002;
@@ -425,7 +457,8 @@ TEST(LoopClosing, BadPairsAreRefusedWithTheirName) {
 
 TEST(LoopClosing, CyclesFromCrossingsPairsEachRevisitWithThePreviousRecord) {
     RobotMap map;
-    for (int i = 0; i < 50; ++i) map.trajectory.push_back({i * 0.25, Pose2(i * 0.1, 0, 0)});
+    for (int i = 0; i < 50; ++i)
+        map.trajectory.push_back({i * 0.25, Pose2(i * 0.1, 0, 0)});
     auto light = [&](const std::string& id, size_t row, std::optional<std::string> crossing) {
         RobotMapLight l;
         l.id = id;
@@ -435,8 +468,8 @@ TEST(LoopClosing, CyclesFromCrossingsPairsEachRevisitWithThePreviousRecord) {
         return l;
     };
     // Listed out of row order on purpose: pairing follows the rows.
-    map.lights = {light("b2", 30, "B"), light("a1", 0, "A"),  light("x1", 5, std::nullopt),
-                  light("a3", 40, "A"), light("b1", 10, "B"), light("a2", 20, "A"),
+    map.lights = {light("b2", 30, "B"),         light("a1", 0, "A"),  light("x1", 5, std::nullopt),
+                  light("a3", 40, "A"),         light("b1", 10, "B"), light("a2", 20, "A"),
                   light("x2", 15, std::nullopt)};
     map.map_id = computeMapId(map);
     const auto pairs = cyclesFromCrossings(map);
@@ -448,6 +481,7 @@ TEST(LoopClosing, CyclesFromCrossingsPairsEachRevisitWithThePreviousRecord) {
     EXPECT_EQ(pairs[2].first, "a2");
     EXPECT_EQ(pairs[2].second, "a3");
     // No labels, no cycles.
-    for (auto& l : map.lights) l.crossing.reset();
+    for (auto& l : map.lights)
+        l.crossing.reset();
     EXPECT_TRUE(cyclesFromCrossings(map).empty());
 }

@@ -19,7 +19,8 @@ namespace {
 // second, and returns the learned map.
 RobotMap learnStraightCorridor() {
     World w;
-    w.lights = {{"L1", 2, 0, 0, 1.2, 0.15}, {"L2", 7, 0.1, 0.05, 1.2, 0.15}, {"L3", 12, 0, 0, 1.2, 0.15}};
+    w.lights = {
+        {"L1", 2, 0, 0, 1.2, 0.15}, {"L2", 7, 0.1, 0.05, 1.2, 0.15}, {"L3", 12, 0, 0, 1.2, 0.15}};
     CeilingCamera cam({}, 1);
     RobotMapBuilder builder(cam.spec().intrinsics);
     DiffDriveRobot robot(RobotSpec{}, Pose2(), 1);
@@ -28,8 +29,10 @@ RobotMap learnStraightCorridor() {
     for (int i = 0; i < 700; ++i) {
         robot.step(0.4, 0.0, 0.05);
         builder.addOdometry(robot.time(), robot.odometryPose());
-        if (i % 4 == 0) builder.addFrame(cam.render(w, robot.truePose()));
-        if (!marked && robot.truePose().x() > 7.0) marked = builder.markCrossing("X");
+        if (i % 4 == 0)
+            builder.addFrame(cam.render(w, robot.truePose()));
+        if (!marked && robot.truePose().x() > 7.0)
+            marked = builder.markCrossing("X");
     }
     return builder.finish();
 }
@@ -79,7 +82,8 @@ TEST(RobotMapIo, RejectsAnEditedMapAndBadRows) {
         parseRobotMap(j, "m.json");
         FAIL() << "accepted an edited map";
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "m.json: /map_id: does not match the content (file edited or damaged?)");
+        EXPECT_STREQ(e.what(),
+                     "m.json: /map_id: does not match the content (file edited or damaged?)");
     }
     j = robotMapToJson(map);
     j["lights"][1]["index"] = 100000;
@@ -103,7 +107,8 @@ TEST(RobotMapIo, RejectsAnEditedMapAndBadRows) {
 // "m.json: /metres_per_pixel: must be > 0, got 0.0".
 TEST(RobotMapIo, UncalibratedMapRoundTrips) {
     RobotMap map;
-    for (int i = 0; i < 5; ++i) map.trajectory.push_back({i * 0.25, Pose2(i * 0.1, 0, 0)});
+    for (int i = 0; i < 5; ++i)
+        map.trajectory.push_back({i * 0.25, Pose2(i * 0.1, 0, 0)});
     map.map_id = computeMapId(map);
     ASSERT_EQ(map.metres_per_pixel, 0.0);
     const RobotMap back = parseRobotMap(robotMapToJson(map), "m.json");

@@ -31,7 +31,8 @@ struct Corridors {
     void edge(const std::string& a, const std::string& b) { edges.push_back({a, b}); }
     Eigen::Vector2d at(const std::string& name) const {
         for (const auto& [n, p] : nodes)
-            if (n == name) return p;
+            if (n == name)
+                return p;
         throw std::invalid_argument("synthetic: unknown node " + name);
     }
 };
@@ -71,10 +72,10 @@ inline std::vector<TrueLight> placeLights(const Corridors& c) {
 }
 
 struct DriveParams {
-    double step = 0.1;          // trajectory row spacing, metres
-    double speed = 0.4;         // m/s, for the rows' time stamps
-    double bias = 0.0;          // odometry heading drift, rad per metre
-    double heading_noise = 0.0; // heading random walk, rad per sqrt(metre)
+    double step = 0.1;           // trajectory row spacing, metres
+    double speed = 0.4;          // m/s, for the rows' time stamps
+    double bias = 0.0;           // odometry heading drift, rad per metre
+    double heading_noise = 0.0;  // heading random walk, rad per sqrt(metre)
     double distance_noise = 0.0; // relative distance error per row (standard deviation)
     unsigned seed = 1;
     double detect_radius = 1.0; // a light is recorded at the nearest row of each pass within this
@@ -84,9 +85,9 @@ struct DriveParams {
 // A robot map and the truth behind it.
 struct Drive {
     RobotMap map;
-    std::vector<Pose2> truth;           // true pose of every row
-    std::vector<TrueLight> lights;      // the building's lights
-    double distance = 0.0;              // true distance driven
+    std::vector<Pose2> truth;      // true pose of every row
+    std::vector<TrueLight> lights; // the building's lights
+    double distance = 0.0;         // true distance driven
 };
 
 // Drives `walk` (node names; consecutive ones are joined by a straight line) with odometry that
@@ -94,7 +95,8 @@ struct Drive {
 // Record ids are "l1", "l2", ... in row order.
 inline Drive drive(const Corridors& c, const std::vector<std::string>& walk,
                    const DriveParams& params = {}) {
-    if (walk.size() < 2) throw std::invalid_argument("synthetic: a walk needs two nodes");
+    if (walk.size() < 2)
+        throw std::invalid_argument("synthetic: a walk needs two nodes");
     Drive out;
     out.lights = placeLights(c);
     std::mt19937 rng(params.seed);
@@ -108,7 +110,8 @@ inline Drive drive(const Corridors& c, const std::vector<std::string>& walk,
         return (ix << 32) ^ (iy & 0xffffffff);
     };
     std::unordered_map<std::int64_t, std::vector<size_t>> grid;
-    for (size_t i = 0; i < out.lights.size(); ++i) grid[key(out.lights[i].pose.t)].push_back(i);
+    for (size_t i = 0; i < out.lights.size(); ++i)
+        grid[key(out.lights[i].pose.t)].push_back(i);
 
     struct Pass {
         bool open = false;
@@ -127,17 +130,19 @@ inline Drive drive(const Corridors& c, const std::vector<std::string>& walk,
     auto addRow = [&](const Pose2& truth) {
         const size_t row = out.truth.size();
         out.truth.push_back(truth);
-        out.map.trajectory.push_back({row * params.step / params.speed,
-                                      Pose2(odo.t, wrapAngle(truth.theta + error))});
+        out.map.trajectory.push_back(
+            {row * params.step / params.speed, Pose2(odo.t, wrapAngle(truth.theta + error))});
         const auto ix = static_cast<std::int64_t>(std::floor(truth.t.x() / cell));
         const auto iy = static_cast<std::int64_t>(std::floor(truth.t.y() / cell));
         for (std::int64_t dx = -1; dx <= 1; ++dx)
             for (std::int64_t dy = -1; dy <= 1; ++dy) {
                 const auto it = grid.find(((ix + dx) << 32) ^ ((iy + dy) & 0xffffffff));
-                if (it == grid.end()) continue;
+                if (it == grid.end())
+                    continue;
                 for (size_t li : it->second) {
                     const double d = (out.lights[li].pose.t - truth.t).norm();
-                    if (d > params.detect_radius) continue;
+                    if (d > params.detect_radius)
+                        continue;
                     Pass& p = pass[li];
                     if (p.open && p.last + 1 != row) {
                         records.push_back({p.best, li});
@@ -148,7 +153,8 @@ inline Drive drive(const Corridors& c, const std::vector<std::string>& walk,
                         touched.push_back(li);
                     } else {
                         p.last = row;
-                        if (d < p.bestD) p.best = row, p.bestD = d;
+                        if (d < p.bestD)
+                            p.best = row, p.bestD = d;
                     }
                 }
             }
@@ -163,13 +169,15 @@ inline Drive drive(const Corridors& c, const std::vector<std::string>& walk,
         for (int i = 1; i <= n; ++i) {
             const double scale = 1.0 + params.distance_noise * gauss(rng);
             odo.t += Eigen::Rotation2Dd(error) * d * scale;
-            error += params.bias * d.norm() + params.heading_noise * std::sqrt(d.norm()) * gauss(rng);
+            error +=
+                params.bias * d.norm() + params.heading_noise * std::sqrt(d.norm()) * gauss(rng);
             out.distance += d.norm();
             addRow(Pose2(a + d * i, heading));
         }
     }
     for (size_t li : touched)
-        if (pass[li].open) records.push_back({pass[li].best, li}), pass[li].open = false;
+        if (pass[li].open)
+            records.push_back({pass[li].best, li}), pass[li].open = false;
     std::sort(records.begin(), records.end(), [](const Record& x, const Record& y) {
         return x.row != y.row ? x.row < y.row : x.light < y.light;
     });
@@ -182,7 +190,8 @@ inline Drive drive(const Corridors& c, const std::vector<std::string>& walk,
         const Pose2 recorded = out.map.trajectory[r.row].pose * rel;
         l.pose = Pose2(recorded.t, wrapHalfTurn(recorded.theta));
         l.truth = tl.id;
-        if (tl.node && params.crossings.count(*tl.node)) l.crossing = *tl.node;
+        if (tl.node && params.crossings.count(*tl.node))
+            l.crossing = *tl.node;
         out.map.lights.push_back(l);
     }
     out.map.metres_per_pixel = 0.004;
@@ -194,7 +203,8 @@ inline Drive drive(const Corridors& c, const std::vector<std::string>& walk,
 inline std::vector<std::string> recordsOf(const RobotMap& map, const std::string& truth) {
     std::vector<std::string> out;
     for (const auto& l : map.lights)
-        if (l.truth == truth) out.push_back(l.id);
+        if (l.truth == truth)
+            out.push_back(l.id);
     return out;
 }
 
@@ -208,7 +218,8 @@ inline Pose2 correctedPose(const RobotMap& robot, const UserMap& user, size_t i)
 
 inline size_t indexOfRecord(const RobotMap& map, const std::string& id) {
     for (size_t i = 0; i < map.lights.size(); ++i)
-        if (map.lights[i].id == id) return i;
+        if (map.lights[i].id == id)
+            return i;
     throw std::invalid_argument("synthetic: no record " + id);
 }
 

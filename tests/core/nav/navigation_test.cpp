@@ -9,9 +9,10 @@ namespace {
 // The ladder sample: learned, corrected and both its routes driven (with and without light
 // corrections), once for the whole binary.
 class LadderNavigation : public ::testing::Test {
-protected:
+  protected:
     static void SetUpTestSuite() {
-        scenario_ = new Scenario(loadScenario(WAYMARK_SOURCE_DIR "/resources/scenarios/ladder.scenario.json"));
+        scenario_ = new Scenario(
+            loadScenario(WAYMARK_SOURCE_DIR "/resources/scenarios/ladder.scenario.json"));
         outcome_ = new ScenarioOutcome(runScenario(*scenario_));
     }
     static void TearDownTestSuite() {
@@ -52,7 +53,8 @@ TEST_F(LadderNavigation, JumpIsExecutedWhereTheMapIsOpen) {
     EXPECT_EQ(gc.mission.counts().second, 1);
     const JumpStep* jump = nullptr;
     for (const auto& s : gc.mission.steps)
-        if ((jump = std::get_if<JumpStep>(&s))) break;
+        if ((jump = std::get_if<JumpStep>(&s)))
+            break;
     ASSERT_NE(jump, nullptr);
     const auto* from = outcome_->learning.map.findLight(jump->from_light);
     const auto* to = outcome_->learning.map.findLight(jump->to_light);

@@ -1,7 +1,7 @@
+#include "lights/pixel_ratio.hpp"
 #include "nav/light_localizer.hpp"
 #include "nav/pose_estimator.hpp"
 #include "nav/segment_tracker.hpp"
-#include "lights/pixel_ratio.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,14 +29,17 @@ TEST(PoseEstimator, RetroactiveCorrectionEqualsAnImmediateOne) {
 
     // Late: the image taken at sample 60 is processed after sample 99 arrived.
     PoseEstimator late;
-    for (const auto& [t, p] : odo) late.addOdometry(t, p);
+    for (const auto& [t, p] : odo)
+        late.addOdometry(t, p);
     ASSERT_TRUE(late.fuse(odo[captureIndex].first, measured));
 
     // Immediate: the same measurement fused the moment it was taken, then driving on.
     PoseEstimator now;
-    for (int i = 0; i <= captureIndex; ++i) now.addOdometry(odo[i].first, odo[i].second);
+    for (int i = 0; i <= captureIndex; ++i)
+        now.addOdometry(odo[i].first, odo[i].second);
     ASSERT_TRUE(now.fuse(odo[captureIndex].first, measured));
-    for (int i = captureIndex + 1; i < 100; ++i) now.addOdometry(odo[i].first, odo[i].second);
+    for (int i = captureIndex + 1; i < 100; ++i)
+        now.addOdometry(odo[i].first, odo[i].second);
 
     EXPECT_NEAR((late.pose().t - now.pose().t).norm(), 0.0, 1e-12);
     EXPECT_NEAR(angleDiff(late.pose().theta, now.pose().theta), 0.0, 1e-12);
@@ -51,7 +54,8 @@ TEST(PoseEstimator, RetroactiveIsNotTheSameAsApplyingTheOldMeasurementNow) {
     // the motion since then.
     const auto odo = arcOdometry(100);
     PoseEstimator late;
-    for (const auto& [t, p] : odo) late.addOdometry(t, p);
+    for (const auto& [t, p] : odo)
+        late.addOdometry(t, p);
     const Pose2 measuredThen = odo[60].second * Pose2(0.05, 0.0, 0.0);
     late.fuse(odo[60].first, measuredThen);
     const double movedSince = (odo[99].second.t - odo[60].second.t).norm();
@@ -112,9 +116,11 @@ TEST(SegmentTracker, FollowsTheLineAndStopsAtTheEnd) {
     double maxLateralLate = 0;
     for (int i = 0; i < 2000; ++i) {
         const TrackerOutput o = tr.update(p);
-        if (o.arrived) break;
+        if (o.arrived)
+            break;
         p = p * Pose2(o.v * 0.05, 0, o.w * 0.05);
-        if (o.along > 3.0) maxLateralLate = std::max(maxLateralLate, std::abs(o.lateral));
+        if (o.along > 3.0)
+            maxLateralLate = std::max(maxLateralLate, std::abs(o.lateral));
     }
     EXPECT_NEAR(p.x(), 5.0, 0.02);
     EXPECT_LT(maxLateralLate, 0.05);
@@ -122,7 +128,7 @@ TEST(SegmentTracker, FollowsTheLineAndStopsAtTheEnd) {
 
 TEST(SegmentTracker, WaypointApproachBacksUpAfterAnOvershoot) {
     SegmentTracker tr({0, 0}, {5, 0}, {}, true);
-    Pose2 p(5.3, 0.1, 0.0); // a correction just revealed the robot is past the waypoint
+    Pose2 p(5.3, 0.1, 0.0);    // a correction just revealed the robot is past the waypoint
     tr.update(Pose2(0, 0, 0)); // aligned: past the initial turn
     TrackerOutput o = tr.update(p);
     EXPECT_LT(o.v, 0.0);

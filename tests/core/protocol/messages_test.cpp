@@ -286,10 +286,10 @@ TEST(MessagesTest, RequestTypesAndCommands) {
     for (const RequestBody& b :
          std::vector<RequestBody>{Hello{}, StatusRequest{}, MapGet{}, TelemetrySubscribe{}})
         EXPECT_FALSE(isCommand(b)) << requestType(b);
-    for (const RequestBody& b : std::vector<RequestBody>{
-             LearnStart{}, LearnMark{}, Teleop{}, LearnTour{}, LearnStop{}, MissionUpload{},
-             MissionStart{}, MissionPause{}, MissionResume{}, MissionAbort{}, Estop{}, PoseSet{},
-             SimPlace{}})
+    for (const RequestBody& b :
+         std::vector<RequestBody>{LearnStart{}, LearnMark{}, Teleop{}, LearnTour{}, LearnStop{},
+                                  MissionUpload{}, MissionStart{}, MissionPause{}, MissionResume{},
+                                  MissionAbort{}, Estop{}, PoseSet{}, SimPlace{}})
         EXPECT_TRUE(isCommand(b)) << requestType(b);
 }
 

@@ -9,21 +9,25 @@ using namespace waymark;
 
 namespace {
 
-Scenario tiny() { return loadScenario(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json"); }
+Scenario tiny() {
+    return loadScenario(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json");
+}
 
 std::unique_ptr<RobotRuntime> runtime(const Scenario& s) {
     return std::make_unique<RobotRuntime>(std::make_unique<SimBackend>(s, s.seed), RuntimeConfig{});
 }
 
 void ticks(RobotRuntime& rt, double seconds) {
-    for (int i = 0; i < static_cast<int>(seconds / 0.05); ++i) rt.tick();
+    for (int i = 0; i < static_cast<int>(seconds / 0.05); ++i)
+        rt.tick();
 }
 
 // Learns the tiny tour; returns the map id.
 std::string learn(RobotRuntime& rt, const Scenario& s) {
     EXPECT_FALSE(rt.startLearning("lights"));
     EXPECT_FALSE(rt.startTour(s.learn.tour));
-    for (int i = 0; i < 100000 && rt.tourRunning(); ++i) rt.tick();
+    for (int i = 0; i < 100000 && rt.tourRunning(); ++i)
+        rt.tick();
     ticks(rt, 0.5);
     std::string id;
     EXPECT_FALSE(rt.stopLearning(id));
@@ -105,7 +109,8 @@ TEST(RobotRuntime, PauseResumeAbortAndEstop) {
     EXPECT_EQ(rt->state(), RobotState::Idle);
     bool aborted = false;
     for (const auto& e : rt->takeEvents())
-        if (e.type == "event.mission" && e.body.value("state", "") == "aborted") aborted = true;
+        if (e.type == "event.mission" && e.body.value("state", "") == "aborted")
+            aborted = true;
     EXPECT_TRUE(aborted);
     rt->estop();
     EXPECT_EQ(rt->state(), RobotState::Stopped);

@@ -15,7 +15,7 @@ using waymark::test_maps::openCycleMap;
 namespace {
 
 class LocalViewTest : public ::testing::Test {
-protected:
+  protected:
     static void SetUpTestSuite() {
         map = std::make_unique<OpenCycleMap>(openCycleMap());
         graph = std::make_unique<InstanceGraph>(map->robot(), map->user);
@@ -30,7 +30,8 @@ protected:
     }
     static const LocalViewLight* shown(const LocalView& v, const std::string& userLight) {
         for (const auto& l : v.lights)
-            if (l.user_light == userLight) return &l;
+            if (l.user_light == userLight)
+                return &l;
         return nullptr;
     }
     static std::unique_ptr<OpenCycleMap> map;
@@ -48,7 +49,8 @@ TEST_F(LocalViewTest, AnchorIsTheUserLightNearestTheCentre) {
         const Eigen::Vector2d centre(x(rng), y(rng));
         const UserLight* nearest = &map->user.lights.front();
         for (const auto& l : map->user.lights)
-            if ((l.pose.t - centre).norm() < (nearest->pose.t - centre).norm()) nearest = &l;
+            if ((l.pose.t - centre).norm() < (nearest->pose.t - centre).norm())
+                nearest = &l;
         const LocalView v = view(centre);
         EXPECT_EQ(v.anchor_light, nearest->id) << "centre " << centre.transpose();
         EXPECT_EQ(v.anchor_instance, nearest->instances.front());
@@ -61,7 +63,8 @@ TEST_F(LocalViewTest, AnchorIsTheUserLightNearestTheCentre) {
         EXPECT_EQ(a->graph_distance, 0.0);
         // Each user light at most once.
         std::set<std::string> users;
-        for (const auto& l : v.lights) EXPECT_TRUE(users.insert(l.user_light).second) << l.user_light;
+        for (const auto& l : v.lights)
+            EXPECT_TRUE(users.insert(l.user_light).second) << l.user_light;
     }
 }
 
@@ -85,10 +88,12 @@ TEST_F(LocalViewTest, ClickGivesTheNearestLightAndAnOffsetThatDrawsBackOnTheClic
         const LocalView v = view(centre, half);
         ASSERT_FALSE(v.lights.empty());
         for (int k = 0; k < 25; ++k) {
-            const Eigen::Vector2d click = centre + Eigen::Vector2d(unit(rng) * half.x(), unit(rng) * half.y());
+            const Eigen::Vector2d click =
+                centre + Eigen::Vector2d(unit(rng) * half.x(), unit(rng) * half.y());
             const LocalViewLight* nearest = nullptr;
             for (const auto& l : v.lights)
-                if (!nearest || (l.pose.t - click).norm() < (nearest->pose.t - click).norm()) nearest = &l;
+                if (!nearest || (l.pose.t - click).norm() < (nearest->pose.t - click).norm())
+                    nearest = &l;
             const auto w = waypointAtClick(v, click, 1e9);
             ASSERT_TRUE(w);
             EXPECT_EQ(w->light, nearest->user_light);
@@ -147,21 +152,25 @@ TEST_F(LocalViewTest, AcrossTheOpenCycleBothCorridorsAreShownJoined) {
         const Eigen::Vector2d drawn = l->pose.t - anchor->pose.t;
         const Eigen::Vector2d inUser = u->pose.t - c.pose.t;
         EXPECT_NEAR(drawn.norm(), 5.0, 0.2) << u->id;
-        EXPECT_LT(std::abs(std::atan2(drawn.x() * inUser.y() - drawn.y() * inUser.x(), drawn.dot(inUser))),
+        EXPECT_LT(std::abs(std::atan2(drawn.x() * inUser.y() - drawn.y() * inUser.x(),
+                                      drawn.dot(inUser))),
                   0.05)
             << u->id << ": drawn " << drawn.transpose() << ", user map " << inUser.transpose();
     }
     // The trajectory of the second chart ends on the drawn C: a polyline joins C and the D light.
     bool joined = false;
     for (const auto& line : v.trajectory) {
-        const bool cEnd = (line.front() - anchor->pose.t).norm() < 1e-6 || (line.back() - anchor->pose.t).norm() < 1e-6;
-        const bool dEnd = (line.front() - d->pose.t).norm() < 1e-6 || (line.back() - d->pose.t).norm() < 1e-6;
+        const bool cEnd = (line.front() - anchor->pose.t).norm() < 1e-6 ||
+                          (line.back() - anchor->pose.t).norm() < 1e-6;
+        const bool dEnd =
+            (line.front() - d->pose.t).norm() < 1e-6 || (line.back() - d->pose.t).norm() < 1e-6;
         joined |= cEnd && dEnd;
     }
     EXPECT_TRUE(joined);
     // A waypoint given through the second record of C is drawn through the jump: with the offset
     // to the D light in that record's robot-map axes, it lands on the drawn D light.
-    const Waypoint w{c.id, cRecords[1], dRecord.pose.t - map->robot().findLight(cRecords[1])->pose.t};
+    const Waypoint w{c.id, cRecords[1],
+                     dRecord.pose.t - map->robot().findLight(cRecords[1])->pose.t};
     const auto drawn = waypointInView(v, *graph, w);
     ASSERT_TRUE(drawn);
     EXPECT_LT((*drawn - d->pose.t).norm(), 1e-6);

@@ -17,7 +17,8 @@ struct OpenCycleMap {
     // The user light of physical light `truth` (e.g. "N:C").
     const UserLight& light(const std::string& truth) const {
         for (const auto& l : user.lights)
-            if (l.truth == truth) return l;
+            if (l.truth == truth)
+                return l;
         throw std::invalid_argument("no user light for " + truth);
     }
     // The records of physical light `truth`, in row order.

@@ -16,7 +16,8 @@ namespace {
 
 const RobotMapLight& record(const RobotMap& map, const std::string& id) {
     const RobotMapLight* l = map.findLight(id);
-    if (!l) throw std::invalid_argument("no record " + id);
+    if (!l)
+        throw std::invalid_argument("no record " + id);
     return *l;
 }
 
@@ -49,26 +50,29 @@ void expectSegmentsChain(const Mission& m, const RobotMap& map,
 std::vector<JumpStep> jumpsOf(const Mission& m) {
     std::vector<JumpStep> out;
     for (const auto& s : m.steps)
-        if (const auto* j = std::get_if<JumpStep>(&s)) out.push_back(*j);
+        if (const auto* j = std::get_if<JumpStep>(&s))
+            out.push_back(*j);
     return out;
 }
 
 const SegmentStep& firstSegment(const Mission& m) {
     for (const auto& s : m.steps)
-        if (const auto* seg = std::get_if<SegmentStep>(&s)) return *seg;
+        if (const auto* seg = std::get_if<SegmentStep>(&s))
+            return *seg;
     throw std::logic_error("no segment");
 }
 
 const SegmentStep& lastSegment(const Mission& m) {
     for (auto it = m.steps.rbegin(); it != m.steps.rend(); ++it)
-        if (const auto* seg = std::get_if<SegmentStep>(&*it)) return *seg;
+        if (const auto* seg = std::get_if<SegmentStep>(&*it))
+            return *seg;
     throw std::logic_error("no segment");
 }
 
 // --- The Tsukuba sample (paper Fig. 3), run once per test binary ----------------------------
 
 class TsukubaScenario : public ::testing::Test {
-protected:
+  protected:
     static void SetUpTestSuite() {
         if (!outcome) {
             const Scenario s =
@@ -78,7 +82,8 @@ protected:
     }
     static const ConvertedRoute& route(const std::string& name) {
         for (const auto& r : outcome->routes)
-            if (r.route.name == name) return r;
+            if (r.route.name == name)
+                return r;
         throw std::invalid_argument("no route " + name);
     }
     static const RobotMap& robot() { return outcome->learning.map; }
@@ -115,7 +120,8 @@ TEST_F(TsukubaScenario, EToDThroughCJumpsOnceBetweenTheTwoRecordsOfC) {
     const auto eRecords = synthetic::recordsOf(robot(), "N:E");
     ASSERT_FALSE(eRecords.empty());
     bool atE = false;
-    for (const auto& id : eRecords) atE |= (first.from - record(robot(), id).pose.t).norm() < 1e-9;
+    for (const auto& id : eRecords)
+        atE |= (first.from - record(robot(), id).pose.t).norm() < 1e-9;
     EXPECT_TRUE(atE) << "first segment starts at " << first.from.transpose();
     // ... and the last ends at a record of D.
     const auto& last = lastSegment(m);
@@ -146,12 +152,14 @@ TEST_F(TsukubaScenario, ReportCountsTheConvertedRoutes) {
 namespace {
 
 class OpenCycle : public ::testing::Test {
-protected:
+  protected:
     static void SetUpTestSuite() { map = std::make_unique<OpenCycleMap>(openCycleMap()); }
     static std::unique_ptr<OpenCycleMap> map;
     const RobotMap& robot() const { return map->robot(); }
     const UserMap& user() const { return map->user; }
-    Waypoint at(const std::string& truth) const { return {map->light(truth).id, std::nullopt, {0, 0}}; }
+    Waypoint at(const std::string& truth) const {
+        return {map->light(truth).id, std::nullopt, {0, 0}};
+    }
 
     std::string refusal(const Route& route, const UserMap* otherUser = nullptr) const {
         try {
@@ -202,8 +210,12 @@ TEST_F(OpenCycle, OffsetsAreAddedInRobotMapAxes) {
     route.waypoints[1].offset = {-2.0, 0.5};
     const Mission m = convertRoute(route, robot(), user());
     const auto e = map->records("N:E"), a = map->records("N:A");
-    EXPECT_LT((firstSegment(m).from - (record(robot(), e[0]).pose.t + Eigen::Vector2d(1.5, -0.25))).norm(), 1e-9);
-    EXPECT_LT((lastSegment(m).to - (record(robot(), a[0]).pose.t + Eigen::Vector2d(-2.0, 0.5))).norm(), 1e-9);
+    EXPECT_LT((firstSegment(m).from - (record(robot(), e[0]).pose.t + Eigen::Vector2d(1.5, -0.25)))
+                  .norm(),
+              1e-9);
+    EXPECT_LT(
+        (lastSegment(m).to - (record(robot(), a[0]).pose.t + Eigen::Vector2d(-2.0, 0.5))).norm(),
+        1e-9);
 }
 
 TEST_F(OpenCycle, RouteAcrossTheOpenCycleJumpsBetweenTheRecordsOfC) {
@@ -217,13 +229,15 @@ TEST_F(OpenCycle, RouteAcrossTheOpenCycleJumpsBetweenTheRecordsOfC) {
     expectSegmentsChain(m, robot());
     // The robot stands at the record of C when it jumps: the jump lands on the other record.
     size_t j = 0;
-    while (!std::holds_alternative<JumpStep>(m.steps[j])) ++j;
+    while (!std::holds_alternative<JumpStep>(m.steps[j]))
+        ++j;
     ASSERT_GT(j, 0u);
     ASSERT_LT(j + 1, m.steps.size());
     const auto& before = std::get<SegmentStep>(m.steps[j - 1]);
     const auto& after = std::get<SegmentStep>(m.steps[j + 1]);
     EXPECT_LT((before.to - record(robot(), c[0]).pose.t).norm(), 1e-9);
-    EXPECT_LT((applyJump(robot(), jumps[0], before.to) - record(robot(), c[1]).pose.t).norm(), 1e-9);
+    EXPECT_LT((applyJump(robot(), jumps[0], before.to) - record(robot(), c[1]).pose.t).norm(),
+              1e-9);
     EXPECT_LT((after.from - record(robot(), c[1]).pose.t).norm(), 1e-9);
     // The rotation is the exact phase: the difference of the corrections loop closing applied
     // around each record (the lights' own orientations only say it modulo pi).
@@ -262,8 +276,10 @@ TEST_F(OpenCycle, RefusalsNameTheWaypointAndTheProblem) {
               "waypoint 1: unknown robot-map light \"l999\"");
     const std::string aRecord = map->records("N:A")[0];
     EXPECT_EQ(refusal({"r", {e, a, {e.light, aRecord, {0, 0}}}}),
-              "waypoint 3: robot-map light \"" + aRecord + "\" is not an instance of \"" + e.light + "\"");
-    EXPECT_EQ(refusal({"still", {e, e}}), "route \"still\" does not move: all its waypoints coincide");
+              "waypoint 3: robot-map light \"" + aRecord + "\" is not an instance of \"" + e.light +
+                  "\"");
+    EXPECT_EQ(refusal({"still", {e, e}}),
+              "route \"still\" does not move: all its waypoints coincide");
     try {
         convertRoute({"r", {e, {"u999", std::nullopt, {0, 0}}}}, robot(), user());
         FAIL();
@@ -298,10 +314,12 @@ TEST_F(OpenCycle, RefusesAUserMapOfAnotherRobotMap) {
     const OpenCycleMap other = openCycleMap(99);
     ASSERT_NE(other.robot().map_id, robot().map_id);
     const Route route{"r", {at("N:E"), at("N:A")}};
-    EXPECT_EQ(refusal(route, &other.user),
-              "the user map was made from another robot map (" + other.robot().map_id.substr(0, 12) +
-                  "\u2026, this one is " + robot().map_id.substr(0, 12) + "\u2026)");
+    EXPECT_EQ(refusal(route, &other.user), "the user map was made from another robot map (" +
+                                               other.robot().map_id.substr(0, 12) +
+                                               "\u2026, this one is " +
+                                               robot().map_id.substr(0, 12) + "\u2026)");
     UserMap truncated = user();
     truncated.trajectory.pop_back();
-    EXPECT_EQ(refusal(route, &truncated), "the user map's trajectory does not match the robot map's");
+    EXPECT_EQ(refusal(route, &truncated),
+              "the user map's trajectory does not match the robot map's");
 }

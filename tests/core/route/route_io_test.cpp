@@ -48,7 +48,9 @@ const char* kMissionHead = R"("format": "waymark-mission", "version": 1, "map_id
 } // namespace
 
 TEST(RouteIo, RouteRoundTrips) {
-    const Route r{"E to D", {{"u3", std::nullopt, {0, 0}}, {"u7", "l17", {1.25, -0.5}}, {"u9", "l2", {-3.000001, 2}}}};
+    const Route r{
+        "E to D",
+        {{"u3", std::nullopt, {0, 0}}, {"u7", "l17", {1.25, -0.5}}, {"u9", "l2", {-3.000001, 2}}}};
     const Json j = routeToJson(r);
     EXPECT_EQ(j["format"], "waymark-route");
     EXPECT_EQ(j["version"], 1);
@@ -66,13 +68,17 @@ TEST(RouteIo, RouteRoundTrips) {
 
 TEST(RouteIo, RouteDefaultsAndFiles) {
     const Route r = parseRoute(
-        parseOrderedJsonText(std::string("{") + kRouteHead + R"(, "waypoints": [{"light": "u1"}, {"light": "u2", "instance": null}]})", "r"),
+        parseOrderedJsonText(
+            std::string("{") + kRouteHead +
+                R"(, "waypoints": [{"light": "u1"}, {"light": "u2", "instance": null}]})",
+            "r"),
         "r");
     ASSERT_EQ(r.waypoints.size(), 2u);
     EXPECT_FALSE(r.waypoints[1].instance);
     EXPECT_EQ(r.waypoints[0].offset, Eigen::Vector2d::Zero());
 
-    const auto dir = std::filesystem::temp_directory_path() / ("waymark-route-io-" + std::to_string(::getpid()));
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("waymark-route-io-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const std::string path = (dir / "route.json").string();
     writeJsonFileAtomic(path, routeToJson(r));
@@ -81,7 +87,8 @@ TEST(RouteIo, RouteDefaultsAndFiles) {
         loadRoute((dir / "missing.json").string());
         ADD_FAILURE();
     } catch (const InputError& e) {
-        EXPECT_EQ(std::string(e.what()), (dir / "missing.json").string() + ": cannot open file: No such file or directory");
+        EXPECT_EQ(std::string(e.what()), (dir / "missing.json").string() +
+                                             ": cannot open file: No such file or directory");
     }
     std::filesystem::remove_all(dir);
 }
@@ -95,7 +102,8 @@ TEST(RouteIo, BadRoutesNameTheField) {
     EXPECT_EQ(routeError(R"({"format": "waymark-route", "version": 1, "waypoints": []})"),
               "r.json: /name: missing required field");
     EXPECT_EQ(routeError("{" + h + "}"), "r.json: /waypoints: missing required field");
-    EXPECT_EQ(routeError("{" + h + R"(, "waypoints": {}})"), "r.json: /waypoints: expected an array, got object");
+    EXPECT_EQ(routeError("{" + h + R"(, "waypoints": {}})"),
+              "r.json: /waypoints: expected an array, got object");
     EXPECT_EQ(routeError("{" + h + R"(, "waypoints": [], "colour": "red"})"),
               "r.json: /colour: unknown field (allowed: format, version, name, waypoints)");
     EXPECT_EQ(routeError("{" + h + R"(, "waypoints": [{"light": "u1"}, {"light": ""}]})"),
@@ -143,9 +151,10 @@ TEST(RouteIo, MissionRoundTrips) {
 
 TEST(RouteIo, MissionJumpWithoutRotationLeavesItToTheRobot) {
     const Mission m = parseMission(
-        parseOrderedJsonText(std::string("{") + kMissionHead +
-                                 R"(, "steps": [{"kind": "jump", "from_light": "l1", "to_light": "l2"}]})",
-                             "m"),
+        parseOrderedJsonText(
+            std::string("{") + kMissionHead +
+                R"(, "steps": [{"kind": "jump", "from_light": "l1", "to_light": "l2"}]})",
+            "m"),
         "m");
     ASSERT_EQ(m.steps.size(), 1u);
     EXPECT_TRUE(std::isnan(std::get<JumpStep>(m.steps[0]).rotation));
@@ -160,30 +169,50 @@ TEST(RouteIo, BadMissionsNameTheField) {
               "m.json: /version: expected an integer, got string");
     EXPECT_EQ(missionError(R"({"format": "waymark-mission", "version": 1, "steps": []})"),
               "m.json: /map_id: missing required field");
-    EXPECT_EQ(missionError(R"({"format": "waymark-mission", "version": 1, "map_id": "", "steps": []})"),
-              "m.json: /map_id: must not be empty");
-    EXPECT_EQ(missionError("{" + h + R"(, "steps": []})"), "m.json: /steps: a mission needs at least one step");
+    EXPECT_EQ(
+        missionError(R"({"format": "waymark-mission", "version": 1, "map_id": "", "steps": []})"),
+        "m.json: /map_id: must not be empty");
+    EXPECT_EQ(missionError("{" + h + R"(, "steps": []})"),
+              "m.json: /steps: a mission needs at least one step");
     EXPECT_EQ(missionError("{" + h + R"(, "steps": [{"kind": "teleport"}]})"),
               "m.json: /steps/0/kind: expected \"segment\" or \"jump\", got \"teleport\"");
     EXPECT_EQ(missionError("{" + h + R"(, "steps": [{"from": [0, 0], "to": [1, 0]}]})"),
               "m.json: /steps/0/kind: missing required field");
     EXPECT_EQ(missionError("{" + h + R"(, "steps": [{"kind": "segment", "from": [0, 0]}]})"),
               "m.json: /steps/0/to: missing required field");
-    EXPECT_EQ(missionError("{" + h + R"(, "steps": [{"kind": "segment", "from": [0], "to": [1, 0]}]})"),
-              "m.json: /steps/0/from: expected [x, y], got 1 values");
+    EXPECT_EQ(
+        missionError("{" + h + R"(, "steps": [{"kind": "segment", "from": [0], "to": [1, 0]}]})"),
+        "m.json: /steps/0/from: expected [x, y], got 1 values");
     // (Segments are still gaining optional fields: only the start of the list is checked.)
-    EXPECT_EQ(missionError("{" + h + R"(, "steps": [{"kind": "segment", "from": [0, 0], "to": [1, 0], "rotation": 1}]})")
-                  .rfind("m.json: /steps/0/rotation: unknown field (allowed: kind, from, to", 0),
-              0u);
-    EXPECT_EQ(missionError("{" + h + R"(, "steps": [{"kind": "segment", "from": [0, 0], "to": [1, 0], "waypoint": -1}]})"),
-              "m.json: /steps/0/waypoint: must be >= 0, got -1");
-    EXPECT_EQ(missionError("{" + h + R"(, "steps": [{"kind": "segment", "from": [0, 0], "to": [1, 0], "waypoint": 1.5}]})"),
-              "m.json: /steps/0/waypoint: expected an integer, got 1.5");
-    EXPECT_EQ(missionError("{" + h + R"(, "steps": [{"kind": "jump", "from_light": "l1", "to_light": ""}]})"),
+    EXPECT_EQ(
+        missionError(
+            "{" + h +
+            R"(, "steps": [{"kind": "segment", "from": [0, 0], "to": [1, 0], "rotation": 1}]})")
+            .rfind("m.json: /steps/0/rotation: unknown field (allowed: kind, from, to", 0),
+        0u);
+    EXPECT_EQ(
+        missionError(
+            "{" + h +
+            R"(, "steps": [{"kind": "segment", "from": [0, 0], "to": [1, 0], "waypoint": -1}]})"),
+        "m.json: /steps/0/waypoint: must be >= 0, got -1");
+    EXPECT_EQ(
+        missionError(
+            "{" + h +
+            R"(, "steps": [{"kind": "segment", "from": [0, 0], "to": [1, 0], "waypoint": 1.5}]})"),
+        "m.json: /steps/0/waypoint: expected an integer, got 1.5");
+    EXPECT_EQ(missionError("{" + h +
+                           R"(, "steps": [{"kind": "jump", "from_light": "l1", "to_light": ""}]})"),
               "m.json: /steps/0/to_light: must not be empty");
-    EXPECT_EQ(missionError("{" + h + R"(, "steps": [{"kind": "jump", "from_light": "l1", "to_light": "l2", "rotation": "pi"}]})"),
-              "m.json: /steps/0/rotation: expected a number, got string");
-    EXPECT_EQ(missionError("{" + h + R"(, "steps": [{"kind": "jump", "from_light": "l1", "to_light": "l2", "from": [0, 0]}]})"),
-              "m.json: /steps/0/from: unknown field (allowed: kind, from_light, to_light, rotation)");
-    EXPECT_EQ(missionError("{" + h + R"(, "name": 3, "steps": []})"), "m.json: /name: expected a string, got number");
+    EXPECT_EQ(
+        missionError(
+            "{" + h +
+            R"(, "steps": [{"kind": "jump", "from_light": "l1", "to_light": "l2", "rotation": "pi"}]})"),
+        "m.json: /steps/0/rotation: expected a number, got string");
+    EXPECT_EQ(
+        missionError(
+            "{" + h +
+            R"(, "steps": [{"kind": "jump", "from_light": "l1", "to_light": "l2", "from": [0, 0]}]})"),
+        "m.json: /steps/0/from: unknown field (allowed: kind, from_light, to_light, rotation)");
+    EXPECT_EQ(missionError("{" + h + R"(, "name": 3, "steps": []})"),
+              "m.json: /name: expected a string, got number");
 }

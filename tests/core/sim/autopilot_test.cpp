@@ -30,7 +30,8 @@ Drive drive(const World& world, const std::vector<std::string>& walk) {
     Autopilot pilot(world, walk);
     Drive d;
     for (int i = 0; i < 100000 && !pilot.done(); ++i) {
-        if (auto a = pilot.takeArrival()) d.arrivals.push_back(*a);
+        if (auto a = pilot.takeArrival())
+            d.arrivals.push_back(*a);
         const auto leg = pilot.leg();
         const Eigen::Vector2d a = world.nodes.at(walk[leg]), b = world.nodes.at(walk[leg + 1]);
         const Eigen::Vector2d dir = (b - a).normalized(), rel = robot.truePose().t - a;
@@ -38,7 +39,8 @@ Drive drive(const World& world, const std::vector<std::string>& walk) {
         const auto cmd = pilot.update(robot.truePose());
         robot.step(cmd.v, cmd.w, 0.05);
     }
-    if (auto a = pilot.takeArrival()) d.arrivals.push_back(*a);
+    if (auto a = pilot.takeArrival())
+        d.arrivals.push_back(*a);
     d.end = robot.truePose();
     return d;
 }
@@ -55,8 +57,7 @@ TEST(Autopilot, TurnsRoundAtADeadEndAndComesBack) {
 
 TEST(CorridorGraph, ExpandsNonAdjacentStopsByShortestPath) {
     const World w = deadEndWorld();
-    EXPECT_EQ(expandWalk(w, {"A", "C", "A"}),
-              (std::vector<std::string>{"A", "B", "C", "B", "A"}));
+    EXPECT_EQ(expandWalk(w, {"A", "C", "A"}), (std::vector<std::string>{"A", "B", "C", "B", "A"}));
     EXPECT_DOUBLE_EQ(edgeLength(w, "B", "C"), 6.0);
     EXPECT_LT(edgeLength(w, "A", "C"), 0.0);
     World broken = w;

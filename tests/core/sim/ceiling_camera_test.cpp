@@ -35,7 +35,7 @@ TEST(CeilingCamera, LightAheadAppearsAboveTheCentre) {
     EXPECT_NEAR(std::abs(vis[0].angle_image), kPi / 2, 1e-9);
     const cv::Mat img = cam.render(w, Pose2());
     EXPECT_GT(img.at<uchar>(cvRound(vis[0].centre_px.y()), 320), 200); // bright tube
-    EXPECT_LT(img.at<uchar>(240, 320), 100);                            // dark ceiling
+    EXPECT_LT(img.at<uchar>(240, 320), 100);                           // dark ceiling
 }
 
 TEST(CeilingCamera, SunlitWindowBrightensTheCeiling) {

@@ -20,7 +20,8 @@ DiffDriveRobot driveStraight(const RobotSpec& s, double metres, unsigned seed) {
     DiffDriveRobot robot(s, Pose2(), seed);
     const double dt = 0.05, v = 0.4;
     const int steps = static_cast<int>(std::round(metres / (v * dt)));
-    for (int i = 0; i < steps; ++i) robot.step(v, 0.0, dt);
+    for (int i = 0; i < steps; ++i)
+        robot.step(v, 0.0, dt);
     return robot;
 }
 } // namespace
@@ -30,7 +31,8 @@ TEST(DiffDrive, TruePoseFollowsTheCommandExactly) {
     // A quarter circle of radius 2 m: v = 0.4, w = 0.2 for pi/2 / 0.2 s.
     const int steps = 1000;
     const double dt = (kPi / 2) / 0.2 / steps;
-    for (int i = 0; i < steps; ++i) robot.step(0.4, 0.2, dt);
+    for (int i = 0; i < steps; ++i)
+        robot.step(0.4, 0.2, dt);
     EXPECT_NEAR(robot.truePose().x(), 2.0, 1e-6);
     EXPECT_NEAR(robot.truePose().y(), 2.0, 1e-6);
     EXPECT_NEAR(robot.truePose().theta, kPi / 2, 1e-9);
@@ -65,9 +67,11 @@ TEST(OdometryModel, NoiseGrowsWithTheSquareRootOfDistance) {
     }
     auto stats = [](const std::vector<double>& v) {
         double m = 0, s = 0;
-        for (double x : v) m += x;
+        for (double x : v)
+            m += x;
         m /= v.size();
-        for (double x : v) s += (x - m) * (x - m);
+        for (double x : v)
+            s += (x - m) * (x - m);
         return std::pair{m, std::sqrt(s / (v.size() - 1))};
     };
     const auto [meanAlong, sdAlong] = stats(along);

@@ -16,7 +16,8 @@ World scatteredWorld(int n, unsigned seed) {
     World w;
     w.name = "scattered";
     for (int i = 1; i <= n; ++i)
-        w.lights.push_back({"L" + std::to_string(i), coord(rng), coord(rng), angle(rng), 1.2, 0.15});
+        w.lights.push_back(
+            {"L" + std::to_string(i), coord(rng), coord(rng), angle(rng), 1.2, 0.15});
     return w;
 }
 
@@ -28,7 +29,8 @@ UserMap similarCopy(const World& w, double scale, double rotation, const Eigen::
     for (const auto& l : w.lights) {
         UserLight ul;
         ul.id = "u" + std::to_string(++k);
-        ul.pose = Pose2(shift + scale * (r * Eigen::Vector2d(l.x, l.y)), wrapHalfTurn(l.theta + rotation));
+        ul.pose = Pose2(shift + scale * (r * Eigen::Vector2d(l.x, l.y)),
+                        wrapHalfTurn(l.theta + rotation));
         ul.instances = {"l" + std::to_string(k)};
         ul.truth = l.id;
         u.lights.push_back(ul);
@@ -40,9 +42,10 @@ UserMap similarCopy(const World& w, double scale, double rotation, const Eigen::
 
 TEST(UserMapEvaluation, SimilarCopyOfTheWorldHasNoError) {
     const World w = scatteredWorld(30, 1);
-    for (const auto& [scale, rotation, shift] :
-         {std::tuple{1.0, 0.0, Eigen::Vector2d(0, 0)}, std::tuple{0.93, 0.7, Eigen::Vector2d(12, -5)},
-          std::tuple{1.2, -2.9, Eigen::Vector2d(-300, 1000)}, std::tuple{0.01, 3.1, Eigen::Vector2d(1, 1)}}) {
+    for (const auto& [scale, rotation, shift] : {std::tuple{1.0, 0.0, Eigen::Vector2d(0, 0)},
+                                                 std::tuple{0.93, 0.7, Eigen::Vector2d(12, -5)},
+                                                 std::tuple{1.2, -2.9, Eigen::Vector2d(-300, 1000)},
+                                                 std::tuple{0.01, 3.1, Eigen::Vector2d(1, 1)}}) {
         const UserMapFigures f = evaluateUserMap(similarCopy(w, scale, rotation, shift), w, 12.5);
         EXPECT_EQ(f.lights, 30);
         EXPECT_EQ(f.duplicate_lights_left, 0);
@@ -56,14 +59,16 @@ TEST(UserMapEvaluation, ErrorIsInWorldMetresWhateverTheMapScale) {
     UserMap u = similarCopy(w, 1.0, 0.0, {0, 0});
     std::mt19937 rng(3);
     std::normal_distribution<double> noise(0, 0.3);
-    for (auto& l : u.lights) l.pose.t += Eigen::Vector2d(noise(rng), noise(rng));
+    for (auto& l : u.lights)
+        l.pose.t += Eigen::Vector2d(noise(rng), noise(rng));
     const double rms = evaluateUserMap(u, w, 0).rms_error_m;
     EXPECT_GT(rms, 0.1);
     EXPECT_LT(rms, 0.6);
     // The same noisy map, scaled, rotated and shifted: the error is measured after alignment.
     UserMap moved = u;
     const Eigen::Rotation2Dd r(1.1);
-    for (auto& l : moved.lights) l.pose.t = Eigen::Vector2d(5, 7) + 2.5 * (r * l.pose.t);
+    for (auto& l : moved.lights)
+        l.pose.t = Eigen::Vector2d(5, 7) + 2.5 * (r * l.pose.t);
     EXPECT_NEAR(evaluateUserMap(moved, w, 0).rms_error_m, rms, 1e-9);
 }
 
@@ -82,7 +87,8 @@ TEST(UserMapEvaluation, CountsDuplicatesAndCycles) {
     // A light matching no world light, and one without truth, are no duplicates.
     u.lights.push_back({"ghost", Pose2(0, 0, 0), {"lg"}, std::string("L99")});
     u.lights.push_back({"plain", Pose2(0, 0, 0), {"lp"}, std::nullopt});
-    u.cycles = {{"l1", "l2", CycleKind::Loop, 0, 0.1, 0.5}, {"l3", "l4", CycleKind::DeadEnd, 0, 0, 0},
+    u.cycles = {{"l1", "l2", CycleKind::Loop, 0, 0.1, 0.5},
+                {"l3", "l4", CycleKind::DeadEnd, 0, 0, 0},
                 {"l5", "l6", CycleKind::DeadEnd, 1, 3.0, 0.2}};
     const UserMapFigures f = evaluateUserMap(u, w, 0);
     EXPECT_EQ(f.lights, 15);
