@@ -45,11 +45,9 @@ RobotMap bigMap() {
     return m;
 }
 
-void StudioRender(benchmark::State& state) {
-    app();
-    static const RobotMap map = bigMap();
-    RobotMapScene scene;
-    scene.setMaps(&map, nullptr);
+// Times rendering `scene` in a 1280x800 map view fitted to it, zoomed by 1, 10 or 100
+// (state.range(0) = 0, 1, 2); returns the zoom.
+double renderLoop(benchmark::State& state, QGraphicsScene& scene) {
     MapView view;
     view.setScene(&scene);
     view.resize(1280, 800);
@@ -63,8 +61,17 @@ void StudioRender(benchmark::State& state) {
         QPainter painter(&image);
         view.render(&painter);
     }
+    return zoom[state.range(0)];
+}
+
+void StudioRender(benchmark::State& state) {
+    app();
+    static const RobotMap map = bigMap();
+    RobotMapScene scene;
+    scene.setMaps(&map, nullptr);
+    const double zoom = renderLoop(state, scene);
     state.SetLabel(std::to_string(map.trajectory.size()) + " rows, zoom x" +
-                   std::to_string(static_cast<int>(zoom[state.range(0)])));
+                   std::to_string(static_cast<int>(zoom)));
 }
 BENCHMARK(StudioRender)
     ->Name("StudioRender/1M")
@@ -85,19 +92,7 @@ void TrajectoryOnly(benchmark::State& state) {
         pts.emplace_back(r.pose.x(), -r.pose.y());
     QGraphicsScene scene;
     scene.addItem(new TrajectoryItem(std::move(pts)));
-    MapView view;
-    view.setScene(&scene);
-    view.resize(1280, 800);
-    view.show(); // a hidden view defers fitting until shown
-    QCoreApplication::processEvents();
-    view.fitToContent();
-    const double zoom[] = {1.0, 10.0, 100.0};
-    view.scale(zoom[state.range(0)], zoom[state.range(0)]);
-    QImage image(view.viewport()->size(), QImage::Format_ARGB32_Premultiplied);
-    for (auto _ : state) {
-        QPainter painter(&image);
-        view.render(&painter);
-    }
+    renderLoop(state, scene);
 }
 BENCHMARK(TrajectoryOnly)
     ->Name("StudioRender/TrajectoryOnly1M")

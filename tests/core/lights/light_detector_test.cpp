@@ -1,3 +1,4 @@
+#include "../sim/one_light_world.hpp"
 #include "lights/light_detector.hpp"
 #include "sim/ceiling_camera.hpp"
 
@@ -7,14 +8,7 @@
 
 using namespace waymark;
 
-namespace {
-World oneLight(double x, double y, double theta) {
-    World w;
-    w.ceiling.height = 2.6;
-    w.lights.push_back({"L1", x, y, theta, 1.2, 0.15});
-    return w;
-}
-} // namespace
+using waymark::testing::oneLight;
 
 TEST(LightDetector, CentroidWithinOnePixelAndAngleWithinOneDegree) {
     std::mt19937 rng(17);

@@ -1,3 +1,4 @@
+#include "one_light_world.hpp"
 #include "sim/ceiling_camera.hpp"
 
 #include <gtest/gtest.h>
@@ -5,14 +6,7 @@
 
 using namespace waymark;
 
-namespace {
-World oneLight(double x, double y, double theta) {
-    World w;
-    w.ceiling.height = 2.6;
-    w.lights.push_back({"L1", x, y, theta, 1.2, 0.15});
-    return w;
-}
-} // namespace
+using waymark::testing::oneLight;
 
 TEST(CeilingCamera, SameSeedSameImage) {
     const World w = oneLight(0.2, 0.1, 0.3);
