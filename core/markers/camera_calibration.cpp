@@ -38,19 +38,7 @@ CalibrationResult calibrateFromViews(const std::vector<std::vector<cv::Point2f>>
     CalibrationResult out;
     out.rms_px = cv::calibrateCamera(objects, views, imageSize, k, dist, rvecs, tvecs);
     out.views = int(views.size());
-    CameraIntrinsics& cam = out.camera;
-    cam.width = imageSize.width;
-    cam.height = imageSize.height;
-    cam.fx = k.at<double>(0, 0);
-    cam.fy = k.at<double>(1, 1);
-    cam.cx = k.at<double>(0, 2);
-    cam.cy = k.at<double>(1, 2);
-    const double* d = dist.ptr<double>();
-    cam.k1 = d[0];
-    cam.k2 = d[1];
-    cam.p1 = d[2];
-    cam.p2 = d[3];
-    cam.k3 = dist.total() > 4 ? d[4] : 0.0;
+    out.camera = intrinsicsFromOpenCv(k, dist, imageSize);
     return out;
 }
 
@@ -73,7 +61,6 @@ CameraIntrinsics readCameraYaml(const std::string& path) {
     } catch (const cv::Exception& e) {
         throw InputError(path, "", std::string("not OpenCV FileStorage YAML: ") + e.what());
     }
-    CameraIntrinsics cam;
     cv::Mat k, dist;
     fs["camera_matrix"] >> k;
     fs["distortion_coefficients"] >> dist;
@@ -83,21 +70,10 @@ CameraIntrinsics readCameraYaml(const std::string& path) {
         throw InputError(path, "distortion_coefficients", "expected 4 or 5 coefficients");
     k.convertTo(k, CV_64F);
     dist.convertTo(dist, CV_64F);
-    cam.width = int(fs["image_width"]);
-    cam.height = int(fs["image_height"]);
-    if (cam.width <= 0 || cam.height <= 0)
+    const cv::Size size{static_cast<int>(fs["image_width"]), static_cast<int>(fs["image_height"])};
+    if (size.width <= 0 || size.height <= 0)
         throw InputError(path, "image_width", "expected positive image_width and image_height");
-    cam.fx = k.at<double>(0, 0);
-    cam.fy = k.at<double>(1, 1);
-    cam.cx = k.at<double>(0, 2);
-    cam.cy = k.at<double>(1, 2);
-    const double* d = dist.ptr<double>();
-    cam.k1 = d[0];
-    cam.k2 = d[1];
-    cam.p1 = d[2];
-    cam.p2 = d[3];
-    cam.k3 = dist.total() > 4 ? d[4] : 0.0;
-    return cam;
+    return intrinsicsFromOpenCv(k, dist, size);
 }
 
 } // namespace waymark

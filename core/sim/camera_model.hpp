@@ -19,6 +19,10 @@ struct CameraIntrinsics {
     cv::Mat distortion() const { return (cv::Mat_<double>(1, 5) << k1, k2, p1, p2, k3); }
 };
 
+// Returns intrinsics from an OpenCV camera matrix (3x3, CV_64F) and distortion vector
+// (k1, k2, p1, p2[, k3], CV_64F) for images of `size`: the inverse of cameraMatrix()/distortion().
+CameraIntrinsics intrinsicsFromOpenCv(const cv::Mat& k, const cv::Mat& dist, cv::Size size);
+
 // Returns distorted pixel positions as undistorted (ideal pinhole) pixel positions.
 std::vector<cv::Point2d> undistortPixels(const std::vector<cv::Point2d>& distorted,
                                          const CameraIntrinsics& camera);
