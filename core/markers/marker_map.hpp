@@ -1,0 +1,57 @@
+#pragma once
+
+#include "geometry/pose2.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace waymark {
+
+// The learned map of the markers modality (paper §III-B): local maps, one per observation
+// point, joined into one or more global maps through codes seen from two points.
+
+// A code as an observation point saw it: planar pose (centre on the floor plane, face yaw)
+// in the frame of the map that holds it, averaged over `samples` images.
+struct MappedCode {
+    std::string label;
+    Pose2 pose;                // x, y of the centre; theta = direction the printed face looks at
+    double height_m = 0.0;     // centre above the floor
+    double size_m = 0.0;       // printed side
+    double corner_sd_px = 0.0; // corner spread over the averaged images (the confidence index)
+    int samples = 0;           // images averaged
+};
+
+// An action the operator attached near a point of a map ("open the door", "say hello").
+struct Annotation {
+    std::string text;
+    Eigen::Vector2d position = Eigen::Vector2d::Zero(); // in the frame of the map holding it
+};
+
+// Codes seen from one observation point, in the robot's body frame at that point (the point
+// is the origin, facing +x).
+struct LocalMap {
+    std::string observation_point; // operator's name, or "P<n>" when automatic
+    std::vector<MappedCode> codes;
+    std::vector<Annotation> annotations;
+};
+
+// Local maps joined rigidly: every observation point's pose and every code in one frame (the
+// frame of the first local map joined).
+struct GlobalMap {
+    int id = 0;
+    std::map<std::string, Pose2> observation_points; // name -> pose in this map
+    std::map<std::string, MappedCode> codes;         // label -> code in this map
+    std::vector<Annotation> annotations;
+    // Observation-point pairs that see a common code (the navigation graph's edges).
+    std::vector<std::pair<std::string, std::string>> links;
+};
+
+// Everything learned: local maps as measured, and the global maps assembled from them.
+struct MarkerMap {
+    std::vector<LocalMap> local_maps;
+    std::vector<GlobalMap> global_maps; // rebuilt whenever a local map is added or removed
+};
+
+} // namespace waymark
