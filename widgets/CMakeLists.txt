@@ -4,6 +4,8 @@ add_library(waymark_widgets STATIC
   map_view.hpp map_view.cpp
   trajectory_item.hpp trajectory_item.cpp
   map_items.hpp map_items.cpp
+  lights_layer_item.hpp lights_layer_item.cpp
+  exposed_area.hpp
   map_scenes.hpp map_scenes.cpp
   local_view_widget.hpp local_view_widget.cpp
   telemetry_plot.hpp telemetry_plot.cpp

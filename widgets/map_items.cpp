@@ -38,6 +38,20 @@ QPen cosmeticPen(const QColor& c, double width, Qt::PenStyle style = Qt::SolidLi
 
 // --- LightItem
 
+void drawLightLabel(QPainter* painter, const QPointF& at, const QString& label,
+                    const QColor& color) {
+    painter->setPen(color);
+    // A crossing tag goes on a line of its own above the id: side by side, "u18 [C]" ran
+    // into the next light's label five metres on.
+    const int tag = label.indexOf(QStringLiteral(" ["));
+    if (tag > 0) {
+        painter->drawText(at + QPointF(5, -6), label.left(tag));
+        painter->drawText(at + QPointF(5, -17), label.mid(tag + 1));
+    } else {
+        painter->drawText(at + QPointF(5, -6), label);
+    }
+}
+
 LightItem::LightItem(double x, double y, double theta, const QColor& color, const QString& label,
                      QGraphicsItem* parent)
     : QGraphicsItem(parent), color_(color),
@@ -70,16 +84,7 @@ void LightItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
     QFont f = painter->font();
     f.setPointSizeF(8.0);
     painter->setFont(f);
-    painter->setPen(color_.darker(170));
-    // A crossing tag goes on a line of its own above the id: side by side, "u18 [C]" ran
-    // into the next light's label five metres on.
-    const int tag = label_.indexOf(QStringLiteral(" ["));
-    if (tag > 0) {
-        painter->drawText(at + QPointF(5, -6), label_.left(tag));
-        painter->drawText(at + QPointF(5, -17), label_.mid(tag + 1));
-    } else {
-        painter->drawText(at + QPointF(5, -6), label_);
-    }
+    drawLightLabel(painter, at, label_, color_.darker(170));
     painter->restore();
 }
 

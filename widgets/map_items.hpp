@@ -16,6 +16,11 @@ inline const QColor kJump{220, 60, 30};
 inline const QColor kRobot{20, 150, 60};
 } // namespace palette
 
+// Draws a light's label with its top-left near `at` (device pixels, untransformed painter):
+// the id, and a crossing tag (" [C]") on its own line above it.
+void drawLightLabel(QPainter* painter, const QPointF& at, const QString& label,
+                    const QColor& color);
+
 // A ceiling light: a small bar along its orientation, with an optional label kept upright.
 class LightItem : public QGraphicsItem {
   public:

@@ -1,5 +1,6 @@
 #include "map_scenes.hpp"
 
+#include "lights_layer_item.hpp"
 #include "map_items.hpp"
 #include "trajectory_item.hpp"
 
@@ -76,10 +77,13 @@ void UserMapScene::updateSceneRect() {
 void UserMapScene::setMaps(const UserMap* user, const RobotMap* robot) {
     delete trajectory_;
     trajectory_ = nullptr;
-    clearLayer(lights_);
+    delete lights_;
+    lights_ = nullptr;
     if (user) {
         trajectory_ = new TrajectoryItem(trajectoryPoints(user->trajectory));
         addItem(trajectory_);
+        std::vector<LightMark> marks;
+        marks.reserve(user->lights.size());
         for (const auto& l : user->lights) {
             QString label = QString::fromStdString(l.id);
             std::set<std::string> crossings;
@@ -90,13 +94,12 @@ void UserMapScene::setMaps(const UserMap* user, const RobotMap* robot) {
             }
             for (const auto& c : crossings)
                 label += QStringLiteral(" [%1]").arg(QString::fromStdString(c));
-            auto* item = new LightItem(
-                l.pose.x(), l.pose.y(), l.pose.theta,
-                l.instances.size() > 1 ? palette::kRepeatedLight : palette::kLight, label);
-            item->setToolTip(QString::fromStdString(l.id));
-            addItem(item);
-            lights_.push_back(item);
+            marks.push_back({QPointF(l.pose.x(), l.pose.y()), l.pose.theta,
+                             l.instances.size() > 1 ? palette::kRepeatedLight : palette::kLight,
+                             label});
         }
+        lights_ = new LightsLayerItem(std::move(marks));
+        addItem(lights_);
     }
     updateSceneRect();
 }
@@ -152,9 +155,8 @@ void RobotMapScene::setMaps(const RobotMap* robot, const UserMap* user) {
     robot_ = robot;
     delete trajectory_;
     trajectory_ = nullptr;
-    for (QGraphicsItem* item : lights_)
-        delete item;
-    lights_.clear();
+    delete lights_;
+    lights_ = nullptr;
     setMission(nullptr);
     if (robot) {
         trajectory_ = new TrajectoryItem(trajectoryPoints(robot->trajectory));
@@ -165,16 +167,18 @@ void RobotMapScene::setMaps(const RobotMap* robot, const UserMap* user) {
             for (const auto& l : user->lights)
                 if (l.instances.size() > 1)
                     repeated.insert(l.instances.begin(), l.instances.end());
+        std::vector<LightMark> marks;
+        marks.reserve(robot->lights.size());
         for (const auto& l : robot->lights) {
             QString label = QString::fromStdString(l.id);
             if (l.crossing)
                 label += QStringLiteral(" [%1]").arg(QString::fromStdString(*l.crossing));
-            auto* item = new LightItem(
-                l.pose.x(), l.pose.y(), l.pose.theta,
-                repeated.count(l.id) ? palette::kRepeatedLight : palette::kLight, label);
-            addItem(item);
-            lights_.push_back(item);
+            marks.push_back({QPointF(l.pose.x(), l.pose.y()), l.pose.theta,
+                             repeated.count(l.id) ? palette::kRepeatedLight : palette::kLight,
+                             label});
         }
+        lights_ = new LightsLayerItem(std::move(marks));
+        addItem(lights_);
     }
     updateSceneRect();
 }

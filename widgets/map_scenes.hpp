@@ -12,6 +12,7 @@
 
 namespace waymark::widgets {
 
+class LightsLayerItem;
 class LocalViewFrameItem;
 class RobotPoseItem;
 class TrajectoryItem;
@@ -33,13 +34,15 @@ class UserMapScene : public QGraphicsScene {
     void setRobotPose(const std::optional<Pose2>& pose);
     LocalViewFrameItem* frame() const { return frame_; }
     TrajectoryItem* trajectory() const { return trajectory_; }
+    LightsLayerItem* lights() const { return lights_; }
 
   private:
     void clearLayer(std::vector<QGraphicsItem*>& layer);
     void updateSceneRect();
 
     TrajectoryItem* trajectory_ = nullptr;
-    std::vector<QGraphicsItem*> lights_, route_, jumps_;
+    LightsLayerItem* lights_ = nullptr;
+    std::vector<QGraphicsItem*> route_, jumps_;
     LocalViewFrameItem* frame_ = nullptr;
     RobotPoseItem* robot_ = nullptr;
 };
@@ -56,12 +59,14 @@ class RobotMapScene : public QGraphicsScene {
     void setMaps(const RobotMap* robot, const UserMap* user);
     void setMission(const Mission* mission);
     void setRobotPose(const std::optional<Pose2>& estimate, const std::optional<Pose2>& truth);
+    LightsLayerItem* lights() const { return lights_; }
 
   private:
     void updateSceneRect();
 
     TrajectoryItem* trajectory_ = nullptr;
-    std::vector<QGraphicsItem*> lights_, mission_;
+    LightsLayerItem* lights_ = nullptr;
+    std::vector<QGraphicsItem*> mission_;
     const RobotMap* robot_ = nullptr;
     RobotPoseItem* pose_ = nullptr;
     RobotPoseItem* ghost_ = nullptr;

@@ -1,5 +1,7 @@
 #include "trajectory_item.hpp"
 
+#include "exposed_area.hpp"
+
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 
@@ -85,16 +87,7 @@ void TrajectoryItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
     // Draw only the runs that touch the exposed area, clipped to what the device shows:
     // QGraphicsView::render() exposes the whole item, and rasterising a million off-screen
     // segments at a deep zoom costs a second per frame.
-    QRectF exposed = option->exposedRect;
-    bool invertible = false;
-    const QTransform toItem = painter->worldTransform().inverted(&invertible);
-    if (invertible && painter->device()) {
-        const QRectF deviceRect = painter->hasClipping()
-                                      ? painter->clipBoundingRect()
-                                      : toItem.mapRect(QRectF(0, 0, painter->device()->width(),
-                                                              painter->device()->height()));
-        exposed = exposed.intersected(deviceRect);
-    }
+    QRectF exposed = visibleItemArea(painter, option);
     const double slack = lod > 0 ? 2.0 / lod : 1.0; // two pixels, in item units
     exposed.adjust(-slack, -slack, slack, slack);
     size_t runStart = 0;

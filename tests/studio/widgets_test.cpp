@@ -1,6 +1,8 @@
 // Focused tests of waymark_widgets: trajectory level of detail, the map view's zoom, the route
 // and mission models.
+#include "lights_layer_item.hpp"
 #include "local_view_widget.hpp"
+#include "map_items.hpp"
 #include "map_scenes.hpp"
 #include "map_view.hpp"
 #include "route_models.hpp"
@@ -24,6 +26,8 @@ class WidgetsTest : public QObject {
   private slots:
     void trajectoryDecimatesToThePixelGrid();
     void trajectoryOfAMillionPointsRenders();
+    void lightsLayerCullsToTheShownArea();
+    void lightsLayerDrawsOnlyFromHalfAPixelPerMetre();
     void wheelZoomKeepsThePointUnderTheCursor();
     void fitToContentShowsEverything();
     void routeModelRequestsOffsetEdits();
@@ -76,6 +80,60 @@ void WidgetsTest::trajectoryOfAMillionPointsRenders() {
     QVERIFY(dark > 100);
     const double ppm = 400.0 / item->boundingRect().width();
     QVERIFY(item->decimated(ppm).size() < 20000);
+}
+
+namespace {
+// A row of lights every 5 m along x, labelled l0, l1, ...
+std::vector<LightMark> lightRow(int n) {
+    std::vector<LightMark> marks;
+    for (int i = 0; i < n; ++i)
+        marks.push_back({QPointF(5.0 * i, 0.0), 0.0, palette::kLight, QStringLiteral("l%1").arg(i)});
+    return marks;
+}
+
+// Returns the number of pixels of `image` that are not white.
+int inkedPixels(const QImage& image) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            n += image.pixelColor(x, y) != QColor(Qt::white);
+    return n;
+}
+} // namespace
+
+void WidgetsTest::lightsLayerCullsToTheShownArea() {
+    const LightsLayerItem layer(lightRow(2000)); // 10 km of corridor
+    QCOMPARE(layer.lightCount(), size_t(2000));
+    // A 20 m window around x = 5000 m: the lights within kReach of it, no others.
+    const auto shown = layer.lightsIn(QRectF(4990, -5, 20, 10));
+    QVERIFY(!shown.empty());
+    for (size_t i : shown) {
+        const double x = 5.0 * static_cast<double>(i);
+        QVERIFY(x >= 4990 - LightsLayerItem::kReach && x <= 5010 + LightsLayerItem::kReach);
+    }
+    const double reach = LightsLayerItem::kReach;
+    QCOMPARE(shown.size(), size_t(std::floor((20 + 2 * reach) / 5.0)) + 1);
+    QVERIFY(layer.lightsIn(QRectF(0, 100, 10, 10)).empty()); // far off the row
+}
+
+void WidgetsTest::lightsLayerDrawsOnlyFromHalfAPixelPerMetre() {
+    QGraphicsScene scene;
+    scene.addItem(new LightsLayerItem(lightRow(40)));
+    QImage image(200, 50, QImage::Format_ARGB32);
+    // 200 px over 200 m: 1 px/m, the tubes are drawn.
+    image.fill(Qt::white);
+    {
+        QPainter p(&image);
+        scene.render(&p, QRectF(0, 0, 200, 50), QRectF(-5, -25, 200, 50));
+    }
+    QVERIFY(inkedPixels(image) > 40);
+    // 200 px over 1000 m: 0.2 px/m, below kMinZoom: nothing.
+    image.fill(Qt::white);
+    {
+        QPainter p(&image);
+        scene.render(&p, QRectF(0, 0, 200, 50), QRectF(-400, -125, 1000, 250));
+    }
+    QCOMPARE(inkedPixels(image), 0);
 }
 
 void WidgetsTest::wheelZoomKeepsThePointUnderTheCursor() {
