@@ -23,6 +23,7 @@ add_library(waymark_core STATIC
   sim/user_map_evaluation.cpp
   sim/route_from_via.cpp
   sim/route_drive.cpp
+  sim/local_pose_error.cpp
   io/user_map_io.cpp
   io/geojson_export.cpp
   lights/loop_closing.cpp

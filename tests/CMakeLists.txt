@@ -15,6 +15,8 @@ waymark_add_test(geometry_test core/geometry/pose2_test.cpp)
 waymark_add_test(io_test core/io/world_test.cpp core/io/scenario_test.cpp core/io/json_file_test.cpp)
 waymark_add_test(sim_test core/sim/odometry_model_test.cpp core/sim/autopilot_test.cpp
   core/sim/ceiling_camera_test.cpp core/sim/user_map_evaluation_test.cpp)
+# Evaluation: the pose error against the map near the robot.
+target_sources(sim_test PRIVATE core/sim/local_pose_error_test.cpp)
 waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pixel_ratio_test.cpp
   core/lights/robot_map_test.cpp core/lights/loop_closing_test.cpp)
 target_include_directories(lights_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)

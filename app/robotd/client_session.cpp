@@ -85,6 +85,8 @@ void ClientSession::sendTelemetry() {
     if (t.truth_pose)
         body["truth_pose"] = {
             {"x", t.truth_pose->x()}, {"y", t.truth_pose->y()}, {"theta", t.truth_pose->theta}};
+    if (t.pose_error_m)
+        body["pose_error_m"] = *t.pose_error_m;
     sendPayload(protocol::makeEvent("event.telemetry", body));
 }
 

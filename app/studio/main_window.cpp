@@ -137,11 +137,11 @@ MainWindow::MainWindow(QWidget* parent)
     connect(link_, &RobotLink::telemetryReceived, this, [this](const TelemetryEvent& e) {
         const Pose2 estimate(e.pose.x, e.pose.y, e.pose.theta);
         std::optional<Pose2> truth;
-        std::optional<double> error;
-        if (e.truth_pose) {
+        if (e.truth_pose)
             truth = Pose2(e.truth_pose->x, e.truth_pose->y, e.truth_pose->theta);
-            error = std::hypot(e.pose.x - e.truth_pose->x, e.pose.y - e.truth_pose->y);
-        }
+        // The robot's own error against the map near it (simulation only): the estimate and
+        // the world truth live in different frames, so the daemon compares them locally.
+        const std::optional<double> error = e.pose_error_m;
         robotScene_->setRobotPose(estimate, truth);
         userScene_->setRobotPose(doc_->robotPoseOnUserMap(estimate));
         plot_->addSample(e.t, error, static_cast<double>(e.corrections.value_or(0)),

@@ -327,6 +327,8 @@ Json eventJson(const TelemetryEvent& e) {
         j["truth_pose"] = poseJson(*e.truth_pose);
     if (e.corrections)
         j["corrections"] = *e.corrections;
+    if (e.pose_error_m)
+        j["pose_error_m"] = *e.pose_error_m;
     return j;
 }
 Json eventJson(const MissionEvent& e) {
@@ -357,6 +359,11 @@ TelemetryEvent readTelemetry(const JsonCursor& c) {
     if (const auto n = presentChild(c, "corrections")) {
         e.corrections = n->integer();
         if (*e.corrections < 0)
+            n->fail("must be >= 0, got " + n->value().dump());
+    }
+    if (const auto n = presentChild(c, "pose_error_m")) {
+        e.pose_error_m = n->number();
+        if (*e.pose_error_m < 0)
             n->fail("must be >= 0, got " + n->value().dump());
     }
     return e;

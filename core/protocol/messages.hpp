@@ -272,6 +272,7 @@ struct TelemetryEvent {
     Velocity velocity;
     std::optional<MissionProgress> mission;  // null when no mission runs
     std::optional<Pose> truth_pose;          // simulation only
+    std::optional<double> pose_error_m;      // simulation only: error against the map nearby
     std::optional<std::int64_t> corrections; // landmark pose corrections in this mission
     bool operator==(const TelemetryEvent&) const = default;
 };

@@ -52,6 +52,12 @@ class RobotBackend {
     virtual std::optional<std::pair<double, double>> tourCommand() { return std::nullopt; }
     // Returns a crossing label the simulated operator gives now, if any.
     virtual std::optional<std::string> takeTourMark() { return std::nullopt; }
+    // Returns how far the true pose is from where `estimate` puts it on `map` near the robot
+    // (sim/local_pose_error.hpp), nothing when unknown.
+    virtual std::optional<double> localPoseError(const Pose2& estimate, const RobotMap& map) const {
+        (void)estimate, (void)map;
+        return std::nullopt;
+    }
     // Fills each light's `truth` (the world light it came from) in a map just learned.
     virtual void labelTruth(RobotMap& map) const { (void)map; }
 };

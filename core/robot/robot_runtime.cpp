@@ -353,6 +353,9 @@ Telemetry RobotRuntime::telemetry() const {
         t.step = executor_->step(), t.progress = executor_->progress();
     t.corrections = corrections_;
     t.truth_pose = backend_->truePose();
+    // Against the map being navigated; while learning the map is the estimate itself.
+    if (map_ && state_ != RobotState::Learning)
+        t.pose_error_m = backend_->localPoseError(t.pose, *map_);
     return t;
 }
 

@@ -57,6 +57,7 @@ struct Telemetry {
     double progress = 0;
     int corrections = 0;
     std::optional<Pose2> truth_pose;
+    std::optional<double> pose_error_m; // simulation only: RobotBackend::localPoseError
 };
 
 // The on-robot runtime, Qt-free: the state machine learning / navigating / paused / stopped, one

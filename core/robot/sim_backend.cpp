@@ -1,5 +1,7 @@
 #include "robot/sim_backend.hpp"
 
+#include "sim/local_pose_error.hpp"
+
 #include "sim/corridor_graph.hpp"
 #include "sim/learning_evaluation.hpp"
 #include "sim/learning_run.hpp"
@@ -98,6 +100,10 @@ void SimBackend::labelTruth(RobotMap& map) const {
     for (const auto& row : map.trajectory)
         rows.push_back(truePoseAt(row.t));
     assignTruth(map, rows, scenario_.world);
+}
+
+std::optional<double> SimBackend::localPoseError(const Pose2& estimate, const RobotMap& map) const {
+    return waymark::localPoseError(estimate, robot_->truePose(), map, scenario_.world);
 }
 
 std::optional<std::string> SimBackend::takeTourMark() {

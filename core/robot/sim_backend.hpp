@@ -30,6 +30,7 @@ class SimBackend : public RobotBackend {
     std::optional<std::pair<double, double>> tourCommand() override;
     std::optional<std::string> takeTourMark() override;
     void labelTruth(RobotMap& map) const override;
+    std::optional<double> localPoseError(const Pose2& estimate, const RobotMap& map) const override;
 
     // Puts the robot at a true pose (a person carrying it); odometry is unchanged.
     void place(const Pose2& truePose);

@@ -394,6 +394,7 @@ TEST(MessagesTest, EventsRoundTrip) {
     full.mission = MissionProgress{"m1", 3, 0.75};
     full.truth_pose = Pose{1.1, 2.05, 0.49};
     full.corrections = 4;
+    full.pose_error_m = 0.12;
     TelemetryEvent bare;
     bare.t = 0.1;
     const std::vector<Event> events = {
@@ -417,6 +418,7 @@ TEST(MessagesTest, EventsRoundTrip) {
     EXPECT_TRUE(bareJson["mission"].is_null());
     EXPECT_FALSE(bareJson.contains("truth_pose"));
     EXPECT_FALSE(bareJson.contains("corrections"));
+    EXPECT_FALSE(bareJson.contains("pose_error_m"));
     EXPECT_EQ(serializeEvent(MissionEvent{"m1", MissionState::Aborted, "operator"}),
               R"({"type":"event.mission","id":"m1","state":"aborted","reason":"operator"})");
 }
@@ -430,6 +432,13 @@ TEST(MessagesTest, ServerMessageErrors) {
     ASSERT_TRUE(std::holds_alternative<ProtocolError>(badField));
     EXPECT_EQ(std::get<ProtocolError>(badField).message,
               "event.mission: /state: expected one of running, done, aborted, failed, got \"won\"");
+
+    const auto negativeError = parseServerMessage(
+        R"({"type":"event.telemetry","t":1,"state":"idle","pose":{"x":0,"y":0,"theta":0},)"
+        R"("velocity":{"v":0,"w":0},"mission":null,"pose_error_m":-0.5})");
+    ASSERT_TRUE(std::holds_alternative<ProtocolError>(negativeError));
+    EXPECT_EQ(std::get<ProtocolError>(negativeError).message,
+              "event.telemetry: /pose_error_m: must be >= 0, got -0.5");
 
     const auto notJson = parseServerMessage("{");
     ASSERT_TRUE(std::holds_alternative<ProtocolError>(notJson));

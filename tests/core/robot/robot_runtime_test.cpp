@@ -133,3 +133,18 @@ TEST(RobotRuntime, ControllerLossStopsAMovingRobot) {
     ticks(*rt, 2.0);
     EXPECT_LT((rt->backend().truePose()->t - at.t).norm(), 1e-9);
 }
+
+TEST(RobotRuntime, PoseErrorOnlyAgainstAnInstalledMapOutsideLearning) {
+    const Scenario s = tiny();
+    auto rt = runtime(s);
+    EXPECT_FALSE(rt->telemetry().pose_error_m); // no map yet
+    learn(*rt, s);
+    // Just after the tour the estimate sits near the last record, whose world light the
+    // simulator knows: the error is the odometry's local error, a few centimetres.
+    const auto e = rt->telemetry().pose_error_m;
+    ASSERT_TRUE(e.has_value());
+    EXPECT_LT(*e, 0.3);
+    // Learning again: the map being learned is the estimate itself, no error to show.
+    ASSERT_FALSE(rt->startLearning("lights"));
+    EXPECT_FALSE(rt->telemetry().pose_error_m);
+}
