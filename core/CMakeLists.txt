@@ -23,6 +23,11 @@ add_library(waymark_core STATIC
   sim/user_map_evaluation.cpp
   sim/route_from_via.cpp
   sim/route_drive.cpp
+  sim/corridor_walls.cpp
+  sim/code_render.cpp
+  sim/chessboard_render.cpp
+  sim/head_camera.cpp
+  sim/step_model.cpp
   io/user_map_io.cpp
   io/geojson_export.cpp
   lights/loop_closing.cpp

@@ -77,7 +77,8 @@ bool alreadyFound(const std::vector<DetectedCode>& codes, const DetectedCode& co
 // Runs libdmtx on an 8-bit crop until `deadline`, appending new codes to `codes`. Stops after
 // `maxNew` codes (0: until libdmtx finds no more regions).
 void decodeCrop(const cv::Mat& crop, const CropFrame& frame, Clock::time_point deadline, int maxNew,
-                double score, std::vector<DetectedCode>& codes) {
+                double score, std::vector<DetectedCode>& codes, int maxRegions = 0,
+                int edgeThreshold = 0, int edgeMin = 0) {
     // dmtxImageCreate keeps the pointer: the buffer must be continuous and outlive the session.
     cv::Mat pixels = crop.isContinuous() ? crop : crop.clone();
     DmtxSession s;
@@ -89,8 +90,13 @@ void decodeCrop(const cv::Mat& crop, const CropFrame& frame, Clock::time_point d
         return;
     // FNC1 as GS (ASCII 29), the GS1 field separator; without this libdmtx drops it.
     dmtxDecodeSetProp(s.decode, DmtxPropFnc1, kGroupSeparator);
-    int found = 0;
-    while (maxNew == 0 || found < maxNew) {
+    // Ignoring weak and short edges lets libdmtx give up on clutter quickly.
+    if (edgeThreshold > 0)
+        dmtxDecodeSetProp(s.decode, DmtxPropEdgeThresh, edgeThreshold);
+    if (edgeMin > 0)
+        dmtxDecodeSetProp(s.decode, DmtxPropEdgeMin, edgeMin);
+    int found = 0, regions = 0;
+    while ((maxNew == 0 || found < maxNew) && (maxRegions == 0 || regions < maxRegions)) {
         const auto leftMs =
             std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
         if (leftMs <= 0)
@@ -99,6 +105,7 @@ void decodeCrop(const cv::Mat& crop, const CropFrame& frame, Clock::time_point d
         RegionGuard reg{dmtxRegionFindNext(s.decode, &timeout)};
         if (!reg.region)
             return; // no more regions, or out of time
+        ++regions;
         MessageGuard msg{dmtxDecodeMatrixRegion(s.decode, reg.region, DmtxUndefined)};
         if (!msg.message)
             continue;
@@ -222,23 +229,48 @@ cv::Mat toGray(const cv::Mat& image) {
 
 } // namespace
 
+CodeDetectorParams CodeDetectorParams::forRobotFrames() {
+    CodeDetectorParams p;
+    p.whole_image_fallback = false;
+    p.time_budget_ms = 20.0;
+    p.candidate_budget_ms = 5.0;
+    return p;
+}
+
 std::vector<CodeCandidate> findCodeCandidates(const cv::Mat& image,
                                               const CodeDetectorParams& params) {
     const cv::Mat gray = toGray(image);
     std::vector<CodeCandidate> out;
     if (gray.empty())
         return out;
+    // Candidates on a smaller image when it is large: module edges of a code the robot can
+    // read are still a few pixels apart there.
+    double k = 1.0;
+    if (params.edge_scale > 0 && params.edge_scale < 1.0 &&
+        std::min(gray.cols, gray.rows) >= params.edge_min_side_px)
+        k = params.edge_scale;
+    cv::Mat small = gray;
+    if (k < 1.0)
+        cv::resize(gray, small, cv::Size(), k, k, cv::INTER_AREA);
     cv::Mat edges;
-    cv::Canny(gray, edges, params.canny_low, params.canny_high);
+    cv::Canny(small, edges, params.canny_low, params.canny_high);
     // Module edges are a few pixels apart: dilation fuses a symbol into one solid blob.
     cv::dilate(edges, edges, cv::Mat(), cv::Point(-1, -1), params.dilate_iterations);
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(edges, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
     const double maxW = params.max_side_fraction * gray.cols;
     const double maxH = params.max_side_fraction * gray.rows;
+    const cv::Rect whole(0, 0, gray.cols, gray.rows);
     for (const auto& contour : contours) {
-        const cv::Rect box = cv::boundingRect(contour);
-        if (std::min(box.width, box.height) < params.min_side_px)
+        const cv::Rect smallBox = cv::boundingRect(contour);
+        // Back to full resolution, one small pixel of slack on each side.
+        const cv::Rect box = k < 1.0 ? cv::Rect(int(std::floor((smallBox.x - 1) / k)),
+                                                int(std::floor((smallBox.y - 1) / k)),
+                                                int(std::ceil((smallBox.width + 2) / k)),
+                                                int(std::ceil((smallBox.height + 2) / k))) &
+                                           whole
+                                     : smallBox;
+        if (std::min(smallBox.width, smallBox.height) < params.min_side_px * k)
             continue;
         if (box.width > maxW && box.height > maxH)
             continue;
@@ -258,7 +290,7 @@ std::vector<CodeCandidate> findCodeCandidates(const cv::Mat& image,
         histogramStats(gray(box), contrast, dark);
         if (contrast < params.min_contrast)
             continue;
-        const double size = std::min(1.0, lo / 40.0);
+        const double size = std::min(1.0, lo / k / 40.0);
         const double hist = std::min(1.0, contrast / 100.0) * (1.0 - std::abs(dark - 0.5));
         out.push_back({box, size * square * std::min(1.0, fill) * hist});
     }
@@ -306,7 +338,14 @@ CodeDetectionResult detectCodes(const cv::Mat& image, const CodeDetectorParams& 
         const CropVariant variant{1.0, 0.0, clipped ? margin : 0};
         const cv::Mat crop = cropForDmtx(gray, roi, params.max_crop_side_px, variant, frame);
         ++result.candidates_tried;
-        decodeCrop(crop, frame, deadline, 1, cand.score, result.codes);
+        const auto candidateDeadline =
+            std::min(deadline, Clock::now() + std::chrono::microseconds(
+                                                  std::int64_t(params.candidate_budget_ms * 1000)));
+        // The symbol's solid bars are about as long as the region's short side.
+        const int edgeMin =
+            int(params.min_edge_fraction * std::min(cand.box.width, cand.box.height) / frame.scale);
+        decodeCrop(crop, frame, candidateDeadline, 1, cand.score, result.codes,
+                   params.max_regions_per_candidate, params.candidate_edge_threshold, edgeMin);
     }
 
     if (result.codes.empty() && params.whole_image_fallback) {

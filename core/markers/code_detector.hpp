@@ -11,8 +11,22 @@ namespace waymark {
 
 struct CodeDetectorParams {
     double time_budget_ms = 150.0; // libdmtx time over all candidate regions of one image
-    int max_candidates = 12;       // best-scored regions handed to libdmtx, at most
-    int max_codes = 0;             // stop after this many codes (0: no limit)
+    // libdmtx time on one candidate region: a region that holds no code is given up quickly
+    // instead of being scanned until the whole budget runs out.
+    double candidate_budget_ms = 15.0;
+    // libdmtx regions tried in one candidate (0: no limit). A code is read at its first or
+    // second region; clutter (text, grids) yields region after region, each costing a decode.
+    // This bounds the work per candidate by a count, which a busy machine does not change.
+    int max_regions_per_candidate = 3;
+    int candidate_edge_threshold = 30; // libdmtx edge strength (its default 10), candidates only
+    double min_edge_fraction = 0.35;   // libdmtx's shortest edge, of the region's short side
+    int max_candidates = 12;           // best-scored regions handed to libdmtx, at most
+    // Candidates are searched on the image scaled by this factor (crops are still taken at full
+    // resolution): edges, dilation and contours cost 1/4 at 0.5. Images whose shorter side is
+    // below edge_min_side_px are searched at full size.
+    double edge_scale = 0.5;
+    int edge_min_side_px = 600;
+    int max_codes = 0; // stop after this many codes (0: no limit)
     double canny_low = 40.0, canny_high = 120.0;
     int dilate_iterations = 2;       // 3x3 dilations closing the gaps between module edges
     int min_side_px = 12;            // a 10x10 symbol needs at least ~1 px per module
@@ -29,6 +43,12 @@ struct CodeDetectorParams {
                                         // off by a fraction of a module)
     double fallback_budget_ms = 1000.0; // the paper's one-second libdmtx timeout
     int fallback_max_side_px = 640;     // the whole image is downscaled to this longest side
+
+    // Returns the settings for the robot's own head camera frames (1280x960, 10x10 codes):
+    // no whole-image pass (a frame without a code would cost the full fallback budget), a
+    // 20 ms wall-clock budget and 5 ms per candidate region (a code reads in 1-3 ms; clutter
+    // never does and would otherwise use the whole budget).
+    static CodeDetectorParams forRobotFrames();
 };
 
 // One decoded DataMatrix symbol. `corners` are full-image pixel coordinates (pixel centres at

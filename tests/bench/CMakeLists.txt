@@ -2,7 +2,8 @@
 # so that it keeps compiling, but never registered with CTest: speed is not asserted in tests.
 find_package(benchmark REQUIRED)
 
-add_executable(waymark-bench light_detection_bench.cpp close_loops_bench.cpp protocol_bench.cpp)
+add_executable(waymark-bench light_detection_bench.cpp close_loops_bench.cpp protocol_bench.cpp
+  marker_detection_bench.cpp marker_frames.cpp)
 if(WAYMARK_BUILD_STUDIO)
   target_sources(waymark-bench PRIVATE studio_render_bench.cpp)
   target_link_libraries(waymark-bench PRIVATE waymark_widgets Qt6::Widgets)
@@ -13,3 +14,8 @@ target_compile_definitions(waymark-bench PRIVATE WAYMARKD_PATH="$<TARGET_FILE:wa
   WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(waymark-bench PRIVATE waymark_core waymark_cli_lib benchmark::benchmark
   benchmark::benchmark_main waymark_warnings)
+
+# The markers benchmark compares our detector with zxing-cpp (Debian's libzxing-dev); only the
+# benchmark links it, never waymark_core. libdmtx is the top-level pkg-config target.
+find_package(ZXing REQUIRED)
+target_link_libraries(waymark-bench PRIVATE ZXing::ZXing PkgConfig::DMTX)

@@ -1,5 +1,5 @@
-#include "code_render.hpp"
 #include "markers/camera_calibration.hpp"
+#include "sim/chessboard_render.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -9,7 +9,6 @@
 #include <random>
 
 using namespace waymark;
-using namespace waymark::testing;
 
 namespace {
 

@@ -1,6 +1,9 @@
-# Included from tests/CMakeLists.txt: the markers modality's tests.
+# Included from tests/CMakeLists.txt: the markers modality's tests, its simulator's included
+# (head camera, step model in tests/core/sim).
 waymark_add_test(markers_test core/markers/code_detector_test.cpp core/markers/code_pose_test.cpp
-  core/markers/camera_calibration_test.cpp core/markers/code_render.cpp)
+  core/markers/camera_calibration_test.cpp core/markers/code_render.cpp
+  core/markers/encoder_round_trip_test.cpp core/markers/head_camera_test.cpp
+  core/sim/step_model_test.cpp)
 target_include_directories(markers_test PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 
 # `waymark-cli markers detect` and `calibrate` run for real; markers_cli_test.py checks their
