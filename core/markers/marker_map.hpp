@@ -37,6 +37,12 @@ struct LocalMap {
     std::vector<Annotation> annotations;
 };
 
+// How one local map was attached to a global map: `to`'s point placed through code `code`, seen
+// from `from`'s point too (the shared code closest to the two points).
+struct MapJoin {
+    std::string from, to, code;
+};
+
 // Local maps joined rigidly: every observation point's pose and every code in one frame (the
 // frame of the first local map joined).
 struct GlobalMap {
@@ -46,6 +52,7 @@ struct GlobalMap {
     std::vector<Annotation> annotations;
     // Observation-point pairs that see a common code (the navigation graph's edges).
     std::vector<std::pair<std::string, std::string>> links;
+    std::vector<MapJoin> joins; // the spanning tree the points were placed with
 };
 
 // Everything learned: local maps as measured, and the global maps assembled from them.

@@ -1,0 +1,39 @@
+#pragma once
+
+#include "markers/marker_map.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace waymark {
+
+// A code the robot sees now: its label and planar pose in the body frame (planarCodeInBody).
+struct CodeInBody {
+    std::string label;
+    Pose2 pose;
+};
+
+// A robot pose from one code (paper §III-C).
+struct MarkerFix {
+    Pose2 pose;          // the robot's body frame in the global map
+    std::string label;   // the code used
+    double distance_m;   // robot to code
+    double view_angle;   // between the code's face normal and the code-to-robot direction (rad)
+};
+
+// Returns the robot's pose in the map from one code: its planar pose in the body frame and
+// its mapped pose (map_from_body = map_from_code * body_from_code^-1).
+Pose2 robotPoseFromCode(const Pose2& code_in_body, const Pose2& code_in_map);
+
+// Returns how unreliable a code seen at `distance_m` and `view_angle` is (lower is better):
+// distance over the cosine of the view angle, so a code seen obliquely counts as farther.
+// Infinite for a code seen from behind or edge-on.
+double codeViewCost(double distance_m, double view_angle);
+
+// Returns the robot pose from the most reliable seen code that the map holds (lowest
+// codeViewCost), or nothing when none of them is mapped or all are seen from behind.
+std::optional<MarkerFix> localizeFromCodes(const GlobalMap& map,
+                                           const std::vector<CodeInBody>& seen);
+
+} // namespace waymark

@@ -1,0 +1,107 @@
+#pragma once
+
+#include "markers/marker_localization.hpp"
+#include "markers/marker_map.hpp"
+#include "markers/marker_path.hpp"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace waymark {
+
+struct MarkerNavParams {
+    double move_length = 0.75;         // the paper's move command length (m)
+    double arrival_tolerance_m = 0.1;  // estimated pose this close to the destination: arrived
+    double waypoint_tolerance_m = 0.25; // an observation point this close counts as passed
+    std::optional<double> head_yaw_limit; // |head yaw| at most this (paper §V suggests pi/4)
+    double head_yaw_range = 2.0857;       // the head's mechanical range without a limit (NAO)
+    double max_view_distance_m = 2.5;     // codes farther are not read (paper §III-A)
+    double max_view_angle = kPi / 4;      // nor codes seen more obliquely
+    // Head yaws of a relocalization sweep, in order; empty: -range..range in steps of 0.7 rad
+    // (under the 1.06 rad field of view, so views overlap), clipped to the limit.
+    std::vector<double> sweep_yaws;
+    int max_moves = 200;     // the driver gives up after this many move commands
+    int max_blind_moves = 2; // moves made on the commanded pose when a sweep finds no code
+};
+
+// The code to look at from a pose, and the head yaw that centres it.
+struct CodeToLookAt {
+    std::string label;
+    double head_yaw = 0.0;
+    double cost = 0.0; // codeViewCost
+};
+
+enum class MarkerNavActionKind {
+    Move,       // turn by `turn`, then walk `distance` straight, then look at `head_yaw`
+    Relocalize, // no pose: sweep the head until a mapped code is seen
+    Arrived,    // the estimated pose is within the arrival tolerance of the destination
+    NoPath,     // no observation-point path joins the robot and the destination
+};
+
+struct MarkerNavAction {
+    MarkerNavActionKind kind = MarkerNavActionKind::Relocalize;
+    double turn = 0.0;     // rad, counter-clockwise
+    double distance = 0.0; // m, <= move_length
+    double head_yaw = 0.0; // where to look after the move (0 when no code suits)
+    std::optional<std::string> look_at; // the code expected at head_yaw
+    Pose2 expected_pose;                // the pose after the move if it goes as commanded
+    std::optional<MarkerPlan> plan;
+};
+
+// Returns the sweep's head yaws for `params` (params.sweep_yaws when given).
+std::vector<double> sweepYaws(const MarkerNavParams& params);
+
+// Returns the best mapped code to look at from `pose`: within the view distance, its face
+// turned toward the pose within max_view_angle, reachable within the head yaw limit, lowest
+// codeViewCost; nothing when no code qualifies.
+std::optional<CodeToLookAt> bestCodeToLookAt(const GlobalMap& map, const Pose2& pose,
+                                             const MarkerNavParams& params);
+
+// Returns the next navigation step from the current pose estimate (none: relocalize). The plan
+// is made afresh on every call (paper §III-D: tolerant to kidnapping). A move heads for the
+// plan's target, at most move_length, and names the best code for the pose after the move.
+MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2>& pose,
+                                 const Eigen::Vector2d& destination,
+                                 const MarkerNavParams& params);
+
+// Returns the codes the robot sees with its head at `head_yaw` (planar poses in its body frame).
+using LookFn = std::function<std::vector<CodeInBody>(double head_yaw)>;
+// Executes a move command: turn in place by `turn` rad, then walk `distance` m.
+using MoveFn = std::function<void(double turn, double distance)>;
+// Returns the robot clock (s), for timestamps.
+using ClockFn = std::function<double()>;
+
+struct MarkerPoseEstimate {
+    int move = 0;       // moves made before it
+    int look = 0;       // look calls made before it (0-based index of the look it came from)
+    double t = 0.0;     // ClockFn's time, 0 without a clock
+    Pose2 pose;
+    std::string label;  // the code it came from; empty for the start estimate
+};
+
+struct MarkerNavResult {
+    bool reached = false;       // the estimated pose arrived
+    bool arrived_blind = false; // ... but on the commanded pose, no code confirmed it
+    std::string failure;  // why it stopped otherwise
+    std::vector<MarkerPoseEstimate> estimates;
+    double estimated_path_m = 0.0; // length of the polyline through the estimates
+    double commanded_path_m = 0.0; // sum of the commanded walk distances
+    int moves = 0;
+    int looks = 0;
+    int sweeps = 0; // relocalization sweeps started
+    int blind_moves = 0;
+};
+
+// Drives the navigation loop: localize (sweeping when needed), ask nextMarkerAction, move,
+// look where it says, repeat until arrived, no path, lost (a sweep finds nothing more than
+// max_blind_moves times in a row) or max_moves.
+MarkerNavResult navigateMarkers(const GlobalMap& map, const std::optional<Pose2>& start_estimate,
+                                const Eigen::Vector2d& destination,
+                                const MarkerNavParams& params, const LookFn& look,
+                                const MoveFn& move, const ClockFn& clock = {});
+
+} // namespace waymark
