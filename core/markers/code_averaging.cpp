@@ -65,8 +65,7 @@ AveragedCode averageCodeSamples(const std::string& label, const std::vector<Code
     };
     if (int(poses.size()) < params.min_samples) {
         std::ostringstream m;
-        m << "too few images: " << poses.size() << " usable, " << params.min_samples
-          << " needed";
+        m << "too few images: " << poses.size() << " usable, " << params.min_samples << " needed";
         return reject(m.str());
     }
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();

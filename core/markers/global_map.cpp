@@ -54,8 +54,7 @@ std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_map
     std::set<std::string> names;
     for (const auto& m : local_maps)
         if (!names.insert(m.observation_point).second)
-            throw std::invalid_argument("two local maps are named \"" + m.observation_point +
-                                        "\"");
+            throw std::invalid_argument("two local maps are named \"" + m.observation_point + "\"");
 
     Graph graph(n);
     std::vector<std::vector<std::optional<SharedCode>>> shared(

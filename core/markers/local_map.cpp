@@ -28,15 +28,14 @@ LocalMapBuild buildLocalMap(const std::string& name, const std::vector<CodeObser
         if (fresh)
             order.push_back(c.label);
         else
-            it->second.samples.insert(it->second.samples.end(), c.samples.begin(),
-                                      c.samples.end());
+            it->second.samples.insert(it->second.samples.end(), c.samples.begin(), c.samples.end());
     }
     LocalMapBuild out;
     out.map.observation_point = name;
     for (const auto& label : order) {
         const auto& c = merged.at(label);
-        const AveragedCode avg =
-            averageCodeSamples(label, c.samples, c.size_m, c.height_m, camera, camera_height, params);
+        const AveragedCode avg = averageCodeSamples(label, c.samples, c.size_m, c.height_m, camera,
+                                                    camera_height, params);
         if (avg.code)
             out.map.codes.push_back(*avg.code);
         else

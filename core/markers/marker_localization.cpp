@@ -27,9 +27,8 @@ std::optional<MarkerFix> localizeFromCodes(const GlobalMap& map,
             continue;
         const double distance = s.pose.t.norm();
         // The robot (body origin) seen from the code: direction -t, against the face normal.
-        const double view = distance > 0 ? angleDiff(std::atan2(-s.pose.y(), -s.pose.x()),
-                                                     s.pose.theta)
-                                         : 0.0;
+        const double view =
+            distance > 0 ? angleDiff(std::atan2(-s.pose.y(), -s.pose.x()), s.pose.theta) : 0.0;
         const double cost = codeViewCost(distance, view);
         if (!(cost < best_cost))
             continue;

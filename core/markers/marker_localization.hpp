@@ -16,10 +16,10 @@ struct CodeInBody {
 
 // A robot pose from one code (paper §III-C).
 struct MarkerFix {
-    Pose2 pose;          // the robot's body frame in the global map
-    std::string label;   // the code used
-    double distance_m;   // robot to code
-    double view_angle;   // between the code's face normal and the code-to-robot direction (rad)
+    Pose2 pose;        // the robot's body frame in the global map
+    std::string label; // the code used
+    double distance_m; // robot to code
+    double view_angle; // between the code's face normal and the code-to-robot direction (rad)
 };
 
 // Returns the robot's pose in the map from one code: its planar pose in the body frame and

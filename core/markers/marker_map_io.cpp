@@ -20,9 +20,14 @@ double q(double v) {
 }
 
 nlohmann::ordered_json codeJson(const MappedCode& c) {
-    return {{"label", c.label},         {"x", q(c.pose.x())},     {"y", q(c.pose.y())},
-            {"yaw", q(c.pose.theta)},   {"z", q(c.height_m)},     {"size", q(c.size_m)},
-            {"corner_sd_px", q(c.corner_sd_px)}, {"samples", c.samples}};
+    return {{"label", c.label},
+            {"x", q(c.pose.x())},
+            {"y", q(c.pose.y())},
+            {"yaw", q(c.pose.theta)},
+            {"z", q(c.height_m)},
+            {"size", q(c.size_m)},
+            {"corner_sd_px", q(c.corner_sd_px)},
+            {"samples", c.samples}};
 }
 
 nlohmann::ordered_json annotationsJson(const std::vector<Annotation>& list) {
@@ -37,8 +42,8 @@ MappedCode parseCode(const JsonCursor& item) {
     item.rejectUnknownKeys({"label", "x", "y", "yaw", "z", "size", "corner_sd_px", "samples"});
     MappedCode c;
     c.label = item.requireNonEmptyString("label");
-    c.pose = Pose2(item.requireNumber("x"), item.requireNumber("y"),
-                   wrapAngle(item.requireNumber("yaw")));
+    // Angles are kept as written (not wrapped) so that a map read back writes the same text.
+    c.pose = Pose2(item.requireNumber("x"), item.requireNumber("y"), item.requireNumber("yaw"));
     c.height_m = item.optionalNonNegative("z", 0.55);
     c.size_m = item.optionalPositive("size", 0.08);
     c.corner_sd_px = item.optionalNonNegative("corner_sd_px", 0.0);
@@ -86,8 +91,7 @@ std::string knownPoint(const JsonCursor& c, const std::set<std::string>& points)
 GlobalMap parseGlobalMap(const JsonCursor& item, const std::set<std::string>& points,
                          std::set<std::string>& used_points) {
     item.expectObject();
-    item.rejectUnknownKeys(
-        {"id", "observation_points", "codes", "annotations", "links", "joins"});
+    item.rejectUnknownKeys({"id", "observation_points", "codes", "annotations", "links", "joins"});
     GlobalMap g;
     g.id = int(item.requireInteger("id"));
     for (const auto& p : item.requireArray("observation_points").items()) {
@@ -97,7 +101,7 @@ GlobalMap parseGlobalMap(const JsonCursor& item, const std::set<std::string>& po
         if (!used_points.insert(name).second)
             p.failAt("name", "observation point \"" + name + "\" is in two global maps");
         g.observation_points[name] =
-            Pose2(p.requireNumber("x"), p.requireNumber("y"), wrapAngle(p.requireNumber("theta")));
+            Pose2(p.requireNumber("x"), p.requireNumber("y"), p.requireNumber("theta"));
     }
     for (auto& c : parseCodes(item.requireArray("codes")))
         g.codes[c.label] = c;

@@ -80,9 +80,8 @@ MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2
     a.turn = remaining > 0 ? angleDiff(std::atan2(to_target.y(), to_target.x()), pose->theta) : 0;
     a.distance = std::min(params.move_length, remaining);
     const double heading = wrapAngle(pose->theta + a.turn);
-    a.expected_pose =
-        Pose2(pose->t + a.distance * Eigen::Vector2d(std::cos(heading), std::sin(heading)),
-              heading);
+    a.expected_pose = Pose2(
+        pose->t + a.distance * Eigen::Vector2d(std::cos(heading), std::sin(heading)), heading);
     if (const auto code = bestCodeToLookAt(map, a.expected_pose, params)) {
         a.head_yaw = code->head_yaw;
         a.look_at = code->label;
@@ -91,9 +90,8 @@ MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2
 }
 
 MarkerNavResult navigateMarkers(const GlobalMap& map, const std::optional<Pose2>& start_estimate,
-                                const Eigen::Vector2d& destination,
-                                const MarkerNavParams& params, const LookFn& look,
-                                const MoveFn& move, const ClockFn& clock) {
+                                const Eigen::Vector2d& destination, const MarkerNavParams& params,
+                                const LookFn& look, const MoveFn& move, const ClockFn& clock) {
     MarkerNavResult r;
     const auto now = [&] { return clock ? clock() : 0.0; };
     const auto record = [&](const Pose2& p, const std::string& label, int look_index) {
@@ -159,8 +157,8 @@ MarkerNavResult navigateMarkers(const GlobalMap& map, const std::optional<Pose2>
             ++r.blind_moves;
             estimate = a.expected_pose;
         } else {
-            r.failure = "lost: no mapped code seen after " + std::to_string(blind) +
-                        " moves without one";
+            r.failure =
+                "lost: no mapped code seen after " + std::to_string(blind) + " moves without one";
             return r;
         }
     }

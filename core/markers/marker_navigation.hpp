@@ -14,9 +14,9 @@
 namespace waymark {
 
 struct MarkerNavParams {
-    double move_length = 0.75;         // the paper's move command length (m)
-    double arrival_tolerance_m = 0.1;  // estimated pose this close to the destination: arrived
-    double waypoint_tolerance_m = 0.25; // an observation point this close counts as passed
+    double move_length = 0.75;            // the paper's move command length (m)
+    double arrival_tolerance_m = 0.1;     // estimated pose this close to the destination: arrived
+    double waypoint_tolerance_m = 0.25;   // an observation point this close counts as passed
     std::optional<double> head_yaw_limit; // |head yaw| at most this (paper §V suggests pi/4)
     double head_yaw_range = 2.0857;       // the head's mechanical range without a limit (NAO)
     double max_view_distance_m = 2.5;     // codes farther are not read (paper §III-A)
@@ -44,9 +44,9 @@ enum class MarkerNavActionKind {
 
 struct MarkerNavAction {
     MarkerNavActionKind kind = MarkerNavActionKind::Relocalize;
-    double turn = 0.0;     // rad, counter-clockwise
-    double distance = 0.0; // m, <= move_length
-    double head_yaw = 0.0; // where to look after the move (0 when no code suits)
+    double turn = 0.0;                  // rad, counter-clockwise
+    double distance = 0.0;              // m, <= move_length
+    double head_yaw = 0.0;              // where to look after the move (0 when no code suits)
     std::optional<std::string> look_at; // the code expected at head_yaw
     Pose2 expected_pose;                // the pose after the move if it goes as commanded
     std::optional<MarkerPlan> plan;
@@ -65,8 +65,7 @@ std::optional<CodeToLookAt> bestCodeToLookAt(const GlobalMap& map, const Pose2& 
 // is made afresh on every call (paper §III-D: tolerant to kidnapping). A move heads for the
 // plan's target, at most move_length, and names the best code for the pose after the move.
 MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2>& pose,
-                                 const Eigen::Vector2d& destination,
-                                 const MarkerNavParams& params);
+                                 const Eigen::Vector2d& destination, const MarkerNavParams& params);
 
 // Returns the codes the robot sees with its head at `head_yaw` (planar poses in its body frame).
 using LookFn = std::function<std::vector<CodeInBody>(double head_yaw)>;
@@ -76,17 +75,17 @@ using MoveFn = std::function<void(double turn, double distance)>;
 using ClockFn = std::function<double()>;
 
 struct MarkerPoseEstimate {
-    int move = 0;       // moves made before it
-    int look = 0;       // look calls made before it (0-based index of the look it came from)
-    double t = 0.0;     // ClockFn's time, 0 without a clock
+    int move = 0;   // moves made before it
+    int look = 0;   // look calls made before it (0-based index of the look it came from)
+    double t = 0.0; // ClockFn's time, 0 without a clock
     Pose2 pose;
-    std::string label;  // the code it came from; empty for the start estimate
+    std::string label; // the code it came from; empty for the start estimate
 };
 
 struct MarkerNavResult {
     bool reached = false;       // the estimated pose arrived
     bool arrived_blind = false; // ... but on the commanded pose, no code confirmed it
-    std::string failure;  // why it stopped otherwise
+    std::string failure;        // why it stopped otherwise
     std::vector<MarkerPoseEstimate> estimates;
     double estimated_path_m = 0.0; // length of the polyline through the estimates
     double commanded_path_m = 0.0; // sum of the commanded walk distances
@@ -100,8 +99,7 @@ struct MarkerNavResult {
 // look where it says, repeat until arrived, no path, lost (a sweep finds nothing more than
 // max_blind_moves times in a row) or max_moves.
 MarkerNavResult navigateMarkers(const GlobalMap& map, const std::optional<Pose2>& start_estimate,
-                                const Eigen::Vector2d& destination,
-                                const MarkerNavParams& params, const LookFn& look,
-                                const MoveFn& move, const ClockFn& clock = {});
+                                const Eigen::Vector2d& destination, const MarkerNavParams& params,
+                                const LookFn& look, const MoveFn& move, const ClockFn& clock = {});
 
 } // namespace waymark

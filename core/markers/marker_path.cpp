@@ -54,8 +54,7 @@ std::vector<std::string> shortestObservationPath(const GlobalMap& map, const std
     for (const auto& [a, b] : map.links) {
         if (!index.count(a) || !index.count(b) || a == b)
             continue;
-        const double len =
-            (map.observation_points.at(a).t - map.observation_points.at(b).t).norm();
+        const double len = (map.observation_points.at(a).t - map.observation_points.at(b).t).norm();
         boost::add_edge(index[a], index[b], len, g);
     }
     std::vector<Graph::vertex_descriptor> pred(names.size());

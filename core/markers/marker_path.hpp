@@ -24,10 +24,11 @@ std::vector<std::string> shortestObservationPath(const GlobalMap& map, const std
 // `p_i`, followed by `p_next`: true (use p_next instead) when
 // |angle(r, p_i - r)| + |angle(p_i - r, p_next - p_i)| > |angle(r, p_next - r)| + pi/2,
 // angles being signed angles between direction vectors (r: the robot's heading).
-bool causesTurnaround(const Pose2& robot, const Eigen::Vector2d& p_i, const Eigen::Vector2d& p_next);
+bool causesTurnaround(const Pose2& robot, const Eigen::Vector2d& p_i,
+                      const Eigen::Vector2d& p_next);
 
 struct MarkerPlan {
-    std::vector<std::string> path; // p_1 .. p_last (shortest path)
+    std::vector<std::string> path;                    // p_1 .. p_last (shortest path)
     Eigen::Vector2d target = Eigen::Vector2d::Zero(); // where to head now
     std::optional<std::string> target_point; // the observation point targeted; empty: destination
     bool turnaround_skip = false;            // the turnaround rule skipped the first waypoint

@@ -13,3 +13,11 @@ foreach(case IN ITEMS detect_json_lines detect_unreadable_image detect_help cali
             ${case})
   set_tests_properties(markers.cli.${case} PROPERTIES LABELS "cli;markers" TIMEOUT 60)
 endforeach()
+
+# The marker map: averaging, local/global maps, localization, paths, navigation, file format.
+waymark_add_test(marker_map_test core/markers/head_geometry_test.cpp
+  core/markers/code_averaging_test.cpp core/markers/global_map_test.cpp
+  core/markers/marker_localization_test.cpp core/markers/marker_path_test.cpp
+  core/markers/marker_navigation_test.cpp core/markers/marker_map_io_test.cpp
+  core/markers/synthetic_marker_world.cpp)
+target_include_directories(marker_map_test PRIVATE ${CMAKE_CURRENT_LIST_DIR})

@@ -1,0 +1,160 @@
+#include "markers/global_map.hpp"
+#include "markers/marker_map_edit.hpp"
+#include "synthetic_marker_world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace waymark;
+using namespace waymark::testing;
+
+namespace {
+
+std::vector<LocalMap> corridorLocalMaps() {
+    std::vector<LocalMap> maps;
+    for (const auto& [name, pose] : corridorPoints())
+        maps.push_back(localMapFromWorld(name, pose, corridorCodes()));
+    return maps;
+}
+
+void expectPose(const Pose2& a, const Pose2& b, double tol = 1e-9) {
+    EXPECT_NEAR((a.t - b.t).norm(), 0, tol)
+        << a.x() << "," << a.y() << " vs " << b.x() << "," << b.y();
+    EXPECT_NEAR(angleDiff(a.theta, b.theta), 0, tol);
+}
+
+bool hasLink(const GlobalMap& g, const std::string& a, const std::string& b) {
+    return std::any_of(g.links.begin(), g.links.end(), [&](const auto& l) {
+        return (l.first == a && l.second == b) || (l.first == b && l.second == a);
+    });
+}
+
+} // namespace
+
+// Noise-free local maps of a known world: one global map in the first point's frame, every
+// point and code exactly where the world has it (relative to the first point).
+TEST(GlobalMap, RecoversTheWorldFromNoiseFreeLocalMaps) {
+    const auto maps = corridorLocalMaps();
+    const auto globals = assembleGlobalMaps(maps);
+    ASSERT_EQ(globals.size(), 1u);
+    const GlobalMap& g = globals[0];
+    const Pose2 origin = corridorPoints()[0].second;
+    ASSERT_EQ(g.observation_points.size(), 6u);
+    for (const auto& [name, pose] : corridorPoints())
+        expectPose(g.observation_points.at(name), origin.inverse() * pose);
+    ASSERT_EQ(g.codes.size(), corridorCodes().size());
+    for (const auto& c : corridorCodes())
+        expectPose(g.codes.at(c.label).pose, origin.inverse() * c.pose);
+    EXPECT_EQ(g.joins.size(), 5u); // a spanning tree over 6 points
+    EXPECT_TRUE(hasLink(g, "start", "P2"));
+    EXPECT_TRUE(hasLink(g, "P4", "end"));
+}
+
+// Two local maps share A (near both points) and B (far); B is measured badly from the second
+// point. The join goes through A, so the second point is placed exactly.
+TEST(GlobalMap, JoinsThroughTheSharedCodeClosestToThePoints) {
+    const std::vector<WorldCode> world = {{"A", Pose2(1.0, 1.0, -kPi / 2)},
+                                          {"B", Pose2(1.0, -2.0, kPi / 2)}};
+    const Pose2 p1(0, 0, 0), p2(2.0, 0.0, kPi / 2);
+    LocalMap a = localMapFromWorld("one", p1, world, 5.0, 1.5);
+    LocalMap b = localMapFromWorld("two", p2, world, 5.0, 1.5);
+    ASSERT_EQ(a.codes.size(), 2u);
+    ASSERT_EQ(b.codes.size(), 2u);
+    for (auto& c : b.codes)
+        if (c.label == "B")
+            c.pose = Pose2(c.pose.t + Eigen::Vector2d(-0.3, 0.2), c.pose.theta + 0.2);
+    const auto shared = closestSharedCode(a, b);
+    ASSERT_TRUE(shared);
+    EXPECT_EQ(shared->label, "A");
+    // |A| from p1 = sqrt(2), from p2 = sqrt(2).
+    EXPECT_NEAR(shared->distance_sum_m, 2 * std::sqrt(2.0), 1e-12);
+    const auto g = assembleGlobalMaps({a, b});
+    ASSERT_EQ(g.size(), 1u);
+    expectPose(g[0].observation_points.at("two"), p2);
+    ASSERT_EQ(g[0].joins.size(), 1u);
+    EXPECT_EQ(g[0].joins[0].code, "A");
+    // B is kept as the nearer point measured it: "one" (2.24 m; "two"'s bad estimate says
+    // 2.59 m), so it is exact.
+    expectPose(g[0].codes.at("B").pose, world[1].pose);
+}
+
+// Codes seen from two points: the estimate of the nearer point is kept.
+TEST(GlobalMap, KeepsTheNearestPointsEstimateOfACode) {
+    const std::vector<WorldCode> world = {{"A", Pose2(1.0, 1.0, -kPi / 2)},
+                                          {"C", Pose2(2.8, 1.0, -kPi / 2)}};
+    LocalMap a = localMapFromWorld("one", Pose2(0, 0, 0), world, 5.0, 1.5);
+    LocalMap b = localMapFromWorld("two", Pose2(2.5, 0, 0), world, 5.0, 1.5);
+    for (auto& c : a.codes)
+        if (c.label == "C")
+            c.pose.t += Eigen::Vector2d(0.1, 0.0); // far from "one": a poor estimate
+    const auto g = assembleGlobalMaps({a, b});
+    ASSERT_EQ(g.size(), 1u);
+    expectPose(g[0].codes.at("C").pose, world[1].pose);
+}
+
+TEST(GlobalMap, DisconnectedPartsGiveSeveralGlobalMaps) {
+    const std::vector<WorldCode> kitchen = {{"K1", Pose2(1.0, 1.0, -kPi / 2)}};
+    const std::vector<WorldCode> bedroom = {{"B1", Pose2(11.0, 1.0, -kPi / 2)}};
+    std::vector<LocalMap> maps = {localMapFromWorld("k1", Pose2(0.5, 0, 0), kitchen),
+                                  localMapFromWorld("b1", Pose2(10.5, 0, 0), bedroom),
+                                  localMapFromWorld("k2", Pose2(1.5, 0, 0.5), kitchen),
+                                  localMapFromWorld("b2", Pose2(11.5, 0, 0), bedroom)};
+    const auto g = assembleGlobalMaps(maps);
+    ASSERT_EQ(g.size(), 2u);
+    EXPECT_EQ(g[0].id, 0);
+    EXPECT_EQ(g[1].id, 1);
+    EXPECT_EQ(g[0].observation_points.size(), 2u);
+    EXPECT_TRUE(g[0].observation_points.count("k1") && g[0].observation_points.count("k2"));
+    EXPECT_TRUE(g[1].observation_points.count("b1") && g[1].observation_points.count("b2"));
+    // Each map is in the frame of its first local map.
+    expectPose(g[1].observation_points.at("b1"), Pose2());
+    expectPose(g[1].observation_points.at("b2"), Pose2(1.0, 0, 0));
+}
+
+TEST(GlobalMap, DuplicatePointNamesAreRefused) {
+    LocalMap a, b;
+    a.observation_point = b.observation_point = "P1";
+    EXPECT_THROW(assembleGlobalMaps({a, b}), std::invalid_argument);
+}
+
+// The corridor in three parts: removing the local map that bridges two parts splits the global
+// map; adding it back rejoins them.
+TEST(MarkerMapEdit, RemovingTheBridgeSplitsAndAddingItBackRejoins) {
+    const std::vector<WorldCode> world = {{"L", Pose2(1.0, 1.0, -kPi / 2)},
+                                          {"R", Pose2(5.0, 1.0, -kPi / 2)}};
+    MarkerMap map;
+    addLocalMap(map, localMapFromWorld("left", Pose2(0.5, 0, 0), world));
+    addLocalMap(map, localMapFromWorld("right", Pose2(5.5, 0, 0), world));
+    EXPECT_EQ(map.global_maps.size(), 2u);
+    const LocalMap bridge = localMapFromWorld("bridge", Pose2(3.0, 0, 0), world, 2.5, 1.2);
+    ASSERT_EQ(bridge.codes.size(), 2u);
+    addLocalMap(map, bridge);
+    ASSERT_EQ(map.global_maps.size(), 1u);
+    expectPose(map.global_maps[0].observation_points.at("right"), Pose2(5.0, 0, 0));
+    EXPECT_TRUE(removeLocalMap(map, "bridge"));
+    EXPECT_EQ(map.global_maps.size(), 2u);
+    EXPECT_FALSE(removeLocalMap(map, "bridge"));
+    addLocalMap(map, bridge);
+    ASSERT_EQ(map.global_maps.size(), 1u);
+    EXPECT_EQ(map.local_maps.size(), 3u);
+    // Re-adding a point replaces its local map instead of duplicating it.
+    addLocalMap(map, bridge);
+    EXPECT_EQ(map.local_maps.size(), 3u);
+}
+
+// An annotation is stored with the nearest point and stays where it was put after rebuilds.
+TEST(MarkerMapEdit, AnnotationsAreCarriedIntoTheGlobalMap) {
+    MarkerMap map;
+    for (const auto& l : corridorLocalMaps())
+        addLocalMap(map, l);
+    ASSERT_EQ(map.global_maps.size(), 1u);
+    const Eigen::Vector2d at(3.3, 0.5);
+    EXPECT_EQ(addAnnotation(map, 0, "walk slowly", at), "P4");
+    EXPECT_EQ(addAnnotation(map, 7, "nowhere", at), "");
+    removeLocalMap(map, "P2");
+    addLocalMap(map, localMapFromWorld("P2", corridorPoints()[1].second, corridorCodes()));
+    ASSERT_EQ(map.global_maps[0].annotations.size(), 1u);
+    EXPECT_EQ(map.global_maps[0].annotations[0].text, "walk slowly");
+    EXPECT_NEAR((map.global_maps[0].annotations[0].position - at).norm(), 0, 1e-9);
+}

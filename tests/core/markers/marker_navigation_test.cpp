@@ -1,0 +1,167 @@
+#include "markers/global_map.hpp"
+#include "markers/marker_navigation.hpp"
+#include "synthetic_marker_world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace waymark;
+using namespace waymark::testing;
+
+namespace {
+
+constexpr double kHfov = 60.9 * kPi / 180;
+
+// The corridor's global map, expressed in world coordinates (the first point's frame moved
+// back onto the world) so destinations read as world points.
+GlobalMap corridorMap() {
+    std::vector<LocalMap> locals;
+    for (const auto& [name, pose] : corridorPoints())
+        locals.push_back(localMapFromWorld(name, pose, corridorCodes()));
+    GlobalMap g = assembleGlobalMaps(locals).at(0);
+    const Pose2 origin = corridorPoints()[0].second;
+    for (auto& [name, pose] : g.observation_points)
+        pose = origin * pose;
+    for (auto& [label, code] : g.codes)
+        code.pose = origin * code.pose;
+    return g;
+}
+
+// A humanoid that walks with wear: per move, heading error bias + N(0, heading_sd) and
+// distance scale x (1 + N(0, distance_sd)); its camera sees codes within 2.5 m and pi/4.
+struct SimRobot {
+    Pose2 truth;
+    double heading_bias = 0.0, heading_sd = 0.0, distance_scale = 1.0, distance_sd = 0.0;
+    std::mt19937 rng{42};
+    std::vector<double> head_yaws;
+
+    std::vector<CodeInBody> look(double head_yaw) {
+        head_yaws.push_back(head_yaw);
+        return codesSeen(truth, head_yaw, corridorCodes(), kHfov, 2.5, kPi / 4);
+    }
+    void move(double turn, double distance) {
+        std::normal_distribution<double> n(0.0, 1.0);
+        const double heading = wrapAngle(truth.theta + turn + heading_bias + heading_sd * n(rng));
+        const double d = distance * distance_scale * (1.0 + distance_sd * n(rng));
+        truth = Pose2(truth.t + d * Eigen::Vector2d(std::cos(heading), std::sin(heading)), heading);
+    }
+};
+
+MarkerNavResult drive(SimRobot& robot, const Eigen::Vector2d& goal, const MarkerNavParams& p,
+                      const GlobalMap& map) {
+    return navigateMarkers(
+        map, std::nullopt, goal, p, [&](double yaw) { return robot.look(yaw); },
+        [&](double turn, double d) { robot.move(turn, d); });
+}
+
+} // namespace
+
+TEST(MarkerNavigation, ActionsOfTheStateMachine) {
+    const GlobalMap map = corridorMap();
+    MarkerNavParams p;
+    EXPECT_EQ(nextMarkerAction(map, std::nullopt, {5, 0}, p).kind, MarkerNavActionKind::Relocalize);
+    EXPECT_EQ(nextMarkerAction(map, Pose2(4.95, 0.05, 1.0), {5, 0}, p).kind,
+              MarkerNavActionKind::Arrived);
+    // At the start point facing away from the goal: turn around toward P2, walk 0.75 m, and
+    // look at a code that is visible from where the move ends.
+    const MarkerNavAction a = nextMarkerAction(map, Pose2(0.3, 0.0, kPi), {5, 0}, p);
+    ASSERT_EQ(a.kind, MarkerNavActionKind::Move);
+    EXPECT_EQ(*a.plan->target_point, "P2");
+    EXPECT_NEAR(std::abs(a.turn), kPi - std::atan2(0.2, 1.2), 1e-9);
+    EXPECT_DOUBLE_EQ(a.distance, 0.75);
+    ASSERT_TRUE(a.look_at);
+    const auto& code = map.codes.at(*a.look_at);
+    const Eigen::Vector2d to_code = code.pose.t - a.expected_pose.t;
+    EXPECT_NEAR(angleDiff(std::atan2(to_code.y(), to_code.x()), a.expected_pose.theta), a.head_yaw,
+                1e-12);
+    EXPECT_LE(to_code.norm(), 2.5);
+    // Short of the target: the last move is exactly the rest.
+    const MarkerNavAction last = nextMarkerAction(map, Pose2(4.7, 0.0, 0.0), {5, 0}, p);
+    EXPECT_NEAR(last.distance, 0.3, 1e-9);
+    // A map without points: no path.
+    EXPECT_EQ(nextMarkerAction(GlobalMap{}, Pose2(), {5, 0}, p).kind, MarkerNavActionKind::NoPath);
+}
+
+TEST(MarkerNavigation, HeadYawLimitIsRespected) {
+    const GlobalMap map = corridorMap();
+    MarkerNavParams p;
+    p.head_yaw_limit = kPi / 4;
+    for (double y : sweepYaws(p))
+        EXPECT_LE(std::abs(y), kPi / 4 + 1e-12);
+    SimRobot robot;
+    robot.truth = Pose2(0.0, 0.0, 0.0);
+    const MarkerNavResult r = drive(robot, {5.0, 0.0}, p, map);
+    EXPECT_TRUE(r.reached) << r.failure;
+    for (double y : robot.head_yaws)
+        EXPECT_LE(std::abs(y), kPi / 4 + 1e-12);
+}
+
+// Perfect walk and camera: the robot reaches the goal 5 m ahead along a nearly straight path.
+TEST(MarkerNavigation, CorridorNoiseFree) {
+    const GlobalMap map = corridorMap();
+    SimRobot robot;
+    robot.truth = Pose2(0.0, 0.0, 0.0);
+    const MarkerNavResult r = drive(robot, {5.0, 0.0}, MarkerNavParams{}, map);
+    ASSERT_TRUE(r.reached) << r.failure;
+    EXPECT_FALSE(r.arrived_blind);
+    EXPECT_LT((robot.truth.t - Eigen::Vector2d(5.0, 0.0)).norm(), 0.1);
+    const double path_error_pct = 100.0 * (r.estimated_path_m - 5.0) / 5.0;
+    EXPECT_LT(path_error_pct, 5.0);
+    EXPECT_EQ(r.sweeps, 1); // only the initial localization sweeps
+    std::cout << "noise-free: moves " << r.moves << ", looks " << r.looks << ", path error "
+              << path_error_pct << " %\n";
+}
+
+// Worn robots (heading bias and noise, short steps), seeded: still reached, every time.
+TEST(MarkerNavigation, CorridorWithWear) {
+    const GlobalMap map = corridorMap();
+    double total_error = 0.0;
+    int runs = 0;
+    for (unsigned seed = 1; seed <= 5; ++seed)
+        for (double bias : {0.05, -0.12}) {
+            SimRobot robot;
+            robot.rng.seed(seed);
+            robot.heading_bias = bias;
+            robot.heading_sd = 0.08;
+            robot.distance_scale = 0.9;
+            robot.distance_sd = 0.1;
+            robot.truth = Pose2(0.0, 0.0, 0.0);
+            const MarkerNavResult r = drive(robot, {5.0, 0.0}, MarkerNavParams{}, map);
+            ASSERT_TRUE(r.reached) << "seed " << seed << " bias " << bias << ": " << r.failure;
+            EXPECT_LT((robot.truth.t - Eigen::Vector2d(5.0, 0.0)).norm(), 0.1);
+            total_error += 100.0 * (r.estimated_path_m - 5.0) / 5.0;
+            ++runs;
+        }
+    std::cout << "wear: mean path error " << total_error / runs << " % over " << runs << " runs\n";
+}
+
+// Kidnapped after the third move (carried 1.5 m back and turned): re-planning from the next
+// fix still brings it to the goal.
+TEST(MarkerNavigation, ToleratesKidnapping) {
+    const GlobalMap map = corridorMap();
+    SimRobot robot;
+    robot.truth = Pose2(0.0, 0.0, 0.0);
+    int moves = 0;
+    const MarkerNavResult r = navigateMarkers(
+        map, std::nullopt, {5.0, 0.0}, MarkerNavParams{},
+        [&](double yaw) { return robot.look(yaw); },
+        [&](double turn, double d) {
+            robot.move(turn, d);
+            if (++moves == 3)
+                robot.truth = Pose2(robot.truth.t - Eigen::Vector2d(1.5, 0.3), 2.0);
+        });
+    ASSERT_TRUE(r.reached) << r.failure;
+    EXPECT_LT((robot.truth.t - Eigen::Vector2d(5.0, 0.0)).norm(), 0.1);
+}
+
+// Nothing mapped in view anywhere: a full sweep fails and the driver says it is lost.
+TEST(MarkerNavigation, LostWhenNoCodeIsSeen) {
+    const GlobalMap map = corridorMap();
+    const MarkerNavResult r = navigateMarkers(
+        map, std::nullopt, {5.0, 0.0}, MarkerNavParams{},
+        [](double) { return std::vector<CodeInBody>{}; }, [](double, double) {});
+    EXPECT_FALSE(r.reached);
+    EXPECT_NE(r.failure.find("lost"), std::string::npos);
+    EXPECT_EQ(r.looks, int(sweepYaws(MarkerNavParams{}).size()));
+}
