@@ -4,6 +4,7 @@
 #include "markers/head_geometry.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace waymark {
@@ -68,10 +69,28 @@ AveragedCode averageCodeSamples(const std::string& label, const std::vector<Code
         m << "too few images: " << poses.size() << " usable, " << params.min_samples << " needed";
         return reject(m.str());
     }
+    // Yaw: circular mean of the samples near the medoid yaw. A small code's pose has a mirror
+    // solution (the face turned the other way about the line of sight) that noise makes win in
+    // some images; left in, each such image pulls the mean by about twice the view angle.
+    size_t medoid = 0;
+    double best_sum = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < poses.size(); ++i) {
+        double sum = 0.0;
+        for (const auto& p : poses)
+            sum += std::abs(angleDiff(p.theta, poses[i].theta));
+        if (sum < best_sum) {
+            best_sum = sum;
+            medoid = i;
+        }
+    }
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
     double sx = 0.0, sy = 0.0;
     for (const auto& p : poses) {
         mean += p.t;
+        if (std::abs(angleDiff(p.theta, poses[medoid].theta)) > params.yaw_outlier_rad) {
+            ++out.yaw_outliers;
+            continue;
+        }
         sx += std::cos(p.theta);
         sy += std::sin(p.theta);
     }

@@ -25,9 +25,14 @@ struct CodeAveragingParams {
     // of the images taken at the same head yaw. Far codes (> 2 m) jitter more.
     double max_corner_sd_px = 1.5;
     // Spread of the per-image code positions (metres): the same pixel jitter moves a far
-    // code's estimate much more, so this catches far codes the pixel index lets through.
-    double max_position_sd_m = 0.05;
+    // code's estimate with the square of its distance (measured with 0.5 px corner noise on an
+    // 8 cm code: 3 mm at 1 m, 37 mm at 3.5 m), so this catches far codes the pixel index lets
+    // through; 2 cm is reached near 2.4 m.
+    double max_position_sd_m = 0.02;
     double same_yaw_tolerance = 1e-3; // head yaws closer than this (rad) form one group
+    // Per-image face yaws farther than this from the medoid yaw are left out of the yaw mean
+    // (mirror solutions of the planar pose).
+    double yaw_outlier_rad = 0.25;
 };
 
 // The averaged code, or why it was rejected (then `code` is empty).
@@ -36,6 +41,7 @@ struct AveragedCode {
     std::string rejection;      // empty when accepted
     double position_sd_m = 0.0; // RMS distance of the per-image positions to their mean
     int pose_failures = 0;      // images whose PnP failed (left out)
+    int yaw_outliers = 0;       // images left out of the yaw mean
 };
 
 // Returns the RMS deviation (px) of each corner from the mean of that corner over the samples
@@ -45,8 +51,8 @@ std::optional<double> cornerSpreadPx(const std::vector<CodeSample>& samples,
                                      double same_yaw_tolerance = 1e-3);
 
 // Returns the code's planar pose in the body frame averaged over the samples (mean position,
-// circular mean of the face yaw) with its confidence index, or the reason it is rejected
-// (too few samples, corner spread or position spread over the limits).
+// circular mean of the face yaw without outliers) with its confidence index, or the reason it is
+// rejected (too few samples, corner spread or position spread over the limits).
 AveragedCode averageCodeSamples(const std::string& label, const std::vector<CodeSample>& samples,
                                 double size_m, double height_m, const CameraIntrinsics& camera,
                                 double camera_height, const CodeAveragingParams& params = {});

@@ -78,6 +78,8 @@ TEST(CodeAveraging, NoisySamplesAverageNearTheTruth) {
     EXPECT_LT((avg.code->pose.t - truth.t).norm(), 0.01);
     EXPECT_LT(std::abs(angleDiff(avg.code->pose.theta, truth.theta)), 2.0 * kPi / 180);
     EXPECT_NEAR(avg.code->corner_sd_px, 0.3 * std::sqrt(2.0), 0.1);
+    std::cout << "yaw error " << angleDiff(avg.code->pose.theta, truth.theta) * 180 / kPi
+              << " deg, " << avg.yaw_outliers << " of 15 images left out of the yaw mean\n";
 }
 
 // A yaw wraps at pi: the circular mean of poses around theta = pi stays at pi.

@@ -63,12 +63,15 @@ TEST(MarkerNavigation, ActionsOfTheStateMachine) {
     EXPECT_EQ(nextMarkerAction(map, std::nullopt, {5, 0}, p).kind, MarkerNavActionKind::Relocalize);
     EXPECT_EQ(nextMarkerAction(map, Pose2(4.95, 0.05, 1.0), {5, 0}, p).kind,
               MarkerNavActionKind::Arrived);
-    // At the start point facing away from the goal: turn around toward P2, walk 0.75 m, and
-    // look at a code that is visible from where the move ends.
+    // On the start point facing away from the goal: the start point is reached, so the next
+    // point of the shortest path (P4: start and P4 both see A02, a shorter chain than through
+    // P2 and P3), straight behind: a half turn, walk 0.75 m, and look at a code that is
+    // visible from where the move ends.
     const MarkerNavAction a = nextMarkerAction(map, Pose2(0.3, 0.0, kPi), {5, 0}, p);
     ASSERT_EQ(a.kind, MarkerNavActionKind::Move);
-    EXPECT_EQ(*a.plan->target_point, "P2");
-    EXPECT_NEAR(std::abs(a.turn), kPi - std::atan2(0.2, 1.2), 1e-9);
+    EXPECT_EQ(a.plan->path, (std::vector<std::string>{"start", "P4", "end"}));
+    EXPECT_EQ(*a.plan->target_point, "P4");
+    EXPECT_NEAR(std::abs(a.turn), kPi, 1e-9);
     EXPECT_DOUBLE_EQ(a.distance, 0.75);
     ASSERT_TRUE(a.look_at);
     const auto& code = map.codes.at(*a.look_at);
