@@ -5,6 +5,7 @@ add_library(waymark_core STATIC
   io/json_fields.cpp
   io/world.cpp
   io/scenario.cpp
+  io/markers_scenario.cpp
   io/robot_map_io.cpp
   sim/odometry_model.cpp
   sim/diff_drive.cpp
@@ -24,6 +25,7 @@ add_library(waymark_core STATIC
   sim/route_from_via.cpp
   sim/route_drive.cpp
   sim/local_pose_error.cpp
+  sim/markers_scenario_runner.cpp
   sim/corridor_walls.cpp
   sim/code_render.cpp
   sim/chessboard_render.cpp

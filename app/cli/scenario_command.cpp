@@ -5,6 +5,8 @@
 #include "io/scenario.hpp"
 #include "remote_scenario.hpp"
 #include "robot_client.hpp"
+#include "markers/marker_map_io.hpp"
+#include "sim/markers_scenario_runner.hpp"
 #include "sim/scenario_runner.hpp"
 
 #include <filesystem>
@@ -21,7 +23,9 @@ Runs a whole scenario in simulation and measures it against ground truth.
   --robot H:P     drive a running `waymarkd --sim` over TCP instead of the in-process
                   simulation (figures that need ground truth the robot keeps are null)
   --out DIR       also write robot-map.json, user-map.json, route-N.json and mission-N.json
-                  into DIR (created if missing)
+                  into DIR (created if missing); markers scenarios write marker-map.json
+A markers scenario (modality "markers") learns its observation points, runs every task
+for every robot wear and prints a Table-I-like summary on stderr.
 )";
 } // namespace
 
@@ -40,6 +44,20 @@ int scenarioCommand(const std::vector<std::string>& words, Io io) {
     const std::string reportPath = args.require("--report");
 
     const Scenario scenario = loadScenario(args.positional[1]);
+    if (scenario.markers) {
+        if (args.get("--robot"))
+            throw UsageError("--robot drives the lights modality only");
+        const MarkersRunOutput run =
+            runMarkersScenario(scenario, [&](const std::string& m) { io.err << m << '\n'; });
+        if (const auto dir = args.get("--out")) {
+            std::filesystem::create_directories(*dir);
+            saveMarkerMap(run.map, (std::filesystem::path(*dir) / "marker-map.json").string());
+        }
+        writeJsonFileAtomic(reportPath, run.report);
+        io.out << run.report.dump(2) << '\n';
+        io.err << markersSummary(run.report);
+        return kExitOk;
+    }
     ScenarioOutcome outcome;
     if (const auto robot = args.get("--robot")) {
         RobotClient client(*robot);

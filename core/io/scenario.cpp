@@ -67,6 +67,15 @@ class ScenarioParser {
         if (strict_)
             root_.rejectUnknownKeys({"format", "version", "name", "world", "modality", "seed",
                                      "robot", "learn", "routes"});
+        if (scenario_.modality == "markers") {
+            root_.rejectUnknownKeys({"format", "version", "name", "world", "modality", "seed",
+                                     "robot", "learn", "tasks"});
+            scenario_.name = root_.requireNonEmptyString("name");
+            parseWorldField();
+            parseSeed();
+            scenario_.markers = parseMarkersSpec(root_, scenario_.world);
+            return std::move(scenario_);
+        }
         scenario_.name = root_.requireNonEmptyString("name");
         parseWorldField();
         components_ = components(scenario_.world);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "io/markers_scenario.hpp"
 #include "io/world.hpp"
 
 #include <optional>
@@ -49,6 +50,7 @@ struct Scenario {
     RobotSpec robot;
     LearnSpec learn;
     std::vector<ScenarioRoute> routes;
+    std::optional<MarkersSpec> markers; // modality "markers": robot, learn and tasks
 };
 
 // Parses a scenario object; relative world paths resolve against `baseDir`. Errors inside a
