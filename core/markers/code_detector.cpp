@@ -234,6 +234,7 @@ CodeDetectorParams CodeDetectorParams::forRobotFrames() {
     p.whole_image_fallback = false;
     p.time_budget_ms = 20.0;
     p.candidate_budget_ms = 5.0;
+    p.max_regions_per_candidate = 3;
     return p;
 }
 

@@ -13,14 +13,16 @@ struct CodeDetectorParams {
     double time_budget_ms = 150.0; // libdmtx time over all candidate regions of one image
     // libdmtx time on one candidate region: a region that holds no code is given up quickly
     // instead of being scanned until the whole budget runs out.
-    double candidate_budget_ms = 15.0;
+    double candidate_budget_ms = 60.0; // forRobotFrames: 5
     // libdmtx regions tried in one candidate (0: no limit). A code is read at its first or
     // second region; clutter (text, grids) yields region after region, each costing a decode.
     // This bounds the work per candidate by a count, which a busy machine does not change.
-    int max_regions_per_candidate = 3;
-    int candidate_edge_threshold = 30; // libdmtx edge strength (its default 10), candidates only
-    double min_edge_fraction = 0.35;   // libdmtx's shortest edge, of the region's short side
-    int max_candidates = 12;           // best-scored regions handed to libdmtx, at most
+    int max_regions_per_candidate = 0; // forRobotFrames: 3
+    // libdmtx edge strength and shortest edge (as a fraction of the region's short side) on
+    // candidate crops; 0 keeps libdmtx's defaults, which fit the corners best.
+    int candidate_edge_threshold = 0;
+    double min_edge_fraction = 0.0;
+    int max_candidates = 12; // best-scored regions handed to libdmtx, at most
     // Candidates are searched on the image scaled by this factor (crops are still taken at full
     // resolution): edges, dilation and contours cost 1/4 at 0.5. Images whose shorter side is
     // below edge_min_side_px are searched at full size.

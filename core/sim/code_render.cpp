@@ -82,22 +82,19 @@ cv::Rect drawSymbol(cv::Mat& image, const cv::Mat& symbol, int quiet_px,
     const cv::Matx33d sheetToSymbol(1, 0, 0.5 - q, 0, 1, 0.5 - q, 0, 0, 1);
     const cv::Matx33d imageToRoi(1, 0, -0.5 - roi.x, 0, 1, -0.5 - roi.y, 0, 0, 1);
     const cv::Matx33d m = imageToRoi * symbol_to_image * sheetToSymbol;
+    // The sheet and its coverage are warped separately and the sheet pasted where it covers
+    // more than half a pixel: no dark fringe from interpolating with the outside.
+    cv::Mat patch, cover;
+    cv::warpPerspective(sheet, patch, m, roi.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    cv::warpPerspective(cv::Mat(sheet.size(), CV_8UC1, cv::Scalar(255)), cover, m, roi.size(),
+                        cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    cv::Mat paste = cover > 128;
+    if (visible_columns)
+        for (int x = 0; x < roi.width; ++x)
+            if (!(*visible_columns)[size_t(roi.x + x)])
+                paste.col(x).setTo(0);
     cv::Mat target = image(roi);
-    bool allVisible = visible_columns == nullptr;
-    if (!allVisible) {
-        allVisible = true;
-        for (int x = roi.x; x < roi.x + roi.width; ++x)
-            allVisible = allVisible && (*visible_columns)[size_t(x)] != 0;
-    }
-    if (allVisible) {
-        cv::warpPerspective(sheet, target, m, roi.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
-        return roi;
-    }
-    cv::Mat patch = target.clone();
-    cv::warpPerspective(sheet, patch, m, roi.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
-    for (int x = 0; x < roi.width; ++x)
-        if ((*visible_columns)[size_t(roi.x + x)])
-            patch.col(x).copyTo(target.col(x));
+    patch.copyTo(target, paste);
     return roi;
 }
 

@@ -20,7 +20,7 @@ void insideInterval(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Qu
     lo = 0.0;
     hi = 1.0;
     const Eigen::Vector2d d = b - a;
-    constexpr double kEps = 1e-9; // points on the boundary count as outside
+    constexpr double kEps = 1e-7; // points on the boundary count as outside
     for (size_t i = 0; i < 4; ++i) {
         const Eigen::Vector2d e = q[(i + 1) % 4] - q[i];
         // Inside when cross(e, p - q[i]) > 0.

@@ -92,7 +92,7 @@ TEST(HeadCamera, CorridorWallsFollowTheGraph) {
     for (const auto& w : corridorWalls(ell))
         ellTotal += (w.b - w.a).norm();
     // Outer boundary of the L: 8 + 7 (outer sides), 6 + 5 (inner sides), 2 + 2 (end walls).
-    EXPECT_NEAR(ellTotal, 8.0 + 7.0 + 6.0 + 5.0 + 2.0 + 2.0, 1e-9);
+    EXPECT_NEAR(ellTotal, 8.0 + 7.0 + 6.0 + 5.0 + 2.0 + 2.0, 1e-6);
 }
 
 // Rendered head frames of known pose: every complete code is read, its corners in
