@@ -24,3 +24,6 @@ waymark_add_test(marker_map_test core/markers/head_geometry_test.cpp
   core/markers/marker_navigation_test.cpp core/markers/marker_map_io_test.cpp
   core/markers/synthetic_marker_world.cpp)
 target_include_directories(marker_map_test PRIVATE ${CMAKE_CURRENT_LIST_DIR})
+
+# The markers scenario: its format and a small whole run from rendered frames.
+waymark_add_test(markers_scenario_test core/markers/markers_scenario_test.cpp)

@@ -1,0 +1,109 @@
+// The markers scenario: its file format (the corridor sample, precise errors) and a whole run
+// on a small corridor scenario (learning from rendered frames, then navigating a task).
+#include "io/input_error.hpp"
+#include "io/scenario.hpp"
+#include "sim/markers_scenario_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+using namespace waymark;
+
+namespace {
+
+const std::string kSample =
+    WAYMARK_SOURCE_DIR "/resources/scenarios/corridor-markers.scenario.json";
+
+nlohmann::ordered_json sampleJson() {
+    std::ifstream in(kSample);
+    return nlohmann::ordered_json::parse(in);
+}
+
+// Returns the InputError message of parsing `j` as the sample's neighbour.
+std::string parseError(const nlohmann::ordered_json& j) {
+    try {
+        parseScenario(j, "s.json", WAYMARK_SOURCE_DIR "/resources/scenarios");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "accepted";
+}
+
+} // namespace
+
+TEST(MarkersScenario, ReadsTheCorridorSample) {
+    const Scenario s = loadScenario(kSample);
+    ASSERT_TRUE(s.markers.has_value());
+    const MarkersSpec& m = *s.markers;
+    EXPECT_EQ(s.world.codes.size(), 7u);
+    EXPECT_DOUBLE_EQ(m.robot.move_length, 0.75);
+    ASSERT_EQ(m.robot.wear.size(), 3u);
+    EXPECT_EQ(m.robot.wear[0].name, "NAO A"); // file order kept
+    EXPECT_EQ(m.robot.wear[2].name, "NAO C");
+    EXPECT_DOUBLE_EQ(m.robot.wear[1].distance_scale, 0.92);
+    EXPECT_EQ(m.robot.camera.width, 1280);
+    EXPECT_DOUBLE_EQ(m.robot.camera.hfov_deg, 60.9);
+    EXPECT_EQ(m.learn.observation_points.size(), 4u);
+    EXPECT_EQ(m.learn.images_per_code, 15);
+    ASSERT_EQ(m.tasks.size(), 1u);
+    EXPECT_EQ(m.tasks[0].runs_per_robot, 5);
+    EXPECT_DOUBLE_EQ((m.tasks[0].to - m.tasks[0].from.t).norm(), 5.0);
+}
+
+TEST(MarkersScenario, BadFieldsAreNamed) {
+    auto j = sampleJson();
+    j["robot"]["wear"]["NAO A"]["heading_sd"] = -1;
+    EXPECT_NE(parseError(j).find("/robot/wear/NAO A/heading_sd"), std::string::npos)
+        << parseError(j);
+    j = sampleJson();
+    j["learn"]["images_per_code"] = 0;
+    EXPECT_NE(parseError(j).find("/learn/images_per_code: must be between 1 and 1000, got 0"),
+              std::string::npos)
+        << parseError(j);
+    j = sampleJson();
+    j["learn"]["observation_points"][1]["name"] = "O1";
+    EXPECT_NE(parseError(j).find("duplicate observation point \"O1\""), std::string::npos)
+        << parseError(j);
+    j = sampleJson();
+    j["tasks"][0]["from"] = {1, 2, 3, 4};
+    EXPECT_NE(parseError(j).find("/tasks/0/from: expected [x, y] or [x, y, theta], got 4 numbers"),
+              std::string::npos)
+        << parseError(j);
+    j = sampleJson();
+    j["robot"]["legs"] = 2;
+    EXPECT_NE(parseError(j).find("legs"), std::string::npos) << parseError(j);
+    j = sampleJson();
+    j["world"] = {{"format", "waymark-world"},
+                  {"version", 1},
+                  {"name", "bare"},
+                  {"corridors",
+                   {{"width", 2}, {"nodes", {{"A", {0, 0}}}}, {"edges", nlohmann::json::array()}}}};
+    EXPECT_NE(parseError(j).find("the markers modality needs a world with codes"),
+              std::string::npos)
+        << parseError(j);
+}
+
+TEST(MarkersScenario, CorridorMiniLearnsEveryCodeAndReachesTheGoal) {
+    const Scenario s =
+        loadScenario(WAYMARK_TEST_DATA_DIR "/markers_scenarios/corridor-mini.scenario.json");
+    const MarkersRunOutput out = runMarkersScenario(s);
+    const auto& l = out.report["learning"];
+    EXPECT_EQ(l["codes_in_world"], 7);
+    EXPECT_EQ(l["codes_mapped"], 7);
+    EXPECT_EQ(l["global_maps"], 1);
+    EXPECT_LT(l["mean_code_error_m"].get<double>(), 0.05);
+    ASSERT_EQ(out.report["tasks"].size(), 1u);
+    const auto& run = out.report["tasks"][0]["runs"][0];
+    EXPECT_EQ(run["robot"], "worn");
+    EXPECT_TRUE(run["reached"].get<bool>()) << run.dump();
+    EXPECT_LT(run["final_error_m"].get<double>(), 0.3);
+    EXPECT_GT(run["pose_estimates"].get<int>(), 3);
+    EXPECT_GT(run["duration_s"].get<double>(), 5.0 / 0.1); // at least 5 m at walking speed
+    // The summary holds the run and the average line.
+    const std::string table = markersSummary(out.report);
+    EXPECT_NE(table.find("worn"), std::string::npos) << table;
+    EXPECT_NE(table.find("avg."), std::string::npos) << table;
+}
