@@ -39,6 +39,7 @@ add_library(waymark_core STATIC
   protocol/frame_codec.cpp
   protocol/messages.cpp
   markers/code_detector.cpp markers/code_encoder.cpp markers/head_geometry.cpp markers/code_corner_refiner.cpp markers/code_pose.cpp markers/camera_calibration.cpp
+  markers/code_labels.cpp
 )
 target_include_directories(waymark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_core
