@@ -32,10 +32,11 @@ find_package(QCustomPlotQt6 REQUIRED)
 qt_standard_project_setup()
 
 add_subdirectory(core)
+# Before app/cli: waymark-cli prints code sheets with the widgets' renderer (Qt Gui only).
+add_subdirectory(widgets)
 add_subdirectory(app/cli)
 add_subdirectory(app/robotd)
 if(WAYMARK_BUILD_STUDIO)
-  add_subdirectory(widgets)
   add_subdirectory(app/studio)
 endif()
 

@@ -1,3 +1,13 @@
+# waymark_code_sheet: printable DataMatrix code sheets drawn with QPainter (Qt Gui only, no
+# widgets), shared by waymark-cli (PDF) and the studio (printer).
+add_library(waymark_code_sheet STATIC code_sheet.hpp code_sheet.cpp)
+target_include_directories(waymark_code_sheet PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(waymark_code_sheet PUBLIC waymark_core Qt6::Gui PRIVATE waymark_warnings)
+
+if(NOT WAYMARK_BUILD_STUDIO)
+  return()
+endif()
+
 # waymark_widgets: Qt views over core data (map views and their scene items, the local view,
 # the telemetry plot, table models). No sockets, no files.
 add_library(waymark_widgets STATIC
@@ -11,5 +21,5 @@ add_library(waymark_widgets STATIC
 )
 target_include_directories(waymark_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_widgets
-  PUBLIC waymark_core Qt6::Widgets
+  PUBLIC waymark_core waymark_code_sheet Qt6::Widgets
   PRIVATE QCustomPlotQt6::QCustomPlotQt6 waymark_warnings)

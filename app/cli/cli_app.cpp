@@ -26,6 +26,8 @@ commands:
         run a whole scenario and write its report (and the maps into DIR)
   markers detect IMAGE...
         read the DataMatrix codes of images, one JSON line per image
+  markers sheet --labels A01-A40 --size 0.08 -o codes.pdf [--paper a4|letter]
+        a printable PDF of the codes at their exact size, labelled, with cut guides
   calibrate IMAGE... --board 9x6 --square 0.025 -o camera.yaml
         camera intrinsics from chessboard views, as OpenCV FileStorage YAML
 

@@ -33,8 +33,10 @@ int routeCommand(const std::vector<std::string>& words, Io io);
 int exportCommand(const std::vector<std::string>& words, Io io);
 // `waymark-cli scenario run SCENARIO --report R.json [--out DIR]`.
 int scenarioCommand(const std::vector<std::string>& words, Io io);
-// `waymark-cli markers detect IMAGE...`.
+// `waymark-cli markers detect IMAGE...` and `markers sheet ...`.
 int markersCommand(const std::vector<std::string>& words, Io io);
+// `waymark-cli markers sheet --labels A01-A40 --size 0.08 -o codes.pdf`.
+int markersSheetCommand(const std::vector<std::string>& words, Io io);
 // `waymark-cli calibrate IMAGES... --board 9x6 --square 0.025 -o camera.yaml`.
 int calibrateCommand(const std::vector<std::string>& words, Io io);
 

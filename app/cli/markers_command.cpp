@@ -14,6 +14,8 @@ namespace waymark::cli {
 namespace {
 constexpr const char* kMarkersUsage =
     R"(usage: waymark-cli markers detect IMAGE... [--budget MS] [--no-fallback]
+       waymark-cli markers sheet --labels LIST -o FILE.pdf [--size M] [--paper a4|letter]
+                                 (see 'waymark-cli markers sheet --help')
 
 Reads the DataMatrix codes of each image and prints one JSON line per image, in order:
   {"image": PATH, "codes": [{"label": TEXT, "corners": [[x, y], x4]}], "ms": TIME}
@@ -105,6 +107,8 @@ int markersCommand(const std::vector<std::string>& words, Io io) {
     }
     if (words[0] == "detect")
         return detectSubcommand({words.begin() + 1, words.end()}, io);
+    if (words[0] == "sheet")
+        return markersSheetCommand({words.begin() + 1, words.end()}, io);
     throw UsageError("unknown markers subcommand '" + words[0] + "'");
 }
 

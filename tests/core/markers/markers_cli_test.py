@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Command-line tests of `waymark-cli markers detect` and `calibrate` (one case per run).
+"""Command-line tests of `waymark-cli markers detect`, `markers sheet` and `calibrate` (one case
+per run).
 
     markers_cli_test.py --cli PATH/waymark-cli --data tests/data/markers CASE
 
@@ -9,6 +10,7 @@ Standard library only.
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -88,6 +90,94 @@ def case_calibrate_bad_input(cli, data):
         mixed = [os.path.join(data, "photos", n) for n in ("dm-0.png", "dm-f.png")]
         code, _, err = run(cli, "calibrate", *mixed, "-o", out)
         assert code == EXIT_BAD_INPUT and "one camera mode" in err, err
+
+
+def pdf_pages(path):
+    """Number of page objects (/Type /Page, not the /Pages tree) of a PDF file."""
+    with open(path, "rb") as f:
+        data = f.read()
+    assert data.startswith(b"%PDF-"), f"{path} is not a PDF: {data[:16]!r}"
+    assert data.rstrip().endswith(b"%%EOF"), f"{path} is truncated"
+    return len(re.findall(rb"/Type\s*/Page(?![A-Za-z])", data))
+
+
+def case_sheet_pdf_pages(cli, data):
+    with tempfile.TemporaryDirectory() as tmp:
+        # 8 cm codes: 2 x 2 per A4 or Letter page, so forty codes take ten pages.
+        for paper, labels, size, pages in (("a4", "A01-A40", "0.08", 10),
+                                           ("letter", "A01-A40", "0.08", 10),
+                                           ("a4", "A01,A05,B10-B12", "0.08", 2),
+                                           ("a4", "A01-A40", "0.03", 2),
+                                           ("a4", "A1", "0.16", 1)):
+            out = os.path.join(tmp, f"codes-{paper}-{size}.pdf")
+            code, _, err = run(cli, "markers", "sheet", "--labels", labels, "--size", size,
+                               "--paper", paper, "-o", out)
+            assert code == EXIT_OK, f"{labels} {size} {paper}: exit {code}: {err}"
+            assert f"{pages} page" in err, err
+            assert pdf_pages(out) == pages, f"{labels} {size} {paper}: {pdf_pages(out)} pages"
+        # The defaults: 8 cm, A4, 10x10; the temporary beside the output is gone.
+        out = os.path.join(tmp, "default.pdf")
+        code, _, err = run(cli, "markers", "sheet", "--labels", "A01-A05", "-o", out)
+        assert code == EXIT_OK, err
+        assert pdf_pages(out) == 2
+        assert "side 8.0 cm" in err, err
+        # Longer labels fit once the symbol size is automatic.
+        out = os.path.join(tmp, "auto.pdf")
+        code, _, err = run(cli, "markers", "sheet", "--labels", "DOOR1-DOOR3", "--symbol", "0",
+                           "-o", out)
+        assert code == EXIT_OK, err
+        assert pdf_pages(out) == 1
+        assert sorted(os.listdir(tmp)) == sorted(
+            [f"codes-{p}-{s}.pdf" for p, s in (("a4", "0.08"), ("letter", "0.08"),
+                                               ("a4", "0.03"), ("a4", "0.16"))]
+            + ["default.pdf", "auto.pdf"]), os.listdir(tmp)
+
+
+def case_sheet_bad_input(cli, data):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "codes.pdf")
+        cases = [
+            (["--labels", "A40-A01", "-o", out], "A40-A01: range runs backwards"),
+            (["--labels", "A01-B05", "-o", out], "different prefixes"),
+            (["--labels", "A01,,A03", "-o", out], "item 2 of the list is empty"),
+            (["--labels", "", "-o", out], "no labels given"),
+            (["--labels", "ABCD", "-o", out], 'label "ABCD" does not fit a 10x10'),
+            (["--labels", "ABCD", "-o", out], "shorter labels"),
+            (["--labels", "A01", "--size", "0", "-o", out], "--size needs a positive length"),
+            (["--labels", "A01", "--size", "-0.08", "-o", out], "--size needs a positive length"),
+            (["--labels", "A01", "--size", "8cm", "-o", out], "--size needs a positive length"),
+            (["--labels", "A01", "--size", "0.5", "-o", out], "does not fit on an A4 page"),
+            (["--labels", "A01", "--size", "0.5", "--paper", "letter", "-o", out],
+             "does not fit on a Letter page"),
+            (["--labels", "A01", "--size", "0.0001", "-o", out], "too small"),
+            (["--labels", "A01", "--paper", "a3", "-o", out], "--paper is a4 or letter"),
+            (["--labels", "A01", "--symbol", "11", "-o", out], "no square DataMatrix symbol"),
+            (["--labels", "A01", "--symbol", "x", "-o", out], "--symbol needs"),
+            (["--labels", "A01"], "missing option -o"),
+            (["-o", out], "missing option --labels"),
+            (["--labels", "A01", "-o", out, "--frobnicate"], "unknown option --frobnicate"),
+        ]
+        for args, message in cases:
+            code, _, err = run(cli, "markers", "sheet", *args)
+            assert code == EXIT_BAD_INPUT, f"{args}: exit {code}: {err}"
+            assert message in err, f"{args}: expected {message!r} in: {err}"
+            assert not os.path.exists(out), f"{args}: wrote {out}"
+        # A directory that does not exist: a run-time failure, nothing written.
+        missing = os.path.join(tmp, "no-such-dir", "codes.pdf")
+        code, _, err = run(cli, "markers", "sheet", "--labels", "A01", "-o", missing)
+        assert code == 1 and "cannot write" in err, f"exit {code}: {err}"
+        assert os.listdir(tmp) == [], os.listdir(tmp)
+
+
+def case_sheet_help(cli, data):
+    code, out, _ = run(cli, "markers", "sheet", "--help")
+    assert code == EXIT_OK, code
+    for word in ("--labels", "--size", "--paper", "--symbol", "A01-A40", "actual size"):
+        assert word in out, f"{word} not in:\n{out}"
+    code, out, _ = run(cli, "--help")
+    assert code == EXIT_OK and "markers sheet" in out, out
+    code, out, _ = run(cli, "markers", "--help")
+    assert code == EXIT_OK and "markers sheet" in out, out
 
 
 def main():
