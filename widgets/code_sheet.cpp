@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 namespace waymark::widgets {
@@ -255,13 +256,30 @@ void paintCodeSheetPage(QPainter& painter, const CodeSheet& sheet, int page, dou
 
     const int first = page * l.per_page;
     const int last = std::min(l.count, first + l.per_page);
-    // Cut guides first and thin and grey, so that they never touch the quiet zone's contrast.
-    QPen guide(QColor(160, 160, 160));
-    guide.setWidthF(0.1 * dots_per_mm_x);
+    // Cut guides: thin grey crosses where cell corners meet, not a closed frame. A frame around
+    // every cell would join into one grid whose outline encloses all the codes, and the
+    // detector, which looks for the outer contours of code-like blobs, would then miss them on a
+    // sheet photographed or hung uncut.
+    QPen guide(QColor(150, 150, 150));
+    guide.setWidthF(0.15 * dots_per_mm_x);
+    guide.setCapStyle(Qt::FlatCap);
     painter.setPen(guide);
-    painter.setBrush(Qt::NoBrush);
-    for (int i = first; i < last; ++i)
-        painter.drawRect(toPx(l.cellRect(i)));
+    const double arm_mm = std::min(4.0, 0.2 * std::min(l.cell_mm.width(), l.cell_mm.height()));
+    std::set<std::pair<int, int>> corners; // (column, row) of grid corners, each drawn once
+    for (int i = first; i < last; ++i) {
+        const int slot = i % l.per_page;
+        for (int dr = 0; dr <= 1; ++dr)
+            for (int dc = 0; dc <= 1; ++dc)
+                corners.insert({slot % l.columns + dc, slot / l.columns + dr});
+    }
+    for (const auto& [col, row] : corners) {
+        const double x = l.grid_origin_mm.x() + col * l.cell_mm.width();
+        const double y = l.grid_origin_mm.y() + row * l.cell_mm.height();
+        const QRectF h = toPx(QRectF(x - arm_mm, y, 2 * arm_mm, 0));
+        const QRectF v = toPx(QRectF(x, y - arm_mm, 0, 2 * arm_mm));
+        painter.drawLine(h.topLeft(), h.topRight());
+        painter.drawLine(v.topLeft(), v.bottomLeft());
+    }
 
     for (int i = first; i < last; ++i)
         paintSymbol(painter, sheet.symbols[static_cast<size_t>(i)], toPx(l.symbolRect(i)));

@@ -30,7 +30,8 @@ struct CodeSheetRequest {
 };
 
 // Where everything goes on a page, in millimetres from the paper's top-left corner. Codes fill
-// a grid of touching cells, row by row, page after page; the cell edges are the cut guides.
+// a grid of touching cells, row by row, page after page; crosses at the cell corners guide the
+// cuts.
 struct CodeSheetLayout {
     SheetPaper paper = SheetPaper::A4;
     QSizeF paper_mm;
@@ -45,7 +46,7 @@ struct CodeSheetLayout {
 
     // Returns the page (0-based) code `index` is printed on.
     int pageOf(int index) const { return index / per_page; }
-    // Returns the cut-guide rectangle of code `index` on its page.
+    // Returns the cell of code `index` on its page (cut along its edges).
     QRectF cellRect(int index) const;
     // Returns the rectangle of the symbol of code `index` on its page (exactly side_mm square).
     QRectF symbolRect(int index) const;

@@ -22,8 +22,8 @@ constexpr const char* kSheetUsage =
                                   [--symbol N]
 
 Writes a printable PDF of DataMatrix codes to stick on walls: as many codes per page as fit,
-each with its label printed under it and a thin grey cut guide around it (the guide leaves a
-light quiet zone of one module around the symbol), and a footer "Waymark codes — page i/n —
+each with its label printed under it and thin grey crosses at the cell corners to cut along
+(cutting there leaves the light quiet zone of one module around the symbol), and a footer "Waymark codes — page i/n —
 side 8.0 cm" on every page. Print at 100 % ("actual size", not "fit to page") so that the
 printed side is exact; measure one code to check.
 

@@ -8,11 +8,12 @@ add_library(waymark_studio_lib STATIC
   demo_session.hpp demo_session.cpp
   robot_console.hpp robot_console.cpp
   main_window.hpp main_window.cpp
+  print_codes_dialog.hpp print_codes_dialog.cpp
   studio_app.hpp studio_app.cpp
 )
 target_include_directories(waymark_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_studio_lib
-  PUBLIC waymark_widgets waymark_core Qt6::Widgets Qt6::Network
+  PUBLIC waymark_widgets waymark_core Qt6::Widgets Qt6::Network Qt6::PrintSupport
   PRIVATE waymark_warnings)
 # Bundled worlds and scenarios: the source tree while developing, <prefix>/share/waymark when
 # installed (DemoSession::resourceDir).
@@ -31,7 +32,8 @@ set(_lupdate_sources)
 foreach(s IN LISTS _studio_sources)
   list(APPEND _lupdate_sources ${CMAKE_CURRENT_SOURCE_DIR}/${s})
 endforeach()
-foreach(s IN LISTS _widget_sources)
+get_target_property(_code_sheet_sources waymark_code_sheet SOURCES)
+foreach(s IN LISTS _widget_sources _code_sheet_sources)
   list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/widgets/${s})
 endforeach()
 qt_add_translations(waymark

@@ -1,6 +1,7 @@
 #include "main_window.hpp"
 
 #include "demo_session.hpp"
+#include "print_codes_dialog.hpp"
 #include "project_document.hpp"
 #include "robot_console.hpp"
 #include "robot_link.hpp"
@@ -323,6 +324,9 @@ void MainWindow::buildActions() {
     saveAct->setShortcut(QKeySequence::Save);
     QAction* saveAsAct = file->addAction(tr("Save &As…"), this, [this] { saveAs(); });
     saveAsAct->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    file->addAction(tr("&Print codes…"), this, [this] { PrintCodesDialog(this).exec(); })
+        ->setObjectName(QStringLiteral("printCodesAction"));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
