@@ -2,6 +2,24 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr">
 <context>
+    <name>CodeSheet</name>
+    <message>
+        <location filename="../widgets/code_sheet.cpp" line="240" />
+        <source>Waymark codes — page %1/%2 — side %3 cm</source>
+        <translation>Codes Waymark — page %1/%2 — côté %3 cm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/code_sheet.cpp" line="320" />
+        <source>cannot paint on the output device</source>
+        <translation>impossible de dessiner sur le périphérique de sortie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/code_sheet.cpp" line="334" />
+        <source>the output device refused a new page</source>
+        <translation>le périphérique de sortie a refusé une nouvelle page</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <location filename="../app/studio/main_window.cpp" line="50" />
@@ -334,6 +352,11 @@
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
+        <location filename="../app/studio/main_window.cpp" line="328" />
+        <source>&amp;Print codes…</source>
+        <translation>&amp;Imprimer des codes…</translation>
+    </message>
+    <message>
         <location filename="../app/studio/main_window.cpp" line="300" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
@@ -468,6 +491,109 @@
         <location filename="../app/studio/main_window.cpp" line="551" />
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::PrintCodesDialog</name>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="42" />
+        <source>Print codes</source>
+        <translation>Imprimer des codes</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="46" />
+        <source>A01-A40 or A01,A05,B10-B12</source>
+        <translation>A01-A40 ou A01,A05,B10-B12</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="47" />
+        <source>Labels separated by commas; a range such as A01-A40 keeps the zero padding. Each label once.</source>
+        <translation>Étiquettes séparées par des virgules ; une plage comme A01-A40 garde les zéros initiaux. Chaque étiquette une seule fois.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="54" />
+        <source> cm</source>
+        <translation> cm</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="55" />
+        <source>Side of the printed symbol itself, without its white border (the “size” of the codes in a world file).</source>
+        <translation>Côté du symbole imprimé lui-même, sans sa bordure blanche (la « size » des codes d’un fichier de monde).</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="59" />
+        <source>10 × 10 (up to 3 characters)</source>
+        <translation>10 × 10 (jusqu’à 3 caractères)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="60" />
+        <source>Automatic (smallest that fits each label)</source>
+        <translation>Automatique (le plus petit qui contient chaque étiquette)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="64" />
+        <source>A4</source>
+        <translation>A4</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="65" />
+        <source>Letter</source>
+        <translation>Lettre US</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="70" />
+        <source>&amp;Labels:</source>
+        <translation>&amp;Étiquettes :</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="71" />
+        <source>&amp;Side:</source>
+        <translation>&amp;Côté :</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="72" />
+        <source>S&amp;ymbol:</source>
+        <translation>S&amp;ymbole :</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="73" />
+        <source>P&amp;aper:</source>
+        <translation>P&amp;apier :</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="78" />
+        <source>Print at actual size (100 %), not “fit to page”, so that the codes have exactly this side.</source>
+        <translation>Imprimez en taille réelle (100 %), pas « ajuster à la page », pour que les codes aient exactement ce côté.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="83" />
+        <source>Pre&amp;view…</source>
+        <translation>Aperç&amp;u…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="84" />
+        <source>&amp;Print…</source>
+        <translation>Im&amp;primer…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="135" />
+        <source>Labels: %1</source>
+        <translation>Étiquettes : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="142" />
+        <source>Label %1 does not fit a 10 × 10 code. Use shorter labels (3 characters, a pair of digits counting as one) or the automatic symbol size.</source>
+        <translation>L’étiquette %1 ne tient pas dans un code 10 × 10. Utilisez des étiquettes plus courtes (3 caractères, une paire de chiffres comptant pour un) ou la taille de symbole automatique.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="160" />
+        <source>Codes: %1 — per page: %2 — pages: %3</source>
+        <translation>Codes : %1 — par page : %2 — pages : %3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="205" />
+        <source>Printing failed: %1</source>
+        <translation>Échec de l’impression : %1</translation>
     </message>
 </context>
 <context>

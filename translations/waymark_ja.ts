@@ -2,6 +2,24 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ja">
 <context>
+    <name>CodeSheet</name>
+    <message>
+        <location filename="../widgets/code_sheet.cpp" line="240" />
+        <source>Waymark codes — page %1/%2 — side %3 cm</source>
+        <translation>Waymark コード — ページ %1/%2 — 一辺 %3 cm</translation>
+    </message>
+    <message>
+        <location filename="../widgets/code_sheet.cpp" line="320" />
+        <source>cannot paint on the output device</source>
+        <translation>出力デバイスに描画できません</translation>
+    </message>
+    <message>
+        <location filename="../widgets/code_sheet.cpp" line="334" />
+        <source>the output device refused a new page</source>
+        <translation>出力デバイスが新しいページを受け付けませんでした</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <location filename="../app/studio/main_window.cpp" line="50" />
@@ -334,6 +352,11 @@
         <translation>名前を付けて保存(&amp;A)…</translation>
     </message>
     <message>
+        <location filename="../app/studio/main_window.cpp" line="328" />
+        <source>&amp;Print codes…</source>
+        <translation>コードを印刷(&amp;P)…</translation>
+    </message>
+    <message>
         <location filename="../app/studio/main_window.cpp" line="300" />
         <source>&amp;Quit</source>
         <translation>終了(&amp;Q)</translation>
@@ -468,6 +491,109 @@
         <location filename="../app/studio/main_window.cpp" line="551" />
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::PrintCodesDialog</name>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="42" />
+        <source>Print codes</source>
+        <translation>コードの印刷</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="46" />
+        <source>A01-A40 or A01,A05,B10-B12</source>
+        <translation>A01-A40 または A01,A05,B10-B12</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="47" />
+        <source>Labels separated by commas; a range such as A01-A40 keeps the zero padding. Each label once.</source>
+        <translation>ラベルはカンマで区切ります。A01-A40 のような範囲は先頭のゼロを保ちます。各ラベルは一度だけです。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="54" />
+        <source> cm</source>
+        <translation> cm</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="55" />
+        <source>Side of the printed symbol itself, without its white border (the “size” of the codes in a world file).</source>
+        <translation>印刷されるシンボル自体の一辺の長さです。白い余白は含みません（ワールドファイルのコードの「size」）。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="59" />
+        <source>10 × 10 (up to 3 characters)</source>
+        <translation>10 × 10（最大 3 文字）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="60" />
+        <source>Automatic (smallest that fits each label)</source>
+        <translation>自動（各ラベルが収まる最小のサイズ）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="64" />
+        <source>A4</source>
+        <translation>A4</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="65" />
+        <source>Letter</source>
+        <translation>レター</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="70" />
+        <source>&amp;Labels:</source>
+        <translation>ラベル(&amp;L):</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="71" />
+        <source>&amp;Side:</source>
+        <translation>一辺(&amp;S):</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="72" />
+        <source>S&amp;ymbol:</source>
+        <translation>シンボル(&amp;Y):</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="73" />
+        <source>P&amp;aper:</source>
+        <translation>用紙(&amp;A):</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="78" />
+        <source>Print at actual size (100 %), not “fit to page”, so that the codes have exactly this side.</source>
+        <translation>コードがちょうどこの大きさになるよう、「用紙に合わせる」ではなく実際のサイズ（100 %）で印刷してください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="83" />
+        <source>Pre&amp;view…</source>
+        <translation>プレビュー(&amp;V)…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="84" />
+        <source>&amp;Print…</source>
+        <translation>印刷(&amp;P)…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="135" />
+        <source>Labels: %1</source>
+        <translation>ラベル: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="142" />
+        <source>Label %1 does not fit a 10 × 10 code. Use shorter labels (3 characters, a pair of digits counting as one) or the automatic symbol size.</source>
+        <translation>ラベル %1 は 10 × 10 のコードに収まりません。短いラベル（3 文字まで。数字 2 桁は 1 文字と数えます）を使うか、シンボルサイズを自動にしてください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="160" />
+        <source>Codes: %1 — per page: %2 — pages: %3</source>
+        <translation>コード: %1 — 1 ページあたり: %2 — ページ数: %3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="205" />
+        <source>Printing failed: %1</source>
+        <translation>印刷に失敗しました: %1</translation>
     </message>
 </context>
 <context>
