@@ -20,3 +20,9 @@ add_dependencies(robot_link_test waymarkd)
 waymark_add_qt_test(console_test console_test.cpp)
 add_dependencies(console_test waymarkd)
 waymark_add_qt_test(code_sheet_test code_sheet_test.cpp)
+
+# translations/*.ts cover every tr() string of the studio and widgets, all translated.
+add_test(NAME studio.translations_complete
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/translations_test.py
+          --lupdate $<TARGET_FILE:Qt6::lupdate> --source-dir ${PROJECT_SOURCE_DIR})
+set_tests_properties(studio.translations_complete PROPERTIES LABELS studio TIMEOUT 120)
