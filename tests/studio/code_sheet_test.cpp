@@ -224,6 +224,13 @@ void CodeSheetTest::modulesFillExactPixels() {
                 const int v = qGray(image.pixel(x0 + c * 80 + dx, y0 + r * 80 + dy));
                 QCOMPARE(v, m.isDark(r, c) ? 0 : 255);
             }
+    // The label is written under it (a font was found, even headless).
+    const QRectF band = sheet.layout.labelRect(0);
+    int ink = 0;
+    for (int y = int(band.top() * 10.0); y < int(band.bottom() * 10.0); ++y)
+        for (int x = int(band.left() * 10.0); x < int(band.right() * 10.0); ++x)
+            ink += qGray(image.pixel(x, y)) < 128;
+    QVERIFY2(ink > 500, qPrintable(QStringLiteral("%1 dark pixels in the label band").arg(ink)));
     // The quiet zone around it is white.
     for (int k = 0; k < 800; k += 7) {
         QCOMPARE(qGray(image.pixel(x0 - 40, y0 + k)), 255);
