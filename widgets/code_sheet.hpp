@@ -83,14 +83,13 @@ struct CodeSheetError : std::invalid_argument {
 // Returns the modules per side of DataMatrix's square symbols (10, 12, ..., 144).
 const std::vector<int>& squareSymbolSizes();
 
-// Encodes every label and lays the sheet out. Throws CodeSheetError with a precise
-// message when there is no label, the symbol size is not a square DataMatrix size, the side is not
-// positive, too small to print or too large for the paper, or a label does not fit the requested
-// symbol size.
+// Encodes every label and lays the sheet out. Throws CodeSheetError with a precise message when
+// there is no label, the symbol size is not a square DataMatrix size, the side is not positive,
+// too small to print or too large for the paper, or a label does not fit the symbol size.
 CodeSheet makeCodeSheet(const CodeSheetRequest& request);
 
-// Returns the footer line of `page` (0-based), translated: "Waymark codes — page 1/10 — side 8.0
-// cm".
+// Returns the translated footer line of `page` (0-based), e.g.
+// "Waymark codes — page 1/10 — side 8.0 cm".
 QString codeSheetFooter(const CodeSheet& sheet, int page);
 
 // Paints page `page` (0-based) with `painter`, whose coordinates are device pixels of
