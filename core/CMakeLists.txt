@@ -55,6 +55,7 @@ add_library(waymark_core STATIC
   markers/marker_path.cpp
   markers/marker_navigation.cpp
   markers/marker_map_io.cpp
+  markers/code_labels.cpp
 )
 target_include_directories(waymark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_core
