@@ -112,15 +112,17 @@ TEST(ScenarioTest, WorldPathIsRelativeToTheScenarioFile) {
     EXPECT_EQ(loadScenario(dir.path("sub/s.json")).world.name, "L");
 }
 
-TEST(ScenarioTest, OtherModalitiesAllowUnknownFields) {
-    const ScenarioDir dir("markers");
+// The topo modality is not implemented yet: its fields stay open (markers and lights are
+// strict; see markers_scenario_test for the markers fields).
+TEST(ScenarioTest, TopoModalityAllowsUnknownFields) {
+    const ScenarioDir dir("topo");
     Json j = Json::parse(kScenario);
-    j["modality"] = "markers";
-    j["markers"] = {{"reader", "dmtx"}};
+    j["modality"] = "topo";
+    j["topo"] = {{"reader", "dmtx"}};
     j["robot"]["camera_height"] = 0.3;
     j["learn"]["scan_codes"] = true;
     dir.write("s.json", j.dump());
-    EXPECT_EQ(loadScenario(dir.path("s.json")).modality, "markers");
+    EXPECT_EQ(loadScenario(dir.path("s.json")).modality, "topo");
 }
 
 TEST(ScenarioTest, ErrorsInTheWorldFileNameTheWorldFile) {
