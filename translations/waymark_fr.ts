@@ -20,6 +20,57 @@
     </message>
 </context>
 <context>
+    <name>MissionStates</name>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="29" />
+        <source>running</source>
+        <translation>en cours</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="31" />
+        <source>done</source>
+        <translation>terminée</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="33" />
+        <source>aborted</source>
+        <translation>annulée</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="35" />
+        <source>failed</source>
+        <translation>échouée</translation>
+    </message>
+</context>
+<context>
+    <name>RobotStates</name>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="12" />
+        <source>idle</source>
+        <translation>à l&apos;arrêt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="14" />
+        <source>learning</source>
+        <translation>apprentissage</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="16" />
+        <source>navigating</source>
+        <translation>en navigation</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="18" />
+        <source>paused</source>
+        <translation>en pause</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="20" />
+        <source>stopped</source>
+        <translation>arrêté</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <location filename="../app/studio/main_window.cpp" line="50" />

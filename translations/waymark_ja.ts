@@ -20,6 +20,57 @@
     </message>
 </context>
 <context>
+    <name>MissionStates</name>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="29" />
+        <source>running</source>
+        <translation>実行中</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="31" />
+        <source>done</source>
+        <translation>完了</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="33" />
+        <source>aborted</source>
+        <translation>中止</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="35" />
+        <source>failed</source>
+        <translation>失敗</translation>
+    </message>
+</context>
+<context>
+    <name>RobotStates</name>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="12" />
+        <source>idle</source>
+        <translation>待機中</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="14" />
+        <source>learning</source>
+        <translation>学習中</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="16" />
+        <source>navigating</source>
+        <translation>走行中</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="18" />
+        <source>paused</source>
+        <translation>一時停止</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="20" />
+        <source>stopped</source>
+        <translation>停止</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <location filename="../app/studio/main_window.cpp" line="50" />

@@ -8,6 +8,7 @@ add_library(waymark_studio_lib STATIC
   demo_session.hpp demo_session.cpp
   robot_console.hpp robot_console.cpp
   main_window.hpp main_window.cpp
+  state_names.hpp state_names.cpp
   print_codes_dialog.hpp print_codes_dialog.cpp
   studio_app.hpp studio_app.cpp
 )

@@ -1,5 +1,7 @@
 #include "main_window.hpp"
 
+#include "state_names.hpp"
+
 #include "demo_session.hpp"
 #include "print_codes_dialog.hpp"
 #include "project_document.hpp"
@@ -126,7 +128,7 @@ MainWindow::MainWindow(QWidget* parent)
             });
     connect(link_, &RobotLink::logReceived, this, &MainWindow::log);
     connect(link_, &RobotLink::missionEventReceived, this, [this](const MissionEvent& e) {
-        const QString state = QString::fromUtf8(toString(e.state).data());
+        const QString state = missionStateName(e.state);
         log(QStringLiteral("info"),
             e.reason.empty()
                 ? tr("Mission %1: %2").arg(QString::fromStdString(e.id), state)
@@ -147,7 +149,7 @@ MainWindow::MainWindow(QWidget* parent)
         userScene_->setRobotPose(doc_->robotPoseOnUserMap(estimate));
         plot_->addSample(e.t, error, static_cast<double>(e.corrections.value_or(0)),
                          std::abs(e.velocity.v));
-        stateLabel_->setText(tr("Robot: %1").arg(QString::fromUtf8(toString(e.state).data())));
+        stateLabel_->setText(tr("Robot: %1").arg(robotStateName(e.state)));
         if (e.mission)
             progress_->setValue(static_cast<int>(std::lround(100 * e.mission->progress)));
     });
