@@ -44,6 +44,7 @@ add_library(waymark_core STATIC
   nav/mission_executor.cpp
   robot/sim_backend.cpp
   robot/robot_runtime.cpp
+  robot/scenario_runtime_config.cpp
   protocol/frame_codec.cpp
   protocol/messages.cpp
   markers/code_detector.cpp markers/code_encoder.cpp markers/head_geometry.cpp markers/code_corner_refiner.cpp markers/code_pose.cpp markers/camera_calibration.cpp
@@ -55,6 +56,8 @@ add_library(waymark_core STATIC
   markers/marker_path.cpp
   markers/marker_navigation.cpp
   markers/marker_map_io.cpp
+  markers/observation_sweep.cpp
+  markers/marker_mission.cpp
   markers/code_labels.cpp
 )
 target_include_directories(waymark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #include "client_session.hpp"
 
+#include "markers/marker_map_io.hpp"
 #include "protocol/error_codes.hpp"
 #include "robot/sim_backend.hpp"
 #include "robot_server.hpp"
@@ -28,12 +29,36 @@ void ClientSession::sendPayload(const std::string& payload) {
 }
 
 void ClientSession::reply(std::int64_t id, const nlohmann::ordered_json& fields) {
-    sendPayload(protocol::makeReply(id, fields));
+    sendReply(protocol::makeReply(id, fields));
 }
 
 void ClientSession::fail(std::optional<std::int64_t> id, std::string_view code,
                          const std::string& message) {
-    sendPayload(protocol::makeError(id, code, message));
+    sendReply(protocol::makeError(id, code, message));
+}
+
+void ClientSession::sendReply(const std::string& payload) {
+    if (outbox_.empty())
+        return sendPayload(payload);
+    outbox_.push_back({0, 0, payload});
+}
+
+void ClientSession::flushReplies() {
+    while (!outbox_.empty() && outbox_.front().ticket == 0) {
+        sendPayload(outbox_.front().payload);
+        outbox_.pop_front();
+    }
+}
+
+void ClientSession::completeMark(const MarkOutcome& outcome) {
+    for (auto& r : outbox_)
+        if (r.ticket == outcome.ticket) {
+            r.payload = outcome.error
+                            ? protocol::makeError(r.id, outcome.error->code, outcome.error->message)
+                            : protocol::makeReply(r.id, outcome.fields);
+            r.ticket = 0;
+        }
+    flushReplies();
 }
 
 void ClientSession::closeAfterError(std::string_view code, const std::string& message) {
@@ -134,7 +159,8 @@ void ClientSession::handle(const protocol::Request& request) {
                 nlohmann::ordered_json f{
                     {"state", toString(t.state)},
                     {"pose", {{"x", t.pose.x()}, {"y", t.pose.y()}, {"theta", t.pose.theta}}},
-                    {"map_id", rt.map() ? nlohmann::ordered_json(rt.map()->map_id) : nullptr}};
+                    {"map_id", rt.mapId().empty() ? nlohmann::ordered_json(nullptr)
+                                                  : nlohmann::ordered_json(rt.mapId())}};
                 if (!t.mission_id.empty())
                     f["mission"] = {
                         {"id", t.mission_id}, {"step", t.step}, {"progress", t.progress}};
@@ -142,16 +168,26 @@ void ClientSession::handle(const protocol::Request& request) {
                     f["mission"] = nullptr;
                 reply(id, f);
             } else if constexpr (std::is_same_v<T, MapGet>) {
+                if (rt.markerMap())
+                    return reply(id,
+                                 toFields(MapGetReply{nullptr, markerMapToJson(*rt.markerMap())}));
                 if (!rt.map())
                     return fail(id, errc::kNoMap, "the robot has no map: learn one first");
-                reply(id, {{"map", robotMapToJson(*rt.map())}});
+                reply(id, toFields(MapGetReply{robotMapToJson(*rt.map()), nullptr}));
             } else if constexpr (std::is_same_v<T, LearnStart>) {
                 done(rt.startLearning(body.modality));
             } else if constexpr (std::is_same_v<T, LearnMark>) {
-                if (!body.crossing)
+                if (body.crossing)
+                    return done(rt.markCrossing(*body.crossing));
+                if (rt.state() == waymark::RobotState::Learning && rt.modality() != "markers")
                     return fail(id, errc::kBadRequest,
                                 "learn.mark: the lights modality needs \"crossing\"");
-                done(rt.markCrossing(*body.crossing));
+                std::uint64_t ticket = 0;
+                if (const auto r =
+                        rt.markObservationPoint(body.observation_point.value_or(""), ticket))
+                    return fail(id, r->code, r->message);
+                // The reply waits for the sweep's end (RobotServer::step delivers it).
+                outbox_.push_back({ticket, id, {}});
             } else if constexpr (std::is_same_v<T, Teleop>) {
                 done(rt.teleop(body.v, body.w));
             } else if constexpr (std::is_same_v<T, LearnTour>) {
@@ -159,7 +195,7 @@ void ClientSession::handle(const protocol::Request& request) {
             } else if constexpr (std::is_same_v<T, LearnStop>) {
                 std::string mapId;
                 const auto r = rt.stopLearning(mapId);
-                done(r, {{"map_id", mapId}});
+                done(r, toFields(LearnStopReply{mapId}));
             } else if constexpr (std::is_same_v<T, MissionUpload>) {
                 std::string missionId;
                 const auto r = rt.uploadMission(body.mission_json, body.sha256, missionId);
@@ -189,9 +225,8 @@ void ClientSession::handle(const protocol::Request& request) {
                 auto* sim = dynamic_cast<SimBackend*>(&rt.backend());
                 if (!sim)
                     return fail(id, errc::kNotSimulated, "sim.place needs a simulated robot");
-                if (rt.state() == waymark::RobotState::Navigating ||
-                    rt.state() == waymark::RobotState::Learning)
-                    return fail(id, errc::kBadState, "cannot carry the robot while it drives");
+                if (const auto r = rt.checkCarry())
+                    return fail(id, r->code, r->message);
                 sim->place(Pose2(body.x, body.y, body.theta));
                 reply(id);
             } else {

@@ -2,11 +2,14 @@
 
 #include "protocol/frame_codec.hpp"
 #include "protocol/messages.hpp"
+#include "robot/robot_runtime.hpp"
 
 #include <QObject>
 #include <QPointer>
 #include <QTcpSocket>
 #include <QTimer>
+
+#include <deque>
 
 namespace waymark::robotd {
 
@@ -14,7 +17,9 @@ class RobotServer;
 
 // One client connection: frames in, one reply per request, events and telemetry out. A framing
 // error or invalid JSON gets an error reply, then the connection closes; the daemon keeps
-// serving everyone else.
+// serving everyone else. Replies leave in request order: a learn.mark whose head sweep is still
+// running holds back the replies of later requests (which are still carried out at once, so
+// that an estop acts immediately) until its own reply is ready.
 class ClientSession : public QObject {
     Q_OBJECT
   public:
@@ -24,6 +29,8 @@ class ClientSession : public QObject {
     bool greeted() const { return role_.has_value(); }
     // Sends one frame holding `payload` (JSON text).
     void sendPayload(const std::string& payload);
+    // Delivers the end of a head sweep if this session asked for it (its `ticket`).
+    void completeMark(const MarkOutcome& outcome);
 
   signals:
     void closed();
@@ -36,6 +43,9 @@ class ClientSession : public QObject {
     void fail(std::optional<std::int64_t> id, std::string_view code, const std::string& message);
     void closeAfterError(std::string_view code, const std::string& message);
     void sendTelemetry();
+    // Sends a reply now, or queues it behind a reply still pending.
+    void sendReply(const std::string& payload);
+    void flushReplies();
 
     QPointer<QTcpSocket> socket_;
     RobotServer* server_;
@@ -43,6 +53,12 @@ class ClientSession : public QObject {
     std::optional<protocol::Role> role_;
     QTimer telemetry_;
     bool closing_ = false;
+    struct PendingReply {
+        std::uint64_t ticket = 0; // 0: `payload` is ready
+        std::int64_t id = 0;
+        std::string payload;
+    };
+    std::deque<PendingReply> outbox_;
 };
 
 } // namespace waymark::robotd

@@ -2,6 +2,7 @@
 #include "daemon_options.hpp"
 #include "io/input_error.hpp"
 #include "io/scenario.hpp"
+#include "robot/scenario_runtime_config.hpp"
 #include "robot/sim_backend.hpp"
 #include "robot_server.hpp"
 #include "unix_signals.hpp"
@@ -35,9 +36,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s\n", e.what());
         return 2;
     }
-    RuntimeConfig config;
-    config.seed = scenario.seed;
-    config.nav.tracker.speed = scenario.robot.speed;
+    const RuntimeConfig config = runtimeConfigFor(scenario);
     auto runtime = std::make_unique<RobotRuntime>(
         std::make_unique<SimBackend>(scenario, scenario.seed), config);
     robotd::RobotServer server(std::move(runtime), *options);

@@ -4,9 +4,11 @@
 #include "protocol/messages.hpp"
 
 #include <QDateTime>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QTcpSocket>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace waymark::robotd {
@@ -88,7 +90,15 @@ void RobotServer::step() {
     lastMs_ = now;
     const double dt = 0.05;
     int ticks = 0;
+    QElapsedTimer wall;
+    wall.start();
     while (budget_ >= dt && ticks < 400) {
+        // Head images make some ticks slow: never hold the event loop (replies, telemetry)
+        // for long; the robot clock then runs slower than --speed asks.
+        if (wall.elapsed() > 40) {
+            budget_ = std::min(budget_, dt);
+            break;
+        }
         runtime_->tick();
         budget_ -= dt;
         ++ticks;
@@ -97,6 +107,9 @@ void RobotServer::step() {
                 log(QString::fromStdString(ev.body.value("message", "")));
             broadcast(protocol::makeEvent(ev.type, ev.body));
         }
+        for (const auto& outcome : runtime_->takeMarkOutcomes())
+            for (ClientSession* s : sessions_)
+                s->completeMark(outcome);
     }
     if (ticks == 400)
         budget_ = 0; // the machine cannot keep up: drop the backlog

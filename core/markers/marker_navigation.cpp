@@ -89,77 +89,121 @@ MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2
     return a;
 }
 
+MarkerNavigator::MarkerNavigator(const GlobalMap& map, const std::optional<Pose2>& start_estimate,
+                                 const Eigen::Vector2d& destination, const MarkerNavParams& params,
+                                 double now)
+    : map_(map), destination_(destination), params_(params), sweep_(sweepYaws(params)),
+      estimate_(start_estimate) {
+    if (estimate_)
+        result_.estimates.push_back({0, -1, now, *estimate_, ""});
+    decide();
+}
+
+std::optional<Pose2> MarkerNavigator::fix(const std::vector<CodeInBody>& seen, double now) {
+    const int index = result_.looks++;
+    const auto f = localizeFromCodes(map_, seen);
+    if (!f)
+        return std::nullopt;
+    if (!result_.estimates.empty())
+        result_.estimated_path_m += (f->pose.t - result_.estimates.back().pose.t).norm();
+    result_.estimates.push_back({result_.moves, index, now, f->pose, f->label});
+    return f->pose;
+}
+
+void MarkerNavigator::finish(MarkerNavRequestKind kind, const std::string& failure) {
+    phase_ = Phase::Finished;
+    request_ = MarkerNavRequest{kind};
+    result_.failure = failure;
+}
+
+void MarkerNavigator::decide() {
+    action_ = nextMarkerAction(map_, estimate_, destination_, params_);
+    switch (action_.kind) {
+    case MarkerNavActionKind::Arrived:
+        result_.reached = true;
+        result_.arrived_blind = blind_ > 0;
+        return finish(MarkerNavRequestKind::Done);
+    case MarkerNavActionKind::NoPath:
+        return finish(MarkerNavRequestKind::Failed, "no observation-point path to the destination");
+    case MarkerNavActionKind::Relocalize:
+        ++result_.sweeps;
+        phase_ = Phase::Relocalize, sweepIndex_ = 0;
+        if (sweep_.empty())
+            return finish(MarkerNavRequestKind::Failed,
+                          "lost: no mapped code seen in a full head sweep");
+        request_ = {MarkerNavRequestKind::Look, sweep_[0]};
+        return;
+    case MarkerNavActionKind::Move:
+        if (result_.moves >= params_.max_moves)
+            return finish(MarkerNavRequestKind::Failed,
+                          "gave up after " + std::to_string(result_.moves) + " moves");
+        phase_ = Phase::Walking;
+        request_ = {MarkerNavRequestKind::Walk, 0.0, action_.turn, action_.distance};
+        return;
+    }
+}
+
+void MarkerNavigator::walkDone() {
+    if (phase_ != Phase::Walking)
+        return;
+    ++result_.moves;
+    result_.commanded_path_m += action_.distance;
+    estimate_ = action_.expected_pose; // dead reckoning until the next fix
+    phase_ = Phase::LookAfterMove;
+    request_ = {MarkerNavRequestKind::Look, action_.head_yaw};
+}
+
+void MarkerNavigator::lookResult(const std::vector<CodeInBody>& seen, double now) {
+    if (request_.kind != MarkerNavRequestKind::Look || phase_ == Phase::Finished)
+        return;
+    const auto p = fix(seen, now);
+    if (p) {
+        estimate_ = p;
+        if (phase_ != Phase::Relocalize)
+            blind_ = 0;
+        return decide();
+    }
+    if (phase_ == Phase::LookAfterMove) {
+        ++result_.sweeps;
+        phase_ = Phase::SweepAfterMove, sweepIndex_ = 0;
+        if (!sweep_.empty()) {
+            request_ = {MarkerNavRequestKind::Look, sweep_[0]};
+            return;
+        }
+    } else if (++sweepIndex_ < sweep_.size()) {
+        request_ = {MarkerNavRequestKind::Look, sweep_[sweepIndex_]};
+        return;
+    }
+    // A whole sweep without a mapped code.
+    if (phase_ == Phase::Relocalize)
+        return finish(MarkerNavRequestKind::Failed,
+                      "lost: no mapped code seen in a full head sweep");
+    if (blind_ < params_.max_blind_moves) {
+        // Walk on the commanded pose for a move or two: a code may come into view.
+        ++blind_;
+        ++result_.blind_moves;
+        estimate_ = action_.expected_pose;
+        return decide();
+    }
+    finish(MarkerNavRequestKind::Failed,
+           "lost: no mapped code seen after " + std::to_string(blind_) + " moves without one");
+}
+
 MarkerNavResult navigateMarkers(const GlobalMap& map, const std::optional<Pose2>& start_estimate,
                                 const Eigen::Vector2d& destination, const MarkerNavParams& params,
                                 const LookFn& look, const MoveFn& move, const ClockFn& clock) {
-    MarkerNavResult r;
     const auto now = [&] { return clock ? clock() : 0.0; };
-    const auto record = [&](const Pose2& p, const std::string& label, int look_index) {
-        if (!r.estimates.empty())
-            r.estimated_path_m += (p.t - r.estimates.back().pose.t).norm();
-        r.estimates.push_back({r.moves, look_index, now(), p, label});
-    };
-    // One look; a fix is recorded.
-    const auto lookAt = [&](double yaw) -> std::optional<Pose2> {
-        const int index = r.looks++;
-        const auto fix = localizeFromCodes(map, look(yaw));
-        if (!fix)
-            return std::nullopt;
-        record(fix->pose, fix->label, index);
-        return fix->pose;
-    };
-    const auto sweep = [&]() -> std::optional<Pose2> {
-        ++r.sweeps;
-        for (double yaw : sweepYaws(params))
-            if (auto p = lookAt(yaw))
-                return p;
-        return std::nullopt;
-    };
-
-    std::optional<Pose2> estimate = start_estimate;
-    if (estimate)
-        record(*estimate, "", -1);
-    int blind = 0;
+    MarkerNavigator nav(map, start_estimate, destination, params, now());
     while (true) {
-        const MarkerNavAction a = nextMarkerAction(map, estimate, destination, params);
-        if (a.kind == MarkerNavActionKind::Arrived) {
-            r.reached = true;
-            r.arrived_blind = blind > 0;
-            return r;
-        }
-        if (a.kind == MarkerNavActionKind::NoPath) {
-            r.failure = "no observation-point path to the destination";
-            return r;
-        }
-        if (a.kind == MarkerNavActionKind::Relocalize) {
-            estimate = sweep();
-            if (!estimate) {
-                r.failure = "lost: no mapped code seen in a full head sweep";
-                return r;
-            }
-            continue;
-        }
-        if (r.moves >= params.max_moves) {
-            r.failure = "gave up after " + std::to_string(r.moves) + " moves";
-            return r;
-        }
-        move(a.turn, a.distance);
-        ++r.moves;
-        r.commanded_path_m += a.distance;
-        estimate = lookAt(a.head_yaw);
-        if (!estimate)
-            estimate = sweep();
-        if (estimate) {
-            blind = 0;
-        } else if (blind < params.max_blind_moves) {
-            // Walk on the commanded pose for a move or two: a code may come into view.
-            ++blind;
-            ++r.blind_moves;
-            estimate = a.expected_pose;
+        const MarkerNavRequest r = nav.request();
+        if (r.kind == MarkerNavRequestKind::Done || r.kind == MarkerNavRequestKind::Failed)
+            return nav.result();
+        if (r.kind == MarkerNavRequestKind::Walk) {
+            move(r.turn, r.distance);
+            nav.walkDone();
         } else {
-            r.failure =
-                "lost: no mapped code seen after " + std::to_string(blind) + " moves without one";
-            return r;
+            const auto seen = look(r.head_yaw);
+            nav.lookResult(seen, now());
         }
     }
 }

@@ -95,6 +95,62 @@ struct MarkerNavResult {
     int blind_moves = 0;
 };
 
+// What a MarkerNavigator wants done next.
+enum class MarkerNavRequestKind {
+    Look,   // take one image with the head at `head_yaw`, then call lookResult()
+    Walk,   // execute the move `turn`, `distance`, then call walkDone()
+    Done,   // arrived (result().reached)
+    Failed, // gave up (result().failure)
+};
+
+struct MarkerNavRequest {
+    MarkerNavRequestKind kind = MarkerNavRequestKind::Look;
+    double head_yaw = 0.0;
+    double turn = 0.0, distance = 0.0;
+};
+
+// The navigation loop of navigateMarkers as a state machine driven from outside, one look or
+// one move at a time (the robot runtime runs it across control ticks): localize (sweeping when
+// needed), ask nextMarkerAction, move, look where it says, repeat.
+class MarkerNavigator {
+  public:
+    // Starts navigating `map` toward `destination` (map frame); without a start estimate the
+    // first requests are a relocalization sweep. `map` must outlive the navigator.
+    MarkerNavigator(const GlobalMap& map, const std::optional<Pose2>& start_estimate,
+                    const Eigen::Vector2d& destination, const MarkerNavParams& params,
+                    double now = 0.0);
+
+    // Returns what to do next (the same request until it is answered).
+    const MarkerNavRequest& request() const { return request_; }
+    // Answers a Look request with the codes seen; `now` stamps a fix.
+    void lookResult(const std::vector<CodeInBody>& seen, double now = 0.0);
+    // Answers a Walk request once the move is done.
+    void walkDone();
+
+    // Returns the pose estimate: the last fix, carried by the commanded moves since.
+    const std::optional<Pose2>& estimate() const { return estimate_; }
+    const MarkerNavResult& result() const { return result_; }
+    const Eigen::Vector2d& destination() const { return destination_; }
+
+  private:
+    enum class Phase { Relocalize, LookAfterMove, SweepAfterMove, Walking, Finished };
+    void decide();
+    std::optional<Pose2> fix(const std::vector<CodeInBody>& seen, double now);
+    void finish(MarkerNavRequestKind kind, const std::string& failure = {});
+
+    const GlobalMap& map_;
+    Eigen::Vector2d destination_;
+    MarkerNavParams params_;
+    std::vector<double> sweep_;
+    std::optional<Pose2> estimate_;
+    MarkerNavAction action_;
+    Phase phase_ = Phase::Relocalize;
+    size_t sweepIndex_ = 0;
+    int blind_ = 0;
+    MarkerNavRequest request_;
+    MarkerNavResult result_;
+};
+
 // Drives the navigation loop: localize (sweeping when needed), ask nextMarkerAction, move,
 // look where it says, repeat until arrived, no path, lost (a sweep finds nothing more than
 // max_blind_moves times in a row) or max_moves.

@@ -30,12 +30,13 @@ inline constexpr std::string_view kUnknownMission = "unknown-mission"; // no suc
 inline constexpr std::string_view kNotAtStart = "not-at-start";        // pose > 1 m from start
 inline constexpr std::string_view kNotSimulated = "not-simulated";     // learn.tour on a real robot
 inline constexpr std::string_view kLearningFailed = "learning-failed"; // learn.stop: no usable map
+inline constexpr std::string_view kUnsupported = "unsupported"; // the robot lacks what it needs
 
 // All codes above, for checks and documentation tests.
-inline constexpr std::array<std::string_view, 19> kAll = {
-    kBadJson,        kBadRequest,      kUnknownType,  kFrameTooLarge, kBadFrame,
-    kNotHello,       kProtocolVersion, kUnauthorized, kBusy,          kForbidden,
-    kBadState,       kNoMap,           kChecksum,     kBadMission,    kMapMismatch,
-    kUnknownMission, kNotAtStart,      kNotSimulated, kLearningFailed};
+inline constexpr std::array<std::string_view, 20> kAll = {
+    kBadJson,        kBadRequest,      kUnknownType,  kFrameTooLarge,  kBadFrame,
+    kNotHello,       kProtocolVersion, kUnauthorized, kBusy,           kForbidden,
+    kBadState,       kNoMap,           kChecksum,     kBadMission,     kMapMismatch,
+    kUnknownMission, kNotAtStart,      kNotSimulated, kLearningFailed, kUnsupported};
 
 } // namespace waymark::protocol::errc

@@ -124,8 +124,8 @@ void readBody(const JsonCursor& c, LearnMark& b) {
     c.rejectUnknownKeys({"type", "id", "crossing", "observation_point"});
     b.crossing = optionalNonEmptyString(c, "crossing");
     b.observation_point = optionalNonEmptyString(c, "observation_point");
-    if (!b.crossing && !b.observation_point)
-        c.fail("expected a \"crossing\" or an \"observation_point\" field");
+    if (b.crossing && b.observation_point)
+        c.fail("expected a \"crossing\" or an \"observation_point\" field, not both");
 }
 
 void readBody(const JsonCursor& c, Teleop& b) {
@@ -550,7 +550,20 @@ nlohmann::ordered_json toFields(const LearnStopReply& r) {
     return Json{{"map_id", r.map_id}};
 }
 nlohmann::ordered_json toFields(const MapGetReply& r) {
+    if (!r.marker_map.is_null())
+        return Json{{"marker_map", r.marker_map}};
     return Json{{"map", r.map}};
+}
+nlohmann::ordered_json toFields(const LearnMarkReply& r) {
+    Json rejected = Json::array();
+    for (const auto& x : r.rejected)
+        rejected.push_back({{"label", x.label}, {"reason", x.reason}});
+    return Json{{"observation_point", r.observation_point},
+                {"codes", r.codes},
+                {"rejected", rejected},
+                {"added", r.added},
+                {"images", r.images},
+                {"global_maps", r.global_maps}};
 }
 nlohmann::ordered_json toFields(const MissionUploadReply& r) {
     return Json{{"mission_id", r.mission_id}};
@@ -588,7 +601,31 @@ LearnStopReply parseLearnStopReply(const nlohmann::ordered_json& fields) {
 MapGetReply parseMapGetReply(const nlohmann::ordered_json& fields) {
     const JsonCursor c(fields, "map.get reply");
     c.expectObject();
-    return MapGetReply{c.requireObject("map").value()};
+    const auto map = presentChild(c, "map");
+    const auto markers = presentChild(c, "marker_map");
+    if (map && markers)
+        c.fail("expected \"map\" or \"marker_map\", not both");
+    if (markers)
+        return MapGetReply{nullptr, c.requireObject("marker_map").value()};
+    return MapGetReply{c.requireObject("map").value(), nullptr};
+}
+
+LearnMarkReply parseLearnMarkReply(const nlohmann::ordered_json& fields) {
+    const JsonCursor c(fields, "learn.mark reply");
+    c.expectObject();
+    LearnMarkReply r;
+    r.observation_point = c.requireNonEmptyString("observation_point");
+    for (const JsonCursor& item : c.requireArray("codes").items())
+        r.codes.push_back(item.string());
+    if (const auto rej = c.optionalArray("rejected"))
+        for (const JsonCursor& item : rej->items()) {
+            item.expectObject();
+            r.rejected.push_back({item.requireString("label"), item.requireString("reason")});
+        }
+    r.added = c.optionalBool("added", true);
+    r.images = c.optionalInteger("images", 0);
+    r.global_maps = c.optionalInteger("global_maps", 0);
+    return r;
 }
 
 MissionUploadReply parseMissionUploadReply(const nlohmann::ordered_json& fields) {

@@ -67,8 +67,9 @@ struct LearnStart {
     std::string modality; // one of kModalities
     bool operator==(const LearnStart&) const = default;
 };
-// At least one of the two is present: `crossing` labels the landmark under the robot (lights,
-// topo); `observation_point` names the place the robot stands (markers).
+// At most one of the two: `crossing` labels the landmark under the robot (lights, topo);
+// `observation_point` names the place the robot stands (markers). Neither: markers learning
+// names the point automatically ("P<n>"); lights learning refuses it.
 struct LearnMark {
     static constexpr std::string_view kType = "learn.mark";
     static constexpr bool kCommand = true;
@@ -238,9 +239,25 @@ struct LearnStopReply {
     std::string map_id;
     bool operator==(const LearnStopReply&) const = default;
 };
+// Exactly one of the two is set, by the modality of the robot's current map.
 struct MapGetReply {
-    nlohmann::ordered_json map; // a waymark-robot-map object (docs/formats.md)
+    nlohmann::ordered_json map;        // a waymark-robot-map object (docs/formats.md), or null
+    nlohmann::ordered_json marker_map; // a waymark-marker-map object, or null
     bool operator==(const MapGetReply&) const = default;
+};
+// The reply to a markers learn.mark, sent when the head sweep has ended.
+struct LearnMarkReply {
+    std::string observation_point;
+    std::vector<std::string> codes; // labels mapped at this point
+    struct Rejected {
+        std::string label, reason;
+        bool operator==(const Rejected&) const = default;
+    };
+    std::vector<Rejected> rejected; // codes seen but refused by the confidence check
+    bool added = true;              // false: no code mapped, the point was not added
+    std::int64_t images = 0;        // head images taken
+    std::int64_t global_maps = 0;   // global maps of the map being learned, after this point
+    bool operator==(const LearnMarkReply&) const = default;
 };
 struct MissionUploadReply {
     std::string mission_id;
@@ -253,6 +270,7 @@ nlohmann::ordered_json toFields(const StatusReply& reply);
 nlohmann::ordered_json toFields(const LearnStopReply& reply);
 nlohmann::ordered_json toFields(const MapGetReply& reply);
 nlohmann::ordered_json toFields(const MissionUploadReply& reply);
+nlohmann::ordered_json toFields(const LearnMarkReply& reply);
 
 // Read typed replies from Reply::fields. Unknown fields are ignored. Throw InputError.
 HelloReply parseHelloReply(const nlohmann::ordered_json& fields);
@@ -260,6 +278,7 @@ StatusReply parseStatusReply(const nlohmann::ordered_json& fields);
 LearnStopReply parseLearnStopReply(const nlohmann::ordered_json& fields);
 MapGetReply parseMapGetReply(const nlohmann::ordered_json& fields);
 MissionUploadReply parseMissionUploadReply(const nlohmann::ordered_json& fields);
+LearnMarkReply parseLearnMarkReply(const nlohmann::ordered_json& fields);
 
 // ---------------------------------------------------------------------------------------------
 // Events (pushed by the robot; types start with "event.").

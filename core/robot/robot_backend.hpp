@@ -18,6 +18,19 @@ struct CeilingImage {
     cv::Mat image;
 };
 
+// A head camera image (markers modality), the head yaw it was taken at and its robot time.
+struct HeadImage {
+    double t = 0.0;
+    double head_yaw = 0.0; // radians, positive left of the body's heading
+    cv::Mat image;         // 8-bit grey
+};
+
+// A humanoid's head camera: its calibration and the height of its optical centre.
+struct HeadCameraInfo {
+    CameraIntrinsics intrinsics;
+    double height_m = 0.45;
+};
+
 // What the robot runtime needs from a robot: a way to drive, a clock, odometry and the ceiling
 // camera. The simulator implements it; a real robot's driver implements it over its base and
 // camera (see docs/robot-backends.md): drive() sends the command and returns after dt of robot
@@ -36,6 +49,23 @@ class RobotBackend {
     virtual CeilingImage captureCeiling() = 0;
     // Returns the ceiling camera's calibration.
     virtual const CameraIntrinsics& camera() const = 0;
+
+    // --- A humanoid with a head camera (markers modality); a robot without one keeps these.
+    // Returns the head camera, nothing when the robot has none.
+    virtual const HeadCameraInfo* headCamera() const { return nullptr; }
+    // Turns the head to `head_yaw` and takes an image (empty when there is no head camera).
+    virtual HeadImage captureHead(double head_yaw) { return {time(), head_yaw, {}}; }
+    // Starts one move command: turn in place by `turn` rad, then walk `distance` m. The move
+    // runs over the following drive() periods (their v, w are ignored); walking() tells when
+    // it is over. False when the robot cannot walk such moves.
+    virtual bool walk(double turn, double distance) {
+        (void)turn, (void)distance;
+        return false;
+    }
+    // Returns whether a move started by walk() is still under way.
+    virtual bool walking() const { return false; }
+    // Stops a move at once (emergency stop); the robot stays where it is.
+    virtual void stopWalk() {}
 
     // --- Simulation only (a real robot keeps the defaults).
     virtual bool simulated() const { return false; }

@@ -3,6 +3,12 @@
 #include "io/input_error.hpp"
 #include "io/json_file.hpp"
 #include "io/sha256.hpp"
+#include "markers/code_detector.hpp"
+#include "markers/code_pose.hpp"
+#include "markers/head_geometry.hpp"
+#include "markers/local_map.hpp"
+#include "markers/marker_map_edit.hpp"
+#include "markers/marker_map_io.hpp"
 #include "nav/light_localizer.hpp"
 
 #include <algorithm>
@@ -50,7 +56,9 @@ const Mission* RobotRuntime::mission(const std::string& id) const {
 
 void RobotRuntime::tick() {
     double v = 0, w = 0;
-    if (state_ == RobotState::Learning) {
+    if (state_ == RobotState::Learning && sweep_) {
+        // The robot stands still while its head sweeps.
+    } else if (state_ == RobotState::Learning) {
         if (tourRunning_) {
             if (auto cmd = backend_->tourCommand()) {
                 std::tie(v, w) = *cmd;
@@ -64,6 +72,8 @@ void RobotRuntime::tick() {
         } else if (backend_->time() - teleopAt_ <= config_.teleop_timeout) {
             v = teleopV_, w = teleopW_;
         }
+    } else if (navigator_) {
+        // Markers missions move by walk() commands, which drive() carries out.
     } else if (state_ == RobotState::Navigating && executor_) {
         const TrackerOutput out = executor_->control(estimator_);
         v = out.v, w = out.w;
@@ -75,9 +85,104 @@ void RobotRuntime::tick() {
     lastV_ = v, lastW_ = w;
     estimator_.addOdometry(backend_->time(), backend_->odometry());
     if (state_ == RobotState::Learning)
-        tickLearning();
+        modality_ == "markers" ? tickMarkerLearning() : tickLearning();
     if (state_ == RobotState::Navigating)
-        tickNavigating();
+        navigator_ ? tickMarkerNavigating() : tickNavigating();
+}
+
+bool RobotRuntime::headBusy() const {
+    return backend_->time() + 1e-9 < headFreeAt_;
+}
+
+std::vector<DetectedCode> RobotRuntime::lookWithHead(double yaw) {
+    const HeadImage img = backend_->captureHead(yaw);
+    // The next image waits for this one's processing and for the head to pan.
+    headFreeAt_ = backend_->time() + config_.head_image_s +
+                  std::abs(yaw - headYaw_) / std::max(1e-6, config_.head_speed);
+    headYaw_ = yaw;
+    if (img.image.empty())
+        return {};
+    return detectCodes(img.image).codes;
+}
+
+std::vector<CodeInBody> RobotRuntime::codesInBody(const std::vector<DetectedCode>& codes,
+                                                  double yaw) const {
+    std::vector<CodeInBody> out;
+    const HeadCameraInfo* head = backend_->headCamera();
+    if (!head)
+        return out;
+    for (const DetectedCode& c : codes)
+        if (const auto pose = estimateCodePose(c.corners, config_.code_size, head->intrinsics))
+            out.push_back({c.label, planarCodeInBody(pose->camera_from_code, yaw, head->height_m)});
+    return out;
+}
+
+void RobotRuntime::tickMarkerLearning() {
+    if (!sweep_ || headBusy())
+        return;
+    if (const auto yaw = sweep_->nextYaw()) {
+        sweep_->addImage(lookWithHead(*yaw));
+        return;
+    }
+    LocalMapBuild build = sweep_->finish();
+    nlohmann::ordered_json codes = nlohmann::ordered_json::array();
+    nlohmann::ordered_json rejected = nlohmann::ordered_json::array();
+    for (const auto& c : build.map.codes)
+        codes.push_back(c.label);
+    for (const auto& r : build.rejected)
+        rejected.push_back({{"label", r.label}, {"reason", r.reason}});
+    const bool added = !build.map.codes.empty();
+    if (added)
+        addLocalMap(markerLearning_, build.map);
+    nlohmann::ordered_json fields{{"observation_point", sweep_->name()},
+                                  {"codes", codes},
+                                  {"rejected", rejected},
+                                  {"added", added},
+                                  {"images", sweep_->images()},
+                                  {"global_maps", markerLearning_.global_maps.size()}};
+    events_.push_back({"event.learn", [&] {
+                           nlohmann::ordered_json b{{"state", "observation-point"}};
+                           for (auto it = fields.begin(); it != fields.end(); ++it)
+                               b[it.key()] = it.value();
+                           return b;
+                       }()});
+    log(added ? "info" : "warning", "observation point " + sweep_->name() + ": " +
+                                        std::to_string(codes.size()) + " codes mapped, " +
+                                        std::to_string(rejected.size()) + " rejected" +
+                                        (added ? "" : " (not added: no code mapped)"));
+    markOutcomes_.push_back({sweepTicket_, std::nullopt, std::move(fields)});
+    sweep_.reset();
+}
+
+void RobotRuntime::tickMarkerNavigating() {
+    if (backend_->walking())
+        return;
+    if (walkIssued_) {
+        walkIssued_ = false;
+        navigator_->walkDone();
+        markerPose_ = navigator_->estimate();
+    }
+    const MarkerNavRequest req = navigator_->request();
+    if (req.kind == MarkerNavRequestKind::Done)
+        return finishMission("done", "");
+    if (req.kind == MarkerNavRequestKind::Failed)
+        return finishMission("failed", navigator_->result().failure);
+    if (headBusy())
+        return; // the last image is still being processed
+    if (req.kind == MarkerNavRequestKind::Walk) {
+        if (!backend_->walk(req.turn, req.distance))
+            return finishMission("failed", "the robot cannot execute a move command");
+        walkIssued_ = true;
+        return;
+    }
+    const size_t fixes = navigator_->result().estimates.size();
+    const auto seen = codesInBody(lookWithHead(req.head_yaw), req.head_yaw);
+    navigator_->lookResult(seen, backend_->time());
+    if (navigator_->result().estimates.size() > fixes)
+        ++corrections_;
+    markerPose_ = navigator_->estimate();
+    if (markerPose_ && startDistance_ == 0.0)
+        startDistance_ = (markerPose_->t - navigator_->destination()).norm();
 }
 
 void RobotRuntime::tickLearning() {
@@ -153,16 +258,32 @@ void RobotRuntime::finishMission(const std::string& state, const std::string& re
         "mission " + activeMission_ + " " + state + (reason.empty() ? "" : ": " + reason));
     executor_.reset();
     pending_.clear();
+    navigator_.reset();
+    walkIssued_ = false;
+    backend_->stopWalk();
     state_ = state == "done" || state == "aborted" ? RobotState::Idle : RobotState::Stopped;
 }
 
 CommandResult RobotRuntime::startLearning(const std::string& modality) {
-    if (modality != "lights")
+    if (modality != "lights" && modality != "markers")
         return CommandError{"bad-request",
-                            "modality \"" + modality + "\" is not supported (lights)"};
+                            "modality \"" + modality + "\" is not supported (lights, markers)"};
+    if (modality == "markers" && !backend_->headCamera())
+        return CommandError{"unsupported",
+                            "markers learning needs a head camera, which this robot lacks"};
     if (state_ != RobotState::Idle && state_ != RobotState::Stopped)
         return CommandError{"bad-state",
                             std::string("cannot start learning while ") + toString(state_)};
+    modality_ = modality;
+    if (modality == "markers") {
+        markerLearning_ = MarkerMap{};
+        sweep_.reset();
+        tourRunning_ = false;
+        state_ = RobotState::Learning;
+        log("info", "learning started (markers): put the robot at an observation point and "
+                    "send learn.mark");
+        return std::nullopt;
+    }
     builder_ = std::make_unique<RobotMapBuilder>(backend_->camera(), config_.builder);
     builder_->addOdometry(backend_->time(), backend_->odometry());
     nextCapture_ = backend_->time();
@@ -176,6 +297,9 @@ CommandResult RobotRuntime::startLearning(const std::string& modality) {
 CommandResult RobotRuntime::markCrossing(const std::string& label) {
     if (state_ != RobotState::Learning)
         return CommandError{"bad-state", "not learning"};
+    if (modality_ == "markers")
+        return CommandError{"bad-request", "learn.mark: markers learning names observation points "
+                                           "(\"observation_point\"), not crossings"};
     if (label.empty())
         return CommandError{"bad-request", "learn.mark: empty crossing label"};
     if (!builder_->markCrossing(label))
@@ -184,10 +308,57 @@ CommandResult RobotRuntime::markCrossing(const std::string& label) {
     return std::nullopt;
 }
 
+CommandResult RobotRuntime::markObservationPoint(const std::string& name, std::uint64_t& ticket) {
+    if (state_ != RobotState::Learning)
+        return CommandError{"bad-state", "not learning"};
+    if (modality_ != "markers")
+        return CommandError{"bad-request", "learn.mark: lights learning labels crossings "
+                                           "(\"crossing\"), not observation points"};
+    if (sweep_)
+        return CommandError{"bad-state", "a head sweep is already running at observation point " +
+                                             sweep_->name()};
+    const HeadCameraInfo* head = backend_->headCamera();
+    const std::string point =
+        name.empty() ? automaticObservationPointName(markerLearning_.local_maps) : name;
+    sweep_ = std::make_unique<ObservationSweep>(point, sweepYaws(config_.markers_nav),
+                                                config_.images_per_code, config_.code_size,
+                                                head->intrinsics, head->height_m);
+    ticket = sweepTicket_ = nextTicket_++;
+    teleopAt_ = -1e9; // the robot stands still for the sweep
+    log("info", "head sweep at observation point " + point);
+    return std::nullopt;
+}
+
+std::vector<MarkOutcome> RobotRuntime::takeMarkOutcomes() {
+    std::vector<MarkOutcome> out;
+    out.swap(markOutcomes_);
+    return out;
+}
+
+CommandResult RobotRuntime::checkCarry() const {
+    if (state_ == RobotState::Navigating)
+        return CommandError{"bad-state", "cannot carry the robot while it drives"};
+    if (state_ == RobotState::Learning && modality_ != "markers")
+        return CommandError{"bad-state", "cannot carry the robot while it learns a lights map"};
+    if (sweep_)
+        return CommandError{"bad-state", "cannot carry the robot during its head sweep"};
+    if (backend_->walking())
+        return CommandError{"bad-state", "cannot carry the robot while it walks"};
+    return std::nullopt;
+}
+
+std::string RobotRuntime::mapId() const {
+    if (markerMap_)
+        return markerMapId_;
+    return map_ ? map_->map_id : std::string();
+}
+
 CommandResult RobotRuntime::teleop(double v, double w) {
     if (state_ != RobotState::Learning && state_ != RobotState::Idle)
         return CommandError{"bad-state",
                             std::string("teleop is refused while ") + toString(state_)};
+    if (sweep_)
+        return CommandError{"bad-state", "teleop is refused during the head sweep"};
     if (std::abs(v) > 1.0 || std::abs(w) > 2.0)
         return CommandError{"bad-request", "teleop: |v| <= 1 m/s and |w| <= 2 rad/s"};
     teleopV_ = v, teleopW_ = w, teleopAt_ = backend_->time();
@@ -209,6 +380,34 @@ CommandResult RobotRuntime::startTour(const std::vector<std::string>& via) {
 CommandResult RobotRuntime::stopLearning(std::string& mapId) {
     if (state_ != RobotState::Learning)
         return CommandError{"bad-state", "not learning"};
+    if (modality_ == "markers") {
+        if (sweep_)
+            return CommandError{"bad-state", "a head sweep is running at observation point " +
+                                                 sweep_->name() +
+                                                 ": wait for its learn.mark reply"};
+        if (markerLearning_.local_maps.empty()) {
+            state_ = RobotState::Idle;
+            modality_ = markerMap_ ? "markers" : (map_ ? "lights" : "");
+            return CommandError{"learning-failed", "no observation point with a mapped code"};
+        }
+        markerMap_ = std::move(markerLearning_);
+        markerLearning_ = MarkerMap{};
+        markerMapId_ = sha256Hex(markerMapToJson(*markerMap_).dump());
+        map_.reset(); // one current map: missions and map.get now use the marker map
+        missions_.clear();
+        markerMissions_.clear();
+        markerPose_.reset();
+        state_ = RobotState::Idle;
+        mapId = markerMapId_;
+        size_t codes = 0;
+        for (const auto& g : markerMap_->global_maps)
+            codes += g.codes.size();
+        log("info", "marker map " + mapId.substr(0, 12) +
+                        " learned: " + std::to_string(markerMap_->local_maps.size()) +
+                        " observation points, " + std::to_string(markerMap_->global_maps.size()) +
+                        " global maps, " + std::to_string(codes) + " codes");
+        return std::nullopt;
+    }
     RobotMap map;
     try {
         map = builder_->finish();
@@ -226,6 +425,9 @@ CommandResult RobotRuntime::stopLearning(std::string& mapId) {
 
 void RobotRuntime::setMap(const RobotMap& map) {
     map_ = map;
+    modality_ = "lights";
+    markerMap_.reset();
+    markerMissions_.clear();
     missions_.clear();
     builder_.reset();
     tourRunning_ = false;
@@ -249,7 +451,10 @@ CommandResult RobotRuntime::uploadMission(const std::string& missionJson, const 
         return CommandError{"checksum", "sha256 does not match the mission_json bytes"};
     Mission m;
     try {
-        m = parseMission(parseOrderedJsonText(missionJson, "mission_json"), "mission_json");
+        const auto doc = parseOrderedJsonText(missionJson, "mission_json");
+        if (doc.is_object() && doc.value("format", "") == kMarkerMissionFormat)
+            return uploadMarkerMission(parseMarkerMission(doc, "mission_json"), missionId);
+        m = parseMission(doc, "mission_json");
     } catch (const InputError& e) {
         return CommandError{"bad-mission", e.what()};
     }
@@ -272,7 +477,46 @@ CommandResult RobotRuntime::uploadMission(const std::string& missionJson, const 
     return std::nullopt;
 }
 
+CommandResult RobotRuntime::uploadMarkerMission(const MarkerMission& m, std::string& missionId) {
+    if (!markerMap_)
+        return CommandError{"no-map", "the robot has no marker map: learn one first"};
+    const auto& globals = markerMap_->global_maps;
+    const auto g = std::find_if(globals.begin(), globals.end(),
+                                [&](const GlobalMap& x) { return x.id == m.global_map; });
+    if (g == globals.end()) {
+        std::string ids;
+        for (const auto& x : globals)
+            ids += (ids.empty() ? "" : ", ") + std::to_string(x.id);
+        return CommandError{"map-mismatch", "mission_json: /global_map: the marker map has no "
+                                            "global map " +
+                                                std::to_string(m.global_map) + " (it has " + ids +
+                                                ")"};
+    }
+    missionId = "m" + std::to_string(nextMission_++);
+    markerMissions_[missionId] = m;
+    return std::nullopt;
+}
+
 CommandResult RobotRuntime::startMission(const std::string& missionId) {
+    if (const auto mk = markerMissions_.find(missionId); mk != markerMissions_.end()) {
+        if (state_ != RobotState::Idle && state_ != RobotState::Stopped)
+            return CommandError{"bad-state",
+                                std::string("cannot start a mission while ") + toString(state_)};
+        for (const auto& g : markerMap_->global_maps)
+            if (g.id == mk->second.global_map)
+                navMap_ = g;
+        activeMission_ = missionId;
+        // The humanoid localizes itself with a head sweep first: no start pose is needed.
+        navigator_ = std::make_unique<MarkerNavigator>(
+            navMap_, std::nullopt, mk->second.destination, config_.markers_nav, backend_->time());
+        walkIssued_ = false;
+        markerPose_.reset();
+        startDistance_ = 0.0;
+        corrections_ = 0;
+        state_ = RobotState::Navigating;
+        events_.push_back({"event.mission", {{"id", missionId}, {"state", "running"}}});
+        return std::nullopt;
+    }
     const auto it = missions_.find(missionId);
     if (it == missions_.end())
         return CommandError{"unknown-mission", "no mission \"" + missionId + "\""};
@@ -321,12 +565,21 @@ CommandResult RobotRuntime::abort() {
 }
 
 void RobotRuntime::estop() {
-    if (executor_)
+    if (executor_ || navigator_)
         finishMission("aborted", "emergency stop");
+    backend_->stopWalk();
+    if (sweep_) {
+        markOutcomes_.push_back(
+            {sweepTicket_, CommandError{"bad-state", "emergency stop: the head sweep at " +
+                                                         sweep_->name() + " was abandoned"}});
+        sweep_.reset();
+    }
     tourRunning_ = false;
     teleopAt_ = -1e9;
     if (state_ == RobotState::Learning) {
         builder_.reset();
+        markerLearning_ = MarkerMap{};
+        modality_ = markerMap_ ? "markers" : (map_ ? "lights" : "");
         log("warning", "emergency stop: learning abandoned");
     }
     state_ = RobotState::Stopped;
@@ -351,10 +604,23 @@ Telemetry RobotRuntime::telemetry() const {
     t.mission_id = activeMission_;
     if (executor_)
         t.step = executor_->step(), t.progress = executor_->progress();
+    if (modality_ == "markers") {
+        // Marker maps have no odometry frame: the pose is the last fix carried by the moves
+        // since (in the mission's global map), the origin before any fix.
+        t.pose = markerPose_.value_or(Pose2());
+        if (navigator_) {
+            t.step = static_cast<size_t>(navigator_->result().moves);
+            if (markerPose_) {
+                const double d = (markerPose_->t - navigator_->destination()).norm();
+                const double d0 = std::max(startDistance_, d);
+                t.progress = d0 > 0 ? std::clamp(1.0 - d / d0, 0.0, 1.0) : 1.0;
+            }
+        }
+    }
     t.corrections = corrections_;
     t.truth_pose = backend_->truePose();
     // Against the map being navigated; while learning the map is the estimate itself.
-    if (map_ && state_ != RobotState::Learning)
+    if (map_ && state_ != RobotState::Learning && modality_ != "markers")
         t.pose_error_m = backend_->localPoseError(t.pose, *map_);
     return t;
 }

@@ -1,6 +1,10 @@
 #pragma once
 
 #include "lights/robot_map_builder.hpp"
+#include "markers/marker_map.hpp"
+#include "markers/marker_mission.hpp"
+#include "markers/marker_navigation.hpp"
+#include "markers/observation_sweep.hpp"
 #include "nav/mission_executor.hpp"
 #include "nav/pose_estimator.hpp"
 #include "robot/robot_backend.hpp"
@@ -32,6 +36,12 @@ struct RuntimeConfig {
     unsigned seed = 1;
     NavParams nav;
     RobotMapBuilderParams builder;
+    // Markers modality (a humanoid with a head camera).
+    MarkerNavParams markers_nav; // move length, head yaw limit, sweep yaws
+    int images_per_code = 15;    // images averaged per code at an observation point (paper: 15)
+    double code_size = 0.08;     // printed side of the codes, m
+    double head_image_s = 0.25;  // robot time to process one head image
+    double head_speed = 2.0;     // rad/s, the head's panning speed
 };
 
 // A refused command: a protocol error code (docs/protocol.md) and a message.
@@ -44,6 +54,14 @@ using CommandResult = std::optional<CommandError>; // nothing = accepted
 struct RuntimeEvent {
     std::string type; // "event.mission", "event.learn", "event.log"
     nlohmann::ordered_json body;
+};
+
+// The end of a learn.mark head sweep: `ticket` from markObservationPoint, then either an error
+// or the reply fields (observation_point, codes, rejected, images, global_maps).
+struct MarkOutcome {
+    std::uint64_t ticket = 0;
+    CommandResult error;
+    nlohmann::ordered_json fields = nlohmann::ordered_json::object();
 };
 
 // Telemetry snapshot (DESIGN.md §4 event.telemetry).
@@ -72,6 +90,15 @@ class RobotRuntime {
 
     CommandResult startLearning(const std::string& modality);
     CommandResult markCrossing(const std::string& label);
+    // Markers learning: starts the head sweep at the robot's position for observation point
+    // `name` (automatic "P<n>" when empty). It runs over the next ticks, one image at a time;
+    // its result comes from takeMarkOutcomes() under `ticket`.
+    CommandResult markObservationPoint(const std::string& name, std::uint64_t& ticket);
+    // Returns the sweeps that ended since the last call.
+    std::vector<MarkOutcome> takeMarkOutcomes();
+    // Whether a person may carry the robot now (sim.place): not while it drives or sweeps, nor
+    // while learning lights (the odometry map would break).
+    CommandResult checkCarry() const;
     CommandResult teleop(double v, double w);
     CommandResult startTour(const std::vector<std::string>& via);
     // Ends learning; on success `mapId` is the new map's id.
@@ -95,6 +122,13 @@ class RobotRuntime {
     RobotState state() const { return state_; }
     Telemetry telemetry() const;
     const std::optional<RobotMap>& map() const { return map_; }
+    // The current marker map (after markers learning), nothing otherwise.
+    const std::optional<MarkerMap>& markerMap() const { return markerMap_; }
+    // The current map's id (robot map or marker map), empty before any map.
+    std::string mapId() const;
+    // The modality being learned, or of the current map when not learning; empty: none.
+    const std::string& modality() const { return modality_; }
+    bool sweeping() const { return sweep_ != nullptr; }
     std::vector<RuntimeEvent> takeEvents();
     RobotBackend& backend() { return *backend_; }
     const Mission* mission(const std::string& id) const;
@@ -112,6 +146,13 @@ class RobotRuntime {
     void finishMission(const std::string& state, const std::string& reason);
     void tickLearning();
     void tickNavigating();
+    void tickMarkerLearning();
+    void tickMarkerNavigating();
+    // Takes one head image at `yaw`; returns its decoded codes and charges the processing time.
+    std::vector<DetectedCode> lookWithHead(double yaw);
+    std::vector<CodeInBody> codesInBody(const std::vector<DetectedCode>& codes, double yaw) const;
+    bool headBusy() const;
+    CommandResult uploadMarkerMission(const MarkerMission& m, std::string& missionId);
 
     std::unique_ptr<RobotBackend> backend_;
     RuntimeConfig config_;
@@ -132,6 +173,21 @@ class RobotRuntime {
     double lastV_ = 0, lastW_ = 0;
     std::mt19937 rng_;
     std::vector<RuntimeEvent> events_;
+    // Markers modality.
+    std::string modality_;               // learning or current map: "lights", "markers" or ""
+    std::optional<MarkerMap> markerMap_; // the current marker map
+    std::string markerMapId_;
+    MarkerMap markerLearning_; // the map being learned
+    std::unique_ptr<ObservationSweep> sweep_;
+    std::uint64_t sweepTicket_ = 0, nextTicket_ = 1;
+    std::vector<MarkOutcome> markOutcomes_;
+    double headFreeAt_ = 0.0, headYaw_ = 0.0;
+    std::map<std::string, MarkerMission> markerMissions_;
+    GlobalMap navMap_; // the global map of the running markers mission (the navigator's)
+    std::unique_ptr<MarkerNavigator> navigator_;
+    bool walkIssued_ = false;
+    double startDistance_ = 0.0;
+    std::optional<Pose2> markerPose_; // last fix, carried by the moves since
 };
 
 } // namespace waymark

@@ -13,16 +13,83 @@ namespace waymark {
 SimBackend::SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpec camera)
     : scenario_(scenario), camera_(std::move(camera), seed * 2654435761u + 1u) {
     const auto& tour = scenario_.learn.tour;
-    const Pose2 start = tour.size() >= 2
-                            ? walkStartPose(scenario_.world, expandWalk(scenario_.world, tour))
-                            : Pose2();
+    Pose2 start = tour.size() >= 2
+                      ? walkStartPose(scenario_.world, expandWalk(scenario_.world, tour))
+                      : Pose2();
+    if (const auto& m = scenario_.markers) {
+        // The humanoid stands where the first task starts (else at the first point to learn).
+        if (!m->tasks.empty())
+            start = m->tasks.front().from;
+        else if (!m->learn.observation_points.empty())
+            start = m->learn.observation_points.front().pose;
+        HeadCameraSpec spec;
+        spec.width = m->robot.camera.width, spec.height = m->robot.camera.height;
+        spec.hfov_deg = m->robot.camera.hfov_deg, spec.vfov_deg = m->robot.camera.vfov_deg;
+        spec.height_m = m->robot.camera.height_m;
+        head_ = std::make_unique<HeadCameraRenderer>(scenario_.world, spec, scenario_.seed);
+        headInfo_ = {spec.intrinsics(), spec.height_m};
+        RobotWear wear;
+        if (!m->robot.wear.empty()) {
+            const auto& w = m->robot.wear.front();
+            wear = {w.heading_bias, w.heading_sd, w.distance_scale, w.distance_sd};
+        }
+        steps_ = std::make_unique<StepModel>(wear, Gait{m->robot.walk_speed, m->robot.turn_speed},
+                                             seed * 7919u + 13u);
+    }
     robot_ = std::make_unique<DiffDriveRobot>(scenario_.robot, start, seed);
     truth_.push_back({0.0, start});
 }
 
 void SimBackend::drive(double v, double w, double dt) {
-    robot_->step(v, w, dt);
+    if (!moving_) {
+        robot_->step(v, w, dt);
+        truth_.push_back({robot_->time(), robot_->truePose()});
+        return;
+    }
+    robot_->step(0.0, 0.0, dt);
+    // Show the move as it goes: the turn first, then the walk (the end pose is the step
+    // model's; in between it is interpolated for telemetry only).
+    const double t = robot_->time() - moveStart_;
+    if (t + 1e-9 >= move_.duration_s) {
+        robot_->setTruePose(move_.truth);
+        robot_->setOdometryPose(move_.odometry);
+        moving_ = false;
+    } else {
+        const double turnTime = std::abs(turn_) / steps_->gait().turn_speed;
+        const Pose2& end = move_.truth;
+        if (t < turnTime) {
+            const double f = t / turnTime;
+            robot_->setTruePose(
+                Pose2(moveFrom_.t, moveFrom_.theta + f * angleDiff(end.theta, moveFrom_.theta)));
+        } else {
+            const double f = (t - turnTime) / std::max(1e-9, move_.duration_s - turnTime);
+            robot_->setTruePose(Pose2(moveFrom_.t + f * (end.t - moveFrom_.t), end.theta));
+        }
+    }
     truth_.push_back({robot_->time(), robot_->truePose()});
+}
+
+HeadImage SimBackend::captureHead(double head_yaw) {
+    if (!head_)
+        return {robot_->time(), head_yaw, {}};
+    const HeadView& view = head_->render(robot_->truePose(), head_yaw, {}, ++headFrame_);
+    return {robot_->time(), head_yaw, view.image.clone()};
+}
+
+bool SimBackend::walk(double turn, double distance) {
+    if (!steps_ || moving_)
+        return false;
+    moveFrom_ = robot_->truePose();
+    moveOdometryFrom_ = robot_->odometryPose();
+    move_ = steps_->move(moveFrom_, moveOdometryFrom_, {turn, distance});
+    turn_ = turn;
+    moveStart_ = robot_->time();
+    moving_ = move_.duration_s > 0;
+    if (!moving_) {
+        robot_->setTruePose(move_.truth);
+        robot_->setOdometryPose(move_.odometry);
+    }
+    return true;
 }
 
 CeilingImage SimBackend::captureCeiling() {

@@ -5,14 +5,17 @@
 #include "sim/autopilot.hpp"
 #include "sim/ceiling_camera.hpp"
 #include "sim/diff_drive.hpp"
+#include "sim/head_camera.hpp"
+#include "sim/step_model.hpp"
 
 #include <memory>
 #include <set>
 
 namespace waymark {
 
-// The simulated robot of a scenario: differential drive with the scenario's odometry error, the
-// rendered ceiling camera, and a simulated operator who drives tours and labels crossings. It
+// The simulated robot of a scenario (a markers scenario's humanoid also has the head camera and
+// the step model of its first wear entry): differential drive with the scenario's odometry error,
+// the rendered ceiling camera, and a simulated operator who drives tours and labels crossings. It
 // also keeps the ground truth that only evaluation reads.
 class SimBackend : public RobotBackend {
   public:
@@ -23,6 +26,13 @@ class SimBackend : public RobotBackend {
     Pose2 odometry() const override { return robot_->odometryPose(); }
     CeilingImage captureCeiling() override;
     const CameraIntrinsics& camera() const override { return camera_.spec().intrinsics; }
+
+    // A markers scenario's humanoid: its head camera and moves (step model, first wear entry).
+    const HeadCameraInfo* headCamera() const override { return head_ ? &headInfo_ : nullptr; }
+    HeadImage captureHead(double head_yaw) override;
+    bool walk(double turn, double distance) override;
+    bool walking() const override { return moving_; }
+    void stopWalk() override { moving_ = false; }
 
     bool simulated() const override { return true; }
     std::optional<Pose2> truePose() const override { return robot_->truePose(); }
@@ -51,6 +61,15 @@ class SimBackend : public RobotBackend {
     std::optional<std::string> pendingMark_;
     std::vector<std::pair<double, Pose2>> truth_;
     std::set<std::string> passed_;
+    // Markers scenarios only.
+    std::unique_ptr<HeadCameraRenderer> head_;
+    HeadCameraInfo headInfo_;
+    std::unique_ptr<StepModel> steps_;
+    std::uint32_t headFrame_ = 0;
+    bool moving_ = false;
+    MoveResult move_;
+    Pose2 moveFrom_, moveOdometryFrom_;
+    double turn_ = 0.0, moveStart_ = 0.0;
 };
 
 } // namespace waymark

@@ -20,6 +20,8 @@ class DiffDriveRobot {
     const Pose2& odometryPose() const { return odom_; }
     // Resets the odometry estimate (as an operator telling the robot where it is).
     void setOdometryPose(const Pose2& p) { odom_ = p; }
+    // Puts the true pose somewhere else (a humanoid's move, a robot carried); odometry unchanged.
+    void setTruePose(const Pose2& p) { truth_ = p; }
     double time() const { return time_; }
     // Moves the clock forward to t without moving (a robot carried while time passes).
     void advanceClock(double t) { time_ = std::max(time_, t); }

@@ -7,6 +7,7 @@
 #include "markers/marker_localization.hpp"
 #include "markers/marker_map_edit.hpp"
 #include "markers/marker_navigation.hpp"
+#include "markers/observation_sweep.hpp"
 #include "sim/head_camera.hpp"
 #include "sim/step_model.hpp"
 
@@ -54,8 +55,8 @@ class MarkerEyes {
         std::vector<CodeInBody> out;
         for (const DetectedCode& c : look(truth, yaw))
             if (const auto pose = estimateCodePose(c.corners, robot_.code_size, camera_))
-                out.push_back(
-                    {c.label, planarCodeInBody(pose->camera_from_code, yaw, robot_.camera.height_m)});
+                out.push_back({c.label, planarCodeInBody(pose->camera_from_code, yaw,
+                                                         robot_.camera.height_m)});
         return out;
     }
 
@@ -72,40 +73,14 @@ class MarkerEyes {
     double headYaw_ = 0.0;
 };
 
-// Learns one observation point: a head sweep, then images_per_code frames at the yaw where
-// each code was seen nearest the image centre (frames at one yaw serve every code in them).
+// Learns one observation point with the shared sweep (markers/observation_sweep.hpp).
 LocalMapBuild learnPoint(MarkerEyes& eyes, const ObservationPointSpec& point,
                          const MarkersSpec& spec, const std::vector<double>& sweep) {
-    std::map<std::string, std::pair<double, double>> bestYaw; // label -> (offset px, yaw)
-    const double cx = eyes.camera().cx;
-    for (double yaw : sweep)
-        for (const DetectedCode& c : eyes.look(point.pose, yaw)) {
-            double mean = 0;
-            for (const auto& p : c.corners)
-                mean += p.x() / 4.0;
-            const double off = std::abs(mean - cx);
-            auto it = bestYaw.find(c.label);
-            if (it == bestYaw.end() || off < it->second.first)
-                bestYaw[c.label] = {off, yaw};
-        }
-    std::set<double> yaws;
-    for (const auto& [label, b] : bestYaw)
-        yaws.insert(b.second);
-    std::map<std::string, CodeObservation> obs;
-    for (double yaw : yaws)
-        for (int i = 0; i < spec.learn.images_per_code; ++i)
-            for (const DetectedCode& c : eyes.look(point.pose, yaw)) {
-                if (bestYaw.count(c.label) == 0 || bestYaw[c.label].second != yaw)
-                    continue; // this code is read at its own best yaw
-                CodeObservation& o = obs[c.label];
-                o.label = c.label;
-                o.size_m = spec.robot.code_size;
-                o.samples.push_back({c.corners, yaw});
-            }
-    std::vector<CodeObservation> list;
-    for (auto& [label, o] : obs)
-        list.push_back(std::move(o));
-    return buildLocalMap(point.name, list, eyes.camera(), spec.robot.camera.height_m);
+    ObservationSweep s(point.name, sweep, spec.learn.images_per_code, spec.robot.code_size,
+                       eyes.camera(), spec.robot.camera.height_m);
+    while (const auto yaw = s.nextYaw())
+        s.addImage(eyes.look(point.pose, *yaw));
+    return s.finish();
 }
 
 // Best rigid 2-D alignment (Umeyama, no scale) of map points onto world points.

@@ -12,3 +12,11 @@ foreach(case IN LISTS WAYMARK_DAEMON_CASES)
       --scenario ${PROJECT_SOURCE_DIR}/tests/cli/data/tiny.scenario.json ${case})
   set_tests_properties(daemon.${case} PROPERTIES LABELS daemon TIMEOUT 300)
 endforeach()
+
+# The markers modality over TCP, on a small corridor scenario (6 images per code).
+add_test(NAME daemon.markers_mission
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/daemon_test.py
+    --daemon $<TARGET_FILE:waymarkd> --cli $<TARGET_FILE:waymark-cli>
+    --scenario ${PROJECT_SOURCE_DIR}/tests/data/markers_scenarios/corridor-mini.scenario.json
+    markers_mission)
+set_tests_properties(daemon.markers_mission PROPERTIES LABELS daemon TIMEOUT 900)

@@ -356,6 +356,61 @@ def case_cli_scenario_over_tcp():
         d.stop()
 
 
+def case_markers_mission():
+    """Markers over TCP: learn at the scenario's observation points (carried there with
+    sim.place), download the marker map, walk to a destination. Needs a markers scenario."""
+    scenario = json.load(open(ARGS.scenario))
+    points = scenario["learn"]["observation_points"]
+    task = scenario["tasks"][0]
+    d = Daemon(speed=200)
+    try:
+        c = d.client()
+        c.hello()
+        c.request("learn.start", modality="markers")
+        for p in points:
+            c.request("sim.place", x=p["x"], y=p["y"], theta=p.get("theta", 0.0))
+            # The reply comes when the head sweep has ended.
+            r = c.request("learn.mark", observation_point=p["name"])
+            expect(r["observation_point"] == p["name"] and len(r["codes"]) >= 2 and r["added"],
+                   f"codes mapped at {p['name']}: {r}", d)
+            ev = c.wait_event(lambda e: e["type"] == "event.learn" and e["state"] == "observation-point",
+                              timeout=60)
+            expect(ev["observation_point"] == p["name"], f"event.learn: {ev}", d)
+        map_id = c.request("learn.stop")["map_id"]
+        expect(len(map_id) == 64, "marker map id", d)
+        reply = c.request("map.get")
+        expect("map" not in reply, "no robot map beside the marker map", d)
+        m = reply["marker_map"]
+        expect(m["format"] == "waymark-marker-map" and len(m["local_maps"]) == len(points),
+               f"marker map: {len(m['local_maps'])} local maps", d)
+        expect(len(m["global_maps"]) == 1, f"one global map, got {len(m['global_maps'])}", d)
+        gid = m["global_maps"][0]["id"]
+        expect(c.request("status")["map_id"] == map_id, "status names the marker map", d)
+        # The global map's frame is the first observation point's (facing +x).
+        o1 = points[0]
+        dest = [task["to"][0] - o1["x"], task["to"][1] - o1["y"]]
+        mission = {"format": "waymark-marker-mission", "version": 1, "name": task["name"],
+                   "global_map": gid, "destination": dest}
+        expect_error(lambda: c.upload_mission(dict(mission, global_map=gid + 5)), "map-mismatch", d)
+        expect_error(lambda: c.upload_mission(dict(mission, destination=[1, "x"])), "bad-mission", d)
+        mid = c.upload_mission(mission)
+        c.request("sim.place", x=task["from"][0], y=task["from"][1], theta=task["from"][2])
+        c.request("telemetry.subscribe", rate_hz=5)
+        c.request("mission.start", mission_id=mid)
+        end = c.wait_event(lambda e: e["type"] == "event.mission" and e["state"] in ("done", "failed", "aborted"),
+                           timeout=600)
+        expect(end["state"] == "done", f"mission done: {end}", d)
+        tel = c.wait_event(lambda e: e["type"] == "event.telemetry" and e["state"] == "idle", timeout=60)
+        truth = tel["truth_pose"]
+        err = math.hypot(truth["x"] - task["to"][0], truth["y"] - task["to"][1])
+        expect(err < 0.3, f"true final position {err:.3f} m from the goal", d)
+        est = math.hypot(tel["pose"]["x"] - dest[0], tel["pose"]["y"] - dest[1])
+        expect(est < 0.3, f"estimate {est:.3f} m from the destination", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 if __name__ == "__main__":

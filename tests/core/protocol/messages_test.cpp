@@ -137,10 +137,10 @@ TEST(MessagesTest, FieldValidationMessages) {
         {R"({"type":"learn.start","id":1,"modality":"sonar"})",
          "learn.start: /modality: expected one of lights, markers, topo, got \"sonar\""},
         // learn.mark
-        {R"({"type":"learn.mark","id":1})",
-         "learn.mark: expected a \"crossing\" or an \"observation_point\" field"},
-        {R"({"type":"learn.mark","id":1,"crossing":null})",
-         "learn.mark: expected a \"crossing\" or an \"observation_point\" field"},
+        {R"({"type":"learn.mark","id":1,"crossing":"C","observation_point":"O1"})",
+         "learn.mark: expected a \"crossing\" or an \"observation_point\" field, not both"},
+        {R"({"type":"learn.mark","id":1,"observation_point":""})",
+         "learn.mark: /observation_point: must not be empty"},
         {R"({"type":"learn.mark","id":1,"crossing":""})",
          "learn.mark: /crossing: must not be empty"},
         {R"({"type":"learn.mark","id":1,"crossing":["C"]})",
@@ -222,6 +222,9 @@ TEST(MessagesTest, ParsesEveryRequest) {
         {R"({"type":"learn.start","id":1,"modality":"markers"})", LearnStart{"markers"}},
         {R"({"type":"learn.mark","id":1,"crossing":"C"})", LearnMark{"C", std::nullopt}},
         {R"({"type":"learn.mark","id":1,"observation_point":"P1"})", LearnMark{std::nullopt, "P1"}},
+        // Markers learning names the point itself ("P<n>").
+        {R"({"type":"learn.mark","id":1})", LearnMark{std::nullopt, std::nullopt}},
+        {R"({"type":"learn.mark","id":1,"crossing":null})", LearnMark{std::nullopt, std::nullopt}},
         {R"({"type":"teleop","id":1,"v":0.25,"w":-0.5})", Teleop{0.25, -0.5}},
         {R"({"type":"teleop","id":1,"v":0,"w":1})", Teleop{0.0, 1.0}},
         {R"({"type":"learn.tour","id":1,"via":["A","B","C","A"]})",
@@ -367,8 +370,32 @@ TEST(MessagesTest, TypedRepliesRoundTrip) {
                           MissionProgress{"m1", 2, 0.4}};
     EXPECT_EQ(parseStatusReply(toFields(nav)), nav);
     EXPECT_EQ(parseLearnStopReply(toFields(LearnStopReply{"abc"})).map_id, "abc");
-    const MapGetReply map{Json{{"format", "waymark-robot-map"}, {"version", 1}}};
+    const MapGetReply map{Json{{"format", "waymark-robot-map"}, {"version", 1}}, nullptr};
     EXPECT_EQ(parseMapGetReply(toFields(map)), map);
+    EXPECT_FALSE(toFields(map).contains("marker_map"));
+    const MapGetReply markers{nullptr, Json{{"format", "waymark-marker-map"}, {"version", 1}}};
+    EXPECT_EQ(parseMapGetReply(toFields(markers)), markers);
+    EXPECT_FALSE(toFields(markers).contains("map"));
+    try {
+        parseMapGetReply(Json{{"map", Json::object()}, {"marker_map", Json::object()}});
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& err) {
+        EXPECT_STREQ(err.what(), "map.get reply: expected \"map\" or \"marker_map\", not both");
+    }
+    try {
+        parseMapGetReply(Json{{"marker_map", 3}});
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& err) {
+        EXPECT_STREQ(err.what(), "map.get reply: /marker_map: expected an object, got number");
+    }
+    const LearnMarkReply mark{"O1", {"A01", "A02"}, {{"A03", "corner spread 2.1 px"}}, true, 31, 1};
+    EXPECT_EQ(parseLearnMarkReply(toFields(mark)), mark);
+    try {
+        parseLearnMarkReply(Json{{"observation_point", "O1"}, {"codes", {1}}});
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& err) {
+        EXPECT_STREQ(err.what(), "learn.mark reply: /codes/0: expected a string, got number");
+    }
 
     try {
         parseStatusReply(Json{{"state", "flying"}, {"pose", Json::object()}});

@@ -1,0 +1,13 @@
+#pragma once
+
+#include "io/scenario.hpp"
+#include "robot/robot_runtime.hpp"
+
+namespace waymark {
+
+// Returns the runtime configuration of a simulated robot for `scenario`: its seed and drive
+// speed, and for a markers scenario the humanoid's move length, head yaw limit, images per
+// code, code size and image processing time (what a real robot's configuration file holds).
+RuntimeConfig runtimeConfigFor(const Scenario& scenario);
+
+} // namespace waymark

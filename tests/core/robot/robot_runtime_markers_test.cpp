@@ -1,0 +1,198 @@
+// The runtime's markers modality: learning at observation points over ticks, the marker map,
+// destination missions navigated from rendered head-camera images.
+#include "io/scenario.hpp"
+#include "io/sha256.hpp"
+#include "markers/marker_mission.hpp"
+#include "robot/robot_runtime.hpp"
+#include "robot/scenario_runtime_config.hpp"
+#include "robot/sim_backend.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace waymark;
+
+namespace {
+
+Scenario corridor() {
+    return loadScenario(WAYMARK_SOURCE_DIR
+                        "/tests/data/markers_scenarios/corridor-mini.scenario.json");
+}
+
+std::unique_ptr<RobotRuntime> runtime(const Scenario& s) {
+    return std::make_unique<RobotRuntime>(std::make_unique<SimBackend>(s, s.seed),
+                                          runtimeConfigFor(s));
+}
+
+SimBackend& sim(RobotRuntime& rt) {
+    return dynamic_cast<SimBackend&>(rt.backend());
+}
+
+// Runs ticks until the sweep of `ticket` ends; returns its outcome.
+MarkOutcome waitMark(RobotRuntime& rt, std::uint64_t ticket) {
+    for (int i = 0; i < 20000; ++i) {
+        rt.tick();
+        for (auto& o : rt.takeMarkOutcomes())
+            if (o.ticket == ticket)
+                return o;
+    }
+    ADD_FAILURE() << "the sweep did not end";
+    return {};
+}
+
+// Carries the robot to each named observation point of the scenario and learns it there.
+void learnPoints(RobotRuntime& rt, const Scenario& s, const std::vector<std::string>& names) {
+    for (const auto& name : names) {
+        const auto& points = s.markers->learn.observation_points;
+        const auto p = std::find_if(points.begin(), points.end(),
+                                    [&](const auto& o) { return o.name == name; });
+        ASSERT_NE(p, points.end());
+        ASSERT_FALSE(rt.checkCarry());
+        sim(rt).place(p->pose);
+        std::uint64_t ticket = 0;
+        ASSERT_FALSE(rt.markObservationPoint(name, ticket));
+        EXPECT_EQ(rt.teleop(0.1, 0)->code, "bad-state"); // it stands still while sweeping
+        const MarkOutcome o = waitMark(rt, ticket);
+        ASSERT_FALSE(o.error) << o.error->message;
+        EXPECT_EQ(o.fields["observation_point"], name);
+        EXPECT_GE(o.fields["codes"].size(), 2u) << o.fields.dump();
+    }
+}
+
+std::string upload(RobotRuntime& rt, const MarkerMission& m, std::string& id) {
+    const std::string text = markerMissionToJson(m).dump();
+    const auto r = rt.uploadMission(text, sha256Hex(text), id);
+    return r ? r->code : "";
+}
+
+} // namespace
+
+TEST(RobotRuntimeMarkers, LearnStartRefusedWithoutAHeadCamera) {
+    const Scenario s = loadScenario(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json");
+    auto rt = runtime(s);
+    const auto r = rt->startLearning("markers");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->code, "unsupported");
+    EXPECT_EQ(rt->state(), RobotState::Idle);
+}
+
+TEST(RobotRuntimeMarkers, TwoObservationPointsMakeOneGlobalMap) {
+    const Scenario s = corridor();
+    auto rt = runtime(s);
+    ASSERT_FALSE(rt->startLearning("markers"));
+    std::uint64_t ticket = 0;
+    EXPECT_EQ(rt->markCrossing("C")->code, "bad-request");
+    learnPoints(*rt, s, {"O1", "O2"});
+    std::string mapId;
+    ASSERT_FALSE(rt->stopLearning(mapId));
+    EXPECT_EQ(mapId.size(), 64u);
+    EXPECT_EQ(rt->mapId(), mapId);
+    ASSERT_TRUE(rt->markerMap());
+    EXPECT_FALSE(rt->map());
+    const MarkerMap& map = *rt->markerMap();
+    EXPECT_EQ(map.local_maps.size(), 2u);
+    ASSERT_EQ(map.global_maps.size(), 1u);
+    EXPECT_EQ(map.global_maps[0].observation_points.size(), 2u);
+    // O2 stands 1.5 m ahead of O1, in O1's frame.
+    const Pose2 o2 = map.global_maps[0].observation_points.at("O2");
+    EXPECT_NEAR(o2.x(), 1.5, 0.1);
+    EXPECT_NEAR(o2.y(), 0.0, 0.1);
+    EXPECT_EQ(rt->state(), RobotState::Idle);
+    EXPECT_EQ(rt->markObservationPoint("O3", ticket)->code, "bad-state"); // not learning
+}
+
+TEST(RobotRuntimeMarkers, AutomaticNamesAndEstopDuringASweep) {
+    const Scenario s = corridor();
+    auto rt = runtime(s);
+    ASSERT_FALSE(rt->startLearning("markers"));
+    sim(*rt).place(s.markers->learn.observation_points[0].pose);
+    std::uint64_t ticket = 0;
+    ASSERT_FALSE(rt->markObservationPoint("", ticket));
+    EXPECT_EQ(rt->markObservationPoint("again", ticket)->code, "bad-state");
+    std::string mapId;
+    EXPECT_EQ(rt->stopLearning(mapId)->code, "bad-state"); // wait for the sweep
+    const MarkOutcome o = waitMark(*rt, ticket);
+    EXPECT_EQ(o.fields["observation_point"], "P1");
+    ASSERT_FALSE(rt->markObservationPoint("", ticket));
+    for (int i = 0; i < 10; ++i)
+        rt->tick();
+    rt->estop();
+    const auto outcomes = rt->takeMarkOutcomes();
+    ASSERT_EQ(outcomes.size(), 1u);
+    ASSERT_TRUE(outcomes[0].error);
+    EXPECT_EQ(outcomes[0].error->code, "bad-state");
+    EXPECT_EQ(rt->state(), RobotState::Stopped);
+    EXPECT_FALSE(rt->markerMap()); // learning abandoned
+}
+
+TEST(RobotRuntimeMarkers, MissionsNamingAnUnknownGlobalMapAreRefusedWhole) {
+    const Scenario s = corridor();
+    auto rt = runtime(s);
+    std::string id;
+    EXPECT_EQ(upload(*rt, {"x", 0, {1.0, 0.0}}, id), "no-map");
+    ASSERT_FALSE(rt->startLearning("markers"));
+    learnPoints(*rt, s, {"O1"});
+    std::string mapId;
+    ASSERT_FALSE(rt->stopLearning(mapId));
+    const int known = rt->markerMap()->global_maps.front().id;
+    EXPECT_EQ(upload(*rt, {"x", known + 7, {1.0, 0.0}}, id), "map-mismatch");
+    EXPECT_TRUE(id.empty());
+    const std::string bad =
+        R"({"format":"waymark-marker-mission","version":1,"global_map":0,"destination":[1]})";
+    const auto r = rt->uploadMission(bad, sha256Hex(bad), id);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->code, "bad-mission");
+    EXPECT_NE(r->message.find("/destination"), std::string::npos) << r->message;
+    EXPECT_EQ(rt->startMission("m1")->code, "unknown-mission"); // nothing was stored
+    EXPECT_EQ(upload(*rt, {"x", known, {1.0, 0.0}}, id), "");
+    EXPECT_EQ(id, "m1");
+}
+
+TEST(RobotRuntimeMarkers, DestinationMissionReachesTheGoal) {
+    const Scenario s = corridor();
+    auto rt = runtime(s);
+    ASSERT_FALSE(rt->startLearning("markers"));
+    learnPoints(*rt, s, {"O1", "O2", "O3", "O4"});
+    std::string mapId;
+    ASSERT_FALSE(rt->stopLearning(mapId));
+    ASSERT_EQ(rt->markerMap()->global_maps.size(), 1u);
+    const GlobalMap& g = rt->markerMap()->global_maps.front();
+    // The global map's frame is O1's (the first local map): carry the world goal into it the
+    // way an operator clicks the destination on the map beside the codes.
+    const MarkersTask& task = s.markers->tasks.front();
+    const Pose2 o1 = s.markers->learn.observation_points.front().pose;
+    const Eigen::Vector2d goal = o1.inverse() * task.to;
+    std::string id;
+    ASSERT_EQ(upload(*rt, {"corridor", g.id, goal}, id), "");
+    sim(*rt).place(task.from);
+    ASSERT_FALSE(rt->startMission(id));
+    EXPECT_EQ(rt->state(), RobotState::Navigating);
+    bool paused = false;
+    std::string end;
+    for (int i = 0; i < 200000 && end.empty(); ++i) {
+        rt->tick();
+        // Pause once mid-way: the move under way ends, then nothing happens until resume.
+        if (!paused && rt->telemetry().step == 3) {
+            ASSERT_FALSE(rt->pause());
+            for (int k = 0; k < 400; ++k)
+                rt->tick();
+            const Pose2 held = *rt->backend().truePose();
+            for (int k = 0; k < 200; ++k)
+                rt->tick();
+            EXPECT_LT((rt->backend().truePose()->t - held.t).norm(), 1e-9);
+            ASSERT_FALSE(rt->resume());
+            paused = true;
+        }
+        for (const auto& e : rt->takeEvents())
+            if (e.type == "event.mission" && e.body["state"] != "running")
+                end = e.body["state"].get<std::string>();
+    }
+    EXPECT_TRUE(paused);
+    ASSERT_EQ(end, "done");
+    EXPECT_EQ(rt->state(), RobotState::Idle);
+    const double err = (rt->backend().truePose()->t - task.to).norm();
+    EXPECT_LT(err, 0.3) << "true final position " << rt->backend().truePose()->x() << ", "
+                        << rt->backend().truePose()->y();
+    // Telemetry reports the marker pose in the global map: near the goal there.
+    EXPECT_LT((rt->telemetry().pose.t - goal).norm(), 0.3);
+    EXPECT_GT(rt->corrections(), 2);
+}
