@@ -177,11 +177,15 @@ void ClientSession::handle(const protocol::Request& request) {
             } else if constexpr (std::is_same_v<T, LearnStart>) {
                 done(rt.startLearning(body.modality));
             } else if constexpr (std::is_same_v<T, LearnMark>) {
-                if (body.crossing)
+                const bool markers =
+                    rt.state() == waymark::RobotState::Learning && rt.modality() == "markers";
+                if (!markers && body.crossing)
                     return done(rt.markCrossing(*body.crossing));
-                if (rt.state() == waymark::RobotState::Learning && rt.modality() != "markers")
+                if (!markers && rt.state() == waymark::RobotState::Learning)
                     return fail(id, errc::kBadRequest,
                                 "learn.mark: the lights modality needs \"crossing\"");
+                if (markers && body.crossing && !body.observation_point)
+                    return done(rt.markCrossing(*body.crossing)); // refused: names the field
                 std::uint64_t ticket = 0;
                 if (const auto r =
                         rt.markObservationPoint(body.observation_point.value_or(""), ticket))

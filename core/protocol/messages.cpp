@@ -124,8 +124,6 @@ void readBody(const JsonCursor& c, LearnMark& b) {
     c.rejectUnknownKeys({"type", "id", "crossing", "observation_point"});
     b.crossing = optionalNonEmptyString(c, "crossing");
     b.observation_point = optionalNonEmptyString(c, "observation_point");
-    if (b.crossing && b.observation_point)
-        c.fail("expected a \"crossing\" or an \"observation_point\" field, not both");
 }
 
 void readBody(const JsonCursor& c, Teleop& b) {

@@ -67,9 +67,9 @@ struct LearnStart {
     std::string modality; // one of kModalities
     bool operator==(const LearnStart&) const = default;
 };
-// At most one of the two: `crossing` labels the landmark under the robot (lights, topo);
-// `observation_point` names the place the robot stands (markers). Neither: markers learning
-// names the point automatically ("P<n>"); lights learning refuses it.
+// Both optional, each read by its modality: `crossing` labels the landmark under the robot
+// (lights, topo; required there); `observation_point` names the place the robot stands
+// (markers; absent: named automatically, "P<n>").
 struct LearnMark {
     static constexpr std::string_view kType = "learn.mark";
     static constexpr bool kCommand = true;

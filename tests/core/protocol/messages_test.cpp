@@ -137,8 +137,6 @@ TEST(MessagesTest, FieldValidationMessages) {
         {R"({"type":"learn.start","id":1,"modality":"sonar"})",
          "learn.start: /modality: expected one of lights, markers, topo, got \"sonar\""},
         // learn.mark
-        {R"({"type":"learn.mark","id":1,"crossing":"C","observation_point":"O1"})",
-         "learn.mark: expected a \"crossing\" or an \"observation_point\" field, not both"},
         {R"({"type":"learn.mark","id":1,"observation_point":""})",
          "learn.mark: /observation_point: must not be empty"},
         {R"({"type":"learn.mark","id":1,"crossing":""})",
