@@ -369,8 +369,30 @@ def case_markers_mission():
         c.request("learn.start", modality="markers")
         for p in points:
             c.request("sim.place", x=p["x"], y=p["y"], theta=p.get("theta", 0.0))
-            # The reply comes when the head sweep has ended.
-            r = c.request("learn.mark", observation_point=p["name"])
+            if p is points[0]:
+                # The reply comes when the head sweep has ended; meanwhile the daemon serves
+                # others, and a later request on this connection is answered after it.
+                first, second = c.next_id, c.next_id + 1
+                c.next_id += 2
+                c.send(dict(type="learn.mark", id=first, observation_point=p["name"]))
+                c.send(dict(type="status", id=second))
+                o = d.client()
+                o.hello(role="observer", client="watcher")
+                expect(o.request("status")["state"] == "learning", "an observer is served", d)
+                o.close()
+                replies = []
+                while len(replies) < 2:
+                    msg = c.read_message()
+                    expect(msg is not None, "connection open", d)
+                    if msg["type"] == "reply":
+                        replies.append(msg)
+                    else:
+                        c.events.append(msg)
+                expect([m["re"] for m in replies] == [first, second], f"replies in order: {replies}", d)
+                expect(all(m["ok"] for m in replies), f"replies ok: {replies}", d)
+                r = replies[0]
+            else:
+                r = c.request("learn.mark", observation_point=p["name"])
             expect(r["observation_point"] == p["name"] and len(r["codes"]) >= 2 and r["added"],
                    f"codes mapped at {p['name']}: {r}", d)
             ev = c.wait_event(lambda e: e["type"] == "event.learn" and e["state"] == "observation-point",
