@@ -17,6 +17,7 @@ add_library(waymark_widgets STATIC
   lights_layer_item.hpp lights_layer_item.cpp
   exposed_area.hpp
   map_scenes.hpp map_scenes.cpp
+  marker_map_scene.hpp marker_map_scene.cpp
   local_view_widget.hpp local_view_widget.cpp
   telemetry_plot.hpp telemetry_plot.cpp
   route_models.hpp route_models.cpp

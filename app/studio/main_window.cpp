@@ -1,6 +1,7 @@
 #include "main_window.hpp"
 
 #include "demo_session.hpp"
+#include "marker_map_dock.hpp"
 #include "print_codes_dialog.hpp"
 #include "project_document.hpp"
 #include "robot_console.hpp"
@@ -221,6 +222,10 @@ void MainWindow::buildDocks() {
     auto* robotDock =
         dock(tr("Robot map"), QStringLiteral("robotMapDock"), robotPanel, Qt::RightDockWidgetArea);
     tabifyDockWidget(localDock, robotDock);
+    markerDock_ = new MarkerMapDock(this);
+    addDockWidget(Qt::RightDockWidgetArea, markerDock_);
+    tabifyDockWidget(robotDock, markerDock_);
+    connect(markerDock_, &MarkerMapDock::message, this, &MainWindow::showMessage);
     localDock->raise();
 
     // Route table.
@@ -320,6 +325,7 @@ void MainWindow::buildActions() {
     });
     openAct->setShortcut(QKeySequence::Open);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
+    file->addAction(markerDock_->openAction());
     QAction* saveAct = file->addAction(tr("&Save"), this, [this] { save(); });
     saveAct->setShortcut(QKeySequence::Save);
     QAction* saveAsAct = file->addAction(tr("Save &As…"), this, [this] { saveAs(); });
@@ -343,6 +349,7 @@ void MainWindow::buildActions() {
     view->addAction(tr("&Fit maps"), this, [this] {
         userView_->fitToContent();
         robotView_->fitToContent();
+        markerDock_->view()->fitToContent();
     });
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>())

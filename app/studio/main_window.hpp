@@ -24,6 +24,7 @@ class UserMapScene;
 namespace waymark::studio {
 
 class DemoSession;
+class MarkerMapDock;
 class ProjectDocument;
 class RobotConsole;
 class RobotLink;
@@ -41,6 +42,7 @@ class MainWindow : public QMainWindow {
     RobotLink* link() const { return link_; }
     widgets::LocalViewWidget* localView() const { return localView_; }
     widgets::MapView* userMapView() const { return userView_; }
+    MarkerMapDock* markerMapDock() const { return markerDock_; }
     QTableView* routeTable() const { return routeTable_; }
     // Opens `path`; on failure shows the error (status bar and log) and returns false.
     bool openProject(const QString& path);
@@ -83,6 +85,7 @@ class MainWindow : public QMainWindow {
     widgets::MissionStepsModel* stepsModel_;
     widgets::TelemetryPlot* plot_;
     RobotConsole* console_;
+    MarkerMapDock* markerDock_;
     QTableView* routeTable_;
     QTableView* stepsTable_;
     QComboBox* routeCombo_;

@@ -1,6 +1,7 @@
 #include "studio_app.hpp"
 
 #include "main_window.hpp"
+#include "marker_map_dock.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -51,7 +52,11 @@ int runStudio(int argc, char** argv) {
         QStringLiteral("lang"),
         QApplication::translate("main", "User interface language (fr, ja, en)."),
         QStringLiteral("xx"));
-    parser.addOptions({demo, speed, langOpt});
+    const QCommandLineOption markerMap(
+        QStringLiteral("marker-map"),
+        QApplication::translate("main", "A marker map (waymark-marker-map JSON) to show."),
+        QStringLiteral("FILE"));
+    parser.addOptions({demo, speed, langOpt, markerMap});
     parser.addPositionalArgument(QStringLiteral("project"),
                                  QApplication::translate("main", "A .waymark project to open."),
                                  QStringLiteral("[PROJECT.waymark]"));
@@ -78,6 +83,8 @@ int runStudio(int argc, char** argv) {
     window.show();
     if (!parser.positionalArguments().isEmpty())
         window.openProject(parser.positionalArguments().front());
+    if (parser.isSet(markerMap))
+        window.markerMapDock()->openMarkerMap(parser.value(markerMap));
     if (parser.isSet(demo))
         QTimer::singleShot(0, &window, [&window, speedUp] { window.startDemo(speedUp); });
     return app.exec();

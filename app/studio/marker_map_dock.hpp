@@ -1,0 +1,73 @@
+#pragma once
+
+#include "geometry/pose2.hpp"
+#include "markers/marker_map.hpp"
+
+#include <Eigen/Core>
+#include <QDockWidget>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+class QAction;
+class QLabel;
+
+namespace waymark::widgets {
+class MapView;
+class MarkerMapScene;
+} // namespace waymark::widgets
+
+namespace waymark::studio {
+
+// The marker map dock (markers modality): a learned marker map file shown in a map view with
+// a legend, and a destination picked by clicking, with the planned observation-point path to
+// it. It owns its "Open marker map…" action; the main window only places both.
+class MarkerMapDock : public QDockWidget {
+    Q_OBJECT
+  public:
+    explicit MarkerMapDock(QWidget* parent = nullptr);
+    ~MarkerMapDock() override;
+
+    // Loads a waymark-marker-map file and shows it; on failure reports the error through
+    // message() and keeps what was shown. Returns whether it loaded.
+    bool openMarkerMap(const QString& path);
+    // File → Open marker map…: asks for a file, then openMarkerMap.
+    QAction* openAction() const { return openAction_; }
+
+    // Sets the destination (in map `mapIndex`'s frame) and plans the path to it: from the
+    // robot when its pose is known in that map, otherwise from the map's first observation
+    // point. Returns whether a path was found.
+    bool setDestination(int mapIndex, const Eigen::Vector2d& destination);
+    // The robot's pose in map `mapIndex`'s frame (live pose), or nothing when unknown.
+    void setRobotPose(const std::optional<Pose2>& pose, int mapIndex = 0);
+
+    // The shown map, or null before one was opened.
+    const MarkerMap* markerMap() const { return map_ ? &*map_ : nullptr; }
+    QString filePath() const { return path_; }
+    // The observation points of the last planned path, in order (empty without a plan).
+    const std::vector<std::string>& plannedPoints() const { return planned_; }
+    widgets::MapView* view() const { return view_; }
+    widgets::MarkerMapScene* scene() const { return scene_; }
+    QLabel* legend() const { return legend_; }
+
+  signals:
+    // A status line for the window (errors stay until replaced).
+    void message(const QString& text, bool error);
+
+  private:
+    void refreshLegend();
+    void onClicked(QPointF scenePos);
+
+    std::optional<MarkerMap> map_;
+    QString path_;
+    std::optional<Pose2> robot_;
+    int robotMap_ = 0;
+    std::vector<std::string> planned_;
+    widgets::MarkerMapScene* scene_;
+    widgets::MapView* view_;
+    QLabel* legend_;
+    QAction* openAction_;
+};
+
+} // namespace waymark::studio
