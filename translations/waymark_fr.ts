@@ -102,6 +102,10 @@
         <source>A .waymark project to open.</source>
         <translation>Un projet .waymark à ouvrir.</translation>
     </message>
+    <message>
+        <source>A marker map (waymark-marker-map JSON) to show.</source>
+        <translation>Une carte de marqueurs (JSON waymark-marker-map) à afficher.</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::DemoSession</name>
@@ -494,6 +498,85 @@
     </message>
 </context>
 <context>
+    <name>waymark::studio::MarkerMapDock</name>
+    <message>
+        <source>Marker map</source>
+        <translation>Carte de marqueurs</translation>
+    </message>
+    <message>
+        <source>Open &amp;marker map…</source>
+        <translation>Ouvrir une carte de &amp;marqueurs…</translation>
+    </message>
+    <message>
+        <source>Show a learned marker map (waymark-marker-map JSON)</source>
+        <translation>Afficher une carte de marqueurs apprise (JSON waymark-marker-map)</translation>
+    </message>
+    <message>
+        <source>Open marker map</source>
+        <translation>Ouvrir une carte de marqueurs</translation>
+    </message>
+    <message>
+        <source>Marker maps (*.json);;All files (*)</source>
+        <translation>Cartes de marqueurs (*.json);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Cannot open the marker map: %1</source>
+        <translation>Impossible d’ouvrir la carte de marqueurs : %1</translation>
+    </message>
+    <message>
+        <source>Marker map — %1</source>
+        <translation>Carte de marqueurs — %1</translation>
+    </message>
+    <message>
+        <source>Opened marker map %1: %2 global maps, %3 observation points, %4 codes. Click on it to set a destination.</source>
+        <translation>Carte de marqueurs %1 ouverte : %2 cartes globales, %3 points d’observation, %4 codes. Cliquez dessus pour choisir une destination.</translation>
+    </message>
+    <message>
+        <source>Open a marker map first (File → Open marker map…).</source>
+        <translation>Ouvrez d’abord une carte de marqueurs (Fichier → Ouvrir une carte de marqueurs…).</translation>
+    </message>
+    <message>
+        <source>Destination: %1, %2 (map %3)</source>
+        <translation>Destination : %1, %2 (carte %3)</translation>
+    </message>
+    <message>
+        <source>%1: no path, the observation points there are not linked to the start.</source>
+        <translation>%1 : aucun chemin, les points d’observation de cet endroit ne sont pas reliés au départ.</translation>
+    </message>
+    <message>
+        <source>from the robot</source>
+        <translation>depuis le robot</translation>
+    </message>
+    <message>
+        <source>from %1</source>
+        <translation>depuis %1</translation>
+    </message>
+    <message>
+        <source>%1, %2 via %3</source>
+        <translation>%1, %2 par %3</translation>
+    </message>
+    <message>
+        <source>No marker map. File → Open marker map… shows one learned in the markers modality.</source>
+        <translation>Aucune carte de marqueurs. Fichier → Ouvrir une carte de marqueurs… affiche une carte apprise dans la modalité marqueurs.</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; map %2: %3 points, %4 codes</source>
+        <translation>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; carte %2 : %3 points, %4 codes</translation>
+    </message>
+    <message>
+        <source>The file holds no global map.</source>
+        <translation>Le fichier ne contient aucune carte globale.</translation>
+    </message>
+    <message>
+        <source>Global maps are drawn side by side, %1 m apart: their frames are unrelated.</source>
+        <translation>Les cartes globales sont dessinées côte à côte, à %1 m d’écart : leurs repères sont indépendants.</translation>
+    </message>
+    <message>
+        <source>Arrow: a code, pointing where its face looks. Ring: an observation point. Dashed: points that see a common code. Click to set a destination.</source>
+        <translation>Flèche : un code, tournée vers où regarde sa face. Anneau : un point d’observation. Tirets : points qui voient un même code. Cliquez pour choisir une destination.</translation>
+    </message>
+</context>
+<context>
     <name>waymark::studio::PrintCodesDialog</name>
     <message>
         <location filename="../app/studio/print_codes_dialog.cpp" line="42" />
@@ -828,6 +911,13 @@
         <location filename="../widgets/local_view_widget.cpp" line="48" />
         <source>%1 (record %2)</source>
         <translation>%1 (enregistrement %2)</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::MarkerMapScene</name>
+    <message>
+        <source>map %1</source>
+        <translation>carte %1</translation>
     </message>
 </context>
 <context>

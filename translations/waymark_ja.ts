@@ -102,6 +102,10 @@
         <source>A .waymark project to open.</source>
         <translation>開く .waymark プロジェクト。</translation>
     </message>
+    <message>
+        <source>A marker map (waymark-marker-map JSON) to show.</source>
+        <translation>表示するマーカーマップ（waymark-marker-map JSON）。</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::DemoSession</name>
@@ -494,6 +498,85 @@
     </message>
 </context>
 <context>
+    <name>waymark::studio::MarkerMapDock</name>
+    <message>
+        <source>Marker map</source>
+        <translation>マーカーマップ</translation>
+    </message>
+    <message>
+        <source>Open &amp;marker map…</source>
+        <translation>マーカーマップを開く(&amp;M)…</translation>
+    </message>
+    <message>
+        <source>Show a learned marker map (waymark-marker-map JSON)</source>
+        <translation>学習済みマーカーマップを表示します（waymark-marker-map JSON）</translation>
+    </message>
+    <message>
+        <source>Open marker map</source>
+        <translation>マーカーマップを開く</translation>
+    </message>
+    <message>
+        <source>Marker maps (*.json);;All files (*)</source>
+        <translation>マーカーマップ (*.json);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Cannot open the marker map: %1</source>
+        <translation>マーカーマップを開けません: %1</translation>
+    </message>
+    <message>
+        <source>Marker map — %1</source>
+        <translation>マーカーマップ — %1</translation>
+    </message>
+    <message>
+        <source>Opened marker map %1: %2 global maps, %3 observation points, %4 codes. Click on it to set a destination.</source>
+        <translation>マーカーマップ %1 を開きました: グローバルマップ %2 個、観測点 %3 個、コード %4 個。クリックして目的地を設定します。</translation>
+    </message>
+    <message>
+        <source>Open a marker map first (File → Open marker map…).</source>
+        <translation>先にマーカーマップを開いてください（ファイル → マーカーマップを開く…）。</translation>
+    </message>
+    <message>
+        <source>Destination: %1, %2 (map %3)</source>
+        <translation>目的地: %1, %2（マップ %3）</translation>
+    </message>
+    <message>
+        <source>%1: no path, the observation points there are not linked to the start.</source>
+        <translation>%1: 経路がありません。そこの観測点は出発点とつながっていません。</translation>
+    </message>
+    <message>
+        <source>from the robot</source>
+        <translation>ロボットから</translation>
+    </message>
+    <message>
+        <source>from %1</source>
+        <translation>%1 から</translation>
+    </message>
+    <message>
+        <source>%1, %2 via %3</source>
+        <translation>%1、%2、経由: %3</translation>
+    </message>
+    <message>
+        <source>No marker map. File → Open marker map… shows one learned in the markers modality.</source>
+        <translation>マーカーマップがありません。ファイル → マーカーマップを開く… で、マーカー方式で学習したマップを表示します。</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; map %2: %3 points, %4 codes</source>
+        <translation>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; マップ %2: 観測点 %3、コード %4</translation>
+    </message>
+    <message>
+        <source>The file holds no global map.</source>
+        <translation>このファイルにはグローバルマップがありません。</translation>
+    </message>
+    <message>
+        <source>Global maps are drawn side by side, %1 m apart: their frames are unrelated.</source>
+        <translation>グローバルマップは %1 m 間隔で横に並べて描かれます。座標系は互いに無関係です。</translation>
+    </message>
+    <message>
+        <source>Arrow: a code, pointing where its face looks. Ring: an observation point. Dashed: points that see a common code. Click to set a destination.</source>
+        <translation>矢印: コード（印刷面の向き）。円: 観測点。破線: 共通のコードが見える観測点どうし。クリックで目的地を設定します。</translation>
+    </message>
+</context>
+<context>
     <name>waymark::studio::PrintCodesDialog</name>
     <message>
         <location filename="../app/studio/print_codes_dialog.cpp" line="42" />
@@ -828,6 +911,13 @@
         <location filename="../widgets/local_view_widget.cpp" line="48" />
         <source>%1 (record %2)</source>
         <translation>%1（記録 %2）</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::MarkerMapScene</name>
+    <message>
+        <source>map %1</source>
+        <translation>マップ %1</translation>
     </message>
 </context>
 <context>
