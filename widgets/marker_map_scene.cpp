@@ -20,7 +20,7 @@ namespace {
 // Room to pan around the content, metres.
 constexpr double kPanMargin = 10.0;
 // Margin of a map's box around its content, metres.
-constexpr double kBoxMargin = 0.8;
+constexpr double kBoxMargin = 1.0;
 
 QPen cosmeticPen(const QColor& c, double width, Qt::PenStyle style = Qt::SolidLine) {
     QPen pen(c, width, style, Qt::RoundCap, Qt::RoundJoin);
@@ -47,6 +47,54 @@ void drawBackedText(QPainter* painter, const QPointF& centre, const QString& tex
     painter->drawRoundedRect(box, 2, 2);
     painter->setPen(color);
     painter->drawText(box, Qt::AlignCenter, text);
+}
+
+struct LabelPlace {
+    double zoom; // drawn from this many px per metre
+    bool below;  // under the anchor instead of above it
+};
+
+// The zoom from which label `i` at `a` clears label `j` at `b` when both sit on the same side.
+double clearingZoom(const QPointF& a, const QSizeF& sa, const QPointF& b, const QSizeF& sb) {
+    const double dx = a.x() - b.x(), dy = a.y() - b.y();
+    const double w = (dx >= 0 ? sb.width() : sa.width()) + 6;
+    const double h = std::max(sa.height(), sb.height()) + 2;
+    // Apart along either axis is enough.
+    const double sx = std::abs(dx) > 1e-9 ? w / std::abs(dx) : 1e9;
+    const double sy = std::abs(dy) > 1e-9 ? h / std::abs(dy) : 1e9;
+    return std::min(sx, sy);
+}
+
+// Places labels of `size` (px) anchored at `at` (m): each is drawn from `minZoom`, or more until
+// it clears every label before it (a greedy declutter: earlier labels win). With `twoSides`, a
+// label may go under its anchor when that shows it sooner; one above and one below an anchor
+// no higher than the other's never meet. Zoomed in, every label shows.
+std::vector<LabelPlace> declutter(const std::vector<QPointF>& at, const std::vector<QSizeF>& size,
+                                  double minZoom, bool twoSides) {
+    std::vector<LabelPlace> out;
+    for (size_t i = 0; i < at.size(); ++i) {
+        LabelPlace best{1e18, false};
+        for (const bool below : {false, true}) {
+            if (below && !twoSides)
+                break;
+            double z = minZoom;
+            for (size_t j = 0; j < i; ++j) {
+                const bool apart = below != out[j].below &&
+                                   (below ? at[i].y() <= at[j].y() : at[i].y() >= at[j].y());
+                if (!apart)
+                    z = std::max(z, clearingZoom(at[i], size[i], at[j], size[j]));
+            }
+            if (z < best.zoom)
+                best = {z, below};
+        }
+        out.push_back(best);
+    }
+    return out;
+}
+
+QSizeF labelSize(const QString& text) {
+    const QFontMetricsF fm(labelFont(QFont(), true));
+    return QSizeF(fm.horizontalAdvance(text) + 4, fm.height());
 }
 
 // The bounding box of a global map's content in its own frame.
@@ -102,10 +150,15 @@ CodeArrowItem::CodeArrowItem(const MappedCode& code, const QColor& color, QGraph
     setToolTip(label_);
 }
 
+void CodeArrowItem::setLabelZoom(double pixelsPerMetre) {
+    prepareGeometryChange();
+    labelZoom_ = std::max(pixelsPerMetre, kLabelZoom);
+}
+
 QRectF CodeArrowItem::boundingRect() const {
-    // Room for the label behind the face at the zooms where it is drawn (kLabelZoom and more:
-    // about 50 px of text and gap, 2 m at kLabelZoom), whatever the rotation.
-    const double r = 60.0 / kLabelZoom;
+    // Room for the label behind the face at the zooms where it is drawn (labelZoom_ and more:
+    // up to about 60 px of text and gap), whatever the rotation.
+    const double r = std::max(kArrow + 0.05, 60.0 / labelZoom_);
     return QRectF(-r, -r, 2 * r, 2 * r);
 }
 
@@ -119,7 +172,7 @@ void CodeArrowItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
     painter->drawLine(QPointF(0, 0), QPointF(kArrow, 0));
     painter->drawLine(QPointF(kArrow, 0), QPointF(kArrow - head, head * 0.6));
     painter->drawLine(QPointF(kArrow, 0), QPointF(kArrow - head, -head * 0.6));
-    if (label_.isEmpty() || lod < kLabelZoom)
+    if (label_.isEmpty() || lod < labelZoom_)
         return;
     // The label goes behind the face (the wall side), where no arrow is drawn.
     const QTransform t = painter->worldTransform();
@@ -150,9 +203,15 @@ ObservationPointItem::ObservationPointItem(const QString& name, const Pose2& pos
     setToolTip(name_);
 }
 
+void ObservationPointItem::setLabelPlace(double pixelsPerMetre, bool below) {
+    prepareGeometryChange();
+    labelZoom_ = std::max(pixelsPerMetre, kLabelZoom);
+    labelBelow_ = below;
+}
+
 QRectF ObservationPointItem::boundingRect() const {
-    // The name is drawn up to about 80 px away: 6.7 m at kLabelZoom.
-    const double r = 80.0 / kLabelZoom;
+    // The name reaches about 120 px from the centre at the zooms where it is drawn.
+    const double r = std::max(kRadius * 2, 120.0 / labelZoom_);
     return QRectF(-r, -r, 2 * r, 2 * r);
 }
 
@@ -165,7 +224,7 @@ void ObservationPointItem::paint(QPainter* painter, const QStyleOptionGraphicsIt
     painter->setPen(cosmeticPen(color_.darker(130), 2));
     painter->drawEllipse(QPointF(0, 0), kRadius, kRadius);
     painter->drawLine(QPointF(kRadius, 0), QPointF(kRadius * 1.8, 0));
-    if (lod < kLabelZoom)
+    if (lod < labelZoom_)
         return;
     // The name above and to the right of the ring, upright whatever the heading.
     const QPointF at = painter->worldTransform().map(QPointF(0, 0));
@@ -175,8 +234,8 @@ void ObservationPointItem::paint(QPainter* painter, const QStyleOptionGraphicsIt
     painter->setFont(labelFont(painter->font(), true));
     const QFontMetricsF fm(painter->font());
     const double w = fm.horizontalAdvance(name_) + 4;
-    drawBackedText(painter, at + QPointF(ring + 3 + w / 2, -ring - fm.height() / 2), name_,
-                   color_.darker(200));
+    const double dy = (ring + fm.height() / 2) * (labelBelow_ ? 1 : -1);
+    drawBackedText(painter, at + QPointF(ring + 3 + w / 2, dy), name_, color_.darker(200));
     painter->restore();
 }
 
@@ -215,7 +274,8 @@ GlobalMapFrameItem::GlobalMapFrameItem(const QRectF& content, const QColor& colo
 }
 
 QRectF GlobalMapFrameItem::boundingRect() const {
-    return box_;
+    // The title above the box: about 1 m at the zooms a whole map is looked at.
+    return box_.adjusted(0, 0, 0, 1.0);
 }
 
 void GlobalMapFrameItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
@@ -224,13 +284,17 @@ void GlobalMapFrameItem::paint(QPainter* painter, const QStyleOptionGraphicsItem
     painter->setBrush(fill);
     painter->setPen(cosmeticPen(color_, 1.5, Qt::DashLine));
     painter->drawRect(box_);
-    // The title just inside the top-left corner (y is up: the top is box_.bottom()).
+    // The title just above the top-left corner (y is up: the top is box_.bottom()), clear of
+    // the labels inside.
     const QPointF corner = painter->worldTransform().map(QPointF(box_.left(), box_.bottom()));
     painter->save();
     painter->resetTransform();
-    painter->setFont(labelFont(painter->font(), true));
+    QFont f = painter->font();
+    f.setPointSizeF(10.0);
+    f.setBold(true);
+    painter->setFont(f);
     painter->setPen(color_.darker(150));
-    painter->drawText(corner + QPointF(6, 16), title_);
+    painter->drawText(corner + QPointF(2, -5), title_);
     painter->restore();
 }
 
@@ -296,11 +360,31 @@ void MarkerMapScene::setMaps(const std::vector<const GlobalMap*>& maps) {
             line->setZValue(5);
             links_.push_back(line);
         }
-        for (const auto& [label, code] : map->codes)
+        // Labels of close codes (points) take turns: each is drawn from the zoom where it
+        // clears the ones before it.
+        std::vector<QPointF> at;
+        std::vector<QSizeF> sizes;
+        const size_t firstCode = codes_.size();
+        for (const auto& [label, code] : map->codes) {
             codes_.push_back(new CodeArrowItem(code, color, frame));
-        for (const auto& [name, pose] : map->observation_points)
+            at.emplace_back(code.pose.x(), code.pose.y());
+            sizes.push_back(labelSize(codes_.back()->label()));
+        }
+        std::vector<LabelPlace> place = declutter(at, sizes, CodeArrowItem::kLabelZoom, false);
+        for (size_t i = 0; i < place.size(); ++i)
+            codes_[firstCode + i]->setLabelZoom(place[i].zoom);
+        at.clear();
+        sizes.clear();
+        const size_t firstPoint = points_.size();
+        for (const auto& [name, pose] : map->observation_points) {
             points_.push_back(
                 new ObservationPointItem(QString::fromStdString(name), pose, color, frame));
+            at.emplace_back(pose.x(), pose.y());
+            sizes.push_back(labelSize(points_.back()->name()));
+        }
+        place = declutter(at, sizes, ObservationPointItem::kLabelZoom, true);
+        for (size_t i = 0; i < place.size(); ++i)
+            points_[firstPoint + i]->setLabelPlace(place[i].zoom, place[i].below);
         for (const auto& a : map->annotations)
             annotations_.push_back(new AnnotationFlagItem(a, frame));
     }

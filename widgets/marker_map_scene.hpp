@@ -27,6 +27,10 @@ class CodeArrowItem : public QGraphicsItem {
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
     const QString& label() const { return label_; }
+    // Draws the label only from `pixelsPerMetre` on (at least kLabelZoom): the scene raises it
+    // where labels of close codes would overlap.
+    void setLabelZoom(double pixelsPerMetre);
+    double labelZoom() const { return labelZoom_; }
 
     static constexpr double kBar = 0.30;       // metres: the face bar, wider than a printed code
     static constexpr double kArrow = 0.40;     // metres: the arrow along the face direction
@@ -34,6 +38,7 @@ class CodeArrowItem : public QGraphicsItem {
   private:
     QColor color_;
     QString label_;
+    double labelZoom_ = kLabelZoom;
 };
 
 // An observation point: a ring with a tick for the robot's heading there, and its name.
@@ -44,12 +49,19 @@ class ObservationPointItem : public QGraphicsItem {
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
     const QString& name() const { return name_; }
+    // Draws the name only from `pixelsPerMetre` on (at least kLabelZoom), as for codes, above
+    // the ring or `below` it.
+    void setLabelPlace(double pixelsPerMetre, bool below);
+    double labelZoom() const { return labelZoom_; }
+    bool labelBelow() const { return labelBelow_; }
 
     static constexpr double kRadius = 0.18;    // metres
     static constexpr double kLabelZoom = 12.0; // px per metre from which names are drawn
   private:
     QString name_;
     QColor color_;
+    double labelZoom_ = kLabelZoom;
+    bool labelBelow_ = false;
 };
 
 // An annotation: a small flag (drawn in pixels) with its text.
@@ -117,7 +129,7 @@ class MarkerMapScene : public QGraphicsScene {
     const std::vector<QGraphicsItem*>& pathItems() const { return path_; }
     RobotPoseItem* robotItem() const { return robot_; }
 
-    static constexpr double kGap = 3.0; // metres between the boxes of maps drawn side by side
+    static constexpr double kGap = 4.0; // metres between the boxes of maps drawn side by side
 
   private:
     void clearPath();

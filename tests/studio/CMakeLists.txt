@@ -20,7 +20,7 @@ add_dependencies(robot_link_test waymarkd)
 waymark_add_qt_test(console_test console_test.cpp)
 add_dependencies(console_test waymarkd)
 waymark_add_qt_test(code_sheet_test code_sheet_test.cpp)
-waymark_add_qt_test(marker_map_test marker_map_test.cpp)
+waymark_add_qt_test(marker_map_view_test marker_map_view_test.cpp)
 
 # translations/*.ts cover every tr() string of the studio and widgets, all translated.
 add_test(NAME studio.translations_complete

@@ -24,13 +24,14 @@ using namespace waymark;
 using namespace waymark::studio;
 using namespace waymark::widgets;
 
-class MarkerMapTest : public QObject {
+class MarkerMapViewTest : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase();
     void sceneBuildsEveryLayer();
     void arrowsFollowTheFaceYaw();
     void mapsAreDrawnSideBySide();
+    void closeLabelsTakeTurns();
     void clickSetsTheDestinationAndPlansThePath();
     void pathStartsFromTheRobotWhenItsPoseIsKnown();
     void corruptFileLeavesTheDockUnchanged();
@@ -96,18 +97,18 @@ bool near(const QPointF& a, const QPointF& b, double tol = 1e-6) {
 
 } // namespace
 
-void MarkerMapTest::initTestCase() {
+void MarkerMapViewTest::initTestCase() {
     test_support::isolateSettings();
     QVERIFY(dir_.isValid());
 }
 
-QString MarkerMapTest::writeSample() {
+QString MarkerMapViewTest::writeSample() {
     const QString path = dir_.filePath(QStringLiteral("sample.marker-map.json"));
     saveMarkerMap(sampleMarkerMap(), path.toStdString());
     return path;
 }
 
-void MarkerMapTest::sceneBuildsEveryLayer() {
+void MarkerMapViewTest::sceneBuildsEveryLayer() {
     const MarkerMap m = sampleMarkerMap();
     MarkerMapScene scene;
     scene.setMarkerMap(&m);
@@ -132,7 +133,7 @@ void MarkerMapTest::sceneBuildsEveryLayer() {
     QVERIFY(!scene.sceneToMap(QPointF(0, 0)));
 }
 
-void MarkerMapTest::arrowsFollowTheFaceYaw() {
+void MarkerMapViewTest::arrowsFollowTheFaceYaw() {
     const MarkerMap m = sampleMarkerMap();
     MarkerMapScene scene;
     scene.setMarkerMap(&m);
@@ -157,7 +158,7 @@ void MarkerMapTest::arrowsFollowTheFaceYaw() {
                  o + QPointF(2, -1 + CodeArrowItem::kArrow)));
 }
 
-void MarkerMapTest::mapsAreDrawnSideBySide() {
+void MarkerMapViewTest::mapsAreDrawnSideBySide() {
     const MarkerMap m = sampleMarkerMap();
     MarkerMapScene scene;
     scene.setMarkerMap(&m);
@@ -176,7 +177,28 @@ void MarkerMapTest::mapsAreDrawnSideBySide() {
     QCOMPARE(scene.sceneToMap(QPointF(-50, 0))->first, 0);
 }
 
-void MarkerMapTest::clickSetsTheDestinationAndPlansThePath() {
+void MarkerMapViewTest::closeLabelsTakeTurns() {
+    GlobalMap g;
+    g.observation_points = {
+        {"PA", Pose2(0, 0, 0)}, {"PB", Pose2(0.5, 0, 0)}, {"PC", Pose2(1.0, 0, 0)}};
+    g.codes = {{"X1", code("X1", 0, 1, 0)}, {"X2", code("X2", 0.2, 1, 0)}};
+    MarkerMapScene scene;
+    scene.setMaps({&g});
+    // The first code's label shows from the usual zoom; the one 20 cm on waits until they part.
+    const CodeArrowItem* x1 = codeItem(scene, QStringLiteral("X1"));
+    const CodeArrowItem* x2 = codeItem(scene, QStringLiteral("X2"));
+    QCOMPARE(x1->labelZoom(), CodeArrowItem::kLabelZoom);
+    QVERIFY(x2->labelZoom() > 3 * CodeArrowItem::kLabelZoom);
+    // Names in a row alternate above and below before they have to wait.
+    const auto& points = scene.pointItems();
+    QCOMPARE(points[0]->labelZoom(), ObservationPointItem::kLabelZoom);
+    QVERIFY(!points[0]->labelBelow());
+    QCOMPARE(points[1]->labelZoom(), ObservationPointItem::kLabelZoom);
+    QVERIFY(points[1]->labelBelow());
+    QVERIFY(points[2]->labelZoom() > ObservationPointItem::kLabelZoom);
+}
+
+void MarkerMapViewTest::clickSetsTheDestinationAndPlansThePath() {
     MarkerMapDock dock;
     QSignalSpy messages(&dock, &MarkerMapDock::message);
     dock.resize(900, 600);
@@ -207,7 +229,7 @@ void MarkerMapTest::clickSetsTheDestinationAndPlansThePath() {
     QVERIFY(messages.back().at(0).toString().contains(QStringLiteral("(map 2)")));
 }
 
-void MarkerMapTest::pathStartsFromTheRobotWhenItsPoseIsKnown() {
+void MarkerMapViewTest::pathStartsFromTheRobotWhenItsPoseIsKnown() {
     MarkerMapDock dock;
     QVERIFY(dock.openMarkerMap(writeSample()));
     dock.setRobotPose(Pose2(2.1, 0.1, 0.0), 0);
@@ -220,7 +242,7 @@ void MarkerMapTest::pathStartsFromTheRobotWhenItsPoseIsKnown() {
     QVERIFY(!dock.scene()->robotItem()->isVisible());
 }
 
-void MarkerMapTest::corruptFileLeavesTheDockUnchanged() {
+void MarkerMapViewTest::corruptFileLeavesTheDockUnchanged() {
     MarkerMapDock dock;
     const QString good = writeSample();
     QVERIFY(dock.openMarkerMap(good));
@@ -257,7 +279,7 @@ void MarkerMapTest::corruptFileLeavesTheDockUnchanged() {
     QCOMPARE(dock.filePath(), good);
 }
 
-void MarkerMapTest::mainWindowOffersTheMarkerMap() {
+void MarkerMapViewTest::mainWindowOffersTheMarkerMap() {
     MainWindow window;
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -271,5 +293,5 @@ void MarkerMapTest::mainWindowOffersTheMarkerMap() {
     QVERIFY(window.lastMessage().contains(QStringLiteral("sample.marker-map.json")));
 }
 
-QTEST_MAIN(MarkerMapTest)
-#include "marker_map_test.moc"
+QTEST_MAIN(MarkerMapViewTest)
+#include "marker_map_view_test.moc"
