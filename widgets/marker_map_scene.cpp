@@ -119,6 +119,22 @@ QRectF contentBox(const GlobalMap& map) {
         .adjusted(-kBoxMargin, -kBoxMargin, kBoxMargin, kBoxMargin);
 }
 
+// A point of a planned path: a dot of constant size in pixels.
+class PathDotItem : public QGraphicsItem {
+  public:
+    PathDotItem(const QPointF& at, QGraphicsItem* parent) : QGraphicsItem(parent) {
+        setPos(at);
+        setZValue(20);
+        setFlag(ItemIgnoresTransformations, true);
+    }
+    QRectF boundingRect() const override { return QRectF(-6, -6, 12, 12); }
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override {
+        painter->setPen(QPen(Qt::white, 1.5));
+        painter->setBrush(palette::kRoute);
+        painter->drawEllipse(QPointF(0, 0), 5, 5);
+    }
+};
+
 // The destination of a planned path: a ring with a cross, in pixels.
 class DestinationItem : public QGraphicsItem {
   public:
@@ -308,8 +324,9 @@ MarkerMapScene::MarkerMapScene(QObject* parent) : QGraphicsScene(parent) {
 
 QColor MarkerMapScene::mapColor(int index) {
     // Distinct hues that stay readable on the light background; they repeat past eight maps.
-    static const QColor colors[] = {{30, 110, 200}, {200, 90, 20},  {40, 150, 70},  {150, 60, 170},
-                                    {190, 40, 60},  {20, 140, 150}, {130, 110, 20}, {90, 90, 90}};
+    // No blue: the planned path is drawn in the route blue over them.
+    static const QColor colors[] = {{120, 70, 170}, {200, 90, 20}, {20, 135, 140}, {150, 120, 20},
+                                    {180, 50, 120}, {70, 130, 50}, {160, 60, 60},  {90, 90, 90}};
     return colors[static_cast<size_t>(std::max(index, 0)) % std::size(colors)];
 }
 
@@ -440,9 +457,9 @@ void MarkerMapScene::setPlannedPath(const std::vector<Eigen::Vector2d>& path, in
     polyline->setPen(cosmeticPen(palette::kRoute, 3));
     polyline->setZValue(18);
     path_.push_back(polyline);
+    // Plain dots: the points' names are already beside them.
     for (size_t i = 0; i + 1 < path.size(); ++i)
-        path_.push_back(
-            new WaypointDotItem(QPointF(path[i].x(), path[i].y()), static_cast<int>(i + 1), frame));
+        path_.push_back(new PathDotItem(QPointF(path[i].x(), path[i].y()), frame));
     path_.push_back(new DestinationItem(QPointF(path.back().x(), path.back().y()), frame));
 }
 
