@@ -3,6 +3,7 @@
 #include "state_names.hpp"
 
 #include "demo_session.hpp"
+#include "marker_map_dock.hpp"
 #include "print_codes_dialog.hpp"
 #include "project_document.hpp"
 #include "robot_console.hpp"
@@ -223,6 +224,10 @@ void MainWindow::buildDocks() {
     auto* robotDock =
         dock(tr("Robot map"), QStringLiteral("robotMapDock"), robotPanel, Qt::RightDockWidgetArea);
     tabifyDockWidget(localDock, robotDock);
+    markerDock_ = new MarkerMapDock(this);
+    addDockWidget(Qt::RightDockWidgetArea, markerDock_);
+    tabifyDockWidget(robotDock, markerDock_);
+    connect(markerDock_, &MarkerMapDock::message, this, &MainWindow::showMessage);
     localDock->raise();
 
     // Route table.
@@ -322,6 +327,7 @@ void MainWindow::buildActions() {
     });
     openAct->setShortcut(QKeySequence::Open);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
+    file->addAction(markerDock_->openAction());
     QAction* saveAct = file->addAction(tr("&Save"), this, [this] { save(); });
     saveAct->setShortcut(QKeySequence::Save);
     QAction* saveAsAct = file->addAction(tr("Save &As…"), this, [this] { saveAs(); });
@@ -345,6 +351,7 @@ void MainWindow::buildActions() {
     view->addAction(tr("&Fit maps"), this, [this] {
         userView_->fitToContent();
         robotView_->fitToContent();
+        markerDock_->view()->fitToContent();
     });
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>())
