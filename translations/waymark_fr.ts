@@ -547,6 +547,11 @@
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
     </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="1" />
+        <source>from the robot</source>
+        <translation>reçue du robot</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::MarkerMapDock</name>
@@ -920,6 +925,41 @@
         <location filename="../app/studio/robot_console.cpp" line="151" />
         <source>Mission uploaded as %1.</source>
         <translation>Mission envoyée sous le nom %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Ceiling lights</source>
+        <translation>Plafonniers</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>DataMatrix codes</source>
+        <translation>Codes DataMatrix</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>observation point (empty: automatic)</source>
+        <translation>point d'observation (vide : automatique)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Mark observation point</source>
+        <translation>Marquer le point d'observation</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Marker map received.</source>
+        <translation>Carte des codes reçue.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Head sweep at the observation point…</source>
+        <translation>Balayage de la tête au point d'observation…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Observation point %1 mapped: %2 codes.</source>
+        <translation>Point d'observation %1 cartographié : %2 codes.</translation>
     </message>
 </context>
 <context>

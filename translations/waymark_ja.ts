@@ -547,6 +547,11 @@
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
     </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="1" />
+        <source>from the robot</source>
+        <translation>ロボットから</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::MarkerMapDock</name>
@@ -920,6 +925,41 @@
         <location filename="../app/studio/robot_console.cpp" line="151" />
         <source>Mission uploaded as %1.</source>
         <translation>ミッションを %1 としてアップロードしました。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Ceiling lights</source>
+        <translation>天井照明</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>DataMatrix codes</source>
+        <translation>DataMatrix コード</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>observation point (empty: automatic)</source>
+        <translation>観測点（空欄：自動）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Mark observation point</source>
+        <translation>観測点を記録</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Marker map received.</source>
+        <translation>マーカー地図を受信しました。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Head sweep at the observation point…</source>
+        <translation>観測点で頭部を旋回中…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Observation point %1 mapped: %2 codes.</source>
+        <translation>観測点 %1 を地図化：コード %2 個。</translation>
     </message>
 </context>
 <context>

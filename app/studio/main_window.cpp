@@ -155,6 +155,9 @@ MainWindow::MainWindow(QWidget* parent)
             progress_->setValue(static_cast<int>(std::lround(100 * e.mission->progress)));
     });
     connect(console_, &RobotConsole::message, this, [this](const QString& m) { showMessage(m); });
+    connect(console_, &RobotConsole::markerMapReceived, this, [this](const MarkerMap& map) {
+        markerDock_->showMarkerMap(map, tr("from the robot"));
+    });
 
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());

@@ -65,12 +65,18 @@ bool MarkerMapDock::openMarkerMap(const QString& path) {
         emit message(tr("Cannot open the marker map: %1").arg(QString::fromUtf8(e.what())), true);
         return false;
     }
-    map_ = std::move(loaded);
+    showMarkerMap(std::move(loaded), QFileInfo(path).fileName());
     path_ = path;
+    return true;
+}
+
+void MarkerMapDock::showMarkerMap(MarkerMap map, const QString& origin) {
+    map_ = std::move(map);
+    path_.clear();
     planned_.clear();
     scene_->setMarkerMap(&*map_);
     scene_->setRobotPose(robot_, robotMap_);
-    setWindowTitle(tr("Marker map — %1").arg(QFileInfo(path).fileName()));
+    setWindowTitle(tr("Marker map — %1").arg(origin));
     refreshLegend();
     show();
     raise();
@@ -84,12 +90,11 @@ bool MarkerMapDock::openMarkerMap(const QString& path) {
     }
     emit message(tr("Opened marker map %1: %2 global maps, %3 observation points, %4 codes. "
                     "Click on it to set a destination.")
-                     .arg(QFileInfo(path).fileName())
+                     .arg(origin)
                      .arg(map_->global_maps.size())
                      .arg(points)
                      .arg(codes),
                  false);
-    return true;
 }
 
 void MarkerMapDock::setRobotPose(const std::optional<Pose2>& pose, int mapIndex) {

@@ -32,6 +32,8 @@ class MarkerMapDock : public QDockWidget {
     // Loads a waymark-marker-map file and shows it; on failure reports the error through
     // message() and keeps what was shown. Returns whether it loaded.
     bool openMarkerMap(const QString& path);
+    // Shows `map` (learned by the robot, or read from a file); `origin` names it in the title.
+    void showMarkerMap(MarkerMap map, const QString& origin);
     // File → Open marker map…: asks for a file, then openMarkerMap.
     QAction* openAction() const { return openAction_; }
 

@@ -4,7 +4,9 @@
 #include "robot_link.hpp"
 
 #include "io/sha256.hpp"
+#include "markers/marker_map_io.hpp"
 
+#include <QComboBox>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -54,16 +56,28 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     auto* lg = new QGridLayout(learning);
     learnStart_ = new QPushButton(tr("Start learning"));
     learnStop_ = new QPushButton(tr("Stop and fetch map"));
+    modality_ = new QComboBox;
+    modality_->addItem(tr("Ceiling lights"), QStringLiteral("lights"));
+    modality_->addItem(tr("DataMatrix codes"), QStringLiteral("markers"));
     crossing_ = new QLineEdit;
     crossing_->setPlaceholderText(tr("crossing label"));
     mark_ = new QPushButton(tr("Mark crossing"));
-    lg->addWidget(learnStart_, 0, 0);
-    lg->addWidget(learnStop_, 0, 1);
-    lg->addWidget(crossing_, 1, 0);
-    lg->addWidget(mark_, 1, 1);
+    lg->addWidget(modality_, 0, 0, 1, 2);
+    lg->addWidget(learnStart_, 1, 0);
+    lg->addWidget(learnStop_, 1, 1);
+    lg->addWidget(crossing_, 2, 0);
+    lg->addWidget(mark_, 2, 1);
     auto* hint = new QLabel(tr("Teleop: click here, then drive with the arrow keys."));
     hint->setWordWrap(true);
-    lg->addWidget(hint, 2, 0, 1, 2);
+    lg->addWidget(hint, 3, 0, 1, 2);
+    // Markers learning marks observation points (a head sweep where the robot stands), not
+    // crossings: the same field and button, relabelled.
+    connect(modality_, &QComboBox::currentIndexChanged, this, [this] {
+        const bool markers = modality_->currentData().toString() == QLatin1String("markers");
+        crossing_->setPlaceholderText(markers ? tr("observation point (empty: automatic)")
+                                              : tr("crossing label"));
+        mark_->setText(markers ? tr("Mark observation point") : tr("Mark crossing"));
+    });
     layout->addWidget(learning);
 
     auto* mission = new QGroupBox(tr("Mission"));
@@ -89,7 +103,7 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     });
     connect(disconnect_, &QPushButton::clicked, link_, &RobotLink::disconnectFromRobot);
     connect(learnStart_, &QPushButton::clicked, this,
-            [this] { link_->send(LearnStart{"lights"}); });
+            [this] { link_->send(LearnStart{modality_->currentData().toString().toStdString()}); });
     connect(learnStop_, &QPushButton::clicked, this, [this] {
         link_->send(LearnStop{}, [this](const Reply& r) {
             if (!r.ok)
@@ -98,7 +112,13 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
                 if (!m.ok)
                     return;
                 try {
-                    doc_->setLearnedMap(parseRobotMap(parseMapGetReply(m.fields).map, "map.get"));
+                    const MapGetReply reply = parseMapGetReply(m.fields);
+                    if (reply.marker_map.is_object()) {
+                        emit markerMapReceived(parseMarkerMap(reply.marker_map, "map.get"));
+                        emit message(tr("Marker map received."));
+                        return;
+                    }
+                    doc_->setLearnedMap(parseRobotMap(reply.map, "map.get"));
                     emit message(tr("Robot map received."));
                 } catch (const std::exception& e) {
                     emit message(QString::fromUtf8(e.what()));
@@ -107,10 +127,24 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
         });
     });
     connect(mark_, &QPushButton::clicked, this, [this] {
-        if (crossing_->text().trimmed().isEmpty())
-            return;
+        const QString text = crossing_->text().trimmed();
         LearnMark mark;
-        mark.crossing = crossing_->text().trimmed().toStdString();
+        if (modality_->currentData().toString() == QLatin1String("markers")) {
+            if (!text.isEmpty())
+                mark.observation_point = text.toStdString();
+            emit message(tr("Head sweep at the observation point…"));
+            link_->send(mark, [this](const Reply& r) {
+                if (r.ok)
+                    emit message(tr("Observation point %1 mapped: %2 codes.")
+                                     .arg(QString::fromStdString(
+                                         parseLearnMarkReply(r.fields).observation_point))
+                                     .arg(parseLearnMarkReply(r.fields).codes.size()));
+            });
+            return;
+        }
+        if (text.isEmpty())
+            return;
+        mark.crossing = text.toStdString();
         link_->send(mark);
     });
     connect(setPose_, &QPushButton::clicked, this, &RobotConsole::setPoseToStart);

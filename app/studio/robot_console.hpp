@@ -1,8 +1,15 @@
 #pragma once
 
+#include "markers/marker_map.hpp"
+
+#include <QMetaType>
 #include <QWidget>
 
 #include <optional>
+
+class QComboBox;
+
+Q_DECLARE_METATYPE(waymark::MarkerMap)
 
 class QLineEdit;
 class QPushButton;
@@ -27,6 +34,8 @@ class RobotConsole : public QWidget {
 
   signals:
     void message(const QString& text);
+    // A marker map fetched after markers learning (map.get's marker_map).
+    void markerMapReceived(const waymark::MarkerMap& map);
 
   protected:
     void keyPressEvent(QKeyEvent* event) override;
@@ -46,6 +55,7 @@ class RobotConsole : public QWidget {
     QSpinBox* port_;
     QLineEdit* token_;
     QLineEdit* crossing_;
+    QComboBox* modality_; // what "Start learning" learns: lights or markers
     QPushButton *connect_, *disconnect_, *learnStart_, *learnStop_, *mark_, *setPose_, *upload_,
         *start_, *pause_, *resume_, *abort_;
     QTimer* teleopTimer_;

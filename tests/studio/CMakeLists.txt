@@ -19,6 +19,8 @@ waymark_add_qt_test(robot_link_test robot_link_test.cpp)
 add_dependencies(robot_link_test waymarkd)
 waymark_add_qt_test(console_test console_test.cpp)
 add_dependencies(console_test waymarkd)
+waymark_add_qt_test(console_markers_test console_markers_test.cpp)
+add_dependencies(console_markers_test waymarkd)
 waymark_add_qt_test(code_sheet_test code_sheet_test.cpp)
 waymark_add_qt_test(marker_map_view_test marker_map_view_test.cpp)
 

@@ -1,0 +1,125 @@
+// The robot console in markers mode against a real `waymarkd --sim` on the small corridor:
+// choose DataMatrix codes, start learning, mark two observation points where the simulated
+// operator put the robot, stop, and receive the marker map (one global map joining both).
+#include "project_document.hpp"
+#include "robot_console.hpp"
+#include "robot_link.hpp"
+
+#include <QComboBox>
+#include <QLineEdit>
+#include <QProcess>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace waymark;
+using namespace waymark::protocol;
+using namespace waymark::studio;
+
+class ConsoleMarkersTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase();
+    void cleanupTestCase();
+    void learnTwoObservationPointsFromTheConsole();
+
+  private:
+    QPushButton* button(QWidget& parent, const QString& text);
+    QProcess daemon_;
+    QTemporaryDir dir_;
+    quint16 port_ = 0;
+};
+
+QPushButton* ConsoleMarkersTest::button(QWidget& parent, const QString& text) {
+    for (auto* b : parent.findChildren<QPushButton*>())
+        if (b->text() == text)
+            return b;
+    return nullptr;
+}
+
+void ConsoleMarkersTest::initTestCase() {
+    const QString exe = qEnvironmentVariable("WAYMARKD");
+    QVERIFY2(!exe.isEmpty(), "WAYMARKD not set");
+    const QString portFile = dir_.filePath(QStringLiteral("port"));
+    daemon_.setProcessChannelMode(QProcess::ForwardedChannels);
+    daemon_.start(exe, {QStringLiteral("--sim"),
+                        QStringLiteral(WAYMARK_SOURCE_DIR
+                                       "/tests/data/markers_scenarios/corridor-mini.scenario.json"),
+                        QStringLiteral("--listen"), QStringLiteral("127.0.0.1:0"),
+                        QStringLiteral("--port-file"), portFile, QStringLiteral("--speed"),
+                        QStringLiteral("200")});
+    QVERIFY(daemon_.waitForStarted(10000));
+    QTRY_VERIFY_WITH_TIMEOUT(QFile(portFile).size() > 0, 30000);
+    QFile f(portFile);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    port_ = static_cast<quint16>(f.readAll().trimmed().toUInt());
+}
+
+void ConsoleMarkersTest::cleanupTestCase() {
+    if (daemon_.state() != QProcess::NotRunning) {
+        daemon_.terminate();
+        daemon_.waitForFinished(10000);
+    }
+}
+
+void ConsoleMarkersTest::learnTwoObservationPointsFromTheConsole() {
+    RobotLink link;
+    ProjectDocument doc;
+    RobotConsole console(&link, &doc);
+    console.setEndpoint(QStringLiteral("127.0.0.1"), port_);
+    console.show();
+    QSignalSpy connected(&link, &RobotLink::connected);
+    QTest::mouseClick(button(console, QStringLiteral("Connect")), Qt::LeftButton);
+    QVERIFY(connected.wait(20000));
+
+    auto* modality = console.findChild<QComboBox*>();
+    QVERIFY(modality);
+    modality->setCurrentIndex(modality->findData(QStringLiteral("markers")));
+    // The mark button now marks observation points.
+    QPushButton* mark = button(console, QStringLiteral("Mark observation point"));
+    QVERIFY(mark);
+    QSignalSpy failed(&link, &RobotLink::requestFailed);
+    QSignalSpy messages(&console, &RobotConsole::message);
+    QTest::mouseClick(button(console, QStringLiteral("Start learning")), Qt::LeftButton);
+
+    QLineEdit* name = nullptr;
+    for (auto* e : console.findChildren<QLineEdit*>())
+        if (e->placeholderText().startsWith(QStringLiteral("observation point")))
+            name = e;
+    QVERIFY(name);
+    auto mapped = [&](const QString& point) {
+        for (const auto& args : messages)
+            if (args.at(0).toString().startsWith(
+                    QStringLiteral("Observation point %1 mapped").arg(point)))
+                return true;
+        return false;
+    };
+    // The simulated operator carries the robot to each point (sim.place), as a person would.
+    for (const auto& [point, x] :
+         {std::pair{QStringLiteral("O1"), 1.0}, {QStringLiteral("O2"), 2.5}}) {
+        link.send(SimPlace{x, 0.0, 0.0});
+        name->setText(point);
+        QTest::mouseClick(mark, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(mapped(point) || !failed.isEmpty(), 120000);
+        QVERIFY2(failed.isEmpty(),
+                 failed.isEmpty() ? "" : qPrintable(failed.at(0).at(2).toString()));
+    }
+
+    QSignalSpy received(&console, &RobotConsole::markerMapReceived);
+    QTest::mouseClick(button(console, QStringLiteral("Stop and fetch map")), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!received.isEmpty() || !failed.isEmpty(), 30000);
+    QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.at(0).at(2).toString()));
+    const auto map = received.at(0).at(0).value<MarkerMap>();
+    QCOMPARE(map.local_maps.size(), size_t(2));
+    QCOMPARE(map.global_maps.size(), size_t(1)); // O1 and O2 share codes
+    QCOMPARE(map.global_maps[0].observation_points.size(), size_t(2));
+    // O2 is 1.5 m ahead of O1 in the learned map.
+    const Pose2 o1 = map.global_maps[0].observation_points.at("O1");
+    const Pose2 o2 = map.global_maps[0].observation_points.at("O2");
+    QVERIFY(std::abs((o2.t - o1.t).norm() - 1.5) < 0.1);
+    QVERIFY(doc.robotMap() == nullptr); // the lights project is untouched
+}
+
+QTEST_MAIN(ConsoleMarkersTest)
+#include "console_markers_test.moc"
