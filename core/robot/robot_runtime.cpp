@@ -256,6 +256,8 @@ void RobotRuntime::finishMission(const std::string& state, const std::string& re
     events_.push_back({"event.mission", body});
     log(state == "done" ? "info" : "warning",
         "mission " + activeMission_ + " " + state + (reason.empty() ? "" : ": " + reason));
+    // Telemetry's `mission` is null once no mission runs (a finished one read 0 % progress).
+    activeMission_.clear();
     executor_.reset();
     pending_.clear();
     navigator_.reset();

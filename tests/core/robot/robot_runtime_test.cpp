@@ -107,6 +107,7 @@ TEST(RobotRuntime, PauseResumeAbortAndEstop) {
     EXPECT_GT((rt->backend().truePose()->t - paused.t).norm(), 0.1);
     ASSERT_FALSE(rt->abort());
     EXPECT_EQ(rt->state(), RobotState::Idle);
+    EXPECT_TRUE(rt->telemetry().mission_id.empty()); // no mission runs any more
     bool aborted = false;
     for (const auto& e : rt->takeEvents())
         if (e.type == "event.mission" && e.body.value("state", "") == "aborted")
