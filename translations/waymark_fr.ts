@@ -631,6 +631,16 @@
         <source>Arrow: a code, pointing where its face looks. Ring: an observation point. Dashed: points that see a common code. Click to set a destination.</source>
         <translation>Flèche : un code, tournée vers où regarde sa face. Anneau : un point d’observation. Tirets : points qui voient un même code. Cliquez pour choisir une destination.</translation>
     </message>
+    <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="1" />
+        <source>Send the robot here</source>
+        <translation>Envoyer le robot ici</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="1" />
+        <source>Upload a mission to the destination clicked on the marker map</source>
+        <translation>Téléverser une mission vers la destination cliquée sur la carte des codes</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::PrintCodesDialog</name>
@@ -960,6 +970,11 @@
         <location filename="../app/studio/robot_console.cpp" line="1" />
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>Point d'observation %1 cartographié : %2 codes.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Destination mission uploaded as %1; press Start.</source>
+        <translation>Mission vers la destination téléversée sous %1 ; appuyez sur Démarrer.</translation>
     </message>
 </context>
 <context>

@@ -631,6 +631,16 @@
         <source>Arrow: a code, pointing where its face looks. Ring: an observation point. Dashed: points that see a common code. Click to set a destination.</source>
         <translation>矢印: コード（印刷面の向き）。円: 観測点。破線: 共通のコードが見える観測点どうし。クリックで目的地を設定します。</translation>
     </message>
+    <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="1" />
+        <source>Send the robot here</source>
+        <translation>ロボットをここへ送る</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="1" />
+        <source>Upload a mission to the destination clicked on the marker map</source>
+        <translation>マーカー地図でクリックした目的地へのミッションをアップロード</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::PrintCodesDialog</name>
@@ -960,6 +970,11 @@
         <location filename="../app/studio/robot_console.cpp" line="1" />
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>観測点 %1 を地図化：コード %2 個。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <source>Destination mission uploaded as %1; press Start.</source>
+        <translation>目的地ミッションを %1 としてアップロードしました。開始を押してください。</translation>
     </message>
 </context>
 <context>

@@ -147,6 +147,7 @@ MainWindow::MainWindow(QWidget* parent)
         // the world truth live in different frames, so the daemon compares them locally.
         const std::optional<double> error = e.pose_error_m;
         robotScene_->setRobotPose(estimate, truth);
+        markerDock_->setLivePose(estimate);
         userScene_->setRobotPose(doc_->robotPoseOnUserMap(estimate));
         plot_->addSample(e.t, error, static_cast<double>(e.corrections.value_or(0)),
                          std::abs(e.velocity.v));
@@ -155,6 +156,8 @@ MainWindow::MainWindow(QWidget* parent)
             progress_->setValue(static_cast<int>(std::lround(100 * e.mission->progress)));
     });
     connect(console_, &RobotConsole::message, this, [this](const QString& m) { showMessage(m); });
+    connect(markerDock_, &MarkerMapDock::destinationRequested, console_,
+            &RobotConsole::uploadMarkerMission);
     connect(console_, &RobotConsole::markerMapReceived, this, [this](const MarkerMap& map) {
         markerDock_->showMarkerMap(map, tr("from the robot"));
     });

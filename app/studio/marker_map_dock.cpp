@@ -10,6 +10,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QPushButton>
 #include <QStringList>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -38,6 +39,18 @@ MarkerMapDock::MarkerMapDock(QWidget* parent)
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(legend_);
     layout->addWidget(view_, 1);
+    send_ = new QPushButton(tr("Send the robot here"));
+    send_->setEnabled(false);
+    send_->setToolTip(tr("Upload a mission to the destination clicked on the marker map"));
+    layout->addWidget(send_);
+    connect(send_, &QPushButton::clicked, this, [this] {
+        if (map_ && destination_)
+            missionMap_ = destination_->first;
+        if (map_ && destination_)
+            emit destinationRequested(
+                map_->global_maps[static_cast<size_t>(destination_->first)].id,
+                destination_->second);
+    });
     setWidget(panel);
 
     openAction_ = new QAction(tr("Open &marker map…"), this);
@@ -74,6 +87,9 @@ void MarkerMapDock::showMarkerMap(MarkerMap map, const QString& origin) {
     map_ = std::move(map);
     path_.clear();
     planned_.clear();
+    destination_.reset();
+    missionMap_.reset();
+    send_->setEnabled(false);
     scene_->setMarkerMap(&*map_);
     scene_->setRobotPose(robot_, robotMap_);
     setWindowTitle(tr("Marker map — %1").arg(origin));
@@ -97,6 +113,11 @@ void MarkerMapDock::showMarkerMap(MarkerMap map, const QString& origin) {
                  false);
 }
 
+void MarkerMapDock::setLivePose(const Pose2& pose) {
+    if (map_ && missionMap_)
+        setRobotPose(pose, *missionMap_);
+}
+
 void MarkerMapDock::setRobotPose(const std::optional<Pose2>& pose, int mapIndex) {
     robot_ = pose;
     robotMap_ = mapIndex;
@@ -114,6 +135,8 @@ void MarkerMapDock::onClicked(QPointF scenePos) {
 
 bool MarkerMapDock::setDestination(int mapIndex, const Eigen::Vector2d& destination) {
     planned_.clear();
+    destination_.reset();
+    send_->setEnabled(false);
     if (!map_ || mapIndex < 0 || mapIndex >= static_cast<int>(map_->global_maps.size()))
         return false;
     const GlobalMap& map = map_->global_maps[static_cast<size_t>(mapIndex)];
@@ -148,6 +171,8 @@ bool MarkerMapDock::setDestination(int mapIndex, const Eigen::Vector2d& destinat
         names << QString::fromStdString(name);
     }
     drawn.push_back(destination);
+    destination_ = std::pair{mapIndex, destination};
+    send_->setEnabled(true);
     scene_->setPlannedPath(drawn, mapIndex);
     const QString from = fromRobot ? tr("from the robot") : tr("from %1").arg(names.front());
     emit message(tr("%1, %2 via %3").arg(where, from, names.join(QStringLiteral(" → "))), false);

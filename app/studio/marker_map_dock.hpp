@@ -12,6 +12,7 @@
 
 class QAction;
 class QLabel;
+class QPushButton;
 
 namespace waymark::widgets {
 class MapView;
@@ -44,6 +45,10 @@ class MarkerMapDock : public QDockWidget {
     // The robot's pose in map `mapIndex`'s frame (live pose), or nothing when unknown.
     void setRobotPose(const std::optional<Pose2>& pose, int mapIndex = 0);
 
+    // The robot's telemetry pose: drawn in the map of the last destination sent (a markers
+    // robot reports its pose in that global map's frame); ignored before one was sent.
+    void setLivePose(const Pose2& pose);
+
     // The shown map, or null before one was opened.
     const MarkerMap* markerMap() const { return map_ ? &*map_ : nullptr; }
     QString filePath() const { return path_; }
@@ -56,6 +61,8 @@ class MarkerMapDock : public QDockWidget {
   signals:
     // A status line for the window (errors stay until replaced).
     void message(const QString& text, bool error);
+    // "Send the robot here": a destination mission to global map `globalMapId` (its id).
+    void destinationRequested(int globalMapId, const Eigen::Vector2d& destination);
 
   private:
     void refreshLegend();
@@ -66,6 +73,9 @@ class MarkerMapDock : public QDockWidget {
     std::optional<Pose2> robot_;
     int robotMap_ = 0;
     std::vector<std::string> planned_;
+    std::optional<std::pair<int, Eigen::Vector2d>> destination_; // map index, point
+    QPushButton* send_;
+    std::optional<int> missionMap_; // map index of the destination last sent
     widgets::MarkerMapScene* scene_;
     widgets::MapView* view_;
     QLabel* legend_;

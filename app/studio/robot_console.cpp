@@ -200,6 +200,26 @@ void RobotConsole::uploadMission() {
     });
 }
 
+void RobotConsole::uploadMarkerMission(int globalMapId, const Eigen::Vector2d& destination) {
+    const nlohmann::ordered_json mission{{"format", "waymark-marker-mission"},
+                                         {"version", 1},
+                                         {"name", "studio"},
+                                         {"global_map", globalMapId},
+                                         {"destination", {destination.x(), destination.y()}}};
+    const std::string text = mission.dump();
+    link_->send(MissionUpload{text, sha256Hex(text)}, [this](const Reply& r) {
+        if (!r.ok)
+            return;
+        try {
+            missionId_ = QString::fromStdString(parseMissionUploadReply(r.fields).mission_id);
+            emit message(tr("Destination mission uploaded as %1; press Start.").arg(missionId_));
+        } catch (const std::exception& e) {
+            emit message(QString::fromUtf8(e.what()));
+        }
+        updateEnabled();
+    });
+}
+
 void RobotConsole::setPoseToStart() {
     if (!doc_->mission())
         return;

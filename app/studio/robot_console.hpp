@@ -32,6 +32,10 @@ class RobotConsole : public QWidget {
     QString missionId() const { return missionId_; }
     void setEndpoint(const QString& host, quint16 port);
 
+    // Uploads a markers mission to `destination` in global map `globalMapId`; on success the
+    // console's Start starts it.
+    void uploadMarkerMission(int globalMapId, const Eigen::Vector2d& destination);
+
   signals:
     void message(const QString& text);
     // A marker map fetched after markers learning (map.get's marker_map).

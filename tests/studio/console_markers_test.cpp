@@ -1,6 +1,7 @@
 // The robot console in markers mode against a real `waymarkd --sim` on the small corridor:
 // choose DataMatrix codes, start learning, mark two observation points where the simulated
-// operator put the robot, stop, and receive the marker map (one global map joining both).
+// operator put the robot, stop, and receive the marker map (one global map joining both);
+// then upload a destination mission from the console and watch the robot walk there.
 #include "project_document.hpp"
 #include "robot_console.hpp"
 #include "robot_link.hpp"
@@ -12,6 +13,8 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cmath>
 
 using namespace waymark;
 using namespace waymark::protocol;
@@ -119,6 +122,32 @@ void ConsoleMarkersTest::learnTwoObservationPointsFromTheConsole() {
     const Pose2 o2 = map.global_maps[0].observation_points.at("O2");
     QVERIFY(std::abs((o2.t - o1.t).norm() - 1.5) < 0.1);
     QVERIFY(doc.robotMap() == nullptr); // the lights project is untouched
+
+    // Back 1 m toward O1: map (o1 + 0.5 m along O1's heading), world (1.5, 0).
+    const Eigen::Vector2d goal = o1 * Eigen::Vector2d(0.5, 0.0);
+    QSignalSpy telemetry(&link, &RobotLink::telemetryReceived);
+    QSignalSpy missions(&link, &RobotLink::missionEventReceived);
+    link.send(TelemetrySubscribe{10.0});
+    const QString before = console.missionId();
+    console.uploadMarkerMission(map.global_maps[0].id, goal);
+    QTRY_VERIFY_WITH_TIMEOUT(console.missionId() != before || !failed.isEmpty(), 30000);
+    QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.at(0).at(2).toString()));
+    QTest::mouseClick(button(console, QStringLiteral("Start")), Qt::LeftButton);
+    auto ended = [&] {
+        for (const auto& args : missions)
+            if (args.at(0).value<MissionEvent>().state != MissionState::Running)
+                return true;
+        return false;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(ended() || !failed.isEmpty(), 120000);
+    QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.at(0).at(2).toString()));
+    QVERIFY(missions.last().at(0).value<MissionEvent>().state == MissionState::Done);
+    const int seen = telemetry.count();
+    QTRY_VERIFY_WITH_TIMEOUT(telemetry.count() > seen, 30000);
+    const auto truth = telemetry.last().at(0).value<TelemetryEvent>().truth_pose;
+    QVERIFY(truth.has_value());
+    QVERIFY2(std::hypot(truth->x - 1.5, truth->y) < 0.3,
+             qPrintable(QStringLiteral("ended at %1, %2").arg(truth->x).arg(truth->y)));
 }
 
 QTEST_MAIN(ConsoleMarkersTest)
