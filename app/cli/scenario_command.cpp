@@ -3,9 +3,9 @@
 
 #include "io/json_file.hpp"
 #include "io/scenario.hpp"
+#include "markers/marker_map_io.hpp"
 #include "remote_scenario.hpp"
 #include "robot_client.hpp"
-#include "markers/marker_map_io.hpp"
 #include "sim/markers_scenario_runner.hpp"
 #include "sim/scenario_runner.hpp"
 

@@ -87,7 +87,8 @@ namespace {
 std::vector<LightMark> lightRow(int n) {
     std::vector<LightMark> marks;
     for (int i = 0; i < n; ++i)
-        marks.push_back({QPointF(5.0 * i, 0.0), 0.0, palette::kLight, QStringLiteral("l%1").arg(i)});
+        marks.push_back(
+            {QPointF(5.0 * i, 0.0), 0.0, palette::kLight, QStringLiteral("l%1").arg(i)});
     return marks;
 }
 
