@@ -1,3 +1,4 @@
+#include "code_render.hpp"
 #include "markers/camera_calibration.hpp"
 #include "sim/chessboard_render.hpp"
 
@@ -29,19 +30,10 @@ CameraIntrinsics trueCamera() {
 // Board views spread over the image at various tilts, as a person waving a board would give.
 std::vector<cv::Mat> boardViews(const CameraIntrinsics& cam, const ChessboardSpec& board, int n) {
     std::mt19937 rng(11);
-    std::uniform_real_distribution<double> tilt(-0.5, 0.5), spin(-0.3, 0.3), dist(0.45, 0.8),
-        off(-0.09, 0.09);
     std::vector<cv::Mat> views;
-    const double w = (board.cols - 1) * board.square_m, h = (board.rows - 1) * board.square_m;
     while (int(views.size()) < n) {
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        t.linear() = (Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitX()) *
-                      Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitY()) *
-                      Eigen::AngleAxisd(spin(rng), Eigen::Vector3d::UnitZ()))
-                         .toRotationMatrix();
-        // Board centre placed on the optical axis (plus an offset), then the origin corner.
-        const Eigen::Vector3d centre(off(rng), off(rng), dist(rng));
-        t.translation() = centre - t.linear() * Eigen::Vector3d(0.5 * w, 0.5 * h, 0);
+        const Eigen::Isometry3d t = waymark::testing::randomBoardPose(
+            rng, board.cols, board.rows, board.square_m, 0.45, 0.8, 0.09);
         views.push_back(renderChessboard(board.cols, board.rows, board.square_m, t, cam));
     }
     return views;

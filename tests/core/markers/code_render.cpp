@@ -84,4 +84,20 @@ cv::Matx33d codeHomography(const SymbolImage& symbol, double size_m,
     return waymark::codeHomography(symbol.pixels.size(), size_m, camera_from_code, camera);
 }
 
+Eigen::Isometry3d randomBoardPose(std::mt19937& rng, int cols, int rows, double square_m,
+                                  double near, double far, double offset) {
+    std::uniform_real_distribution<double> tilt(-0.5, 0.5), spin(-0.3, 0.3), dist(near, far),
+        off(-offset, offset);
+    const double w = (cols - 1) * square_m, h = (rows - 1) * square_m;
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = (Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitX()) *
+                  Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(spin(rng), Eigen::Vector3d::UnitZ()))
+                     .toRotationMatrix();
+    // Board centre placed on the optical axis (plus an offset), then the origin corner.
+    const Eigen::Vector3d centre(off(rng), off(rng), dist(rng));
+    t.translation() = centre - t.linear() * Eigen::Vector3d(0.5 * w, 0.5 * h, 0);
+    return t;
+}
+
 } // namespace waymark::testing

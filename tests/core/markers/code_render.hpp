@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include <array>
+#include <random>
 #include <string>
 
 namespace waymark::testing {
@@ -44,5 +45,12 @@ RenderedCode renderSymbol(const SymbolImage& symbol, const cv::Matx33d& symbolTo
 cv::Matx33d codeHomography(const SymbolImage& symbol, double size_m,
                            const Eigen::Isometry3d& camera_from_code,
                            const CameraIntrinsics& camera);
+
+// Returns a random pose of a chessboard of `cols` x `rows` inner corners and `square_m` squares
+// seen by a camera (renderChessboard's board frame): tilted by up to 0.5 rad about x and y,
+// spun by up to 0.3 rad, its centre `distance` metres ahead (uniform in [near, far]) and off
+// the optical axis by up to `offset` metres.
+Eigen::Isometry3d randomBoardPose(std::mt19937& rng, int cols, int rows, double square_m,
+                                  double near, double far, double offset);
 
 } // namespace waymark::testing

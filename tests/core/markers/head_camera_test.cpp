@@ -1,3 +1,4 @@
+#include "code_render.hpp"
 #include "markers/camera_calibration.hpp"
 #include "markers/code_detector.hpp"
 #include "markers/code_pose.hpp"
@@ -254,18 +255,10 @@ TEST(HeadCamera, CalibrationRecoversTheSimulatorsIntrinsics) {
     const CameraIntrinsics truth = HeadCameraSpec{}.intrinsics();
     const ChessboardSpec board{9, 6, 0.03};
     std::mt19937 rng(4);
-    std::uniform_real_distribution<double> tilt(-0.5, 0.5), spin(-0.3, 0.3), dist(0.5, 0.9),
-        off(-0.12, 0.12);
-    const double bw = (board.cols - 1) * board.square_m, bh = (board.rows - 1) * board.square_m;
     std::vector<std::vector<cv::Point2f>> views;
     for (int i = 0; i < 12; ++i) {
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        t.linear() = (Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitX()) *
-                      Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitY()) *
-                      Eigen::AngleAxisd(spin(rng), Eigen::Vector3d::UnitZ()))
-                         .toRotationMatrix();
-        const Eigen::Vector3d centre(off(rng), off(rng), dist(rng));
-        t.translation() = centre - t.linear() * Eigen::Vector3d(0.5 * bw, 0.5 * bh, 0);
+        const Eigen::Isometry3d t = waymark::testing::randomBoardPose(
+            rng, board.cols, board.rows, board.square_m, 0.5, 0.9, 0.12);
         const cv::Mat img = renderChessboard(board.cols, board.rows, board.square_m, t, truth);
         if (auto c = findChessboard(img, board))
             views.push_back(*c);
