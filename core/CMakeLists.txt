@@ -24,6 +24,8 @@ add_library(waymark_core STATIC
   sim/user_map_evaluation.cpp
   sim/route_from_via.cpp
   sim/route_drive.cpp
+  sim/light_faults.cpp
+  sim/scenario_sweep.cpp
   sim/local_pose_error.cpp
   sim/markers_scenario_runner.cpp
   sim/corridor_walls.cpp
@@ -39,6 +41,7 @@ add_library(waymark_core STATIC
   route/route_conversion.cpp
   route/local_view.cpp
   nav/pose_estimator.cpp
+  nav/light_correction.cpp
   nav/light_localizer.cpp
   nav/segment_tracker.cpp
   nav/mission_executor.cpp
@@ -60,8 +63,9 @@ add_library(waymark_core STATIC
   markers/marker_mission.cpp
   markers/code_labels.cpp
 )
+find_package(Threads REQUIRED) # scenario sweeps run in parallel
 target_include_directories(waymark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS} Boost::headers
-  PRIVATE waymark_warnings PkgConfig::DMTX OpenSSL::Crypto)
+  PRIVATE waymark_warnings PkgConfig::DMTX OpenSSL::Crypto Threads::Threads)
 target_include_directories(waymark_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

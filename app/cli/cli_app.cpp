@@ -24,6 +24,8 @@ commands:
         the user map and routes as a Nav2 route graph (GeoJSON)
   scenario run SCENARIO.json --report report.json [--out DIR]
         run a whole scenario and write its report (and the maps into DIR)
+  scenario sweep SCENARIO.json --noise 0.005,0.01,0.02 --seeds N --report sweep.json
+        run a lights scenario over odometry noise x seeds (x light spacing): a table
   markers detect IMAGE...
         read the DataMatrix codes of images, one JSON line per image
   markers sheet --labels A01-A40 --size 0.08 -o codes.pdf [--paper a4|letter]

@@ -8,6 +8,11 @@
 #include "robot_client.hpp"
 #include "sim/markers_scenario_runner.hpp"
 #include "sim/scenario_runner.hpp"
+#include "sim/scenario_sweep.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <thread>
 
 #include <filesystem>
 #include <iostream>
@@ -17,6 +22,8 @@ namespace waymark::cli {
 namespace {
 constexpr const char* kScenarioUsage =
     R"(usage: waymark-cli scenario run SCENARIO.json --report report.json [--out DIR]
+       waymark-cli scenario sweep SCENARIO.json --noise 0.005,0.01,0.02 [--seeds N]
+                   [--spacing S,...] [--lights-off F] [--jobs J] --report sweep.json
 
 Runs a whole scenario in simulation and measures it against ground truth.
   --report FILE   the report (JSON, DESIGN.md §3), written whole or not at all
@@ -26,19 +33,113 @@ Runs a whole scenario in simulation and measures it against ground truth.
                   into DIR (created if missing); markers scenarios write marker-map.json
 A markers scenario (modality "markers") learns its observation points, runs every task
 for every robot wear and prints a Table-I-like summary on stderr.
+
+sweep runs a lights scenario over a grid (is my robot's odometry good enough for this
+building?) and prints one table line per cell: routes reached, worst and median arrival
+error, median user-map rms, duplicate lights left, false merges, wrong corrections.
+  --noise LIST    odometry noise values (default: the scenario's)
+  --seeds N       runs per cell, seeds scenario seed .. seed+N-1 (default 3)
+  --spacing LIST  light spacings, m (worlds with automatic lights only)
+  --lights-off F  switch off this share of the lights while driving (0..1)
+  --jobs J        runs in parallel (default: the number of processors)
+  --report FILE   the sweep report (JSON, docs/formats.md), written whole or not at all
+Progress goes to stderr.
 )";
+
+// Parses "a,b,c" into numbers; `option` names the option in messages.
+std::vector<double> numberList(const std::string& text, const std::string& option) {
+    std::vector<double> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        size_t used = 0;
+        double v = 0;
+        try {
+            v = std::stod(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size() || !(v >= 0) || !std::isfinite(v))
+            throw UsageError(option + ": \"" + item + "\" is not a non-negative number");
+        out.push_back(v);
+    }
+    if (out.empty())
+        throw UsageError(option + ": expected a comma-separated list of numbers");
+    return out;
+}
+
+int sweepCommand(const Args& args, Io io) {
+    if (args.positional.size() != 2)
+        throw UsageError("expected one SCENARIO file");
+    const std::string reportPath = args.require("--report");
+    SweepGrid grid;
+    if (const auto n = args.get("--noise"))
+        grid.noise = numberList(*n, "--noise");
+    if (const auto s = args.get("--spacing")) {
+        grid.spacing = numberList(*s, "--spacing");
+        for (double v : grid.spacing)
+            if (v < 1.0)
+                throw UsageError("--spacing: " + std::to_string(v) + " m is under 1 m");
+    }
+    if (const auto s = args.get("--seeds")) {
+        const auto v = numberList(*s, "--seeds");
+        if (v.size() != 1 || v[0] < 1 || v[0] != std::floor(v[0]) || v[0] > 1000)
+            throw UsageError("--seeds: expected a whole number from 1 to 1000, got " + *s);
+        grid.seeds = static_cast<int>(v[0]);
+    }
+    if (const auto f = args.get("--lights-off")) {
+        const auto v = numberList(*f, "--lights-off");
+        if (v.size() != 1 || v[0] > 1)
+            throw UsageError("--lights-off: expected one share from 0 to 1, got " + *f);
+        grid.lights_off_fraction = v[0];
+    }
+    grid.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (const auto j = args.get("--jobs")) {
+        const auto v = numberList(*j, "--jobs");
+        if (v.size() != 1 || v[0] < 1 || v[0] != std::floor(v[0]) || v[0] > 64)
+            throw UsageError("--jobs: expected a whole number from 1 to 64, got " + *j);
+        grid.jobs = static_cast<int>(v[0]);
+    }
+    const Scenario scenario = loadScenario(args.positional[1]);
+    if (scenario.markers || scenario.modality != "lights")
+        throw UsageError("sweep runs lights scenarios only");
+    std::vector<SweepCell> cells;
+    try {
+        cells = runSweep(scenario, grid, [&](double, const std::string& what) {
+            io.err << what << '\n' << std::flush;
+        });
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    writeJsonFileAtomic(reportPath, sweepToJson(scenario.name, grid, cells));
+    io.out << sweepTable(cells);
+    for (double s : grid.spacing.empty() ? std::vector<double>{cells.front().spacing} : grid.spacing) {
+        const auto cliff = sweepCliff(cells, s);
+        io.out << "spacing " << s << " m: "
+               << (cliff ? "routes reached drop below 95 % at noise " + std::to_string(*cliff)
+                         : std::string("routes reached stay at or above 95 % over this grid"))
+               << '\n';
+    }
+    return kExitOk;
+}
 } // namespace
 
 int scenarioCommand(const std::vector<std::string>& words, Io io) {
-    const Args args = parseArgs(words, {"--report", "--out", "--robot"});
+    const Args args = parseArgs(words, {"--report", "--out", "--robot", "--noise", "--seeds",
+                                        "--spacing", "--lights-off", "--jobs"});
     if (args.help || args.positional.empty()) {
         if (!args.help)
             throw UsageError("expected 'run'");
         io.out << kScenarioUsage;
         return kExitOk;
     }
+    if (args.positional[0] == "sweep")
+        return sweepCommand(args, io);
     if (args.positional[0] != "run")
         throw UsageError("unknown sub-command '" + args.positional[0] + "'");
+    for (const char* o : {"--noise", "--seeds", "--spacing", "--lights-off", "--jobs"})
+        if (args.get(o))
+            throw UsageError(std::string(o) + " is an option of 'scenario sweep'");
     if (args.positional.size() != 2)
         throw UsageError("expected one SCENARIO file");
     const std::string reportPath = args.require("--report");

@@ -66,7 +66,7 @@ class ScenarioParser {
         strict_ = scenario_.modality == "lights";
         if (strict_)
             root_.rejectUnknownKeys({"format", "version", "name", "world", "modality", "seed",
-                                     "robot", "learn", "routes"});
+                                     "robot", "learn", "routes", "faults"});
         if (scenario_.modality == "markers") {
             root_.rejectUnknownKeys({"format", "version", "name", "world", "modality", "seed",
                                      "robot", "learn", "tasks"});
@@ -83,6 +83,7 @@ class ScenarioParser {
         parseRobot();
         parseLearn();
         parseRoutes();
+        parseFaults();
         return std::move(scenario_);
     }
 
@@ -243,6 +244,28 @@ class ScenarioParser {
             }
             scenario_.routes.push_back(std::move(route));
         }
+    }
+
+    void parseFaults() {
+        const auto f = root_.optionalObject("faults");
+        if (!f)
+            return;
+        f->rejectUnknownKeys({"lights_off", "lights_off_fraction"});
+        FaultSpec& faults = scenario_.faults;
+        if (const auto off = f->optionalArray("lights_off"))
+            for (const JsonCursor& item : off->items()) {
+                std::string id = item.string();
+                if (!scenario_.world.findLight(id))
+                    item.fail("unknown world light \"" + id + "\"");
+                if (std::find(faults.lights_off.begin(), faults.lights_off.end(), id) !=
+                    faults.lights_off.end())
+                    item.fail("light \"" + id + "\" is listed twice");
+                faults.lights_off.push_back(std::move(id));
+            }
+        faults.lights_off_fraction = f->optionalNonNegative("lights_off_fraction", 0.0);
+        if (faults.lights_off_fraction > 1.0)
+            f->failAt("lights_off_fraction", "must be <= 1, got " +
+                                                  formatNumber(faults.lights_off_fraction));
     }
 
     JsonCursor root_;

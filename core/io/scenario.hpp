@@ -34,6 +34,12 @@ struct ViaItem {
     bool isPoint() const { return toward.has_value(); }
 };
 
+// Faults applied while the routes are driven (never while learning): lights that are dark.
+struct FaultSpec {
+    std::vector<std::string> lights_off; // world light ids
+    double lights_off_fraction = 0.0;    // a seeded random share of the other lights, 0..1
+};
+
 struct ScenarioRoute {
     std::string name;
     std::vector<ViaItem> via;
@@ -50,6 +56,7 @@ struct Scenario {
     RobotSpec robot;
     LearnSpec learn;
     std::vector<ScenarioRoute> routes;
+    FaultSpec faults;
     std::optional<MarkersSpec> markers; // modality "markers": robot, learn and tasks
 };
 

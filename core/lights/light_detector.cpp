@@ -71,10 +71,7 @@ DetectionResult detectLight(const cv::Mat& gray, const CameraIntrinsics& camera,
               top = stats.at<int>(best, cv::CC_STAT_TOP);
     const int w = stats.at<int>(best, cv::CC_STAT_WIDTH),
               h = stats.at<int>(best, cv::CC_STAT_HEIGHT);
-    if (left == 0 || top == 0 || left + w >= gray.cols || top + h >= gray.rows) {
-        result.outcome = DetectionOutcome::TouchesBorder;
-        return result;
-    }
+    const bool touches = left == 0 || top == 0 || left + w >= gray.cols || top + h >= gray.rows;
 
     // Moments of the undistorted outline (Green's theorem) measure the shape the ceiling has,
     // not the one the lens bent.
@@ -97,7 +94,7 @@ DetectionResult detectLight(const cv::Mat& gray, const CameraIntrinsics& camera,
     const double common = std::sqrt(4 * mu11 * mu11 + (mu20 - mu02) * (mu20 - mu02));
     const double major = 0.5 * (mu20 + mu02 + common), minor = 0.5 * (mu20 + mu02 - common);
     const double elongation = minor > 0 ? std::sqrt(major / minor) : 1e9;
-    if (elongation < params.min_elongation) {
+    if (!touches && elongation < params.min_elongation) {
         result.outcome = DetectionOutcome::NotElongated;
         return result;
     }
@@ -109,6 +106,13 @@ DetectionResult detectLight(const cv::Mat& gray, const CameraIntrinsics& camera,
     light.area_px = m.m00;
     light.elongation = elongation;
     light.threshold = static_cast<int>(threshold);
+    if (touches) {
+        // The centroid would be biased toward the frame: not a light position, but the axis holds.
+        result.outcome = DetectionOutcome::TouchesBorder;
+        if (elongation >= params.partial_min_elongation)
+            result.partial = light;
+        return result;
+    }
     result.outcome = DetectionOutcome::Found;
     result.light = light;
     return result;

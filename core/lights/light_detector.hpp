@@ -15,6 +15,8 @@ struct LightDetectorParams {
     double max_bright_fraction = 0.25; // more than this is glare or an over-exposed frame
     double min_contrast = 40.0;        // grey levels between the bright and dark class means
     double min_elongation = 2.0;       // a tube is long: ratio of its principal axes
+    double partial_min_elongation = 3.0; // a tube cut by the border still gives its axis when
+                                         // what is seen of it is this elongated
 };
 
 // Why a frame holds no light, or that it holds one.
@@ -42,6 +44,10 @@ struct LightDetection {
 struct DetectionResult {
     DetectionOutcome outcome = DetectionOutcome::NoContrast;
     std::optional<LightDetection> light;
+    // TouchesBorder: the part of the tube inside the frame, when elongated enough. Its centroid
+    // lies on the tube's axis but up to half a tube length from its centre; its angle is the
+    // axis. Navigation uses it for the heading and the offset across the tube only.
+    std::optional<LightDetection> partial;
 };
 
 // Finds the ceiling light in an 8-bit grey image as paper §3 describes: a histogram-based

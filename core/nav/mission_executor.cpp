@@ -35,6 +35,7 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
     stepStarted_ = true;
     candidates_.clear();
     used_.clear();
+    passed_.clear();
     const MissionStep& s = mission_.steps[step_];
     if (const auto* jump = std::get_if<JumpStep>(&s)) {
         const auto a = findLightIndex(map_, jump->from_light),
@@ -101,10 +102,14 @@ TrackerOutput MissionExecutor::control(PoseEstimator& estimator) {
     return {};
 }
 
-std::optional<size_t> MissionExecutor::wantedLight(const Pose2& estimate) const {
+std::optional<size_t> MissionExecutor::wantedLight(const Pose2& estimate, double sinceFix) const {
     if (!params_.corrections || state_ != MissionState::Running)
         return std::nullopt;
-    // A mapped light is worth an image when the estimate puts it well inside the camera's view.
+    // A mapped light is worth an image when the estimate puts it well inside the camera's view;
+    // the further the robot drove on odometry alone, the less the estimate knows where that is.
+    const double grow = params_.view_per_m * std::max(0.0, sinceFix);
+    const double ahead = std::min(params_.view_max, params_.view_ahead + grow);
+    const double side = std::min(params_.view_max, params_.view_side + grow);
     std::optional<size_t> best;
     double bestD = 1e18;
     const Pose2 toRobot = estimate.inverse();
@@ -112,12 +117,36 @@ std::optional<size_t> MissionExecutor::wantedLight(const Pose2& estimate) const 
         if (std::find(used_.begin(), used_.end(), k) != used_.end())
             continue;
         const Eigen::Vector2d rel = toRobot * map_.lights[k].pose.t;
-        if (std::abs(rel.x()) > params_.view_ahead || std::abs(rel.y()) > params_.view_side)
+        if (std::abs(rel.x()) > ahead || std::abs(rel.y()) > side)
             continue;
         if (rel.norm() < bestD)
             bestD = rel.norm(), best = k;
     }
     return best;
+}
+
+} // namespace waymark
+
+namespace waymark {
+
+std::vector<size_t> MissionExecutor::takePassed(const Pose2& estimate, double sinceFix) {
+    std::vector<size_t> out;
+    if (!params_.corrections || state_ != MissionState::Running)
+        return out;
+    const double ahead = std::min(params_.view_max,
+                                  params_.view_ahead + params_.view_per_m * std::max(0.0, sinceFix));
+    const Pose2 toRobot = estimate.inverse();
+    for (size_t k : candidates_) {
+        if (std::find(used_.begin(), used_.end(), k) != used_.end() ||
+            std::find(passed_.begin(), passed_.end(), k) != passed_.end())
+            continue;
+        const Eigen::Vector2d rel = toRobot * map_.lights[k].pose.t;
+        if (rel.x() < -ahead && rel.norm() < 2 * ahead + 1.0) {
+            passed_.push_back(k);
+            out.push_back(k);
+        }
+    }
+    return out;
 }
 
 } // namespace waymark

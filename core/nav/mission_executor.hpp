@@ -1,6 +1,7 @@
 #pragma once
 
 #include "lights/robot_map.hpp"
+#include "nav/light_correction.hpp"
 #include "nav/pose_estimator.hpp"
 #include "nav/segment_tracker.hpp"
 #include "route/route.hpp"
@@ -16,11 +17,12 @@ struct NavParams {
     bool corrections = true;         // false: odometry only (the report's baseline)
     double view_ahead = 0.5;         // m: images are processed while the estimate puts a mapped
     double view_side = 0.8;          //    light within this box around the robot (in full view)
+    double view_per_m = 0.1;         // m the box grows by per metre driven without a correction
+    double view_max = 1.6;           // m: the box's half-size at most
     double candidate_corridor = 1.5; // m: lights this close to a segment are its landmarks
     double position_gain = 0.9;      // fusion gains of the absolute pose from a light
-    double heading_gain = 0.8;
-    double gate_distance = 1.0; // m: a light pose further from the estimate is rejected
-    double gate_angle = 0.35;   // rad
+    double heading_gain = 0.9;
+    GateParams gate;                 // how far a measurement may be from the estimate
 };
 
 enum class MissionState { Running, Done, Failed };
@@ -34,8 +36,15 @@ class MissionExecutor {
 
     // Returns the command for this control step, performing jumps on `estimator` as reached.
     TrackerOutput control(PoseEstimator& estimator);
-    // Returns the map light an image should look for now, or nothing.
-    std::optional<size_t> wantedLight(const Pose2& estimate) const;
+    // Returns the map light an image should look for now, or nothing: a landmark of the current
+    // segment, not used yet, inside the view box (grown by `sinceFix` metres of driving without
+    // a correction) around the estimate.
+    std::optional<size_t> wantedLight(const Pose2& estimate, double sinceFix = 0.0) const;
+    // Returns the landmarks the estimate has left behind the view box without a correction
+    // (each once): lights missed, dark or rejected.
+    std::vector<size_t> takePassed(const Pose2& estimate, double sinceFix);
+    // The current segment's landmarks (records a detection may be matched with).
+    const std::vector<size_t>& candidates() const { return candidates_; }
     // Records that light `k` corrected the pose (it is not looked for again on this pass).
     void markUsed(size_t k) { used_.push_back(k); }
     // Returns the waypoint index reached since the last call (segments carrying one).
@@ -56,7 +65,7 @@ class MissionExecutor {
     size_t step_ = 0;
     bool stepStarted_ = false;
     std::unique_ptr<SegmentTracker> tracker_;
-    std::vector<size_t> candidates_, used_;
+    std::vector<size_t> candidates_, used_, passed_;
     double doneLength_ = 0, totalLength_ = 0, currentAlong_ = 0;
     std::optional<int> reached_;
     MissionState state_ = MissionState::Running;

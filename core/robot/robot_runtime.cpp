@@ -9,6 +9,7 @@
 #include "markers/local_map.hpp"
 #include "markers/marker_map_edit.hpp"
 #include "markers/marker_map_io.hpp"
+#include "nav/light_correction.hpp"
 #include "nav/light_localizer.hpp"
 
 #include <algorithm>
@@ -37,6 +38,13 @@ const char* toString(RobotState state) {
 RobotRuntime::RobotRuntime(std::unique_ptr<RobotBackend> backend, RuntimeConfig config)
     : backend_(std::move(backend)), config_(std::move(config)), rng_(config_.seed) {
     estimator_.addOdometry(backend_->time(), backend_->odometry());
+    lastOdometry_ = backend_->odometry();
+}
+
+void RobotRuntime::trace(NavTraceEvent event) {
+    constexpr size_t kMaxTrace = 20000; // a long mission keeps its beginning; the log has the rest
+    if (navTrace_.size() < kMaxTrace)
+        navTrace_.push_back(std::move(event));
 }
 
 void RobotRuntime::log(const std::string& level, const std::string& message) {
@@ -84,6 +92,8 @@ void RobotRuntime::tick() {
     backend_->drive(v, w, config_.dt);
     lastV_ = v, lastW_ = w;
     estimator_.addOdometry(backend_->time(), backend_->odometry());
+    travelled_ += (backend_->odometry().t - lastOdometry_.t).norm();
+    lastOdometry_ = backend_->odometry();
     if (state_ == RobotState::Learning)
         modality_ == "markers" ? tickMarkerLearning() : tickLearning();
     if (state_ == RobotState::Navigating)
@@ -200,6 +210,7 @@ void RobotRuntime::tickLearning() {
 
 void RobotRuntime::tickNavigating() {
     const double now = backend_->time();
+    const auto& nav = config_.nav;
     // Detections whose processing time has elapsed correct the pose at their exposure time.
     while (!pending_.empty() && pending_.front().ready <= now + 1e-9) {
         PendingImage img = std::move(pending_.front());
@@ -207,27 +218,73 @@ void RobotRuntime::tickNavigating() {
         const DetectionResult det =
             detectLight(img.image, backend_->camera(), config_.builder.detector);
         const auto then = estimator_.poseAt(img.t);
-        if (!det.light || !then)
-            continue; // no light found: carry on with odometry
-        const RobotMapLight& light = map_->lights[img.light];
-        const Pose2 measured = poseFromLight(light.pose, *det.light, backend_->camera(),
-                                             map_->metres_per_pixel, then->theta);
-        const auto& nav = config_.nav;
-        if ((measured.t - then->t).norm() > nav.gate_distance ||
-            std::abs(angleDiff(measured.theta, then->theta)) > nav.gate_angle) {
-            log("warning", "light " + light.id + " seen where it should not be: ignored");
+        if (!then)
+            continue;
+        const double since = travelled_ - fixTravelled_;
+        const Gate gate = correctionGate(nav.gate, since);
+        NavTraceEvent ev{img.t, "", map_->lights[img.light].id, "", *then, std::nullopt, since,
+                         gate.distance, ""};
+        if (!det.light && !det.partial) {
+            // No light found (switched off, out of view): carry on with odometry (paper §5).
+            ev.kind = "no-light";
+            ev.reason = toString(det.outcome);
+            trace(std::move(ev));
+            continue;
+        }
+        const bool partial = !det.light;
+        // A cut tube's centroid may lie half a tube length from its centre, along the axis.
+        const Gate used = partial ? Gate{gate.distance + 0.6, gate.angle} : gate;
+        const LightMatch m = matchLight(partial ? *det.partial : *det.light, *then, *map_,
+                                        executor_->candidates(), backend_->camera(), used);
+        if (m.record)
+            ev.record = map_->lights[*m.record].id;
+        ev.measured = m.measured;
+        if (m.verdict != MatchVerdict::Accepted) {
+            ev.kind = "rejected";
+            ev.reason = toString(m.verdict);
+            if (m.runner_up)
+                ev.runner_up = map_->lights[*m.runner_up].id;
+            char line[200];
+            std::snprintf(line, sizeof line,
+                          "light %s seen %.2f m / %.2f rad from the estimate (gate %.2f m / %.2f "
+                          "rad, %.1f m since the last fix): %s, ignored",
+                          ev.record.c_str(), m.distance, m.angle, gate.distance, gate.angle, since,
+                          ev.reason.c_str());
+            log("warning", line);
+            trace(std::move(ev));
             continue;
         }
         char line[160];
         std::snprintf(line, sizeof line,
                       "light %s: estimate (%.2f, %.2f, %.3f) corrected toward (%.2f, %.2f, %.3f)",
-                      light.id.c_str(), then->x(), then->y(), then->theta, measured.x(),
-                      measured.y(), measured.theta);
+                      ev.record.c_str(), then->x(), then->y(), then->theta, m.measured.x(),
+                      m.measured.y(), m.measured.theta);
         log("debug", line);
-        estimator_.fuse(img.t, measured, nav.position_gain, nav.heading_gain);
-        executor_->markUsed(img.light);
+        if (partial) {
+            // Heading and offset across the tube: what drifts fastest. The light stays wanted
+            // for a whole view that fixes the position along it too.
+            const Pose2 across =
+                acrossAxisOnly(*then, m.measured, map_->lights[*m.record].pose.theta);
+            estimator_.fuse(img.t, across, nav.position_gain, nav.heading_gain);
+            ev.measured = across;
+            ev.kind = "corrected-partial";
+            fixTravelled_ = travelled_;
+            trace(std::move(ev));
+            continue;
+        }
+        estimator_.fuse(img.t, m.measured, nav.position_gain, nav.heading_gain);
+        executor_->markUsed(*m.record);
+        if (*m.record != img.light)
+            executor_->markUsed(img.light);
+        fixTravelled_ = travelled_;
+        ev.kind = "corrected";
+        trace(std::move(ev));
         ++corrections_;
     }
+    for (size_t k : executor_->takePassed(estimator_.pose(), travelled_ - fixTravelled_))
+        trace({now, "passed", map_->lights[k].id, "", estimator_.pose(), std::nullopt,
+               travelled_ - fixTravelled_, correctionGate(nav.gate, travelled_ - fixTravelled_).distance,
+               "left behind without a correction"});
     if (const auto wp = executor_->takeReachedWaypoint())
         events_.push_back(
             {"event.mission", {{"id", activeMission_}, {"state", "running"}, {"waypoint", *wp}}});
@@ -240,7 +297,7 @@ void RobotRuntime::tickNavigating() {
         return;
     }
     if (now + 1e-9 >= nextCapture_) {
-        if (const auto k = executor_->wantedLight(estimator_.pose())) {
+        if (const auto k = executor_->wantedLight(estimator_.pose(), travelled_ - fixTravelled_)) {
             nextCapture_ = now + config_.camera_period;
             std::uniform_real_distribution<double> delay(config_.delay_min, config_.delay_max);
             CeilingImage img = backend_->captureCeiling();
@@ -538,6 +595,8 @@ CommandResult RobotRuntime::startMission(const std::string& missionId) {
     executor_ = std::make_unique<MissionExecutor>(it->second, *map_, config_.nav);
     pending_.clear();
     corrections_ = 0;
+    navTrace_.clear();
+    fixTravelled_ = travelled_; // the operator just told the robot where it stands
     nextCapture_ = backend_->time();
     state_ = RobotState::Navigating;
     events_.push_back({"event.mission", {{"id", missionId}, {"state", "running"}}});

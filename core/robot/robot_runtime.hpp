@@ -6,6 +6,7 @@
 #include "markers/marker_navigation.hpp"
 #include "markers/observation_sweep.hpp"
 #include "nav/mission_executor.hpp"
+#include "nav/nav_trace.hpp"
 #include "nav/pose_estimator.hpp"
 #include "robot/robot_backend.hpp"
 #include "route/route.hpp"
@@ -133,6 +134,8 @@ class RobotRuntime {
     RobotBackend& backend() { return *backend_; }
     const Mission* mission(const std::string& id) const;
     int corrections() const { return corrections_; }
+    // What the lights navigation did during the current or last mission (capped in length).
+    const std::vector<NavTraceEvent>& navTrace() const { return navTrace_; }
     double time() const { return backend_->time(); }
     bool tourRunning() const { return tourRunning_; }
 
@@ -170,6 +173,11 @@ class RobotRuntime {
     std::unique_ptr<MissionExecutor> executor_;
     std::deque<PendingImage> pending_;
     int corrections_ = 0;
+    std::vector<NavTraceEvent> navTrace_;
+    double travelled_ = 0.0;    // odometry distance driven, m
+    double fixTravelled_ = 0.0; // travelled_ at the last correction (or the mission start)
+    Pose2 lastOdometry_;
+    void trace(NavTraceEvent event);
     double lastV_ = 0, lastW_ = 0;
     std::mt19937 rng_;
     std::vector<RuntimeEvent> events_;

@@ -5,13 +5,14 @@
 #include "sim/corridor_graph.hpp"
 #include "sim/learning_evaluation.hpp"
 #include "sim/learning_run.hpp"
+#include "sim/light_faults.hpp"
 
 #include <algorithm>
 
 namespace waymark {
 
 SimBackend::SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpec camera)
-    : scenario_(scenario), camera_(std::move(camera), seed * 2654435761u + 1u) {
+    : scenario_(scenario), lit_(scenario.world), camera_(std::move(camera), seed * 2654435761u + 1u) {
     const auto& tour = scenario_.learn.tour;
     Pose2 start = tour.size() >= 2
                       ? walkStartPose(scenario_.world, expandWalk(scenario_.world, tour))
@@ -93,10 +94,14 @@ bool SimBackend::walk(double turn, double distance) {
 }
 
 CeilingImage SimBackend::captureCeiling() {
-    for (const auto& vis : camera_.visibleLights(scenario_.world, robot_->truePose()))
+    for (const auto& vis : camera_.visibleLights(lit_, robot_->truePose()))
         if (vis.inside)
             passed_.insert(vis.id);
-    return {robot_->time(), camera_.render(scenario_.world, robot_->truePose())};
+    return {robot_->time(), camera_.render(lit_, robot_->truePose())};
+}
+
+void SimBackend::setLightsOff(const std::set<std::string>& dark) {
+    lit_ = withLightsOff(scenario_.world, dark);
 }
 
 void SimBackend::place(const Pose2& truePose) {

@@ -42,6 +42,9 @@ class SimBackend : public RobotBackend {
     void labelTruth(RobotMap& map) const override;
     std::optional<double> localPoseError(const Pose2& estimate, const RobotMap& map) const override;
 
+    // Switches these world lights off (the camera no longer sees them); empty: all lit.
+    void setLightsOff(const std::set<std::string>& dark);
+
     // Puts the robot at a true pose (a person carrying it); odometry is unchanged.
     void place(const Pose2& truePose);
 
@@ -54,6 +57,7 @@ class SimBackend : public RobotBackend {
 
   private:
     Scenario scenario_;
+    World lit_; // the world as the ceiling camera sees it (faults: lights off)
     std::unique_ptr<DiffDriveRobot> robot_;
     CeilingCamera camera_;
     std::unique_ptr<Autopilot> autopilot_;

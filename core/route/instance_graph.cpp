@@ -72,7 +72,11 @@ Pose2 InstanceGraph::toUserMap(size_t instance) const {
 }
 
 double InstanceGraph::jumpRotation(size_t from, size_t to) const {
-    return wrapAngle(toUserMap(from).theta - toUserMap(to).theta);
+    // The user map knows the phase only as well as its loop closing spread the heading error;
+    // the two records' tube orientations know it exactly, modulo pi. The user map picks the
+    // half turn, the records give the angle.
+    const double approx = wrapAngle(toUserMap(from).theta - toUserMap(to).theta);
+    return wrapAngle(resolveHalfTurn(pose(to).theta - pose(from).theta, approx));
 }
 
 Pose2 InstanceGraph::jumpTransform(size_t from, size_t to) const {

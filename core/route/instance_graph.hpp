@@ -39,7 +39,7 @@ class InstanceGraph {
     // the correction loop closing applied to the row the record was seen from.
     Pose2 toUserMap(size_t instance) const;
     // Returns the exact phase between two records of one light: the rotation a jump from `from`
-    // to `to` applies (their orientations alone are ambiguous modulo pi).
+    // to `to` applies: their orientations' difference, its half turn chosen by the user map.
     double jumpRotation(size_t from, size_t to) const;
     // Returns the jump transform: a pose near `from` re-expressed near `to`.
     Pose2 jumpTransform(size_t from, size_t to) const;

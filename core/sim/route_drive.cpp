@@ -3,6 +3,8 @@
 #include "io/sha256.hpp"
 #include "robot/robot_runtime.hpp"
 #include "robot/sim_backend.hpp"
+#include "sim/light_faults.hpp"
+#include "sim/local_pose_error.hpp"
 #include "sim/route_from_via.hpp"
 
 #include <nlohmann/json.hpp>
@@ -15,6 +17,7 @@ namespace waymark {
 RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotMap& map,
                                           const Mission& mission, const ScenarioRoute& route,
                                           bool corrections, unsigned seed,
+                                          const std::set<std::string>& darkLights,
                                           const SimulationSettings& settings) {
     if (route.via.size() < 2)
         throw std::invalid_argument("a route needs two via items");
@@ -24,6 +27,7 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
 
     auto backend = std::make_unique<SimBackend>(scenario, seed, settings.camera);
     SimBackend* sim = backend.get();
+    sim->setLightsOff(darkLights);
     sim->place(Pose2(start, std::atan2((toward - start).y(), (toward - start).x())));
     RuntimeConfig config;
     config.dt = settings.dt;
@@ -78,6 +82,37 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
         }
     }
     r.duration_s = runtime.time() - t0;
+    // Ground truth beside each navigation event: what a failure needs to be read.
+    const World lit = withLightsOff(scenario.world, darkLights);
+    for (const NavTraceEvent& e : runtime.navTrace()) {
+        const Pose2 truth = sim->truePoseAt(e.t);
+        const RobotMapLight* rec = map.findLight(e.record);
+        std::optional<std::string> under;
+        double best = 2.0; // m: a light further from the camera axis is out of view
+        for (const auto& l : lit.lights)
+            if (const double d = (Eigen::Vector2d(l.x, l.y) - truth.t).norm(); d < best)
+                best = d, under = l.id;
+        nlohmann::ordered_json j{{"t", e.t - t0}, {"kind", e.kind}, {"record", e.record}};
+        j["record_truth"] = rec && rec->truth ? nlohmann::ordered_json(*rec->truth) : nullptr;
+        j["world_light"] = under ? nlohmann::ordered_json(*under) : nullptr;
+        if (!e.runner_up.empty())
+            j["runner_up"] = e.runner_up;
+        j["since_fix_m"] = e.since_fix_m;
+        j["gate_m"] = e.gate_m;
+        j["offset_m"] = e.measured ? nlohmann::ordered_json((e.measured->t - e.estimate.t).norm())
+                                   : nullptr;
+        const auto err = localPoseError(e.estimate, truth, map, scenario.world);
+        j["pose_error_m"] = err ? nlohmann::ordered_json(*err) : nullptr;
+        if (!e.reason.empty())
+            j["reason"] = e.reason;
+        if (e.kind == "corrected" && rec && rec->truth && under && *rec->truth != *under)
+            ++r.wrong_corrections;
+        if (e.kind == "rejected")
+            ++r.rejected;
+        if (e.kind == "passed")
+            ++r.passed_unseen;
+        r.events.push_back(std::move(j));
+    }
     r.corrections = runtime.corrections();
     r.arrival_error_m = (sim->truePose()->t - goal).norm();
     r.reached = r.end_state == "done" && r.arrival_error_m <= 0.5;

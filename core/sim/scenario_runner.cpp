@@ -2,6 +2,7 @@
 
 #include "lights/loop_closing.hpp"
 #include "route/route_conversion.hpp"
+#include "sim/light_faults.hpp"
 #include "sim/route_drive.hpp"
 #include "sim/route_from_via.hpp"
 
@@ -26,7 +27,11 @@ nlohmann::ordered_json routeReport(const std::string& name, const ConvertedRoute
         {"odometry_only_arrival_error_m",
          withOdometryOnly ? json(cr.without.arrival_error_m) : json(nullptr)},
         {"duration_s", withTimings ? json(cr.with.duration_s) : json(nullptr)},
-        {"end_state", cr.with.end_state}};
+        {"end_state", cr.with.end_state},
+        {"wrong_corrections", cr.with.wrong_corrections},
+        {"rejected_lights", cr.with.rejected},
+        {"passed_unseen", cr.with.passed_unseen},
+        {"events", cr.with.events}};
 }
 
 ScenarioOutcome runScenario(const Scenario& scenario, const SimulationSettings& settings,
@@ -46,9 +51,11 @@ ScenarioOutcome runScenario(const Scenario& scenario, const SimulationSettings& 
     out.user_map = closeLoops(out.learning.map, cyclesFromCrossings(out.learning.map));
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    out.user_map_figures = evaluateUserMap(out.user_map, scenario.world, ms);
+    out.user_map_figures = evaluateUserMap(out.user_map, scenario.world, ms, &out.learning.map);
     out.report["user_map"] = toJson(out.user_map_figures);
 
+    const std::set<std::string> dark = darkLights(scenario.world, scenario.faults, scenario.seed);
+    out.report["lights_off"] = dark;
     auto& routes = out.report["routes"] = nlohmann::ordered_json::array();
     for (const auto& sr : scenario.routes) {
         ConvertedRoute cr;
@@ -59,12 +66,14 @@ ScenarioOutcome runScenario(const Scenario& scenario, const SimulationSettings& 
         if (progress)
             progress(0.0, "route \"" + sr.name + "\": driving");
         cr.with = driveMissionInSimulation(scenario, out.learning.map, cr.mission, sr, true, seed,
-                                           settings);
-        if (progress)
-            progress(0.5, "route \"" + sr.name + "\": driving on odometry only");
-        cr.without = driveMissionInSimulation(scenario, out.learning.map, cr.mission, sr, false,
-                                              seed, settings);
-        routes.push_back(routeReport(sr.name, cr));
+                                           dark, settings);
+        if (settings.odometry_baseline) {
+            if (progress)
+                progress(0.5, "route \"" + sr.name + "\": driving on odometry only");
+            cr.without = driveMissionInSimulation(scenario, out.learning.map, cr.mission, sr,
+                                                  false, seed, dark, settings);
+        }
+        routes.push_back(routeReport(sr.name, cr, settings.odometry_baseline));
         out.routes.push_back(std::move(cr));
     }
     return out;

@@ -3,7 +3,7 @@
 #include "io/world.hpp"
 #include "lights/user_map.hpp"
 
-#include <nlohmann/json_fwd.hpp>
+#include <nlohmann/json.hpp>
 
 namespace waymark {
 
@@ -15,10 +15,18 @@ struct UserMapFigures {
     int duplicate_lights_left = 0; // user lights beyond the first that share one world light
     double rms_error_m = 0.0;      // after the best similarity alignment to the world
     double time_ms = 0.0;
+    int false_merges = 0; // user lights whose records belong to two or more world lights
+    // With the robot map: one entry per user light of several records ("merged", with each
+    // record's world light and whether they agree) and per world light left as several user
+    // lights ("missed"); the report's `user_map.merges`.
+    nlohmann::ordered_json merges = nlohmann::ordered_json::array();
 };
 
-// Returns the figures of a user map against the world (evaluation only: reads `truth`).
-UserMapFigures evaluateUserMap(const UserMap& map, const World& world, double timeMs);
+// Returns the figures of a user map against the world (evaluation only: reads `truth`);
+// `robot`, when given, is the map the user map was made from: its records' truth gives
+// false merges and the `merges` list.
+UserMapFigures evaluateUserMap(const UserMap& map, const World& world, double timeMs,
+                               const RobotMap* robot = nullptr);
 
 // Returns the figures as the report's `user_map` object.
 nlohmann::ordered_json toJson(const UserMapFigures& figures);

@@ -1,0 +1,76 @@
+#include "nav/light_correction.hpp"
+
+#include "nav/light_localizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace waymark {
+
+Gate correctionGate(const GateParams& p, double sinceFixMetres) {
+    const double d = std::max(0.0, sinceFixMetres);
+    return {std::min(p.max_distance, p.distance + p.distance_per_m * d),
+            std::min(p.max_angle, p.angle + p.angle_per_m * d)};
+}
+
+const char* toString(MatchVerdict verdict) {
+    switch (verdict) {
+    case MatchVerdict::Accepted:
+        return "accepted";
+    case MatchVerdict::OutsideGate:
+        return "outside-gate";
+    case MatchVerdict::Ambiguous:
+        return "ambiguous";
+    case MatchVerdict::NoCandidate:
+        return "no-candidate";
+    }
+    return "?";
+}
+
+LightMatch matchLight(const LightDetection& detection, const Pose2& estimate,
+                      const RobotMap& map, const std::vector<size_t>& candidates,
+                      const CameraIntrinsics& camera, const Gate& gate, double ambiguity) {
+    LightMatch best;
+    double second = INFINITY;
+    std::optional<size_t> secondRecord;
+    double bestDistance = INFINITY;
+    for (size_t k : candidates) {
+        if (k >= map.lights.size())
+            continue;
+        const Pose2 measured = poseFromLight(map.lights[k].pose, detection, camera,
+                                             map.metres_per_pixel, estimate.theta);
+        const double d = (measured.t - estimate.t).norm();
+        if (d < bestDistance) {
+            second = bestDistance, secondRecord = best.record;
+            bestDistance = d;
+            best.record = k;
+            best.measured = measured;
+        } else if (d < second) {
+            second = d, secondRecord = k;
+        }
+    }
+    if (!best.record)
+        return best;
+    best.distance = bestDistance;
+    best.angle = std::abs(angleDiff(best.measured.theta, estimate.theta));
+    if (best.distance > gate.distance || best.angle > gate.angle) {
+        best.verdict = MatchVerdict::OutsideGate;
+    } else if (secondRecord && second <= gate.distance && second - bestDistance < ambiguity &&
+               (map.lights[*secondRecord].pose.t - map.lights[*best.record].pose.t).norm() >
+                   ambiguity) {
+        // Two different records both fit: taking either could put the robot a light off.
+        best.verdict = MatchVerdict::Ambiguous;
+        best.runner_up = secondRecord;
+    } else {
+        best.verdict = MatchVerdict::Accepted;
+    }
+    return best;
+}
+
+Pose2 acrossAxisOnly(const Pose2& estimate, const Pose2& measured, double axisTheta) {
+    const Eigen::Vector2d axis(std::cos(axisTheta), std::sin(axisTheta));
+    const Eigen::Vector2d d = measured.t - estimate.t;
+    return {estimate.t + d - axis * axis.dot(d), measured.theta};
+}
+
+} // namespace waymark
