@@ -54,7 +54,41 @@ struct UnionFind {
     }
 };
 
+// Odometry arc length at every trajectory row.
+std::vector<double> arcLengths(const RobotMap& map) {
+    std::vector<double> arc(map.trajectory.size(), 0.0);
+    for (size_t i = 1; i < arc.size(); ++i)
+        arc[i] = arc[i - 1] + (map.trajectory[i].pose.t - map.trajectory[i - 1].pose.t).norm();
+    return arc;
+}
+
 } // namespace
+
+bool turnsAroundHalfway(const RobotMap& map, const std::vector<double>& arc, size_t s, size_t e,
+                        const LoopClosingParams& params) {
+    if (e <= s || e >= map.trajectory.size())
+        return false;
+    // Heading unwrapped along the cycle: over a few metres odometry heading is still good, so a
+    // half turn there is the robot turning round, whatever drift the whole cycle gathered.
+    std::vector<double> h(e - s + 1, 0.0);
+    for (size_t i = s + 1; i <= e; ++i)
+        h[i - s] = h[i - s - 1] +
+                   angleDiff(map.trajectory[i].pose.theta, map.trajectory[i - 1].pose.theta);
+    const double length = arc[e] - arc[s];
+    size_t j = s;
+    for (size_t i = s; i <= e; ++i) {
+        j = std::max(j, i);
+        while (j + 1 <= e && arc[j + 1] - arc[i] <= params.turn_around_length)
+            ++j;
+        for (size_t k = i; k <= j; ++k)
+            if (std::abs(h[k - s] - h[i - s]) >= params.turn_around_angle) {
+                const double at = 0.5 * (arc[i] + arc[k]) - arc[s];
+                return std::abs(at - 0.5 * length) <=
+                       std::max(params.turn_around_length, 0.1 * length);
+            }
+    }
+    return false;
+}
 
 std::vector<CyclePair> cyclesFromCrossings(const RobotMap& map) {
     std::map<std::string, const RobotMapLight*> last;
@@ -206,10 +240,15 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
     std::stable_sort(byRow.begin(), byRow.end(),
                      [&](size_t x, size_t y) { return map.lights[x].index < map.lights[y].index; });
     std::vector<char> locked(rows, 0);
+    const std::vector<double> arc = arcLengths(map);
     UserMap user;
     user.robot_map_id = map.map_id;
     UnionFind groups(map.lights.size());
-    std::vector<std::vector<size_t>> deadEndInteriors;
+    struct DeadEnd {
+        size_t s, e;                 // the cycle's extremity rows
+        std::vector<size_t> interior; // the lights recorded between them, by row
+    };
+    std::vector<DeadEnd> deadEnds;
     // Rows after the last closed cycle owe it a rigid motion; it is applied lazily, once per
     // row, so that N rows and C cycles cost O(N + sum of cycle lengths), not O(N C).
     Pose2 pending;
@@ -258,7 +297,8 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
             length += (P[i + 1] - P[i]).norm();
         }
         area += P[e].x() * P[s].y() - P[s].x() * P[e].y();
-        if (length > 0 && std::abs(area) / 2 / (length / 2) < params.dead_end_width) {
+        const bool flat = length > 0 && std::abs(area) / 2 / (length / 2) < params.dead_end_width;
+        if (flat || turnsAroundHalfway(map, arc, s, e, params)) {
             out.kind = CycleKind::DeadEnd;
             const auto first =
                 std::upper_bound(byRow.begin(), byRow.end(), s,
@@ -266,7 +306,7 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
             const auto last =
                 std::lower_bound(byRow.begin(), byRow.end(), e,
                                  [&](size_t i, size_t row) { return map.lights[i].index < row; });
-            deadEndInteriors.emplace_back(first, std::max(first, last));
+            deadEnds.push_back({s, e, std::vector<size_t>(first, std::max(first, last))});
         }
         user.cycles.push_back(out);
     }
@@ -279,20 +319,29 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         return (finalPose[x].t - finalPose[y].t).norm() < dist &&
                std::abs(halfTurnDiff(finalPose[x].theta, finalPose[y].theta)) < params.merge_angle;
     };
-    // Dead ends: the way out and the way back pass the same lights in reverse order.
-    for (const auto& interior : deadEndInteriors) {
+    // Dead ends: the way out and the way back pass the same lights in reverse order, and at
+    // mirrored distances from the turn. Odometry distance drifts little (heading is what drifts),
+    // so a record at arc length u from the cycle's start pairs with one at L - u on the way
+    // back: this holds however far eq. 1-2 left the two legs apart.
+    for (const auto& [start, e, interior] : deadEnds) {
         if (interior.size() < 2)
             continue;
+        const double length = arc[e] - arc[start];
+        auto at = [&](size_t k) { return arc[map.lights[interior[k]].index] - arc[start]; };
         size_t i = 0, j = interior.size() - 1;
         while (i < j) {
-            if (alike(interior[i], interior[j], 2 * params.merge_distance)) {
+            const double mismatch = at(i) + at(j) - length; // 0 for a light and its mirror
+            if (std::abs(mismatch) <= params.dead_end_arc_tolerance &&
+                // Seen from the robot, a tube passed the other way looks the same modulo pi:
+                // a drift-free check (after closing, headings can still be a radian off).
+                std::abs(halfTurnDiff(rel[interior[i]].theta, rel[interior[j]].theta)) <
+                    params.dead_end_angle) {
                 groups.unite(interior[i], interior[j]);
                 ++i, --j;
-            } else if (i + 1 < j &&
-                       alike(interior[i + 1], interior[j], 2 * params.merge_distance)) {
-                ++i; // a light seen only on the way out
+            } else if (mismatch > 0) {
+                --j; // j lies nearer the cycle's end than i's mirror: seen only on the way back
             } else {
-                --j; // ... or only on the way back
+                ++i; // i's mirror lies beyond j: seen only on the way out
             }
         }
     }

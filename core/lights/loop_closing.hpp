@@ -22,7 +22,20 @@ struct LoopClosingParams {
     double merge_distance = 1.0;     // instances closer than this after closing are one light
     double merge_angle = 0.35;       // ... and oriented alike within this (rad, modulo pi)
     double dead_end_width = 1.5;     // a cycle enclosing less mean width than this is out-and-back
+    double dead_end_arc_tolerance = 1.2; // m: a dead end's records pair when their distances
+                                         // from the turn (odometry arc length) agree this well
+    double dead_end_angle = 0.6;         // rad: ... and their orientations seen from the robot
+                                         // (modulo pi) agree this well
+    double turn_around_angle = 2.6;      // rad of heading change within ...
+    double turn_around_length = 3.0;     // ... this arc length (m) is the robot turning round
 };
+
+// Returns whether the cycle between trajectory rows s and e of `map` is out and back: the robot
+// turns round (turn_around_angle within turn_around_length of odometry arc) near the middle of
+// the cycle's arc length. `arc` holds the odometry arc length of every row. Unlike the area a
+// cycle encloses after closing, this holds at any heading drift.
+bool turnsAroundHalfway(const RobotMap& map, const std::vector<double>& arc, size_t s, size_t e,
+                        const LoopClosingParams& params = {});
 
 // Returns the cycles implied by the operator's crossing labels: every record of a label after
 // the first pairs with the label's previous record.
@@ -33,7 +46,8 @@ std::vector<CyclePair> cyclesFromCrossings(const RobotMap& map);
 // the cycle (eq. 1, the half-turn count p chosen by the smallest remaining offset), then
 // removing the remaining offset by scaling positive and negative x and y components apart
 // (eq. 2). Rows of closed cycles are marked: later cycles move them only rigidly. Dead-end
-// loops merge their lights in reverse order; any instances left coinciding are merged too.
+// loops merge their lights in reverse order, pairing records at mirrored odometry distances
+// from the turn; any instances left coinciding are merged too.
 // Throws std::invalid_argument naming a pair that is not two records of the map.
 UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
                    const LoopClosingParams& params = {});

@@ -485,3 +485,59 @@ TEST(LoopClosing, CyclesFromCrossingsPairsEachRevisitWithThePreviousRecord) {
         l.crossing.reset();
     EXPECT_TRUE(cyclesFromCrossings(map).empty());
 }
+
+// Issue "lights at real-world odometry": a 60 m dead end driven out and back with the heading
+// random walk of noise 0.02 (0.1 rad per sqrt metre). Eq. 1-2 leave the two legs metres apart,
+// so pairing by position after closing (the old rule, 2 m) left duplicates; pairing by mirrored
+// odometry distance from the turn finds every light.
+TEST(LoopClosing, LongDeadEndAtHighHeadingNoiseLeavesNoDuplicate) {
+    syn::Corridors c;
+    c.node("A", 0, 0), c.node("B", 60, 0);
+    c.edge("A", "B");
+    int seedsWithFarLegs = 0;
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+        syn::DriveParams params;
+        params.heading_noise = 0.1;
+        params.distance_noise = 0.002;
+        params.seed = seed;
+        params.crossings = {"A"};
+        const syn::Drive d = syn::drive(c, {"A", "B", "A"}, params);
+        const UserMap u = closeLoops(d.map, cyclesFromCrossings(d.map));
+        ASSERT_EQ(u.cycles.size(), 1u);
+        EXPECT_EQ(u.cycles[0].kind, CycleKind::DeadEnd) << "seed " << seed;
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        expectOneUserLightPerPhysicalLight(d, u);
+        // How far apart the legs were left: the case the old positional rule could not pair.
+        double worst = 0;
+        for (const auto& ul : u.lights)
+            if (ul.instances.size() == 2) {
+                const auto* a = d.map.findLight(ul.instances[0]);
+                const auto* b = d.map.findLight(ul.instances[1]);
+                const Pose2 pa = u.trajectory[a->index].pose *
+                                 (d.map.trajectory[a->index].pose.inverse() * a->pose);
+                const Pose2 pb = u.trajectory[b->index].pose *
+                                 (d.map.trajectory[b->index].pose.inverse() * b->pose);
+                worst = std::max(worst, (pa.t - pb.t).norm());
+            }
+        seedsWithFarLegs += worst > 2.0 ? 1 : 0;
+    }
+    EXPECT_GE(seedsWithFarLegs, 1) << "no seed separated the legs: the test proves nothing";
+}
+
+// A light seen on the way out only, in a long noisy dead end: its neighbours still pair.
+TEST(LoopClosing, LongDeadEndSkipsALightSeenOneWayOnly) {
+    syn::Corridors c;
+    c.node("A", 0, 0), c.node("B", 40, 0);
+    c.edge("A", "B");
+    syn::DriveParams params;
+    params.heading_noise = 0.08;
+    params.seed = 3;
+    params.crossings = {"A"};
+    syn::Drive d = syn::drive(c, {"A", "B", "A"}, params);
+    const auto third = syn::recordsOf(d.map, "E:A-B:3");
+    ASSERT_EQ(third.size(), 2u);
+    std::erase_if(d.map.lights, [&](const RobotMapLight& l) { return l.id == third[1]; });
+    d.map.map_id = computeMapId(d.map);
+    const UserMap u = closeLoops(d.map, cyclesFromCrossings(d.map));
+    expectOneUserLightPerPhysicalLight(d, u);
+}

@@ -323,3 +323,25 @@ TEST_F(OpenCycle, RefusesAUserMapOfAnotherRobotMap) {
     EXPECT_EQ(refusal(route, &truncated),
               "the user map's trajectory does not match the robot map's");
 }
+
+// Issue "lights at real-world odometry": at 1-2 % drift the user map's heading around a record is
+// tenths of a radian off, and a jump that took its rotation from there put the robot on a
+// skewed heading after every open cycle. The tube orientations of the two records fix the angle;
+// the user map only chooses its half turn.
+TEST_F(OpenCycle, JumpRotationIsTheRecordsPhaseEvenWhenTheUserMapIsSkewed) {
+    const auto c = map->records("N:C");
+    const InstanceGraph exact(robot(), user());
+    const double phase = exact.jumpRotation(exact.indexOf(c[0]), exact.indexOf(c[1]));
+    UserMap skewed = user();
+    const size_t row = record(robot(), c[1]).index;
+    for (double skew : {0.25, -0.4}) {
+        skewed.trajectory[row].pose.theta = user().trajectory[row].pose.theta + skew;
+        const InstanceGraph g(robot(), skewed);
+        const double r = g.jumpRotation(g.indexOf(c[0]), g.indexOf(c[1]));
+        EXPECT_NEAR(halfTurnDiff(r, record(robot(), c[1]).pose.theta -
+                                        record(robot(), c[0]).pose.theta),
+                    0.0, 1e-12)
+            << "skew " << skew;
+        EXPECT_NEAR(angleDiff(r, phase), 0.0, 1e-12) << "skew " << skew;
+    }
+}
