@@ -16,7 +16,7 @@ waymark_add_test(io_test core/io/world_test.cpp core/io/scenario_test.cpp core/i
 waymark_add_test(sim_test core/sim/odometry_model_test.cpp core/sim/autopilot_test.cpp
   core/sim/ceiling_camera_test.cpp core/sim/user_map_evaluation_test.cpp)
 # Evaluation: the pose error against the map near the robot.
-target_sources(sim_test PRIVATE core/sim/local_pose_error_test.cpp)
+target_sources(sim_test PRIVATE core/sim/local_pose_error_test.cpp core/sim/light_faults_test.cpp)
 waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pixel_ratio_test.cpp
   core/lights/robot_map_test.cpp core/lights/loop_closing_test.cpp)
 target_include_directories(lights_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
@@ -24,7 +24,8 @@ waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp)
 waymark_add_test(route_test core/route/route_conversion_test.cpp core/route/local_view_test.cpp
   core/route/route_io_test.cpp)
 target_include_directories(route_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
-waymark_add_test(nav_test core/nav/pose_estimator_test.cpp core/nav/navigation_test.cpp)
+waymark_add_test(nav_test core/nav/pose_estimator_test.cpp core/nav/navigation_test.cpp
+  core/nav/light_correction_test.cpp)
 waymark_add_test(robot_test core/robot/robot_runtime_test.cpp
   core/robot/robot_runtime_markers_test.cpp)
 waymark_add_test(protocol_test core/protocol/frame_codec_test.cpp core/protocol/messages_test.cpp)

@@ -84,6 +84,20 @@ TEST(ScenarioTest, LoadsEveryField) {
     EXPECT_EQ(s.routes[1].via[1].node, "C");
 }
 
+TEST(ScenarioTest, LoadsFaults) {
+    const ScenarioDir dir("faults");
+    Json j = Json::parse(kScenario);
+    j["faults"] = {{"lights_off", {"N:B", "E:A-B:2"}}, {"lights_off_fraction", 0.25}};
+    writeJsonFileAtomic(dir.path("s.json"), j);
+    const Scenario s = loadScenario(dir.path("s.json"));
+    EXPECT_EQ(s.faults.lights_off, (std::vector<std::string>{"N:B", "E:A-B:2"}));
+    EXPECT_DOUBLE_EQ(s.faults.lights_off_fraction, 0.25);
+    writeJsonFileAtomic(dir.path("none.json"), Json::parse(kScenario));
+    const Scenario none = loadScenario(dir.path("none.json"));
+    EXPECT_TRUE(none.faults.lights_off.empty());
+    EXPECT_EQ(none.faults.lights_off_fraction, 0.0);
+}
+
 TEST(ScenarioTest, DefaultsAndInlineWorld) {
     Json j = Json::parse(R"({ "format": "waymark-scenario", "version": 1, "name": "min",
                                "learn": { "tour": ["C", "A"] } })");
@@ -170,7 +184,7 @@ const BadScenario kBadScenarios[] = {
      "{src}: /version: unsupported version 0 (this reader supports version 1)"},
     {"UnknownTopLevelField", R"([{"op": "add", "path": "/robots", "value": {}}])", nullptr,
      "{src}: /robots: unknown field (allowed: format, version, name, world, modality, seed, "
-     "robot, learn, routes)"},
+     "robot, learn, routes, faults)"},
     {"MissingName", R"([{"op": "remove", "path": "/name"}])", nullptr,
      "{src}: /name: missing required field"},
     {"MissingWorld", R"([{"op": "remove", "path": "/world"}])", nullptr,
@@ -279,6 +293,20 @@ const BadScenario kBadScenarios[] = {
     {"ViaRepeatsPoint", R"([{"op": "add", "path": "/routes/0/via/-",
                             "value": {"node": "A", "toward": "B", "distance": 3.0}}])",
      nullptr, "{src}: /routes/0/via/3: same point as the previous item"},
+    {"FaultsUnknownLight",
+     R"([{"op": "add", "path": "/faults", "value": {"lights_off": ["N:A", "N:Q"]}}])", nullptr,
+     "{src}: /faults/lights_off/1: unknown world light \"N:Q\""},
+    {"FaultsLightTwice",
+     R"([{"op": "add", "path": "/faults", "value": {"lights_off": ["N:B", "N:B"]}}])", nullptr,
+     "{src}: /faults/lights_off/1: light \"N:B\" is listed twice"},
+    {"FaultsFractionAboveOne",
+     R"([{"op": "add", "path": "/faults", "value": {"lights_off_fraction": 1.5}}])", nullptr,
+     "{src}: /faults/lights_off_fraction: must be <= 1, got 1.5"},
+    {"FaultsNegativeFraction",
+     R"([{"op": "add", "path": "/faults", "value": {"lights_off_fraction": -0.1}}])", nullptr,
+     "{src}: /faults/lights_off_fraction: must be >= 0, got -0.1"},
+    {"FaultsUnknownField", R"([{"op": "add", "path": "/faults", "value": {"sun": 1}}])", nullptr,
+     "{src}: /faults/sun: unknown field (allowed: lights_off, lights_off_fraction)"},
 };
 
 class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};

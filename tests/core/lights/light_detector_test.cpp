@@ -1,5 +1,6 @@
 #include "../sim/one_light_world.hpp"
 #include "lights/light_detector.hpp"
+#include "lights/pixel_ratio.hpp"
 #include "sim/ceiling_camera.hpp"
 
 #include <gtest/gtest.h>
@@ -54,6 +55,31 @@ TEST(LightDetector, RejectsALightTouchingTheBorder) {
     ASSERT_FALSE(vis[0].inside);
     const auto r = detectLight(cam.render(w, Pose2()), cam.spec().intrinsics);
     EXPECT_EQ(r.outcome, DetectionOutcome::TouchesBorder);
+}
+
+// Issue "lights at real-world odometry": a robot a metre off the line sees the next tube cut by
+// the frame. The cut tube still gives its axis: the heading and the offset across it.
+TEST(LightDetector, ATubeCutByTheBorderStillGivesItsAxis) {
+    for (const auto& [x, y, theta] :
+         {std::tuple{1.1, 0.3, 0.0}, std::tuple{1.15, -0.2, 0.1}, std::tuple{0.2, 1.6, 1.45}}) {
+        const World w = oneLight(x, y, theta);
+        CeilingCamera cam({}, 4);
+        const auto vis = cam.visibleLights(w, Pose2());
+        ASSERT_EQ(vis.size(), 1u);
+        ASSERT_FALSE(vis[0].inside);
+        const auto r = detectLight(cam.render(w, Pose2()), cam.spec().intrinsics);
+        EXPECT_EQ(r.outcome, DetectionOutcome::TouchesBorder);
+        EXPECT_FALSE(r.light.has_value()); // never a light position: the centroid is biased
+        ASSERT_TRUE(r.partial.has_value()) << x << " " << y;
+        const Pose2 rel = lightInRobotFrame(r.partial->centroid_px, r.partial->angle_image,
+                                            cam.spec().intrinsics, cam.trueMetresPerPixel(w));
+        EXPECT_NEAR(halfTurnDiff(rel.theta, theta), 0.0, 0.03) << x << " " << y;
+        // The seen centroid lies on the tube's axis, within half a tube of its centre.
+        const Eigen::Vector2d axis(std::cos(theta), std::sin(theta));
+        const Eigen::Vector2d d = rel.t - Eigen::Vector2d(x, y);
+        EXPECT_LT(std::abs(axis.x() * d.y() - axis.y() * d.x()), 0.04) << x << " " << y;
+        EXPECT_LT(std::abs(axis.dot(d)), 0.6) << x << " " << y;
+    }
 }
 
 TEST(LightDetector, SunlitCeilingDefeatsTheThreshold) {

@@ -1,0 +1,132 @@
+#include "nav/light_correction.hpp"
+
+#include "lights/pixel_ratio.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace waymark;
+
+namespace {
+
+// A map of three records along the x axis, 5 m apart, and the detection of a tube seen straight
+// above a robot standing at `robot` (true pose).
+struct LineOfLights {
+    RobotMap map;
+    CameraIntrinsics camera;
+    LineOfLights() {
+        map.metres_per_pixel = 0.005;
+        for (int k = 0; k < 3; ++k) {
+            RobotMapLight l;
+            l.id = "l" + std::to_string(k + 1);
+            l.pose = Pose2(Eigen::Vector2d(5.0 * k, 0.0), 0.0);
+            map.lights.push_back(l);
+        }
+    }
+    // The detection a robot at `robot` makes of record k: its pixel position inverted from
+    // lightInRobotFrame, which is linear in the ratio.
+    LightDetection seenFrom(const Pose2& robot, size_t k) const {
+        const Pose2 rel = robot.inverse() * map.lights[k].pose;
+        // Find the pixel by probing the linear map at two points.
+        const Eigen::Vector2d c(camera.cx, camera.cy);
+        const Pose2 at0 = lightInRobotFrame(c, 0.0, camera, map.metres_per_pixel);
+        const Pose2 ax = lightInRobotFrame(c + Eigen::Vector2d(1, 0), 0.0, camera, map.metres_per_pixel);
+        const Pose2 ay = lightInRobotFrame(c + Eigen::Vector2d(0, 1), 0.0, camera, map.metres_per_pixel);
+        Eigen::Matrix2d m;
+        m.col(0) = ax.t - at0.t, m.col(1) = ay.t - at0.t;
+        LightDetection d;
+        d.centroid_px = c + m.inverse() * (rel.t - at0.t);
+        d.angle_image = wrapHalfTurn(at0.theta - rel.theta) * -1.0;
+        // The image angle that gives rel.theta: lightInRobotFrame(angle) = at0.theta - angle
+        // or + angle; solve by checking both signs.
+        for (double a : {rel.theta - at0.theta, at0.theta - rel.theta})
+            if (std::abs(halfTurnDiff(lightInRobotFrame(d.centroid_px, wrapHalfTurn(a), camera,
+                                                        map.metres_per_pixel)
+                                          .theta,
+                                      rel.theta)) < 1e-9)
+                d.angle_image = wrapHalfTurn(a);
+        return d;
+    }
+};
+
+} // namespace
+
+TEST(CorrectionGate, WidensWithTheDistanceDrivenSinceTheLastFixUpToItsLimit) {
+    const GateParams p;
+    const Gate g0 = correctionGate(p, 0.0);
+    EXPECT_DOUBLE_EQ(g0.distance, p.distance);
+    EXPECT_DOUBLE_EQ(g0.angle, p.angle);
+    const Gate g4 = correctionGate(p, 4.0);
+    EXPECT_DOUBLE_EQ(g4.distance, p.distance + 4.0 * p.distance_per_m);
+    EXPECT_DOUBLE_EQ(g4.angle, p.angle + 4.0 * p.angle_per_m);
+    const Gate far = correctionGate(p, 1000.0);
+    EXPECT_DOUBLE_EQ(far.distance, p.max_distance);
+    EXPECT_DOUBLE_EQ(far.angle, p.max_angle);
+    EXPECT_DOUBLE_EQ(correctionGate(p, -3.0).distance, p.distance);
+}
+
+TEST(MatchLight, TakesTheLandmarkNearestTheEstimateAndItsPose) {
+    const LineOfLights w;
+    const Pose2 truth(Eigen::Vector2d(5.1, 0.2), 0.05);
+    const LightDetection d = w.seenFrom(truth, 1);
+    // The estimate 1.2 m behind and 0.5 m aside after a long drive without a fix.
+    const Pose2 estimate(Eigen::Vector2d(3.9, 0.7), 0.15);
+    const LightMatch m =
+        matchLight(d, estimate, w.map, {0, 1, 2}, w.camera, Gate{2.0, 0.5});
+    ASSERT_EQ(m.verdict, MatchVerdict::Accepted);
+    ASSERT_TRUE(m.record);
+    EXPECT_EQ(*m.record, 1u);
+    EXPECT_NEAR((m.measured.t - truth.t).norm(), 0.0, 1e-6);
+    EXPECT_NEAR(angleDiff(m.measured.theta, truth.theta), 0.0, 1e-6);
+    EXPECT_NEAR(m.distance, (truth.t - estimate.t).norm(), 1e-6);
+}
+
+TEST(MatchLight, RefusesOutsideTheGateAndSaysWhy) {
+    const LineOfLights w;
+    const Pose2 truth(Eigen::Vector2d(5.0, 0.0), 0.0);
+    const LightDetection d = w.seenFrom(truth, 1);
+    const LightMatch far = matchLight(d, Pose2(Eigen::Vector2d(3.5, 0.0), 0.0), w.map, {1},
+                                      w.camera, Gate{1.0, 0.35});
+    EXPECT_EQ(far.verdict, MatchVerdict::OutsideGate);
+    EXPECT_NEAR(far.distance, 1.5, 1e-6);
+    const LightMatch turned = matchLight(d, Pose2(Eigen::Vector2d(5.0, 0.0), 0.5), w.map, {1},
+                                         w.camera, Gate{1.0, 0.35});
+    EXPECT_EQ(turned.verdict, MatchVerdict::OutsideGate);
+    EXPECT_STREQ(toString(turned.verdict), "outside-gate");
+    const LightMatch none = matchLight(d, truth, w.map, {}, w.camera, Gate{1.0, 0.35});
+    EXPECT_EQ(none.verdict, MatchVerdict::NoCandidate);
+    EXPECT_FALSE(none.record);
+}
+
+TEST(MatchLight, TwoRecordsThatFitAlikeAreAmbiguous) {
+    LineOfLights w;
+    w.map.lights[2].pose = Pose2(Eigen::Vector2d(6.4, 0.0), 0.0); // a second record 1.4 m on
+    const Pose2 truth(Eigen::Vector2d(5.7, 0.0), 0.0);
+    const LightDetection d = w.seenFrom(truth, 1);
+    // The estimate halfway between what the two records imply.
+    const LightMatch m = matchLight(d, Pose2(Eigen::Vector2d(6.4, 0.0), 0.0), w.map, {1, 2},
+                                    w.camera, Gate{2.0, 0.5});
+    EXPECT_EQ(m.verdict, MatchVerdict::Ambiguous);
+    ASSERT_TRUE(m.runner_up);
+}
+
+TEST(MatchLight, TheHeadingsHalfTurnFollowsTheEstimate) {
+    const LineOfLights w;
+    const Pose2 truth(Eigen::Vector2d(5.0, 0.1), kPi - 0.05); // driving back along the line
+    const LightDetection d = w.seenFrom(truth, 1);
+    const LightMatch m = matchLight(d, Pose2(Eigen::Vector2d(5.2, 0.0), kPi - 0.3), w.map, {1},
+                                    w.camera, Gate{1.0, 0.5});
+    ASSERT_EQ(m.verdict, MatchVerdict::Accepted);
+    EXPECT_NEAR(angleDiff(m.measured.theta, truth.theta), 0.0, 1e-6);
+}
+
+TEST(AcrossAxisOnly, MovesTheEstimateAcrossTheTubeAndTakesTheHeading) {
+    const Pose2 estimate(Eigen::Vector2d(2.0, 1.0), 0.3);
+    const Pose2 measured(Eigen::Vector2d(2.5, 0.2), 0.1);
+    const Pose2 p = acrossAxisOnly(estimate, measured, 0.0); // tube along x
+    EXPECT_NEAR(p.x(), 2.0, 1e-12);
+    EXPECT_NEAR(p.y(), 0.2, 1e-12);
+    EXPECT_NEAR(p.theta, 0.1, 1e-12);
+    const Pose2 q = acrossAxisOnly(estimate, measured, kPi / 2); // tube along y
+    EXPECT_NEAR(q.x(), 2.5, 1e-12);
+    EXPECT_NEAR(q.y(), 1.0, 1e-12);
+}
