@@ -62,6 +62,100 @@ std::vector<double> arcLengths(const RobotMap& map) {
     return arc;
 }
 
+// Returns whether the crossing labels of these records, in row order, read the same backwards.
+bool crossingsMirror(const RobotMap& map, const std::vector<size_t>& records) {
+    std::vector<std::string> labels;
+    for (size_t i : records)
+        if (map.lights[i].crossing)
+            labels.push_back(*map.lights[i].crossing);
+    return std::equal(labels.begin(), labels.begin() + labels.size() / 2, labels.rbegin());
+}
+
+// Pairs the records of corridor legs driven more than once (see closeLoops).
+template <class Groups>
+void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
+                       const std::vector<Pose2>& rel, const std::vector<size_t>& byRow,
+                       Groups& groups, const LoopClosingParams& params) {
+    const size_t rows = map.trajectory.size();
+    std::vector<double> h(rows, 0.0); // unwrapped odometry heading
+    for (size_t i = 1; i < rows; ++i)
+        h[i] = h[i - 1] +
+               angleDiff(map.trajectory[i].pose.theta, map.trajectory[i - 1].pose.theta);
+    std::map<size_t, int> groupSize;
+    for (size_t i = 0; i < map.lights.size(); ++i)
+        ++groupSize[groups.find(i)];
+    std::vector<size_t> anchors;
+    for (size_t i : byRow)
+        if (groupSize[groups.find(i)] > 1)
+            anchors.push_back(i);
+    struct Leg {
+        size_t p, q; // anchor records at its ends
+        std::vector<size_t> interior;
+    };
+    std::vector<Leg> legs;
+    for (size_t k = 1; k < anchors.size(); ++k) {
+        Leg leg{anchors[k - 1], anchors[k], {}};
+        for (size_t i : byRow)
+            if (map.lights[i].index > map.lights[leg.p].index &&
+                map.lights[i].index < map.lights[leg.q].index)
+                leg.interior.push_back(i);
+        if (!leg.interior.empty() && groups.find(leg.p) != groups.find(leg.q))
+            legs.push_back(std::move(leg));
+    }
+    auto row = [&](size_t light) { return map.lights[light].index; };
+    // The heading once the robot has left an anchor (at a crossing it may turn on the spot).
+    auto leaving = [&](size_t from, int dir) {
+        size_t r = row(from);
+        while (r > 0 && r + 1 < rows && std::abs(arc[r] - arc[row(from)]) < 1.5)
+            r = dir > 0 ? r + 1 : r - 1;
+        return h[r];
+    };
+    for (size_t a = 0; a < legs.size(); ++a)
+        for (size_t b = a + 1; b < legs.size(); ++b) {
+            const Leg& x = legs[a];
+            const Leg& y = legs[b];
+            const bool same = groups.find(x.p) == groups.find(y.p) &&
+                              groups.find(x.q) == groups.find(y.q);
+            const bool reversed = groups.find(x.p) == groups.find(y.q) &&
+                                  groups.find(x.q) == groups.find(y.p);
+            if (!same && !reversed)
+                continue;
+            const double lx = arc[row(x.q)] - arc[row(x.p)], ly = arc[row(y.q)] - arc[row(y.p)];
+            if (std::abs(lx - ly) > params.dead_end_arc_tolerance + 0.03 * std::max(lx, ly))
+                continue;
+            const double hx0 = leaving(x.p, +1), hy0 = same ? leaving(y.p, +1) : leaving(y.q, -1);
+            // Position along x's direction of travel, scaled to x's length.
+            auto ux = [&](size_t i) { return arc[row(i)] - arc[row(x.p)]; };
+            auto uy = [&](size_t i) {
+                const double u = arc[row(i)] - arc[row(y.p)];
+                return (same ? u : ly - u) * lx / ly;
+            };
+            // y's records in x's direction of travel.
+            std::vector<size_t> ys = y.interior;
+            if (!same)
+                std::reverse(ys.begin(), ys.end());
+            size_t i = 0, j = 0;
+            while (i < x.interior.size() && j < ys.size()) {
+                const size_t r = x.interior[i], t = ys[j];
+                const double mismatch = uy(t) - ux(r);
+                // Turned alike since leaving the leg's start (a corner on one pass only is
+                // another corridor), and the tube seen alike from the robot.
+                const double turnX = h[row(r)] - hx0;
+                const double turnY = same ? h[row(t)] - hy0 : h[row(t)] - hy0;
+                const bool alikeTurn = std::abs(wrapAngle(turnX - turnY)) < params.leg_turn;
+                if (std::abs(mismatch) <= params.dead_end_arc_tolerance && alikeTurn &&
+                    std::abs(halfTurnDiff(rel[r].theta, rel[t].theta)) < params.dead_end_angle) {
+                    groups.unite(r, t);
+                    ++i, ++j;
+                } else if (mismatch > 0) {
+                    ++i; // r lies before t's place: seen on x's pass only
+                } else {
+                    ++j;
+                }
+            }
+        }
+}
+
 } // namespace
 
 bool turnsAroundHalfway(const RobotMap& map, const std::vector<double>& arc, size_t s, size_t e,
@@ -298,15 +392,20 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         }
         area += P[e].x() * P[s].y() - P[s].x() * P[e].y();
         const bool flat = length > 0 && std::abs(area) / 2 / (length / 2) < params.dead_end_width;
-        if (flat || turnsAroundHalfway(map, arc, s, e, params)) {
+        const auto first =
+            std::upper_bound(byRow.begin(), byRow.end(), s,
+                             [&](size_t row, size_t i) { return row < map.lights[i].index; });
+        const auto last =
+            std::lower_bound(byRow.begin(), byRow.end(), e,
+                             [&](size_t i, size_t row) { return map.lights[i].index < row; });
+        std::vector<size_t> interior(first, std::max(first, last));
+        // Drift-free test for cycles the drift left wide open: the robot turned round halfway
+        // and the crossings it labelled on the way back are those of the way out, reversed (a
+        // loop with a dead-end spur also turns round halfway, but passes other crossings).
+        if (flat || (turnsAroundHalfway(map, arc, s, e, params) &&
+                     crossingsMirror(map, interior))) {
             out.kind = CycleKind::DeadEnd;
-            const auto first =
-                std::upper_bound(byRow.begin(), byRow.end(), s,
-                                 [&](size_t row, size_t i) { return row < map.lights[i].index; });
-            const auto last =
-                std::lower_bound(byRow.begin(), byRow.end(), e,
-                                 [&](size_t i, size_t row) { return map.lights[i].index < row; });
-            deadEnds.push_back({s, e, std::vector<size_t>(first, std::max(first, last))});
+            deadEnds.push_back({s, e, std::move(interior)});
         }
         user.cycles.push_back(out);
     }
@@ -331,7 +430,9 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         size_t i = 0, j = interior.size() - 1;
         while (i < j) {
             const double mismatch = at(i) + at(j) - length; // 0 for a light and its mirror
-            if (std::abs(mismatch) <= params.dead_end_arc_tolerance &&
+            const auto& ci = map.lights[interior[i]].crossing;
+            const auto& cj = map.lights[interior[j]].crossing;
+            if (std::abs(mismatch) <= params.dead_end_arc_tolerance && (!ci || !cj || *ci == *cj) &&
                 // Seen from the robot, a tube passed the other way looks the same modulo pi:
                 // a drift-free check (after closing, headings can still be a radian off).
                 std::abs(halfTurnDiff(rel[interior[i]].theta, rel[interior[j]].theta)) <
@@ -345,6 +446,11 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
             }
         }
     }
+    // Corridors driven twice between two crossings already joined (a leg of one cycle driven
+    // again in a later one): the drift can leave the two passes metres apart, but odometry
+    // distance along each pass holds, so their records pair by arc length from the leg's ends,
+    // as in dead ends. Legs run between consecutive anchors (records of lights seen twice).
+    mergeRepeatedLegs(map, arc, rel, byRow, groups, params);
     // Corridors driven twice in a cycle leave coinciding records: one light each.
     // A grid of merge_distance cells: only neighbouring cells can hold coinciding records.
     std::map<std::pair<long, long>, std::vector<size_t>> grid;

@@ -26,6 +26,8 @@ struct LoopClosingParams {
                                          // from the turn (odometry arc length) agree this well
     double dead_end_angle = 0.6;         // rad: ... and their orientations seen from the robot
                                          // (modulo pi) agree this well
+    double leg_turn = 1.0;               // rad: records of a leg driven twice pair only when the
+                                         // robot had turned alike since leaving the leg's start
     double turn_around_angle = 2.6;      // rad of heading change within ...
     double turn_around_length = 3.0;     // ... this arc length (m) is the robot turning round
 };

@@ -268,7 +268,8 @@ void RobotRuntime::tickNavigating() {
             estimator_.fuse(img.t, across, nav.position_gain, nav.heading_gain);
             ev.measured = across;
             ev.kind = "corrected-partial";
-            fixTravelled_ = travelled_;
+            // The gate stays as wide as the last whole fix left it: along the tube the error
+            // is still that of odometry since then.
             trace(std::move(ev));
             continue;
         }
