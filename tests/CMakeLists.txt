@@ -20,7 +20,8 @@ target_sources(sim_test PRIVATE core/sim/local_pose_error_test.cpp core/sim/ligh
 waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pixel_ratio_test.cpp
   core/lights/robot_map_test.cpp core/lights/loop_closing_test.cpp)
 target_include_directories(lights_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
-waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp)
+waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp
+  core/pipeline/real_odometry_test.cpp)
 waymark_add_test(route_test core/route/route_conversion_test.cpp core/route/local_view_test.cpp
   core/route/route_io_test.cpp)
 target_include_directories(route_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)

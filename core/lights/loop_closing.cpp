@@ -251,14 +251,26 @@ closeChain(const ChainInput& in, int maxHalfTurns,
     for (int p = -maxHalfTurns; p <= maxHalfTurns; ++p)
         if (std::abs(base + p * kPi) < leastRotation)
             leastRotation = std::abs(base + p * kPi), leastP = p;
+    const auto offsetFor = [&](int p) {
+        const double total = base + p * kPi;
+        return (rotated(total, nullptr, nullptr) - (targetForRotation(total) - P[in.s])).norm();
+    };
     for (int p = -maxHalfTurns; p <= maxHalfTurns; ++p) {
         const double total = base + p * kPi;
         if (std::abs(total) > bound && p != leastP)
             continue;
-        const Eigen::Vector2d residual =
-            rotated(total, nullptr, nullptr) - (targetForRotation(total) - P[in.s]);
-        if (residual.norm() < bestOffset - 1e-9)
-            bestOffset = residual.norm(), bestP = p;
+        const double offset = offsetFor(p);
+        if (offset < bestOffset - 1e-9)
+            bestOffset = offset, bestP = p;
+    }
+    // Odometry heading drifts as a random walk: a half turn more than the least rotation is
+    // rare, and a loop's shape can make a wrong phase land its end closer by chance (a 3 x 2
+    // block loop at 1.5 % noise chose 4.1 rad over 1.0). Keep the least rotation unless
+    // another phase closes the loop far better.
+    if (bestP != leastP) {
+        const double least = offsetFor(leastP);
+        if (bestOffset > in.phaseEvidence * least)
+            bestP = leastP, bestOffset = least;
     }
     const double total = base + bestP * kPi;
     std::vector<Eigen::Vector2d> d(n);
