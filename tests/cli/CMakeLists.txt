@@ -17,7 +17,8 @@ endforeach()
 foreach(case IN ITEMS no_arguments unknown_command learn_missing_output
                       learn_output_without_value learn_unknown_option learn_no_scenario
                       scenario_missing_report scenario_unknown_subcommand
-                      scenario_unknown_option)
+                      scenario_unknown_option sweep_bad_noise sweep_bad_seeds
+                      sweep_lights_off_above_one sweep_option_on_run)
   waymark_add_cli_test(usage.${case})
 endforeach()
 
@@ -31,6 +32,7 @@ endforeach()
 # A tiny world (two corridors, 26 m tour): about two seconds each.
 waymark_add_cli_test(learn.tiny)
 waymark_add_cli_test(scenario.run.tiny)
+waymark_add_cli_test(scenario.sweep.tiny)
 
 # correct, route convert and export on the tiny scenario's maps (each case learns it first).
 foreach(case IN ITEMS correct.help correct.tiny correct.manual_pairs correct.unknown_pair

@@ -137,6 +137,20 @@ USAGE_CASES = {
     "usage.scenario_unknown_option": (["scenario", "run", TINY, "--report", "OUT:r.json",
                                        "--bogus"],
                                       "waymark-cli scenario: unknown option --bogus"),
+    "usage.sweep_bad_noise": (["scenario", "sweep", TINY, "--noise", "0.01,x",
+                               "--report", "OUT:s.json"],
+                              'waymark-cli scenario: --noise: "x" is not a non-negative number'),
+    "usage.sweep_bad_seeds": (["scenario", "sweep", TINY, "--seeds", "0", "--report", "OUT:s.json"],
+                              "waymark-cli scenario: --seeds: expected a whole number from 1 "
+                              "to 1000, got 0"),
+    "usage.sweep_lights_off_above_one": (["scenario", "sweep", TINY, "--lights-off", "1.5",
+                                          "--report", "OUT:s.json"],
+                                         "waymark-cli scenario: --lights-off: expected one "
+                                         "share from 0 to 1, got 1.5"),
+    "usage.sweep_option_on_run": (["scenario", "run", TINY, "--noise", "0.01",
+                                   "--report", "OUT:r.json"],
+                                  "waymark-cli scenario: --noise is an option of "
+                                  "'scenario sweep'"),
 }
 
 
@@ -293,6 +307,29 @@ def case_scenario_run_tiny(ctx):
 
 
 # --- correct, route convert, export (maps learned from the tiny scenario) --------------------
+
+def case_scenario_sweep_tiny(ctx):
+    report_path = ctx.out("sweep.json")
+    run = ctx.run("scenario", "sweep", TINY, "--noise", "0.002,0.01", "--seeds", "2",
+                  "--jobs", "2", "--report", report_path)
+    expect_exit(run, EXIT_OK)
+    report = load_json(report_path, run)
+    check(report.get("format") == "waymark-sweep", f"format is {report.get('format')!r}", run)
+    cells = report.get("cells")
+    check(isinstance(cells, list) and len(cells) == 2, f"expected 2 cells, got {cells!r}", run)
+    for cell, noise in zip(cells, [0.002, 0.01]):
+        check(cell["noise"] == noise and cell["runs"] == 2, f"cell {cell!r}", run)
+        check(0 <= cell["reached"] <= cell["routes"], f"cell {cell!r}", run)
+        for key in ("worst_arrival_error_m", "median_arrival_error_m", "median_user_map_rms_m",
+                    "duplicate_lights_left", "false_merges", "wrong_corrections"):
+            check(is_number(cell.get(key)), f"cell has no number {key}: {cell!r}", run)
+    lines = run.out.splitlines()
+    check(lines and lines[0].split()[:3] == ["noise", "spacing", "reached"],
+          "expected the table header on stdout", run)
+    check(len(lines) >= 3 and lines[1].startswith("0.002") and lines[2].startswith("0.01"),
+          "expected one table line per cell", run)
+    expect_in("sweep: 4 of 4 runs", run.err, "stderr (progress)", run)
+
 
 def learned_map(ctx):
     """Learns the tiny scenario into robot-map.json; returns (path, map object)."""
@@ -632,6 +669,7 @@ CASES = {
     "scenario.help": case_scenario_help,
     "learn.tiny": case_learn_tiny,
     "scenario.run.tiny": case_scenario_run_tiny,
+    "scenario.sweep.tiny": case_scenario_sweep_tiny,
     "correct.help": case_correct_help,
     "correct.tiny": case_correct_tiny,
     "correct.manual_pairs": case_correct_manual_pairs,
