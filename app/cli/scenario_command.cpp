@@ -113,7 +113,8 @@ int sweepCommand(const Args& args, Io io) {
     }
     writeJsonFileAtomic(reportPath, sweepToJson(scenario.name, grid, cells));
     io.out << sweepTable(cells);
-    for (double s : grid.spacing.empty() ? std::vector<double>{cells.front().spacing} : grid.spacing) {
+    for (double s :
+         grid.spacing.empty() ? std::vector<double>{cells.front().spacing} : grid.spacing) {
         const auto cliff = sweepCliff(cells, s);
         io.out << "spacing " << s << " m: "
                << (cliff ? "routes reached drop below 95 % at noise " + std::to_string(*cliff)

@@ -264,8 +264,8 @@ class ScenarioParser {
             }
         faults.lights_off_fraction = f->optionalNonNegative("lights_off_fraction", 0.0);
         if (faults.lights_off_fraction > 1.0)
-            f->failAt("lights_off_fraction", "must be <= 1, got " +
-                                                  formatNumber(faults.lights_off_fraction));
+            f->failAt("lights_off_fraction",
+                      "must be <= 1, got " + formatNumber(faults.lights_off_fraction));
     }
 
     JsonCursor root_;

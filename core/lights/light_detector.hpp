@@ -11,10 +11,10 @@
 namespace waymark {
 
 struct LightDetectorParams {
-    int min_pixels = 120;              // bright pixels needed for a light (paper §3)
-    double max_bright_fraction = 0.25; // more than this is glare or an over-exposed frame
-    double min_contrast = 40.0;        // grey levels between the bright and dark class means
-    double min_elongation = 2.0;       // a tube is long: ratio of its principal axes
+    int min_pixels = 120;                // bright pixels needed for a light (paper §3)
+    double max_bright_fraction = 0.25;   // more than this is glare or an over-exposed frame
+    double min_contrast = 40.0;          // grey levels between the bright and dark class means
+    double min_elongation = 2.0;         // a tube is long: ratio of its principal axes
     double partial_min_elongation = 3.0; // a tube cut by the border still gives its axis when
                                          // what is seen of it is this elongated
 };

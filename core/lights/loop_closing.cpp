@@ -79,8 +79,7 @@ void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
     const size_t rows = map.trajectory.size();
     std::vector<double> h(rows, 0.0); // unwrapped odometry heading
     for (size_t i = 1; i < rows; ++i)
-        h[i] = h[i - 1] +
-               angleDiff(map.trajectory[i].pose.theta, map.trajectory[i - 1].pose.theta);
+        h[i] = h[i - 1] + angleDiff(map.trajectory[i].pose.theta, map.trajectory[i - 1].pose.theta);
     std::map<size_t, int> groupSize;
     for (size_t i = 0; i < map.lights.size(); ++i)
         ++groupSize[groups.find(i)];
@@ -114,10 +113,10 @@ void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
         for (size_t b = a + 1; b < legs.size(); ++b) {
             const Leg& x = legs[a];
             const Leg& y = legs[b];
-            const bool same = groups.find(x.p) == groups.find(y.p) &&
-                              groups.find(x.q) == groups.find(y.q);
-            const bool reversed = groups.find(x.p) == groups.find(y.q) &&
-                                  groups.find(x.q) == groups.find(y.p);
+            const bool same =
+                groups.find(x.p) == groups.find(y.p) && groups.find(x.q) == groups.find(y.q);
+            const bool reversed =
+                groups.find(x.p) == groups.find(y.q) && groups.find(x.q) == groups.find(y.p);
             if (!same && !reversed)
                 continue;
             const double lx = arc[row(x.q)] - arc[row(x.p)], ly = arc[row(y.q)] - arc[row(y.p)];
@@ -351,7 +350,7 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
     user.robot_map_id = map.map_id;
     UnionFind groups(map.lights.size());
     struct DeadEnd {
-        size_t s, e;                 // the cycle's extremity rows
+        size_t s, e;                  // the cycle's extremity rows
         std::vector<size_t> interior; // the lights recorded between them, by row
     };
     std::vector<DeadEnd> deadEnds;
@@ -414,8 +413,8 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         // Drift-free test for cycles the drift left wide open: the robot turned round halfway
         // and the crossings it labelled on the way back are those of the way out, reversed (a
         // loop with a dead-end spur also turns round halfway, but passes other crossings).
-        if (flat || (turnsAroundHalfway(map, arc, s, e, params) &&
-                     crossingsMirror(map, interior))) {
+        if (flat ||
+            (turnsAroundHalfway(map, arc, s, e, params) && crossingsMirror(map, interior))) {
             out.kind = CycleKind::DeadEnd;
             deadEnds.push_back({s, e, std::move(interior)});
         }

@@ -77,7 +77,7 @@ struct ChainInput {
     size_t s, e;
     double thetaS, thetaE; // orientations of the extremity lights, modulo pi
     double maxDriftPerMetre = 0.05;
-    bool moveSuffix = true; // false: leave rows after e alone, the caller applies `suffix`
+    bool moveSuffix = true;     // false: leave rows after e alone, the caller applies `suffix`
     double phaseEvidence = 0.3; // another half-turn count than the least rotation's is taken
                                 // only when it leaves under this share of its end offset
 };

@@ -27,9 +27,9 @@ const char* toString(MatchVerdict verdict) {
     return "?";
 }
 
-LightMatch matchLight(const LightDetection& detection, const Pose2& estimate,
-                      const RobotMap& map, const std::vector<size_t>& candidates,
-                      const CameraIntrinsics& camera, const Gate& gate, double ambiguity) {
+LightMatch matchLight(const LightDetection& detection, const Pose2& estimate, const RobotMap& map,
+                      const std::vector<size_t>& candidates, const CameraIntrinsics& camera,
+                      const Gate& gate, double ambiguity) {
     LightMatch best;
     double second = INFINITY;
     std::optional<size_t> secondRecord;

@@ -17,9 +17,9 @@ struct GateParams {
     double distance = 0.8;        // m, right after a correction
     double distance_per_m = 0.25; // m of gate per metre driven without a correction
     double max_distance = 2.2;    // m: under half the spacing of lights (4-10 m)
-    double angle = 0.35;        // rad, right after a correction
-    double angle_per_m = 0.06;  // rad per metre driven without a correction
-    double max_angle = 1.2;     // rad: beyond this the heading's half-turn becomes ambiguous
+    double angle = 0.35;          // rad, right after a correction
+    double angle_per_m = 0.06;    // rad per metre driven without a correction
+    double max_angle = 1.2;       // rad: beyond this the heading's half-turn becomes ambiguous
 };
 
 // The gate in force after `sinceFixMetres` of driving without a correction.
@@ -38,10 +38,10 @@ const char* toString(MatchVerdict verdict);
 
 struct LightMatch {
     MatchVerdict verdict = MatchVerdict::NoCandidate;
-    std::optional<size_t> record; // the candidate whose light the detection is (or the nearest)
-    Pose2 measured;               // the robot pose that record and the detection imply
-    double distance = 0.0;        // |measured - estimate|, m
-    double angle = 0.0;           // heading difference, rad
+    std::optional<size_t> record;    // the candidate whose light the detection is (or the nearest)
+    Pose2 measured;                  // the robot pose that record and the detection imply
+    double distance = 0.0;           // |measured - estimate|, m
+    double angle = 0.0;              // heading difference, rad
     std::optional<size_t> runner_up; // an ambiguous second candidate
 };
 
@@ -49,10 +49,9 @@ struct LightMatch {
 // it: each candidate gives the robot pose it implies (the half-turn resolved toward the
 // estimate's heading); the nearest to the estimate is taken when it lies inside `gate` and no
 // other candidate is nearly as near (within `ambiguity` metres of it).
-LightMatch matchLight(const LightDetection& detection, const Pose2& estimate,
-                      const RobotMap& map, const std::vector<size_t>& candidates,
-                      const CameraIntrinsics& camera, const Gate& gate,
-                      double ambiguity = 1.0);
+LightMatch matchLight(const LightDetection& detection, const Pose2& estimate, const RobotMap& map,
+                      const std::vector<size_t>& candidates, const CameraIntrinsics& camera,
+                      const Gate& gate, double ambiguity = 1.0);
 
 // Returns the pose a partial view of a tube (cut by the frame's border) supports: `measured`'s
 // heading, and `estimate`'s position moved toward `measured` only across the tube's axis

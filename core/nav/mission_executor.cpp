@@ -133,8 +133,8 @@ std::vector<size_t> MissionExecutor::takePassed(const Pose2& estimate, double si
     std::vector<size_t> out;
     if (!params_.corrections || state_ != MissionState::Running)
         return out;
-    const double ahead = std::min(params_.view_max,
-                                  params_.view_ahead + params_.view_per_m * std::max(0.0, sinceFix));
+    const double ahead = std::min(
+        params_.view_max, params_.view_ahead + params_.view_per_m * std::max(0.0, sinceFix));
     const Pose2 toRobot = estimate.inverse();
     for (size_t k : candidates_) {
         if (std::find(used_.begin(), used_.end(), k) != used_.end() ||

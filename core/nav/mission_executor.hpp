@@ -22,7 +22,7 @@ struct NavParams {
     double candidate_corridor = 1.5; // m: lights this close to a segment are its landmarks
     double position_gain = 0.9;      // fusion gains of the absolute pose from a light
     double heading_gain = 0.9;
-    GateParams gate;                 // how far a measurement may be from the estimate
+    GateParams gate; // how far a measurement may be from the estimate
 };
 
 enum class MissionState { Running, Done, Failed };

@@ -222,8 +222,9 @@ void RobotRuntime::tickNavigating() {
             continue;
         const double since = travelled_ - fixTravelled_;
         const Gate gate = correctionGate(nav.gate, since);
-        NavTraceEvent ev{img.t, "", map_->lights[img.light].id, "", *then, std::nullopt, since,
-                         gate.distance, ""};
+        NavTraceEvent ev{
+            img.t,         "", map_->lights[img.light].id, "", *then, std::nullopt, since,
+            gate.distance, ""};
         if (!det.light && !det.partial) {
             // No light found (switched off, out of view): carry on with odometry (paper §5).
             ev.kind = "no-light";
@@ -284,7 +285,8 @@ void RobotRuntime::tickNavigating() {
     }
     for (size_t k : executor_->takePassed(estimator_.pose(), travelled_ - fixTravelled_))
         trace({now, "passed", map_->lights[k].id, "", estimator_.pose(), std::nullopt,
-               travelled_ - fixTravelled_, correctionGate(nav.gate, travelled_ - fixTravelled_).distance,
+               travelled_ - fixTravelled_,
+               correctionGate(nav.gate, travelled_ - fixTravelled_).distance,
                "left behind without a correction"});
     if (const auto wp = executor_->takeReachedWaypoint())
         events_.push_back(

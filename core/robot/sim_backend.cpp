@@ -12,7 +12,8 @@
 namespace waymark {
 
 SimBackend::SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpec camera)
-    : scenario_(scenario), lit_(scenario.world), camera_(std::move(camera), seed * 2654435761u + 1u) {
+    : scenario_(scenario), lit_(scenario.world),
+      camera_(std::move(camera), seed * 2654435761u + 1u) {
     const auto& tour = scenario_.learn.tour;
     Pose2 start = tour.size() >= 2
                       ? walkStartPose(scenario_.world, expandWalk(scenario_.world, tour))

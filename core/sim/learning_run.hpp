@@ -17,7 +17,8 @@ struct SimulationSettings {
     double camera_period = 0.2; // one ceiling image every this many seconds
     CeilingCameraSpec camera;
     RobotMapBuilderParams builder;
-    bool odometry_baseline = true; // also drive each route on odometry alone (the report's baseline)
+    bool odometry_baseline =
+        true; // also drive each route on odometry alone (the report's baseline)
 };
 
 // Called with the fraction done (0..1) and a short description.

@@ -99,8 +99,8 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
             j["runner_up"] = e.runner_up;
         j["since_fix_m"] = e.since_fix_m;
         j["gate_m"] = e.gate_m;
-        j["offset_m"] = e.measured ? nlohmann::ordered_json((e.measured->t - e.estimate.t).norm())
-                                   : nullptr;
+        j["offset_m"] =
+            e.measured ? nlohmann::ordered_json((e.measured->t - e.estimate.t).norm()) : nullptr;
         const auto err = localPoseError(e.estimate, truth, map, scenario.world);
         j["pose_error_m"] = err ? nlohmann::ordered_json(*err) : nullptr;
         if (!e.reason.empty())

@@ -19,9 +19,9 @@ struct RouteDriveResult {
     double max_waypoint_error_m = 0.0; // worst true distance to a waypoint as it was reached
     int corrections = 0;               // light corrections fused
     double duration_s = 0.0;           // robot time from start to the end
-    int wrong_corrections = 0;  // corrections from a record of another world light than the one seen
-    int rejected = 0;           // lights seen but refused (outside the gate, ambiguous)
-    int passed_unseen = 0;      // landmarks left behind without a correction
+    int wrong_corrections = 0; // corrections from a record of another world light than the one seen
+    int rejected = 0;          // lights seen but refused (outside the gate, ambiguous)
+    int passed_unseen = 0;     // landmarks left behind without a correction
     // The navigation trace with ground truth beside it: per event the record's world light and
     // the world light actually under the camera (report `routes[].events`).
     nlohmann::ordered_json events = nlohmann::ordered_json::array();

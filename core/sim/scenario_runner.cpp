@@ -70,8 +70,8 @@ ScenarioOutcome runScenario(const Scenario& scenario, const SimulationSettings& 
         if (settings.odometry_baseline) {
             if (progress)
                 progress(0.5, "route \"" + sr.name + "\": driving on odometry only");
-            cr.without = driveMissionInSimulation(scenario, out.learning.map, cr.mission, sr,
-                                                  false, seed, dark, settings);
+            cr.without = driveMissionInSimulation(scenario, out.learning.map, cr.mission, sr, false,
+                                                  seed, dark, settings);
         }
         routes.push_back(routeReport(sr.name, cr, settings.odometry_baseline));
         out.routes.push_back(std::move(cr));

@@ -73,7 +73,8 @@ std::vector<SweepCell> runSweep(const Scenario& base, const SweepGrid& grid,
             c.spacing = spacing.value_or(base.world.ceiling.spacing);
             cells.push_back(c);
             for (int k = 0; k < seeds; ++k) {
-                Scenario v = sweepVariant(base, noise, spacing, base.seed + static_cast<unsigned>(k));
+                Scenario v =
+                    sweepVariant(base, noise, spacing, base.seed + static_cast<unsigned>(k));
                 if (grid.lights_off_fraction)
                     v.faults.lights_off_fraction = *grid.lights_off_fraction;
                 jobs.push_back({cells.size() - 1, std::move(v)});
@@ -154,10 +155,8 @@ std::vector<SweepCell> runSweep(const Scenario& base, const SweepGrid& grid,
 
 nlohmann::ordered_json sweepToJson(const std::string& scenario, const SweepGrid& grid,
                                    const std::vector<SweepCell>& cells) {
-    nlohmann::ordered_json j{{"format", "waymark-sweep"},
-                             {"version", 1},
-                             {"scenario", scenario},
-                             {"seeds", grid.seeds}};
+    nlohmann::ordered_json j{
+        {"format", "waymark-sweep"}, {"version", 1}, {"scenario", scenario}, {"seeds", grid.seeds}};
     j["lights_off_fraction"] =
         grid.lights_off_fraction ? nlohmann::ordered_json(*grid.lights_off_fraction) : nullptr;
     auto& out = j["cells"] = nlohmann::ordered_json::array();
@@ -192,9 +191,10 @@ std::string sweepTable(const std::vector<SweepCell>& cells) {
     for (const auto& c : cells) {
         char reached[32];
         std::snprintf(reached, sizeof reached, "%d/%d", c.reached, c.routes);
-        std::snprintf(line, sizeof line, "%-8.4g %-8.3g %-9s %-10.3f %-11.3f %-8.3f %-5d %-6d %-5d%s\n",
-                      c.noise, c.spacing, reached, c.worst_arrival_m, c.median_arrival_m,
-                      c.median_rms_m, c.duplicates_left, c.false_merges, c.wrong_corrections,
+        std::snprintf(line, sizeof line,
+                      "%-8.4g %-8.3g %-9s %-10.3f %-11.3f %-8.3f %-5d %-6d %-5d%s\n", c.noise,
+                      c.spacing, reached, c.worst_arrival_m, c.median_arrival_m, c.median_rms_m,
+                      c.duplicates_left, c.false_merges, c.wrong_corrections,
                       c.failed_runs ? "  (runs failed)" : "");
         out << line;
     }
@@ -205,8 +205,8 @@ std::optional<double> sweepCliff(const std::vector<SweepCell>& cells, double spa
                                  double share) {
     std::optional<double> cliff;
     for (const auto& c : cells)
-        if (std::abs(c.spacing - spacing) < 1e-9 && c.routes > 0 &&
-            c.reached < share * c.routes && (!cliff || c.noise < *cliff))
+        if (std::abs(c.spacing - spacing) < 1e-9 && c.routes > 0 && c.reached < share * c.routes &&
+            (!cliff || c.noise < *cliff))
             cliff = c.noise;
     return cliff;
 }

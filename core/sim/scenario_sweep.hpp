@@ -17,7 +17,7 @@ struct SweepGrid {
     std::vector<double> spacing; // light spacings, m (the world's own when empty)
     int seeds = 3;               // runs per cell, seeds scenario.seed, +1, ...
     std::optional<double> lights_off_fraction; // replaces faults.lights_off_fraction
-    int jobs = 1;                // runs in parallel
+    int jobs = 1;                              // runs in parallel
 };
 
 // One cell of the sweep: what its runs measured together.

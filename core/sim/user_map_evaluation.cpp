@@ -39,8 +39,8 @@ UserMapFigures evaluateUserMap(const UserMap& map, const World& world, double ti
                 const RobotMapLight* r = robot->findLight(id);
                 const auto truth = r ? r->truth : std::nullopt;
                 truths.insert(truth.value_or("?"));
-                records.push_back({{"record", id},
-                                   {"truth", truth ? nlohmann::ordered_json(*truth) : nullptr}});
+                records.push_back(
+                    {{"record", id}, {"truth", truth ? nlohmann::ordered_json(*truth) : nullptr}});
             }
             for (const auto& t : truths)
                 userLightsOf[t].push_back(l.id);
@@ -54,7 +54,8 @@ UserMapFigures evaluateUserMap(const UserMap& map, const World& world, double ti
         }
         for (const auto& [truth, users] : userLightsOf)
             if (truth != "?" && users.size() > 1)
-                f.merges.push_back({{"kind", "missed"}, {"world_light", truth}, {"user_lights", users}});
+                f.merges.push_back(
+                    {{"kind", "missed"}, {"world_light", truth}, {"user_lights", users}});
     }
     if (mapped.size() >= 2) {
         Eigen::Matrix2Xd src(2, mapped.size()), dst(2, truth.size());
@@ -73,11 +74,14 @@ UserMapFigures evaluateUserMap(const UserMap& map, const World& world, double ti
 }
 
 nlohmann::ordered_json toJson(const UserMapFigures& f) {
-    return nlohmann::ordered_json{
-        {"lights", f.lights},           {"cycles_closed", f.cycles_closed},
-        {"dead_ends", f.dead_ends},     {"duplicate_lights_left", f.duplicate_lights_left},
-        {"rms_error_m", f.rms_error_m}, {"time_ms", f.time_ms},
-        {"false_merges", f.false_merges}, {"merges", f.merges}};
+    return nlohmann::ordered_json{{"lights", f.lights},
+                                  {"cycles_closed", f.cycles_closed},
+                                  {"dead_ends", f.dead_ends},
+                                  {"duplicate_lights_left", f.duplicate_lights_left},
+                                  {"rms_error_m", f.rms_error_m},
+                                  {"time_ms", f.time_ms},
+                                  {"false_merges", f.false_merges},
+                                  {"merges", f.merges}};
 }
 
 } // namespace waymark

@@ -29,8 +29,10 @@ struct LineOfLights {
         // Find the pixel by probing the linear map at two points.
         const Eigen::Vector2d c(camera.cx, camera.cy);
         const Pose2 at0 = lightInRobotFrame(c, 0.0, camera, map.metres_per_pixel);
-        const Pose2 ax = lightInRobotFrame(c + Eigen::Vector2d(1, 0), 0.0, camera, map.metres_per_pixel);
-        const Pose2 ay = lightInRobotFrame(c + Eigen::Vector2d(0, 1), 0.0, camera, map.metres_per_pixel);
+        const Pose2 ax =
+            lightInRobotFrame(c + Eigen::Vector2d(1, 0), 0.0, camera, map.metres_per_pixel);
+        const Pose2 ay =
+            lightInRobotFrame(c + Eigen::Vector2d(0, 1), 0.0, camera, map.metres_per_pixel);
         Eigen::Matrix2d m;
         m.col(0) = ax.t - at0.t, m.col(1) = ay.t - at0.t;
         LightDetection d;
@@ -39,10 +41,10 @@ struct LineOfLights {
         // The image angle that gives rel.theta: lightInRobotFrame(angle) = at0.theta - angle
         // or + angle; solve by checking both signs.
         for (double a : {rel.theta - at0.theta, at0.theta - rel.theta})
-            if (std::abs(halfTurnDiff(lightInRobotFrame(d.centroid_px, wrapHalfTurn(a), camera,
-                                                        map.metres_per_pixel)
-                                          .theta,
-                                      rel.theta)) < 1e-9)
+            if (std::abs(halfTurnDiff(
+                    lightInRobotFrame(d.centroid_px, wrapHalfTurn(a), camera, map.metres_per_pixel)
+                        .theta,
+                    rel.theta)) < 1e-9)
                 d.angle_image = wrapHalfTurn(a);
         return d;
     }
@@ -70,8 +72,7 @@ TEST(MatchLight, TakesTheLandmarkNearestTheEstimateAndItsPose) {
     const LightDetection d = w.seenFrom(truth, 1);
     // The estimate 1.2 m behind and 0.5 m aside after a long drive without a fix.
     const Pose2 estimate(Eigen::Vector2d(3.9, 0.7), 0.15);
-    const LightMatch m =
-        matchLight(d, estimate, w.map, {0, 1, 2}, w.camera, Gate{2.0, 0.5});
+    const LightMatch m = matchLight(d, estimate, w.map, {0, 1, 2}, w.camera, Gate{2.0, 0.5});
     ASSERT_EQ(m.verdict, MatchVerdict::Accepted);
     ASSERT_TRUE(m.record);
     EXPECT_EQ(*m.record, 1u);
@@ -84,12 +85,12 @@ TEST(MatchLight, RefusesOutsideTheGateAndSaysWhy) {
     const LineOfLights w;
     const Pose2 truth(Eigen::Vector2d(5.0, 0.0), 0.0);
     const LightDetection d = w.seenFrom(truth, 1);
-    const LightMatch far = matchLight(d, Pose2(Eigen::Vector2d(3.5, 0.0), 0.0), w.map, {1},
-                                      w.camera, Gate{1.0, 0.35});
+    const LightMatch far =
+        matchLight(d, Pose2(Eigen::Vector2d(3.5, 0.0), 0.0), w.map, {1}, w.camera, Gate{1.0, 0.35});
     EXPECT_EQ(far.verdict, MatchVerdict::OutsideGate);
     EXPECT_NEAR(far.distance, 1.5, 1e-6);
-    const LightMatch turned = matchLight(d, Pose2(Eigen::Vector2d(5.0, 0.0), 0.5), w.map, {1},
-                                         w.camera, Gate{1.0, 0.35});
+    const LightMatch turned =
+        matchLight(d, Pose2(Eigen::Vector2d(5.0, 0.0), 0.5), w.map, {1}, w.camera, Gate{1.0, 0.35});
     EXPECT_EQ(turned.verdict, MatchVerdict::OutsideGate);
     EXPECT_STREQ(toString(turned.verdict), "outside-gate");
     const LightMatch none = matchLight(d, truth, w.map, {}, w.camera, Gate{1.0, 0.35});

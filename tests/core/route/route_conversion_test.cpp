@@ -338,9 +338,9 @@ TEST_F(OpenCycle, JumpRotationIsTheRecordsPhaseEvenWhenTheUserMapIsSkewed) {
         skewed.trajectory[row].pose.theta = user().trajectory[row].pose.theta + skew;
         const InstanceGraph g(robot(), skewed);
         const double r = g.jumpRotation(g.indexOf(c[0]), g.indexOf(c[1]));
-        EXPECT_NEAR(halfTurnDiff(r, record(robot(), c[1]).pose.theta -
-                                        record(robot(), c[0]).pose.theta),
-                    0.0, 1e-12)
+        EXPECT_NEAR(
+            halfTurnDiff(r, record(robot(), c[1]).pose.theta - record(robot(), c[0]).pose.theta),
+            0.0, 1e-12)
             << "skew " << skew;
         EXPECT_NEAR(angleDiff(r, phase), 0.0, 1e-12) << "skew " << skew;
     }
