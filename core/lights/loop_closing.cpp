@@ -242,8 +242,10 @@ closeChain(const ChainInput& in, int maxHalfTurns,
     const double base = in.thetaS - in.thetaE;
     // The paper picks the p with the smallest end offset. Loops of symmetric shape also close
     // for p that add whole turns spread along the cycle, so p is searched only where the heading
-    // change is one odometry can produce (maxDriftPerMetre * l), and always includes the least.
-    const double bound = in.maxDriftPerMetre * l;
+    // change is one odometry can produce, and always includes the least. Heading error grows as
+    // a random walk, with the square root of the distance: a per-metre bound alone let a 120 m
+    // grid loop at 1.5 % noise take 4.1 rad (p = 1) over the 1.0 rad it had drifted.
+    const double bound = std::min(in.maxDriftPerMetre * l, in.maxWalkPerSqrtMetre * std::sqrt(l));
     int bestP = 0;
     double bestOffset = INFINITY, leastRotation = INFINITY;
     int leastP = 0;
@@ -262,10 +264,9 @@ closeChain(const ChainInput& in, int maxHalfTurns,
         if (offset < bestOffset - 1e-9)
             bestOffset = offset, bestP = p;
     }
-    // Odometry heading drifts as a random walk: a half turn more than the least rotation is
-    // rare, and a loop's shape can make a wrong phase land its end closer by chance (a 3 x 2
-    // block loop at 1.5 % noise chose 4.1 rad over 1.0). Keep the least rotation unless
-    // another phase closes the loop far better.
+    // A half turn more than the least rotation is rare, and a loop's shape can make a wrong
+    // phase land its end closer by chance: keep the least rotation unless another phase closes
+    // the loop clearly better.
     if (bestP != leastP) {
         const double least = offsetFor(leastP);
         if (bestOffset > in.phaseEvidence * least)

@@ -77,9 +77,11 @@ struct ChainInput {
     size_t s, e;
     double thetaS, thetaE; // orientations of the extremity lights, modulo pi
     double maxDriftPerMetre = 0.05;
-    bool moveSuffix = true;     // false: leave rows after e alone, the caller applies `suffix`
-    double phaseEvidence = 0.3; // another half-turn count than the least rotation's is taken
-                                // only when it leaves under this share of its end offset
+    bool moveSuffix = true; // false: leave rows after e alone, the caller applies `suffix`
+    double maxWalkPerSqrtMetre = 0.3; // ... and <= this * sqrt(cycle length): three standard
+                                      // deviations of the heading walk at 2 % odometry noise
+    double phaseEvidence = 0.5;       // another half-turn count than the least rotation's is taken
+                                      // only when it leaves under this share of its end offset
 };
 std::optional<ChainClosure>
 closeChain(const ChainInput& in, int maxHalfTurns,
