@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -70,3 +71,22 @@ INSTANTIATE_TEST_SUITE_P(Samples, RealOdometry, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<RealOdometryCase>& p) {
                              return std::string(p.param.name);
                          });
+
+// The grid's outer loop (about 200 m) at 1.5 % noise drifted 1.0 rad; choosing eq. 1's p by
+// the smallest end offset alone took p = 1 (4.1 rad spread along the loop), which folded the
+// user map (13 m rms), merged lights of different corridors and made the route's start
+// unmappable. The phase must stay within what a heading random walk can reach.
+TEST(RealOdometryGrid, OuterLoopAtOnePointFivePercentKeepsThePlausiblePhase) {
+    const Scenario base =
+        loadScenario(WAYMARK_SOURCE_DIR "/resources/scenarios/grid.scenario.json");
+    const Scenario s = sweepVariant(base, 0.015, std::nullopt, base.seed);
+    SimulationSettings settings;
+    settings.odometry_baseline = false;
+    const ScenarioOutcome out = runScenario(s, settings);
+    ASSERT_FALSE(out.user_map.cycles.empty());
+    EXPECT_LT(std::abs(out.user_map.cycles.front().heading_change), 2.0);
+    EXPECT_EQ(out.user_map_figures.false_merges, 0);
+    EXPECT_LT(out.user_map_figures.rms_error_m, 6.0);
+    for (const auto& r : out.routes)
+        EXPECT_TRUE(r.with.reached) << r.route.name << ": " << r.with.arrival_error_m;
+}
