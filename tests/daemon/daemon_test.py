@@ -5,6 +5,7 @@ Each case starts its own daemon on a free loopback port and, where it makes sens
 the end that the daemon still serves a fresh client.
 """
 import argparse
+import hashlib
 import json
 import math
 import os
@@ -238,7 +239,12 @@ def case_wrong_checksum():
         m = learn(c)
         text = json.dumps(back_mission(c, m))
         expect_error(lambda: c.request("mission.upload", mission_json=text, sha256="0" * 64), "checksum", d)
-        expect(c.request("status")["mission"] is None, "nothing was stored", d)
+        # Nothing was stored: no mission m1 exists to start, and the next upload is m1
+        # (`status.mission` is the running mission, null after any upload, so it proves nothing).
+        expect_error(lambda: c.request("mission.start", mission_id="m1"), "unknown-mission", d)
+        sha = hashlib.sha256(text.encode("utf-8")).hexdigest()
+        got = c.request("mission.upload", mission_json=text, sha256=sha)["mission_id"]
+        expect(got == "m1", f"the refused upload took an id: the next one is {got!r}", d)
         still_serves(d)
     finally:
         d.stop()
