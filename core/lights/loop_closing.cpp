@@ -91,15 +91,28 @@ void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
         size_t p, q; // anchor records at its ends
         std::vector<size_t> interior;
     };
+    // Anchors are a subsequence of byRow: a leg's interior is what byRow holds between two.
     std::vector<Leg> legs;
-    for (size_t k = 1; k < anchors.size(); ++k) {
-        Leg leg{anchors[k - 1], anchors[k], {}};
-        for (size_t i : byRow)
-            if (map.lights[i].index > map.lights[leg.p].index &&
-                map.lights[i].index < map.lights[leg.q].index)
+    Leg leg{0, 0, {}};
+    bool open = false;
+    for (size_t i : byRow) {
+        if (groupSize[groups.find(i)] <= 1) {
+            if (open)
                 leg.interior.push_back(i);
-        if (!leg.interior.empty() && groups.find(leg.p) != groups.find(leg.q))
-            legs.push_back(std::move(leg));
+            continue;
+        }
+        if (open && !leg.interior.empty() && groups.find(leg.p) != groups.find(i))
+            legs.push_back({leg.p, i, std::move(leg.interior)});
+        leg = {i, 0, {}};
+        open = true;
+    }
+    // Legs between the same two lights, whichever way driven, are the only ones to compare.
+    std::map<std::pair<size_t, size_t>, std::vector<size_t>> byEnds;
+    std::vector<std::pair<size_t, size_t>> ends(legs.size());
+    for (size_t k = 0; k < legs.size(); ++k) {
+        const size_t a = groups.find(legs[k].p), b = groups.find(legs[k].q);
+        ends[k] = {std::min(a, b), std::max(a, b)};
+        byEnds[ends[k]].push_back(k);
     }
     auto row = [&](size_t light) { return map.lights[light].index; };
     // The heading once the robot has left an anchor (at a crossing it may turn on the spot).
@@ -110,7 +123,9 @@ void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
         return h[r];
     };
     for (size_t a = 0; a < legs.size(); ++a)
-        for (size_t b = a + 1; b < legs.size(); ++b) {
+        for (size_t b : byEnds.at(ends[a])) {
+            if (b <= a)
+                continue;
             const Leg& x = legs[a];
             const Leg& y = legs[b];
             const bool same =
@@ -140,7 +155,7 @@ void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
                 // Turned alike since leaving the leg's start (a corner on one pass only is
                 // another corridor), and the tube seen alike from the robot.
                 const double turnX = h[row(r)] - hx0;
-                const double turnY = same ? h[row(t)] - hy0 : h[row(t)] - hy0;
+                const double turnY = h[row(t)] - hy0;
                 const bool alikeTurn = std::abs(wrapAngle(turnX - turnY)) < params.leg_turn;
                 if (std::abs(mismatch) <= params.dead_end_arc_tolerance && alikeTurn &&
                     std::abs(halfTurnDiff(rel[r].theta, rel[t].theta)) < params.dead_end_angle) {

@@ -20,6 +20,8 @@ struct GateParams {
     double angle = 0.35;          // rad, right after a correction
     double angle_per_m = 0.06;    // rad per metre driven without a correction
     double max_angle = 1.2;       // rad: beyond this the heading's half-turn becomes ambiguous
+    double partial_along = 0.6;   // m more for a tube cut by the frame: its seen centroid may
+                                  // lie half a tube length from the tube\'s centre
 };
 
 // The gate in force after `sinceFixMetres` of driving without a correction.

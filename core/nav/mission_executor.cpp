@@ -107,9 +107,7 @@ std::optional<size_t> MissionExecutor::wantedLight(const Pose2& estimate, double
         return std::nullopt;
     // A mapped light is worth an image when the estimate puts it well inside the camera's view;
     // the further the robot drove on odometry alone, the less the estimate knows where that is.
-    const double grow = params_.view_per_m * std::max(0.0, sinceFix);
-    const double ahead = std::min(params_.view_max, params_.view_ahead + grow);
-    const double side = std::min(params_.view_max, params_.view_side + grow);
+    const auto [ahead, side] = viewBox(sinceFix);
     std::optional<size_t> best;
     double bestD = 1e18;
     const Pose2 toRobot = estimate.inverse();
@@ -125,16 +123,17 @@ std::optional<size_t> MissionExecutor::wantedLight(const Pose2& estimate, double
     return best;
 }
 
-} // namespace waymark
-
-namespace waymark {
+std::pair<double, double> MissionExecutor::viewBox(double sinceFix) const {
+    const double grow = params_.view_per_m * std::max(0.0, sinceFix);
+    return {std::min(params_.view_max, params_.view_ahead + grow),
+            std::min(params_.view_max, params_.view_side + grow)};
+}
 
 std::vector<size_t> MissionExecutor::takePassed(const Pose2& estimate, double sinceFix) {
     std::vector<size_t> out;
     if (!params_.corrections || state_ != MissionState::Running)
         return out;
-    const double ahead = std::min(
-        params_.view_max, params_.view_ahead + params_.view_per_m * std::max(0.0, sinceFix));
+    const double ahead = viewBox(sinceFix).first;
     const Pose2 toRobot = estimate.inverse();
     for (size_t k : candidates_) {
         if (std::find(used_.begin(), used_.end(), k) != used_.end() ||

@@ -58,6 +58,8 @@ class MissionExecutor {
 
   private:
     void beginStep(PoseEstimator& estimator);
+    // The view box's half-sizes (ahead, side) after `sinceFix` metres without a correction.
+    std::pair<double, double> viewBox(double sinceFix) const;
 
     const Mission& mission_;
     const RobotMap& map_;

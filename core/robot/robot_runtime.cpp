@@ -233,10 +233,10 @@ void RobotRuntime::tickNavigating() {
             continue;
         }
         const bool partial = !det.light;
-        // A cut tube's centroid may lie half a tube length from its centre, along the axis.
-        const Gate used = partial ? Gate{gate.distance + 0.6, gate.angle} : gate;
+        const Gate matchGate =
+            partial ? Gate{gate.distance + nav.gate.partial_along, gate.angle} : gate;
         const LightMatch m = matchLight(partial ? *det.partial : *det.light, *then, *map_,
-                                        executor_->candidates(), backend_->camera(), used);
+                                        executor_->candidates(), backend_->camera(), matchGate);
         if (m.record)
             ev.record = map_->lights[*m.record].id;
         ev.measured = m.measured;
@@ -283,11 +283,10 @@ void RobotRuntime::tickNavigating() {
         trace(std::move(ev));
         ++corrections_;
     }
-    for (size_t k : executor_->takePassed(estimator_.pose(), travelled_ - fixTravelled_))
-        trace({now, "passed", map_->lights[k].id, "", estimator_.pose(), std::nullopt,
-               travelled_ - fixTravelled_,
-               correctionGate(nav.gate, travelled_ - fixTravelled_).distance,
-               "left behind without a correction"});
+    const double sinceFix = travelled_ - fixTravelled_;
+    for (size_t k : executor_->takePassed(estimator_.pose(), sinceFix))
+        trace({now, "passed", map_->lights[k].id, "", estimator_.pose(), std::nullopt, sinceFix,
+               correctionGate(nav.gate, sinceFix).distance, "left behind without a correction"});
     if (const auto wp = executor_->takeReachedWaypoint())
         events_.push_back(
             {"event.mission", {{"id", activeMission_}, {"state", "running"}, {"waypoint", *wp}}});
@@ -300,7 +299,7 @@ void RobotRuntime::tickNavigating() {
         return;
     }
     if (now + 1e-9 >= nextCapture_) {
-        if (const auto k = executor_->wantedLight(estimator_.pose(), travelled_ - fixTravelled_)) {
+        if (const auto k = executor_->wantedLight(estimator_.pose(), sinceFix)) {
             nextCapture_ = now + config_.camera_period;
             std::uniform_real_distribution<double> delay(config_.delay_min, config_.delay_max);
             CeilingImage img = backend_->captureCeiling();

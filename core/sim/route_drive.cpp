@@ -90,8 +90,8 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
         std::optional<std::string> under;
         double best = 2.0; // m: a light further from the camera axis is out of view
         for (const auto& l : lit.lights)
-            if (const double d = (Eigen::Vector2d(l.x, l.y) - truth.t).norm(); d < best)
-                best = d, under = l.id;
+            if (const double dist = (Eigen::Vector2d(l.x, l.y) - truth.t).norm(); dist < best)
+                best = dist, under = l.id;
         nlohmann::ordered_json j{{"t", e.t - t0}, {"kind", e.kind}, {"record", e.record}};
         j["record_truth"] = rec && rec->truth ? nlohmann::ordered_json(*rec->truth) : nullptr;
         j["world_light"] = under ? nlohmann::ordered_json(*under) : nullptr;

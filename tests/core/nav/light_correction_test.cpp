@@ -26,7 +26,7 @@ struct LineOfLights {
     // lightInRobotFrame, which is linear in the ratio.
     LightDetection seenFrom(const Pose2& robot, size_t k) const {
         const Pose2 rel = robot.inverse() * map.lights[k].pose;
-        // Find the pixel by probing the linear map at two points.
+        // Invert the pixel -> metres map, which is affine: probe it at two points.
         const Eigen::Vector2d c(camera.cx, camera.cy);
         const Pose2 at0 = lightInRobotFrame(c, 0.0, camera, map.metres_per_pixel);
         const Pose2 ax =
@@ -37,9 +37,8 @@ struct LineOfLights {
         m.col(0) = ax.t - at0.t, m.col(1) = ay.t - at0.t;
         LightDetection d;
         d.centroid_px = c + m.inverse() * (rel.t - at0.t);
-        d.angle_image = wrapHalfTurn(at0.theta - rel.theta) * -1.0;
-        // The image angle that gives rel.theta: lightInRobotFrame(angle) = at0.theta - angle
-        // or + angle; solve by checking both signs.
+        // The image angle that gives rel.theta: lightInRobotFrame maps it to at0.theta - angle
+        // or + angle; take the sign that fits.
         for (double a : {rel.theta - at0.theta, at0.theta - rel.theta})
             if (std::abs(halfTurnDiff(
                     lightInRobotFrame(d.centroid_px, wrapHalfTurn(a), camera, map.metres_per_pixel)
