@@ -36,6 +36,7 @@ add_library(waymark_core STATIC
   io/user_map_io.cpp
   io/geojson_export.cpp
   lights/loop_closing.cpp
+  lights/least_squares_user_map.cpp
   route/route_io.cpp
   route/instance_graph.cpp
   route/route_conversion.cpp

@@ -18,7 +18,8 @@ waymark_add_test(sim_test core/sim/odometry_model_test.cpp core/sim/autopilot_te
 # Evaluation: the pose error against the map near the robot.
 target_sources(sim_test PRIVATE core/sim/local_pose_error_test.cpp core/sim/light_faults_test.cpp)
 waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pixel_ratio_test.cpp
-  core/lights/robot_map_test.cpp core/lights/loop_closing_test.cpp)
+  core/lights/robot_map_test.cpp core/lights/loop_closing_test.cpp
+  core/lights/least_squares_user_map_test.cpp)
 target_include_directories(lights_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp
   core/pipeline/real_odometry_test.cpp)

@@ -3,7 +3,7 @@
 
 #include "io/json_fields.hpp"
 #include "io/json_file.hpp"
-#include "lights/loop_closing.hpp"
+#include "lights/user_map_builder.hpp"
 
 #include <chrono>
 #include <iostream>
@@ -21,6 +21,8 @@ cycle from its previous record) and from explicit pairs of robot-map lights.
   --pairs FILE     JSON object {"pairs": [["l12", "l40"], ...]}: records of one light
   --pair A:B       one such pair (repeatable as A:B,C:D)
   --no-crossings   ignore crossing labels
+  --method M       least-squares (default: eq. 1-2 closes and merges, then least squares over
+                   every loop constraint re-estimates the geometry) or eq1-2 (the paper alone)
 )";
 
 // Reads a JSON array of [first, second] robot-map light pairs. Throws InputError.
@@ -39,7 +41,7 @@ std::vector<CyclePair> loadPairs(const std::string& path) {
 } // namespace
 
 int correctCommand(const std::vector<std::string>& words, Io io) {
-    const Args args = parseArgs(words, {"-o", "--pairs", "--pair"}, {"--no-crossings"});
+    const Args args = parseArgs(words, {"-o", "--pairs", "--pair", "--method"}, {"--no-crossings"});
     if (args.help) {
         io.out << kCorrectUsage;
         return kExitOk;
@@ -47,6 +49,13 @@ int correctCommand(const std::vector<std::string>& words, Io io) {
     if (args.positional.size() != 1)
         throw UsageError("expected one robot-map file");
     const std::string output = args.require("-o");
+    UserMapMethod method = kDefaultUserMapMethod;
+    if (const auto m = args.get("--method")) {
+        const auto named = userMapMethodFromString(*m);
+        if (!named)
+            throw UsageError("--method expects least-squares or eq1-2, got " + *m);
+        method = *named;
+    }
     const RobotMap robot = loadRobotMap(args.positional[0]);
     std::vector<CyclePair> pairs;
     if (!args.get("--no-crossings"))
@@ -70,7 +79,7 @@ int correctCommand(const std::vector<std::string>& words, Io io) {
     const auto t0 = std::chrono::steady_clock::now();
     UserMap user;
     try {
-        user = closeLoops(robot, pairs);
+        user = buildUserMap(robot, pairs, method);
     } catch (const std::invalid_argument& e) {
         io.err << "waymark-cli correct: " << args.positional[0] << ": " << e.what() << '\n';
         return kExitBadInput;
@@ -78,8 +87,8 @@ int correctCommand(const std::vector<std::string>& words, Io io) {
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     saveUserMap(user, output);
-    io.err << "closed " << user.cycles.size() << " cycles in " << ms
-           << " ms: " << robot.lights.size() << " records -> " << user.lights.size()
+    io.err << "closed " << user.cycles.size() << " cycles (" << toString(user.method) << ") in "
+           << ms << " ms: " << robot.lights.size() << " records -> " << user.lights.size()
            << " user lights\n";
     return kExitOk;
 }

@@ -1,7 +1,7 @@
 #include "project_document.hpp"
 
 #include "io/input_error.hpp"
-#include "lights/loop_closing.hpp"
+#include "lights/user_map_builder.hpp"
 #include "route/route_conversion.hpp"
 #include "undo_commands.hpp"
 
@@ -127,7 +127,7 @@ UserMap ProjectDocument::computeUserMap(const RobotMap& robot,
                                         const std::vector<CyclePair>& pairs) {
     std::vector<CyclePair> all = cyclesFromCrossings(robot);
     all.insert(all.end(), pairs.begin(), pairs.end());
-    return closeLoops(robot, all);
+    return buildUserMap(robot, all);
 }
 
 // --- Derived data

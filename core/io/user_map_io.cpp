@@ -23,6 +23,17 @@ const char* toString(CycleKind kind) {
     return kind == CycleKind::Loop ? "loop" : "dead-end";
 }
 
+const char* toString(UserMapMethod method) {
+    return method == UserMapMethod::Paper ? "eq1-2" : "least-squares";
+}
+
+std::optional<UserMapMethod> userMapMethodFromString(const std::string& name) {
+    for (const auto m : {UserMapMethod::Paper, UserMapMethod::LeastSquares})
+        if (name == toString(m))
+            return m;
+    return std::nullopt;
+}
+
 const UserLight* UserMap::findLight(const std::string& id) const {
     for (const auto& l : lights)
         if (l.id == id)
@@ -43,6 +54,7 @@ nlohmann::ordered_json userMapToJson(const UserMap& map) {
     j["format"] = kFormat;
     j["version"] = 1;
     j["robot_map_id"] = map.robot_map_id;
+    j["method"] = toString(map.method);
     j["trajectory"] = trajectoryToJson(map.trajectory);
     auto& lights = j["lights"] = nlohmann::ordered_json::array();
     for (const auto& l : map.lights) {
@@ -68,9 +80,17 @@ nlohmann::ordered_json userMapToJson(const UserMap& map) {
 UserMap parseUserMap(const nlohmann::ordered_json& j, const std::string& source) {
     checkFormat(j, source, kFormat, 1);
     const JsonCursor root(j, source);
-    root.rejectUnknownKeys({"format", "version", "robot_map_id", "trajectory", "lights", "cycles"});
+    root.rejectUnknownKeys(
+        {"format", "version", "robot_map_id", "method", "trajectory", "lights", "cycles"});
     UserMap map;
     map.robot_map_id = root.requireString("robot_map_id");
+    if (root.has("method")) {
+        const std::string name = root.requireString("method");
+        const auto method = userMapMethodFromString(name);
+        if (!method)
+            root.failAt("method", "expected \"eq1-2\" or \"least-squares\", got \"" + name + "\"");
+        map.method = *method;
+    }
     for (const auto& row : root.requireArray("trajectory").items()) {
         row.expectArray();
         if (row.size() != 4)

@@ -1,5 +1,7 @@
 #include "lights/loop_closing.hpp"
 
+#include "geometry/light_pose_mean.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -122,6 +124,12 @@ void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
             r = dir > 0 ? r + 1 : r - 1;
         return h[r];
     };
+    // The corridor a leg takes at an anchor, as the robot's heading there relative to the
+    // anchor's tube (modulo pi, drift-free): two corridors from one crossing to another differ
+    // here even when they turn alike later (a square's two halves).
+    auto corridorAt = [&](size_t anchor, int dir) {
+        return wrapHalfTurn(leaving(anchor, dir) - h[row(anchor)] - rel[anchor].theta);
+    };
     for (size_t a = 0; a < legs.size(); ++a)
         for (size_t b : byEnds.at(ends[a])) {
             if (b <= a)
@@ -137,7 +145,15 @@ void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
             const double lx = arc[row(x.q)] - arc[row(x.p)], ly = arc[row(y.q)] - arc[row(y.p)];
             if (std::abs(lx - ly) > params.dead_end_arc_tolerance + 0.03 * std::max(lx, ly))
                 continue;
-            const double hx0 = leaving(x.p, +1), hy0 = same ? leaving(y.p, +1) : leaving(y.q, -1);
+            // The same corridors out of both ends (y's ends swapped when driven the other way).
+            const size_t yStart = same ? y.p : y.q, yEnd = same ? y.q : y.p;
+            const int yDir = same ? +1 : -1;
+            if (std::abs(halfTurnDiff(corridorAt(x.p, +1), corridorAt(yStart, yDir))) >=
+                    params.dead_end_angle ||
+                std::abs(halfTurnDiff(corridorAt(x.q, -1), corridorAt(yEnd, -yDir))) >=
+                    params.dead_end_angle)
+                continue;
+            const double hx0 = leaving(x.p, +1), hy0 = leaving(yStart, yDir);
             // Position along x's direction of travel, scaled to x's length.
             auto ux = [&](size_t i) { return arc[row(i)] - arc[row(x.p)]; };
             auto uy = [&](size_t i) {
@@ -521,19 +537,15 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
     for (size_t u = 0; u < members.size(); ++u) {
         UserLight light;
         light.id = "u" + std::to_string(u + 1);
-        Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-        Eigen::Vector2d doubled = Eigen::Vector2d::Zero(); // mean of orientations modulo pi
+        std::vector<Pose2> poses;
         std::map<std::string, int> truthVotes;
         for (size_t i : members[u]) {
-            sum += finalPose[i].t;
-            doubled +=
-                Eigen::Vector2d(std::cos(2 * finalPose[i].theta), std::sin(2 * finalPose[i].theta));
+            poses.push_back(finalPose[i]);
             light.instances.push_back(map.lights[i].id);
             if (map.lights[i].truth)
                 ++truthVotes[*map.lights[i].truth];
         }
-        light.pose = Pose2(sum / members[u].size(),
-                           wrapHalfTurn(0.5 * std::atan2(doubled.y(), doubled.x())));
+        light.pose = meanLightPose(poses);
         int best = 0;
         for (const auto& [id, votes] : truthVotes)
             if (votes > best)

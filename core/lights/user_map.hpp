@@ -21,6 +21,10 @@ struct UserLight {
 
 enum class CycleKind { Loop, DeadEnd };
 
+// How the user map's geometry was corrected: the paper's eq. 1-2, cycle by cycle, or least
+// squares over every loop constraint at once (same lights and cycles either way).
+enum class UserMapMethod { Paper, LeastSquares };
+
 // A cycle between two robot-map instances of one light, closed when building the user map.
 struct ClosedCycle {
     std::string from, to; // robot-map light ids, `from` driven first
@@ -37,6 +41,7 @@ struct UserMap {
     std::vector<TrajectoryPoint> trajectory; // same rows as the robot map, corrected
     std::vector<UserLight> lights;
     std::vector<ClosedCycle> cycles;
+    UserMapMethod method = UserMapMethod::Paper;
 
     // Returns the user light with this id, or nullptr.
     const UserLight* findLight(const std::string& id) const;
@@ -46,6 +51,12 @@ struct UserMap {
 
 // Returns "loop" or "dead-end".
 const char* toString(CycleKind kind);
+
+// Returns "eq1-2" or "least-squares".
+const char* toString(UserMapMethod method);
+
+// Returns the method named `name` ("eq1-2" or "least-squares"), or nothing.
+std::optional<UserMapMethod> userMapMethodFromString(const std::string& name);
 
 // Returns the user map as JSON of format waymark-user-map version 1.
 nlohmann::ordered_json userMapToJson(const UserMap& map);

@@ -2,6 +2,7 @@
 
 #include "io/scenario.hpp"
 #include "lights/robot_map_builder.hpp"
+#include "lights/user_map_builder.hpp"
 #include "sim/ceiling_camera.hpp"
 
 #include <functional>
@@ -19,6 +20,7 @@ struct SimulationSettings {
     RobotMapBuilderParams builder;
     bool odometry_baseline =
         true; // also drive each route on odometry alone (the report's baseline)
+    UserMapMethod user_map_method = kDefaultUserMapMethod; // the user map routes are drawn on
 };
 
 // Called with the fraction done (0..1) and a short description.

@@ -1,6 +1,6 @@
 #include "sim/scenario_runner.hpp"
 
-#include "lights/loop_closing.hpp"
+#include "lights/user_map_builder.hpp"
 #include "route/route_conversion.hpp"
 #include "sim/light_faults.hpp"
 #include "sim/route_drive.hpp"
@@ -47,12 +47,29 @@ ScenarioOutcome runScenario(const Scenario& scenario, const SimulationSettings& 
     out.report["modality"] = scenario.modality;
     out.report["learning"] = toJson(out.learning_figures);
 
+    // Both methods, side by side in the report; routes are drawn on the chosen one.
     const auto t0 = std::chrono::steady_clock::now();
-    out.user_map = closeLoops(out.learning.map, cyclesFromCrossings(out.learning.map));
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    out.user_map_figures = evaluateUserMap(out.user_map, scenario.world, ms, &out.learning.map);
+    const UserMap paper = closeLoops(out.learning.map, cyclesFromCrossings(out.learning.map));
+    const auto t1 = std::chrono::steady_clock::now();
+    const UserMap squares = leastSquaresUserMap(out.learning.map, paper);
+    const auto t2 = std::chrono::steady_clock::now();
+    const double paperMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    const double squaresMs = paperMs + std::chrono::duration<double, std::milli>(t2 - t1).count();
+    const UserMapFigures paperFigures =
+        evaluateUserMap(paper, scenario.world, paperMs, &out.learning.map);
+    const UserMapFigures squaresFigures =
+        evaluateUserMap(squares, scenario.world, squaresMs, &out.learning.map);
+    const bool usePaper = settings.user_map_method == UserMapMethod::Paper;
+    out.user_map = usePaper ? paper : squares;
+    out.user_map_figures = usePaper ? paperFigures : squaresFigures;
+    out.paper_rms_error_m = paperFigures.rms_error_m;
     out.report["user_map"] = toJson(out.user_map_figures);
+    out.report["user_map"]["method"] = toString(out.user_map.method);
+    out.report["user_map"]["methods"] = {
+        {toString(UserMapMethod::Paper),
+         {{"rms_error_m", paperFigures.rms_error_m}, {"time_ms", paperFigures.time_ms}}},
+        {toString(UserMapMethod::LeastSquares),
+         {{"rms_error_m", squaresFigures.rms_error_m}, {"time_ms", squaresFigures.time_ms}}}};
 
     const std::set<std::string> dark = darkLights(scenario.world, scenario.faults, scenario.seed);
     out.report["lights_off"] = dark;

@@ -25,6 +25,7 @@ struct ScenarioOutcome {
     LearningFigures learning_figures;
     UserMap user_map;
     UserMapFigures user_map_figures;
+    double paper_rms_error_m = 0.0; // the eq. 1-2 user map's rms, beside the chosen one's
     std::vector<ConvertedRoute> routes;
 };
 

@@ -28,7 +28,7 @@ struct RunResult {
     std::string error;
     std::vector<double> arrivals;
     int routes = 0, reached = 0, duplicates = 0, false_merges = 0, wrong = 0;
-    double rms = 0.0;
+    double rms = 0.0, paper_rms = 0.0;
 };
 
 } // namespace
@@ -94,6 +94,7 @@ std::vector<SweepCell> runSweep(const Scenario& base, const SweepGrid& grid,
                 const ScenarioOutcome out = runScenario(jobs[i].scenario, settings);
                 r.ok = true;
                 r.rms = out.user_map_figures.rms_error_m;
+                r.paper_rms = out.paper_rms_error_m;
                 r.duplicates = out.user_map_figures.duplicate_lights_left;
                 r.false_merges = out.user_map_figures.false_merges;
                 for (const auto& cr : out.routes) {
@@ -124,7 +125,8 @@ std::vector<SweepCell> runSweep(const Scenario& base, const SweepGrid& grid,
     for (auto& t : pool)
         t.join();
 
-    std::vector<std::vector<double>> arrivals(cells.size()), rms(cells.size());
+    std::vector<std::vector<double>> arrivals(cells.size()), rms(cells.size()),
+        paperRms(cells.size());
     for (size_t i = 0; i < jobs.size(); ++i) {
         SweepCell& c = cells[jobs[i].cell];
         const RunResult& r = results[i];
@@ -145,10 +147,12 @@ std::vector<SweepCell> runSweep(const Scenario& base, const SweepGrid& grid,
             c.worst_arrival_m = std::max(c.worst_arrival_m, a);
         }
         rms[jobs[i].cell].push_back(r.rms);
+        paperRms[jobs[i].cell].push_back(r.paper_rms);
     }
     for (size_t c = 0; c < cells.size(); ++c) {
         cells[c].median_arrival_m = median(arrivals[c]);
         cells[c].median_rms_m = median(rms[c]);
+        cells[c].median_paper_rms_m = median(paperRms[c]);
     }
     return cells;
 }
@@ -170,6 +174,7 @@ nlohmann::ordered_json sweepToJson(const std::string& scenario, const SweepGrid&
                        {"worst_arrival_error_m", c.worst_arrival_m},
                        {"median_arrival_error_m", c.median_arrival_m},
                        {"median_user_map_rms_m", c.median_rms_m},
+                       {"median_user_map_rms_eq12_m", c.median_paper_rms_m},
                        {"duplicate_lights_left", c.duplicates_left},
                        {"false_merges", c.false_merges},
                        {"wrong_corrections", c.wrong_corrections},
@@ -185,17 +190,18 @@ nlohmann::ordered_json sweepToJson(const std::string& scenario, const SweepGrid&
 std::string sweepTable(const std::vector<SweepCell>& cells) {
     std::ostringstream out;
     char line[256];
-    std::snprintf(line, sizeof line, "%-8s %-8s %-9s %-10s %-11s %-8s %-5s %-6s %-5s\n", "noise",
-                  "spacing", "reached", "worst m", "median m", "rms m", "dup", "false", "wrong");
+    std::snprintf(line, sizeof line, "%-8s %-8s %-9s %-10s %-11s %-8s %-9s %-5s %-6s %-5s\n",
+                  "noise", "spacing", "reached", "worst m", "median m", "rms m", "rms eq12", "dup",
+                  "false", "wrong");
     out << line;
     for (const auto& c : cells) {
         char reached[32];
         std::snprintf(reached, sizeof reached, "%d/%d", c.reached, c.routes);
         std::snprintf(line, sizeof line,
-                      "%-8.4g %-8.3g %-9s %-10.3f %-11.3f %-8.3f %-5d %-6d %-5d%s\n", c.noise,
-                      c.spacing, reached, c.worst_arrival_m, c.median_arrival_m, c.median_rms_m,
-                      c.duplicates_left, c.false_merges, c.wrong_corrections,
-                      c.failed_runs ? "  (runs failed)" : "");
+                      "%-8.4g %-8.3g %-9s %-10.3f %-11.3f %-8.3f %-9.3f %-5d %-6d %-5d%s\n",
+                      c.noise, c.spacing, reached, c.worst_arrival_m, c.median_arrival_m,
+                      c.median_rms_m, c.median_paper_rms_m, c.duplicates_left, c.false_merges,
+                      c.wrong_corrections, c.failed_runs ? "  (runs failed)" : "");
         out << line;
     }
     return out.str();

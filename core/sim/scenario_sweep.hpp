@@ -26,7 +26,8 @@ struct SweepCell {
     int runs = 0, failed_runs = 0; // failed: learning or conversion threw
     int routes = 0, reached = 0;
     double worst_arrival_m = 0.0, median_arrival_m = 0.0;
-    double median_rms_m = 0.0;
+    double median_rms_m = 0.0;       // the user map routes were drawn on
+    double median_paper_rms_m = 0.0; // eq. 1-2's user map, side by side
     int duplicates_left = 0, false_merges = 0, wrong_corrections = 0;
     std::vector<std::string> errors; // why runs failed
 };

@@ -444,6 +444,27 @@ def case_correct_manual_pairs(ctx):
     check(none["cycles"] == [], f"--no-crossings without pairs closed {none['cycles']}", run)
 
 
+def case_correct_method(ctx):
+    robot_path, robot, _, default = corrected_map(ctx)
+    check(default.get("method") == "least-squares",
+          f"expected the default method least-squares, got {default.get('method')!r}")
+    out = ctx.out("paper.json")
+    run = ctx.run("correct", robot_path, "-o", out, "--method", "eq1-2")
+    expect_exit(run, EXIT_OK)
+    paper = load_json(out, run)
+    check_user_map(paper, robot, run, out)
+    check(paper["method"] == "eq1-2", f"method is {paper['method']!r}", run)
+    check([l["instances"] for l in paper["lights"]] == [l["instances"] for l in default["lights"]],
+          "both methods should hold the same records in the same user lights", run)
+    check(paper["trajectory"] != default["trajectory"],
+          "least squares should move the trajectory away from eq. 1-2's", run)
+    expect_in("closed 1 cycles (eq1-2)", run.err, "stderr", run)
+    run = ctx.run("correct", robot_path, "-o", ctx.out("bad.json"), "--method", "magic")
+    expect_exit(run, EXIT_BAD_INPUT)
+    expect_in("--method expects least-squares or eq1-2, got magic", run.err, "stderr", run)
+    expect_files(ctx, ["robot-map.json", "user-map.json", "paper.json"], run)
+
+
 def case_correct_unknown_pair(ctx):
     robot_path, _ = learned_map(ctx)
     run = ctx.run("correct", robot_path, "-o", ctx.out("user-map.json"), "--pair", "l1:nope")

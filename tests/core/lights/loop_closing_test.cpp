@@ -541,3 +541,28 @@ TEST(LoopClosing, LongDeadEndSkipsALightSeenOneWayOnly) {
     const UserMap u = closeLoops(d.map, cyclesFromCrossings(d.map));
     expectOneUserLightPerPhysicalLight(d, u);
 }
+
+TEST(LoopClosing, TwoCorridorsBetweenTheSameCrossingsStayApart) {
+    // A square driven one and a half times with crossings labelled at A and C: the legs A-B-C
+    // and C-D-A both join A and C, have the same length and turn alike (one left turn), but
+    // leave A along different corridors. They must not be paired (failed before: every A-B
+    // light was merged with a D-A light, 4 false merges per pass).
+    syn::Corridors c;
+    c.node("A", 0, 0), c.node("B", 20, 0), c.node("C", 20, 20), c.node("D", 0, 20);
+    c.edge("A", "B"), c.edge("B", "C"), c.edge("C", "D"), c.edge("D", "A");
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+        syn::DriveParams params;
+        params.bias = 0.004;
+        params.heading_noise = 0.02;
+        params.seed = seed;
+        params.crossings = {"A", "C"};
+        const syn::Drive d = syn::drive(c, {"A", "B", "C", "D", "A", "B", "C"}, params);
+        const UserMap u = closeLoops(d.map, cyclesFromCrossings(d.map));
+        for (const auto& l : u.lights)
+            for (const auto& id : l.instances)
+                EXPECT_EQ(d.map.findLight(id)->truth, d.map.findLight(l.instances[0])->truth)
+                    << "seed " << seed << ": " << l.id << " holds " << id;
+        // The corridor driven twice (A-B-C) is still merged: 16 physical lights, one each.
+        EXPECT_EQ(u.lights.size(), 16u) << "seed " << seed;
+    }
+}
