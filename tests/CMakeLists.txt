@@ -27,6 +27,7 @@ waymark_add_test(route_test core/route/route_conversion_test.cpp core/route/loca
   core/route/route_io_test.cpp)
 target_include_directories(route_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 waymark_add_test(nav_test core/nav/pose_estimator_test.cpp core/nav/navigation_test.cpp
+  core/nav/mission_executor_test.cpp
   core/nav/light_correction_test.cpp)
 waymark_add_test(robot_test core/robot/robot_runtime_test.cpp
   core/robot/robot_runtime_markers_test.cpp)

@@ -36,6 +36,7 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
     candidates_.clear();
     used_.clear();
     passed_.clear();
+    tracked_.reset();
     const MissionStep& s = mission_.steps[step_];
     if (const auto* jump = std::get_if<JumpStep>(&s)) {
         const auto a = findLightIndex(map_, jump->from_light),
@@ -119,6 +120,11 @@ std::optional<size_t> MissionExecutor::wantedLight(const Pose2& estimate, double
             continue;
         if (rel.norm() < bestD)
             bestD = rel.norm(), best = k;
+    }
+    if (!best && tracked_) {
+        const Eigen::Vector2d rel = toRobot * map_.lights[*tracked_].pose.t;
+        if (std::abs(rel.x()) <= ahead && std::abs(rel.y()) <= side)
+            best = tracked_;
     }
     return best;
 }

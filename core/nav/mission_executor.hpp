@@ -38,15 +38,21 @@ class MissionExecutor {
     TrackerOutput control(PoseEstimator& estimator);
     // Returns the map light an image should look for now, or nothing: a landmark of the current
     // segment, not used yet, inside the view box (grown by `sinceFix` metres of driving without
-    // a correction) around the estimate.
+    // a correction) around the estimate; failing that, the last light fixed, while inside it.
     std::optional<size_t> wantedLight(const Pose2& estimate, double sinceFix = 0.0) const;
     // Returns the landmarks the estimate has left behind the view box without a correction
     // (each once): lights missed, dark or rejected.
     std::vector<size_t> takePassed(const Pose2& estimate, double sinceFix);
     // The current segment's landmarks (records a detection may be matched with).
     const std::vector<size_t>& candidates() const { return candidates_; }
-    // Records that light `k` corrected the pose (it is not looked for again on this pass).
+    // Records that light `k` was dealt with (it is not looked for again on this pass).
     void markUsed(size_t k) { used_.push_back(k); }
+    // Records that light `k` corrected the pose: used, and still wanted while the estimate keeps
+    // it in the view box, so that the last fix is taken as the robot leaves it, not as it comes.
+    void markFixed(size_t k) {
+        markUsed(k);
+        tracked_ = k;
+    }
     // Returns the waypoint index reached since the last call (segments carrying one).
     std::optional<int> takeReachedWaypoint();
 
@@ -68,6 +74,7 @@ class MissionExecutor {
     bool stepStarted_ = false;
     std::unique_ptr<SegmentTracker> tracker_;
     std::vector<size_t> candidates_, used_, passed_;
+    std::optional<size_t> tracked_; // the light that corrected the pose last on this segment
     double doneLength_ = 0, totalLength_ = 0, currentAlong_ = 0;
     std::optional<int> reached_;
     MissionState state_ = MissionState::Running;

@@ -275,7 +275,7 @@ void RobotRuntime::tickNavigating() {
             continue;
         }
         estimator_.fuse(img.t, m.measured, nav.position_gain, nav.heading_gain);
-        executor_->markUsed(*m.record);
+        executor_->markFixed(*m.record);
         if (*m.record != img.light)
             executor_->markUsed(img.light);
         fixTravelled_ = travelled_;

@@ -1,0 +1,60 @@
+#include "nav/mission_executor.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace waymark;
+
+namespace {
+
+// A straight corridor along x with lights at 5 m and 10 m, and a mission down it.
+struct Corridor {
+    RobotMap map;
+    Mission mission;
+    Corridor() {
+        for (int i = 0; i <= 150; ++i)
+            map.trajectory.push_back({i * 0.25, Pose2(i * 0.1, 0.0, 0.0)});
+        map.lights.push_back({"l1", Pose2(5.0, 0.0, 0.0), 50, std::nullopt, std::nullopt});
+        map.lights.push_back({"l2", Pose2(10.0, 0.0, 0.0), 100, std::nullopt, std::nullopt});
+        mission.steps.push_back(
+            SegmentStep{Eigen::Vector2d(0, 0), Eigen::Vector2d(15, 0), 0, {"l1", "l2"}});
+    }
+};
+
+// Starts the executor's first segment with the estimate at the corridor's start.
+void start(MissionExecutor& ex, PoseEstimator& est) {
+    est.addOdometry(0.0, Pose2(0, 0, 0));
+    ex.control(est);
+}
+
+} // namespace
+
+TEST(MissionExecutor, AFixedLightStaysWantedUntilTheRobotLeavesIt) {
+    // The last correction from a light is taken as the robot leaves it, not as it comes: the
+    // odometry-only stretch to the next light (or the goal) is shorter by the view box.
+    Corridor c;
+    MissionExecutor ex(c.mission, c.map);
+    PoseEstimator est;
+    start(ex, est);
+    const double box = ex.params().view_ahead;
+    EXPECT_FALSE(ex.wantedLight(Pose2(5.0 - box - 0.1, 0, 0)));
+    ASSERT_EQ(ex.wantedLight(Pose2(5.0 - box + 0.1, 0, 0)), 0u);
+    ex.markFixed(0);
+    EXPECT_EQ(ex.wantedLight(Pose2(5.0, 0, 0)), 0u);
+    EXPECT_EQ(ex.wantedLight(Pose2(5.0 + box - 0.1, 0, 0)), 0u);
+    EXPECT_FALSE(ex.wantedLight(Pose2(5.0 + box + 0.1, 0, 0)));
+    // A light not fixed yet comes first: the next one once it is in view.
+    ASSERT_EQ(ex.wantedLight(Pose2(10.0 - box + 0.1, 0, 0)), 1u);
+}
+
+TEST(MissionExecutor, ALightOnlyDealtWithIsNotLookedForAgain) {
+    Corridor c;
+    MissionExecutor ex(c.mission, c.map);
+    PoseEstimator est;
+    start(ex, est);
+    ex.markUsed(0); // e.g. the record another detection stood for
+    EXPECT_FALSE(ex.wantedLight(Pose2(5.0, 0, 0)));
+    // Used lights are not "passed unseen"; l2, left behind without a fix, is, once.
+    EXPECT_TRUE(ex.takePassed(Pose2(6.0, 0, 0), 0.0).empty());
+    EXPECT_EQ(ex.takePassed(Pose2(11.0, 0, 0), 0.0), std::vector<size_t>{1});
+    EXPECT_TRUE(ex.takePassed(Pose2(11.2, 0, 0), 0.0).empty());
+}
