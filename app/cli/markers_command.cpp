@@ -13,7 +13,7 @@ namespace waymark::cli {
 
 namespace {
 constexpr const char* kMarkersUsage =
-    R"(usage: waymark-cli markers detect IMAGE... [--budget MS] [--no-fallback]
+    R"(usage: waymark-cli markers detect IMAGE... [--max-candidates N] [--no-fallback]
        waymark-cli markers sheet --labels LIST -o FILE.pdf [--size M] [--paper a4|letter]
                                  (see 'waymark-cli markers sheet --help')
 
@@ -25,8 +25,10 @@ solid left bar. Labels are the code's bytes read as ISO 8859-1 (DataMatrix's def
 as UTF-8. "ms" is the detection time, without reading the file.
 
 options:
-  --budget MS     libdmtx time over the candidate regions of one image (default 150)
-  --no-fallback   skip the whole-image pass made when no candidate region decodes
+  --max-candidates N  candidate regions of one image handed to libdmtx, best first
+                      (default 12); every limit counts work, never time, so an image
+                      reads the same however busy the machine
+  --no-fallback       skip the whole-image passes made when no candidate region decodes
 
 Every image is processed. An image that cannot be read prints a message on stderr and no line;
 the exit status is then 2 once all images are done.
@@ -52,23 +54,25 @@ double round2(double v) {
 }
 
 int detectSubcommand(const std::vector<std::string>& words, Io io) {
-    const Args args = parseArgs(words, {"--budget"}, {"--no-fallback"});
+    const Args args = parseArgs(words, {"--max-candidates", "--budget"}, {"--no-fallback"});
     if (args.help) {
         io.out << kMarkersUsage;
         return kExitOk;
     }
+    if (args.get("--budget"))
+        throw UsageError("--budget (milliseconds) is gone: detection limits count work, not "
+                         "time; use --max-candidates N");
     if (args.positional.empty())
         throw UsageError("give at least one IMAGE");
     CodeDetectorParams params;
-    if (const auto budget = args.get("--budget")) {
+    if (const auto n = args.get("--max-candidates")) {
         try {
             size_t used = 0;
-            params.time_budget_ms = std::stod(*budget, &used);
-            if (used != budget->size() || !(params.time_budget_ms > 0))
+            params.max_candidates = std::stoi(*n, &used);
+            if (used != n->size() || params.max_candidates < 1)
                 throw std::exception();
         } catch (const std::exception&) {
-            throw UsageError("--budget needs a positive number of milliseconds, got '" + *budget +
-                             "'");
+            throw UsageError("--max-candidates needs a positive whole number, got '" + *n + "'");
         }
     }
     params.whole_image_fallback = !args.get("--no-fallback");

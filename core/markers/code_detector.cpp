@@ -74,20 +74,27 @@ bool alreadyFound(const std::vector<DetectedCode>& codes, const DetectedCode& co
     return false;
 }
 
-// Runs libdmtx on an 8-bit crop until `deadline`, appending new codes to `codes`. Stops after
-// `maxNew` codes (0: until libdmtx finds no more regions).
-void decodeCrop(const cv::Mat& crop, const CropFrame& frame, Clock::time_point deadline, int maxNew,
-                double score, std::vector<DetectedCode>& codes, int maxRegions = 0,
-                int edgeThreshold = 0, int edgeMin = 0) {
+// Whether libdmtx's scan grid has no location left (its own end test, dmtxscangrid.c).
+bool gridExhausted(const DmtxDecode* decode) {
+    return decode->grid.extent == 0 || decode->grid.extent < decode->grid.minExtent;
+}
+
+// Runs libdmtx on an 8-bit crop, appending new codes to `codes`. Stops after `maxNew` codes (0:
+// no limit), `maxRegions` regions (0: no limit) or `maxSteps` scan locations, or when the scan
+// grid is done; returns the regions tried. Work, not time: a timeout already past makes
+// dmtxRegionFindNext examine one scan location per call, and the calls are counted.
+int decodeCrop(const cv::Mat& crop, const CropFrame& frame, int maxNew, double score,
+               std::vector<DetectedCode>& codes, int maxRegions, long maxSteps,
+               int edgeThreshold = 0, int edgeMin = 0) {
     // dmtxImageCreate keeps the pointer: the buffer must be continuous and outlive the session.
     cv::Mat pixels = crop.isContinuous() ? crop : crop.clone();
     DmtxSession s;
     s.image = dmtxImageCreate(pixels.data, pixels.cols, pixels.rows, DmtxPack8bppK);
     if (!s.image)
-        return;
+        return 0;
     s.decode = dmtxDecodeCreate(s.image, 1);
     if (!s.decode)
-        return;
+        return 0;
     // FNC1 as GS (ASCII 29), the GS1 field separator; without this libdmtx drops it.
     dmtxDecodeSetProp(s.decode, DmtxPropFnc1, kGroupSeparator);
     // Ignoring weak and short edges lets libdmtx give up on clutter quickly.
@@ -95,16 +102,20 @@ void decodeCrop(const cv::Mat& crop, const CropFrame& frame, Clock::time_point d
         dmtxDecodeSetProp(s.decode, DmtxPropEdgeThresh, edgeThreshold);
     if (edgeMin > 0)
         dmtxDecodeSetProp(s.decode, DmtxPropEdgeMin, edgeMin);
+    DmtxTime past;
+    past.sec = 0;
+    past.usec = 0;
     int found = 0, regions = 0;
-    while ((maxNew == 0 || found < maxNew) && (maxRegions == 0 || regions < maxRegions)) {
-        const auto leftMs =
-            std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-        if (leftMs <= 0)
-            return;
-        DmtxTime timeout = dmtxTimeAdd(dmtxTimeNow(), long(leftMs));
-        RegionGuard reg{dmtxRegionFindNext(s.decode, &timeout)};
-        if (!reg.region)
-            return; // no more regions, or out of time
+    long steps = 0;
+    while ((maxNew == 0 || found < maxNew) && (maxRegions == 0 || regions < maxRegions) &&
+           steps < maxSteps) {
+        ++steps;
+        RegionGuard reg{dmtxRegionFindNext(s.decode, &past)};
+        if (!reg.region) {
+            if (gridExhausted(s.decode))
+                return regions;
+            continue; // this location held no region
+        }
         ++regions;
         MessageGuard msg{dmtxDecodeMatrixRegion(s.decode, reg.region, DmtxUndefined)};
         if (!msg.message)
@@ -133,6 +144,7 @@ void decodeCrop(const cv::Mat& crop, const CropFrame& frame, Clock::time_point d
         codes.push_back(std::move(code));
         ++found;
     }
+    return regions;
 }
 
 // One way of presenting an image region to libdmtx.
@@ -232,9 +244,8 @@ cv::Mat toGray(const cv::Mat& image) {
 CodeDetectorParams CodeDetectorParams::forRobotFrames() {
     CodeDetectorParams p;
     p.whole_image_fallback = false;
-    p.time_budget_ms = 20.0;
-    p.candidate_budget_ms = 5.0;
     p.max_regions_per_candidate = 3;
+    p.max_steps_per_candidate = 300;
     return p;
 }
 
@@ -311,12 +322,9 @@ CodeDetectionResult detectCodes(const cv::Mat& image, const CodeDetectorParams& 
     };
 
     const std::vector<CodeCandidate> candidates = findCodeCandidates(gray, params);
-    const auto deadline =
-        t0 + std::chrono::microseconds(std::int64_t(params.time_budget_ms * 1000.0));
     const cv::Rect whole(0, 0, gray.cols, gray.rows);
     for (const auto& cand : candidates) {
-        if (result.candidates_tried >= params.max_candidates || enough() ||
-            Clock::now() >= deadline)
+        if (result.candidates_tried >= params.max_candidates || enough())
             break;
         const Eigen::Vector2d centre(cand.box.x + 0.5 * cand.box.width,
                                      cand.box.y + 0.5 * cand.box.height);
@@ -339,40 +347,32 @@ CodeDetectionResult detectCodes(const cv::Mat& image, const CodeDetectorParams& 
         const CropVariant variant{1.0, 0.0, clipped ? margin : 0};
         const cv::Mat crop = cropForDmtx(gray, roi, params.max_crop_side_px, variant, frame);
         ++result.candidates_tried;
-        const auto candidateDeadline =
-            std::min(deadline, Clock::now() + std::chrono::microseconds(
-                                                  std::int64_t(params.candidate_budget_ms * 1000)));
         // The symbol's solid bars are about as long as the region's short side.
         const int edgeMin =
             int(params.min_edge_fraction * std::min(cand.box.width, cand.box.height) / frame.scale);
-        decodeCrop(crop, frame, candidateDeadline, 1, cand.score, result.codes,
-                   params.max_regions_per_candidate, params.candidate_edge_threshold, edgeMin);
+        result.regions_tried +=
+            decodeCrop(crop, frame, 1, cand.score, result.codes, params.max_regions_per_candidate,
+                       params.max_steps_per_candidate, params.candidate_edge_threshold, edgeMin);
     }
 
     if (result.codes.empty() && params.whole_image_fallback) {
         // libdmtx's edge following is sensitive to module size and to jagged edges: what one
-        // presentation misses another often reads. Cheapest first; each gets a slice of the
-        // budget, and time a variant leaves unused passes to the next ones.
+        // presentation misses another often reads. Cheapest first, each with its own count of
+        // regions.
         const int longest = std::max(gray.cols, gray.rows);
         const int pad = std::max(8, longest / 16);
         std::vector<CropVariant> variants{{1.0, 0.0, pad}, {1.0, 1.0, pad}, {0.5, 0.0, pad / 2}};
         if (longest <= 400)
             variants.push_back({2.0, 0.0, 2 * pad}); // small modules
         variants.push_back({1.0 / 3.0, 0.0, pad / 3});
-        const auto fallbackStart = Clock::now();
         for (size_t i = 0; i < variants.size() && result.codes.empty(); ++i) {
-            const double spentMs = msSince(fallbackStart);
-            const double sliceMs =
-                (params.fallback_budget_ms - spentMs) / double(variants.size() - i);
-            if (sliceMs <= 1.0)
-                break;
             CropFrame frame;
             const cv::Mat crop =
                 cropForDmtx(gray, whole, params.fallback_max_side_px, variants[i], frame);
             ++result.candidates_tried;
-            decodeCrop(crop, frame,
-                       Clock::now() + std::chrono::microseconds(std::int64_t(sliceMs * 1000)),
-                       std::max(0, params.max_codes), 0.0, result.codes);
+            result.regions_tried +=
+                decodeCrop(crop, frame, std::max(0, params.max_codes), 0.0, result.codes,
+                           params.fallback_max_regions, params.fallback_max_steps);
         }
     }
     if (params.refine_corners)

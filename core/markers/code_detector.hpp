@@ -9,15 +9,14 @@
 
 namespace waymark {
 
+// Every limit here counts work (regions, attempts), never time: the same image gives the same
+// codes on any machine, however busy.
 struct CodeDetectorParams {
-    double time_budget_ms = 150.0; // libdmtx time over all candidate regions of one image
-    // libdmtx time on one candidate region: a region that holds no code is given up quickly
-    // instead of being scanned until the whole budget runs out.
-    double candidate_budget_ms = 60.0; // forRobotFrames: 5
-    // libdmtx regions tried in one candidate (0: no limit). A code is read at its first or
-    // second region; clutter (text, grids) yields region after region, each costing a decode.
-    // This bounds the work per candidate by a count, which a busy machine does not change.
-    int max_regions_per_candidate = 0; // forRobotFrames: 3
+    // libdmtx regions tried in one candidate. A code is read at its first or second region;
+    // clutter (text, grids) yields region after region, each costing a decode.
+    int max_regions_per_candidate = 4; // forRobotFrames: 3
+    // libdmtx scan locations examined in one candidate crop (each may start an edge follow).
+    long max_steps_per_candidate = 3000; // forRobotFrames: 300
     // libdmtx edge strength and shortest edge (as a fraction of the region's short side) on
     // candidate crops; 0 keeps libdmtx's defaults, which fit the corners best.
     int candidate_edge_threshold = 0;
@@ -41,15 +40,17 @@ struct CodeDetectorParams {
     // Whole-image pass when no candidate decodes, so that photographs whose code is not one
     // clean blob (touching clutter, very large modules) still read.
     bool whole_image_fallback = true;
-    bool refine_corners = true;         // sub-pixel corners from the symbol's edges (libdmtx's are
-                                        // off by a fraction of a module)
-    double fallback_budget_ms = 1000.0; // the paper's one-second libdmtx timeout
-    int fallback_max_side_px = 640;     // the whole image is downscaled to this longest side
+    bool refine_corners = true;      // sub-pixel corners from the symbol's edges (libdmtx's are
+                                     // off by a fraction of a module)
+    int fallback_max_regions = 12;   // libdmtx regions tried per whole-image presentation (0: all)
+    long fallback_max_steps = 10000; // ... and scan locations examined in it
+    int fallback_max_side_px = 640;  // the whole image is downscaled to this longest side
 
-    // Returns the settings for the robot's own head camera frames (1280x960, 10x10 codes):
-    // no whole-image pass (a frame without a code would cost the full fallback budget), a
-    // 20 ms wall-clock budget and 5 ms per candidate region (a code reads in 1-3 ms; clutter
-    // never does and would otherwise use the whole budget).
+    // Returns the settings for the robot's own head camera frames (1280x960, 10x10 codes): no
+    // whole-image pass (a frame without a code would scan the whole frame five times), 3
+    // regions and 300 scan locations per candidate (a code reads at its first region, near the
+    // crop's centre where libdmtx's scan starts; clutter never does). On the benchmark's
+    // frames 300 reads what 1,000 does; 100 loses 1 code in 26, 60 loses 6.
     static CodeDetectorParams forRobotFrames();
 };
 
@@ -68,8 +69,9 @@ struct DetectedCode {
 
 struct CodeDetectionResult {
     std::vector<DetectedCode> codes;
-    double ms = 0.0;          // wall-clock time of the whole call
-    int candidates_tried = 0; // regions handed to libdmtx (the fallback pass counts as one)
+    double ms = 0.0;          // wall-clock time of the whole call (measured, never a limit)
+    int candidates_tried = 0; // regions handed to libdmtx (each fallback pass counts as one)
+    int regions_tried = 0;    // libdmtx regions found and decoded, over all of them
 };
 
 // A region the preprocessing found, with its score (exposed for tests and benchmarks).
@@ -85,8 +87,9 @@ std::vector<CodeCandidate> findCodeCandidates(const cv::Mat& gray,
                                               const CodeDetectorParams& params = {});
 
 // Reads the DataMatrix codes of an 8-bit grey (or BGR) image: libdmtx on the best candidate
-// regions within params.time_budget_ms, then, when none decodes, whole-image passes within
-// params.fallback_budget_ms; corners refined on the symbol's edges.
+// regions (at most max_candidates, max_regions_per_candidate each), then, when none decodes,
+// whole-image passes (fallback_max_regions each); corners refined on the symbol's edges.
+// Deterministic: no limit depends on time.
 CodeDetectionResult detectCodes(const cv::Mat& gray, const CodeDetectorParams& params = {});
 
 } // namespace waymark

@@ -112,7 +112,10 @@ std::vector<DetectedCode> RobotRuntime::lookWithHead(double yaw) {
     headYaw_ = yaw;
     if (img.image.empty())
         return {};
-    return detectCodes(img.image).codes;
+    // The robot's own frames: candidates only, work-bounded (a frame without a code costs
+    // no whole-image scan).
+    static const CodeDetectorParams params = CodeDetectorParams::forRobotFrames();
+    return detectCodes(img.image, params).codes;
 }
 
 std::vector<CodeInBody> RobotRuntime::codesInBody(const std::vector<DetectedCode>& codes,

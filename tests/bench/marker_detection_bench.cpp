@@ -43,7 +43,7 @@ void runReader(benchmark::State& state, const Reader& read) {
     state.counters["false_reads"] = tally.false_reads;
 }
 
-// The robot's settings: candidates only, 15 ms budget (CodeDetectorParams::forRobotFrames).
+// The robot's settings: candidates only, work-bounded (CodeDetectorParams::forRobotFrames).
 std::vector<std::string> ourReader(const cv::Mat& image) {
     static const CodeDetectorParams params = CodeDetectorParams::forRobotFrames();
     std::vector<std::string> out;

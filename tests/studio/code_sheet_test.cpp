@@ -47,13 +47,13 @@ QImage renderPage(const CodeSheet& sheet, int page, double dpi) {
     return image;
 }
 
-// The detector on a grey image, with a whole-image pass no loaded test machine runs out of.
-// `candidate_budget_ms`: the time for the candidate regions (a page holds many codes).
-CodeDetectionResult detect(const cv::Mat& gray, double candidate_budget_ms) {
+// The detector on a grey image, with work enough for a page of many codes (the cut guides join
+// them into one blob: the whole-image pass reads them, one libdmtx region each).
+CodeDetectionResult detect(const cv::Mat& gray) {
     CodeDetectorParams params;
     params.max_candidates = 200;
-    params.time_budget_ms = candidate_budget_ms;
-    params.fallback_budget_ms = 20000;
+    params.fallback_max_regions = 0; // every region
+    params.fallback_max_steps = 5'000'000;
     return detectCodes(gray, params);
 }
 
@@ -87,7 +87,7 @@ void checkCellsReadBack(const CodeSheet& sheet, int page, double dpi) {
         const cv::Rect cell(int(std::ceil(mm.left() * dpm)), int(std::ceil(mm.top() * dpm)),
                             int(std::floor(mm.width() * dpm)) - 1,
                             int(std::floor(mm.height() * dpm)) - 1);
-        const CodeDetectionResult result = detect(gray(cell).clone(), 150.0);
+        const CodeDetectionResult result = detect(gray(cell).clone());
         const QString label = QString::fromStdString(sheet.labels[size_t(i)]);
         QVERIFY2(
             result.codes.size() == 1,
@@ -103,7 +103,7 @@ void checkCellsReadBack(const CodeSheet& sheet, int page, double dpi) {
 // page's labels, each with the promised side.
 void checkPageReadsBack(const CodeSheet& sheet, int page, double dpi) {
     const QImage image = renderPage(sheet, page, dpi);
-    const CodeDetectionResult result = detect(asMat(image), 20000.0);
+    const CodeDetectionResult result = detect(asMat(image));
     const int first = page * sheet.layout.per_page;
     const int last = std::min(sheet.layout.count, first + sheet.layout.per_page);
     const std::set<std::string> expected(sheet.labels.begin() + first, sheet.labels.begin() + last);
@@ -115,8 +115,11 @@ void checkPageReadsBack(const CodeSheet& sheet, int page, double dpi) {
             return;
     }
     QVERIFY2(found == expected,
-             qPrintable(
-                 QStringLiteral("decoded %1 of %2 codes").arg(found.size()).arg(expected.size())));
+             qPrintable(QStringLiteral("decoded %1 of %2 codes (%3 candidates, %4 regions)")
+                            .arg(found.size())
+                            .arg(expected.size())
+                            .arg(result.candidates_tried)
+                            .arg(result.regions_tried)));
 }
 
 } // namespace

@@ -6,11 +6,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <set>
 #include <sstream>
+#include <thread>
 
 using namespace waymark;
 using namespace waymark::testing;
@@ -168,14 +170,68 @@ TEST(CodeDetector, ReadsPhotographs) {
         std::filesystem::path txt = entry.path();
         txt.replace_extension(".txt");
         const std::string expected = readText(txt);
-        // A generous whole-image budget: the variants must not run out of time when the test
-        // machine is busy.
-        CodeDetectorParams params;
-        params.fallback_budget_ms = 4000;
-        const CodeDetectionResult res = detectCodes(gray, params);
+        const CodeDetectionResult res = detectCodes(gray);
         ASSERT_EQ(res.codes.size(), 1u) << entry.path().filename();
         EXPECT_EQ(res.codes[0].label, expected) << entry.path().filename();
         ++tested;
     }
     EXPECT_GE(tested, 5);
+}
+
+namespace {
+
+// Every code of every image as text: label, corners to 1e-9 px and size; one line per code.
+std::string fingerprint(const std::vector<cv::Mat>& images, const CodeDetectorParams& params) {
+    std::ostringstream out;
+    out.precision(12);
+    for (size_t i = 0; i < images.size(); ++i) {
+        const CodeDetectionResult r = detectCodes(images[i], params);
+        out << "image " << i << ": " << r.candidates_tried << " candidates, " << r.regions_tried
+            << " regions\n";
+        for (const auto& c : r.codes) {
+            out << "  " << c.label << " " << c.rows << "x" << c.cols;
+            for (const auto& p : c.corners)
+                out << " " << p.x() << "," << p.y();
+            out << "\n";
+        }
+    }
+    return out.str();
+}
+
+} // namespace
+
+TEST(CodeDetector, SameImagesSameCodesUnderLoad) {
+    // Limits count regions, not milliseconds: the photographs (whole-image passes included)
+    // and the robot's settings give identical codes, corners and work counts whether the
+    // machine is idle or every core is busy. With wall-clock budgets a loaded machine read
+    // fewer codes.
+    std::vector<cv::Mat> images;
+    const std::filesystem::path dir =
+        std::filesystem::path(WAYMARK_TEST_DATA_DIR) / "markers" / "photos";
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        if (entry.path().extension() == ".png")
+            images.push_back(cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE));
+    std::sort(images.begin(), images.end(),
+              [](const cv::Mat& a, const cv::Mat& b) { return a.total() < b.total(); });
+    ASSERT_GE(images.size(), 5u);
+    const CodeDetectorParams photos, robot = CodeDetectorParams::forRobotFrames();
+    const std::string idle = fingerprint(images, photos), idleRobot = fingerprint(images, robot);
+
+    std::atomic<bool> stop{false};
+    std::vector<std::thread> load;
+    const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
+    for (unsigned k = 0; k < 2 * cores; ++k)
+        load.emplace_back([&stop] {
+            volatile double x = 1.0;
+            while (!stop.load(std::memory_order_relaxed))
+                for (int i = 0; i < 100000; ++i)
+                    x = x * 1.0000001 + 1e-9;
+        });
+    const std::string busy = fingerprint(images, photos), busyRobot = fingerprint(images, robot);
+    stop = true;
+    for (auto& t : load)
+        t.join();
+    EXPECT_EQ(idle, busy);
+    EXPECT_EQ(idleRobot, busyRobot);
+    EXPECT_NE(idle.find("  "), std::string::npos) << "no code read at all:\n" << idle;
 }

@@ -70,8 +70,11 @@ def case_detect_help(cli, data):
     assert code == EXIT_OK and "one JSON line per image" in out, out
     code, _, err = run(cli, "markers", "detect")
     assert code == EXIT_BAD_INPUT and "IMAGE" in err, err
-    code, _, err = run(cli, "markers", "detect", "--budget", "abc", "x.png")
-    assert code == EXIT_BAD_INPUT and "--budget" in err, err
+    code, _, err = run(cli, "markers", "detect", "--max-candidates", "abc", "x.png")
+    assert code == EXIT_BAD_INPUT and "--max-candidates needs a positive whole number" in err, err
+    # Time budgets are gone (results must not depend on load): the old option says so.
+    code, _, err = run(cli, "markers", "detect", "--budget", "150", "x.png")
+    assert code == EXIT_BAD_INPUT and "count work, not time" in err, err
     code, _, err = run(cli, "markers", "frobnicate")
     assert code == EXIT_BAD_INPUT, err
 
