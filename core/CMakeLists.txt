@@ -51,7 +51,7 @@ add_library(waymark_core STATIC
   robot/scenario_runtime_config.cpp
   protocol/frame_codec.cpp
   protocol/messages.cpp
-  markers/code_detector.cpp markers/code_encoder.cpp markers/head_geometry.cpp markers/code_corner_refiner.cpp markers/code_pose.cpp markers/camera_calibration.cpp
+  markers/code_detector.cpp markers/code_read_check.cpp markers/code_encoder.cpp markers/head_geometry.cpp markers/code_corner_refiner.cpp markers/code_pose.cpp markers/camera_calibration.cpp
   markers/code_averaging.cpp
   markers/local_map.cpp
   markers/global_map.cpp

@@ -1,6 +1,8 @@
 #include "markers/code_detector.hpp"
 
 #include "markers/code_corner_refiner.hpp"
+#include "markers/code_read_check.hpp"
+#include "markers/dmtx_session.hpp"
 
 #include <dmtx.h>
 #include <opencv2/imgproc.hpp>
@@ -19,34 +21,6 @@ constexpr int kGroupSeparator = 0x1D;
 double msSince(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
-
-// libdmtx objects freed on every path out of a decode attempt.
-struct DmtxSession {
-    DmtxImage* image = nullptr;
-    DmtxDecode* decode = nullptr;
-    ~DmtxSession() {
-        if (decode)
-            dmtxDecodeDestroy(&decode);
-        if (image)
-            dmtxImageDestroy(&image);
-    }
-};
-
-struct RegionGuard {
-    DmtxRegion* region;
-    ~RegionGuard() {
-        if (region)
-            dmtxRegionDestroy(&region);
-    }
-};
-
-struct MessageGuard {
-    DmtxMessage* message;
-    ~MessageGuard() {
-        if (message)
-            dmtxMessageDestroy(&message);
-    }
-};
 
 // Where a crop sits in the full image: full = offset + (crop pixel + 0.5) * scale - 0.5, so
 // pixel centres stay at integers through a resize.
@@ -378,6 +352,14 @@ CodeDetectionResult detectCodes(const cv::Mat& image, const CodeDetectorParams& 
     if (params.refine_corners)
         for (auto& code : result.codes)
             code.corners = refineCodeCorners(gray, code.corners, code.rows, code.cols);
+    if (params.confirm_reads) {
+        // A wrong label sends the robot elsewhere: worse than no read.
+        const auto kept =
+            std::remove_if(result.codes.begin(), result.codes.end(),
+                           [&](const DetectedCode& c) { return !confirmCodeRead(gray, c); });
+        result.unconfirmed = int(result.codes.end() - kept);
+        result.codes.erase(kept, result.codes.end());
+    }
     result.ms = msSince(t0);
     return result;
 }

@@ -45,6 +45,8 @@ struct CodeDetectorParams {
     int fallback_max_regions = 12;   // libdmtx regions tried per whole-image presentation (0: all)
     long fallback_max_steps = 10000; // ... and scan locations examined in it
     int fallback_max_side_px = 640;  // the whole image is downscaled to this longest side
+    // Keep only reads a second, independent sampling confirms (code_read_check.hpp).
+    bool confirm_reads = true;
 
     // Returns the settings for the robot's own head camera frames (1280x960, 10x10 codes): no
     // whole-image pass (a frame without a code would scan the whole frame five times), 3
@@ -72,6 +74,7 @@ struct CodeDetectionResult {
     double ms = 0.0;          // wall-clock time of the whole call (measured, never a limit)
     int candidates_tried = 0; // regions handed to libdmtx (each fallback pass counts as one)
     int regions_tried = 0;    // libdmtx regions found and decoded, over all of them
+    int unconfirmed = 0;      // reads dropped because a second reading disagreed
 };
 
 // A region the preprocessing found, with its score (exposed for tests and benchmarks).

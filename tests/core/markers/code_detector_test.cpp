@@ -1,4 +1,5 @@
 #include "code_render.hpp"
+#include "marker_frames.hpp"
 #include "markers/code_detector.hpp"
 
 #include <dmtx.h>
@@ -234,4 +235,46 @@ TEST(CodeDetector, SameImagesSameCodesUnderLoad) {
     EXPECT_EQ(idle, busy);
     EXPECT_EQ(idleRobot, busyRobot);
     EXPECT_NE(idle.find("  "), std::string::npos) << "no code read at all:\n" << idle;
+}
+
+TEST(CodeDetector, NoWrongLabelOnTheWholeZxingSet) {
+    // A wrong label puts the robot somewhere else: every read must be the .txt's text. Reads
+    // that a second sampling does not confirm are dropped (CodeDetectionResult::unconfirmed).
+    // 19 of the 27 read when this test was written (libdmtx alone on the whole image reads
+    // fewer); the count must not fall.
+    const std::filesystem::path dir =
+        std::filesystem::path(WAYMARK_TEST_DATA_DIR) / "markers" / "zxing-datamatrix-3";
+    int images = 0, read = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() != ".png")
+            continue;
+        ++images;
+        const cv::Mat gray = cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE);
+        ASSERT_FALSE(gray.empty()) << entry.path();
+        std::filesystem::path txt = entry.path();
+        txt.replace_extension(".txt");
+        const std::string expected = readText(txt);
+        const CodeDetectionResult res = detectCodes(gray);
+        for (const auto& c : res.codes)
+            EXPECT_EQ(c.label, expected) << entry.path().filename() << ": a wrong label";
+        read += !res.codes.empty() ? 1 : 0;
+    }
+    EXPECT_EQ(images, 27);
+    EXPECT_GE(read, 19);
+}
+
+TEST(CodeDetector, NoFalseReadOnTheBenchmarkFrames) {
+    // The detection benchmark's 20 rendered head-camera frames with the robot's settings: a
+    // label not drawn in a frame is a false read (1 before reads were confirmed: "E07" in a
+    // frame of A06 and others). 26 of the 32 codes wholly in view read.
+    bench::DecodeTally tally;
+    for (const auto& f : bench::markerBenchFrames()) {
+        std::vector<std::string> labels;
+        for (const auto& c : detectCodes(f.image, CodeDetectorParams::forRobotFrames()).codes)
+            labels.push_back(c.label);
+        tally.add(f, labels);
+    }
+    EXPECT_EQ(tally.false_reads, 0);
+    EXPECT_EQ(tally.truth, 32);
+    EXPECT_GE(tally.read, 26);
 }

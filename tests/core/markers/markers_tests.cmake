@@ -1,10 +1,13 @@
 # Included from tests/CMakeLists.txt: the markers modality's tests, its simulator's included
 # (head camera, step model in tests/core/sim).
-waymark_add_test(markers_test core/markers/code_detector_test.cpp core/markers/code_pose_test.cpp
+waymark_add_test(markers_test core/markers/code_detector_test.cpp
+  core/markers/code_read_check_test.cpp core/markers/code_pose_test.cpp
   core/markers/camera_calibration_test.cpp core/markers/code_render.cpp
   core/markers/encoder_round_trip_test.cpp core/markers/head_camera_test.cpp
-  core/sim/step_model_test.cpp core/markers/code_labels_test.cpp)
-target_include_directories(markers_test PRIVATE ${CMAKE_CURRENT_LIST_DIR})
+  core/sim/step_model_test.cpp core/markers/code_labels_test.cpp
+  bench/marker_frames.cpp) # the benchmark's rendered frames, for the false-read test
+target_include_directories(markers_test PRIVATE ${CMAKE_CURRENT_LIST_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 
 # `waymark-cli markers detect`, `markers sheet` and `calibrate` run for real; markers_cli_test.py checks their
 # output and exit statuses.
