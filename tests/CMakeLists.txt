@@ -1,14 +1,27 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Adds one GoogleTest executable linked to waymark_core, its cases registered with CTest.
+# Adds one GoogleTest executable linked to waymark_core, its cases registered with CTest:
+#   waymark_add_test(name sources... [LABEL unit|pipeline|slow] [TIMEOUT s])
+# The label defaults to "unit", the timeout (per case) to 120 s; executables holding a case
+# that drives a whole scenario are "slow" (or "pipeline") with 600 s.
 function(waymark_add_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "TIMEOUT;LABEL" "")
+  set(ARG_LABELS ${ARG_LABEL})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE waymark_core GTest::gtest_main waymark_warnings)
   target_compile_definitions(${name} PRIVATE
     WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WAYMARK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # One label: gtest_discover_tests splits a list value into separate properties.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${ARG_LABELS} TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
 waymark_add_test(geometry_test core/geometry/pose2_test.cpp)
@@ -22,15 +35,15 @@ waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pix
   core/lights/least_squares_user_map_test.cpp)
 target_include_directories(lights_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp
-  core/pipeline/real_odometry_test.cpp)
+  core/pipeline/real_odometry_test.cpp LABEL pipeline TIMEOUT 600)
 waymark_add_test(route_test core/route/route_conversion_test.cpp core/route/local_view_test.cpp
-  core/route/route_io_test.cpp)
+  core/route/route_io_test.cpp LABEL slow TIMEOUT 600) # TsukubaScenario drives the sample
 target_include_directories(route_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 waymark_add_test(nav_test core/nav/pose_estimator_test.cpp core/nav/navigation_test.cpp
   core/nav/mission_executor_test.cpp
-  core/nav/light_correction_test.cpp)
+  core/nav/light_correction_test.cpp LABEL slow TIMEOUT 600) # LadderNavigation drives
 waymark_add_test(robot_test core/robot/robot_runtime_test.cpp
-  core/robot/robot_runtime_markers_test.cpp)
+  core/robot/robot_runtime_markers_test.cpp LABEL slow TIMEOUT 600)
 waymark_add_test(protocol_test core/protocol/frame_codec_test.cpp core/protocol/messages_test.cpp)
 include(core/markers/markers_tests.cmake) # markers_test (GoogleTest) and the markers CLI tests
 

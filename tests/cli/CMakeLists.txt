@@ -7,7 +7,7 @@ function(waymark_add_cli_test case)
   add_test(NAME cli.${case}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
             --cli $<TARGET_FILE:waymark-cli> --data ${CMAKE_CURRENT_SOURCE_DIR}/data ${case})
-  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 120)
+  set_tests_properties(cli.${case} PROPERTIES LABELS "cli;unit" TIMEOUT 120)
 endfunction()
 
 foreach(case IN ITEMS help learn.help scenario.help)
@@ -35,7 +35,7 @@ waymark_add_cli_test(scenario.run.tiny)
 waymark_add_cli_test(scenario.sweep.tiny)
 
 # correct, route convert and export on the tiny scenario's maps (each case learns it first).
-foreach(case IN ITEMS correct.help correct.tiny correct.manual_pairs correct.unknown_pair
+foreach(case IN ITEMS correct.help correct.tiny correct.method correct.manual_pairs correct.unknown_pair
                       correct.same_record correct.damaged_map route.help route.convert.tiny
                       route.convert.bad_route_file export.geojson export.needs_a_format)
   waymark_add_cli_test(${case})

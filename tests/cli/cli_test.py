@@ -693,6 +693,7 @@ CASES = {
     "scenario.sweep.tiny": case_scenario_sweep_tiny,
     "correct.help": case_correct_help,
     "correct.tiny": case_correct_tiny,
+    "correct.method": case_correct_method,
     "correct.manual_pairs": case_correct_manual_pairs,
     "correct.unknown_pair": case_correct_unknown_pair,
     "correct.same_record": case_correct_same_record,

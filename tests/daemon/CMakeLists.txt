@@ -10,7 +10,8 @@ foreach(case IN LISTS WAYMARK_DAEMON_CASES)
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/daemon_test.py
       --daemon $<TARGET_FILE:waymarkd> --cli $<TARGET_FILE:waymark-cli>
       --scenario ${PROJECT_SOURCE_DIR}/tests/cli/data/tiny.scenario.json ${case})
-  set_tests_properties(daemon.${case} PROPERTIES LABELS daemon TIMEOUT 300)
+  # Above the longest wait of a case (learning the tour: 300 s) plus its other waits.
+  set_tests_properties(daemon.${case} PROPERTIES LABELS daemon TIMEOUT 600)
 endforeach()
 
 # The markers modality over TCP, on a small corridor scenario (6 images per code).
@@ -19,4 +20,4 @@ add_test(NAME daemon.markers_mission
     --daemon $<TARGET_FILE:waymarkd> --cli $<TARGET_FILE:waymark-cli>
     --scenario ${PROJECT_SOURCE_DIR}/tests/data/markers_scenarios/corridor-mini.scenario.json
     markers_mission)
-set_tests_properties(daemon.markers_mission PROPERTIES LABELS daemon TIMEOUT 900)
+set_tests_properties(daemon.markers_mission PROPERTIES LABELS "daemon;slow" TIMEOUT 900)

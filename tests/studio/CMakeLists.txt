@@ -1,25 +1,32 @@
 # Widget and studio tests (QTest), run offscreen with settings in a temporary directory.
 # The sample maps come from the synthetic drives of tests/core (header-only).
 
-# Adds one QTest executable `name` registered as the CTest test studio.<name>.
+# Adds one QTest executable `name` registered as the CTest test studio.<name>:
+#   waymark_add_qt_test(name sources... [TIMEOUT s])
+# The timeout (default 120 s) must exceed the sum of the test's own waits (QSignalSpy::wait,
+# QTRY_* at 5 s each, waitForStarted/Finished), so that a slow run fails with its own message.
 function(waymark_add_qt_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "TIMEOUT" "")
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE waymark_studio_lib Qt6::Test waymark_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
   target_compile_definitions(${name} PRIVATE WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME studio.${name} COMMAND ${name})
   set_tests_properties(studio.${name} PROPERTIES
-    LABELS studio TIMEOUT 180
+    LABELS studio TIMEOUT ${ARG_TIMEOUT}
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;WAYMARKD=$<TARGET_FILE:waymarkd>")
 endfunction()
 
 waymark_add_qt_test(widgets_test widgets_test.cpp)
 waymark_add_qt_test(studio_test studio_test.cpp)
-waymark_add_qt_test(robot_link_test robot_link_test.cpp)
+waymark_add_qt_test(robot_link_test robot_link_test.cpp TIMEOUT 300) # waits add up to ~205 s
 add_dependencies(robot_link_test waymarkd)
-waymark_add_qt_test(console_test console_test.cpp)
+waymark_add_qt_test(console_test console_test.cpp TIMEOUT 600) # ~520 s
 add_dependencies(console_test waymarkd)
-waymark_add_qt_test(console_markers_test console_markers_test.cpp)
+waymark_add_qt_test(console_markers_test console_markers_test.cpp TIMEOUT 480) # ~400 s
 add_dependencies(console_markers_test waymarkd)
 waymark_add_qt_test(code_sheet_test code_sheet_test.cpp)
 waymark_add_qt_test(marker_map_view_test marker_map_view_test.cpp)

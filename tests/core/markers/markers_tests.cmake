@@ -5,7 +5,8 @@ waymark_add_test(markers_test core/markers/code_detector_test.cpp
   core/markers/camera_calibration_test.cpp core/markers/code_render.cpp
   core/markers/encoder_round_trip_test.cpp core/markers/head_camera_test.cpp
   core/sim/step_model_test.cpp core/markers/code_labels_test.cpp
-  bench/marker_frames.cpp) # the benchmark's rendered frames, for the false-read test
+  bench/marker_frames.cpp # the benchmark's rendered frames, for the false-read test
+  LABEL slow TIMEOUT 600) # the 27 zxing images take ~20 s
 target_include_directories(markers_test PRIVATE ${CMAKE_CURRENT_LIST_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 
@@ -18,7 +19,7 @@ foreach(case IN ITEMS detect_json_lines detect_unreadable_image detect_help cali
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/markers_cli_test.py
             --cli $<TARGET_FILE:waymark-cli> --data ${CMAKE_CURRENT_SOURCE_DIR}/data/markers
             ${case})
-  set_tests_properties(markers.cli.${case} PROPERTIES LABELS "cli;markers" TIMEOUT 60)
+  set_tests_properties(markers.cli.${case} PROPERTIES LABELS "cli;markers;unit" TIMEOUT 60)
 endforeach()
 
 # The marker map: averaging, local/global maps, localization, paths, navigation, file format.
@@ -31,4 +32,5 @@ waymark_add_test(marker_map_test core/markers/head_geometry_test.cpp
 target_include_directories(marker_map_test PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 
 # The markers scenario: its format and a small whole run from rendered frames.
-waymark_add_test(markers_scenario_test core/markers/markers_scenario_test.cpp)
+waymark_add_test(markers_scenario_test core/markers/markers_scenario_test.cpp
+  LABEL pipeline TIMEOUT 600)
