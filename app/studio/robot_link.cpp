@@ -19,6 +19,10 @@ RobotLink::RobotLink(QObject* parent) : QObject(parent), socket_(new QTcpSocket(
             hello.token = token_.toStdString();
         sendRaw(hello, [this](const Reply& reply) {
             if (!reply.ok) {
+                // The code (busy, unauthorized, protocol-version) says why, whatever the text.
+                emit requestFailed(QStringLiteral("hello"),
+                                   QString::fromStdString(reply.error->code),
+                                   QString::fromStdString(reply.error->message));
                 dropConnection(tr("robot refused hello: %1")
                                    .arg(QString::fromStdString(reply.error->message)));
                 return;

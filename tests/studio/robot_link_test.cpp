@@ -100,9 +100,13 @@ void RobotLinkTest::secondControllerIsBusy() {
     first.connectToRobot(QStringLiteral("127.0.0.1"), port_);
     QVERIFY(ok.wait(20000));
     QSignalSpy refused(&second, &RobotLink::disconnected);
+    QSignalSpy why(&second, &RobotLink::requestFailed);
     second.connectToRobot(QStringLiteral("127.0.0.1"), port_);
     QVERIFY(refused.wait(20000));
-    QVERIFY(refused.at(0).at(0).toString().contains(QStringLiteral("controller")));
+    // The protocol's code, not the wording of its message (docs/protocol.md: busy).
+    QVERIFY(!why.isEmpty());
+    QCOMPARE(why.at(0).at(0).toString(), QStringLiteral("hello"));
+    QCOMPARE(why.at(0).at(1).toString(), QStringLiteral("busy"));
     QCOMPARE(second.state(), RobotLink::State::Disconnected);
 }
 

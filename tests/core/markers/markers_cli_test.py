@@ -18,6 +18,16 @@ import tempfile
 EXIT_OK, EXIT_BAD_INPUT = 0, 2
 
 
+class CheckFailed(Exception):
+    pass
+
+
+def check(condition, message):
+    """Fails the case with `message` (not `assert`: it must hold under python -O too)."""
+    if not condition:
+        raise CheckFailed(message)
+
+
 def run(cli, *args):
     p = subprocess.run([cli, *args], capture_output=True, text=True, timeout=50)
     return p.returncode, p.stdout, p.stderr
@@ -30,24 +40,24 @@ def expected_text(png):
 
 def check_lines(out, images):
     lines = out.splitlines()
-    assert len(lines) == len(images), f"expected {len(images)} lines, got:\n{out}"
+    check(len(lines) == len(images), f"expected {len(images)} lines, got:\n{out}")
     for line, image in zip(lines, images):
         obj = json.loads(line)
-        assert list(obj) == ["image", "codes", "ms"], f"keys {list(obj)}"
-        assert obj["image"] == image, obj["image"]
-        assert isinstance(obj["ms"], (int, float)) and obj["ms"] >= 0
-        assert len(obj["codes"]) == 1, f"{image}: {obj['codes']}"
+        check(list(obj) == ["image", "codes", "ms"], f"keys {list(obj)}")
+        check(obj["image"] == image, obj["image"])
+        check(isinstance(obj["ms"], (int, float)) and obj["ms"] >= 0, 'isinstance(obj["ms"], (int, float)) and obj["ms"] >= 0')
+        check(len(obj["codes"]) == 1, f"{image}: {obj['codes']}")
         code = obj["codes"][0]
-        assert code["label"] == expected_text(image), f"{image}: {code['label']!r}"
-        assert len(code["corners"]) == 4
-        assert all(len(p) == 2 and all(isinstance(v, (int, float)) for v in p)
-                   for p in code["corners"])
+        check(code["label"] == expected_text(image), f"{image}: {code['label']!r}")
+        check(len(code["corners"]) == 4, 'len(code["corners"]) == 4')
+        check(all(len(p) == 2 and all(isinstance(v, (int, float)) for v in p)
+                   for p in code["corners"]), 'all(len(p) == 2 and all(isinstance(v, (int, float)) for v in p)\n                   for p in code["corners"])')
 
 
 def case_detect_json_lines(cli, data):
     images = [os.path.join(data, "photos", n) for n in ("dm-0.png", "dm-f.png")]
     code, out, err = run(cli, "markers", "detect", *images)
-    assert code == EXIT_OK, f"exit {code}: {err}"
+    check(code == EXIT_OK, f"exit {code}: {err}")
     check_lines(out, images)
 
 
@@ -59,48 +69,48 @@ def case_detect_unreadable_image(cli, data):
             f.write("hello")
         missing = os.path.join(tmp, "missing.png")
         code, out, err = run(cli, "markers", "detect", bad, good, missing)
-    assert code == EXIT_BAD_INPUT, f"exit {code}"
+    check(code == EXIT_BAD_INPUT, f"exit {code}")
     check_lines(out, [good])  # the readable image is still processed
-    assert "not-an-image.png: cannot read image" in err, err
-    assert "missing.png: cannot read image" in err, err
+    check("not-an-image.png: cannot read image" in err, err)
+    check("missing.png: cannot read image" in err, err)
 
 
 def case_detect_help(cli, data):
     code, out, _ = run(cli, "markers", "detect", "--help")
-    assert code == EXIT_OK and "one JSON line per image" in out, out
+    check(code == EXIT_OK and "one JSON line per image" in out, out)
     code, _, err = run(cli, "markers", "detect")
-    assert code == EXIT_BAD_INPUT and "IMAGE" in err, err
+    check(code == EXIT_BAD_INPUT and "IMAGE" in err, err)
     code, _, err = run(cli, "markers", "detect", "--max-candidates", "abc", "x.png")
-    assert code == EXIT_BAD_INPUT and "--max-candidates needs a positive whole number" in err, err
+    check(code == EXIT_BAD_INPUT and "--max-candidates needs a positive whole number" in err, err)
     # Time budgets are gone (results must not depend on load): the old option says so.
     code, _, err = run(cli, "markers", "detect", "--budget", "150", "x.png")
-    assert code == EXIT_BAD_INPUT and "count work, not time" in err, err
+    check(code == EXIT_BAD_INPUT and "count work, not time" in err, err)
     code, _, err = run(cli, "markers", "frobnicate")
-    assert code == EXIT_BAD_INPUT, err
+    check(code == EXIT_BAD_INPUT, err)
 
 
 def case_calibrate_bad_input(cli, data):
     code, _, err = run(cli, "calibrate", "a.png", "--board", "9by6", "-o", "x.yaml")
-    assert code == EXIT_BAD_INPUT and "--board" in err, err
+    check(code == EXIT_BAD_INPUT and "--board" in err, err)
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "camera.yaml")
         # Photos of codes hold no chessboard: too few views, nothing written.
         photos = [os.path.join(data, "photos", "dm-0.png")] * 3
         code, _, err = run(cli, "calibrate", *photos, "-o", out)
-        assert code == EXIT_BAD_INPUT and "at least 3" in err, err
-        assert not os.path.exists(out)
+        check(code == EXIT_BAD_INPUT and "at least 3" in err, err)
+        check(not os.path.exists(out), 'not os.path.exists(out)')
         # Views of different sizes come from different camera modes: refused.
         mixed = [os.path.join(data, "photos", n) for n in ("dm-0.png", "dm-f.png")]
         code, _, err = run(cli, "calibrate", *mixed, "-o", out)
-        assert code == EXIT_BAD_INPUT and "one camera mode" in err, err
+        check(code == EXIT_BAD_INPUT and "one camera mode" in err, err)
 
 
 def pdf_pages(path):
     """Number of page objects (/Type /Page, not the /Pages tree) of a PDF file."""
     with open(path, "rb") as f:
         data = f.read()
-    assert data.startswith(b"%PDF-"), f"{path} is not a PDF: {data[:16]!r}"
-    assert data.rstrip().endswith(b"%%EOF"), f"{path} is truncated"
+    check(data.startswith(b"%PDF-"), f"{path} is not a PDF: {data[:16]!r}")
+    check(data.rstrip().endswith(b"%%EOF"), f"{path} is truncated")
     return len(re.findall(rb"/Type\s*/Page(?![A-Za-z])", data))
 
 
@@ -115,25 +125,25 @@ def case_sheet_pdf_pages(cli, data):
             out = os.path.join(tmp, f"codes-{paper}-{size}.pdf")
             code, _, err = run(cli, "markers", "sheet", "--labels", labels, "--size", size,
                                "--paper", paper, "-o", out)
-            assert code == EXIT_OK, f"{labels} {size} {paper}: exit {code}: {err}"
-            assert f"{pages} page" in err, err
-            assert pdf_pages(out) == pages, f"{labels} {size} {paper}: {pdf_pages(out)} pages"
+            check(code == EXIT_OK, f"{labels} {size} {paper}: exit {code}: {err}")
+            check(f"{pages} page" in err, err)
+            check(pdf_pages(out) == pages, f"{labels} {size} {paper}: {pdf_pages(out)} pages")
         # The defaults: 8 cm, A4, 10x10; the temporary beside the output is gone.
         out = os.path.join(tmp, "default.pdf")
         code, _, err = run(cli, "markers", "sheet", "--labels", "A01-A05", "-o", out)
-        assert code == EXIT_OK, err
-        assert pdf_pages(out) == 2
-        assert "side 8.0 cm" in err, err
+        check(code == EXIT_OK, err)
+        check(pdf_pages(out) == 2, 'pdf_pages(out) == 2')
+        check("side 8.0 cm" in err, err)
         # Longer labels fit once the symbol size is automatic.
         out = os.path.join(tmp, "auto.pdf")
         code, _, err = run(cli, "markers", "sheet", "--labels", "DOOR1-DOOR3", "--symbol", "0",
                            "-o", out)
-        assert code == EXIT_OK, err
-        assert pdf_pages(out) == 1
-        assert sorted(os.listdir(tmp)) == sorted(
+        check(code == EXIT_OK, err)
+        check(pdf_pages(out) == 1, 'pdf_pages(out) == 1')
+        check(sorted(os.listdir(tmp)) == sorted(
             [f"codes-{p}-{s}.pdf" for p, s in (("a4", "0.08"), ("letter", "0.08"),
                                                ("a4", "0.03"), ("a4", "0.16"))]
-            + ["default.pdf", "auto.pdf"]), os.listdir(tmp)
+            + ["default.pdf", "auto.pdf"]), os.listdir(tmp))
 
 
 def case_sheet_bad_input(cli, data):
@@ -162,25 +172,25 @@ def case_sheet_bad_input(cli, data):
         ]
         for args, message in cases:
             code, _, err = run(cli, "markers", "sheet", *args)
-            assert code == EXIT_BAD_INPUT, f"{args}: exit {code}: {err}"
-            assert message in err, f"{args}: expected {message!r} in: {err}"
-            assert not os.path.exists(out), f"{args}: wrote {out}"
+            check(code == EXIT_BAD_INPUT, f"{args}: exit {code}: {err}")
+            check(message in err, f"{args}: expected {message!r} in: {err}")
+            check(not os.path.exists(out), f"{args}: wrote {out}")
         # A directory that does not exist: a run-time failure, nothing written.
         missing = os.path.join(tmp, "no-such-dir", "codes.pdf")
         code, _, err = run(cli, "markers", "sheet", "--labels", "A01", "-o", missing)
-        assert code == 1 and "cannot write" in err, f"exit {code}: {err}"
-        assert os.listdir(tmp) == [], os.listdir(tmp)
+        check(code == 1 and "cannot write" in err, f"exit {code}: {err}")
+        check(os.listdir(tmp) == [], os.listdir(tmp))
 
 
 def case_sheet_help(cli, data):
     code, out, _ = run(cli, "markers", "sheet", "--help")
-    assert code == EXIT_OK, code
+    check(code == EXIT_OK, code)
     for word in ("--labels", "--size", "--paper", "--symbol", "A01-A40", "actual size"):
-        assert word in out, f"{word} not in:\n{out}"
+        check(word in out, f"{word} not in:\n{out}")
     code, out, _ = run(cli, "--help")
-    assert code == EXIT_OK and "markers sheet" in out, out
+    check(code == EXIT_OK and "markers sheet" in out, out)
     code, out, _ = run(cli, "markers", "--help")
-    assert code == EXIT_OK and "markers sheet" in out, out
+    check(code == EXIT_OK and "markers sheet" in out, out)
 
 
 def main():
@@ -192,7 +202,7 @@ def main():
     a = ap.parse_args()
     try:
         cases[a.case](a.cli, a.data)
-    except AssertionError as e:
+    except (CheckFailed, AssertionError) as e:
         print(f"FAILED {a.case}: {e}", file=sys.stderr)
         return 1
     print(f"ok {a.case}")

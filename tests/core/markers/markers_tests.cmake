@@ -16,7 +16,7 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 foreach(case IN ITEMS detect_json_lines detect_unreadable_image detect_help calibrate_bad_input
                      sheet_pdf_pages sheet_bad_input sheet_help)
   add_test(NAME markers.cli.${case}
-    COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/markers_cli_test.py
+    COMMAND Python3::Interpreter -O ${CMAKE_CURRENT_LIST_DIR}/markers_cli_test.py
             --cli $<TARGET_FILE:waymark-cli> --data ${CMAKE_CURRENT_SOURCE_DIR}/data/markers
             ${case})
   set_tests_properties(markers.cli.${case} PROPERTIES LABELS "cli;markers;unit" TIMEOUT 60)
