@@ -250,6 +250,54 @@ def case_wrong_checksum():
         d.stop()
 
 
+def case_whole_or_nothing():
+    """A good mission, then refused uploads (wrong checksum, other map, a frame cut off when
+    the connection drops): the good one is still the stored one, still starts, and ids go on."""
+    d = Daemon(speed=5)
+    try:
+        c = d.client()
+        c.hello()
+        m = learn(c)
+        good = back_mission(c, m)
+        expect(c.upload_mission(good) == "m1", "the first upload is m1", d)
+        other = back_mission(c, m)
+        other["name"] = "other"
+        text = json.dumps(other)
+        expect_error(lambda: c.request("mission.upload", mission_json=text, sha256="0" * 64),
+                     "checksum", d)
+        foreign = dict(other, map_id="f" * 64)
+        expect_error(lambda: c.upload_mission(foreign), "map-mismatch", d)
+        # Half an upload frame, then the connection drops: nothing of it may be stored.
+        digest = hashlib.sha256(text.encode("utf-8")).hexdigest()
+        payload = json.dumps({"type": "mission.upload", "id": 99, "mission_json": text,
+                              "sha256": digest}).encode("utf-8")
+        frame = struct.pack(">I", len(payload)) + payload
+        c.send_raw(frame[:len(frame) // 2])
+        c.close()
+        # The controller slot frees once the robot has seen the connection go.
+        deadline = time.monotonic() + 30
+        while True:
+            c2 = d.client()
+            try:
+                c2.hello()
+                break
+            except ProtocolError as e:
+                c2.close()
+                expect(e.code == "busy" and time.monotonic() < deadline,
+                       f"hello after the drop: {e.code}", d)
+                time.sleep(0.1)
+        expect_error(lambda: c2.request("mission.start", mission_id="m2"), "unknown-mission", d)
+        c2.request("mission.start", mission_id="m1")
+        st = c2.request("status")
+        expect(st["state"] == "navigating" and (st["mission"] or {}).get("id") == "m1",
+               f"m1 runs after the refused uploads: {st}", d)
+        c2.request("mission.abort")
+        expect(c2.upload_mission(good) == "m2", "the refused uploads took no id", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
 def case_map_mismatch():
     d = Daemon()
     try:
