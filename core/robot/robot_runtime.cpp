@@ -480,6 +480,13 @@ CommandResult RobotRuntime::stopLearning(std::string& mapId) {
         state_ = RobotState::Idle;
         return CommandError{"learning-failed", e.what()};
     }
+    if (map.lights.empty()) {
+        // A map without a light cannot be navigated: keep the previous one, if any.
+        state_ = RobotState::Idle;
+        return CommandError{"learning-failed", "no light was recorded during the drive (" +
+                                                   std::to_string(map.trajectory.size()) +
+                                                   " odometry rows)"};
+    }
     setMap(map);
     mapId = map_->map_id;
     log("info", "map " + mapId.substr(0, 12) + " learned: " + std::to_string(map_->lights.size()) +

@@ -35,7 +35,7 @@ waymark_add_cli_test(scenario.run.tiny)
 waymark_add_cli_test(scenario.sweep.tiny)
 
 # correct, route convert and export on the tiny scenario's maps (each case learns it first).
-foreach(case IN ITEMS correct.help correct.tiny correct.method correct.manual_pairs correct.unknown_pair
+foreach(case IN ITEMS malformed_inputs correct.help correct.tiny correct.method correct.manual_pairs correct.unknown_pair
                       correct.same_record correct.damaged_map route.help route.convert.tiny
                       route.convert.bad_route_file export.geojson export.needs_a_format)
   waymark_add_cli_test(${case})

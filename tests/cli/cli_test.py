@@ -598,6 +598,44 @@ def case_route_convert_bad_route_file(ctx):
     expect_files(ctx, ["robot-map.json", "user-map.json", "route.json"], run)
 
 
+def write_text(path, text):
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text)
+    return path
+
+
+def case_malformed_inputs(ctx):
+    """Every file input of correct, route convert and export: a malformed one exits 2 with the
+    file named, and nothing is written."""
+    robot_path, robot, user_path, user = corrected_map(ctx)
+    broken = write_text(ctx.out("broken.json"), '{"format": "waymark-robot-map", ')
+    bad_user = dict(user)
+    del bad_user["lights"]
+    bad_user_path = write_json(ctx.out("bad-user.json"), bad_user)
+    bad_pairs = write_json(ctx.out("pairs.json"), {"pairs": [["l1"]]})
+    c, a = user_light(user, "N:C"), user_light(user, "N:A")
+    route = make_route(ctx, "C to A", [{"light": c["id"]}, {"light": a["id"]}])
+    cases = [
+        (("correct", broken, "-o", ctx.out("o.json")), broken),
+        (("correct", robot_path, "-o", ctx.out("o.json"), "--pairs", bad_pairs),
+         f"{bad_pairs}: /pairs/0: expected [first, second]"),
+        (("route", "convert", "--robot-map", broken, "--user-map", user_path, "--route", route,
+          "-o", ctx.out("o.json")), broken),
+        (("route", "convert", "--robot-map", robot_path, "--user-map", bad_user_path, "--route",
+          route, "-o", ctx.out("o.json")), f"{bad_user_path}: /lights"),
+        (("export", "--geojson", "--robot-map", robot_path, "--user-map", bad_user_path,
+          "-o", ctx.out("o.geojson")), f"{bad_user_path}: /lights"),
+        (("export", "--geojson", "--robot-map", broken, "--user-map", user_path,
+          "-o", ctx.out("o.geojson")), broken),
+    ]
+    before = sorted(os.listdir(ctx.work))
+    for args, needle in cases:
+        run = ctx.run(*args)
+        expect_exit(run, EXIT_BAD_INPUT)
+        expect_in(needle, run.err, "stderr", run)
+        check(sorted(os.listdir(ctx.work)) == before, f"{args[0]} wrote a file", run)
+
+
 def case_route_help(ctx):
     run = ctx.run("route", "--help")
     expect_usage_on_stdout(run)
@@ -694,6 +732,7 @@ CASES = {
     "correct.help": case_correct_help,
     "correct.tiny": case_correct_tiny,
     "correct.method": case_correct_method,
+    "malformed_inputs": case_malformed_inputs,
     "correct.manual_pairs": case_correct_manual_pairs,
     "correct.unknown_pair": case_correct_unknown_pair,
     "correct.same_record": case_correct_same_record,

@@ -298,6 +298,68 @@ def case_whole_or_nothing():
         d.stop()
 
 
+def case_error_codes():
+    """Documented refusals (docs/protocol.md §8) by their codes, each leaving the robot serving."""
+    d = Daemon()
+    try:
+        c = d.client()
+        expect_error(lambda: c.request("hello", protocol=2, client="future", role="controller"),
+                     "protocol-version", d)
+        c.hello()  # the refused hello left the connection open and un-greeted
+        expect_error(lambda: c.hello(), "bad-state", d)  # a second hello
+        expect_error(lambda: c.request("map.get"), "no-map", d)
+        expect_error(lambda: c.upload_mission({"format": "waymark-mission", "version": 1,
+                                               "map_id": "0" * 64, "name": "x",
+                                               "steps": [{"kind": "segment", "from": [0, 0],
+                                                          "to": [1, 0]}]}),
+                     "no-map", d)
+        c.request("learn.start", modality="lights")
+        e = expect_error(lambda: c.request("learn.stop"), "learning-failed", d)
+        expect(e.message, "learning-failed says why", d)
+        expect(c.request("status")["state"] == "idle", "idle after a failed learning", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_controller_loss_aborts():
+    """The controller's connection drops mid-mission: observers hear the mission aborted, with
+    the reason, and the controller slot is free again."""
+    d = Daemon(speed=5)
+    try:
+        c = d.client()
+        c.hello()
+        m = learn(c)
+        mid = c.upload_mission(back_mission(c, m))
+        o = d.client()
+        o.hello(role="observer")
+        c.request("mission.start", mission_id=mid)
+        c.close()
+        ev = o.wait_event(lambda e: e["type"] == "event.mission" and e.get("state") != "running",
+                          timeout=60)
+        expect(ev["state"] == "aborted" and ev.get("reason") == "controller disconnected",
+               f"expected aborted (controller disconnected), got {ev}", d)
+        c2 = d.client()
+        c2.hello()  # the slot is free: the robot handled the drop before telling observers
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_sim_bad_scenario():
+    """waymarkd --sim with a malformed scenario exits 2 naming the file and the problem."""
+    with tempfile.TemporaryDirectory() as tmp:
+        bad = os.path.join(tmp, "bad.json")
+        with open(bad, "w") as f:
+            f.write('{"format": "waymark-scenario", "version": 1, ')
+        p = subprocess.run([ARGS.daemon, "--sim", bad, "--listen", "127.0.0.1:0"],
+                           capture_output=True, text=True, timeout=30)
+        expect(p.returncode == 2 and bad in p.stderr, f"exit {p.returncode}: {p.stderr}")
+        p = subprocess.run([ARGS.daemon, "--sim", os.path.join(tmp, "missing.json"),
+                            "--listen", "127.0.0.1:0"], capture_output=True, text=True, timeout=30)
+        expect(p.returncode == 2 and "missing.json" in p.stderr, f"exit {p.returncode}: {p.stderr}")
+
+
 def case_map_mismatch():
     d = Daemon()
     try:
