@@ -25,7 +25,8 @@ function(waymark_add_test name)
 endfunction()
 
 waymark_add_test(geometry_test core/geometry/pose2_test.cpp)
-waymark_add_test(io_test core/io/world_test.cpp core/io/scenario_test.cpp core/io/json_file_test.cpp)
+waymark_add_test(io_test core/io/world_test.cpp core/io/scenario_test.cpp core/io/json_file_test.cpp
+  core/io/golden_test.cpp)
 waymark_add_test(sim_test core/sim/odometry_model_test.cpp core/sim/autopilot_test.cpp
   core/sim/ceiling_camera_test.cpp core/sim/user_map_evaluation_test.cpp)
 # Evaluation: the pose error against the map near the robot.

@@ -8,6 +8,8 @@
 #include "project_file.hpp"
 #include "route_models.hpp"
 
+#include "lights/robot_map.hpp"
+
 #include <QFile>
 #include <QSignalSpy>
 #include <QTableView>
@@ -22,6 +24,7 @@ class StudioTest : public QObject {
   private slots:
     void initTestCase();
     void projectFileRoundTrip();
+    void goldenProjectRoundTrips();
     void corruptProjectLeavesTheDocumentUnchanged();
     void documentEditsUndoAndRedo();
     void loopPairsRecomputeTheUserMap();
@@ -81,6 +84,34 @@ void StudioTest::projectFileRoundTrip() {
     const std::string text = f.readAll().toStdString();
     a = parseProject(text, "round.waymark");
     QCOMPARE(projectToJsonText(a), text);
+}
+
+// tests/data/golden/project.waymark (the golden robot map, one route with an anchored and a
+// plain waypoint) opens and saves back byte for byte; WAYMARK_UPDATE_GOLDEN=1 rewrites it.
+void StudioTest::goldenProjectRoundTrips() {
+    const QString golden =
+        QStringLiteral(WAYMARK_SOURCE_DIR) + QStringLiteral("/tests/data/golden/project.waymark");
+    QString error;
+    if (qEnvironmentVariable("WAYMARK_UPDATE_GOLDEN") == QStringLiteral("1")) {
+        ProjectDocument doc;
+        doc.setLearnedMap(loadRobotMap(std::string(WAYMARK_SOURCE_DIR) +
+                                       "/tests/data/golden/robot-map.json"));
+        const auto& user = *doc.userMap();
+        doc.addWaypoint(Waypoint{user.lights[0].id, user.lights[0].instances[0], {0.5, 0.25}});
+        doc.addWaypoint(Waypoint{user.lights[2].id, std::nullopt, {}});
+        doc.renameRoute(QStringLiteral("golden"));
+        QVERIFY2(doc.save(golden, &error), qPrintable(error));
+        return;
+    }
+    ProjectDocument doc;
+    QVERIFY2(doc.open(golden, &error), qPrintable(error));
+    const QString again = dir_.filePath(QStringLiteral("golden-again.waymark"));
+    QVERIFY2(doc.save(again, &error), qPrintable(error));
+    QFile a(golden), b(again);
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    QVERIFY2(a.readAll() == b.readAll(),
+             "project.waymark no longer round-trips byte for byte: if the format changed on "
+             "purpose, rerun with WAYMARK_UPDATE_GOLDEN=1 and review the diff");
 }
 
 void StudioTest::corruptProjectLeavesTheDocumentUnchanged() {
