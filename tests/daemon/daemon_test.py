@@ -541,9 +541,11 @@ def case_markers_mission():
         tel = c.wait_event(lambda e: e["type"] == "event.telemetry" and e["state"] == "idle", timeout=60)
         truth = tel["truth_pose"]
         err = math.hypot(truth["x"] - task["to"][0], truth["y"] - task["to"][1])
-        expect(err < 0.3, f"true final position {err:.3f} m from the goal", d)
+        # done: the estimate within the 0.1 m arrival tolerance; the truth adds the
+        # localisation error.
+        expect(err < 0.15, f"true final position {err:.3f} m from the goal", d)
         est = math.hypot(tel["pose"]["x"] - dest[0], tel["pose"]["y"] - dest[1])
-        expect(est < 0.3, f"estimate {est:.3f} m from the destination", d)
+        expect(est <= 0.1 + 1e-6, f"estimate {est:.3f} m from the destination", d)
         still_serves(d)
     finally:
         d.stop()

@@ -146,7 +146,7 @@ void ConsoleMarkersTest::learnTwoObservationPointsFromTheConsole() {
     QTRY_VERIFY_WITH_TIMEOUT(telemetry.count() > seen, 30000);
     const auto truth = telemetry.last().at(0).value<TelemetryEvent>().truth_pose;
     QVERIFY(truth.has_value());
-    QVERIFY2(std::hypot(truth->x - 1.5, truth->y) < 0.3,
+    QVERIFY2(std::hypot(truth->x - 1.5, truth->y) < 0.15, // 0.1 m arrival + localisation
              qPrintable(QStringLiteral("ended at %1, %2").arg(truth->x).arg(truth->y)));
 }
 

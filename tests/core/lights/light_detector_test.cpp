@@ -41,7 +41,9 @@ TEST(LightDetector, NothingOnAnEmptyCeiling) {
     CeilingCamera cam({}, 4);
     for (int i = 0; i < 20; ++i) {
         const auto r = detectLight(cam.render(w, Pose2()), cam.spec().intrinsics);
-        EXPECT_NE(r.outcome, DetectionOutcome::Found);
+        // The reason, not just "not found": a bare ceiling has nothing to threshold.
+        EXPECT_EQ(r.outcome, DetectionOutcome::NoContrast) << toString(r.outcome);
+        EXPECT_FALSE(r.light);
         EXPECT_FALSE(r.light.has_value());
     }
 }
@@ -88,7 +90,9 @@ TEST(LightDetector, SunlitCeilingDefeatsTheThreshold) {
     w.windows.push_back({0.0, 1.0, 1.5, 1.2});
     CeilingCamera cam({}, 4);
     const auto r = detectLight(cam.render(w, Pose2()), cam.spec().intrinsics);
-    EXPECT_NE(r.outcome, DetectionOutcome::Found);
+    // The window's glare floods the threshold (the paper's failure), not some other refusal.
+    EXPECT_EQ(r.outcome, DetectionOutcome::TooManyPixels) << toString(r.outcome);
+    EXPECT_FALSE(r.light);
 }
 
 TEST(LightDetector, ThresholdFollowsExposure) {

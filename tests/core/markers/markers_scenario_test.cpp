@@ -99,7 +99,7 @@ TEST(MarkersScenario, CorridorMiniLearnsEveryCodeAndReachesTheGoal) {
     const auto& run = out.report["tasks"][0]["runs"][0];
     EXPECT_EQ(run["robot"], "worn");
     EXPECT_TRUE(run["reached"].get<bool>()) << run.dump();
-    EXPECT_LT(run["final_error_m"].get<double>(), 0.3);
+    EXPECT_LT(run["final_error_m"].get<double>(), 0.15); // 0.1 m arrival + localisation
     EXPECT_GT(run["pose_estimates"].get<int>(), 3);
     EXPECT_GT(run["duration_s"].get<double>(), 5.0 / 0.1); // at least 5 m at walking speed
     // The summary holds the run and the average line.

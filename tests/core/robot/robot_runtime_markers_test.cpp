@@ -3,6 +3,7 @@
 #include "io/scenario.hpp"
 #include "io/sha256.hpp"
 #include "markers/marker_mission.hpp"
+#include "markers/marker_navigation.hpp"
 #include "robot/robot_runtime.hpp"
 #include "robot/scenario_runtime_config.hpp"
 #include "robot/sim_backend.hpp"
@@ -190,9 +191,12 @@ TEST(RobotRuntimeMarkers, DestinationMissionReachesTheGoal) {
     ASSERT_EQ(end, "done");
     EXPECT_EQ(rt->state(), RobotState::Idle);
     const double err = (rt->backend().truePose()->t - task.to).norm();
-    EXPECT_LT(err, 0.3) << "true final position " << rt->backend().truePose()->x() << ", "
+    // Done means the estimate within arrival_tolerance_m (0.1 m) of the goal; the truth is
+    // that plus the localisation error.
+    EXPECT_LT(err, 0.15) << "true final position " << rt->backend().truePose()->x() << ", "
                         << rt->backend().truePose()->y();
     // Telemetry reports the marker pose in the global map: near the goal there.
-    EXPECT_LT((rt->telemetry().pose.t - goal).norm(), 0.3);
+    EXPECT_LE((rt->telemetry().pose.t - goal).norm(),
+              MarkerNavParams{}.arrival_tolerance_m + 1e-9);
     EXPECT_GT(rt->corrections(), 2);
 }
