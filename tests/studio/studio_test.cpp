@@ -272,11 +272,11 @@ void StudioTest::clickInLocalViewAddsAnchoredWaypoint() {
     QTest::mouseClick(lv->viewport(), Qt::LeftButton, Qt::NoModifier, pixel);
     QCOMPARE(doc->currentRoute()->waypoints.size(), size_t(1));
     const Waypoint& w = doc->currentRoute()->waypoints[0];
-    const auto expected = waypointAtClick(view, Eigen::Vector2d(clicked.x(), clicked.y()));
-    QVERIFY(expected);
-    QCOMPARE(w.light, expected->light);
-    QCOMPARE(w.instance, expected->instance);
-    QVERIFY((w.offset - expected->offset).norm() < 1e-9);
+    // Expected from the view as drawn, not from the production's click function: the anchor
+    // light is the one clicked next to, through the record the view shows.
+    QCOMPARE(w.light, shown.user_light);
+    QVERIFY(w.instance);
+    QCOMPARE(*w.instance, shown.instance_id);
     // The offset is the click's, in robot-map axes.
     const Eigen::Vector2d inView = shown.robot_to_view.rotation() * w.offset;
     QVERIFY2((inView - Eigen::Vector2d(clicked.x() - shown.pose.x(), clicked.y() - shown.pose.y()))
@@ -295,6 +295,17 @@ void StudioTest::clickInLocalViewAddsAnchoredWaypoint() {
                       lv->mapFromScene(QPointF(shown.pose.x(), shown.pose.y())));
     QCOMPARE(doc->currentRoute()->waypoints.size(), size_t(2));
     QCOMPARE(window.routeTable()->model()->rowCount(), 2);
+    const Eigen::Vector2d before = doc->view().centre;
+    const QPoint from = lv->viewport()->rect().center();
+    QTest::mousePress(lv->viewport(), Qt::LeftButton, Qt::NoModifier, from);
+    for (int k = 1; k <= 6; ++k)
+        QTest::mouseMove(lv->viewport(), from + QPoint(10 * k, 5 * k));
+    QTest::mouseRelease(lv->viewport(), Qt::LeftButton, Qt::NoModifier, from + QPoint(60, 30));
+    QCOMPARE(doc->currentRoute()->waypoints.size(), size_t(2));
+    QVERIFY2((doc->view().centre - before).norm() > 1e-6,
+             qPrintable(QStringLiteral("the drag left the observation point at %1, %2")
+                            .arg(before.x())
+                            .arg(before.y())));
 }
 
 void StudioTest::routeTableEditsOffsets() {
