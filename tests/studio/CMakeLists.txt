@@ -22,7 +22,7 @@ endfunction()
 
 waymark_add_qt_test(widgets_test widgets_test.cpp)
 waymark_add_qt_test(studio_test studio_test.cpp)
-waymark_add_qt_test(robot_link_test robot_link_test.cpp TIMEOUT 300) # waits add up to ~205 s
+waymark_add_qt_test(robot_link_test robot_link_test.cpp TIMEOUT 420) # waits add up to ~325 s
 add_dependencies(robot_link_test waymarkd)
 waymark_add_qt_test(console_test console_test.cpp TIMEOUT 600) # ~520 s
 add_dependencies(console_test waymarkd)

@@ -1,6 +1,8 @@
 // RobotLink against a real simulated robot: waymarkd --sim on a free loopback port (the path
 // comes from $WAYMARKD, set by CTest). Waits are for socket events only, with generous limits.
+#include "main_window.hpp"
 #include "robot_link.hpp"
+#include "test_support.hpp"
 
 #include <QProcess>
 #include <QSignalSpy>
@@ -19,6 +21,7 @@ class RobotLinkTest : public QObject {
     void helloStatusAndTelemetry();
     void refusedRequestsReportTheirCode();
     void secondControllerIsBusy();
+    void estopByClickAndByEsc();
 
   private:
     QProcess daemon_;
@@ -108,6 +111,36 @@ void RobotLinkTest::secondControllerIsBusy() {
     QCOMPARE(why.at(0).at(0).toString(), QStringLiteral("hello"));
     QCOMPARE(why.at(0).at(1).toString(), QStringLiteral("busy"));
     QCOMPARE(second.state(), RobotLink::State::Disconnected);
+}
+
+// The main window's E-STOP reaches the robot by its toolbar button and by Esc: each time the
+// robot, doing something, ends up stopped.
+void RobotLinkTest::estopByClickAndByEsc() {
+    test_support::isolateSettings();
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    RobotLink* link = window.link();
+    QSignalSpy connected(link, &RobotLink::connected);
+    QSignalSpy telemetry(link, &RobotLink::telemetryReceived); // subscribed on connecting
+    link->connectToRobot(QStringLiteral("127.0.0.1"), port_);
+    QVERIFY(connected.wait(20000));
+    auto state = [&] {
+        return telemetry.isEmpty() ? std::optional<RobotState>()
+                                   : telemetry.last().at(0).value<TelemetryEvent>().state;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(state().has_value(), 20000);
+    // Learning (not stopped) before each E-STOP, so that "stopped" is the E-STOP's doing.
+    link->send(LearnStart{"lights"});
+    QTRY_VERIFY_WITH_TIMEOUT(state() == RobotState::Learning, 20000);
+    QWidget* button = window.findChild<QWidget*>(QStringLiteral("estopButton"));
+    QVERIFY(button);
+    QTest::mouseClick(button, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(state() == RobotState::Stopped, 20000);
+    link->send(LearnStart{"lights"});
+    QTRY_VERIFY_WITH_TIMEOUT(state() == RobotState::Learning, 20000);
+    QTest::keyClick(&window, Qt::Key_Escape);
+    QTRY_VERIFY_WITH_TIMEOUT(state() == RobotState::Stopped, 20000);
 }
 
 QTEST_MAIN(RobotLinkTest)
