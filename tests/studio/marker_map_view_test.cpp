@@ -15,6 +15,7 @@
 #include <QFile>
 #include <QGraphicsLineItem>
 #include <QLabel>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -222,11 +223,29 @@ void MarkerMapViewTest::clickSetsTheDestinationAndPlansThePath() {
     // Polyline, dots for the four points, the destination ring.
     QCOMPARE(dock.scene()->pathItems().size(), size_t(6));
 
-    // A click in the second map plans there.
+    // "Send the robot here" asks for a mission to that destination, in that map.
+    QPushButton* send = nullptr;
+    for (auto* b : dock.findChildren<QPushButton*>())
+        if (b->text() == QStringLiteral("Send the robot here"))
+            send = b;
+    QVERIFY(send && send->isEnabled());
+    QSignalSpy requested(&dock, &MarkerMapDock::destinationRequested);
+    QTest::mouseClick(send, Qt::LeftButton);
+    QCOMPARE(requested.size(), 1);
+    const MarkerMap sample = loadMarkerMap(writeSample().toStdString());
+    QCOMPARE(requested.at(0).at(0).toInt(), sample.global_maps[0].id);
+    const auto first = requested.at(0).at(1).value<Eigen::Vector2d>();
+    QVERIFY2((first - Eigen::Vector2d(4.2, 2.4)).norm() < 0.2,
+             qPrintable(QStringLiteral("%1, %2").arg(first.x()).arg(first.y())));
+
+    // A click in the second map plans there, and sends there.
     const QPoint other = dock.view()->mapFromScene(dock.scene()->mapToScene(1, {1.8, -0.3}));
     QTest::mouseClick(dock.view()->viewport(), Qt::LeftButton, {}, other);
     QCOMPARE(dock.plannedPoints(), (std::vector<std::string>{"Q1", "Q2"}));
     QVERIFY(messages.back().at(0).toString().contains(QStringLiteral("(map 2)")));
+    QTest::mouseClick(send, Qt::LeftButton);
+    QCOMPARE(requested.size(), 2);
+    QCOMPARE(requested.at(1).at(0).toInt(), sample.global_maps[1].id);
 }
 
 void MarkerMapViewTest::pathStartsFromTheRobotWhenItsPoseIsKnown() {
