@@ -36,3 +36,14 @@ add_test(NAME studio.translations_complete
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/translations_test.py
           --lupdate $<TARGET_FILE:Qt6::lupdate> --source-dir ${PROJECT_SOURCE_DIR})
 set_tests_properties(studio.translations_complete PROPERTIES LABELS studio TIMEOUT 120)
+
+# --lang really loads the compiled .qm files (from the resources): --help comes out translated.
+foreach(lang_case IN ITEMS "fr|éditeur de cartes et console de mission" "ja|地図エディタとミッションコンソール"
+                           "en|map editor and mission console")
+  string(REPLACE "|" ";" parts "${lang_case}")
+  list(GET parts 0 lang)
+  list(GET parts 1 expected)
+  add_test(NAME studio.lang_${lang}_help COMMAND waymark --lang ${lang} --help)
+  set_tests_properties(studio.lang_${lang}_help PROPERTIES LABELS studio TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "${expected}" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()
