@@ -18,7 +18,7 @@ struct GateParams {
     double distance_per_m = 0.25; // m of gate per metre driven without a correction
     double max_distance = 2.2;    // m: under half the spacing of lights (4-10 m)
     double angle = 0.35;          // rad, right after a correction
-    double angle_per_m = 0.06;    // rad per metre driven without a correction
+    double angle_per_m = 0.12;    // rad per metre driven without a correction
     double max_angle = 1.2;       // rad: beyond this the heading's half-turn becomes ambiguous
     double partial_along = 0.6;   // m more for a tube cut by the frame: its seen centroid may
                                   // lie half a tube length from the tube\'s centre

@@ -130,3 +130,21 @@ TEST(AcrossAxisOnly, MovesTheEstimateAcrossTheTubeAndTakesTheHeading) {
     EXPECT_NEAR(q.x(), 2.5, 1e-12);
     EXPECT_NEAR(q.y(), 1.0, 1e-12);
 }
+
+TEST(MatchLight, HeadingGateHoldsTwoPercentOdometryButNotACrossingTube) {
+    // 4 m without a fix at 2 % noise: the heading has walked 0.1 rad/sqrt(m) * 2 = 0.2 rad (one
+    // standard deviation), so 0.7 rad is within reach and a true light seen 0.7 rad off must be
+    // taken (with 0.06 rad/m the gate was 0.59 rad and the robot was then lost, nested at
+    // 1.5 %). A tube at right angles (a crossing's) stays outside even at the widest gate.
+    const LineOfLights w;
+    const Pose2 truth(Eigen::Vector2d(5.0, 0.0), 0.0);
+    const LightDetection d = w.seenFrom(truth, 1);
+    const Gate at4 = correctionGate(GateParams{}, 4.0);
+    const LightMatch drifted =
+        matchLight(d, Pose2(Eigen::Vector2d(5.0, 0.0), 0.7), w.map, {1}, w.camera, at4);
+    EXPECT_EQ(drifted.verdict, MatchVerdict::Accepted) << toString(drifted.verdict);
+    const Gate widest = correctionGate(GateParams{}, 100.0);
+    const LightMatch crossing =
+        matchLight(d, Pose2(Eigen::Vector2d(5.0, 0.0), 0.5 * kPi), w.map, {1}, w.camera, widest);
+    EXPECT_EQ(crossing.verdict, MatchVerdict::OutsideGate);
+}
