@@ -94,8 +94,8 @@ void StudioTest::goldenProjectRoundTrips() {
     QString error;
     if (qEnvironmentVariable("WAYMARK_UPDATE_GOLDEN") == QStringLiteral("1")) {
         ProjectDocument doc;
-        doc.setLearnedMap(loadRobotMap(std::string(WAYMARK_SOURCE_DIR) +
-                                       "/tests/data/golden/robot-map.json"));
+        doc.setLearnedMap(
+            loadRobotMap(std::string(WAYMARK_SOURCE_DIR) + "/tests/data/golden/robot-map.json"));
         const auto& user = *doc.userMap();
         doc.addWaypoint(Waypoint{user.lights[0].id, user.lights[0].instances[0], {0.5, 0.25}});
         doc.addWaypoint(Waypoint{user.lights[2].id, std::nullopt, {}});
@@ -168,7 +168,8 @@ void StudioTest::documentEditsUndoAndRedo() {
     for (int i = 0; i < 3; ++i)
         doc.addWaypoint(Waypoint{lights[static_cast<size_t>(i)].id, std::nullopt, {}});
     QCOMPARE(doc.currentRoute()->waypoints.size(), size_t(3));
-    QVERIFY(doc.mission().has_value() || !doc.conversionError().isEmpty());
+    // Three user lights of one corridor: a mission, not merely "a mission or an error".
+    QVERIFY2(doc.mission().has_value(), qPrintable(doc.conversionError()));
 
     doc.moveWaypoint(0, 2);
     QCOMPARE(doc.currentRoute()->waypoints[2].light, lights[0].id);

@@ -237,7 +237,11 @@ TEST(HeadCamera, PoseErrorByDistanceAndAngle) {
                     180 / kPi;
                 worstM = std::max(worstM, errM);
                 worstDeg = std::max(worstDeg, errDeg);
-                EXPECT_LT(errM, d <= 1.5 ? 0.05 : 0.15) << d << " m, " << a << " rad";
+                // As code_pose_test claims: within 1 cm to 1.5 m (measured 0.7 cm), 3 cm
+                // beyond (2.2 cm). Orientation too: a frontal view is the worst (the planar
+                // pose's tilt ambiguity; measured 3.2 deg to 1.5 m, 10.5 deg at 2.5 m).
+                EXPECT_LT(errM, d <= 1.5 ? 0.01 : 0.03) << d << " m, " << a << " rad";
+                EXPECT_LT(errDeg, d <= 1.5 ? 4.0 : 12.0) << d << " m, " << a << " rad";
             }
             EXPECT_GE(seen, d <= 2.0 ? 6 : 4) << d << " m, " << a << " rad";
             std::printf("  %5.2f / %5.2f", 100 * worstM, worstDeg);
