@@ -172,7 +172,11 @@ void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
                 // another corridor), and the tube seen alike from the robot.
                 const double turnX = h[row(r)] - hx0;
                 const double turnY = h[row(t)] - hy0;
-                const bool alikeTurn = std::abs(wrapAngle(turnX - turnY)) < params.leg_turn;
+                // Each pass's heading drifts as a random walk along the leg: the tolerance
+                // grows with the square root of the distance from the leg's start.
+                const double allowed =
+                    params.leg_turn + params.leg_turn_per_sqrt_m * std::sqrt(std::max(0.0, ux(r)));
+                const bool alikeTurn = std::abs(wrapAngle(turnX - turnY)) < allowed;
                 if (std::abs(mismatch) <= params.dead_end_arc_tolerance && alikeTurn &&
                     std::abs(halfTurnDiff(rel[r].theta, rel[t].theta)) < params.dead_end_angle) {
                     groups.unite(r, t);

@@ -28,6 +28,9 @@ struct LoopClosingParams {
                                          // (modulo pi) agree this well
     double leg_turn = 1.0;               // rad: records of a leg driven twice pair only when the
                                          // robot had turned alike since leaving the leg's start
+    double leg_turn_per_sqrt_m = 0.15;   // ... plus this per sqrt(m) from the start: the two
+                                         // passes' heading walks (grid at 1.5 %: a record 15 m
+                                         // along had drifted 0.94 rad apart, left a duplicate)
     double turn_around_angle = 2.6;      // rad of heading change within ...
     double turn_around_length = 3.0;     // ... this arc length (m) is the robot turning round
 };

@@ -86,6 +86,9 @@ TEST(RealOdometryGrid, OuterLoopAtOnePointFivePercentKeepsThePlausiblePhase) {
     ASSERT_FALSE(out.user_map.cycles.empty());
     EXPECT_LT(std::abs(out.user_map.cycles.front().heading_change), 2.0);
     EXPECT_EQ(out.user_map_figures.false_merges, 0);
+    // The leg C3-C2 driven back again: its two passes' headings walk apart by ~0.9 rad 15 m
+    // along; with a fixed leg_turn the record there stayed a duplicate (E:C2-C3:1).
+    EXPECT_EQ(out.user_map_figures.duplicate_lights_left, 0);
     EXPECT_LT(out.user_map_figures.rms_error_m, 6.0);
     for (const auto& r : out.routes)
         EXPECT_TRUE(r.with.reached) << r.route.name << ": " << r.with.arrival_error_m;
