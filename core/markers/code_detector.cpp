@@ -16,8 +16,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kGroupSeparator = 0x1D;
-
 double msSince(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
@@ -70,7 +68,7 @@ int decodeCrop(const cv::Mat& crop, const CropFrame& frame, int maxNew, double s
     if (!s.decode)
         return 0;
     // FNC1 as GS (ASCII 29), the GS1 field separator; without this libdmtx drops it.
-    dmtxDecodeSetProp(s.decode, DmtxPropFnc1, kGroupSeparator);
+    dmtxDecodeSetProp(s.decode, DmtxPropFnc1, kDmtxGroupSeparator);
     // Ignoring weak and short edges lets libdmtx give up on clutter quickly.
     if (edgeThreshold > 0)
         dmtxDecodeSetProp(s.decode, DmtxPropEdgeThresh, edgeThreshold);
@@ -95,11 +93,7 @@ int decodeCrop(const cv::Mat& crop, const CropFrame& frame, int maxNew, double s
         if (!msg.message)
             continue;
         DetectedCode code;
-        code.label.assign(reinterpret_cast<const char*>(msg.message->output),
-                          size_t(std::max(0, msg.message->outputIdx)));
-        // A leading FNC1 only flags GS1 data; it is not part of the text.
-        if (!code.label.empty() && code.label[0] == char(kGroupSeparator))
-            code.label.erase(0, 1);
+        code.label = messageLabel(*msg.message);
         code.score = score;
         code.rows = reg.region->symbolRows;
         code.cols = reg.region->symbolCols;

@@ -33,17 +33,14 @@ DetectedCode decodeClean(const cv::Mat& pixels) {
     s.decode = dmtxDecodeCreate(s.image, 1);
     if (!s.decode)
         return out;
-    dmtxDecodeSetProp(s.decode, DmtxPropFnc1, 0x1D);
+    dmtxDecodeSetProp(s.decode, DmtxPropFnc1, kDmtxGroupSeparator);
     RegionGuard reg{dmtxRegionFindNext(s.decode, nullptr)}; // a small clean image: no limit
     if (!reg.region)
         return out;
     MessageGuard msg{dmtxDecodeMatrixRegion(s.decode, reg.region, DmtxUndefined)};
     if (!msg.message)
         return out;
-    out.label.assign(reinterpret_cast<const char*>(msg.message->output),
-                     size_t(std::max(0, msg.message->outputIdx)));
-    if (!out.label.empty() && out.label[0] == char(0x1D))
-        out.label.erase(0, 1);
+    out.label = messageLabel(*msg.message);
     out.rows = reg.region->symbolRows;
     out.cols = reg.region->symbolCols;
     return out;

@@ -3,7 +3,23 @@
 
 #include <dmtx.h>
 
+#include <algorithm>
+#include <string>
+
 namespace waymark {
+
+// FNC1 is decoded as GS (ASCII 29), the GS1 field separator (DmtxPropFnc1).
+inline constexpr int kDmtxGroupSeparator = 0x1D;
+
+// Returns a decoded message's text, byte for byte, without a leading FNC1 (it only flags GS1
+// data; it is not part of the text).
+inline std::string messageLabel(const DmtxMessage& message) {
+    std::string label(reinterpret_cast<const char*>(message.output),
+                      size_t(std::max(0, message.outputIdx)));
+    if (!label.empty() && label[0] == char(kDmtxGroupSeparator))
+        label.erase(0, 1);
+    return label;
+}
 
 // libdmtx's image and decoder, freed on every path out of a decode attempt.
 struct DmtxSession {

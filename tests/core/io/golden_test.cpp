@@ -37,9 +37,10 @@ std::string readAll(const fs::path& p) {
 
 // Writes `j` as the tools write it (writeJsonFileAtomic) and returns the text.
 std::string asWritten(const nlohmann::ordered_json& j) {
-    const fs::path tmp = fs::temp_directory_path() / ("waymark-golden-" +
-                                                      std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                                      ".json");
+    const fs::path tmp =
+        fs::temp_directory_path() /
+        ("waymark-golden-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         ".json");
     writeJsonFileAtomic(tmp.string(), j);
     std::string text = readAll(tmp);
     fs::remove(tmp);
@@ -99,7 +100,8 @@ TEST(Golden, UserMapRoundTrips) {
 }
 
 TEST(Golden, RouteAndMissionRoundTrip) {
-    expectGolden("route.json", asWritten(routeToJson(loadRoute((kGolden / "route.json").string()))));
+    expectGolden("route.json",
+                 asWritten(routeToJson(loadRoute((kGolden / "route.json").string()))));
     const Mission m = loadMission((kGolden / "mission.json").string());
     EXPECT_FALSE(m.steps.empty());
     expectGolden("mission.json", asWritten(missionToJson(m)));

@@ -45,6 +45,31 @@ std::string readText(const std::filesystem::path& p) {
     return ss.str();
 }
 
+// One test image of a directory of NAME.png beside NAME.txt (the exact text of its code).
+struct LabelledImage {
+    std::string name;
+    cv::Mat gray;
+    std::string expected;
+};
+
+// Returns every NAME.png of tests/data/markers/`sub` with its .txt; an image that does not
+// load fails the calling test.
+std::vector<LabelledImage> labelledImages(const std::string& sub) {
+    std::vector<LabelledImage> out;
+    const std::filesystem::path dir =
+        std::filesystem::path(WAYMARK_TEST_DATA_DIR) / "markers" / sub;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() != ".png")
+            continue;
+        std::filesystem::path txt = entry.path();
+        txt.replace_extension(".txt");
+        out.push_back({entry.path().filename().string(),
+                       cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE), readText(txt)});
+        EXPECT_FALSE(out.back().gray.empty()) << entry.path();
+    }
+    return out;
+}
+
 } // namespace
 
 // Corners come back in libdmtx's fitted order (L corner first), each within 2 px, for 10x10
@@ -160,20 +185,12 @@ TEST(CodeDetector, CodeRegionScoresAboveDistractors) {
 // Real photographs and scans (zxing-cpp samples, tests/data/markers/photos): the decoded text
 // equals the .txt beside each image.
 TEST(CodeDetector, ReadsPhotographs) {
-    const std::filesystem::path dir =
-        std::filesystem::path(WAYMARK_TEST_DATA_DIR) / "markers" / "photos";
     int tested = 0;
-    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-        if (entry.path().extension() != ".png")
-            continue;
-        const cv::Mat gray = cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE);
-        ASSERT_FALSE(gray.empty()) << entry.path();
-        std::filesystem::path txt = entry.path();
-        txt.replace_extension(".txt");
-        const std::string expected = readText(txt);
-        const CodeDetectionResult res = detectCodes(gray);
-        ASSERT_EQ(res.codes.size(), 1u) << entry.path().filename();
-        EXPECT_EQ(res.codes[0].label, expected) << entry.path().filename();
+    for (const auto& image : labelledImages("photos")) {
+        ASSERT_FALSE(image.gray.empty()) << image.name;
+        const CodeDetectionResult res = detectCodes(image.gray);
+        ASSERT_EQ(res.codes.size(), 1u) << image.name;
+        EXPECT_EQ(res.codes[0].label, image.expected) << image.name;
         ++tested;
     }
     EXPECT_GE(tested, 5);
@@ -207,11 +224,8 @@ TEST(CodeDetector, SameImagesSameCodesUnderLoad) {
     // machine is idle or every core is busy. With wall-clock budgets a loaded machine read
     // fewer codes.
     std::vector<cv::Mat> images;
-    const std::filesystem::path dir =
-        std::filesystem::path(WAYMARK_TEST_DATA_DIR) / "markers" / "photos";
-    for (const auto& entry : std::filesystem::directory_iterator(dir))
-        if (entry.path().extension() == ".png")
-            images.push_back(cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE));
+    for (const auto& image : labelledImages("photos"))
+        images.push_back(image.gray);
     std::sort(images.begin(), images.end(),
               [](const cv::Mat& a, const cv::Mat& b) { return a.total() < b.total(); });
     ASSERT_GE(images.size(), 5u);
@@ -242,21 +256,13 @@ TEST(CodeDetector, NoWrongLabelOnTheWholeZxingSet) {
     // that a second sampling does not confirm are dropped (CodeDetectionResult::unconfirmed).
     // 19 of the 27 read when this test was written (libdmtx alone on the whole image reads
     // fewer); the count must not fall.
-    const std::filesystem::path dir =
-        std::filesystem::path(WAYMARK_TEST_DATA_DIR) / "markers" / "zxing-datamatrix-3";
     int images = 0, read = 0;
-    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-        if (entry.path().extension() != ".png")
-            continue;
+    for (const auto& image : labelledImages("zxing-datamatrix-3")) {
         ++images;
-        const cv::Mat gray = cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE);
-        ASSERT_FALSE(gray.empty()) << entry.path();
-        std::filesystem::path txt = entry.path();
-        txt.replace_extension(".txt");
-        const std::string expected = readText(txt);
-        const CodeDetectionResult res = detectCodes(gray);
+        ASSERT_FALSE(image.gray.empty()) << image.name;
+        const CodeDetectionResult res = detectCodes(image.gray);
         for (const auto& c : res.codes)
-            EXPECT_EQ(c.label, expected) << entry.path().filename() << ": a wrong label";
+            EXPECT_EQ(c.label, image.expected) << image.name << ": a wrong label";
         read += !res.codes.empty() ? 1 : 0;
     }
     EXPECT_EQ(images, 27);

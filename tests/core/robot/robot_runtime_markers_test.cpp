@@ -194,9 +194,8 @@ TEST(RobotRuntimeMarkers, DestinationMissionReachesTheGoal) {
     // Done means the estimate within arrival_tolerance_m (0.1 m) of the goal; the truth is
     // that plus the localisation error.
     EXPECT_LT(err, 0.15) << "true final position " << rt->backend().truePose()->x() << ", "
-                        << rt->backend().truePose()->y();
+                         << rt->backend().truePose()->y();
     // Telemetry reports the marker pose in the global map: near the goal there.
-    EXPECT_LE((rt->telemetry().pose.t - goal).norm(),
-              MarkerNavParams{}.arrival_tolerance_m + 1e-9);
+    EXPECT_LE((rt->telemetry().pose.t - goal).norm(), MarkerNavParams{}.arrival_tolerance_m + 1e-9);
     EXPECT_GT(rt->corrections(), 2);
 }
