@@ -109,6 +109,7 @@ DetectionResult detectLight(const cv::Mat& gray, const CameraIntrinsics& camera,
     if (touches) {
         // The centroid would be biased toward the frame: not a light position, but the axis holds.
         result.outcome = DetectionOutcome::TouchesBorder;
+        result.edge = light;
         if (elongation >= params.partial_min_elongation)
             result.partial = light;
         return result;

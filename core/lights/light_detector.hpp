@@ -48,6 +48,10 @@ struct DetectionResult {
     // lies on the tube's axis but up to half a tube length from its centre; its angle is the
     // axis. Navigation uses it for the heading and the offset across the tube only.
     std::optional<LightDetection> partial;
+    // TouchesBorder: what is seen of the tube however short (no axis to trust). Its centroid
+    // says on which side of the frame, and at least how far, the light lies: navigation pulls
+    // the position toward it so that the next frames see the tube whole.
+    std::optional<LightDetection> edge;
 };
 
 // Finds the ceiling light in an 8-bit grey image as paper §3 describes: a histogram-based

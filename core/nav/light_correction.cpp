@@ -1,5 +1,6 @@
 #include "nav/light_correction.hpp"
 
+#include "lights/pixel_ratio.hpp"
 #include "nav/light_localizer.hpp"
 
 #include <algorithm>
@@ -27,18 +28,17 @@ const char* toString(MatchVerdict verdict) {
     return "?";
 }
 
-LightMatch matchLight(const LightDetection& detection, const Pose2& estimate, const RobotMap& map,
-                      const std::vector<size_t>& candidates, const CameraIntrinsics& camera,
-                      const Gate& gate, double ambiguity) {
+namespace {
+
+// The nearest of the poses implied by each candidate record, judged against the gate and the
+// runner-up.
+LightMatch chooseMatch(const std::vector<std::pair<size_t, Pose2>>& implied, const Pose2& estimate,
+                       const RobotMap& map, const Gate& gate, double ambiguity) {
     LightMatch best;
     double second = INFINITY;
     std::optional<size_t> secondRecord;
     double bestDistance = INFINITY;
-    for (size_t k : candidates) {
-        if (k >= map.lights.size())
-            continue;
-        const Pose2 measured = poseFromLight(map.lights[k].pose, detection, camera,
-                                             map.metres_per_pixel, estimate.theta);
+    for (const auto& [k, measured] : implied) {
         const double d = (measured.t - estimate.t).norm();
         if (d < bestDistance) {
             second = bestDistance, secondRecord = best.record;
@@ -65,6 +65,32 @@ LightMatch matchLight(const LightDetection& detection, const Pose2& estimate, co
         best.verdict = MatchVerdict::Accepted;
     }
     return best;
+}
+
+} // namespace
+
+LightMatch matchLight(const LightDetection& detection, const Pose2& estimate, const RobotMap& map,
+                      const std::vector<size_t>& candidates, const CameraIntrinsics& camera,
+                      const Gate& gate, double ambiguity) {
+    std::vector<std::pair<size_t, Pose2>> implied;
+    for (size_t k : candidates)
+        if (k < map.lights.size())
+            implied.emplace_back(k, poseFromLight(map.lights[k].pose, detection, camera,
+                                                  map.metres_per_pixel, estimate.theta));
+    return chooseMatch(implied, estimate, map, gate, ambiguity);
+}
+
+LightMatch matchEdge(const Eigen::Vector2d& centroidPx, const Pose2& estimate, const RobotMap& map,
+                     const std::vector<size_t>& candidates, const CameraIntrinsics& camera,
+                     const Gate& gate, double ambiguity) {
+    // Where the seen part lies in the robot frame; its axis angle does not matter here.
+    const Eigen::Vector2d rel = lightInRobotFrame(centroidPx, 0.0, camera, map.metres_per_pixel).t;
+    const Eigen::Vector2d world = Eigen::Rotation2Dd(estimate.theta) * rel;
+    std::vector<std::pair<size_t, Pose2>> implied;
+    for (size_t k : candidates)
+        if (k < map.lights.size())
+            implied.emplace_back(k, Pose2(map.lights[k].pose.t - world, estimate.theta));
+    return chooseMatch(implied, estimate, map, gate, ambiguity);
 }
 
 Pose2 acrossAxisOnly(const Pose2& estimate, const Pose2& measured, double axisTheta) {

@@ -22,6 +22,7 @@ struct GateParams {
     double max_angle = 1.2;       // rad: beyond this the heading's half-turn becomes ambiguous
     double partial_along = 0.6;   // m more for a tube cut by the frame: its seen centroid may
                                   // lie half a tube length from the tube\'s centre
+    double edge_gain = 0.6;       // share of an edge sighting's offset taken (position only)
 };
 
 // The gate in force after `sinceFixMetres` of driving without a correction.
@@ -54,6 +55,14 @@ struct LightMatch {
 LightMatch matchLight(const LightDetection& detection, const Pose2& estimate, const RobotMap& map,
                       const std::vector<size_t>& candidates, const CameraIntrinsics& camera,
                       const Gate& gate, double ambiguity = 1.0);
+
+// Associates the seen part of a tube cut short by the frame's border (its centroid, no axis)
+// with one of `candidates`: each implies a robot position at the estimate's heading (the
+// candidate's centre put where the seen part is, which under-corrects: the centre lies further
+// out); the nearest is taken as matchLight does. The match's heading is the estimate's.
+LightMatch matchEdge(const Eigen::Vector2d& centroidPx, const Pose2& estimate, const RobotMap& map,
+                     const std::vector<size_t>& candidates, const CameraIntrinsics& camera,
+                     const Gate& gate, double ambiguity = 1.0);
 
 // Returns the pose a partial view of a tube (cut by the frame's border) supports: `measured`'s
 // heading, and `estimate`'s position moved toward `measured` only across the tube's axis

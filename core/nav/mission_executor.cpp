@@ -123,7 +123,8 @@ std::optional<size_t> MissionExecutor::wantedLight(const Pose2& estimate, double
     }
     if (!best && tracked_) {
         const Eigen::Vector2d rel = toRobot * map_.lights[*tracked_].pose.t;
-        if (std::abs(rel.x()) <= ahead && std::abs(rel.y()) <= side)
+        if (std::abs(rel.x()) <= params_.footprint_ahead &&
+            std::abs(rel.y()) <= params_.footprint_side)
             best = tracked_;
     }
     return best;

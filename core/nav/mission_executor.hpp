@@ -19,6 +19,8 @@ struct NavParams {
     double view_side = 0.8;          //    light within this box around the robot (in full view)
     double view_per_m = 0.1;         // m the box grows by per metre driven without a correction
     double view_max = 1.6;           // m: the box's half-size at most
+    double footprint_ahead = 1.2;    // m: half the camera's view of the ceiling, ahead and
+    double footprint_side = 1.6;     //    aside (set from the camera and the map at start)
     double candidate_corridor = 1.5; // m: lights this close to a segment are its landmarks
     double position_gain = 0.9;      // fusion gains of the absolute pose from a light
     double heading_gain = 0.9;
@@ -38,7 +40,8 @@ class MissionExecutor {
     TrackerOutput control(PoseEstimator& estimator);
     // Returns the map light an image should look for now, or nothing: a landmark of the current
     // segment, not used yet, inside the view box (grown by `sinceFix` metres of driving without
-    // a correction) around the estimate; failing that, the last light fixed, while inside it.
+    // a correction) around the estimate; failing that, the last light fixed or sighted, while
+    // inside the camera's footprint.
     std::optional<size_t> wantedLight(const Pose2& estimate, double sinceFix = 0.0) const;
     // Returns the landmarks the estimate has left behind the view box without a correction
     // (each once): lights missed, dark or rejected.
@@ -53,6 +56,10 @@ class MissionExecutor {
         markUsed(k);
         tracked_ = k;
     }
+    // Records that light `k` was seen cut by the frame's border: it stays wanted while the
+    // estimate keeps it inside the camera's footprint, so that the robot, steered toward it,
+    // sees it whole.
+    void markSighted(size_t k) { tracked_ = k; }
     // Returns the waypoint index reached since the last call (segments carrying one).
     std::optional<int> takeReachedWaypoint();
 

@@ -229,9 +229,29 @@ void RobotRuntime::tickNavigating() {
             img.t,         "", map_->lights[img.light].id, "", *then, std::nullopt, since,
             gate.distance, ""};
         if (!det.light && !det.partial) {
+            if (det.edge) {
+                // A tube cut short by the frame: too little for its axis, but it says which way
+                // the robot drifted. Pulling the position part way there brings the tube into
+                // full view in the next frames, where a whole fix follows.
+                const LightMatch m =
+                    matchEdge(det.edge->centroid_px, *then, *map_, executor_->candidates(),
+                              backend_->camera(), {gate.distance + nav.gate.partial_along, kPi});
+                if (m.record && m.verdict == MatchVerdict::Accepted) {
+                    estimator_.fuse(img.t, m.measured, nav.gate.edge_gain, 0.0);
+                    executor_->markSighted(*m.record);
+                    ev.record = map_->lights[*m.record].id;
+                    ev.measured = m.measured;
+                    ev.kind = "corrected-edge";
+                    trace(std::move(ev));
+                    continue;
+                }
+                if (m.record)
+                    ev.reason = std::string("touches the border, ") + toString(m.verdict);
+            }
             // No light found (switched off, out of view): carry on with odometry (paper §5).
             ev.kind = "no-light";
-            ev.reason = toString(det.outcome);
+            if (ev.reason.empty())
+                ev.reason = toString(det.outcome);
             trace(std::move(ev));
             continue;
         }
@@ -604,7 +624,12 @@ CommandResult RobotRuntime::startMission(const std::string& missionId) {
                                                 " m from the mission's first point (limit " +
                                                 std::to_string(config_.start_tolerance) + " m)"};
     activeMission_ = missionId;
-    executor_ = std::make_unique<MissionExecutor>(it->second, *map_, config_.nav);
+    NavParams nav = config_.nav;
+    // Half the camera's view at the ceiling, a little inside the frame's border.
+    const CameraIntrinsics& cam = backend_->camera();
+    nav.footprint_ahead = 0.9 * cam.cy * map_->metres_per_pixel;
+    nav.footprint_side = 0.9 * cam.cx * map_->metres_per_pixel;
+    executor_ = std::make_unique<MissionExecutor>(it->second, *map_, nav);
     pending_.clear();
     corrections_ = 0;
     navTrace_.clear();

@@ -55,21 +55,24 @@ ScenarioOutcome runScenario(const Scenario& scenario, const SimulationSettings& 
     const auto t2 = std::chrono::steady_clock::now();
     const double paperMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
     const double squaresMs = paperMs + std::chrono::duration<double, std::milli>(t2 - t1).count();
-    const UserMapFigures paperFigures =
-        evaluateUserMap(paper, scenario.world, paperMs, &out.learning.map);
-    const UserMapFigures squaresFigures =
-        evaluateUserMap(squares, scenario.world, squaresMs, &out.learning.map);
+    const UserMapFigures paperFigures = evaluateUserMap(
+        paper, scenario.world, paperMs, &out.learning.map, &out.learning.truth_rows);
+    const UserMapFigures squaresFigures = evaluateUserMap(
+        squares, scenario.world, squaresMs, &out.learning.map, &out.learning.truth_rows);
     const bool usePaper = settings.user_map_method == UserMapMethod::Paper;
     out.user_map = usePaper ? paper : squares;
     out.user_map_figures = usePaper ? paperFigures : squaresFigures;
     out.paper_rms_error_m = paperFigures.rms_error_m;
     out.report["user_map"] = toJson(out.user_map_figures);
     out.report["user_map"]["method"] = toString(out.user_map.method);
-    out.report["user_map"]["methods"] = {
-        {toString(UserMapMethod::Paper),
-         {{"rms_error_m", paperFigures.rms_error_m}, {"time_ms", paperFigures.time_ms}}},
-        {toString(UserMapMethod::LeastSquares),
-         {{"rms_error_m", squaresFigures.rms_error_m}, {"time_ms", squaresFigures.time_ms}}}};
+    out.report["user_map"]["methods"] = {{toString(UserMapMethod::Paper),
+                                          {{"rms_error_m", paperFigures.rms_error_m},
+                                           {"time_ms", paperFigures.time_ms},
+                                           {"wrong_half_turns", paperFigures.wrong_half_turns}}},
+                                         {toString(UserMapMethod::LeastSquares),
+                                          {{"rms_error_m", squaresFigures.rms_error_m},
+                                           {"time_ms", squaresFigures.time_ms},
+                                           {"wrong_half_turns", squaresFigures.wrong_half_turns}}}};
 
     const std::set<std::string> dark = darkLights(scenario.world, scenario.faults, scenario.seed);
     out.report["lights_off"] = dark;

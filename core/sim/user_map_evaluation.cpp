@@ -9,8 +9,29 @@
 
 namespace waymark {
 
+namespace {
+
+// Whether the user map turns record `b`'s frame against record `a`'s within a quarter turn of
+// the truth (rows' heading corrections compared, user map against ground truth).
+bool halfTurnRight(const UserMap& map, const RobotMap& robot, const std::vector<Pose2>& truth,
+                   const RobotMapLight& a, const RobotMapLight& b) {
+    const size_t ra = a.index, rb = b.index;
+    if (ra >= truth.size() || rb >= truth.size() || ra >= map.trajectory.size() ||
+        rb >= map.trajectory.size())
+        return true;
+    auto correction = [&](const Pose2& row, size_t r) {
+        return angleDiff(row.theta, robot.trajectory[r].pose.theta);
+    };
+    const double chosen =
+        correction(map.trajectory[rb].pose, rb) - correction(map.trajectory[ra].pose, ra);
+    const double real = correction(truth[rb], rb) - correction(truth[ra], ra);
+    return std::abs(angleDiff(chosen, real)) < kPi / 2;
+}
+
+} // namespace
+
 UserMapFigures evaluateUserMap(const UserMap& map, const World& world, double timeMs,
-                               const RobotMap* robot) {
+                               const RobotMap* robot, const std::vector<Pose2>* truthRows) {
     UserMapFigures f;
     f.lights = static_cast<int>(map.lights.size());
     f.cycles_closed = static_cast<int>(map.cycles.size());
@@ -46,11 +67,22 @@ UserMapFigures evaluateUserMap(const UserMap& map, const World& world, double ti
                 userLightsOf[t].push_back(l.id);
             if (truths.size() > 1)
                 ++f.false_merges;
-            if (l.instances.size() > 1)
+            nlohmann::ordered_json wrongTurns = nlohmann::ordered_json::array();
+            if (truthRows && !l.instances.empty())
+                if (const RobotMapLight* first = robot->findLight(l.instances[0]))
+                    for (size_t k = 1; k < l.instances.size(); ++k)
+                        if (const RobotMapLight* r = robot->findLight(l.instances[k]);
+                            r && !halfTurnRight(map, *robot, *truthRows, *first, *r))
+                            wrongTurns.push_back(r->id);
+            f.wrong_half_turns += static_cast<int>(wrongTurns.size());
+            if (l.instances.size() > 1) {
                 f.merges.push_back({{"kind", "merged"},
                                     {"user_light", l.id},
                                     {"correct", truths.size() == 1},
                                     {"records", records}});
+                if (!wrongTurns.empty())
+                    f.merges.back()["wrong_half_turn"] = wrongTurns;
+            }
         }
         for (const auto& [truth, users] : userLightsOf)
             if (truth != "?" && users.size() > 1)
@@ -81,6 +113,7 @@ nlohmann::ordered_json toJson(const UserMapFigures& f) {
                                   {"rms_error_m", f.rms_error_m},
                                   {"time_ms", f.time_ms},
                                   {"false_merges", f.false_merges},
+                                  {"wrong_half_turns", f.wrong_half_turns},
                                   {"merges", f.merges}};
 }
 

@@ -59,6 +59,25 @@ TEST(LightDetector, RejectsALightTouchingTheBorder) {
     EXPECT_EQ(r.outcome, DetectionOutcome::TouchesBorder);
 }
 
+// Issue "lights at real-world odometry", 2 % noise: the robot 1.9 m off the line saw only the
+// end of the next tube in a corner of the frame, too short for an axis. What is seen still says
+// where the light is: the centroid of the seen part, inside the frame, on the light's side.
+TEST(LightDetector, ATubeCutShortByTheBorderStillGivesWhereItsSeenPartIs) {
+    const World w = oneLight(1.75, 1.0, 0.0); // only its near end is in the frame's top
+    CeilingCamera cam({}, 4);
+    const auto r = detectLight(cam.render(w, Pose2()), cam.spec().intrinsics);
+    EXPECT_EQ(r.outcome, DetectionOutcome::TouchesBorder);
+    EXPECT_FALSE(r.light.has_value());
+    EXPECT_FALSE(r.partial.has_value()); // too short to trust its axis
+    ASSERT_TRUE(r.edge.has_value());
+    const Pose2 rel = lightInRobotFrame(r.edge->centroid_px, 0.0, cam.spec().intrinsics,
+                                        cam.trueMetresPerPixel(w));
+    // Ahead and to the left, as the light is, and within half a tube of its centre.
+    EXPECT_GT(rel.x(), 0.5);
+    EXPECT_GT(rel.y(), 0.5);
+    EXPECT_LT((rel.t - Eigen::Vector2d(1.75, 1.0)).norm(), 0.6);
+}
+
 // Issue "lights at real-world odometry": a robot a metre off the line sees the next tube cut by
 // the frame. The cut tube still gives its axis: the heading and the offset across it.
 TEST(LightDetector, ATubeCutByTheBorderStillGivesItsAxis) {

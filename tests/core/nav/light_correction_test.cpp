@@ -148,3 +148,31 @@ TEST(MatchLight, HeadingGateHoldsTwoPercentOdometryButNotACrossingTube) {
         matchLight(d, Pose2(Eigen::Vector2d(5.0, 0.0), 0.5 * kPi), w.map, {1}, w.camera, widest);
     EXPECT_EQ(crossing.verdict, MatchVerdict::OutsideGate);
 }
+
+// What is seen of a tube cut short by the frame's border (a corner of it, no axis) implies
+// the robot's position at the estimate's heading: the record's centre put where the seen part
+// is. Hand-worked: heading 0.3 rad, seen part 1.5 m to the left and 0.4 m ahead.
+TEST(MatchEdge, PutsTheRecordWhereTheSeenPartIsAtTheEstimatesHeading) {
+    const LineOfLights w;
+    const Pose2 estimate(Eigen::Vector2d(4.6, -0.9), 0.3);
+    LightDetection seen = w.seenFrom(Pose2(Eigen::Vector2d(0, 0), 0.0), 0);
+    // seenFrom(origin, l1 at the origin) is the image centre; move it to (0.4, 1.5) m.
+    const Pose2 at0 = lightInRobotFrame(seen.centroid_px, 0.0, w.camera, w.map.metres_per_pixel);
+    ASSERT_NEAR(at0.t.norm(), 0.0, 1e-9);
+    const Eigen::Vector2d rel(0.4, 1.5);
+    const Eigen::Vector2d px =
+        robotAxesToPixel(rel / w.map.metres_per_pixel, w.camera); // undistorted pixels
+    const LightMatch m = matchEdge(px, estimate, w.map, {0, 1, 2}, w.camera, Gate{2.0, kPi});
+    ASSERT_EQ(m.verdict, MatchVerdict::Accepted);
+    ASSERT_TRUE(m.record);
+    EXPECT_EQ(*m.record, 1u); // l2 at (5, 0)
+    const Eigen::Vector2d expected = Eigen::Vector2d(5.0, 0.0) - Eigen::Rotation2Dd(0.3) * rel;
+    EXPECT_NEAR((m.measured.t - expected).norm(), 0.0, 1e-9);
+    // 5 - (0.4 cos 0.3 - 1.5 sin 0.3), -(0.4 sin 0.3 + 1.5 cos 0.3)
+    EXPECT_NEAR(m.measured.x(), 5.061146, 1e-6);
+    EXPECT_NEAR(m.measured.y(), -1.551212, 1e-6);
+    EXPECT_DOUBLE_EQ(m.measured.theta, 0.3);
+    // Beyond the gate it is refused: a corner of a tube is no licence to jump far.
+    EXPECT_EQ(matchEdge(px, estimate, w.map, {0, 1, 2}, w.camera, Gate{0.5, kPi}).verdict,
+              MatchVerdict::OutsideGate);
+}

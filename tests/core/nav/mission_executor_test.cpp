@@ -39,9 +39,11 @@ TEST(MissionExecutor, AFixedLightStaysWantedUntilTheRobotLeavesIt) {
     EXPECT_FALSE(ex.wantedLight(Pose2(5.0 - box - 0.1, 0, 0)));
     ASSERT_EQ(ex.wantedLight(Pose2(5.0 - box + 0.1, 0, 0)), 0u);
     ex.markFixed(0);
+    // Fixed, it stays wanted while the camera still sees it.
+    const double seen = ex.params().footprint_ahead;
     EXPECT_EQ(ex.wantedLight(Pose2(5.0, 0, 0)), 0u);
-    EXPECT_EQ(ex.wantedLight(Pose2(5.0 + box - 0.1, 0, 0)), 0u);
-    EXPECT_FALSE(ex.wantedLight(Pose2(5.0 + box + 0.1, 0, 0)));
+    EXPECT_EQ(ex.wantedLight(Pose2(5.0 + seen - 0.1, 0, 0)), 0u);
+    EXPECT_FALSE(ex.wantedLight(Pose2(5.0 + seen + 0.1, 0, 0)));
     // A light not fixed yet comes first: the next one once it is in view.
     ASSERT_EQ(ex.wantedLight(Pose2(10.0 - box + 0.1, 0, 0)), 1u);
 }
@@ -57,4 +59,23 @@ TEST(MissionExecutor, ALightOnlyDealtWithIsNotLookedForAgain) {
     EXPECT_TRUE(ex.takePassed(Pose2(6.0, 0, 0), 0.0).empty());
     EXPECT_EQ(ex.takePassed(Pose2(11.0, 0, 0), 0.0), std::vector<size_t>{1});
     EXPECT_TRUE(ex.takePassed(Pose2(11.2, 0, 0), 0.0).empty());
+}
+
+// Issue "lights at real-world odometry", 2 % noise: a robot 1.9 m off the line saw the next
+// tube only cut short by the frame's side. Pulled toward it, the estimate put the tube beside
+// the view box, no image was taken again and the robot drove on lost (Tsukuba, seed 10).
+TEST(MissionExecutor, ALightSightedAtTheFramesBorderStaysWantedWhileTheCameraSeesIt) {
+    Corridor c;
+    MissionExecutor ex(c.mission, c.map);
+    PoseEstimator est;
+    start(ex, est);
+    const double side = ex.params().view_side, seen = ex.params().footprint_side;
+    ASSERT_LT(side + 0.1, seen - 0.1);
+    const Pose2 beside(5.0, -(side + 0.1), 0.0); // the light 0.9 m to the left
+    EXPECT_FALSE(ex.wantedLight(beside));
+    ex.markSighted(0);
+    EXPECT_EQ(ex.wantedLight(beside), 0u);
+    EXPECT_FALSE(ex.wantedLight(Pose2(5.0, -(seen + 0.1), 0.0)));
+    // Sighted is not used: it is still looked for, and a whole view fixes it.
+    EXPECT_EQ(ex.wantedLight(Pose2(5.0, 0.0, 0.0)), 0u);
 }

@@ -115,3 +115,40 @@ TEST(UserMapEvaluation, FewerThanTwoMatchedLightsHaveNoError) {
     EXPECT_EQ(evaluateUserMap(u, w, 0).rms_error_m, 0.0);
     EXPECT_EQ(evaluateUserMap(UserMap{}, w, 0).lights, 0);
 }
+
+// Issue "lights at real-world odometry", grid at 2 % noise: a corridor merged with the right
+// records but a half turn off made the jump at its crossing turn the robot round (53 m off).
+// The evaluation names such merges. Hand-worked: a robot passes light L1 at row 0 heading east
+// and at row 2 heading west; its odometry believes it heads east both times (a half turn of
+// drift). A user map that keeps odometry's headings (correction 0 at both rows) merged the two
+// records a half turn wrong; one that turns row 2 by pi got it right.
+TEST(UserMapEvaluation, NamesRecordsMergedAtTheWrongHalfTurn) {
+    World w;
+    w.lights.push_back({"L1", 0.0, 0.0, 0.0, 1.2, 0.15});
+    RobotMap robot;
+    for (int i = 0; i < 3; ++i)
+        robot.trajectory.push_back({i * 1.0, Pose2(0.0, 0.0, 0.0)});
+    robot.lights.push_back({"l1", Pose2(0, 0, 0), 0, std::nullopt, std::string("L1")});
+    robot.lights.push_back({"l2", Pose2(0, 0, 0), 2, std::nullopt, std::string("L1")});
+    const std::vector<Pose2> truth{Pose2(0, 0, 0), Pose2(0, 0, kPi / 2), Pose2(0, 0, kPi)};
+    UserMap u;
+    u.trajectory = robot.trajectory;
+    UserLight l;
+    l.id = "u1";
+    l.instances = {"l1", "l2"};
+    l.truth = "L1";
+    u.lights.push_back(l);
+
+    const UserMapFigures wrong = evaluateUserMap(u, w, 0, &robot, &truth);
+    EXPECT_EQ(wrong.wrong_half_turns, 1);
+    ASSERT_EQ(wrong.merges.size(), 1u);
+    EXPECT_EQ(wrong.merges[0]["wrong_half_turn"], nlohmann::ordered_json::array({"l2"}));
+    EXPECT_EQ(toJson(wrong)["wrong_half_turns"], 1);
+
+    u.trajectory[2].pose.theta = kPi - 0.2; // turned round, within a quarter turn of the truth
+    const UserMapFigures right = evaluateUserMap(u, w, 0, &robot, &truth);
+    EXPECT_EQ(right.wrong_half_turns, 0);
+    EXPECT_FALSE(right.merges[0].contains("wrong_half_turn"));
+    // Without the true rows nothing is claimed.
+    EXPECT_EQ(evaluateUserMap(u, w, 0, &robot).wrong_half_turns, 0);
+}
