@@ -2,7 +2,7 @@
 // converted and driven at 1 % odometry noise (five times the samples' own), over two seeds, and
 // at 2 % over one or two, plus a ladder with 8 m between lights and the Tsukuba building with a
 // tenth of its lights off.
-// Each case is one whole pipeline run (about ten seconds).
+// Each case is one whole pipeline run (40-70 s on two busy cores).
 #include "io/scenario.hpp"
 #include "sim/scenario_runner.hpp"
 #include "sim/scenario_sweep.hpp"
