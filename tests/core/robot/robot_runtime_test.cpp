@@ -149,3 +149,41 @@ TEST(RobotRuntime, PoseErrorOnlyAgainstAnInstalledMapOutsideLearning) {
     ASSERT_FALSE(rt->startLearning("lights"));
     EXPECT_FALSE(rt->telemetry().pose_error_m);
 }
+
+namespace {
+
+// The smallest robot that is not a simulation: a base standing still under a dark ceiling, as
+// a hardware backend would report it (docs/robot-backends.md).
+class StandingBase : public RobotBackend {
+  public:
+    void drive(double, double, double dt) override { t_ += dt; }
+    double time() const override { return t_; }
+    Pose2 odometry() const override { return {}; }
+    CeilingImage captureCeiling() override {
+        return {t_, cv::Mat(camera_.height, camera_.width, CV_8UC1, cv::Scalar(20))};
+    }
+    const CameraIntrinsics& camera() const override { return camera_; }
+
+  private:
+    double t_ = 0.0;
+    CameraIntrinsics camera_;
+};
+
+} // namespace
+
+// Issue "same input, same answer": `not-simulated` was documented but never exercised. A real
+// robot learns by being driven; a scripted tour is the simulator's, and is refused whole: the
+// robot goes on learning, nothing moves.
+TEST(RobotRuntime, ATourOnARealRobotIsRefusedAsNotSimulated) {
+    RobotRuntime rt(std::make_unique<StandingBase>(), RuntimeConfig{});
+    ASSERT_FALSE(rt.startLearning("lights"));
+    const CommandResult r = rt.startTour({"A", "B"});
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->code, "not-simulated");
+    EXPECT_EQ(r->message, "learn.tour needs a simulated robot");
+    EXPECT_FALSE(rt.tourRunning());
+    EXPECT_EQ(rt.telemetry().state, RobotState::Learning);
+    // Refused before learning, it is the state that is wrong, not the robot.
+    RobotRuntime idle(std::make_unique<StandingBase>(), RuntimeConfig{});
+    EXPECT_EQ(idle.startTour({"A", "B"})->code, "bad-state");
+}
