@@ -1,72 +1,132 @@
-# waymark_core: the Qt-free library holding every algorithm, the simulator and the formats.
-add_library(waymark_core STATIC
-  io/input_error.cpp
-  io/json_file.cpp
-  io/json_fields.cpp
-  io/world.cpp
-  io/scenario.cpp
-  io/markers_scenario.cpp
-  io/robot_map_io.cpp
-  sim/odometry_model.cpp
-  sim/diff_drive.cpp
-  sim/corridor_graph.cpp
-  sim/autopilot.cpp
-  sim/camera_model.cpp
-  sim/ceiling_camera.cpp
-  sim/learning_run.cpp
-  lights/light_detector.cpp
-  lights/pixel_ratio.cpp
-  lights/robot_map.cpp
-  lights/robot_map_builder.cpp
-  sim/learning_evaluation.cpp
-  io/sha256.cpp
-  sim/scenario_runner.cpp
-  sim/user_map_evaluation.cpp
-  sim/route_from_via.cpp
-  sim/route_drive.cpp
-  sim/light_faults.cpp
-  sim/scenario_sweep.cpp
-  sim/local_pose_error.cpp
-  sim/markers_scenario_runner.cpp
-  sim/corridor_walls.cpp
-  sim/code_render.cpp
-  sim/chessboard_render.cpp
-  sim/head_camera.cpp
-  sim/step_model.cpp
-  io/user_map_io.cpp
-  io/geojson_export.cpp
-  lights/loop_closing.cpp
-  lights/least_squares_user_map.cpp
-  route/route_io.cpp
-  route/instance_graph.cpp
-  route/route_conversion.cpp
-  route/local_view.cpp
-  nav/pose_estimator.cpp
-  nav/light_correction.cpp
-  nav/light_localizer.cpp
-  nav/segment_tracker.cpp
-  nav/mission_executor.cpp
-  robot/sim_backend.cpp
-  robot/robot_runtime.cpp
-  robot/scenario_runtime_config.cpp
-  protocol/frame_codec.cpp
-  protocol/messages.cpp
-  markers/code_detector.cpp markers/code_read_check.cpp markers/code_encoder.cpp markers/head_geometry.cpp markers/code_corner_refiner.cpp markers/code_pose.cpp markers/camera_calibration.cpp
-  markers/code_averaging.cpp
-  markers/local_map.cpp
-  markers/global_map.cpp
-  markers/marker_map_edit.cpp
-  markers/marker_localization.cpp
-  markers/marker_path.cpp
-  markers/marker_navigation.cpp
-  markers/marker_map_io.cpp
-  markers/observation_sweep.cpp
-  markers/marker_mission.cpp
-  markers/code_labels.cpp
-)
+# core: Qt-free libraries, one target per layer, bottom up (docs/architecture.md). A layer links
+# only the layers below it, and tests/layers/check_layers.py fails on an include against the
+# order. waymark_core gathers them all for the apps and tests.
 find_package(Threads REQUIRED) # scenario sweeps run in parallel
-target_include_directories(waymark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(waymark_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS} Boost::headers
-  PRIVATE waymark_warnings PkgConfig::DMTX OpenSSL::Crypto Threads::Threads)
-target_include_directories(waymark_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+# Adds layer `name` (waymark_<name>) from its sources, linking the layers it builds on.
+function(waymark_core_layer name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "SOURCES;USES;PRIVATE")
+  add_library(waymark_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(waymark_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(waymark_${name} SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(waymark_${name} PUBLIC ${ARG_USES} PRIVATE waymark_warnings ${ARG_PRIVATE})
+endfunction()
+
+# geometry is headers only (Pose2, angles).
+add_library(waymark_geometry INTERFACE)
+target_include_directories(waymark_geometry INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(waymark_geometry INTERFACE Eigen3::Eigen)
+
+waymark_core_layer(base
+  SOURCES
+    base/input_error.cpp
+    base/json_fields.cpp
+    base/json_file.cpp
+    base/sha256.cpp
+  USES Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS} Boost::headers
+  PRIVATE OpenSSL::Crypto)
+
+waymark_core_layer(camera
+  SOURCES
+    camera/camera_calibration.cpp
+    camera/camera_model.cpp
+  USES waymark_base)
+
+waymark_core_layer(lights
+  SOURCES
+    lights/least_squares_user_map.cpp
+    lights/light_detector.cpp
+    lights/loop_closing.cpp
+    lights/pixel_ratio.cpp
+    lights/robot_map.cpp
+    lights/robot_map_builder.cpp
+    lights/robot_map_io.cpp
+    lights/user_map_io.cpp
+  USES waymark_camera waymark_geometry)
+
+waymark_core_layer(markers
+  SOURCES
+    markers/code_averaging.cpp
+    markers/code_corner_refiner.cpp
+    markers/code_detector.cpp
+    markers/code_encoder.cpp
+    markers/code_labels.cpp
+    markers/code_pose.cpp
+    markers/code_read_check.cpp
+    markers/code_rectify.cpp
+    markers/code_text.cpp
+    markers/global_map.cpp
+    markers/head_geometry.cpp
+    markers/local_map.cpp
+    markers/marker_localization.cpp
+    markers/marker_map_edit.cpp
+    markers/marker_map_io.cpp
+    markers/marker_mission.cpp
+    markers/marker_navigation.cpp
+    markers/marker_path.cpp
+    markers/observation_sweep.cpp
+  USES waymark_camera waymark_geometry
+  PRIVATE PkgConfig::DMTX)
+
+waymark_core_layer(route
+  SOURCES
+    route/geojson_export.cpp
+    route/instance_graph.cpp
+    route/local_view.cpp
+    route/route_conversion.cpp
+    route/route_io.cpp
+  USES waymark_lights)
+
+waymark_core_layer(nav
+  SOURCES
+    nav/light_correction.cpp
+    nav/light_localizer.cpp
+    nav/mission_executor.cpp
+    nav/pose_estimator.cpp
+    nav/segment_tracker.cpp
+  USES waymark_route)
+
+waymark_core_layer(protocol
+  SOURCES
+    protocol/frame_codec.cpp
+    protocol/messages.cpp
+  USES waymark_base)
+
+waymark_core_layer(robot
+  SOURCES
+    robot/robot_runtime.cpp
+  USES waymark_nav waymark_markers waymark_protocol)
+
+waymark_core_layer(sim
+  SOURCES
+    sim/autopilot.cpp
+    sim/ceiling_camera.cpp
+    sim/chessboard_render.cpp
+    sim/code_render.cpp
+    sim/corridor_graph.cpp
+    sim/corridor_walls.cpp
+    sim/diff_drive.cpp
+    sim/head_camera.cpp
+    sim/learning_evaluation.cpp
+    sim/learning_run.cpp
+    sim/light_faults.cpp
+    sim/local_pose_error.cpp
+    sim/markers_scenario.cpp
+    sim/markers_scenario_runner.cpp
+    sim/odometry_model.cpp
+    sim/route_drive.cpp
+    sim/route_from_via.cpp
+    sim/scenario.cpp
+    sim/scenario_runner.cpp
+    sim/scenario_runtime_config.cpp
+    sim/scenario_sweep.cpp
+    sim/sim_backend.cpp
+    sim/step_model.cpp
+    sim/user_map_evaluation.cpp
+    sim/world.cpp
+  USES waymark_robot
+  PRIVATE Threads::Threads)
+
+
+add_library(waymark_core INTERFACE)
+target_link_libraries(waymark_core INTERFACE waymark_sim)

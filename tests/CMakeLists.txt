@@ -52,6 +52,7 @@ if(WAYMARK_BUILD_STUDIO)
   add_subdirectory(studio)
 endif()
 add_subdirectory(cli)
+add_subdirectory(layers) # the core layer order (check_layers.py)
 add_subdirectory(daemon)
 
 if(WAYMARK_BUILD_BENCH)

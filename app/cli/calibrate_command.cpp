@@ -1,8 +1,8 @@
 #include "cli_app.hpp"
 #include "cli_args.hpp"
 
-#include "io/json_file.hpp"
-#include "markers/camera_calibration.hpp"
+#include "base/json_file.hpp"
+#include "camera/camera_calibration.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 

@@ -6,9 +6,17 @@ namespace waymark::cli {
 
 std::optional<std::string> Args::get(const std::string& name) const {
     const auto it = options.find(name);
-    if (it == options.end())
+    if (it == options.end() || it->second.empty())
         return std::nullopt;
-    return it->second;
+    if (it->second.size() > 1)
+        throw UsageError("option " + name + " given " + std::to_string(it->second.size()) +
+                         " times; it takes one value");
+    return it->second.front();
+}
+
+std::vector<std::string> Args::all(const std::string& name) const {
+    const auto it = options.find(name);
+    return it == options.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::string Args::require(const std::string& name) const {
@@ -30,9 +38,9 @@ Args parseArgs(const std::vector<std::string>& words, const std::vector<std::str
         } else if (contains(valueOptions, w)) {
             if (i + 1 >= words.size())
                 throw UsageError("option " + w + " needs a value");
-            args.options[w] = words[++i];
+            args.options[w].push_back(words[++i]);
         } else if (contains(flagOptions, w)) {
-            args.options[w] = "1";
+            args.options[w] = {"1"}; // a flag given twice is still one flag
         } else if (w.size() > 1 && w[0] == '-') {
             throw UsageError("unknown option " + w);
         } else {

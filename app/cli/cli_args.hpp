@@ -14,15 +14,19 @@ struct UsageError : std::runtime_error {
 };
 
 // Parsed command-line words: positional arguments and `--name value` / `-o value` options.
+// Every value an option was given is kept, in order: repeatable options read them all.
 struct Args {
     std::vector<std::string> positional;
-    std::map<std::string, std::string> options;
+    std::map<std::string, std::vector<std::string>> options;
     bool help = false;
 
-    // Returns the value of an option, or nothing.
+    // Returns the value of an option, or nothing; throws UsageError when it was given twice
+    // (a second value silently replacing the first would hide a typo).
     std::optional<std::string> get(const std::string& name) const;
-    // Returns the value of an option; throws UsageError when absent.
+    // Returns the value of an option; throws UsageError when absent or given twice.
     std::string require(const std::string& name) const;
+    // Returns every value of a repeatable option, in command-line order (empty when absent).
+    std::vector<std::string> all(const std::string& name) const;
 };
 
 // Splits argv words into Args. `valueOptions` lists options that take a value (e.g. "-o",

@@ -1,8 +1,8 @@
 #include "cli_app.hpp"
 #include "cli_args.hpp"
 
-#include "io/json_fields.hpp"
-#include "io/json_file.hpp"
+#include "base/json_fields.hpp"
+#include "base/json_file.hpp"
 #include "lights/user_map_builder.hpp"
 
 #include <chrono>
@@ -19,7 +19,7 @@ Cycles come from the crossing labels given while learning (each revisit of a lab
 cycle from its previous record) and from explicit pairs of robot-map lights.
   -o FILE          where to write the user map (written whole or not at all)
   --pairs FILE     JSON object {"pairs": [["l12", "l40"], ...]}: records of one light
-  --pair A:B       one such pair (repeatable as A:B,C:D)
+  --pair A:B       one such pair (repeatable: --pair A:B --pair C:D, or A:B,C:D)
   --no-crossings   ignore crossing labels
   --method M       least-squares (default: eq. 1-2 closes and merges, then least squares over
                    every loop constraint re-estimates the geometry) or eq1-2 (the paper alone)
@@ -64,8 +64,8 @@ int correctCommand(const std::vector<std::string>& words, Io io) {
         const auto more = loadPairs(*f);
         pairs.insert(pairs.end(), more.begin(), more.end());
     }
-    if (const auto p = args.get("--pair")) {
-        std::string rest = *p;
+    for (const std::string& p : args.all("--pair")) { // repeatable, each also A:B,C:D
+        std::string rest = p;
         while (!rest.empty()) {
             const auto comma = rest.find(',');
             const std::string one = rest.substr(0, comma);

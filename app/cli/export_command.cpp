@@ -1,8 +1,8 @@
 #include "cli_app.hpp"
 #include "cli_args.hpp"
 
-#include "io/geojson_export.hpp"
-#include "io/json_file.hpp"
+#include "route/geojson_export.hpp"
+#include "base/json_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -21,15 +21,9 @@ QGIS or a Nav2 route server. Coordinates are user-map metres.
 } // namespace
 
 int exportCommand(const std::vector<std::string>& words, Io io) {
-    // --route may repeat: collect them before the generic parse.
-    std::vector<std::string> rest, routes;
-    for (size_t i = 0; i < words.size(); ++i) {
-        if (words[i] == "--route" && i + 1 < words.size())
-            routes.push_back(words[++i]);
-        else
-            rest.push_back(words[i]);
-    }
-    const Args args = parseArgs(rest, {"--robot-map", "--user-map", "-o"}, {"--geojson"});
+    const Args args =
+        parseArgs(words, {"--robot-map", "--user-map", "-o", "--route"}, {"--geojson"});
+    const std::vector<std::string> routes = args.all("--route"); // repeatable
     if (args.help) {
         io.out << kExportUsage;
         return kExitOk;

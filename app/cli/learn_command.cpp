@@ -1,7 +1,7 @@
 #include "cli_app.hpp"
 #include "cli_args.hpp"
 
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 #include "sim/learning_evaluation.hpp"
 
 #include <iostream>

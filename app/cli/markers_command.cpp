@@ -22,7 +22,8 @@ Reads the DataMatrix codes of each image and prints one JSON line per image, in 
 Corners are pixels (pixel centres at integers), starting at the corner where the two solid
 finder bars meet, then the end of the solid bottom bar, the opposite corner and the end of the
 solid left bar. Labels are the code's bytes read as ISO 8859-1 (DataMatrix's default), written
-as UTF-8. "ms" is the detection time, without reading the file.
+as UTF-8; a code with an ECI (a character set named in the symbol) is converted from that set
+and its line has "eci": N. "ms" is the detection time, without reading the file.
 
 options:
   --max-candidates N  candidate regions of one image handed to libdmtx, best first
@@ -91,7 +92,10 @@ int detectSubcommand(const std::vector<std::string>& words, Io io) {
         line["codes"] = nlohmann::ordered_json::array();
         for (const auto& code : r.codes) {
             nlohmann::ordered_json c;
-            c["label"] = latin1ToUtf8(code.label);
+            // With an ECI the detector already gave UTF-8; without, ISO 8859-1 bytes.
+            c["label"] = code.eci >= 0 ? code.label : latin1ToUtf8(code.label);
+            if (code.eci >= 0)
+                c["eci"] = code.eci;
             c["corners"] = nlohmann::ordered_json::array();
             for (const auto& p : code.corners)
                 c["corners"].push_back({round2(p.x()), round2(p.y())});

@@ -1,6 +1,6 @@
 #include "remote_scenario.hpp"
 
-#include "io/sha256.hpp"
+#include "base/sha256.hpp"
 #include "lights/loop_closing.hpp"
 #include "route/route_conversion.hpp"
 #include "sim/route_from_via.hpp"

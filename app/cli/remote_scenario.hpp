@@ -1,6 +1,6 @@
 #pragma once
 
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 #include "robot_client.hpp"
 #include "sim/learning_run.hpp"
 #include "sim/scenario_runner.hpp"

@@ -1,7 +1,7 @@
 #include "cli_app.hpp"
 #include "cli_args.hpp"
 
-#include "io/json_file.hpp"
+#include "base/json_file.hpp"
 #include "route/route_conversion.hpp"
 
 #include <iostream>

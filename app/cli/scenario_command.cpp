@@ -1,8 +1,8 @@
 #include "cli_app.hpp"
 #include "cli_args.hpp"
 
-#include "io/json_file.hpp"
-#include "io/scenario.hpp"
+#include "base/json_file.hpp"
+#include "sim/scenario.hpp"
 #include "markers/marker_map_io.hpp"
 #include "remote_scenario.hpp"
 #include "robot_client.hpp"

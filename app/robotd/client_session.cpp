@@ -2,7 +2,7 @@
 
 #include "markers/marker_map_io.hpp"
 #include "protocol/error_codes.hpp"
-#include "robot/sim_backend.hpp"
+#include "sim/sim_backend.hpp"
 #include "robot_server.hpp"
 
 #include <cmath>

@@ -2,8 +2,8 @@
 
 #include "robot_link.hpp"
 
-#include "io/input_error.hpp"
-#include "io/scenario.hpp"
+#include "base/input_error.hpp"
+#include "sim/scenario.hpp"
 #include "sim/corridor_graph.hpp"
 
 #include <QCoreApplication>

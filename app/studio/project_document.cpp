@@ -1,6 +1,6 @@
 #include "project_document.hpp"
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 #include "lights/user_map_builder.hpp"
 #include "route/route_conversion.hpp"
 #include "undo_commands.hpp"

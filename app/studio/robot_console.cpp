@@ -3,7 +3,7 @@
 #include "project_document.hpp"
 #include "robot_link.hpp"
 
-#include "io/sha256.hpp"
+#include "base/sha256.hpp"
 #include "markers/marker_map_io.hpp"
 
 #include <QComboBox>

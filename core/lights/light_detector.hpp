@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sim/camera_model.hpp"
+#include "camera/camera_model.hpp"
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>

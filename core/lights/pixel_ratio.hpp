@@ -1,7 +1,7 @@
 #pragma once
 
 #include "geometry/pose2.hpp"
-#include "sim/camera_model.hpp"
+#include "camera/camera_model.hpp"
 
 #include <optional>
 

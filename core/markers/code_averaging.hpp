@@ -1,7 +1,7 @@
 #pragma once
 
 #include "markers/marker_map.hpp"
-#include "sim/camera_model.hpp"
+#include "camera/camera_model.hpp"
 
 #include <Eigen/Core>
 

@@ -2,6 +2,7 @@
 
 #include "markers/code_corner_refiner.hpp"
 #include "markers/code_read_check.hpp"
+#include "markers/code_rectify.hpp"
 #include "markers/dmtx_session.hpp"
 
 #include <dmtx.h>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 namespace waymark {
 namespace {
@@ -21,10 +23,20 @@ double msSince(Clock::time_point t0) {
 }
 
 // Where a crop sits in the full image: full = offset + (crop pixel + 0.5) * scale - 0.5, so
-// pixel centres stay at integers through a resize.
+// pixel centres stay at integers through a resize; or, for a rectified crop, a homography.
 struct CropFrame {
     cv::Point2d offset;
     double scale = 1.0;
+    std::optional<cv::Matx33d> homography; // crop pixel -> full-image pixel
+
+    // Returns the full-image position of a crop pixel position.
+    Eigen::Vector2d toImage(double col, double row) const {
+        if (homography) {
+            const cv::Vec3d q = *homography * cv::Vec3d(col, row, 1.0);
+            return {q[0] / q[2], q[1] / q[2]};
+        }
+        return {offset.x + (col + 0.5) * scale - 0.5, offset.y + (row + 0.5) * scale - 0.5};
+    }
 };
 
 bool insidePolygon(const std::array<Eigen::Vector2d, 4>& poly, const Eigen::Vector2d& p) {
@@ -92,8 +104,12 @@ int decodeCrop(const cv::Mat& crop, const CropFrame& frame, int maxNew, double s
         MessageGuard msg{dmtxDecodeMatrixRegion(s.decode, reg.region, DmtxUndefined)};
         if (!msg.message)
             continue;
+        const CodeText text = messageText(*msg.message, reg.region->sizeIdx);
+        if (!text.error.empty())
+            continue; // libdmtx made a text of codewords no encoder writes: not a read
         DetectedCode code;
-        code.label = messageLabel(*msg.message);
+        code.label = text.text;
+        code.eci = text.eci;
         code.score = score;
         code.rows = reg.region->symbolRows;
         code.cols = reg.region->symbolCols;
@@ -103,9 +119,7 @@ int decodeCrop(const cv::Mat& crop, const CropFrame& frame, int maxNew, double s
         for (int i = 0; i < 4; ++i) {
             DmtxVector2 in{unit[i][0], unit[i][1]}, raw{0, 0};
             dmtxMatrix3VMultiply(&raw, &in, reg.region->fit2raw);
-            const double col = raw.X, row = (pixels.rows - 1) - raw.Y;
-            code.corners[size_t(i)] = {frame.offset.x + (col + 0.5) * frame.scale - 0.5,
-                                       frame.offset.y + (row + 0.5) * frame.scale - 0.5};
+            code.corners[size_t(i)] = frame.toImage(raw.X, (pixels.rows - 1) - raw.Y);
         }
         if (alreadyFound(codes, code))
             continue;
@@ -207,11 +221,30 @@ cv::Mat toGray(const cv::Mat& image) {
     return gray;
 }
 
+// Hands libdmtx `roi` warped so its code-like blob is square (code_rectify.hpp), for symbols in
+// strong perspective; stops at the first rectification that reads.
+void tryRectified(const cv::Mat& gray, const cv::Rect& roi, const CodeDetectorParams& params,
+                  double score, CodeDetectionResult& result) {
+    const int side = std::clamp(std::max(roi.width, roi.height), 120, params.max_crop_side_px);
+    for (const RectifiedCrop& r : rectifyRegion(gray, roi, side, params.rectify_tries)) {
+        CropFrame frame;
+        frame.homography = r.toImage;
+        ++result.candidates_tried;
+        const size_t before = result.codes.size();
+        result.regions_tried +=
+            decodeCrop(r.image, frame, 1, score, result.codes, params.max_regions_per_candidate,
+                       params.max_steps_per_candidate);
+        if (result.codes.size() > before)
+            return;
+    }
+}
+
 } // namespace
 
 CodeDetectorParams CodeDetectorParams::forRobotFrames() {
     CodeDetectorParams p;
     p.whole_image_fallback = false;
+    p.rectify_tries = 0;
     p.max_regions_per_candidate = 3;
     p.max_steps_per_candidate = 300;
     return p;
@@ -237,11 +270,17 @@ std::vector<CodeCandidate> findCodeCandidates(const cv::Mat& image,
     // Module edges are a few pixels apart: dilation fuses a symbol into one solid blob.
     cv::dilate(edges, edges, cv::Mat(), cv::Point(-1, -1), params.dilate_iterations);
     std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(edges, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    std::vector<cv::Vec4i> hierarchy;
+    // Every blob's outer boundary, also of blobs inside another's hole (a code on a phone's
+    // screen, a label inside a frame): RETR_CCOMP puts those at the top level too.
+    cv::findContours(edges, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
     const double maxW = params.max_side_fraction * gray.cols;
     const double maxH = params.max_side_fraction * gray.rows;
     const cv::Rect whole(0, 0, gray.cols, gray.rows);
-    for (const auto& contour : contours) {
+    for (size_t ci = 0; ci < contours.size(); ++ci) {
+        if (hierarchy[ci][3] >= 0)
+            continue; // a hole's boundary, not a blob's
+        const auto& contour = contours[ci];
         const cv::Rect smallBox = cv::boundingRect(contour);
         // Back to full resolution, one small pixel of slack on each side.
         const cv::Rect box = k < 1.0 ? cv::Rect(int(std::floor((smallBox.x - 1) / k)),
@@ -291,6 +330,7 @@ CodeDetectionResult detectCodes(const cv::Mat& image, const CodeDetectorParams& 
 
     const std::vector<CodeCandidate> candidates = findCodeCandidates(gray, params);
     const cv::Rect whole(0, 0, gray.cols, gray.rows);
+    int rectified = 0;
     for (const auto& cand : candidates) {
         if (result.candidates_tried >= params.max_candidates || enough())
             break;
@@ -318,9 +358,15 @@ CodeDetectionResult detectCodes(const cv::Mat& image, const CodeDetectorParams& 
         // The symbol's solid bars are about as long as the region's short side.
         const int edgeMin =
             int(params.min_edge_fraction * std::min(cand.box.width, cand.box.height) / frame.scale);
+        const size_t before = result.codes.size();
         result.regions_tried +=
             decodeCrop(crop, frame, 1, cand.score, result.codes, params.max_regions_per_candidate,
                        params.max_steps_per_candidate, params.candidate_edge_threshold, edgeMin);
+        if (result.codes.size() == before && params.rectify_tries > 0 &&
+            rectified < params.rectify_candidates) {
+            ++rectified;
+            tryRectified(gray, roi, params, cand.score, result);
+        }
     }
 
     if (result.codes.empty() && params.whole_image_fallback) {
@@ -342,6 +388,9 @@ CodeDetectionResult detectCodes(const cv::Mat& image, const CodeDetectorParams& 
                 decodeCrop(crop, frame, std::max(0, params.max_codes), 0.0, result.codes,
                            params.fallback_max_regions, params.fallback_max_steps);
         }
+        // Last, the whole image seen square: a tight crop of a slanted symbol.
+        if (result.codes.empty() && params.rectify_tries > 0)
+            tryRectified(gray, whole, params, 0.0, result);
     }
     if (params.refine_corners)
         for (auto& code : result.codes)

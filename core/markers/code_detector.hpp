@@ -45,6 +45,11 @@ struct CodeDetectorParams {
     int fallback_max_regions = 12;   // libdmtx regions tried per whole-image presentation (0: all)
     long fallback_max_steps = 10000; // ... and scan locations examined in it
     int fallback_max_side_px = 640;  // the whole image is downscaled to this longest side
+    // When a candidate (or, last, the whole image) does not read: up to this many warps that
+    // make its dark blob square (code_rectify.hpp), each handed to libdmtx like a candidate.
+    // For symbols in strong perspective, whose shape libdmtx's parallelogram fit misses.
+    int rectify_tries = 2;      // forRobotFrames: 0 (the head camera sees codes nearly square on)
+    int rectify_candidates = 1; // the best-scored candidates that get rectified, at most
     // Keep only reads a second, independent sampling confirms (code_read_check.hpp).
     bool confirm_reads = true;
 
@@ -63,7 +68,8 @@ struct CodeDetectorParams {
 // On screen, for an upright symbol: bottom-left, bottom-right, top-right, top-left, i.e.
 // counter-clockwise as a person sees it.
 struct DetectedCode {
-    std::string label; // the decoded text, byte for byte
+    std::string label; // the decoded text: byte for byte, or UTF-8 when the symbol has an ECI
+    int eci = -1;      // the symbol's first ECI designator (-1: none; code_text.hpp)
     std::array<Eigen::Vector2d, 4> corners;
     double score = 0.0;     // preprocessing score of the region it was read in (0 for fallback)
     int rows = 0, cols = 0; // modules of the symbol, finder pattern included (10x10, ...)

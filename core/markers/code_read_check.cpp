@@ -40,7 +40,10 @@ DetectedCode decodeClean(const cv::Mat& pixels) {
     MessageGuard msg{dmtxDecodeMatrixRegion(s.decode, reg.region, DmtxUndefined)};
     if (!msg.message)
         return out;
-    out.label = messageLabel(*msg.message);
+    const CodeText text = messageText(*msg.message, reg.region->sizeIdx);
+    if (!text.error.empty())
+        return out;
+    out.label = text.text;
     out.rows = reg.region->symbolRows;
     out.cols = reg.region->symbolCols;
     return out;

@@ -1,6 +1,8 @@
 #pragma once
 // RAII holders of libdmtx objects, private to core/markers.
 
+#include "markers/code_text.hpp"
+
 #include <dmtx.h>
 
 #include <algorithm>
@@ -11,14 +13,18 @@ namespace waymark {
 // FNC1 is decoded as GS (ASCII 29), the GS1 field separator (DmtxPropFnc1).
 inline constexpr int kDmtxGroupSeparator = 0x1D;
 
-// Returns a decoded message's text, byte for byte, without a leading FNC1 (it only flags GS1
-// data; it is not part of the text).
-inline std::string messageLabel(const DmtxMessage& message) {
-    std::string label(reinterpret_cast<const char*>(message.output),
-                      size_t(std::max(0, message.outputIdx)));
-    if (!label.empty() && label[0] == char(kDmtxGroupSeparator))
-        label.erase(0, 1);
-    return label;
+// Returns the text of a message libdmtx decoded in a symbol of size index `sizeIdx`, from its
+// corrected data codewords (code_text.hpp): byte for byte without an ECI, UTF-8 with one; a
+// leading FNC1 only flags GS1 data and is not in the text. `error` is set when the codewords are
+// no valid data stream, whatever libdmtx made of them.
+inline CodeText messageText(const DmtxMessage& message, int sizeIdx) {
+    const int words = dmtxGetSymbolAttribute(DmtxSymAttribSymbolDataWords, sizeIdx);
+    if (words <= 0 || size_t(words) > message.codeSize || !message.code) {
+        CodeText bad;
+        bad.error = "no data codewords";
+        return bad;
+    }
+    return decodeCodeText(std::vector<std::uint8_t>(message.code, message.code + words));
 }
 
 // libdmtx's image and decoder, freed on every path out of a decode attempt.

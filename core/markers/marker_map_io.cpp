@@ -1,9 +1,9 @@
 // Reading and writing the marker-map format (docs/formats.md, "Marker map").
 #include "markers/marker_map_io.hpp"
 
-#include "io/input_error.hpp"
-#include "io/json_fields.hpp"
-#include "io/json_file.hpp"
+#include "base/input_error.hpp"
+#include "base/json_fields.hpp"
+#include "base/json_file.hpp"
 #include "markers/global_map.hpp"
 
 #include <cmath>

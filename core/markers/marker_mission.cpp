@@ -1,7 +1,7 @@
 #include "markers/marker_mission.hpp"
 
-#include "io/json_fields.hpp"
-#include "io/json_file.hpp"
+#include "base/json_fields.hpp"
+#include "base/json_file.hpp"
 
 #include <cmath>
 #include <limits>

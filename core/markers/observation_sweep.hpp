@@ -2,7 +2,7 @@
 
 #include "markers/code_detector.hpp"
 #include "markers/local_map.hpp"
-#include "sim/camera_model.hpp"
+#include "camera/camera_model.hpp"
 
 #include <map>
 #include <optional>

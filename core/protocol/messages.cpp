@@ -1,9 +1,9 @@
 #include "protocol/messages.hpp"
 
-#include "io/input_error.hpp"
-#include "io/json_fields.hpp"
-#include "io/json_file.hpp"
-#include "io/sha256.hpp"
+#include "base/input_error.hpp"
+#include "base/json_fields.hpp"
+#include "base/json_file.hpp"
+#include "base/sha256.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -2,7 +2,7 @@
 
 #include "geometry/pose2.hpp"
 #include "lights/robot_map.hpp"
-#include "sim/camera_model.hpp"
+#include "camera/camera_model.hpp"
 
 #include <opencv2/core.hpp>
 

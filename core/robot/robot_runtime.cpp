@@ -1,8 +1,8 @@
 #include "robot/robot_runtime.hpp"
 
-#include "io/input_error.hpp"
-#include "io/json_file.hpp"
-#include "io/sha256.hpp"
+#include "base/input_error.hpp"
+#include "base/json_file.hpp"
+#include "base/sha256.hpp"
 #include "markers/code_detector.hpp"
 #include "markers/code_pose.hpp"
 #include "markers/head_geometry.hpp"

@@ -1,7 +1,7 @@
 // Reading and writing routes and missions (DESIGN.md §3, docs/formats.md).
-#include "io/input_error.hpp"
-#include "io/json_fields.hpp"
-#include "io/json_file.hpp"
+#include "base/input_error.hpp"
+#include "base/json_fields.hpp"
+#include "base/json_file.hpp"
 #include "route/route.hpp"
 
 #include <cmath>

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "geometry/pose2.hpp"
-#include "io/world.hpp"
+#include "sim/world.hpp"
 
 #include <optional>
 #include <string>

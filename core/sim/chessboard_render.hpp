@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sim/camera_model.hpp"
+#include "camera/camera_model.hpp"
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>

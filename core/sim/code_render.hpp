@@ -4,7 +4,7 @@
 // the tests. Homographies here work in pixel-edge coordinates: pixel (i, j) covers [i, i+1) x
 // [j, j+1), so a symbol of W x H pixels spans [0, W] x [0, H].
 
-#include "sim/camera_model.hpp"
+#include "camera/camera_model.hpp"
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>

@@ -1,9 +1,9 @@
 #pragma once
 
 #include "geometry/pose2.hpp"
-#include "io/world.hpp"
+#include "sim/world.hpp"
 #include "markers/code_encoder.hpp"
-#include "sim/camera_model.hpp"
+#include "camera/camera_model.hpp"
 #include "sim/corridor_walls.hpp"
 
 #include <Eigen/Geometry>

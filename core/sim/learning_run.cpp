@@ -1,7 +1,7 @@
 #include "sim/learning_run.hpp"
 
 #include "robot/robot_runtime.hpp"
-#include "robot/sim_backend.hpp"
+#include "sim/sim_backend.hpp"
 #include "sim/corridor_graph.hpp"
 
 #include <map>

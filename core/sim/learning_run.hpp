@@ -1,6 +1,6 @@
 #pragma once
 
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 #include "lights/robot_map_builder.hpp"
 #include "lights/user_map_builder.hpp"
 #include "sim/ceiling_camera.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 #include "markers/marker_map.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,8 +1,8 @@
 #include "sim/route_drive.hpp"
 
-#include "io/sha256.hpp"
+#include "base/sha256.hpp"
 #include "robot/robot_runtime.hpp"
-#include "robot/sim_backend.hpp"
+#include "sim/sim_backend.hpp"
 #include "sim/light_faults.hpp"
 #include "sim/local_pose_error.hpp"
 #include "sim/route_from_via.hpp"

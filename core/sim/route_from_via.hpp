@@ -1,6 +1,6 @@
 #pragma once
 
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 #include "lights/robot_map.hpp"
 #include "lights/user_map.hpp"
 #include "route/route.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 #include "sim/learning_run.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "io/world.hpp"
+#include "sim/world.hpp"
 #include "lights/user_map.hpp"
 
 #include <nlohmann/json.hpp>

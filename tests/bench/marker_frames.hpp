@@ -3,7 +3,7 @@
 // The fixed set of rendered 1280x960 head camera frames the marker benchmarks share, so that
 // DetectCodes, DmtxWholeFrame and ZxingWholeFrame read exactly the same pixels.
 
-#include "io/world.hpp"
+#include "sim/world.hpp"
 #include "sim/head_camera.hpp"
 
 #include <map>

@@ -1,6 +1,6 @@
 // ProtocolRoundTrip and MissionUpload/10000: a real waymarkd on loopback, spoken to with the
 // CLI's blocking client. The daemon is started once per process and learns the tiny scenario.
-#include "io/sha256.hpp"
+#include "base/sha256.hpp"
 #include "robot_client.hpp"
 #include "route/route.hpp"
 

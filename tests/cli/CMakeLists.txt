@@ -17,7 +17,7 @@ endforeach()
 foreach(case IN ITEMS no_arguments unknown_command learn_missing_output
                       learn_output_without_value learn_unknown_option learn_no_scenario
                       scenario_missing_report scenario_unknown_subcommand
-                      scenario_unknown_option sweep_bad_noise sweep_bad_seeds
+                      scenario_unknown_option sweep_bad_noise sweep_bad_seeds option_given_twice
                       sweep_lights_off_above_one sweep_option_on_run)
   waymark_add_cli_test(usage.${case})
 endforeach()
@@ -35,7 +35,7 @@ waymark_add_cli_test(scenario.run.tiny)
 waymark_add_cli_test(scenario.sweep.tiny)
 
 # correct, route convert and export on the tiny scenario's maps (each case learns it first).
-foreach(case IN ITEMS malformed_inputs correct.help correct.tiny correct.method correct.manual_pairs correct.unknown_pair
+foreach(case IN ITEMS malformed_inputs correct.help correct.tiny correct.method correct.manual_pairs correct.unknown_pair correct.repeated_pair
                       correct.same_record correct.damaged_map route.help route.convert.tiny
                       route.convert.bad_route_file export.geojson export.needs_a_format)
   waymark_add_cli_test(${case})

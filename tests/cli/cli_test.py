@@ -147,6 +147,8 @@ USAGE_CASES = {
                                           "--report", "OUT:s.json"],
                                          "waymark-cli scenario: --lights-off: expected one "
                                          "share from 0 to 1, got 1.5"),
+    "usage.option_given_twice": (["learn", TINY, "-o", "OUT:a.json", "-o", "OUT:b.json"],
+                                 "waymark-cli learn: option -o given 2 times; it takes one value"),
     "usage.sweep_option_on_run": (["scenario", "run", TINY, "--noise", "0.01",
                                    "--report", "OUT:r.json"],
                                   "waymark-cli scenario: --noise is an option of "
@@ -473,6 +475,18 @@ def case_correct_unknown_pair(ctx):
     expect_files(ctx, ["robot-map.json"], run)
 
 
+def case_correct_repeated_pair(ctx):
+    # Every --pair counts: the unknown one given first is named, although a good one follows
+    # (the option parser once kept only the last value of an option).
+    robot_path, robot = learned_map(ctx)
+    b = [l["id"] for l in records_of(robot, "N:B")]
+    run = ctx.run("correct", robot_path, "-o", ctx.out("user-map.json"), "--no-crossings",
+                  "--pair", "l1:nope", "--pair", f"{b[0]}:{b[1]}")
+    expect_exit(run, EXIT_BAD_INPUT)
+    expect_last_line(run, f"waymark-cli correct: {robot_path}: cycle l1 - nope: unknown light nope")
+    expect_files(ctx, ["robot-map.json"], run)
+
+
 def case_correct_same_record(ctx):
     robot_path, _ = learned_map(ctx)
     run = ctx.run("correct", robot_path, "-o", ctx.out("user-map.json"), "--pair", "l2:l2")
@@ -735,6 +749,7 @@ CASES = {
     "malformed_inputs": case_malformed_inputs,
     "correct.manual_pairs": case_correct_manual_pairs,
     "correct.unknown_pair": case_correct_unknown_pair,
+    "correct.repeated_pair": case_correct_repeated_pair,
     "correct.same_record": case_correct_same_record,
     "correct.damaged_map": case_correct_damaged_map,
     "route.help": case_route_help,

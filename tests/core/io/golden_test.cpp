@@ -1,8 +1,8 @@
 // Golden files of the formats (tests/data/golden, README there): each is read and written back
 // with the project's own code and must come out byte for byte the same, so that a format
 // change is deliberate. WAYMARK_UPDATE_GOLDEN=1 rewrites them from what the code now writes.
-#include "io/json_file.hpp"
-#include "io/scenario.hpp"
+#include "base/json_file.hpp"
+#include "sim/scenario.hpp"
 #include "lights/robot_map.hpp"
 #include "lights/user_map.hpp"
 #include "route/route.hpp"

@@ -1,6 +1,6 @@
-#include "io/input_error.hpp"
-#include "io/json_file.hpp"
-#include "io/scenario.hpp"
+#include "base/input_error.hpp"
+#include "base/json_file.hpp"
+#include "sim/scenario.hpp"
 
 #include <gtest/gtest.h>
 

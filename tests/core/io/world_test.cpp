@@ -1,7 +1,7 @@
 #include "geometry/angles.hpp"
-#include "io/input_error.hpp"
-#include "io/json_file.hpp"
-#include "io/world.hpp"
+#include "base/input_error.hpp"
+#include "base/json_file.hpp"
+#include "sim/world.hpp"
 
 #include <gtest/gtest.h>
 

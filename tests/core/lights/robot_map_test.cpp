@@ -1,5 +1,5 @@
-#include "io/input_error.hpp"
-#include "io/json_file.hpp"
+#include "base/input_error.hpp"
+#include "base/json_file.hpp"
 #include "lights/robot_map_builder.hpp"
 #include "sim/ceiling_camera.hpp"
 #include "sim/diff_drive.hpp"

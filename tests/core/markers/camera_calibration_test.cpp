@@ -1,5 +1,5 @@
 #include "code_render.hpp"
-#include "markers/camera_calibration.hpp"
+#include "camera/camera_calibration.hpp"
 #include "sim/chessboard_render.hpp"
 
 #include <gtest/gtest.h>

@@ -254,8 +254,9 @@ TEST(CodeDetector, SameImagesSameCodesUnderLoad) {
 TEST(CodeDetector, NoWrongLabelOnTheWholeZxingSet) {
     // A wrong label puts the robot somewhere else: every read must be the .txt's text. Reads
     // that a second sampling does not confirm are dropped (CodeDetectionResult::unconfirmed).
-    // 19 of the 27 read when this test was written (libdmtx alone on the whole image reads
-    // fewer); the count must not fall.
+    // 19 of the 27 read when this test was written, 20 since strongly slanted symbols are
+    // rectified (zxing-cpp 1.4 reads 18 of them; libdmtx alone on the whole image fewer); the
+    // count must not fall. The six 2x2-region symbols printed on curved labels read in neither.
     int images = 0, read = 0;
     for (const auto& image : labelledImages("zxing-datamatrix-3")) {
         ++images;
@@ -266,7 +267,28 @@ TEST(CodeDetector, NoWrongLabelOnTheWholeZxingSet) {
         read += !res.codes.empty() ? 1 : 0;
     }
     EXPECT_EQ(images, 27);
-    EXPECT_GE(read, 19);
+    EXPECT_GE(read, 20);
+}
+
+TEST(CodeDetector, ASymbolInStrongPerspectiveReadsOnceRectified) {
+    // zxing's dm-2: a phone lying on a table shows its code as a trapezoid, inside the screen's
+    // outline. The code is found only as a blob inside another blob's hole, and libdmtx's
+    // parallelogram fit finds no region in it until the blob is warped square.
+    LabelledImage phone;
+    for (auto& image : labelledImages("zxing-datamatrix-3"))
+        if (image.name == "dm-2.png")
+            phone = image;
+    ASSERT_FALSE(phone.gray.empty());
+    const CodeDetectionResult r = detectCodes(phone.gray);
+    ASSERT_EQ(r.codes.size(), 1u);
+    EXPECT_EQ(r.codes[0].label, phone.expected);
+    CodeDetectorParams plain;
+    plain.rectify_tries = 0;
+    EXPECT_TRUE(detectCodes(phone.gray, plain).codes.empty());
+    // The corners map back through the warp onto the symbol: the read is confirmed on them.
+    EXPECT_EQ(r.unconfirmed, 0);
+    for (const auto& c : r.codes[0].corners)
+        EXPECT_TRUE(c.x() > 70 && c.x() < 195 && c.y() > 30 && c.y() < 100) << c.transpose();
 }
 
 TEST(CodeDetector, NoFalseReadOnTheBenchmarkFrames) {

@@ -3,7 +3,7 @@
 // Test helpers over the simulator's symbol drawing (core/sim/code_render.hpp): a symbol pasted
 // into a plain image with its ground truth, for detector and pose tests that need no world.
 
-#include "sim/camera_model.hpp"
+#include "camera/camera_model.hpp"
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>

@@ -2,8 +2,8 @@
 #include "markers/marker_map_io.hpp"
 #include "synthetic_marker_world.hpp"
 
-#include "io/input_error.hpp"
-#include "io/json_file.hpp"
+#include "base/input_error.hpp"
+#include "base/json_file.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The markers scenario: its file format (the corridor sample, precise errors) and a whole run
 // on a small corridor scenario (learning from rendered frames, then navigating a task).
-#include "io/input_error.hpp"
-#include "io/scenario.hpp"
+#include "base/input_error.hpp"
+#include "sim/scenario.hpp"
 #include "sim/markers_scenario_runner.hpp"
 
 #include <gtest/gtest.h>

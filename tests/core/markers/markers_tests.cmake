@@ -1,7 +1,8 @@
 # Included from tests/CMakeLists.txt: the markers modality's tests, its simulator's included
 # (head camera, step model in tests/core/sim).
 waymark_add_test(markers_test core/markers/code_detector_test.cpp
-  core/markers/code_read_check_test.cpp core/markers/code_pose_test.cpp
+  core/markers/code_read_check_test.cpp core/markers/code_text_test.cpp
+  core/markers/codeword_symbol.cpp core/markers/code_pose_test.cpp
   core/markers/camera_calibration_test.cpp core/markers/code_render.cpp
   core/markers/encoder_round_trip_test.cpp core/markers/head_camera_test.cpp
   core/sim/step_model_test.cpp core/markers/code_labels_test.cpp

@@ -2,7 +2,7 @@
 
 #include "markers/marker_localization.hpp"
 #include "markers/marker_map.hpp"
-#include "sim/camera_model.hpp"
+#include "camera/camera_model.hpp"
 
 #include <string>
 #include <vector>

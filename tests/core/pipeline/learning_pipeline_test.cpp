@@ -1,4 +1,4 @@
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 #include "sim/scenario_runner.hpp"
 
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // at 2 % over one or two, plus a ladder with 8 m between lights and the Tsukuba building with a
 // tenth of its lights off.
 // Each case is one whole pipeline run (40-70 s on two busy cores).
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 #include "sim/scenario_runner.hpp"
 #include "sim/scenario_sweep.hpp"
 

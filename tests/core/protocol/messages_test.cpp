@@ -1,5 +1,5 @@
-#include "io/input_error.hpp"
-#include "io/sha256.hpp"
+#include "base/input_error.hpp"
+#include "base/sha256.hpp"
 #include "protocol/error_codes.hpp"
 #include "protocol/messages.hpp"
 

@@ -1,7 +1,7 @@
-#include "io/scenario.hpp"
-#include "io/sha256.hpp"
+#include "sim/scenario.hpp"
+#include "base/sha256.hpp"
 #include "robot/robot_runtime.hpp"
-#include "robot/sim_backend.hpp"
+#include "sim/sim_backend.hpp"
 
 #include <gtest/gtest.h>
 

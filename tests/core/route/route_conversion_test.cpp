@@ -1,6 +1,6 @@
 #include "route/route_conversion.hpp"
 
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 #include "route/open_cycle_map.hpp"
 #include "sim/scenario_runner.hpp"
 

@@ -1,7 +1,7 @@
 #include "route/route.hpp"
 
-#include "io/input_error.hpp"
-#include "io/json_file.hpp"
+#include "base/input_error.hpp"
+#include "base/json_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

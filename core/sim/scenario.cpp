@@ -1,8 +1,8 @@
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 
-#include "io/input_error.hpp"
-#include "io/json_fields.hpp"
-#include "io/json_file.hpp"
+#include "base/input_error.hpp"
+#include "base/json_fields.hpp"
+#include "base/json_file.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
-#include "io/json_file.hpp"
+#include "base/json_file.hpp"
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

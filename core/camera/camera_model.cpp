@@ -1,4 +1,4 @@
-#include "sim/camera_model.hpp"
+#include "camera/camera_model.hpp"
 
 #include <opencv2/calib3d.hpp>
 

@@ -1,4 +1,4 @@
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 
 #include <utility>
 

@@ -1,9 +1,9 @@
 // Reading and writing the robot-map format (DESIGN.md §3, docs/formats.md).
-#include "io/input_error.hpp"
-#include "io/json_fields.hpp"
-#include "io/json_file.hpp"
-#include "io/sha256.hpp"
-#include "io/trajectory_json.hpp"
+#include "base/input_error.hpp"
+#include "base/json_fields.hpp"
+#include "base/json_file.hpp"
+#include "base/sha256.hpp"
+#include "lights/trajectory_json.hpp"
 #include "lights/robot_map.hpp"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 #include "robot/robot_runtime.hpp"
 
 namespace waymark {

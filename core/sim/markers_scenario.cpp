@@ -1,4 +1,4 @@
-#include "io/markers_scenario.hpp"
+#include "sim/markers_scenario.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "io/geojson_export.hpp"
+#include "route/geojson_export.hpp"
 
 #include "route/instance_graph.hpp"
 

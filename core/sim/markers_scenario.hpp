@@ -1,8 +1,8 @@
 #pragma once
 
 #include "geometry/pose2.hpp"
-#include "io/json_fields.hpp"
-#include "io/world.hpp"
+#include "base/json_fields.hpp"
+#include "sim/world.hpp"
 
 #include <optional>
 #include <string>

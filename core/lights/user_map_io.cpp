@@ -1,8 +1,8 @@
 // Reading and writing the user-map format (DESIGN.md §3, docs/formats.md).
-#include "io/input_error.hpp"
-#include "io/json_fields.hpp"
-#include "io/json_file.hpp"
-#include "io/trajectory_json.hpp"
+#include "base/input_error.hpp"
+#include "base/json_fields.hpp"
+#include "base/json_file.hpp"
+#include "lights/trajectory_json.hpp"
 #include "lights/user_map.hpp"
 
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "io/world.hpp"
+#include "sim/world.hpp"
 
 #include "geometry/angles.hpp"
-#include "io/input_error.hpp"
-#include "io/json_fields.hpp"
-#include "io/json_file.hpp"
+#include "base/input_error.hpp"
+#include "base/json_fields.hpp"
+#include "base/json_file.hpp"
 
 #include <nlohmann/json.hpp>
 

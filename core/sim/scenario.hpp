@@ -1,7 +1,7 @@
 #pragma once
 
-#include "io/markers_scenario.hpp"
-#include "io/world.hpp"
+#include "sim/markers_scenario.hpp"
+#include "sim/world.hpp"
 
 #include <optional>
 #include <string>

@@ -1,6 +1,6 @@
-#include "io/json_fields.hpp"
+#include "base/json_fields.hpp"
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 
 #include <algorithm>
 

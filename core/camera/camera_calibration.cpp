@@ -1,6 +1,6 @@
-#include "markers/camera_calibration.hpp"
+#include "camera/camera_calibration.hpp"
 
-#include "io/input_error.hpp"
+#include "base/input_error.hpp"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>

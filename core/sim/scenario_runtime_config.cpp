@@ -1,4 +1,4 @@
-#include "robot/scenario_runtime_config.hpp"
+#include "sim/scenario_runtime_config.hpp"
 
 namespace waymark {
 

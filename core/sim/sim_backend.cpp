@@ -1,4 +1,4 @@
-#include "robot/sim_backend.hpp"
+#include "sim/sim_backend.hpp"
 
 #include "sim/local_pose_error.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "io/scenario.hpp"
+#include "sim/scenario.hpp"
 #include "robot/robot_backend.hpp"
 #include "sim/autopilot.hpp"
 #include "sim/ceiling_camera.hpp"

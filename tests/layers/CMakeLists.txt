@@ -1,0 +1,14 @@
+# The core layer order (docs/architecture.md), checked on the real tree, and shown to fail on a
+# fixture tree whose lights layer includes the simulator.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME layers.core
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
+          ${PROJECT_SOURCE_DIR}/core)
+add_test(NAME layers.catches_an_include_up
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/core)
+set_tests_properties(layers.core PROPERTIES LABELS unit TIMEOUT 60)
+# Exit 1 with both offences named: the include up, and Qt in core.
+set_tests_properties(layers.catches_an_include_up PROPERTIES LABELS unit TIMEOUT 60
+  PASS_REGULAR_EXPRESSION
+  "lights/detector.hpp:3: layer 'lights' includes \"sim/world.hpp\" \\('sim' is above 'lights'\\).*sim/world.hpp:4: core includes Qt <QString>.*2 include")

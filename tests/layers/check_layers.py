@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""Checks that core's layers include only layers below them (docs/architecture.md).
+
+usage: check_layers.py CORE_DIR
+
+Each directory of core/ is a layer; a file may include its own layer and the layers listed
+before it. Layers on one line are peers: they may not include each other. core never includes
+Qt. Prints one line per offending include (file:line: what is wrong) and exits 1; exits 0 when
+every include keeps the order.
+"""
+import pathlib
+import re
+import sys
+
+# Bottom up. A new layer (topo) goes beside its peers; a new directory must be listed here.
+LAYERS = [
+    ["base"],               # input errors, JSON cursor and atomic files, sha256
+    ["geometry"],           # Pose2, angles
+    ["camera"],             # camera model and calibration: real hardware, not simulation
+    ["lights", "markers"],  # the modalities' algorithms and their formats
+    ["route"],              # routes, local view, conversion to robot routes, GeoJSON
+    ["nav"],                # on-robot navigation
+    ["protocol"],           # the wire format
+    ["robot"],              # the on-robot runtime and the backend interface
+    ["sim"],                # the simulated world and backends, scenarios, ground truth
+]
+RANK = {name: rank for rank, names in enumerate(LAYERS) for name in names}
+INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
+
+
+def check(core: pathlib.Path) -> list[str]:
+    problems = []
+    for layer_dir in sorted(p for p in core.iterdir() if p.is_dir()):
+        layer = layer_dir.name
+        if layer not in RANK:
+            problems.append(f"{layer_dir}: directory '{layer}' is no layer of the order; "
+                            "add it to check_layers.py LAYERS")
+            continue
+        for path in sorted(layer_dir.rglob("*")):
+            if path.suffix not in (".hpp", ".cpp", ".h"):
+                continue
+            for number, line in enumerate(path.read_text(errors="replace").splitlines(), 1):
+                m = INCLUDE.match(line)
+                if not m:
+                    continue
+                target = m.group(2)
+                where = f"{path}:{number}"
+                if m.group(1) == "<" and re.match(r"Q[A-Za-z]", target):
+                    problems.append(f"{where}: core includes Qt <{target}>")
+                    continue
+                if m.group(1) != '"' or "/" not in target:
+                    continue
+                other = target.split("/", 1)[0]
+                if other == layer or other not in RANK:
+                    continue
+                if RANK[other] > RANK[layer]:
+                    problems.append(f"{where}: layer '{layer}' includes \"{target}\" "
+                                    f"('{other}' is above '{layer}')")
+                elif RANK[other] == RANK[layer]:
+                    problems.append(f"{where}: layer '{layer}' includes \"{target}\" "
+                                    f"('{other}' is its peer)")
+    return problems
+
+
+def main() -> int:
+    if len(sys.argv) != 2:
+        print(__doc__.strip().splitlines()[2], file=sys.stderr)
+        return 2
+    core = pathlib.Path(sys.argv[1])
+    if not core.is_dir():
+        print(f"{core}: not a directory", file=sys.stderr)
+        return 2
+    problems = check(core)
+    for p in problems:
+        print(p)
+    if problems:
+        print(f"{len(problems)} include(s) against the layer order")
+        return 1
+    print(f"{core}: every include keeps the layer order")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
