@@ -1,7 +1,7 @@
 #include "cli_app.hpp"
 
-#include "cli_args.hpp"
 #include "base/input_error.hpp"
+#include "cli_args.hpp"
 
 #include <iostream>
 #include <memory>

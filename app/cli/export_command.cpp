@@ -1,8 +1,8 @@
 #include "cli_app.hpp"
 #include "cli_args.hpp"
 
-#include "route/geojson_export.hpp"
 #include "base/json_file.hpp"
+#include "route/geojson_export.hpp"
 
 #include <nlohmann/json.hpp>
 

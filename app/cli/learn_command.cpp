@@ -1,8 +1,8 @@
 #include "cli_app.hpp"
 #include "cli_args.hpp"
 
-#include "sim/scenario.hpp"
 #include "sim/learning_evaluation.hpp"
+#include "sim/scenario.hpp"
 
 #include <iostream>
 

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "sim/scenario.hpp"
 #include "robot_client.hpp"
 #include "sim/learning_run.hpp"
+#include "sim/scenario.hpp"
 #include "sim/scenario_runner.hpp"
 
 namespace waymark::cli {

@@ -2,11 +2,11 @@
 #include "cli_args.hpp"
 
 #include "base/json_file.hpp"
-#include "sim/scenario.hpp"
 #include "markers/marker_map_io.hpp"
 #include "remote_scenario.hpp"
 #include "robot_client.hpp"
 #include "sim/markers_scenario_runner.hpp"
+#include "sim/scenario.hpp"
 #include "sim/scenario_runner.hpp"
 #include "sim/scenario_sweep.hpp"
 

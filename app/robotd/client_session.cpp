@@ -2,8 +2,8 @@
 
 #include "markers/marker_map_io.hpp"
 #include "protocol/error_codes.hpp"
-#include "sim/sim_backend.hpp"
 #include "robot_server.hpp"
+#include "sim/sim_backend.hpp"
 
 #include <cmath>
 

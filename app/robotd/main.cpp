@@ -1,10 +1,10 @@
 // waymarkd: the on-robot daemon (DESIGN.md §5). The logic lives in waymark_robotd_lib.
-#include "daemon_options.hpp"
 #include "base/input_error.hpp"
+#include "daemon_options.hpp"
+#include "robot_server.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_runtime_config.hpp"
 #include "sim/sim_backend.hpp"
-#include "robot_server.hpp"
 #include "unix_signals.hpp"
 
 #include <QCoreApplication>

@@ -3,8 +3,8 @@
 #include "robot_link.hpp"
 
 #include "base/input_error.hpp"
-#include "sim/scenario.hpp"
 #include "sim/corridor_graph.hpp"
+#include "sim/scenario.hpp"
 
 #include <QCoreApplication>
 #include <QDir>

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "geometry/pose2.hpp"
 #include "camera/camera_model.hpp"
+#include "geometry/pose2.hpp"
 
 #include <optional>
 

@@ -3,8 +3,8 @@
 #include "base/json_fields.hpp"
 #include "base/json_file.hpp"
 #include "base/sha256.hpp"
-#include "lights/trajectory_json.hpp"
 #include "lights/robot_map.hpp"
+#include "lights/trajectory_json.hpp"
 
 #include <cmath>
 #include <set>

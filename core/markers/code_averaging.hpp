@@ -1,7 +1,7 @@
 #pragma once
 
-#include "markers/marker_map.hpp"
 #include "camera/camera_model.hpp"
+#include "markers/marker_map.hpp"
 
 #include <Eigen/Core>
 

@@ -1,8 +1,8 @@
 #pragma once
 
+#include "camera/camera_model.hpp"
 #include "markers/code_detector.hpp"
 #include "markers/local_map.hpp"
-#include "camera/camera_model.hpp"
 
 #include <map>
 #include <optional>

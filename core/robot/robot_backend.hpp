@@ -1,8 +1,8 @@
 #pragma once
 
+#include "camera/camera_model.hpp"
 #include "geometry/pose2.hpp"
 #include "lights/robot_map.hpp"
-#include "camera/camera_model.hpp"
 
 #include <opencv2/core.hpp>
 

@@ -1,8 +1,8 @@
 #pragma once
 
+#include "camera/camera_model.hpp"
 #include "geometry/pose2.hpp"
 #include "sim/world.hpp"
-#include "camera/camera_model.hpp"
 
 #include <opencv2/core.hpp>
 

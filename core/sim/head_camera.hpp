@@ -1,10 +1,10 @@
 #pragma once
 
-#include "geometry/pose2.hpp"
-#include "sim/world.hpp"
-#include "markers/code_encoder.hpp"
 #include "camera/camera_model.hpp"
+#include "geometry/pose2.hpp"
+#include "markers/code_encoder.hpp"
 #include "sim/corridor_walls.hpp"
+#include "sim/world.hpp"
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>

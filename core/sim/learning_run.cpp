@@ -1,8 +1,8 @@
 #include "sim/learning_run.hpp"
 
 #include "robot/robot_runtime.hpp"
-#include "sim/sim_backend.hpp"
 #include "sim/corridor_graph.hpp"
+#include "sim/sim_backend.hpp"
 
 #include <map>
 #include <stdexcept>

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "sim/scenario.hpp"
 #include "lights/robot_map_builder.hpp"
 #include "lights/user_map_builder.hpp"
 #include "sim/ceiling_camera.hpp"
+#include "sim/scenario.hpp"
 
 #include <functional>
 #include <set>

@@ -1,8 +1,8 @@
 #pragma once
 
 #include "geometry/pose2.hpp"
-#include "sim/world.hpp"
 #include "lights/robot_map.hpp"
+#include "sim/world.hpp"
 
 #include <optional>
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "geometry/pose2.hpp"
 #include "base/json_fields.hpp"
+#include "geometry/pose2.hpp"
 #include "sim/world.hpp"
 
 #include <optional>

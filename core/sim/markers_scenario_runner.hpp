@@ -1,7 +1,7 @@
 #pragma once
 
-#include "sim/scenario.hpp"
 #include "markers/marker_map.hpp"
+#include "sim/scenario.hpp"
 
 #include <nlohmann/json.hpp>
 

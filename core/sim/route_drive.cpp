@@ -2,10 +2,10 @@
 
 #include "base/sha256.hpp"
 #include "robot/robot_runtime.hpp"
-#include "sim/sim_backend.hpp"
 #include "sim/light_faults.hpp"
 #include "sim/local_pose_error.hpp"
 #include "sim/route_from_via.hpp"
+#include "sim/sim_backend.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "sim/scenario.hpp"
 #include "lights/robot_map.hpp"
 #include "route/route.hpp"
 #include "sim/learning_run.hpp"
+#include "sim/scenario.hpp"
 
 #include <set>
 

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "sim/scenario.hpp"
 #include "lights/robot_map.hpp"
 #include "lights/user_map.hpp"
 #include "route/route.hpp"
+#include "sim/scenario.hpp"
 
 #include <vector>
 

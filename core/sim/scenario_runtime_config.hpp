@@ -1,7 +1,7 @@
 #pragma once
 
-#include "sim/scenario.hpp"
 #include "robot/robot_runtime.hpp"
+#include "sim/scenario.hpp"
 
 namespace waymark {
 

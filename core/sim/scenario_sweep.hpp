@@ -1,7 +1,7 @@
 #pragma once
 
-#include "sim/scenario.hpp"
 #include "sim/learning_run.hpp"
+#include "sim/scenario.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,11 +1,11 @@
 #pragma once
 
-#include "sim/scenario.hpp"
 #include "robot/robot_backend.hpp"
 #include "sim/autopilot.hpp"
 #include "sim/ceiling_camera.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/head_camera.hpp"
+#include "sim/scenario.hpp"
 #include "sim/step_model.hpp"
 
 #include <memory>

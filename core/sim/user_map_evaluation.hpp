@@ -1,7 +1,7 @@
 #pragma once
 
-#include "sim/world.hpp"
 #include "lights/user_map.hpp"
+#include "sim/world.hpp"
 
 #include <nlohmann/json.hpp>
 

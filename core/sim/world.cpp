@@ -1,9 +1,9 @@
 #include "sim/world.hpp"
 
-#include "geometry/angles.hpp"
 #include "base/input_error.hpp"
 #include "base/json_fields.hpp"
 #include "base/json_file.hpp"
+#include "geometry/angles.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,8 +1,8 @@
 // Speed of the lights modality's per-frame work: rendering a ceiling image in simulation and
 // finding the light in it (paper §3). Never asserted in tests; run waymark-bench by hand.
-#include "sim/world.hpp"
 #include "lights/light_detector.hpp"
 #include "sim/ceiling_camera.hpp"
+#include "sim/world.hpp"
 
 #include <benchmark/benchmark.h>
 

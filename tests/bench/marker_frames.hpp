@@ -3,8 +3,8 @@
 // The fixed set of rendered 1280x960 head camera frames the marker benchmarks share, so that
 // DetectCodes, DmtxWholeFrame and ZxingWholeFrame read exactly the same pixels.
 
-#include "sim/world.hpp"
 #include "sim/head_camera.hpp"
+#include "sim/world.hpp"
 
 #include <map>
 #include <set>

@@ -1,6 +1,6 @@
-#include "geometry/angles.hpp"
 #include "base/input_error.hpp"
 #include "base/json_file.hpp"
+#include "geometry/angles.hpp"
 #include "sim/world.hpp"
 
 #include <gtest/gtest.h>

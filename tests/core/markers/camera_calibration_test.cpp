@@ -1,5 +1,5 @@
-#include "code_render.hpp"
 #include "camera/camera_calibration.hpp"
+#include "code_render.hpp"
 #include "sim/chessboard_render.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-#include "code_render.hpp"
 #include "camera/camera_calibration.hpp"
+#include "code_render.hpp"
 #include "markers/code_detector.hpp"
 #include "markers/code_pose.hpp"
 #include "sim/chessboard_render.hpp"

@@ -1,8 +1,8 @@
 #pragma once
 
+#include "camera/camera_model.hpp"
 #include "markers/marker_localization.hpp"
 #include "markers/marker_map.hpp"
-#include "camera/camera_model.hpp"
 
 #include <string>
 #include <vector>

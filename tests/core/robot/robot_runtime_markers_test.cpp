@@ -1,10 +1,10 @@
 // The runtime's markers modality: learning at observation points over ticks, the marker map,
 // destination missions navigated from rendered head-camera images.
-#include "sim/scenario.hpp"
 #include "base/sha256.hpp"
 #include "markers/marker_mission.hpp"
 #include "markers/marker_navigation.hpp"
 #include "robot/robot_runtime.hpp"
+#include "sim/scenario.hpp"
 #include "sim/scenario_runtime_config.hpp"
 #include "sim/sim_backend.hpp"
 

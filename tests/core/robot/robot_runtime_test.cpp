@@ -1,6 +1,6 @@
-#include "sim/scenario.hpp"
 #include "base/sha256.hpp"
 #include "robot/robot_runtime.hpp"
+#include "sim/scenario.hpp"
 #include "sim/sim_backend.hpp"
 
 #include <gtest/gtest.h>

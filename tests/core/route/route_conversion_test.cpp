@@ -1,7 +1,7 @@
 #include "route/route_conversion.hpp"
 
-#include "sim/scenario.hpp"
 #include "route/open_cycle_map.hpp"
+#include "sim/scenario.hpp"
 #include "sim/scenario_runner.hpp"
 
 #include <gtest/gtest.h>

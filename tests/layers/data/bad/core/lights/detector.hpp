@@ -1,4 +1,4 @@
 #pragma once
 // A fixture for check_layers.py: a lower layer reaching up into the simulator.
-#include "sim/world.hpp"
 #include "lights/robot_map.hpp"
+#include "sim/world.hpp"
