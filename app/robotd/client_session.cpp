@@ -55,7 +55,7 @@ void ClientSession::completeMark(const MarkOutcome& outcome) {
         if (r.ticket == outcome.ticket) {
             r.payload = outcome.error
                             ? protocol::makeError(r.id, outcome.error->code, outcome.error->message)
-                            : protocol::makeReply(r.id, outcome.fields);
+                            : protocol::makeReply(r.id, protocol::toFields(outcome.reply));
             r.ticket = 0;
         }
     flushReplies();
@@ -95,24 +95,34 @@ void ClientSession::onReadyRead() {
         closeAfterError(e->code, e->message);
 }
 
+namespace {
+
+protocol::Pose wirePose(const Pose2& p) {
+    return {p.x(), p.y(), p.theta};
+}
+
+// The mission part of telemetry and status: null when no mission runs.
+std::optional<protocol::MissionProgress> wireMission(const Telemetry& t) {
+    if (t.mission_id.empty())
+        return std::nullopt;
+    return protocol::MissionProgress{t.mission_id, std::int64_t(t.step), t.progress};
+}
+
+} // namespace
+
 void ClientSession::sendTelemetry() {
     const Telemetry t = server_->runtime().telemetry();
-    nlohmann::ordered_json body{
-        {"t", t.t},
-        {"state", toString(t.state)},
-        {"pose", {{"x", t.pose.x()}, {"y", t.pose.y()}, {"theta", t.pose.theta}}},
-        {"velocity", {{"v", t.v}, {"w", t.w}}}};
-    if (!t.mission_id.empty())
-        body["mission"] = {{"id", t.mission_id}, {"step", t.step}, {"progress", t.progress}};
-    else
-        body["mission"] = nullptr;
-    body["corrections"] = t.corrections;
+    protocol::TelemetryEvent e;
+    e.t = t.t;
+    e.state = t.state;
+    e.pose = wirePose(t.pose);
+    e.velocity = {t.v, t.w};
+    e.mission = wireMission(t);
+    e.corrections = t.corrections;
     if (t.truth_pose)
-        body["truth_pose"] = {
-            {"x", t.truth_pose->x()}, {"y", t.truth_pose->y()}, {"theta", t.truth_pose->theta}};
-    if (t.pose_error_m)
-        body["pose_error_m"] = *t.pose_error_m;
-    sendPayload(protocol::makeEvent("event.telemetry", body));
+        e.truth_pose = wirePose(*t.truth_pose);
+    e.pose_error_m = t.pose_error_m;
+    sendPayload(protocol::serializeEvent(e));
 }
 
 void ClientSession::handle(const protocol::Request& request) {
@@ -156,17 +166,10 @@ void ClientSession::handle(const protocol::Request& request) {
             using T = std::decay_t<decltype(body)>;
             if constexpr (std::is_same_v<T, StatusRequest>) {
                 const Telemetry t = rt.telemetry();
-                nlohmann::ordered_json f{
-                    {"state", toString(t.state)},
-                    {"pose", {{"x", t.pose.x()}, {"y", t.pose.y()}, {"theta", t.pose.theta}}},
-                    {"map_id", rt.mapId().empty() ? nlohmann::ordered_json(nullptr)
-                                                  : nlohmann::ordered_json(rt.mapId())}};
-                if (!t.mission_id.empty())
-                    f["mission"] = {
-                        {"id", t.mission_id}, {"step", t.step}, {"progress", t.progress}};
-                else
-                    f["mission"] = nullptr;
-                reply(id, f);
+                StatusReply status{t.state, wirePose(t.pose), std::nullopt, wireMission(t)};
+                if (!rt.mapId().empty())
+                    status.map_id = rt.mapId();
+                reply(id, toFields(status));
             } else if constexpr (std::is_same_v<T, MapGet>) {
                 if (rt.markerMap())
                     return reply(id,

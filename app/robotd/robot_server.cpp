@@ -103,9 +103,10 @@ void RobotServer::step() {
         budget_ -= dt;
         ++ticks;
         for (const auto& ev : runtime_->takeEvents()) {
-            if (ev.type == "event.log" && ev.body.value("level", "") != "debug")
-                log(QString::fromStdString(ev.body.value("message", "")));
-            broadcast(protocol::makeEvent(ev.type, ev.body));
+            const auto* line = std::get_if<protocol::LogEvent>(&ev);
+            if (line && line->level != protocol::LogLevel::Debug)
+                log(QString::fromStdString(line->message));
+            broadcast(protocol::serializeEvent(ev));
         }
         for (const auto& outcome : runtime_->takeMarkOutcomes())
             for (ClientSession* s : sessions_)

@@ -330,7 +330,12 @@ Json eventJson(const TelemetryEvent& e) {
     return j;
 }
 Json eventJson(const MissionEvent& e) {
-    return Json{{"id", e.id}, {"state", std::string(toString(e.state))}, {"reason", e.reason}};
+    Json j{{"id", e.id}, {"state", std::string(toString(e.state))}};
+    if (!e.reason.empty())
+        j["reason"] = e.reason;
+    if (e.waypoint)
+        j["waypoint"] = *e.waypoint;
+    return j;
 }
 Json eventJson(const LearnEvent& e) {
     Json j{{"state", e.state}};
@@ -373,6 +378,11 @@ MissionEvent readMissionEvent(const JsonCursor& c) {
     e.state = requireEnum<MissionState>(c, "state", kMissionStateNames);
     if (const auto r = presentChild(c, "reason"))
         e.reason = r->string();
+    if (const auto w = presentChild(c, "waypoint")) {
+        e.waypoint = w->integer();
+        if (*e.waypoint < 0)
+            w->fail("must be >= 0, got " + w->value().dump());
+    }
     return e;
 }
 

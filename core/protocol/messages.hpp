@@ -299,7 +299,8 @@ struct MissionEvent {
     static constexpr std::string_view kType = "event.mission";
     std::string id;
     MissionState state = MissionState::Running;
-    std::string reason; // may be empty
+    std::string reason;                   // may be empty (then not sent)
+    std::optional<std::int64_t> waypoint; // running: the route waypoint just reached
     bool operator==(const MissionEvent&) const = default;
 };
 // `state`: e.g. "tour-done" (docs/protocol.md; clients ignore states they do not know);

@@ -19,22 +19,6 @@
 
 namespace waymark {
 
-const char* toString(RobotState state) {
-    switch (state) {
-    case RobotState::Idle:
-        return "idle";
-    case RobotState::Learning:
-        return "learning";
-    case RobotState::Navigating:
-        return "navigating";
-    case RobotState::Paused:
-        return "paused";
-    case RobotState::Stopped:
-        return "stopped";
-    }
-    return "?";
-}
-
 RobotRuntime::RobotRuntime(std::unique_ptr<RobotBackend> backend, RuntimeConfig config)
     : backend_(std::move(backend)), config_(std::move(config)), rng_(config_.seed) {
     estimator_.addOdometry(backend_->time(), backend_->odometry());
@@ -48,7 +32,8 @@ void RobotRuntime::trace(NavTraceEvent event) {
 }
 
 void RobotRuntime::log(const std::string& level, const std::string& message) {
-    events_.push_back({"event.log", {{"level", level}, {"message", message}}});
+    events_.push_back(protocol::LogEvent{
+        protocol::logLevelFromString(level).value_or(protocol::LogLevel::Info), message});
 }
 
 std::vector<RuntimeEvent> RobotRuntime::takeEvents() {
@@ -72,7 +57,8 @@ void RobotRuntime::tick() {
                 std::tie(v, w) = *cmd;
             } else {
                 tourRunning_ = false;
-                events_.push_back({"event.learn", {{"state", "tour-done"}}});
+                events_.push_back(
+                    protocol::LearnEvent{"tour-done", nlohmann::ordered_json::object()});
                 log("info", "learning tour done");
             }
             if (auto mark = backend_->takeTourMark())
@@ -138,32 +124,23 @@ void RobotRuntime::tickMarkerLearning() {
         return;
     }
     LocalMapBuild build = sweep_->finish();
-    nlohmann::ordered_json codes = nlohmann::ordered_json::array();
-    nlohmann::ordered_json rejected = nlohmann::ordered_json::array();
+    protocol::LearnMarkReply point;
+    point.observation_point = sweep_->name();
     for (const auto& c : build.map.codes)
-        codes.push_back(c.label);
+        point.codes.push_back(c.label);
     for (const auto& r : build.rejected)
-        rejected.push_back({{"label", r.label}, {"reason", r.reason}});
-    const bool added = !build.map.codes.empty();
-    if (added)
+        point.rejected.push_back({r.label, r.reason});
+    point.added = !build.map.codes.empty();
+    if (point.added)
         addLocalMap(markerLearning_, build.map);
-    nlohmann::ordered_json fields{{"observation_point", sweep_->name()},
-                                  {"codes", codes},
-                                  {"rejected", rejected},
-                                  {"added", added},
-                                  {"images", sweep_->images()},
-                                  {"global_maps", markerLearning_.global_maps.size()}};
-    events_.push_back({"event.learn", [&] {
-                           nlohmann::ordered_json b{{"state", "observation-point"}};
-                           for (auto it = fields.begin(); it != fields.end(); ++it)
-                               b[it.key()] = it.value();
-                           return b;
-                       }()});
-    log(added ? "info" : "warning", "observation point " + sweep_->name() + ": " +
-                                        std::to_string(codes.size()) + " codes mapped, " +
-                                        std::to_string(rejected.size()) + " rejected" +
-                                        (added ? "" : " (not added: no code mapped)"));
-    markOutcomes_.push_back({sweepTicket_, std::nullopt, std::move(fields)});
+    point.images = std::int64_t(sweep_->images());
+    point.global_maps = std::int64_t(markerLearning_.global_maps.size());
+    events_.push_back(protocol::LearnEvent{"observation-point", protocol::toFields(point)});
+    log(point.added ? "info" : "warning",
+        "observation point " + sweep_->name() + ": " + std::to_string(point.codes.size()) +
+            " codes mapped, " + std::to_string(point.rejected.size()) + " rejected" +
+            (point.added ? "" : " (not added: no code mapped)"));
+    markOutcomes_.push_back({sweepTicket_, std::nullopt, std::move(point)});
     sweep_.reset();
 }
 
@@ -311,8 +288,8 @@ void RobotRuntime::tickNavigating() {
         trace({now, "passed", map_->lights[k].id, "", estimator_.pose(), std::nullopt, sinceFix,
                correctionGate(nav.gate, sinceFix).distance, "left behind without a correction"});
     if (const auto wp = executor_->takeReachedWaypoint())
-        events_.push_back(
-            {"event.mission", {{"id", activeMission_}, {"state", "running"}, {"waypoint", *wp}}});
+        events_.push_back(protocol::MissionEvent{activeMission_, protocol::MissionState::Running,
+                                                 "", std::int64_t(*wp)});
     if (executor_->state() == MissionState::Done) {
         finishMission("done", "");
         return;
@@ -332,10 +309,10 @@ void RobotRuntime::tickNavigating() {
 }
 
 void RobotRuntime::finishMission(const std::string& state, const std::string& reason) {
-    nlohmann::ordered_json body{{"id", activeMission_}, {"state", state}};
-    if (!reason.empty())
-        body["reason"] = reason;
-    events_.push_back({"event.mission", body});
+    events_.push_back(protocol::MissionEvent{
+        activeMission_,
+        protocol::missionStateFromString(state).value_or(protocol::MissionState::Failed), reason,
+        std::nullopt});
     log(state == "done" ? "info" : "warning",
         "mission " + activeMission_ + " " + state + (reason.empty() ? "" : ": " + reason));
     // Telemetry's `mission` is null once no mission runs (a finished one read 0 % progress).
@@ -357,7 +334,7 @@ CommandResult RobotRuntime::startLearning(const std::string& modality) {
                             "markers learning needs a head camera, which this robot lacks"};
     if (state_ != RobotState::Idle && state_ != RobotState::Stopped)
         return CommandError{"bad-state",
-                            std::string("cannot start learning while ") + toString(state_)};
+                            "cannot start learning while " + std::string(toString(state_))};
     modality_ = modality;
     if (modality == "markers") {
         markerLearning_ = MarkerMap{};
@@ -440,7 +417,7 @@ std::string RobotRuntime::mapId() const {
 CommandResult RobotRuntime::teleop(double v, double w) {
     if (state_ != RobotState::Learning && state_ != RobotState::Idle)
         return CommandError{"bad-state",
-                            std::string("teleop is refused while ") + toString(state_)};
+                            "teleop is refused while " + std::string(toString(state_))};
     if (sweep_)
         return CommandError{"bad-state", "teleop is refused during the head sweep"};
     if (std::abs(v) > 1.0 || std::abs(w) > 2.0)
@@ -528,18 +505,16 @@ void RobotRuntime::setMap(const RobotMap& map) {
 CommandResult RobotRuntime::setPose(const Pose2& pose) {
     if (state_ == RobotState::Navigating || state_ == RobotState::Learning)
         return CommandError{"bad-state",
-                            std::string("cannot set the pose while ") + toString(state_)};
+                            "cannot set the pose while " + std::string(toString(state_))};
     estimator_.setPose(pose);
     return std::nullopt;
 }
 
 CommandResult RobotRuntime::uploadMission(const std::string& missionJson, const std::string& sha256,
                                           std::string& missionId) {
-    std::string given = sha256;
-    std::transform(given.begin(), given.end(), given.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (given != sha256Hex(missionJson))
-        return CommandError{"checksum", "sha256 does not match the mission_json bytes"};
+    // The protocol's own check: one place says what a good checksum is.
+    if (const auto bad = protocol::verifyMissionUpload(missionJson, sha256))
+        return CommandError{bad->code, bad->message};
     Mission m;
     try {
         const auto doc = parseOrderedJsonText(missionJson, "mission_json");
@@ -592,7 +567,7 @@ CommandResult RobotRuntime::startMission(const std::string& missionId) {
     if (const auto mk = markerMissions_.find(missionId); mk != markerMissions_.end()) {
         if (state_ != RobotState::Idle && state_ != RobotState::Stopped)
             return CommandError{"bad-state",
-                                std::string("cannot start a mission while ") + toString(state_)};
+                                "cannot start a mission while " + std::string(toString(state_))};
         for (const auto& g : markerMap_->global_maps)
             if (g.id == mk->second.global_map)
                 navMap_ = g;
@@ -605,7 +580,8 @@ CommandResult RobotRuntime::startMission(const std::string& missionId) {
         startDistance_ = 0.0;
         corrections_ = 0;
         state_ = RobotState::Navigating;
-        events_.push_back({"event.mission", {{"id", missionId}, {"state", "running"}}});
+        events_.push_back(
+            protocol::MissionEvent{missionId, protocol::MissionState::Running, "", std::nullopt});
         return std::nullopt;
     }
     const auto it = missions_.find(missionId);
@@ -613,7 +589,7 @@ CommandResult RobotRuntime::startMission(const std::string& missionId) {
         return CommandError{"unknown-mission", "no mission \"" + missionId + "\""};
     if (state_ != RobotState::Idle && state_ != RobotState::Stopped)
         return CommandError{"bad-state",
-                            std::string("cannot start a mission while ") + toString(state_)};
+                            "cannot start a mission while " + std::string(toString(state_))};
     const SegmentStep* first = nullptr;
     for (const auto& s : it->second.steps)
         if ((first = std::get_if<SegmentStep>(&s)))
@@ -636,7 +612,8 @@ CommandResult RobotRuntime::startMission(const std::string& missionId) {
     fixTravelled_ = travelled_; // the operator just told the robot where it stands
     nextCapture_ = backend_->time();
     state_ = RobotState::Navigating;
-    events_.push_back({"event.mission", {{"id", missionId}, {"state", "running"}}});
+    events_.push_back(
+        protocol::MissionEvent{missionId, protocol::MissionState::Running, "", std::nullopt});
     return std::nullopt;
 }
 
@@ -667,9 +644,10 @@ void RobotRuntime::estop() {
         finishMission("aborted", "emergency stop");
     backend_->stopWalk();
     if (sweep_) {
-        markOutcomes_.push_back(
-            {sweepTicket_, CommandError{"bad-state", "emergency stop: the head sweep at " +
-                                                         sweep_->name() + " was abandoned"}});
+        markOutcomes_.push_back({sweepTicket_,
+                                 CommandError{"bad-state", "emergency stop: the head sweep at " +
+                                                               sweep_->name() + " was abandoned"},
+                                 {}});
         sweep_.reset();
     }
     tourRunning_ = false;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "protocol/messages.hpp"
+
 #include "lights/robot_map_builder.hpp"
 #include "markers/marker_map.hpp"
 #include "markers/marker_mission.hpp"
@@ -22,10 +24,9 @@
 
 namespace waymark {
 
-enum class RobotState { Idle, Learning, Navigating, Paused, Stopped };
-
-// Returns "idle", "learning", "navigating", "paused" or "stopped".
-const char* toString(RobotState state);
+// The robot's state is the one the wire carries (protocol/messages.hpp): one enum, one
+// spelling ("idle", "learning", "navigating", "paused", "stopped").
+using protocol::RobotState;
 
 struct RuntimeConfig {
     double dt = 0.05;           // control period, s of robot time
@@ -51,18 +52,17 @@ struct CommandError {
 };
 using CommandResult = std::optional<CommandError>; // nothing = accepted
 
-// Something the runtime reports without being asked (becomes an `event.*` message).
-struct RuntimeEvent {
-    std::string type; // "event.mission", "event.learn", "event.log"
-    nlohmann::ordered_json body;
-};
+// Something the runtime reports without being asked: a typed `event.*` message, serialised
+// by the daemon with protocol::serializeEvent (mission, learn and log events; telemetry is
+// asked for with telemetry()).
+using RuntimeEvent = protocol::Event;
 
 // The end of a learn.mark head sweep: `ticket` from markObservationPoint, then either an error
 // or the reply fields (observation_point, codes, rejected, images, global_maps).
 struct MarkOutcome {
     std::uint64_t ticket = 0;
     CommandResult error;
-    nlohmann::ordered_json fields = nlohmann::ordered_json::object();
+    protocol::LearnMarkReply reply; // when no error: the learn.mark reply
 };
 
 // Telemetry snapshot (DESIGN.md §4 event.telemetry).

@@ -62,11 +62,12 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
     bool running = true;
     while (running && runtime.time() - t0 < limit) {
         runtime.tick();
-        for (const auto& ev : runtime.takeEvents()) {
-            if (ev.type != "event.mission")
+        for (const auto& event : runtime.takeEvents()) {
+            const auto* ev = std::get_if<protocol::MissionEvent>(&event);
+            if (!ev)
                 continue;
-            if (ev.body.contains("waypoint")) {
-                const int k = ev.body["waypoint"].get<int>();
+            if (ev->waypoint) {
+                const std::int64_t k = *ev->waypoint;
                 if (k >= 0 && static_cast<size_t>(k) < route.via.size()) {
                     const Eigen::Vector2d w =
                         viaPoint(route.via[static_cast<size_t>(k)], scenario.world);
@@ -74,9 +75,8 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
                         std::max(r.max_waypoint_error_m, (sim->truePose()->t - w).norm());
                 }
             }
-            const std::string state = ev.body.value("state", "");
-            if (state == "done" || state == "failed" || state == "aborted") {
-                r.end_state = state;
+            if (ev->state != protocol::MissionState::Running) {
+                r.end_state = std::string(protocol::toString(ev->state));
                 running = false;
             }
         }

@@ -54,8 +54,8 @@ void learnPoints(RobotRuntime& rt, const Scenario& s, const std::vector<std::str
         EXPECT_EQ(rt.teleop(0.1, 0)->code, "bad-state"); // it stands still while sweeping
         const MarkOutcome o = waitMark(rt, ticket);
         ASSERT_FALSE(o.error) << o.error->message;
-        EXPECT_EQ(o.fields["observation_point"], name);
-        EXPECT_GE(o.fields["codes"].size(), 2u) << o.fields.dump();
+        EXPECT_EQ(o.reply.observation_point, name);
+        EXPECT_GE(o.reply.codes.size(), 2u) << protocol::toFields(o.reply).dump();
     }
 }
 
@@ -112,7 +112,7 @@ TEST(RobotRuntimeMarkers, AutomaticNamesAndEstopDuringASweep) {
     std::string mapId;
     EXPECT_EQ(rt->stopLearning(mapId)->code, "bad-state"); // wait for the sweep
     const MarkOutcome o = waitMark(*rt, ticket);
-    EXPECT_EQ(o.fields["observation_point"], "P1");
+    EXPECT_EQ(o.reply.observation_point, "P1");
     ASSERT_FALSE(rt->markObservationPoint("", ticket));
     for (int i = 0; i < 10; ++i)
         rt->tick();
@@ -184,8 +184,9 @@ TEST(RobotRuntimeMarkers, DestinationMissionReachesTheGoal) {
             paused = true;
         }
         for (const auto& e : rt->takeEvents())
-            if (e.type == "event.mission" && e.body["state"] != "running")
-                end = e.body["state"].get<std::string>();
+            if (const auto* m = std::get_if<protocol::MissionEvent>(&e);
+                m && m->state != protocol::MissionState::Running)
+                end = std::string(protocol::toString(m->state));
     }
     EXPECT_TRUE(paused);
     ASSERT_EQ(end, "done");

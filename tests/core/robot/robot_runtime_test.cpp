@@ -110,8 +110,8 @@ TEST(RobotRuntime, PauseResumeAbortAndEstop) {
     EXPECT_TRUE(rt->telemetry().mission_id.empty()); // no mission runs any more
     bool aborted = false;
     for (const auto& e : rt->takeEvents())
-        if (e.type == "event.mission" && e.body.value("state", "") == "aborted")
-            aborted = true;
+        if (const auto* m = std::get_if<protocol::MissionEvent>(&e))
+            aborted = aborted || m->state == protocol::MissionState::Aborted;
     EXPECT_TRUE(aborted);
     rt->estop();
     EXPECT_EQ(rt->state(), RobotState::Stopped);
@@ -186,4 +186,38 @@ TEST(RobotRuntime, ATourOnARealRobotIsRefusedAsNotSimulated) {
     // Refused before learning, it is the state that is wrong, not the robot.
     RobotRuntime idle(std::make_unique<StandingBase>(), RuntimeConfig{});
     EXPECT_EQ(idle.startTour({"A", "B"})->code, "bad-state");
+}
+
+TEST(RobotRuntime, EveryEventItSendsParsesBackWithTheProtocolsParser) {
+    // The runtime's events are the protocol's types and the daemon sends them through
+    // serializeEvent only: over a learned tour and a mission driven to its end, each event
+    // read back by parseServerMessage (what the studio and the CLI use) is the event sent.
+    const Scenario s = tiny();
+    auto rt = runtime(s);
+    const std::string mapId = learn(*rt, s);
+    const std::string text = mission(*rt, mapId);
+    std::string id;
+    ASSERT_FALSE(rt->uploadMission(text, sha256Hex(text), id));
+    ASSERT_FALSE(rt->startMission(id));
+    for (int i = 0; i < 20000 && rt->state() == RobotState::Navigating; ++i)
+        rt->tick();
+    std::vector<protocol::Event> sent = rt->takeEvents();
+    std::map<std::string, int> kinds;
+    for (const auto& e : sent) {
+        const protocol::ServerMessageParse back =
+            protocol::parseServerMessage(protocol::serializeEvent(e));
+        const auto* event = std::get_if<protocol::Event>(&back);
+        ASSERT_NE(event, nullptr) << protocol::serializeEvent(e);
+        EXPECT_EQ(*event, e) << protocol::serializeEvent(e);
+        ++kinds[std::string(protocol::eventType(e))];
+    }
+    EXPECT_GT(kinds["event.learn"], 0); // the tour's end
+    EXPECT_GT(kinds["event.log"], 0);
+    EXPECT_GE(kinds["event.mission"], 2); // running, then its end
+    const auto* last = std::get_if<protocol::MissionEvent>(&sent.back());
+    for (auto it = sent.rbegin(); !last && it != sent.rend(); ++it)
+        last = std::get_if<protocol::MissionEvent>(&*it);
+    ASSERT_NE(last, nullptr);
+    EXPECT_EQ(last->id, id);
+    EXPECT_NE(last->state, protocol::MissionState::Running);
 }
