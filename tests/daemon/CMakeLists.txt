@@ -11,8 +11,9 @@ foreach(case IN LISTS WAYMARK_DAEMON_CASES)
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/daemon_test.py
       --daemon $<TARGET_FILE:waymarkd> --cli $<TARGET_FILE:waymark-cli>
       --scenario ${PROJECT_SOURCE_DIR}/tests/cli/data/tiny.scenario.json ${case})
-  # Above the longest wait of a case (learning the tour: 300 s) plus its other waits.
-  set_tests_properties(daemon.${case} PROPERTIES LABELS daemon TIMEOUT 600)
+  # Above the longest case's own waits (full_mission: learning 300 s + mission 300 s), so a
+  # slow run fails with the case's message, not CTest's.
+  set_tests_properties(daemon.${case} PROPERTIES LABELS daemon TIMEOUT 720)
 endforeach()
 
 # The markers modality over TCP, on a small corridor scenario (6 images per code).
@@ -21,4 +22,5 @@ add_test(NAME daemon.markers_mission
     --daemon $<TARGET_FILE:waymarkd> --cli $<TARGET_FILE:waymark-cli>
     --scenario ${PROJECT_SOURCE_DIR}/tests/data/markers_scenarios/corridor-mini.scenario.json
     markers_mission)
-set_tests_properties(daemon.markers_mission PROPERTIES LABELS "daemon;slow" TIMEOUT 900)
+# Its waits add up to 900 s (4 x 60 + 600 + 60): the TIMEOUT is above them.
+set_tests_properties(daemon.markers_mission PROPERTIES LABELS "daemon;slow" TIMEOUT 1020)
