@@ -11,4 +11,4 @@ set_tests_properties(layers.core PROPERTIES LABELS unit TIMEOUT 60)
 # Exit 1 with both offences named: the include up, and Qt in core.
 set_tests_properties(layers.catches_an_include_up PROPERTIES LABELS unit TIMEOUT 60
   PASS_REGULAR_EXPRESSION
-  "lights/detector.hpp:3: layer 'lights' includes \"sim/world.hpp\" \\('sim' is above 'lights'\\).*sim/world.hpp:4: core includes Qt <QString>.*2 include")
+  "lights/detector.hpp:5: layer 'lights' includes \"sim/world.hpp\" \\('sim' is above 'lights'\\).*sim/world.hpp:5: core includes Qt <QString>.*2 include")
