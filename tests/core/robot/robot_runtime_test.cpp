@@ -44,6 +44,22 @@ std::string mission(RobotRuntime& rt, std::string mapId, double dx = 0.0) {
     return missionToJson(m).dump();
 }
 
+// Learns the tiny tour, uploads the mission back along its last corridor and starts it;
+// returns the mission id (empty, with a test failure, when a step is refused).
+std::string startedMission(RobotRuntime& rt, const Scenario& s) {
+    const std::string text = mission(rt, learn(rt, s));
+    std::string id;
+    if (const auto e = rt.uploadMission(text, sha256Hex(text), id)) {
+        ADD_FAILURE() << "upload refused: " << e->message;
+        return "";
+    }
+    if (const auto e = rt.startMission(id)) {
+        ADD_FAILURE() << "start refused: " << e->message;
+        return "";
+    }
+    return id;
+}
+
 } // namespace
 
 TEST(RobotRuntime, TeleopWatchdogStopsTheRobot) {
@@ -89,11 +105,8 @@ TEST(RobotRuntime, MissionsAreAcceptedWholeOrNotAtAll) {
 TEST(RobotRuntime, PauseResumeAbortAndEstop) {
     const Scenario s = tiny();
     auto rt = runtime(s);
-    const std::string mapId = learn(*rt, s);
-    const std::string text = mission(*rt, mapId);
-    std::string id;
-    ASSERT_FALSE(rt->uploadMission(text, sha256Hex(text), id));
-    ASSERT_FALSE(rt->startMission(id));
+    const std::string id = startedMission(*rt, s);
+    ASSERT_FALSE(id.empty());
     EXPECT_EQ(rt->state(), RobotState::Navigating);
     ticks(*rt, 8.0); // turn round and drive a little
     ASSERT_FALSE(rt->pause());
@@ -122,11 +135,8 @@ TEST(RobotRuntime, PauseResumeAbortAndEstop) {
 TEST(RobotRuntime, ControllerLossStopsAMovingRobot) {
     const Scenario s = tiny();
     auto rt = runtime(s);
-    const std::string mapId = learn(*rt, s);
-    const std::string text = mission(*rt, mapId);
-    std::string id;
-    ASSERT_FALSE(rt->uploadMission(text, sha256Hex(text), id));
-    ASSERT_FALSE(rt->startMission(id));
+    const std::string id = startedMission(*rt, s);
+    ASSERT_FALSE(id.empty());
     ticks(*rt, 8.0);
     rt->controllerLost();
     EXPECT_EQ(rt->state(), RobotState::Stopped);
@@ -194,11 +204,8 @@ TEST(RobotRuntime, EveryEventItSendsParsesBackWithTheProtocolsParser) {
     // read back by parseServerMessage (what the studio and the CLI use) is the event sent.
     const Scenario s = tiny();
     auto rt = runtime(s);
-    const std::string mapId = learn(*rt, s);
-    const std::string text = mission(*rt, mapId);
-    std::string id;
-    ASSERT_FALSE(rt->uploadMission(text, sha256Hex(text), id));
-    ASSERT_FALSE(rt->startMission(id));
+    const std::string id = startedMission(*rt, s);
+    ASSERT_FALSE(id.empty());
     for (int i = 0; i < 20000 && rt->state() == RobotState::Navigating; ++i)
         rt->tick();
     std::vector<protocol::Event> sent = rt->takeEvents();
