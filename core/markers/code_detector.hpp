@@ -59,6 +59,8 @@ struct CodeDetectorParams {
     // crop's centre where libdmtx's scan starts; clutter never does). On the benchmark's
     // frames 300 reads what 1,000 does; 100 loses 1 code in 26, 60 loses 6.
     static CodeDetectorParams forRobotFrames();
+
+    bool operator==(const CodeDetectorParams&) const = default;
 };
 
 // One decoded DataMatrix symbol. `corners` are full-image pixel coordinates (pixel centres at

@@ -98,10 +98,7 @@ std::vector<DetectedCode> RobotRuntime::lookWithHead(double yaw) {
     headYaw_ = yaw;
     if (img.image.empty())
         return {};
-    // The robot's own frames: candidates only, work-bounded (a frame without a code costs
-    // no whole-image scan).
-    static const CodeDetectorParams params = CodeDetectorParams::forRobotFrames();
-    return detectCodes(img.image, params).codes;
+    return detectCodes(img.image, config_.code_detector).codes;
 }
 
 std::vector<CodeInBody> RobotRuntime::codesInBody(const std::vector<DetectedCode>& codes,

@@ -3,6 +3,7 @@
 #include "protocol/messages.hpp"
 
 #include "lights/robot_map_builder.hpp"
+#include "markers/code_detector.hpp"
 #include "markers/marker_map.hpp"
 #include "markers/marker_mission.hpp"
 #include "markers/marker_navigation.hpp"
@@ -44,6 +45,8 @@ struct RuntimeConfig {
     double code_size = 0.08;     // printed side of the codes, m
     double head_image_s = 0.25;  // robot time to process one head image
     double head_speed = 2.0;     // rad/s, the head's panning speed
+    // The detector run on every head image: the robot-frame settings unless a test says otherwise.
+    CodeDetectorParams code_detector = CodeDetectorParams::forRobotFrames();
 };
 
 // A refused command: a protocol error code (docs/protocol.md) and a message.

@@ -2,6 +2,7 @@
 
 #include "base/json_fields.hpp"
 #include "geometry/pose2.hpp"
+#include "markers/code_detector.hpp"
 #include "sim/world.hpp"
 
 #include <optional>
@@ -34,6 +35,8 @@ struct MarkersRobotSpec {
     double code_size = 0.08;              // printed side the robot is told, metres
     MarkersCameraSpec camera;
     std::vector<MarkersWearSpec> wear; // in file order; every task runs once per entry
+    // The detector run on every head image (not in the file): the robot-frame settings.
+    CodeDetectorParams code_detector = CodeDetectorParams::forRobotFrames();
 };
 
 struct ObservationPointSpec {

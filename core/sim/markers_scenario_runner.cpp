@@ -47,7 +47,7 @@ class MarkerEyes {
         clock_s += robot_.image_ms / 1000.0 + std::abs(yaw - headYaw_) / kHeadSpeed;
         headYaw_ = yaw;
         ++images;
-        return detectCodes(view.image, CodeDetectorParams::forRobotFrames()).codes;
+        return detectCodes(view.image, robot_.code_detector).codes;
     }
 
     // Returns the codes of one frame as planar poses in the body frame.

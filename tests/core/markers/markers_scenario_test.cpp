@@ -107,3 +107,14 @@ TEST(MarkersScenario, CorridorMiniLearnsEveryCodeAndReachesTheGoal) {
     EXPECT_NE(table.find("worn"), std::string::npos) << table;
     EXPECT_NE(table.find("avg."), std::string::npos) << table;
 }
+
+// The runner's head images go through the spec's detector, the robot-frame one unless changed:
+// with no candidate allowed the same corridor maps no code.
+TEST(MarkersScenario, HeadImagesUseTheRobotFrameDetector) {
+    Scenario s =
+        loadScenario(WAYMARK_TEST_DATA_DIR "/markers_scenarios/corridor-mini.scenario.json");
+    EXPECT_EQ(s.markers->robot.code_detector, CodeDetectorParams::forRobotFrames());
+    s.markers->robot.code_detector.max_candidates = 0;
+    const MarkersRunOutput out = runMarkersScenario(s);
+    EXPECT_EQ(out.report["learning"]["codes_mapped"], 0) << out.report["learning"].dump();
+}

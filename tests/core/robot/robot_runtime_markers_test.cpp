@@ -101,6 +101,24 @@ TEST(RobotRuntimeMarkers, TwoObservationPointsMakeOneGlobalMap) {
     EXPECT_EQ(rt->markObservationPoint("O3", ticket)->code, "bad-state"); // not learning
 }
 
+// Head images go through the detector the config names, and by default that is the robot-frame
+// one: a runtime whose detector may try no candidate learns no code where the default learns 2+.
+TEST(RobotRuntimeMarkers, HeadImagesUseTheRobotFrameDetector) {
+    EXPECT_EQ(RuntimeConfig{}.code_detector, CodeDetectorParams::forRobotFrames());
+    EXPECT_FALSE(CodeDetectorParams::forRobotFrames() == CodeDetectorParams{});
+    const Scenario s = corridor();
+    RuntimeConfig blind = runtimeConfigFor(s);
+    EXPECT_EQ(blind.code_detector, CodeDetectorParams::forRobotFrames());
+    blind.code_detector.max_candidates = 0;
+    RobotRuntime rt(std::make_unique<SimBackend>(s, s.seed), blind);
+    ASSERT_FALSE(rt.startLearning("markers"));
+    sim(rt).place(s.markers->learn.observation_points.at(0).pose);
+    std::uint64_t ticket = 0;
+    ASSERT_FALSE(rt.markObservationPoint("O1", ticket));
+    const MarkOutcome o = waitMark(rt, ticket);
+    EXPECT_TRUE(o.reply.codes.empty()) << protocol::toFields(o.reply).dump();
+}
+
 TEST(RobotRuntimeMarkers, AutomaticNamesAndEstopDuringASweep) {
     const Scenario s = corridor();
     auto rt = runtime(s);
