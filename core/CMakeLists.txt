@@ -94,6 +94,8 @@ waymark_core_layer(protocol
 
 waymark_core_layer(robot
   SOURCES
+    robot/lights_modality.cpp
+    robot/markers_modality.cpp
     robot/robot_runtime.cpp
   USES waymark_nav waymark_markers waymark_protocol)
 

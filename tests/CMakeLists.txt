@@ -45,6 +45,7 @@ waymark_add_test(nav_test core/nav/pose_estimator_test.cpp core/nav/navigation_t
   core/nav/light_correction_test.cpp LABEL slow TIMEOUT 600) # LadderNavigation drives
 waymark_add_test(robot_test core/robot/robot_runtime_test.cpp
   core/robot/robot_runtime_markers_test.cpp LABEL slow TIMEOUT 600)
+waymark_add_test(modality_seam_test core/robot/modality_seam_test.cpp)
 waymark_add_test(protocol_test core/protocol/frame_codec_test.cpp core/protocol/messages_test.cpp)
 include(core/markers/markers_tests.cmake) # markers_test (GoogleTest) and the markers CLI tests
 

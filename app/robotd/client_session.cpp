@@ -3,7 +3,6 @@
 #include "markers/marker_map_io.hpp"
 #include "protocol/error_codes.hpp"
 #include "robot_server.hpp"
-#include "sim/sim_backend.hpp"
 
 #include <cmath>
 
@@ -180,19 +179,11 @@ void ClientSession::handle(const protocol::Request& request) {
             } else if constexpr (std::is_same_v<T, LearnStart>) {
                 done(rt.startLearning(body.modality));
             } else if constexpr (std::is_same_v<T, LearnMark>) {
-                const bool markers =
-                    rt.state() == waymark::RobotState::Learning && rt.modality() == "markers";
-                if (!markers && body.crossing)
-                    return done(rt.markCrossing(*body.crossing));
-                if (!markers && rt.state() == waymark::RobotState::Learning)
-                    return fail(id, errc::kBadRequest,
-                                "learn.mark: the lights modality needs \"crossing\"");
-                if (markers && body.crossing && !body.observation_point)
-                    return done(rt.markCrossing(*body.crossing)); // refused: names the field
                 std::uint64_t ticket = 0;
-                if (const auto r =
-                        rt.markObservationPoint(body.observation_point.value_or(""), ticket))
+                if (const auto r = rt.mark(body, ticket))
                     return fail(id, r->code, r->message);
+                if (ticket == 0)
+                    return reply(id);
                 // The reply waits for the sweep's end (RobotServer::step delivers it).
                 outbox_.push_back({ticket, id, {}});
             } else if constexpr (std::is_same_v<T, Teleop>) {
@@ -229,7 +220,7 @@ void ClientSession::handle(const protocol::Request& request) {
             } else if constexpr (std::is_same_v<T, PoseSet>) {
                 done(rt.setPose(Pose2(body.x, body.y, body.theta)));
             } else if constexpr (std::is_same_v<T, SimPlace>) {
-                auto* sim = dynamic_cast<SimBackend*>(&rt.backend());
+                SimulationFacet* sim = rt.backend().simulation();
                 if (!sim)
                     return fail(id, errc::kNotSimulated, "sim.place needs a simulated robot");
                 if (const auto r = rt.checkCarry())

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace waymark {
@@ -29,6 +30,31 @@ struct HeadImage {
 struct HeadCameraInfo {
     CameraIntrinsics intrinsics;
     double height_m = 0.45;
+};
+
+// What only a simulated robot has: the true pose, a simulated operator who drives tours and
+// labels crossings, a person who carries it, the world's lights as truth. Evaluation and the
+// sim.* commands use it; learning and navigation never read the truth through it.
+class SimulationFacet {
+  public:
+    virtual ~SimulationFacet() = default;
+    // Returns the true pose, for telemetry's truth_pose and evaluation.
+    virtual Pose2 truePose() const = 0;
+    // Puts the robot at a true pose (a person carrying it); odometry is unchanged.
+    virtual void place(const Pose2& truePose) = 0;
+    // Starts the simulated operator driving a walk over corridor nodes; false with a reason
+    // when it cannot.
+    virtual bool startTour(const std::vector<std::string>& via, std::string& error) = 0;
+    // Returns the simulated operator's command while a tour runs, nothing when none runs.
+    virtual std::optional<std::pair<double, double>> tourCommand() = 0;
+    // Returns a crossing label the simulated operator gives now, if any.
+    virtual std::optional<std::string> takeTourMark() = 0;
+    // Returns how far the true pose is from where `estimate` puts it on `map` near the robot
+    // (sim/local_pose_error.hpp), nothing when unknown.
+    virtual std::optional<double> localPoseError(const Pose2& estimate,
+                                                 const RobotMap& map) const = 0;
+    // Fills each light's `truth` (the world light it came from) in a map just learned.
+    virtual void labelTruth(RobotMap& map) const = 0;
 };
 
 // What the robot runtime needs from a robot: a way to drive, a clock, odometry and the ceiling
@@ -67,29 +93,12 @@ class RobotBackend {
     // Stops a move at once (emergency stop); the robot stays where it is.
     virtual void stopWalk() {}
 
-    // --- Simulation only (a real robot keeps the defaults).
-    virtual bool simulated() const { return false; }
-    // Returns the true pose, for telemetry's truth_pose and evaluation.
-    virtual std::optional<Pose2> truePose() const { return std::nullopt; }
-    // Starts the simulated operator driving a walk over corridor nodes; false with a reason
-    // when it cannot.
-    virtual bool startTour(const std::vector<std::string>& via, std::string& error) {
-        error = "learn.tour needs a simulated robot";
-        (void)via;
-        return false;
-    }
-    // Returns the simulated operator's command while a tour runs, nothing when none runs.
-    virtual std::optional<std::pair<double, double>> tourCommand() { return std::nullopt; }
-    // Returns a crossing label the simulated operator gives now, if any.
-    virtual std::optional<std::string> takeTourMark() { return std::nullopt; }
-    // Returns how far the true pose is from where `estimate` puts it on `map` near the robot
-    // (sim/local_pose_error.hpp), nothing when unknown.
-    virtual std::optional<double> localPoseError(const Pose2& estimate, const RobotMap& map) const {
-        (void)estimate, (void)map;
-        return std::nullopt;
-    }
-    // Fills each light's `truth` (the world light it came from) in a map just learned.
-    virtual void labelTruth(RobotMap& map) const { (void)map; }
+    // --- Simulation only: the simulator's facet (ground truth, tours, carrying), nullptr on a
+    // real robot.
+    virtual SimulationFacet* simulation() { return nullptr; }
+    virtual const SimulationFacet* simulation() const { return nullptr; }
+    // Returns whether this robot is simulated.
+    bool simulated() const { return simulation() != nullptr; }
 };
 
 } // namespace waymark

@@ -42,6 +42,9 @@ struct JumpStep {
 
 using MissionStep = std::variant<SegmentStep, JumpStep>;
 
+// The `format` of a mission file (docs/formats.md).
+inline constexpr const char* kMissionFormat = "waymark-mission";
+
 // What the robot drives: steps in robot-map coordinates for the map `map_id`.
 struct Mission {
     std::string map_id;

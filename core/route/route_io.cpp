@@ -76,7 +76,7 @@ Route loadRoute(const std::string& path) {
 
 nlohmann::ordered_json missionToJson(const Mission& m) {
     nlohmann::ordered_json j;
-    j["format"] = "waymark-mission";
+    j["format"] = kMissionFormat;
     j["version"] = 1;
     j["map_id"] = m.map_id;
     j["name"] = m.name;
@@ -103,7 +103,7 @@ nlohmann::ordered_json missionToJson(const Mission& m) {
 }
 
 Mission parseMission(const nlohmann::ordered_json& j, const std::string& source) {
-    checkFormat(j, source, "waymark-mission", 1);
+    checkFormat(j, source, kMissionFormat, 1);
     const JsonCursor root(j, source);
     root.rejectUnknownKeys({"format", "version", "map_id", "name", "steps"});
     Mission m;

@@ -72,7 +72,7 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
                     const Eigen::Vector2d w =
                         viaPoint(route.via[static_cast<size_t>(k)], scenario.world);
                     r.max_waypoint_error_m =
-                        std::max(r.max_waypoint_error_m, (sim->truePose()->t - w).norm());
+                        std::max(r.max_waypoint_error_m, (sim->truePose().t - w).norm());
                 }
             }
             if (ev->state != protocol::MissionState::Running) {
@@ -114,7 +114,7 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
         r.events.push_back(std::move(j));
     }
     r.corrections = runtime.corrections();
-    r.arrival_error_m = (sim->truePose()->t - goal).norm();
+    r.arrival_error_m = (sim->truePose().t - goal).norm();
     r.reached = r.end_state == "done" && r.arrival_error_m <= 0.5;
     return r;
 }

@@ -17,7 +17,7 @@ namespace waymark {
 // the step model of its first wear entry): differential drive with the scenario's odometry error,
 // the rendered ceiling camera, and a simulated operator who drives tours and labels crossings. It
 // also keeps the ground truth that only evaluation reads.
-class SimBackend : public RobotBackend {
+class SimBackend : public RobotBackend, public SimulationFacet {
   public:
     SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpec camera = {});
 
@@ -34,8 +34,9 @@ class SimBackend : public RobotBackend {
     bool walking() const override { return moving_; }
     void stopWalk() override { moving_ = false; }
 
-    bool simulated() const override { return true; }
-    std::optional<Pose2> truePose() const override { return robot_->truePose(); }
+    SimulationFacet* simulation() override { return this; }
+    const SimulationFacet* simulation() const override { return this; }
+    Pose2 truePose() const override { return robot_->truePose(); }
     bool startTour(const std::vector<std::string>& via, std::string& error) override;
     std::optional<std::pair<double, double>> tourCommand() override;
     std::optional<std::string> takeTourMark() override;
@@ -45,8 +46,7 @@ class SimBackend : public RobotBackend {
     // Switches these world lights off (the camera no longer sees them); empty: all lit.
     void setLightsOff(const std::set<std::string>& dark);
 
-    // Puts the robot at a true pose (a person carrying it); odometry is unchanged.
-    void place(const Pose2& truePose);
+    void place(const Pose2& truePose) override;
 
     // --- Ground truth for evaluation.
     // Returns the true pose at robot time t (the latest drive step not after t).

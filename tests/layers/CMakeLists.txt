@@ -12,3 +12,7 @@ set_tests_properties(layers.core PROPERTIES LABELS unit TIMEOUT 60)
 set_tests_properties(layers.catches_an_include_up PROPERTIES LABELS unit TIMEOUT 60
   PASS_REGULAR_EXPRESSION
   "lights/detector.hpp:5: layer 'lights' includes \"sim/world.hpp\" \\('sim' is above 'lights'\\).*sim/world.hpp:5: core includes Qt <QString>.*2 include")
+# The runtime names no modality; the daemon has no dynamic_cast (check_seams.py).
+add_test(NAME layers.seams
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_seams.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers.seams PROPERTIES LABELS unit TIMEOUT 60)

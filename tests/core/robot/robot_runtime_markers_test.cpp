@@ -194,10 +194,10 @@ TEST(RobotRuntimeMarkers, DestinationMissionReachesTheGoal) {
             ASSERT_FALSE(rt->pause());
             for (int k = 0; k < 400; ++k)
                 rt->tick();
-            const Pose2 held = *rt->backend().truePose();
+            const Pose2 held = rt->backend().simulation()->truePose();
             for (int k = 0; k < 200; ++k)
                 rt->tick();
-            EXPECT_LT((rt->backend().truePose()->t - held.t).norm(), 1e-9);
+            EXPECT_LT((rt->backend().simulation()->truePose().t - held.t).norm(), 1e-9);
             ASSERT_FALSE(rt->resume());
             paused = true;
         }
@@ -209,11 +209,11 @@ TEST(RobotRuntimeMarkers, DestinationMissionReachesTheGoal) {
     EXPECT_TRUE(paused);
     ASSERT_EQ(end, "done");
     EXPECT_EQ(rt->state(), RobotState::Idle);
-    const double err = (rt->backend().truePose()->t - task.to).norm();
+    const double err = (rt->backend().simulation()->truePose().t - task.to).norm();
     // Done means the estimate within arrival_tolerance_m (0.1 m) of the goal; the truth is
     // that plus the localisation error.
-    EXPECT_LT(err, 0.15) << "true final position " << rt->backend().truePose()->x() << ", "
-                         << rt->backend().truePose()->y();
+    EXPECT_LT(err, 0.15) << "true final position " << rt->backend().simulation()->truePose().x()
+                         << ", " << rt->backend().simulation()->truePose().y();
     // Telemetry reports the marker pose in the global map: near the goal there.
     EXPECT_LE((rt->telemetry().pose.t - goal).norm(), MarkerNavParams{}.arrival_tolerance_m + 1e-9);
     EXPECT_GT(rt->corrections(), 2);

@@ -71,9 +71,9 @@ TEST(RobotRuntime, TeleopWatchdogStopsTheRobot) {
     EXPECT_DOUBLE_EQ(rt->telemetry().v, 0.3); // still obeying within 0.5 s
     ticks(*rt, 0.4);
     EXPECT_DOUBLE_EQ(rt->telemetry().v, 0.0); // no teleop for 0.5 s: stopped
-    const Pose2 before = *rt->backend().truePose();
+    const Pose2 before = rt->backend().simulation()->truePose();
     ticks(*rt, 1.0);
-    EXPECT_LT((rt->backend().truePose()->t - before.t).norm(), 1e-9);
+    EXPECT_LT((rt->backend().simulation()->truePose().t - before.t).norm(), 1e-9);
 }
 
 TEST(RobotRuntime, MissionsAreAcceptedWholeOrNotAtAll) {
@@ -111,13 +111,13 @@ TEST(RobotRuntime, PauseResumeAbortAndEstop) {
     ticks(*rt, 8.0); // turn round and drive a little
     ASSERT_FALSE(rt->pause());
     ticks(*rt, 0.1);
-    const Pose2 paused = *rt->backend().truePose();
+    const Pose2 paused = rt->backend().simulation()->truePose();
     ticks(*rt, 2.0);
-    EXPECT_LT((rt->backend().truePose()->t - paused.t).norm(), 1e-9);
+    EXPECT_LT((rt->backend().simulation()->truePose().t - paused.t).norm(), 1e-9);
     EXPECT_EQ(rt->pause()->code, "bad-state");
     ASSERT_FALSE(rt->resume());
     ticks(*rt, 2.0);
-    EXPECT_GT((rt->backend().truePose()->t - paused.t).norm(), 0.1);
+    EXPECT_GT((rt->backend().simulation()->truePose().t - paused.t).norm(), 0.1);
     ASSERT_FALSE(rt->abort());
     EXPECT_EQ(rt->state(), RobotState::Idle);
     EXPECT_TRUE(rt->telemetry().mission_id.empty()); // no mission runs any more
@@ -140,9 +140,9 @@ TEST(RobotRuntime, ControllerLossStopsAMovingRobot) {
     ticks(*rt, 8.0);
     rt->controllerLost();
     EXPECT_EQ(rt->state(), RobotState::Stopped);
-    const Pose2 at = *rt->backend().truePose();
+    const Pose2 at = rt->backend().simulation()->truePose();
     ticks(*rt, 2.0);
-    EXPECT_LT((rt->backend().truePose()->t - at.t).norm(), 1e-9);
+    EXPECT_LT((rt->backend().simulation()->truePose().t - at.t).norm(), 1e-9);
 }
 
 TEST(RobotRuntime, PoseErrorOnlyAgainstAnInstalledMapOutsideLearning) {

@@ -1,0 +1,68 @@
+#pragma once
+
+#include "markers/code_detector.hpp"
+#include "markers/marker_map.hpp"
+#include "markers/marker_mission.hpp"
+#include "markers/marker_navigation.hpp"
+#include "markers/observation_sweep.hpp"
+#include "robot/modality.hpp"
+
+#include <map>
+#include <memory>
+
+namespace waymark {
+
+// The DataMatrix modality (humanoid-datamatrix-navigation.txt): a humanoid sweeps its head at
+// observation points to map the codes around it, then walks to a destination by move
+// commands, localising itself from the codes between moves.
+class MarkersModality final : public Modality {
+  public:
+    explicit MarkersModality(ModalityHost host) : host_(host) {}
+
+    std::string_view name() const override { return "markers"; }
+    CommandResult canLearn() const override;
+    void startLearning() override;
+    CommandResult mark(const protocol::LearnMark& request, std::uint64_t& ticket) override;
+    std::optional<std::string> holdsStill() const override;
+    CommandResult checkCarryWhileLearning() const override;
+    void tickLearning() override;
+    CommandResult canStopLearning() const override;
+    CommandResult stopLearning(std::string& mapId) override;
+    void abandonLearning() override;
+    std::vector<MarkOutcome> takeMarkOutcomes() override;
+    std::string mapId() const override { return map_ ? mapId_ : std::string(); }
+    void clearMap() override;
+    bool readsMission(const nlohmann::ordered_json& doc) const override;
+    CommandResult uploadMission(const nlohmann::ordered_json& doc, const std::string& id) override;
+    bool hasMission(const std::string& id) const override { return missions_.count(id) > 0; }
+    CommandResult startMission(const std::string& id) override;
+    std::optional<MissionEnd> tickNavigating() override;
+    void endMission() override;
+    void fillTelemetry(Telemetry& t, bool learning) const override;
+
+    // The current marker map, nothing before one is learned.
+    const std::optional<MarkerMap>& map() const { return map_; }
+
+  private:
+    // Takes one head image at `yaw`; returns its decoded codes and charges the processing time.
+    std::vector<DetectedCode> lookWithHead(double yaw);
+    std::vector<CodeInBody> codesInBody(const std::vector<DetectedCode>& codes, double yaw) const;
+    bool headBusy() const;
+
+    ModalityHost host_;
+    std::optional<MarkerMap> map_; // the current marker map
+    std::string mapId_;
+    MarkerMap learning_; // the map being learned
+    std::unique_ptr<ObservationSweep> sweep_;
+    std::uint64_t sweepTicket_ = 0, nextTicket_ = 1;
+    std::vector<MarkOutcome> outcomes_;
+    double headFreeAt_ = 0.0, headYaw_ = 0.0;
+    std::map<std::string, MarkerMission> missions_;
+    GlobalMap navMap_; // the global map of the running mission (the navigator's)
+    std::unique_ptr<MarkerNavigator> navigator_;
+    bool walkIssued_ = false;
+    double startDistance_ = 0.0;
+    std::optional<Pose2> pose_; // last fix, carried by the moves since
+};
+
+} // namespace waymark
