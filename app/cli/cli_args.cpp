@@ -1,5 +1,8 @@
 #include "cli_args.hpp"
 
+#include <QCommandLineParser>
+#include <QStringList>
+
 #include <algorithm>
 
 namespace waymark::cli {
@@ -25,28 +28,50 @@ std::string Args::require(const std::string& name) const {
     throw UsageError("missing option " + name);
 }
 
+namespace {
+
+// QCommandLineParser names options without their dashes ("report" for "--report").
+QString bare(const std::string& dashed) {
+    return QString::fromStdString(dashed.substr(dashed.find_first_not_of('-')));
+}
+
+} // namespace
+
+// Qt's parser splits the words (repeated values in order, "--name=value", "--" ending the
+// options); the messages stay the CLI's own, naming the word as the user typed it.
 Args parseArgs(const std::vector<std::string>& words, const std::vector<std::string>& valueOptions,
                const std::vector<std::string>& flagOptions) {
-    Args args;
-    auto contains = [](const std::vector<std::string>& v, const std::string& s) {
-        return std::find(v.begin(), v.end(), s) != v.end();
-    };
-    for (size_t i = 0; i < words.size(); ++i) {
-        const std::string& w = words[i];
-        if (w == "--help" || w == "-h") {
-            args.help = true;
-        } else if (contains(valueOptions, w)) {
-            if (i + 1 >= words.size())
-                throw UsageError("option " + w + " needs a value");
-            args.options[w].push_back(words[++i]);
-        } else if (contains(flagOptions, w)) {
-            args.options[w] = {"1"}; // a flag given twice is still one flag
-        } else if (w.size() > 1 && w[0] == '-') {
-            throw UsageError("unknown option " + w);
-        } else {
-            args.positional.push_back(w);
-        }
+    QCommandLineParser parser;
+    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+    parser.addOption(QCommandLineOption(QStringList{"h", "help"}));
+    for (const auto& o : valueOptions)
+        parser.addOption(QCommandLineOption(bare(o), QString(), "value"));
+    for (const auto& o : flagOptions)
+        parser.addOption(QCommandLineOption(bare(o)));
+    // A value option as the last word: the value is missing (elsewhere the next word is it).
+    if (!words.empty() &&
+        std::find(valueOptions.begin(), valueOptions.end(), words.back()) != valueOptions.end())
+        throw UsageError("option " + words.back() + " needs a value");
+    QStringList argv{"waymark-cli"};
+    for (const auto& w : words)
+        argv << QString::fromStdString(w);
+    if (!parser.parse(argv)) {
+        for (const QString& name : parser.unknownOptionNames())
+            for (const auto& w : words)
+                if (w.size() > 1 && w[0] == '-' && bare(w.substr(0, w.find('='))) == name)
+                    throw UsageError("unknown option " + w);
+        throw UsageError(parser.errorText().toStdString());
     }
+    Args args;
+    args.help = parser.isSet("help");
+    for (const QString& p : parser.positionalArguments())
+        args.positional.push_back(p.toStdString());
+    for (const auto& o : valueOptions)
+        for (const QString& v : parser.values(bare(o)))
+            args.options[o].push_back(v.toStdString());
+    for (const auto& o : flagOptions)
+        if (parser.isSet(bare(o)))
+            args.options[o] = {"1"}; // a flag given twice is still one flag
     return args;
 }
 

@@ -44,3 +44,8 @@ foreach(kind IN ITEMS one_waypoint unknown_light unknown_instance foreign_instan
                       other_robot_map)
   waymark_add_cli_test(route.convert.refused.${kind})
 endforeach()
+
+# The option parser itself (cli_args.hpp), linked to the CLI's library.
+add_executable(cli_args_test cli_args_test.cpp)
+target_link_libraries(cli_args_test PRIVATE waymark_cli_lib GTest::gtest_main waymark_warnings)
+gtest_discover_tests(cli_args_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 120)
