@@ -121,6 +121,11 @@
         <translation>Utiliser la carte apprise</translation>
     </message>
     <message>
+        <location filename="../app/studio/undo_commands.cpp" line="135" />
+        <source>Set marker map</source>
+        <translation>Définir la carte des codes</translation>
+    </message>
+    <message>
         <location filename="../app/studio/undo_commands.cpp" line="103" />
         <source>Route 1</source>
         <translation>Itinéraire 1</translation>

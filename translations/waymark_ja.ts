@@ -121,6 +121,11 @@
         <translation>学習した地図を使用</translation>
     </message>
     <message>
+        <location filename="../app/studio/undo_commands.cpp" line="135" />
+        <source>Set marker map</source>
+        <translation>マーカー地図を設定</translation>
+    </message>
+    <message>
         <location filename="../app/studio/undo_commands.cpp" line="103" />
         <source>Route 1</source>
         <translation>ルート 1</translation>

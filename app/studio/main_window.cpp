@@ -230,7 +230,7 @@ void MainWindow::buildDocks() {
     auto* robotDock =
         dock(tr("Robot map"), QStringLiteral("robotMapDock"), robotPanel, Qt::RightDockWidgetArea);
     tabifyDockWidget(localDock, robotDock);
-    markerDock_ = new MarkerMapDock(this);
+    markerDock_ = new MarkerMapDock(doc_, this);
     addDockWidget(Qt::RightDockWidgetArea, markerDock_);
     tabifyDockWidget(robotDock, markerDock_);
     connect(markerDock_, &MarkerMapDock::message, this, &MainWindow::showMessage);

@@ -2,6 +2,7 @@
 
 #include "map_view.hpp"
 #include "marker_map_scene.hpp"
+#include "project_document.hpp"
 
 #include "markers/marker_map_io.hpp"
 #include "markers/marker_path.hpp"
@@ -22,8 +23,8 @@ namespace {
 constexpr double kReachedM = 0.3;
 } // namespace
 
-MarkerMapDock::MarkerMapDock(QWidget* parent)
-    : QDockWidget(tr("Marker map"), parent), scene_(new widgets::MarkerMapScene(this)) {
+MarkerMapDock::MarkerMapDock(ProjectDocument* doc, QWidget* parent)
+    : QDockWidget(tr("Marker map"), parent), doc_(doc), scene_(new widgets::MarkerMapScene(this)) {
     setObjectName(QStringLiteral("markerMapDock"));
     view_ = new widgets::MapView;
     view_->setObjectName(QStringLiteral("markerMapView"));
@@ -44,12 +45,12 @@ MarkerMapDock::MarkerMapDock(QWidget* parent)
     send_->setToolTip(tr("Upload a mission to the destination clicked on the marker map"));
     layout->addWidget(send_);
     connect(send_, &QPushButton::clicked, this, [this] {
-        if (map_ && destination_)
-            missionMap_ = destination_->first;
-        if (map_ && destination_)
-            emit destinationRequested(
-                map_->global_maps[static_cast<size_t>(destination_->first)].id,
-                destination_->second);
+        const MarkerMap* map = markerMap();
+        if (!map || !destination_)
+            return;
+        missionMap_ = destination_->first;
+        emit destinationRequested(map->global_maps[static_cast<size_t>(destination_->first)].id,
+                                  destination_->second);
     });
     setWidget(panel);
 
@@ -64,7 +65,12 @@ MarkerMapDock::MarkerMapDock(QWidget* parent)
             openMarkerMap(path);
     });
     connect(view_, &widgets::MapView::sceneClicked, this, &MarkerMapDock::onClicked);
-    refreshLegend();
+    connect(doc_, &ProjectDocument::markerMapChanged, this, &MarkerMapDock::onMarkerMapChanged);
+    onMarkerMapChanged();
+}
+
+const MarkerMap* MarkerMapDock::markerMap() const {
+    return doc_->markerMap();
 }
 
 MarkerMapDock::~MarkerMapDock() = default;
@@ -84,37 +90,44 @@ bool MarkerMapDock::openMarkerMap(const QString& path) {
 }
 
 void MarkerMapDock::showMarkerMap(MarkerMap map, const QString& origin) {
-    map_ = std::move(map);
     path_.clear();
-    planned_.clear();
-    destination_.reset();
-    missionMap_.reset();
-    send_->setEnabled(false);
-    scene_->setMarkerMap(&*map_);
-    scene_->setRobotPose(robot_, robotMap_);
-    setWindowTitle(tr("Marker map — %1").arg(origin));
-    refreshLegend();
-    show();
-    raise();
-    view_->fitToContent();
-    // Once more after the dock settled in its tab.
-    QTimer::singleShot(0, view_, [this] { view_->fitToContent(); });
+    doc_->setMarkerMap(map, origin.toStdString()); // redrawn by onMarkerMapChanged
     size_t points = 0, codes = 0;
-    for (const auto& g : map_->global_maps) {
+    for (const auto& g : map.global_maps) {
         points += g.observation_points.size();
         codes += g.codes.size();
     }
     emit message(tr("Opened marker map %1: %2 global maps, %3 observation points, %4 codes. "
                     "Click on it to set a destination.")
                      .arg(origin)
-                     .arg(map_->global_maps.size())
+                     .arg(map.global_maps.size())
                      .arg(points)
                      .arg(codes),
                  false);
 }
 
+void MarkerMapDock::onMarkerMapChanged() {
+    const MarkerMap* map = markerMap();
+    planned_.clear();
+    destination_.reset();
+    missionMap_.reset();
+    send_->setEnabled(false);
+    scene_->setMarkerMap(map);
+    scene_->setRobotPose(robot_, robotMap_);
+    setWindowTitle(map ? tr("Marker map — %1").arg(QString::fromStdString(doc_->markerMapOrigin()))
+                       : tr("Marker map"));
+    refreshLegend();
+    if (!map)
+        return;
+    show();
+    raise();
+    view_->fitToContent();
+    // Once more after the dock settled in its tab.
+    QTimer::singleShot(0, view_, [this] { view_->fitToContent(); });
+}
+
 void MarkerMapDock::setLivePose(const Pose2& pose) {
-    if (map_ && missionMap_)
+    if (markerMap() && missionMap_)
         setRobotPose(pose, *missionMap_);
 }
 
@@ -137,9 +150,10 @@ bool MarkerMapDock::setDestination(int mapIndex, const Eigen::Vector2d& destinat
     planned_.clear();
     destination_.reset();
     send_->setEnabled(false);
-    if (!map_ || mapIndex < 0 || mapIndex >= static_cast<int>(map_->global_maps.size()))
+    const MarkerMap* markers = markerMap();
+    if (!markers || mapIndex < 0 || mapIndex >= static_cast<int>(markers->global_maps.size()))
         return false;
-    const GlobalMap& map = map_->global_maps[static_cast<size_t>(mapIndex)];
+    const GlobalMap& map = markers->global_maps[static_cast<size_t>(mapIndex)];
     const QString where = tr("Destination: %1, %2 (map %3)")
                               .arg(destination.x(), 0, 'f', 2)
                               .arg(destination.y(), 0, 'f', 2)
@@ -180,14 +194,15 @@ bool MarkerMapDock::setDestination(int mapIndex, const Eigen::Vector2d& destinat
 }
 
 void MarkerMapDock::refreshLegend() {
-    if (!map_) {
+    const MarkerMap* map = markerMap();
+    if (!map) {
         legend_->setText(tr("No marker map. File → Open marker map… shows one learned in the "
                             "markers modality."));
         return;
     }
     QStringList parts;
-    for (size_t i = 0; i < map_->global_maps.size(); ++i) {
-        const GlobalMap& g = map_->global_maps[i];
+    for (size_t i = 0; i < map->global_maps.size(); ++i) {
+        const GlobalMap& g = map->global_maps[i];
         const QColor c = widgets::MarkerMapScene::mapColor(static_cast<int>(i));
         parts << tr("<span style=\"color:%1\">■</span> map %2: %3 points, %4 codes")
                      .arg(c.name())
@@ -198,7 +213,7 @@ void MarkerMapDock::refreshLegend() {
     if (parts.isEmpty())
         parts << tr("The file holds no global map.");
     QString text = parts.join(QStringLiteral(" &nbsp; "));
-    if (map_->global_maps.size() > 1)
+    if (map->global_maps.size() > 1)
         text += QStringLiteral("<br>") +
                 tr("Global maps are drawn side by side, %1 m apart: their frames are unrelated.")
                     .arg(widgets::MarkerMapScene::kGap);

@@ -21,19 +21,23 @@ class MarkerMapScene;
 
 namespace waymark::studio {
 
+class ProjectDocument;
+
 // The marker map dock (markers modality): a learned marker map file shown in a map view with
 // a legend, and a destination picked by clicking, with the planned observation-point path to
-// it. It owns its "Open marker map…" action; the main window only places both.
+// it. The map is the project document's (saved in the .waymark file; opening or receiving one
+// is an undoable edit). It owns its "Open marker map…" action; the main window only places both.
 class MarkerMapDock : public QDockWidget {
     Q_OBJECT
   public:
-    explicit MarkerMapDock(QWidget* parent = nullptr);
+    explicit MarkerMapDock(ProjectDocument* doc, QWidget* parent = nullptr);
     ~MarkerMapDock() override;
 
-    // Loads a waymark-marker-map file and shows it; on failure reports the error through
-    // message() and keeps what was shown. Returns whether it loaded.
+    // Loads a waymark-marker-map file into the document (one undo step) and shows it; on failure
+    // reports the error through message() and changes nothing. Returns whether it loaded.
     bool openMarkerMap(const QString& path);
-    // Shows `map` (learned by the robot, or read from a file); `origin` names it in the title.
+    // Makes `map` the document's marker map (one undo step) and shows it; `origin` names it in
+    // the title.
     void showMarkerMap(MarkerMap map, const QString& origin);
     // File → Open marker map…: asks for a file, then openMarkerMap.
     QAction* openAction() const { return openAction_; }
@@ -49,8 +53,8 @@ class MarkerMapDock : public QDockWidget {
     // robot reports its pose in that global map's frame); ignored before one was sent.
     void setLivePose(const Pose2& pose);
 
-    // The shown map, or null before one was opened.
-    const MarkerMap* markerMap() const { return map_ ? &*map_ : nullptr; }
+    // The shown map (the document's), or null when the project has none.
+    const MarkerMap* markerMap() const;
     QString filePath() const { return path_; }
     // The observation points of the last planned path, in order (empty without a plan).
     const std::vector<std::string>& plannedPoints() const { return planned_; }
@@ -67,8 +71,10 @@ class MarkerMapDock : public QDockWidget {
   private:
     void refreshLegend();
     void onClicked(QPointF scenePos);
+    // The document's marker map changed (an edit, its undo or redo, a project opened): redraw.
+    void onMarkerMapChanged();
 
-    std::optional<MarkerMap> map_;
+    ProjectDocument* doc_;
     QString path_;
     std::optional<Pose2> robot_;
     int robotMap_ = 0;

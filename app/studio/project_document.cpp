@@ -88,6 +88,10 @@ bool ProjectDocument::open(const QString& path, QString* error) {
     s.loop_pairs = std::move(data.loop_pairs);
     s.routes = std::move(data.routes);
     s.current_route = data.current_route;
+    if (data.marker_map) {
+        s.marker = std::make_shared<MarkerMap>(std::move(*data.marker_map));
+        s.marker_origin = QFileInfo(path).fileName().toStdString();
+    }
     undo_.clear();
     view_ = data.view;
     path_ = path;
@@ -107,6 +111,8 @@ bool ProjectDocument::save(const QString& path, QString* error) {
     data.routes = state_.routes;
     data.current_route = state_.current_route;
     data.view = view_;
+    if (state_.marker)
+        data.marker_map = *state_.marker;
     const std::string text = projectToJsonText(data);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) ||
@@ -135,10 +141,13 @@ UserMap ProjectDocument::computeUserMap(const RobotMap& robot,
 void ProjectDocument::applyState(const EditState& state) {
     const bool maps = state.robot != state_.robot || state.user != state_.user ||
                       state.loop_pairs.size() != state_.loop_pairs.size();
+    const bool marker = state.marker != state_.marker;
     state_ = state;
     if (state_.current_route >= static_cast<int>(state_.routes.size()))
         state_.current_route = std::max(0, static_cast<int>(state_.routes.size()) - 1);
     rebuildDerived(maps);
+    if (marker)
+        emit markerMapChanged();
 }
 
 void ProjectDocument::rebuildDerived(bool maps) {
@@ -331,6 +340,10 @@ void ProjectDocument::removeLoopPair(int index) {
 void ProjectDocument::setLearnedMap(const RobotMap& robot) {
     view_ = {};
     push(new ReplaceMapsCommand(this, robot));
+}
+
+void ProjectDocument::setMarkerMap(const MarkerMap& map, const std::string& origin) {
+    push(new SetMarkerMapCommand(this, map, origin));
 }
 
 // --- Navigation

@@ -23,6 +23,8 @@ struct EditState {
     std::vector<CyclePair> loop_pairs;
     std::vector<Route> routes;
     int current_route = 0;
+    std::shared_ptr<const MarkerMap> marker; // the markers modality's map, beside the lights maps
+    std::string marker_origin;               // where it came from, for the dock's title
 };
 
 // The open project: robot map, user map, loop pairs, routes and view settings, with its file,
@@ -53,6 +55,9 @@ class ProjectDocument : public QObject {
     int currentRouteIndex() const { return state_.current_route; }
     const Route* currentRoute() const;
     const ViewSettings& view() const { return view_; }
+    // The marker map (markers modality), null when the project has none.
+    const MarkerMap* markerMap() const { return state_.marker.get(); }
+    const std::string& markerMapOrigin() const { return state_.marker_origin; }
 
     // --- Derived.
     const LocalView& localView() const { return localView_; }
@@ -84,6 +89,8 @@ class ProjectDocument : public QObject {
     void removeLoopPair(int index);
     // Replaces the maps with a newly learned robot map (user map computed from its crossings).
     void setLearnedMap(const RobotMap& robot);
+    // Replaces the marker map (opened from a file or learned by the robot); `origin` names it.
+    void setMarkerMap(const MarkerMap& map, const std::string& origin);
 
     // --- Not edits: selection and navigation.
     void setCurrentRoute(int index);
@@ -95,7 +102,8 @@ class ProjectDocument : public QObject {
     void applyState(const EditState& state);
 
   signals:
-    void mapsChanged();   // robot map, user map or loop pairs; everything else refreshes too
+    void mapsChanged(); // robot map, user map or loop pairs; everything else refreshes too
+    void markerMapChanged();
     void routesChanged(); // the routes or the current route
     void missionChanged();
     void localViewChanged();

@@ -3,6 +3,7 @@
 #include "base/input_error.hpp"
 #include "base/json_fields.hpp"
 #include "base/json_file.hpp"
+#include "markers/marker_map_io.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -55,6 +56,8 @@ std::string projectToJsonText(const ProjectData& p) {
     view["anchor_instance"] =
         p.view.anchor_instance ? ordered_json(*p.view.anchor_instance) : ordered_json(nullptr);
     j["local_view"] = view;
+    if (p.marker_map) // optional: a lights-only project's file stays as it was
+        j["marker_map"] = markerMapToJson(*p.marker_map);
     return j.dump(2) + "\n";
 }
 
@@ -63,7 +66,7 @@ ProjectData parseProject(const std::string& text, const std::string& source) {
     checkFormat(j, source, "waymark-project", kProjectVersion);
     const JsonCursor root(j, source);
     root.rejectUnknownKeys({"format", "version", "robot_map", "user_map", "loop_pairs", "routes",
-                            "current_route", "local_view"});
+                            "current_route", "local_view", "marker_map"});
     ProjectData p;
     if (root.has("robot_map") && !j.at("robot_map").is_null())
         p.robot = embedded(source, "/robot_map",
@@ -119,6 +122,9 @@ ProjectData parseProject(const std::string& text, const std::string& source) {
         if (view->has("anchor_instance") && !view->value().at("anchor_instance").is_null())
             p.view.anchor_instance = view->child("anchor_instance").string();
     }
+    if (root.has("marker_map") && !j.at("marker_map").is_null())
+        p.marker_map = embedded(source, "/marker_map",
+                                [&] { return parseMarkerMap(j.at("marker_map"), source); });
     return p;
 }
 

@@ -3,6 +3,7 @@
 #include "lights/loop_closing.hpp"
 #include "lights/robot_map.hpp"
 #include "lights/user_map.hpp"
+#include "markers/marker_map.hpp"
 #include "route/route.hpp"
 
 #include <Eigen/Core>
@@ -28,6 +29,7 @@ struct ProjectData {
     std::vector<Route> routes;
     int current_route = 0;
     ViewSettings view;
+    std::optional<MarkerMap> marker_map; // the markers modality's map (opened or learned)
 };
 
 inline constexpr int kProjectVersion = 1;

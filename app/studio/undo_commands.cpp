@@ -128,4 +128,12 @@ ReplaceMapsCommand::ReplaceMapsCommand(ProjectDocument* doc, const RobotMap& rob
         remapWaypoints(after_.routes, before_.user.get(), *after_.user);
 }
 
+SetMarkerMapCommand::SetMarkerMapCommand(ProjectDocument* doc, const MarkerMap& map,
+                                         const std::string& origin)
+    : EditStateCommand(doc, doc->state(),
+                       QCoreApplication::translate("UndoCommands", "Set marker map")) {
+    after_.marker = std::make_shared<MarkerMap>(map);
+    after_.marker_origin = origin;
+}
+
 } // namespace waymark::studio

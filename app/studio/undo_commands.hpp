@@ -75,4 +75,11 @@ class ReplaceMapsCommand : public EditStateCommand {
     ReplaceMapsCommand(ProjectDocument* doc, const RobotMap& robot);
 };
 
+// The marker map is replaced (opened from a file or learned by the robot); the lights maps and
+// routes stay.
+class SetMarkerMapCommand : public EditStateCommand {
+  public:
+    SetMarkerMapCommand(ProjectDocument* doc, const MarkerMap& map, const std::string& origin);
+};
+
 } // namespace waymark::studio

@@ -8,6 +8,8 @@
 #include "map_view.hpp"
 #include "marker_map_dock.hpp"
 #include "marker_map_scene.hpp"
+#include "project_document.hpp"
+#include "project_file.hpp"
 
 #include "markers/marker_map_io.hpp"
 
@@ -37,6 +39,7 @@ class MarkerMapViewTest : public QObject {
     void pathStartsFromTheRobotWhenItsPoseIsKnown();
     void corruptFileLeavesTheDockUnchanged();
     void mainWindowOffersTheMarkerMap();
+    void theMarkerMapIsPartOfTheProjectWithUndo();
 
   private:
     QString writeSample();
@@ -200,7 +203,8 @@ void MarkerMapViewTest::closeLabelsTakeTurns() {
 }
 
 void MarkerMapViewTest::clickSetsTheDestinationAndPlansThePath() {
-    MarkerMapDock dock;
+    ProjectDocument doc;
+    MarkerMapDock dock(&doc);
     QSignalSpy messages(&dock, &MarkerMapDock::message);
     dock.resize(900, 600);
     dock.show();
@@ -249,7 +253,8 @@ void MarkerMapViewTest::clickSetsTheDestinationAndPlansThePath() {
 }
 
 void MarkerMapViewTest::pathStartsFromTheRobotWhenItsPoseIsKnown() {
-    MarkerMapDock dock;
+    ProjectDocument doc;
+    MarkerMapDock dock(&doc);
     QVERIFY(dock.openMarkerMap(writeSample()));
     dock.setRobotPose(Pose2(2.1, 0.1, 0.0), 0);
     QVERIFY(dock.scene()->robotItem()->isVisible());
@@ -262,7 +267,8 @@ void MarkerMapViewTest::pathStartsFromTheRobotWhenItsPoseIsKnown() {
 }
 
 void MarkerMapViewTest::corruptFileLeavesTheDockUnchanged() {
-    MarkerMapDock dock;
+    ProjectDocument doc;
+    MarkerMapDock dock(&doc);
     const QString good = writeSample();
     QVERIFY(dock.openMarkerMap(good));
     const QString title = dock.windowTitle();
@@ -310,6 +316,50 @@ void MarkerMapViewTest::mainWindowOffersTheMarkerMap() {
     QVERIFY(window.markerMapDock()->openMarkerMap(writeSample()));
     QVERIFY(window.markerMapDock()->isVisible());
     QVERIFY(window.lastMessage().contains(QStringLiteral("sample.marker-map.json")));
+}
+
+// The marker map is the project's: opening one is an undo step, and it is saved in and read
+// back from the .waymark file.
+void MarkerMapViewTest::theMarkerMapIsPartOfTheProjectWithUndo() {
+    ProjectDocument doc;
+    MarkerMapDock dock(&doc);
+    QVERIFY(!dock.markerMap());
+    QVERIFY(dock.scene()->codeItems().empty());
+    QVERIFY(dock.openMarkerMap(writeSample()));
+    QVERIFY(doc.markerMap());
+    QVERIFY(doc.isModified());
+    QCOMPARE(doc.undoStack()->count(), 1);
+    QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("Set marker map"));
+    const size_t codes = dock.scene()->codeItems().size();
+    QVERIFY(codes > 0);
+    QVERIFY(dock.windowTitle().contains(QStringLiteral("sample.marker-map.json")));
+
+    doc.undoStack()->undo();
+    QVERIFY(!doc.markerMap());
+    QVERIFY(!dock.markerMap());
+    QVERIFY(dock.scene()->codeItems().empty());
+    QCOMPARE(dock.windowTitle(), QStringLiteral("Marker map"));
+    QVERIFY(!dock.setDestination(0, {1.0, 0.0})); // nothing to plan on
+    doc.undoStack()->redo();
+    QCOMPARE(dock.scene()->codeItems().size(), codes);
+    QVERIFY(dock.setDestination(0, {4.1, 2.5}));
+
+    // Saved in the project file, read back by another document and its dock.
+    const QString path = dir_.filePath(QStringLiteral("markers.waymark"));
+    QString error;
+    QVERIFY2(doc.save(path, &error), qPrintable(error));
+    QVERIFY(!doc.isModified());
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const ProjectData data = parseProject(file.readAll().toStdString(), "markers.waymark");
+    QVERIFY(data.marker_map);
+    QCOMPARE(data.marker_map->global_maps.size(), size_t(2));
+    ProjectDocument reopened;
+    MarkerMapDock shown(&reopened);
+    QVERIFY2(reopened.open(path, &error), qPrintable(error));
+    QVERIFY(!reopened.isModified());
+    QCOMPARE(shown.scene()->codeItems().size(), codes);
+    QVERIFY(shown.windowTitle().contains(QStringLiteral("markers.waymark")));
 }
 
 QTEST_MAIN(MarkerMapViewTest)
