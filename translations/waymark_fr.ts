@@ -1,20 +1,20 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="fr">
 <context>
     <name>CodeSheet</name>
     <message>
-        <location filename="../widgets/code_sheet.cpp" line="240" />
+        <location filename="../widgets/code_sheet.cpp" line="241"/>
         <source>Waymark codes — page %1/%2 — side %3 cm</source>
         <translation>Codes Waymark — page %1/%2 — côté %3 cm</translation>
     </message>
     <message>
-        <location filename="../widgets/code_sheet.cpp" line="320" />
+        <location filename="../widgets/code_sheet.cpp" line="321"/>
         <source>cannot paint on the output device</source>
         <translation>impossible de dessiner sur le périphérique de sortie</translation>
     </message>
     <message>
-        <location filename="../widgets/code_sheet.cpp" line="334" />
+        <location filename="../widgets/code_sheet.cpp" line="334"/>
         <source>the output device refused a new page</source>
         <translation>le périphérique de sortie a refusé une nouvelle page</translation>
     </message>
@@ -22,111 +22,111 @@
 <context>
     <name>MissionStates</name>
     <message>
-        <location filename="../app/studio/state_names.cpp" line="29" />
+        <location filename="../app/studio/state_names.cpp" line="28"/>
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../app/studio/state_names.cpp" line="31" />
+        <location filename="../app/studio/state_names.cpp" line="30"/>
         <source>done</source>
         <translation>terminée</translation>
     </message>
     <message>
-        <location filename="../app/studio/state_names.cpp" line="33" />
+        <location filename="../app/studio/state_names.cpp" line="32"/>
         <source>aborted</source>
         <translation>annulée</translation>
     </message>
     <message>
-        <location filename="../app/studio/state_names.cpp" line="35" />
+        <location filename="../app/studio/state_names.cpp" line="34"/>
         <source>failed</source>
         <translation>échouée</translation>
     </message>
 </context>
 <context>
-    <name>RobotStates</name>
-    <message>
-        <location filename="../app/studio/state_names.cpp" line="12" />
-        <source>idle</source>
-        <translation>à l&apos;arrêt</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/state_names.cpp" line="14" />
-        <source>learning</source>
-        <translation>apprentissage</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/state_names.cpp" line="16" />
-        <source>navigating</source>
-        <translation>en navigation</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/state_names.cpp" line="18" />
-        <source>paused</source>
-        <translation>en pause</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/state_names.cpp" line="20" />
-        <source>stopped</source>
-        <translation>arrêté</translation>
-    </message>
-</context>
-<context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="50" />
+        <location filename="../app/studio/main_window.cpp" line="56"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Projets Waymark (*.waymark);;Tous les fichiers (*)</translation>
     </message>
 </context>
 <context>
+    <name>RobotStates</name>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="11"/>
+        <source>idle</source>
+        <translation>à l&apos;arrêt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="13"/>
+        <source>learning</source>
+        <translation>apprentissage</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="15"/>
+        <source>navigating</source>
+        <translation>en navigation</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="17"/>
+        <source>paused</source>
+        <translation>en pause</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="19"/>
+        <source>stopped</source>
+        <translation>arrêté</translation>
+    </message>
+</context>
+<context>
     <name>UndoCommands</name>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="35" />
+        <location filename="../app/studio/undo_commands.cpp" line="43"/>
         <source>Add waypoint</source>
         <translation>Ajouter un point de passage</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="41" />
+        <location filename="../app/studio/undo_commands.cpp" line="51"/>
         <source>Move waypoint %1</source>
         <translation>Déplacer le point de passage %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="54" />
+        <location filename="../app/studio/undo_commands.cpp" line="67"/>
         <source>Delete waypoint %1</source>
         <translation>Supprimer le point de passage %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="60" />
+        <location filename="../app/studio/undo_commands.cpp" line="74"/>
         <source>Reorder waypoints</source>
         <translation>Réordonner les points de passage</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="68" />
+        <location filename="../app/studio/undo_commands.cpp" line="83"/>
         <source>Rename route</source>
         <translation>Renommer l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="73" />
+        <location filename="../app/studio/undo_commands.cpp" line="89"/>
         <source>Add route</source>
         <translation>Ajouter un itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="79" />
+        <location filename="../app/studio/undo_commands.cpp" line="96"/>
         <source>Delete route</source>
         <translation>Supprimer l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="98" />
+        <location filename="../app/studio/undo_commands.cpp" line="116"/>
         <source>Use learned map</source>
         <translation>Utiliser la carte apprise</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="135" />
+        <location filename="../app/studio/undo_commands.cpp" line="134"/>
         <source>Set marker map</source>
         <translation>Définir la carte des codes</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="103" />
+        <location filename="../app/studio/undo_commands.cpp" line="122"/>
         <source>Route 1</source>
         <translation>Itinéraire 1</translation>
     </message>
@@ -134,31 +134,32 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="38" />
+        <location filename="../app/studio/studio_app.cpp" line="40"/>
         <source>Waymark studio: map editor and mission console for landmark robots.</source>
         <translation>Waymark studio : éditeur de cartes et console de mission pour robots à amers.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="43" />
+        <location filename="../app/studio/studio_app.cpp" line="46"/>
         <source>Start a simulated robot, learn its map and connect.</source>
         <translation>Démarrer un robot simulé, apprendre sa carte et se connecter.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="45" />
+        <location filename="../app/studio/studio_app.cpp" line="49"/>
         <source>Simulation speed-up for --demo (default 10).</source>
         <translation>Accélération de la simulation pour --demo (10 par défaut).</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="48" />
+        <location filename="../app/studio/studio_app.cpp" line="53"/>
         <source>User interface language (fr, ja, en).</source>
         <translation>Langue de l’interface (fr, ja, en).</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="52" />
+        <location filename="../app/studio/studio_app.cpp" line="61"/>
         <source>A .waymark project to open.</source>
         <translation>Un projet .waymark à ouvrir.</translation>
     </message>
     <message>
+        <location filename="../app/studio/studio_app.cpp" line="57"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>Une carte de marqueurs (JSON waymark-marker-map) à afficher.</translation>
     </message>
@@ -166,72 +167,72 @@
 <context>
     <name>waymark::studio::DemoSession</name>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="74" />
+        <location filename="../app/studio/demo_session.cpp" line="80"/>
         <source>waymarkd not found (looked next to waymark, in ../robotd and on PATH; set WAYMARKD to its path)</source>
         <translation>waymarkd introuvable (cherché à côté de waymark, dans ../robotd et dans le PATH ; indiquez son chemin dans WAYMARKD)</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="84" />
+        <location filename="../app/studio/demo_session.cpp" line="91"/>
         <source>the simulated robot stopped (exit status %1)</source>
         <translation>le robot simulé s’est arrêté (code de sortie %1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="90" />
+        <location filename="../app/studio/demo_session.cpp" line="98"/>
         <source>cannot start %1: %2</source>
         <translation>impossible de démarrer %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="93" />
+        <location filename="../app/studio/demo_session.cpp" line="101"/>
         <source>Starting the simulated robot…</source>
         <translation>Démarrage du robot simulé…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="104" />
+        <location filename="../app/studio/demo_session.cpp" line="115"/>
         <source>Learning the map: %1 of %2 m driven</source>
         <translation>Apprentissage de la carte : %1 m parcourus sur %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="110" />
+        <location filename="../app/studio/demo_session.cpp" line="123"/>
         <source>Tour done; building the robot map…</source>
         <translation>Parcours terminé ; construction de la carte du robot…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="112" />
+        <location filename="../app/studio/demo_session.cpp" line="127"/>
         <source>learning failed: %1</source>
         <translation>échec de l’apprentissage : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="114" />
+        <location filename="../app/studio/demo_session.cpp" line="130"/>
         <source>cannot fetch the map: %1</source>
         <translation>impossible de récupérer la carte : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="121" />
+        <location filename="../app/studio/demo_session.cpp" line="138"/>
         <source>Map learned: %1 light records</source>
         <translation>Carte apprise : %1 enregistrements de lampes</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="133" />
+        <location filename="../app/studio/demo_session.cpp" line="150"/>
         <source>the simulated robot did not start listening</source>
         <translation>le robot simulé n’a pas commencé à écouter</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="141" />
+        <location filename="../app/studio/demo_session.cpp" line="160"/>
         <source>Connecting to the simulated robot on port %1…</source>
         <translation>Connexion au robot simulé sur le port %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="149" />
+        <location filename="../app/studio/demo_session.cpp" line="170"/>
         <source>learn.start refused: %1</source>
         <translation>learn.start refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="151" />
+        <location filename="../app/studio/demo_session.cpp" line="172"/>
         <source>Learning the map…</source>
         <translation>Apprentissage de la carte…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="154" />
+        <location filename="../app/studio/demo_session.cpp" line="176"/>
         <source>learn.tour refused: %1</source>
         <translation>learn.tour refusé : %1</translation>
     </message>
@@ -239,321 +240,276 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="66" />
-        <location filename="../app/studio/main_window.cpp" line="99" />
+        <location filename="../app/studio/main_window.cpp" line="73"/>
+        <location filename="../app/studio/main_window.cpp" line="108"/>
         <source>Disconnected</source>
         <translation>Déconnecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="67" />
+        <location filename="../app/studio/main_window.cpp" line="74"/>
         <source>Robot: —</source>
         <translation>Robot : —</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="71" />
-        <location filename="../app/studio/main_window.cpp" line="549" />
+        <location filename="../app/studio/main_window.cpp" line="78"/>
+        <location filename="../app/studio/main_window.cpp" line="547"/>
         <source>Mission %p%</source>
         <translation>Mission %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="100" />
+        <location filename="../app/studio/main_window.cpp" line="111"/>
         <source>Connecting…</source>
         <translation>Connexion…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="102" />
-        <location filename="../app/studio/main_window.cpp" line="110" />
+        <location filename="../app/studio/main_window.cpp" line="114"/>
+        <location filename="../app/studio/main_window.cpp" line="123"/>
         <source>Connected to %1</source>
         <translation>Connecté à %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="107" />
+        <location filename="../app/studio/main_window.cpp" line="119"/>
         <source>Disconnected: %1</source>
         <translation>Déconnecté : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="109" />
+        <location filename="../app/studio/main_window.cpp" line="122"/>
         <source>Connected to %1 (simulation)</source>
         <translation>Connecté à %1 (simulation)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="115" />
+        <location filename="../app/studio/main_window.cpp" line="128"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 refusé (%2) : %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="121" />
+        <location filename="../app/studio/main_window.cpp" line="135"/>
         <source>Mission %1: %2</source>
         <translation>Mission %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="122" />
+        <location filename="../app/studio/main_window.cpp" line="136"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>Mission %1 : %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="138" />
+        <location filename="../app/studio/main_window.cpp" line="154"/>
         <source>Robot: %1</source>
         <translation>Robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="168" />
+        <location filename="../app/studio/main_window.cpp" line="191"/>
         <source>Local view</source>
         <translation>Vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="180" />
-        <source>Pick loop pair…</source>
-        <translation>Choisir une paire de boucle…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="181" />
-        <source>Click two records of one physical light in the robot map</source>
-        <translation>Cliquez deux enregistrements d’une même lampe dans la carte du robot</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="184" />
-        <source>Remove pair</source>
-        <translation>Retirer la paire</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="188" />
-        <source>Click the first record of the light in the robot map.</source>
-        <translation>Cliquez le premier enregistrement de la lampe dans la carte du robot.</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="205" />
-        <source>Robot map</source>
-        <translation>Carte du robot</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="221" />
+        <location filename="../app/studio/main_window.cpp" line="218"/>
         <source>route name</source>
         <translation>nom de l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="222" />
+        <location filename="../app/studio/main_window.cpp" line="219"/>
         <source>New route</source>
         <translation>Nouvel itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="223" />
+        <location filename="../app/studio/main_window.cpp" line="220"/>
         <source>Up</source>
         <translation>Monter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="224" />
+        <location filename="../app/studio/main_window.cpp" line="221"/>
         <source>Down</source>
         <translation>Descendre</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="225" />
+        <location filename="../app/studio/main_window.cpp" line="222"/>
         <source>Delete</source>
         <translation>Supprimer</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="229" />
+        <location filename="../app/studio/main_window.cpp" line="227"/>
         <source>Route %1</source>
         <translation>Itinéraire %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="260" />
+        <location filename="../app/studio/main_window.cpp" line="262"/>
         <source>Route</source>
         <translation>Itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="264" />
+        <location filename="../app/studio/main_window.cpp" line="267"/>
         <source>Robot console</source>
         <translation>Console du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="269" />
+        <location filename="../app/studio/main_window.cpp" line="273"/>
         <source>Telemetry</source>
         <translation>Télémétrie</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="273" />
+        <location filename="../app/studio/main_window.cpp" line="277"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="283" />
+        <location filename="../app/studio/main_window.cpp" line="287"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="284" />
+        <location filename="../app/studio/main_window.cpp" line="288"/>
         <source>&amp;New</source>
         <translation>&amp;Nouveau</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="288" />
+        <location filename="../app/studio/main_window.cpp" line="293"/>
         <source>&amp;Open…</source>
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="290" />
+        <location filename="../app/studio/main_window.cpp" line="297"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="294" />
+        <location filename="../app/studio/main_window.cpp" line="302"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="295" />
+        <location filename="../app/studio/main_window.cpp" line="304"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="297" />
+        <location filename="../app/studio/main_window.cpp" line="306"/>
         <source>Save &amp;As…</source>
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="328" />
+        <location filename="../app/studio/main_window.cpp" line="309"/>
         <source>&amp;Print codes…</source>
         <translation>&amp;Imprimer des codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="300" />
+        <location filename="../app/studio/main_window.cpp" line="312"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="303" />
+        <location filename="../app/studio/main_window.cpp" line="315"/>
         <source>&amp;Edit</source>
         <translation>É&amp;dition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="304" />
+        <location filename="../app/studio/main_window.cpp" line="316"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="306" />
+        <location filename="../app/studio/main_window.cpp" line="318"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="311" />
+        <location filename="../app/studio/main_window.cpp" line="323"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="312" />
+        <location filename="../app/studio/main_window.cpp" line="324"/>
         <source>&amp;Fit maps</source>
         <translation>&amp;Ajuster les cartes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="319" />
+        <location filename="../app/studio/main_window.cpp" line="333"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="320" />
+        <location filename="../app/studio/main_window.cpp" line="334"/>
         <source>E-STOP</source>
         <translation>ARRÊT D’URGENCE</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="322" />
+        <location filename="../app/studio/main_window.cpp" line="336"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>Arrêt d’urgence : le robot s’arrête immédiatement (Échap)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="324" />
+        <location filename="../app/studio/main_window.cpp" line="339"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>Arrêt d’urgence : aucun robot connecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="325" />
+        <location filename="../app/studio/main_window.cpp" line="341"/>
         <source>E-STOP sent</source>
         <translation>Arrêt d’urgence envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="329" />
+        <location filename="../app/studio/main_window.cpp" line="345"/>
         <source>Main</source>
         <translation>Principale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="355" />
+        <location filename="../app/studio/main_window.cpp" line="372"/>
         <source>Opened %1</source>
         <translation>%1 ouvert</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="368" />
+        <location filename="../app/studio/main_window.cpp" line="385"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="378" />
+        <location filename="../app/studio/main_window.cpp" line="397"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="387" />
+        <location filename="../app/studio/main_window.cpp" line="409"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="387" />
+        <location filename="../app/studio/main_window.cpp" line="409"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Le projet a des modifications non enregistrées. Les enregistrer ?</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="427" />
+        <location filename="../app/studio/main_window.cpp" line="457"/>
         <source>untitled</source>
         <translation>sans titre</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="428" />
+        <location filename="../app/studio/main_window.cpp" line="458"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="493" />
+        <location filename="../app/studio/main_window.cpp" line="512"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="515" />
-        <source>No light record there; click closer to a light.</source>
-        <translation>Aucun enregistrement de lampe ici ; cliquez plus près d’une lampe.</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="520" />
-        <source>First record %1; now click the other record of the same light.</source>
-        <translation>Premier enregistrement %1 ; cliquez maintenant l’autre enregistrement de la même lampe.</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="526" />
-        <source>Loop %1–%2 closed; user map recomputed.</source>
-        <translation>Boucle %1–%2 fermée ; carte utilisateur recalculée.</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="528" />
-        <source>Cannot close the loop %1–%2: %3</source>
-        <translation>Impossible de fermer la boucle %1–%2 : %3</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="538" />
+        <location filename="../app/studio/main_window.cpp" line="537"/>
         <source>Learning %p%</source>
         <translation>Apprentissage %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="544" />
-        <location filename="../app/studio/main_window.cpp" line="557" />
+        <location filename="../app/studio/main_window.cpp" line="543"/>
+        <location filename="../app/studio/main_window.cpp" line="556"/>
         <source>Demo: %1</source>
         <translation>Démo : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="551" />
+        <location filename="../app/studio/main_window.cpp" line="549"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="1" />
+        <location filename="../app/studio/main_window.cpp" line="162"/>
         <source>from the robot</source>
         <translation>reçue du robot</translation>
     </message>
@@ -561,88 +517,108 @@
 <context>
     <name>waymark::studio::MarkerMapDock</name>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="27"/>
+        <location filename="../app/studio/marker_map_dock.cpp" line="118"/>
         <source>Marker map</source>
         <translation>Carte de marqueurs</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="57"/>
         <source>Open &amp;marker map…</source>
         <translation>Ouvrir une carte de &amp;marqueurs…</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="59"/>
         <source>Show a learned marker map (waymark-marker-map JSON)</source>
         <translation>Afficher une carte de marqueurs apprise (JSON waymark-marker-map)</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="62"/>
         <source>Open marker map</source>
         <translation>Ouvrir une carte de marqueurs</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="63"/>
         <source>Marker maps (*.json);;All files (*)</source>
         <translation>Cartes de marqueurs (*.json);;Tous les fichiers (*)</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="84"/>
         <source>Cannot open the marker map: %1</source>
         <translation>Impossible d’ouvrir la carte de marqueurs : %1</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="117"/>
         <source>Marker map — %1</source>
         <translation>Carte de marqueurs — %1</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="100"/>
         <source>Opened marker map %1: %2 global maps, %3 observation points, %4 codes. Click on it to set a destination.</source>
         <translation>Carte de marqueurs %1 ouverte : %2 cartes globales, %3 points d’observation, %4 codes. Cliquez dessus pour choisir une destination.</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="143"/>
         <source>Open a marker map first (File → Open marker map…).</source>
         <translation>Ouvrez d’abord une carte de marqueurs (Fichier → Ouvrir une carte de marqueurs…).</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="157"/>
         <source>Destination: %1, %2 (map %3)</source>
         <translation>Destination : %1, %2 (carte %3)</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="178"/>
         <source>%1: no path, the observation points there are not linked to the start.</source>
         <translation>%1 : aucun chemin, les points d’observation de cet endroit ne sont pas reliés au départ.</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="191"/>
         <source>from the robot</source>
         <translation>depuis le robot</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="191"/>
         <source>from %1</source>
         <translation>depuis %1</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="192"/>
         <source>%1, %2 via %3</source>
         <translation>%1, %2 par %3</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="199"/>
         <source>No marker map. File → Open marker map… shows one learned in the markers modality.</source>
         <translation>Aucune carte de marqueurs. Fichier → Ouvrir une carte de marqueurs… affiche une carte apprise dans la modalité marqueurs.</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="207"/>
         <source>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; map %2: %3 points, %4 codes</source>
         <translation>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; carte %2 : %3 points, %4 codes</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="214"/>
         <source>The file holds no global map.</source>
         <translation>Le fichier ne contient aucune carte globale.</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="218"/>
         <source>Global maps are drawn side by side, %1 m apart: their frames are unrelated.</source>
         <translation>Les cartes globales sont dessinées côte à côte, à %1 m d’écart : leurs repères sont indépendants.</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="221"/>
         <source>Arrow: a code, pointing where its face looks. Ring: an observation point. Dashed: points that see a common code. Click to set a destination.</source>
         <translation>Flèche : un code, tournée vers où regarde sa face. Anneau : un point d’observation. Tirets : points qui voient un même code. Cliquez pour choisir une destination.</translation>
     </message>
     <message>
-        <location filename="../app/studio/marker_map_dock.cpp" line="1" />
+        <location filename="../app/studio/marker_map_dock.cpp" line="43"/>
         <source>Send the robot here</source>
         <translation>Envoyer le robot ici</translation>
     </message>
     <message>
-        <location filename="../app/studio/marker_map_dock.cpp" line="1" />
+        <location filename="../app/studio/marker_map_dock.cpp" line="45"/>
         <source>Upload a mission to the destination clicked on the marker map</source>
         <translation>Téléverser une mission vers la destination cliquée sur la carte des codes</translation>
     </message>
@@ -650,102 +626,105 @@
 <context>
     <name>waymark::studio::PrintCodesDialog</name>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="42" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="42"/>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="187"/>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="200"/>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="205"/>
         <source>Print codes</source>
         <translation>Imprimer des codes</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="46" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="46"/>
         <source>A01-A40 or A01,A05,B10-B12</source>
         <translation>A01-A40 ou A01,A05,B10-B12</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="47" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="47"/>
         <source>Labels separated by commas; a range such as A01-A40 keeps the zero padding. Each label once.</source>
         <translation>Étiquettes séparées par des virgules ; une plage comme A01-A40 garde les zéros initiaux. Chaque étiquette une seule fois.</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="54" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="54"/>
         <source> cm</source>
         <translation> cm</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="55" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="55"/>
         <source>Side of the printed symbol itself, without its white border (the “size” of the codes in a world file).</source>
         <translation>Côté du symbole imprimé lui-même, sans sa bordure blanche (la « size » des codes d’un fichier de monde).</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="59" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="59"/>
         <source>10 × 10 (up to 3 characters)</source>
         <translation>10 × 10 (jusqu’à 3 caractères)</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="60" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="60"/>
         <source>Automatic (smallest that fits each label)</source>
         <translation>Automatique (le plus petit qui contient chaque étiquette)</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="64" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="64"/>
         <source>A4</source>
         <translation>A4</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="65" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="65"/>
         <source>Letter</source>
         <translation>Lettre US</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="70" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="70"/>
         <source>&amp;Labels:</source>
         <translation>&amp;Étiquettes :</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="71" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="71"/>
         <source>&amp;Side:</source>
         <translation>&amp;Côté :</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="72" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="72"/>
         <source>S&amp;ymbol:</source>
         <translation>S&amp;ymbole :</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="73" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="73"/>
         <source>P&amp;aper:</source>
         <translation>P&amp;apier :</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="78" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="78"/>
         <source>Print at actual size (100 %), not “fit to page”, so that the codes have exactly this side.</source>
         <translation>Imprimez en taille réelle (100 %), pas « ajuster à la page », pour que les codes aient exactement ce côté.</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="83" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="83"/>
         <source>Pre&amp;view…</source>
         <translation>Aperç&amp;u…</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="84" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="84"/>
         <source>&amp;Print…</source>
         <translation>Im&amp;primer…</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="135" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="135"/>
         <source>Labels: %1</source>
         <translation>Étiquettes : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="142" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="142"/>
         <source>Label %1 does not fit a 10 × 10 code. Use shorter labels (3 characters, a pair of digits counting as one) or the automatic symbol size.</source>
         <translation>L’étiquette %1 ne tient pas dans un code 10 × 10. Utilisez des étiquettes plus courtes (3 caractères, une paire de chiffres comptant pour un) ou la taille de symbole automatique.</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="160" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="160"/>
         <source>Codes: %1 — per page: %2 — pages: %3</source>
         <translation>Codes : %1 — par page : %2 — pages : %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="205" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="205"/>
         <source>Printing failed: %1</source>
         <translation>Échec de l’impression : %1</translation>
     </message>
@@ -753,73 +732,73 @@
 <context>
     <name>waymark::studio::ProjectDocument</name>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="44" />
+        <location filename="../app/studio/project_document.cpp" line="46"/>
         <source>%1: cannot open: %2</source>
         <translation>%1 : impossible d’ouvrir : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="55" />
+        <location filename="../app/studio/project_document.cpp" line="59"/>
         <source>%1: %2</source>
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="66" />
+        <location filename="../app/studio/project_document.cpp" line="73"/>
         <source>%1: /loop_pairs: %2</source>
         <translation>%1 : /loop_pairs : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="74" />
+        <location filename="../app/studio/project_document.cpp" line="83"/>
         <source>%1: /user_map: %2</source>
         <translation>%1 : /user_map : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="103" />
+        <location filename="../app/studio/project_document.cpp" line="123"/>
         <source>%1: cannot save: %2</source>
         <translation>%1 : impossible d’enregistrer : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="161" />
+        <location filename="../app/studio/project_document.cpp" line="186"/>
         <source>No map yet: learn one or open a project.</source>
         <translation>Pas encore de carte : apprenez-en une ou ouvrez un projet.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="163" />
+        <location filename="../app/studio/project_document.cpp" line="188"/>
         <source>No route.</source>
         <translation>Pas d’itinéraire.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="165" />
-        <source>Route "%1": click at least two waypoints in the local view.</source>
+        <location filename="../app/studio/project_document.cpp" line="190"/>
+        <source>Route &quot;%1&quot;: click at least two waypoints in the local view.</source>
         <translation>Itinéraire « %1 » : cliquez au moins deux points de passage dans la vue locale.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="171" />
-        <location filename="../app/studio/project_document.cpp" line="173" />
+        <location filename="../app/studio/project_document.cpp" line="196"/>
+        <location filename="../app/studio/project_document.cpp" line="198"/>
         <source>Cannot convert the route: %1</source>
         <translation>Impossible de convertir l’itinéraire : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="218" />
+        <location filename="../app/studio/project_document.cpp" line="255"/>
         <source>Route %1</source>
         <translation>Itinéraire %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="260" />
+        <location filename="../app/studio/project_document.cpp" line="305"/>
         <source>No robot map.</source>
         <translation>Pas de carte du robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="264" />
+        <location filename="../app/studio/project_document.cpp" line="310"/>
         <source>Pick two different light records.</source>
         <translation>Choisissez deux enregistrements de lampe différents.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="271" />
+        <location filename="../app/studio/project_document.cpp" line="318"/>
         <source>Close loop %1–%2</source>
         <translation>Fermer la boucle %1–%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="286" />
+        <location filename="../app/studio/project_document.cpp" line="334"/>
         <source>Remove loop pair</source>
         <translation>Retirer la paire de boucle</translation>
     </message>
@@ -827,157 +806,159 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="33" />
+        <location filename="../app/studio/robot_console.cpp" line="35"/>
         <source>Connection</source>
         <translation>Connexion</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="41" />
+        <location filename="../app/studio/robot_console.cpp" line="43"/>
         <source>none on loopback</source>
         <translation>aucun en boucle locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="42" />
+        <location filename="../app/studio/robot_console.cpp" line="44"/>
         <source>Host</source>
         <translation>Hôte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="43" />
+        <location filename="../app/studio/robot_console.cpp" line="45"/>
         <source>Port</source>
         <translation>Port</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="44" />
+        <location filename="../app/studio/robot_console.cpp" line="46"/>
         <source>Token</source>
         <translation>Jeton</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="46" />
+        <location filename="../app/studio/robot_console.cpp" line="48"/>
         <source>Connect</source>
         <translation>Connecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="47" />
+        <location filename="../app/studio/robot_console.cpp" line="49"/>
         <source>Disconnect</source>
         <translation>Déconnecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="53" />
+        <location filename="../app/studio/robot_console.cpp" line="55"/>
         <source>Learning</source>
         <translation>Apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="55" />
+        <location filename="../app/studio/robot_console.cpp" line="57"/>
         <source>Start learning</source>
         <translation>Démarrer l’apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="56" />
+        <location filename="../app/studio/robot_console.cpp" line="58"/>
         <source>Stop and fetch map</source>
         <translation>Arrêter et récupérer la carte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="58" />
+        <location filename="../app/studio/robot_console.cpp" line="63"/>
+        <location filename="../app/studio/robot_console.cpp" line="78"/>
         <source>crossing label</source>
         <translation>nom du croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="59" />
+        <location filename="../app/studio/robot_console.cpp" line="64"/>
+        <location filename="../app/studio/robot_console.cpp" line="79"/>
         <source>Mark crossing</source>
         <translation>Marquer le croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="64" />
+        <location filename="../app/studio/robot_console.cpp" line="70"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>Téléopération : cliquez ici, puis conduisez avec les flèches.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="69" />
+        <location filename="../app/studio/robot_console.cpp" line="83"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="71" />
+        <location filename="../app/studio/robot_console.cpp" line="85"/>
         <source>Robot is at route start</source>
         <translation>Le robot est au départ de l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="72" />
+        <location filename="../app/studio/robot_console.cpp" line="86"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>Indiquer au robot que sa pose est le départ de la mission convertie</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="73" />
+        <location filename="../app/studio/robot_console.cpp" line="87"/>
         <source>Upload</source>
         <translation>Envoyer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="74" />
+        <location filename="../app/studio/robot_console.cpp" line="88"/>
         <source>Start</source>
         <translation>Démarrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="75" />
+        <location filename="../app/studio/robot_console.cpp" line="89"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="76" />
+        <location filename="../app/studio/robot_console.cpp" line="90"/>
         <source>Resume</source>
         <translation>Reprendre</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="77" />
+        <location filename="../app/studio/robot_console.cpp" line="91"/>
         <source>Abort</source>
         <translation>Abandonner</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="99" />
+        <location filename="../app/studio/robot_console.cpp" line="122"/>
         <source>Robot map received.</source>
         <translation>Carte du robot reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="151" />
+        <location filename="../app/studio/robot_console.cpp" line="195"/>
         <source>Mission uploaded as %1.</source>
         <translation>Mission envoyée sous le nom %1.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="60"/>
         <source>Ceiling lights</source>
         <translation>Plafonniers</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="61"/>
         <source>DataMatrix codes</source>
         <translation>Codes DataMatrix</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="77"/>
         <source>observation point (empty: automatic)</source>
-        <translation>point d'observation (vide : automatique)</translation>
+        <translation>point d&apos;observation (vide : automatique)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="79"/>
         <source>Mark observation point</source>
-        <translation>Marquer le point d'observation</translation>
+        <translation>Marquer le point d&apos;observation</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="118"/>
         <source>Marker map received.</source>
         <translation>Carte des codes reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="135"/>
         <source>Head sweep at the observation point…</source>
-        <translation>Balayage de la tête au point d'observation…</translation>
+        <translation>Balayage de la tête au point d&apos;observation…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="138"/>
         <source>Observation point %1 mapped: %2 codes.</source>
-        <translation>Point d'observation %1 cartographié : %2 codes.</translation>
+        <translation>Point d&apos;observation %1 cartographié : %2 codes.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="215"/>
         <source>Destination mission uploaded as %1; press Start.</source>
         <translation>Mission vers la destination téléversée sous %1 ; appuyez sur Démarrer.</translation>
     </message>
@@ -985,41 +966,89 @@
 <context>
     <name>waymark::studio::RobotLink</name>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="21" />
+        <location filename="../app/studio/robot_link.cpp" line="26"/>
         <source>robot refused hello: %1</source>
         <translation>le robot a refusé hello : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="30" />
+        <location filename="../app/studio/robot_link.cpp" line="35"/>
         <source>bad hello reply: %1</source>
         <translation>réponse à hello invalide : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="39" />
+        <location filename="../app/studio/robot_link.cpp" line="45"/>
         <source>connection closed by the robot</source>
         <translation>connexion fermée par le robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="79" />
-        <location filename="../app/studio/robot_link.cpp" line="87" />
+        <location filename="../app/studio/robot_link.cpp" line="88"/>
+        <location filename="../app/studio/robot_link.cpp" line="96"/>
         <source>disconnected</source>
         <translation>déconnecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="123" />
+        <location filename="../app/studio/robot_link.cpp" line="134"/>
         <source>unreadable data from the robot: %1</source>
         <translation>données illisibles du robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="132" />
+        <location filename="../app/studio/robot_link.cpp" line="143"/>
         <source>robot error: %1</source>
         <translation>erreur du robot : %1</translation>
     </message>
 </context>
 <context>
+    <name>waymark::studio::RobotMapDock</name>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="21"/>
+        <source>Robot map</source>
+        <translation>Carte du robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="32"/>
+        <source>Pick loop pair…</source>
+        <translation>Choisir une paire de boucle…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="33"/>
+        <source>Click two records of one physical light in the robot map</source>
+        <translation>Cliquez deux enregistrements d’une même lampe dans la carte du robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="36"/>
+        <source>Remove pair</source>
+        <translation>Retirer la paire</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="84"/>
+        <source>Click the first record of the light in the robot map.</source>
+        <translation>Cliquez le premier enregistrement de la lampe dans la carte du robot.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="92"/>
+        <source>No light record there; click closer to a light.</source>
+        <translation>Aucun enregistrement de lampe ici ; cliquez plus près d’une lampe.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="97"/>
+        <source>First record %1; now click the other record of the same light.</source>
+        <translation>Premier enregistrement %1 ; cliquez maintenant l’autre enregistrement de la même lampe.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="104"/>
+        <source>Loop %1–%2 closed; user map recomputed.</source>
+        <translation>Boucle %1–%2 fermée ; carte utilisateur recalculée.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="106"/>
+        <source>Cannot close the loop %1–%2: %3</source>
+        <translation>Impossible de fermer la boucle %1–%2 : %3</translation>
+    </message>
+</context>
+<context>
     <name>waymark::widgets::LocalViewWidget</name>
     <message>
-        <location filename="../widgets/local_view_widget.cpp" line="48" />
+        <location filename="../widgets/local_view_widget.cpp" line="53"/>
         <source>%1 (record %2)</source>
         <translation>%1 (enregistrement %2)</translation>
     </message>
@@ -1027,6 +1056,7 @@
 <context>
     <name>waymark::widgets::MarkerMapScene</name>
     <message>
+        <location filename="../widgets/marker_map_scene.cpp" line="363"/>
         <source>map %1</source>
         <translation>carte %1</translation>
     </message>
@@ -1034,42 +1064,42 @@
 <context>
     <name>waymark::widgets::MissionStepsModel</name>
     <message>
-        <location filename="../widgets/route_models.cpp" line="114" />
+        <location filename="../widgets/route_models.cpp" line="137"/>
         <source>segment</source>
         <translation>segment</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="125" />
+        <location filename="../widgets/route_models.cpp" line="152"/>
         <source>jump</source>
         <translation>saut</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="128" />
+        <location filename="../widgets/route_models.cpp" line="158"/>
         <source>rotation %1°</source>
         <translation>rotation %1°</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="137" />
+        <location filename="../widgets/route_models.cpp" line="169"/>
         <source>#</source>
         <translation>n°</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="138" />
+        <location filename="../widgets/route_models.cpp" line="171"/>
         <source>Step</source>
         <translation>Étape</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="139" />
+        <location filename="../widgets/route_models.cpp" line="173"/>
         <source>From</source>
         <translation>De</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="140" />
+        <location filename="../widgets/route_models.cpp" line="175"/>
         <source>To</source>
         <translation>À</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="141" />
+        <location filename="../widgets/route_models.cpp" line="177"/>
         <source>Landmarks</source>
         <translation>Amers</translation>
     </message>
@@ -1077,32 +1107,32 @@
 <context>
     <name>waymark::widgets::RouteTableModel</name>
     <message>
-        <location filename="../widgets/route_models.cpp" line="47" />
+        <location filename="../widgets/route_models.cpp" line="52"/>
         <source>(any)</source>
         <translation>(au choix)</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="60" />
+        <location filename="../widgets/route_models.cpp" line="69"/>
         <source>#</source>
         <translation>n°</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="61" />
+        <location filename="../widgets/route_models.cpp" line="71"/>
         <source>Light</source>
         <translation>Lampe</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="62" />
+        <location filename="../widgets/route_models.cpp" line="73"/>
         <source>Instance</source>
         <translation>Enregistrement</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="63" />
+        <location filename="../widgets/route_models.cpp" line="75"/>
         <source>Offset x (m)</source>
         <translation>Décalage x (m)</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="64" />
+        <location filename="../widgets/route_models.cpp" line="77"/>
         <source>Offset y (m)</source>
         <translation>Décalage y (m)</translation>
     </message>
@@ -1110,28 +1140,28 @@
 <context>
     <name>waymark::widgets::TelemetryPlot</name>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="25" />
+        <location filename="../widgets/telemetry_plot.cpp" line="25"/>
         <source>robot time (s)</source>
         <translation>temps du robot (s)</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="26" />
+        <location filename="../widgets/telemetry_plot.cpp" line="26"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="28" />
-        <location filename="../widgets/telemetry_plot.cpp" line="36" />
+        <location filename="../widgets/telemetry_plot.cpp" line="28"/>
+        <location filename="../widgets/telemetry_plot.cpp" line="36"/>
         <source>corrections</source>
         <translation>corrections</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="30" />
+        <location filename="../widgets/telemetry_plot.cpp" line="30"/>
         <source>pose error (m)</source>
         <translation>erreur de pose (m)</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="33" />
+        <location filename="../widgets/telemetry_plot.cpp" line="33"/>
         <source>speed (m/s)</source>
         <translation>vitesse (m/s)</translation>
     </message>

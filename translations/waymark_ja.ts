@@ -1,20 +1,20 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="ja">
 <context>
     <name>CodeSheet</name>
     <message>
-        <location filename="../widgets/code_sheet.cpp" line="240" />
+        <location filename="../widgets/code_sheet.cpp" line="241"/>
         <source>Waymark codes — page %1/%2 — side %3 cm</source>
         <translation>Waymark コード — ページ %1/%2 — 一辺 %3 cm</translation>
     </message>
     <message>
-        <location filename="../widgets/code_sheet.cpp" line="320" />
+        <location filename="../widgets/code_sheet.cpp" line="321"/>
         <source>cannot paint on the output device</source>
         <translation>出力デバイスに描画できません</translation>
     </message>
     <message>
-        <location filename="../widgets/code_sheet.cpp" line="334" />
+        <location filename="../widgets/code_sheet.cpp" line="334"/>
         <source>the output device refused a new page</source>
         <translation>出力デバイスが新しいページを受け付けませんでした</translation>
     </message>
@@ -22,111 +22,111 @@
 <context>
     <name>MissionStates</name>
     <message>
-        <location filename="../app/studio/state_names.cpp" line="29" />
+        <location filename="../app/studio/state_names.cpp" line="28"/>
         <source>running</source>
         <translation>実行中</translation>
     </message>
     <message>
-        <location filename="../app/studio/state_names.cpp" line="31" />
+        <location filename="../app/studio/state_names.cpp" line="30"/>
         <source>done</source>
         <translation>完了</translation>
     </message>
     <message>
-        <location filename="../app/studio/state_names.cpp" line="33" />
+        <location filename="../app/studio/state_names.cpp" line="32"/>
         <source>aborted</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../app/studio/state_names.cpp" line="35" />
+        <location filename="../app/studio/state_names.cpp" line="34"/>
         <source>failed</source>
         <translation>失敗</translation>
     </message>
 </context>
 <context>
-    <name>RobotStates</name>
-    <message>
-        <location filename="../app/studio/state_names.cpp" line="12" />
-        <source>idle</source>
-        <translation>待機中</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/state_names.cpp" line="14" />
-        <source>learning</source>
-        <translation>学習中</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/state_names.cpp" line="16" />
-        <source>navigating</source>
-        <translation>走行中</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/state_names.cpp" line="18" />
-        <source>paused</source>
-        <translation>一時停止</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/state_names.cpp" line="20" />
-        <source>stopped</source>
-        <translation>停止</translation>
-    </message>
-</context>
-<context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="50" />
+        <location filename="../app/studio/main_window.cpp" line="56"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Waymark プロジェクト (*.waymark);;すべてのファイル (*)</translation>
     </message>
 </context>
 <context>
+    <name>RobotStates</name>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="11"/>
+        <source>idle</source>
+        <translation>待機中</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="13"/>
+        <source>learning</source>
+        <translation>学習中</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="15"/>
+        <source>navigating</source>
+        <translation>走行中</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="17"/>
+        <source>paused</source>
+        <translation>一時停止</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/state_names.cpp" line="19"/>
+        <source>stopped</source>
+        <translation>停止</translation>
+    </message>
+</context>
+<context>
     <name>UndoCommands</name>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="35" />
+        <location filename="../app/studio/undo_commands.cpp" line="43"/>
         <source>Add waypoint</source>
         <translation>経由点を追加</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="41" />
+        <location filename="../app/studio/undo_commands.cpp" line="51"/>
         <source>Move waypoint %1</source>
         <translation>経由点 %1 を移動</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="54" />
+        <location filename="../app/studio/undo_commands.cpp" line="67"/>
         <source>Delete waypoint %1</source>
         <translation>経由点 %1 を削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="60" />
+        <location filename="../app/studio/undo_commands.cpp" line="74"/>
         <source>Reorder waypoints</source>
         <translation>経由点を並べ替え</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="68" />
+        <location filename="../app/studio/undo_commands.cpp" line="83"/>
         <source>Rename route</source>
         <translation>ルート名を変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="73" />
+        <location filename="../app/studio/undo_commands.cpp" line="89"/>
         <source>Add route</source>
         <translation>ルートを追加</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="79" />
+        <location filename="../app/studio/undo_commands.cpp" line="96"/>
         <source>Delete route</source>
         <translation>ルートを削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="98" />
+        <location filename="../app/studio/undo_commands.cpp" line="116"/>
         <source>Use learned map</source>
         <translation>学習した地図を使用</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="135" />
+        <location filename="../app/studio/undo_commands.cpp" line="134"/>
         <source>Set marker map</source>
         <translation>マーカー地図を設定</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="103" />
+        <location filename="../app/studio/undo_commands.cpp" line="122"/>
         <source>Route 1</source>
         <translation>ルート 1</translation>
     </message>
@@ -134,31 +134,32 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="38" />
+        <location filename="../app/studio/studio_app.cpp" line="40"/>
         <source>Waymark studio: map editor and mission console for landmark robots.</source>
         <translation>Waymark スタジオ：ランドマーク型ロボットの地図エディタとミッションコンソール。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="43" />
+        <location filename="../app/studio/studio_app.cpp" line="46"/>
         <source>Start a simulated robot, learn its map and connect.</source>
         <translation>模擬ロボットを起動し、地図を学習して接続します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="45" />
+        <location filename="../app/studio/studio_app.cpp" line="49"/>
         <source>Simulation speed-up for --demo (default 10).</source>
         <translation>--demo のシミュレーション倍速（既定値 10）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="48" />
+        <location filename="../app/studio/studio_app.cpp" line="53"/>
         <source>User interface language (fr, ja, en).</source>
         <translation>表示言語（fr、ja、en）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="52" />
+        <location filename="../app/studio/studio_app.cpp" line="61"/>
         <source>A .waymark project to open.</source>
         <translation>開く .waymark プロジェクト。</translation>
     </message>
     <message>
+        <location filename="../app/studio/studio_app.cpp" line="57"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>表示するマーカーマップ（waymark-marker-map JSON）。</translation>
     </message>
@@ -166,72 +167,72 @@
 <context>
     <name>waymark::studio::DemoSession</name>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="74" />
+        <location filename="../app/studio/demo_session.cpp" line="80"/>
         <source>waymarkd not found (looked next to waymark, in ../robotd and on PATH; set WAYMARKD to its path)</source>
         <translation>waymarkd が見つかりません（waymark と同じ場所、../robotd、PATH を探しました。WAYMARKD にパスを設定してください）</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="84" />
+        <location filename="../app/studio/demo_session.cpp" line="91"/>
         <source>the simulated robot stopped (exit status %1)</source>
         <translation>模擬ロボットが停止しました（終了コード %1）</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="90" />
+        <location filename="../app/studio/demo_session.cpp" line="98"/>
         <source>cannot start %1: %2</source>
         <translation>%1 を起動できません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="93" />
+        <location filename="../app/studio/demo_session.cpp" line="101"/>
         <source>Starting the simulated robot…</source>
         <translation>模擬ロボットを起動中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="104" />
+        <location filename="../app/studio/demo_session.cpp" line="115"/>
         <source>Learning the map: %1 of %2 m driven</source>
         <translation>地図を学習中：%2 m 中 %1 m 走行</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="110" />
+        <location filename="../app/studio/demo_session.cpp" line="123"/>
         <source>Tour done; building the robot map…</source>
         <translation>走行完了。ロボット地図を作成中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="112" />
+        <location filename="../app/studio/demo_session.cpp" line="127"/>
         <source>learning failed: %1</source>
         <translation>学習に失敗しました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="114" />
+        <location filename="../app/studio/demo_session.cpp" line="130"/>
         <source>cannot fetch the map: %1</source>
         <translation>地図を取得できません：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="121" />
+        <location filename="../app/studio/demo_session.cpp" line="138"/>
         <source>Map learned: %1 light records</source>
         <translation>地図を学習しました：照明の記録 %1 件</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="133" />
+        <location filename="../app/studio/demo_session.cpp" line="150"/>
         <source>the simulated robot did not start listening</source>
         <translation>模擬ロボットが待ち受けを開始しませんでした</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="141" />
+        <location filename="../app/studio/demo_session.cpp" line="160"/>
         <source>Connecting to the simulated robot on port %1…</source>
         <translation>ポート %1 の模擬ロボットに接続中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="149" />
+        <location filename="../app/studio/demo_session.cpp" line="170"/>
         <source>learn.start refused: %1</source>
         <translation>learn.start が拒否されました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="151" />
+        <location filename="../app/studio/demo_session.cpp" line="172"/>
         <source>Learning the map…</source>
         <translation>地図を学習中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="154" />
+        <location filename="../app/studio/demo_session.cpp" line="176"/>
         <source>learn.tour refused: %1</source>
         <translation>learn.tour が拒否されました：%1</translation>
     </message>
@@ -239,321 +240,276 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="66" />
-        <location filename="../app/studio/main_window.cpp" line="99" />
+        <location filename="../app/studio/main_window.cpp" line="73"/>
+        <location filename="../app/studio/main_window.cpp" line="108"/>
         <source>Disconnected</source>
         <translation>未接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="67" />
+        <location filename="../app/studio/main_window.cpp" line="74"/>
         <source>Robot: —</source>
         <translation>ロボット：—</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="71" />
-        <location filename="../app/studio/main_window.cpp" line="549" />
+        <location filename="../app/studio/main_window.cpp" line="78"/>
+        <location filename="../app/studio/main_window.cpp" line="547"/>
         <source>Mission %p%</source>
         <translation>ミッション %p%</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="100" />
+        <location filename="../app/studio/main_window.cpp" line="111"/>
         <source>Connecting…</source>
         <translation>接続中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="102" />
-        <location filename="../app/studio/main_window.cpp" line="110" />
+        <location filename="../app/studio/main_window.cpp" line="114"/>
+        <location filename="../app/studio/main_window.cpp" line="123"/>
         <source>Connected to %1</source>
         <translation>%1 に接続済み</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="107" />
+        <location filename="../app/studio/main_window.cpp" line="119"/>
         <source>Disconnected: %1</source>
         <translation>切断されました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="109" />
+        <location filename="../app/studio/main_window.cpp" line="122"/>
         <source>Connected to %1 (simulation)</source>
         <translation>%1 に接続済み（シミュレーション）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="115" />
+        <location filename="../app/studio/main_window.cpp" line="128"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 が拒否されました（%2）：%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="121" />
+        <location filename="../app/studio/main_window.cpp" line="135"/>
         <source>Mission %1: %2</source>
         <translation>ミッション %1：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="122" />
+        <location filename="../app/studio/main_window.cpp" line="136"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>ミッション %1：%2（%3）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="138" />
+        <location filename="../app/studio/main_window.cpp" line="154"/>
         <source>Robot: %1</source>
         <translation>ロボット：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="168" />
+        <location filename="../app/studio/main_window.cpp" line="191"/>
         <source>Local view</source>
         <translation>ローカルビュー</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="180" />
-        <source>Pick loop pair…</source>
-        <translation>ループの組を選ぶ…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="181" />
-        <source>Click two records of one physical light in the robot map</source>
-        <translation>ロボット地図で同じ照明の記録を 2 つクリックしてください</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="184" />
-        <source>Remove pair</source>
-        <translation>組を削除</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="188" />
-        <source>Click the first record of the light in the robot map.</source>
-        <translation>ロボット地図で照明の 1 つ目の記録をクリックしてください。</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="205" />
-        <source>Robot map</source>
-        <translation>ロボット地図</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="221" />
+        <location filename="../app/studio/main_window.cpp" line="218"/>
         <source>route name</source>
         <translation>ルート名</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="222" />
+        <location filename="../app/studio/main_window.cpp" line="219"/>
         <source>New route</source>
         <translation>新しいルート</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="223" />
+        <location filename="../app/studio/main_window.cpp" line="220"/>
         <source>Up</source>
         <translation>上へ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="224" />
+        <location filename="../app/studio/main_window.cpp" line="221"/>
         <source>Down</source>
         <translation>下へ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="225" />
+        <location filename="../app/studio/main_window.cpp" line="222"/>
         <source>Delete</source>
         <translation>削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="229" />
+        <location filename="../app/studio/main_window.cpp" line="227"/>
         <source>Route %1</source>
         <translation>ルート %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="260" />
+        <location filename="../app/studio/main_window.cpp" line="262"/>
         <source>Route</source>
         <translation>ルート</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="264" />
+        <location filename="../app/studio/main_window.cpp" line="267"/>
         <source>Robot console</source>
         <translation>ロボットコンソール</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="269" />
+        <location filename="../app/studio/main_window.cpp" line="273"/>
         <source>Telemetry</source>
         <translation>テレメトリ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="273" />
+        <location filename="../app/studio/main_window.cpp" line="277"/>
         <source>Log</source>
         <translation>ログ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="283" />
+        <location filename="../app/studio/main_window.cpp" line="287"/>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="284" />
+        <location filename="../app/studio/main_window.cpp" line="288"/>
         <source>&amp;New</source>
         <translation>新規(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="288" />
+        <location filename="../app/studio/main_window.cpp" line="293"/>
         <source>&amp;Open…</source>
         <translation>開く(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="290" />
+        <location filename="../app/studio/main_window.cpp" line="297"/>
         <source>Open project</source>
         <translation>プロジェクトを開く</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="294" />
+        <location filename="../app/studio/main_window.cpp" line="302"/>
         <source>Open &amp;Recent</source>
         <translation>最近使ったファイル(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="295" />
+        <location filename="../app/studio/main_window.cpp" line="304"/>
         <source>&amp;Save</source>
         <translation>保存(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="297" />
+        <location filename="../app/studio/main_window.cpp" line="306"/>
         <source>Save &amp;As…</source>
         <translation>名前を付けて保存(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="328" />
+        <location filename="../app/studio/main_window.cpp" line="309"/>
         <source>&amp;Print codes…</source>
         <translation>コードを印刷(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="300" />
+        <location filename="../app/studio/main_window.cpp" line="312"/>
         <source>&amp;Quit</source>
         <translation>終了(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="303" />
+        <location filename="../app/studio/main_window.cpp" line="315"/>
         <source>&amp;Edit</source>
         <translation>編集(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="304" />
+        <location filename="../app/studio/main_window.cpp" line="316"/>
         <source>&amp;Undo</source>
         <translation>元に戻す(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="306" />
+        <location filename="../app/studio/main_window.cpp" line="318"/>
         <source>&amp;Redo</source>
         <translation>やり直し(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="311" />
+        <location filename="../app/studio/main_window.cpp" line="323"/>
         <source>&amp;View</source>
         <translation>表示(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="312" />
+        <location filename="../app/studio/main_window.cpp" line="324"/>
         <source>&amp;Fit maps</source>
         <translation>地図を全体表示(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="319" />
+        <location filename="../app/studio/main_window.cpp" line="333"/>
         <source>&amp;Robot</source>
         <translation>ロボット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="320" />
+        <location filename="../app/studio/main_window.cpp" line="334"/>
         <source>E-STOP</source>
         <translation>非常停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="322" />
+        <location filename="../app/studio/main_window.cpp" line="336"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>非常停止：ロボットを直ちに停止します（Esc）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="324" />
+        <location filename="../app/studio/main_window.cpp" line="339"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>非常停止：ロボットに接続されていません</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="325" />
+        <location filename="../app/studio/main_window.cpp" line="341"/>
         <source>E-STOP sent</source>
         <translation>非常停止を送信しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="329" />
+        <location filename="../app/studio/main_window.cpp" line="345"/>
         <source>Main</source>
         <translation>メイン</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="355" />
+        <location filename="../app/studio/main_window.cpp" line="372"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="368" />
+        <location filename="../app/studio/main_window.cpp" line="385"/>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="378" />
+        <location filename="../app/studio/main_window.cpp" line="397"/>
         <source>Save project</source>
         <translation>プロジェクトを保存</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="387" />
+        <location filename="../app/studio/main_window.cpp" line="409"/>
         <source>Unsaved changes</source>
         <translation>未保存の変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="387" />
+        <location filename="../app/studio/main_window.cpp" line="409"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>プロジェクトに未保存の変更があります。保存しますか？</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="427" />
+        <location filename="../app/studio/main_window.cpp" line="457"/>
         <source>untitled</source>
         <translation>無題</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="428" />
+        <location filename="../app/studio/main_window.cpp" line="458"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="493" />
+        <location filename="../app/studio/main_window.cpp" line="512"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>ミッション：区間 %1、ジャンプ %2、%3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="515" />
-        <source>No light record there; click closer to a light.</source>
-        <translation>そこには照明の記録がありません。照明の近くをクリックしてください。</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="520" />
-        <source>First record %1; now click the other record of the same light.</source>
-        <translation>1 つ目の記録は %1 です。同じ照明のもう一方の記録をクリックしてください。</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="526" />
-        <source>Loop %1–%2 closed; user map recomputed.</source>
-        <translation>ループ %1–%2 を閉じ、ユーザー地図を再計算しました。</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="528" />
-        <source>Cannot close the loop %1–%2: %3</source>
-        <translation>ループ %1–%2 を閉じられません：%3</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="538" />
+        <location filename="../app/studio/main_window.cpp" line="537"/>
         <source>Learning %p%</source>
         <translation>学習 %p%</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="544" />
-        <location filename="../app/studio/main_window.cpp" line="557" />
+        <location filename="../app/studio/main_window.cpp" line="543"/>
+        <location filename="../app/studio/main_window.cpp" line="556"/>
         <source>Demo: %1</source>
         <translation>デモ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="551" />
+        <location filename="../app/studio/main_window.cpp" line="549"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="1" />
+        <location filename="../app/studio/main_window.cpp" line="162"/>
         <source>from the robot</source>
         <translation>ロボットから</translation>
     </message>
@@ -561,88 +517,108 @@
 <context>
     <name>waymark::studio::MarkerMapDock</name>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="27"/>
+        <location filename="../app/studio/marker_map_dock.cpp" line="118"/>
         <source>Marker map</source>
         <translation>マーカーマップ</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="57"/>
         <source>Open &amp;marker map…</source>
         <translation>マーカーマップを開く(&amp;M)…</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="59"/>
         <source>Show a learned marker map (waymark-marker-map JSON)</source>
         <translation>学習済みマーカーマップを表示します（waymark-marker-map JSON）</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="62"/>
         <source>Open marker map</source>
         <translation>マーカーマップを開く</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="63"/>
         <source>Marker maps (*.json);;All files (*)</source>
         <translation>マーカーマップ (*.json);;すべてのファイル (*)</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="84"/>
         <source>Cannot open the marker map: %1</source>
         <translation>マーカーマップを開けません: %1</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="117"/>
         <source>Marker map — %1</source>
         <translation>マーカーマップ — %1</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="100"/>
         <source>Opened marker map %1: %2 global maps, %3 observation points, %4 codes. Click on it to set a destination.</source>
         <translation>マーカーマップ %1 を開きました: グローバルマップ %2 個、観測点 %3 個、コード %4 個。クリックして目的地を設定します。</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="143"/>
         <source>Open a marker map first (File → Open marker map…).</source>
         <translation>先にマーカーマップを開いてください（ファイル → マーカーマップを開く…）。</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="157"/>
         <source>Destination: %1, %2 (map %3)</source>
         <translation>目的地: %1, %2（マップ %3）</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="178"/>
         <source>%1: no path, the observation points there are not linked to the start.</source>
         <translation>%1: 経路がありません。そこの観測点は出発点とつながっていません。</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="191"/>
         <source>from the robot</source>
         <translation>ロボットから</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="191"/>
         <source>from %1</source>
         <translation>%1 から</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="192"/>
         <source>%1, %2 via %3</source>
         <translation>%1、%2、経由: %3</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="199"/>
         <source>No marker map. File → Open marker map… shows one learned in the markers modality.</source>
         <translation>マーカーマップがありません。ファイル → マーカーマップを開く… で、マーカー方式で学習したマップを表示します。</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="207"/>
         <source>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; map %2: %3 points, %4 codes</source>
         <translation>&lt;span style=&quot;color:%1&quot;&gt;■&lt;/span&gt; マップ %2: 観測点 %3、コード %4</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="214"/>
         <source>The file holds no global map.</source>
         <translation>このファイルにはグローバルマップがありません。</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="218"/>
         <source>Global maps are drawn side by side, %1 m apart: their frames are unrelated.</source>
         <translation>グローバルマップは %1 m 間隔で横に並べて描かれます。座標系は互いに無関係です。</translation>
     </message>
     <message>
+        <location filename="../app/studio/marker_map_dock.cpp" line="221"/>
         <source>Arrow: a code, pointing where its face looks. Ring: an observation point. Dashed: points that see a common code. Click to set a destination.</source>
         <translation>矢印: コード（印刷面の向き）。円: 観測点。破線: 共通のコードが見える観測点どうし。クリックで目的地を設定します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/marker_map_dock.cpp" line="1" />
+        <location filename="../app/studio/marker_map_dock.cpp" line="43"/>
         <source>Send the robot here</source>
         <translation>ロボットをここへ送る</translation>
     </message>
     <message>
-        <location filename="../app/studio/marker_map_dock.cpp" line="1" />
+        <location filename="../app/studio/marker_map_dock.cpp" line="45"/>
         <source>Upload a mission to the destination clicked on the marker map</source>
         <translation>マーカー地図でクリックした目的地へのミッションをアップロード</translation>
     </message>
@@ -650,102 +626,105 @@
 <context>
     <name>waymark::studio::PrintCodesDialog</name>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="42" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="42"/>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="187"/>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="200"/>
+        <location filename="../app/studio/print_codes_dialog.cpp" line="205"/>
         <source>Print codes</source>
         <translation>コードの印刷</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="46" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="46"/>
         <source>A01-A40 or A01,A05,B10-B12</source>
         <translation>A01-A40 または A01,A05,B10-B12</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="47" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="47"/>
         <source>Labels separated by commas; a range such as A01-A40 keeps the zero padding. Each label once.</source>
         <translation>ラベルはカンマで区切ります。A01-A40 のような範囲は先頭のゼロを保ちます。各ラベルは一度だけです。</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="54" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="54"/>
         <source> cm</source>
         <translation> cm</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="55" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="55"/>
         <source>Side of the printed symbol itself, without its white border (the “size” of the codes in a world file).</source>
         <translation>印刷されるシンボル自体の一辺の長さです。白い余白は含みません（ワールドファイルのコードの「size」）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="59" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="59"/>
         <source>10 × 10 (up to 3 characters)</source>
         <translation>10 × 10（最大 3 文字）</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="60" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="60"/>
         <source>Automatic (smallest that fits each label)</source>
         <translation>自動（各ラベルが収まる最小のサイズ）</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="64" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="64"/>
         <source>A4</source>
         <translation>A4</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="65" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="65"/>
         <source>Letter</source>
         <translation>レター</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="70" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="70"/>
         <source>&amp;Labels:</source>
         <translation>ラベル(&amp;L):</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="71" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="71"/>
         <source>&amp;Side:</source>
         <translation>一辺(&amp;S):</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="72" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="72"/>
         <source>S&amp;ymbol:</source>
         <translation>シンボル(&amp;Y):</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="73" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="73"/>
         <source>P&amp;aper:</source>
         <translation>用紙(&amp;A):</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="78" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="78"/>
         <source>Print at actual size (100 %), not “fit to page”, so that the codes have exactly this side.</source>
         <translation>コードがちょうどこの大きさになるよう、「用紙に合わせる」ではなく実際のサイズ（100 %）で印刷してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="83" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="83"/>
         <source>Pre&amp;view…</source>
         <translation>プレビュー(&amp;V)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="84" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="84"/>
         <source>&amp;Print…</source>
         <translation>印刷(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="135" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="135"/>
         <source>Labels: %1</source>
         <translation>ラベル: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="142" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="142"/>
         <source>Label %1 does not fit a 10 × 10 code. Use shorter labels (3 characters, a pair of digits counting as one) or the automatic symbol size.</source>
         <translation>ラベル %1 は 10 × 10 のコードに収まりません。短いラベル（3 文字まで。数字 2 桁は 1 文字と数えます）を使うか、シンボルサイズを自動にしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="160" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="160"/>
         <source>Codes: %1 — per page: %2 — pages: %3</source>
         <translation>コード: %1 — 1 ページあたり: %2 — ページ数: %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/print_codes_dialog.cpp" line="205" />
+        <location filename="../app/studio/print_codes_dialog.cpp" line="205"/>
         <source>Printing failed: %1</source>
         <translation>印刷に失敗しました: %1</translation>
     </message>
@@ -753,73 +732,73 @@
 <context>
     <name>waymark::studio::ProjectDocument</name>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="44" />
+        <location filename="../app/studio/project_document.cpp" line="46"/>
         <source>%1: cannot open: %2</source>
         <translation>%1：開けません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="55" />
+        <location filename="../app/studio/project_document.cpp" line="59"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="66" />
+        <location filename="../app/studio/project_document.cpp" line="73"/>
         <source>%1: /loop_pairs: %2</source>
         <translation>%1：/loop_pairs：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="74" />
+        <location filename="../app/studio/project_document.cpp" line="83"/>
         <source>%1: /user_map: %2</source>
         <translation>%1：/user_map：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="103" />
+        <location filename="../app/studio/project_document.cpp" line="123"/>
         <source>%1: cannot save: %2</source>
         <translation>%1：保存できません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="161" />
+        <location filename="../app/studio/project_document.cpp" line="186"/>
         <source>No map yet: learn one or open a project.</source>
         <translation>地図がありません。学習するかプロジェクトを開いてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="163" />
+        <location filename="../app/studio/project_document.cpp" line="188"/>
         <source>No route.</source>
         <translation>ルートがありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="165" />
-        <source>Route "%1": click at least two waypoints in the local view.</source>
+        <location filename="../app/studio/project_document.cpp" line="190"/>
+        <source>Route &quot;%1&quot;: click at least two waypoints in the local view.</source>
         <translation>ルート「%1」：ローカルビューで経由点を 2 つ以上クリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="171" />
-        <location filename="../app/studio/project_document.cpp" line="173" />
+        <location filename="../app/studio/project_document.cpp" line="196"/>
+        <location filename="../app/studio/project_document.cpp" line="198"/>
         <source>Cannot convert the route: %1</source>
         <translation>ルートを変換できません：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="218" />
+        <location filename="../app/studio/project_document.cpp" line="255"/>
         <source>Route %1</source>
         <translation>ルート %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="260" />
+        <location filename="../app/studio/project_document.cpp" line="305"/>
         <source>No robot map.</source>
         <translation>ロボット地図がありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="264" />
+        <location filename="../app/studio/project_document.cpp" line="310"/>
         <source>Pick two different light records.</source>
         <translation>異なる照明の記録を 2 つ選んでください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="271" />
+        <location filename="../app/studio/project_document.cpp" line="318"/>
         <source>Close loop %1–%2</source>
         <translation>ループ %1–%2 を閉じる</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="286" />
+        <location filename="../app/studio/project_document.cpp" line="334"/>
         <source>Remove loop pair</source>
         <translation>ループの組を削除</translation>
     </message>
@@ -827,157 +806,159 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="33" />
+        <location filename="../app/studio/robot_console.cpp" line="35"/>
         <source>Connection</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="41" />
+        <location filename="../app/studio/robot_console.cpp" line="43"/>
         <source>none on loopback</source>
         <translation>ループバックでは不要</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="42" />
+        <location filename="../app/studio/robot_console.cpp" line="44"/>
         <source>Host</source>
         <translation>ホスト</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="43" />
+        <location filename="../app/studio/robot_console.cpp" line="45"/>
         <source>Port</source>
         <translation>ポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="44" />
+        <location filename="../app/studio/robot_console.cpp" line="46"/>
         <source>Token</source>
         <translation>トークン</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="46" />
+        <location filename="../app/studio/robot_console.cpp" line="48"/>
         <source>Connect</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="47" />
+        <location filename="../app/studio/robot_console.cpp" line="49"/>
         <source>Disconnect</source>
         <translation>切断</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="53" />
+        <location filename="../app/studio/robot_console.cpp" line="55"/>
         <source>Learning</source>
         <translation>学習</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="55" />
+        <location filename="../app/studio/robot_console.cpp" line="57"/>
         <source>Start learning</source>
         <translation>学習を開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="56" />
+        <location filename="../app/studio/robot_console.cpp" line="58"/>
         <source>Stop and fetch map</source>
         <translation>停止して地図を取得</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="58" />
+        <location filename="../app/studio/robot_console.cpp" line="63"/>
+        <location filename="../app/studio/robot_console.cpp" line="78"/>
         <source>crossing label</source>
         <translation>交差点の名前</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="59" />
+        <location filename="../app/studio/robot_console.cpp" line="64"/>
+        <location filename="../app/studio/robot_console.cpp" line="79"/>
         <source>Mark crossing</source>
         <translation>交差点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="64" />
+        <location filename="../app/studio/robot_console.cpp" line="70"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>遠隔操作：ここをクリックし、矢印キーで操縦します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="69" />
+        <location filename="../app/studio/robot_console.cpp" line="83"/>
         <source>Mission</source>
         <translation>ミッション</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="71" />
+        <location filename="../app/studio/robot_console.cpp" line="85"/>
         <source>Robot is at route start</source>
         <translation>ロボットはルートの始点にいる</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="72" />
+        <location filename="../app/studio/robot_console.cpp" line="86"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>変換したミッションの始点を現在の姿勢としてロボットに設定します</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="73" />
+        <location filename="../app/studio/robot_console.cpp" line="87"/>
         <source>Upload</source>
         <translation>アップロード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="74" />
+        <location filename="../app/studio/robot_console.cpp" line="88"/>
         <source>Start</source>
         <translation>開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="75" />
+        <location filename="../app/studio/robot_console.cpp" line="89"/>
         <source>Pause</source>
         <translation>一時停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="76" />
+        <location filename="../app/studio/robot_console.cpp" line="90"/>
         <source>Resume</source>
         <translation>再開</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="77" />
+        <location filename="../app/studio/robot_console.cpp" line="91"/>
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="99" />
+        <location filename="../app/studio/robot_console.cpp" line="122"/>
         <source>Robot map received.</source>
         <translation>ロボット地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="151" />
+        <location filename="../app/studio/robot_console.cpp" line="195"/>
         <source>Mission uploaded as %1.</source>
         <translation>ミッションを %1 としてアップロードしました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="60"/>
         <source>Ceiling lights</source>
         <translation>天井照明</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="61"/>
         <source>DataMatrix codes</source>
         <translation>DataMatrix コード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="77"/>
         <source>observation point (empty: automatic)</source>
         <translation>観測点（空欄：自動）</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="79"/>
         <source>Mark observation point</source>
         <translation>観測点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="118"/>
         <source>Marker map received.</source>
         <translation>マーカー地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="135"/>
         <source>Head sweep at the observation point…</source>
         <translation>観測点で頭部を旋回中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="138"/>
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>観測点 %1 を地図化：コード %2 個。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="1" />
+        <location filename="../app/studio/robot_console.cpp" line="215"/>
         <source>Destination mission uploaded as %1; press Start.</source>
         <translation>目的地ミッションを %1 としてアップロードしました。開始を押してください。</translation>
     </message>
@@ -985,41 +966,89 @@
 <context>
     <name>waymark::studio::RobotLink</name>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="21" />
+        <location filename="../app/studio/robot_link.cpp" line="26"/>
         <source>robot refused hello: %1</source>
         <translation>ロボットが hello を拒否しました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="30" />
+        <location filename="../app/studio/robot_link.cpp" line="35"/>
         <source>bad hello reply: %1</source>
         <translation>hello の応答が不正です：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="39" />
+        <location filename="../app/studio/robot_link.cpp" line="45"/>
         <source>connection closed by the robot</source>
         <translation>ロボットが接続を閉じました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="79" />
-        <location filename="../app/studio/robot_link.cpp" line="87" />
+        <location filename="../app/studio/robot_link.cpp" line="88"/>
+        <location filename="../app/studio/robot_link.cpp" line="96"/>
         <source>disconnected</source>
         <translation>切断されました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="123" />
+        <location filename="../app/studio/robot_link.cpp" line="134"/>
         <source>unreadable data from the robot: %1</source>
         <translation>ロボットから読めないデータ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="132" />
+        <location filename="../app/studio/robot_link.cpp" line="143"/>
         <source>robot error: %1</source>
         <translation>ロボットのエラー：%1</translation>
     </message>
 </context>
 <context>
+    <name>waymark::studio::RobotMapDock</name>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="21"/>
+        <source>Robot map</source>
+        <translation>ロボット地図</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="32"/>
+        <source>Pick loop pair…</source>
+        <translation>ループの組を選ぶ…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="33"/>
+        <source>Click two records of one physical light in the robot map</source>
+        <translation>ロボット地図で同じ照明の記録を 2 つクリックしてください</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="36"/>
+        <source>Remove pair</source>
+        <translation>組を削除</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="84"/>
+        <source>Click the first record of the light in the robot map.</source>
+        <translation>ロボット地図で照明の 1 つ目の記録をクリックしてください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="92"/>
+        <source>No light record there; click closer to a light.</source>
+        <translation>そこには照明の記録がありません。照明の近くをクリックしてください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="97"/>
+        <source>First record %1; now click the other record of the same light.</source>
+        <translation>1 つ目の記録は %1 です。同じ照明のもう一方の記録をクリックしてください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="104"/>
+        <source>Loop %1–%2 closed; user map recomputed.</source>
+        <translation>ループ %1–%2 を閉じ、ユーザー地図を再計算しました。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="106"/>
+        <source>Cannot close the loop %1–%2: %3</source>
+        <translation>ループ %1–%2 を閉じられません：%3</translation>
+    </message>
+</context>
+<context>
     <name>waymark::widgets::LocalViewWidget</name>
     <message>
-        <location filename="../widgets/local_view_widget.cpp" line="48" />
+        <location filename="../widgets/local_view_widget.cpp" line="53"/>
         <source>%1 (record %2)</source>
         <translation>%1（記録 %2）</translation>
     </message>
@@ -1027,6 +1056,7 @@
 <context>
     <name>waymark::widgets::MarkerMapScene</name>
     <message>
+        <location filename="../widgets/marker_map_scene.cpp" line="363"/>
         <source>map %1</source>
         <translation>マップ %1</translation>
     </message>
@@ -1034,42 +1064,42 @@
 <context>
     <name>waymark::widgets::MissionStepsModel</name>
     <message>
-        <location filename="../widgets/route_models.cpp" line="114" />
+        <location filename="../widgets/route_models.cpp" line="137"/>
         <source>segment</source>
         <translation>区間</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="125" />
+        <location filename="../widgets/route_models.cpp" line="152"/>
         <source>jump</source>
         <translation>ジャンプ</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="128" />
+        <location filename="../widgets/route_models.cpp" line="158"/>
         <source>rotation %1°</source>
         <translation>回転 %1°</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="137" />
+        <location filename="../widgets/route_models.cpp" line="169"/>
         <source>#</source>
         <translation>番号</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="138" />
+        <location filename="../widgets/route_models.cpp" line="171"/>
         <source>Step</source>
         <translation>ステップ</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="139" />
+        <location filename="../widgets/route_models.cpp" line="173"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="140" />
+        <location filename="../widgets/route_models.cpp" line="175"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="141" />
+        <location filename="../widgets/route_models.cpp" line="177"/>
         <source>Landmarks</source>
         <translation>ランドマーク</translation>
     </message>
@@ -1077,32 +1107,32 @@
 <context>
     <name>waymark::widgets::RouteTableModel</name>
     <message>
-        <location filename="../widgets/route_models.cpp" line="47" />
+        <location filename="../widgets/route_models.cpp" line="52"/>
         <source>(any)</source>
         <translation>（任意）</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="60" />
+        <location filename="../widgets/route_models.cpp" line="69"/>
         <source>#</source>
         <translation>番号</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="61" />
+        <location filename="../widgets/route_models.cpp" line="71"/>
         <source>Light</source>
         <translation>照明</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="62" />
+        <location filename="../widgets/route_models.cpp" line="73"/>
         <source>Instance</source>
         <translation>記録</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="63" />
+        <location filename="../widgets/route_models.cpp" line="75"/>
         <source>Offset x (m)</source>
         <translation>オフセット x (m)</translation>
     </message>
     <message>
-        <location filename="../widgets/route_models.cpp" line="64" />
+        <location filename="../widgets/route_models.cpp" line="77"/>
         <source>Offset y (m)</source>
         <translation>オフセット y (m)</translation>
     </message>
@@ -1110,28 +1140,28 @@
 <context>
     <name>waymark::widgets::TelemetryPlot</name>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="25" />
+        <location filename="../widgets/telemetry_plot.cpp" line="25"/>
         <source>robot time (s)</source>
         <translation>ロボット時刻 (s)</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="26" />
+        <location filename="../widgets/telemetry_plot.cpp" line="26"/>
         <source>m, m/s</source>
         <translation>m、m/s</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="28" />
-        <location filename="../widgets/telemetry_plot.cpp" line="36" />
+        <location filename="../widgets/telemetry_plot.cpp" line="28"/>
+        <location filename="../widgets/telemetry_plot.cpp" line="36"/>
         <source>corrections</source>
         <translation>補正</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="30" />
+        <location filename="../widgets/telemetry_plot.cpp" line="30"/>
         <source>pose error (m)</source>
         <translation>姿勢誤差 (m)</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="33" />
+        <location filename="../widgets/telemetry_plot.cpp" line="33"/>
         <source>speed (m/s)</source>
         <translation>速度 (m/s)</translation>
     </message>

@@ -8,6 +8,7 @@
 #include "project_document.hpp"
 #include "robot_console.hpp"
 #include "robot_link.hpp"
+#include "robot_map_dock.hpp"
 
 #include "local_view_widget.hpp"
 #include "map_items.hpp"
@@ -58,7 +59,7 @@ QString fileFilter() {
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), doc_(new ProjectDocument(this)), link_(new RobotLink(this)),
-      userScene_(new widgets::UserMapScene(this)), robotScene_(new widgets::RobotMapScene(this)) {
+      userScene_(new widgets::UserMapScene(this)) {
     setObjectName(QStringLiteral("MainWindow"));
     userView_ = new widgets::MapView;
     userView_->setObjectName(QStringLiteral("userMapView"));
@@ -95,7 +96,6 @@ MainWindow::MainWindow(QWidget* parent)
             &ProjectDocument::setObservationPoint);
     connect(userView_, &widgets::MapView::sceneClicked, doc_,
             [this](QPointF p) { doc_->setObservationPoint(p); });
-    connect(robotView_, &widgets::MapView::sceneClicked, this, &MainWindow::onRobotMapClicked);
     connect(routeModel_, &widgets::RouteTableModel::offsetEditRequested, doc_,
             [this](int row, QPointF o) {
                 doc_->setWaypointOffset(row, {o.x(), o.y()});
@@ -146,7 +146,7 @@ MainWindow::MainWindow(QWidget* parent)
         // The robot's own error against the map near it (simulation only): the estimate and
         // the world truth live in different frames, so the daemon compares them locally.
         const std::optional<double> error = e.pose_error_m;
-        robotScene_->setRobotPose(estimate, truth);
+        robotDock_->scene()->setRobotPose(estimate, truth);
         markerDock_->setLivePose(estimate);
         userScene_->setRobotPose(doc_->robotPoseOnUserMap(estimate));
         plot_->addSample(e.t, error, static_cast<double>(e.corrections.value_or(0)),
@@ -191,44 +191,11 @@ void MainWindow::buildDocks() {
     auto* localDock = dock(tr("Local view"), QStringLiteral("localViewDock"), localView_,
                            Qt::RightDockWidgetArea);
 
-    // Robot map with the converted mission and its steps.
-    robotView_ = new widgets::MapView;
-    robotView_->setObjectName(QStringLiteral("robotMapView"));
-    robotView_->setScene(robotScene_);
-    robotView_->setBackgroundBrush(QColor(246, 246, 250));
-    stepsModel_ = new widgets::MissionStepsModel(this);
-    stepsTable_ = new QTableView;
-    stepsTable_->setModel(stepsModel_);
-    stepsTable_->verticalHeader()->hide();
-    stepsTable_->horizontalHeader()->setStretchLastSection(true);
-    auto* pickPair = new QPushButton(tr("Pick loop pair…"));
-    pickPair->setToolTip(tr("Click two records of one physical light in the robot map"));
-    pairs_ = new QListWidget;
-    pairs_->setMaximumHeight(70);
-    auto* removePair = new QPushButton(tr("Remove pair"));
-    connect(pickPair, &QPushButton::clicked, this, [this] {
-        pickingPair_ = true;
-        pairFirst_.clear();
-        showMessage(tr("Click the first record of the light in the robot map."));
-    });
-    connect(removePair, &QPushButton::clicked, this,
-            [this] { doc_->removeLoopPair(pairs_->currentRow()); });
-    auto* robotPanel = new QWidget;
-    auto* rl = new QVBoxLayout(robotPanel);
-    rl->setContentsMargins(2, 2, 2, 2);
-    auto* split = new QSplitter(Qt::Vertical);
-    split->addWidget(robotView_);
-    split->addWidget(stepsTable_);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 1);
-    rl->addWidget(split, 1);
-    auto* pairRow = new QHBoxLayout;
-    pairRow->addWidget(pickPair);
-    pairRow->addWidget(removePair);
-    rl->addLayout(pairRow);
-    rl->addWidget(pairs_);
-    auto* robotDock =
-        dock(tr("Robot map"), QStringLiteral("robotMapDock"), robotPanel, Qt::RightDockWidgetArea);
+    // Robot map with the converted mission, its steps and the loop-pair tool.
+    robotDock_ = new RobotMapDock(doc_, this);
+    addDockWidget(Qt::RightDockWidgetArea, robotDock_);
+    connect(robotDock_, &RobotMapDock::message, this, &MainWindow::showMessage);
+    QDockWidget* robotDock = robotDock_;
     tabifyDockWidget(localDock, robotDock);
     markerDock_ = new MarkerMapDock(doc_, this);
     addDockWidget(Qt::RightDockWidgetArea, markerDock_);
@@ -356,7 +323,7 @@ void MainWindow::buildActions() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(tr("&Fit maps"), this, [this] {
         userView_->fitToContent();
-        robotView_->fitToContent();
+        robotDock_->view()->fitToContent();
         markerDock_->view()->fitToContent();
     });
     view->addSeparator();
@@ -404,7 +371,7 @@ bool MainWindow::openProject(const QString& path) {
     addRecentFile(path);
     showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
     userView_->fitToContent();
-    robotView_->fitToContent();
+    robotDock_->view()->fitToContent();
     return true;
 }
 
@@ -508,22 +475,9 @@ void MainWindow::log(const QString& level, const QString& text) {
 
 void MainWindow::refreshMaps() {
     userScene_->setMaps(doc_->userMap(), doc_->robotMap());
-    robotScene_->setMaps(doc_->robotMap(), doc_->userMap());
     userView_->fitToContent();
-    robotView_->fitToContent();
     // Once more after the layout settled (docks may still be resizing).
-    QTimer::singleShot(0, this, [this] {
-        userView_->fitToContent();
-        robotView_->fitToContent();
-    });
-    refreshPairs();
-}
-
-void MainWindow::refreshPairs() {
-    pairs_->clear();
-    for (const auto& p : doc_->state().loop_pairs)
-        pairs_->addItem(QStringLiteral("%1 ↔ %2").arg(QString::fromStdString(p.first),
-                                                      QString::fromStdString(p.second)));
+    QTimer::singleShot(0, this, [this] { userView_->fitToContent(); });
 }
 
 void MainWindow::refreshRoute() {
@@ -546,8 +500,6 @@ void MainWindow::refreshRoute() {
 
 void MainWindow::refreshMission() {
     const auto& mission = doc_->mission();
-    robotScene_->setMission(mission ? &*mission : nullptr);
-    stepsModel_->setMission(mission ? &*mission : nullptr);
     std::vector<QPointF> jumps;
     if (mission && doc_->userMap())
         for (const auto& step : mission->steps)
@@ -573,28 +525,6 @@ void MainWindow::refreshLocalView() {
     userScene_->frame()->setFrame(QPointF(v.centre.x(), v.centre.y()),
                                   QSizeF(v.half_size.x(), v.half_size.y()));
     localView_->showView(v, doc_->graph(), doc_->currentRoute());
-}
-
-void MainWindow::onRobotMapClicked(QPointF point) {
-    if (!pickingPair_)
-        return;
-    const QString id = QString::fromStdString(doc_->nearestRecord(point));
-    if (id.isEmpty()) {
-        showMessage(tr("No light record there; click closer to a light."));
-        return;
-    }
-    if (pairFirst_.isEmpty()) {
-        pairFirst_ = id;
-        showMessage(tr("First record %1; now click the other record of the same light.").arg(id));
-        return;
-    }
-    pickingPair_ = false;
-    QString error;
-    if (doc_->addLoopPair({pairFirst_.toStdString(), id.toStdString()}, &error))
-        showMessage(tr("Loop %1–%2 closed; user map recomputed.").arg(pairFirst_, id));
-    else
-        showMessage(tr("Cannot close the loop %1–%2: %3").arg(pairFirst_, id, error), true);
-    pairFirst_.clear();
 }
 
 // --- Demo

@@ -28,6 +28,7 @@ class MarkerMapDock;
 class ProjectDocument;
 class RobotConsole;
 class RobotLink;
+class RobotMapDock;
 
 // The studio window: the user map (central) with the local-view frame, and docks for the local
 // view, the robot map with the converted mission, the route table, telemetry, the robot console
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
     widgets::LocalViewWidget* localView() const { return localView_; }
     widgets::MapView* userMapView() const { return userView_; }
     MarkerMapDock* markerMapDock() const { return markerDock_; }
+    RobotMapDock* robotMapDock() const { return robotDock_; }
     QTableView* routeTable() const { return routeTable_; }
     // Opens `path`; on failure shows the error (status bar and log) and returns false.
     bool openProject(const QString& path);
@@ -62,7 +64,6 @@ class MainWindow : public QMainWindow {
     void refreshRoute();
     void refreshMission();
     void refreshLocalView();
-    void refreshPairs();
     void updateTitle();
     void showMessage(const QString& text, bool error = false);
     void log(const QString& level, const QString& text);
@@ -71,33 +72,26 @@ class MainWindow : public QMainWindow {
     bool saveAs();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
-    void onRobotMapClicked(QPointF point);
 
     ProjectDocument* doc_;
     RobotLink* link_;
     DemoSession* demo_ = nullptr;
     widgets::UserMapScene* userScene_;
-    widgets::RobotMapScene* robotScene_;
     widgets::MapView* userView_;
-    widgets::MapView* robotView_;
     widgets::LocalViewWidget* localView_;
     widgets::RouteTableModel* routeModel_;
-    widgets::MissionStepsModel* stepsModel_;
     widgets::TelemetryPlot* plot_;
     RobotConsole* console_;
     MarkerMapDock* markerDock_;
+    RobotMapDock* robotDock_;
     QTableView* routeTable_;
-    QTableView* stepsTable_;
     QComboBox* routeCombo_;
     QLineEdit* routeName_;
-    QListWidget* pairs_;
     QPlainTextEdit* log_;
     QLabel* connectionLabel_;
     QLabel* stateLabel_;
     QProgressBar* progress_;
     QMenu* recentMenu_ = nullptr;
-    QString pairFirst_;
-    bool pickingPair_ = false;
     QString lastMessage_;
 };
 

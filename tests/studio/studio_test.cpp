@@ -4,13 +4,17 @@
 
 #include "local_view_widget.hpp"
 #include "main_window.hpp"
+#include "map_view.hpp"
 #include "project_document.hpp"
 #include "project_file.hpp"
+#include "robot_map_dock.hpp"
 #include "route_models.hpp"
 
 #include "lights/robot_map.hpp"
 
 #include <QFile>
+#include <QListWidget>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
@@ -28,6 +32,7 @@ class StudioTest : public QObject {
     void corruptProjectLeavesTheDocumentUnchanged();
     void documentEditsUndoAndRedo();
     void loopPairsRecomputeTheUserMap();
+    void loopPairToolOfTheRobotMapView();
     void mainWindowSmoke();
     void clickInLocalViewAddsAnchoredWaypoint();
     void routeTableEditsOffsets();
@@ -230,6 +235,51 @@ void StudioTest::loopPairsRecomputeTheUserMap() {
     QCOMPARE(doc.state().loop_pairs.size(), size_t(1));
     doc.removeLoopPair(0);
     QCOMPARE(doc.userMap()->lights.size(), lightsBefore);
+}
+
+// The loop-pair tool belongs to the robot map's dock: "Pick loop pair…", then a click on each
+// record of the light, closes the loop through the document (undoable); "Remove pair" opens it.
+void StudioTest::loopPairToolOfTheRobotMapView() {
+    const auto& sample = test_support::sampleMap();
+    RobotMap robot = sample.robot();
+    for (auto& l : robot.lights)
+        l.crossing.reset();
+    ProjectDocument doc;
+    doc.setLearnedMap(robot);
+    RobotMapDock dock(&doc);
+    dock.resize(800, 700);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    dock.view()->fitToContent();
+    QSignalSpy messages(&dock, &RobotMapDock::message);
+    const auto records = sample.records("N:C");
+    QVERIFY(records.size() >= 2);
+    auto click = [&](const std::string& id) {
+        const Pose2& at = doc.robotMap()->findLight(id)->pose;
+        const QPoint px = dock.view()->mapFromScene(QPointF(at.x(), at.y()));
+        QTest::mouseClick(dock.view()->viewport(), Qt::LeftButton, {}, px);
+    };
+    click(records[0]); // not picking: a click does nothing
+    QCOMPARE(messages.count(), 0);
+    QTest::mouseClick(dock.pickPairButton(), Qt::LeftButton);
+    QVERIFY(dock.pickingPair());
+    click(records[0]);
+    QVERIFY2(messages.last().at(0).toString().contains(QString::fromStdString(records[0])),
+             qPrintable(messages.last().at(0).toString()));
+    click(records[1]);
+    QVERIFY(!dock.pickingPair());
+    QVERIFY2(messages.last().at(0).toString().contains(QStringLiteral("closed")),
+             qPrintable(messages.last().at(0).toString()));
+    QCOMPARE(doc.state().loop_pairs.size(), size_t(1));
+    QCOMPARE(doc.state().loop_pairs[0].first, records[0]);
+    QCOMPARE(doc.state().loop_pairs[0].second, records[1]);
+    QCOMPARE(dock.pairList()->count(), 1);
+    dock.pairList()->setCurrentRow(0);
+    QTest::mouseClick(dock.removePairButton(), Qt::LeftButton);
+    QCOMPARE(doc.state().loop_pairs.size(), size_t(0));
+    QCOMPARE(dock.pairList()->count(), 0);
+    doc.undoStack()->undo();
+    QCOMPARE(dock.pairList()->count(), 1);
 }
 
 void StudioTest::mainWindowSmoke() {

@@ -1,0 +1,110 @@
+#include "robot_map_dock.hpp"
+
+#include "project_document.hpp"
+
+#include "map_scenes.hpp"
+#include "map_view.hpp"
+#include "route_models.hpp"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableView>
+#include <QTimer>
+#include <QVBoxLayout>
+
+namespace waymark::studio {
+
+RobotMapDock::RobotMapDock(ProjectDocument* doc, QWidget* parent)
+    : QDockWidget(tr("Robot map"), parent), doc_(doc), scene_(new widgets::RobotMapScene(this)) {
+    setObjectName(QStringLiteral("robotMapDock"));
+    view_ = new widgets::MapView;
+    view_->setObjectName(QStringLiteral("robotMapView"));
+    view_->setScene(scene_);
+    view_->setBackgroundBrush(QColor(246, 246, 250));
+    stepsModel_ = new widgets::MissionStepsModel(this);
+    steps_ = new QTableView;
+    steps_->setModel(stepsModel_);
+    steps_->verticalHeader()->hide();
+    steps_->horizontalHeader()->setStretchLastSection(true);
+    pick_ = new QPushButton(tr("Pick loop pair…"));
+    pick_->setToolTip(tr("Click two records of one physical light in the robot map"));
+    pairs_ = new QListWidget;
+    pairs_->setMaximumHeight(70);
+    remove_ = new QPushButton(tr("Remove pair"));
+    connect(pick_, &QPushButton::clicked, this, &RobotMapDock::startPickingPair);
+    connect(remove_, &QPushButton::clicked, this,
+            [this] { doc_->removeLoopPair(pairs_->currentRow()); });
+
+    auto* panel = new QWidget;
+    auto* layout = new QVBoxLayout(panel);
+    layout->setContentsMargins(2, 2, 2, 2);
+    auto* split = new QSplitter(Qt::Vertical);
+    split->addWidget(view_);
+    split->addWidget(steps_);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 1);
+    layout->addWidget(split, 1);
+    auto* pairRow = new QHBoxLayout;
+    pairRow->addWidget(pick_);
+    pairRow->addWidget(remove_);
+    layout->addLayout(pairRow);
+    layout->addWidget(pairs_);
+    setWidget(panel);
+
+    connect(view_, &widgets::MapView::sceneClicked, this, &RobotMapDock::onClicked);
+    connect(doc_, &ProjectDocument::mapsChanged, this, &RobotMapDock::refreshMaps);
+    connect(doc_, &ProjectDocument::missionChanged, this, &RobotMapDock::refreshMission);
+    refreshMaps();
+    refreshMission();
+}
+
+void RobotMapDock::refreshMaps() {
+    scene_->setMaps(doc_->robotMap(), doc_->userMap());
+    view_->fitToContent();
+    // Once more after the layout settled (docks may still be resizing).
+    QTimer::singleShot(0, view_, [this] { view_->fitToContent(); });
+    pairs_->clear();
+    for (const auto& p : doc_->state().loop_pairs)
+        pairs_->addItem(QStringLiteral("%1 ↔ %2").arg(QString::fromStdString(p.first),
+                                                      QString::fromStdString(p.second)));
+}
+
+void RobotMapDock::refreshMission() {
+    const auto& mission = doc_->mission();
+    scene_->setMission(mission ? &*mission : nullptr);
+    stepsModel_->setMission(mission ? &*mission : nullptr);
+}
+
+void RobotMapDock::startPickingPair() {
+    picking_ = true;
+    first_.clear();
+    emit message(tr("Click the first record of the light in the robot map."), false);
+}
+
+void RobotMapDock::onClicked(QPointF point) {
+    if (!picking_)
+        return;
+    const QString id = QString::fromStdString(doc_->nearestRecord(point));
+    if (id.isEmpty()) {
+        emit message(tr("No light record there; click closer to a light."), false);
+        return;
+    }
+    if (first_.isEmpty()) {
+        first_ = id;
+        emit message(tr("First record %1; now click the other record of the same light.").arg(id),
+                     false);
+        return;
+    }
+    picking_ = false;
+    QString error;
+    if (doc_->addLoopPair({first_.toStdString(), id.toStdString()}, &error))
+        emit message(tr("Loop %1–%2 closed; user map recomputed.").arg(first_, id), false);
+    else
+        emit message(tr("Cannot close the loop %1–%2: %3").arg(first_, id, error), true);
+    first_.clear();
+}
+
+} // namespace waymark::studio
