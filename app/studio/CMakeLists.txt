@@ -9,6 +9,7 @@ add_library(waymark_studio_lib STATIC
   robot_console.hpp robot_console.cpp
   main_window.hpp main_window.cpp
   robot_map_dock.hpp robot_map_dock.cpp
+  route_dock.hpp route_dock.cpp
   state_names.hpp state_names.cpp
   print_codes_dialog.hpp print_codes_dialog.cpp
   marker_map_dock.hpp marker_map_dock.cpp

@@ -9,6 +9,7 @@
 #include "robot_console.hpp"
 #include "robot_link.hpp"
 #include "robot_map_dock.hpp"
+#include "route_dock.hpp"
 
 #include "local_view_widget.hpp"
 #include "map_items.hpp"
@@ -96,10 +97,6 @@ MainWindow::MainWindow(QWidget* parent)
             &ProjectDocument::setObservationPoint);
     connect(userView_, &widgets::MapView::sceneClicked, doc_,
             [this](QPointF p) { doc_->setObservationPoint(p); });
-    connect(routeModel_, &widgets::RouteTableModel::offsetEditRequested, doc_,
-            [this](int row, QPointF o) {
-                doc_->setWaypointOffset(row, {o.x(), o.y()});
-            });
 
     // The robot.
     connect(link_, &RobotLink::stateChanged, this, [this](RobotLink::State s) {
@@ -175,6 +172,10 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow() = default;
 
+QTableView* MainWindow::routeTable() const {
+    return routeDock_->table();
+}
+
 void MainWindow::buildDocks() {
     auto dock = [this](const QString& title, const QString& name, QWidget* w,
                        Qt::DockWidgetArea area) {
@@ -203,63 +204,10 @@ void MainWindow::buildDocks() {
     connect(markerDock_, &MarkerMapDock::message, this, &MainWindow::showMessage);
     localDock->raise();
 
-    // Route table.
-    routeModel_ = new widgets::RouteTableModel(this);
-    routeTable_ = new QTableView;
-    routeTable_->setObjectName(QStringLiteral("routeTable"));
-    routeTable_->setModel(routeModel_);
-    routeTable_->verticalHeader()->hide();
-    routeTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    routeTable_->setSelectionMode(QAbstractItemView::SingleSelection);
-    routeTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    routeTable_->horizontalHeader()->setStretchLastSection(true);
-    routeCombo_ = new QComboBox;
-    routeName_ = new QLineEdit;
-    routeName_->setPlaceholderText(tr("route name"));
-    auto* addRoute = new QPushButton(tr("New route"));
-    auto* up = new QPushButton(tr("Up"));
-    auto* down = new QPushButton(tr("Down"));
-    auto* del = new QPushButton(tr("Delete"));
-    connect(routeCombo_, &QComboBox::activated, doc_, &ProjectDocument::setCurrentRoute);
-    connect(routeName_, &QLineEdit::editingFinished, this,
-            [this] { doc_->renameRoute(routeName_->text()); });
-    connect(addRoute, &QPushButton::clicked, this,
-            [this] { doc_->addRoute(tr("Route %1").arg(doc_->routes().size() + 1)); });
-    auto selectedRow = [this] {
-        const auto rows = routeTable_->selectionModel()->selectedRows();
-        return rows.isEmpty() ? -1 : rows.front().row();
-    };
-    connect(up, &QPushButton::clicked, this, [this, selectedRow] {
-        const int r = selectedRow();
-        doc_->moveWaypoint(r, r - 1);
-        if (r > 0)
-            routeTable_->selectRow(r - 1);
-    });
-    connect(down, &QPushButton::clicked, this, [this, selectedRow] {
-        const int r = selectedRow();
-        doc_->moveWaypoint(r, r + 1);
-        if (r >= 0)
-            routeTable_->selectRow(r + 1);
-    });
-    connect(del, &QPushButton::clicked, this,
-            [this, selectedRow] { doc_->deleteWaypoint(selectedRow()); });
-    auto* routePanel = new QWidget;
-    auto* vl = new QVBoxLayout(routePanel);
-    vl->setContentsMargins(2, 2, 2, 2);
-    auto* top = new QHBoxLayout;
-    top->addWidget(routeCombo_, 1);
-    top->addWidget(routeName_, 1);
-    top->addWidget(addRoute);
-    vl->addLayout(top);
-    vl->addWidget(routeTable_, 1);
-    auto* bottom = new QHBoxLayout;
-    bottom->addWidget(up);
-    bottom->addWidget(down);
-    bottom->addWidget(del);
-    bottom->addStretch(1);
-    vl->addLayout(bottom);
-    auto* routeDock =
-        dock(tr("Route"), QStringLiteral("routeDock"), routePanel, Qt::LeftDockWidgetArea);
+    // Routes and the current route's waypoints.
+    routeDock_ = new RouteDock(doc_, this);
+    addDockWidget(Qt::LeftDockWidgetArea, routeDock_);
+    QDockWidget* routeDock = routeDock_;
 
     console_ = new RobotConsole(link_, doc_);
     console_->setObjectName(QStringLiteral("robotConsole"));
@@ -481,14 +429,7 @@ void MainWindow::refreshMaps() {
 }
 
 void MainWindow::refreshRoute() {
-    routeCombo_->clear();
-    for (const auto& r : doc_->routes())
-        routeCombo_->addItem(QString::fromStdString(r.name));
-    routeCombo_->setCurrentIndex(doc_->currentRouteIndex());
     const Route* route = doc_->currentRoute();
-    routeName_->setText(route ? QString::fromStdString(route->name) : QString());
-    routeName_->setEnabled(route != nullptr);
-    routeModel_->setRoute(route);
     std::vector<QPointF> points;
     if (route)
         for (const auto& w : route->waypoints)

@@ -29,6 +29,7 @@ class ProjectDocument;
 class RobotConsole;
 class RobotLink;
 class RobotMapDock;
+class RouteDock;
 
 // The studio window: the user map (central) with the local-view frame, and docks for the local
 // view, the robot map with the converted mission, the route table, telemetry, the robot console
@@ -45,7 +46,7 @@ class MainWindow : public QMainWindow {
     widgets::MapView* userMapView() const { return userView_; }
     MarkerMapDock* markerMapDock() const { return markerDock_; }
     RobotMapDock* robotMapDock() const { return robotDock_; }
-    QTableView* routeTable() const { return routeTable_; }
+    QTableView* routeTable() const;
     // Opens `path`; on failure shows the error (status bar and log) and returns false.
     bool openProject(const QString& path);
     bool saveProjectAs(const QString& path);
@@ -79,14 +80,11 @@ class MainWindow : public QMainWindow {
     widgets::UserMapScene* userScene_;
     widgets::MapView* userView_;
     widgets::LocalViewWidget* localView_;
-    widgets::RouteTableModel* routeModel_;
     widgets::TelemetryPlot* plot_;
     RobotConsole* console_;
     MarkerMapDock* markerDock_;
     RobotMapDock* robotDock_;
-    QTableView* routeTable_;
-    QComboBox* routeCombo_;
-    QLineEdit* routeName_;
+    RouteDock* routeDock_;
     QPlainTextEdit* log_;
     QLabel* connectionLabel_;
     QLabel* stateLabel_;
