@@ -21,6 +21,9 @@ namespace waymark {
 class RobotRuntime {
   public:
     RobotRuntime(std::unique_ptr<RobotBackend> backend, RuntimeConfig config = {});
+    // The modalities hold references into the runtime (ModalityHost): it stays where it is.
+    RobotRuntime(const RobotRuntime&) = delete;
+    RobotRuntime& operator=(const RobotRuntime&) = delete;
 
     // Makes a modality from what the runtime shares with it.
     using ModalityFactory = std::function<std::unique_ptr<Modality>(const ModalityHost&)>;
