@@ -96,6 +96,7 @@ waymark_core_layer(robot
   SOURCES
     robot/lights_modality.cpp
     robot/markers_modality.cpp
+    robot/modality.cpp
     robot/robot_runtime.cpp
   USES waymark_nav waymark_markers waymark_protocol)
 

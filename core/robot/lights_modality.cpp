@@ -8,11 +8,6 @@
 
 namespace waymark {
 
-void ModalityHost::log(const std::string& level, const std::string& message) const {
-    events.push_back(protocol::LogEvent{
-        protocol::logLevelFromString(level).value_or(protocol::LogLevel::Info), message});
-}
-
 LightsModality::LightsModality(ModalityHost host) : host_(host), rng_(host.config.seed) {}
 
 void LightsModality::trace(NavTraceEvent event) {

@@ -204,14 +204,20 @@ void StudioTest::documentEditsUndoAndRedo() {
     QCOMPARE(undo->count(), count);
 }
 
+namespace {
+// Returns `robot` without its crossing labels: its blocks stay open until a pair is picked.
+RobotMap withoutCrossings(RobotMap robot) {
+    for (auto& l : robot.lights)
+        l.crossing.reset();
+    return robot;
+}
+} // namespace
+
 void StudioTest::loopPairsRecomputeTheUserMap() {
     // The sample without its crossing labels: the block stays open until a pair is picked.
     const auto& sample = test_support::sampleMap();
-    RobotMap robot = sample.robot();
-    for (auto& l : robot.lights)
-        l.crossing.reset();
     ProjectDocument doc;
-    doc.setLearnedMap(robot);
+    doc.setLearnedMap(withoutCrossings(sample.robot()));
     const auto* userBefore = doc.userMap();
     const size_t lightsBefore = userBefore->lights.size();
     QString error;
@@ -241,11 +247,8 @@ void StudioTest::loopPairsRecomputeTheUserMap() {
 // record of the light, closes the loop through the document (undoable); "Remove pair" opens it.
 void StudioTest::loopPairToolOfTheRobotMapView() {
     const auto& sample = test_support::sampleMap();
-    RobotMap robot = sample.robot();
-    for (auto& l : robot.lights)
-        l.crossing.reset();
     ProjectDocument doc;
-    doc.setLearnedMap(robot);
+    doc.setLearnedMap(withoutCrossings(sample.robot()));
     RobotMapDock dock(&doc);
     dock.resize(800, 700);
     dock.show();
