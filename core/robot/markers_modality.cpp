@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace waymark {
 
@@ -126,11 +127,7 @@ CommandResult MarkersModality::canStopLearning() const {
 CommandResult MarkersModality::stopLearning(std::string& mapId) {
     if (learning_.local_maps.empty())
         return CommandError{"learning-failed", "no observation point with a mapped code"};
-    map_ = std::move(learning_);
-    learning_ = MarkerMap{};
-    mapId_ = sha256Hex(markerMapToJson(*map_).dump());
-    missions_.clear();
-    pose_.reset();
+    setMap(std::exchange(learning_, MarkerMap{}));
     mapId = mapId_;
     size_t codes = 0;
     for (const auto& g : map_->global_maps)
@@ -140,6 +137,19 @@ CommandResult MarkersModality::stopLearning(std::string& mapId) {
                           " observation points, " + std::to_string(map_->global_maps.size()) +
                           " global maps, " + std::to_string(codes) + " codes");
     return std::nullopt;
+}
+
+void MarkersModality::setMap(MarkerMap map) {
+    map_ = std::move(map);
+    mapId_ = sha256Hex(markerMapToJson(*map_).dump());
+    missions_.clear();
+    pose_.reset();
+}
+
+std::optional<MarkerNavResult> MarkersModality::navResult() const {
+    if (navigator_)
+        return navigator_->result();
+    return lastResult_;
 }
 
 void MarkersModality::abandonLearning() {
@@ -243,6 +253,8 @@ std::optional<MissionEnd> MarkersModality::tickNavigating() {
 }
 
 void MarkersModality::endMission() {
+    if (navigator_)
+        lastResult_ = navigator_->result();
     navigator_.reset();
     walkIssued_ = false;
 }

@@ -42,6 +42,10 @@ class MarkersModality final : public Modality {
 
     // The current marker map, nothing before one is learned.
     const std::optional<MarkerMap>& map() const { return map_; }
+    // Installs a marker map learned elsewhere (a file, another run); missions are cleared.
+    void setMap(MarkerMap map);
+    // What the navigator did in the running mission, else in the last one; nothing before any.
+    std::optional<MarkerNavResult> navResult() const;
 
   private:
     // Takes one head image at `yaw`; returns its decoded codes and charges the processing time.
@@ -60,6 +64,7 @@ class MarkersModality final : public Modality {
     std::map<std::string, MarkerMission> missions_;
     GlobalMap navMap_; // the global map of the running mission (the navigator's)
     std::unique_ptr<MarkerNavigator> navigator_;
+    std::optional<MarkerNavResult> lastResult_; // the ended mission's navigator result
     bool walkIssued_ = false;
     double startDistance_ = 0.0;
     std::optional<Pose2> pose_; // last fix, carried by the moves since

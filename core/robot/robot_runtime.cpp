@@ -204,12 +204,28 @@ CommandResult RobotRuntime::stopLearning(std::string& mapId) {
     return std::nullopt;
 }
 
-void RobotRuntime::setMap(const RobotMap& map) {
-    lights_->setMap(map);
-    makeCurrent(lights_);
-    learning_ = nullptr;
+void RobotRuntime::leaveCurrentMap() {
+    if (active_)
+        finishMission({protocol::MissionState::Aborted, "the map was replaced"});
+    if (learning_) {
+        learning_->abandonLearning();
+        learning_ = nullptr;
+    }
+    backend_->stopWalk();
     tourRunning_ = false;
     state_ = RobotState::Idle;
+}
+
+void RobotRuntime::setMap(const RobotMap& map) {
+    leaveCurrentMap();
+    lights_->setMap(map);
+    makeCurrent(lights_);
+}
+
+void RobotRuntime::setMarkerMap(const MarkerMap& map) {
+    leaveCurrentMap();
+    markers_->setMap(map);
+    makeCurrent(markers_);
 }
 
 CommandResult RobotRuntime::setPose(const Pose2& pose) {

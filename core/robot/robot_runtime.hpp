@@ -56,8 +56,11 @@ class RobotRuntime {
     CommandResult startTour(const std::vector<std::string>& via);
     // Ends learning; on success `mapId` is the new map's id.
     CommandResult stopLearning(std::string& mapId);
-    // Installs a lights map learned elsewhere (e.g. loaded from a file); missions are cleared.
+    // Installs a lights map learned elsewhere (e.g. loaded from a file); missions are cleared,
+    // a running mission is aborted and learning is abandoned.
     void setMap(const RobotMap& map);
+    // Installs a marker map learned elsewhere, the same way.
+    void setMarkerMap(const MarkerMap& map);
     // Sets the pose estimate (the operator telling the robot where it stands); not while moving.
     CommandResult setPose(const Pose2& pose);
     // Verifies and stores a mission (checksum, schema, map id); `missionId` names it.
@@ -78,6 +81,8 @@ class RobotRuntime {
     const std::optional<RobotMap>& map() const { return lights_->map(); }
     // The current marker map (after markers learning), nothing otherwise.
     const std::optional<MarkerMap>& markerMap() const { return markers_->map(); }
+    // What the markers navigator did during the current or last markers mission.
+    std::optional<MarkerNavResult> markerNavResult() const { return markers_->navResult(); }
     // The current map's id (robot map or marker map), empty before any map.
     std::string mapId() const;
     // The modality being learned, or of the current map when not learning; empty: none.
@@ -96,6 +101,8 @@ class RobotRuntime {
 
   private:
     void finishMission(const MissionEnd& end);
+    // Ends what runs on the current map (mission, learning, tour) before another replaces it.
+    void leaveCurrentMap();
     // Makes `m`'s map the current one: every other modality drops its map and missions.
     void makeCurrent(Modality* m);
     // Returns the modality that stores mission `id`, nullptr when none does.

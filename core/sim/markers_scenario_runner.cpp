@@ -1,24 +1,22 @@
 #include "sim/markers_scenario_runner.hpp"
 
-#include "markers/code_detector.hpp"
-#include "markers/code_pose.hpp"
-#include "markers/head_geometry.hpp"
-#include "markers/local_map.hpp"
-#include "markers/marker_localization.hpp"
-#include "markers/marker_map_edit.hpp"
+#include "base/sha256.hpp"
+#include "markers/marker_mission.hpp"
 #include "markers/marker_navigation.hpp"
-#include "markers/observation_sweep.hpp"
-#include "sim/head_camera.hpp"
-#include "sim/step_model.hpp"
+#include "robot/robot_runtime.hpp"
+#include "sim/scenario_runtime_config.hpp"
+#include "sim/sim_backend.hpp"
 
 #include <Eigen/Geometry>
 
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 namespace waymark {
 
@@ -26,61 +24,91 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-HeadCameraSpec cameraSpec(const MarkersCameraSpec& c) {
-    HeadCameraSpec s;
-    s.width = c.width, s.height = c.height;
-    s.hfov_deg = c.hfov_deg, s.vfov_deg = c.vfov_deg;
-    s.height_m = c.height_m;
-    return s;
-}
-
-// The robot's view of the world: rendered frames and the detector; time on the robot clock.
-class MarkerEyes {
-  public:
-    MarkerEyes(const World& world, const MarkersRobotSpec& robot, std::uint32_t seed)
-        : renderer_(world, cameraSpec(robot.camera), seed), robot_(robot),
-          camera_(renderer_.spec().intrinsics()) {}
-
-    // Returns the codes decoded in one frame from `truth` with the head at `yaw`.
-    std::vector<DetectedCode> look(const Pose2& truth, double yaw) {
-        const HeadView& view = renderer_.render(truth, yaw, {}, ++frame_);
-        clock_s += robot_.image_ms / 1000.0 + std::abs(yaw - headYaw_) / kHeadSpeed;
-        headYaw_ = yaw;
-        ++images;
-        return detectCodes(view.image, robot_.code_detector).codes;
-    }
-
-    // Returns the codes of one frame as planar poses in the body frame.
-    std::vector<CodeInBody> codesInBody(const Pose2& truth, double yaw) {
-        std::vector<CodeInBody> out;
-        for (const DetectedCode& c : look(truth, yaw))
-            if (const auto pose = estimateCodePose(c.corners, robot_.code_size, camera_))
-                out.push_back({c.label, planarCodeInBody(pose->camera_from_code, yaw,
-                                                         robot_.camera.height_m)});
-        return out;
-    }
-
-    const CameraIntrinsics& camera() const { return camera_; }
-    double clock_s = 0.0;
-    int images = 0;
-
-  private:
-    static constexpr double kHeadSpeed = 2.0; // rad/s, the head's panning speed
-    HeadCameraRenderer renderer_;
-    MarkersRobotSpec robot_;
-    CameraIntrinsics camera_;
-    std::uint32_t frame_ = 0;
-    double headYaw_ = 0.0;
+// One simulated humanoid running the daemon's runtime: the runner sends it what a studio would
+// (learn.mark, mission.upload, mission.start), and reads ground truth from the backend alone.
+struct SimRobot {
+    SimBackend* sim = nullptr;
+    std::unique_ptr<RobotRuntime> runtime;
 };
 
-// Learns one observation point with the shared sweep (markers/observation_sweep.hpp).
-LocalMapBuild learnPoint(MarkerEyes& eyes, const ObservationPointSpec& point,
-                         const MarkersSpec& spec, const std::vector<double>& sweep) {
-    ObservationSweep s(point.name, sweep, spec.learn.images_per_code, spec.robot.code_size,
-                       eyes.camera(), spec.robot.camera.height_m);
-    while (const auto yaw = s.nextYaw())
-        s.addImage(eyes.look(point.pose, *yaw));
-    return s.finish();
+SimRobot makeRobot(const Scenario& scenario, unsigned seed, size_t wear) {
+    auto backend = std::make_unique<SimBackend>(scenario, seed, CeilingCameraSpec{}, wear);
+    SimRobot r;
+    r.sim = backend.get();
+    RuntimeConfig config = runtimeConfigFor(scenario);
+    config.seed = seed;
+    r.runtime = std::make_unique<RobotRuntime>(std::move(backend), config);
+    return r;
+}
+
+void require(const CommandResult& refused, const std::string& what) {
+    if (refused)
+        throw std::runtime_error(what + ": " + refused->message);
+}
+
+// Carries the robot to `pose` as sim.place does: the runtime's carry rule first.
+void carry(SimRobot& robot, const Pose2& pose) {
+    require(robot.runtime->checkCarry(), "carrying the robot");
+    robot.sim->place(pose);
+}
+
+// Sweeps the head at observation point `point` (learn.mark); returns the reply of the sweep.
+protocol::LearnMarkReply learnPoint(SimRobot& robot, const ObservationPointSpec& point) {
+    RobotRuntime& rt = *robot.runtime;
+    carry(robot, point.pose);
+    protocol::LearnMark request;
+    request.observation_point = point.name;
+    std::uint64_t ticket = 0;
+    require(rt.mark(request, ticket), "learn.mark at " + point.name);
+    // A sweep takes a few hundred images at most; a day of robot time means it is stuck.
+    const double limit = rt.time() + 86400.0;
+    while (rt.time() < limit) {
+        rt.tick();
+        for (MarkOutcome& o : rt.takeMarkOutcomes())
+            if (o.ticket == ticket) {
+                require(o.error, "head sweep at " + point.name);
+                return std::move(o.reply);
+            }
+    }
+    throw std::runtime_error("the head sweep at " + point.name + " did not end");
+}
+
+struct TaskDrive {
+    double duration_s = 0.0;
+    std::string failure; // empty when the mission ended done
+    MarkerNavResult nav;
+};
+
+// Uploads and runs one marker mission to `destination` in global map `mapId`, ticking the
+// runtime until the mission ends or `limit_s` of robot time pass.
+TaskDrive driveTask(RobotRuntime& rt, const std::string& name, int mapId,
+                    const Eigen::Vector2d& destination, double limit_s) {
+    MarkerMission mission;
+    mission.name = name;
+    mission.global_map = mapId;
+    mission.destination = destination;
+    const std::string text = markerMissionToJson(mission).dump();
+    std::string id;
+    require(rt.uploadMission(text, sha256Hex(text), id), "mission.upload");
+    require(rt.startMission(id), "mission.start");
+    TaskDrive out;
+    const double t0 = rt.time();
+    bool running = true;
+    out.failure = "timeout: no arrival in " + std::to_string(static_cast<int>(limit_s)) + " s";
+    while (running && rt.time() - t0 < limit_s) {
+        rt.tick();
+        for (const RuntimeEvent& event : rt.takeEvents())
+            if (const auto* ev = std::get_if<protocol::MissionEvent>(&event);
+                ev && ev->id == id && ev->state != protocol::MissionState::Running) {
+                out.failure = ev->state == protocol::MissionState::Done ? "" : ev->reason;
+                running = false;
+            }
+    }
+    if (running)
+        rt.abort();
+    out.duration_s = rt.time() - t0;
+    out.nav = rt.markerNavResult().value_or(MarkerNavResult{});
+    return out;
 }
 
 // Best rigid 2-D alignment (Umeyama, no scale) of map points onto world points.
@@ -160,22 +188,27 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
             progress(s);
     };
     MarkersRunOutput out;
-    MarkerNavParams nav;
-    nav.move_length = spec.robot.move_length;
-    nav.head_yaw_limit = spec.robot.head_yaw_limit;
-    const std::vector<double> sweep = sweepYaws(nav);
 
-    // --- Learning.
-    MarkerEyes learner(scenario.world, spec.robot, scenario.seed);
+    // --- Learning: the operator carries the robot to each observation point and sends learn.mark.
+    SimRobot learner = makeRobot(scenario, scenario.seed, 0);
+    RobotRuntime& learning = *learner.runtime;
+    require(learning.startLearning("markers"), "learn.start");
+    const double learnStart = learning.time();
     Json rejected = Json::array();
+    std::int64_t images = 0;
     for (const auto& point : spec.learn.observation_points) {
         say("learning at observation point " + point.name);
-        LocalMapBuild build = learnPoint(learner, point, spec, sweep);
-        for (const auto& r : build.rejected)
+        const protocol::LearnMarkReply reply = learnPoint(learner, point);
+        for (const auto& r : reply.rejected)
             rejected.push_back(
                 {{"observation_point", point.name}, {"label", r.label}, {"reason", r.reason}});
-        addLocalMap(out.map, std::move(build.map));
+        images += reply.images;
     }
+    const double learnDuration = learning.time() - learnStart;
+    std::string mapId;
+    // No point with a mapped code: the map stays empty and every task reports it.
+    if (!learning.stopLearning(mapId))
+        out.map = *learning.markerMap();
     std::vector<MapAlignment> align;
     std::set<std::string> mapped;
     double errorSum = 0;
@@ -196,8 +229,8 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                           {"mean_code_error_m", errorCount ? errorSum / errorCount : 0.0},
                           {"global_maps", out.map.global_maps.size()},
                           {"observation_points", spec.learn.observation_points.size()},
-                          {"images", learner.images},
-                          {"duration_s", learner.clock_s},
+                          {"images", images},
+                          {"duration_s", learnDuration},
                           {"rejected_codes", rejected}};
 
     // --- Tasks.
@@ -221,34 +254,34 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                     runs.push_back(r);
                     continue;
                 }
-                StepModel walker({w.heading_bias, w.heading_sd, w.distance_scale, w.distance_sd},
-                                 {spec.robot.walk_speed, spec.robot.turn_speed}, seed);
-                MarkerEyes eyes(scenario.world, spec.robot, seed);
-                Pose2 truth = task.from, odometry = task.from;
-                double walkTime = 0.0;
+                SimRobot robot = makeRobot(scenario, seed, wi);
+                robot.runtime->setMarkerMap(out.map);
+                carry(robot, task.from);
                 // The operator gives the destination on the map: the goal carried by the map's
                 // alignment to the world (what clicking on the map next to its codes does).
                 const Eigen::Vector2d goal = align[gi].world_from_map.inverse() * task.to;
-                const MarkerNavResult res = navigateMarkers(
-                    *map, std::nullopt, goal, nav,
-                    [&](double yaw) { return eyes.codesInBody(truth, yaw); },
-                    [&](double turn, double distance) {
-                        const MoveResult m = walker.move(truth, odometry, {turn, distance});
-                        truth = m.truth, odometry = m.odometry, walkTime += m.duration_s;
-                    },
-                    [&] { return eyes.clock_s + walkTime; });
+                // Generous: ten times the straight walk plus an hour of sweeps.
+                const double limit = 10.0 * straight / spec.robot.walk_speed + 3600.0;
+                const TaskDrive drive = driveTask(*robot.runtime, task.name, map->id, goal, limit);
+                const MarkerNavResult& res = drive.nav;
+                const Pose2 truth = robot.sim->truePose();
                 const double finalError = (truth.t - task.to).norm();
+                // What reproduces the run on the daemon's runtime: the robot's seed and the
+                // mission it was given.
+                r["seed"] = seed;
+                r["global_map"] = map->id;
+                r["destination"] = {goal.x(), goal.y()};
                 r["reached"] = finalError <= 0.3;
                 r["final_error_m"] = finalError;
-                r["duration_s"] = eyes.clock_s + walkTime;
+                r["duration_s"] = drive.duration_s;
                 r["path_error_pct"] =
                     straight > 0 ? 100.0 * (res.estimated_path_m - straight) / straight : 0.0;
                 r["pose_estimates"] = res.estimates.size();
                 r["moves"] = res.moves;
                 r["sweeps"] = res.sweeps;
                 r["navigator_arrived"] = res.reached;
-                if (!res.failure.empty())
-                    r["failure"] = res.failure;
+                if (!drive.failure.empty())
+                    r["failure"] = drive.failure;
                 runs.push_back(r);
             }
         }

@@ -12,6 +12,7 @@ RuntimeConfig runtimeConfigFor(const Scenario& scenario) {
         config.images_per_code = m->learn.images_per_code;
         config.code_size = m->robot.code_size;
         config.head_image_s = m->robot.image_ms / 1000.0;
+        config.code_detector = m->robot.code_detector;
     }
     return config;
 }

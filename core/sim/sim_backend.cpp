@@ -8,10 +8,13 @@
 #include "sim/light_faults.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace waymark {
 
-SimBackend::SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpec camera)
+SimBackend::SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpec camera,
+                       size_t wear)
     : scenario_(scenario), lit_(scenario.world),
       camera_(std::move(camera), seed * 2654435761u + 1u) {
     const auto& tour = scenario_.learn.tour;
@@ -28,14 +31,17 @@ SimBackend::SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpe
         spec.width = m->robot.camera.width, spec.height = m->robot.camera.height;
         spec.hfov_deg = m->robot.camera.hfov_deg, spec.vfov_deg = m->robot.camera.vfov_deg;
         spec.height_m = m->robot.camera.height_m;
-        head_ = std::make_unique<HeadCameraRenderer>(scenario_.world, spec, scenario_.seed);
+        head_ = std::make_unique<HeadCameraRenderer>(scenario_.world, spec, seed);
         headInfo_ = {spec.intrinsics(), spec.height_m};
-        RobotWear wear;
+        if (wear > 0 && wear >= m->robot.wear.size())
+            throw std::invalid_argument("the robot has " + std::to_string(m->robot.wear.size()) +
+                                        " wear entries, not " + std::to_string(wear + 1));
+        RobotWear steps;
         if (!m->robot.wear.empty()) {
-            const auto& w = m->robot.wear.front();
-            wear = {w.heading_bias, w.heading_sd, w.distance_scale, w.distance_sd};
+            const auto& w = m->robot.wear[wear];
+            steps = {w.heading_bias, w.heading_sd, w.distance_scale, w.distance_sd};
         }
-        steps_ = std::make_unique<StepModel>(wear, Gait{m->robot.walk_speed, m->robot.turn_speed},
+        steps_ = std::make_unique<StepModel>(steps, Gait{m->robot.walk_speed, m->robot.turn_speed},
                                              seed * 7919u + 13u);
     }
     robot_ = std::make_unique<DiffDriveRobot>(scenario_.robot, start, seed);

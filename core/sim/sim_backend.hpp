@@ -14,12 +14,15 @@
 namespace waymark {
 
 // The simulated robot of a scenario (a markers scenario's humanoid also has the head camera and
-// the step model of its first wear entry): differential drive with the scenario's odometry error,
+// the step model of one wear entry): differential drive with the scenario's odometry error,
 // the rendered ceiling camera, and a simulated operator who drives tours and labels crossings. It
 // also keeps the ground truth that only evaluation reads.
 class SimBackend : public RobotBackend, public SimulationFacet {
   public:
-    SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpec camera = {});
+    // `wear` indexes the markers robot's wear entries (the humanoid's step model); `seed` seeds
+    // every noise source of this robot.
+    SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpec camera = {},
+               size_t wear = 0);
 
     void drive(double v, double w, double dt) override;
     double time() const override { return robot_->time(); }
@@ -27,7 +30,7 @@ class SimBackend : public RobotBackend, public SimulationFacet {
     CeilingImage captureCeiling() override;
     const CameraIntrinsics& camera() const override { return camera_.spec().intrinsics; }
 
-    // A markers scenario's humanoid: its head camera and moves (step model, first wear entry).
+    // A markers scenario's humanoid: its head camera and moves (step model of its wear entry).
     const HeadCameraInfo* headCamera() const override { return head_ ? &headInfo_ : nullptr; }
     HeadImage captureHead(double head_yaw) override;
     bool walk(double turn, double distance) override;

@@ -4,6 +4,7 @@
 #include "markers/marker_mission.hpp"
 #include "markers/marker_navigation.hpp"
 #include "robot/robot_runtime.hpp"
+#include "sim/markers_scenario_runner.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_runtime_config.hpp"
 #include "sim/sim_backend.hpp"
@@ -65,7 +66,113 @@ std::string upload(RobotRuntime& rt, const MarkerMission& m, std::string& id) {
     return r ? r->code : "";
 }
 
+// Ticks until mission `id` ends; returns its end event (state Running when it did not end).
+protocol::MissionEvent runMission(RobotRuntime& rt, const std::string& id, int maxTicks) {
+    for (int i = 0; i < maxTicks; ++i) {
+        rt.tick();
+        for (const auto& e : rt.takeEvents())
+            if (const auto* m = std::get_if<protocol::MissionEvent>(&e);
+                m && m->id == id && m->state != protocol::MissionState::Running)
+                return *m;
+    }
+    return {id, protocol::MissionState::Running, "", std::nullopt};
+}
+
 } // namespace
+
+// The markers scenario runner is the daemon's runtime on the simulated humanoid, not a loop of
+// its own: a run redone by hand here (the report's seed, global map and destination, the same
+// marker map, the robot carried to the task's start) ends at the same true pose, at the same
+// robot time, a whole number of control periods after its start.
+TEST(RobotRuntimeMarkers, TheScenarioRunnerIsThisRuntime) {
+    const Scenario s = corridor();
+    const MarkersRunOutput out = runMarkersScenario(s);
+    const auto& run = out.report["tasks"][0]["runs"][0];
+    ASSERT_TRUE(run["reached"].get<bool>()) << run.dump();
+    const unsigned seed = run["seed"].get<unsigned>();
+    RuntimeConfig config = runtimeConfigFor(s);
+    config.seed = seed;
+    RobotRuntime rt(std::make_unique<SimBackend>(s, seed, CeilingCameraSpec{}, 0), config);
+    rt.setMarkerMap(out.map);
+    const MarkersTask& task = s.markers->tasks.front();
+    ASSERT_FALSE(rt.checkCarry());
+    sim(rt).place(task.from);
+    std::string id;
+    const Eigen::Vector2d goal(run["destination"][0].get<double>(),
+                               run["destination"][1].get<double>());
+    ASSERT_EQ(upload(rt, {task.name, run["global_map"].get<int>(), goal}, id), "");
+    const double t0 = rt.time();
+    ASSERT_FALSE(rt.startMission(id));
+    const protocol::MissionEvent end = runMission(rt, id, 400000);
+    ASSERT_EQ(end.state, protocol::MissionState::Done) << end.reason;
+    const double duration = rt.time() - t0;
+    EXPECT_DOUBLE_EQ(duration, run["duration_s"].get<double>());
+    EXPECT_DOUBLE_EQ((sim(rt).truePose().t - task.to).norm(), run["final_error_m"].get<double>());
+    const double periods = duration / config.dt;
+    EXPECT_NEAR(periods, std::round(periods), 1e-6);
+    const auto nav = rt.markerNavResult();
+    ASSERT_TRUE(nav);
+    EXPECT_EQ(nav->moves, run["moves"].get<int>());
+    EXPECT_EQ(static_cast<int>(nav->estimates.size()), run["pose_estimates"].get<int>());
+}
+
+// A marker map installed from elsewhere takes missions; installing a map while a mission runs
+// aborts that mission, says why, and leaves the robot idle and still.
+TEST(RobotRuntimeMarkers, InstallingAMapAbortsTheRunningMission) {
+    const Scenario s = corridor();
+    auto learner = runtime(s);
+    ASSERT_FALSE(learner->startLearning("markers"));
+    learnPoints(*learner, s, {"O1", "O2"});
+    std::string learnedId;
+    ASSERT_FALSE(learner->stopLearning(learnedId));
+
+    auto rt = runtime(s);
+    EXPECT_FALSE(rt->markerNavResult()); // no mission yet
+    rt->setMarkerMap(*learner->markerMap());
+    EXPECT_EQ(rt->mapId(), learnedId); // the id is the map's content
+    EXPECT_EQ(rt->modality(), "markers");
+    const Pose2 o1 = s.markers->learn.observation_points.front().pose;
+    std::string id;
+    ASSERT_EQ(upload(*rt,
+                     {"x", learner->markerMap()->global_maps.front().id,
+                      o1.inverse() * Eigen::Vector2d(3.0, 0.0)},
+                     id),
+              "");
+    sim(*rt).place(o1);
+    ASSERT_FALSE(rt->startMission(id));
+    EXPECT_EQ(runMission(*rt, id, 200).state, protocol::MissionState::Running);
+    rt->setMarkerMap(*learner->markerMap());
+    bool aborted = false;
+    for (const auto& e : rt->takeEvents())
+        if (const auto* m = std::get_if<protocol::MissionEvent>(&e))
+            aborted |= m->id == id && m->state == protocol::MissionState::Aborted &&
+                       m->reason == "the map was replaced";
+    EXPECT_TRUE(aborted);
+    EXPECT_EQ(rt->state(), RobotState::Idle);
+    EXPECT_FALSE(rt->backend().walking());
+    EXPECT_TRUE(rt->markerNavResult());                       // the aborted mission's, kept
+    EXPECT_EQ(rt->startMission(id)->code, "unknown-mission"); // missions went with the old map
+}
+
+// The humanoid walks with the step model of the wear entry it is built with.
+TEST(RobotRuntimeMarkers, TheSimulatedHumanoidWalksWithItsWearEntry) {
+    Scenario s = corridor();
+    s.markers->robot.wear = {{"exact", 0.0, 0.0, 1.0, 0.0}, {"short", 0.0, 0.0, 0.5, 0.0}};
+    for (size_t wear : {0u, 1u}) {
+        SimBackend robot(s, 5, CeilingCameraSpec{}, wear);
+        robot.place(Pose2(0.0, 0.0, 0.0));
+        ASSERT_TRUE(robot.walk(0.0, 1.0));
+        for (int i = 0; i < 1000 && robot.walking(); ++i)
+            robot.drive(0.0, 0.0, 0.05);
+        EXPECT_NEAR(robot.truePose().x(), wear == 0 ? 1.0 : 0.5, 1e-9) << "wear " << wear;
+    }
+    try {
+        SimBackend robot(s, 5, CeilingCameraSpec{}, 2);
+        ADD_FAILURE() << "wear entry 2 of 2 accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "the robot has 2 wear entries, not 3");
+    }
+}
 
 TEST(RobotRuntimeMarkers, LearnStartRefusedWithoutAHeadCamera) {
     const Scenario s = loadScenario(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json");
