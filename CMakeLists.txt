@@ -34,6 +34,7 @@ qt_standard_project_setup()
 add_subdirectory(core)
 # Before app/cli: waymark-cli prints code sheets with the widgets' renderer (Qt Gui only).
 add_subdirectory(widgets)
+add_subdirectory(app/common)
 add_subdirectory(app/cli)
 add_subdirectory(app/robotd)
 if(WAYMARK_BUILD_STUDIO)

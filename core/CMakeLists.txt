@@ -74,6 +74,7 @@ waymark_core_layer(route
     route/instance_graph.cpp
     route/local_view.cpp
     route/route_conversion.cpp
+    route/route_health.cpp
     route/route_io.cpp
   USES waymark_lights)
 

@@ -40,6 +40,7 @@ waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp
 waymark_add_test(route_test core/route/route_conversion_test.cpp core/route/local_view_test.cpp
   core/route/route_io_test.cpp LABEL slow TIMEOUT 600) # TsukubaScenario drives the sample
 target_include_directories(route_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+waymark_add_test(route_health_test core/route/route_health_test.cpp) # landmark gaps (paper §6)
 waymark_add_test(nav_test core/nav/pose_estimator_test.cpp core/nav/navigation_test.cpp
   core/nav/mission_executor_test.cpp
   core/nav/light_correction_test.cpp LABEL slow TIMEOUT 600) # LadderNavigation drives

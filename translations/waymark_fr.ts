@@ -45,7 +45,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="57"/>
+        <location filename="../app/studio/main_window.cpp" line="62"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Projets Waymark (*.waymark);;Tous les fichiers (*)</translation>
     </message>
@@ -134,32 +134,32 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="40"/>
+        <location filename="../app/studio/studio_app.cpp" line="41"/>
         <source>Waymark studio: map editor and mission console for landmark robots.</source>
         <translation>Waymark studio : éditeur de cartes et console de mission pour robots à amers.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="46"/>
+        <location filename="../app/studio/studio_app.cpp" line="47"/>
         <source>Start a simulated robot, learn its map and connect.</source>
         <translation>Démarrer un robot simulé, apprendre sa carte et se connecter.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="49"/>
+        <location filename="../app/studio/studio_app.cpp" line="50"/>
         <source>Simulation speed-up for --demo (default 10).</source>
         <translation>Accélération de la simulation pour --demo (10 par défaut).</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="53"/>
+        <location filename="../app/studio/studio_app.cpp" line="54"/>
         <source>User interface language (fr, ja, en).</source>
         <translation>Langue de l’interface (fr, ja, en).</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="61"/>
+        <location filename="../app/studio/studio_app.cpp" line="62"/>
         <source>A .waymark project to open.</source>
         <translation>Un projet .waymark à ouvrir.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="57"/>
+        <location filename="../app/studio/studio_app.cpp" line="58"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>Une carte de marqueurs (JSON waymark-marker-map) à afficher.</translation>
     </message>
@@ -167,72 +167,72 @@
 <context>
     <name>waymark::studio::DemoSession</name>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="80"/>
+        <location filename="../app/studio/demo_session.cpp" line="90"/>
         <source>waymarkd not found (looked next to waymark, in ../robotd and on PATH; set WAYMARKD to its path)</source>
         <translation>waymarkd introuvable (cherché à côté de waymark, dans ../robotd et dans le PATH ; indiquez son chemin dans WAYMARKD)</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="91"/>
+        <location filename="../app/studio/demo_session.cpp" line="101"/>
         <source>the simulated robot stopped (exit status %1)</source>
         <translation>le robot simulé s’est arrêté (code de sortie %1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="98"/>
+        <location filename="../app/studio/demo_session.cpp" line="110"/>
         <source>cannot start %1: %2</source>
         <translation>impossible de démarrer %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="101"/>
+        <location filename="../app/studio/demo_session.cpp" line="113"/>
         <source>Starting the simulated robot…</source>
         <translation>Démarrage du robot simulé…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="115"/>
+        <location filename="../app/studio/demo_session.cpp" line="127"/>
         <source>Learning the map: %1 of %2 m driven</source>
         <translation>Apprentissage de la carte : %1 m parcourus sur %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="123"/>
+        <location filename="../app/studio/demo_session.cpp" line="135"/>
         <source>Tour done; building the robot map…</source>
         <translation>Parcours terminé ; construction de la carte du robot…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="127"/>
+        <location filename="../app/studio/demo_session.cpp" line="139"/>
         <source>learning failed: %1</source>
         <translation>échec de l’apprentissage : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="130"/>
+        <location filename="../app/studio/demo_session.cpp" line="142"/>
         <source>cannot fetch the map: %1</source>
         <translation>impossible de récupérer la carte : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="138"/>
+        <location filename="../app/studio/demo_session.cpp" line="150"/>
         <source>Map learned: %1 light records</source>
         <translation>Carte apprise : %1 enregistrements de lampes</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="150"/>
+        <location filename="../app/studio/demo_session.cpp" line="162"/>
         <source>the simulated robot did not start listening</source>
         <translation>le robot simulé n’a pas commencé à écouter</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="160"/>
+        <location filename="../app/studio/demo_session.cpp" line="172"/>
         <source>Connecting to the simulated robot on port %1…</source>
         <translation>Connexion au robot simulé sur le port %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="170"/>
+        <location filename="../app/studio/demo_session.cpp" line="182"/>
         <source>learn.start refused: %1</source>
         <translation>learn.start refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="172"/>
+        <location filename="../app/studio/demo_session.cpp" line="184"/>
         <source>Learning the map…</source>
         <translation>Apprentissage de la carte…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="176"/>
+        <location filename="../app/studio/demo_session.cpp" line="188"/>
         <source>learn.tour refused: %1</source>
         <translation>learn.tour refusé : %1</translation>
     </message>
@@ -240,241 +240,246 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="74"/>
-        <location filename="../app/studio/main_window.cpp" line="105"/>
+        <location filename="../app/studio/main_window.cpp" line="79"/>
+        <location filename="../app/studio/main_window.cpp" line="110"/>
         <source>Disconnected</source>
         <translation>Déconnecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="75"/>
+        <location filename="../app/studio/main_window.cpp" line="80"/>
         <source>Robot: —</source>
         <translation>Robot : —</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="79"/>
-        <location filename="../app/studio/main_window.cpp" line="488"/>
+        <location filename="../app/studio/main_window.cpp" line="84"/>
+        <location filename="../app/studio/main_window.cpp" line="542"/>
         <source>Mission %p%</source>
         <translation>Mission %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="108"/>
+        <location filename="../app/studio/main_window.cpp" line="113"/>
         <source>Connecting…</source>
         <translation>Connexion…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="111"/>
-        <location filename="../app/studio/main_window.cpp" line="120"/>
+        <location filename="../app/studio/main_window.cpp" line="116"/>
+        <location filename="../app/studio/main_window.cpp" line="125"/>
         <source>Connected to %1</source>
         <translation>Connecté à %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="116"/>
+        <location filename="../app/studio/main_window.cpp" line="121"/>
         <source>Disconnected: %1</source>
         <translation>Déconnecté : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="119"/>
+        <location filename="../app/studio/main_window.cpp" line="124"/>
         <source>Connected to %1 (simulation)</source>
         <translation>Connecté à %1 (simulation)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="125"/>
+        <location filename="../app/studio/main_window.cpp" line="130"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 refusé (%2) : %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="132"/>
+        <location filename="../app/studio/main_window.cpp" line="137"/>
         <source>Mission %1: %2</source>
         <translation>Mission %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="133"/>
+        <location filename="../app/studio/main_window.cpp" line="138"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>Mission %1 : %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="151"/>
+        <location filename="../app/studio/main_window.cpp" line="156"/>
         <source>Robot: %1</source>
         <translation>Robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="192"/>
+        <location filename="../app/studio/main_window.cpp" line="208"/>
         <source>Local view</source>
         <translation>Vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="215"/>
+        <location filename="../app/studio/main_window.cpp" line="219"/>
         <source>Robot console</source>
         <translation>Console du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="221"/>
+        <location filename="../app/studio/main_window.cpp" line="222"/>
         <source>Telemetry</source>
         <translation>Télémétrie</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="225"/>
+        <location filename="../app/studio/main_window.cpp" line="226"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="235"/>
+        <location filename="../app/studio/main_window.cpp" line="281"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="236"/>
+        <location filename="../app/studio/main_window.cpp" line="282"/>
         <source>&amp;New</source>
         <translation>&amp;Nouveau</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="241"/>
+        <location filename="../app/studio/main_window.cpp" line="287"/>
         <source>&amp;Open…</source>
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="245"/>
+        <location filename="../app/studio/main_window.cpp" line="291"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="250"/>
+        <location filename="../app/studio/main_window.cpp" line="296"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="252"/>
+        <location filename="../app/studio/main_window.cpp" line="298"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="254"/>
+        <location filename="../app/studio/main_window.cpp" line="300"/>
         <source>Save &amp;As…</source>
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="257"/>
+        <location filename="../app/studio/main_window.cpp" line="303"/>
         <source>&amp;Print codes…</source>
         <translation>&amp;Imprimer des codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="260"/>
+        <location filename="../app/studio/main_window.cpp" line="306"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="263"/>
+        <location filename="../app/studio/main_window.cpp" line="309"/>
         <source>&amp;Edit</source>
         <translation>É&amp;dition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="264"/>
+        <location filename="../app/studio/main_window.cpp" line="310"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="266"/>
+        <location filename="../app/studio/main_window.cpp" line="312"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="271"/>
+        <location filename="../app/studio/main_window.cpp" line="317"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="272"/>
+        <location filename="../app/studio/main_window.cpp" line="318"/>
         <source>&amp;Fit maps</source>
         <translation>&amp;Ajuster les cartes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="281"/>
+        <location filename="../app/studio/main_window.cpp" line="319"/>
+        <source>&amp;Reset layout</source>
+        <translation>&amp;Réinitialiser la disposition</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="329"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="282"/>
+        <location filename="../app/studio/main_window.cpp" line="330"/>
         <source>E-STOP</source>
         <translation>ARRÊT D’URGENCE</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="284"/>
+        <location filename="../app/studio/main_window.cpp" line="332"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>Arrêt d’urgence : le robot s’arrête immédiatement (Échap)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="287"/>
+        <location filename="../app/studio/main_window.cpp" line="335"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>Arrêt d’urgence : aucun robot connecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="289"/>
+        <location filename="../app/studio/main_window.cpp" line="337"/>
         <source>E-STOP sent</source>
         <translation>Arrêt d’urgence envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="293"/>
+        <location filename="../app/studio/main_window.cpp" line="341"/>
         <source>Main</source>
         <translation>Principale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="320"/>
+        <location filename="../app/studio/main_window.cpp" line="368"/>
         <source>Opened %1</source>
         <translation>%1 ouvert</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="333"/>
+        <location filename="../app/studio/main_window.cpp" line="381"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="345"/>
+        <location filename="../app/studio/main_window.cpp" line="393"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="357"/>
+        <location filename="../app/studio/main_window.cpp" line="405"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="357"/>
+        <location filename="../app/studio/main_window.cpp" line="405"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Le projet a des modifications non enregistrées. Les enregistrer ?</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="405"/>
+        <location filename="../app/studio/main_window.cpp" line="453"/>
         <source>untitled</source>
         <translation>sans titre</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="406"/>
+        <location filename="../app/studio/main_window.cpp" line="454"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="453"/>
+        <location filename="../app/studio/main_window.cpp" line="507"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="478"/>
+        <location filename="../app/studio/main_window.cpp" line="532"/>
         <source>Learning %p%</source>
         <translation>Apprentissage %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="484"/>
-        <location filename="../app/studio/main_window.cpp" line="497"/>
+        <location filename="../app/studio/main_window.cpp" line="538"/>
+        <location filename="../app/studio/main_window.cpp" line="551"/>
         <source>Demo: %1</source>
         <translation>Démo : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="490"/>
+        <location filename="../app/studio/main_window.cpp" line="544"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="159"/>
+        <location filename="../app/studio/main_window.cpp" line="166"/>
         <source>from the robot</source>
         <translation>reçue du robot</translation>
     </message>
@@ -771,161 +776,191 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="35"/>
+        <location filename="../app/studio/robot_console.cpp" line="38"/>
         <source>Connection</source>
         <translation>Connexion</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="43"/>
+        <location filename="../app/studio/robot_console.cpp" line="46"/>
         <source>none on loopback</source>
         <translation>aucun en boucle locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="44"/>
+        <location filename="../app/studio/robot_console.cpp" line="47"/>
         <source>Host</source>
         <translation>Hôte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="45"/>
+        <location filename="../app/studio/robot_console.cpp" line="48"/>
         <source>Port</source>
         <translation>Port</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="46"/>
+        <location filename="../app/studio/robot_console.cpp" line="49"/>
         <source>Token</source>
         <translation>Jeton</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="48"/>
+        <location filename="../app/studio/robot_console.cpp" line="51"/>
         <source>Connect</source>
         <translation>Connecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="49"/>
+        <location filename="../app/studio/robot_console.cpp" line="52"/>
         <source>Disconnect</source>
         <translation>Déconnecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="55"/>
+        <location filename="../app/studio/robot_console.cpp" line="58"/>
         <source>Learning</source>
         <translation>Apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="57"/>
+        <location filename="../app/studio/robot_console.cpp" line="60"/>
         <source>Start learning</source>
         <translation>Démarrer l’apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="58"/>
+        <location filename="../app/studio/robot_console.cpp" line="61"/>
         <source>Stop and fetch map</source>
         <translation>Arrêter et récupérer la carte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="63"/>
-        <location filename="../app/studio/robot_console.cpp" line="78"/>
+        <location filename="../app/studio/robot_console.cpp" line="66"/>
+        <location filename="../app/studio/robot_console.cpp" line="81"/>
         <source>crossing label</source>
         <translation>nom du croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="64"/>
-        <location filename="../app/studio/robot_console.cpp" line="79"/>
+        <location filename="../app/studio/robot_console.cpp" line="67"/>
+        <location filename="../app/studio/robot_console.cpp" line="82"/>
         <source>Mark crossing</source>
         <translation>Marquer le croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="70"/>
+        <location filename="../app/studio/robot_console.cpp" line="73"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>Téléopération : cliquez ici, puis conduisez avec les flèches.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="83"/>
+        <location filename="../app/studio/robot_console.cpp" line="86"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="85"/>
+        <location filename="../app/studio/robot_console.cpp" line="88"/>
         <source>Robot is at route start</source>
         <translation>Le robot est au départ de l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="86"/>
+        <location filename="../app/studio/robot_console.cpp" line="89"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>Indiquer au robot que sa pose est le départ de la mission convertie</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="87"/>
+        <location filename="../app/studio/robot_console.cpp" line="90"/>
         <source>Upload</source>
         <translation>Envoyer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="88"/>
+        <location filename="../app/studio/robot_console.cpp" line="91"/>
         <source>Start</source>
         <translation>Démarrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="89"/>
+        <location filename="../app/studio/robot_console.cpp" line="92"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="90"/>
+        <location filename="../app/studio/robot_console.cpp" line="93"/>
         <source>Resume</source>
         <translation>Reprendre</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="91"/>
+        <location filename="../app/studio/robot_console.cpp" line="94"/>
         <source>Abort</source>
         <translation>Abandonner</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="122"/>
+        <location filename="../app/studio/robot_console.cpp" line="130"/>
         <source>Robot map received.</source>
         <translation>Carte du robot reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="195"/>
-        <source>Mission uploaded as %1.</source>
-        <translation>Mission envoyée sous le nom %1.</translation>
+        <location filename="../app/studio/robot_console.cpp" line="216"/>
+        <source>Uploading…</source>
+        <translation>Envoi…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="60"/>
+        <location filename="../app/studio/robot_console.cpp" line="219"/>
+        <source>Upload refused: %1</source>
+        <translation>Envoi refusé : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="236"/>
+        <source>Mission %1 uploaded; reading it back…</source>
+        <translation>Mission %1 envoyée ; relecture…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="246"/>
+        <source>the read-back digest is not that of the read-back text</source>
+        <translation>l’empreinte relue n’est pas celle du texte relu</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="248"/>
+        <source>the robot stored a different mission than the one sent</source>
+        <translation>le robot a enregistré une autre mission que celle envoyée</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="254"/>
+        <source>Mission %1 NOT verified: %2</source>
+        <translation>Mission %1 NON vérifiée : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="260"/>
+        <source>✔ Mission %1 verified: the robot holds what was sent</source>
+        <translation>✔ Mission %1 vérifiée : le robot détient ce qui a été envoyé</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="262"/>
+        <source>Mission %1 uploaded and verified; press Start.</source>
+        <translation>Mission %1 envoyée et vérifiée ; appuyez sur Démarrer.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="63"/>
         <source>Ceiling lights</source>
         <translation>Plafonniers</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="61"/>
+        <location filename="../app/studio/robot_console.cpp" line="64"/>
         <source>DataMatrix codes</source>
         <translation>Codes DataMatrix</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="77"/>
+        <location filename="../app/studio/robot_console.cpp" line="80"/>
         <source>observation point (empty: automatic)</source>
         <translation>point d&apos;observation (vide : automatique)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="79"/>
+        <location filename="../app/studio/robot_console.cpp" line="82"/>
         <source>Mark observation point</source>
         <translation>Marquer le point d&apos;observation</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="118"/>
+        <location filename="../app/studio/robot_console.cpp" line="126"/>
         <source>Marker map received.</source>
         <translation>Carte des codes reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="135"/>
+        <location filename="../app/studio/robot_console.cpp" line="143"/>
         <source>Head sweep at the observation point…</source>
         <translation>Balayage de la tête au point d&apos;observation…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="138"/>
+        <location filename="../app/studio/robot_console.cpp" line="146"/>
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>Point d&apos;observation %1 cartographié : %2 codes.</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_console.cpp" line="215"/>
-        <source>Destination mission uploaded as %1; press Start.</source>
-        <translation>Mission vers la destination téléversée sous %1 ; appuyez sur Démarrer.</translation>
     </message>
 </context>
 <context>
@@ -985,27 +1020,27 @@
         <translation>Retirer la paire</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="84"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="86"/>
         <source>Click the first record of the light in the robot map.</source>
         <translation>Cliquez le premier enregistrement de la lampe dans la carte du robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="92"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="94"/>
         <source>No light record there; click closer to a light.</source>
         <translation>Aucun enregistrement de lampe ici ; cliquez plus près d’une lampe.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="97"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="99"/>
         <source>First record %1; now click the other record of the same light.</source>
         <translation>Premier enregistrement %1 ; cliquez maintenant l’autre enregistrement de la même lampe.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="104"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="106"/>
         <source>Loop %1–%2 closed; user map recomputed.</source>
         <translation>Boucle %1–%2 fermée ; carte utilisateur recalculée.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="106"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="108"/>
         <source>Cannot close the loop %1–%2: %3</source>
         <translation>Impossible de fermer la boucle %1–%2 : %3</translation>
     </message>

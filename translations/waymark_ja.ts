@@ -45,7 +45,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="57"/>
+        <location filename="../app/studio/main_window.cpp" line="62"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Waymark プロジェクト (*.waymark);;すべてのファイル (*)</translation>
     </message>
@@ -134,32 +134,32 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="40"/>
+        <location filename="../app/studio/studio_app.cpp" line="41"/>
         <source>Waymark studio: map editor and mission console for landmark robots.</source>
         <translation>Waymark スタジオ：ランドマーク型ロボットの地図エディタとミッションコンソール。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="46"/>
+        <location filename="../app/studio/studio_app.cpp" line="47"/>
         <source>Start a simulated robot, learn its map and connect.</source>
         <translation>模擬ロボットを起動し、地図を学習して接続します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="49"/>
+        <location filename="../app/studio/studio_app.cpp" line="50"/>
         <source>Simulation speed-up for --demo (default 10).</source>
         <translation>--demo のシミュレーション倍速（既定値 10）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="53"/>
+        <location filename="../app/studio/studio_app.cpp" line="54"/>
         <source>User interface language (fr, ja, en).</source>
         <translation>表示言語（fr、ja、en）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="61"/>
+        <location filename="../app/studio/studio_app.cpp" line="62"/>
         <source>A .waymark project to open.</source>
         <translation>開く .waymark プロジェクト。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="57"/>
+        <location filename="../app/studio/studio_app.cpp" line="58"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>表示するマーカーマップ（waymark-marker-map JSON）。</translation>
     </message>
@@ -167,72 +167,72 @@
 <context>
     <name>waymark::studio::DemoSession</name>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="80"/>
+        <location filename="../app/studio/demo_session.cpp" line="90"/>
         <source>waymarkd not found (looked next to waymark, in ../robotd and on PATH; set WAYMARKD to its path)</source>
         <translation>waymarkd が見つかりません（waymark と同じ場所、../robotd、PATH を探しました。WAYMARKD にパスを設定してください）</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="91"/>
+        <location filename="../app/studio/demo_session.cpp" line="101"/>
         <source>the simulated robot stopped (exit status %1)</source>
         <translation>模擬ロボットが停止しました（終了コード %1）</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="98"/>
+        <location filename="../app/studio/demo_session.cpp" line="110"/>
         <source>cannot start %1: %2</source>
         <translation>%1 を起動できません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="101"/>
+        <location filename="../app/studio/demo_session.cpp" line="113"/>
         <source>Starting the simulated robot…</source>
         <translation>模擬ロボットを起動中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="115"/>
+        <location filename="../app/studio/demo_session.cpp" line="127"/>
         <source>Learning the map: %1 of %2 m driven</source>
         <translation>地図を学習中：%2 m 中 %1 m 走行</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="123"/>
+        <location filename="../app/studio/demo_session.cpp" line="135"/>
         <source>Tour done; building the robot map…</source>
         <translation>走行完了。ロボット地図を作成中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="127"/>
+        <location filename="../app/studio/demo_session.cpp" line="139"/>
         <source>learning failed: %1</source>
         <translation>学習に失敗しました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="130"/>
+        <location filename="../app/studio/demo_session.cpp" line="142"/>
         <source>cannot fetch the map: %1</source>
         <translation>地図を取得できません：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="138"/>
+        <location filename="../app/studio/demo_session.cpp" line="150"/>
         <source>Map learned: %1 light records</source>
         <translation>地図を学習しました：照明の記録 %1 件</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="150"/>
+        <location filename="../app/studio/demo_session.cpp" line="162"/>
         <source>the simulated robot did not start listening</source>
         <translation>模擬ロボットが待ち受けを開始しませんでした</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="160"/>
+        <location filename="../app/studio/demo_session.cpp" line="172"/>
         <source>Connecting to the simulated robot on port %1…</source>
         <translation>ポート %1 の模擬ロボットに接続中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="170"/>
+        <location filename="../app/studio/demo_session.cpp" line="182"/>
         <source>learn.start refused: %1</source>
         <translation>learn.start が拒否されました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="172"/>
+        <location filename="../app/studio/demo_session.cpp" line="184"/>
         <source>Learning the map…</source>
         <translation>地図を学習中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="176"/>
+        <location filename="../app/studio/demo_session.cpp" line="188"/>
         <source>learn.tour refused: %1</source>
         <translation>learn.tour が拒否されました：%1</translation>
     </message>
@@ -240,241 +240,246 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="74"/>
-        <location filename="../app/studio/main_window.cpp" line="105"/>
+        <location filename="../app/studio/main_window.cpp" line="79"/>
+        <location filename="../app/studio/main_window.cpp" line="110"/>
         <source>Disconnected</source>
         <translation>未接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="75"/>
+        <location filename="../app/studio/main_window.cpp" line="80"/>
         <source>Robot: —</source>
         <translation>ロボット：—</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="79"/>
-        <location filename="../app/studio/main_window.cpp" line="488"/>
+        <location filename="../app/studio/main_window.cpp" line="84"/>
+        <location filename="../app/studio/main_window.cpp" line="542"/>
         <source>Mission %p%</source>
         <translation>ミッション %p%</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="108"/>
+        <location filename="../app/studio/main_window.cpp" line="113"/>
         <source>Connecting…</source>
         <translation>接続中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="111"/>
-        <location filename="../app/studio/main_window.cpp" line="120"/>
+        <location filename="../app/studio/main_window.cpp" line="116"/>
+        <location filename="../app/studio/main_window.cpp" line="125"/>
         <source>Connected to %1</source>
         <translation>%1 に接続済み</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="116"/>
+        <location filename="../app/studio/main_window.cpp" line="121"/>
         <source>Disconnected: %1</source>
         <translation>切断されました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="119"/>
+        <location filename="../app/studio/main_window.cpp" line="124"/>
         <source>Connected to %1 (simulation)</source>
         <translation>%1 に接続済み（シミュレーション）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="125"/>
+        <location filename="../app/studio/main_window.cpp" line="130"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 が拒否されました（%2）：%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="132"/>
+        <location filename="../app/studio/main_window.cpp" line="137"/>
         <source>Mission %1: %2</source>
         <translation>ミッション %1：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="133"/>
+        <location filename="../app/studio/main_window.cpp" line="138"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>ミッション %1：%2（%3）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="151"/>
+        <location filename="../app/studio/main_window.cpp" line="156"/>
         <source>Robot: %1</source>
         <translation>ロボット：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="192"/>
+        <location filename="../app/studio/main_window.cpp" line="208"/>
         <source>Local view</source>
         <translation>ローカルビュー</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="215"/>
+        <location filename="../app/studio/main_window.cpp" line="219"/>
         <source>Robot console</source>
         <translation>ロボットコンソール</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="221"/>
+        <location filename="../app/studio/main_window.cpp" line="222"/>
         <source>Telemetry</source>
         <translation>テレメトリ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="225"/>
+        <location filename="../app/studio/main_window.cpp" line="226"/>
         <source>Log</source>
         <translation>ログ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="235"/>
+        <location filename="../app/studio/main_window.cpp" line="281"/>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="236"/>
+        <location filename="../app/studio/main_window.cpp" line="282"/>
         <source>&amp;New</source>
         <translation>新規(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="241"/>
+        <location filename="../app/studio/main_window.cpp" line="287"/>
         <source>&amp;Open…</source>
         <translation>開く(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="245"/>
+        <location filename="../app/studio/main_window.cpp" line="291"/>
         <source>Open project</source>
         <translation>プロジェクトを開く</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="250"/>
+        <location filename="../app/studio/main_window.cpp" line="296"/>
         <source>Open &amp;Recent</source>
         <translation>最近使ったファイル(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="252"/>
+        <location filename="../app/studio/main_window.cpp" line="298"/>
         <source>&amp;Save</source>
         <translation>保存(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="254"/>
+        <location filename="../app/studio/main_window.cpp" line="300"/>
         <source>Save &amp;As…</source>
         <translation>名前を付けて保存(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="257"/>
+        <location filename="../app/studio/main_window.cpp" line="303"/>
         <source>&amp;Print codes…</source>
         <translation>コードを印刷(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="260"/>
+        <location filename="../app/studio/main_window.cpp" line="306"/>
         <source>&amp;Quit</source>
         <translation>終了(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="263"/>
+        <location filename="../app/studio/main_window.cpp" line="309"/>
         <source>&amp;Edit</source>
         <translation>編集(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="264"/>
+        <location filename="../app/studio/main_window.cpp" line="310"/>
         <source>&amp;Undo</source>
         <translation>元に戻す(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="266"/>
+        <location filename="../app/studio/main_window.cpp" line="312"/>
         <source>&amp;Redo</source>
         <translation>やり直し(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="271"/>
+        <location filename="../app/studio/main_window.cpp" line="317"/>
         <source>&amp;View</source>
         <translation>表示(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="272"/>
+        <location filename="../app/studio/main_window.cpp" line="318"/>
         <source>&amp;Fit maps</source>
         <translation>地図を全体表示(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="281"/>
+        <location filename="../app/studio/main_window.cpp" line="319"/>
+        <source>&amp;Reset layout</source>
+        <translation>レイアウトをリセット(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="329"/>
         <source>&amp;Robot</source>
         <translation>ロボット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="282"/>
+        <location filename="../app/studio/main_window.cpp" line="330"/>
         <source>E-STOP</source>
         <translation>非常停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="284"/>
+        <location filename="../app/studio/main_window.cpp" line="332"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>非常停止：ロボットを直ちに停止します（Esc）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="287"/>
+        <location filename="../app/studio/main_window.cpp" line="335"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>非常停止：ロボットに接続されていません</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="289"/>
+        <location filename="../app/studio/main_window.cpp" line="337"/>
         <source>E-STOP sent</source>
         <translation>非常停止を送信しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="293"/>
+        <location filename="../app/studio/main_window.cpp" line="341"/>
         <source>Main</source>
         <translation>メイン</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="320"/>
+        <location filename="../app/studio/main_window.cpp" line="368"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="333"/>
+        <location filename="../app/studio/main_window.cpp" line="381"/>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="345"/>
+        <location filename="../app/studio/main_window.cpp" line="393"/>
         <source>Save project</source>
         <translation>プロジェクトを保存</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="357"/>
+        <location filename="../app/studio/main_window.cpp" line="405"/>
         <source>Unsaved changes</source>
         <translation>未保存の変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="357"/>
+        <location filename="../app/studio/main_window.cpp" line="405"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>プロジェクトに未保存の変更があります。保存しますか？</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="405"/>
+        <location filename="../app/studio/main_window.cpp" line="453"/>
         <source>untitled</source>
         <translation>無題</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="406"/>
+        <location filename="../app/studio/main_window.cpp" line="454"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="453"/>
+        <location filename="../app/studio/main_window.cpp" line="507"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>ミッション：区間 %1、ジャンプ %2、%3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="478"/>
+        <location filename="../app/studio/main_window.cpp" line="532"/>
         <source>Learning %p%</source>
         <translation>学習 %p%</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="484"/>
-        <location filename="../app/studio/main_window.cpp" line="497"/>
+        <location filename="../app/studio/main_window.cpp" line="538"/>
+        <location filename="../app/studio/main_window.cpp" line="551"/>
         <source>Demo: %1</source>
         <translation>デモ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="490"/>
+        <location filename="../app/studio/main_window.cpp" line="544"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="159"/>
+        <location filename="../app/studio/main_window.cpp" line="166"/>
         <source>from the robot</source>
         <translation>ロボットから</translation>
     </message>
@@ -771,161 +776,191 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="35"/>
+        <location filename="../app/studio/robot_console.cpp" line="38"/>
         <source>Connection</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="43"/>
+        <location filename="../app/studio/robot_console.cpp" line="46"/>
         <source>none on loopback</source>
         <translation>ループバックでは不要</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="44"/>
+        <location filename="../app/studio/robot_console.cpp" line="47"/>
         <source>Host</source>
         <translation>ホスト</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="45"/>
+        <location filename="../app/studio/robot_console.cpp" line="48"/>
         <source>Port</source>
         <translation>ポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="46"/>
+        <location filename="../app/studio/robot_console.cpp" line="49"/>
         <source>Token</source>
         <translation>トークン</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="48"/>
+        <location filename="../app/studio/robot_console.cpp" line="51"/>
         <source>Connect</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="49"/>
+        <location filename="../app/studio/robot_console.cpp" line="52"/>
         <source>Disconnect</source>
         <translation>切断</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="55"/>
+        <location filename="../app/studio/robot_console.cpp" line="58"/>
         <source>Learning</source>
         <translation>学習</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="57"/>
+        <location filename="../app/studio/robot_console.cpp" line="60"/>
         <source>Start learning</source>
         <translation>学習を開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="58"/>
+        <location filename="../app/studio/robot_console.cpp" line="61"/>
         <source>Stop and fetch map</source>
         <translation>停止して地図を取得</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="63"/>
-        <location filename="../app/studio/robot_console.cpp" line="78"/>
+        <location filename="../app/studio/robot_console.cpp" line="66"/>
+        <location filename="../app/studio/robot_console.cpp" line="81"/>
         <source>crossing label</source>
         <translation>交差点の名前</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="64"/>
-        <location filename="../app/studio/robot_console.cpp" line="79"/>
+        <location filename="../app/studio/robot_console.cpp" line="67"/>
+        <location filename="../app/studio/robot_console.cpp" line="82"/>
         <source>Mark crossing</source>
         <translation>交差点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="70"/>
+        <location filename="../app/studio/robot_console.cpp" line="73"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>遠隔操作：ここをクリックし、矢印キーで操縦します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="83"/>
+        <location filename="../app/studio/robot_console.cpp" line="86"/>
         <source>Mission</source>
         <translation>ミッション</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="85"/>
+        <location filename="../app/studio/robot_console.cpp" line="88"/>
         <source>Robot is at route start</source>
         <translation>ロボットはルートの始点にいる</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="86"/>
+        <location filename="../app/studio/robot_console.cpp" line="89"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>変換したミッションの始点を現在の姿勢としてロボットに設定します</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="87"/>
+        <location filename="../app/studio/robot_console.cpp" line="90"/>
         <source>Upload</source>
         <translation>アップロード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="88"/>
+        <location filename="../app/studio/robot_console.cpp" line="91"/>
         <source>Start</source>
         <translation>開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="89"/>
+        <location filename="../app/studio/robot_console.cpp" line="92"/>
         <source>Pause</source>
         <translation>一時停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="90"/>
+        <location filename="../app/studio/robot_console.cpp" line="93"/>
         <source>Resume</source>
         <translation>再開</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="91"/>
+        <location filename="../app/studio/robot_console.cpp" line="94"/>
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="122"/>
+        <location filename="../app/studio/robot_console.cpp" line="130"/>
         <source>Robot map received.</source>
         <translation>ロボット地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="195"/>
-        <source>Mission uploaded as %1.</source>
-        <translation>ミッションを %1 としてアップロードしました。</translation>
+        <location filename="../app/studio/robot_console.cpp" line="216"/>
+        <source>Uploading…</source>
+        <translation>アップロード中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="60"/>
+        <location filename="../app/studio/robot_console.cpp" line="219"/>
+        <source>Upload refused: %1</source>
+        <translation>アップロード拒否: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="236"/>
+        <source>Mission %1 uploaded; reading it back…</source>
+        <translation>ミッション %1 をアップロードしました。読み戻し中…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="246"/>
+        <source>the read-back digest is not that of the read-back text</source>
+        <translation>読み戻したダイジェストが読み戻したテキストと一致しません</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="248"/>
+        <source>the robot stored a different mission than the one sent</source>
+        <translation>ロボットは送信したものと異なるミッションを保存しました</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="254"/>
+        <source>Mission %1 NOT verified: %2</source>
+        <translation>ミッション %1 は検証されていません: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="260"/>
+        <source>✔ Mission %1 verified: the robot holds what was sent</source>
+        <translation>✔ ミッション %1 を検証しました: ロボットは送信内容を保持しています</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="262"/>
+        <source>Mission %1 uploaded and verified; press Start.</source>
+        <translation>ミッション %1 をアップロードし検証しました。開始を押してください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="63"/>
         <source>Ceiling lights</source>
         <translation>天井照明</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="61"/>
+        <location filename="../app/studio/robot_console.cpp" line="64"/>
         <source>DataMatrix codes</source>
         <translation>DataMatrix コード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="77"/>
+        <location filename="../app/studio/robot_console.cpp" line="80"/>
         <source>observation point (empty: automatic)</source>
         <translation>観測点（空欄：自動）</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="79"/>
+        <location filename="../app/studio/robot_console.cpp" line="82"/>
         <source>Mark observation point</source>
         <translation>観測点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="118"/>
+        <location filename="../app/studio/robot_console.cpp" line="126"/>
         <source>Marker map received.</source>
         <translation>マーカー地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="135"/>
+        <location filename="../app/studio/robot_console.cpp" line="143"/>
         <source>Head sweep at the observation point…</source>
         <translation>観測点で頭部を旋回中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="138"/>
+        <location filename="../app/studio/robot_console.cpp" line="146"/>
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>観測点 %1 を地図化：コード %2 個。</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_console.cpp" line="215"/>
-        <source>Destination mission uploaded as %1; press Start.</source>
-        <translation>目的地ミッションを %1 としてアップロードしました。開始を押してください。</translation>
     </message>
 </context>
 <context>
@@ -985,27 +1020,27 @@
         <translation>組を削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="84"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="86"/>
         <source>Click the first record of the light in the robot map.</source>
         <translation>ロボット地図で照明の 1 つ目の記録をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="92"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="94"/>
         <source>No light record there; click closer to a light.</source>
         <translation>そこには照明の記録がありません。照明の近くをクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="97"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="99"/>
         <source>First record %1; now click the other record of the same light.</source>
         <translation>1 つ目の記録は %1 です。同じ照明のもう一方の記録をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="104"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="106"/>
         <source>Loop %1–%2 closed; user map recomputed.</source>
         <translation>ループ %1–%2 を閉じ、ユーザー地図を再計算しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="106"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="108"/>
         <source>Cannot close the loop %1–%2: %3</source>
         <translation>ループ %1–%2 を閉じられません：%3</translation>
     </message>

@@ -18,8 +18,9 @@ commands:
         drive the scenario's learning tour in simulation and write the robot map
   correct robot-map.json -o user-map.json [--pairs F] [--pair A:B]
         close the robot map's cycles and write the topologically correct user map
-  route convert --robot-map R --user-map U --route route.json -o mission.json
-        convert a user-map route into a robot mission, with jumps
+  route convert --robot-map R --user-map U --route route.json -o mission.json [--gap-limit M]
+        convert a user-map route into a robot mission, with jumps; warn of long stretches
+        without a mapped light
   export --geojson --robot-map R --user-map U [--route F]... -o map.geojson
         the user map and routes as a Nav2 route graph (GeoJSON)
   scenario run SCENARIO.json --report report.json [--out DIR]

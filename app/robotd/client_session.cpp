@@ -1,5 +1,6 @@
 #include "client_session.hpp"
 
+#include "base/sha256.hpp"
 #include "markers/marker_map_io.hpp"
 #include "protocol/error_codes.hpp"
 #include "robot_server.hpp"
@@ -197,7 +198,11 @@ void ClientSession::handle(const protocol::Request& request) {
             } else if constexpr (std::is_same_v<T, MissionUpload>) {
                 std::string missionId;
                 const auto r = rt.uploadMission(body.mission_json, body.sha256, missionId);
-                done(r, {{"mission_id", missionId}});
+                done(r, toFields(MissionUploadReply{missionId}));
+            } else if constexpr (std::is_same_v<T, MissionGet>) {
+                std::string text;
+                const auto r = rt.missionText(body.mission_id, text);
+                done(r, toFields(MissionGetReply{body.mission_id, text, sha256Hex(text)}));
             } else if constexpr (std::is_same_v<T, MissionStart>) {
                 done(rt.startMission(body.mission_id));
             } else if constexpr (std::is_same_v<T, MissionPause>) {

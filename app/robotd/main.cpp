@@ -44,8 +44,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "waymarkd: %s\n", qPrintable(error));
         return 1;
     }
-    robotd::UnixSignals unixSignals;
-    QObject::connect(&unixSignals, &robotd::UnixSignals::terminate, &app, [&](int sig) {
+    waymark::app::UnixSignals unixSignals;
+    QObject::connect(&unixSignals, &waymark::app::UnixSignals::terminate, &app, [&](int sig) {
         server.log(QString("signal %1: shutting down").arg(sig));
         server.runtime().estop();
         app.quit();

@@ -17,7 +17,7 @@ add_library(waymark_studio_lib STATIC
 )
 target_include_directories(waymark_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_studio_lib
-  PUBLIC waymark_widgets waymark_core Qt6::Widgets Qt6::Network Qt6::PrintSupport
+  PUBLIC waymark_widgets waymark_core waymark_app_common Qt6::Widgets Qt6::Network Qt6::PrintSupport
   PRIVATE waymark_warnings)
 # Bundled worlds and scenarios: the source tree while developing, <prefix>/share/waymark when
 # installed (DemoSession::resourceDir).

@@ -2,6 +2,8 @@
 
 #include "robot_link.hpp"
 
+#include "child_process.hpp"
+
 #include "base/input_error.hpp"
 #include "sim/corridor_graph.hpp"
 #include "sim/scenario.hpp"
@@ -31,9 +33,17 @@ using namespace waymark::protocol;
 DemoSession::DemoSession(RobotLink* link, QObject* parent) : QObject(parent), link_(link) {}
 
 DemoSession::~DemoSession() {
-    if (process_ && process_->state() != QProcess::NotRunning) {
-        process_->kill();
-        process_->waitForFinished(3000);
+    // Ending the robot here is no failure to report: the window listening may be half gone.
+    finished_ = true;
+    if (process_) {
+        process_->disconnect(this);
+        if (process_->state() != QProcess::NotRunning) {
+            process_->terminate(); // the daemon stops its robot and closes its socket
+            if (!process_->waitForFinished(3000)) {
+                process_->kill();
+                process_->waitForFinished(3000);
+            }
+        }
     }
     delete tmp_;
 }
@@ -90,6 +100,8 @@ bool DemoSession::start(const QString& scenarioPath, double speed, QString* erro
         if (!finished_)
             fail(tr("the simulated robot stopped (exit status %1)").arg(code));
     });
+    // The simulated robot never outlives the studio, even one killed with SIGKILL.
+    app::endWithParent(*process_);
     process_->start(daemon, {QStringLiteral("--sim"), scenarioPath, QStringLiteral("--listen"),
                              QStringLiteral("127.0.0.1:0"), QStringLiteral("--port-file"), portFile,
                              QStringLiteral("--speed"), QString::number(speed)});

@@ -36,7 +36,9 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
+#include <QShowEvent>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTableView>
@@ -45,6 +47,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace waymark::studio {
@@ -53,6 +56,8 @@ using namespace waymark::protocol;
 
 namespace {
 constexpr int kMaxRecentFiles = 8;
+// Bumped when the default dock layout changes, so that a saved older layout is not restored.
+constexpr int kLayoutVersion = 2;
 QString fileFilter() {
     return QObject::tr("Waymark projects (*.waymark);;All files (*)");
 }
@@ -153,6 +158,8 @@ MainWindow::MainWindow(QWidget* parent)
             progress_->setValue(static_cast<int>(std::lround(100 * e.mission->progress)));
     });
     connect(console_, &RobotConsole::message, this, [this](const QString& m) { showMessage(m); });
+    connect(console_, &RobotConsole::error, this,
+            [this](const QString& m) { showMessage(m, true); });
     connect(markerDock_, &MarkerMapDock::destinationRequested, console_,
             &RobotConsole::uploadMarkerMission);
     connect(console_, &RobotConsole::markerMapReceived, this, [this](const MarkerMap& map) {
@@ -161,7 +168,10 @@ MainWindow::MainWindow(QWidget* parent)
 
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    // A layout saved by an older studio (another version number) is ignored: the default
+    // layout, with the three views side by side, stays.
+    layoutRestored_ =
+        restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), kLayoutVersion);
     rebuildRecentMenu();
     refreshMaps();
     refreshRoute();
@@ -170,65 +180,101 @@ MainWindow::MainWindow(QWidget* parent)
     updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    delete demo_; // its robot first, while the views it reports to still exist
+}
 
 QTableView* MainWindow::routeTable() const {
     return routeDock_->table();
 }
 
 void MainWindow::buildDocks() {
-    auto dock = [this](const QString& title, const QString& name, QWidget* w,
-                       Qt::DockWidgetArea area) {
+    auto dock = [this](const QString& title, const QString& name, QWidget* w) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
         d->setWidget(w);
-        addDockWidget(area, d);
         return d;
     };
 
-    localView_ = new widgets::LocalViewWidget;
-    localView_->setObjectName(QStringLiteral("localView"));
-    localView_->setMinimumSize(320, 260);
-    auto* localDock = dock(tr("Local view"), QStringLiteral("localViewDock"), localView_,
-                           Qt::RightDockWidgetArea);
-
     // Robot map with the converted mission, its steps and the loop-pair tool.
     robotDock_ = new RobotMapDock(doc_, this);
-    addDockWidget(Qt::RightDockWidgetArea, robotDock_);
     connect(robotDock_, &RobotMapDock::message, this, &MainWindow::showMessage);
-    QDockWidget* robotDock = robotDock_;
-    tabifyDockWidget(localDock, robotDock);
     markerDock_ = new MarkerMapDock(doc_, this);
-    addDockWidget(Qt::RightDockWidgetArea, markerDock_);
-    tabifyDockWidget(robotDock, markerDock_);
     connect(markerDock_, &MarkerMapDock::message, this, &MainWindow::showMessage);
-    localDock->raise();
+
+    localView_ = new widgets::LocalViewWidget;
+    localView_->setObjectName(QStringLiteral("localView"));
+    localView_->setMinimumSize(300, 260);
+    localDock_ = dock(tr("Local view"), QStringLiteral("localViewDock"), localView_);
 
     // Routes and the current route's waypoints.
     routeDock_ = new RouteDock(doc_, this);
-    addDockWidget(Qt::LeftDockWidgetArea, routeDock_);
-    QDockWidget* routeDock = routeDock_;
-
     console_ = new RobotConsole(link_, doc_);
     console_->setObjectName(QStringLiteral("robotConsole"));
-    auto* consoleDock =
-        dock(tr("Robot console"), QStringLiteral("consoleDock"), console_, Qt::LeftDockWidgetArea);
-    tabifyDockWidget(routeDock, consoleDock);
-    routeDock->raise();
+    // Scrolled: its many controls must not make the bottom row (and so the maps) tall.
+    auto* consoleScroll = new QScrollArea;
+    consoleScroll->setWidget(console_);
+    consoleScroll->setWidgetResizable(true);
+    consoleScroll->setFrameShape(QFrame::NoFrame);
+    consoleDock_ = dock(tr("Robot console"), QStringLiteral("consoleDock"), consoleScroll);
 
     plot_ = new widgets::TelemetryPlot;
-    auto* plotDock =
-        dock(tr("Telemetry"), QStringLiteral("telemetryDock"), plot_, Qt::BottomDockWidgetArea);
+    plotDock_ = dock(tr("Telemetry"), QStringLiteral("telemetryDock"), plot_);
     log_ = new QPlainTextEdit;
     log_->setReadOnly(true);
     log_->setMaximumBlockCount(2000);
-    auto* logDock = dock(tr("Log"), QStringLiteral("logDock"), log_, Qt::BottomDockWidgetArea);
-    splitDockWidget(plotDock, logDock, Qt::Horizontal);
-    resize(1400, 900);
-    resizeDocks({routeDock}, {380}, Qt::Horizontal);
-    resizeDocks({localDock}, {480}, Qt::Horizontal);
-    resizeDocks({plotDock}, {200}, Qt::Vertical);
-    resizeDocks({plotDock, logDock}, {820, 580}, Qt::Horizontal);
+    logDock_ = dock(tr("Log"), QStringLiteral("logDock"), log_);
+    resize(1500, 940);
+    applyDefaultLayout();
+}
+
+void MainWindow::applyDefaultLayout() {
+    // The product's promise: the distorted robot map (left) beside the corrected user map
+    // (centre) and the local view over it (right), all three visible; tables and the robot
+    // below them.
+    QDockWidget* robotDock = robotDock_;
+    QDockWidget* routeDock = routeDock_;
+    const QList<QDockWidget*> docks{robotDock,    markerDock_, localDock_, routeDock,
+                                    consoleDock_, plotDock_,   logDock_};
+    for (QDockWidget* d : docks) {
+        removeDockWidget(d);
+        d->setFloating(false);
+    }
+    addDockWidget(Qt::LeftDockWidgetArea, robotDock);
+    addDockWidget(Qt::LeftDockWidgetArea, markerDock_);
+    tabifyDockWidget(robotDock, markerDock_);
+    addDockWidget(Qt::RightDockWidgetArea, localDock_);
+    // Split first, tabify after: a dock already in a tab group does not split.
+    addDockWidget(Qt::BottomDockWidgetArea, routeDock);
+    splitDockWidget(routeDock, plotDock_, Qt::Horizontal);
+    tabifyDockWidget(routeDock, consoleDock_);
+    tabifyDockWidget(plotDock_, logDock_);
+    for (QDockWidget* d : docks)
+        d->show();
+    robotDock->raise();
+    routeDock->raise();
+    plotDock_->raise();
+    // The bottom row spans the width; the maps share what is above it.
+    setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+    sizeDefaultLayout();
+}
+
+void MainWindow::sizeDefaultLayout() {
+    // Dock sizes only take once the window has its size: called again from the first show.
+    QDockWidget* robotDock = robotDock_;
+    QDockWidget* routeDock = routeDock_;
+    const int third = std::max(300, width() / 3);
+    resizeDocks({robotDock, localDock_}, {third, third}, Qt::Horizontal);
+    resizeDocks({routeDock}, {std::clamp(height() / 4, 180, 260)}, Qt::Vertical);
+    resizeDocks({routeDock, plotDock_}, {width() / 2, width() / 2}, Qt::Horizontal);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (!shown_ && !layoutRestored_)
+        QTimer::singleShot(0, this, &MainWindow::sizeDefaultLayout); // after the first layout
+    shown_ = true;
 }
 
 void MainWindow::buildActions() {
@@ -269,11 +315,13 @@ void MainWindow::buildActions() {
     edit->addAction(redo);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(tr("&Fit maps"), this, [this] {
-        userView_->fitToContent();
-        robotDock_->view()->fitToContent();
-        markerDock_->view()->fitToContent();
-    });
+    view->addAction(tr("&Fit maps"), this, &MainWindow::fitAllViews);
+    view->addAction(tr("&Reset layout"), this,
+                    [this] {
+                        applyDefaultLayout();
+                        QTimer::singleShot(0, this, &MainWindow::fitAllViews);
+                    })
+        ->setObjectName(QStringLiteral("resetLayoutAction"));
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>())
         view->addAction(d->toggleViewAction());
@@ -368,7 +416,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     }
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("window/state"), saveState(kLayoutVersion));
     event->accept();
 }
 
@@ -420,6 +468,12 @@ void MainWindow::log(const QString& level, const QString& text) {
 }
 
 // --- Refresh from the document
+
+void MainWindow::fitAllViews() {
+    userView_->fitToContent();
+    robotDock_->view()->fitToContent();
+    markerDock_->view()->fitToContent();
+}
 
 void MainWindow::refreshMaps() {
     userScene_->setMaps(doc_->userMap(), doc_->robotMap());

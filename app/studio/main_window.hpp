@@ -3,6 +3,7 @@
 #include <QMainWindow>
 
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QLineEdit;
 class QListWidget;
@@ -31,9 +32,10 @@ class RobotLink;
 class RobotMapDock;
 class RouteDock;
 
-// The studio window: the user map (central) with the local-view frame, and docks for the local
-// view, the robot map with the converted mission, the route table, telemetry, the robot console
-// and the log. It wires views to the document; the views themselves only draw and request.
+// The studio window: the user map (central) with the local-view frame between the robot map
+// (with the converted mission) and the local view, all three visible at once; below them the
+// route table, the robot console, telemetry and the log. It wires views to the document; the views
+// themselves only draw and request.
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
@@ -57,10 +59,17 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
   private:
     void buildActions();
     void buildDocks();
+    // Puts every dock back where it starts: robot map left, local view right, the user map
+    // between them, route / console and telemetry / log below (View → Reset layout).
+    void applyDefaultLayout();
+    void sizeDefaultLayout();
+    // Fits the user, robot and marker map views to their content.
+    void fitAllViews();
     void refreshMaps();
     void refreshRoute();
     void refreshMission();
@@ -85,12 +94,18 @@ class MainWindow : public QMainWindow {
     MarkerMapDock* markerDock_;
     RobotMapDock* robotDock_;
     RouteDock* routeDock_;
+    QDockWidget* localDock_;
+    QDockWidget* consoleDock_;
+    QDockWidget* plotDock_;
+    QDockWidget* logDock_;
     QPlainTextEdit* log_;
     QLabel* connectionLabel_;
     QLabel* stateLabel_;
     QProgressBar* progress_;
     QMenu* recentMenu_ = nullptr;
     QString lastMessage_;
+    bool layoutRestored_ = false; // the saved layout was restored (its sizes too)
+    bool shown_ = false;
 };
 
 } // namespace waymark::studio

@@ -3,8 +3,11 @@
 #include "project_document.hpp"
 #include "robot_link.hpp"
 
+#include "base/json_file.hpp"
 #include "base/sha256.hpp"
 #include "markers/marker_map_io.hpp"
+#include "markers/marker_mission.hpp"
+#include "route/route.hpp"
 
 #include <QComboBox>
 #include <QFormLayout>
@@ -95,6 +98,11 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     mg->addWidget(pause_, 2, 0);
     mg->addWidget(resume_, 2, 1);
     mg->addWidget(abort_, 2, 2);
+    // What the robot says it stored (mission.get), checked against what was sent.
+    readBack_ = new QLabel;
+    readBack_->setObjectName(QStringLiteral("readBackLabel"));
+    readBack_->setWordWrap(true);
+    mg->addWidget(readBack_, 3, 0, 1, 3);
     layout->addWidget(mission);
     layout->addStretch(1);
 
@@ -187,37 +195,79 @@ void RobotConsole::uploadMission() {
     if (!doc_->mission())
         return;
     const std::string text = missionToJson(*doc_->mission()).dump();
-    link_->send(MissionUpload{text, sha256Hex(text)}, [this](const Reply& r) {
-        if (!r.ok)
-            return;
-        try {
-            missionId_ = QString::fromStdString(parseMissionUploadReply(r.fields).mission_id);
-            emit message(tr("Mission uploaded as %1.").arg(missionId_));
-        } catch (const std::exception& e) {
-            emit message(QString::fromUtf8(e.what()));
-        }
-        updateEnabled();
+    upload(text, [](const nlohmann::ordered_json& j) {
+        return missionToJson(parseMission(j, "mission.get")).dump();
     });
 }
 
 void RobotConsole::uploadMarkerMission(int globalMapId, const Eigen::Vector2d& destination) {
-    const nlohmann::ordered_json mission{{"format", "waymark-marker-mission"},
-                                         {"version", 1},
-                                         {"name", "studio"},
-                                         {"global_map", globalMapId},
-                                         {"destination", {destination.x(), destination.y()}}};
-    const std::string text = mission.dump();
-    link_->send(MissionUpload{text, sha256Hex(text)}, [this](const Reply& r) {
-        if (!r.ok)
+    MarkerMission mission;
+    mission.name = "studio";
+    mission.global_map = globalMapId;
+    mission.destination = destination;
+    upload(markerMissionToJson(mission).dump(), [](const nlohmann::ordered_json& j) {
+        return markerMissionToJson(parseMarkerMission(j, "mission.get")).dump();
+    });
+}
+
+void RobotConsole::upload(const std::string& text, const Canonical& canonical) {
+    missionId_.clear(); // until the new one is verified, Start has nothing to start
+    updateEnabled();
+    setReadBack(tr("Uploading…"), QString());
+    link_->send(MissionUpload{text, sha256Hex(text)}, [this, text, canonical](const Reply& r) {
+        if (!r.ok) {
+            setReadBack(tr("Upload refused: %1").arg(QString::fromStdString(r.error->message)),
+                        QStringLiteral("#c62828"));
             return;
-        try {
-            missionId_ = QString::fromStdString(parseMissionUploadReply(r.fields).mission_id);
-            emit message(tr("Destination mission uploaded as %1; press Start.").arg(missionId_));
-        } catch (const std::exception& e) {
-            emit message(QString::fromUtf8(e.what()));
         }
+        QString id;
+        try {
+            id = QString::fromStdString(parseMissionUploadReply(r.fields).mission_id);
+        } catch (const std::exception& e) {
+            emit error(QString::fromUtf8(e.what()));
+            return;
+        }
+        readBack(id, canonical(parseOrderedJsonText(text, "the uploaded mission")), canonical);
+    });
+}
+
+void RobotConsole::readBack(const QString& id, const std::string& sent,
+                            const Canonical& canonical) {
+    setReadBack(tr("Mission %1 uploaded; reading it back…").arg(id), QString());
+    link_->send(MissionGet{id.toStdString()}, [this, id, sent, canonical](const Reply& r) {
+        QString problem;
+        if (!r.ok) {
+            problem = QString::fromStdString(r.error->message);
+        } else {
+            try {
+                const MissionGetReply got = parseMissionGetReply(r.fields);
+                if (sha256Hex(got.mission_json) !=
+                    QString::fromStdString(got.sha256).toLower().toStdString())
+                    problem = tr("the read-back digest is not that of the read-back text");
+                else if (canonical(parseOrderedJsonText(got.mission_json, "mission.get")) != sent)
+                    problem = tr("the robot stored a different mission than the one sent");
+            } catch (const std::exception& e) {
+                problem = QString::fromUtf8(e.what());
+            }
+        }
+        if (!problem.isEmpty()) {
+            const QString text = tr("Mission %1 NOT verified: %2").arg(id, problem);
+            setReadBack(QStringLiteral("✘ ") + text, QStringLiteral("#c62828"));
+            emit error(text);
+            return;
+        }
+        missionId_ = id;
+        setReadBack(tr("✔ Mission %1 verified: the robot holds what was sent").arg(id),
+                    QStringLiteral("#2e7d32"));
+        emit message(tr("Mission %1 uploaded and verified; press Start.").arg(id));
         updateEnabled();
     });
+}
+
+void RobotConsole::setReadBack(const QString& text, const QString& colour) {
+    readBack_->setText(text);
+    readBack_->setStyleSheet(
+        colour.isEmpty() ? QString() : QStringLiteral("color: %1; font-weight: bold;").arg(colour));
 }
 
 void RobotConsole::setPoseToStart() {

@@ -5,12 +5,17 @@
 #include <QMetaType>
 #include <QWidget>
 
+#include <nlohmann/json.hpp>
+
+#include <functional>
 #include <optional>
+#include <string>
 
 class QComboBox;
 
 Q_DECLARE_METATYPE(waymark::MarkerMap)
 
+class QLabel;
 class QLineEdit;
 class QPushButton;
 class QSpinBox;
@@ -28,7 +33,8 @@ class RobotConsole : public QWidget {
     Q_OBJECT
   public:
     RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* parent = nullptr);
-    // The id the robot gave the last uploaded mission (empty when none).
+    // The id of the last uploaded mission once read back and verified (empty before, or when
+    // the robot stored something else).
     QString missionId() const { return missionId_; }
     void setEndpoint(const QString& host, quint16 port);
 
@@ -38,6 +44,8 @@ class RobotConsole : public QWidget {
 
   signals:
     void message(const QString& text);
+    // Something the operator must not miss (a mission the robot did not store as sent).
+    void error(const QString& text);
     // A marker map fetched after markers learning (map.get's marker_map).
     void markerMapReceived(const waymark::MarkerMap& map);
 
@@ -51,6 +59,13 @@ class RobotConsole : public QWidget {
     void sendTeleop();
     void stopTeleop();
     void uploadMission();
+    // Canonical text of a mission file object (the format's parser, then its writer).
+    using Canonical = std::function<std::string(const nlohmann::ordered_json&)>;
+    // Uploads mission `text`, then reads it back (mission.get) and compares both canonically;
+    // only a verified mission becomes missionId() (the one Start starts).
+    void upload(const std::string& text, const Canonical& canonical);
+    void readBack(const QString& id, const std::string& sent, const Canonical& canonical);
+    void setReadBack(const QString& text, const QString& colour);
     void setPoseToStart();
 
     RobotLink* link_;
@@ -64,7 +79,8 @@ class RobotConsole : public QWidget {
         *start_, *pause_, *resume_, *abort_;
     QTimer* teleopTimer_;
     double v_ = 0.0, w_ = 0.0;
-    QString missionId_;
+    QString missionId_; // the last uploaded mission the robot verifiably holds
+    QLabel* readBack_;
     std::optional<double> lastHeading_; // the robot's heading estimate from telemetry
 };
 

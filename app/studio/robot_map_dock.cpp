@@ -32,7 +32,7 @@ RobotMapDock::RobotMapDock(ProjectDocument* doc, QWidget* parent)
     pick_ = new QPushButton(tr("Pick loop pair…"));
     pick_->setToolTip(tr("Click two records of one physical light in the robot map"));
     pairs_ = new QListWidget;
-    pairs_->setMaximumHeight(70);
+    pairs_->setMaximumHeight(52);
     remove_ = new QPushButton(tr("Remove pair"));
     connect(pick_, &QPushButton::clicked, this, &RobotMapDock::startPickingPair);
     connect(remove_, &QPushButton::clicked, this,
@@ -44,8 +44,10 @@ RobotMapDock::RobotMapDock(ProjectDocument* doc, QWidget* parent)
     auto* split = new QSplitter(Qt::Vertical);
     split->addWidget(view_);
     split->addWidget(steps_);
-    split->setStretchFactor(0, 3);
+    split->setStretchFactor(0, 4);
     split->setStretchFactor(1, 1);
+    split->setSizes({480, 110}); // the map first: the steps table is a glance
+    steps_->setMinimumHeight(60);
     layout->addWidget(split, 1);
     auto* pairRow = new QHBoxLayout;
     pairRow->addWidget(pick_);

@@ -2,6 +2,7 @@
 
 #include "main_window.hpp"
 #include "marker_map_dock.hpp"
+#include "unix_signals.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -80,6 +81,13 @@ int runStudio(int argc, char** argv) {
     }
 
     MainWindow window;
+    // SIGTERM, SIGINT, SIGHUP (a logout): leave the event loop, so that the window and its demo
+    // robot are destroyed in order rather than the process vanishing with a child left behind.
+    waymark::app::UnixSignals unixSignals;
+    QObject::connect(&unixSignals, &waymark::app::UnixSignals::terminate, &app, [](int sig) {
+        std::fprintf(stderr, "waymark: signal %d: quitting\n", sig);
+        QApplication::quit();
+    });
     window.show();
     if (!parser.positionalArguments().isEmpty())
         window.openProject(parser.positionalArguments().front());

@@ -61,10 +61,39 @@ DetectionOutcome RobotMapBuilder::addFrame(const cv::Mat& image) {
     return det.outcome;
 }
 
+std::vector<LiveLightRecord> RobotMapBuilder::takeLiveUpdates() {
+    const Eigen::Vector2d centre(camera_.cx, camera_.cy);
+    auto record = [&](size_t i) {
+        const Track& track = tracks_[i];
+        const Observation* best = &track.observations.front();
+        for (const Observation& o : track.observations)
+            if ((o.light.centroid_px - centre).norm() < (best->light.centroid_px - centre).norm())
+                best = &o;
+        return LiveLightRecord{"l" + std::to_string(liveIds_[i]), trajectory_[best->row].t,
+                               best->odometry.t, track.crossing};
+    };
+    std::vector<LiveLightRecord> out;
+    const size_t passed = trackOpen_ ? tracks_.size() - 1 : tracks_.size();
+    for (; liveTracks_ < passed; ++liveTracks_) {
+        // The same rule as finish(): a light seen in too few frames is no record.
+        const bool kept =
+            static_cast<int>(tracks_[liveTracks_].observations.size()) >= params_.min_observations;
+        liveIds_.push_back(kept ? liveNext_++ : 0);
+        if (kept)
+            out.push_back(record(liveTracks_));
+    }
+    if (relabelled_ && *relabelled_ < liveTracks_ && liveIds_[*relabelled_] > 0)
+        out.push_back(record(*relabelled_));
+    relabelled_.reset();
+    return out;
+}
+
 bool RobotMapBuilder::markCrossing(const std::string& label) {
     if (tracks_.empty())
         return false;
     tracks_.back().crossing = label;
+    if (tracks_.size() - 1 < liveTracks_)
+        relabelled_ = tracks_.size() - 1; // already announced: announce its label
     return true;
 }
 

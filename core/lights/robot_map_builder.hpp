@@ -25,6 +25,16 @@ struct RobotMapBuilderParams {
 // follows each light across frames, calibrates the metres-per-pixel ratio from two views of
 // the same light, and records each light once per pass with its trajectory row and the
 // operator's crossing label.
+// A light record while it is being learned: where the robot stood (odometry frame) when it saw
+// the light nearest the image centre. finish() places it exactly once the ratio is calibrated;
+// this is what a live view can draw before.
+struct LiveLightRecord {
+    std::string id; // the id finish() gives it ("l1", "l2", ...)
+    double t = 0.0; // robot time of that view
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    std::optional<std::string> crossing;
+};
+
 class RobotMapBuilder {
   public:
     RobotMapBuilder(CameraIntrinsics camera, RobotMapBuilderParams params = {});
@@ -47,6 +57,9 @@ class RobotMapBuilder {
     // Returns the number of trajectory rows recorded so far.
     size_t rowCount() const { return trajectory_.size(); }
     size_t trackCount() const { return tracks_.size(); }
+    // Returns the light records that left the view since the last call (those finish() keeps,
+    // with its ids), then any returned before whose crossing label was given since.
+    std::vector<LiveLightRecord> takeLiveUpdates();
 
   private:
     struct Observation {
@@ -69,6 +82,11 @@ class RobotMapBuilder {
     std::vector<Track> tracks_;
     bool trackOpen_ = false;
     size_t frames_ = 0;
+    // takeLiveUpdates: tracks looked at so far, the ids given, a label given to one of them.
+    size_t liveTracks_ = 0;
+    std::vector<int> liveIds_; // per track looked at: its light number, 0 when not kept
+    int liveNext_ = 1;
+    std::optional<size_t> relabelled_;
 };
 
 // Returns the median of the per-light ratio estimates of these tracks' views, or nullopt.

@@ -158,6 +158,11 @@ void readBody(const JsonCursor& c, MissionUpload& b) {
         s.fail("expected 64 hex digits, got " + s.value().dump());
 }
 
+void readBody(const JsonCursor& c, MissionGet& b) {
+    c.rejectUnknownKeys({"type", "id", "mission_id"});
+    b.mission_id = c.requireNonEmptyString("mission_id");
+}
+
 void readBody(const JsonCursor& c, MissionStart& b) {
     c.rejectUnknownKeys({"type", "id", "mission_id"});
     b.mission_id = c.requireNonEmptyString("mission_id");
@@ -226,6 +231,9 @@ void writeBody(Json& j, const LearnTour& b) {
 void writeBody(Json& j, const MissionUpload& b) {
     j["mission_json"] = b.mission_json;
     j["sha256"] = b.sha256;
+}
+void writeBody(Json& j, const MissionGet& b) {
+    j["mission_id"] = b.mission_id;
 }
 void writeBody(Json& j, const MissionStart& b) {
     j["mission_id"] = b.mission_id;
@@ -576,6 +584,10 @@ nlohmann::ordered_json toFields(const LearnMarkReply& r) {
 nlohmann::ordered_json toFields(const MissionUploadReply& r) {
     return Json{{"mission_id", r.mission_id}};
 }
+nlohmann::ordered_json toFields(const MissionGetReply& r) {
+    return Json{
+        {"mission_id", r.mission_id}, {"mission_json", r.mission_json}, {"sha256", r.sha256}};
+}
 
 HelloReply parseHelloReply(const nlohmann::ordered_json& fields) {
     const JsonCursor c(fields, "hello reply");
@@ -640,6 +652,19 @@ MissionUploadReply parseMissionUploadReply(const nlohmann::ordered_json& fields)
     const JsonCursor c(fields, "mission.upload reply");
     c.expectObject();
     return MissionUploadReply{c.requireNonEmptyString("mission_id")};
+}
+
+MissionGetReply parseMissionGetReply(const nlohmann::ordered_json& fields) {
+    const JsonCursor c(fields, "mission.get reply");
+    c.expectObject();
+    MissionGetReply r;
+    r.mission_id = c.requireNonEmptyString("mission_id");
+    r.mission_json = c.requireNonEmptyString("mission_json");
+    const JsonCursor s = c.child("sha256");
+    r.sha256 = s.string();
+    if (!isHexDigest(r.sha256))
+        s.fail("expected 64 hex digits, got " + s.value().dump());
+    return r;
 }
 
 // --- Events.

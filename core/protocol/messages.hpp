@@ -103,6 +103,13 @@ struct MissionUpload {
     std::string sha256;       // 64 hex digits of SHA-256 over mission_json's UTF-8 bytes
     bool operator==(const MissionUpload&) const = default;
 };
+// Asks for a stored mission back (read-back): the robot's own serialisation of what it stored.
+struct MissionGet {
+    static constexpr std::string_view kType = "mission.get";
+    static constexpr bool kCommand = false;
+    std::string mission_id;
+    bool operator==(const MissionGet&) const = default;
+};
 struct MissionStart {
     static constexpr std::string_view kType = "mission.start";
     static constexpr bool kCommand = true;
@@ -153,8 +160,8 @@ struct SimPlace {
 
 using RequestBody =
     std::variant<Hello, StatusRequest, MapGet, LearnStart, LearnMark, Teleop, LearnTour, LearnStop,
-                 MissionUpload, MissionStart, MissionPause, MissionResume, MissionAbort, Estop,
-                 TelemetrySubscribe, PoseSet, SimPlace>;
+                 MissionUpload, MissionGet, MissionStart, MissionPause, MissionResume, MissionAbort,
+                 Estop, TelemetrySubscribe, PoseSet, SimPlace>;
 
 // Returns the wire type of `body` ("hello", "learn.start", ...).
 std::string_view requestType(const RequestBody& body);
@@ -263,6 +270,12 @@ struct MissionUploadReply {
     std::string mission_id;
     bool operator==(const MissionUploadReply&) const = default;
 };
+struct MissionGetReply {
+    std::string mission_id;
+    std::string mission_json; // the stored mission, as the robot serialises it
+    std::string sha256;       // of mission_json's UTF-8 bytes
+    bool operator==(const MissionGetReply&) const = default;
+};
 
 // The reply fields (for makeReply) of each typed reply.
 nlohmann::ordered_json toFields(const HelloReply& reply);
@@ -270,6 +283,7 @@ nlohmann::ordered_json toFields(const StatusReply& reply);
 nlohmann::ordered_json toFields(const LearnStopReply& reply);
 nlohmann::ordered_json toFields(const MapGetReply& reply);
 nlohmann::ordered_json toFields(const MissionUploadReply& reply);
+nlohmann::ordered_json toFields(const MissionGetReply& reply);
 nlohmann::ordered_json toFields(const LearnMarkReply& reply);
 
 // Read typed replies from Reply::fields. Unknown fields are ignored. Throw InputError.
@@ -278,6 +292,7 @@ StatusReply parseStatusReply(const nlohmann::ordered_json& fields);
 LearnStopReply parseLearnStopReply(const nlohmann::ordered_json& fields);
 MapGetReply parseMapGetReply(const nlohmann::ordered_json& fields);
 MissionUploadReply parseMissionUploadReply(const nlohmann::ordered_json& fields);
+MissionGetReply parseMissionGetReply(const nlohmann::ordered_json& fields);
 LearnMarkReply parseLearnMarkReply(const nlohmann::ordered_json& fields);
 
 // ---------------------------------------------------------------------------------------------

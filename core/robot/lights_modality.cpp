@@ -24,6 +24,14 @@ void LightsModality::startLearning() {
     host_.log("info", "learning started");
 }
 
+void LightsModality::announceLight(const LiveLightRecord& r) {
+    nlohmann::ordered_json f{
+        {"id", r.id}, {"t", r.t}, {"x", r.position.x()}, {"y", r.position.y()}};
+    if (r.crossing)
+        f["crossing"] = *r.crossing;
+    host_.events.push_back(protocol::LearnEvent{"light", std::move(f)});
+}
+
 CommandResult LightsModality::mark(const protocol::LearnMark& request, std::uint64_t& ticket) {
     ticket = 0;
     if (!request.crossing)
@@ -52,6 +60,8 @@ void LightsModality::tickLearning() {
             builder_->markCrossing(*pendingMark_);
             pendingMark_.reset();
         }
+        for (const LiveLightRecord& r : builder_->takeLiveUpdates())
+            announceLight(r);
     }
 }
 
@@ -92,6 +102,13 @@ void LightsModality::clearMap() {
 const Mission* LightsModality::mission(const std::string& id) const {
     const auto it = missions_.find(id);
     return it == missions_.end() ? nullptr : &it->second;
+}
+
+std::optional<nlohmann::ordered_json> LightsModality::missionDocument(const std::string& id) const {
+    const auto it = missions_.find(id);
+    if (it == missions_.end())
+        return std::nullopt;
+    return missionToJson(it->second);
 }
 
 bool LightsModality::readsMission(const nlohmann::ordered_json& doc) const {

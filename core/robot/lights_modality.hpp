@@ -33,6 +33,7 @@ class LightsModality final : public Modality {
     bool readsMission(const nlohmann::ordered_json& doc) const override;
     CommandResult uploadMission(const nlohmann::ordered_json& doc, const std::string& id) override;
     bool hasMission(const std::string& id) const override { return missions_.count(id) > 0; }
+    std::optional<nlohmann::ordered_json> missionDocument(const std::string& id) const override;
     CommandResult startMission(const std::string& id) override;
     std::pair<double, double> control() override;
     std::optional<MissionEnd> tickNavigating() override;
@@ -60,6 +61,8 @@ class LightsModality final : public Modality {
 
     ModalityHost host_;
     std::optional<RobotMap> map_;
+    // Pushes a light of the map being learned as event.learn "light".
+    void announceLight(const LiveLightRecord& record);
     std::unique_ptr<RobotMapBuilder> builder_;
     std::optional<std::string> pendingMark_;
     double nextCapture_ = 0;

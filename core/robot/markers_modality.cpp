@@ -174,6 +174,14 @@ void MarkersModality::clearMap() {
     missions_.clear();
 }
 
+std::optional<nlohmann::ordered_json>
+MarkersModality::missionDocument(const std::string& id) const {
+    const auto it = missions_.find(id);
+    if (it == missions_.end())
+        return std::nullopt;
+    return markerMissionToJson(it->second);
+}
+
 bool MarkersModality::readsMission(const nlohmann::ordered_json& doc) const {
     return doc.is_object() && doc.value("format", "") == kMarkerMissionFormat;
 }

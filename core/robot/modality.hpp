@@ -82,6 +82,12 @@ class Modality {
     virtual CommandResult uploadMission(const nlohmann::ordered_json& doc,
                                         const std::string& id) = 0;
     virtual bool hasMission(const std::string& id) const = 0;
+    // Returns stored mission `id` as its file object (what mission.get sends back), nothing
+    // when this modality does not store it.
+    virtual std::optional<nlohmann::ordered_json> missionDocument(const std::string& id) const {
+        (void)id;
+        return std::nullopt;
+    }
     // Starts stored mission `id` (the runtime has checked the state); refusals change nothing.
     virtual CommandResult startMission(const std::string& id) = 0;
     // Returns the drive command (v m/s, w rad/s) for this period of the running mission.

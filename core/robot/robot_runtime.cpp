@@ -269,6 +269,15 @@ Modality* RobotRuntime::missionOwner(const std::string& id) const {
     return nullptr;
 }
 
+CommandResult RobotRuntime::missionText(const std::string& missionId, std::string& text) const {
+    const Modality* owner = missionOwner(missionId);
+    const auto doc = owner ? owner->missionDocument(missionId) : std::nullopt;
+    if (!doc)
+        return CommandError{"unknown-mission", "no mission \"" + missionId + "\""};
+    text = doc->dump();
+    return std::nullopt;
+}
+
 CommandResult RobotRuntime::startMission(const std::string& missionId) {
     Modality* owner = missionOwner(missionId);
     if (!owner)

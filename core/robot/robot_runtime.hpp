@@ -66,6 +66,8 @@ class RobotRuntime {
     // Verifies and stores a mission (checksum, schema, map id); `missionId` names it.
     CommandResult uploadMission(const std::string& missionJson, const std::string& sha256,
                                 std::string& missionId);
+    // mission.get: stored mission `missionId` as the robot serialises it (compact JSON text).
+    CommandResult missionText(const std::string& missionId, std::string& text) const;
     CommandResult startMission(const std::string& missionId);
     CommandResult pause();
     CommandResult resume();

@@ -105,7 +105,11 @@ nlohmann::ordered_json missionToJson(const Mission& m) {
 Mission parseMission(const nlohmann::ordered_json& j, const std::string& source) {
     checkFormat(j, source, kMissionFormat, 1);
     const JsonCursor root(j, source);
-    root.rejectUnknownKeys({"format", "version", "map_id", "name", "steps"});
+    root.rejectUnknownKeys({"format", "version", "map_id", "name", "steps", "report"});
+    // The converter's advice to the operator (route health); nothing the robot drives by, so
+    // its content is not read, and a newer converter may add to it.
+    if (root.has("report"))
+        root.child("report").expectObject();
     Mission m;
     m.map_id = root.requireNonEmptyString("map_id");
     m.name = root.optionalString("name", "");

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -28,8 +29,13 @@ struct Daemon {
     Daemon() {
         const std::string portFile = "/tmp/waymark-bench-port-" + std::to_string(::getpid());
         std::remove(portFile.c_str());
+        const pid_t parent = ::getpid();
         pid = ::fork();
         if (pid == 0) {
+            // The daemon ends with the benchmark, even one killed (parent-death signal).
+            ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+            if (::getppid() != parent)
+                ::_exit(1);
             std::freopen("/dev/null", "w", stderr);
             ::execl(WAYMARKD_PATH, "waymarkd", "--sim",
                     WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json", "--listen",

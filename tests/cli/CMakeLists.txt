@@ -18,7 +18,7 @@ foreach(case IN ITEMS no_arguments unknown_command learn_missing_output
                       learn_output_without_value learn_unknown_option learn_no_scenario
                       scenario_missing_report scenario_unknown_subcommand
                       scenario_unknown_option sweep_bad_noise sweep_bad_seeds option_given_twice
-                      sweep_lights_off_above_one sweep_option_on_run)
+                      sweep_lights_off_above_one sweep_option_on_run route_bad_gap_limit)
   waymark_add_cli_test(usage.${case})
 endforeach()
 
@@ -37,7 +37,8 @@ waymark_add_cli_test(scenario.sweep.tiny)
 # correct, route convert and export on the tiny scenario's maps (each case learns it first).
 foreach(case IN ITEMS malformed_inputs correct.help correct.tiny correct.method correct.manual_pairs correct.unknown_pair correct.repeated_pair
                       correct.same_record correct.damaged_map route.help route.convert.tiny
-                      route.convert.bad_route_file export.geojson export.needs_a_format)
+                      route.convert.bad_route_file route.convert.gap_warning
+                      route.convert.gap_limit export.geojson export.needs_a_format)
   waymark_add_cli_test(${case})
 endforeach()
 foreach(kind IN ITEMS one_waypoint unknown_light unknown_instance foreign_instance does_not_move

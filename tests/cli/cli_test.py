@@ -153,6 +153,11 @@ USAGE_CASES = {
                                    "--report", "OUT:r.json"],
                                   "waymark-cli scenario: --noise is an option of "
                                   "'scenario sweep'"),
+    "usage.route_bad_gap_limit": (["route", "convert", "--robot-map", "r.json", "--user-map",
+                                   "u.json", "--route", "route.json", "-o", "OUT:m.json",
+                                   "--gap-limit", "ten"],
+                                  "waymark-cli route: --gap-limit needs a positive length in "
+                                  "metres, got 'ten'"),
 }
 
 
@@ -551,7 +556,86 @@ def case_route_convert_tiny(ctx):
     for prev, nxt in zip(segments, segments[1:]):
         check(near(nxt["from"], *prev["to"]), f"segments do not chain: {prev} then {nxt}", run)
     expect_in('mission "C to A": ', run.err, "stderr", run)
+    # Lights every few metres: a report with one entry per segment and no warning.
+    health = check_health_report(m, 10, run)
+    check(not any(h["warning"] for h in health), f"unexpected warnings in {health}", run)
+    check("warning:" not in run.err, "expected no warning on stderr", run)
     expect_files(ctx, ["robot-map.json", "user-map.json", "route.json", "mission.json"], run)
+
+
+WARNING_LINE = re.compile(r"warning: segment (\d+) \(step (\d+)\): (\d+\.\d) m without a mapped "
+                          r"light \(limit (\d+\.\d) m\), (\d+) lights? passed")
+
+
+def check_health_report(m, limit, run):
+    """Checks the mission's route-health report against its steps; returns its entries."""
+    report = m.get("report")
+    check(isinstance(report, dict), f"the mission has no report object: {report!r}", run)
+    health = report.get("health")
+    check(isinstance(health, list), f"report.health is not a list: {health!r}", run)
+    check(report.get("limit_m") == limit, f"report.limit_m is {report.get('limit_m')!r}", run)
+    segments = [i for i, s in enumerate(m["steps"]) if s["kind"] == "segment"]
+    check([h.get("step") for h in health] == segments and
+          [h.get("segment") for h in health] == list(range(len(segments))),
+          f"report.health does not follow the segment steps {segments}: {health}", run)
+    for h in health:
+        step = m["steps"][h["step"]]
+        length = ((step["to"][0] - step["from"][0]) ** 2 + (step["to"][1] - step["from"][1]) ** 2) ** 0.5
+        check(abs(h["length_m"] - length) < 1e-5, f"length_m of {h} is not the segment's", run)
+        check(0 <= h["longest_gap_m"] <= h["length_m"] + 1e-9, f"longest_gap_m out of range: {h}",
+              run)
+        check(isinstance(h["lights_passed"], int) and h["lights_passed"] >= 0, f"bad {h}", run)
+        check(h["warning"] == (h["longest_gap_m"] > limit), f"warning flag wrong in {h}", run)
+    check(abs(report.get("max_gap_m", -1) - max(h["longest_gap_m"] for h in health)) < 1e-9,
+          f"report.max_gap_m is not the longest gap: {report}", run)
+    return health
+
+
+def long_route(ctx, user):
+    """C to A, then on for 15 m past A where no light was ever mapped."""
+    c, a = user_light(user, "N:C"), user_light(user, "N:A")
+    return make_route(ctx, "C to past A", [{"light": c["id"]},
+                                           {"light": a["id"], "offset": [-15.0, 0.0]}])
+
+
+def case_route_convert_gap_warning(ctx):
+    robot_path, robot, user_path, user = corrected_map(ctx)
+    run = convert(ctx, robot_path, user_path, long_route(ctx, user))
+    expect_exit(run, EXIT_OK)
+    m = load_json(ctx.out("mission.json"), run)
+    health = check_health_report(m, 10, run)
+    warned = [h for h in health if h["warning"]]
+    check(len(warned) == 1 and warned[0] is health[-1],
+          f"expected a warning on the last segment only: {health}", run)
+    check(14.0 < warned[0]["longest_gap_m"] < 16.0,
+          f"expected about 15 m without a light past A: {warned[0]}", run)
+    lines = [l for l in run.err.splitlines() if l.startswith("warning:")]
+    expected = [f"warning: segment {h['segment']} (step {h['step']}): {h['longest_gap_m']:.1f} m "
+                f"without a mapped light (limit 10.0 m), {h['lights_passed']} "
+                f"light{'' if h['lights_passed'] == 1 else 's'} passed" for h in warned]
+    check(lines == expected, f"expected the warning lines {expected}", run)
+    check(all(WARNING_LINE.fullmatch(l) for l in lines), "warning lines of the wrong shape", run)
+    expect_in('mission "C to past A": ', run.err, "stderr", run)
+    expect_files(ctx, ["robot-map.json", "user-map.json", "route.json", "mission.json"], run)
+
+
+def case_route_convert_gap_limit(ctx):
+    """--gap-limit moves the threshold: the 15 m stretch is fine under 20 m, 3 m flags more."""
+    robot_path, _, user_path, user = corrected_map(ctx)
+    route = long_route(ctx, user)
+    for limit, text in ((20, "20"), (3, "3.0")):
+        run = ctx.run("route", "convert", "--robot-map", robot_path, "--user-map", user_path,
+                      "--route", route, "-o", ctx.out("mission.json"), "--gap-limit", text)
+        expect_exit(run, EXIT_OK)
+        health = check_health_report(load_json(ctx.out("mission.json"), run), limit, run)
+        warned = [h for h in health if h["warning"]]
+        lines = [l for l in run.err.splitlines() if l.startswith("warning:")]
+        check(len(lines) == len(warned), f"{len(warned)} warned segments, {len(lines)} lines", run)
+        if limit == 20:
+            check(not warned, f"no warning expected under 20 m: {health}", run)
+        else:
+            check(len(warned) >= 2, f"expected more warnings under 3 m: {health}", run)
+            check(all(f"(limit {limit:.1f} m)" in l for l in lines), "limit not in the lines", run)
 
 
 def route_refusal(kind):
@@ -655,6 +739,7 @@ def case_route_help(ctx):
     expect_usage_on_stdout(run)
     expect_in("usage: waymark-cli route convert --robot-map R --user-map U --route", run.out,
               "stdout", run)
+    expect_in("--gap-limit M", run.out, "stdout", run)
 
 
 def case_export_geojson(ctx):
@@ -755,6 +840,8 @@ CASES = {
     "route.help": case_route_help,
     "route.convert.tiny": case_route_convert_tiny,
     "route.convert.bad_route_file": case_route_convert_bad_route_file,
+    "route.convert.gap_warning": case_route_convert_gap_warning,
+    "route.convert.gap_limit": case_route_convert_gap_limit,
     "export.geojson": case_export_geojson,
     "export.needs_a_format": case_export_needs_a_format,
 }

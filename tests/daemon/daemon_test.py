@@ -9,6 +9,7 @@ import hashlib
 import json
 import math
 import os
+import signal
 import socket
 import struct
 import subprocess
@@ -22,6 +23,14 @@ from waymark_client import Client, ProtocolError  # noqa: E402
 ARGS = None
 
 
+def end_with_parent():
+    """In the child before exec: SIGTERM when this test process dies (Linux prctl), so a killed
+    or crashed test leaves no daemon behind."""
+    import ctypes
+    PR_SET_PDEATHSIG = 1
+    ctypes.CDLL("libc.so.6", use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+
+
 class Daemon:
     def __init__(self, extra=(), speed=50):
         self.dir = tempfile.mkdtemp(prefix="waymarkd-test-")
@@ -30,7 +39,7 @@ class Daemon:
         self.proc = subprocess.Popen(
             [ARGS.daemon, "--sim", ARGS.scenario, "--listen", "127.0.0.1:0", "--port-file", port_file,
              "--speed", str(speed), *extra],
-            stdout=self.log, stderr=subprocess.STDOUT)
+            stdout=self.log, stderr=subprocess.STDOUT, preexec_fn=end_with_parent)
         deadline = time.monotonic() + 30
         while not (os.path.exists(port_file) and open(port_file).read().strip()):
             if self.proc.poll() is not None or time.monotonic() > deadline:
@@ -245,6 +254,46 @@ def case_wrong_checksum():
         sha = hashlib.sha256(text.encode("utf-8")).hexdigest()
         got = c.request("mission.upload", mission_json=text, sha256=sha)["mission_id"]
         expect(got == "m1", f"the refused upload took an id: the next one is {got!r}", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def micrometres(j):
+    """`j` with every float rounded to 6 decimals."""
+    if isinstance(j, float):
+        return round(j, 6)
+    if isinstance(j, list):
+        return [micrometres(x) for x in j]
+    if isinstance(j, dict):
+        return {k: micrometres(v) for k, v in j.items()}
+    return j
+
+
+def case_mission_read_back():
+    """mission.get returns the stored mission, as the robot serialises it, with its digest; an
+    observer may ask; an unknown id is unknown-mission."""
+    d = Daemon()
+    try:
+        c = d.client()
+        c.hello()
+        m = learn(c)
+        sent = back_mission(c, m)
+        text = json.dumps(sent, indent=1)  # any spacing: the robot answers in its own
+        sha = hashlib.sha256(text.encode("utf-8")).hexdigest()
+        mid = c.request("mission.upload", mission_json=text, sha256=sha)["mission_id"]
+        o = d.client()
+        o.hello(role="observer")
+        for who in (c, o):
+            got = who.request("mission.get", mission_id=mid)
+            expect(got["mission_id"] == mid, f"mission.get answered for {got['mission_id']!r}", d)
+            back = got["mission_json"]
+            expect(hashlib.sha256(back.encode("utf-8")).hexdigest() == got["sha256"],
+                   "the read-back digest is not that of the read-back text", d)
+            # The robot writes coordinates to the micrometre (formats.md): compare at that.
+            expect(micrometres(json.loads(back)) == micrometres(sent),
+                   f"the robot stored another mission: {back}", d)
+        expect_error(lambda: c.request("mission.get", mission_id="m99"), "unknown-mission", d)
         still_serves(d)
     finally:
         d.stop()
@@ -467,6 +516,48 @@ def case_cli_scenario_over_tcp():
         for route in r["routes"]:
             expect(route["end_state"] == "done" and route["reached"], f"route: {route}", d)
             expect(route["arrival_error_m"] < 0.3, f"arrival: {route}", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_converted_mission_with_report():
+    """A mission written by `waymark-cli route convert`, route-health report included, is the
+    file the robot takes: its map learned here, corrected and converted by the CLI, uploaded as
+    written."""
+    d = Daemon()
+    try:
+        c = d.client()
+        c.hello()
+        m = learn(c)
+        robot_path = os.path.join(d.dir, "robot-map.json")
+        with open(robot_path, "w", encoding="utf-8") as f:
+            json.dump(m, f)
+        user_path = os.path.join(d.dir, "user-map.json")
+        p = subprocess.run([ARGS.cli, "correct", robot_path, "-o", user_path],
+                           capture_output=True, text=True, timeout=60)
+        expect(p.returncode == 0, f"correct: exit {p.returncode}: {p.stderr}", d)
+        lights = json.load(open(user_path))["lights"]
+        # From the light furthest from the tour's start (A, the map's origin, where the corridor
+        # ends toward -x) to 15 m beyond A: too long without a light, so the report warns.
+        a = min(lights, key=lambda l: math.hypot(l["x"], l["y"]))
+        far = max(lights, key=lambda l: math.hypot(l["x"] - a["x"], l["y"] - a["y"]))
+        route_path = os.path.join(d.dir, "route.json")
+        with open(route_path, "w", encoding="utf-8") as f:
+            json.dump({"format": "waymark-route", "version": 1, "name": "long",
+                       "waypoints": [{"light": far["id"]},
+                                     {"light": a["id"], "offset": [-15.0, 0.0]}]}, f)
+        mission_path = os.path.join(d.dir, "mission.json")
+        p = subprocess.run([ARGS.cli, "route", "convert", "--robot-map", robot_path, "--user-map",
+                            user_path, "--route", route_path, "-o", mission_path],
+                           capture_output=True, text=True, timeout=60)
+        expect(p.returncode == 0, f"route convert: exit {p.returncode}: {p.stderr}", d)
+        expect("warning: segment" in p.stderr, f"a gap warning: {p.stderr}", d)
+        text = open(mission_path, encoding="utf-8").read()
+        expect(json.loads(text)["report"]["health"], "the mission carries its report", d)
+        sha = hashlib.sha256(text.encode("utf-8")).hexdigest()
+        got = c.request("mission.upload", mission_json=text, sha256=sha)["mission_id"]
+        expect(got == "m1", f"uploaded as {got!r}", d)
         still_serves(d)
     finally:
         d.stop()

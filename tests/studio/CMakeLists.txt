@@ -30,6 +30,7 @@ waymark_add_qt_test(console_markers_test console_markers_test.cpp TIMEOUT 480) #
 add_dependencies(console_markers_test waymarkd)
 waymark_add_qt_test(code_sheet_test code_sheet_test.cpp)
 waymark_add_qt_test(marker_map_view_test marker_map_view_test.cpp)
+waymark_add_qt_test(read_back_test read_back_test.cpp)
 
 # translations/*.ts cover every tr() string of the studio and widgets, all translated.
 add_test(NAME studio.translations_complete
@@ -46,4 +47,13 @@ foreach(lang_case IN ITEMS "fr|éditeur de cartes et console de mission" "ja|地
   add_test(NAME studio.lang_${lang}_help COMMAND waymark --lang ${lang} --help)
   set_tests_properties(studio.lang_${lang}_help PROPERTIES LABELS studio TIMEOUT 60
     PASS_REGULAR_EXPRESSION "${expected}" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()
+
+# The demo robot ends with the studio: after SIGTERM (a clean quit) and SIGKILL (parent-death
+# signal).
+foreach(sig IN ITEMS TERM KILL)
+  add_test(NAME studio.demo_child_ends_on_${sig}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/demo_child_test.py
+            --studio $<TARGET_FILE:waymark> --daemon $<TARGET_FILE:waymarkd> --signal ${sig})
+  set_tests_properties(studio.demo_child_ends_on_${sig} PROPERTIES LABELS studio TIMEOUT 240)
 endforeach()

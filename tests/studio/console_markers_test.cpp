@@ -6,8 +6,10 @@
 #include "robot_console.hpp"
 #include "robot_link.hpp"
 
+#include "child_process.hpp"
 #include <QComboBox>
 #include <QLineEdit>
+
 #include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -46,6 +48,7 @@ void ConsoleMarkersTest::initTestCase() {
     QVERIFY2(!exe.isEmpty(), "WAYMARKD not set");
     const QString portFile = dir_.filePath(QStringLiteral("port"));
     daemon_.setProcessChannelMode(QProcess::ForwardedChannels);
+    app::endWithParent(daemon_); // no daemon left behind by a crashed or killed test
     daemon_.start(exe, {QStringLiteral("--sim"),
                         QStringLiteral(WAYMARK_SOURCE_DIR
                                        "/tests/data/markers_scenarios/corridor-mini.scenario.json"),
@@ -130,7 +133,9 @@ void ConsoleMarkersTest::learnTwoObservationPointsFromTheConsole() {
     link.send(TelemetrySubscribe{10.0});
     const QString before = console.missionId();
     console.uploadMarkerMission(map.global_maps[0].id, goal);
-    QTRY_VERIFY_WITH_TIMEOUT(console.missionId() != before || !failed.isEmpty(), 30000);
+    QTRY_VERIFY_WITH_TIMEOUT((!console.missionId().isEmpty() && console.missionId() != before) ||
+                                 !failed.isEmpty(),
+                             30000);
     QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.at(0).at(2).toString()));
     QTest::mouseClick(button(console, QStringLiteral("Start")), Qt::LeftButton);
     auto ended = [&] {

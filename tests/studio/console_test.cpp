@@ -6,6 +6,8 @@
 #include "robot_console.hpp"
 #include "robot_link.hpp"
 
+#include "child_process.hpp"
+
 #include <QProcess>
 
 #include <QPushButton>
@@ -50,6 +52,7 @@ void ConsoleTest::initTestCase() {
     QVERIFY2(!exe.isEmpty(), "WAYMARKD not set");
     const QString portFile = dir_.filePath(QStringLiteral("port"));
     daemon_.setProcessChannelMode(QProcess::ForwardedChannels);
+    app::endWithParent(daemon_); // no daemon left behind by a crashed or killed test
     daemon_.start(exe, {QStringLiteral("--sim"),
                         QStringLiteral(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json"),
                         QStringLiteral("--listen"), QStringLiteral("127.0.0.1:0"),
@@ -88,8 +91,12 @@ void ConsoleTest::learnUploadAndDriveFromTheConsole() {
     // The simulated operator drives the scenario's tour (the console has no tour button: a real
     // robot is driven with the arrow keys).
     link.send(LearnTour{{"A", "B", "C", "B"}});
-    QTRY_VERIFY_WITH_TIMEOUT(!learn.isEmpty(), 120000);
-    QCOMPARE(learn.at(0).at(0).value<LearnEvent>().state, std::string("tour-done"));
+    // The lights passed come first (event.learn "light"), the tour's end last.
+    QTRY_VERIFY_WITH_TIMEOUT(!learn.isEmpty() && learn.last().at(0).value<LearnEvent>().state ==
+                                                     std::string("tour-done"),
+                             120000);
+    QVERIFY(learn.size() > 2);
+    QCOMPARE(learn.first().at(0).value<LearnEvent>().state, std::string("light"));
 
     QTest::mouseClick(button(console, QStringLiteral("Stop and fetch map")), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(doc.robotMap() != nullptr, 30000);
@@ -145,7 +152,9 @@ void ConsoleTest::pauseResumeAndAbortFromTheConsole() {
     const QString firstId = console.missionId();
     QTest::mouseClick(button(console, QStringLiteral("Robot is at route start")), Qt::LeftButton);
     QTest::mouseClick(button(console, QStringLiteral("Upload")), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(console.missionId() != firstId, 30000);
+    // Read back and verified: only then is it the console's mission (empty meanwhile).
+    QTRY_VERIFY_WITH_TIMEOUT(!console.missionId().isEmpty() && console.missionId() != firstId,
+                             30000);
     auto lastState = [&] {
         return telemetry.isEmpty() ? RobotState::Idle
                                    : telemetry.last().at(0).value<TelemetryEvent>().state;

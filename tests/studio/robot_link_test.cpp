@@ -4,6 +4,8 @@
 #include "robot_link.hpp"
 #include "test_support.hpp"
 
+#include "child_process.hpp"
+
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -35,6 +37,7 @@ void RobotLinkTest::initTestCase() {
         QSKIP("WAYMARKD not set");
     const QString portFile = dir_.filePath(QStringLiteral("port"));
     daemon_.setProcessChannelMode(QProcess::ForwardedChannels);
+    app::endWithParent(daemon_); // no daemon left behind by a crashed or killed test
     daemon_.start(exe,
                   {QStringLiteral("--sim"),
                    QStringLiteral(WAYMARK_SOURCE_DIR "/resources/scenarios/ladder.scenario.json"),

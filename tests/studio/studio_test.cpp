@@ -12,6 +12,7 @@
 
 #include "lights/robot_map.hpp"
 
+#include <QAction>
 #include <QFile>
 #include <QListWidget>
 #include <QPushButton>
@@ -34,6 +35,7 @@ class StudioTest : public QObject {
     void loopPairsRecomputeTheUserMap();
     void loopPairToolOfTheRobotMapView();
     void mainWindowSmoke();
+    void threeViewsSideBySideAndResetLayout();
     void clickInLocalViewAddsAnchoredWaypoint();
     void routeTableEditsOffsets();
 
@@ -304,6 +306,44 @@ void StudioTest::mainWindowSmoke() {
                 .value(QStringLiteral("recentFiles"))
                 .toStringList()
                 .contains(QFileInfo(path).absoluteFilePath()));
+}
+
+void StudioTest::threeViewsSideBySideAndResetLayout() {
+    // The robot map, the user map and the local view are all visible at once, left to right,
+    // not on top of one another; View → Reset layout brings a closed one back there.
+    const QString path = writeSampleProject(QStringLiteral("layout.waymark"));
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openProject(path));
+    QWidget* robot = window.robotMapDock()->view();
+    QWidget* user = window.userMapView();
+    QWidget* local = window.localView();
+    auto rect = [&](QWidget* w) { return QRect(w->mapTo(&window, QPoint(0, 0)), w->size()); };
+    auto checkSideBySide = [&] {
+        QTest::qWait(0); // the default sizes apply after the first layout
+        for (QWidget* w : {robot, user, local}) {
+            QVERIFY2(w->isVisible(), qPrintable(w->objectName()));
+            QVERIFY2(w->width() > 200 && w->height() > 200,
+                     qPrintable(QStringLiteral("%1 %2x%3 in %4x%5")
+                                    .arg(w->objectName())
+                                    .arg(w->width())
+                                    .arg(w->height())
+                                    .arg(window.width())
+                                    .arg(window.height())));
+        }
+        QVERIFY(rect(robot).right() < rect(user).left());
+        QVERIFY(rect(user).right() < rect(local).left());
+        QVERIFY(!rect(robot).intersects(rect(user)) && !rect(user).intersects(rect(local)));
+    };
+    checkSideBySide();
+    window.robotMapDock()->close();
+    QVERIFY(!robot->isVisible());
+    auto* reset = window.findChild<QAction*>(QStringLiteral("resetLayoutAction"));
+    QVERIFY(reset);
+    reset->trigger();
+    QTRY_VERIFY(robot->isVisible());
+    checkSideBySide();
 }
 
 void StudioTest::clickInLocalViewAddsAnchoredWaypoint() {

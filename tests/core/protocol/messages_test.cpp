@@ -231,6 +231,7 @@ TEST(MessagesTest, ParsesEveryRequest) {
         {R"({"type":"mission.upload","id":1,"mission_json":"{}","sha256":")" + digest + "\"}",
          MissionUpload{"{}", digest}},
         {R"({"type":"mission.start","id":1,"mission_id":"m1"})", MissionStart{"m1"}},
+        {R"({"type":"mission.get","id":1,"mission_id":"m2"})", MissionGet{"m2"}},
         {R"({"type":"mission.pause","id":1})", MissionPause{}},
         {R"({"type":"mission.resume","id":1})", MissionResume{}},
         {R"({"type":"mission.abort","id":1})", MissionAbort{}},
@@ -263,6 +264,7 @@ TEST(MessagesTest, RequestsRoundTrip) {
         LearnStop{},
         MissionUpload{"{\"format\":\"waymark-mission\"}\n", std::string(64, 'F')},
         MissionStart{"m-7"},
+        MissionGet{"m-8"},
         MissionPause{},
         MissionResume{},
         MissionAbort{},
@@ -283,15 +285,28 @@ TEST(MessagesTest, RequestsRoundTrip) {
 TEST(MessagesTest, RequestTypesAndCommands) {
     EXPECT_EQ(requestType(LearnTour{}), "learn.tour");
     EXPECT_EQ(requestType(TelemetrySubscribe{}), "telemetry.subscribe");
-    // Observers may read: hello, status, map.get, telemetry.subscribe.
-    for (const RequestBody& b :
-         std::vector<RequestBody>{Hello{}, StatusRequest{}, MapGet{}, TelemetrySubscribe{}})
+    // Observers may read: hello, status, map.get, mission.get, telemetry.subscribe.
+    for (const RequestBody& b : std::vector<RequestBody>{Hello{}, StatusRequest{}, MapGet{},
+                                                         MissionGet{}, TelemetrySubscribe{}})
         EXPECT_FALSE(isCommand(b)) << requestType(b);
     for (const RequestBody& b :
          std::vector<RequestBody>{LearnStart{}, LearnMark{}, Teleop{}, LearnTour{}, LearnStop{},
                                   MissionUpload{}, MissionStart{}, MissionPause{}, MissionResume{},
                                   MissionAbort{}, Estop{}, PoseSet{}, SimPlace{}})
         EXPECT_TRUE(isCommand(b)) << requestType(b);
+}
+
+TEST(MessagesTest, MissionGetReplyRoundTripsAndNamesBadFields) {
+    const MissionGetReply r{"m3", R"({"format":"waymark-mission"})", std::string(64, 'a')};
+    EXPECT_EQ(parseMissionGetReply(toFields(r)), r);
+    Json bad = toFields(r);
+    bad["sha256"] = "abc";
+    try {
+        parseMissionGetReply(bad);
+        ADD_FAILURE() << "a short digest was accepted";
+    } catch (const waymark::InputError& e) {
+        EXPECT_STREQ(e.what(), "mission.get reply: /sha256: expected 64 hex digits, got \"abc\"");
+    }
 }
 
 // --- Checksum.

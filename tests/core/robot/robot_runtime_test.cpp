@@ -1,4 +1,5 @@
 #include "base/sha256.hpp"
+#include "protocol/messages.hpp"
 #include "robot/robot_runtime.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sim_backend.hpp"
@@ -227,4 +228,55 @@ TEST(RobotRuntime, EveryEventItSendsParsesBackWithTheProtocolsParser) {
     ASSERT_NE(last, nullptr);
     EXPECT_EQ(last->id, id);
     EXPECT_NE(last->state, protocol::MissionState::Running);
+}
+
+// While a lights map is learned, every light passed is announced (event.learn "light") under
+// the id it gets in the learned map, near that record (the robot's position when it saw the
+// light nearest the image centre: within the camera's view of the record), with the crossing
+// labels the map ends up with.
+TEST(RobotRuntime, LearningAnnouncesEachLightOfTheMapAsItIsPassed) {
+    const Scenario s = tiny();
+    auto rt = runtime(s);
+    ASSERT_FALSE(rt->startLearning("lights"));
+    ASSERT_FALSE(rt->startTour(s.learn.tour));
+    std::map<std::string, protocol::LearnEvent> announced; // the latest per id
+    std::vector<std::string> order;
+    size_t beforeTheEnd = 0;
+    auto collect = [&] {
+        for (const auto& e : rt->takeEvents())
+            if (const auto* l = std::get_if<protocol::LearnEvent>(&e); l && l->state == "light") {
+                const std::string id = l->details.at("id").get<std::string>();
+                if (!announced.count(id))
+                    order.push_back(id);
+                announced[id] = *l;
+            }
+    };
+    for (int i = 0; i < 100000 && rt->tourRunning(); ++i) {
+        rt->tick();
+        collect();
+    }
+    beforeTheEnd = announced.size();
+    ticks(*rt, 0.5);
+    collect();
+    std::string mapId;
+    ASSERT_FALSE(rt->stopLearning(mapId));
+    const RobotMap& map = *rt->map();
+    ASSERT_GE(map.lights.size(), 4u);
+    // All but the light under the robot at the end were announced while the tour still ran.
+    EXPECT_GE(beforeTheEnd + 1, map.lights.size());
+    for (size_t i = 0; i < order.size(); ++i)
+        EXPECT_EQ(order[i], "l" + std::to_string(i + 1)); // in the map's order
+    for (const auto& l : map.lights) {
+        if (!announced.count(l.id)) {
+            EXPECT_EQ(l.id, map.lights.back().id) << "only the last light may be unannounced";
+            continue;
+        }
+        const auto& f = announced.at(l.id).details;
+        const Eigen::Vector2d at(f.at("x").get<double>(), f.at("y").get<double>());
+        EXPECT_LT((at - l.pose.t).norm(), 1.5) << l.id;
+        EXPECT_EQ(f.contains("crossing") ? std::optional(f.at("crossing").get<std::string>())
+                                         : std::nullopt,
+                  l.crossing)
+            << l.id;
+    }
 }

@@ -216,3 +216,24 @@ TEST(RouteIo, BadMissionsNameTheField) {
     EXPECT_EQ(missionError("{" + h + R"(, "name": 3, "steps": []})"),
               "m.json: /name: expected a string, got number");
 }
+
+TEST(RouteIo, MissionReportIsAcceptedAndIgnored) {
+    // `route convert` adds its route-health report; the robot parses the file and drives
+    // the steps alone, whatever the report holds.
+    const std::string steps = R"(, "steps": [{"kind": "segment", "from": [0, 0], "to": [20, 0]}])";
+    const Mission m =
+        parseMission(parseOrderedJsonText(std::string("{") + kMissionHead + steps +
+                                              R"(, "report": {"health": [{"segment": 0, "step": 0,
+                                    "length_m": 20, "lights_passed": 0, "longest_gap_m": 20,
+                                    "warning": true}], "max_gap_m": 20, "limit_m": 10,
+                                    "future_field": [1, 2]}})",
+                                          "m"),
+                     "m");
+    ASSERT_EQ(m.steps.size(), 1u);
+    EXPECT_EQ(missionToJson(m).contains("report"), false); // not the mission's own data
+    EXPECT_EQ(missionError(std::string("{") + kMissionHead + steps + R"(, "report": [1]})"),
+              "m.json: /report: expected an object, got array");
+    EXPECT_EQ(
+        missionError(std::string("{") + kMissionHead + steps + R"(, "reports": {}})"),
+        "m.json: /reports: unknown field (allowed: format, version, map_id, name, steps, report)");
+}

@@ -6,7 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-namespace waymark::robotd {
+namespace waymark::app {
 namespace {
 int g_fds[2] = {-1, -1};
 
@@ -31,6 +31,7 @@ UnixSignals::UnixSignals(QObject* parent) : QObject(parent) {
     sa.sa_flags = SA_RESTART;
     ::sigaction(SIGTERM, &sa, nullptr);
     ::sigaction(SIGINT, &sa, nullptr);
+    ::sigaction(SIGHUP, &sa, nullptr);
 }
 
-} // namespace waymark::robotd
+} // namespace waymark::app

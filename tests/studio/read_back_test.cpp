@@ -1,0 +1,123 @@
+// The studio's read-back: after mission.upload the console asks the robot for the stored
+// mission (mission.get) and calls it verified only when it is the mission sent. A fake robot
+// (a real TCP server speaking the protocol, written here) answers honestly or stores something
+// else.
+#include "test_support.hpp"
+
+#include "project_document.hpp"
+#include "robot_console.hpp"
+#include "robot_link.hpp"
+
+#include "base/sha256.hpp"
+#include "markers/marker_mission.hpp"
+#include "protocol/frame_codec.hpp"
+#include "protocol/messages.hpp"
+
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTcpServer>
+#include <QTcpSocket>
+#include <QTest>
+
+using namespace waymark;
+using namespace waymark::protocol;
+using namespace waymark::studio;
+
+namespace {
+
+// A robot that keeps the uploaded mission, or with `lie` a mission 1 m off from it.
+class FakeRobot : public QObject {
+  public:
+    explicit FakeRobot(bool lie) : lie_(lie) {
+        server_.listen(QHostAddress::LocalHost, 0);
+        connect(&server_, &QTcpServer::newConnection, this, [this] {
+            socket_ = server_.nextPendingConnection();
+            connect(socket_, &QTcpSocket::readyRead, this, &FakeRobot::onData);
+        });
+    }
+    quint16 port() const { return server_.serverPort(); }
+
+  private:
+    void onData() {
+        const QByteArray bytes = socket_->readAll();
+        decoder_.feed(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+        while (const auto payload = decoder_.next()) {
+            const RequestParse parsed = parseRequest(*payload);
+            const auto* request = std::get_if<Request>(&parsed);
+            if (!request)
+                continue;
+            nlohmann::ordered_json fields = nlohmann::ordered_json::object();
+            if (std::holds_alternative<Hello>(request->body)) {
+                fields = toFields(HelloReply{1, "fake-robot", Role::Controller, true});
+            } else if (const auto* up = std::get_if<MissionUpload>(&request->body)) {
+                MarkerMission m =
+                    parseMarkerMission(nlohmann::ordered_json::parse(up->mission_json), "upload");
+                if (lie_)
+                    m.destination.x() += 1.0;
+                stored_ = markerMissionToJson(m).dump();
+                fields = toFields(MissionUploadReply{"m1"});
+            } else if (const auto* get = std::get_if<MissionGet>(&request->body)) {
+                fields = toFields(MissionGetReply{get->mission_id, stored_, sha256Hex(stored_)});
+            }
+            const std::string frame = encodeFrame(makeReply(request->id, fields));
+            socket_->write(frame.data(), static_cast<qint64>(frame.size()));
+        }
+    }
+
+    bool lie_;
+    QTcpServer server_;
+    QTcpSocket* socket_ = nullptr;
+    FrameDecoder decoder_;
+    std::string stored_;
+};
+
+} // namespace
+
+class ReadBackTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() { test_support::isolateSettings(); }
+    void aMissionStoredAsSentIsVerified() { run(false); }
+    void aMissionStoredOtherwiseIsAnErrorAndCannotStart() { run(true); }
+
+  private:
+    void run(bool lie) {
+        FakeRobot robot(lie);
+        RobotLink link;
+        ProjectDocument doc;
+        RobotConsole console(&link, &doc);
+        console.show();
+        QSignalSpy connected(&link, &RobotLink::connected);
+        link.connectToRobot(QStringLiteral("127.0.0.1"), robot.port());
+        QVERIFY(connected.wait(10000));
+        QSignalSpy errors(&console, &RobotConsole::error);
+        QSignalSpy messages(&console, &RobotConsole::message);
+        console.uploadMarkerMission(0, Eigen::Vector2d(2.0, 0.5));
+        auto* label = console.findChild<QLabel*>(QStringLiteral("readBackLabel"));
+        QVERIFY(label);
+        QPushButton* start = nullptr;
+        for (auto* b : console.findChildren<QPushButton*>())
+            if (b->text() == QStringLiteral("Start"))
+                start = b;
+        QVERIFY(start);
+        if (!lie) {
+            QTRY_VERIFY_WITH_TIMEOUT(label->text().contains(QStringLiteral("verified")), 10000);
+            QVERIFY(!label->text().contains(QStringLiteral("NOT")));
+            QCOMPARE(console.missionId(), QStringLiteral("m1"));
+            QVERIFY(start->isEnabled());
+            QVERIFY(errors.isEmpty());
+        } else {
+            QTRY_VERIFY_WITH_TIMEOUT(!errors.isEmpty(), 10000);
+            QCOMPARE(errors.first().first().toString(),
+                     QStringLiteral("Mission m1 NOT verified: the robot stored a different "
+                                    "mission than the one sent"));
+            QVERIFY(label->text().contains(QStringLiteral("NOT verified")));
+            QVERIFY(console.missionId().isEmpty()); // nothing to start
+            QVERIFY(!start->isEnabled());
+        }
+    }
+};
+
+QTEST_MAIN(ReadBackTest)
+#include "read_back_test.moc"
