@@ -45,7 +45,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="62"/>
+        <location filename="../app/studio/main_window.cpp" line="64"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Projets Waymark (*.waymark);;Tous les fichiers (*)</translation>
     </message>
@@ -238,248 +238,316 @@
     </message>
 </context>
 <context>
+    <name>waymark::studio::Help</name>
+    <message>
+        <location filename="../app/studio/help_texts.cpp" line="18"/>
+        <source>&lt;h3&gt;Waymark studio %1&lt;/h3&gt;&lt;p&gt;Teach indoor robots their routes: the robot map beside the corrected user map, routes, missions, the robot live.&lt;/p&gt;&lt;table&gt;&lt;tr&gt;&lt;td&gt;Qt&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;OpenCV&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;libdmtx&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;QCustomPlot&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+        <translation>&lt;h3&gt;Waymark studio %1&lt;/h3&gt;&lt;p&gt;Apprenez leurs itinéraires aux robots d’intérieur : la carte du robot à côté de la carte utilisateur corrigée, les itinéraires, les missions, le robot en direct.&lt;/p&gt;&lt;table&gt;&lt;tr&gt;&lt;td&gt;Qt&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;OpenCV&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;libdmtx&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;QCustomPlot&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
+    </message>
+</context>
+<context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="79"/>
-        <location filename="../app/studio/main_window.cpp" line="110"/>
+        <location filename="../app/studio/main_window.cpp" line="81"/>
+        <location filename="../app/studio/main_window.cpp" line="114"/>
         <source>Disconnected</source>
         <translation>Déconnecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="80"/>
+        <location filename="../app/studio/main_window.cpp" line="82"/>
         <source>Robot: —</source>
         <translation>Robot : —</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="84"/>
-        <location filename="../app/studio/main_window.cpp" line="542"/>
+        <location filename="../app/studio/main_window.cpp" line="86"/>
+        <location filename="../app/studio/main_window.cpp" line="164"/>
         <source>Mission %p%</source>
         <translation>Mission %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="113"/>
+        <location filename="../app/studio/main_window.cpp" line="117"/>
         <source>Connecting…</source>
         <translation>Connexion…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="116"/>
-        <location filename="../app/studio/main_window.cpp" line="125"/>
+        <location filename="../app/studio/main_window.cpp" line="120"/>
+        <location filename="../app/studio/main_window.cpp" line="129"/>
         <source>Connected to %1</source>
         <translation>Connecté à %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="121"/>
+        <location filename="../app/studio/main_window.cpp" line="125"/>
         <source>Disconnected: %1</source>
         <translation>Déconnecté : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="124"/>
+        <location filename="../app/studio/main_window.cpp" line="128"/>
         <source>Connected to %1 (simulation)</source>
         <translation>Connecté à %1 (simulation)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="130"/>
+        <location filename="../app/studio/main_window.cpp" line="134"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 refusé (%2) : %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="137"/>
+        <location filename="../app/studio/main_window.cpp" line="141"/>
         <source>Mission %1: %2</source>
         <translation>Mission %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="138"/>
+        <location filename="../app/studio/main_window.cpp" line="142"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>Mission %1 : %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="156"/>
+        <location filename="../app/studio/main_window.cpp" line="160"/>
         <source>Robot: %1</source>
         <translation>Robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="208"/>
+        <location filename="../app/studio/main_window.cpp" line="173"/>
+        <source>Robot map — learning: %1 light records</source>
+        <translation>Carte du robot — apprentissage : %1 enregistrements de lampes</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="176"/>
+        <source>Robot map</source>
+        <translation>Carte du robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="225"/>
         <source>Local view</source>
         <translation>Vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="219"/>
+        <location filename="../app/studio/main_window.cpp" line="236"/>
         <source>Robot console</source>
         <translation>Console du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="222"/>
+        <location filename="../app/studio/main_window.cpp" line="239"/>
         <source>Telemetry</source>
         <translation>Télémétrie</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="226"/>
+        <location filename="../app/studio/main_window.cpp" line="243"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="281"/>
+        <location filename="../app/studio/main_window.cpp" line="298"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="282"/>
+        <location filename="../app/studio/main_window.cpp" line="299"/>
         <source>&amp;New</source>
         <translation>&amp;Nouveau</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="287"/>
+        <location filename="../app/studio/main_window.cpp" line="304"/>
         <source>&amp;Open…</source>
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="291"/>
+        <location filename="../app/studio/main_window.cpp" line="308"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="296"/>
+        <location filename="../app/studio/main_window.cpp" line="313"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="298"/>
+        <location filename="../app/studio/main_window.cpp" line="315"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="300"/>
+        <location filename="../app/studio/main_window.cpp" line="317"/>
         <source>Save &amp;As…</source>
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="303"/>
+        <location filename="../app/studio/main_window.cpp" line="319"/>
+        <source>&amp;Export</source>
+        <translation>E&amp;xporter</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="321"/>
+        <source>&amp;GeoJSON…</source>
+        <translation>&amp;GeoJSON…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="324"/>
+        <source>Export GeoJSON</source>
+        <translation>Exporter en GeoJSON</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="325"/>
+        <source>GeoJSON (*.geojson);;All files (*)</source>
+        <translation>GeoJSON (*.geojson);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="334"/>
         <source>&amp;Print codes…</source>
         <translation>&amp;Imprimer des codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="306"/>
+        <location filename="../app/studio/main_window.cpp" line="337"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="309"/>
+        <location filename="../app/studio/main_window.cpp" line="340"/>
         <source>&amp;Edit</source>
         <translation>É&amp;dition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="310"/>
+        <location filename="../app/studio/main_window.cpp" line="341"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="312"/>
+        <location filename="../app/studio/main_window.cpp" line="343"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="317"/>
+        <location filename="../app/studio/main_window.cpp" line="348"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="318"/>
+        <location filename="../app/studio/main_window.cpp" line="349"/>
         <source>&amp;Fit maps</source>
         <translation>&amp;Ajuster les cartes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="319"/>
+        <location filename="../app/studio/main_window.cpp" line="350"/>
         <source>&amp;Reset layout</source>
         <translation>&amp;Réinitialiser la disposition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="329"/>
+        <location filename="../app/studio/main_window.cpp" line="360"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="330"/>
+        <location filename="../app/studio/main_window.cpp" line="361"/>
         <source>E-STOP</source>
         <translation>ARRÊT D’URGENCE</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="332"/>
+        <location filename="../app/studio/main_window.cpp" line="363"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>Arrêt d’urgence : le robot s’arrête immédiatement (Échap)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="335"/>
+        <location filename="../app/studio/main_window.cpp" line="366"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>Arrêt d’urgence : aucun robot connecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="337"/>
+        <location filename="../app/studio/main_window.cpp" line="368"/>
         <source>E-STOP sent</source>
         <translation>Arrêt d’urgence envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="341"/>
+        <location filename="../app/studio/main_window.cpp" line="372"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Aide</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="373"/>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Raccourcis clavier</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="374"/>
+        <source>Keyboard shortcuts</source>
+        <translation>Raccourcis clavier</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="379"/>
+        <source>&amp;About Waymark</source>
+        <translation>À &amp;propos de Waymark</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="380"/>
+        <source>About Waymark</source>
+        <translation>À propos de Waymark</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="382"/>
         <source>Main</source>
         <translation>Principale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="368"/>
+        <location filename="../app/studio/main_window.cpp" line="409"/>
         <source>Opened %1</source>
         <translation>%1 ouvert</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="381"/>
+        <location filename="../app/studio/main_window.cpp" line="421"/>
+        <source>Exported %1</source>
+        <translation>%1 exporté</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="432"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="393"/>
+        <location filename="../app/studio/main_window.cpp" line="444"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="405"/>
+        <location filename="../app/studio/main_window.cpp" line="456"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="405"/>
+        <location filename="../app/studio/main_window.cpp" line="456"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Le projet a des modifications non enregistrées. Les enregistrer ?</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="453"/>
+        <location filename="../app/studio/main_window.cpp" line="504"/>
         <source>untitled</source>
         <translation>sans titre</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="454"/>
+        <location filename="../app/studio/main_window.cpp" line="505"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="507"/>
+        <location filename="../app/studio/main_window.cpp" line="558"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="532"/>
+        <location filename="../app/studio/main_window.cpp" line="583"/>
         <source>Learning %p%</source>
         <translation>Apprentissage %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="538"/>
-        <location filename="../app/studio/main_window.cpp" line="551"/>
+        <location filename="../app/studio/main_window.cpp" line="593"/>
+        <location filename="../app/studio/main_window.cpp" line="607"/>
         <source>Demo: %1</source>
         <translation>Démo : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="544"/>
+        <location filename="../app/studio/main_window.cpp" line="600"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="166"/>
+        <location filename="../app/studio/main_window.cpp" line="183"/>
         <source>from the robot</source>
         <translation>reçue du robot</translation>
     </message>
@@ -702,73 +770,88 @@
 <context>
     <name>waymark::studio::ProjectDocument</name>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="46"/>
+        <location filename="../app/studio/project_document.cpp" line="50"/>
         <source>%1: cannot open: %2</source>
         <translation>%1 : impossible d’ouvrir : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="59"/>
+        <location filename="../app/studio/project_document.cpp" line="63"/>
         <source>%1: %2</source>
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="73"/>
+        <location filename="../app/studio/project_document.cpp" line="77"/>
         <source>%1: /loop_pairs: %2</source>
         <translation>%1 : /loop_pairs : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="83"/>
+        <location filename="../app/studio/project_document.cpp" line="87"/>
         <source>%1: /user_map: %2</source>
         <translation>%1 : /user_map : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="123"/>
+        <location filename="../app/studio/project_document.cpp" line="111"/>
+        <source>Nothing to export: learn or open a map first</source>
+        <translation>Rien à exporter : apprenez ou ouvrez d’abord une carte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="119"/>
+        <source>Cannot export: %1</source>
+        <translation>Export impossible : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="128"/>
+        <source>%1: cannot export: %2</source>
+        <translation>%1 : export impossible : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="153"/>
         <source>%1: cannot save: %2</source>
         <translation>%1 : impossible d’enregistrer : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="186"/>
+        <location filename="../app/studio/project_document.cpp" line="216"/>
         <source>No map yet: learn one or open a project.</source>
         <translation>Pas encore de carte : apprenez-en une ou ouvrez un projet.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="188"/>
+        <location filename="../app/studio/project_document.cpp" line="218"/>
         <source>No route.</source>
         <translation>Pas d’itinéraire.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="190"/>
+        <location filename="../app/studio/project_document.cpp" line="220"/>
         <source>Route &quot;%1&quot;: click at least two waypoints in the local view.</source>
         <translation>Itinéraire « %1 » : cliquez au moins deux points de passage dans la vue locale.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="196"/>
-        <location filename="../app/studio/project_document.cpp" line="198"/>
+        <location filename="../app/studio/project_document.cpp" line="226"/>
+        <location filename="../app/studio/project_document.cpp" line="228"/>
         <source>Cannot convert the route: %1</source>
         <translation>Impossible de convertir l’itinéraire : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="255"/>
+        <location filename="../app/studio/project_document.cpp" line="285"/>
         <source>Route %1</source>
         <translation>Itinéraire %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="305"/>
+        <location filename="../app/studio/project_document.cpp" line="335"/>
         <source>No robot map.</source>
         <translation>Pas de carte du robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="310"/>
+        <location filename="../app/studio/project_document.cpp" line="340"/>
         <source>Pick two different light records.</source>
         <translation>Choisissez deux enregistrements de lampe différents.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="318"/>
+        <location filename="../app/studio/project_document.cpp" line="348"/>
         <source>Close loop %1–%2</source>
         <translation>Fermer la boucle %1–%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="334"/>
+        <location filename="../app/studio/project_document.cpp" line="364"/>
         <source>Remove loop pair</source>
         <translation>Retirer la paire de boucle</translation>
     </message>
@@ -1020,27 +1103,27 @@
         <translation>Retirer la paire</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="86"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="92"/>
         <source>Click the first record of the light in the robot map.</source>
         <translation>Cliquez le premier enregistrement de la lampe dans la carte du robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="94"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="100"/>
         <source>No light record there; click closer to a light.</source>
         <translation>Aucun enregistrement de lampe ici ; cliquez plus près d’une lampe.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="99"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="105"/>
         <source>First record %1; now click the other record of the same light.</source>
         <translation>Premier enregistrement %1 ; cliquez maintenant l’autre enregistrement de la même lampe.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="106"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="112"/>
         <source>Loop %1–%2 closed; user map recomputed.</source>
         <translation>Boucle %1–%2 fermée ; carte utilisateur recalculée.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="108"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="114"/>
         <source>Cannot close the loop %1–%2: %3</source>
         <translation>Impossible de fermer la boucle %1–%2 : %3</translation>
     </message>
@@ -1178,28 +1261,28 @@
 <context>
     <name>waymark::widgets::TelemetryPlot</name>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="25"/>
+        <location filename="../widgets/telemetry_plot.cpp" line="29"/>
         <source>robot time (s)</source>
         <translation>temps du robot (s)</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="26"/>
+        <location filename="../widgets/telemetry_plot.cpp" line="30"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="28"/>
-        <location filename="../widgets/telemetry_plot.cpp" line="36"/>
+        <location filename="../widgets/telemetry_plot.cpp" line="32"/>
+        <location filename="../widgets/telemetry_plot.cpp" line="40"/>
         <source>corrections</source>
         <translation>corrections</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="30"/>
+        <location filename="../widgets/telemetry_plot.cpp" line="34"/>
         <source>pose error (m)</source>
         <translation>erreur de pose (m)</translation>
     </message>
     <message>
-        <location filename="../widgets/telemetry_plot.cpp" line="33"/>
+        <location filename="../widgets/telemetry_plot.cpp" line="37"/>
         <source>speed (m/s)</source>
         <translation>vitesse (m/s)</translation>
     </message>

@@ -6,6 +6,10 @@
 
 namespace waymark::widgets {
 
+QString plotLibraryVersion() {
+    return QStringLiteral(QCUSTOMPLOT_VERSION_STR);
+}
+
 struct TelemetryPlot::Impl {
     QCustomPlot* plot = nullptr;
     QCPGraph* error = nullptr;

@@ -7,6 +7,9 @@
 
 namespace waymark::widgets {
 
+// Returns the version of the plotting library (QCustomPlot), for About boxes.
+QString plotLibraryVersion();
+
 // Robot telemetry over time: pose error (when the true pose is known), landmark corrections and
 // speed. Wraps the plotting library so that nothing else includes it.
 class TelemetryPlot : public QWidget {

@@ -7,6 +7,8 @@ add_library(waymark_studio_lib STATIC
   robot_link.hpp robot_link.cpp
   demo_session.hpp demo_session.cpp
   robot_console.hpp robot_console.cpp
+  live_learning.hpp live_learning.cpp
+  help_texts.hpp help_texts.cpp
   main_window.hpp main_window.cpp
   robot_map_dock.hpp robot_map_dock.cpp
   route_dock.hpp route_dock.cpp

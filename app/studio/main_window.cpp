@@ -3,6 +3,8 @@
 #include "state_names.hpp"
 
 #include "demo_session.hpp"
+#include "help_texts.hpp"
+#include "live_learning.hpp"
 #include "marker_map_dock.hpp"
 #include "print_codes_dialog.hpp"
 #include "project_document.hpp"
@@ -83,6 +85,8 @@ MainWindow::MainWindow(QWidget* parent)
     progress_->setMaximumWidth(220);
     progress_->setFormat(tr("Mission %p%"));
     progress_->setValue(0);
+    progress_->setObjectName(QStringLiteral("progressBar"));
+    progress_->setVisible(false); // shown while a mission runs (or the demo learns)
     statusBar()->addPermanentWidget(connectionLabel_);
     statusBar()->addPermanentWidget(stateLabel_);
     statusBar()->addPermanentWidget(progress_);
@@ -154,9 +158,22 @@ MainWindow::MainWindow(QWidget* parent)
         plot_->addSample(e.t, error, static_cast<double>(e.corrections.value_or(0)),
                          std::abs(e.velocity.v));
         stateLabel_->setText(tr("Robot: %1").arg(robotStateName(e.state)));
-        if (e.mission)
+        // No mission, no mission progress (the demo's learning shows its own).
+        progress_->setVisible(e.mission.has_value() || demoLearning_);
+        if (e.mission) {
+            progress_->setFormat(tr("Mission %p%"));
             progress_->setValue(static_cast<int>(std::lround(100 * e.mission->progress)));
+        }
     });
+    // The robot map grows in its view while the robot learns; the learned map replaces it.
+    live_ = new LiveLearning(link_, this);
+    connect(live_, &LiveLearning::changed, this, [this](bool newLight) {
+        robotDock_->showLiveMap(live_->map(), newLight || live_->map().trajectory.size() % 25 == 1);
+        robotDock_->setWindowTitle(
+            tr("Robot map — learning: %1 light records").arg(live_->map().lights.size()));
+    });
+    connect(live_, &LiveLearning::finished, this,
+            [this] { robotDock_->setWindowTitle(tr("Robot map")); });
     connect(console_, &RobotConsole::message, this, [this](const QString& m) { showMessage(m); });
     connect(console_, &RobotConsole::error, this,
             [this](const QString& m) { showMessage(m, true); });
@@ -299,6 +316,20 @@ void MainWindow::buildActions() {
     saveAct->setShortcut(QKeySequence::Save);
     QAction* saveAsAct = file->addAction(tr("Save &As…"), this, [this] { saveAs(); });
     saveAsAct->setShortcut(QKeySequence::SaveAs);
+    QMenu* exportMenu = file->addMenu(tr("&Export"));
+    exportMenu
+        ->addAction(tr("&GeoJSON…"), this,
+                    [this] {
+                        QString path =
+                            QFileDialog::getSaveFileName(this, tr("Export GeoJSON"), {},
+                                                         tr("GeoJSON (*.geojson);;All files (*)"));
+                        if (path.isEmpty())
+                            return;
+                        if (QFileInfo(path).suffix().isEmpty())
+                            path += QStringLiteral(".geojson");
+                        exportGeoJson(path);
+                    })
+        ->setObjectName(QStringLiteral("exportGeoJsonAction"));
     file->addSeparator();
     file->addAction(tr("&Print codes…"), this, [this] { PrintCodesDialog(this).exec(); })
         ->setObjectName(QStringLiteral("printCodesAction"));
@@ -338,6 +369,16 @@ void MainWindow::buildActions() {
     });
     robot->addAction(estop);
 
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* keys = help->addAction(tr("&Keyboard shortcuts"), this, [this] {
+        QMessageBox box(QMessageBox::NoIcon, tr("Keyboard shortcuts"), shortcutsText(this),
+                        QMessageBox::Close, this);
+        box.exec();
+    });
+    keys->setShortcut(QKeySequence::HelpContents);
+    help->addAction(tr("&About Waymark"), this,
+                    [this] { QMessageBox::about(this, tr("About Waymark"), aboutText()); });
+
     QToolBar* bar = addToolBar(tr("Main"));
     bar->setObjectName(QStringLiteral("mainToolBar"));
     bar->setMovable(false);
@@ -368,6 +409,16 @@ bool MainWindow::openProject(const QString& path) {
     showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
     userView_->fitToContent();
     robotDock_->view()->fitToContent();
+    return true;
+}
+
+bool MainWindow::exportGeoJson(const QString& path) {
+    QString error;
+    if (!doc_->exportGeoJson(path, &error)) {
+        showMessage(error, true);
+        return false;
+    }
+    showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()));
     return true;
 }
 
@@ -530,17 +581,22 @@ void MainWindow::startDemo(double speed) {
     const QString scenario =
         DemoSession::resourceDir() + QStringLiteral("/scenarios/tsukuba.scenario.json");
     progress_->setFormat(tr("Learning %p%"));
+    progress_->setVisible(true);
+    demoLearning_ = true;
     connect(demo_, &DemoSession::progress, this, [this](int percent, const QString& text) {
         progress_->setValue(percent);
         statusBar()->showMessage(text);
     });
-    connect(demo_, &DemoSession::failed, this,
-            [this](const QString& m) { showMessage(tr("Demo: %1").arg(m), true); });
+    connect(demo_, &DemoSession::failed, this, [this](const QString& m) {
+        demoLearning_ = false;
+        progress_->setVisible(false);
+        showMessage(tr("Demo: %1").arg(m), true);
+    });
     connect(demo_, &DemoSession::mapLearned, this, [this] {
         doc_->setLearnedMap(demo_->robotMap());
         console_->setEndpoint(QStringLiteral("127.0.0.1"), demo_->port());
-        progress_->setFormat(tr("Mission %p%"));
-        progress_->setValue(0);
+        demoLearning_ = false;
+        progress_->setVisible(false);
         showMessage(tr("Demo: map learned (%1 light records, %2 lights after loop closing). "
                        "Click in the local view to add waypoints.")
                         .arg(doc_->robotMap()->lights.size())

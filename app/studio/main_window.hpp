@@ -25,6 +25,7 @@ class UserMapScene;
 namespace waymark::studio {
 
 class DemoSession;
+class LiveLearning;
 class MarkerMapDock;
 class ProjectDocument;
 class RobotConsole;
@@ -48,10 +49,13 @@ class MainWindow : public QMainWindow {
     widgets::MapView* userMapView() const { return userView_; }
     MarkerMapDock* markerMapDock() const { return markerDock_; }
     RobotMapDock* robotMapDock() const { return robotDock_; }
+    LiveLearning* liveLearning() const { return live_; }
     QTableView* routeTable() const;
     // Opens `path`; on failure shows the error (status bar and log) and returns false.
     bool openProject(const QString& path);
     bool saveProjectAs(const QString& path);
+    // File → Export → GeoJSON: writes the user map and routes to `path`; errors are shown.
+    bool exportGeoJson(const QString& path);
     // Runs the demo: simulated robot, learning tour, maps. `speed` is the simulation speed-up.
     void startDemo(double speed);
     // The last error or notice shown in the status bar.
@@ -86,6 +90,7 @@ class MainWindow : public QMainWindow {
     ProjectDocument* doc_;
     RobotLink* link_;
     DemoSession* demo_ = nullptr;
+    LiveLearning* live_ = nullptr;
     widgets::UserMapScene* userScene_;
     widgets::MapView* userView_;
     widgets::LocalViewWidget* localView_;
@@ -106,6 +111,7 @@ class MainWindow : public QMainWindow {
     QString lastMessage_;
     bool layoutRestored_ = false; // the saved layout was restored (its sizes too)
     bool shown_ = false;
+    bool demoLearning_ = false; // the demo's learning tour runs: the bar shows its progress
 };
 
 } // namespace waymark::studio

@@ -1,5 +1,9 @@
 #include "project_document.hpp"
 
+#include "route/geojson_export.hpp"
+
+#include <nlohmann/json.hpp>
+
 #include "base/input_error.hpp"
 #include "lights/user_map_builder.hpp"
 #include "route/route_conversion.hpp"
@@ -98,6 +102,32 @@ bool ProjectDocument::open(const QString& path, QString* error) {
     applyState(s);
     undo_.setClean();
     emit filePathChanged(path_);
+    return true;
+}
+
+bool ProjectDocument::exportGeoJson(const QString& path, QString* error) const {
+    if (!state_.user || !state_.robot) {
+        if (error)
+            *error = tr("Nothing to export: learn or open a map first");
+        return false;
+    }
+    std::string text;
+    try {
+        text = waymark::exportGeoJson(*state_.robot, *state_.user, state_.routes).dump(1) + "\n";
+    } catch (const std::invalid_argument& e) {
+        if (error)
+            *error = tr("Cannot export: %1").arg(QString::fromUtf8(e.what()));
+        return false;
+    }
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(text.data(), static_cast<qint64>(text.size())) !=
+            static_cast<qint64>(text.size()) ||
+        !file.commit()) {
+        if (error)
+            *error = tr("%1: cannot export: %2").arg(path, file.errorString());
+        return false;
+    }
     return true;
 }
 

@@ -42,6 +42,9 @@ class ProjectDocument : public QObject {
     bool open(const QString& path, QString* error);
     // Writes the project atomically (QSaveFile) and marks it clean.
     bool save(const QString& path, QString* error);
+    // Writes the user map, its corridors and the routes as GeoJSON (File → Export), atomically;
+    // nothing is written without a user map.
+    bool exportGeoJson(const QString& path, QString* error) const;
     QString filePath() const { return path_; }
     bool isModified() const { return !undo_.isClean(); }
     QUndoStack* undoStack() { return &undo_; }

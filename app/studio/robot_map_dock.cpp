@@ -74,6 +74,12 @@ void RobotMapDock::refreshMaps() {
                                                       QString::fromStdString(p.second)));
 }
 
+void RobotMapDock::showLiveMap(const RobotMap& live, bool fit) {
+    scene_->setMaps(&live, nullptr);
+    if (fit)
+        view_->fitToContent();
+}
+
 void RobotMapDock::refreshMission() {
     const auto& mission = doc_->mission();
     scene_->setMission(mission ? &*mission : nullptr);

@@ -8,6 +8,10 @@ class QListWidget;
 class QPushButton;
 class QTableView;
 
+namespace waymark {
+struct RobotMap;
+}
+
 namespace waymark::widgets {
 class MapView;
 class MissionStepsModel;
@@ -31,6 +35,10 @@ class RobotMapDock : public QDockWidget {
     void startPickingPair();
     bool pickingPair() const { return picking_; }
     widgets::MapView* view() const { return view_; }
+    // Shows `live`, the map being learned (it must outlive the call's effect: the scene keeps a
+    // pointer until the next refresh); `fit` refits the view (a new light). The document's map
+    // comes back with the next maps change.
+    void showLiveMap(const RobotMap& live, bool fit);
     widgets::RobotMapScene* scene() const { return scene_; }
     QListWidget* pairList() const { return pairs_; }
     QPushButton* pickPairButton() const { return pick_; }

@@ -318,6 +318,10 @@ std::vector<CodeCandidate> findCodeCandidates(const cv::Mat& image,
     return out;
 }
 
+std::string dmtxLibraryVersion() {
+    return dmtxVersion();
+}
+
 CodeDetectionResult detectCodes(const cv::Mat& image, const CodeDetectorParams& params) {
     const auto t0 = Clock::now();
     CodeDetectionResult result;

@@ -103,4 +103,7 @@ std::vector<CodeCandidate> findCodeCandidates(const cv::Mat& gray,
 // Deterministic: no limit depends on time.
 CodeDetectionResult detectCodes(const cv::Mat& gray, const CodeDetectorParams& params = {});
 
+// Returns the version of the libdmtx the decoder runs on (e.g. "0.7.7"), for About boxes.
+std::string dmtxLibraryVersion();
+
 } // namespace waymark

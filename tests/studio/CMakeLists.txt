@@ -57,3 +57,7 @@ foreach(sig IN ITEMS TERM KILL)
             --studio $<TARGET_FILE:waymark> --daemon $<TARGET_FILE:waymarkd> --signal ${sig})
   set_tests_properties(studio.demo_child_ends_on_${sig} PROPERTIES LABELS studio TIMEOUT 240)
 endforeach()
+
+# The robot map grows in the studio while the demo robot learns (a real waymarkd).
+waymark_add_qt_test(live_learning_test live_learning_test.cpp TIMEOUT 420) # waits up to 360 s
+add_dependencies(live_learning_test waymarkd)

@@ -2,6 +2,7 @@
 // temporary directory), local-view clicks, undo/redo, route-table edits, the project file.
 #include "test_support.hpp"
 
+#include "help_texts.hpp"
 #include "local_view_widget.hpp"
 #include "main_window.hpp"
 #include "map_view.hpp"
@@ -11,10 +12,15 @@
 #include "route_models.hpp"
 
 #include "lights/robot_map.hpp"
+#include "markers/code_detector.hpp"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core/utility.hpp>
 
 #include <QAction>
 #include <QFile>
 #include <QListWidget>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableView>
@@ -36,6 +42,7 @@ class StudioTest : public QObject {
     void loopPairToolOfTheRobotMapView();
     void mainWindowSmoke();
     void threeViewsSideBySideAndResetLayout();
+    void helpAboutShortcutsExportAndNoIdleProgress();
     void clickInLocalViewAddsAnchoredWaypoint();
     void routeTableEditsOffsets();
 
@@ -344,6 +351,46 @@ void StudioTest::threeViewsSideBySideAndResetLayout() {
     reset->trigger();
     QTRY_VERIFY(robot->isVisible());
     checkSideBySide();
+}
+
+void StudioTest::helpAboutShortcutsExportAndNoIdleProgress() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    // No mission: no mission progress.
+    auto* progress = window.findChild<QProgressBar*>(QStringLiteral("progressBar"));
+    QVERIFY(progress);
+    QVERIFY(!progress->isVisible());
+    // Export needs a map; with none, a precise error and no file.
+    const QString out = dir_.filePath(QStringLiteral("map.geojson"));
+    QVERIFY(!window.exportGeoJson(out));
+    QCOMPARE(window.lastMessage(), QStringLiteral("Nothing to export: learn or open a map first"));
+    QVERIFY(!QFile::exists(out));
+    QVERIFY(window.openProject(writeSampleProject(QStringLiteral("export.waymark"))));
+    QVERIFY(window.exportGeoJson(out));
+    QFile f(out);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const auto geo = nlohmann::json::parse(f.readAll().toStdString());
+    QCOMPARE(geo.at("type").get<std::string>(), std::string("FeatureCollection"));
+    size_t points = 0;
+    for (const auto& feature : geo.at("features"))
+        points += feature.at("geometry").at("type") == "Point";
+    QCOMPARE(points, window.document()->userMap()->lights.size());
+    QVERIFY(!progress->isVisible());
+    // Help: the versions of the libraries, and the shortcuts of the menus.
+    const QString about = aboutText();
+    QVERIFY(about.contains(QString::fromLatin1(qVersion())));
+    QVERIFY(about.contains(QString::fromStdString(cv::getVersionString())));
+    QVERIFY(about.contains(QString::fromStdString(dmtxLibraryVersion())));
+    QVERIFY(about.contains(QStringLiteral("QCustomPlot")));
+    QVERIFY(!dmtxLibraryVersion().empty());
+    const QString keys = shortcutsText(&window);
+    for (const QKeySequence& k : {QKeySequence(QKeySequence::Save), QKeySequence(Qt::Key_Escape),
+                                  QKeySequence(QKeySequence::Undo)})
+        QVERIFY2(keys.contains(k.toString(QKeySequence::NativeText).toHtmlEscaped()),
+                 qPrintable(keys));
+    QVERIFY(keys.contains(QStringLiteral("E-STOP")));
+    QVERIFY(window.findChild<QAction*>(QStringLiteral("exportGeoJsonAction")));
 }
 
 void StudioTest::clickInLocalViewAddsAnchoredWaypoint() {

@@ -16,7 +16,9 @@
 #include <QTest>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 using namespace waymark;
 using namespace waymark::widgets;
@@ -28,6 +30,11 @@ class WidgetsTest : public QObject {
     void trajectoryOfAMillionPointsRenders();
     void lightsLayerCullsToTheShownArea();
     void lightsLayerDrawsOnlyFromHalfAPixelPerMetre();
+    void declutterKeepsByPriorityThenIndex();
+    void lightsLayerDrawsLabelsThatDoNotOverlap();
+    void lightsLayerDeclutterIsTheSameInAPartialRepaint();
+    void lightsLayerDrawsHighlightedLightsOnTop();
+    void lightsLayerFindsTheNearestLightWithinARadius();
     void wheelZoomKeepsThePointUnderTheCursor();
     void fitToContentShowsEverything();
     void routeModelRequestsOffsetEdits();
@@ -83,12 +90,12 @@ void WidgetsTest::trajectoryOfAMillionPointsRenders() {
 }
 
 namespace {
-// A row of lights every 5 m along x, labelled l0, l1, ...
-std::vector<LightMark> lightRow(int n) {
+// A row of lights every `step` metres along x, labelled l0, l1, ...
+std::vector<LightMark> lightRow(int n, double step = 5.0) {
     std::vector<LightMark> marks;
     for (int i = 0; i < n; ++i)
         marks.push_back(
-            {QPointF(5.0 * i, 0.0), 0.0, palette::kLight, QStringLiteral("l%1").arg(i)});
+            {QPointF(step * i, 0.0), 0.0, palette::kLight, QStringLiteral("l%1").arg(i)});
     return marks;
 }
 
@@ -135,6 +142,134 @@ void WidgetsTest::lightsLayerDrawsOnlyFromHalfAPixelPerMetre() {
         scene.render(&p, QRectF(0, 0, 200, 50), QRectF(-400, -125, 1000, 250));
     }
     QCOMPARE(inkedPixels(image), 0);
+}
+
+void WidgetsTest::declutterKeepsByPriorityThenIndex() {
+    // Three boxes in a chain (each overlaps its neighbours, the outer two do not meet) and a
+    // fourth clear of them.
+    const std::vector<QRectF> rects{QRectF(0, 0, 10, 10), QRectF(6, 2, 10, 10),
+                                    QRectF(12, 0, 10, 10), QRectF(40, 0, 10, 10)};
+    using V = std::vector<size_t>;
+    // By index: the first, then the third (clear of the first), and the fourth.
+    QCOMPARE(LightsLayerItem::declutterLabels(rects, {}), V({0, 2, 3}));
+    // The middle one first: it alone of the three, with the clear one.
+    QCOMPARE(LightsLayerItem::declutterLabels(rects, {0, 1, 0, 0}), V({1, 3}));
+    // Those from `alwaysFrom` are kept whatever they overlap, and block the others.
+    QCOMPARE(LightsLayerItem::declutterLabels(rects, {0, 2, 2, 0}, 2), V({1, 2, 3}));
+    // Rectangles that only touch do not overlap.
+    QCOMPARE(LightsLayerItem::declutterLabels({QRectF(0, 0, 10, 10), QRectF(10, 0, 10, 10)}, {}),
+             V({0, 1}));
+    QVERIFY(LightsLayerItem::declutterLabels({}, {}).empty());
+}
+
+namespace {
+// Renders `scene`'s `source` rectangle onto a white image at `ppm` pixels per metre.
+QImage renderAt(QGraphicsScene& scene, const QRectF& source, double ppm) {
+    QImage image(static_cast<int>(source.width() * ppm), static_cast<int>(source.height() * ppm),
+                 QImage::Format_ARGB32);
+    image.fill(Qt::white);
+    QPainter p(&image);
+    scene.render(&p, QRectF(image.rect()), source);
+    return image;
+}
+
+// A row of `n` lights a metre apart whose second one has a crossing tag.
+std::vector<LightMark> crowdedRow(int n = 30) {
+    auto marks = lightRow(n, 1.0);
+    marks[1].label = QStringLiteral("u1 [D]");
+    return marks;
+}
+
+bool contains(const std::vector<size_t>& v, size_t i) {
+    return std::find(v.begin(), v.end(), i) != v.end();
+}
+} // namespace
+
+void WidgetsTest::lightsLayerDrawsLabelsThatDoNotOverlap() {
+    QGraphicsScene scene;
+    auto* layer = new LightsLayerItem(crowdedRow());
+    scene.addItem(layer);
+    // 8 px/m: labels of some 15 px, lights 8 px apart.
+    renderAt(scene, QRectF(-2, -6, 36, 12), 8.0);
+    const auto& drawn = layer->lastDrawnLabels();
+    const auto& rects = layer->lastDrawnLabelRects();
+    QCOMPARE(rects.size(), drawn.size());
+    QVERIFY(drawn.size() > 3);
+    QVERIFY(drawn.size() < layer->lightCount());
+    for (size_t a = 0; a < rects.size(); ++a) {
+        QVERIFY(!rects[a].isEmpty());
+        for (size_t b = a + 1; b < rects.size(); ++b)
+            QVERIFY2(!rects[a].intersects(rects[b]),
+                     qPrintable(QStringLiteral("l%1 and l%2").arg(drawn[a]).arg(drawn[b])));
+    }
+    // The crossing label wins over its plain neighbour, drawn first by index otherwise.
+    QVERIFY(contains(drawn, 1));
+    QVERIFY(!contains(drawn, 0));
+    // Below kLabelZoom no label at all.
+    renderAt(scene, QRectF(-2, -6, 36, 12), 3.0);
+    QVERIFY(layer->lastDrawnLabels().empty());
+}
+
+void WidgetsTest::lightsLayerDeclutterIsTheSameInAPartialRepaint() {
+    QGraphicsScene scene;
+    auto* layer = new LightsLayerItem(crowdedRow(100));
+    scene.addItem(layer);
+    renderAt(scene, QRectF(-2, -6, 104, 12), 8.0);
+    const std::vector<size_t> full = layer->lastDrawnLabels();
+    // Strips of the same zoom, as a pan or a moving marker repaints: the labels they draw are
+    // those the full frame drew, not a fresh choice among the lights near each strip.
+    for (int k = 0; k < 10; ++k) {
+        renderAt(scene, QRectF(40.0 + 1.7 * k, -6, 4, 12), 8.0);
+        const auto& strip = layer->lastDrawnLabels();
+        QVERIFY(!strip.empty());
+        for (size_t i : strip)
+            QVERIFY2(contains(full, i), qPrintable(QStringLiteral("strip %1: l%2").arg(k).arg(i)));
+    }
+}
+
+void WidgetsTest::lightsLayerDrawsHighlightedLightsOnTop() {
+    QGraphicsScene scene;
+    auto* layer = new LightsLayerItem(crowdedRow());
+    scene.addItem(layer);
+    QVERIFY(layer->highlighted().empty());
+    // Out of range and repeated indices are dropped.
+    layer->setHighlighted({3, 99, 3, 2});
+    QCOMPARE(layer->highlighted(), std::vector<size_t>({3, 2}));
+    layer->setHighlighted({2});
+    QCOMPARE(layer->highlighted(), std::vector<size_t>({2}));
+    // Source (-2, -6) at 8 px/m: light i at pixel ((i + 2) * 8, 48).
+    const QImage image = renderAt(scene, QRectF(-2, -6, 36, 12), 8.0);
+    QCOMPARE(image.pixelColor(4 * 8, 48), LightsLayerItem::kHighlight);
+    QCOMPARE(image.pixelColor(8 * 8, 48), palette::kLight);
+    // Its halo: a tint of the highlight colour around the bar (below it, clear of labels).
+    const QColor halo = image.pixelColor(4 * 8, 48 + 9);
+    QVERIFY2(halo != QColor(Qt::white) && halo.red() > halo.blue() + 20, qPrintable(halo.name()));
+    // Its label is drawn, over the crossing label it overlaps.
+    const auto& drawn = layer->lastDrawnLabels();
+    QVERIFY(contains(drawn, 2));
+    QVERIFY(!contains(drawn, 1));
+    layer->setHighlighted({});
+    QVERIFY(layer->highlighted().empty());
+    QCOMPARE(renderAt(scene, QRectF(-2, -6, 36, 12), 8.0).pixelColor(4 * 8, 48), palette::kLight);
+}
+
+void WidgetsTest::lightsLayerFindsTheNearestLightWithinARadius() {
+    QGraphicsScene scene;
+    auto* layer = new LightsLayerItem(lightRow(20)); // every 5 m
+    scene.addItem(layer);
+    layer->setPos(100, 0); // lightAt takes scene coordinates
+    QCOMPARE(layer->lightAt(QPointF(110.4, 0.3), 1.0), std::optional<size_t>(2));
+    QCOMPARE(layer->lightAt(QPointF(112.4, 0.0), 1.0), std::nullopt); // 2.4 m and 2.6 m off
+    QCOMPARE(layer->lightAt(QPointF(112.4, 0.0), 3.0), std::optional<size_t>(2));
+    QCOMPARE(layer->lightAt(QPointF(112.6, 0.0), 3.0), std::optional<size_t>(3));
+    // Across a culling cell's edge (kCell = 40 m): light 8 is in the next cell.
+    QCOMPARE(layer->lightAt(QPointF(139.7, 0.0), 0.5), std::optional<size_t>(8));
+    // The radius is inclusive; halfway between two the lower index.
+    QCOMPARE(layer->lightAt(QPointF(100.0, 10.0), 9.99), std::nullopt);
+    QCOMPARE(layer->lightAt(QPointF(100.0, 10.0), 10.0), std::optional<size_t>(0));
+    QCOMPARE(layer->lightAt(QPointF(102.5, 0.0), 3.0), std::optional<size_t>(0));
+    QCOMPARE(layer->lightAt(QPointF(110.0, 0.0), -1.0), std::nullopt);
+    QCOMPARE(LightsLayerItem({}).lightAt(QPointF(0, 0), 100.0), std::nullopt);
 }
 
 void WidgetsTest::wheelZoomKeepsThePointUnderTheCursor() {
