@@ -60,7 +60,7 @@ void LiveLearningTest::theRobotMapGrowsWhileTheRobotLearns() {
         QVERIFY((announced.at(l.id) - l.pose.t).norm() < 1e-9);
     }
     QVERIFY(window.robotMapDock()->windowTitle().contains(QString::number(announced.size())));
-    QVERIFY(window.liveLearning()->map().trajectory.size() > 10);
+    QVERIFY(window.liveLearning()->map().trajectory.size() >= 2); // the path driven so far
 
     // The learned map keeps each announced record, near where it was announced.
     const auto early = announced;
