@@ -49,6 +49,11 @@
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Projets Waymark (*.waymark);;Tous les fichiers (*)</translation>
     </message>
+    <message>
+        <location filename="../widgets/map_scenes.cpp" line="202"/>
+        <source>%1 m without a mapped light (limit %2 m)</source>
+        <translation>%1 m sans lampe cartographiée (limite %2 m)</translation>
+    </message>
 </context>
 <context>
     <name>RobotStates</name>
@@ -770,88 +775,88 @@
 <context>
     <name>waymark::studio::ProjectDocument</name>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="50"/>
+        <location filename="../app/studio/project_document.cpp" line="51"/>
         <source>%1: cannot open: %2</source>
         <translation>%1 : impossible d’ouvrir : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="63"/>
+        <location filename="../app/studio/project_document.cpp" line="64"/>
         <source>%1: %2</source>
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="77"/>
+        <location filename="../app/studio/project_document.cpp" line="78"/>
         <source>%1: /loop_pairs: %2</source>
         <translation>%1 : /loop_pairs : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="87"/>
+        <location filename="../app/studio/project_document.cpp" line="88"/>
         <source>%1: /user_map: %2</source>
         <translation>%1 : /user_map : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="111"/>
+        <location filename="../app/studio/project_document.cpp" line="112"/>
         <source>Nothing to export: learn or open a map first</source>
         <translation>Rien à exporter : apprenez ou ouvrez d’abord une carte</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="119"/>
+        <location filename="../app/studio/project_document.cpp" line="120"/>
         <source>Cannot export: %1</source>
         <translation>Export impossible : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="128"/>
+        <location filename="../app/studio/project_document.cpp" line="129"/>
         <source>%1: cannot export: %2</source>
         <translation>%1 : export impossible : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="153"/>
+        <location filename="../app/studio/project_document.cpp" line="154"/>
         <source>%1: cannot save: %2</source>
         <translation>%1 : impossible d’enregistrer : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="216"/>
+        <location filename="../app/studio/project_document.cpp" line="218"/>
         <source>No map yet: learn one or open a project.</source>
         <translation>Pas encore de carte : apprenez-en une ou ouvrez un projet.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="218"/>
+        <location filename="../app/studio/project_document.cpp" line="220"/>
         <source>No route.</source>
         <translation>Pas d’itinéraire.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="220"/>
+        <location filename="../app/studio/project_document.cpp" line="222"/>
         <source>Route &quot;%1&quot;: click at least two waypoints in the local view.</source>
         <translation>Itinéraire « %1 » : cliquez au moins deux points de passage dans la vue locale.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="226"/>
-        <location filename="../app/studio/project_document.cpp" line="228"/>
+        <location filename="../app/studio/project_document.cpp" line="229"/>
+        <location filename="../app/studio/project_document.cpp" line="231"/>
         <source>Cannot convert the route: %1</source>
         <translation>Impossible de convertir l’itinéraire : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="285"/>
+        <location filename="../app/studio/project_document.cpp" line="288"/>
         <source>Route %1</source>
         <translation>Itinéraire %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="335"/>
+        <location filename="../app/studio/project_document.cpp" line="338"/>
         <source>No robot map.</source>
         <translation>Pas de carte du robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="340"/>
+        <location filename="../app/studio/project_document.cpp" line="343"/>
         <source>Pick two different light records.</source>
         <translation>Choisissez deux enregistrements de lampe différents.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="348"/>
+        <location filename="../app/studio/project_document.cpp" line="351"/>
         <source>Close loop %1–%2</source>
         <translation>Fermer la boucle %1–%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="364"/>
+        <location filename="../app/studio/project_document.cpp" line="367"/>
         <source>Remove loop pair</source>
         <translation>Retirer la paire de boucle</translation>
     </message>
@@ -1083,47 +1088,57 @@
 <context>
     <name>waymark::studio::RobotMapDock</name>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="21"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="22"/>
         <source>Robot map</source>
         <translation>Carte du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="32"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="33"/>
         <source>Pick loop pair…</source>
         <translation>Choisir une paire de boucle…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="33"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="34"/>
         <source>Click two records of one physical light in the robot map</source>
         <translation>Cliquez deux enregistrements d’une même lampe dans la carte du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="36"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="37"/>
         <source>Remove pair</source>
         <translation>Retirer la paire</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="92"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="99"/>
+        <source>Route health: at most %1 m without a mapped light (limit %2 m)</source>
+        <translation>Santé de l’itinéraire : au plus %1 m sans lampe cartographiée (limite %2 m)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="108"/>
+        <source>⚠ segment %1 (step %2): %3 m without a mapped light (limit %4 m), %5 lights passed</source>
+        <translation>⚠ segment %1 (étape %2) : %3 m sans lampe cartographiée (limite %4 m), %5 lampes passées</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="122"/>
         <source>Click the first record of the light in the robot map.</source>
         <translation>Cliquez le premier enregistrement de la lampe dans la carte du robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="100"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="130"/>
         <source>No light record there; click closer to a light.</source>
         <translation>Aucun enregistrement de lampe ici ; cliquez plus près d’une lampe.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="105"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="135"/>
         <source>First record %1; now click the other record of the same light.</source>
         <translation>Premier enregistrement %1 ; cliquez maintenant l’autre enregistrement de la même lampe.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="112"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="142"/>
         <source>Loop %1–%2 closed; user map recomputed.</source>
         <translation>Boucle %1–%2 fermée ; carte utilisateur recalculée.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="114"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="144"/>
         <source>Cannot close the loop %1–%2: %3</source>
         <translation>Impossible de fermer la boucle %1–%2 : %3</translation>
     </message>

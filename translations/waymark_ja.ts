@@ -49,6 +49,11 @@
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Waymark プロジェクト (*.waymark);;すべてのファイル (*)</translation>
     </message>
+    <message>
+        <location filename="../widgets/map_scenes.cpp" line="202"/>
+        <source>%1 m without a mapped light (limit %2 m)</source>
+        <translation>地図上の照明なしで %1 m(上限 %2 m)</translation>
+    </message>
 </context>
 <context>
     <name>RobotStates</name>
@@ -770,88 +775,88 @@
 <context>
     <name>waymark::studio::ProjectDocument</name>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="50"/>
+        <location filename="../app/studio/project_document.cpp" line="51"/>
         <source>%1: cannot open: %2</source>
         <translation>%1：開けません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="63"/>
+        <location filename="../app/studio/project_document.cpp" line="64"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="77"/>
+        <location filename="../app/studio/project_document.cpp" line="78"/>
         <source>%1: /loop_pairs: %2</source>
         <translation>%1：/loop_pairs：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="87"/>
+        <location filename="../app/studio/project_document.cpp" line="88"/>
         <source>%1: /user_map: %2</source>
         <translation>%1：/user_map：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="111"/>
+        <location filename="../app/studio/project_document.cpp" line="112"/>
         <source>Nothing to export: learn or open a map first</source>
         <translation>エクスポートするものがありません: まず地図を学習するか開いてください</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="119"/>
+        <location filename="../app/studio/project_document.cpp" line="120"/>
         <source>Cannot export: %1</source>
         <translation>エクスポートできません: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="128"/>
+        <location filename="../app/studio/project_document.cpp" line="129"/>
         <source>%1: cannot export: %2</source>
         <translation>%1: エクスポートできません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="153"/>
+        <location filename="../app/studio/project_document.cpp" line="154"/>
         <source>%1: cannot save: %2</source>
         <translation>%1：保存できません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="216"/>
+        <location filename="../app/studio/project_document.cpp" line="218"/>
         <source>No map yet: learn one or open a project.</source>
         <translation>地図がありません。学習するかプロジェクトを開いてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="218"/>
+        <location filename="../app/studio/project_document.cpp" line="220"/>
         <source>No route.</source>
         <translation>ルートがありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="220"/>
+        <location filename="../app/studio/project_document.cpp" line="222"/>
         <source>Route &quot;%1&quot;: click at least two waypoints in the local view.</source>
         <translation>ルート「%1」：ローカルビューで経由点を 2 つ以上クリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="226"/>
-        <location filename="../app/studio/project_document.cpp" line="228"/>
+        <location filename="../app/studio/project_document.cpp" line="229"/>
+        <location filename="../app/studio/project_document.cpp" line="231"/>
         <source>Cannot convert the route: %1</source>
         <translation>ルートを変換できません：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="285"/>
+        <location filename="../app/studio/project_document.cpp" line="288"/>
         <source>Route %1</source>
         <translation>ルート %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="335"/>
+        <location filename="../app/studio/project_document.cpp" line="338"/>
         <source>No robot map.</source>
         <translation>ロボット地図がありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="340"/>
+        <location filename="../app/studio/project_document.cpp" line="343"/>
         <source>Pick two different light records.</source>
         <translation>異なる照明の記録を 2 つ選んでください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="348"/>
+        <location filename="../app/studio/project_document.cpp" line="351"/>
         <source>Close loop %1–%2</source>
         <translation>ループ %1–%2 を閉じる</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="364"/>
+        <location filename="../app/studio/project_document.cpp" line="367"/>
         <source>Remove loop pair</source>
         <translation>ループの組を削除</translation>
     </message>
@@ -1083,47 +1088,57 @@
 <context>
     <name>waymark::studio::RobotMapDock</name>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="21"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="22"/>
         <source>Robot map</source>
         <translation>ロボット地図</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="32"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="33"/>
         <source>Pick loop pair…</source>
         <translation>ループの組を選ぶ…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="33"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="34"/>
         <source>Click two records of one physical light in the robot map</source>
         <translation>ロボット地図で同じ照明の記録を 2 つクリックしてください</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="36"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="37"/>
         <source>Remove pair</source>
         <translation>組を削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="92"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="99"/>
+        <source>Route health: at most %1 m without a mapped light (limit %2 m)</source>
+        <translation>経路の健全性: 地図上の照明なしの区間は最大 %1 m(上限 %2 m)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="108"/>
+        <source>⚠ segment %1 (step %2): %3 m without a mapped light (limit %4 m), %5 lights passed</source>
+        <translation>⚠ 区間 %1(ステップ %2): 地図上の照明なしで %3 m(上限 %4 m)、通過する照明 %5 個</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_map_dock.cpp" line="122"/>
         <source>Click the first record of the light in the robot map.</source>
         <translation>ロボット地図で照明の 1 つ目の記録をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="100"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="130"/>
         <source>No light record there; click closer to a light.</source>
         <translation>そこには照明の記録がありません。照明の近くをクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="105"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="135"/>
         <source>First record %1; now click the other record of the same light.</source>
         <translation>1 つ目の記録は %1 です。同じ照明のもう一方の記録をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="112"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="142"/>
         <source>Loop %1–%2 closed; user map recomputed.</source>
         <translation>ループ %1–%2 を閉じ、ユーザー地図を再計算しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="114"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="144"/>
         <source>Cannot close the loop %1–%2: %3</source>
         <translation>ループ %1–%2 を閉じられません：%3</translation>
     </message>

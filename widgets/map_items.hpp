@@ -14,6 +14,7 @@ inline const QColor kRepeatedLight{200, 40, 140}; // a light recorded several ti
 inline const QColor kRoute{30, 110, 220};
 inline const QColor kJump{220, 60, 30};
 inline const QColor kRobot{20, 150, 60};
+inline const QColor kWarning{211, 47, 47}; // a route segment too long without a light
 } // namespace palette
 
 // Draws a light's label with its top-left near `at` (device pixels, untransformed painter):

@@ -183,12 +183,29 @@ void RobotMapScene::setMaps(const RobotMap* robot, const UserMap* user) {
     updateSceneRect();
 }
 
-void RobotMapScene::setMission(const Mission* mission) {
+void RobotMapScene::setMission(const Mission* mission, const RouteHealth* health) {
     for (QGraphicsItem* item : mission_)
         delete item;
     mission_.clear();
+    warnings_ = 0;
     if (!mission || !robot_)
         return;
+    // Under the route: a wide red band along each segment the robot drives too long blind.
+    if (health)
+        for (const SegmentHealth& h : health->segments)
+            if (h.warning && h.step < mission->steps.size())
+                if (const auto* s = std::get_if<SegmentStep>(&mission->steps[h.step])) {
+                    auto* band = makePolyline(
+                        {QPointF(s->from.x(), s->from.y()), QPointF(s->to.x(), s->to.y())},
+                        palette::kWarning, 9.0);
+                    band->setOpacity(0.55);
+                    band->setToolTip(QObject::tr("%1 m without a mapped light (limit %2 m)")
+                                         .arg(h.longest_gap, 0, 'f', 1)
+                                         .arg(health->gap_limit, 0, 'f', 0));
+                    addItem(band);
+                    mission_.push_back(band);
+                    ++warnings_;
+                }
     std::vector<QPointF> run;
     auto flush = [&] {
         if (run.size() > 1) {

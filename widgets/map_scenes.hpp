@@ -4,6 +4,8 @@
 #include "lights/user_map.hpp"
 #include "route/route.hpp"
 
+#include "route/route_health.hpp"
+
 #include <QGraphicsScene>
 #include <QPointF>
 
@@ -57,7 +59,10 @@ class RobotMapScene : public QGraphicsScene {
 
     // `user` tells which records share a physical light. Pass nothing to clear.
     void setMaps(const RobotMap* robot, const UserMap* user);
-    void setMission(const Mission* mission);
+    // Draws `mission` (nothing: clears it); segments flagged in `health` stand out as warnings.
+    void setMission(const Mission* mission, const RouteHealth* health = nullptr);
+    // The warning overlays drawn for the current mission (one per flagged segment).
+    size_t healthWarningItems() const { return warnings_; }
     void setRobotPose(const std::optional<Pose2>& estimate, const std::optional<Pose2>& truth);
     LightsLayerItem* lights() const { return lights_; }
 
@@ -67,6 +72,7 @@ class RobotMapScene : public QGraphicsScene {
     TrajectoryItem* trajectory_ = nullptr;
     LightsLayerItem* lights_ = nullptr;
     std::vector<QGraphicsItem*> mission_;
+    size_t warnings_ = 0;
     const RobotMap* robot_ = nullptr;
     RobotPoseItem* pose_ = nullptr;
     RobotPoseItem* ghost_ = nullptr;

@@ -1,6 +1,7 @@
 #include "project_document.hpp"
 
 #include "route/geojson_export.hpp"
+#include "route/route_health.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -210,6 +211,7 @@ void ProjectDocument::recomputeLocalView() {
 
 void ProjectDocument::recomputeMission() {
     mission_.reset();
+    health_.reset();
     conversionError_.clear();
     const Route* route = currentRoute();
     if (!state_.robot || !state_.user) {
@@ -222,6 +224,7 @@ void ProjectDocument::recomputeMission() {
     } else {
         try {
             mission_ = convertRoute(*route, *state_.robot, *state_.user);
+            health_ = checkRouteHealth(*mission_, *state_.robot);
         } catch (const RouteError& e) {
             conversionError_ = tr("Cannot convert the route: %1").arg(QString::fromUtf8(e.what()));
         } catch (const std::exception& e) {

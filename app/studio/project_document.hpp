@@ -3,6 +3,7 @@
 #include "project_file.hpp"
 #include "route/instance_graph.hpp"
 #include "route/local_view.hpp"
+#include "route/route_health.hpp"
 
 #include <QObject>
 #include <QPointF>
@@ -66,6 +67,9 @@ class ProjectDocument : public QObject {
     const LocalView& localView() const { return localView_; }
     // The current route converted to a mission, or nothing with conversionError() saying why.
     const std::optional<Mission>& mission() const { return mission_; }
+    // The converted mission's route health (stretches without a mapped light, default limit
+    // 10 m), nothing without a mission.
+    const std::optional<RouteHealth>& routeHealth() const { return health_; }
     const QString& conversionError() const { return conversionError_; }
     // Where a waypoint falls on the user map (the centre of its fuzzy point).
     std::optional<QPointF> waypointOnUserMap(const Waypoint& waypoint) const;
@@ -124,6 +128,7 @@ class ProjectDocument : public QObject {
     std::unique_ptr<InstanceGraph> graph_;
     LocalView localView_;
     std::optional<Mission> mission_;
+    std::optional<RouteHealth> health_;
     QString conversionError_;
     QString path_;
     QUndoStack undo_;

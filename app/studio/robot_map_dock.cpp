@@ -8,6 +8,7 @@
 
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSplitter>
@@ -49,6 +50,11 @@ RobotMapDock::RobotMapDock(ProjectDocument* doc, QWidget* parent)
     split->setSizes({480, 110}); // the map first: the steps table is a glance
     steps_->setMinimumHeight(60);
     layout->addWidget(split, 1);
+    health_ = new QLabel;
+    health_->setObjectName(QStringLiteral("routeHealthLabel"));
+    health_->setWordWrap(true);
+    health_->setVisible(false);
+    layout->addWidget(health_);
     auto* pairRow = new QHBoxLayout;
     pairRow->addWidget(pick_);
     pairRow->addWidget(remove_);
@@ -82,8 +88,32 @@ void RobotMapDock::showLiveMap(const RobotMap& live, bool fit) {
 
 void RobotMapDock::refreshMission() {
     const auto& mission = doc_->mission();
-    scene_->setMission(mission ? &*mission : nullptr);
+    const auto& health = doc_->routeHealth();
+    scene_->setMission(mission ? &*mission : nullptr, health ? &*health : nullptr);
     stepsModel_->setMission(mission ? &*mission : nullptr);
+    // Route health, before any upload: where the robot would drive too long without a light.
+    health_->setVisible(health.has_value());
+    if (!health)
+        return;
+    if (health->warnings() == 0) {
+        health_->setText(tr("Route health: at most %1 m without a mapped light (limit %2 m)")
+                             .arg(health->max_gap, 0, 'f', 1)
+                             .arg(health->gap_limit, 0, 'f', 0));
+        health_->setStyleSheet(QString());
+        return;
+    }
+    QStringList lines;
+    for (const SegmentHealth& h : health->segments)
+        if (h.warning)
+            lines << tr("⚠ segment %1 (step %2): %3 m without a mapped light (limit %4 m), %5 "
+                        "lights passed")
+                         .arg(h.segment + 1)
+                         .arg(h.step + 1)
+                         .arg(h.longest_gap, 0, 'f', 1)
+                         .arg(health->gap_limit, 0, 'f', 0)
+                         .arg(h.lights_passed);
+    health_->setText(lines.join(QLatin1Char('\n')));
+    health_->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
 }
 
 void RobotMapDock::startPickingPair() {

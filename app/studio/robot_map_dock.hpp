@@ -4,6 +4,7 @@
 #include <QPointF>
 #include <QString>
 
+class QLabel;
 class QListWidget;
 class QPushButton;
 class QTableView;
@@ -59,6 +60,7 @@ class RobotMapDock : public QDockWidget {
     widgets::MissionStepsModel* stepsModel_;
     QTableView* steps_;
     QListWidget* pairs_;
+    QLabel* health_; // route health of the converted mission: warnings, or its longest gap
     QPushButton* pick_;
     QPushButton* remove_;
     bool picking_ = false;

@@ -5,6 +5,7 @@
 #include "help_texts.hpp"
 #include "local_view_widget.hpp"
 #include "main_window.hpp"
+#include "map_scenes.hpp"
 #include "map_view.hpp"
 #include "project_document.hpp"
 #include "project_file.hpp"
@@ -19,6 +20,7 @@
 
 #include <QAction>
 #include <QFile>
+#include <QLabel>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
@@ -43,6 +45,7 @@ class StudioTest : public QObject {
     void mainWindowSmoke();
     void threeViewsSideBySideAndResetLayout();
     void helpAboutShortcutsExportAndNoIdleProgress();
+    void routeHealthWarnsOfATooLongSegment();
     void clickInLocalViewAddsAnchoredWaypoint();
     void routeTableEditsOffsets();
 
@@ -391,6 +394,47 @@ void StudioTest::helpAboutShortcutsExportAndNoIdleProgress() {
                  qPrintable(keys));
     QVERIFY(keys.contains(QStringLiteral("E-STOP")));
     QVERIFY(window.findChild<QAction*>(QStringLiteral("exportGeoJsonAction")));
+}
+
+void StudioTest::routeHealthWarnsOfATooLongSegment() {
+    // A route between two neighbouring lights is healthy; its end moved 25 m off the last light
+    // (an offset, as typed in the route table) leaves a stretch longer than the paper's 10 m
+    // without a mapped light: listed under the robot map and drawn in it, before any upload.
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openProject(writeSampleProject(QStringLiteral("health.waymark"))));
+    ProjectDocument& doc = *window.document();
+    const auto& user = *doc.userMap();
+    doc.addWaypoint(Waypoint{user.lights[0].id, user.lights[0].instances[0], {}});
+    doc.addWaypoint(Waypoint{user.lights[1].id, user.lights[1].instances[0], {}});
+    QVERIFY2(doc.mission().has_value(), qPrintable(doc.conversionError()));
+    auto* label = window.robotMapDock()->findChild<QLabel*>(QStringLiteral("routeHealthLabel"));
+    QVERIFY(label);
+    QVERIFY(label->isVisible());
+    QVERIFY2(label->text().startsWith(QStringLiteral("Route health: at most")),
+             qPrintable(label->text()));
+    QCOMPARE(doc.routeHealth()->warnings(), 0);
+    QCOMPARE(window.robotMapDock()->scene()->healthWarningItems(), size_t(0));
+
+    doc.setWaypointOffset(1, Eigen::Vector2d(25.0, 0.0));
+    QVERIFY2(doc.mission().has_value(), qPrintable(doc.conversionError()));
+    const RouteHealth& health = *doc.routeHealth();
+    QVERIFY(health.warnings() >= 1);
+    const SegmentHealth* bad = nullptr;
+    for (const auto& h : health.segments)
+        if (h.warning && !bad)
+            bad = &h;
+    QVERIFY(bad && bad->longest_gap > 10.0);
+    QVERIFY2(label->text().contains(QStringLiteral("⚠ segment %1").arg(bad->segment + 1)),
+             qPrintable(label->text()));
+    QVERIFY(label->text().contains(QStringLiteral("(limit 10 m)")));
+    QCOMPARE(window.robotMapDock()->scene()->healthWarningItems(),
+             static_cast<size_t>(health.warnings()));
+    // Undo the offset: healthy again, nothing drawn.
+    doc.undoStack()->undo();
+    QCOMPARE(doc.routeHealth()->warnings(), 0);
+    QCOMPARE(window.robotMapDock()->scene()->healthWarningItems(), size_t(0));
 }
 
 void StudioTest::clickInLocalViewAddsAnchoredWaypoint() {
