@@ -24,10 +24,45 @@ LocalViewWidget::LocalViewWidget(QWidget* parent)
             [this](QPointF centre) { emit observationMoveRequested(centre); });
 }
 
+void LocalViewWidget::setRobotPose(const std::optional<Pose2>& robotMapPose) {
+    robotPose_ = robotMapPose;
+    placeRobot();
+}
+
+void LocalViewWidget::placeRobot() {
+    constexpr double kReach = 20.0; // m: beyond, the robot is out of this window's neighbourhood
+    robotInView_.reset();
+    if (robotPose_) {
+        const LocalViewLight* best = nullptr;
+        double bestD = kReach;
+        for (const auto& l : view_.lights) {
+            // The record's place in the robot map: the view pose carried back.
+            const Eigen::Vector2d record = l.robot_to_view.inverse() * l.pose.t;
+            if (const double d = (record - robotPose_->t).norm(); d < bestD)
+                bestD = d, best = &l;
+        }
+        if (best)
+            robotInView_ = best->robot_to_view * *robotPose_;
+    }
+    if (!robotInView_) {
+        if (robot_)
+            robot_->setVisible(false);
+        return;
+    }
+    if (!robot_) {
+        robot_ = new RobotPoseItem(false);
+        robot_->setZValue(10);
+        scene_->addItem(robot_);
+    }
+    robot_->setVisible(true);
+    robot_->setPose(robotInView_->x(), robotInView_->y(), robotInView_->theta);
+}
+
 void LocalViewWidget::showView(const LocalView& view, const InstanceGraph* graph,
                                const Route* route) {
     view_ = view;
     scene_->clear();
+    robot_ = nullptr; // cleared with the scene; placeRobot() adds it again
     const QRectF frame(toQt(view.centre - view.half_size), toQt(view.centre + view.half_size));
     // Room to drag the window beyond its frame.
     scene_->setSceneRect(
@@ -75,6 +110,7 @@ void LocalViewWidget::showView(const LocalView& view, const InstanceGraph* graph
         shownFrame_ = frame;
         fitInView(frame, Qt::KeepAspectRatio);
     }
+    placeRobot();
 }
 
 std::optional<QPointF> LocalViewWidget::lightPosition(const std::string& userLight) const {

@@ -11,6 +11,8 @@ Q_DECLARE_METATYPE(waymark::Waypoint)
 
 namespace waymark::widgets {
 
+class RobotPoseItem;
+
 // The local view of paper §4.2 (Fig. 5, 6b): user-map topology with robot-map geometry, placed
 // at the anchor light. It draws a core LocalView, the route's waypoints and segments that fall
 // in it, and turns input into requests: a click asks for a waypoint (waypointAtClick), a drag
@@ -23,6 +25,11 @@ class LocalViewWidget : public MapView {
     // Shows `view`; `graph` and `route` (both may be null) place the route's waypoints.
     void showView(const LocalView& view, const InstanceGraph* graph, const Route* route);
     const LocalView& view() const { return view_; }
+    // Draws the robot at `robotMapPose` (robot-map coordinates, its estimate) carried into the
+    // view through the nearest shown record; hidden when none is within reach or `nullopt`.
+    void setRobotPose(const std::optional<Pose2>& robotMapPose);
+    // Where the robot is drawn in the view, nothing when hidden.
+    std::optional<Pose2> robotInView() const { return robotInView_; }
     // Returns where the user light `userLight` is drawn, if it is shown.
     std::optional<QPointF> lightPosition(const std::string& userLight) const;
 
@@ -39,6 +46,9 @@ class LocalViewWidget : public MapView {
     QGraphicsScene* scene_;
     LocalView view_;
     QRectF shownFrame_;
+    void placeRobot();
+    std::optional<Pose2> robotPose_, robotInView_;
+    RobotPoseItem* robot_ = nullptr; // owned by the scene
 };
 
 } // namespace waymark::widgets

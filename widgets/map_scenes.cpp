@@ -3,6 +3,11 @@
 #include "lights_layer_item.hpp"
 #include "map_items.hpp"
 #include "trajectory_item.hpp"
+#include <QGraphicsEllipseItem>
+#include <QGraphicsPolygonItem>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include <QGraphicsPathItem>
 #include <QPainterPath>
@@ -158,6 +163,7 @@ void RobotMapScene::setMaps(const RobotMap* robot, const UserMap* user) {
     delete lights_;
     lights_ = nullptr;
     setMission(nullptr);
+    setLocalViewRecords({}, std::nullopt);
     if (robot) {
         trajectory_ = new TrajectoryItem(trajectoryPoints(robot->trajectory));
         trajectory_->setColor(QColor(120, 120, 120));
@@ -188,6 +194,8 @@ void RobotMapScene::setMission(const Mission* mission, const RouteHealth* health
         delete item;
     mission_.clear();
     warnings_ = 0;
+    active_ = nullptr; // deleted with the mission's items
+    mission_ptr_ = mission && robot_ ? mission : nullptr;
     if (!mission || !robot_)
         return;
     // Under the route: a wide red band along each segment the robot drives too long blind.
@@ -249,6 +257,71 @@ void RobotMapScene::setMission(const Mission* mission, const RouteHealth* health
             mission_.push_back(dot);
             break;
         }
+}
+
+void RobotMapScene::setActiveStep(const std::optional<size_t>& step) {
+    if (step == activeStep_ && (active_ != nullptr) == step.has_value())
+        return;
+    activeStep_ = step;
+    if (active_) {
+        mission_.erase(std::remove(mission_.begin(), mission_.end(), active_), mission_.end());
+        delete active_;
+        active_ = nullptr;
+    }
+    if (!step || !mission_ptr_ || *step >= mission_ptr_->steps.size())
+        return;
+    if (const auto* s = std::get_if<SegmentStep>(&mission_ptr_->steps[*step])) {
+        auto* line =
+            makePolyline({QPointF(s->from.x(), s->from.y()), QPointF(s->to.x(), s->to.y())},
+                         palette::kRobot, 6.0);
+        line->setZValue(5);
+        addItem(line);
+        mission_.push_back(line); // cleared with the mission
+        active_ = line;
+    }
+}
+
+void RobotMapScene::setLocalViewRecords(const std::vector<QPointF>& records,
+                                        const std::optional<QPointF>& anchor) {
+    delete localOutline_;
+    localOutline_ = nullptr;
+    delete localAnchor_;
+    localAnchor_ = nullptr;
+    if (!records.empty()) {
+        // The convex hull of the records, grown by a margin: one outline however distorted.
+        std::vector<cv::Point2f> pts;
+        for (const QPointF& p : records)
+            pts.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+        std::vector<cv::Point2f> hull;
+        cv::convexHull(pts, hull);
+        QPolygonF poly;
+        QPointF c(0, 0);
+        for (const auto& h : hull)
+            c += QPointF(h.x, h.y) / static_cast<double>(hull.size());
+        for (const auto& h : hull) {
+            const QPointF p(h.x, h.y);
+            const QPointF d = p - c;
+            const double n = std::hypot(d.x(), d.y());
+            poly << (n > 1e-9 ? p + d / n * 1.0 : p); // 1 m outside the outermost records
+        }
+        auto* outline = new QGraphicsPolygonItem(poly);
+        QPen pen(QColor(21, 101, 192), 2.0, Qt::DashLine);
+        pen.setCosmetic(true);
+        outline->setPen(pen);
+        outline->setBrush(QColor(21, 101, 192, 24));
+        outline->setZValue(-1); // under the lights
+        outline->setToolTip(QObject::tr("The local view's window in the robot map"));
+        addItem(outline);
+        localOutline_ = outline;
+    }
+    if (anchor) {
+        auto* ring = new QGraphicsEllipseItem(anchor->x() - 0.8, anchor->y() - 0.8, 1.6, 1.6);
+        QPen pen(QColor(21, 101, 192), 2.5);
+        pen.setCosmetic(true);
+        ring->setPen(pen);
+        addItem(ring);
+        localAnchor_ = ring;
+    }
 }
 
 void RobotMapScene::setRobotPose(const std::optional<Pose2>& estimate,

@@ -61,10 +61,20 @@ class RobotMapScene : public QGraphicsScene {
     void setMaps(const RobotMap* robot, const UserMap* user);
     // Draws `mission` (nothing: clears it); segments flagged in `health` stand out as warnings.
     void setMission(const Mission* mission, const RouteHealth* health = nullptr);
+    // Highlights mission step `step` (the one being driven), nothing: none.
+    void setActiveStep(const std::optional<size_t>& step);
+    // The highlight drawn for the active step (nullptr when none).
+    QGraphicsItem* activeStepItem() const { return active_; }
     // The warning overlays drawn for the current mission (one per flagged segment).
     size_t healthWarningItems() const { return warnings_; }
     void setRobotPose(const std::optional<Pose2>& estimate, const std::optional<Pose2>& truth);
     LightsLayerItem* lights() const { return lights_; }
+    // Outlines, in the robot map, the records the local view shows (`records`) and rings its
+    // anchor record: where the local view's window falls in the distorted map. Empty: none.
+    void setLocalViewRecords(const std::vector<QPointF>& records,
+                             const std::optional<QPointF>& anchor);
+    // The outline drawn by setLocalViewRecords (nullptr when none).
+    QGraphicsItem* localViewOutline() const { return localOutline_; }
 
   private:
     void updateSceneRect();
@@ -73,9 +83,14 @@ class RobotMapScene : public QGraphicsScene {
     LightsLayerItem* lights_ = nullptr;
     std::vector<QGraphicsItem*> mission_;
     size_t warnings_ = 0;
+    const Mission* mission_ptr_ = nullptr;
+    QGraphicsItem* active_ = nullptr;
+    std::optional<size_t> activeStep_;
     const RobotMap* robot_ = nullptr;
     RobotPoseItem* pose_ = nullptr;
     RobotPoseItem* ghost_ = nullptr;
+    QGraphicsItem* localOutline_ = nullptr;
+    QGraphicsItem* localAnchor_ = nullptr;
 };
 
 // Returns the trajectory rows as points.

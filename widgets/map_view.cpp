@@ -137,7 +137,14 @@ void MapView::mouseMoveEvent(QMouseEvent* event) {
         event->accept();
         return;
     }
+    if (gesture_ == Gesture::None)
+        emit sceneHovered(mapToScene(event->pos()));
     QGraphicsView::mouseMoveEvent(event);
+}
+
+void MapView::leaveEvent(QEvent* event) {
+    emit hoverLeft();
+    QGraphicsView::leaveEvent(event);
 }
 
 void MapView::mouseReleaseEvent(QMouseEvent* event) {

@@ -22,6 +22,10 @@ class MapView : public QGraphicsView {
   signals:
     // A left click at `scenePos` (map coordinates) that did not pan.
     void sceneClicked(QPointF scenePos, Qt::KeyboardModifiers modifiers);
+    // The mouse moved over the map (no button held) to `scenePos`: hover linking.
+    void sceneHovered(QPointF scenePos);
+    // The mouse left the view.
+    void hoverLeft();
     // A pan by dragging ended; `sceneCentre` is the map point now at the viewport's centre.
     void panFinished(QPointF sceneCentre);
 
@@ -32,6 +36,7 @@ class MapView : public QGraphicsView {
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
+    void leaveEvent(QEvent* event) override;
 
   private:
     bool fitPending_ = false;

@@ -9,6 +9,7 @@ add_library(waymark_studio_lib STATIC
   robot_console.hpp robot_console.cpp
   live_learning.hpp live_learning.cpp
   help_texts.hpp help_texts.cpp
+  view_linker.hpp view_linker.cpp
   main_window.hpp main_window.cpp
   robot_map_dock.hpp robot_map_dock.cpp
   route_dock.hpp route_dock.cpp

@@ -12,6 +12,7 @@
 #include "robot_link.hpp"
 #include "robot_map_dock.hpp"
 #include "route_dock.hpp"
+#include "view_linker.hpp"
 
 #include "local_view_widget.hpp"
 #include "map_items.hpp"
@@ -30,6 +31,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QItemSelectionModel>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -154,6 +156,12 @@ MainWindow::MainWindow(QWidget* parent)
         const std::optional<double> error = e.pose_error_m;
         robotDock_->scene()->setRobotPose(estimate, truth);
         markerDock_->setLivePose(estimate);
+        // The robot in all three views: the local view carries it through its nearest record.
+        localView_->setRobotPose(doc_->robotMap() ? std::optional<Pose2>(estimate) : std::nullopt);
+        robotDock_->scene()->setActiveStep(
+            e.mission && doc_->mission()
+                ? std::optional<size_t>(static_cast<size_t>(e.mission->step))
+                : std::nullopt);
         userScene_->setRobotPose(doc_->robotPoseOnUserMap(estimate));
         plot_->addSample(e.t, error, static_cast<double>(e.corrections.value_or(0)),
                          std::abs(e.velocity.v));
@@ -165,6 +173,18 @@ MainWindow::MainWindow(QWidget* parent)
             progress_->setValue(static_cast<int>(std::lround(100 * e.mission->progress)));
         }
     });
+    // Linked views: hovering a light in one map lights up the same light in the other; a
+    // selected waypoint or mission step lights up its lights in both.
+    linker_ =
+        new ViewLinker(doc_, userView_, userScene_, robotDock_->view(), robotDock_->scene(), this);
+    connect(
+        routeDock_->table()->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+        [this](const QModelIndex& i) { linker_->highlightWaypoint(i.isValid() ? i.row() : -1); });
+    connect(robotDock_->stepsTable()->selectionModel(), &QItemSelectionModel::currentRowChanged,
+            this, [this](const QModelIndex& i) {
+                linker_->highlightMissionStep(i.isValid() ? i.row() : -1);
+            });
+
     // The robot map grows in its view while the robot learns; the learned map replaces it.
     live_ = new LiveLearning(link_, this);
     connect(live_, &LiveLearning::changed, this, [this](bool newLight) {
@@ -571,6 +591,17 @@ void MainWindow::refreshLocalView() {
     userScene_->frame()->setFrame(QPointF(v.centre.x(), v.centre.y()),
                                   QSizeF(v.half_size.x(), v.half_size.y()));
     localView_->showView(v, doc_->graph(), doc_->currentRoute());
+    // The local view's window, seen in the robot map: the records it shows, and its anchor.
+    std::vector<QPointF> records;
+    std::optional<QPointF> anchor;
+    if (const RobotMap* robot = doc_->robotMap())
+        for (const LocalViewLight& l : v.lights)
+            if (const RobotMapLight* r = robot->findLight(l.instance_id)) {
+                records.emplace_back(r->pose.x(), r->pose.y());
+                if (l.instance_id == v.anchor_instance)
+                    anchor = records.back();
+            }
+    robotDock_->scene()->setLocalViewRecords(records, anchor);
 }
 
 // --- Demo

@@ -26,6 +26,7 @@ namespace waymark::studio {
 
 class DemoSession;
 class LiveLearning;
+class ViewLinker;
 class MarkerMapDock;
 class ProjectDocument;
 class RobotConsole;
@@ -47,9 +48,11 @@ class MainWindow : public QMainWindow {
     RobotLink* link() const { return link_; }
     widgets::LocalViewWidget* localView() const { return localView_; }
     widgets::MapView* userMapView() const { return userView_; }
+    widgets::UserMapScene* userMapScene() const { return userScene_; }
     MarkerMapDock* markerMapDock() const { return markerDock_; }
     RobotMapDock* robotMapDock() const { return robotDock_; }
     LiveLearning* liveLearning() const { return live_; }
+    ViewLinker* viewLinker() const { return linker_; }
     QTableView* routeTable() const;
     // Opens `path`; on failure shows the error (status bar and log) and returns false.
     bool openProject(const QString& path);
@@ -91,6 +94,7 @@ class MainWindow : public QMainWindow {
     RobotLink* link_;
     DemoSession* demo_ = nullptr;
     LiveLearning* live_ = nullptr;
+    ViewLinker* linker_ = nullptr;
     widgets::UserMapScene* userScene_;
     widgets::MapView* userView_;
     widgets::LocalViewWidget* localView_;

@@ -42,6 +42,7 @@ class RobotMapDock : public QDockWidget {
     void showLiveMap(const RobotMap& live, bool fit);
     widgets::RobotMapScene* scene() const { return scene_; }
     QListWidget* pairList() const { return pairs_; }
+    QTableView* stepsTable() const { return steps_; }
     QPushButton* pickPairButton() const { return pick_; }
     QPushButton* removePairButton() const { return remove_; }
 

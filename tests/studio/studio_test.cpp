@@ -3,17 +3,20 @@
 #include "test_support.hpp"
 
 #include "help_texts.hpp"
+#include "lights_layer_item.hpp"
 #include "local_view_widget.hpp"
 #include "main_window.hpp"
 #include "map_scenes.hpp"
 #include "map_view.hpp"
 #include "project_document.hpp"
 #include "project_file.hpp"
+#include "robot_link.hpp"
 #include "robot_map_dock.hpp"
 #include "route_models.hpp"
 
 #include "lights/robot_map.hpp"
 #include "markers/code_detector.hpp"
+#include "protocol/messages.hpp"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core/utility.hpp>
@@ -46,6 +49,8 @@ class StudioTest : public QObject {
     void threeViewsSideBySideAndResetLayout();
     void helpAboutShortcutsExportAndNoIdleProgress();
     void routeHealthWarnsOfATooLongSegment();
+    void hoverAndSelectionLinkTheViews();
+    void theLiveRobotIsInEveryViewWithItsActiveStep();
     void clickInLocalViewAddsAnchoredWaypoint();
     void routeTableEditsOffsets();
 
@@ -435,6 +440,100 @@ void StudioTest::routeHealthWarnsOfATooLongSegment() {
     doc.undoStack()->undo();
     QCOMPARE(doc.routeHealth()->warnings(), 0);
     QCOMPARE(window.robotMapDock()->scene()->healthWarningItems(), size_t(0));
+}
+
+void StudioTest::hoverAndSelectionLinkTheViews() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openProject(writeSampleProject(QStringLiteral("link.waymark"))));
+    QTest::qWait(0);
+    const ProjectDocument& doc = *window.document();
+    const UserMap& user = *doc.userMap();
+    const RobotMap& robot = *doc.robotMap();
+    auto recordIndices = [&](const std::vector<std::string>& ids) {
+        std::vector<size_t> out;
+        for (size_t i = 0; i < robot.lights.size(); ++i)
+            if (std::find(ids.begin(), ids.end(), robot.lights[i].id) != ids.end())
+                out.push_back(i);
+        return out;
+    };
+    widgets::LightsLayerItem* robotLights = window.robotMapDock()->scene()->lights();
+    widgets::LightsLayerItem* userLights = window.userMapScene()->lights();
+    // The sample's crossing light seen twice: one user light, two records.
+    size_t twice = user.lights.size();
+    for (size_t i = 0; i < user.lights.size() && twice == user.lights.size(); ++i)
+        if (user.lights[i].instances.size() == 2)
+            twice = i;
+    QVERIFY(twice < user.lights.size());
+    const UserLight& light = user.lights[twice];
+
+    // Hover the user light: its two records light up in the robot map, it in the user map.
+    widgets::MapView* userView = window.userMapView();
+    QTest::mouseMove(userView->viewport(),
+                     userView->mapFromScene(QPointF(light.pose.x(), light.pose.y())));
+    QCOMPARE(robotLights->highlighted(), recordIndices(light.instances));
+    QCOMPARE(userLights->highlighted(), std::vector<size_t>{twice});
+    // Away from every light: nothing highlighted.
+    QTest::mouseMove(userView->viewport(), QPoint(2, 2));
+    QVERIFY(robotLights->highlighted().empty());
+
+    // Hover one record in the robot map: both records of its light, and the user light.
+    widgets::MapView* robotView = window.robotMapDock()->view();
+    const RobotMapLight& rec = *robot.findLight(light.instances[1]);
+    QTest::mouseMove(robotView->viewport(),
+                     robotView->mapFromScene(QPointF(rec.pose.x(), rec.pose.y())));
+    QCOMPARE(robotLights->highlighted(), recordIndices(light.instances));
+    QCOMPARE(userLights->highlighted(), std::vector<size_t>{twice});
+
+    // A selected waypoint: its light and its record.
+    ProjectDocument& edit = *window.document();
+    edit.addWaypoint(Waypoint{user.lights[0].id, user.lights[0].instances[0], {}});
+    edit.addWaypoint(Waypoint{light.id, light.instances[0], {}});
+    window.routeTable()->selectRow(1);
+    QCOMPARE(robotLights->highlighted(), recordIndices({light.instances[0]}));
+    QCOMPARE(userLights->highlighted(), std::vector<size_t>{twice});
+
+    // The local view's window in the robot map: an outline around the records it shows.
+    const QGraphicsItem* outline = window.robotMapDock()->scene()->localViewOutline();
+    QVERIFY(outline);
+    for (const auto& l : doc.localView().lights) {
+        const RobotMapLight* r = robot.findLight(l.instance_id);
+        QVERIFY(r);
+        QVERIFY2(outline->contains(QPointF(r->pose.x(), r->pose.y())), l.instance_id.c_str());
+    }
+}
+
+void StudioTest::theLiveRobotIsInEveryViewWithItsActiveStep() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openProject(writeSampleProject(QStringLiteral("live.waymark"))));
+    ProjectDocument& doc = *window.document();
+    const UserMap& user = *doc.userMap();
+    doc.addWaypoint(Waypoint{user.lights[0].id, user.lights[0].instances[0], {}});
+    doc.addWaypoint(Waypoint{user.lights[2].id, user.lights[2].instances[0], {}});
+    QVERIFY(doc.mission().has_value());
+    // The robot stands on a record the local view shows: there in the local view too.
+    const LocalViewLight& shown = doc.localView().lights.front();
+    const RobotMapLight& rec = *doc.robotMap()->findLight(shown.instance_id);
+    protocol::TelemetryEvent e;
+    e.state = protocol::RobotState::Navigating;
+    e.pose = {rec.pose.x(), rec.pose.y(), 0.3};
+    e.mission = protocol::MissionProgress{"m1", 0, 0.1};
+    emit window.link()->telemetryReceived(e);
+    const auto inView = window.localView()->robotInView();
+    QVERIFY(inView.has_value());
+    QVERIFY2((inView->t - shown.pose.t).norm() < 1e-6,
+             qPrintable(QStringLiteral("%1 %2").arg(inView->x()).arg(inView->y())));
+    // The step being driven stands out in the robot map; none once no mission runs.
+    QVERIFY(window.robotMapDock()->scene()->activeStepItem() != nullptr);
+    e.mission.reset();
+    e.state = protocol::RobotState::Idle;
+    e.pose = {rec.pose.x() + 500.0, rec.pose.y(), 0.0}; // far from every record shown
+    emit window.link()->telemetryReceived(e);
+    QVERIFY(window.robotMapDock()->scene()->activeStepItem() == nullptr);
+    QVERIFY(!window.localView()->robotInView().has_value());
 }
 
 void StudioTest::clickInLocalViewAddsAnchoredWaypoint() {

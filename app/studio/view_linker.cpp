@@ -1,0 +1,113 @@
+#include "view_linker.hpp"
+
+#include "project_document.hpp"
+
+#include "lights_layer_item.hpp"
+#include "map_scenes.hpp"
+#include "map_view.hpp"
+
+#include <algorithm>
+
+namespace waymark::studio {
+
+namespace {
+constexpr double kHoverPx = 10.0; // how close to a light the cursor must be, in pixels
+} // namespace
+
+ViewLinker::ViewLinker(ProjectDocument* doc, widgets::MapView* userView,
+                       widgets::UserMapScene* userScene, widgets::MapView* robotView,
+                       widgets::RobotMapScene* robotScene, QObject* parent)
+    : QObject(parent), doc_(doc), userView_(userView), userScene_(userScene), robotView_(robotView),
+      robotScene_(robotScene) {
+    connect(userView_, &widgets::MapView::sceneHovered, this, &ViewLinker::onUserHover);
+    connect(robotView_, &widgets::MapView::sceneHovered, this, &ViewLinker::onRobotHover);
+    connect(userView_, &widgets::MapView::hoverLeft, this, [this] { apply({}, {}); });
+    connect(robotView_, &widgets::MapView::hoverLeft, this, [this] { apply({}, {}); });
+}
+
+void ViewLinker::onUserHover(QPointF p) {
+    const widgets::LightsLayerItem* lights = userScene_->lights();
+    const UserMap* user = doc_->userMap();
+    if (!lights || !user)
+        return;
+    const auto i = lights->lightAt(p, kHoverPx / std::max(1e-9, userView_->pixelsPerMetre()));
+    highlightUserLight(i && *i < user->lights.size() ? user->lights[*i].id : std::string());
+}
+
+void ViewLinker::onRobotHover(QPointF p) {
+    const widgets::LightsLayerItem* lights = robotScene_->lights();
+    const RobotMap* robot = doc_->robotMap();
+    if (!lights || !robot || lights->lightCount() != robot->lights.size())
+        return; // a live map being learned: nothing to link yet
+    const auto i = lights->lightAt(p, kHoverPx / std::max(1e-9, robotView_->pixelsPerMetre()));
+    if (!i || *i >= robot->lights.size())
+        return apply({}, {});
+    highlightRecords({robot->lights[*i].id});
+}
+
+void ViewLinker::highlightUserLight(const std::string& userLight) {
+    const UserMap* user = doc_->userMap();
+    const UserLight* light = user && !userLight.empty() ? user->findLight(userLight) : nullptr;
+    if (!light)
+        return apply({}, {});
+    apply(light->instances, {light->id});
+}
+
+void ViewLinker::highlightRecords(const std::vector<std::string>& records) {
+    const UserMap* user = doc_->userMap();
+    std::vector<std::string> lights, all;
+    for (const auto& r : records)
+        if (const UserLight* l = user ? user->lightOfInstance(r) : nullptr) {
+            lights.push_back(l->id);
+            all.insert(all.end(), l->instances.begin(), l->instances.end());
+        }
+    if (lights.empty())
+        all = records;
+    apply(all, lights);
+}
+
+void ViewLinker::highlightWaypoint(int row) {
+    const Route* route = doc_->currentRoute();
+    if (!route || row < 0 || static_cast<size_t>(row) >= route->waypoints.size())
+        return apply({}, {});
+    const Waypoint& w = route->waypoints[static_cast<size_t>(row)];
+    if (w.instance)
+        return apply({*w.instance}, {w.light});
+    highlightUserLight(w.light);
+}
+
+void ViewLinker::highlightMissionStep(int row) {
+    const auto& mission = doc_->mission();
+    if (!mission || row < 0 || static_cast<size_t>(row) >= mission->steps.size())
+        return apply({}, {});
+    const auto& step = mission->steps[static_cast<size_t>(row)];
+    if (const auto* s = std::get_if<SegmentStep>(&step))
+        return highlightRecords(s->lights);
+    const auto& j = std::get<JumpStep>(step);
+    highlightRecords({j.from_light, j.to_light});
+}
+
+void ViewLinker::apply(const std::vector<std::string>& records,
+                       const std::vector<std::string>& lights) {
+    if (widgets::LightsLayerItem* item = robotScene_->lights(); item && doc_->robotMap()) {
+        std::vector<size_t> idx;
+        const auto& all = doc_->robotMap()->lights;
+        if (item->lightCount() == all.size())
+            for (size_t i = 0; i < all.size(); ++i)
+                if (std::find(records.begin(), records.end(), all[i].id) != records.end())
+                    idx.push_back(i);
+        if (idx != item->highlighted())
+            item->setHighlighted(idx);
+    }
+    if (widgets::LightsLayerItem* item = userScene_->lights(); item && doc_->userMap()) {
+        std::vector<size_t> idx;
+        const auto& all = doc_->userMap()->lights;
+        for (size_t i = 0; i < all.size() && i < item->lightCount(); ++i)
+            if (std::find(lights.begin(), lights.end(), all[i].id) != lights.end())
+                idx.push_back(i);
+        if (idx != item->highlighted())
+            item->setHighlighted(idx);
+    }
+}
+
+} // namespace waymark::studio
