@@ -1,11 +1,15 @@
 #include "local_view_widget.hpp"
 
+#include "lights_layer_item.hpp"
+
 #include "map_items.hpp"
 #include "trajectory_item.hpp"
 
 #include <QGraphicsRectItem>
 #include <QGraphicsScene>
 #include <QPen>
+
+#include <algorithm>
 
 namespace waymark::widgets {
 
@@ -58,11 +62,42 @@ void LocalViewWidget::placeRobot() {
     robot_->setPose(robotInView_->x(), robotInView_->y(), robotInView_->theta);
 }
 
+void LocalViewWidget::setHighlightedLights(const std::vector<std::string>& userLights) {
+    if (userLights == highlight_)
+        return;
+    highlight_ = userLights;
+    placeHighlights();
+}
+
+std::vector<std::string> LocalViewWidget::highlightedLights() const {
+    std::vector<std::string> out;
+    for (const auto& [light, ring] : rings_)
+        out.push_back(light);
+    return out;
+}
+
+void LocalViewWidget::placeHighlights() {
+    for (auto& [light, ring] : rings_)
+        delete ring;
+    rings_.clear();
+    for (const auto& l : view_.lights)
+        if (std::find(highlight_.begin(), highlight_.end(), l.user_light) != highlight_.end()) {
+            auto* ring = scene_->addEllipse(l.pose.x() - 0.9, l.pose.y() - 0.9, 1.8, 1.8);
+            QPen pen(LightsLayerItem::kHighlight, 3.0);
+            pen.setCosmetic(true);
+            ring->setPen(pen);
+            ring->setBrush(QColor(255, 140, 0, 50));
+            ring->setZValue(15);
+            rings_.emplace_back(l.user_light, ring);
+        }
+}
+
 void LocalViewWidget::showView(const LocalView& view, const InstanceGraph* graph,
                                const Route* route) {
     view_ = view;
     scene_->clear();
     robot_ = nullptr; // cleared with the scene; placeRobot() adds it again
+    rings_.clear();
     const QRectF frame(toQt(view.centre - view.half_size), toQt(view.centre + view.half_size));
     // Room to drag the window beyond its frame.
     scene_->setSceneRect(
@@ -110,6 +145,7 @@ void LocalViewWidget::showView(const LocalView& view, const InstanceGraph* graph
         shownFrame_ = frame;
         fitInView(frame, Qt::KeepAspectRatio);
     }
+    placeHighlights();
     placeRobot();
 }
 

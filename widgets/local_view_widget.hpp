@@ -6,6 +6,9 @@
 #include <QMetaType>
 
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 Q_DECLARE_METATYPE(waymark::Waypoint)
 
@@ -30,6 +33,11 @@ class LocalViewWidget : public MapView {
     void setRobotPose(const std::optional<Pose2>& robotMapPose);
     // Where the robot is drawn in the view, nothing when hidden.
     std::optional<Pose2> robotInView() const { return robotInView_; }
+    // Rings the shown lights of these user lights (linked views); empty: none. Kept across
+    // showView.
+    void setHighlightedLights(const std::vector<std::string>& userLights);
+    // The user lights ringed now (those of the highlight that the view shows).
+    std::vector<std::string> highlightedLights() const;
     // Returns where the user light `userLight` is drawn, if it is shown.
     std::optional<QPointF> lightPosition(const std::string& userLight) const;
 
@@ -48,7 +56,10 @@ class LocalViewWidget : public MapView {
     QRectF shownFrame_;
     void placeRobot();
     std::optional<Pose2> robotPose_, robotInView_;
-    RobotPoseItem* robot_ = nullptr; // owned by the scene
+    void placeHighlights();
+    std::vector<std::string> highlight_;
+    std::vector<std::pair<std::string, QGraphicsItem*>> rings_; // owned by the scene
+    RobotPoseItem* robot_ = nullptr;                            // owned by the scene
 };
 
 } // namespace waymark::widgets

@@ -175,8 +175,8 @@ MainWindow::MainWindow(QWidget* parent)
     });
     // Linked views: hovering a light in one map lights up the same light in the other; a
     // selected waypoint or mission step lights up its lights in both.
-    linker_ =
-        new ViewLinker(doc_, userView_, userScene_, robotDock_->view(), robotDock_->scene(), this);
+    linker_ = new ViewLinker(doc_, userView_, userScene_, robotDock_->view(), robotDock_->scene(),
+                             localView_, this);
     connect(
         routeDock_->table()->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
         [this](const QModelIndex& i) { linker_->highlightWaypoint(i.isValid() ? i.row() : -1); });

@@ -3,6 +3,7 @@
 #include "project_document.hpp"
 
 #include "lights_layer_item.hpp"
+#include "local_view_widget.hpp"
 #include "map_scenes.hpp"
 #include "map_view.hpp"
 
@@ -16,9 +17,10 @@ constexpr double kHoverPx = 10.0; // how close to a light the cursor must be, in
 
 ViewLinker::ViewLinker(ProjectDocument* doc, widgets::MapView* userView,
                        widgets::UserMapScene* userScene, widgets::MapView* robotView,
-                       widgets::RobotMapScene* robotScene, QObject* parent)
+                       widgets::RobotMapScene* robotScene, widgets::LocalViewWidget* localView,
+                       QObject* parent)
     : QObject(parent), doc_(doc), userView_(userView), userScene_(userScene), robotView_(robotView),
-      robotScene_(robotScene) {
+      robotScene_(robotScene), localView_(localView) {
     connect(userView_, &widgets::MapView::sceneHovered, this, &ViewLinker::onUserHover);
     connect(robotView_, &widgets::MapView::sceneHovered, this, &ViewLinker::onRobotHover);
     connect(userView_, &widgets::MapView::hoverLeft, this, [this] { apply({}, {}); });
@@ -89,6 +91,7 @@ void ViewLinker::highlightMissionStep(int row) {
 
 void ViewLinker::apply(const std::vector<std::string>& records,
                        const std::vector<std::string>& lights) {
+    localView_->setHighlightedLights(lights);
     if (widgets::LightsLayerItem* item = robotScene_->lights(); item && doc_->robotMap()) {
         std::vector<size_t> idx;
         const auto& all = doc_->robotMap()->lights;

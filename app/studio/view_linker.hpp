@@ -7,6 +7,7 @@
 #include <vector>
 
 namespace waymark::widgets {
+class LocalViewWidget;
 class MapView;
 class RobotMapScene;
 class UserMapScene;
@@ -16,16 +17,17 @@ namespace waymark::studio {
 
 class ProjectDocument;
 
-// Links the robot map and the user map: hovering a user light lights up its records in the
-// robot map, hovering a record lights up its user light (and the light's other records); a
-// selected waypoint or mission step lights up its lights in both. It only reads the document
+// Links the robot map, the user map and the local view: hovering a user light lights up its records
+// in the robot map, hovering a record lights up its user light (and the light's other records); a
+// selected waypoint or mission step lights up its lights in both; the local view rings the
+// user lights lit up. It only reads the document
 // and sets highlights; nothing is edited.
 class ViewLinker : public QObject {
     Q_OBJECT
   public:
     ViewLinker(ProjectDocument* doc, widgets::MapView* userView, widgets::UserMapScene* userScene,
                widgets::MapView* robotView, widgets::RobotMapScene* robotScene,
-               QObject* parent = nullptr);
+               widgets::LocalViewWidget* localView, QObject* parent = nullptr);
 
     // Highlights user light `userLight` and all its records (empty: clears both maps).
     void highlightUserLight(const std::string& userLight);
@@ -47,6 +49,7 @@ class ViewLinker : public QObject {
     widgets::UserMapScene* userScene_;
     widgets::MapView* robotView_;
     widgets::RobotMapScene* robotScene_;
+    widgets::LocalViewWidget* localView_;
 };
 
 } // namespace waymark::studio

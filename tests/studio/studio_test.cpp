@@ -493,6 +493,9 @@ void StudioTest::hoverAndSelectionLinkTheViews() {
     window.routeTable()->selectRow(1);
     QCOMPARE(robotLights->highlighted(), recordIndices({light.instances[0]}));
     QCOMPARE(userLights->highlighted(), std::vector<size_t>{twice});
+    // ... and in the local view, when it shows that light (the window moved there).
+    window.document()->setObservationPoint(QPointF(light.pose.x(), light.pose.y()));
+    QCOMPARE(window.localView()->highlightedLights(), std::vector<std::string>{light.id});
 
     // The local view's window in the robot map: an outline around the records it shows.
     const QGraphicsItem* outline = window.robotMapDock()->scene()->localViewOutline();
