@@ -270,7 +270,7 @@
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="88"/>
-        <location filename="../app/studio/main_window.cpp" line="172"/>
+        <location filename="../app/studio/main_window.cpp" line="176"/>
         <source>Mission %p%</source>
         <translation>Mission %p %</translation>
     </message>
@@ -311,253 +311,253 @@
         <translation>Mission %1 : %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="168"/>
+        <location filename="../app/studio/main_window.cpp" line="172"/>
         <source>Robot: %1</source>
         <translation>Robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="193"/>
+        <location filename="../app/studio/main_window.cpp" line="197"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>Carte du robot — apprentissage : %1 enregistrements de lampes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="196"/>
+        <location filename="../app/studio/main_window.cpp" line="200"/>
         <source>Robot map</source>
         <translation>Carte du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="245"/>
+        <location filename="../app/studio/main_window.cpp" line="253"/>
         <source>Local view</source>
         <translation>Vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="256"/>
+        <location filename="../app/studio/main_window.cpp" line="264"/>
         <source>Robot console</source>
         <translation>Console du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="259"/>
+        <location filename="../app/studio/main_window.cpp" line="267"/>
         <source>Telemetry</source>
         <translation>Télémétrie</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="263"/>
+        <location filename="../app/studio/main_window.cpp" line="271"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="318"/>
+        <location filename="../app/studio/main_window.cpp" line="326"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="319"/>
+        <location filename="../app/studio/main_window.cpp" line="327"/>
         <source>&amp;New</source>
         <translation>&amp;Nouveau</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="324"/>
+        <location filename="../app/studio/main_window.cpp" line="332"/>
         <source>&amp;Open…</source>
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="328"/>
+        <location filename="../app/studio/main_window.cpp" line="336"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="333"/>
+        <location filename="../app/studio/main_window.cpp" line="341"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="335"/>
+        <location filename="../app/studio/main_window.cpp" line="343"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="337"/>
+        <location filename="../app/studio/main_window.cpp" line="345"/>
         <source>Save &amp;As…</source>
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="339"/>
+        <location filename="../app/studio/main_window.cpp" line="347"/>
         <source>&amp;Export</source>
         <translation>E&amp;xporter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="341"/>
+        <location filename="../app/studio/main_window.cpp" line="349"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="344"/>
+        <location filename="../app/studio/main_window.cpp" line="352"/>
         <source>Export GeoJSON</source>
         <translation>Exporter en GeoJSON</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="345"/>
+        <location filename="../app/studio/main_window.cpp" line="353"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="354"/>
+        <location filename="../app/studio/main_window.cpp" line="362"/>
         <source>&amp;Print codes…</source>
         <translation>&amp;Imprimer des codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="357"/>
+        <location filename="../app/studio/main_window.cpp" line="365"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="360"/>
+        <location filename="../app/studio/main_window.cpp" line="368"/>
         <source>&amp;Edit</source>
         <translation>É&amp;dition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="361"/>
+        <location filename="../app/studio/main_window.cpp" line="369"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="363"/>
+        <location filename="../app/studio/main_window.cpp" line="371"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="368"/>
+        <location filename="../app/studio/main_window.cpp" line="376"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="369"/>
+        <location filename="../app/studio/main_window.cpp" line="377"/>
         <source>&amp;Fit maps</source>
         <translation>&amp;Ajuster les cartes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="370"/>
+        <location filename="../app/studio/main_window.cpp" line="378"/>
         <source>&amp;Reset layout</source>
         <translation>&amp;Réinitialiser la disposition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="380"/>
+        <location filename="../app/studio/main_window.cpp" line="388"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="381"/>
+        <location filename="../app/studio/main_window.cpp" line="389"/>
         <source>E-STOP</source>
         <translation>ARRÊT D’URGENCE</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="383"/>
+        <location filename="../app/studio/main_window.cpp" line="391"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>Arrêt d’urgence : le robot s’arrête immédiatement (Échap)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="386"/>
+        <location filename="../app/studio/main_window.cpp" line="394"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>Arrêt d’urgence : aucun robot connecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="388"/>
+        <location filename="../app/studio/main_window.cpp" line="396"/>
         <source>E-STOP sent</source>
         <translation>Arrêt d’urgence envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="392"/>
+        <location filename="../app/studio/main_window.cpp" line="400"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="393"/>
+        <location filename="../app/studio/main_window.cpp" line="401"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>&amp;Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="394"/>
+        <location filename="../app/studio/main_window.cpp" line="402"/>
         <source>Keyboard shortcuts</source>
         <translation>Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="399"/>
+        <location filename="../app/studio/main_window.cpp" line="407"/>
         <source>&amp;About Waymark</source>
         <translation>À &amp;propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="400"/>
+        <location filename="../app/studio/main_window.cpp" line="408"/>
         <source>About Waymark</source>
         <translation>À propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="402"/>
+        <location filename="../app/studio/main_window.cpp" line="410"/>
         <source>Main</source>
         <translation>Principale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="429"/>
+        <location filename="../app/studio/main_window.cpp" line="437"/>
         <source>Opened %1</source>
         <translation>%1 ouvert</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="441"/>
+        <location filename="../app/studio/main_window.cpp" line="449"/>
         <source>Exported %1</source>
         <translation>%1 exporté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="452"/>
+        <location filename="../app/studio/main_window.cpp" line="460"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="464"/>
+        <location filename="../app/studio/main_window.cpp" line="472"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="476"/>
+        <location filename="../app/studio/main_window.cpp" line="484"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="476"/>
+        <location filename="../app/studio/main_window.cpp" line="484"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Le projet a des modifications non enregistrées. Les enregistrer ?</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="524"/>
+        <location filename="../app/studio/main_window.cpp" line="532"/>
         <source>untitled</source>
         <translation>sans titre</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="525"/>
+        <location filename="../app/studio/main_window.cpp" line="533"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="578"/>
+        <location filename="../app/studio/main_window.cpp" line="586"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="614"/>
+        <location filename="../app/studio/main_window.cpp" line="622"/>
         <source>Learning %p%</source>
         <translation>Apprentissage %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="624"/>
-        <location filename="../app/studio/main_window.cpp" line="638"/>
+        <location filename="../app/studio/main_window.cpp" line="632"/>
+        <location filename="../app/studio/main_window.cpp" line="646"/>
         <source>Demo: %1</source>
         <translation>Démo : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="631"/>
+        <location filename="../app/studio/main_window.cpp" line="639"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="203"/>
+        <location filename="../app/studio/main_window.cpp" line="211"/>
         <source>from the robot</source>
         <translation>reçue du robot</translation>
     </message>
@@ -986,37 +986,37 @@
         <translation>Envoi…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="219"/>
+        <location filename="../app/studio/robot_console.cpp" line="223"/>
         <source>Upload refused: %1</source>
         <translation>Envoi refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="236"/>
+        <location filename="../app/studio/robot_console.cpp" line="240"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>Mission %1 envoyée ; relecture…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="246"/>
+        <location filename="../app/studio/robot_console.cpp" line="252"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>l’empreinte relue n’est pas celle du texte relu</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="248"/>
+        <location filename="../app/studio/robot_console.cpp" line="254"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>le robot a enregistré une autre mission que celle envoyée</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="254"/>
+        <location filename="../app/studio/robot_console.cpp" line="260"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>Mission %1 NON vérifiée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="260"/>
+        <location filename="../app/studio/robot_console.cpp" line="266"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ Mission %1 vérifiée : le robot détient ce qui a été envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="262"/>
+        <location filename="../app/studio/robot_console.cpp" line="268"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>Mission %1 envoyée et vérifiée ; appuyez sur Démarrer.</translation>
     </message>
@@ -1113,37 +1113,37 @@
         <translation>Retirer la paire</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="99"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="104"/>
         <source>Route health: at most %1 m without a mapped light (limit %2 m)</source>
         <translation>Santé de l’itinéraire : au plus %1 m sans lampe cartographiée (limite %2 m)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="108"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="113"/>
         <source>⚠ segment %1 (step %2): %3 m without a mapped light (limit %4 m), %5 lights passed</source>
         <translation>⚠ segment %1 (étape %2) : %3 m sans lampe cartographiée (limite %4 m), %5 lampes passées</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="122"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="127"/>
         <source>Click the first record of the light in the robot map.</source>
         <translation>Cliquez le premier enregistrement de la lampe dans la carte du robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="130"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="135"/>
         <source>No light record there; click closer to a light.</source>
         <translation>Aucun enregistrement de lampe ici ; cliquez plus près d’une lampe.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="135"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="140"/>
         <source>First record %1; now click the other record of the same light.</source>
         <translation>Premier enregistrement %1 ; cliquez maintenant l’autre enregistrement de la même lampe.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="142"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="147"/>
         <source>Loop %1–%2 closed; user map recomputed.</source>
         <translation>Boucle %1–%2 fermée ; carte utilisateur recalculée.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="144"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="149"/>
         <source>Cannot close the loop %1–%2: %3</source>
         <translation>Impossible de fermer la boucle %1–%2 : %3</translation>
     </message>
@@ -1189,7 +1189,7 @@
 <context>
     <name>waymark::widgets::LocalViewWidget</name>
     <message>
-        <location filename="../widgets/local_view_widget.cpp" line="88"/>
+        <location filename="../widgets/local_view_widget.cpp" line="123"/>
         <source>%1 (record %2)</source>
         <translation>%1 (enregistrement %2)</translation>
     </message>

@@ -270,7 +270,7 @@
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="88"/>
-        <location filename="../app/studio/main_window.cpp" line="172"/>
+        <location filename="../app/studio/main_window.cpp" line="176"/>
         <source>Mission %p%</source>
         <translation>ミッション %p%</translation>
     </message>
@@ -311,253 +311,253 @@
         <translation>ミッション %1：%2（%3）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="168"/>
+        <location filename="../app/studio/main_window.cpp" line="172"/>
         <source>Robot: %1</source>
         <translation>ロボット：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="193"/>
+        <location filename="../app/studio/main_window.cpp" line="197"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>ロボット地図 — 学習中: 照明記録 %1 件</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="196"/>
+        <location filename="../app/studio/main_window.cpp" line="200"/>
         <source>Robot map</source>
         <translation>ロボット地図</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="245"/>
+        <location filename="../app/studio/main_window.cpp" line="253"/>
         <source>Local view</source>
         <translation>ローカルビュー</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="256"/>
+        <location filename="../app/studio/main_window.cpp" line="264"/>
         <source>Robot console</source>
         <translation>ロボットコンソール</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="259"/>
+        <location filename="../app/studio/main_window.cpp" line="267"/>
         <source>Telemetry</source>
         <translation>テレメトリ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="263"/>
+        <location filename="../app/studio/main_window.cpp" line="271"/>
         <source>Log</source>
         <translation>ログ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="318"/>
+        <location filename="../app/studio/main_window.cpp" line="326"/>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="319"/>
+        <location filename="../app/studio/main_window.cpp" line="327"/>
         <source>&amp;New</source>
         <translation>新規(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="324"/>
+        <location filename="../app/studio/main_window.cpp" line="332"/>
         <source>&amp;Open…</source>
         <translation>開く(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="328"/>
+        <location filename="../app/studio/main_window.cpp" line="336"/>
         <source>Open project</source>
         <translation>プロジェクトを開く</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="333"/>
+        <location filename="../app/studio/main_window.cpp" line="341"/>
         <source>Open &amp;Recent</source>
         <translation>最近使ったファイル(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="335"/>
+        <location filename="../app/studio/main_window.cpp" line="343"/>
         <source>&amp;Save</source>
         <translation>保存(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="337"/>
+        <location filename="../app/studio/main_window.cpp" line="345"/>
         <source>Save &amp;As…</source>
         <translation>名前を付けて保存(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="339"/>
+        <location filename="../app/studio/main_window.cpp" line="347"/>
         <source>&amp;Export</source>
         <translation>エクスポート(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="341"/>
+        <location filename="../app/studio/main_window.cpp" line="349"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="344"/>
+        <location filename="../app/studio/main_window.cpp" line="352"/>
         <source>Export GeoJSON</source>
         <translation>GeoJSON をエクスポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="345"/>
+        <location filename="../app/studio/main_window.cpp" line="353"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="354"/>
+        <location filename="../app/studio/main_window.cpp" line="362"/>
         <source>&amp;Print codes…</source>
         <translation>コードを印刷(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="357"/>
+        <location filename="../app/studio/main_window.cpp" line="365"/>
         <source>&amp;Quit</source>
         <translation>終了(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="360"/>
+        <location filename="../app/studio/main_window.cpp" line="368"/>
         <source>&amp;Edit</source>
         <translation>編集(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="361"/>
+        <location filename="../app/studio/main_window.cpp" line="369"/>
         <source>&amp;Undo</source>
         <translation>元に戻す(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="363"/>
+        <location filename="../app/studio/main_window.cpp" line="371"/>
         <source>&amp;Redo</source>
         <translation>やり直し(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="368"/>
+        <location filename="../app/studio/main_window.cpp" line="376"/>
         <source>&amp;View</source>
         <translation>表示(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="369"/>
+        <location filename="../app/studio/main_window.cpp" line="377"/>
         <source>&amp;Fit maps</source>
         <translation>地図を全体表示(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="370"/>
+        <location filename="../app/studio/main_window.cpp" line="378"/>
         <source>&amp;Reset layout</source>
         <translation>レイアウトをリセット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="380"/>
+        <location filename="../app/studio/main_window.cpp" line="388"/>
         <source>&amp;Robot</source>
         <translation>ロボット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="381"/>
+        <location filename="../app/studio/main_window.cpp" line="389"/>
         <source>E-STOP</source>
         <translation>非常停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="383"/>
+        <location filename="../app/studio/main_window.cpp" line="391"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>非常停止：ロボットを直ちに停止します（Esc）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="386"/>
+        <location filename="../app/studio/main_window.cpp" line="394"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>非常停止：ロボットに接続されていません</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="388"/>
+        <location filename="../app/studio/main_window.cpp" line="396"/>
         <source>E-STOP sent</source>
         <translation>非常停止を送信しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="392"/>
+        <location filename="../app/studio/main_window.cpp" line="400"/>
         <source>&amp;Help</source>
         <translation>ヘルプ(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="393"/>
+        <location filename="../app/studio/main_window.cpp" line="401"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>キーボードショートカット(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="394"/>
+        <location filename="../app/studio/main_window.cpp" line="402"/>
         <source>Keyboard shortcuts</source>
         <translation>キーボードショートカット</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="399"/>
+        <location filename="../app/studio/main_window.cpp" line="407"/>
         <source>&amp;About Waymark</source>
         <translation>Waymark について(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="400"/>
+        <location filename="../app/studio/main_window.cpp" line="408"/>
         <source>About Waymark</source>
         <translation>Waymark について</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="402"/>
+        <location filename="../app/studio/main_window.cpp" line="410"/>
         <source>Main</source>
         <translation>メイン</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="429"/>
+        <location filename="../app/studio/main_window.cpp" line="437"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="441"/>
+        <location filename="../app/studio/main_window.cpp" line="449"/>
         <source>Exported %1</source>
         <translation>%1 をエクスポートしました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="452"/>
+        <location filename="../app/studio/main_window.cpp" line="460"/>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="464"/>
+        <location filename="../app/studio/main_window.cpp" line="472"/>
         <source>Save project</source>
         <translation>プロジェクトを保存</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="476"/>
+        <location filename="../app/studio/main_window.cpp" line="484"/>
         <source>Unsaved changes</source>
         <translation>未保存の変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="476"/>
+        <location filename="../app/studio/main_window.cpp" line="484"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>プロジェクトに未保存の変更があります。保存しますか？</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="524"/>
+        <location filename="../app/studio/main_window.cpp" line="532"/>
         <source>untitled</source>
         <translation>無題</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="525"/>
+        <location filename="../app/studio/main_window.cpp" line="533"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="578"/>
+        <location filename="../app/studio/main_window.cpp" line="586"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>ミッション：区間 %1、ジャンプ %2、%3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="614"/>
+        <location filename="../app/studio/main_window.cpp" line="622"/>
         <source>Learning %p%</source>
         <translation>学習 %p%</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="624"/>
-        <location filename="../app/studio/main_window.cpp" line="638"/>
+        <location filename="../app/studio/main_window.cpp" line="632"/>
+        <location filename="../app/studio/main_window.cpp" line="646"/>
         <source>Demo: %1</source>
         <translation>デモ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="631"/>
+        <location filename="../app/studio/main_window.cpp" line="639"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="203"/>
+        <location filename="../app/studio/main_window.cpp" line="211"/>
         <source>from the robot</source>
         <translation>ロボットから</translation>
     </message>
@@ -986,37 +986,37 @@
         <translation>アップロード中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="219"/>
+        <location filename="../app/studio/robot_console.cpp" line="223"/>
         <source>Upload refused: %1</source>
         <translation>アップロード拒否: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="236"/>
+        <location filename="../app/studio/robot_console.cpp" line="240"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>ミッション %1 をアップロードしました。読み戻し中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="246"/>
+        <location filename="../app/studio/robot_console.cpp" line="252"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>読み戻したダイジェストが読み戻したテキストと一致しません</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="248"/>
+        <location filename="../app/studio/robot_console.cpp" line="254"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>ロボットは送信したものと異なるミッションを保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="254"/>
+        <location filename="../app/studio/robot_console.cpp" line="260"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>ミッション %1 は検証されていません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="260"/>
+        <location filename="../app/studio/robot_console.cpp" line="266"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ ミッション %1 を検証しました: ロボットは送信内容を保持しています</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="262"/>
+        <location filename="../app/studio/robot_console.cpp" line="268"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>ミッション %1 をアップロードし検証しました。開始を押してください。</translation>
     </message>
@@ -1113,37 +1113,37 @@
         <translation>組を削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="99"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="104"/>
         <source>Route health: at most %1 m without a mapped light (limit %2 m)</source>
         <translation>経路の健全性: 地図上の照明なしの区間は最大 %1 m(上限 %2 m)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="108"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="113"/>
         <source>⚠ segment %1 (step %2): %3 m without a mapped light (limit %4 m), %5 lights passed</source>
         <translation>⚠ 区間 %1(ステップ %2): 地図上の照明なしで %3 m(上限 %4 m)、通過する照明 %5 個</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="122"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="127"/>
         <source>Click the first record of the light in the robot map.</source>
         <translation>ロボット地図で照明の 1 つ目の記録をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="130"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="135"/>
         <source>No light record there; click closer to a light.</source>
         <translation>そこには照明の記録がありません。照明の近くをクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="135"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="140"/>
         <source>First record %1; now click the other record of the same light.</source>
         <translation>1 つ目の記録は %1 です。同じ照明のもう一方の記録をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="142"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="147"/>
         <source>Loop %1–%2 closed; user map recomputed.</source>
         <translation>ループ %1–%2 を閉じ、ユーザー地図を再計算しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="144"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="149"/>
         <source>Cannot close the loop %1–%2: %3</source>
         <translation>ループ %1–%2 を閉じられません：%3</translation>
     </message>
@@ -1189,7 +1189,7 @@
 <context>
     <name>waymark::widgets::LocalViewWidget</name>
     <message>
-        <location filename="../widgets/local_view_widget.cpp" line="88"/>
+        <location filename="../widgets/local_view_widget.cpp" line="123"/>
         <source>%1 (record %2)</source>
         <translation>%1（記録 %2）</translation>
     </message>

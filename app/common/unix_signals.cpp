@@ -2,6 +2,7 @@
 
 #include <QSocketNotifier>
 
+#include <cerrno>
 #include <csignal>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -11,13 +12,16 @@ namespace {
 int g_fds[2] = {-1, -1};
 
 void onSignal(int sig) {
+    const int saved = errno; // the interrupted code may be reading errno
     const char c = static_cast<char>(sig);
     [[maybe_unused]] const auto n = ::write(g_fds[0], &c, 1);
+    errno = saved;
 }
 } // namespace
 
 UnixSignals::UnixSignals(QObject* parent) : QObject(parent) {
-    if (g_fds[0] < 0 && ::socketpair(AF_UNIX, SOCK_STREAM, 0, g_fds) != 0)
+    if (g_fds[0] < 0 &&
+        ::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0, g_fds) != 0)
         return;
     auto* notifier = new QSocketNotifier(g_fds[1], QSocketNotifier::Read, this);
     connect(notifier, &QSocketNotifier::activated, this, [this] {

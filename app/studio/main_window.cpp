@@ -157,11 +157,15 @@ MainWindow::MainWindow(QWidget* parent)
         robotDock_->scene()->setRobotPose(estimate, truth);
         markerDock_->setLivePose(estimate);
         // The robot in all three views: the local view carries it through its nearest record.
-        localView_->setRobotPose(doc_->robotMap() ? std::optional<Pose2>(estimate) : std::nullopt);
+        const bool learning = e.state == RobotState::Learning;
+        localView_->setRobotPose(doc_->robotMap() && !learning ? std::optional<Pose2>(estimate)
+                                                               : std::nullopt);
+        // The step being driven, when the robot drives the mission this console uploaded from
+        // the document (another's mission has another numbering).
+        const bool ours = e.mission && doc_->mission() &&
+                          QString::fromStdString(e.mission->id) == console_->missionId();
         robotDock_->scene()->setActiveStep(
-            e.mission && doc_->mission()
-                ? std::optional<size_t>(static_cast<size_t>(e.mission->step))
-                : std::nullopt);
+            ours ? std::optional<size_t>(static_cast<size_t>(e.mission->step)) : std::nullopt);
         userScene_->setRobotPose(doc_->robotPoseOnUserMap(estimate));
         plot_->addSample(e.t, error, static_cast<double>(e.corrections.value_or(0)),
                          std::abs(e.velocity.v));
@@ -192,8 +196,12 @@ MainWindow::MainWindow(QWidget* parent)
         robotDock_->setWindowTitle(
             tr("Robot map — learning: %1 light records").arg(live_->map().lights.size()));
     });
-    connect(live_, &LiveLearning::finished, this,
-            [this] { robotDock_->setWindowTitle(tr("Robot map")); });
+    connect(live_, &LiveLearning::finished, this, [this] {
+        robotDock_->setWindowTitle(tr("Robot map"));
+        // Back to the document's map: learning may have ended without a new lights map
+        // (refused, abandoned, or a marker map); a learned one replaces it when it arrives.
+        robotDock_->showDocumentMap();
+    });
     connect(console_, &RobotConsole::message, this, [this](const QString& m) { showMessage(m); });
     connect(console_, &RobotConsole::error, this,
             [this](const QString& m) { showMessage(m, true); });

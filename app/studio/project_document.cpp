@@ -115,7 +115,7 @@ bool ProjectDocument::exportGeoJson(const QString& path, QString* error) const {
     std::string text;
     try {
         text = waymark::exportGeoJson(*state_.robot, *state_.user, state_.routes).dump(1) + "\n";
-    } catch (const std::invalid_argument& e) {
+    } catch (const std::exception& e) {
         if (error)
             *error = tr("Cannot export: %1").arg(QString::fromUtf8(e.what()));
         return false;

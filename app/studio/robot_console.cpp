@@ -214,7 +214,11 @@ void RobotConsole::upload(const std::string& text, const Canonical& canonical) {
     missionId_.clear(); // until the new one is verified, Start has nothing to start
     updateEnabled();
     setReadBack(tr("Uploading…"), QString());
-    link_->send(MissionUpload{text, sha256Hex(text)}, [this, text, canonical](const Reply& r) {
+    // Replies of an older upload still in flight must not verify (or fail) this one.
+    const quint64 seq = ++uploadSeq_;
+    link_->send(MissionUpload{text, sha256Hex(text)}, [this, text, canonical, seq](const Reply& r) {
+        if (seq != uploadSeq_)
+            return;
         if (!r.ok) {
             setReadBack(tr("Upload refused: %1").arg(QString::fromStdString(r.error->message)),
                         QStringLiteral("#c62828"));
@@ -227,14 +231,16 @@ void RobotConsole::upload(const std::string& text, const Canonical& canonical) {
             emit error(QString::fromUtf8(e.what()));
             return;
         }
-        readBack(id, canonical(parseOrderedJsonText(text, "the uploaded mission")), canonical);
+        readBack(id, canonical(parseOrderedJsonText(text, "the uploaded mission")), canonical, seq);
     });
 }
 
-void RobotConsole::readBack(const QString& id, const std::string& sent,
-                            const Canonical& canonical) {
+void RobotConsole::readBack(const QString& id, const std::string& sent, const Canonical& canonical,
+                            quint64 seq) {
     setReadBack(tr("Mission %1 uploaded; reading it back…").arg(id), QString());
-    link_->send(MissionGet{id.toStdString()}, [this, id, sent, canonical](const Reply& r) {
+    link_->send(MissionGet{id.toStdString()}, [this, id, sent, canonical, seq](const Reply& r) {
+        if (seq != uploadSeq_)
+            return; // a newer upload is being verified
         QString problem;
         if (!r.ok) {
             problem = QString::fromStdString(r.error->message);

@@ -64,7 +64,8 @@ class RobotConsole : public QWidget {
     // Uploads mission `text`, then reads it back (mission.get) and compares both canonically;
     // only a verified mission becomes missionId() (the one Start starts).
     void upload(const std::string& text, const Canonical& canonical);
-    void readBack(const QString& id, const std::string& sent, const Canonical& canonical);
+    void readBack(const QString& id, const std::string& sent, const Canonical& canonical,
+                  quint64 seq);
     void setReadBack(const QString& text, const QString& colour);
     void setPoseToStart();
 
@@ -81,6 +82,7 @@ class RobotConsole : public QWidget {
     double v_ = 0.0, w_ = 0.0;
     QString missionId_; // the last uploaded mission the robot verifiably holds
     QLabel* readBack_;
+    quint64 uploadSeq_ = 0;             // the latest upload: older replies are ignored
     std::optional<double> lastHeading_; // the robot's heading estimate from telemetry
 };
 

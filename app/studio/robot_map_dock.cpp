@@ -80,6 +80,11 @@ void RobotMapDock::refreshMaps() {
                                                       QString::fromStdString(p.second)));
 }
 
+void RobotMapDock::showDocumentMap() {
+    refreshMaps();
+    refreshMission();
+}
+
 void RobotMapDock::showLiveMap(const RobotMap& live, bool fit) {
     scene_->setMaps(&live, nullptr);
     if (fit)

@@ -40,6 +40,8 @@ class RobotMapDock : public QDockWidget {
     // pointer until the next refresh); `fit` refits the view (a new light). The document's map
     // comes back with the next maps change.
     void showLiveMap(const RobotMap& live, bool fit);
+    // Shows the document's robot map and mission again (after a live preview).
+    void showDocumentMap();
     widgets::RobotMapScene* scene() const { return scene_; }
     QListWidget* pairList() const { return pairs_; }
     QTableView* stepsTable() const { return steps_; }

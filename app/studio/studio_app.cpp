@@ -86,7 +86,9 @@ int runStudio(int argc, char** argv) {
     waymark::app::UnixSignals unixSignals;
     QObject::connect(&unixSignals, &waymark::app::UnixSignals::terminate, &app, [](int sig) {
         std::fprintf(stderr, "waymark: signal %d: quitting\n", sig);
-        QApplication::quit();
+        // exit, not quit: quit closes the windows first, and an unsaved project would open a
+        // dialog nobody answers (a logout).
+        QCoreApplication::exit(0);
     });
     window.show();
     if (!parser.positionalArguments().isEmpty())

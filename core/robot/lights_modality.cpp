@@ -19,6 +19,9 @@ void LightsModality::trace(NavTraceEvent event) {
 void LightsModality::startLearning() {
     builder_ = std::make_unique<RobotMapBuilder>(host_.backend.camera(), host_.config.builder);
     builder_->addOdometry(host_.backend.time(), host_.backend.odometry());
+    // The map being learned is in odometry coordinates: so is the pose telemetry reports while
+    // learning (a pose.set made for the previous map would put the robot off its new map).
+    host_.estimator.setPose(host_.backend.odometry());
     nextCapture_ = host_.backend.time();
     pendingMark_.reset();
     host_.log("info", "learning started");

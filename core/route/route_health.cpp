@@ -19,8 +19,10 @@ double q(double v) {
 // Slack for a light exactly at a segment end: missions are written rounded to 1e-6 m.
 constexpr double kEndSlack = 1e-6;
 
+// `carried`: metres driven without a light before this segment's start (a route that goes on
+// past a waypoint is one stretch); `trailing` receives the blind metres at its end.
 SegmentHealth checkSegment(const SegmentStep& seg, const RobotMap& robot,
-                           const RouteHealthParams& params) {
+                           const RouteHealthParams& params, double carried, double& trailing) {
     SegmentHealth h;
     const Eigen::Vector2d d = seg.to - seg.from;
     h.length = d.norm();
@@ -44,12 +46,13 @@ SegmentHealth checkSegment(const SegmentStep& seg, const RobotMap& robot,
     }
     std::sort(along.begin(), along.end());
     h.lights_passed = static_cast<int>(along.size());
-    double previous = 0.0;
+    double previous = -carried; // the last light, along this segment (before its start)
     for (const double a : along) {
         h.longest_gap = std::max(h.longest_gap, a - previous);
         previous = a;
     }
     h.longest_gap = std::max(h.longest_gap, h.length - previous);
+    trailing = h.length - previous;
     h.warning = h.longest_gap > params.gap_limit;
     return h;
 }
@@ -72,11 +75,21 @@ RouteHealth checkRouteHealth(const Mission& mission, const RobotMap& robot,
     RouteHealth health;
     health.gap_limit = params.gap_limit;
     health.corridor = params.corridor;
+    double carried = 0.0;              // blind metres at the end of the previous segment
+    const SegmentStep* last = nullptr; // the previous segment, when no jump came after it
     for (size_t i = 0; i < mission.steps.size(); ++i) {
         const auto* seg = std::get_if<SegmentStep>(&mission.steps[i]);
-        if (!seg)
+        if (!seg) {
+            last = nullptr; // a jump is made at a light: the robot has just seen one
             continue;
-        SegmentHealth h = checkSegment(*seg, robot, params);
+        }
+        // A segment that starts where the previous one ended continues its blind stretch.
+        if (!last || (last->to - seg->from).norm() > 1e-3)
+            carried = 0.0;
+        double trailing = 0.0;
+        SegmentHealth h = checkSegment(*seg, robot, params, carried, trailing);
+        carried = trailing;
+        last = seg;
         h.segment = health.segments.size();
         h.step = i;
         health.max_gap = std::max(health.max_gap, h.longest_gap);

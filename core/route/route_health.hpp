@@ -20,12 +20,15 @@ struct RouteHealthParams {
 
 // How well one segment step of a mission is covered by mapped lights.
 struct SegmentHealth {
-    size_t segment = 0;       // 0-based among the mission's segment steps
-    size_t step = 0;          // 0-based index in mission.steps
-    double length = 0.0;      // m
-    int lights_passed = 0;    // light records within `corridor` whose projection is on it
-    double longest_gap = 0.0; // m: longest stretch (start, between lights, end) without one
-    bool warning = false;     // longest_gap > gap_limit
+    size_t segment = 0;    // 0-based among the mission's segment steps
+    size_t step = 0;       // 0-based index in mission.steps
+    double length = 0.0;   // m
+    int lights_passed = 0; // light records within `corridor` whose projection is on it
+    // m: longest stretch without a light ending on this segment (start, between lights, end);
+    // a segment that goes on from the previous one (same point, no jump) counts the blind
+    // metres it brings along
+    double longest_gap = 0.0;
+    bool warning = false; // longest_gap > gap_limit
 };
 
 // The check of a whole mission, segment by segment in driving order.

@@ -4,14 +4,18 @@
 // else.
 #include "test_support.hpp"
 
+#include "main_window.hpp"
+#include "map_scenes.hpp"
 #include "project_document.hpp"
 #include "robot_console.hpp"
 #include "robot_link.hpp"
+#include "robot_map_dock.hpp"
 
 #include "base/sha256.hpp"
 #include "markers/marker_mission.hpp"
 #include "protocol/frame_codec.hpp"
 #include "protocol/messages.hpp"
+#include "route/route.hpp"
 
 #include <QLabel>
 #include <QPushButton>
@@ -51,11 +55,18 @@ class FakeRobot : public QObject {
             if (std::holds_alternative<Hello>(request->body)) {
                 fields = toFields(HelloReply{1, "fake-robot", Role::Controller, true});
             } else if (const auto* up = std::get_if<MissionUpload>(&request->body)) {
-                MarkerMission m =
-                    parseMarkerMission(nlohmann::ordered_json::parse(up->mission_json), "upload");
-                if (lie_)
-                    m.destination.x() += 1.0;
-                stored_ = markerMissionToJson(m).dump();
+                const auto doc = nlohmann::ordered_json::parse(up->mission_json);
+                if (doc.value("format", "") == kMarkerMissionFormat) {
+                    MarkerMission m = parseMarkerMission(doc, "upload");
+                    if (lie_)
+                        m.destination.x() += 1.0;
+                    stored_ = markerMissionToJson(m).dump();
+                } else {
+                    Mission m = parseMission(doc, "upload");
+                    if (lie_)
+                        m.name += " (changed)";
+                    stored_ = missionToJson(m).dump();
+                }
                 fields = toFields(MissionUploadReply{"m1"});
             } else if (const auto* get = std::get_if<MissionGet>(&request->body)) {
                 fields = toFields(MissionGetReply{get->mission_id, stored_, sha256Hex(stored_)});
@@ -80,6 +91,7 @@ class ReadBackTest : public QObject {
     void initTestCase() { test_support::isolateSettings(); }
     void aMissionStoredAsSentIsVerified() { run(false); }
     void aMissionStoredOtherwiseIsAnErrorAndCannotStart() { run(true); }
+    void theActiveStepIsThatOfTheConsolesVerifiedMission();
 
   private:
     void run(bool lie) {
@@ -118,6 +130,41 @@ class ReadBackTest : public QObject {
         }
     }
 };
+
+void ReadBackTest::theActiveStepIsThatOfTheConsolesVerifiedMission() {
+    // The studio uploads the document's route (lights mission), the robot stores it as sent;
+    // telemetry of that mission highlights the step driven, of another mission nothing.
+    FakeRobot robot(false);
+    MainWindow window;
+    window.show();
+    ProjectDocument& doc = *window.document();
+    doc.setLearnedMap(test_support::sampleMap().robot());
+    const UserMap& user = *doc.userMap();
+    doc.addWaypoint(Waypoint{user.lights[0].id, user.lights[0].instances[0], {}});
+    doc.addWaypoint(Waypoint{user.lights[2].id, user.lights[2].instances[0], {}});
+    QVERIFY(doc.mission().has_value());
+    QSignalSpy connected(window.link(), &RobotLink::connected);
+    window.link()->connectToRobot(QStringLiteral("127.0.0.1"), robot.port());
+    QVERIFY(connected.wait(10000));
+    auto* console = window.findChild<RobotConsole*>(QStringLiteral("robotConsole"));
+    QVERIFY(console);
+    QPushButton* upload = nullptr;
+    for (auto* b : console->findChildren<QPushButton*>())
+        if (b->text() == QStringLiteral("Upload"))
+            upload = b;
+    QVERIFY(upload);
+    QTRY_VERIFY_WITH_TIMEOUT(upload->isEnabled(), 10000);
+    QTest::mouseClick(upload, Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(console->missionId(), QStringLiteral("m1"), 10000);
+    protocol::TelemetryEvent e;
+    e.state = protocol::RobotState::Navigating;
+    e.mission = protocol::MissionProgress{"m1", 0, 0.2};
+    emit window.link()->telemetryReceived(e);
+    QVERIFY(window.robotMapDock()->scene()->activeStepItem() != nullptr);
+    e.mission = protocol::MissionProgress{"m7", 0, 0.2};
+    emit window.link()->telemetryReceived(e);
+    QVERIFY(window.robotMapDock()->scene()->activeStepItem() == nullptr);
+}
 
 QTEST_MAIN(ReadBackTest)
 #include "read_back_test.moc"

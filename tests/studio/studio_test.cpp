@@ -529,8 +529,9 @@ void StudioTest::theLiveRobotIsInEveryViewWithItsActiveStep() {
     QVERIFY(inView.has_value());
     QVERIFY2((inView->t - shown.pose.t).norm() < 1e-6,
              qPrintable(QStringLiteral("%1 %2").arg(inView->x()).arg(inView->y())));
-    // The step being driven stands out in the robot map; none once no mission runs.
-    QVERIFY(window.robotMapDock()->scene()->activeStepItem() != nullptr);
+    // A mission this studio did not upload (here: none was) has another numbering: no step is
+    // highlighted for it (read_back_test shows the highlight for the console's own mission).
+    QVERIFY(window.robotMapDock()->scene()->activeStepItem() == nullptr);
     e.mission.reset();
     e.state = protocol::RobotState::Idle;
     e.pose = {rec.pose.x() + 500.0, rec.pose.y(), 0.0}; // far from every record shown

@@ -84,9 +84,10 @@ TEST(RouteHealth, ASegmentWithoutALightIsOneStretchAsLongAsItself) {
     EXPECT_DOUBLE_EQ(h.segments[0].longest_gap, 12.0);
     EXPECT_TRUE(h.segments[0].warning);
     EXPECT_EQ(h.segments[1].lights_passed, 0);
-    EXPECT_DOUBLE_EQ(h.segments[1].longest_gap, 6.0);
-    EXPECT_FALSE(h.segments[1].warning);
-    EXPECT_DOUBLE_EQ(h.max_gap, 12.0);
+    // It goes on from the first segment's end: still blind, 12 + 6 m.
+    EXPECT_DOUBLE_EQ(h.segments[1].longest_gap, 18.0);
+    EXPECT_TRUE(h.segments[1].warning);
+    EXPECT_DOUBLE_EQ(h.max_gap, 18.0);
 }
 
 TEST(RouteHealth, LightsAtTheEndsAndAlongADiagonal) {
@@ -149,4 +150,26 @@ TEST(RouteHealth, ReportObjectHoldsEverySegment) {
     EXPECT_EQ(j["limit_m"], 10.0);
     EXPECT_EQ(j["corridor_m"], 1.0);
     EXPECT_EQ(j["warnings"], 1);
+}
+
+// A route that goes on past a waypoint is one blind stretch: 6 m + 6 m without a light is 12 m,
+// over the limit, flagged on the segment where it crosses it; a jump (made at a light) or a
+// light at the joint starts the count again.
+TEST(RouteHealth, ABlindStretchAcrossAWaypointIsOneStretch) {
+    const RobotMap none = mapWithLights({{-50.0, -50.0}});
+    const Mission joined = missionOf({segment({0, 0}, {6, 0}), segment({6, 0}, {12, 0})});
+    const RouteHealth h = checkRouteHealth(joined, none);
+    ASSERT_EQ(h.segments.size(), 2u);
+    EXPECT_DOUBLE_EQ(h.segments[0].longest_gap, 6.0);
+    EXPECT_FALSE(h.segments[0].warning);
+    EXPECT_DOUBLE_EQ(h.segments[1].longest_gap, 12.0);
+    EXPECT_TRUE(h.segments[1].warning);
+    EXPECT_DOUBLE_EQ(h.max_gap, 12.0);
+
+    const RobotMap atJoint = mapWithLights({{6.0, 0.0}});
+    EXPECT_EQ(checkRouteHealth(joined, atJoint).warnings(), 0);
+
+    const Mission jumped =
+        missionOf({segment({0, 0}, {6, 0}), JumpStep{"l1", "l1", 0.0}, segment({6, 0}, {12, 0})});
+    EXPECT_EQ(checkRouteHealth(jumped, none).warnings(), 0);
 }
