@@ -64,12 +64,14 @@ class LightsLayerItem : public QGraphicsItem {
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
-    static constexpr double kLength = 1.2;    // metres, the tube length of the sample worlds
-    static constexpr double kLabelZoom = 4.0; // px per metre from which labels are drawn
-    static constexpr double kMinZoom = 0.5;   // px per metre from which the tubes are drawn
-    static constexpr double kCell = 40.0;     // metres, side of a culling cell
+    static constexpr double kLength = 1.2; // metres, the tube length of the sample worlds
+    // px per metre from which labels are drawn: a building fitted in a third of the window
+    // (decluttering keeps the ones that fit)
+    static constexpr double kLabelZoom = 2.5;
+    static constexpr double kMinZoom = 0.5; // px per metre from which the tubes are drawn
+    static constexpr double kCell = 40.0;   // metres, side of a culling cell
     // Metres a bar or a label (60 px at kLabelZoom) reaches from its light's centre.
-    static constexpr double kReach = 15.0;
+    static constexpr double kReach = 25.0;
     static constexpr double kPenWidth = 5.0; // px, a bar; a highlighted one is 3 times wider
     static inline const QColor kHighlight{255, 140, 0};
     // Declutter priorities: a highlighted light's label, then one with a crossing tag ('['),

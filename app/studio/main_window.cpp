@@ -201,6 +201,7 @@ MainWindow::MainWindow(QWidget* parent)
         // Back to the document's map: learning may have ended without a new lights map
         // (refused, abandoned, or a marker map); a learned one replaces it when it arrives.
         robotDock_->showDocumentMap();
+        refreshLocalView(); // its outline in the robot map went with the scene's maps
     });
     connect(console_, &RobotConsole::message, this, [this](const QString& m) { showMessage(m); });
     connect(console_, &RobotConsole::error, this,
@@ -556,6 +557,7 @@ void MainWindow::fitAllViews() {
 
 void MainWindow::refreshMaps() {
     userScene_->setMaps(doc_->userMap(), doc_->robotMap());
+    refreshLocalView(); // the robot map's scene was rebuilt: draw the local view's outline again
     userView_->fitToContent();
     // Once more after the layout settled (docks may still be resizing).
     QTimer::singleShot(0, this, [this] { userView_->fitToContent(); });

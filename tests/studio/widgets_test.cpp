@@ -206,7 +206,7 @@ void WidgetsTest::lightsLayerDrawsLabelsThatDoNotOverlap() {
     QVERIFY(contains(drawn, 1));
     QVERIFY(!contains(drawn, 0));
     // Below kLabelZoom no label at all.
-    renderAt(scene, QRectF(-2, -6, 36, 12), 3.0);
+    renderAt(scene, QRectF(-2, -6, 36, 12), 0.8 * widgets::LightsLayerItem::kLabelZoom);
     QVERIFY(layer->lastDrawnLabels().empty());
 }
 
