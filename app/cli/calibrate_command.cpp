@@ -39,16 +39,8 @@ ChessboardSpec parseBoard(const Args& args) {
         if (board.cols < 2 || board.rows < 2)
             throw UsageError("--board needs at least 2x2 inner corners");
     }
-    if (const auto s = args.get("--square")) {
-        try {
-            size_t used = 0;
-            board.square_m = std::stod(*s, &used);
-            if (used != s->size() || !(board.square_m > 0))
-                throw std::exception();
-        } catch (const std::exception&) {
-            throw UsageError("--square needs a positive length in metres, got '" + *s + "'");
-        }
-    }
+    if (const auto s = args.get("--square"))
+        board.square_m = parsePositiveLength("--square", *s);
     return board;
 }
 } // namespace

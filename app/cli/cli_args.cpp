@@ -4,6 +4,8 @@
 #include <QStringList>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 namespace waymark::cli {
 
@@ -73,6 +75,18 @@ Args parseArgs(const std::vector<std::string>& words, const std::vector<std::str
         if (parser.isSet(bare(o)))
             args.options[o] = {"1"}; // a flag given twice is still one flag
     return args;
+}
+
+double parsePositiveLength(const std::string& option, const std::string& text,
+                           const std::string& hint) {
+    try {
+        size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size() && std::isfinite(v) && v > 0)
+            return v;
+    } catch (const std::exception&) {
+    }
+    throw UsageError(option + " needs a positive length in metres" + hint + ", got '" + text + "'");
 }
 
 } // namespace waymark::cli

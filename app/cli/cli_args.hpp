@@ -34,4 +34,9 @@ struct Args {
 Args parseArgs(const std::vector<std::string>& words, const std::vector<std::string>& valueOptions,
                const std::vector<std::string>& flagOptions = {});
 
+// Returns `text`, the value of `option`, as a finite length > 0 in metres; else a UsageError
+// "<option> needs a positive length in metres<hint>, got '<text>'".
+double parsePositiveLength(const std::string& option, const std::string& text,
+                           const std::string& hint = "");
+
 } // namespace waymark::cli

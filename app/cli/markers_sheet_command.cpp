@@ -42,18 +42,6 @@ Exit status: 0 written, 1 the file could not be written, 2 bad labels or options
 does not fit the symbol, a size that is not positive or does not fit the paper).
 )";
 
-double parseSide(const std::string& text) {
-    try {
-        size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size() && std::isfinite(v) && v > 0)
-            return v;
-    } catch (const std::exception&) {
-    }
-    throw UsageError("--size needs a positive length in metres (0.08 for 8 cm), got '" + text +
-                     "'");
-}
-
 int parseSymbol(const std::string& text) {
     try {
         size_t used = 0;
@@ -102,7 +90,7 @@ int markersSheetCommand(const std::vector<std::string>& words, Io io) {
         throw UsageError(std::string("--labels: ") + e.what());
     }
     if (const auto size = args.get("--size"))
-        request.side_m = parseSide(*size);
+        request.side_m = parsePositiveLength("--size", *size, " (0.08 for 8 cm)");
     if (const auto paper = args.get("--paper")) {
         if (*paper == "a4" || *paper == "A4")
             request.paper = widgets::SheetPaper::A4;

@@ -33,17 +33,6 @@ one. Each segment over the limit gets a line on stderr (the exit status stays 0)
 (segment: 0-based among the segments; step: 0-based index in the mission's "steps").
 )";
 
-double parseGapLimit(const std::string& text) {
-    try {
-        size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size() && std::isfinite(v) && v > 0)
-            return v;
-    } catch (const std::exception&) {
-    }
-    throw UsageError("--gap-limit needs a positive length in metres, got '" + text + "'");
-}
-
 // One line per segment over the limit, in driving order.
 void printWarnings(const RouteHealth& health, std::ostream& err) {
     for (const auto& s : health.segments) {
@@ -71,7 +60,7 @@ int routeCommand(const std::vector<std::string>& words, Io io) {
         throw UsageError("expected 'route convert'");
     RouteHealthParams healthParams;
     if (const auto g = args.get("--gap-limit"))
-        healthParams.gap_limit = parseGapLimit(*g);
+        healthParams.gap_limit = parsePositiveLength("--gap-limit", *g);
     const RobotMap robot = loadRobotMap(args.require("--robot-map"));
     const UserMap user = loadUserMap(args.require("--user-map"));
     const std::string routePath = args.require("--route");

@@ -201,7 +201,7 @@ MainWindow::MainWindow(QWidget* parent)
         // Back to the document's map: learning may have ended without a new lights map
         // (refused, abandoned, or a marker map); a learned one replaces it when it arrives.
         robotDock_->showDocumentMap();
-        refreshLocalView(); // its outline in the robot map went with the scene's maps
+        refreshLocalViewOutline(); // it went with the scene's maps
     });
     connect(console_, &RobotConsole::message, this, [this](const QString& m) { showMessage(m); });
     connect(console_, &RobotConsole::error, this,
@@ -557,7 +557,7 @@ void MainWindow::fitAllViews() {
 
 void MainWindow::refreshMaps() {
     userScene_->setMaps(doc_->userMap(), doc_->robotMap());
-    refreshLocalView(); // the robot map's scene was rebuilt: draw the local view's outline again
+    refreshLocalViewOutline(); // the robot map's scene was rebuilt
     userView_->fitToContent();
     // Once more after the layout settled (docks may still be resizing).
     QTimer::singleShot(0, this, [this] { userView_->fitToContent(); });
@@ -601,7 +601,12 @@ void MainWindow::refreshLocalView() {
     userScene_->frame()->setFrame(QPointF(v.centre.x(), v.centre.y()),
                                   QSizeF(v.half_size.x(), v.half_size.y()));
     localView_->showView(v, doc_->graph(), doc_->currentRoute());
+    refreshLocalViewOutline();
+}
+
+void MainWindow::refreshLocalViewOutline() {
     // The local view's window, seen in the robot map: the records it shows, and its anchor.
+    const LocalView& v = doc_->localView();
     std::vector<QPointF> records;
     std::optional<QPointF> anchor;
     if (const RobotMap* robot = doc_->robotMap())

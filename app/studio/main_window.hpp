@@ -81,6 +81,8 @@ class MainWindow : public QMainWindow {
     void refreshRoute();
     void refreshMission();
     void refreshLocalView();
+    // Draws the local view's window in the robot map again (its scene clears it with its maps).
+    void refreshLocalViewOutline();
     void updateTitle();
     void showMessage(const QString& text, bool error = false);
     void log(const QString& level, const QString& text);

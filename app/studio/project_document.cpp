@@ -18,6 +18,20 @@
 
 namespace waymark::studio {
 
+namespace {
+// Writes `text` to `path` through a temporary renamed over it (QSaveFile); returns why it
+// failed, empty on success.
+QString writeAtomically(const QString& path, const std::string& text) {
+    QSaveFile file(path);
+    if (file.open(QIODevice::WriteOnly) &&
+        file.write(text.data(), static_cast<qint64>(text.size())) ==
+            static_cast<qint64>(text.size()) &&
+        file.commit())
+        return {};
+    return file.errorString();
+}
+} // namespace
+
 ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent) {
     connect(&undo_, &QUndoStack::cleanChanged, this,
             [this](bool clean) { emit modifiedChanged(!clean); });
@@ -120,13 +134,9 @@ bool ProjectDocument::exportGeoJson(const QString& path, QString* error) const {
             *error = tr("Cannot export: %1").arg(QString::fromUtf8(e.what()));
         return false;
     }
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(text.data(), static_cast<qint64>(text.size())) !=
-            static_cast<qint64>(text.size()) ||
-        !file.commit()) {
+    if (const QString why = writeAtomically(path, text); !why.isEmpty()) {
         if (error)
-            *error = tr("%1: cannot export: %2").arg(path, file.errorString());
+            *error = tr("%1: cannot export: %2").arg(path, why);
         return false;
     }
     return true;
@@ -145,13 +155,9 @@ bool ProjectDocument::save(const QString& path, QString* error) {
     if (state_.marker)
         data.marker_map = *state_.marker;
     const std::string text = projectToJsonText(data);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(text.data(), static_cast<qint64>(text.size())) !=
-            static_cast<qint64>(text.size()) ||
-        !file.commit()) {
+    if (const QString why = writeAtomically(path, text); !why.isEmpty()) {
         if (error)
-            *error = tr("%1: cannot save: %2").arg(path, file.errorString());
+            *error = tr("%1: cannot save: %2").arg(path, why);
         return false;
     }
     path_ = path;

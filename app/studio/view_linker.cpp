@@ -25,6 +25,8 @@ ViewLinker::ViewLinker(ProjectDocument* doc, widgets::MapView* userView,
     connect(robotView_, &widgets::MapView::sceneHovered, this, &ViewLinker::onRobotHover);
     connect(userView_, &widgets::MapView::hoverLeft, this, [this] { apply({}, {}); });
     connect(robotView_, &widgets::MapView::hoverLeft, this, [this] { apply({}, {}); });
+    // New maps are drawn by new layers, without highlight: apply the next one in full.
+    connect(doc_, &ProjectDocument::mapsChanged, this, [this] { applied_ = false; });
 }
 
 void ViewLinker::onUserHover(QPointF p) {
@@ -91,6 +93,11 @@ void ViewLinker::highlightMissionStep(int row) {
 
 void ViewLinker::apply(const std::vector<std::string>& records,
                        const std::vector<std::string>& lights) {
+    // Hover asks again on every mouse move: nothing to do while the cursor stays on a light.
+    if (applied_ && records == records_ && lights == lights_)
+        return;
+    applied_ = true;
+    records_ = records, lights_ = lights;
     localView_->setHighlightedLights(lights);
     if (widgets::LightsLayerItem* item = robotScene_->lights(); item && doc_->robotMap()) {
         std::vector<size_t> idx;

@@ -50,6 +50,9 @@ class ViewLinker : public QObject {
     widgets::MapView* robotView_;
     widgets::RobotMapScene* robotScene_;
     widgets::LocalViewWidget* localView_;
+    // The highlight last applied (until the maps change).
+    std::vector<std::string> records_, lights_;
+    bool applied_ = false;
 };
 
 } // namespace waymark::studio

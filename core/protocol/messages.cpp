@@ -80,6 +80,15 @@ bool isHexDigest(const std::string& s) {
            std::all_of(s.begin(), s.end(), [](unsigned char ch) { return std::isxdigit(ch) != 0; });
 }
 
+// Returns field `key` of `c`, 64 hex digits (a SHA-256); else fails naming it.
+std::string requireDigest(const JsonCursor& c, const std::string& key) {
+    const JsonCursor s = c.child(key);
+    std::string digest = s.string();
+    if (!isHexDigest(digest))
+        s.fail("expected 64 hex digits, got " + s.value().dump());
+    return digest;
+}
+
 std::string lowercase(std::string s) {
     for (char& ch : s)
         ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
@@ -152,10 +161,7 @@ void readBody(const JsonCursor& c, LearnStop&) {
 void readBody(const JsonCursor& c, MissionUpload& b) {
     c.rejectUnknownKeys({"type", "id", "mission_json", "sha256"});
     b.mission_json = c.requireNonEmptyString("mission_json");
-    const JsonCursor s = c.child("sha256");
-    b.sha256 = s.string();
-    if (!isHexDigest(b.sha256))
-        s.fail("expected 64 hex digits, got " + s.value().dump());
+    b.sha256 = requireDigest(c, "sha256");
 }
 
 void readBody(const JsonCursor& c, MissionGet& b) {
@@ -660,10 +666,7 @@ MissionGetReply parseMissionGetReply(const nlohmann::ordered_json& fields) {
     MissionGetReply r;
     r.mission_id = c.requireNonEmptyString("mission_id");
     r.mission_json = c.requireNonEmptyString("mission_json");
-    const JsonCursor s = c.child("sha256");
-    r.sha256 = s.string();
-    if (!isHexDigest(r.sha256))
-        s.fail("expected 64 hex digits, got " + s.value().dump());
+    r.sha256 = requireDigest(c, "sha256");
     return r;
 }
 
