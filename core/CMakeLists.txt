@@ -68,6 +68,25 @@ waymark_core_layer(markers
   USES waymark_camera waymark_geometry
   PRIVATE PkgConfig::DMTX)
 
+# The topological modality's algorithms (corridor classification, topological maps); a peer of
+# lights and markers.
+waymark_core_layer(topo
+  SOURCES
+    topo/centre_line_controller.cpp
+    topo/corridor_classifier.cpp
+    topo/corridor_features.cpp
+    topo/corridor_types.cpp
+    topo/curve_segmentation.cpp
+    topo/depth_curve.cpp
+    topo/topo_belief.cpp
+    topo/topo_explorer.cpp
+    topo/corridor_driver.cpp
+    topo/topo_map.cpp
+    topo/topo_map_io.cpp
+    topo/topo_mission.cpp
+    topo/topo_planner.cpp
+  USES waymark_camera waymark_geometry Boost::headers)
+
 waymark_core_layer(route
   SOURCES
     route/geojson_export.cpp
@@ -99,7 +118,8 @@ waymark_core_layer(robot
     robot/markers_modality.cpp
     robot/modality.cpp
     robot/robot_runtime.cpp
-  USES waymark_nav waymark_markers waymark_protocol)
+    robot/topo_modality.cpp
+  USES waymark_nav waymark_markers waymark_topo waymark_protocol)
 
 waymark_core_layer(sim
   SOURCES
@@ -108,7 +128,9 @@ waymark_core_layer(sim
     sim/chessboard_render.cpp
     sim/code_render.cpp
     sim/corridor_graph.cpp
+    sim/corridor_topology.cpp
     sim/corridor_walls.cpp
+    sim/depth_camera.cpp
     sim/diff_drive.cpp
     sim/head_camera.cpp
     sim/learning_evaluation.cpp
@@ -126,7 +148,10 @@ waymark_core_layer(sim
     sim/scenario_sweep.cpp
     sim/sim_backend.cpp
     sim/step_model.cpp
+    sim/topo_scenario.cpp
+    sim/topo_scenario_runner.cpp
     sim/user_map_evaluation.cpp
+    sim/wall_raycast.cpp
     sim/world.cpp
   USES waymark_robot
   PRIVATE Threads::Threads)

@@ -35,6 +35,10 @@ waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pix
   core/lights/robot_map_test.cpp core/lights/loop_closing_test.cpp
   core/lights/least_squares_user_map_test.cpp)
 target_include_directories(lights_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+waymark_add_test(topo_test core/topo/corridor_classifier_test.cpp core/topo/depth_curve_test.cpp
+  core/topo/curve_segmentation_test.cpp core/topo/corridor_features_test.cpp
+  core/topo/centre_line_controller_test.cpp core/topo/depth_scene.cpp)
+waymark_add_test(topo_map_test core/topo/topo_explorer_test.cpp) # maps, belief, loop closing
 waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp
   core/pipeline/real_odometry_test.cpp LABEL pipeline TIMEOUT 600)
 waymark_add_test(route_test core/route/route_conversion_test.cpp core/route/local_view_test.cpp

@@ -9,6 +9,8 @@
 #include "sim/scenario.hpp"
 #include "sim/scenario_runner.hpp"
 #include "sim/scenario_sweep.hpp"
+#include "sim/topo_scenario_runner.hpp"
+#include "topo/topo_map_io.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -146,6 +148,20 @@ int scenarioCommand(const std::vector<std::string>& words, Io io) {
     const std::string reportPath = args.require("--report");
 
     const Scenario scenario = loadScenario(args.positional[1]);
+    if (scenario.topo) {
+        if (args.get("--robot"))
+            throw UsageError("--robot drives the lights modality only");
+        const TopoRunOutput run =
+            runTopoScenario(scenario, [&](const std::string& m) { io.err << m << '\n'; });
+        if (const auto dir = args.get("--out")) {
+            std::filesystem::create_directories(*dir);
+            writeJsonFileAtomic((std::filesystem::path(*dir) / "topo-map.json").string(),
+                                topoMapToJson(run.map, run.map_id));
+        }
+        writeJsonFileAtomic(reportPath, run.report);
+        io.out << run.report.dump(2) << '\n';
+        return kExitOk;
+    }
     if (scenario.markers) {
         if (args.get("--robot"))
             throw UsageError("--robot drives the lights modality only");

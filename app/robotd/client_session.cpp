@@ -231,6 +231,7 @@ void ClientSession::handle(const protocol::Request& request) {
                 if (const auto r = rt.checkCarry())
                     return fail(id, r->code, r->message);
                 sim->place(Pose2(body.x, body.y, body.theta));
+                rt.robotCarried();
                 reply(id);
             } else {
                 fail(id, errc::kUnknownType, "unhandled request");

@@ -59,6 +59,12 @@ class Modality {
     virtual CommandResult checkCarryWhileLearning() const { return std::nullopt; }
     // One control period while learning, after the drive.
     virtual void tickLearning() = 0;
+    // The drive command (v m/s, w rad/s) for this period when the modality drives itself while
+    // learning (exploration); nothing when the operator drives (teleop, tours).
+    virtual std::optional<std::pair<double, double>> learningDrive() { return std::nullopt; }
+    // Someone carried the robot to another place (sim.place): what it knew of where it is on
+    // its map is void.
+    virtual void carried() {}
     // Refuses ending the learning now; learning goes on (e.g. a sweep is running).
     virtual CommandResult canStopLearning() const { return std::nullopt; }
     // Ends learning: on success the new map is this modality's current map, named `mapId`. On

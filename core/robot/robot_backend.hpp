@@ -3,6 +3,7 @@
 #include "camera/camera_model.hpp"
 #include "geometry/pose2.hpp"
 #include "lights/robot_map.hpp"
+#include "topo/depth_frame.hpp"
 
 #include <opencv2/core.hpp>
 
@@ -92,6 +93,15 @@ class RobotBackend {
     virtual bool walking() const { return false; }
     // Stops a move at once (emergency stop); the robot stays where it is.
     virtual void stopWalk() {}
+
+    // --- A depth camera looking forward (topological modality); a robot without one keeps these.
+    // Returns the depth camera's full-image pinhole model, nothing when the robot has none.
+    virtual const CameraIntrinsics* depthCamera() const { return nullptr; }
+    // Takes a depth image now: rows [firstRow, firstRow + rows) of the full image.
+    virtual DepthFrame captureDepth(int firstRow, int rows) {
+        (void)firstRow, (void)rows;
+        return {};
+    }
 
     // --- Simulation only: the simulator's facet (ground truth, tours, carrying), nullptr on a
     // real robot.

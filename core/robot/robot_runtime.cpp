@@ -1,5 +1,7 @@
 #include "robot/robot_runtime.hpp"
 
+#include "robot/topo_modality.hpp"
+
 #include "base/input_error.hpp"
 #include "base/json_file.hpp"
 
@@ -19,10 +21,24 @@ RobotRuntime::RobotRuntime(std::unique_ptr<RobotBackend> backend, RuntimeConfig 
     lights_ = lights.get(), markers_ = markers.get();
     modalities_.push_back(std::move(lights));
     modalities_.push_back(std::move(markers));
+    // The topological modality plugs in through the same seam a new modality would use.
+    addModality([](const ModalityHost& host) { return std::make_unique<TopoModality>(host); });
 }
 
 void RobotRuntime::addModality(const ModalityFactory& make) {
     modalities_.push_back(make(host_));
+}
+
+Modality* RobotRuntime::findModality(const std::string& name) const {
+    for (const auto& m : modalities_)
+        if (m->name() == name)
+            return m.get();
+    return nullptr;
+}
+
+void RobotRuntime::robotCarried() {
+    for (const auto& m : modalities_)
+        m->carried();
 }
 
 std::vector<RuntimeEvent> RobotRuntime::takeEvents() {
@@ -37,7 +53,9 @@ void RobotRuntime::tick() {
     if (state_ == RobotState::Learning && learning_->holdsStill()) {
         // The robot stands still (a head sweep).
     } else if (state_ == RobotState::Learning) {
-        if (tourRunning_) {
+        if (auto own = learning_->learningDrive()) {
+            std::tie(v, w) = *own; // the modality explores by itself
+        } else if (tourRunning_) {
             SimulationFacet* sim = backend_->simulation(); // tours run only when simulated
             if (auto cmd = sim->tourCommand()) {
                 std::tie(v, w) = *cmd;

@@ -31,6 +31,11 @@ class RobotRuntime {
     // selects it by its name.
     void addModality(const ModalityFactory& make);
 
+    // A person carried the robot (sim.place): modalities forget where it was on their map.
+    void robotCarried();
+    // Returns the modality named `name`, nullptr when there is none.
+    Modality* findModality(const std::string& name) const;
+
     // Advances the robot by one control period.
     void tick();
 

@@ -6,6 +6,8 @@
 #include "markers/marker_navigation.hpp"
 #include "nav/mission_executor.hpp"
 #include "protocol/messages.hpp"
+#include "topo/corridor_driver.hpp"
+#include "topo/topo_explorer.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -16,6 +18,16 @@ namespace waymark {
 // The robot's state is the one the wire carries (protocol/messages.hpp): one enum, one
 // spelling ("idle", "learning", "navigating", "paused", "stopped").
 using protocol::RobotState;
+
+// Topological modality (a wheeled robot with a forward depth camera).
+struct TopoConfig {
+    double depth_period = 0.2;     // s between depth frames
+    ObservationParams observation; // depth curve, segmentation and the eight thresholds
+    CorridorDriverParams driver;
+    ExplorerParams explorer;         // loop closing's observation model, k >= 4, policy seed
+    double max_explore_m = 800;      // exploration ends after this odometry distance
+    int max_localize_junctions = 40; // a mission fails when the robot is not localised by then
+};
 
 struct RuntimeConfig {
     double dt = 0.05;           // control period, s of robot time
@@ -35,6 +47,7 @@ struct RuntimeConfig {
     double head_speed = 2.0;     // rad/s, the head's panning speed
     // The detector run on every head image: the robot-frame settings unless a test says otherwise.
     CodeDetectorParams code_detector = CodeDetectorParams::forRobotFrames();
+    TopoConfig topo;
 };
 
 // A refused command: a protocol error code (docs/protocol.md) and a message.

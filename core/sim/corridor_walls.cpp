@@ -87,6 +87,22 @@ std::vector<WallSegment> corridorWalls(const World& world) {
         const Eigen::Vector2d a0 = a - h * u, b0 = b + h * u;
         quads.push_back({a0 - h * n, b0 - h * n, b0 + h * n, a0 + h * n});
     }
+    // An open door is one more rectangle on the corridor's side: the union opens the wall there
+    // and walls the recess.
+    for (const WorldDoor& d : world.doors) {
+        const auto ia = world.nodes.find(d.from), ib = world.nodes.find(d.to);
+        if (ia == world.nodes.end() || ib == world.nodes.end())
+            continue;
+        const Eigen::Vector2d u = (ib->second - ia->second).normalized();
+        const Eigen::Vector2d n = (d.left ? 1.0 : -1.0) * Eigen::Vector2d(-u.y(), u.x());
+        const Eigen::Vector2d mid = ia->second + d.at * u + h * n;
+        const Eigen::Vector2d p0 = mid - 0.5 * d.width * u, p1 = mid + 0.5 * d.width * u;
+        const Eigen::Vector2d q0 = p0 + d.depth * n, q1 = p1 + d.depth * n;
+        if (d.left)
+            quads.push_back({p0, p1, q1, q0});
+        else
+            quads.push_back({p1, p0, q0, q1});
+    }
     std::vector<WallSegment> out;
     for (size_t qi = 0; qi < quads.size(); ++qi)
         for (size_t s = 0; s < 4; ++s) {
@@ -124,6 +140,12 @@ std::vector<WallSegment> worldWalls(const World& world) {
     for (const auto& line : world.walls)
         for (size_t i = 0; i + 1 < line.size(); ++i)
             out.push_back({line[i], line[i + 1]});
+    for (const WorldObstacle& o : world.obstacles) {
+        const Eigen::Vector2d c(o.x, o.y), hx(0.5 * o.width, 0), hy(0, 0.5 * o.depth);
+        const Eigen::Vector2d p[4] = {c - hx - hy, c + hx - hy, c + hx + hy, c - hx + hy};
+        for (int i = 0; i < 4; ++i)
+            out.push_back({p[i], p[(i + 1) % 4]});
+    }
     return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include "markers/head_geometry.hpp"
 #include "sim/code_render.hpp"
+#include "sim/wall_raycast.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -188,22 +189,7 @@ const cv::Mat& HeadCameraRenderer::symbolImage(const std::string& label, int mod
 
 void HeadCameraRenderer::castColumns(const Eigen::Vector2d& cam, const Eigen::Vector2d& fwd,
                                      const Eigen::Vector2d& right) {
-    for (int u = 0; u < spec_.width; ++u) {
-        const Eigen::Vector2d d = fwd + ((u - camera_.cx) / camera_.fx) * right;
-        ColumnHit best;
-        for (size_t w = 0; w < walls_.size(); ++w) {
-            const Eigen::Vector2d e = walls_[w].b - walls_[w].a;
-            const double den = cross2(d, e);
-            if (std::abs(den) < 1e-12)
-                continue;
-            const Eigen::Vector2d ac = walls_[w].a - cam;
-            const double t = cross2(ac, e) / den; // depth: d has unit forward component
-            const double s = cross2(ac, d) / den; // fraction along the wall
-            if (t > 1e-4 && t < best.depth && s >= 0.0 && s <= 1.0)
-                best = {int(w), t, s * e.norm()};
-        }
-        hits_[size_t(u)] = best;
-    }
+    castWallColumns(walls_, cam, fwd, right, spec_.width, camera_.cx, camera_.fx, hits_);
 }
 
 void HeadCameraRenderer::shadeScene(const Eigen::Vector2d& cam, const Eigen::Vector2d& fwd,

@@ -4,6 +4,7 @@
 #include "geometry/pose2.hpp"
 #include "markers/code_encoder.hpp"
 #include "sim/corridor_walls.hpp"
+#include "sim/wall_raycast.hpp"
 #include "sim/world.hpp"
 
 #include <Eigen/Geometry>
@@ -76,12 +77,6 @@ class HeadCameraRenderer {
         double s0, s1, h0, h1;
         std::uint8_t grey;
     };
-    struct ColumnHit {
-        int wall = -1;
-        double depth = 1e9; // along the optical axis
-        double s = 0.0;     // metres from the wall's first end
-    };
-
     void castColumns(const Eigen::Vector2d& cam, const Eigen::Vector2d& fwd,
                      const Eigen::Vector2d& right);
     void shadeScene(const Eigen::Vector2d& cam, const Eigen::Vector2d& fwd,

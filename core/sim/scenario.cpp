@@ -76,6 +76,16 @@ class ScenarioParser {
             scenario_.markers = parseMarkersSpec(root_, scenario_.world);
             return std::move(scenario_);
         }
+        if (scenario_.modality == "topo") {
+            root_.rejectUnknownKeys({"format", "version", "name", "world", "modality", "seed",
+                                     "robot", "explore", "localize", "tasks"});
+            scenario_.name = root_.requireNonEmptyString("name");
+            parseWorldField();
+            parseSeed();
+            parseRobot();
+            scenario_.topo = parseTopoSpec(root_, scenario_.world);
+            return std::move(scenario_);
+        }
         scenario_.name = root_.requireNonEmptyString("name");
         parseWorldField();
         components_ = components(scenario_.world);
@@ -134,6 +144,8 @@ class ScenarioParser {
             return;
         if (strict_)
             r->rejectUnknownKeys({"wheel_base", "speed", "odometry"});
+        if (scenario_.modality == "topo")
+            r->rejectUnknownKeys({"wheel_base", "speed", "odometry", "depth"});
         RobotSpec& spec = scenario_.robot;
         spec.wheel_base = r->optionalPositive("wheel_base", spec.wheel_base);
         spec.speed = r->optionalPositive("speed", spec.speed);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "sim/markers_scenario.hpp"
+#include "sim/topo_scenario.hpp"
 #include "sim/world.hpp"
 
 #include <optional>
@@ -58,6 +59,7 @@ struct Scenario {
     std::vector<ScenarioRoute> routes;
     FaultSpec faults;
     std::optional<MarkersSpec> markers; // modality "markers": robot, learn and tasks
+    std::optional<TopoSpec> topo;       // modality "topo": depth camera, explore, localize, tasks
 };
 
 // Parses a scenario object; relative world paths resolve against `baseDir`. Errors inside a

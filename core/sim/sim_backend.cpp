@@ -8,6 +8,7 @@
 #include "sim/light_faults.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -44,8 +45,25 @@ SimBackend::SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpe
         steps_ = std::make_unique<StepModel>(steps, Gait{m->robot.walk_speed, m->robot.turn_speed},
                                              seed * 7919u + 13u);
     }
+    if (const auto& t = scenario_.topo) {
+        // The wheeled robot starts where exploration starts, facing its corridor.
+        const Eigen::Vector2d a = scenario_.world.nodes.at(t->explore.start);
+        const Eigen::Vector2d b = scenario_.world.nodes.at(t->explore.toward);
+        start = Pose2(a, std::atan2((b - a).y(), (b - a).x()));
+        depth_ = t->depth;
+        depthIntrinsics_ = t->depth.intrinsics();
+        walls_ = worldWalls(scenario_.world);
+        depthRng_.seed(seed * 40503u + 17u);
+    }
     robot_ = std::make_unique<DiffDriveRobot>(scenario_.robot, start, seed);
     truth_.push_back({0.0, start});
+}
+
+DepthFrame SimBackend::captureDepth(int firstRow, int rows) {
+    if (!depth_)
+        return {};
+    return renderDepth(walls_, scenario_.world.ceiling.height, robot_->truePose(), *depth_,
+                       firstRow, rows, depthRng_, robot_->time());
 }
 
 void SimBackend::drive(double v, double w, double dt) {

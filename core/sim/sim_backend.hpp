@@ -3,6 +3,7 @@
 #include "robot/robot_backend.hpp"
 #include "sim/autopilot.hpp"
 #include "sim/ceiling_camera.hpp"
+#include "sim/depth_camera.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/head_camera.hpp"
 #include "sim/scenario.hpp"
@@ -37,6 +38,12 @@ class SimBackend : public RobotBackend, public SimulationFacet {
     bool walking() const override { return moving_; }
     void stopWalk() override { moving_ = false; }
 
+    // A topological scenario's wheeled robot: the forward depth camera.
+    const CameraIntrinsics* depthCamera() const override {
+        return depth_ ? &depthIntrinsics_ : nullptr;
+    }
+    DepthFrame captureDepth(int firstRow, int rows) override;
+
     SimulationFacet* simulation() override { return this; }
     const SimulationFacet* simulation() const override { return this; }
     Pose2 truePose() const override { return robot_->truePose(); }
@@ -68,6 +75,11 @@ class SimBackend : public RobotBackend, public SimulationFacet {
     std::optional<std::string> pendingMark_;
     std::vector<std::pair<double, Pose2>> truth_;
     std::set<std::string> passed_;
+    // Topological scenarios only.
+    std::optional<DepthCameraSpec> depth_;
+    CameraIntrinsics depthIntrinsics_;
+    std::vector<WallSegment> walls_;
+    std::mt19937 depthRng_;
     // Markers scenarios only.
     std::unique_ptr<HeadCameraRenderer> head_;
     HeadCameraInfo headInfo_;

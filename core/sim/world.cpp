@@ -170,6 +170,64 @@ void parseWindows(const JsonCursor& root, World& w) {
     }
 }
 
+void parseDoors(const JsonCursor& root, World& w) {
+    const auto doors = root.optionalArray("doors");
+    if (!doors)
+        return;
+    for (const JsonCursor& c : doors->items()) {
+        c.expectObject();
+        c.rejectUnknownKeys({"edge", "at", "side", "width", "depth"});
+        WorldDoor door;
+        const JsonCursor edge = c.requireArray("edge");
+        if (edge.size() != 2)
+            edge.fail("expected 2 node names [from, to], got " + items(edge.size()));
+        door.from = edge.at(0).string();
+        door.to = edge.at(1).string();
+        const bool joined = std::any_of(w.edges.begin(), w.edges.end(), [&](const CorridorEdge& e) {
+            return (e.from == door.from && e.to == door.to) ||
+                   (e.from == door.to && e.to == door.from);
+        });
+        if (!joined)
+            edge.fail("no corridor joins \"" + door.from + "\" and \"" + door.to + "\"");
+        door.width = c.optionalPositive("width", door.width);
+        door.depth = c.optionalPositive("depth", door.depth);
+        door.at = c.requireNumber("at");
+        const double length = (w.nodes.at(door.to) - w.nodes.at(door.from)).norm();
+        // The recess must open onto the corridor's own wall, clear of the junctions' corners.
+        const double margin = 0.5 * (w.corridor_width + door.width);
+        if (door.at < margin || door.at > length - margin)
+            c.failAt("at", "a door " + std::to_string(door.width) + " m wide must be between " +
+                               std::to_string(margin) + " and " + std::to_string(length - margin) +
+                               " m along the " + std::to_string(length) + " m corridor");
+        const std::string side = c.requireNonEmptyString("side");
+        if (side != "left" && side != "right")
+            c.failAt("side", "expected \"left\" or \"right\", got \"" + side + "\"");
+        door.left = side == "left";
+        w.doors.push_back(std::move(door));
+    }
+}
+
+void parseObstacles(const JsonCursor& root, World& w) {
+    const auto obstacles = root.optionalArray("obstacles");
+    if (!obstacles)
+        return;
+    for (const JsonCursor& c : obstacles->items()) {
+        c.expectObject();
+        c.rejectUnknownKeys({"x", "y", "size"});
+        WorldObstacle o;
+        o.x = c.requireNumber("x");
+        o.y = c.requireNumber("y");
+        const JsonCursor size = c.requireArray("size");
+        if (size.size() != 2)
+            size.fail("expected 2 numbers [width, depth], got " + items(size.size()));
+        o.width = size.at(0).number();
+        o.depth = size.at(1).number();
+        if (o.width <= 0 || o.depth <= 0)
+            size.fail("width and depth must be positive");
+        w.obstacles.push_back(o);
+    }
+}
+
 Json pointJson(const Eigen::Vector2d& p) {
     return Json::array({p.x(), p.y()});
 }
@@ -243,7 +301,7 @@ World parseWorld(const nlohmann::ordered_json& j, const std::string& source,
     checkFormat(j, source, kWorldFormat, kWorldVersion, pointerPrefix);
     const JsonCursor root(j, source, pointerPrefix);
     root.rejectUnknownKeys({"format", "version", "name", "corridors", "ceiling", "lights", "codes",
-                            "walls", "windows"});
+                            "walls", "windows", "doors", "obstacles"});
     World w;
     w.name = root.requireNonEmptyString("name");
     parseCorridors(root.requireObject("corridors"), w);
@@ -252,6 +310,8 @@ World parseWorld(const nlohmann::ordered_json& j, const std::string& source,
     parseCodes(root, w);
     parseWalls(root, w);
     parseWindows(root, w);
+    parseDoors(root, w);
+    parseObstacles(root, w);
     return w;
 }
 
@@ -322,6 +382,23 @@ nlohmann::ordered_json worldToOrderedJson(const World& world) {
             windows.push_back(
                 {{"x", win.x}, {"y", win.y}, {"radius", win.radius}, {"intensity", win.intensity}});
         j["windows"] = windows;
+    }
+    if (!world.doors.empty()) {
+        Json doors = Json::array();
+        for (const WorldDoor& d : world.doors)
+            doors.push_back({{"edge", Json::array({d.from, d.to})},
+                             {"at", d.at},
+                             {"side", d.left ? "left" : "right"},
+                             {"width", d.width},
+                             {"depth", d.depth}});
+        j["doors"] = doors;
+    }
+    if (!world.obstacles.empty()) {
+        Json obstacles = Json::array();
+        for (const WorldObstacle& o : world.obstacles)
+            obstacles.push_back(
+                {{"x", o.x}, {"y", o.y}, {"size", Json::array({o.width, o.depth})}});
+        j["obstacles"] = obstacles;
     }
     return j;
 }

@@ -32,6 +32,21 @@ struct CorridorEdge {
     std::string from, to;
 };
 
+// An open door on a corridor wall: a recess `width` wide and `depth` deep whose middle is `at`
+// metres from `from` toward `to`, on the left or right of that direction. Depth sensors see it
+// as a narrow outlet (the topological modality must not take it for a corridor).
+struct WorldDoor {
+    std::string from, to;
+    double at = 0.0;
+    bool left = true;
+    double width = 0.9, depth = 0.6;
+};
+
+// A box standing in a corridor (axis-aligned, centred on x, y; metres).
+struct WorldObstacle {
+    double x = 0, y = 0, width = 0.5, depth = 0.5;
+};
+
 struct Ceiling {
     double height = 2.6, spacing = 5.0, light_length = 1.2, light_width = 0.15;
 };
@@ -49,6 +64,8 @@ struct World {
     std::vector<WorldCode> codes;
     std::vector<std::vector<Eigen::Vector2d>> walls;
     std::vector<WorldWindow> windows;
+    std::vector<WorldDoor> doors;
+    std::vector<WorldObstacle> obstacles;
 
     // Returns the light with this id, or nullptr.
     const WorldLight* findLight(const std::string& id) const;

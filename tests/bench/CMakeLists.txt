@@ -3,7 +3,7 @@
 find_package(benchmark REQUIRED)
 
 add_executable(waymark-bench light_detection_bench.cpp close_loops_bench.cpp protocol_bench.cpp
-  marker_detection_bench.cpp marker_frames.cpp)
+  marker_detection_bench.cpp marker_frames.cpp topo_bench.cpp)
 if(WAYMARK_BUILD_STUDIO)
   target_sources(waymark-bench PRIVATE studio_render_bench.cpp)
   target_link_libraries(waymark-bench PRIVATE waymark_widgets Qt6::Widgets)

@@ -17,7 +17,7 @@ LAYERS = [
     ["base"],               # input errors, JSON cursor and atomic files, sha256
     ["geometry"],           # Pose2, angles
     ["camera"],             # camera model and calibration: real hardware, not simulation
-    ["lights", "markers"],  # the modalities' algorithms and their formats
+    ["lights", "markers", "topo"],  # the modalities' algorithms and their formats
     ["route"],              # routes, local view, conversion to robot routes, GeoJSON
     ["nav"],                # on-robot navigation
     ["protocol"],           # the wire format

@@ -128,15 +128,41 @@ TEST(ScenarioTest, WorldPathIsRelativeToTheScenarioFile) {
 
 // The topo modality is not implemented yet: its fields stay open (markers and lights are
 // strict; see markers_scenario_test for the markers fields).
-TEST(ScenarioTest, TopoModalityAllowsUnknownFields) {
+TEST(ScenarioTest, TopoScenarioFieldsAreChecked) {
     const ScenarioDir dir("topo");
     Json j = Json::parse(kScenario);
     j["modality"] = "topo";
-    j["topo"] = {{"reader", "dmtx"}};
-    j["robot"]["camera_height"] = 0.3;
-    j["learn"]["scan_codes"] = true;
-    dir.write("s.json", j.dump());
-    EXPECT_EQ(loadScenario(dir.path("s.json")).modality, "topo");
+    j.erase("learn");
+    j.erase("routes");
+    const auto message = [&](const Json& doc) {
+        dir.write("s.json", doc.dump());
+        try {
+            loadScenario(dir.path("s.json"));
+        } catch (const InputError& e) {
+            return std::string(e.what()).substr(dir.path("s.json").size() + 2);
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(message(j), "/explore: missing required field");
+    Json ok = j;
+    const std::string a = "A", b = "B"; // joined in w.world.json
+    ok["explore"] = {{"start", a}, {"toward", b}};
+    ok["robot"]["depth"] = {{"max_range", 6.0}};
+    dir.write("s.json", ok.dump());
+    const Scenario s = loadScenario(dir.path("s.json"));
+    ASSERT_TRUE(s.topo);
+    EXPECT_EQ(s.topo->depth.max_range, 6.0);
+    EXPECT_EQ(s.topo->explore.start, a);
+    EXPECT_EQ(s.topo->max_distance_m, 800.0);
+    Json bad = ok;
+    bad["robot"]["depth"]["zoom"] = 2;
+    EXPECT_EQ(message(bad).substr(0, 27), "/robot/depth/zoom: unknown ");
+    bad = ok;
+    bad["explore"]["toward"] = a;
+    EXPECT_EQ(message(bad), "/explore/toward: no corridor joins \"" + a + "\" and \"" + a + "\"");
+    bad = ok;
+    bad["explore"]["policy"] = "greedy";
+    EXPECT_EQ(message(bad), "/explore/policy: unknown policy \"greedy\" (expected: random)");
 }
 
 TEST(ScenarioTest, ErrorsInTheWorldFileNameTheWorldFile) {

@@ -245,7 +245,7 @@ const BadWorld kBadWorlds[] = {
      "/version: expected an integer, got 1.5"},
     {"UnknownTopLevelField", R"([{"op": "add", "path": "/ligths", "value": []}])", nullptr,
      "/ligths: unknown field (allowed: format, version, name, corridors, ceiling, lights, codes, "
-     "walls, windows)"},
+     "walls, windows, doors, obstacles)"},
     {"MissingName", R"([{"op": "remove", "path": "/name"}])", nullptr,
      "/name: missing required field"},
     {"NameNotString", R"([{"op": "replace", "path": "/name", "value": 5}])", nullptr,

@@ -91,9 +91,14 @@ TEST(ModalitySeam, AThirdModalityIsLearnedMappedAndNavigatedThroughTheRuntime) {
         counting = m.get();
         return m;
     });
-    const auto unknown = rt.startLearning("topo");
+    const auto unknown = rt.startLearning("sonar");
     ASSERT_TRUE(unknown);
-    EXPECT_EQ(unknown->message, "modality \"topo\" is not supported (lights, markers, counting)");
+    EXPECT_EQ(unknown->message,
+              "modality \"sonar\" is not supported (lights, markers, topo, counting)");
+    // The topological modality is plugged in the same way; this robot has no depth camera.
+    const auto topo = rt.startLearning("topo");
+    ASSERT_TRUE(topo);
+    EXPECT_EQ(topo->message, "topological learning needs a depth camera; this robot has none");
 
     // Learning: the runtime hands marks and ticks to the modality it selected by name.
     ASSERT_FALSE(rt.startLearning("counting"));

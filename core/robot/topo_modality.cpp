@@ -1,0 +1,308 @@
+#include "robot/topo_modality.hpp"
+
+#include "base/input_error.hpp"
+#include "topo/topo_map_io.hpp"
+
+#include <cmath>
+
+namespace waymark {
+namespace {
+
+// Whether corridor type `type` has a way out for `a` (a U-turn is always possible).
+bool typeAllows(CorridorType type, TurnAction a) {
+    switch (a) {
+    case TurnAction::Left:
+        return (type & 4) != 0;
+    case TurnAction::Forward:
+        return (type & 2) != 0;
+    case TurnAction::Right:
+        return (type & 1) != 0;
+    case TurnAction::Back:
+        return true;
+    }
+    return false;
+}
+
+} // namespace
+
+CommandResult TopoModality::canLearn() const {
+    if (!host_.backend.depthCamera())
+        return CommandError{"bad-request",
+                            "topological learning needs a depth camera; this robot has none"};
+    return std::nullopt;
+}
+
+void TopoModality::startLearning() {
+    explorer_ = std::make_unique<TopoExplorer>(host_.config.topo.explorer);
+    exploreFrom_ = host_.travelled;
+    exploredAll_ = false;
+    log_.clear();
+    driver_ = CorridorDriver(host_.config.topo.driver);
+    driver_.start(host_.backend.odometry());
+    nextFrame_ = host_.backend.time();
+    host_.log("info", "exploring: topological learning started");
+}
+
+std::optional<CorridorObservation> TopoModality::look() {
+    const double now = host_.backend.time();
+    if (now + 1e-9 < nextFrame_)
+        return std::nullopt;
+    nextFrame_ = now + host_.config.topo.depth_period;
+    const CameraIntrinsics* cam = host_.backend.depthCamera();
+    const int band = host_.config.topo.observation.curve.band_rows;
+    const int first = int(std::lround(cam->cy)) - band / 2;
+    const DepthFrame frame = host_.backend.captureDepth(first, band);
+    if (frame.depth.empty())
+        return std::nullopt;
+    return observeCorridor(frame, host_.config.topo.observation);
+}
+
+std::optional<std::pair<double, double>> TopoModality::learningDrive() {
+    if (!explorer_)
+        return std::nullopt;
+    if (exploredAll_)
+        return std::make_pair(0.0, 0.0);
+    if (host_.travelled - exploreFrom_ >= host_.config.topo.max_explore_m) {
+        exploredAll_ = true;
+        host_.events.push_back(
+            protocol::LearnEvent{"exploration-limit", nlohmann::ordered_json::object()});
+        host_.log("warning", "exploration stopped at its distance limit");
+        return std::make_pair(0.0, 0.0);
+    }
+    const auto seen = look();
+    auto cmd = driver_.step(host_.backend.odometry(), seen ? &*seen : nullptr);
+    if (const auto a = driver_.takeArrival()) {
+        const TurnAction act = explorer_->arrive(a->type, a->length, a->odometry.t);
+        log_.push_back({host_.backend.time(), a->type, a->length, act,
+                        driver_.classifier().observations(), a->odometry,
+                        explorer_->currentNode()});
+        nlohmann::ordered_json fields = {{"junction", int(log_.size())},
+                                         {"type", corridorTypeName(a->type)},
+                                         {"action", turnActionName(act)},
+                                         {"nodes", explorer_->map().nodes.size()},
+                                         {"loop_closures", explorer_->closures().size()}};
+        host_.events.push_back(protocol::LearnEvent{"junction", fields});
+        const bool far = host_.travelled - exploreFrom_ >= host_.config.topo.max_explore_m;
+        if (explorer_->complete() || far) {
+            exploredAll_ = true;
+            host_.events.push_back(
+                protocol::LearnEvent{explorer_->complete() ? "explored" : "exploration-limit",
+                                     nlohmann::ordered_json::object()});
+            host_.log("info", explorer_->complete()
+                                  ? "exploration complete: every corridor explored"
+                                  : "exploration stopped at its distance limit");
+            return std::make_pair(0.0, 0.0);
+        }
+        driver_.act(act);
+        cmd = {0.0, 0.0};
+    }
+    return cmd;
+}
+
+CommandResult TopoModality::mark(const protocol::LearnMark& request, std::uint64_t& ticket) {
+    ticket = 0;
+    if (!request.crossing || request.crossing->empty())
+        return CommandError{"bad-request", "topological learning names the junction just reached "
+                                           "with learn.mark {crossing: name}"};
+    const auto& log = explorer_->map();
+    (void)log;
+    return CommandError{"bad-request", "naming junctions while exploring is not supported yet; "
+                                       "name them on the learned map"};
+}
+
+CommandResult TopoModality::stopLearning(std::string& mapId) {
+    if (!explorer_ || explorer_->map().nodes.empty()) {
+        explorer_.reset();
+        return CommandError{"bad-state", "no junction was reached: the topological map is empty"};
+    }
+    TopoMap m = explorer_->finishedMap();
+    mapId = "topo-" + std::to_string(++mapCount_);
+    if (!explorer_->complete())
+        host_.log("warning", "the topological map has unexplored corridors (" +
+                                 std::to_string(explorer_->map().openStubs()) + " stubs)");
+    // The robot still stands where exploration left it, but the finished map is renumbered.
+    known_.reset();
+    map_ = std::move(m);
+    mapId_ = mapId;
+    explorer_.reset();
+    missions_.clear();
+    return std::nullopt;
+}
+
+void TopoModality::abandonLearning() {
+    explorer_.reset();
+    driver_.halt();
+}
+
+void TopoModality::clearMap() {
+    map_.reset();
+    mapId_.clear();
+    missions_.clear();
+    known_.reset();
+}
+
+void TopoModality::setMap(TopoMap map, std::string id) {
+    map_ = std::move(map);
+    mapId_ = std::move(id);
+    missions_.clear();
+    known_.reset();
+}
+
+bool TopoModality::readsMission(const nlohmann::ordered_json& doc) const {
+    return isTopoMission(doc);
+}
+
+CommandResult TopoModality::uploadMission(const nlohmann::ordered_json& doc,
+                                          const std::string& id) {
+    TopoMission m;
+    try {
+        m = parseTopoMission(doc, "mission");
+    } catch (const InputError& e) {
+        return CommandError{"bad-mission", e.what()};
+    }
+    if (!map_)
+        return CommandError{"no-map", "the robot has no topological map"};
+    if (m.map_id != mapId_)
+        return CommandError{"map-mismatch", "the mission is for map \"" + m.map_id +
+                                                "\" but the robot's map is \"" + mapId_ + "\""};
+    if (m.destination) {
+        std::string error;
+        if (!findDestination(*map_, m.destination->node, m.destination->toward,
+                             m.destination->distance, error))
+            return CommandError{"bad-mission", "destination: " + error};
+    }
+    missions_[id] = m;
+    return std::nullopt;
+}
+
+std::optional<nlohmann::ordered_json> TopoModality::missionDocument(const std::string& id) const {
+    const auto it = missions_.find(id);
+    if (it == missions_.end())
+        return std::nullopt;
+    return topoMissionToJson(it->second);
+}
+
+CommandResult TopoModality::startMission(const std::string& id) {
+    const TopoMission& m = missions_.at(id);
+    goal_.reset();
+    if (m.destination) {
+        std::string error;
+        goal_ = findDestination(*map_, m.destination->node, m.destination->toward,
+                                m.destination->distance, error);
+        if (!goal_)
+            return CommandError{"bad-mission", error};
+    }
+    running_ = id;
+    arrivals_ = 0;
+    localizedAfter_ = known_ ? 0 : -1;
+    onGoalBranch_ = false;
+    failure_.clear();
+    log_.clear();
+    if (!known_)
+        belief_ = TopoBelief(host_.config.topo.explorer.model), belief_.reset(map_->states());
+    driver_ = CorridorDriver(host_.config.topo.driver);
+    driver_.start(host_.backend.odometry());
+    nextFrame_ = host_.backend.time();
+    return std::nullopt;
+}
+
+TurnAction TopoModality::navigateAt(const JunctionArrival& a, std::optional<double>& stopAfter,
+                                    std::string& failure) {
+    ++arrivals_;
+    const auto pick = [&](CorridorType type) {
+        std::vector<TurnAction> ways;
+        for (TurnAction t : {TurnAction::Left, TurnAction::Forward, TurnAction::Right})
+            if (typeAllows(type, t))
+                ways.push_back(t);
+        if (ways.empty())
+            return TurnAction::Back;
+        return ways[std::uniform_int_distribution<size_t>(0, ways.size() - 1)(rng_)];
+    };
+    if (!known_) {
+        // Markov localisation (§IV-C): the belief over the map's states, updated per junction.
+        belief_.observe(*map_, a.type, a.length);
+        if (belief_.allZero()) {
+            host_.log("warning", "no state of the map explains the junctions seen; starting over");
+            belief_.reset(map_->states());
+            belief_.observe(*map_, a.type, std::numeric_limits<double>::quiet_NaN());
+        }
+        if (const auto d = belief_.decided(1)) {
+            known_ = belief_.hypotheses()[*d].now;
+            localizedAfter_ = arrivals_;
+            host_.log("info", "localised at " + map_->label(map_->headNode(*known_)) + " after " +
+                                  std::to_string(arrivals_) + " junctions");
+        } else {
+            if (arrivals_ >= host_.config.topo.max_localize_junctions)
+                failure = "not localised after " + std::to_string(arrivals_) + " junctions";
+            const TurnAction t = pick(a.type);
+            belief_.act(*map_, t);
+            return t;
+        }
+    } else if (map_->typeSeen(map_->headNode(*known_), map_->arrivalHeading(*known_)) != a.type) {
+        host_.log("warning", "junction " + map_->label(map_->headNode(*known_)) + " looks like " +
+                                 corridorTypeName(a.type) + " here; the map says otherwise");
+    }
+    if (!goal_) {
+        failure.clear();
+        stopAfter = 0.0; // localisation only: done here
+        return TurnAction::Forward;
+    }
+    const auto route = planRoute(*map_, *known_, *goal_);
+    if (!route || route->empty()) {
+        failure = "no way to the destination from " + map_->label(map_->headNode(*known_));
+        return TurnAction::Forward;
+    }
+    const TurnAction t = route->front();
+    const int node = map_->headNode(*known_);
+    if (node == goal_->node && turnedHeading(map_->arrivalHeading(*known_), t) == goal_->port) {
+        stopAfter = goal_->distance;
+        onGoalBranch_ = true;
+    }
+    if (const auto next = map_->transition(*known_, t))
+        known_ = *next;
+    return t;
+}
+
+std::pair<double, double> TopoModality::control() {
+    if (driver_.done())
+        return {0.0, 0.0};
+    const auto seen = look();
+    auto cmd = driver_.step(host_.backend.odometry(), seen ? &*seen : nullptr);
+    if (const auto a = driver_.takeArrival()) {
+        std::optional<double> stopAfter;
+        const TurnAction t = navigateAt(*a, stopAfter, failure_);
+        log_.push_back({host_.backend.time(), a->type, a->length, t,
+                        driver_.classifier().observations(), a->odometry});
+        if (!failure_.empty()) {
+            driver_.halt();
+        } else if (!goal_ && known_) {
+            driver_.halt(); // localised: the mission is done
+        } else {
+            driver_.act(t, stopAfter);
+        }
+        cmd = {0.0, 0.0};
+    }
+    return cmd;
+}
+
+std::optional<MissionEnd> TopoModality::tickNavigating() {
+    if (!failure_.empty())
+        return MissionEnd{protocol::MissionState::Failed, failure_};
+    if (driver_.done())
+        return MissionEnd{protocol::MissionState::Done, ""};
+    return std::nullopt;
+}
+
+void TopoModality::endMission() {
+    running_.clear();
+    driver_.halt();
+}
+
+void TopoModality::fillTelemetry(Telemetry& t, bool learning) const {
+    (void)learning;
+    t.step = log_.size();
+    if (goal_ && onGoalBranch_)
+        t.progress = 1.0;
+}
+
+} // namespace waymark
