@@ -1,5 +1,7 @@
 #include "client_session.hpp"
 
+#include "topo/topo_map_io.hpp"
+
 #include "base/sha256.hpp"
 #include "markers/marker_map_io.hpp"
 #include "protocol/error_codes.hpp"
@@ -174,6 +176,10 @@ void ClientSession::handle(const protocol::Request& request) {
                 if (rt.markerMap())
                     return reply(id,
                                  toFields(MapGetReply{nullptr, markerMapToJson(*rt.markerMap())}));
+                if (rt.topoMap())
+                    return reply(id,
+                                 toFields(MapGetReply{nullptr, nullptr,
+                                                      topoMapToJson(*rt.topoMap(), rt.mapId())}));
                 if (!rt.map())
                     return fail(id, errc::kNoMap, "the robot has no map: learn one first");
                 reply(id, toFields(MapGetReply{robotMapToJson(*rt.map()), nullptr}));

@@ -574,6 +574,8 @@ nlohmann::ordered_json toFields(const LearnStopReply& r) {
 nlohmann::ordered_json toFields(const MapGetReply& r) {
     if (!r.marker_map.is_null())
         return Json{{"marker_map", r.marker_map}};
+    if (!r.topo_map.is_null())
+        return Json{{"topo_map", r.topo_map}};
     return Json{{"map", r.map}};
 }
 nlohmann::ordered_json toFields(const LearnMarkReply& r) {
@@ -629,11 +631,14 @@ MapGetReply parseMapGetReply(const nlohmann::ordered_json& fields) {
     c.expectObject();
     const auto map = presentChild(c, "map");
     const auto markers = presentChild(c, "marker_map");
-    if (map && markers)
-        c.fail("expected \"map\" or \"marker_map\", not both");
+    const auto topo = presentChild(c, "topo_map");
+    if (int(bool(map)) + int(bool(markers)) + int(bool(topo)) > 1)
+        c.fail("expected one of \"map\", \"marker_map\", \"topo_map\"");
     if (markers)
-        return MapGetReply{nullptr, c.requireObject("marker_map").value()};
-    return MapGetReply{c.requireObject("map").value(), nullptr};
+        return MapGetReply{nullptr, c.requireObject("marker_map").value(), nullptr};
+    if (topo)
+        return MapGetReply{nullptr, nullptr, c.requireObject("topo_map").value()};
+    return MapGetReply{c.requireObject("map").value(), nullptr, nullptr};
 }
 
 LearnMarkReply parseLearnMarkReply(const nlohmann::ordered_json& fields) {

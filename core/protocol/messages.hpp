@@ -250,6 +250,7 @@ struct LearnStopReply {
 struct MapGetReply {
     nlohmann::ordered_json map;        // a waymark-robot-map object (docs/formats.md), or null
     nlohmann::ordered_json marker_map; // a waymark-marker-map object, or null
+    nlohmann::ordered_json topo_map;   // a waymark-topo-map object, or null
     bool operator==(const MapGetReply&) const = default;
 };
 // The reply to a markers learn.mark, sent when the head sweep has ended.

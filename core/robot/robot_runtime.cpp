@@ -22,11 +22,19 @@ RobotRuntime::RobotRuntime(std::unique_ptr<RobotBackend> backend, RuntimeConfig 
     modalities_.push_back(std::move(lights));
     modalities_.push_back(std::move(markers));
     // The topological modality plugs in through the same seam a new modality would use.
-    addModality([](const ModalityHost& host) { return std::make_unique<TopoModality>(host); });
+    addModality([this](const ModalityHost& host) {
+        auto m = std::make_unique<TopoModality>(host);
+        topo_ = m.get();
+        return m;
+    });
 }
 
 void RobotRuntime::addModality(const ModalityFactory& make) {
     modalities_.push_back(make(host_));
+}
+
+const std::optional<TopoMap>& RobotRuntime::topoMap() const {
+    return topo_->map();
 }
 
 Modality* RobotRuntime::findModality(const std::string& name) const {

@@ -5,6 +5,7 @@
 #include "robot/modality.hpp"
 #include "robot/robot_backend.hpp"
 #include "robot/runtime_types.hpp"
+#include "robot/topo_modality.hpp"
 
 #include <functional>
 #include <memory>
@@ -88,6 +89,10 @@ class RobotRuntime {
     const std::optional<RobotMap>& map() const { return lights_->map(); }
     // The current marker map (after markers learning), nothing otherwise.
     const std::optional<MarkerMap>& markerMap() const { return markers_->map(); }
+    // The current topological map (after topological learning), nothing otherwise.
+    const std::optional<TopoMap>& topoMap() const;
+    // The topological modality (its explorer, belief and state for telemetry and reports).
+    const TopoModality& topo() const { return *topo_; }
     // What the markers navigator did during the current or last markers mission.
     std::optional<MarkerNavResult> markerNavResult() const { return markers_->navResult(); }
     // The current map's id (robot map or marker map), empty before any map.
@@ -134,6 +139,7 @@ class RobotRuntime {
     std::vector<std::unique_ptr<Modality>> modalities_;
     LightsModality* lights_ = nullptr;
     MarkersModality* markers_ = nullptr;
+    TopoModality* topo_ = nullptr;
     Modality* learning_ = nullptr; // the modality being learned, while learning
     Modality* current_ = nullptr;  // the modality of the current map
     Modality* active_ = nullptr;   // the modality of the running or paused mission

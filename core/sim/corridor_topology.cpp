@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <deque>
+#include <limits>
 
 namespace waymark {
 
@@ -104,7 +105,9 @@ TruthTopology corridorTopology(const World& world) {
 namespace {
 
 // Tries mapping a's node `a0` to b's node `b0` with rotation `r`, following ports.
-bool tryMapping(const TopoMap& a, const TopoMap& b, int a0, int b0, int r, std::vector<int>& map) {
+bool tryMapping(const TopoMap& a, const TopoMap& b, int a0, int b0, int r, std::vector<int>& map,
+                double& cost) {
+    cost = 0.0;
     map.assign(a.nodes.size(), -1);
     std::vector<int> back(b.nodes.size(), -1);
     std::deque<int> queue{a0};
@@ -128,6 +131,8 @@ bool tryMapping(const TopoMap& a, const TopoMap& b, int a0, int b0, int r, std::
             const int ia = (ea.ends[0].node == x && ea.ends[0].port == d) ? 1 : 0;
             const int ib = (eb.ends[0].node == y && eb.ends[0].port == (d + r) % 4) ? 1 : 0;
             const BranchEnd fa = ea.ends[size_t(ia)], fb = eb.ends[size_t(ib)];
+            if (std::isfinite(ea.length) && std::isfinite(eb.length))
+                cost += std::abs(ea.length - eb.length); // each branch twice: fine for ranking
             if ((fa.port + r) % 4 != fb.port)
                 return false;
             if (map[size_t(fa.node)] < 0 && back[size_t(fb.node)] < 0) {
@@ -152,15 +157,20 @@ bool isomorphicMaps(const TopoMap& a, const TopoMap& b, std::vector<int>* mappin
         return false;
     if (a.nodes.empty())
         return true;
-    std::vector<int> map;
+    // A symmetric building has several mappings: keep the one whose branch lengths agree best.
+    std::vector<int> map, best;
+    double bestCost = std::numeric_limits<double>::infinity(), cost = 0.0;
     for (size_t j = 0; j < b.nodes.size(); ++j)
         for (int r = 0; r < 4; ++r)
-            if (tryMapping(a, b, 0, int(j), r, map)) {
-                if (mapping)
-                    *mapping = map;
-                return true;
+            if (tryMapping(a, b, 0, int(j), r, map, cost) && cost < bestCost) {
+                best = map;
+                bestCost = cost;
             }
-    return false;
+    if (best.empty())
+        return false;
+    if (mapping)
+        *mapping = best;
+    return true;
 }
 
 } // namespace waymark

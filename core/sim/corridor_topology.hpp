@@ -38,7 +38,8 @@ TruthTopology corridorTopology(const World& world);
 int axisDirection(const Eigen::Vector2d& d);
 
 // Returns whether two maps are the same graph with the same ports up to one rotation of the
-// directions, and fills `mapping` (a's node -> b's node) when they are. Names are ignored.
+// directions, and fills `mapping` (a's node -> b's node) when they are: of several mappings (a
+// symmetric building) the one whose branch lengths differ least. Names are ignored.
 bool isomorphicMaps(const TopoMap& a, const TopoMap& b, std::vector<int>* mapping = nullptr);
 
 } // namespace waymark

@@ -102,11 +102,23 @@ TopoRunOutput runTopoScenario(const Scenario& scenario,
     std::vector<std::vector<int>> conf(8, std::vector<int>(8, 0));
     int correct = 0, spurious = 0, doorFalse = 0;
     double observations = 0;
-    std::map<int, int> trueOf; // explorer node -> true node
+    std::map<int, int> trueOf;   // explorer node -> true node
+    Json passes = Json::array(); // each stop: what was seen, where the robot truly was
     for (const TopoJunctionLog& j : log) {
         const Pose2 p = sim->truePoseAt(j.t);
         const int tn = trueNodeAt(truth, world, p.t, 0.5 * world.corridor_width + 0.6);
         observations += j.observations;
+        const int th = axisDirection({std::cos(p.theta), std::sin(p.theta)});
+        passes.push_back(
+            {{"t", j.t},
+             {"seen", corridorTypeName(j.type)},
+             {"truth",
+              tn < 0 ? Json(nullptr) : Json(corridorTypeName(truth.asMap().typeSeen(tn, th)))},
+             {"node", tn < 0 ? Json(nullptr) : Json(truth.nodes[size_t(tn)].name)},
+             {"x", p.x()},
+             {"y", p.y()},
+             {"action", turnActionName(j.action)},
+             {"observations", j.observations}});
         if (tn < 0) {
             ++spurious;
             for (const WorldDoor& d : world.doors) {
@@ -157,7 +169,8 @@ TopoRunOutput runTopoScenario(const Scenario& scenario,
         {"spurious", spurious},
         {"confusion", confusion},
         {"mean_observations", log.empty() ? 0.0 : observations / log.size()},
-        {"door_false_outlets", doorFalse}};
+        {"door_false_outlets", doorFalse},
+        {"stops", passes}};
     report["map"] = {{"nodes", out.map.nodes.size()},
                      {"branches", out.map.branchCount()},
                      {"true_nodes", truth.nodes.size()},

@@ -77,6 +77,8 @@ std::pair<double, double> CorridorDriver::step(const Pose2& odometry,
         const double err = wrapAngle(targetHeading_ - odometry.theta);
         return {params_.line.speed, std::clamp(2.0 * err, -0.5, 0.5)};
     }
+    case Phase::Looking:
+        return look(odometry, seen);
     case Phase::Following:
         break;
     }
@@ -125,7 +127,17 @@ std::pair<double, double> CorridorDriver::step(const Pose2& odometry,
         // A wall right ahead ends the corridor, identified or not (a safety net).
         if (seen->front_distance && *seen->front_distance < params_.emergency_m &&
             !(junctionAt_ && *junctionAt_ > driven_)) {
-            arrive(identified_.value_or(classifier_.best()), odometry);
+            if (identified_) {
+                arrive(*identified_, odometry);
+                return {0.0, 0.0};
+            }
+            // The sides were never seen clearly (a short stub): turn to face each side and
+            // read it as a front, where the paper's front rule is confident close up.
+            phase_ = Phase::Looking;
+            lookStep_ = 0;
+            lookBase_ = odometry.theta;
+            lookLeft_.reset();
+            lookRight_.reset();
             return {0.0, 0.0};
         }
     }
@@ -142,6 +154,41 @@ std::pair<double, double> CorridorDriver::step(const Pose2& odometry,
     if (junctionAt_)
         cmd.first = std::min(cmd.first, std::max(0.1, 0.5 * (*junctionAt_ - driven_) + 0.1));
     return cmd;
+}
+
+std::pair<double, double> CorridorDriver::look(const Pose2& odometry,
+                                               const CorridorObservation* seen) {
+    const double targets[] = {M_PI / 2, -M_PI / 2, 0.0};
+    const double target = wrapAngle(lookBase_ + targets[lookStep_]);
+    const double err = wrapAngle(target - odometry.theta);
+    if (std::abs(err) > 0.03)
+        return {0.0, std::copysign(std::min(params_.turn_rate, 2.0 * std::abs(err)), err)};
+    if (lookStep_ < 2) {
+        if (!seen)
+            return {0.0, 0.0}; // wait for a frame taken facing that way
+        std::optional<int>& side = lookStep_ == 0 ? lookLeft_ : lookRight_;
+        side = seen->features[1];
+        ++lookStep_;
+        return {0.0, 0.0};
+    }
+    // Facing the wall again: fuse what the looks said (front is a wall: 0).
+    const FeatureVector x{lookLeft_.value_or(-1), 0, lookRight_.value_or(-1)};
+    if (!classifier_.add(x))
+        classifier_.add(x); // restarted from x: fuse it once more is harmless (same vector)
+    const auto d = classifier_.decided();
+    // Still unsure (the looks saw nothing clearly): take the fewest outlets the posterior allows.
+    CorridorType type = classifier_.best();
+    if (d)
+        type = *d;
+    else
+        for (CorridorType y : {0, 1, 4, 5})
+            if (classifier_.posterior()[size_t(y)] > 0) {
+                type = y;
+                break;
+            }
+    phase_ = Phase::Following;
+    arrive(type, odometry);
+    return {0.0, 0.0};
 }
 
 std::optional<JunctionArrival> CorridorDriver::takeArrival() {

@@ -58,8 +58,9 @@ class CorridorDriver {
     std::optional<double> junctionAhead() const;
 
   private:
-    enum class Phase { Following, Waiting, Turning, Leaving, Done };
+    enum class Phase { Following, Waiting, Turning, Leaving, Looking, Done };
     void arrive(CorridorType type, const Pose2& odometry);
+    std::pair<double, double> look(const Pose2& odometry, const CorridorObservation* seen);
 
     CorridorDriverParams params_;
     Phase phase_ = Phase::Done;
@@ -77,6 +78,10 @@ class CorridorDriver {
     std::deque<FeatureVector> recent_; // newest first, since the last junction
     std::optional<double> estimateAt_; // driven_ at the latest junction centre seen
     double halfWidth_ = 1.2;           // the corridor's last measured half width
+    // Looking around at a wall reached undecided: 0 = turning left, 1 = turning right, 2 = back.
+    int lookStep_ = 0;
+    double lookBase_ = 0.0;
+    std::optional<int> lookLeft_, lookRight_; // the front feature seen looking each way
 };
 
 } // namespace waymark

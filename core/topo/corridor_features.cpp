@@ -150,6 +150,23 @@ void findPatterns(const SideView& v, double level, double highWidth, const Featu
                 break;
             --j;
         }
+        if (clean && j < 0) {
+            // The near edge is outside the view (the robot is close to the opening): its width
+            // is at least what lies between where the view's edge meets the wall line and the
+            // far side. Only a width that is surely wide counts; a narrow one stays unknown.
+            bool rises = false;
+            for (int c = start; c <= k && !rises; ++c)
+                rises = v.label[static_cast<size_t>(c)] == 1;
+            const double zEdge = rayHitsWall(v, 0, level);
+            const OutletPattern p{zEdge, v.z[static_cast<size_t>(k)], level - xmin};
+            if (rises && p.depth >= th.min_outlet_depth && p.width() >= highWidth) {
+                if (!out.nearest)
+                    out.nearest = p;
+                if (!out.wide)
+                    out.wide = p;
+            }
+            continue;
+        }
         if (!clean || j < 0 || start - j > 40)
             continue;
         // The pattern (0, -1, 1): leaving the wall line backwards is the falling part (an

@@ -70,6 +70,13 @@ std::vector<double> TopoBelief::beliefs() const {
 }
 
 std::optional<size_t> TopoBelief::decided(int minObservations) const {
+    if (model_.fuse) {
+        const auto b = beliefs();
+        const auto lead = leader();
+        if (lead && b[*lead] >= model_.decide_at && hyps_[*lead].observations >= minObservations)
+            return lead;
+        return std::nullopt;
+    }
     std::optional<size_t> only;
     for (size_t i = 0; i < hyps_.size(); ++i) {
         if (hyps_[i].weight <= 0.0)

@@ -18,6 +18,7 @@ struct BeliefModel {
     double base_m = 0.6;
     double per_m = 0.05;
     bool heading = true;
+    double decide_at = 0.999; // with `fuse`: the belief taken as 1 (types alone: exactly 1)
 };
 
 // P(o | s): the likelihood of arriving in state `s` and seeing corridor type `o` after driving
@@ -62,7 +63,9 @@ class TopoBelief {
     // Returns the normalised beliefs (eq. 12), all 0 when every weight is 0.
     std::vector<double> beliefs() const;
     // Returns the index of the hypothesis whose belief is 1 (all others 0) after at least
-    // `minObservations` observations, nothing otherwise.
+    // `minObservations` observations, nothing otherwise. With fused lengths the likelihood is
+    // Gaussian within 3 sd and no state may ever reach exactly 1: then a belief of at least
+    // `BeliefModel::decide_at` counts as 1.
     std::optional<size_t> decided(int minObservations) const;
     // Returns whether every hypothesis has weight 0 (no state explains what was seen).
     bool allZero() const;

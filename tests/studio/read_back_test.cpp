@@ -1,7 +1,8 @@
 // The studio's read-back: after mission.upload the console asks the robot for the stored
 // mission (mission.get) and calls it verified only when it is the mission sent. A fake robot
 // (a real TCP server speaking the protocol, written here) answers honestly or stores something
-// else.
+// else. It also hands out a topological map, so that the topological dock's destination goes
+// through the same upload and read-back.
 #include "test_support.hpp"
 
 #include "main_window.hpp"
@@ -10,12 +11,16 @@
 #include "robot_console.hpp"
 #include "robot_link.hpp"
 #include "robot_map_dock.hpp"
+#include "topo_map_dock.hpp"
+#include "topo_map_view.hpp"
 
 #include "base/sha256.hpp"
 #include "markers/marker_mission.hpp"
 #include "protocol/frame_codec.hpp"
 #include "protocol/messages.hpp"
 #include "route/route.hpp"
+#include "topo/topo_map_io.hpp"
+#include "topo/topo_mission.hpp"
 
 #include <QLabel>
 #include <QPushButton>
@@ -41,6 +46,8 @@ class FakeRobot : public QObject {
         });
     }
     quint16 port() const { return server_.serverPort(); }
+    // The mission stored last (canonical text).
+    const std::string& stored() const { return stored_; }
 
   private:
     void onData() {
@@ -56,7 +63,12 @@ class FakeRobot : public QObject {
                 fields = toFields(HelloReply{1, "fake-robot", Role::Controller, true});
             } else if (const auto* up = std::get_if<MissionUpload>(&request->body)) {
                 const auto doc = nlohmann::ordered_json::parse(up->mission_json);
-                if (doc.value("format", "") == kMarkerMissionFormat) {
+                if (isTopoMission(doc)) {
+                    TopoMission m = parseTopoMission(doc, "upload");
+                    if (lie_)
+                        m.destination->distance += 1.0;
+                    stored_ = topoMissionToJson(m).dump();
+                } else if (doc.value("format", "") == kMarkerMissionFormat) {
                     MarkerMission m = parseMarkerMission(doc, "upload");
                     if (lie_)
                         m.destination.x() += 1.0;
@@ -68,12 +80,30 @@ class FakeRobot : public QObject {
                     stored_ = missionToJson(m).dump();
                 }
                 fields = toFields(MissionUploadReply{"m1"});
+            } else if (std::holds_alternative<LearnStop>(request->body)) {
+                fields = toFields(LearnStopReply{"corridors"});
+            } else if (std::holds_alternative<MapGet>(request->body)) {
+                fields =
+                    toFields(MapGetReply{nullptr, nullptr, topoMapToJson(topoMap(), "corridors")});
             } else if (const auto* get = std::get_if<MissionGet>(&request->body)) {
                 fields = toFields(MissionGetReply{get->mission_id, stored_, sha256Hex(stored_)});
             }
             const std::string frame = encodeFrame(makeReply(request->id, fields));
             socket_->write(frame.data(), static_cast<qint64>(frame.size()));
         }
+    }
+
+    // Two junctions 6 m apart and a corridor nobody drove yet.
+    static TopoMap topoMap() {
+        TopoMap m;
+        m.addNode({0, 0});
+        m.addNode({6, 0});
+        const int b = m.addStub(0, 0);
+        m.branches[size_t(b)].ends[1] = {1, 2};
+        m.branches[size_t(b)].length = 6.0;
+        m.nodes[1].ports[2] = b;
+        m.addStub(1, 1);
+        return m;
     }
 
     bool lie_;
@@ -92,6 +122,7 @@ class ReadBackTest : public QObject {
     void aMissionStoredAsSentIsVerified() { run(false); }
     void aMissionStoredOtherwiseIsAnErrorAndCannotStart() { run(true); }
     void theActiveStepIsThatOfTheConsolesVerifiedMission();
+    void aTopologicalPlaceIsUploadedAndVerified();
 
   private:
     void run(bool lie) {
@@ -164,6 +195,45 @@ void ReadBackTest::theActiveStepIsThatOfTheConsolesVerifiedMission() {
     e.mission = protocol::MissionProgress{"m7", 0, 0.2};
     emit window.link()->telemetryReceived(e);
     QVERIFY(window.robotMapDock()->scene()->activeStepItem() == nullptr);
+}
+
+void ReadBackTest::aTopologicalPlaceIsUploadedAndVerified() {
+    // "Stop and fetch map" brings the robot's topological map into its dock; a place picked
+    // there and sent goes through mission.upload and the read-back like any mission.
+    FakeRobot robot(false);
+    MainWindow window;
+    window.show();
+    QSignalSpy connected(window.link(), &RobotLink::connected);
+    window.link()->connectToRobot(QStringLiteral("127.0.0.1"), robot.port());
+    QVERIFY(connected.wait(10000));
+    auto* console = window.findChild<RobotConsole*>(QStringLiteral("robotConsole"));
+    QVERIFY(console);
+    QPushButton* stop = nullptr;
+    for (auto* b : console->findChildren<QPushButton*>())
+        if (b->text() == QStringLiteral("Stop and fetch map"))
+            stop = b;
+    QVERIFY(stop);
+    QTRY_VERIFY_WITH_TIMEOUT(stop->isEnabled(), 10000);
+    QSignalSpy received(console, &RobotConsole::topoMapReceived);
+    QTest::mouseClick(stop, Qt::LeftButton);
+    QVERIFY(received.wait(10000));
+    TopoMapDock* dock = window.topoMapDock();
+    QVERIFY(dock->hasMap());
+    QCOMPARE(dock->mapId(), QStringLiteral("corridors"));
+    QCOMPARE(dock->topoMap().nodes.size(), size_t(2));
+    QCOMPARE(dock->view()->stubItems().size(), size_t(1));
+
+    dock->renameNode(0, QStringLiteral("lab")); // the robot still calls it n1
+    emit dock->view()->placeClicked(QStringLiteral("lab"), QStringLiteral("n2"), 2.5,
+                                    QPointF(2.5, 0));
+    QVERIFY(dock->sendButton()->isEnabled());
+    QTest::mouseClick(dock->sendButton(), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(console->missionId(), QStringLiteral("m1"), 10000);
+    const TopoMission stored =
+        parseTopoMission(nlohmann::ordered_json::parse(robot.stored()), "stored");
+    QCOMPARE(stored.map_id, std::string("corridors"));
+    QVERIFY(stored.destination.has_value());
+    QCOMPARE(*stored.destination, (TopoPlace{"n1", "n2", 2.5}));
 }
 
 QTEST_MAIN(ReadBackTest)
