@@ -45,7 +45,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="66"/>
+        <location filename="../app/studio/main_window.cpp" line="68"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Projets Waymark (*.waymark);;Tous les fichiers (*)</translation>
     </message>
@@ -89,54 +89,67 @@
     </message>
 </context>
 <context>
+    <name>TopoMapView</name>
+    <message>
+        <location filename="../widgets/topo_map_items.cpp" line="168"/>
+        <source>Unexplored corridor</source>
+        <translation>Couloir inexploré</translation>
+    </message>
+</context>
+<context>
     <name>UndoCommands</name>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="43"/>
+        <location filename="../app/studio/undo_commands.cpp" line="45"/>
         <source>Add waypoint</source>
         <translation>Ajouter un point de passage</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="51"/>
+        <location filename="../app/studio/undo_commands.cpp" line="53"/>
         <source>Move waypoint %1</source>
         <translation>Déplacer le point de passage %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="67"/>
+        <location filename="../app/studio/undo_commands.cpp" line="69"/>
         <source>Delete waypoint %1</source>
         <translation>Supprimer le point de passage %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="74"/>
+        <location filename="../app/studio/undo_commands.cpp" line="76"/>
         <source>Reorder waypoints</source>
         <translation>Réordonner les points de passage</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="83"/>
+        <location filename="../app/studio/undo_commands.cpp" line="85"/>
         <source>Rename route</source>
         <translation>Renommer l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="89"/>
+        <location filename="../app/studio/undo_commands.cpp" line="91"/>
         <source>Add route</source>
         <translation>Ajouter un itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="96"/>
+        <location filename="../app/studio/undo_commands.cpp" line="98"/>
         <source>Delete route</source>
         <translation>Supprimer l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="116"/>
+        <location filename="../app/studio/undo_commands.cpp" line="118"/>
         <source>Use learned map</source>
         <translation>Utiliser la carte apprise</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="134"/>
+        <location filename="../app/studio/undo_commands.cpp" line="136"/>
         <source>Set marker map</source>
         <translation>Définir la carte des codes</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="122"/>
+        <location filename="../app/studio/undo_commands.cpp" line="143"/>
+        <source>Rename node %1</source>
+        <translation>Renommer le nœud %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="124"/>
         <source>Route 1</source>
         <translation>Itinéraire 1</translation>
     </message>
@@ -144,32 +157,37 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="41"/>
+        <location filename="../app/studio/studio_app.cpp" line="42"/>
         <source>Waymark studio: map editor and mission console for landmark robots.</source>
         <translation>Waymark studio : éditeur de cartes et console de mission pour robots à amers.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="47"/>
+        <location filename="../app/studio/studio_app.cpp" line="48"/>
         <source>Start a simulated robot, learn its map and connect.</source>
         <translation>Démarrer un robot simulé, apprendre sa carte et se connecter.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="50"/>
+        <location filename="../app/studio/studio_app.cpp" line="51"/>
         <source>Simulation speed-up for --demo (default 10).</source>
         <translation>Accélération de la simulation pour --demo (10 par défaut).</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="54"/>
+        <location filename="../app/studio/studio_app.cpp" line="55"/>
         <source>User interface language (fr, ja, en).</source>
         <translation>Langue de l’interface (fr, ja, en).</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="62"/>
+        <location filename="../app/studio/studio_app.cpp" line="63"/>
+        <source>A topological map (waymark-topo-map JSON) to show.</source>
+        <translation>Une carte topologique (JSON waymark-topo-map) à afficher.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="67"/>
         <source>A .waymark project to open.</source>
         <translation>Un projet .waymark à ouvrir.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="58"/>
+        <location filename="../app/studio/studio_app.cpp" line="59"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>Une carte de marqueurs (JSON waymark-marker-map) à afficher.</translation>
     </message>
@@ -258,306 +276,307 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="83"/>
-        <location filename="../app/studio/main_window.cpp" line="116"/>
+        <location filename="../app/studio/main_window.cpp" line="85"/>
+        <location filename="../app/studio/main_window.cpp" line="118"/>
         <source>Disconnected</source>
         <translation>Déconnecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="84"/>
+        <location filename="../app/studio/main_window.cpp" line="86"/>
         <source>Robot: —</source>
         <translation>Robot : —</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="88"/>
-        <location filename="../app/studio/main_window.cpp" line="176"/>
+        <location filename="../app/studio/main_window.cpp" line="90"/>
+        <location filename="../app/studio/main_window.cpp" line="178"/>
         <source>Mission %p%</source>
         <translation>Mission %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="119"/>
+        <location filename="../app/studio/main_window.cpp" line="121"/>
         <source>Connecting…</source>
         <translation>Connexion…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="122"/>
-        <location filename="../app/studio/main_window.cpp" line="131"/>
+        <location filename="../app/studio/main_window.cpp" line="124"/>
+        <location filename="../app/studio/main_window.cpp" line="133"/>
         <source>Connected to %1</source>
         <translation>Connecté à %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="127"/>
+        <location filename="../app/studio/main_window.cpp" line="129"/>
         <source>Disconnected: %1</source>
         <translation>Déconnecté : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="130"/>
+        <location filename="../app/studio/main_window.cpp" line="132"/>
         <source>Connected to %1 (simulation)</source>
         <translation>Connecté à %1 (simulation)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="136"/>
+        <location filename="../app/studio/main_window.cpp" line="138"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 refusé (%2) : %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="143"/>
+        <location filename="../app/studio/main_window.cpp" line="145"/>
         <source>Mission %1: %2</source>
         <translation>Mission %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="144"/>
+        <location filename="../app/studio/main_window.cpp" line="146"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>Mission %1 : %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="172"/>
+        <location filename="../app/studio/main_window.cpp" line="174"/>
         <source>Robot: %1</source>
         <translation>Robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="197"/>
+        <location filename="../app/studio/main_window.cpp" line="199"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>Carte du robot — apprentissage : %1 enregistrements de lampes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="200"/>
+        <location filename="../app/studio/main_window.cpp" line="202"/>
         <source>Robot map</source>
         <translation>Carte du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="253"/>
+        <location filename="../app/studio/main_window.cpp" line="264"/>
         <source>Local view</source>
         <translation>Vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="264"/>
+        <location filename="../app/studio/main_window.cpp" line="275"/>
         <source>Robot console</source>
         <translation>Console du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="267"/>
+        <location filename="../app/studio/main_window.cpp" line="278"/>
         <source>Telemetry</source>
         <translation>Télémétrie</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="271"/>
+        <location filename="../app/studio/main_window.cpp" line="282"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="326"/>
+        <location filename="../app/studio/main_window.cpp" line="339"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="327"/>
+        <location filename="../app/studio/main_window.cpp" line="340"/>
         <source>&amp;New</source>
         <translation>&amp;Nouveau</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="332"/>
+        <location filename="../app/studio/main_window.cpp" line="345"/>
         <source>&amp;Open…</source>
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="336"/>
+        <location filename="../app/studio/main_window.cpp" line="349"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="341"/>
+        <location filename="../app/studio/main_window.cpp" line="354"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="343"/>
+        <location filename="../app/studio/main_window.cpp" line="357"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="345"/>
+        <location filename="../app/studio/main_window.cpp" line="359"/>
         <source>Save &amp;As…</source>
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="347"/>
+        <location filename="../app/studio/main_window.cpp" line="361"/>
         <source>&amp;Export</source>
         <translation>E&amp;xporter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="349"/>
+        <location filename="../app/studio/main_window.cpp" line="363"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="352"/>
+        <location filename="../app/studio/main_window.cpp" line="366"/>
         <source>Export GeoJSON</source>
         <translation>Exporter en GeoJSON</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="353"/>
+        <location filename="../app/studio/main_window.cpp" line="367"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="362"/>
+        <location filename="../app/studio/main_window.cpp" line="377"/>
         <source>&amp;Print codes…</source>
         <translation>&amp;Imprimer des codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="365"/>
+        <location filename="../app/studio/main_window.cpp" line="380"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="368"/>
+        <location filename="../app/studio/main_window.cpp" line="383"/>
         <source>&amp;Edit</source>
         <translation>É&amp;dition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="369"/>
+        <location filename="../app/studio/main_window.cpp" line="384"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="371"/>
+        <location filename="../app/studio/main_window.cpp" line="386"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="376"/>
+        <location filename="../app/studio/main_window.cpp" line="391"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="377"/>
+        <location filename="../app/studio/main_window.cpp" line="392"/>
         <source>&amp;Fit maps</source>
         <translation>&amp;Ajuster les cartes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="378"/>
+        <location filename="../app/studio/main_window.cpp" line="393"/>
         <source>&amp;Reset layout</source>
         <translation>&amp;Réinitialiser la disposition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="388"/>
+        <location filename="../app/studio/main_window.cpp" line="403"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="389"/>
+        <location filename="../app/studio/main_window.cpp" line="404"/>
         <source>E-STOP</source>
         <translation>ARRÊT D’URGENCE</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="391"/>
+        <location filename="../app/studio/main_window.cpp" line="406"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>Arrêt d’urgence : le robot s’arrête immédiatement (Échap)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="394"/>
+        <location filename="../app/studio/main_window.cpp" line="409"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>Arrêt d’urgence : aucun robot connecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="396"/>
+        <location filename="../app/studio/main_window.cpp" line="411"/>
         <source>E-STOP sent</source>
         <translation>Arrêt d’urgence envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="400"/>
+        <location filename="../app/studio/main_window.cpp" line="415"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="401"/>
+        <location filename="../app/studio/main_window.cpp" line="416"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>&amp;Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="402"/>
+        <location filename="../app/studio/main_window.cpp" line="417"/>
         <source>Keyboard shortcuts</source>
         <translation>Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="407"/>
+        <location filename="../app/studio/main_window.cpp" line="422"/>
         <source>&amp;About Waymark</source>
         <translation>À &amp;propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="408"/>
+        <location filename="../app/studio/main_window.cpp" line="423"/>
         <source>About Waymark</source>
         <translation>À propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="410"/>
+        <location filename="../app/studio/main_window.cpp" line="425"/>
         <source>Main</source>
         <translation>Principale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="437"/>
+        <location filename="../app/studio/main_window.cpp" line="452"/>
         <source>Opened %1</source>
         <translation>%1 ouvert</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="449"/>
+        <location filename="../app/studio/main_window.cpp" line="464"/>
         <source>Exported %1</source>
         <translation>%1 exporté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="460"/>
+        <location filename="../app/studio/main_window.cpp" line="475"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="472"/>
+        <location filename="../app/studio/main_window.cpp" line="487"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="484"/>
+        <location filename="../app/studio/main_window.cpp" line="499"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="484"/>
+        <location filename="../app/studio/main_window.cpp" line="499"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Le projet a des modifications non enregistrées. Les enregistrer ?</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="532"/>
+        <location filename="../app/studio/main_window.cpp" line="547"/>
         <source>untitled</source>
         <translation>sans titre</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="533"/>
+        <location filename="../app/studio/main_window.cpp" line="548"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="586"/>
+        <location filename="../app/studio/main_window.cpp" line="603"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="622"/>
+        <location filename="../app/studio/main_window.cpp" line="644"/>
         <source>Learning %p%</source>
         <translation>Apprentissage %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="632"/>
-        <location filename="../app/studio/main_window.cpp" line="646"/>
+        <location filename="../app/studio/main_window.cpp" line="654"/>
+        <location filename="../app/studio/main_window.cpp" line="668"/>
         <source>Demo: %1</source>
         <translation>Démo : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="639"/>
+        <location filename="../app/studio/main_window.cpp" line="661"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="211"/>
+        <location filename="../app/studio/main_window.cpp" line="214"/>
+        <location filename="../app/studio/main_window.cpp" line="220"/>
         <source>from the robot</source>
         <translation>reçue du robot</translation>
     </message>
@@ -780,88 +799,88 @@
 <context>
     <name>waymark::studio::ProjectDocument</name>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="51"/>
+        <location filename="../app/studio/project_document.cpp" line="65"/>
         <source>%1: cannot open: %2</source>
         <translation>%1 : impossible d’ouvrir : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="64"/>
+        <location filename="../app/studio/project_document.cpp" line="78"/>
         <source>%1: %2</source>
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="78"/>
+        <location filename="../app/studio/project_document.cpp" line="92"/>
         <source>%1: /loop_pairs: %2</source>
         <translation>%1 : /loop_pairs : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="88"/>
+        <location filename="../app/studio/project_document.cpp" line="102"/>
         <source>%1: /user_map: %2</source>
         <translation>%1 : /user_map : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="112"/>
+        <location filename="../app/studio/project_document.cpp" line="126"/>
         <source>Nothing to export: learn or open a map first</source>
         <translation>Rien à exporter : apprenez ou ouvrez d’abord une carte</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="120"/>
+        <location filename="../app/studio/project_document.cpp" line="134"/>
         <source>Cannot export: %1</source>
         <translation>Export impossible : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="129"/>
+        <location filename="../app/studio/project_document.cpp" line="139"/>
         <source>%1: cannot export: %2</source>
         <translation>%1 : export impossible : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="154"/>
+        <location filename="../app/studio/project_document.cpp" line="160"/>
         <source>%1: cannot save: %2</source>
         <translation>%1 : impossible d’enregistrer : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="218"/>
+        <location filename="../app/studio/project_document.cpp" line="224"/>
         <source>No map yet: learn one or open a project.</source>
         <translation>Pas encore de carte : apprenez-en une ou ouvrez un projet.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="220"/>
+        <location filename="../app/studio/project_document.cpp" line="226"/>
         <source>No route.</source>
         <translation>Pas d’itinéraire.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="222"/>
+        <location filename="../app/studio/project_document.cpp" line="228"/>
         <source>Route &quot;%1&quot;: click at least two waypoints in the local view.</source>
         <translation>Itinéraire « %1 » : cliquez au moins deux points de passage dans la vue locale.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="229"/>
-        <location filename="../app/studio/project_document.cpp" line="231"/>
+        <location filename="../app/studio/project_document.cpp" line="235"/>
+        <location filename="../app/studio/project_document.cpp" line="237"/>
         <source>Cannot convert the route: %1</source>
         <translation>Impossible de convertir l’itinéraire : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="288"/>
+        <location filename="../app/studio/project_document.cpp" line="294"/>
         <source>Route %1</source>
         <translation>Itinéraire %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="338"/>
+        <location filename="../app/studio/project_document.cpp" line="344"/>
         <source>No robot map.</source>
         <translation>Pas de carte du robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="343"/>
+        <location filename="../app/studio/project_document.cpp" line="349"/>
         <source>Pick two different light records.</source>
         <translation>Choisissez deux enregistrements de lampe différents.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="351"/>
+        <location filename="../app/studio/project_document.cpp" line="357"/>
         <source>Close loop %1–%2</source>
         <translation>Fermer la boucle %1–%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="367"/>
+        <location filename="../app/studio/project_document.cpp" line="373"/>
         <source>Remove loop pair</source>
         <translation>Retirer la paire de boucle</translation>
     </message>
@@ -869,189 +888,199 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="38"/>
+        <location filename="../app/studio/robot_console.cpp" line="40"/>
         <source>Connection</source>
         <translation>Connexion</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="46"/>
+        <location filename="../app/studio/robot_console.cpp" line="48"/>
         <source>none on loopback</source>
         <translation>aucun en boucle locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="47"/>
+        <location filename="../app/studio/robot_console.cpp" line="49"/>
         <source>Host</source>
         <translation>Hôte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="48"/>
+        <location filename="../app/studio/robot_console.cpp" line="50"/>
         <source>Port</source>
         <translation>Port</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="49"/>
+        <location filename="../app/studio/robot_console.cpp" line="51"/>
         <source>Token</source>
         <translation>Jeton</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="51"/>
+        <location filename="../app/studio/robot_console.cpp" line="53"/>
         <source>Connect</source>
         <translation>Connecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="52"/>
+        <location filename="../app/studio/robot_console.cpp" line="54"/>
         <source>Disconnect</source>
         <translation>Déconnecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="58"/>
+        <location filename="../app/studio/robot_console.cpp" line="60"/>
         <source>Learning</source>
         <translation>Apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="60"/>
+        <location filename="../app/studio/robot_console.cpp" line="62"/>
         <source>Start learning</source>
         <translation>Démarrer l’apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="61"/>
+        <location filename="../app/studio/robot_console.cpp" line="63"/>
         <source>Stop and fetch map</source>
         <translation>Arrêter et récupérer la carte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="66"/>
-        <location filename="../app/studio/robot_console.cpp" line="81"/>
+        <location filename="../app/studio/robot_console.cpp" line="67"/>
+        <source>Corridor junctions (topological)</source>
+        <translation>Jonctions de couloirs (topologique)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="69"/>
+        <location filename="../app/studio/robot_console.cpp" line="84"/>
         <source>crossing label</source>
         <translation>nom du croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="67"/>
-        <location filename="../app/studio/robot_console.cpp" line="82"/>
+        <location filename="../app/studio/robot_console.cpp" line="70"/>
+        <location filename="../app/studio/robot_console.cpp" line="85"/>
         <source>Mark crossing</source>
         <translation>Marquer le croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="73"/>
+        <location filename="../app/studio/robot_console.cpp" line="76"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>Téléopération : cliquez ici, puis conduisez avec les flèches.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="86"/>
+        <location filename="../app/studio/robot_console.cpp" line="89"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="88"/>
+        <location filename="../app/studio/robot_console.cpp" line="91"/>
         <source>Robot is at route start</source>
         <translation>Le robot est au départ de l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="89"/>
+        <location filename="../app/studio/robot_console.cpp" line="92"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>Indiquer au robot que sa pose est le départ de la mission convertie</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="90"/>
+        <location filename="../app/studio/robot_console.cpp" line="93"/>
         <source>Upload</source>
         <translation>Envoyer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="91"/>
+        <location filename="../app/studio/robot_console.cpp" line="94"/>
         <source>Start</source>
         <translation>Démarrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="92"/>
+        <location filename="../app/studio/robot_console.cpp" line="95"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="93"/>
+        <location filename="../app/studio/robot_console.cpp" line="96"/>
         <source>Resume</source>
         <translation>Reprendre</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="94"/>
+        <location filename="../app/studio/robot_console.cpp" line="97"/>
         <source>Abort</source>
         <translation>Abandonner</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="130"/>
+        <location filename="../app/studio/robot_console.cpp" line="136"/>
+        <source>Topological map received.</source>
+        <translation>Carte topologique reçue.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="140"/>
         <source>Robot map received.</source>
         <translation>Carte du robot reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="216"/>
+        <location filename="../app/studio/robot_console.cpp" line="236"/>
         <source>Uploading…</source>
         <translation>Envoi…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="223"/>
+        <location filename="../app/studio/robot_console.cpp" line="243"/>
         <source>Upload refused: %1</source>
         <translation>Envoi refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="240"/>
+        <location filename="../app/studio/robot_console.cpp" line="260"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>Mission %1 envoyée ; relecture…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="252"/>
+        <location filename="../app/studio/robot_console.cpp" line="272"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>l’empreinte relue n’est pas celle du texte relu</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="254"/>
+        <location filename="../app/studio/robot_console.cpp" line="274"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>le robot a enregistré une autre mission que celle envoyée</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="260"/>
+        <location filename="../app/studio/robot_console.cpp" line="280"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>Mission %1 NON vérifiée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="266"/>
+        <location filename="../app/studio/robot_console.cpp" line="286"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ Mission %1 vérifiée : le robot détient ce qui a été envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="268"/>
+        <location filename="../app/studio/robot_console.cpp" line="288"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>Mission %1 envoyée et vérifiée ; appuyez sur Démarrer.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="63"/>
+        <location filename="../app/studio/robot_console.cpp" line="65"/>
         <source>Ceiling lights</source>
         <translation>Plafonniers</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="64"/>
+        <location filename="../app/studio/robot_console.cpp" line="66"/>
         <source>DataMatrix codes</source>
         <translation>Codes DataMatrix</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="80"/>
+        <location filename="../app/studio/robot_console.cpp" line="83"/>
         <source>observation point (empty: automatic)</source>
         <translation>point d&apos;observation (vide : automatique)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="82"/>
+        <location filename="../app/studio/robot_console.cpp" line="85"/>
         <source>Mark observation point</source>
         <translation>Marquer le point d&apos;observation</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="126"/>
+        <location filename="../app/studio/robot_console.cpp" line="129"/>
         <source>Marker map received.</source>
         <translation>Carte des codes reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="143"/>
+        <location filename="../app/studio/robot_console.cpp" line="153"/>
         <source>Head sweep at the observation point…</source>
         <translation>Balayage de la tête au point d&apos;observation…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="146"/>
+        <location filename="../app/studio/robot_console.cpp" line="156"/>
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>Point d&apos;observation %1 cartographié : %2 codes.</translation>
     </message>
@@ -1187,6 +1216,151 @@
     </message>
 </context>
 <context>
+    <name>waymark::studio::TopoMapDock</name>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="22"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="220"/>
+        <source>Topological map</source>
+        <translation>Carte topologique</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="34"/>
+        <source>Open…</source>
+        <translation>Ouvrir…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="35"/>
+        <source>Save map…</source>
+        <translation>Enregistrer la carte…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="37"/>
+        <source>Write the map with its node names (waymark-topo-map JSON)</source>
+        <translation>Écrire la carte avec les noms de ses nœuds (JSON waymark-topo-map)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="38"/>
+        <source>Undo</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="39"/>
+        <source>Redo</source>
+        <translation>Rétablir</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="40"/>
+        <source>Send the robot here</source>
+        <translation>Envoyer le robot ici</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="43"/>
+        <source>Upload a topological mission to the place clicked on a branch</source>
+        <translation>Téléverser une mission topologique vers l’endroit cliqué sur une branche</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="55"/>
+        <source>&lt;b&gt;Belief&lt;/b&gt; (localisation, one bar per state)</source>
+        <translation>&lt;b&gt;Croyance&lt;/b&gt; (localisation, une barre par état)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="61"/>
+        <source>Open &amp;topological map…</source>
+        <translation>Ouvrir une carte &amp;topologique…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="63"/>
+        <source>Show a learned topological map (waymark-topo-map JSON)</source>
+        <translation>Afficher une carte topologique apprise (JSON waymark-topo-map)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="66"/>
+        <source>Open topological map</source>
+        <translation>Ouvrir une carte topologique</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="67"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="79"/>
+        <source>Topological maps (*.json);;All files (*)</source>
+        <translation>Cartes topologiques (*.json);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="71"/>
+        <source>&amp;Topological map…</source>
+        <translation>Carte &amp;topologique…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="73"/>
+        <source>Save the topological map with its node names</source>
+        <translation>Enregistrer la carte topologique avec les noms de ses nœuds</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="78"/>
+        <source>Save topological map</source>
+        <translation>Enregistrer la carte topologique</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="118"/>
+        <source>Cannot open the topological map: %1</source>
+        <translation>Impossible d’ouvrir la carte topologique : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="133"/>
+        <source>Cannot save the topological map: %1</source>
+        <translation>Impossible d’enregistrer la carte topologique : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="141"/>
+        <source>Saved the topological map to %1</source>
+        <translation>Carte topologique enregistrée dans %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="159"/>
+        <source>Opened topological map %1: %2 nodes, %3 branches, %4 unexplored. Click a branch to set a destination, double-click a node to name it.</source>
+        <translation>Carte topologique %1 ouverte : %2 nœuds, %3 branches, %4 inexplorées. Cliquez sur une branche pour choisir une destination, double-cliquez sur un nœud pour le nommer.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="181"/>
+        <source>Cannot name %1 “%2”: that is already the label of another node.</source>
+        <translation>Impossible de nommer %1 « %2 » : c’est déjà l’étiquette d’un autre nœud.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="202"/>
+        <source>No topological map. File → Open topological map… shows one learned in the topo modality.</source>
+        <translation>Aucune carte topologique. Fichier → Ouvrir une carte topologique… en affiche une apprise dans la modalité topo.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="207"/>
+        <source>%1 nodes, %2 branches, %3 unexplored stubs</source>
+        <translation>%1 nœuds, %2 branches, %3 amorces inexplorées</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="212"/>
+        <source>Disc: a junction, one spoke per outlet; Yk: its corridor type arriving eastward (+x). Dashed “?”: unexplored. Arrow: the robot. Click a branch to set a destination; double-click a node to name it.</source>
+        <translation>Disque : une jonction, un rayon par issue ; Yk : son type de couloir en arrivant vers l’est (+x). Tirets « ? » : inexploré. Flèche : le robot. Cliquez sur une branche pour choisir une destination ; double-cliquez sur un nœud pour le nommer.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="223"/>
+        <source>Topological map — %1%2</source>
+        <translation>Carte topologique — %1%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="258"/>
+        <source>Destination: %1 m from %2 toward %3. “Send the robot here” uploads it.</source>
+        <translation>Destination : à %1 m de %2 en direction de %3. « Envoyer le robot ici » la téléverse.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="267"/>
+        <source>Name node</source>
+        <translation>Nommer le nœud</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="268"/>
+        <source>Name of %1 (empty: %2):</source>
+        <translation>Nom de %1 (vide : %2) :</translation>
+    </message>
+</context>
+<context>
     <name>waymark::widgets::LocalViewWidget</name>
     <message>
         <location filename="../widgets/local_view_widget.cpp" line="123"/>
@@ -1305,6 +1479,19 @@
         <location filename="../widgets/telemetry_plot.cpp" line="37"/>
         <source>speed (m/s)</source>
         <translation>vitesse (m/s)</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::TopoBeliefBars</name>
+    <message>
+        <location filename="../widgets/topo_belief_bars.cpp" line="51"/>
+        <source>No belief: the robot is not localising.</source>
+        <translation>Aucune croyance : le robot ne se localise pas.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/topo_belief_bars.cpp" line="82"/>
+        <source>and %1 more states</source>
+        <translation>et %1 autres états</translation>
     </message>
 </context>
 </TS>

@@ -45,7 +45,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="66"/>
+        <location filename="../app/studio/main_window.cpp" line="68"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Waymark プロジェクト (*.waymark);;すべてのファイル (*)</translation>
     </message>
@@ -89,54 +89,67 @@
     </message>
 </context>
 <context>
+    <name>TopoMapView</name>
+    <message>
+        <location filename="../widgets/topo_map_items.cpp" line="168"/>
+        <source>Unexplored corridor</source>
+        <translation>未探索の通路</translation>
+    </message>
+</context>
+<context>
     <name>UndoCommands</name>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="43"/>
+        <location filename="../app/studio/undo_commands.cpp" line="45"/>
         <source>Add waypoint</source>
         <translation>経由点を追加</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="51"/>
+        <location filename="../app/studio/undo_commands.cpp" line="53"/>
         <source>Move waypoint %1</source>
         <translation>経由点 %1 を移動</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="67"/>
+        <location filename="../app/studio/undo_commands.cpp" line="69"/>
         <source>Delete waypoint %1</source>
         <translation>経由点 %1 を削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="74"/>
+        <location filename="../app/studio/undo_commands.cpp" line="76"/>
         <source>Reorder waypoints</source>
         <translation>経由点を並べ替え</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="83"/>
+        <location filename="../app/studio/undo_commands.cpp" line="85"/>
         <source>Rename route</source>
         <translation>ルート名を変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="89"/>
+        <location filename="../app/studio/undo_commands.cpp" line="91"/>
         <source>Add route</source>
         <translation>ルートを追加</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="96"/>
+        <location filename="../app/studio/undo_commands.cpp" line="98"/>
         <source>Delete route</source>
         <translation>ルートを削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="116"/>
+        <location filename="../app/studio/undo_commands.cpp" line="118"/>
         <source>Use learned map</source>
         <translation>学習した地図を使用</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="134"/>
+        <location filename="../app/studio/undo_commands.cpp" line="136"/>
         <source>Set marker map</source>
         <translation>マーカー地図を設定</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="122"/>
+        <location filename="../app/studio/undo_commands.cpp" line="143"/>
+        <source>Rename node %1</source>
+        <translation>ノード %1 の名前を変更</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="124"/>
         <source>Route 1</source>
         <translation>ルート 1</translation>
     </message>
@@ -144,32 +157,37 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="41"/>
+        <location filename="../app/studio/studio_app.cpp" line="42"/>
         <source>Waymark studio: map editor and mission console for landmark robots.</source>
         <translation>Waymark スタジオ：ランドマーク型ロボットの地図エディタとミッションコンソール。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="47"/>
+        <location filename="../app/studio/studio_app.cpp" line="48"/>
         <source>Start a simulated robot, learn its map and connect.</source>
         <translation>模擬ロボットを起動し、地図を学習して接続します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="50"/>
+        <location filename="../app/studio/studio_app.cpp" line="51"/>
         <source>Simulation speed-up for --demo (default 10).</source>
         <translation>--demo のシミュレーション倍速（既定値 10）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="54"/>
+        <location filename="../app/studio/studio_app.cpp" line="55"/>
         <source>User interface language (fr, ja, en).</source>
         <translation>表示言語（fr、ja、en）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="62"/>
+        <location filename="../app/studio/studio_app.cpp" line="63"/>
+        <source>A topological map (waymark-topo-map JSON) to show.</source>
+        <translation>表示するトポロジカルマップ（waymark-topo-map JSON）。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="67"/>
         <source>A .waymark project to open.</source>
         <translation>開く .waymark プロジェクト。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="58"/>
+        <location filename="../app/studio/studio_app.cpp" line="59"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>表示するマーカーマップ（waymark-marker-map JSON）。</translation>
     </message>
@@ -258,306 +276,307 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="83"/>
-        <location filename="../app/studio/main_window.cpp" line="116"/>
+        <location filename="../app/studio/main_window.cpp" line="85"/>
+        <location filename="../app/studio/main_window.cpp" line="118"/>
         <source>Disconnected</source>
         <translation>未接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="84"/>
+        <location filename="../app/studio/main_window.cpp" line="86"/>
         <source>Robot: —</source>
         <translation>ロボット：—</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="88"/>
-        <location filename="../app/studio/main_window.cpp" line="176"/>
+        <location filename="../app/studio/main_window.cpp" line="90"/>
+        <location filename="../app/studio/main_window.cpp" line="178"/>
         <source>Mission %p%</source>
         <translation>ミッション %p%</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="119"/>
+        <location filename="../app/studio/main_window.cpp" line="121"/>
         <source>Connecting…</source>
         <translation>接続中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="122"/>
-        <location filename="../app/studio/main_window.cpp" line="131"/>
+        <location filename="../app/studio/main_window.cpp" line="124"/>
+        <location filename="../app/studio/main_window.cpp" line="133"/>
         <source>Connected to %1</source>
         <translation>%1 に接続済み</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="127"/>
+        <location filename="../app/studio/main_window.cpp" line="129"/>
         <source>Disconnected: %1</source>
         <translation>切断されました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="130"/>
+        <location filename="../app/studio/main_window.cpp" line="132"/>
         <source>Connected to %1 (simulation)</source>
         <translation>%1 に接続済み（シミュレーション）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="136"/>
+        <location filename="../app/studio/main_window.cpp" line="138"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 が拒否されました（%2）：%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="143"/>
+        <location filename="../app/studio/main_window.cpp" line="145"/>
         <source>Mission %1: %2</source>
         <translation>ミッション %1：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="144"/>
+        <location filename="../app/studio/main_window.cpp" line="146"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>ミッション %1：%2（%3）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="172"/>
+        <location filename="../app/studio/main_window.cpp" line="174"/>
         <source>Robot: %1</source>
         <translation>ロボット：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="197"/>
+        <location filename="../app/studio/main_window.cpp" line="199"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>ロボット地図 — 学習中: 照明記録 %1 件</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="200"/>
+        <location filename="../app/studio/main_window.cpp" line="202"/>
         <source>Robot map</source>
         <translation>ロボット地図</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="253"/>
+        <location filename="../app/studio/main_window.cpp" line="264"/>
         <source>Local view</source>
         <translation>ローカルビュー</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="264"/>
+        <location filename="../app/studio/main_window.cpp" line="275"/>
         <source>Robot console</source>
         <translation>ロボットコンソール</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="267"/>
+        <location filename="../app/studio/main_window.cpp" line="278"/>
         <source>Telemetry</source>
         <translation>テレメトリ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="271"/>
+        <location filename="../app/studio/main_window.cpp" line="282"/>
         <source>Log</source>
         <translation>ログ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="326"/>
+        <location filename="../app/studio/main_window.cpp" line="339"/>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="327"/>
+        <location filename="../app/studio/main_window.cpp" line="340"/>
         <source>&amp;New</source>
         <translation>新規(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="332"/>
+        <location filename="../app/studio/main_window.cpp" line="345"/>
         <source>&amp;Open…</source>
         <translation>開く(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="336"/>
+        <location filename="../app/studio/main_window.cpp" line="349"/>
         <source>Open project</source>
         <translation>プロジェクトを開く</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="341"/>
+        <location filename="../app/studio/main_window.cpp" line="354"/>
         <source>Open &amp;Recent</source>
         <translation>最近使ったファイル(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="343"/>
+        <location filename="../app/studio/main_window.cpp" line="357"/>
         <source>&amp;Save</source>
         <translation>保存(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="345"/>
+        <location filename="../app/studio/main_window.cpp" line="359"/>
         <source>Save &amp;As…</source>
         <translation>名前を付けて保存(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="347"/>
+        <location filename="../app/studio/main_window.cpp" line="361"/>
         <source>&amp;Export</source>
         <translation>エクスポート(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="349"/>
+        <location filename="../app/studio/main_window.cpp" line="363"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="352"/>
+        <location filename="../app/studio/main_window.cpp" line="366"/>
         <source>Export GeoJSON</source>
         <translation>GeoJSON をエクスポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="353"/>
+        <location filename="../app/studio/main_window.cpp" line="367"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="362"/>
+        <location filename="../app/studio/main_window.cpp" line="377"/>
         <source>&amp;Print codes…</source>
         <translation>コードを印刷(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="365"/>
+        <location filename="../app/studio/main_window.cpp" line="380"/>
         <source>&amp;Quit</source>
         <translation>終了(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="368"/>
+        <location filename="../app/studio/main_window.cpp" line="383"/>
         <source>&amp;Edit</source>
         <translation>編集(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="369"/>
+        <location filename="../app/studio/main_window.cpp" line="384"/>
         <source>&amp;Undo</source>
         <translation>元に戻す(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="371"/>
+        <location filename="../app/studio/main_window.cpp" line="386"/>
         <source>&amp;Redo</source>
         <translation>やり直し(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="376"/>
+        <location filename="../app/studio/main_window.cpp" line="391"/>
         <source>&amp;View</source>
         <translation>表示(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="377"/>
+        <location filename="../app/studio/main_window.cpp" line="392"/>
         <source>&amp;Fit maps</source>
         <translation>地図を全体表示(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="378"/>
+        <location filename="../app/studio/main_window.cpp" line="393"/>
         <source>&amp;Reset layout</source>
         <translation>レイアウトをリセット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="388"/>
+        <location filename="../app/studio/main_window.cpp" line="403"/>
         <source>&amp;Robot</source>
         <translation>ロボット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="389"/>
+        <location filename="../app/studio/main_window.cpp" line="404"/>
         <source>E-STOP</source>
         <translation>非常停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="391"/>
+        <location filename="../app/studio/main_window.cpp" line="406"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>非常停止：ロボットを直ちに停止します（Esc）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="394"/>
+        <location filename="../app/studio/main_window.cpp" line="409"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>非常停止：ロボットに接続されていません</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="396"/>
+        <location filename="../app/studio/main_window.cpp" line="411"/>
         <source>E-STOP sent</source>
         <translation>非常停止を送信しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="400"/>
+        <location filename="../app/studio/main_window.cpp" line="415"/>
         <source>&amp;Help</source>
         <translation>ヘルプ(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="401"/>
+        <location filename="../app/studio/main_window.cpp" line="416"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>キーボードショートカット(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="402"/>
+        <location filename="../app/studio/main_window.cpp" line="417"/>
         <source>Keyboard shortcuts</source>
         <translation>キーボードショートカット</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="407"/>
+        <location filename="../app/studio/main_window.cpp" line="422"/>
         <source>&amp;About Waymark</source>
         <translation>Waymark について(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="408"/>
+        <location filename="../app/studio/main_window.cpp" line="423"/>
         <source>About Waymark</source>
         <translation>Waymark について</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="410"/>
+        <location filename="../app/studio/main_window.cpp" line="425"/>
         <source>Main</source>
         <translation>メイン</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="437"/>
+        <location filename="../app/studio/main_window.cpp" line="452"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="449"/>
+        <location filename="../app/studio/main_window.cpp" line="464"/>
         <source>Exported %1</source>
         <translation>%1 をエクスポートしました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="460"/>
+        <location filename="../app/studio/main_window.cpp" line="475"/>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="472"/>
+        <location filename="../app/studio/main_window.cpp" line="487"/>
         <source>Save project</source>
         <translation>プロジェクトを保存</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="484"/>
+        <location filename="../app/studio/main_window.cpp" line="499"/>
         <source>Unsaved changes</source>
         <translation>未保存の変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="484"/>
+        <location filename="../app/studio/main_window.cpp" line="499"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>プロジェクトに未保存の変更があります。保存しますか？</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="532"/>
+        <location filename="../app/studio/main_window.cpp" line="547"/>
         <source>untitled</source>
         <translation>無題</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="533"/>
+        <location filename="../app/studio/main_window.cpp" line="548"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="586"/>
+        <location filename="../app/studio/main_window.cpp" line="603"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>ミッション：区間 %1、ジャンプ %2、%3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="622"/>
+        <location filename="../app/studio/main_window.cpp" line="644"/>
         <source>Learning %p%</source>
         <translation>学習 %p%</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="632"/>
-        <location filename="../app/studio/main_window.cpp" line="646"/>
+        <location filename="../app/studio/main_window.cpp" line="654"/>
+        <location filename="../app/studio/main_window.cpp" line="668"/>
         <source>Demo: %1</source>
         <translation>デモ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="639"/>
+        <location filename="../app/studio/main_window.cpp" line="661"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="211"/>
+        <location filename="../app/studio/main_window.cpp" line="214"/>
+        <location filename="../app/studio/main_window.cpp" line="220"/>
         <source>from the robot</source>
         <translation>ロボットから</translation>
     </message>
@@ -780,88 +799,88 @@
 <context>
     <name>waymark::studio::ProjectDocument</name>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="51"/>
+        <location filename="../app/studio/project_document.cpp" line="65"/>
         <source>%1: cannot open: %2</source>
         <translation>%1：開けません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="64"/>
+        <location filename="../app/studio/project_document.cpp" line="78"/>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="78"/>
+        <location filename="../app/studio/project_document.cpp" line="92"/>
         <source>%1: /loop_pairs: %2</source>
         <translation>%1：/loop_pairs：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="88"/>
+        <location filename="../app/studio/project_document.cpp" line="102"/>
         <source>%1: /user_map: %2</source>
         <translation>%1：/user_map：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="112"/>
+        <location filename="../app/studio/project_document.cpp" line="126"/>
         <source>Nothing to export: learn or open a map first</source>
         <translation>エクスポートするものがありません: まず地図を学習するか開いてください</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="120"/>
+        <location filename="../app/studio/project_document.cpp" line="134"/>
         <source>Cannot export: %1</source>
         <translation>エクスポートできません: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="129"/>
+        <location filename="../app/studio/project_document.cpp" line="139"/>
         <source>%1: cannot export: %2</source>
         <translation>%1: エクスポートできません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="154"/>
+        <location filename="../app/studio/project_document.cpp" line="160"/>
         <source>%1: cannot save: %2</source>
         <translation>%1：保存できません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="218"/>
+        <location filename="../app/studio/project_document.cpp" line="224"/>
         <source>No map yet: learn one or open a project.</source>
         <translation>地図がありません。学習するかプロジェクトを開いてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="220"/>
+        <location filename="../app/studio/project_document.cpp" line="226"/>
         <source>No route.</source>
         <translation>ルートがありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="222"/>
+        <location filename="../app/studio/project_document.cpp" line="228"/>
         <source>Route &quot;%1&quot;: click at least two waypoints in the local view.</source>
         <translation>ルート「%1」：ローカルビューで経由点を 2 つ以上クリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="229"/>
-        <location filename="../app/studio/project_document.cpp" line="231"/>
+        <location filename="../app/studio/project_document.cpp" line="235"/>
+        <location filename="../app/studio/project_document.cpp" line="237"/>
         <source>Cannot convert the route: %1</source>
         <translation>ルートを変換できません：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="288"/>
+        <location filename="../app/studio/project_document.cpp" line="294"/>
         <source>Route %1</source>
         <translation>ルート %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="338"/>
+        <location filename="../app/studio/project_document.cpp" line="344"/>
         <source>No robot map.</source>
         <translation>ロボット地図がありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="343"/>
+        <location filename="../app/studio/project_document.cpp" line="349"/>
         <source>Pick two different light records.</source>
         <translation>異なる照明の記録を 2 つ選んでください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="351"/>
+        <location filename="../app/studio/project_document.cpp" line="357"/>
         <source>Close loop %1–%2</source>
         <translation>ループ %1–%2 を閉じる</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="367"/>
+        <location filename="../app/studio/project_document.cpp" line="373"/>
         <source>Remove loop pair</source>
         <translation>ループの組を削除</translation>
     </message>
@@ -869,189 +888,199 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="38"/>
+        <location filename="../app/studio/robot_console.cpp" line="40"/>
         <source>Connection</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="46"/>
+        <location filename="../app/studio/robot_console.cpp" line="48"/>
         <source>none on loopback</source>
         <translation>ループバックでは不要</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="47"/>
+        <location filename="../app/studio/robot_console.cpp" line="49"/>
         <source>Host</source>
         <translation>ホスト</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="48"/>
+        <location filename="../app/studio/robot_console.cpp" line="50"/>
         <source>Port</source>
         <translation>ポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="49"/>
+        <location filename="../app/studio/robot_console.cpp" line="51"/>
         <source>Token</source>
         <translation>トークン</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="51"/>
+        <location filename="../app/studio/robot_console.cpp" line="53"/>
         <source>Connect</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="52"/>
+        <location filename="../app/studio/robot_console.cpp" line="54"/>
         <source>Disconnect</source>
         <translation>切断</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="58"/>
+        <location filename="../app/studio/robot_console.cpp" line="60"/>
         <source>Learning</source>
         <translation>学習</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="60"/>
+        <location filename="../app/studio/robot_console.cpp" line="62"/>
         <source>Start learning</source>
         <translation>学習を開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="61"/>
+        <location filename="../app/studio/robot_console.cpp" line="63"/>
         <source>Stop and fetch map</source>
         <translation>停止して地図を取得</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="66"/>
-        <location filename="../app/studio/robot_console.cpp" line="81"/>
+        <location filename="../app/studio/robot_console.cpp" line="67"/>
+        <source>Corridor junctions (topological)</source>
+        <translation>通路の分岐点（トポロジカル）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="69"/>
+        <location filename="../app/studio/robot_console.cpp" line="84"/>
         <source>crossing label</source>
         <translation>交差点の名前</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="67"/>
-        <location filename="../app/studio/robot_console.cpp" line="82"/>
+        <location filename="../app/studio/robot_console.cpp" line="70"/>
+        <location filename="../app/studio/robot_console.cpp" line="85"/>
         <source>Mark crossing</source>
         <translation>交差点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="73"/>
+        <location filename="../app/studio/robot_console.cpp" line="76"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>遠隔操作：ここをクリックし、矢印キーで操縦します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="86"/>
+        <location filename="../app/studio/robot_console.cpp" line="89"/>
         <source>Mission</source>
         <translation>ミッション</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="88"/>
+        <location filename="../app/studio/robot_console.cpp" line="91"/>
         <source>Robot is at route start</source>
         <translation>ロボットはルートの始点にいる</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="89"/>
+        <location filename="../app/studio/robot_console.cpp" line="92"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>変換したミッションの始点を現在の姿勢としてロボットに設定します</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="90"/>
+        <location filename="../app/studio/robot_console.cpp" line="93"/>
         <source>Upload</source>
         <translation>アップロード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="91"/>
+        <location filename="../app/studio/robot_console.cpp" line="94"/>
         <source>Start</source>
         <translation>開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="92"/>
+        <location filename="../app/studio/robot_console.cpp" line="95"/>
         <source>Pause</source>
         <translation>一時停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="93"/>
+        <location filename="../app/studio/robot_console.cpp" line="96"/>
         <source>Resume</source>
         <translation>再開</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="94"/>
+        <location filename="../app/studio/robot_console.cpp" line="97"/>
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="130"/>
+        <location filename="../app/studio/robot_console.cpp" line="136"/>
+        <source>Topological map received.</source>
+        <translation>トポロジカルマップを受信しました。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="140"/>
         <source>Robot map received.</source>
         <translation>ロボット地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="216"/>
+        <location filename="../app/studio/robot_console.cpp" line="236"/>
         <source>Uploading…</source>
         <translation>アップロード中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="223"/>
+        <location filename="../app/studio/robot_console.cpp" line="243"/>
         <source>Upload refused: %1</source>
         <translation>アップロード拒否: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="240"/>
+        <location filename="../app/studio/robot_console.cpp" line="260"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>ミッション %1 をアップロードしました。読み戻し中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="252"/>
+        <location filename="../app/studio/robot_console.cpp" line="272"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>読み戻したダイジェストが読み戻したテキストと一致しません</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="254"/>
+        <location filename="../app/studio/robot_console.cpp" line="274"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>ロボットは送信したものと異なるミッションを保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="260"/>
+        <location filename="../app/studio/robot_console.cpp" line="280"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>ミッション %1 は検証されていません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="266"/>
+        <location filename="../app/studio/robot_console.cpp" line="286"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ ミッション %1 を検証しました: ロボットは送信内容を保持しています</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="268"/>
+        <location filename="../app/studio/robot_console.cpp" line="288"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>ミッション %1 をアップロードし検証しました。開始を押してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="63"/>
+        <location filename="../app/studio/robot_console.cpp" line="65"/>
         <source>Ceiling lights</source>
         <translation>天井照明</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="64"/>
+        <location filename="../app/studio/robot_console.cpp" line="66"/>
         <source>DataMatrix codes</source>
         <translation>DataMatrix コード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="80"/>
+        <location filename="../app/studio/robot_console.cpp" line="83"/>
         <source>observation point (empty: automatic)</source>
         <translation>観測点（空欄：自動）</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="82"/>
+        <location filename="../app/studio/robot_console.cpp" line="85"/>
         <source>Mark observation point</source>
         <translation>観測点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="126"/>
+        <location filename="../app/studio/robot_console.cpp" line="129"/>
         <source>Marker map received.</source>
         <translation>マーカー地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="143"/>
+        <location filename="../app/studio/robot_console.cpp" line="153"/>
         <source>Head sweep at the observation point…</source>
         <translation>観測点で頭部を旋回中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="146"/>
+        <location filename="../app/studio/robot_console.cpp" line="156"/>
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>観測点 %1 を地図化：コード %2 個。</translation>
     </message>
@@ -1187,6 +1216,151 @@
     </message>
 </context>
 <context>
+    <name>waymark::studio::TopoMapDock</name>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="22"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="220"/>
+        <source>Topological map</source>
+        <translation>トポロジカルマップ</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="34"/>
+        <source>Open…</source>
+        <translation>開く…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="35"/>
+        <source>Save map…</source>
+        <translation>マップを保存…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="37"/>
+        <source>Write the map with its node names (waymark-topo-map JSON)</source>
+        <translation>ノード名付きでマップを書き出します（waymark-topo-map JSON）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="38"/>
+        <source>Undo</source>
+        <translation>元に戻す</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="39"/>
+        <source>Redo</source>
+        <translation>やり直し</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="40"/>
+        <source>Send the robot here</source>
+        <translation>ロボットをここへ送る</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="43"/>
+        <source>Upload a topological mission to the place clicked on a branch</source>
+        <translation>枝でクリックした場所へのトポロジカルミッションをアップロード</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="55"/>
+        <source>&lt;b&gt;Belief&lt;/b&gt; (localisation, one bar per state)</source>
+        <translation>&lt;b&gt;信念&lt;/b&gt;（自己位置推定、状態ごとに1本のバー）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="61"/>
+        <source>Open &amp;topological map…</source>
+        <translation>トポロジカルマップを開く(&amp;T)…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="63"/>
+        <source>Show a learned topological map (waymark-topo-map JSON)</source>
+        <translation>学習済みトポロジカルマップを表示します（waymark-topo-map JSON）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="66"/>
+        <source>Open topological map</source>
+        <translation>トポロジカルマップを開く</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="67"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="79"/>
+        <source>Topological maps (*.json);;All files (*)</source>
+        <translation>トポロジカルマップ (*.json);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="71"/>
+        <source>&amp;Topological map…</source>
+        <translation>トポロジカルマップ(&amp;T)…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="73"/>
+        <source>Save the topological map with its node names</source>
+        <translation>ノード名付きでトポロジカルマップを保存</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="78"/>
+        <source>Save topological map</source>
+        <translation>トポロジカルマップを保存</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="118"/>
+        <source>Cannot open the topological map: %1</source>
+        <translation>トポロジカルマップを開けません: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="133"/>
+        <source>Cannot save the topological map: %1</source>
+        <translation>トポロジカルマップを保存できません: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="141"/>
+        <source>Saved the topological map to %1</source>
+        <translation>トポロジカルマップを %1 に保存しました</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="159"/>
+        <source>Opened topological map %1: %2 nodes, %3 branches, %4 unexplored. Click a branch to set a destination, double-click a node to name it.</source>
+        <translation>トポロジカルマップ %1 を開きました: ノード %2、枝 %3、未探索 %4。枝をクリックすると目的地を設定し、ノードをダブルクリックすると名前を付けます。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="181"/>
+        <source>Cannot name %1 “%2”: that is already the label of another node.</source>
+        <translation>%1 を「%2」と名付けられません: 別のノードのラベルとして使われています。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="202"/>
+        <source>No topological map. File → Open topological map… shows one learned in the topo modality.</source>
+        <translation>トポロジカルマップがありません。ファイル → トポロジカルマップを開く… で topo モダリティで学習したマップを表示します。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="207"/>
+        <source>%1 nodes, %2 branches, %3 unexplored stubs</source>
+        <translation>ノード %1、枝 %2、未探索の枝先 %3</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="212"/>
+        <source>Disc: a junction, one spoke per outlet; Yk: its corridor type arriving eastward (+x). Dashed “?”: unexplored. Arrow: the robot. Click a branch to set a destination; double-click a node to name it.</source>
+        <translation>円: 分岐点（出口ごとに1本の線）。Yk: 東向き（+x）に到着したときの通路タイプ。破線の「?」: 未探索。矢印: ロボット。枝をクリックすると目的地を設定し、ノードをダブルクリックすると名前を付けます。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="223"/>
+        <source>Topological map — %1%2</source>
+        <translation>トポロジカルマップ — %1%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="258"/>
+        <source>Destination: %1 m from %2 toward %3. “Send the robot here” uploads it.</source>
+        <translation>目的地: %2 から %3 方向へ %1 m。「ロボットをここへ送る」でアップロードします。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="267"/>
+        <source>Name node</source>
+        <translation>ノードに名前を付ける</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="268"/>
+        <source>Name of %1 (empty: %2):</source>
+        <translation>%1 の名前（空欄: %2）:</translation>
+    </message>
+</context>
+<context>
     <name>waymark::widgets::LocalViewWidget</name>
     <message>
         <location filename="../widgets/local_view_widget.cpp" line="123"/>
@@ -1305,6 +1479,19 @@
         <location filename="../widgets/telemetry_plot.cpp" line="37"/>
         <source>speed (m/s)</source>
         <translation>速度 (m/s)</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::widgets::TopoBeliefBars</name>
+    <message>
+        <location filename="../widgets/topo_belief_bars.cpp" line="51"/>
+        <source>No belief: the robot is not localising.</source>
+        <translation>信念なし: ロボットは自己位置推定をしていません。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/topo_belief_bars.cpp" line="82"/>
+        <source>and %1 more states</source>
+        <translation>ほか %1 状態</translation>
     </message>
 </context>
 </TS>

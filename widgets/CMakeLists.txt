@@ -21,6 +21,9 @@ add_library(waymark_widgets STATIC
   local_view_widget.hpp local_view_widget.cpp
   telemetry_plot.hpp telemetry_plot.cpp
   route_models.hpp route_models.cpp
+  topo_map_items.hpp topo_map_items.cpp
+  topo_map_view.hpp topo_map_view.cpp
+  topo_belief_bars.hpp topo_belief_bars.cpp
 )
 target_include_directories(waymark_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_widgets

@@ -16,6 +16,7 @@ add_library(waymark_studio_lib STATIC
   state_names.hpp state_names.cpp
   print_codes_dialog.hpp print_codes_dialog.cpp
   marker_map_dock.hpp marker_map_dock.cpp
+  topo_map_dock.hpp topo_map_dock.cpp
   studio_app.hpp studio_app.cpp
 )
 target_include_directories(waymark_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

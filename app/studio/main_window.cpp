@@ -12,6 +12,7 @@
 #include "robot_link.hpp"
 #include "robot_map_dock.hpp"
 #include "route_dock.hpp"
+#include "topo_map_dock.hpp"
 #include "view_linker.hpp"
 
 #include "local_view_widget.hpp"
@@ -20,6 +21,7 @@
 #include "map_view.hpp"
 #include "route_models.hpp"
 #include "telemetry_plot.hpp"
+#include "topo_map_view.hpp"
 
 #include <QAction>
 #include <QApplication>
@@ -211,6 +213,12 @@ MainWindow::MainWindow(QWidget* parent)
     connect(console_, &RobotConsole::markerMapReceived, this, [this](const MarkerMap& map) {
         markerDock_->showMarkerMap(map, tr("from the robot"));
     });
+    connect(topoDock_, &TopoMapDock::destinationRequested, console_,
+            &RobotConsole::uploadTopoMission);
+    connect(console_, &RobotConsole::topoMapReceived, this,
+            [this](const TopoMap& map, const QString& mapId) {
+                topoDock_->showTopoMap(map, mapId, tr("from the robot"));
+            });
 
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -247,6 +255,8 @@ void MainWindow::buildDocks() {
     connect(robotDock_, &RobotMapDock::message, this, &MainWindow::showMessage);
     markerDock_ = new MarkerMapDock(doc_, this);
     connect(markerDock_, &MarkerMapDock::message, this, &MainWindow::showMessage);
+    topoDock_ = new TopoMapDock(this);
+    connect(topoDock_, &TopoMapDock::message, this, &MainWindow::showMessage);
 
     localView_ = new widgets::LocalViewWidget;
     localView_->setObjectName(QStringLiteral("localView"));
@@ -280,8 +290,8 @@ void MainWindow::applyDefaultLayout() {
     // below them.
     QDockWidget* robotDock = robotDock_;
     QDockWidget* routeDock = routeDock_;
-    const QList<QDockWidget*> docks{robotDock,    markerDock_, localDock_, routeDock,
-                                    consoleDock_, plotDock_,   logDock_};
+    const QList<QDockWidget*> docks{robotDock, markerDock_,  topoDock_, localDock_,
+                                    routeDock, consoleDock_, plotDock_, logDock_};
     for (QDockWidget* d : docks) {
         removeDockWidget(d);
         d->setFloating(false);
@@ -289,6 +299,8 @@ void MainWindow::applyDefaultLayout() {
     addDockWidget(Qt::LeftDockWidgetArea, robotDock);
     addDockWidget(Qt::LeftDockWidgetArea, markerDock_);
     tabifyDockWidget(robotDock, markerDock_);
+    addDockWidget(Qt::LeftDockWidgetArea, topoDock_);
+    tabifyDockWidget(markerDock_, topoDock_);
     addDockWidget(Qt::RightDockWidgetArea, localDock_);
     // Split first, tabify after: a dock already in a tab group does not split.
     addDockWidget(Qt::BottomDockWidgetArea, routeDock);
@@ -341,6 +353,7 @@ void MainWindow::buildActions() {
     openAct->setShortcut(QKeySequence::Open);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     file->addAction(markerDock_->openAction());
+    file->addAction(topoDock_->openAction());
     QAction* saveAct = file->addAction(tr("&Save"), this, [this] { save(); });
     saveAct->setShortcut(QKeySequence::Save);
     QAction* saveAsAct = file->addAction(tr("Save &As…"), this, [this] { saveAs(); });
@@ -359,6 +372,7 @@ void MainWindow::buildActions() {
                         exportGeoJson(path);
                     })
         ->setObjectName(QStringLiteral("exportGeoJsonAction"));
+    exportMenu->addAction(topoDock_->saveAction());
     file->addSeparator();
     file->addAction(tr("&Print codes…"), this, [this] { PrintCodesDialog(this).exec(); })
         ->setObjectName(QStringLiteral("printCodesAction"));
@@ -553,6 +567,7 @@ void MainWindow::fitAllViews() {
     userView_->fitToContent();
     robotDock_->view()->fitToContent();
     markerDock_->view()->fitToContent();
+    topoDock_->view()->fitToContent();
 }
 
 void MainWindow::refreshMaps() {

@@ -33,6 +33,7 @@ class RobotConsole;
 class RobotLink;
 class RobotMapDock;
 class RouteDock;
+class TopoMapDock;
 
 // The studio window: the user map (central) with the local-view frame between the robot map
 // (with the converted mission) and the local view, all three visible at once; below them the
@@ -50,6 +51,7 @@ class MainWindow : public QMainWindow {
     widgets::MapView* userMapView() const { return userView_; }
     widgets::UserMapScene* userMapScene() const { return userScene_; }
     MarkerMapDock* markerMapDock() const { return markerDock_; }
+    TopoMapDock* topoMapDock() const { return topoDock_; }
     RobotMapDock* robotMapDock() const { return robotDock_; }
     LiveLearning* liveLearning() const { return live_; }
     ViewLinker* viewLinker() const { return linker_; }
@@ -75,7 +77,7 @@ class MainWindow : public QMainWindow {
     // between them, route / console and telemetry / log below (View → Reset layout).
     void applyDefaultLayout();
     void sizeDefaultLayout();
-    // Fits the user, robot and marker map views to their content.
+    // Fits the user, robot, marker and topological map views to their content.
     void fitAllViews();
     void refreshMaps();
     void refreshRoute();
@@ -103,6 +105,7 @@ class MainWindow : public QMainWindow {
     widgets::TelemetryPlot* plot_;
     RobotConsole* console_;
     MarkerMapDock* markerDock_;
+    TopoMapDock* topoDock_;
     RobotMapDock* robotDock_;
     RouteDock* routeDock_;
     QDockWidget* localDock_;

@@ -8,6 +8,8 @@
 #include "markers/marker_map_io.hpp"
 #include "markers/marker_mission.hpp"
 #include "route/route.hpp"
+#include "topo/topo_map_io.hpp"
+#include "topo/topo_mission.hpp"
 
 #include <QComboBox>
 #include <QFormLayout>
@@ -62,6 +64,7 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     modality_ = new QComboBox;
     modality_->addItem(tr("Ceiling lights"), QStringLiteral("lights"));
     modality_->addItem(tr("DataMatrix codes"), QStringLiteral("markers"));
+    modality_->addItem(tr("Corridor junctions (topological)"), QStringLiteral("topo"));
     crossing_ = new QLineEdit;
     crossing_->setPlaceholderText(tr("crossing label"));
     mark_ = new QPushButton(tr("Mark crossing"));
@@ -124,6 +127,13 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
                     if (reply.marker_map.is_object()) {
                         emit markerMapReceived(parseMarkerMap(reply.marker_map, "map.get"));
                         emit message(tr("Marker map received."));
+                        return;
+                    }
+                    if (reply.topo_map.is_object()) {
+                        std::string id;
+                        TopoMap topo = parseTopoMap(reply.topo_map, "map.get", id);
+                        emit topoMapReceived(topo, QString::fromStdString(id));
+                        emit message(tr("Topological map received."));
                         return;
                     }
                     doc_->setLearnedMap(parseRobotMap(reply.map, "map.get"));
@@ -207,6 +217,16 @@ void RobotConsole::uploadMarkerMission(int globalMapId, const Eigen::Vector2d& d
     mission.destination = destination;
     upload(markerMissionToJson(mission).dump(), [](const nlohmann::ordered_json& j) {
         return markerMissionToJson(parseMarkerMission(j, "mission.get")).dump();
+    });
+}
+
+void RobotConsole::uploadTopoMission(const QString& mapId, const QString& node,
+                                     const QString& toward, double distance) {
+    TopoMission mission;
+    mission.map_id = mapId.toStdString();
+    mission.destination = TopoPlace{node.toStdString(), toward.toStdString(), distance};
+    upload(topoMissionToJson(mission).dump(), [](const nlohmann::ordered_json& j) {
+        return topoMissionToJson(parseTopoMission(j, "mission.get")).dump();
     });
 }
 

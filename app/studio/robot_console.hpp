@@ -1,6 +1,7 @@
 #pragma once
 
 #include "markers/marker_map.hpp"
+#include "topo/topo_map.hpp"
 
 #include <QMetaType>
 #include <QWidget>
@@ -14,6 +15,7 @@
 class QComboBox;
 
 Q_DECLARE_METATYPE(waymark::MarkerMap)
+Q_DECLARE_METATYPE(waymark::TopoMap)
 
 class QLabel;
 class QLineEdit;
@@ -41,6 +43,10 @@ class RobotConsole : public QWidget {
     // Uploads a markers mission to `destination` in global map `globalMapId`; on success the
     // console's Start starts it.
     void uploadMarkerMission(int globalMapId, const Eigen::Vector2d& destination);
+    // Uploads a topological mission on map `mapId` to `distance` m from node `node` toward
+    // node `toward` (labels the robot knows); on success the console's Start starts it.
+    void uploadTopoMission(const QString& mapId, const QString& node, const QString& toward,
+                           double distance);
 
   signals:
     void message(const QString& text);
@@ -48,6 +54,8 @@ class RobotConsole : public QWidget {
     void error(const QString& text);
     // A marker map fetched after markers learning (map.get's marker_map).
     void markerMapReceived(const waymark::MarkerMap& map);
+    // A topological map fetched after topological learning (map.get's topo_map) and its id.
+    void topoMapReceived(const waymark::TopoMap& map, const QString& mapId);
 
   protected:
     void keyPressEvent(QKeyEvent* event) override;
@@ -75,7 +83,7 @@ class RobotConsole : public QWidget {
     QSpinBox* port_;
     QLineEdit* token_;
     QLineEdit* crossing_;
-    QComboBox* modality_; // what "Start learning" learns: lights or markers
+    QComboBox* modality_; // what "Start learning" learns: lights, markers or topo
     QPushButton *connect_, *disconnect_, *learnStart_, *learnStop_, *mark_, *setPose_, *upload_,
         *start_, *pause_, *resume_, *abort_;
     QTimer* teleopTimer_;

@@ -2,6 +2,7 @@
 
 #include "main_window.hpp"
 #include "marker_map_dock.hpp"
+#include "topo_map_dock.hpp"
 #include "unix_signals.hpp"
 
 #include <QApplication>
@@ -57,7 +58,11 @@ int runStudio(int argc, char** argv) {
         QStringLiteral("marker-map"),
         QApplication::translate("main", "A marker map (waymark-marker-map JSON) to show."),
         QStringLiteral("FILE"));
-    parser.addOptions({demo, speed, langOpt, markerMap});
+    const QCommandLineOption topoMap(
+        QStringLiteral("topo-map"),
+        QApplication::translate("main", "A topological map (waymark-topo-map JSON) to show."),
+        QStringLiteral("FILE"));
+    parser.addOptions({demo, speed, langOpt, markerMap, topoMap});
     parser.addPositionalArgument(QStringLiteral("project"),
                                  QApplication::translate("main", "A .waymark project to open."),
                                  QStringLiteral("[PROJECT.waymark]"));
@@ -95,6 +100,8 @@ int runStudio(int argc, char** argv) {
         window.openProject(parser.positionalArguments().front());
     if (parser.isSet(markerMap))
         window.markerMapDock()->openMarkerMap(parser.value(markerMap));
+    if (parser.isSet(topoMap))
+        window.topoMapDock()->openTopoMap(parser.value(topoMap));
     if (parser.isSet(demo))
         QTimer::singleShot(0, &window, [&window, speedUp] { window.startDemo(speedUp); });
     return app.exec();

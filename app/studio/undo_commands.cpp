@@ -1,5 +1,7 @@
 #include "undo_commands.hpp"
 
+#include "topo_map_dock.hpp"
+
 #include <QCoreApplication>
 
 namespace waymark::studio {
@@ -134,6 +136,19 @@ SetMarkerMapCommand::SetMarkerMapCommand(ProjectDocument* doc, const MarkerMap& 
                        QCoreApplication::translate("UndoCommands", "Set marker map")) {
     after_.marker = std::make_shared<MarkerMap>(map);
     after_.marker_origin = origin;
+}
+
+RenameTopoNodeCommand::RenameTopoNodeCommand(TopoMapDock* dock, int node, const std::string& name)
+    : dock_(dock), node_(node), before_(dock->topoMap().nodes.at(size_t(node)).name), after_(name) {
+    setText(QCoreApplication::translate("UndoCommands", "Rename node %1")
+                .arg(QString::fromStdString(dock->topoMap().label(node))));
+}
+
+void RenameTopoNodeCommand::redo() {
+    dock_->applyNodeName(node_, after_);
+}
+void RenameTopoNodeCommand::undo() {
+    dock_->applyNodeName(node_, before_);
 }
 
 } // namespace waymark::studio

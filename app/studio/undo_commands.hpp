@@ -6,6 +6,8 @@
 
 namespace waymark::studio {
 
+class TopoMapDock;
+
 // An edit of the project as the states before and after it; redo and undo install one or the
 // other. The subclasses below say what each edit is and build its "after" state.
 class EditStateCommand : public QUndoCommand {
@@ -80,6 +82,20 @@ class ReplaceMapsCommand : public EditStateCommand {
 class SetMarkerMapCommand : public EditStateCommand {
   public:
     SetMarkerMapCommand(ProjectDocument* doc, const MarkerMap& map, const std::string& origin);
+};
+
+// A node of the topological map dock's map is named (or its name cleared). The map is the
+// dock's, not the project's: the command goes on the dock's own undo stack.
+class RenameTopoNodeCommand : public QUndoCommand {
+  public:
+    RenameTopoNodeCommand(TopoMapDock* dock, int node, const std::string& name);
+    void redo() override;
+    void undo() override;
+
+  private:
+    TopoMapDock* dock_;
+    int node_;
+    std::string before_, after_;
 };
 
 } // namespace waymark::studio

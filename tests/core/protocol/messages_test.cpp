@@ -389,11 +389,15 @@ TEST(MessagesTest, TypedRepliesRoundTrip) {
     const MapGetReply markers{nullptr, Json{{"format", "waymark-marker-map"}, {"version", 1}}};
     EXPECT_EQ(parseMapGetReply(toFields(markers)), markers);
     EXPECT_FALSE(toFields(markers).contains("map"));
+    const MapGetReply topo{nullptr, nullptr, Json{{"format", "waymark-topo-map"}, {"version", 1}}};
+    EXPECT_EQ(parseMapGetReply(toFields(topo)), topo);
+    EXPECT_FALSE(toFields(topo).contains("map"));
     try {
         parseMapGetReply(Json{{"map", Json::object()}, {"marker_map", Json::object()}});
         ADD_FAILURE() << "accepted";
     } catch (const InputError& err) {
-        EXPECT_STREQ(err.what(), "map.get reply: expected \"map\" or \"marker_map\", not both");
+        EXPECT_STREQ(err.what(),
+                     "map.get reply: expected one of \"map\", \"marker_map\", \"topo_map\"");
     }
     try {
         parseMapGetReply(Json{{"marker_map", 3}});
