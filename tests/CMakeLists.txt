@@ -39,6 +39,7 @@ waymark_add_test(topo_test core/topo/corridor_classifier_test.cpp core/topo/dept
   core/topo/curve_segmentation_test.cpp core/topo/corridor_features_test.cpp
   core/topo/centre_line_controller_test.cpp core/topo/depth_scene.cpp)
 waymark_add_test(topo_map_test core/topo/topo_explorer_test.cpp) # maps, belief, loop closing
+waymark_add_test(topo_scenario_test core/topo/topo_scenario_test.cpp LABEL slow TIMEOUT 900)
 waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp
   core/pipeline/real_odometry_test.cpp LABEL pipeline TIMEOUT 600)
 waymark_add_test(route_test core/route/route_conversion_test.cpp core/route/local_view_test.cpp

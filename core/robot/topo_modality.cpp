@@ -27,7 +27,7 @@ bool typeAllows(CorridorType type, TurnAction a) {
 
 CommandResult TopoModality::canLearn() const {
     if (!host_.backend.depthCamera())
-        return CommandError{"bad-request",
+        return CommandError{"unsupported",
                             "topological learning needs a depth camera; this robot has none"};
     return std::nullopt;
 }

@@ -1,79 +1,76 @@
-// Speed of the topo modality's per-frame work: one full 640x480 depth frame to corridor
-// features (paper §III; the paper's point is that this is cheap). Never asserted in tests.
+// Speed of the topo modality's work (paper §III-IV; the paper's point is that it is cheap):
+// one full 640x480 depth frame to corridor features, and one belief step on a large map.
+// Never asserted in tests.
+#include "sim/corridor_topology.hpp"
+#include "sim/depth_camera.hpp"
 #include "topo/corridor_features.hpp"
+#include "topo/topo_belief.hpp"
 
 #include <benchmark/benchmark.h>
 
-#include <Eigen/Core>
-
-#include <cmath>
 #include <random>
 
 namespace waymark {
 namespace {
 
-struct Wall {
-    Eigen::Vector2d a, b;
-};
-
-// A crossroad (Y7) 3 m ahead of a 2 m wide corridor, as floor segments of vertical walls.
-std::vector<Wall> crossroad() {
-    const double w = 1.0, x0 = 3.0, x1 = 5.0, far = 12.0;
-    return {{{-10, w}, {x0, w}},      {{-10, -w}, {x0, -w}},      {{x0, w}, {x0, w + far}},
-            {{x1, w}, {x1, w + far}}, {{x0, -w}, {x0, -w - far}}, {{x1, -w}, {x1, -w - far}},
-            {{x1, w}, {x1 + far, w}}, {{x1, -w}, {x1 + far, -w}}, {{x1 + far, -w}, {x1 + far, w}}};
-}
-
-// The whole frame a 57° depth camera at the origin sees, with Kinect-like noise and dropouts;
-// every row sees the same walls (floor and ceiling are left out: only the band matters).
-DepthFrame renderFrame() {
-    DepthFrame f;
-    f.camera.width = 640;
-    f.camera.height = 480;
-    f.camera.cx = 319.5;
-    f.camera.cy = 239.5;
-    f.camera.fx = f.camera.fy = 320.0 / std::tan(28.5 * 3.14159265358979 / 180.0);
-    f.camera.k1 = f.camera.k2 = f.camera.p1 = f.camera.p2 = f.camera.k3 = 0.0;
-    f.depth = cv::Mat1f(480, 640, 0.0f);
-    std::mt19937 rng(5);
-    std::normal_distribution<double> noise(0.0, 1.0);
-    std::uniform_real_distribution<double> uni(0.0, 1.0);
-    const std::vector<Wall> walls = crossroad();
-    for (int u = 0; u < 640; ++u) {
-        const Eigen::Vector2d dir(1.0, -(u - f.camera.cx) / f.camera.fx); // world: x ahead, y left
-        double best = 1e9;
-        for (const Wall& w : walls) {
-            const Eigen::Vector2d e = w.b - w.a;
-            const double den = dir.x() * e.y() - dir.y() * e.x();
-            if (std::abs(den) < 1e-12)
-                continue;
-            const double t = (w.a.x() * e.y() - w.a.y() * e.x()) / den;
-            const double s = (w.a.x() * dir.y() - w.a.y() * dir.x()) / den;
-            if (t > 0.0 && s >= 0.0 && s <= 1.0)
-                best = std::min(best, t);
-        }
-        for (int r = 0; r < 480; ++r)
-            if (best <= 8.0 && uni(rng) > 0.02)
-                f.depth(r, u) = static_cast<float>(best + 0.0015 * best * best * noise(rng));
+// A crossroad 4 m ahead in 2.4 m corridors.
+World crossroad() {
+    World w;
+    w.name = "bench";
+    for (const auto& [n, p] : std::vector<std::pair<std::string, Eigen::Vector2d>>{
+             {"S", {-6, 0}}, {"X", {4, 0}}, {"E", {14, 0}}, {"N", {4, 10}}, {"W", {4, -10}}}) {
+        w.nodes[n] = p;
+        w.node_order.push_back(n);
     }
-    return f;
+    w.edges = {{"S", "X"}, {"X", "E"}, {"X", "N"}, {"X", "W"}};
+    return w;
 }
 
 void depthCurveClassify(benchmark::State& state) {
-    const DepthFrame frame = renderFrame();
-    const CorridorObservation check = observeCorridor(frame);
-    if (check.features != FeatureVector{1, 1, 1}) {
-        state.SkipWithError("the crossroad was not recognised");
-        return;
-    }
+    const auto walls = worldWalls(crossroad());
+    DepthCameraSpec spec; // 640 x 480, 57 x 43 degrees, Kinect-like noise and gaps
+    std::mt19937 rng(5);
+    const DepthFrame frame = renderDepth(walls, 2.6, Pose2(0, 0, 0), spec, 0, spec.height, rng);
     for (auto _ : state) {
-        CorridorObservation o = observeCorridor(frame);
-        benchmark::DoNotOptimize(o);
+        const CorridorObservation o = observeCorridor(frame);
+        benchmark::DoNotOptimize(o.features);
     }
-    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(depthCurveClassify)->Name("DepthCurveClassify")->Unit(benchmark::kMicrosecond);
+
+// A square grid of crossroads with about `branches` branches (every state a hypothesis).
+TopoMap gridMap(int branches) {
+    World w;
+    w.name = "grid";
+    const int n = int(std::ceil(std::sqrt(branches / 2.0))) + 1;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const std::string id = std::to_string(i) + "_" + std::to_string(j);
+            w.nodes[id] = Eigen::Vector2d(10.0 * i, 7.0 * j + 0.5 * i);
+            w.node_order.push_back(id);
+            if (i > 0)
+                w.edges.push_back({std::to_string(i - 1) + "_" + std::to_string(j), id});
+            if (j > 0)
+                w.edges.push_back({std::to_string(i) + "_" + std::to_string(j - 1), id});
+        }
+    return corridorTopology(w).asMap();
 }
 
-BENCHMARK(depthCurveClassify)->Name("DepthCurveClassify")->Unit(benchmark::kMicrosecond);
+void topoBeliefUpdate(benchmark::State& state) {
+    const TopoMap map = gridMap(int(state.range(0)));
+    const std::vector<TopoState> states = map.states();
+    TopoBelief belief;
+    for (auto _ : state) {
+        state.PauseTiming();
+        belief.reset(states); // every state still possible: the most work a step can be
+        state.ResumeTiming();
+        belief.act(map, TurnAction::Forward);
+        belief.observe(map, 7, 10.0);
+        benchmark::DoNotOptimize(belief.beliefs());
+    }
+    state.counters["branches"] = double(map.branchCount());
+}
+BENCHMARK(topoBeliefUpdate)->Name("TopoBeliefUpdate")->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 } // namespace
 } // namespace waymark

@@ -1,0 +1,63 @@
+// The topological samples driven end to end on RobotRuntime + SimBackend (exploration, kidnapped
+// starts, tasks), checked against the world's truth: the "done when" on every sample.
+
+#include "sim/scenario.hpp"
+#include "sim/topo_scenario_runner.hpp"
+
+#include <gtest/gtest.h>
+
+namespace waymark {
+namespace {
+
+nlohmann::ordered_json run(const std::string& name, bool fuse = true) {
+    Scenario s = loadScenario(WAYMARK_SOURCE_DIR "/resources/scenarios/" + name + ".scenario.json");
+    s.topo->fuse_lengths = fuse;
+    return runTopoScenario(s).report;
+}
+
+void expectDone(const nlohmann::ordered_json& r) {
+    const auto& c = r["classification"];
+    EXPECT_GT(c["passes"].get<int>(), 0);
+    EXPECT_EQ(c["correct"], c["passes"]) << c.dump();
+    EXPECT_EQ(c["spurious"], 0);
+    EXPECT_EQ(c["door_false_outlets"], 0);
+    const auto& m = r["map"];
+    EXPECT_TRUE(m["complete"].get<bool>());
+    EXPECT_TRUE(m["isomorphic_to_truth"].get<bool>()) << m.dump();
+    EXPECT_EQ(m["false_closures"], 0);
+    EXPECT_GE(m["loop_closures"].get<int>(), 1);
+    for (const auto& l : r["localization"]) {
+        EXPECT_TRUE(l["correct"].get<bool>()) << l.dump();
+        EXPECT_GE(l["junctions_to_localize"].get<int>(), 1);
+    }
+    for (const auto& t : r["tasks"]) {
+        EXPECT_TRUE(t["reached"].get<bool>()) << t.dump();
+        EXPECT_LT(t["final_error_m"].get<double>(), 0.5);
+        EXPECT_FALSE(t["types_seen"].get<std::string>().empty());
+    }
+}
+
+TEST(TopoScenario, LoopWithTJunctionsAndDeadEnds) {
+    expectDone(run("topo-loop"));
+}
+
+TEST(TopoScenario, OpenDoorsAreNoOutlets) {
+    const auto r = run("topo-doors");
+    expectDone(r);
+}
+
+TEST(TopoScenario, SymmetricRingWithLengthFusion) {
+    expectDone(run("topo-ring"));
+}
+
+// Remark 2: with corridor types alone every junction of the ring looks the same; at this seed
+// the loop is closed onto the wrong junction after four consistent observations.
+TEST(TopoScenario, SymmetricRingFailsWithTheTypesAlone) {
+    const auto r = run("topo-ring", false);
+    EXPECT_EQ(r["rule"], "types (paper)");
+    EXPECT_FALSE(r["map"]["isomorphic_to_truth"].get<bool>());
+    EXPECT_GE(r["map"]["false_closures"].get<int>(), 1);
+}
+
+} // namespace
+} // namespace waymark
