@@ -150,6 +150,7 @@ waymark_core_layer(sim
     sim/step_model.cpp
     sim/topo_scenario.cpp
     sim/topo_scenario_runner.cpp
+    sim/topo_sweep.cpp
     sim/user_map_evaluation.cpp
     sim/wall_raycast.cpp
     sim/world.cpp

@@ -10,6 +10,7 @@
 #include "sim/scenario_runner.hpp"
 #include "sim/scenario_sweep.hpp"
 #include "sim/topo_scenario_runner.hpp"
+#include "sim/topo_sweep.hpp"
 #include "topo/topo_map_io.hpp"
 
 #include <cmath>
@@ -34,7 +35,9 @@ Runs a whole scenario in simulation and measures it against ground truth.
   --out DIR       also write robot-map.json, user-map.json, route-N.json and mission-N.json
                   into DIR (created if missing); markers scenarios write marker-map.json
 A markers scenario (modality "markers") learns its observation points, runs every task
-for every robot wear and prints a Table-I-like summary on stderr.
+for every robot wear and prints a Table-I-like summary on stderr. A topological scenario
+(modality "topo") explores, localises from each kidnapped start and runs every task; --out
+writes topo-map.json.
 
 sweep runs a lights scenario over a grid (is my robot's odometry good enough for this
 building?) and prints one table line per cell: routes reached, worst and median arrival
@@ -45,6 +48,10 @@ error, median user-map rms, duplicate lights left, false merges, wrong correctio
   --lights-off F  switch off this share of the lights while driving (0..1)
   --jobs J        runs in parallel (default: the number of processors)
   --report FILE   the sweep report (JSON, docs/formats.md), written whole or not at all
+A topological scenario's sweep runs noise x seeds x rules and prints per cell the runs that
+met every truth check, junctions classified, doors taken for outlets, maps as built, false
+loop closures, kidnapped starts localised, tasks reached and the worst arrival error.
+  --rules LIST    fused (lengths and turns in P(o|s), default), paper (corridor types alone)
 Progress goes to stderr.
 )";
 
@@ -70,10 +77,49 @@ std::vector<double> numberList(const std::string& text, const std::string& optio
     return out;
 }
 
+// Reads --seeds: runs per cell, a whole number from 1 to 1000.
+int seedCount(const std::string& text) {
+    const auto v = numberList(text, "--seeds");
+    if (v.size() != 1 || v[0] < 1 || v[0] != std::floor(v[0]) || v[0] > 1000)
+        throw UsageError("--seeds: expected a whole number from 1 to 1000, got " + text);
+    return static_cast<int>(v[0]);
+}
+
+// A topological scenario's sweep: noise x seeds x rules.
+int topoSweepCommand(const Args& args, const Scenario& scenario, const std::string& reportPath,
+                     Io io) {
+    for (const char* o : {"--spacing", "--lights-off"})
+        if (args.get(o))
+            throw UsageError(std::string(o) + " is an option of lights sweeps");
+    TopoSweepGrid grid;
+    if (const auto n = args.get("--noise"))
+        grid.noise = numberList(*n, "--noise");
+    if (const auto s = args.get("--seeds"))
+        grid.seeds = seedCount(*s);
+    if (const auto r = args.get("--rules")) {
+        grid.rules.clear();
+        std::stringstream in(*r);
+        for (std::string item; std::getline(in, item, ',');) {
+            if (item != "fused" && item != "paper")
+                throw UsageError("--rules: \"" + item + "\" is no rule (expected fused, paper)");
+            grid.rules.push_back(item);
+        }
+    }
+    const auto report =
+        runTopoSweep(scenario, grid, [&](const std::string& m) { io.err << m << '\n'; });
+    writeJsonFileAtomic(reportPath, report);
+    io.out << topoSweepTable(report);
+    return kExitOk;
+}
+
 int sweepCommand(const Args& args, Io io) {
     if (args.positional.size() != 2)
         throw UsageError("expected one SCENARIO file");
     const std::string reportPath = args.require("--report");
+    if (const Scenario topo = loadScenario(args.positional[1]); topo.topo)
+        return topoSweepCommand(args, topo, reportPath, io);
+    if (args.get("--rules"))
+        throw UsageError("--rules is an option of topological sweeps");
     SweepGrid grid;
     if (const auto n = args.get("--noise"))
         grid.noise = numberList(*n, "--noise");
@@ -83,12 +129,8 @@ int sweepCommand(const Args& args, Io io) {
             if (v < 1.0)
                 throw UsageError("--spacing: " + std::to_string(v) + " m is under 1 m");
     }
-    if (const auto s = args.get("--seeds")) {
-        const auto v = numberList(*s, "--seeds");
-        if (v.size() != 1 || v[0] < 1 || v[0] != std::floor(v[0]) || v[0] > 1000)
-            throw UsageError("--seeds: expected a whole number from 1 to 1000, got " + *s);
-        grid.seeds = static_cast<int>(v[0]);
-    }
+    if (const auto s = args.get("--seeds"))
+        grid.seeds = seedCount(*s);
     if (const auto f = args.get("--lights-off")) {
         const auto v = numberList(*f, "--lights-off");
         if (v.size() != 1 || v[0] > 1)
@@ -129,7 +171,7 @@ int sweepCommand(const Args& args, Io io) {
 
 int scenarioCommand(const std::vector<std::string>& words, Io io) {
     const Args args = parseArgs(words, {"--report", "--out", "--robot", "--noise", "--seeds",
-                                        "--spacing", "--lights-off", "--jobs"});
+                                        "--spacing", "--lights-off", "--jobs", "--rules"});
     if (args.help || args.positional.empty()) {
         if (!args.help)
             throw UsageError("expected 'run'");
@@ -140,7 +182,7 @@ int scenarioCommand(const std::vector<std::string>& words, Io io) {
         return sweepCommand(args, io);
     if (args.positional[0] != "run")
         throw UsageError("unknown sub-command '" + args.positional[0] + "'");
-    for (const char* o : {"--noise", "--seeds", "--spacing", "--lights-off", "--jobs"})
+    for (const char* o : {"--noise", "--seeds", "--spacing", "--lights-off", "--jobs", "--rules"})
         if (args.get(o))
             throw UsageError(std::string(o) + " is an option of 'scenario sweep'");
     if (args.positional.size() != 2)

@@ -124,6 +124,7 @@ void ClientSession::sendTelemetry() {
     if (t.truth_pose)
         e.truth_pose = wirePose(*t.truth_pose);
     e.pose_error_m = t.pose_error_m;
+    e.topo = t.topo;
     sendPayload(protocol::serializeEvent(e));
 }
 

@@ -158,6 +158,17 @@ MainWindow::MainWindow(QWidget* parent)
         const std::optional<double> error = e.pose_error_m;
         robotDock_->scene()->setRobotPose(estimate, truth);
         markerDock_->setLivePose(estimate);
+        if (e.topo) {
+            // A topological mission: the robot's state on the graph, or what it believes.
+            std::optional<TopoState> state;
+            if (e.topo->state)
+                state = TopoState{int(e.topo->state->branch), int(e.topo->state->toward)};
+            topoDock_->setRobotState(state);
+            std::vector<std::pair<TopoState, double>> beliefs;
+            for (const auto& [s, p] : e.topo->belief)
+                beliefs.emplace_back(TopoState{int(s.branch), int(s.toward)}, p);
+            topoDock_->setBeliefs(beliefs);
+        }
         // The robot in all three views: the local view carries it through its nearest record.
         const bool learning = e.state == RobotState::Learning;
         localView_->setRobotPose(doc_->robotMap() && !learning ? std::optional<Pose2>(estimate)

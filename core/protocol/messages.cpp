@@ -341,6 +341,16 @@ Json eventJson(const TelemetryEvent& e) {
         j["corrections"] = *e.corrections;
     if (e.pose_error_m)
         j["pose_error_m"] = *e.pose_error_m;
+    if (e.topo) {
+        const auto wire = [](const TopoWireState& s) {
+            return Json{{"branch", s.branch}, {"toward", s.toward}};
+        };
+        Json belief = Json::array();
+        for (const auto& [s, p] : e.topo->belief)
+            belief.push_back({{"branch", s.branch}, {"toward", s.toward}, {"p", p}});
+        j["topo"] = {{"state", e.topo->state ? wire(*e.topo->state) : Json(nullptr)},
+                     {"belief", belief}};
+    }
     return j;
 }
 Json eventJson(const MissionEvent& e) {
@@ -382,6 +392,22 @@ TelemetryEvent readTelemetry(const JsonCursor& c) {
         e.pose_error_m = n->number();
         if (*e.pose_error_m < 0)
             n->fail("must be >= 0, got " + n->value().dump());
+    }
+    if (const auto topo = presentChild(c, "topo")) {
+        topo->expectObject();
+        const auto read = [](const JsonCursor& s) {
+            s.expectObject();
+            const TopoWireState w{s.requireInteger("branch"), s.requireInteger("toward")};
+            if (w.branch < 0 || (w.toward != 0 && w.toward != 1))
+                s.fail("expected a branch >= 0 and toward 0 or 1");
+            return w;
+        };
+        TopoTelemetry t;
+        if (const auto st = presentChild(*topo, "state"))
+            t.state = read(*st);
+        for (const JsonCursor& b : topo->requireArray("belief").items())
+            t.belief.emplace_back(read(b), b.requireNumber("p"));
+        e.topo = t;
     }
     return e;
 }

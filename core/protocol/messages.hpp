@@ -299,6 +299,18 @@ LearnMarkReply parseLearnMarkReply(const nlohmann::ordered_json& fields);
 // ---------------------------------------------------------------------------------------------
 // Events (pushed by the robot; types start with "event.").
 
+// Topological telemetry: the robot's state on its topological map (a branch index and the end it
+// drives toward) when known, else the localisation belief's leading states.
+struct TopoWireState {
+    std::int64_t branch = -1, toward = 1;
+    bool operator==(const TopoWireState&) const = default;
+};
+struct TopoTelemetry {
+    std::optional<TopoWireState> state;
+    std::vector<std::pair<TopoWireState, double>> belief; // best first, at most 8
+    bool operator==(const TopoTelemetry&) const = default;
+};
+
 struct TelemetryEvent {
     static constexpr std::string_view kType = "event.telemetry";
     double t = 0.0; // robot clock, s
@@ -309,6 +321,7 @@ struct TelemetryEvent {
     std::optional<Pose> truth_pose;          // simulation only
     std::optional<double> pose_error_m;      // simulation only: error against the map nearby
     std::optional<std::int64_t> corrections; // landmark pose corrections in this mission
+    std::optional<TopoTelemetry> topo;       // topological missions only
     bool operator==(const TelemetryEvent&) const = default;
 };
 struct MissionEvent {

@@ -80,7 +80,8 @@ struct Telemetry {
     double progress = 0;
     int corrections = 0;
     std::optional<Pose2> truth_pose;
-    std::optional<double> pose_error_m; // simulation only: RobotBackend::localPoseError
+    std::optional<double> pose_error_m;          // simulation only: RobotBackend::localPoseError
+    std::optional<protocol::TopoTelemetry> topo; // topological missions: state or belief
 };
 
 // How a mission ended: done, failed or aborted, and why (empty when done).

@@ -3,6 +3,7 @@
 #include "base/input_error.hpp"
 #include "topo/topo_map_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace waymark {
@@ -299,8 +300,25 @@ void TopoModality::endMission() {
 }
 
 void TopoModality::fillTelemetry(Telemetry& t, bool learning) const {
-    (void)learning;
     t.step = log_.size();
+    if (!learning && map_ && !running_.empty()) {
+        protocol::TopoTelemetry topo;
+        if (known_) {
+            topo.state = protocol::TopoWireState{known_->branch, known_->toward};
+        } else {
+            const auto b = belief_.beliefs();
+            std::vector<size_t> order;
+            for (size_t i = 0; i < b.size(); ++i)
+                if (b[i] > 0)
+                    order.push_back(i);
+            std::sort(order.begin(), order.end(), [&](size_t x, size_t y) { return b[x] > b[y]; });
+            for (size_t k = 0; k < order.size() && k < 8; ++k) {
+                const TopoState& s = belief_.hypotheses()[order[k]].now;
+                topo.belief.emplace_back(protocol::TopoWireState{s.branch, s.toward}, b[order[k]]);
+            }
+        }
+        t.topo = topo;
+    }
     if (goal_ && onGoalBranch_)
         t.progress = 1.0;
 }

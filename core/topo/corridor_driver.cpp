@@ -31,6 +31,7 @@ std::optional<double> CorridorDriver::junctionAhead() const {
 void CorridorDriver::arrive(CorridorType type, const Pose2& odometry) {
     JunctionArrival a;
     a.type = type;
+    lastType_ = type;
     a.length = firstUnknown_ ? std::numeric_limits<double>::quiet_NaN() : driven_ - junctionDriven_;
     a.odometry = odometry;
     firstUnknown_ = false;
@@ -68,7 +69,7 @@ std::pair<double, double> CorridorDriver::step(const Pose2& odometry,
             return {0.0, 0.0};
         }
         // Inside the junction the walls say little: hold the heading the turn ended on.
-        if (driven_ - leaveFrom_ >= params_.leave_m) {
+        if (driven_ - leaveFrom_ >= leaveLength_) {
             phase_ = Phase::Following;
             classifier_.reset();
             recent_.clear();
@@ -205,6 +206,9 @@ void CorridorDriver::act(TurnAction a, std::optional<double> stopAfter) {
     if (stopAfter)
         stopAt_ = driven_ + *stopAfter;
     classifier_.reset();
+    // Turning back at a dead end leaves no junction behind to drive out of: the corridor ahead
+    // is in view at once (a short stub leaves little room to see the junction it came from).
+    leaveLength_ = (a == TurnAction::Back && lastType_ == 0) ? 0.0 : params_.leave_m;
 }
 
 } // namespace waymark

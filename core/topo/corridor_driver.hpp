@@ -72,6 +72,8 @@ class CorridorDriver {
     std::optional<CorridorType> identified_;
     std::optional<JunctionArrival> arrival_;
     double targetHeading_ = 0.0, leaveFrom_ = 0.0;
+    double leaveLength_ = 1.2;     // m to drive straight out of the junction just acted at
+    CorridorType lastType_ = 2;    // the junction last arrived at
     std::optional<double> stopAt_; // driven_ where the robot stops (a destination)
     CorridorObservation lastSeen_;
     bool hasSeen_ = false;

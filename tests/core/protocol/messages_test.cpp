@@ -441,9 +441,14 @@ TEST(MessagesTest, EventsRoundTrip) {
     full.pose_error_m = 0.12;
     TelemetryEvent bare;
     bare.t = 0.1;
+    TelemetryEvent located = bare, believing = bare; // a topological mission
+    located.topo = TopoTelemetry{TopoWireState{3, 0}, {}};
+    believing.topo = TopoTelemetry{std::nullopt, {{TopoWireState{1, 1}, 0.75}, {{4, 0}, 0.25}}};
     const std::vector<Event> events = {
         full,
         bare,
+        located,
+        believing,
         MissionEvent{"m1", MissionState::Done, ""},
         MissionEvent{"m1", MissionState::Failed, "lost: no light for 30 m"},
         LearnEvent{"tour-done", Json::object()},

@@ -3,6 +3,7 @@
 
 #include "sim/scenario.hpp"
 #include "sim/topo_scenario_runner.hpp"
+#include "sim/topo_sweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -57,6 +58,25 @@ TEST(TopoScenario, SymmetricRingFailsWithTheTypesAlone) {
     EXPECT_EQ(r["rule"], "types (paper)");
     EXPECT_FALSE(r["map"]["isomorphic_to_truth"].get<bool>());
     EXPECT_GE(r["map"]["false_closures"].get<int>(), 1);
+}
+
+TEST(TopoScenario, SweepCountsRunsThatMeetEveryCheck) {
+    const Scenario s =
+        loadScenario(WAYMARK_SOURCE_DIR "/resources/scenarios/topo-loop.scenario.json");
+    TopoSweepGrid grid;
+    grid.noise = {0.02};
+    grid.seeds = 1;
+    grid.rules = {"fused"};
+    const auto report = runTopoSweep(s, grid);
+    ASSERT_EQ(report["cells"].size(), 1u);
+    const auto& c = report["cells"][0];
+    EXPECT_EQ(c["noise"], 0.02);
+    EXPECT_EQ(c["runs"], 1);
+    EXPECT_EQ(c["runs_ok"], 1);
+    EXPECT_EQ(c["tasks_reached"], c["tasks"]);
+    EXPECT_NE(topoSweepTable(report).find("fused   0.020"), std::string::npos);
+    grid.rules = {"greedy"};
+    EXPECT_THROW(runTopoSweep(s, grid), std::invalid_argument);
 }
 
 } // namespace
