@@ -25,3 +25,11 @@ add_test(NAME daemon.markers_mission
     markers_mission)
 # Its waits add up to 900 s (4 x 60 + 600 + 60): the TIMEOUT is above them.
 set_tests_properties(daemon.markers_mission PROPERTIES LABELS "daemon;slow" TIMEOUT 1020)
+
+# The topological modality over TCP: autonomous exploration, map.get, a localisation mission.
+add_test(NAME daemon.topo_exploration
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/daemon_test.py
+    --daemon $<TARGET_FILE:waymarkd> --cli $<TARGET_FILE:waymark-cli>
+    --scenario ${PROJECT_SOURCE_DIR}/resources/scenarios/topo-loop.scenario.json
+    topo_exploration)
+set_tests_properties(daemon.topo_exploration PROPERTIES LABELS "daemon;slow" TIMEOUT 720)

@@ -642,6 +642,52 @@ def case_markers_mission():
         d.stop()
 
 
+def case_topo_exploration():
+    """The topological modality over TCP: learn.start topo explores by itself until every
+    corridor is explored, map.get returns the topo_map, and a localisation mission after being
+    carried ends done with the robot's state in telemetry. Needs a topological scenario."""
+    scenario = json.load(open(ARGS.scenario))
+    d = Daemon(speed=40)
+    try:
+        c = d.client()
+        c.hello()
+        c.request("telemetry.subscribe", rate_hz=50)
+        c.request("learn.start", modality="topo")
+        end = c.wait_event(lambda m: m.get("type") == "event.learn" and
+                           m.get("state") in ("explored", "exploration-limit"), timeout=300)
+        expect(end["state"] == "explored", f"exploration complete: {end}", d)
+        map_id = c.request("learn.stop")["map_id"]
+        topo = c.request("map.get")["topo_map"]
+        expect(topo["format"] == "waymark-topo-map" and topo["map_id"] == map_id,
+               f"map.get topo_map: {topo.get('format')} {topo.get('map_id')}", d)
+        expect(len(topo["nodes"]) >= 3 and len(topo["branches"]) >= 3,
+               f"a map of junctions: {len(topo['nodes'])} nodes", d)
+        mission = json.dumps({"format": "waymark-topo-mission", "version": 1, "map_id": map_id})
+        up = c.request("mission.upload", mission_json=mission,
+                       sha256=hashlib.sha256(mission.encode()).hexdigest())
+        c.request("mission.start", mission_id=up["mission_id"])
+        topo_t = []  # telemetry of the mission carries the topological state or the belief
+
+        def mission_end(m):
+            if m.get("type") == "event.telemetry" and "topo" in m:
+                topo_t.append(m["topo"])
+            return m.get("type") == "event.mission" and m.get("state") in ("done", "failed",
+                                                                            "aborted")
+        done = c.wait_event(mission_end, timeout=300)
+        expect(done["state"] == "done", f"localised: {done}", d)
+        expect(topo_t and all("belief" in t and "state" in t for t in topo_t),
+               f"telemetry carries `topo` during the mission: {topo_t[:2]}", d)
+        # A mission to a node the map does not have is refused whole.
+        bad = json.dumps({"format": "waymark-topo-mission", "version": 1, "map_id": map_id,
+                          "destination": {"node": "lab", "toward": "n1", "distance": 1}})
+        expect_error(lambda: c.request("mission.upload", mission_json=bad,
+                                       sha256=hashlib.sha256(bad.encode()).hexdigest()),
+                     "bad-mission", d)
+        c.close()
+    finally:
+        d.stop()
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 if __name__ == "__main__":
