@@ -7,24 +7,6 @@
 #include <cmath>
 
 namespace waymark {
-namespace {
-
-// Whether corridor type `type` has a way out for `a` (a U-turn is always possible).
-bool typeAllows(CorridorType type, TurnAction a) {
-    switch (a) {
-    case TurnAction::Left:
-        return (type & 4) != 0;
-    case TurnAction::Forward:
-        return (type & 2) != 0;
-    case TurnAction::Right:
-        return (type & 1) != 0;
-    case TurnAction::Back:
-        return true;
-    }
-    return false;
-}
-
-} // namespace
 
 CommandResult TopoModality::canLearn() const {
     if (!host_.backend.depthCamera())
@@ -101,20 +83,17 @@ std::optional<std::pair<double, double>> TopoModality::learningDrive() {
 }
 
 CommandResult TopoModality::mark(const protocol::LearnMark& request, std::uint64_t& ticket) {
-    ticket = 0;
-    if (!request.crossing || request.crossing->empty())
-        return CommandError{"bad-request", "topological learning names the junction just reached "
-                                           "with learn.mark {crossing: name}"};
-    const auto& log = explorer_->map();
-    (void)log;
-    return CommandError{"bad-request", "naming junctions while exploring is not supported yet; "
-                                       "name them on the learned map"};
+    (void)request, (void)ticket;
+    // Exploration needs no operator; junctions are named on the learned map (the studio).
+    return CommandError{"bad-request", "topological learning takes no learn.mark: the robot "
+                                       "explores by itself; name junctions on the learned map"};
 }
 
 CommandResult TopoModality::stopLearning(std::string& mapId) {
     if (!explorer_ || explorer_->map().nodes.empty()) {
         explorer_.reset();
-        return CommandError{"bad-state", "no junction was reached: the topological map is empty"};
+        return CommandError{"learning-failed",
+                            "no junction was reached: the topological map is empty"};
     }
     TopoMap m = explorer_->finishedMap();
     mapId = "topo-" + std::to_string(++mapCount_);

@@ -198,13 +198,11 @@ TopoRunOutput runTopoScenario(const Scenario& scenario,
 
     // --- Kidnapped starts: carried, then a localisation-only mission.
     Json loc = Json::array();
-    int missionNo = 0;
     for (const TopoStart& s : spec.localize) {
         say("localising from " + s.start + " toward " + s.toward);
         sim->place(startPose(world, s));
         rt.robotCarried();
         TopoMission m{mapId, std::nullopt};
-        ++missionNo;
         Json row = {{"name", s.name}};
         std::string missionId;
         const std::string text = topoMissionToJson(m).dump();

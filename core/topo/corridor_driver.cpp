@@ -174,8 +174,7 @@ std::pair<double, double> CorridorDriver::look(const Pose2& odometry,
     }
     // Facing the wall again: fuse what the looks said (front is a wall: 0).
     const FeatureVector x{lookLeft_.value_or(-1), 0, lookRight_.value_or(-1)};
-    if (!classifier_.add(x))
-        classifier_.add(x); // restarted from x: fuse it once more is harmless (same vector)
+    classifier_.add(x); // a conflict restarts the classifier from x alone (eq. 2)
     const auto d = classifier_.decided();
     // Still unsure (the looks saw nothing clearly): take the fewest outlets the posterior allows.
     CorridorType type = classifier_.best();

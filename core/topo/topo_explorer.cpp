@@ -12,21 +12,6 @@ namespace {
 constexpr TurnAction kActions[] = {TurnAction::Left, TurnAction::Forward, TurnAction::Right,
                                    TurnAction::Back};
 
-// Whether corridor type `type` has a way out for `a` (a U-turn is always possible).
-bool typeAllows(CorridorType type, TurnAction a) {
-    switch (a) {
-    case TurnAction::Left:
-        return (type & 4) != 0;
-    case TurnAction::Forward:
-        return (type & 2) != 0;
-    case TurnAction::Right:
-        return (type & 1) != 0;
-    case TurnAction::Back:
-        return true;
-    }
-    return false;
-}
-
 void foldLength(TopoBranch& into, const TopoBranch& from) {
     if (std::isnan(from.length))
         return;

@@ -18,6 +18,21 @@ enum class TurnAction { Left, Forward, Right, Back };
 // Returns "left", "forward", "right", "back".
 std::string turnActionName(TurnAction a);
 
+// Returns whether a junction of `type` has a way out for `a` (a U-turn is always possible).
+inline bool typeAllows(CorridorType type, TurnAction a) {
+    switch (a) {
+    case TurnAction::Left:
+        return (type & 4) != 0;
+    case TurnAction::Forward:
+        return (type & 2) != 0;
+    case TurnAction::Right:
+        return (type & 1) != 0;
+    case TurnAction::Back:
+        return true;
+    }
+    return false;
+}
+
 // Directions are quarter turns counter-clockwise in the map's frame (0..3). Returns the
 // heading after `a` from `heading`.
 int turnedHeading(int heading, TurnAction a);

@@ -9,7 +9,6 @@ namespace waymark {
 namespace {
 constexpr const char* kFormat = "waymark-topo-map";
 constexpr int kVersion = 1;
-
 } // namespace
 
 nlohmann::ordered_json topoMapToJson(const TopoMap& map, const std::string& mapId) {
