@@ -78,6 +78,7 @@ waymark_core_layer(topo
     topo/corridor_types.cpp
     topo/curve_segmentation.cpp
     topo/depth_curve.cpp
+    topo/obstacle_detector.cpp
     topo/topo_belief.cpp
     topo/topo_explorer.cpp
     topo/corridor_driver.cpp

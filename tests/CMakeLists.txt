@@ -37,7 +37,7 @@ waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pix
 target_include_directories(lights_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 waymark_add_test(topo_test core/topo/corridor_classifier_test.cpp core/topo/depth_curve_test.cpp
   core/topo/curve_segmentation_test.cpp core/topo/corridor_features_test.cpp
-  core/topo/centre_line_controller_test.cpp core/topo/depth_scene.cpp)
+  core/topo/centre_line_controller_test.cpp core/topo/obstacle_test.cpp core/topo/depth_scene.cpp)
 waymark_add_test(topo_map_test core/topo/topo_explorer_test.cpp) # maps, belief, loop closing
 waymark_add_test(topo_scenario_test core/topo/topo_scenario_test.cpp LABEL slow TIMEOUT 900)
 waymark_add_test(pipeline_test core/pipeline/learning_pipeline_test.cpp

@@ -37,7 +37,9 @@ std::optional<CorridorObservation> TopoModality::look() {
     const DepthFrame frame = host_.backend.captureDepth(first, band);
     if (frame.depth.empty())
         return std::nullopt;
-    return observeCorridor(frame, host_.config.topo.observation);
+    ObservationParams params = host_.config.topo.observation;
+    params.corridor_half_width = driver_.corridorHalfWidth();
+    return observeCorridor(frame, params);
 }
 
 std::optional<std::pair<double, double>> TopoModality::learningDrive() {

@@ -5,10 +5,14 @@
 #include "robot/topo_modality.hpp"
 #include "sim/corridor_graph.hpp"
 #include "sim/corridor_topology.hpp"
+#include "sim/corridor_walls.hpp"
 #include "sim/sim_backend.hpp"
 #include "topo/topo_mission.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <stdexcept>
 
 namespace waymark {
@@ -34,11 +38,47 @@ Pose2 startPose(const World& world, const TopoStart& s) {
     return Pose2(a, std::atan2((b - a).y(), (b - a).x()));
 }
 
+// The robot's true distance to the walls and to the obstacles, minimum over a run (evaluation:
+// it reads the simulator's truth). A contact is the body (radius kBodyRadius) touching one.
+constexpr double kBodyRadius = 0.25;
+struct ClearanceMeter {
+    std::vector<WallSegment> walls, obstacles;
+    double wall = std::numeric_limits<double>::infinity(), obstacle = wall;
+    int contacts = 0;
+    bool touching = false;
+
+    static double nearest(const std::vector<WallSegment>& segs, const Eigen::Vector2d& p) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const WallSegment& s : segs) {
+            const Eigen::Vector2d ab = s.b - s.a;
+            const double t =
+                std::clamp((p - s.a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+            d = std::min(d, (s.a + t * ab - p).norm());
+        }
+        return d;
+    }
+    Json where = Json::array(); // each contact: when, where, with what
+    void sample(const Eigen::Vector2d& p, double t) {
+        const double w = nearest(walls, p), o = nearest(obstacles, p);
+        wall = std::min(wall, w);
+        obstacle = std::min(obstacle, o);
+        const bool now = std::min(w, o) < kBodyRadius;
+        if (now && !touching) {
+            ++contacts;
+            where.push_back(
+                {{"t", t}, {"x", p.x()}, {"y", p.y()}, {"with", o < w ? "obstacle" : "wall"}});
+        }
+        touching = now;
+    }
+};
+
 // Ticks until the mission ends (done, failed) or `limit` s of robot time pass.
-protocol::MissionState runMission(RobotRuntime& rt, double limit, std::string& reason) {
+protocol::MissionState runMission(RobotRuntime& rt, double limit, std::string& reason,
+                                  const std::function<void()>& afterTick) {
     const double until = rt.time() + limit;
     while (rt.time() < until) {
         rt.tick();
+        afterTick();
         for (const auto& e : rt.takeEvents())
             if (const auto* m = std::get_if<protocol::MissionEvent>(&e);
                 m && (m->state == protocol::MissionState::Done ||
@@ -78,6 +118,24 @@ TopoRunOutput runTopoScenario(const Scenario& scenario,
     SimBackend* sim = backend.get();
     RobotRuntime rt(std::move(backend), config);
     auto* topo = dynamic_cast<TopoModality*>(rt.findModality("topo"));
+    ClearanceMeter clearance;
+    clearance.walls = corridorWalls(world);
+    {
+        World boxes;
+        boxes.obstacles = world.obstacles;
+        clearance.obstacles = worldWalls(boxes);
+    }
+    // Where the robot truly was at each junction stop the modality logged (the log restarts
+    // with each mission).
+    std::vector<Eigen::Vector2d> stopTruth;
+    const auto measure = [&] {
+        clearance.sample(sim->truePose().t, rt.time());
+        const size_t n = topo->junctions().size();
+        if (n < stopTruth.size())
+            stopTruth.clear();
+        while (stopTruth.size() < n)
+            stopTruth.push_back(sim->truePose().t);
+    };
 
     // --- Exploration.
     say("exploring from " + spec.explore.start + " toward " + spec.explore.toward);
@@ -86,8 +144,29 @@ TopoRunOutput runTopoScenario(const Scenario& scenario,
     const double startDist = sim->distanceTravelled();
     const double limit = 2.5 * spec.max_distance_m / std::max(0.05, scenario.robot.speed) + 600;
     bool ended = false;
+    // Junctions driven through without a stop: passes classified as a straight corridor.
+    // (A stop counts for the junction whose region the robot leaves next: the estimated centre
+    // may fall short of the true one. The start's own region is left without a stop.)
+    const double nodeRadius = 0.5 * world.corridor_width;
+    Json missedAt = Json::array();
+    int inside = trueNodeAt(truth, world, sim->truePose().t, nodeRadius);
+    bool startRegion = inside >= 0;
+    size_t stopsAtExit = 0;
     while (!ended && rt.time() < limit) {
         rt.tick();
+        measure();
+        const int here = trueNodeAt(truth, world, sim->truePose().t, nodeRadius);
+        if (here != inside) {
+            if (inside >= 0) {
+                const size_t stops = topo->junctions().size();
+                if (!startRegion && stops == stopsAtExit)
+                    missedAt.push_back(
+                        {{"t", rt.time()}, {"node", truth.nodes[size_t(inside)].name}});
+                stopsAtExit = stops;
+                startRegion = false;
+            }
+            inside = here;
+        }
         for (const auto& e : rt.takeEvents())
             if (const auto* l = std::get_if<protocol::LearnEvent>(&e))
                 ended = ended || l->state == "explored" || l->state == "exploration-limit";
@@ -167,6 +246,8 @@ TopoRunOutput runTopoScenario(const Scenario& scenario,
         {"passes", log.size() - size_t(spurious)},
         {"correct", correct},
         {"spurious", spurious},
+        {"missed", missedAt.size()},
+        {"missed_at", missedAt},
         {"confusion", confusion},
         {"mean_observations", log.empty() ? 0.0 : observations / log.size()},
         {"door_false_outlets", doorFalse},
@@ -217,7 +298,7 @@ TopoRunOutput runTopoScenario(const Scenario& scenario,
             loc.push_back(row);
             continue;
         }
-        const auto end = runMission(rt, 3600, reason);
+        const auto end = runMission(rt, 3600, reason, measure);
         const int junctions = topo->junctionsToLocalize();
         bool right = false;
         if (topo->state() && iso) {
@@ -271,22 +352,36 @@ TopoRunOutput runTopoScenario(const Scenario& scenario,
             tasks.push_back(row);
             continue;
         }
-        const auto end = runMission(rt, 3600, reason);
+        const auto end = runMission(rt, 3600, reason, measure);
         const double err = (sim->truePose().t - goal).norm();
         std::string types;
-        for (const TopoJunctionLog& j : topo->junctions())
+        Json stops = Json::array();
+        for (size_t k = 0; k < topo->junctions().size(); ++k) {
+            const TopoJunctionLog& j = topo->junctions()[k];
             types += (types.empty() ? "" : " ") + corridorTypeName(j.type);
+            if (k < stopTruth.size())
+                stops.push_back({{"seen", corridorTypeName(j.type)},
+                                 {"x", stopTruth[k].x()},
+                                 {"y", stopTruth[k].y()}});
+        }
         row["reached"] = end == protocol::MissionState::Done && err < 1.0;
         row["duration_s"] = rt.time() - t0;
         row["path_m"] = sim->distanceTravelled() - d0;
         row["final_error_m"] = err;
         row["types_seen"] = types;
+        row["stops"] = stops; // true positions of its junction stops
         row["junctions_to_localize"] = topo->junctionsToLocalize();
         if (!reason.empty())
             row["reason"] = reason;
         tasks.push_back(row);
     }
     report["tasks"] = tasks;
+    const auto metres = [](double d) { return std::isfinite(d) ? Json(d) : Json(nullptr); };
+    report["safety"] = {{"body_radius_m", kBodyRadius},
+                        {"min_wall_clearance_m", metres(clearance.wall)},
+                        {"min_obstacle_clearance_m", metres(clearance.obstacle)},
+                        {"contacts", clearance.contacts},
+                        {"contacts_at", clearance.where}};
     out.report = report;
     return out;
 }

@@ -21,7 +21,8 @@ nlohmann::ordered_json runTopoSweep(const Scenario& scenario, const TopoSweepGri
             throw std::invalid_argument("unknown rule \"" + rule + "\" (expected fused, paper)");
         for (double noise : noises) {
             int runs = 0, ok = 0, passes = 0, correct = 0, doors = 0, spurious = 0, iso = 0,
-                falseClosures = 0, loc = 0, locOk = 0, tasks = 0, reached = 0;
+                falseClosures = 0, loc = 0, locOk = 0, tasks = 0, reached = 0, missed = 0,
+                contacts = 0;
             double worst = 0.0;
             for (int k = 0; k < grid.seeds; ++k) {
                 Scenario s = scenario;
@@ -41,7 +42,10 @@ nlohmann::ordered_json runTopoSweep(const Scenario& scenario, const TopoSweepGri
                 spurious += c["spurious"].get<int>();
                 iso += m["isomorphic_to_truth"].get<bool>() ? 1 : 0;
                 falseClosures += m["false_closures"].get<int>();
-                bool all = m["isomorphic_to_truth"].get<bool>() && m["false_closures"] == 0;
+                missed += c["missed"].get<int>();
+                contacts += r["safety"]["contacts"].get<int>();
+                bool all = m["isomorphic_to_truth"].get<bool>() && m["false_closures"] == 0 &&
+                           c["missed"] == 0 && r["safety"]["contacts"] == 0;
                 for (const Json& l : r["localization"]) {
                     ++loc;
                     const bool right = l.value("correct", false);
@@ -64,6 +68,8 @@ nlohmann::ordered_json runTopoSweep(const Scenario& scenario, const TopoSweepGri
                              {"passes", passes},
                              {"correct", correct},
                              {"spurious", spurious},
+                             {"missed", missed},
+                             {"contacts", contacts},
                              {"door_false_outlets", doors},
                              {"maps_isomorphic", iso},
                              {"false_closures", falseClosures},
@@ -81,8 +87,8 @@ nlohmann::ordered_json runTopoSweep(const Scenario& scenario, const TopoSweepGri
 }
 
 std::string topoSweepTable(const nlohmann::ordered_json& report) {
-    std::string out = "rule    noise  runs ok  classified  doors  maps  false  localised  tasks  "
-                      "worst error\n";
+    std::string out = "rule    noise  runs ok  classified  missed  doors  maps  false  contacts  "
+                      "localised  tasks  worst error\n";
     char line[256];
     for (const auto& c : report["cells"]) {
         const auto w = c["worst_final_error_m"];
@@ -90,15 +96,16 @@ std::string topoSweepTable(const nlohmann::ordered_json& report) {
         if (w.is_number())
             std::snprintf(num, sizeof num, "%.2f m", w.get<double>());
         const std::string worst = num;
-        std::snprintf(line, sizeof line,
-                      "%-6s  %.3f  %4d %-3d %5d/%-5d  %5d  %2d/%-2d %5d  %4d/%-4d  %2d/%-3d %s\n",
-                      c["rule"].get<std::string>().c_str(), c["noise"].get<double>(),
-                      c["runs"].get<int>(), c["runs_ok"].get<int>(), c["correct"].get<int>(),
-                      c["passes"].get<int>(), c["door_false_outlets"].get<int>(),
-                      c["maps_isomorphic"].get<int>(), c["runs"].get<int>(),
-                      c["false_closures"].get<int>(), c["localized"].get<int>(),
-                      c["starts"].get<int>(), c["tasks_reached"].get<int>(), c["tasks"].get<int>(),
-                      worst.c_str());
+        std::snprintf(
+            line, sizeof line,
+            "%-6s  %.3f  %4d %-3d %5d/%-5d  %6d  %5d  %2d/%-2d %5d  %8d  %4d/%-4d  %2d/%-3d "
+            "%s\n",
+            c["rule"].get<std::string>().c_str(), c["noise"].get<double>(), c["runs"].get<int>(),
+            c["runs_ok"].get<int>(), c["correct"].get<int>(), c["passes"].get<int>(),
+            c["missed"].get<int>(), c["door_false_outlets"].get<int>(),
+            c["maps_isomorphic"].get<int>(), c["runs"].get<int>(), c["false_closures"].get<int>(),
+            c["contacts"].get<int>(), c["localized"].get<int>(), c["starts"].get<int>(),
+            c["tasks_reached"].get<int>(), c["tasks"].get<int>(), worst.c_str());
         out += line;
     }
     return out;

@@ -7,6 +7,7 @@
 #include "topo/topo_map.hpp"
 
 #include <deque>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -19,6 +20,12 @@ struct CorridorDriverParams {
     double freeze_m = 2.2;    // m: closer to the junction its outlets leave the view
     double emergency_m = 0.6; // m: a front wall this close ends the corridor whatever it is
     int history = 40;         // recent feature vectors kept to start over from (see step)
+    double avoid_start = 6.0; // m: a passable obstacle this close is driven around (once seen,
+                              // it is, lest a frame that misses it take it for a wall)
+    double avoid_past = 0.5;  // m driven past its far side (as seen, else 0.6 deep) before back
+    double avoid_blind = 1.5; // m: closer, the object leaves the view and the features suspend
+    double look_wall_m = 2.0, look_open_m = 3.0; // looking at a side: a wall nearer, open farther
+    double avoid_k_offset = 2.5, avoid_k_heading = 2.0; // onto the passing line within ~1.6 m
 };
 
 // The robot at a junction's centre: the corridor type the classifier settled on and the
@@ -56,11 +63,37 @@ class CorridorDriver {
     double sinceJunction() const { return driven_ - junctionDriven_; }
     // Returns where the identified junction is, metres ahead; nothing before one is identified.
     std::optional<double> junctionAhead() const;
+    // Returns the corridor's half width as last measured between both walls (NaN before).
+    double corridorHalfWidth() const { return corridorHalfWidth_; }
+    // True while driving around an obstacle.
+    bool avoiding() const { return avoid_.has_value(); }
 
   private:
     enum class Phase { Following, Waiting, Turning, Leaving, Looking, Done };
     void arrive(CorridorType type, const Pose2& odometry);
     std::pair<double, double> look(const Pose2& odometry, const CorridorObservation* seen);
+    void startAvoiding(const Pose2& odometry, const CorridorObservation& seen);
+    void anchorAvoidance(const Pose2& odometry, const CorridorObservation& seen);
+    bool avoidSettled(const Pose2& odometry) const;
+    // Turns to look left then right and fuses what the fronts say, `front` for straight ahead.
+    void startLooking(const Pose2& odometry, int front);
+    std::pair<double, double> avoidCommand(const Pose2& odometry) const;
+
+    // Driving around an obstacle on a line parallel to the corridor axis, in odometry (the
+    // object soon leaves the view, and beside it its face would pass for a wall).
+    struct Avoidance {
+        Eigen::Vector2d point;   // on the line
+        double axis = 0.0;       // the corridor axis's heading in odometry
+        double lateral = 0.0;    // + left of the centre line
+        double half_width = 1.1; // the corridor's, measured before
+        bool pass_left = false;
+        bool returning = false; // past it, going back to the centre line
+        double face = 0.0;      // driven_ where the camera reaches its near face
+        double passed = 0.0;    // driven_ where the camera is past the object
+        double until = 0.0;     // driven_ where the body is past it too
+    };
+    std::optional<Avoidance> avoid_;
+    std::optional<double> axis_; // the corridor axis's heading in odometry, as last seen
 
     CorridorDriverParams params_;
     Phase phase_ = Phase::Done;
@@ -80,10 +113,12 @@ class CorridorDriver {
     std::deque<FeatureVector> recent_; // newest first, since the last junction
     std::optional<double> estimateAt_; // driven_ at the latest junction centre seen
     double halfWidth_ = 1.2;           // the corridor's last measured half width
+    double corridorHalfWidth_ = std::numeric_limits<double>::quiet_NaN(); // both walls, no object
     // Looking around at a wall reached undecided: 0 = turning left, 1 = turning right, 2 = back.
     int lookStep_ = 0;
     double lookBase_ = 0.0;
     std::optional<int> lookLeft_, lookRight_; // the front feature seen looking each way
+    int lookFront_ = 0;                       // what straight ahead is taken for
 };
 
 } // namespace waymark

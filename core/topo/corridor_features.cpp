@@ -1,5 +1,7 @@
 #include "topo/corridor_features.hpp"
 
+#include "topo/obstacle_detector.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -274,31 +276,14 @@ std::optional<double> axisFromSpans(const DepthCurve& curve, const std::vector<C
     return sum / weight;
 }
 
-// Each column's ray slope x/z = (u - cx)/fx, recovered from two valid points (eq. 5 is exact).
-std::optional<std::pair<double, double>> rayModel(const DepthCurve& curve) {
-    int a = -1, b = -1;
-    for (int u = 0; u < static_cast<int>(curve.valid.size()); ++u) {
-        if (curve.valid[static_cast<size_t>(u)] && curve.z[static_cast<size_t>(u)] > 0.0) {
-            if (a < 0)
-                a = u;
-            b = u;
-        }
-    }
-    if (a < 0 || b <= a)
-        return std::nullopt;
-    const double sa = curve.x[static_cast<size_t>(a)] / curve.z[static_cast<size_t>(a)];
-    const double sb = curve.x[static_cast<size_t>(b)] / curve.z[static_cast<size_t>(b)];
-    const double slope = (sb - sa) / (b - a);
-    return std::pair{slope, sa - slope * a};
-}
-
 } // namespace
 
 CorridorObservation extractFeatures(const DepthCurve& curve, const std::vector<CurveSpan>& spans,
-                                    const FeatureThresholds& th, double maxRange) {
+                                    const FeatureThresholds& th, double maxRange,
+                                    double knownHalfWidth) {
     CorridorObservation obs;
     const int n = static_cast<int>(curve.valid.size());
-    const auto rays = rayModel(curve);
+    const auto rays = columnRayModel(curve);
     if (!rays || n == 0)
         return obs;
     // Without a wall the axis is taken as the optical axis, for the front wall alone.
@@ -332,9 +317,16 @@ CorridorObservation extractFeatures(const DepthCurve& curve, const std::vector<C
     if (hasL && hasR) {
         obs.half_width = 0.5 * (xr - xl);
         obs.lateral_offset = 0.5 * (xl + xr);
+    } else if (walls && std::isfinite(knownHalfWidth)) {
+        obs.half_width = knownHalfWidth;
+        obs.lateral_offset = hasL ? knownHalfWidth + xl : xr - knownHalfWidth;
     } else if (walls) {
         obs.half_width = hasL ? -xl : xr; // as eq. 6 does: assume the robot on the centre line
     }
+    if (hasL)
+        obs.left_wall = -xl;
+    if (hasR)
+        obs.right_wall = xr;
     if (walls) {
         obs.heading_error = axis;
         obs.left = left.nearest;
@@ -344,8 +336,9 @@ CorridorObservation extractFeatures(const DepthCurve& curve, const std::vector<C
     // The front wall: a Rising (across the axis) surface between the side walls (without walls:
     // straight ahead of the camera).
     constexpr double kAhead = 0.3;
-    const double lo = walls ? (hasL ? xl : -obs.half_width) + th.wall_tolerance : -kAhead;
-    const double hi = walls ? (hasR ? xr : obs.half_width) - th.wall_tolerance : kAhead;
+    const double off = obs.lateral_offset.value_or(0.0); // the unseen wall: where it must be
+    const double lo = walls ? (hasL ? xl : -(obs.half_width - off)) + th.wall_tolerance : -kAhead;
+    const double hi = walls ? (hasR ? xr : obs.half_width + off) - th.wall_tolerance : kAhead;
     std::vector<double> frontZ;
     double far = 0.0;
     for (int u = 0; u < n; ++u) {
@@ -412,9 +405,30 @@ CorridorObservation extractFeatures(const DepthCurve& curve, const std::vector<C
 }
 
 CorridorObservation observeCorridor(const DepthFrame& frame, const ObservationParams& params) {
-    const DepthCurve curve = extractDepthCurve(frame, params.curve);
-    const std::vector<CurveSpan> spans = segmentCurve(curve, params.segmentation);
-    return extractFeatures(curve, spans, params.thresholds, params.max_range);
+    DepthCurve curve = extractDepthCurve(frame, params.curve);
+    const double known = params.corridor_half_width;
+    const CorridorObservation first =
+        extractFeatures(curve, segmentCurve(curve, params.segmentation), params.thresholds,
+                        params.max_range, known);
+    ObstacleParams op = params.obstacle;
+    if (std::isfinite(known))
+        op.corridor_half_width = known;
+    std::pair<int, int> columns;
+    const auto obstacle = findObstacle(curve, first, op, &columns);
+    if (!obstacle || !obstacle->passable)
+        return first; // none, or one that closes the corridor as a wall would
+    maskColumns(curve, columns.first, columns.second);
+    CorridorObservation obs = extractFeatures(curve, segmentCurve(curve, params.segmentation),
+                                              params.thresholds, params.max_range, known);
+    if (!obs.heading_error) { // the object hid the walls' frame: keep the one it was seen in
+        obs.heading_error = first.heading_error;
+        obs.lateral_offset = first.lateral_offset;
+        obs.half_width = first.half_width;
+        obs.left_wall = first.left_wall;
+        obs.right_wall = first.right_wall;
+    }
+    obs.obstacle = obstacle;
+    return obs;
 }
 
 } // namespace waymark

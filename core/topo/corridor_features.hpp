@@ -33,6 +33,18 @@ struct OutletPattern {
     double width() const { return z_far - z_near; } // W_o
 };
 
+// An object standing in the corridor with the corridor seen going on beside it (a box, a
+// trolley), in the corridor frame: lateral positions are + left of the centre line.
+struct ObstacleAhead {
+    double distance = 0.0;          // m along the axis from the camera to its nearest face
+    double depth_seen = 0.0;        // m of it seen along the axis (a side face), 0 for a face alone
+    double left = 0.0, right = 0.0; // its lateral extent: left > right
+    bool passable = false;          // a gap beside it is wide enough for the robot
+    double pass_lateral = 0.0;      // where to drive to pass it (the middle of the wider gap)
+    double half_width = 0.0;        // the corridor's, as the lateral positions assume
+    double camera_lateral = 0.0;    // the camera's place across the corridor then
+};
+
 // What one depth curve says about the corridor ahead. Distances are along the corridor axis from
 // the camera; the features are 1 (an outlet), 0 (none) or -1 (not confidently observed).
 struct CorridorObservation {
@@ -40,9 +52,25 @@ struct CorridorObservation {
     double half_width = std::numeric_limits<double>::quiet_NaN(); // L_c, m
     std::optional<double> lateral_offset; // camera left of the corridor's centre line, m (+: left)
     std::optional<double> heading_error;  // heading minus the corridor axis, rad (+: turned left)
+    std::optional<double> left_wall, right_wall; // each side wall's distance from the camera, m
     std::optional<double> front_distance; // D_f: the front wall ahead; none seen in range: nothing
     std::optional<OutletPattern> left, right; // nearest outlet-like pattern per side (door too)
     std::optional<double> junction_distance;  // the upcoming junction's centre, m
+    std::optional<ObstacleAhead> obstacle;    // a passable one is left out of the features
+};
+
+// How an obstacle is told from the corridor's own walls (findObstacle).
+struct ObstacleParams {
+    double look_ahead = 6.0;    // m: farther objects are left to the features for now
+    double wall_margin = 0.2;   // m inside the side walls where an object counts as standing
+    double margin_per_m = 0.04; // m more per m of distance
+    // The corridor's half width measured before (NaN: unknown): with it one side wall is enough
+    // to place the robot across the corridor, when the object hides the other.
+    double corridor_half_width = std::numeric_limits<double>::quiet_NaN();
+    double behind = 0.5;      // m: the corridor seen this far beyond it goes on beside it
+    int min_columns = 4;      // columns of a face, fewer are noise
+    double robot_width = 0.5; // m
+    double clearance = 0.15;  // m wanted on each side of the robot when passing
 };
 
 // Everything observeCorridor needs.
@@ -51,6 +79,10 @@ struct ObservationParams {
     SegmentationParams segmentation;
     FeatureThresholds thresholds;
     double max_range = 8.0; // m: points farther along the optical axis count as unseen
+    // The corridor's half width measured between both walls before (NaN: unknown): with one
+    // wall in view it places the robot across the corridor (rather than assume it centred).
+    double corridor_half_width = std::numeric_limits<double>::quiet_NaN();
+    ObstacleParams obstacle;
 };
 
 // Returns the features of §III-B.3 from a curve and its spans (segmentCurve): a side is 1 for a
@@ -58,11 +90,17 @@ struct ObservationParams {
 // a gap of omega^L over the upcoming junction's z-range (the nearest wide outlet, else up to the
 // front wall, else up to omega_f^H1), else -1; front by D_f and the thresholds. Whatever the view
 // cannot show confidently is -1: a wrong confident feature would rule the true class out.
-CorridorObservation extractFeatures(const DepthCurve& curve, const std::vector<CurveSpan>& spans,
-                                    const FeatureThresholds& thresholds = {},
-                                    double maxRange = 8.0);
+// With `knownHalfWidth` (the corridor's, measured before) one wall is enough for the lateral
+// offset and the half width; without, one wall gives eq. 6's half width, the robot assumed
+// centred.
+CorridorObservation
+extractFeatures(const DepthCurve& curve, const std::vector<CurveSpan>& spans,
+                const FeatureThresholds& thresholds = {}, double maxRange = 8.0,
+                double knownHalfWidth = std::numeric_limits<double>::quiet_NaN());
 
-// Returns extractFeatures(segmentCurve(extractDepthCurve(frame))) with the given parameters.
+// Returns extractFeatures(segmentCurve(extractDepthCurve(frame))) with the given parameters;
+// a passable obstacle (findObstacle) is cut out of the curve first, so that the features
+// describe the corridor behind it, and reported in `obstacle`.
 CorridorObservation observeCorridor(const DepthFrame& frame, const ObservationParams& params = {});
 
 } // namespace waymark

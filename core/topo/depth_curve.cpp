@@ -230,4 +230,21 @@ double halfWidthFromMinDepth(double dMin, double halfFov) {
     return dMin * std::sin(halfFov);
 }
 
+std::optional<std::pair<double, double>> columnRayModel(const DepthCurve& curve) {
+    int a = -1, b = -1;
+    for (int u = 0; u < static_cast<int>(curve.valid.size()); ++u) {
+        if (curve.valid[static_cast<size_t>(u)] && curve.z[static_cast<size_t>(u)] > 0.0) {
+            if (a < 0)
+                a = u;
+            b = u;
+        }
+    }
+    if (a < 0 || b <= a)
+        return std::nullopt;
+    const double sa = curve.x[static_cast<size_t>(a)] / curve.z[static_cast<size_t>(a)];
+    const double sb = curve.x[static_cast<size_t>(b)] / curve.z[static_cast<size_t>(b)];
+    const double slope = (sb - sa) / (b - a);
+    return std::pair{slope, sa - slope * a};
+}
+
 } // namespace waymark

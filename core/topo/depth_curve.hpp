@@ -2,6 +2,8 @@
 
 #include "topo/depth_frame.hpp"
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace waymark {
@@ -53,5 +55,9 @@ std::vector<double> lowess(const std::vector<double>& xs, const std::vector<doub
 // `dMin` is the smallest range measured at the edge of the view — a ray length (Euclidean
 // distance), not z-depth (for z-depth use z tan(theta)) — and `halfFov` theta.
 double halfWidthFromMinDepth(double dMin, double halfFov);
+
+// Returns each column's ray slope x/z as (slope, intercept) with x/z = slope * u + intercept,
+// recovered from the first and last valid points (eq. 5 is exact); nothing with fewer than two.
+std::optional<std::pair<double, double>> columnRayModel(const DepthCurve& curve);
 
 } // namespace waymark

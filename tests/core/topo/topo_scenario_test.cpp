@@ -16,12 +16,15 @@ nlohmann::ordered_json run(const std::string& name, bool fuse = true) {
     return runTopoScenario(s).report;
 }
 
-void expectDone(const nlohmann::ordered_json& r) {
+// `maxFinalError`: how far from the place a task may end (the runner's `reached` allows 1 m).
+void expectDone(const nlohmann::ordered_json& r, double maxFinalError = 0.5) {
     const auto& c = r["classification"];
     EXPECT_GT(c["passes"].get<int>(), 0);
     EXPECT_EQ(c["correct"], c["passes"]) << c.dump();
     EXPECT_EQ(c["spurious"], 0);
     EXPECT_EQ(c["door_false_outlets"], 0);
+    EXPECT_EQ(c["missed"], 0) << c["missed_at"].dump(); // junctions driven through
+    EXPECT_EQ(r["safety"]["contacts"], 0) << r["safety"].dump();
     const auto& m = r["map"];
     EXPECT_TRUE(m["complete"].get<bool>());
     EXPECT_TRUE(m["isomorphic_to_truth"].get<bool>()) << m.dump();
@@ -33,7 +36,7 @@ void expectDone(const nlohmann::ordered_json& r) {
     }
     for (const auto& t : r["tasks"]) {
         EXPECT_TRUE(t["reached"].get<bool>()) << t.dump();
-        EXPECT_LT(t["final_error_m"].get<double>(), 0.5);
+        EXPECT_LT(t["final_error_m"].get<double>(), maxFinalError);
         EXPECT_FALSE(t["types_seen"].get<std::string>().empty());
     }
 }
@@ -53,6 +56,16 @@ TEST(TopoScenario, SymmetricRingWithLengthFusion) {
 
 // Remark 2: with corridor types alone every junction of the ring looks the same; at this seed
 // the loop is closed onto the wrong junction after four consistent observations.
+TEST(TopoScenario, ObstaclesInCorridorsAreDrivenAround) {
+    const auto r = run("topo-obstacles");
+    // A box 1.5 m before a junction's opening leaves the robot off the centre line there and
+    // the type to be read by looking round: the task after it ends 0.66 m from its place.
+    expectDone(r, 1.0);
+    // Five boxes, one in front of an open door, one just past a junction: none is mapped as a
+    // dead end and the body never comes within a margin of one.
+    EXPECT_GT(r["safety"]["min_obstacle_clearance_m"].get<double>(), 0.35) << r["safety"].dump();
+}
+
 TEST(TopoScenario, SymmetricRingFailsWithTheTypesAlone) {
     const auto r = run("topo-ring", false);
     EXPECT_EQ(r["rule"], "types (paper)");
