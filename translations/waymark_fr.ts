@@ -91,7 +91,7 @@
 <context>
     <name>TopoMapView</name>
     <message>
-        <location filename="../widgets/topo_map_items.cpp" line="168"/>
+        <location filename="../widgets/topo_map_items.cpp" line="178"/>
         <source>Unexplored corridor</source>
         <translation>Couloir inexploré</translation>
     </message>
@@ -157,37 +157,42 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="42"/>
+        <location filename="../app/studio/studio_app.cpp" line="44"/>
         <source>Waymark studio: map editor and mission console for landmark robots.</source>
         <translation>Waymark studio : éditeur de cartes et console de mission pour robots à amers.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="48"/>
+        <location filename="../app/studio/studio_app.cpp" line="50"/>
         <source>Start a simulated robot, learn its map and connect.</source>
         <translation>Démarrer un robot simulé, apprendre sa carte et se connecter.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="51"/>
+        <location filename="../app/studio/studio_app.cpp" line="53"/>
         <source>Simulation speed-up for --demo (default 10).</source>
         <translation>Accélération de la simulation pour --demo (10 par défaut).</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="55"/>
+        <location filename="../app/studio/studio_app.cpp" line="57"/>
         <source>User interface language (fr, ja, en).</source>
         <translation>Langue de l’interface (fr, ja, en).</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="63"/>
+        <location filename="../app/studio/studio_app.cpp" line="65"/>
         <source>A topological map (waymark-topo-map JSON) to show.</source>
         <translation>Une carte topologique (JSON waymark-topo-map) à afficher.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="67"/>
+        <location filename="../app/studio/studio_app.cpp" line="69"/>
+        <source>Run --demo on this scenario (a file, or a sample&apos;s name such as topo-doors) instead of tsukuba.</source>
+        <translation>Lancer --demo sur ce scénario (un fichier, ou le nom d&apos;un exemple comme topo-doors) au lieu de tsukuba.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="74"/>
         <source>A .waymark project to open.</source>
         <translation>Un projet .waymark à ouvrir.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="59"/>
+        <location filename="../app/studio/studio_app.cpp" line="61"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>Une carte de marqueurs (JSON waymark-marker-map) à afficher.</translation>
     </message>
@@ -195,72 +200,100 @@
 <context>
     <name>waymark::studio::DemoSession</name>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="90"/>
+        <location filename="../app/studio/demo_session.cpp" line="97"/>
         <source>waymarkd not found (looked next to waymark, in ../robotd and on PATH; set WAYMARKD to its path)</source>
         <translation>waymarkd introuvable (cherché à côté de waymark, dans ../robotd et dans le PATH ; indiquez son chemin dans WAYMARKD)</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="101"/>
+        <location filename="../app/studio/demo_session.cpp" line="108"/>
         <source>the simulated robot stopped (exit status %1)</source>
         <translation>le robot simulé s’est arrêté (code de sortie %1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="110"/>
+        <location filename="../app/studio/demo_session.cpp" line="117"/>
         <source>cannot start %1: %2</source>
         <translation>impossible de démarrer %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="113"/>
+        <location filename="../app/studio/demo_session.cpp" line="120"/>
         <source>Starting the simulated robot…</source>
         <translation>Démarrage du robot simulé…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="127"/>
+        <location filename="../app/studio/demo_session.cpp" line="135"/>
+        <source>Exploring: %1 m driven, %2 junctions reached (at most %3 m)</source>
+        <translation>Exploration : %1 m parcourus, %2 intersections atteintes (au plus %3 m)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="140"/>
         <source>Learning the map: %1 of %2 m driven</source>
         <translation>Apprentissage de la carte : %1 m parcourus sur %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="135"/>
+        <location filename="../app/studio/demo_session.cpp" line="155"/>
         <source>Tour done; building the robot map…</source>
         <translation>Parcours terminé ; construction de la carte du robot…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="139"/>
+        <location filename="../app/studio/demo_session.cpp" line="159"/>
+        <location filename="../app/studio/demo_session.cpp" line="201"/>
         <source>learning failed: %1</source>
         <translation>échec de l’apprentissage : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="142"/>
+        <location filename="../app/studio/demo_session.cpp" line="162"/>
+        <location filename="../app/studio/demo_session.cpp" line="205"/>
         <source>cannot fetch the map: %1</source>
         <translation>impossible de récupérer la carte : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="150"/>
+        <location filename="../app/studio/demo_session.cpp" line="170"/>
         <source>Map learned: %1 light records</source>
         <translation>Carte apprise : %1 enregistrements de lampes</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="162"/>
+        <location filename="../app/studio/demo_session.cpp" line="182"/>
         <source>the simulated robot did not start listening</source>
         <translation>le robot simulé n’a pas commencé à écouter</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="172"/>
+        <location filename="../app/studio/demo_session.cpp" line="192"/>
         <source>Connecting to the simulated robot on port %1…</source>
         <translation>Connexion au robot simulé sur le port %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="182"/>
+        <location filename="../app/studio/demo_session.cpp" line="198"/>
+        <source>Explored; fetching the topological map…</source>
+        <translation>Exploration terminée ; récupération de la carte topologique…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="211"/>
+        <source>the robot returned no topological map</source>
+        <translation>le robot n&apos;a renvoyé aucune carte topologique</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="217"/>
+        <source>Explored: %1 junctions</source>
+        <translation>Exploré : %1 intersections</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="230"/>
+        <location filename="../app/studio/demo_session.cpp" line="239"/>
         <source>learn.start refused: %1</source>
         <translation>learn.start refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="184"/>
+        <location filename="../app/studio/demo_session.cpp" line="232"/>
+        <source>Exploring…</source>
+        <translation>Exploration…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="241"/>
         <source>Learning the map…</source>
         <translation>Apprentissage de la carte…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="188"/>
+        <location filename="../app/studio/demo_session.cpp" line="245"/>
         <source>learn.tour refused: %1</source>
         <translation>learn.tour refusé : %1</translation>
     </message>
@@ -288,7 +321,7 @@
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="90"/>
-        <location filename="../app/studio/main_window.cpp" line="178"/>
+        <location filename="../app/studio/main_window.cpp" line="189"/>
         <source>Mission %p%</source>
         <translation>Mission %p %</translation>
     </message>
@@ -329,254 +362,260 @@
         <translation>Mission %1 : %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="174"/>
+        <location filename="../app/studio/main_window.cpp" line="185"/>
         <source>Robot: %1</source>
         <translation>Robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="199"/>
+        <location filename="../app/studio/main_window.cpp" line="210"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>Carte du robot — apprentissage : %1 enregistrements de lampes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="202"/>
+        <location filename="../app/studio/main_window.cpp" line="213"/>
         <source>Robot map</source>
         <translation>Carte du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="264"/>
+        <location filename="../app/studio/main_window.cpp" line="275"/>
         <source>Local view</source>
         <translation>Vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="275"/>
+        <location filename="../app/studio/main_window.cpp" line="286"/>
         <source>Robot console</source>
         <translation>Console du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="278"/>
+        <location filename="../app/studio/main_window.cpp" line="289"/>
         <source>Telemetry</source>
         <translation>Télémétrie</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="282"/>
+        <location filename="../app/studio/main_window.cpp" line="293"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="339"/>
+        <location filename="../app/studio/main_window.cpp" line="350"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="340"/>
+        <location filename="../app/studio/main_window.cpp" line="351"/>
         <source>&amp;New</source>
         <translation>&amp;Nouveau</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="345"/>
+        <location filename="../app/studio/main_window.cpp" line="356"/>
         <source>&amp;Open…</source>
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="349"/>
+        <location filename="../app/studio/main_window.cpp" line="360"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="354"/>
+        <location filename="../app/studio/main_window.cpp" line="365"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="357"/>
+        <location filename="../app/studio/main_window.cpp" line="368"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="359"/>
+        <location filename="../app/studio/main_window.cpp" line="370"/>
         <source>Save &amp;As…</source>
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="361"/>
+        <location filename="../app/studio/main_window.cpp" line="372"/>
         <source>&amp;Export</source>
         <translation>E&amp;xporter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="363"/>
+        <location filename="../app/studio/main_window.cpp" line="374"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="366"/>
+        <location filename="../app/studio/main_window.cpp" line="377"/>
         <source>Export GeoJSON</source>
         <translation>Exporter en GeoJSON</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="367"/>
+        <location filename="../app/studio/main_window.cpp" line="378"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="377"/>
+        <location filename="../app/studio/main_window.cpp" line="388"/>
         <source>&amp;Print codes…</source>
         <translation>&amp;Imprimer des codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="380"/>
+        <location filename="../app/studio/main_window.cpp" line="391"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="383"/>
+        <location filename="../app/studio/main_window.cpp" line="394"/>
         <source>&amp;Edit</source>
         <translation>É&amp;dition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="384"/>
+        <location filename="../app/studio/main_window.cpp" line="395"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="386"/>
+        <location filename="../app/studio/main_window.cpp" line="397"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="391"/>
+        <location filename="../app/studio/main_window.cpp" line="402"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="392"/>
+        <location filename="../app/studio/main_window.cpp" line="403"/>
         <source>&amp;Fit maps</source>
         <translation>&amp;Ajuster les cartes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="393"/>
+        <location filename="../app/studio/main_window.cpp" line="404"/>
         <source>&amp;Reset layout</source>
         <translation>&amp;Réinitialiser la disposition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="403"/>
+        <location filename="../app/studio/main_window.cpp" line="414"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="404"/>
+        <location filename="../app/studio/main_window.cpp" line="415"/>
         <source>E-STOP</source>
         <translation>ARRÊT D’URGENCE</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="406"/>
+        <location filename="../app/studio/main_window.cpp" line="417"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>Arrêt d’urgence : le robot s’arrête immédiatement (Échap)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="409"/>
+        <location filename="../app/studio/main_window.cpp" line="420"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>Arrêt d’urgence : aucun robot connecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="411"/>
+        <location filename="../app/studio/main_window.cpp" line="422"/>
         <source>E-STOP sent</source>
         <translation>Arrêt d’urgence envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="415"/>
+        <location filename="../app/studio/main_window.cpp" line="426"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="416"/>
+        <location filename="../app/studio/main_window.cpp" line="427"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>&amp;Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="417"/>
+        <location filename="../app/studio/main_window.cpp" line="428"/>
         <source>Keyboard shortcuts</source>
         <translation>Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="422"/>
+        <location filename="../app/studio/main_window.cpp" line="433"/>
         <source>&amp;About Waymark</source>
         <translation>À &amp;propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="423"/>
+        <location filename="../app/studio/main_window.cpp" line="434"/>
         <source>About Waymark</source>
         <translation>À propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="425"/>
+        <location filename="../app/studio/main_window.cpp" line="436"/>
         <source>Main</source>
         <translation>Principale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="452"/>
+        <location filename="../app/studio/main_window.cpp" line="463"/>
         <source>Opened %1</source>
         <translation>%1 ouvert</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="464"/>
+        <location filename="../app/studio/main_window.cpp" line="475"/>
         <source>Exported %1</source>
         <translation>%1 exporté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="475"/>
+        <location filename="../app/studio/main_window.cpp" line="486"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="487"/>
+        <location filename="../app/studio/main_window.cpp" line="498"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="499"/>
+        <location filename="../app/studio/main_window.cpp" line="510"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="499"/>
+        <location filename="../app/studio/main_window.cpp" line="510"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Le projet a des modifications non enregistrées. Les enregistrer ?</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="547"/>
+        <location filename="../app/studio/main_window.cpp" line="558"/>
         <source>untitled</source>
         <translation>sans titre</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="548"/>
+        <location filename="../app/studio/main_window.cpp" line="559"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="603"/>
+        <location filename="../app/studio/main_window.cpp" line="614"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="644"/>
+        <location filename="../app/studio/main_window.cpp" line="657"/>
         <source>Learning %p%</source>
         <translation>Apprentissage %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="654"/>
-        <location filename="../app/studio/main_window.cpp" line="668"/>
+        <location filename="../app/studio/main_window.cpp" line="667"/>
+        <location filename="../app/studio/main_window.cpp" line="693"/>
         <source>Demo: %1</source>
         <translation>Démo : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="661"/>
+        <location filename="../app/studio/main_window.cpp" line="674"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="214"/>
-        <location filename="../app/studio/main_window.cpp" line="220"/>
+        <location filename="../app/studio/main_window.cpp" line="687"/>
+        <source>Demo: explored, %1 junctions. Click a branch in the topological map to send the robot there.</source>
+        <translation>Démo : exploration terminée, %1 intersections. Cliquez sur une branche de la carte topologique pour y envoyer le robot.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="225"/>
+        <location filename="../app/studio/main_window.cpp" line="231"/>
+        <location filename="../app/studio/main_window.cpp" line="681"/>
         <source>from the robot</source>
         <translation>reçue du robot</translation>
     </message>
@@ -1010,42 +1049,52 @@
         <translation>Carte du robot reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="236"/>
+        <location filename="../app/studio/robot_console.cpp" line="237"/>
         <source>Uploading…</source>
         <translation>Envoi…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="243"/>
+        <location filename="../app/studio/robot_console.cpp" line="244"/>
         <source>Upload refused: %1</source>
         <translation>Envoi refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="260"/>
+        <location filename="../app/studio/robot_console.cpp" line="261"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>Mission %1 envoyée ; relecture…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="272"/>
+        <location filename="../app/studio/robot_console.cpp" line="273"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>l’empreinte relue n’est pas celle du texte relu</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="274"/>
+        <location filename="../app/studio/robot_console.cpp" line="275"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>le robot a enregistré une autre mission que celle envoyée</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="280"/>
+        <location filename="../app/studio/robot_console.cpp" line="281"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>Mission %1 NON vérifiée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="286"/>
+        <location filename="../app/studio/robot_console.cpp" line="287"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ Mission %1 vérifiée : le robot détient ce qui a été envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="288"/>
+        <location filename="../app/studio/robot_console.cpp" line="292"/>
+        <source>Mission %1 verified but not started: %2</source>
+        <translation>Mission %1 vérifiée mais non démarrée : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="295"/>
+        <source>Mission %1 verified and started.</source>
+        <translation>Mission %1 vérifiée et démarrée.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="298"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>Mission %1 envoyée et vérifiée ; appuyez sur Démarrer.</translation>
     </message>

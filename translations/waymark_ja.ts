@@ -91,7 +91,7 @@
 <context>
     <name>TopoMapView</name>
     <message>
-        <location filename="../widgets/topo_map_items.cpp" line="168"/>
+        <location filename="../widgets/topo_map_items.cpp" line="178"/>
         <source>Unexplored corridor</source>
         <translation>未探索の通路</translation>
     </message>
@@ -157,37 +157,42 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="42"/>
+        <location filename="../app/studio/studio_app.cpp" line="44"/>
         <source>Waymark studio: map editor and mission console for landmark robots.</source>
         <translation>Waymark スタジオ：ランドマーク型ロボットの地図エディタとミッションコンソール。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="48"/>
+        <location filename="../app/studio/studio_app.cpp" line="50"/>
         <source>Start a simulated robot, learn its map and connect.</source>
         <translation>模擬ロボットを起動し、地図を学習して接続します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="51"/>
+        <location filename="../app/studio/studio_app.cpp" line="53"/>
         <source>Simulation speed-up for --demo (default 10).</source>
         <translation>--demo のシミュレーション倍速（既定値 10）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="55"/>
+        <location filename="../app/studio/studio_app.cpp" line="57"/>
         <source>User interface language (fr, ja, en).</source>
         <translation>表示言語（fr、ja、en）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="63"/>
+        <location filename="../app/studio/studio_app.cpp" line="65"/>
         <source>A topological map (waymark-topo-map JSON) to show.</source>
         <translation>表示するトポロジカルマップ（waymark-topo-map JSON）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="67"/>
+        <location filename="../app/studio/studio_app.cpp" line="69"/>
+        <source>Run --demo on this scenario (a file, or a sample&apos;s name such as topo-doors) instead of tsukuba.</source>
+        <translation>tsukuba の代わりにこのシナリオ（ファイル、または topo-doors などのサンプル名）で --demo を実行します。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="74"/>
         <source>A .waymark project to open.</source>
         <translation>開く .waymark プロジェクト。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="59"/>
+        <location filename="../app/studio/studio_app.cpp" line="61"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>表示するマーカーマップ（waymark-marker-map JSON）。</translation>
     </message>
@@ -195,72 +200,100 @@
 <context>
     <name>waymark::studio::DemoSession</name>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="90"/>
+        <location filename="../app/studio/demo_session.cpp" line="97"/>
         <source>waymarkd not found (looked next to waymark, in ../robotd and on PATH; set WAYMARKD to its path)</source>
         <translation>waymarkd が見つかりません（waymark と同じ場所、../robotd、PATH を探しました。WAYMARKD にパスを設定してください）</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="101"/>
+        <location filename="../app/studio/demo_session.cpp" line="108"/>
         <source>the simulated robot stopped (exit status %1)</source>
         <translation>模擬ロボットが停止しました（終了コード %1）</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="110"/>
+        <location filename="../app/studio/demo_session.cpp" line="117"/>
         <source>cannot start %1: %2</source>
         <translation>%1 を起動できません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="113"/>
+        <location filename="../app/studio/demo_session.cpp" line="120"/>
         <source>Starting the simulated robot…</source>
         <translation>模擬ロボットを起動中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="127"/>
+        <location filename="../app/studio/demo_session.cpp" line="135"/>
+        <source>Exploring: %1 m driven, %2 junctions reached (at most %3 m)</source>
+        <translation>探索中：%1 m 走行、%2 個の分岐点に到達（最大 %3 m）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="140"/>
         <source>Learning the map: %1 of %2 m driven</source>
         <translation>地図を学習中：%2 m 中 %1 m 走行</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="135"/>
+        <location filename="../app/studio/demo_session.cpp" line="155"/>
         <source>Tour done; building the robot map…</source>
         <translation>走行完了。ロボット地図を作成中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="139"/>
+        <location filename="../app/studio/demo_session.cpp" line="159"/>
+        <location filename="../app/studio/demo_session.cpp" line="201"/>
         <source>learning failed: %1</source>
         <translation>学習に失敗しました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="142"/>
+        <location filename="../app/studio/demo_session.cpp" line="162"/>
+        <location filename="../app/studio/demo_session.cpp" line="205"/>
         <source>cannot fetch the map: %1</source>
         <translation>地図を取得できません：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="150"/>
+        <location filename="../app/studio/demo_session.cpp" line="170"/>
         <source>Map learned: %1 light records</source>
         <translation>地図を学習しました：照明の記録 %1 件</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="162"/>
+        <location filename="../app/studio/demo_session.cpp" line="182"/>
         <source>the simulated robot did not start listening</source>
         <translation>模擬ロボットが待ち受けを開始しませんでした</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="172"/>
+        <location filename="../app/studio/demo_session.cpp" line="192"/>
         <source>Connecting to the simulated robot on port %1…</source>
         <translation>ポート %1 の模擬ロボットに接続中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="182"/>
+        <location filename="../app/studio/demo_session.cpp" line="198"/>
+        <source>Explored; fetching the topological map…</source>
+        <translation>探索完了。トポロジカルマップを取得しています…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="211"/>
+        <source>the robot returned no topological map</source>
+        <translation>ロボットはトポロジカルマップを返しませんでした</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="217"/>
+        <source>Explored: %1 junctions</source>
+        <translation>探索完了：分岐点 %1 個</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="230"/>
+        <location filename="../app/studio/demo_session.cpp" line="239"/>
         <source>learn.start refused: %1</source>
         <translation>learn.start が拒否されました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="184"/>
+        <location filename="../app/studio/demo_session.cpp" line="232"/>
+        <source>Exploring…</source>
+        <translation>探索中…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/demo_session.cpp" line="241"/>
         <source>Learning the map…</source>
         <translation>地図を学習中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="188"/>
+        <location filename="../app/studio/demo_session.cpp" line="245"/>
         <source>learn.tour refused: %1</source>
         <translation>learn.tour が拒否されました：%1</translation>
     </message>
@@ -288,7 +321,7 @@
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="90"/>
-        <location filename="../app/studio/main_window.cpp" line="178"/>
+        <location filename="../app/studio/main_window.cpp" line="189"/>
         <source>Mission %p%</source>
         <translation>ミッション %p%</translation>
     </message>
@@ -329,254 +362,260 @@
         <translation>ミッション %1：%2（%3）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="174"/>
+        <location filename="../app/studio/main_window.cpp" line="185"/>
         <source>Robot: %1</source>
         <translation>ロボット：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="199"/>
+        <location filename="../app/studio/main_window.cpp" line="210"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>ロボット地図 — 学習中: 照明記録 %1 件</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="202"/>
+        <location filename="../app/studio/main_window.cpp" line="213"/>
         <source>Robot map</source>
         <translation>ロボット地図</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="264"/>
+        <location filename="../app/studio/main_window.cpp" line="275"/>
         <source>Local view</source>
         <translation>ローカルビュー</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="275"/>
+        <location filename="../app/studio/main_window.cpp" line="286"/>
         <source>Robot console</source>
         <translation>ロボットコンソール</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="278"/>
+        <location filename="../app/studio/main_window.cpp" line="289"/>
         <source>Telemetry</source>
         <translation>テレメトリ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="282"/>
+        <location filename="../app/studio/main_window.cpp" line="293"/>
         <source>Log</source>
         <translation>ログ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="339"/>
+        <location filename="../app/studio/main_window.cpp" line="350"/>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="340"/>
+        <location filename="../app/studio/main_window.cpp" line="351"/>
         <source>&amp;New</source>
         <translation>新規(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="345"/>
+        <location filename="../app/studio/main_window.cpp" line="356"/>
         <source>&amp;Open…</source>
         <translation>開く(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="349"/>
+        <location filename="../app/studio/main_window.cpp" line="360"/>
         <source>Open project</source>
         <translation>プロジェクトを開く</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="354"/>
+        <location filename="../app/studio/main_window.cpp" line="365"/>
         <source>Open &amp;Recent</source>
         <translation>最近使ったファイル(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="357"/>
+        <location filename="../app/studio/main_window.cpp" line="368"/>
         <source>&amp;Save</source>
         <translation>保存(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="359"/>
+        <location filename="../app/studio/main_window.cpp" line="370"/>
         <source>Save &amp;As…</source>
         <translation>名前を付けて保存(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="361"/>
+        <location filename="../app/studio/main_window.cpp" line="372"/>
         <source>&amp;Export</source>
         <translation>エクスポート(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="363"/>
+        <location filename="../app/studio/main_window.cpp" line="374"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="366"/>
+        <location filename="../app/studio/main_window.cpp" line="377"/>
         <source>Export GeoJSON</source>
         <translation>GeoJSON をエクスポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="367"/>
+        <location filename="../app/studio/main_window.cpp" line="378"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="377"/>
+        <location filename="../app/studio/main_window.cpp" line="388"/>
         <source>&amp;Print codes…</source>
         <translation>コードを印刷(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="380"/>
+        <location filename="../app/studio/main_window.cpp" line="391"/>
         <source>&amp;Quit</source>
         <translation>終了(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="383"/>
+        <location filename="../app/studio/main_window.cpp" line="394"/>
         <source>&amp;Edit</source>
         <translation>編集(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="384"/>
+        <location filename="../app/studio/main_window.cpp" line="395"/>
         <source>&amp;Undo</source>
         <translation>元に戻す(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="386"/>
+        <location filename="../app/studio/main_window.cpp" line="397"/>
         <source>&amp;Redo</source>
         <translation>やり直し(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="391"/>
+        <location filename="../app/studio/main_window.cpp" line="402"/>
         <source>&amp;View</source>
         <translation>表示(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="392"/>
+        <location filename="../app/studio/main_window.cpp" line="403"/>
         <source>&amp;Fit maps</source>
         <translation>地図を全体表示(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="393"/>
+        <location filename="../app/studio/main_window.cpp" line="404"/>
         <source>&amp;Reset layout</source>
         <translation>レイアウトをリセット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="403"/>
+        <location filename="../app/studio/main_window.cpp" line="414"/>
         <source>&amp;Robot</source>
         <translation>ロボット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="404"/>
+        <location filename="../app/studio/main_window.cpp" line="415"/>
         <source>E-STOP</source>
         <translation>非常停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="406"/>
+        <location filename="../app/studio/main_window.cpp" line="417"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>非常停止：ロボットを直ちに停止します（Esc）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="409"/>
+        <location filename="../app/studio/main_window.cpp" line="420"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>非常停止：ロボットに接続されていません</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="411"/>
+        <location filename="../app/studio/main_window.cpp" line="422"/>
         <source>E-STOP sent</source>
         <translation>非常停止を送信しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="415"/>
+        <location filename="../app/studio/main_window.cpp" line="426"/>
         <source>&amp;Help</source>
         <translation>ヘルプ(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="416"/>
+        <location filename="../app/studio/main_window.cpp" line="427"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>キーボードショートカット(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="417"/>
+        <location filename="../app/studio/main_window.cpp" line="428"/>
         <source>Keyboard shortcuts</source>
         <translation>キーボードショートカット</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="422"/>
+        <location filename="../app/studio/main_window.cpp" line="433"/>
         <source>&amp;About Waymark</source>
         <translation>Waymark について(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="423"/>
+        <location filename="../app/studio/main_window.cpp" line="434"/>
         <source>About Waymark</source>
         <translation>Waymark について</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="425"/>
+        <location filename="../app/studio/main_window.cpp" line="436"/>
         <source>Main</source>
         <translation>メイン</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="452"/>
+        <location filename="../app/studio/main_window.cpp" line="463"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="464"/>
+        <location filename="../app/studio/main_window.cpp" line="475"/>
         <source>Exported %1</source>
         <translation>%1 をエクスポートしました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="475"/>
+        <location filename="../app/studio/main_window.cpp" line="486"/>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="487"/>
+        <location filename="../app/studio/main_window.cpp" line="498"/>
         <source>Save project</source>
         <translation>プロジェクトを保存</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="499"/>
+        <location filename="../app/studio/main_window.cpp" line="510"/>
         <source>Unsaved changes</source>
         <translation>未保存の変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="499"/>
+        <location filename="../app/studio/main_window.cpp" line="510"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>プロジェクトに未保存の変更があります。保存しますか？</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="547"/>
+        <location filename="../app/studio/main_window.cpp" line="558"/>
         <source>untitled</source>
         <translation>無題</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="548"/>
+        <location filename="../app/studio/main_window.cpp" line="559"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="603"/>
+        <location filename="../app/studio/main_window.cpp" line="614"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>ミッション：区間 %1、ジャンプ %2、%3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="644"/>
+        <location filename="../app/studio/main_window.cpp" line="657"/>
         <source>Learning %p%</source>
         <translation>学習 %p%</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="654"/>
-        <location filename="../app/studio/main_window.cpp" line="668"/>
+        <location filename="../app/studio/main_window.cpp" line="667"/>
+        <location filename="../app/studio/main_window.cpp" line="693"/>
         <source>Demo: %1</source>
         <translation>デモ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="661"/>
+        <location filename="../app/studio/main_window.cpp" line="674"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="214"/>
-        <location filename="../app/studio/main_window.cpp" line="220"/>
+        <location filename="../app/studio/main_window.cpp" line="687"/>
+        <source>Demo: explored, %1 junctions. Click a branch in the topological map to send the robot there.</source>
+        <translation>デモ：探索完了、分岐点 %1 個。トポロジカルマップの枝をクリックすると、ロボットをそこへ送ります。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="225"/>
+        <location filename="../app/studio/main_window.cpp" line="231"/>
+        <location filename="../app/studio/main_window.cpp" line="681"/>
         <source>from the robot</source>
         <translation>ロボットから</translation>
     </message>
@@ -1010,42 +1049,52 @@
         <translation>ロボット地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="236"/>
+        <location filename="../app/studio/robot_console.cpp" line="237"/>
         <source>Uploading…</source>
         <translation>アップロード中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="243"/>
+        <location filename="../app/studio/robot_console.cpp" line="244"/>
         <source>Upload refused: %1</source>
         <translation>アップロード拒否: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="260"/>
+        <location filename="../app/studio/robot_console.cpp" line="261"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>ミッション %1 をアップロードしました。読み戻し中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="272"/>
+        <location filename="../app/studio/robot_console.cpp" line="273"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>読み戻したダイジェストが読み戻したテキストと一致しません</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="274"/>
+        <location filename="../app/studio/robot_console.cpp" line="275"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>ロボットは送信したものと異なるミッションを保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="280"/>
+        <location filename="../app/studio/robot_console.cpp" line="281"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>ミッション %1 は検証されていません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="286"/>
+        <location filename="../app/studio/robot_console.cpp" line="287"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ ミッション %1 を検証しました: ロボットは送信内容を保持しています</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="288"/>
+        <location filename="../app/studio/robot_console.cpp" line="292"/>
+        <source>Mission %1 verified but not started: %2</source>
+        <translation>ミッション %1 は検証済みですが開始されていません：%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="295"/>
+        <source>Mission %1 verified and started.</source>
+        <translation>ミッション %1 を検証して開始しました。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="298"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>ミッション %1 をアップロードし検証しました。開始を押してください。</translation>
     </message>

@@ -1,5 +1,7 @@
 #include "demo_session.hpp"
 
+#include "topo/topo_map_io.hpp"
+
 #include "robot_link.hpp"
 
 #include "child_process.hpp"
@@ -75,10 +77,15 @@ QString DemoSession::resourceDir() {
 bool DemoSession::start(const QString& scenarioPath, double speed, QString* error) {
     try {
         const Scenario scenario = loadScenario(scenarioPath.toStdString());
-        tour_ = scenario.learn.tour;
-        const auto walk = expandWalk(scenario.world, tour_);
-        for (size_t i = 1; i < walk.size(); ++i)
-            tourLength_ += edgeLength(scenario.world, walk[i - 1], walk[i]);
+        topo_ = scenario.topo.has_value();
+        if (topo_) {
+            tourLength_ = scenario.topo->max_distance_m; // the exploration's limit
+        } else {
+            tour_ = scenario.learn.tour;
+            const auto walk = expandWalk(scenario.world, tour_);
+            for (size_t i = 1; i < walk.size(); ++i)
+                tourLength_ += edgeLength(scenario.world, walk[i - 1], walk[i]);
+        }
     } catch (const std::exception& e) {
         if (error)
             *error = QString::fromUtf8(e.what());
@@ -124,11 +131,24 @@ bool DemoSession::start(const QString& scenarioPath, double speed, QString* erro
         lastX_ = e.pose.x, lastY_ = e.pose.y, haveLast_ = true;
         const int percent =
             tourLength_ > 0 ? static_cast<int>(std::min(99.0, 100.0 * driven_ / tourLength_)) : 0;
-        emit progress(percent, tr("Learning the map: %1 of %2 m driven")
-                                   .arg(static_cast<int>(driven_))
-                                   .arg(static_cast<int>(tourLength_)));
+        if (topo_)
+            emit progress(percent, tr("Exploring: %1 m driven, %2 junctions reached (at most %3 m)")
+                                       .arg(static_cast<int>(driven_))
+                                       .arg(junctions_)
+                                       .arg(static_cast<int>(tourLength_)));
+        else
+            emit progress(percent, tr("Learning the map: %1 of %2 m driven")
+                                       .arg(static_cast<int>(driven_))
+                                       .arg(static_cast<int>(tourLength_)));
     });
     connect(link_, &RobotLink::learnEventReceived, this, [this](const LearnEvent& e) {
+        if (learning_ && topo_) {
+            if (e.state == "junction")
+                ++junctions_;
+            if (e.state == "explored" || e.state == "exploration-limit")
+                fetchTopoMap();
+            return;
+        }
         if (!learning_ || e.state != "tour-done")
             return;
         learning_ = false;
@@ -173,9 +193,46 @@ void DemoSession::pollPortFile() {
     link_->connectToRobot(QStringLiteral("127.0.0.1"), port_);
 }
 
+void DemoSession::fetchTopoMap() {
+    learning_ = false;
+    emit progress(99, tr("Explored; fetching the topological map…"));
+    link_->send(LearnStop{}, [this](const Reply& r) {
+        if (!r.ok)
+            return fail(tr("learning failed: %1").arg(QString::fromStdString(r.error->message)));
+        link_->send(MapGet{}, [this](const Reply& m) {
+            if (!m.ok)
+                return fail(
+                    tr("cannot fetch the map: %1").arg(QString::fromStdString(m.error->message)));
+            TopoMap map;
+            std::string id;
+            try {
+                const MapGetReply reply = parseMapGetReply(m.fields);
+                if (!reply.topo_map.is_object())
+                    return fail(tr("the robot returned no topological map"));
+                map = parseTopoMap(reply.topo_map, "map.get", id);
+            } catch (const std::exception& ex) {
+                return fail(QString::fromUtf8(ex.what()));
+            }
+            finished_ = true;
+            emit progress(100, tr("Explored: %1 junctions").arg(map.nodes.size()));
+            emit topoMapLearned(map, QString::fromStdString(id));
+        });
+    });
+}
+
 void DemoSession::onConnected() {
     disconnect(link_, &RobotLink::connected, this, &DemoSession::onConnected);
     link_->send(TelemetrySubscribe{5.0});
+    if (topo_) {
+        link_->send(LearnStart{"topo"}, [this](const Reply& r) {
+            if (!r.ok)
+                return fail(
+                    tr("learn.start refused: %1").arg(QString::fromStdString(r.error->message)));
+            learning_ = true;
+            emit progress(0, tr("Exploring…"));
+        });
+        return;
+    }
     link_->send(LearnStart{"lights"}, [this](const Reply& r) {
         if (!r.ok)
             return fail(

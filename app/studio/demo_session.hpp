@@ -1,6 +1,7 @@
 #pragma once
 
 #include "lights/robot_map.hpp"
+#include "studio_metatypes.hpp"
 
 #include <QObject>
 #include <QString>
@@ -18,7 +19,8 @@ class RobotLink;
 
 // `waymark --demo`: starts a simulated robot (waymarkd --sim) as a child process on a free
 // loopback port, connects the link, drives the scenario's learning tour and fetches the learned
-// robot map. The daemon is killed when the session is destroyed.
+// robot map; on a topological scenario it lets the robot explore instead and fetches the
+// topological map. The daemon is killed when the session is destroyed.
 class DemoSession : public QObject {
     Q_OBJECT
   public:
@@ -37,17 +39,21 @@ class DemoSession : public QObject {
     // cannot start. `speed` is the simulation speed-up.
     bool start(const QString& scenarioPath, double speed, QString* error);
     const RobotMap& robotMap() const { return map_; }
+    // True when the scenario is topological (the session ends with topoMapLearned).
+    bool topological() const { return topo_; }
     quint16 port() const { return port_; }
 
   signals:
     void progress(int percent, const QString& text);
     void mapLearned();
+    void topoMapLearned(const TopoMap& map, const QString& mapId);
     void failed(const QString& message);
 
   private:
     void onConnected();
     void fail(const QString& message);
     void pollPortFile();
+    void fetchTopoMap();
 
     RobotLink* link_;
     QProcess* process_ = nullptr;
@@ -58,6 +64,8 @@ class DemoSession : public QObject {
     std::vector<std::string> tour_;
     double tourLength_ = 0.0, driven_ = 0.0;
     bool haveLast_ = false, learning_ = false, finished_ = false;
+    bool topo_ = false; // a topological scenario: explore, no tour
+    int junctions_ = 0; // reached while exploring
     double lastX_ = 0.0, lastY_ = 0.0;
     RobotMap map_;
 };

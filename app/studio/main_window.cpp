@@ -647,11 +647,13 @@ void MainWindow::refreshLocalViewOutline() {
 
 // --- Demo
 
-void MainWindow::startDemo(double speed) {
+void MainWindow::startDemo(double speed, const QString& scenarioPath) {
     delete demo_;
     demo_ = new DemoSession(link_, this);
     const QString scenario =
-        DemoSession::resourceDir() + QStringLiteral("/scenarios/tsukuba.scenario.json");
+        scenarioPath.isEmpty()
+            ? DemoSession::resourceDir() + QStringLiteral("/scenarios/tsukuba.scenario.json")
+            : scenarioPath;
     progress_->setFormat(tr("Learning %p%"));
     progress_->setVisible(true);
     demoLearning_ = true;
@@ -674,6 +676,18 @@ void MainWindow::startDemo(double speed) {
                         .arg(doc_->robotMap()->lights.size())
                         .arg(doc_->userMap()->lights.size()));
     });
+    connect(demo_, &DemoSession::topoMapLearned, this,
+            [this](const TopoMap& map, const QString& mapId) {
+                topoDock_->showTopoMap(map, mapId, tr("from the robot"));
+                topoDock_->show();
+                topoDock_->raise();
+                console_->setEndpoint(QStringLiteral("127.0.0.1"), demo_->port());
+                demoLearning_ = false;
+                progress_->setVisible(false);
+                showMessage(tr("Demo: explored, %1 junctions. Click a branch in the topological "
+                               "map to send the robot there.")
+                                .arg(map.nodes.size()));
+            });
     QString error;
     if (!demo_->start(scenario, speed, &error))
         showMessage(tr("Demo: %1").arg(error), true);

@@ -62,7 +62,8 @@ class MainWindow : public QMainWindow {
     // File → Export → GeoJSON: writes the user map and routes to `path`; errors are shown.
     bool exportGeoJson(const QString& path);
     // Runs the demo: simulated robot, learning tour, maps. `speed` is the simulation speed-up.
-    void startDemo(double speed);
+    // Starts the demo robot on `scenario` (a path; empty: the bundled tsukuba sample).
+    void startDemo(double speed, const QString& scenario = QString());
     // The last error or notice shown in the status bar.
     QString lastMessage() const { return lastMessage_; }
 

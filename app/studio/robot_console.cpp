@@ -228,6 +228,7 @@ void RobotConsole::uploadTopoMission(const QString& mapId, const QString& node,
     upload(topoMissionToJson(mission).dump(), [](const nlohmann::ordered_json& j) {
         return topoMissionToJson(parseTopoMission(j, "mission.get")).dump();
     });
+    startWhenVerified_ = uploadSeq_; // "send the robot here" means go, once it is verified
 }
 
 void RobotConsole::upload(const std::string& text, const Canonical& canonical) {
@@ -285,7 +286,17 @@ void RobotConsole::readBack(const QString& id, const std::string& sent, const Ca
         missionId_ = id;
         setReadBack(tr("✔ Mission %1 verified: the robot holds what was sent").arg(id),
                     QStringLiteral("#2e7d32"));
-        emit message(tr("Mission %1 uploaded and verified; press Start.").arg(id));
+        if (startWhenVerified_ == seq) {
+            link_->send(MissionStart{id.toStdString()}, [this, id](const Reply& s) {
+                if (!s.ok)
+                    emit error(tr("Mission %1 verified but not started: %2")
+                                   .arg(id, QString::fromStdString(s.error->message)));
+                else
+                    emit message(tr("Mission %1 verified and started.").arg(id));
+            });
+        } else {
+            emit message(tr("Mission %1 uploaded and verified; press Start.").arg(id));
+        }
         updateEnabled();
     });
 }

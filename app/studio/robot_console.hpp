@@ -1,7 +1,6 @@
 #pragma once
 
-#include "markers/marker_map.hpp"
-#include "topo/topo_map.hpp"
+#include "studio_metatypes.hpp"
 
 #include <QMetaType>
 #include <QWidget>
@@ -13,9 +12,6 @@
 #include <string>
 
 class QComboBox;
-
-Q_DECLARE_METATYPE(waymark::MarkerMap)
-Q_DECLARE_METATYPE(waymark::TopoMap)
 
 class QLabel;
 class QLineEdit;
@@ -44,7 +40,7 @@ class RobotConsole : public QWidget {
     // console's Start starts it.
     void uploadMarkerMission(int globalMapId, const Eigen::Vector2d& destination);
     // Uploads a topological mission on map `mapId` to `distance` m from node `node` toward
-    // node `toward` (labels the robot knows); on success the console's Start starts it.
+    // node `toward` (labels the robot knows) and, once the read-back verifies it, starts it.
     void uploadTopoMission(const QString& mapId, const QString& node, const QString& toward,
                            double distance);
 
@@ -91,6 +87,7 @@ class RobotConsole : public QWidget {
     QString missionId_; // the last uploaded mission the robot verifiably holds
     QLabel* readBack_;
     quint64 uploadSeq_ = 0;             // the latest upload: older replies are ignored
+    quint64 startWhenVerified_ = 0;     // the upload to start once verified (0: none)
     std::optional<double> lastHeading_; // the robot's heading estimate from telemetry
 };
 

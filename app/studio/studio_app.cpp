@@ -1,5 +1,6 @@
 #include "studio_app.hpp"
 
+#include "demo_session.hpp"
 #include "main_window.hpp"
 #include "marker_map_dock.hpp"
 #include "topo_map_dock.hpp"
@@ -7,6 +8,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QTimer>
@@ -62,7 +64,12 @@ int runStudio(int argc, char** argv) {
         QStringLiteral("topo-map"),
         QApplication::translate("main", "A topological map (waymark-topo-map JSON) to show."),
         QStringLiteral("FILE"));
-    parser.addOptions({demo, speed, langOpt, markerMap, topoMap});
+    const QCommandLineOption demoScenario(
+        QStringLiteral("demo-scenario"),
+        QApplication::translate("main", "Run --demo on this scenario (a file, or a sample's name "
+                                        "such as topo-doors) instead of tsukuba."),
+        QStringLiteral("SCENARIO"));
+    parser.addOptions({demo, demoScenario, speed, langOpt, markerMap, topoMap});
     parser.addPositionalArgument(QStringLiteral("project"),
                                  QApplication::translate("main", "A .waymark project to open."),
                                  QStringLiteral("[PROJECT.waymark]"));
@@ -102,8 +109,21 @@ int runStudio(int argc, char** argv) {
         window.markerMapDock()->openMarkerMap(parser.value(markerMap));
     if (parser.isSet(topoMap))
         window.topoMapDock()->openTopoMap(parser.value(topoMap));
-    if (parser.isSet(demo))
-        QTimer::singleShot(0, &window, [&window, speedUp] { window.startDemo(speedUp); });
+    QString scenario;
+    if (parser.isSet(demoScenario)) {
+        scenario = parser.value(demoScenario);
+        if (!QFileInfo::exists(scenario)) // a sample's name
+            scenario = DemoSession::resourceDir() + QStringLiteral("/scenarios/") + scenario +
+                       QStringLiteral(".scenario.json");
+        if (!QFileInfo::exists(scenario)) {
+            std::fprintf(stderr, "waymark: --demo-scenario: no such file or sample: %s\n",
+                         qPrintable(parser.value(demoScenario)));
+            return 2;
+        }
+    }
+    if (parser.isSet(demo) || parser.isSet(demoScenario))
+        QTimer::singleShot(0, &window,
+                           [&window, speedUp, scenario] { window.startDemo(speedUp, scenario); });
     return app.exec();
 }
 

@@ -62,3 +62,6 @@ endforeach()
 # The robot map grows in the studio while the demo robot learns (a real waymarkd).
 waymark_add_qt_test(live_learning_test live_learning_test.cpp TIMEOUT 420) # waits up to 360 s
 add_dependencies(live_learning_test waymarkd)
+# The topological demo: exploration, the map in the dock, a branch clicked, the mission done.
+waymark_add_qt_test(topo_demo_test topo_demo_test.cpp TIMEOUT 660) # waits up to 600 s
+add_dependencies(topo_demo_test waymarkd)
