@@ -6,7 +6,7 @@ add_library(waymark_studio_lib STATIC
   undo_commands.hpp undo_commands.cpp
   robot_link.hpp robot_link.cpp
   demo_session.hpp demo_session.cpp
-  robot_console.hpp robot_console.cpp studio_metatypes.hpp
+  robot_console.hpp robot_console.cpp studio_metatypes.hpp wheel_guard.hpp wheel_guard.cpp
   live_learning.hpp live_learning.cpp
   help_texts.hpp help_texts.cpp
   view_linker.hpp view_linker.cpp

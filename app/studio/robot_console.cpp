@@ -1,5 +1,7 @@
 #include "robot_console.hpp"
 
+#include "wheel_guard.hpp"
+
 #include "project_document.hpp"
 #include "robot_link.hpp"
 
@@ -43,6 +45,7 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     port_ = new QSpinBox;
     port_->setRange(1, 65535);
     port_->setValue(7600);
+    WheelGuard::install(port_);
     token_ = new QLineEdit;
     token_->setEchoMode(QLineEdit::Password);
     token_->setPlaceholderText(tr("none on loopback"));
@@ -62,6 +65,7 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     learnStart_ = new QPushButton(tr("Start learning"));
     learnStop_ = new QPushButton(tr("Stop and fetch map"));
     modality_ = new QComboBox;
+    WheelGuard::install(modality_);
     modality_->addItem(tr("Ceiling lights"), QStringLiteral("lights"));
     modality_->addItem(tr("DataMatrix codes"), QStringLiteral("markers"));
     modality_->addItem(tr("Corridor junctions (topological)"), QStringLiteral("topo"));
