@@ -56,6 +56,7 @@ waymark_core_layer(markers
     markers/code_rectify.cpp
     markers/code_text.cpp
     markers/global_map.cpp
+    markers/map_adjustment.cpp
     markers/head_geometry.cpp
     markers/local_map.cpp
     markers/marker_localization.cpp

@@ -1,5 +1,7 @@
 #include "markers/global_map.hpp"
 
+#include "markers/map_adjustment.hpp"
+
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/connected_components.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
@@ -49,7 +51,8 @@ Pose2 joinThroughCode(const LocalMap& a, const LocalMap& b, const std::string& l
     return ca->pose * cb->pose.inverse();
 }
 
-std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_maps) {
+std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_maps,
+                                          GlobalMapMethod method) {
     const size_t n = local_maps.size();
     std::set<std::string> names;
     for (const auto& m : local_maps)
@@ -127,6 +130,14 @@ std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_map
             for (size_t v : order)
                 if (v > u && shared[u][v])
                     g.links.emplace_back(m.observation_point, local_maps[v].observation_point);
+        }
+        if (method == GlobalMapMethod::LeastSquares && adjustGlobalMap(g, local_maps) > 0.0) {
+            g.annotations.clear(); // they move with their adjusted points
+            for (size_t u : order)
+                for (const auto& a : local_maps[u].annotations)
+                    g.annotations.push_back(
+                        {a.text,
+                         g.observation_points.at(local_maps[u].observation_point) * a.position});
         }
     }
     return out;

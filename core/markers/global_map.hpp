@@ -23,13 +23,20 @@ std::optional<SharedCode> closestSharedCode(const LocalMap& a, const LocalMap& b
 // `label` seen in both (b's code placed exactly on a's).
 Pose2 joinThroughCode(const LocalMap& a, const LocalMap& b, const std::string& label);
 
+// How the points of a global map are placed: along the spanning tree alone (each point through
+// one shared code), or that refined by least squares over every shared code (map_adjustment).
+enum class GlobalMapMethod { SpanningTree, LeastSquares };
+
 // Returns the global maps of a set of local maps: local maps sharing a code are joined, also
 // through others; each connected group is one global map in the frame of its first local map
 // (order of `local_maps`). Pairs are joined along a minimum spanning tree whose edge weight is
 // the closest shared code's distance sum, so every point is placed through the most reliable
 // joins. A code seen from several points keeps the estimate of the nearest point (its
-// measurement is the most accurate; averaging would mix in the far ones). Throws
+// measurement is the most accurate; averaging would mix in the far ones). With LeastSquares
+// (the default) that placement is the start of adjustGlobalMap: then a code seen from several
+// points is where all its measurements, weighted by distance, put it. Throws
 // std::invalid_argument when two local maps have the same observation-point name.
-std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_maps);
+std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_maps,
+                                          GlobalMapMethod method = GlobalMapMethod::LeastSquares);
 
 } // namespace waymark

@@ -69,7 +69,7 @@ TEST(GlobalMap, JoinsThroughTheSharedCodeClosestToThePoints) {
     EXPECT_EQ(shared->label, "A");
     // |A| from p1 = sqrt(2), from p2 = sqrt(2).
     EXPECT_NEAR(shared->distance_sum_m, 2 * std::sqrt(2.0), 1e-12);
-    const auto g = assembleGlobalMaps({a, b});
+    const auto g = assembleGlobalMaps({a, b}, GlobalMapMethod::SpanningTree);
     ASSERT_EQ(g.size(), 1u);
     expectPose(g[0].observation_points.at("two"), p2);
     ASSERT_EQ(g[0].joins.size(), 1u);
@@ -79,7 +79,7 @@ TEST(GlobalMap, JoinsThroughTheSharedCodeClosestToThePoints) {
     expectPose(g[0].codes.at("B").pose, world[1].pose);
 }
 
-// Codes seen from two points: the estimate of the nearer point is kept.
+// Codes seen from two points: along the tree alone, the estimate of the nearer point is kept.
 TEST(GlobalMap, KeepsTheNearestPointsEstimateOfACode) {
     const std::vector<WorldCode> world = {{"A", Pose2(1.0, 1.0, -kPi / 2)},
                                           {"C", Pose2(2.8, 1.0, -kPi / 2)}};
@@ -88,7 +88,7 @@ TEST(GlobalMap, KeepsTheNearestPointsEstimateOfACode) {
     for (auto& c : a.codes)
         if (c.label == "C")
             c.pose.t += Eigen::Vector2d(0.1, 0.0); // far from "one": a poor estimate
-    const auto g = assembleGlobalMaps({a, b});
+    const auto g = assembleGlobalMaps({a, b}, GlobalMapMethod::SpanningTree);
     ASSERT_EQ(g.size(), 1u);
     expectPose(g[0].codes.at("C").pose, world[1].pose);
 }

@@ -26,6 +26,7 @@ endforeach()
 # The marker map: averaging, local/global maps, localization, paths, navigation, file format.
 waymark_add_test(marker_map_test core/markers/head_geometry_test.cpp
   core/markers/code_averaging_test.cpp core/markers/global_map_test.cpp
+  core/markers/map_adjustment_test.cpp
   core/markers/marker_localization_test.cpp core/markers/marker_path_test.cpp
   core/markers/marker_navigation_test.cpp core/markers/marker_map_io_test.cpp
   core/markers/observation_sweep_test.cpp

@@ -1,0 +1,27 @@
+#pragma once
+
+#include "markers/marker_map.hpp"
+
+#include <vector>
+
+namespace waymark {
+
+// How much a local map's code measurement is trusted (map_adjustment): position noise grows
+// with the code's distance from the observation point, the face direction has its own.
+struct MapAdjustmentParams {
+    double position_sd_m = 0.004;     // at the point
+    double position_sd_per_m = 0.008; // more per metre of distance
+    double angle_sd_rad = 0.04;       // the face direction
+    int max_iterations = 20;
+    double tolerance = 1e-9; // stop when the step's squared norm is below
+};
+
+// Refines `map` (assembled from `locals`, each point placed along a spanning tree) by weighted
+// least squares over every code seen from two or more of its observation points: the points'
+// poses (the first of `locals` in the map held fixed) and those codes' poses minimise the
+// misfit of every measurement (Gauss-Newton). Codes seen once are placed from their point.
+// Returns the root-mean-square position misfit after adjustment (m), 0 with nothing to adjust.
+double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
+                       const MapAdjustmentParams& params = {});
+
+} // namespace waymark
