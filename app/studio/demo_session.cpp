@@ -151,25 +151,11 @@ bool DemoSession::start(const QString& scenarioPath, double speed, QString* erro
         }
         if (!learning_ || e.state != "tour-done")
             return;
-        learning_ = false;
-        emit progress(99, tr("Tour done; building the robot map…"));
-        link_->send(LearnStop{}, [this](const Reply& r) {
-            if (!r.ok)
-                return fail(
-                    tr("learning failed: %1").arg(QString::fromStdString(r.error->message)));
-            link_->send(MapGet{}, [this](const Reply& m) {
-                if (!m.ok)
-                    return fail(tr("cannot fetch the map: %1")
-                                    .arg(QString::fromStdString(m.error->message)));
-                try {
-                    map_ = parseRobotMap(parseMapGetReply(m.fields).map, "map.get");
-                } catch (const std::exception& ex) {
-                    return fail(QString::fromUtf8(ex.what()));
-                }
-                finished_ = true;
-                emit progress(100, tr("Map learned: %1 light records").arg(map_.lights.size()));
-                emit mapLearned();
-            });
+        stopAndFetch(tr("Tour done; building the robot map…"), [this](const MapGetReply& reply) {
+            map_ = parseRobotMap(reply.map, "map.get");
+            finished_ = true;
+            emit progress(100, tr("Map learned: %1 light records").arg(map_.lights.size()));
+            emit mapLearned();
         });
     });
     return true;
@@ -193,53 +179,51 @@ void DemoSession::pollPortFile() {
     link_->connectToRobot(QStringLiteral("127.0.0.1"), port_);
 }
 
-void DemoSession::fetchTopoMap() {
+void DemoSession::stopAndFetch(const QString& text,
+                               const std::function<void(const MapGetReply&)>& use) {
     learning_ = false;
-    emit progress(99, tr("Explored; fetching the topological map…"));
-    link_->send(LearnStop{}, [this](const Reply& r) {
+    emit progress(99, text);
+    link_->send(LearnStop{}, [this, use](const Reply& r) {
         if (!r.ok)
             return fail(tr("learning failed: %1").arg(QString::fromStdString(r.error->message)));
-        link_->send(MapGet{}, [this](const Reply& m) {
+        link_->send(MapGet{}, [this, use](const Reply& m) {
             if (!m.ok)
                 return fail(
                     tr("cannot fetch the map: %1").arg(QString::fromStdString(m.error->message)));
-            TopoMap map;
-            std::string id;
             try {
-                const MapGetReply reply = parseMapGetReply(m.fields);
-                if (!reply.topo_map.is_object())
-                    return fail(tr("the robot returned no topological map"));
-                map = parseTopoMap(reply.topo_map, "map.get", id);
+                use(parseMapGetReply(m.fields));
             } catch (const std::exception& ex) {
-                return fail(QString::fromUtf8(ex.what()));
+                fail(QString::fromUtf8(ex.what()));
             }
-            finished_ = true;
-            emit progress(100, tr("Explored: %1 junctions").arg(map.nodes.size()));
-            emit topoMapLearned(map, QString::fromStdString(id));
         });
+    });
+}
+
+void DemoSession::fetchTopoMap() {
+    stopAndFetch(tr("Explored; fetching the topological map…"), [this](const MapGetReply& reply) {
+        if (!reply.topo_map.is_object())
+            return fail(tr("the robot returned no topological map"));
+        std::string id;
+        const TopoMap map = parseTopoMap(reply.topo_map, "map.get", id);
+        finished_ = true;
+        emit progress(100, tr("Explored: %1 junctions").arg(map.nodes.size()));
+        emit topoMapLearned(map, QString::fromStdString(id));
     });
 }
 
 void DemoSession::onConnected() {
     disconnect(link_, &RobotLink::connected, this, &DemoSession::onConnected);
     link_->send(TelemetrySubscribe{5.0});
-    if (topo_) {
-        link_->send(LearnStart{"topo"}, [this](const Reply& r) {
-            if (!r.ok)
-                return fail(
-                    tr("learn.start refused: %1").arg(QString::fromStdString(r.error->message)));
-            learning_ = true;
-            emit progress(0, tr("Exploring…"));
-        });
-        return;
-    }
-    link_->send(LearnStart{"lights"}, [this](const Reply& r) {
+    // A topological robot explores on its own; a lights robot is driven along the tour.
+    link_->send(LearnStart{topo_ ? "topo" : "lights"}, [this](const Reply& r) {
         if (!r.ok)
             return fail(
                 tr("learn.start refused: %1").arg(QString::fromStdString(r.error->message)));
         learning_ = true;
-        emit progress(0, tr("Learning the map…"));
+        emit progress(0, topo_ ? tr("Exploring…") : tr("Learning the map…"));
     });
+    if (topo_)
+        return;
     link_->send(LearnTour{tour_}, [this](const Reply& r) {
         if (!r.ok)
             fail(tr("learn.tour refused: %1").arg(QString::fromStdString(r.error->message)));

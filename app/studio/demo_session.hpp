@@ -1,12 +1,14 @@
 #pragma once
 
 #include "lights/robot_map.hpp"
+#include "protocol/messages.hpp"
 #include "studio_metatypes.hpp"
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
 
+#include <functional>
 #include <vector>
 
 class QProcess;
@@ -53,6 +55,10 @@ class DemoSession : public QObject {
     void onConnected();
     void fail(const QString& message);
     void pollPortFile();
+    // Stops learning (progress `text`), fetches the map and hands the reply to `use`; a refusal
+    // or an exception from `use` fails the session.
+    void stopAndFetch(const QString& text,
+                      const std::function<void(const protocol::MapGetReply&)>& use);
     void fetchTopoMap();
 
     RobotLink* link_;

@@ -72,8 +72,7 @@ std::pair<double, double> CorridorDriver::step(const Pose2& odometry,
             return {0.0, 0.0};
         }
         // An object standing just past the junction is to be driven around from here.
-        if (seen && !avoid_ && seen->obstacle && seen->obstacle->passable &&
-            seen->obstacle->distance < params_.avoid_start && seen->heading_error)
+        if (obstacleToAvoid(seen))
             startAvoiding(odometry, *seen);
         // Inside the junction the walls say little: hold the heading the turn ended on.
         if (driven_ - leaveFrom_ >= leaveLength_) {
@@ -105,8 +104,7 @@ std::pair<double, double> CorridorDriver::step(const Pose2& odometry,
     }
     if (avoid_ && avoid_->returning && (avoidSettled(odometry) || driven_ > avoid_->until + 4.0))
         avoid_.reset();
-    if (seen && !avoid_ && seen->obstacle && seen->obstacle->passable &&
-        seen->obstacle->distance < params_.avoid_start &&
+    if (obstacleToAvoid(seen) &&
         !(junctionAt_ && *junctionAt_ - driven_ < seen->obstacle->distance))
         startAvoiding(odometry, *seen);
     // The line is taken again from the wall on the passing side whenever it is seen (the object
@@ -253,6 +251,18 @@ std::pair<double, double> CorridorDriver::look(const Pose2& odometry,
     return {0.0, 0.0};
 }
 
+namespace {
+// The unit vector to the left of `heading`.
+Eigen::Vector2d leftOf(double heading) {
+    return {-std::sin(heading), std::cos(heading)};
+}
+} // namespace
+
+bool CorridorDriver::obstacleToAvoid(const CorridorObservation* seen) const {
+    return seen && !avoid_ && seen->obstacle && seen->obstacle->passable &&
+           seen->obstacle->distance < params_.avoid_start && seen->heading_error;
+}
+
 void CorridorDriver::startAvoiding(const Pose2& odometry, const CorridorObservation& seen) {
     const ObstacleAhead& o = *seen.obstacle;
     Avoidance a;
@@ -260,8 +270,7 @@ void CorridorDriver::startAvoiding(const Pose2& odometry, const CorridorObservat
     a.lateral = o.pass_lateral;
     a.half_width = o.half_width;
     a.pass_left = o.pass_lateral > 0.0;
-    const Eigen::Vector2d left(-std::sin(a.axis), std::cos(a.axis));
-    a.point = odometry.t + (a.lateral - o.camera_lateral) * left;
+    a.point = odometry.t + (a.lateral - o.camera_lateral) * leftOf(a.axis);
     const double deep = o.depth_seen > 0.1 ? o.depth_seen : 0.6;
     a.face = driven_ + o.distance;
     a.passed = a.face + deep;
@@ -284,19 +293,20 @@ void CorridorDriver::anchorAvoidance(const Pose2& odometry, const CorridorObserv
     else
         return;
     a.axis = wrapAngle(a.axis + 0.5 * wrapAngle(odometry.theta - *seen.heading_error - a.axis));
-    const Eigen::Vector2d left(-std::sin(a.axis), std::cos(a.axis));
-    a.point = odometry.t + (a.lateral - lateral) * left;
+    a.point = odometry.t + (a.lateral - lateral) * leftOf(a.axis);
+}
+
+double CorridorDriver::offsetFromLine(const Pose2& odometry) const {
+    return (odometry.t - avoid_->point).dot(leftOf(avoid_->axis));
 }
 
 bool CorridorDriver::avoidSettled(const Pose2& odometry) const {
-    const Eigen::Vector2d left(-std::sin(avoid_->axis), std::cos(avoid_->axis));
-    return std::abs((odometry.t - avoid_->point).dot(left)) < 0.08 &&
+    return std::abs(offsetFromLine(odometry)) < 0.08 &&
            std::abs(wrapAngle(odometry.theta - avoid_->axis)) < 0.08;
 }
 
 std::pair<double, double> CorridorDriver::avoidCommand(const Pose2& odometry) const {
-    const Eigen::Vector2d left(-std::sin(avoid_->axis), std::cos(avoid_->axis));
-    const double offset = (odometry.t - avoid_->point).dot(left); // + left of the line
+    const double offset = offsetFromLine(odometry);
     const double heading = wrapAngle(odometry.theta - avoid_->axis);
     const double w = -(params_.avoid_k_offset * offset + params_.avoid_k_heading * heading);
     // Still off the passing line close to the object: slow down, so that the turns take the

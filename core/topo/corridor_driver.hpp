@@ -72,8 +72,12 @@ class CorridorDriver {
     enum class Phase { Following, Waiting, Turning, Leaving, Looking, Done };
     void arrive(CorridorType type, const Pose2& odometry);
     std::pair<double, double> look(const Pose2& odometry, const CorridorObservation* seen);
+    // True when `seen` shows a passable obstacle near enough to drive around (none yet).
+    bool obstacleToAvoid(const CorridorObservation* seen) const;
     void startAvoiding(const Pose2& odometry, const CorridorObservation& seen);
     void anchorAvoidance(const Pose2& odometry, const CorridorObservation& seen);
+    // Returns how far (m, + left) the robot is off the avoidance line.
+    double offsetFromLine(const Pose2& odometry) const;
     bool avoidSettled(const Pose2& odometry) const;
     // Turns to look left then right and fuses what the fronts say, `front` for straight ahead.
     void startLooking(const Pose2& odometry, int front);
@@ -114,7 +118,8 @@ class CorridorDriver {
     std::optional<double> estimateAt_; // driven_ at the latest junction centre seen
     double halfWidth_ = 1.2;           // the corridor's last measured half width
     double corridorHalfWidth_ = std::numeric_limits<double>::quiet_NaN(); // both walls, no object
-    // Looking around at a wall reached undecided: 0 = turning left, 1 = turning right, 2 = back.
+    // Looking around at a wall or a junction reached undecided: 0 = turning left, 1 = turning
+    // right, 2 = back to the start heading.
     int lookStep_ = 0;
     double lookBase_ = 0.0;
     std::optional<int> lookLeft_, lookRight_; // the front feature seen looking each way

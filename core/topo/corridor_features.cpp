@@ -314,19 +314,18 @@ CorridorObservation extractFeatures(const DepthCurve& curve, const std::vector<C
     // Side walls, in the corridor frame (x right positive).
     const bool hasL = left.level.has_value(), hasR = right.level.has_value();
     const double xl = hasL ? *left.level : 0.0, xr = hasR ? -*right.level : 0.0;
-    if (hasL && hasR) {
-        obs.half_width = 0.5 * (xr - xl);
-        obs.lateral_offset = 0.5 * (xl + xr);
-    } else if (walls && std::isfinite(knownHalfWidth)) {
-        obs.half_width = knownHalfWidth;
-        obs.lateral_offset = hasL ? knownHalfWidth + xl : xr - knownHalfWidth;
-    } else if (walls) {
-        obs.half_width = hasL ? -xl : xr; // as eq. 6 does: assume the robot on the centre line
-    }
     if (hasL)
         obs.left_wall = -xl;
     if (hasR)
         obs.right_wall = xr;
+    if (hasL && hasR) {
+        obs.half_width = 0.5 * (xr - xl);
+        obs.lateral_offset = 0.5 * (xl + xr);
+    } else if (walls && std::isfinite(knownHalfWidth)) {
+        placeWithKnownWidth(obs, knownHalfWidth);
+    } else if (walls) {
+        obs.half_width = hasL ? -xl : xr; // as eq. 6 does: assume the robot on the centre line
+    }
     if (walls) {
         obs.heading_error = axis;
         obs.left = left.nearest;
@@ -404,17 +403,22 @@ CorridorObservation extractFeatures(const DepthCurve& curve, const std::vector<C
     return obs;
 }
 
+void placeWithKnownWidth(CorridorObservation& obs, double knownHalfWidth) {
+    if (!std::isfinite(knownHalfWidth) || obs.left_wall.has_value() == obs.right_wall.has_value())
+        return;
+    obs.half_width = knownHalfWidth;
+    obs.lateral_offset =
+        obs.left_wall ? knownHalfWidth - *obs.left_wall : *obs.right_wall - knownHalfWidth;
+}
+
 CorridorObservation observeCorridor(const DepthFrame& frame, const ObservationParams& params) {
     DepthCurve curve = extractDepthCurve(frame, params.curve);
     const double known = params.corridor_half_width;
     const CorridorObservation first =
         extractFeatures(curve, segmentCurve(curve, params.segmentation), params.thresholds,
                         params.max_range, known);
-    ObstacleParams op = params.obstacle;
-    if (std::isfinite(known))
-        op.corridor_half_width = known;
     std::pair<int, int> columns;
-    const auto obstacle = findObstacle(curve, first, op, &columns);
+    const auto obstacle = findObstacle(curve, first, params.obstacle, &columns);
     if (!obstacle || !obstacle->passable)
         return first; // none, or one that closes the corridor as a wall would
     maskColumns(curve, columns.first, columns.second);

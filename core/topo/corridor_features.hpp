@@ -64,13 +64,10 @@ struct ObstacleParams {
     double look_ahead = 6.0;    // m: farther objects are left to the features for now
     double wall_margin = 0.2;   // m inside the side walls where an object counts as standing
     double margin_per_m = 0.04; // m more per m of distance
-    // The corridor's half width measured before (NaN: unknown): with it one side wall is enough
-    // to place the robot across the corridor, when the object hides the other.
-    double corridor_half_width = std::numeric_limits<double>::quiet_NaN();
-    double behind = 0.5;      // m: the corridor seen this far beyond it goes on beside it
-    int min_columns = 4;      // columns of a face, fewer are noise
-    double robot_width = 0.5; // m
-    double clearance = 0.15;  // m wanted on each side of the robot when passing
+    double behind = 0.5;        // m: the corridor seen this far beyond it goes on beside it
+    int min_columns = 4;        // columns of a face, fewer are noise
+    double robot_width = 0.5;   // m
+    double clearance = 0.15;    // m wanted on each side of the robot when passing
 };
 
 // Everything observeCorridor needs.
@@ -97,6 +94,10 @@ CorridorObservation
 extractFeatures(const DepthCurve& curve, const std::vector<CurveSpan>& spans,
                 const FeatureThresholds& thresholds = {}, double maxRange = 8.0,
                 double knownHalfWidth = std::numeric_limits<double>::quiet_NaN());
+
+// With one side wall seen (left_wall or right_wall, not both) and the corridor's half width
+// known from before, sets half_width and lateral_offset from that wall; otherwise leaves `obs`.
+void placeWithKnownWidth(CorridorObservation& obs, double knownHalfWidth);
 
 // Returns extractFeatures(segmentCurve(extractDepthCurve(frame))) with the given parameters;
 // a passable obstacle (findObstacle) is cut out of the curve first, so that the features

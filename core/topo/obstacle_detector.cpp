@@ -8,19 +8,12 @@ namespace waymark {
 
 std::optional<ObstacleAhead> findObstacle(const DepthCurve& curve, const CorridorObservation& walls,
                                           const ObstacleParams& p, std::pair<int, int>* columns) {
-    // Both walls, or one and the corridor's known width: with one alone the other's place is a
-    // guess, and a door or an outlet could stand in the band.
-    if (!walls.heading_error)
+    // The walls' frame: both walls, or one placed with the corridor's known width
+    // (placeWithKnownWidth). With one wall alone the other's place is a guess, and a door or an
+    // outlet could stand in the band.
+    if (!walls.heading_error || !walls.lateral_offset || !std::isfinite(walls.half_width))
         return std::nullopt;
-    double hw = walls.half_width, off = 0.0;
-    if (walls.lateral_offset && std::isfinite(hw)) {
-        off = *walls.lateral_offset;
-    } else if (std::isfinite(p.corridor_half_width) && (walls.left_wall || walls.right_wall)) {
-        hw = p.corridor_half_width;
-        off = walls.left_wall ? hw - *walls.left_wall : *walls.right_wall - hw;
-    } else {
-        return std::nullopt;
-    }
+    const double hw = walls.half_width, off = *walls.lateral_offset;
     const auto rays = columnRayModel(curve);
     if (!rays)
         return std::nullopt;

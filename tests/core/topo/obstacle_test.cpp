@@ -94,9 +94,9 @@ TEST(Obstacle, OneWallIsEnoughOnlyWithTheCorridorWidthKnown) {
     oneWall.half_width = 1.0;
     oneWall.right_wall = 1.0;
     EXPECT_FALSE(findObstacle(curve, oneWall));
-    ObstacleParams known;
-    known.corridor_half_width = 1.0;
-    const auto o = findObstacle(curve, oneWall, known);
+    CorridorObservation known = oneWall; // as extractFeatures places it with the width known
+    placeWithKnownWidth(known, 1.0);
+    const auto o = findObstacle(curve, known);
     ASSERT_TRUE(o);
     EXPECT_NEAR(o->camera_lateral, 0.0, 1e-9);
     EXPECT_NEAR(o->left, 0.8, 0.05);
