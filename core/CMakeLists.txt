@@ -51,6 +51,7 @@ waymark_core_layer(markers
     markers/code_detector.cpp
     markers/code_encoder.cpp
     markers/code_labels.cpp
+    markers/code_placement.cpp
     markers/code_pose.cpp
     markers/code_read_check.cpp
     markers/code_rectify.cpp
@@ -131,6 +132,7 @@ waymark_core_layer(sim
     sim/code_render.cpp
     sim/corridor_graph.cpp
     sim/corridor_topology.cpp
+    sim/code_placement_world.cpp
     sim/corridor_walls.cpp
     sim/depth_camera.cpp
     sim/diff_drive.cpp

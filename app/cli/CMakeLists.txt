@@ -11,6 +11,7 @@ add_library(waymark_cli_lib STATIC
   remote_scenario.cpp
   markers_command.cpp calibrate_command.cpp
   markers_sheet_command.cpp
+  markers_plan_command.cpp
 )
 target_include_directories(waymark_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_cli_lib PUBLIC waymark_core PRIVATE waymark_code_sheet Qt6::Core waymark_warnings)

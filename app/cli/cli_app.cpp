@@ -31,6 +31,10 @@ commands:
         read the DataMatrix codes of images, one JSON line per image
   markers sheet --labels A01-A40 --size 0.08 -o codes.pdf [--paper a4|letter]
         a printable PDF of the codes at their exact size, labelled, with cut guides
+  markers plan WORLD.json -o PLANNED.world.json [--size 0.08] [--k K] [--max-codes N]
+        propose code positions on the walls so every reachable place reads K codes
+  markers coverage WORLD.json
+        the share of reachable places that read a code of the world's own layout
   calibrate IMAGE... --board 9x6 --square 0.025 -o camera.yaml
         camera intrinsics from chessboard views, as OpenCV FileStorage YAML
 

@@ -37,6 +37,8 @@ int scenarioCommand(const std::vector<std::string>& words, Io io);
 int markersCommand(const std::vector<std::string>& words, Io io);
 // `waymark-cli markers sheet --labels A01-A40 --size 0.08 -o codes.pdf`.
 int markersSheetCommand(const std::vector<std::string>& words, Io io);
+// `waymark-cli markers plan WORLD -o PLANNED` (plan true) and `markers coverage WORLD`.
+int markersPlanCommand(const std::vector<std::string>& words, Io io, bool plan);
 // `waymark-cli calibrate IMAGES... --board 9x6 --square 0.025 -o camera.yaml`.
 int calibrateCommand(const std::vector<std::string>& words, Io io);
 

@@ -16,6 +16,8 @@ constexpr const char* kMarkersUsage =
     R"(usage: waymark-cli markers detect IMAGE... [--max-candidates N] [--no-fallback]
        waymark-cli markers sheet --labels LIST -o FILE.pdf [--size M] [--paper a4|letter]
                                  (see 'waymark-cli markers sheet --help')
+       waymark-cli markers plan WORLD.json -o PLANNED.world.json [--size M] [--max-codes N]
+       waymark-cli markers coverage WORLD.json    (see 'waymark-cli markers plan --help')
 
 Reads the DataMatrix codes of each image and prints one JSON line per image, in order:
   {"image": PATH, "codes": [{"label": TEXT, "corners": [[x, y], x4]}], "ms": TIME}
@@ -117,6 +119,8 @@ int markersCommand(const std::vector<std::string>& words, Io io) {
         return detectSubcommand({words.begin() + 1, words.end()}, io);
     if (words[0] == "sheet")
         return markersSheetCommand({words.begin() + 1, words.end()}, io);
+    if (words[0] == "plan" || words[0] == "coverage")
+        return markersPlanCommand({words.begin() + 1, words.end()}, io, words[0] == "plan");
     throw UsageError("unknown markers subcommand '" + words[0] + "'");
 }
 

@@ -2,7 +2,7 @@
 #include "cli_app.hpp"
 #include "cli_args.hpp"
 
-#include "code_sheet.hpp"
+#include "code_sheet_pdf.hpp"
 #include "markers/code_labels.hpp"
 
 #include <QGuiApplication>
@@ -69,6 +69,32 @@ std::unique_ptr<QGuiApplication> guiApplication() {
 }
 } // namespace
 
+void writeCodeSheetPdf(const widgets::CodeSheet& sheet, const std::string& output,
+                       const std::string& creator) {
+    const auto app = guiApplication();
+    const QString path = QString::fromStdString(output);
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        throw std::runtime_error("cannot write " + output + ": " +
+                                 file.errorString().toStdString());
+    {
+        QPdfWriter pdf(&file);
+        // 1200 dpi: module edges land within 0.02 mm of where they belong.
+        pdf.setResolution(1200);
+        pdf.setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter);
+        pdf.setTitle(QStringLiteral("Waymark codes"));
+        pdf.setCreator(QString::fromStdString(creator));
+        QString error;
+        if (!widgets::printCodeSheet(sheet, pdf, &error)) {
+            file.cancelWriting();
+            throw std::runtime_error("cannot write " + output + ": " + error.toStdString());
+        }
+    }
+    if (!file.commit())
+        throw std::runtime_error("cannot write " + output + ": " +
+                                 file.errorString().toStdString());
+}
+
 int markersSheetCommand(const std::vector<std::string>& words, Io io) {
     const Args args =
         parseArgs(words, {"--labels", "--size", "--paper", "--symbol", "-o", "--output"});
@@ -114,28 +140,7 @@ int markersSheetCommand(const std::vector<std::string>& words, Io io) {
         throw UsageError(option + ": " + e.what());
     }
 
-    const auto app = guiApplication();
-    const QString path = QString::fromStdString(*output);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw std::runtime_error("cannot write " + *output + ": " +
-                                 file.errorString().toStdString());
-    {
-        QPdfWriter pdf(&file);
-        // 1200 dpi: module edges land within 0.02 mm of where they belong.
-        pdf.setResolution(1200);
-        pdf.setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter);
-        pdf.setTitle(QStringLiteral("Waymark codes"));
-        pdf.setCreator(QStringLiteral("waymark-cli markers sheet"));
-        QString error;
-        if (!widgets::printCodeSheet(sheet, pdf, &error)) {
-            file.cancelWriting();
-            throw std::runtime_error("cannot write " + *output + ": " + error.toStdString());
-        }
-    }
-    if (!file.commit())
-        throw std::runtime_error("cannot write " + *output + ": " +
-                                 file.errorString().toStdString());
+    writeCodeSheetPdf(sheet, *output, "waymark-cli markers sheet");
     io.err << "wrote " << *output << ": " << sheet.labels.size() << " codes on "
            << sheet.layout.pages << (sheet.layout.pages == 1 ? " page" : " pages") << " ("
            << sheet.layout.columns << "x" << sheet.layout.rows << " per "

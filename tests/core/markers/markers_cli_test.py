@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Command-line tests of `waymark-cli markers detect`, `markers sheet` and `calibrate` (one case
-per run).
+"""Command-line tests of `waymark-cli markers detect`, `markers sheet`, `markers plan`,
+`markers coverage` and `calibrate` (one case per run).
 
     markers_cli_test.py --cli PATH/waymark-cli --data tests/data/markers CASE
 
@@ -180,6 +180,80 @@ def case_sheet_bad_input(cli, data):
         code, _, err = run(cli, "markers", "sheet", "--labels", "A01", "-o", missing)
         check(code == 1 and "cannot write" in err, f"exit {code}: {err}")
         check(os.listdir(tmp) == [], os.listdir(tmp))
+
+
+def worlds_dir(data):
+    return os.path.join(data, "..", "..", "..", "resources", "worlds")
+
+
+def case_plan_world(cli, data):
+    world = os.path.join(worlds_dir(data), "two-rooms.world.json")
+    with tempfile.TemporaryDirectory() as tmp:
+        # The hand-placed layout of the sample leaves places without a readable code.
+        code, out, err = run(cli, "markers", "coverage", world)
+        check(code == EXIT_OK, f"exit {code}: {err}")
+        have = json.loads(out)
+        check(have["k"] == 1 and len(have["codes"]) == 16, out)
+        check(0 < have["coverage"] < 1, out)
+        planned = os.path.join(tmp, "planned.world.json")
+        sheet = os.path.join(tmp, "codes.pdf")
+        code, out, err = run(cli, "markers", "plan", world, "--size", "0.08", "-o", planned,
+                             "--sheet", sheet)
+        check(code == EXIT_OK, f"exit {code}: {err}")
+        plan = json.loads(out)
+        check(plan["coverage"] == 1.0 and plan["covered"] == plan["places"], out)
+        check(plan["places"] == have["places"], "same reachable places either way")
+        check("100.0 % of" in err, err)
+        with open(planned) as f:
+            w = json.load(f)
+        check(w["format"] == "waymark-world", w.get("format"))
+        labels = [c["label"] for c in w["codes"]]
+        check(labels == [c["label"] for c in plan["codes"]] and labels[0] == "A01", labels)
+        check(all(c["size"] == 0.08 for c in w["codes"]), w["codes"])
+        check(w["walls"] == json.load(open(world))["walls"], "walls kept")
+        check(pdf_pages(sheet) == (len(labels) + 3) // 4, f"{len(labels)} codes, "
+              f"{pdf_pages(sheet)} pages")
+        # The planned world covers itself fully, by the coverage command's own count.
+        code, out, err = run(cli, "markers", "coverage", planned)
+        check(code == EXIT_OK and json.loads(out)["coverage"] == 1.0, out + err)
+        # A cap on the codes: fewer codes, the coverage reached is reported.
+        capped = os.path.join(tmp, "capped.world.json")
+        code, out, err = run(cli, "markers", "plan", world, "--max-codes", "5", "-o", capped)
+        check(code == EXIT_OK, err)
+        c = json.loads(out)
+        check(len(c["codes"]) == 5 and c["coverage"] < 1.0, out)
+        # k = 2 needs more codes than k = 1.
+        code, out, err = run(cli, "markers", "plan", world, "--k", "2", "-o", capped)
+        check(code == EXIT_OK, err)
+        two = json.loads(out)
+        check(two["k"] == 2 and len(two["codes"]) > len(plan["codes"]), out)
+        check(two["coverage"] == 1.0, out)
+
+
+def case_plan_bad_input(cli, data):
+    world = os.path.join(worlds_dir(data), "two-rooms.world.json")
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "planned.world.json")
+        no_node = os.path.join(tmp, "no-node.world.json")
+        with open(no_node, "w") as f:
+            json.dump({"format": "waymark-world", "version": 1, "name": "empty",
+                       "corridors": {"width": 1.0, "nodes": {}, "edges": []},
+                       "walls": [[[0, 0], [4, 0], [4, 3], [0, 3], [0, 0]]]}, f)
+        cases = [
+            ([world], "missing option -o"),
+            ([world, "--k", "0", "-o", out], "--k needs a positive whole number"),
+            ([world, "--max-codes", "x", "-o", out], "--max-codes needs a positive whole"),
+            ([world, "--size", "0", "-o", out], "--size needs a positive length"),
+            ([world, "--first-letter", "a", "-o", out], "--first-letter needs one capital"),
+            ([no_node, "-o", out], "must contain at least one node"),
+            ([os.path.join(tmp, "missing.json"), "-o", out], "missing.json"),
+            (["-o", out], "give one WORLD.json"),
+        ]
+        for args, message in cases:
+            code, _, err = run(cli, "markers", "plan", *args)
+            check(code == EXIT_BAD_INPUT, f"{args}: exit {code}: {err}")
+            check(message in err, f"{args}: expected {message!r} in: {err}")
+            check(not os.path.exists(out), f"{args}: wrote {out}")
 
 
 def case_sheet_help(cli, data):

@@ -11,11 +11,11 @@ waymark_add_test(markers_test core/markers/code_detector_test.cpp
 target_include_directories(markers_test PRIVATE ${CMAKE_CURRENT_LIST_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 
-# `waymark-cli markers detect`, `markers sheet` and `calibrate` run for real; markers_cli_test.py checks their
+# `waymark-cli markers detect`, `markers sheet`, `markers plan` and `calibrate` run for real; markers_cli_test.py checks their
 # output and exit statuses.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 foreach(case IN ITEMS detect_json_lines detect_unreadable_image detect_help calibrate_bad_input
-                     sheet_pdf_pages sheet_bad_input sheet_help)
+                     sheet_pdf_pages sheet_bad_input sheet_help plan_world plan_bad_input)
   add_test(NAME markers.cli.${case}
     COMMAND Python3::Interpreter -O ${CMAKE_CURRENT_LIST_DIR}/markers_cli_test.py
             --cli $<TARGET_FILE:waymark-cli> --data ${CMAKE_CURRENT_SOURCE_DIR}/data/markers
@@ -26,7 +26,7 @@ endforeach()
 # The marker map: averaging, local/global maps, localization, paths, navigation, file format.
 waymark_add_test(marker_map_test core/markers/head_geometry_test.cpp
   core/markers/code_averaging_test.cpp core/markers/global_map_test.cpp
-  core/markers/map_adjustment_test.cpp
+  core/markers/map_adjustment_test.cpp core/markers/code_placement_test.cpp
   core/markers/marker_localization_test.cpp core/markers/marker_path_test.cpp
   core/markers/marker_navigation_test.cpp core/markers/marker_map_io_test.cpp
   core/markers/observation_sweep_test.cpp
