@@ -45,7 +45,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="68"/>
+        <location filename="../app/studio/main_window.cpp" line="69"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Projets Waymark (*.waymark);;Tous les fichiers (*)</translation>
     </message>
@@ -188,6 +188,11 @@
     </message>
     <message>
         <location filename="../app/studio/studio_app.cpp" line="74"/>
+        <source>Open the code placement window on this world file.</source>
+        <translation>Ouvrir la fenêtre de placement des codes sur ce fichier de monde.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="78"/>
         <source>A .waymark project to open.</source>
         <translation>Un projet .waymark à ouvrir.</translation>
     </message>
@@ -195,6 +200,177 @@
         <location filename="../app/studio/studio_app.cpp" line="61"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>Une carte de marqueurs (JSON waymark-marker-map) à afficher.</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::CodePlacementWindow</name>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="58"/>
+        <source>Code placement</source>
+        <translation>Placement des codes</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="63"/>
+        <source>Placement</source>
+        <translation>Placement</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="66"/>
+        <source>Open world…</source>
+        <translation>Ouvrir un monde…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="68"/>
+        <source>Open world</source>
+        <translation>Ouvrir un monde</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="68"/>
+        <source>Waymark worlds (*.world.json *.json)</source>
+        <translation>Mondes Waymark (*.world.json *.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="73"/>
+        <source>Save world…</source>
+        <translation>Enregistrer le monde…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="75"/>
+        <source>Save world with these codes</source>
+        <translation>Enregistrer le monde avec ces codes</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="75"/>
+        <source>Waymark worlds (*.world.json)</source>
+        <translation>Mondes Waymark (*.world.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="80"/>
+        <source>Print codes…</source>
+        <translation>Imprimer les codes…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="90"/>
+        <source>Side (m)</source>
+        <translation>Côté (m)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="97"/>
+        <source>Printed side of the codes: the readable range grows with it (2.5 m for 8 cm)</source>
+        <translation>Côté imprimé des codes : la portée de lecture croît avec lui (2,5 m pour 8 cm)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="100"/>
+        <source>Codes per place</source>
+        <translation>Codes par position</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="104"/>
+        <source>How many codes every reachable place should read (2 lets neighbouring observation points share codes)</source>
+        <translation>Combien de codes chaque position accessible doit lire (2 permet aux points d’observation voisins de partager des codes)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="107"/>
+        <source>At most</source>
+        <translation>Au plus</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="111"/>
+        <source>any number</source>
+        <translation>sans limite</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="112"/>
+        <source> codes</source>
+        <translation> codes</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="114"/>
+        <source>Plan</source>
+        <translation>Planifier</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="116"/>
+        <source>Propose codes on the walls so that every reachable place reads enough of them (replaces the layout; undoable)</source>
+        <translation>Proposer des codes sur les murs pour que chaque position accessible en lise assez (remplace la disposition ; annulable)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="120"/>
+        <source>Undo</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="122"/>
+        <source>Redo</source>
+        <translation>Rétablir</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="131"/>
+        <source>&lt;span style=&apos;color:#e53935&apos;&gt;■&lt;/span&gt; no code &lt;span style=&apos;color:#fb8c00&apos;&gt;■&lt;/span&gt; too few &lt;span style=&apos;color:#43a047&apos;&gt;■&lt;/span&gt; enough — drag codes along the walls, double-click a wall to add one, Delete removes</source>
+        <translation>&lt;span style='color:#e53935'&gt;■&lt;/span&gt; aucun code &lt;span style='color:#fb8c00'&gt;■&lt;/span&gt; trop peu &lt;span style='color:#43a047'&gt;■&lt;/span&gt; assez — glissez les codes le long des murs, double-cliquez un mur pour en ajouter un, Suppr enlève</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="142"/>
+        <source>Code side %1 cm</source>
+        <translation>Côté des codes %1 cm</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="153"/>
+        <source>Open a world file to see where its codes are read.</source>
+        <translation>Ouvrez un fichier de monde pour voir où ses codes sont lus.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="156"/>
+        <source>Coverage %1 % of %2 places read %3 code(s) or more — %4 codes</source>
+        <translation>Couverture : %1 % des %2 positions lisent %3 code(s) ou plus — %4 codes</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="175"/>
+        <source>Cannot open %1: %2</source>
+        <translation>Impossible d’ouvrir %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="193"/>
+        <source>Code placement — %1</source>
+        <translation>Placement des codes — %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="200"/>
+        <source>Open a world first.</source>
+        <translation>Ouvrez d’abord un monde.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="217"/>
+        <source>Cannot save %1: %2</source>
+        <translation>Impossible d’enregistrer %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="221"/>
+        <source>Saved %1</source>
+        <translation>%1 enregistré</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/code_placement_window.cpp" line="239"/>
+        <source>Plan %n code(s)</source>
+        <translation>
+            <numerusform>Planifier %n code</numerusform>
+            <numerusform>Planifier %n codes</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="263"/>
+        <source>Move code %1</source>
+        <translation>Déplacer le code %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="271"/>
+        <source>Add code %1</source>
+        <translation>Ajouter le code %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="287"/>
+        <source>Remove %1</source>
+        <translation>Enlever %1</translation>
     </message>
 </context>
 <context>
@@ -230,70 +406,67 @@
         <translation>Apprentissage de la carte : %1 m parcourus sur %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="155"/>
+        <location filename="../app/studio/demo_session.cpp" line="154"/>
         <source>Tour done; building the robot map…</source>
         <translation>Parcours terminé ; construction de la carte du robot…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="159"/>
-        <location filename="../app/studio/demo_session.cpp" line="201"/>
+        <location filename="../app/studio/demo_session.cpp" line="188"/>
         <source>learning failed: %1</source>
         <translation>échec de l’apprentissage : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="162"/>
-        <location filename="../app/studio/demo_session.cpp" line="205"/>
+        <location filename="../app/studio/demo_session.cpp" line="192"/>
         <source>cannot fetch the map: %1</source>
         <translation>impossible de récupérer la carte : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="170"/>
+        <location filename="../app/studio/demo_session.cpp" line="157"/>
         <source>Map learned: %1 light records</source>
         <translation>Carte apprise : %1 enregistrements de lampes</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="182"/>
+        <location filename="../app/studio/demo_session.cpp" line="168"/>
         <source>the simulated robot did not start listening</source>
         <translation>le robot simulé n’a pas commencé à écouter</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="192"/>
+        <location filename="../app/studio/demo_session.cpp" line="178"/>
         <source>Connecting to the simulated robot on port %1…</source>
         <translation>Connexion au robot simulé sur le port %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="198"/>
+        <location filename="../app/studio/demo_session.cpp" line="203"/>
         <source>Explored; fetching the topological map…</source>
         <translation>Exploration terminée ; récupération de la carte topologique…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="211"/>
+        <location filename="../app/studio/demo_session.cpp" line="205"/>
         <source>the robot returned no topological map</source>
         <translation>le robot n&apos;a renvoyé aucune carte topologique</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="217"/>
+        <location filename="../app/studio/demo_session.cpp" line="209"/>
         <source>Explored: %1 junctions</source>
         <translation>Exploré : %1 intersections</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="230"/>
-        <location filename="../app/studio/demo_session.cpp" line="239"/>
+        <location filename="../app/studio/demo_session.cpp" line="221"/>
         <source>learn.start refused: %1</source>
         <translation>learn.start refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="232"/>
+        <location filename="../app/studio/demo_session.cpp" line="223"/>
         <source>Exploring…</source>
         <translation>Exploration…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="241"/>
+        <location filename="../app/studio/demo_session.cpp" line="223"/>
         <source>Learning the map…</source>
         <translation>Apprentissage de la carte…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="245"/>
+        <location filename="../app/studio/demo_session.cpp" line="229"/>
         <source>learn.tour refused: %1</source>
         <translation>learn.tour refusé : %1</translation>
     </message>
@@ -309,313 +482,318 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="85"/>
-        <location filename="../app/studio/main_window.cpp" line="118"/>
+        <location filename="../app/studio/main_window.cpp" line="86"/>
+        <location filename="../app/studio/main_window.cpp" line="119"/>
         <source>Disconnected</source>
         <translation>Déconnecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="86"/>
+        <location filename="../app/studio/main_window.cpp" line="87"/>
         <source>Robot: —</source>
         <translation>Robot : —</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="90"/>
-        <location filename="../app/studio/main_window.cpp" line="189"/>
+        <location filename="../app/studio/main_window.cpp" line="91"/>
+        <location filename="../app/studio/main_window.cpp" line="190"/>
         <source>Mission %p%</source>
         <translation>Mission %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="121"/>
+        <location filename="../app/studio/main_window.cpp" line="122"/>
         <source>Connecting…</source>
         <translation>Connexion…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="124"/>
-        <location filename="../app/studio/main_window.cpp" line="133"/>
+        <location filename="../app/studio/main_window.cpp" line="125"/>
+        <location filename="../app/studio/main_window.cpp" line="134"/>
         <source>Connected to %1</source>
         <translation>Connecté à %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="129"/>
+        <location filename="../app/studio/main_window.cpp" line="130"/>
         <source>Disconnected: %1</source>
         <translation>Déconnecté : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="132"/>
+        <location filename="../app/studio/main_window.cpp" line="133"/>
         <source>Connected to %1 (simulation)</source>
         <translation>Connecté à %1 (simulation)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="138"/>
+        <location filename="../app/studio/main_window.cpp" line="139"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 refusé (%2) : %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="145"/>
+        <location filename="../app/studio/main_window.cpp" line="146"/>
         <source>Mission %1: %2</source>
         <translation>Mission %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="146"/>
+        <location filename="../app/studio/main_window.cpp" line="147"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>Mission %1 : %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="185"/>
+        <location filename="../app/studio/main_window.cpp" line="186"/>
         <source>Robot: %1</source>
         <translation>Robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="210"/>
+        <location filename="../app/studio/main_window.cpp" line="211"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>Carte du robot — apprentissage : %1 enregistrements de lampes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="213"/>
+        <location filename="../app/studio/main_window.cpp" line="214"/>
         <source>Robot map</source>
         <translation>Carte du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="275"/>
+        <location filename="../app/studio/main_window.cpp" line="276"/>
         <source>Local view</source>
         <translation>Vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="286"/>
+        <location filename="../app/studio/main_window.cpp" line="287"/>
         <source>Robot console</source>
         <translation>Console du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="289"/>
+        <location filename="../app/studio/main_window.cpp" line="290"/>
         <source>Telemetry</source>
         <translation>Télémétrie</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="293"/>
+        <location filename="../app/studio/main_window.cpp" line="294"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="350"/>
+        <location filename="../app/studio/main_window.cpp" line="351"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="351"/>
+        <location filename="../app/studio/main_window.cpp" line="352"/>
         <source>&amp;New</source>
         <translation>&amp;Nouveau</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="356"/>
+        <location filename="../app/studio/main_window.cpp" line="357"/>
         <source>&amp;Open…</source>
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="360"/>
+        <location filename="../app/studio/main_window.cpp" line="361"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="365"/>
+        <location filename="../app/studio/main_window.cpp" line="366"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="368"/>
+        <location filename="../app/studio/main_window.cpp" line="369"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="370"/>
+        <location filename="../app/studio/main_window.cpp" line="371"/>
         <source>Save &amp;As…</source>
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="372"/>
+        <location filename="../app/studio/main_window.cpp" line="373"/>
         <source>&amp;Export</source>
         <translation>E&amp;xporter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="374"/>
+        <location filename="../app/studio/main_window.cpp" line="375"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="377"/>
+        <location filename="../app/studio/main_window.cpp" line="378"/>
         <source>Export GeoJSON</source>
         <translation>Exporter en GeoJSON</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="378"/>
+        <location filename="../app/studio/main_window.cpp" line="379"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="388"/>
+        <location filename="../app/studio/main_window.cpp" line="389"/>
         <source>&amp;Print codes…</source>
         <translation>&amp;Imprimer des codes…</translation>
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="391"/>
+        <source>Plan code p&amp;lacement…</source>
+        <translation>P&amp;lacer les codes…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="394"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="394"/>
+        <location filename="../app/studio/main_window.cpp" line="397"/>
         <source>&amp;Edit</source>
         <translation>É&amp;dition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="395"/>
+        <location filename="../app/studio/main_window.cpp" line="398"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="397"/>
+        <location filename="../app/studio/main_window.cpp" line="400"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="402"/>
+        <location filename="../app/studio/main_window.cpp" line="405"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="403"/>
+        <location filename="../app/studio/main_window.cpp" line="406"/>
         <source>&amp;Fit maps</source>
         <translation>&amp;Ajuster les cartes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="404"/>
+        <location filename="../app/studio/main_window.cpp" line="407"/>
         <source>&amp;Reset layout</source>
         <translation>&amp;Réinitialiser la disposition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="414"/>
+        <location filename="../app/studio/main_window.cpp" line="417"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="415"/>
+        <location filename="../app/studio/main_window.cpp" line="418"/>
         <source>E-STOP</source>
         <translation>ARRÊT D’URGENCE</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="417"/>
+        <location filename="../app/studio/main_window.cpp" line="420"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>Arrêt d’urgence : le robot s’arrête immédiatement (Échap)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="420"/>
+        <location filename="../app/studio/main_window.cpp" line="423"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>Arrêt d’urgence : aucun robot connecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="422"/>
+        <location filename="../app/studio/main_window.cpp" line="425"/>
         <source>E-STOP sent</source>
         <translation>Arrêt d’urgence envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="426"/>
+        <location filename="../app/studio/main_window.cpp" line="429"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="427"/>
+        <location filename="../app/studio/main_window.cpp" line="430"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>&amp;Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="428"/>
+        <location filename="../app/studio/main_window.cpp" line="431"/>
         <source>Keyboard shortcuts</source>
         <translation>Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="433"/>
+        <location filename="../app/studio/main_window.cpp" line="436"/>
         <source>&amp;About Waymark</source>
         <translation>À &amp;propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="434"/>
+        <location filename="../app/studio/main_window.cpp" line="437"/>
         <source>About Waymark</source>
         <translation>À propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="436"/>
+        <location filename="../app/studio/main_window.cpp" line="439"/>
         <source>Main</source>
         <translation>Principale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="463"/>
+        <location filename="../app/studio/main_window.cpp" line="466"/>
         <source>Opened %1</source>
         <translation>%1 ouvert</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="475"/>
+        <location filename="../app/studio/main_window.cpp" line="478"/>
         <source>Exported %1</source>
         <translation>%1 exporté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="486"/>
+        <location filename="../app/studio/main_window.cpp" line="489"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="498"/>
+        <location filename="../app/studio/main_window.cpp" line="501"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="510"/>
+        <location filename="../app/studio/main_window.cpp" line="513"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="510"/>
+        <location filename="../app/studio/main_window.cpp" line="513"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Le projet a des modifications non enregistrées. Les enregistrer ?</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="558"/>
+        <location filename="../app/studio/main_window.cpp" line="561"/>
         <source>untitled</source>
         <translation>sans titre</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="559"/>
+        <location filename="../app/studio/main_window.cpp" line="562"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="614"/>
+        <location filename="../app/studio/main_window.cpp" line="628"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="657"/>
+        <location filename="../app/studio/main_window.cpp" line="671"/>
         <source>Learning %p%</source>
         <translation>Apprentissage %p %</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="667"/>
-        <location filename="../app/studio/main_window.cpp" line="693"/>
+        <location filename="../app/studio/main_window.cpp" line="681"/>
+        <location filename="../app/studio/main_window.cpp" line="707"/>
         <source>Demo: %1</source>
         <translation>Démo : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="674"/>
+        <location filename="../app/studio/main_window.cpp" line="688"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="687"/>
+        <location filename="../app/studio/main_window.cpp" line="701"/>
         <source>Demo: explored, %1 junctions. Click a branch in the topological map to send the robot there.</source>
         <translation>Démo : exploration terminée, %1 intersections. Cliquez sur une branche de la carte topologique pour y envoyer le robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="225"/>
-        <location filename="../app/studio/main_window.cpp" line="231"/>
-        <location filename="../app/studio/main_window.cpp" line="681"/>
+        <location filename="../app/studio/main_window.cpp" line="226"/>
+        <location filename="../app/studio/main_window.cpp" line="232"/>
+        <location filename="../app/studio/main_window.cpp" line="695"/>
         <source>from the robot</source>
         <translation>reçue du robot</translation>
     </message>
@@ -927,209 +1105,209 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="40"/>
+        <location filename="../app/studio/robot_console.cpp" line="42"/>
         <source>Connection</source>
         <translation>Connexion</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="48"/>
+        <location filename="../app/studio/robot_console.cpp" line="51"/>
         <source>none on loopback</source>
         <translation>aucun en boucle locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="49"/>
+        <location filename="../app/studio/robot_console.cpp" line="52"/>
         <source>Host</source>
         <translation>Hôte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="50"/>
+        <location filename="../app/studio/robot_console.cpp" line="53"/>
         <source>Port</source>
         <translation>Port</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="51"/>
+        <location filename="../app/studio/robot_console.cpp" line="54"/>
         <source>Token</source>
         <translation>Jeton</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="53"/>
+        <location filename="../app/studio/robot_console.cpp" line="56"/>
         <source>Connect</source>
         <translation>Connecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="54"/>
+        <location filename="../app/studio/robot_console.cpp" line="57"/>
         <source>Disconnect</source>
         <translation>Déconnecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="60"/>
+        <location filename="../app/studio/robot_console.cpp" line="63"/>
         <source>Learning</source>
         <translation>Apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="62"/>
+        <location filename="../app/studio/robot_console.cpp" line="65"/>
         <source>Start learning</source>
         <translation>Démarrer l’apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="63"/>
+        <location filename="../app/studio/robot_console.cpp" line="66"/>
         <source>Stop and fetch map</source>
         <translation>Arrêter et récupérer la carte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="67"/>
+        <location filename="../app/studio/robot_console.cpp" line="71"/>
         <source>Corridor junctions (topological)</source>
         <translation>Jonctions de couloirs (topologique)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="69"/>
-        <location filename="../app/studio/robot_console.cpp" line="84"/>
+        <location filename="../app/studio/robot_console.cpp" line="73"/>
+        <location filename="../app/studio/robot_console.cpp" line="88"/>
         <source>crossing label</source>
         <translation>nom du croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="70"/>
-        <location filename="../app/studio/robot_console.cpp" line="85"/>
+        <location filename="../app/studio/robot_console.cpp" line="74"/>
+        <location filename="../app/studio/robot_console.cpp" line="89"/>
         <source>Mark crossing</source>
         <translation>Marquer le croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="76"/>
+        <location filename="../app/studio/robot_console.cpp" line="80"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>Téléopération : cliquez ici, puis conduisez avec les flèches.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="89"/>
+        <location filename="../app/studio/robot_console.cpp" line="93"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="91"/>
+        <location filename="../app/studio/robot_console.cpp" line="95"/>
         <source>Robot is at route start</source>
         <translation>Le robot est au départ de l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="92"/>
+        <location filename="../app/studio/robot_console.cpp" line="96"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>Indiquer au robot que sa pose est le départ de la mission convertie</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="93"/>
+        <location filename="../app/studio/robot_console.cpp" line="97"/>
         <source>Upload</source>
         <translation>Envoyer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="94"/>
+        <location filename="../app/studio/robot_console.cpp" line="98"/>
         <source>Start</source>
         <translation>Démarrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="95"/>
+        <location filename="../app/studio/robot_console.cpp" line="99"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="96"/>
+        <location filename="../app/studio/robot_console.cpp" line="100"/>
         <source>Resume</source>
         <translation>Reprendre</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="97"/>
+        <location filename="../app/studio/robot_console.cpp" line="101"/>
         <source>Abort</source>
         <translation>Abandonner</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="136"/>
+        <location filename="../app/studio/robot_console.cpp" line="140"/>
         <source>Topological map received.</source>
         <translation>Carte topologique reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="140"/>
+        <location filename="../app/studio/robot_console.cpp" line="144"/>
         <source>Robot map received.</source>
         <translation>Carte du robot reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="237"/>
+        <location filename="../app/studio/robot_console.cpp" line="241"/>
         <source>Uploading…</source>
         <translation>Envoi…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="244"/>
+        <location filename="../app/studio/robot_console.cpp" line="248"/>
         <source>Upload refused: %1</source>
         <translation>Envoi refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="261"/>
+        <location filename="../app/studio/robot_console.cpp" line="265"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>Mission %1 envoyée ; relecture…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="273"/>
+        <location filename="../app/studio/robot_console.cpp" line="277"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>l’empreinte relue n’est pas celle du texte relu</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="275"/>
+        <location filename="../app/studio/robot_console.cpp" line="279"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>le robot a enregistré une autre mission que celle envoyée</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="281"/>
+        <location filename="../app/studio/robot_console.cpp" line="285"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>Mission %1 NON vérifiée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="287"/>
+        <location filename="../app/studio/robot_console.cpp" line="291"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ Mission %1 vérifiée : le robot détient ce qui a été envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="292"/>
+        <location filename="../app/studio/robot_console.cpp" line="296"/>
         <source>Mission %1 verified but not started: %2</source>
         <translation>Mission %1 vérifiée mais non démarrée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="295"/>
+        <location filename="../app/studio/robot_console.cpp" line="299"/>
         <source>Mission %1 verified and started.</source>
         <translation>Mission %1 vérifiée et démarrée.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="298"/>
+        <location filename="../app/studio/robot_console.cpp" line="302"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>Mission %1 envoyée et vérifiée ; appuyez sur Démarrer.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="65"/>
+        <location filename="../app/studio/robot_console.cpp" line="69"/>
         <source>Ceiling lights</source>
         <translation>Plafonniers</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="66"/>
+        <location filename="../app/studio/robot_console.cpp" line="70"/>
         <source>DataMatrix codes</source>
         <translation>Codes DataMatrix</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="83"/>
+        <location filename="../app/studio/robot_console.cpp" line="87"/>
         <source>observation point (empty: automatic)</source>
         <translation>point d&apos;observation (vide : automatique)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="85"/>
+        <location filename="../app/studio/robot_console.cpp" line="89"/>
         <source>Mark observation point</source>
         <translation>Marquer le point d&apos;observation</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="129"/>
+        <location filename="../app/studio/robot_console.cpp" line="133"/>
         <source>Marker map received.</source>
         <translation>Carte des codes reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="153"/>
+        <location filename="../app/studio/robot_console.cpp" line="157"/>
         <source>Head sweep at the observation point…</source>
         <translation>Balayage de la tête au point d&apos;observation…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="156"/>
+        <location filename="../app/studio/robot_console.cpp" line="160"/>
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>Point d&apos;observation %1 cartographié : %2 codes.</translation>
     </message>

@@ -45,7 +45,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="68"/>
+        <location filename="../app/studio/main_window.cpp" line="69"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Waymark プロジェクト (*.waymark);;すべてのファイル (*)</translation>
     </message>
@@ -188,6 +188,11 @@
     </message>
     <message>
         <location filename="../app/studio/studio_app.cpp" line="74"/>
+        <source>Open the code placement window on this world file.</source>
+        <translation>このワールドファイルでコード配置ウィンドウを開く。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="78"/>
         <source>A .waymark project to open.</source>
         <translation>開く .waymark プロジェクト。</translation>
     </message>
@@ -195,6 +200,176 @@
         <location filename="../app/studio/studio_app.cpp" line="61"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>表示するマーカーマップ（waymark-marker-map JSON）。</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::CodePlacementWindow</name>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="58"/>
+        <source>Code placement</source>
+        <translation>コード配置</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="63"/>
+        <source>Placement</source>
+        <translation>配置</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="66"/>
+        <source>Open world…</source>
+        <translation>ワールドを開く…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="68"/>
+        <source>Open world</source>
+        <translation>ワールドを開く</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="68"/>
+        <source>Waymark worlds (*.world.json *.json)</source>
+        <translation>Waymark ワールド (*.world.json *.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="73"/>
+        <source>Save world…</source>
+        <translation>ワールドを保存…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="75"/>
+        <source>Save world with these codes</source>
+        <translation>このコード配置でワールドを保存</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="75"/>
+        <source>Waymark worlds (*.world.json)</source>
+        <translation>Waymark ワールド (*.world.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="80"/>
+        <source>Print codes…</source>
+        <translation>コードを印刷…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="90"/>
+        <source>Side (m)</source>
+        <translation>一辺 (m)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="97"/>
+        <source>Printed side of the codes: the readable range grows with it (2.5 m for 8 cm)</source>
+        <translation>印刷するコードの一辺：読み取り距離はこれに比例します（8 cm で 2.5 m）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="100"/>
+        <source>Codes per place</source>
+        <translation>地点あたりのコード数</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="104"/>
+        <source>How many codes every reachable place should read (2 lets neighbouring observation points share codes)</source>
+        <translation>到達可能な各地点で読めるべきコードの数（2 にすると隣接する観測点がコードを共有できます）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="107"/>
+        <source>At most</source>
+        <translation>最大</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="111"/>
+        <source>any number</source>
+        <translation>制限なし</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="112"/>
+        <source> codes</source>
+        <translation> 個</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="114"/>
+        <source>Plan</source>
+        <translation>計画</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="116"/>
+        <source>Propose codes on the walls so that every reachable place reads enough of them (replaces the layout; undoable)</source>
+        <translation>到達可能なすべての地点で十分なコードが読めるよう壁にコードを提案します（配置を置き換えます。元に戻せます）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="120"/>
+        <source>Undo</source>
+        <translation>元に戻す</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="122"/>
+        <source>Redo</source>
+        <translation>やり直す</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="131"/>
+        <source>&lt;span style=&apos;color:#e53935&apos;&gt;■&lt;/span&gt; no code &lt;span style=&apos;color:#fb8c00&apos;&gt;■&lt;/span&gt; too few &lt;span style=&apos;color:#43a047&apos;&gt;■&lt;/span&gt; enough — drag codes along the walls, double-click a wall to add one, Delete removes</source>
+        <translation>&lt;span style='color:#e53935'&gt;■&lt;/span&gt; コードなし &lt;span style='color:#fb8c00'&gt;■&lt;/span&gt; 不足 &lt;span style='color:#43a047'&gt;■&lt;/span&gt; 十分 — コードは壁に沿ってドラッグ、壁をダブルクリックで追加、Delete で削除</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="142"/>
+        <source>Code side %1 cm</source>
+        <translation>コードの一辺 %1 cm</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="153"/>
+        <source>Open a world file to see where its codes are read.</source>
+        <translation>ワールドファイルを開くと、コードが読める場所が表示されます。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="156"/>
+        <source>Coverage %1 % of %2 places read %3 code(s) or more — %4 codes</source>
+        <translation>カバー率：%2 地点の %1 % が %3 個以上のコードを読めます — コード %4 個</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="175"/>
+        <source>Cannot open %1: %2</source>
+        <translation>%1 を開けません：%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="193"/>
+        <source>Code placement — %1</source>
+        <translation>コード配置 — %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="200"/>
+        <source>Open a world first.</source>
+        <translation>先にワールドを開いてください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="217"/>
+        <source>Cannot save %1: %2</source>
+        <translation>%1 を保存できません：%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="221"/>
+        <source>Saved %1</source>
+        <translation>%1 を保存しました</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/code_placement_window.cpp" line="239"/>
+        <source>Plan %n code(s)</source>
+        <translation>
+            <numerusform>%n 個のコードを計画</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="263"/>
+        <source>Move code %1</source>
+        <translation>コード %1 を移動</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="271"/>
+        <source>Add code %1</source>
+        <translation>コード %1 を追加</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/code_placement_window.cpp" line="287"/>
+        <source>Remove %1</source>
+        <translation>%1 を削除</translation>
     </message>
 </context>
 <context>
@@ -230,70 +405,67 @@
         <translation>地図を学習中：%2 m 中 %1 m 走行</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="155"/>
+        <location filename="../app/studio/demo_session.cpp" line="154"/>
         <source>Tour done; building the robot map…</source>
         <translation>走行完了。ロボット地図を作成中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="159"/>
-        <location filename="../app/studio/demo_session.cpp" line="201"/>
+        <location filename="../app/studio/demo_session.cpp" line="188"/>
         <source>learning failed: %1</source>
         <translation>学習に失敗しました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="162"/>
-        <location filename="../app/studio/demo_session.cpp" line="205"/>
+        <location filename="../app/studio/demo_session.cpp" line="192"/>
         <source>cannot fetch the map: %1</source>
         <translation>地図を取得できません：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="170"/>
+        <location filename="../app/studio/demo_session.cpp" line="157"/>
         <source>Map learned: %1 light records</source>
         <translation>地図を学習しました：照明の記録 %1 件</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="182"/>
+        <location filename="../app/studio/demo_session.cpp" line="168"/>
         <source>the simulated robot did not start listening</source>
         <translation>模擬ロボットが待ち受けを開始しませんでした</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="192"/>
+        <location filename="../app/studio/demo_session.cpp" line="178"/>
         <source>Connecting to the simulated robot on port %1…</source>
         <translation>ポート %1 の模擬ロボットに接続中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="198"/>
+        <location filename="../app/studio/demo_session.cpp" line="203"/>
         <source>Explored; fetching the topological map…</source>
         <translation>探索完了。トポロジカルマップを取得しています…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="211"/>
+        <location filename="../app/studio/demo_session.cpp" line="205"/>
         <source>the robot returned no topological map</source>
         <translation>ロボットはトポロジカルマップを返しませんでした</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="217"/>
+        <location filename="../app/studio/demo_session.cpp" line="209"/>
         <source>Explored: %1 junctions</source>
         <translation>探索完了：分岐点 %1 個</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="230"/>
-        <location filename="../app/studio/demo_session.cpp" line="239"/>
+        <location filename="../app/studio/demo_session.cpp" line="221"/>
         <source>learn.start refused: %1</source>
         <translation>learn.start が拒否されました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="232"/>
+        <location filename="../app/studio/demo_session.cpp" line="223"/>
         <source>Exploring…</source>
         <translation>探索中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="241"/>
+        <location filename="../app/studio/demo_session.cpp" line="223"/>
         <source>Learning the map…</source>
         <translation>地図を学習中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="245"/>
+        <location filename="../app/studio/demo_session.cpp" line="229"/>
         <source>learn.tour refused: %1</source>
         <translation>learn.tour が拒否されました：%1</translation>
     </message>
@@ -309,313 +481,318 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="85"/>
-        <location filename="../app/studio/main_window.cpp" line="118"/>
+        <location filename="../app/studio/main_window.cpp" line="86"/>
+        <location filename="../app/studio/main_window.cpp" line="119"/>
         <source>Disconnected</source>
         <translation>未接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="86"/>
+        <location filename="../app/studio/main_window.cpp" line="87"/>
         <source>Robot: —</source>
         <translation>ロボット：—</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="90"/>
-        <location filename="../app/studio/main_window.cpp" line="189"/>
+        <location filename="../app/studio/main_window.cpp" line="91"/>
+        <location filename="../app/studio/main_window.cpp" line="190"/>
         <source>Mission %p%</source>
         <translation>ミッション %p%</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="121"/>
+        <location filename="../app/studio/main_window.cpp" line="122"/>
         <source>Connecting…</source>
         <translation>接続中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="124"/>
-        <location filename="../app/studio/main_window.cpp" line="133"/>
+        <location filename="../app/studio/main_window.cpp" line="125"/>
+        <location filename="../app/studio/main_window.cpp" line="134"/>
         <source>Connected to %1</source>
         <translation>%1 に接続済み</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="129"/>
+        <location filename="../app/studio/main_window.cpp" line="130"/>
         <source>Disconnected: %1</source>
         <translation>切断されました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="132"/>
+        <location filename="../app/studio/main_window.cpp" line="133"/>
         <source>Connected to %1 (simulation)</source>
         <translation>%1 に接続済み（シミュレーション）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="138"/>
+        <location filename="../app/studio/main_window.cpp" line="139"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 が拒否されました（%2）：%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="145"/>
+        <location filename="../app/studio/main_window.cpp" line="146"/>
         <source>Mission %1: %2</source>
         <translation>ミッション %1：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="146"/>
+        <location filename="../app/studio/main_window.cpp" line="147"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>ミッション %1：%2（%3）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="185"/>
+        <location filename="../app/studio/main_window.cpp" line="186"/>
         <source>Robot: %1</source>
         <translation>ロボット：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="210"/>
+        <location filename="../app/studio/main_window.cpp" line="211"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>ロボット地図 — 学習中: 照明記録 %1 件</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="213"/>
+        <location filename="../app/studio/main_window.cpp" line="214"/>
         <source>Robot map</source>
         <translation>ロボット地図</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="275"/>
+        <location filename="../app/studio/main_window.cpp" line="276"/>
         <source>Local view</source>
         <translation>ローカルビュー</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="286"/>
+        <location filename="../app/studio/main_window.cpp" line="287"/>
         <source>Robot console</source>
         <translation>ロボットコンソール</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="289"/>
+        <location filename="../app/studio/main_window.cpp" line="290"/>
         <source>Telemetry</source>
         <translation>テレメトリ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="293"/>
+        <location filename="../app/studio/main_window.cpp" line="294"/>
         <source>Log</source>
         <translation>ログ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="350"/>
+        <location filename="../app/studio/main_window.cpp" line="351"/>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="351"/>
+        <location filename="../app/studio/main_window.cpp" line="352"/>
         <source>&amp;New</source>
         <translation>新規(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="356"/>
+        <location filename="../app/studio/main_window.cpp" line="357"/>
         <source>&amp;Open…</source>
         <translation>開く(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="360"/>
+        <location filename="../app/studio/main_window.cpp" line="361"/>
         <source>Open project</source>
         <translation>プロジェクトを開く</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="365"/>
+        <location filename="../app/studio/main_window.cpp" line="366"/>
         <source>Open &amp;Recent</source>
         <translation>最近使ったファイル(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="368"/>
+        <location filename="../app/studio/main_window.cpp" line="369"/>
         <source>&amp;Save</source>
         <translation>保存(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="370"/>
+        <location filename="../app/studio/main_window.cpp" line="371"/>
         <source>Save &amp;As…</source>
         <translation>名前を付けて保存(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="372"/>
+        <location filename="../app/studio/main_window.cpp" line="373"/>
         <source>&amp;Export</source>
         <translation>エクスポート(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="374"/>
+        <location filename="../app/studio/main_window.cpp" line="375"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="377"/>
+        <location filename="../app/studio/main_window.cpp" line="378"/>
         <source>Export GeoJSON</source>
         <translation>GeoJSON をエクスポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="378"/>
+        <location filename="../app/studio/main_window.cpp" line="379"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="388"/>
+        <location filename="../app/studio/main_window.cpp" line="389"/>
         <source>&amp;Print codes…</source>
         <translation>コードを印刷(&amp;P)…</translation>
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="391"/>
+        <source>Plan code p&amp;lacement…</source>
+        <translation>コード配置を計画(&amp;L)…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="394"/>
         <source>&amp;Quit</source>
         <translation>終了(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="394"/>
+        <location filename="../app/studio/main_window.cpp" line="397"/>
         <source>&amp;Edit</source>
         <translation>編集(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="395"/>
+        <location filename="../app/studio/main_window.cpp" line="398"/>
         <source>&amp;Undo</source>
         <translation>元に戻す(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="397"/>
+        <location filename="../app/studio/main_window.cpp" line="400"/>
         <source>&amp;Redo</source>
         <translation>やり直し(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="402"/>
+        <location filename="../app/studio/main_window.cpp" line="405"/>
         <source>&amp;View</source>
         <translation>表示(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="403"/>
+        <location filename="../app/studio/main_window.cpp" line="406"/>
         <source>&amp;Fit maps</source>
         <translation>地図を全体表示(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="404"/>
+        <location filename="../app/studio/main_window.cpp" line="407"/>
         <source>&amp;Reset layout</source>
         <translation>レイアウトをリセット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="414"/>
+        <location filename="../app/studio/main_window.cpp" line="417"/>
         <source>&amp;Robot</source>
         <translation>ロボット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="415"/>
+        <location filename="../app/studio/main_window.cpp" line="418"/>
         <source>E-STOP</source>
         <translation>非常停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="417"/>
+        <location filename="../app/studio/main_window.cpp" line="420"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>非常停止：ロボットを直ちに停止します（Esc）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="420"/>
+        <location filename="../app/studio/main_window.cpp" line="423"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>非常停止：ロボットに接続されていません</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="422"/>
+        <location filename="../app/studio/main_window.cpp" line="425"/>
         <source>E-STOP sent</source>
         <translation>非常停止を送信しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="426"/>
+        <location filename="../app/studio/main_window.cpp" line="429"/>
         <source>&amp;Help</source>
         <translation>ヘルプ(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="427"/>
+        <location filename="../app/studio/main_window.cpp" line="430"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>キーボードショートカット(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="428"/>
+        <location filename="../app/studio/main_window.cpp" line="431"/>
         <source>Keyboard shortcuts</source>
         <translation>キーボードショートカット</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="433"/>
+        <location filename="../app/studio/main_window.cpp" line="436"/>
         <source>&amp;About Waymark</source>
         <translation>Waymark について(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="434"/>
+        <location filename="../app/studio/main_window.cpp" line="437"/>
         <source>About Waymark</source>
         <translation>Waymark について</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="436"/>
+        <location filename="../app/studio/main_window.cpp" line="439"/>
         <source>Main</source>
         <translation>メイン</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="463"/>
+        <location filename="../app/studio/main_window.cpp" line="466"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="475"/>
+        <location filename="../app/studio/main_window.cpp" line="478"/>
         <source>Exported %1</source>
         <translation>%1 をエクスポートしました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="486"/>
+        <location filename="../app/studio/main_window.cpp" line="489"/>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="498"/>
+        <location filename="../app/studio/main_window.cpp" line="501"/>
         <source>Save project</source>
         <translation>プロジェクトを保存</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="510"/>
+        <location filename="../app/studio/main_window.cpp" line="513"/>
         <source>Unsaved changes</source>
         <translation>未保存の変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="510"/>
+        <location filename="../app/studio/main_window.cpp" line="513"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>プロジェクトに未保存の変更があります。保存しますか？</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="558"/>
+        <location filename="../app/studio/main_window.cpp" line="561"/>
         <source>untitled</source>
         <translation>無題</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="559"/>
+        <location filename="../app/studio/main_window.cpp" line="562"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="614"/>
+        <location filename="../app/studio/main_window.cpp" line="628"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>ミッション：区間 %1、ジャンプ %2、%3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="657"/>
+        <location filename="../app/studio/main_window.cpp" line="671"/>
         <source>Learning %p%</source>
         <translation>学習 %p%</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="667"/>
-        <location filename="../app/studio/main_window.cpp" line="693"/>
+        <location filename="../app/studio/main_window.cpp" line="681"/>
+        <location filename="../app/studio/main_window.cpp" line="707"/>
         <source>Demo: %1</source>
         <translation>デモ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="674"/>
+        <location filename="../app/studio/main_window.cpp" line="688"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="687"/>
+        <location filename="../app/studio/main_window.cpp" line="701"/>
         <source>Demo: explored, %1 junctions. Click a branch in the topological map to send the robot there.</source>
         <translation>デモ：探索完了、分岐点 %1 個。トポロジカルマップの枝をクリックすると、ロボットをそこへ送ります。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="225"/>
-        <location filename="../app/studio/main_window.cpp" line="231"/>
-        <location filename="../app/studio/main_window.cpp" line="681"/>
+        <location filename="../app/studio/main_window.cpp" line="226"/>
+        <location filename="../app/studio/main_window.cpp" line="232"/>
+        <location filename="../app/studio/main_window.cpp" line="695"/>
         <source>from the robot</source>
         <translation>ロボットから</translation>
     </message>
@@ -927,209 +1104,209 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="40"/>
+        <location filename="../app/studio/robot_console.cpp" line="42"/>
         <source>Connection</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="48"/>
+        <location filename="../app/studio/robot_console.cpp" line="51"/>
         <source>none on loopback</source>
         <translation>ループバックでは不要</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="49"/>
+        <location filename="../app/studio/robot_console.cpp" line="52"/>
         <source>Host</source>
         <translation>ホスト</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="50"/>
+        <location filename="../app/studio/robot_console.cpp" line="53"/>
         <source>Port</source>
         <translation>ポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="51"/>
+        <location filename="../app/studio/robot_console.cpp" line="54"/>
         <source>Token</source>
         <translation>トークン</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="53"/>
+        <location filename="../app/studio/robot_console.cpp" line="56"/>
         <source>Connect</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="54"/>
+        <location filename="../app/studio/robot_console.cpp" line="57"/>
         <source>Disconnect</source>
         <translation>切断</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="60"/>
+        <location filename="../app/studio/robot_console.cpp" line="63"/>
         <source>Learning</source>
         <translation>学習</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="62"/>
+        <location filename="../app/studio/robot_console.cpp" line="65"/>
         <source>Start learning</source>
         <translation>学習を開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="63"/>
+        <location filename="../app/studio/robot_console.cpp" line="66"/>
         <source>Stop and fetch map</source>
         <translation>停止して地図を取得</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="67"/>
+        <location filename="../app/studio/robot_console.cpp" line="71"/>
         <source>Corridor junctions (topological)</source>
         <translation>通路の分岐点（トポロジカル）</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="69"/>
-        <location filename="../app/studio/robot_console.cpp" line="84"/>
+        <location filename="../app/studio/robot_console.cpp" line="73"/>
+        <location filename="../app/studio/robot_console.cpp" line="88"/>
         <source>crossing label</source>
         <translation>交差点の名前</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="70"/>
-        <location filename="../app/studio/robot_console.cpp" line="85"/>
+        <location filename="../app/studio/robot_console.cpp" line="74"/>
+        <location filename="../app/studio/robot_console.cpp" line="89"/>
         <source>Mark crossing</source>
         <translation>交差点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="76"/>
+        <location filename="../app/studio/robot_console.cpp" line="80"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>遠隔操作：ここをクリックし、矢印キーで操縦します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="89"/>
+        <location filename="../app/studio/robot_console.cpp" line="93"/>
         <source>Mission</source>
         <translation>ミッション</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="91"/>
+        <location filename="../app/studio/robot_console.cpp" line="95"/>
         <source>Robot is at route start</source>
         <translation>ロボットはルートの始点にいる</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="92"/>
+        <location filename="../app/studio/robot_console.cpp" line="96"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>変換したミッションの始点を現在の姿勢としてロボットに設定します</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="93"/>
+        <location filename="../app/studio/robot_console.cpp" line="97"/>
         <source>Upload</source>
         <translation>アップロード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="94"/>
+        <location filename="../app/studio/robot_console.cpp" line="98"/>
         <source>Start</source>
         <translation>開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="95"/>
+        <location filename="../app/studio/robot_console.cpp" line="99"/>
         <source>Pause</source>
         <translation>一時停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="96"/>
+        <location filename="../app/studio/robot_console.cpp" line="100"/>
         <source>Resume</source>
         <translation>再開</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="97"/>
+        <location filename="../app/studio/robot_console.cpp" line="101"/>
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="136"/>
+        <location filename="../app/studio/robot_console.cpp" line="140"/>
         <source>Topological map received.</source>
         <translation>トポロジカルマップを受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="140"/>
+        <location filename="../app/studio/robot_console.cpp" line="144"/>
         <source>Robot map received.</source>
         <translation>ロボット地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="237"/>
+        <location filename="../app/studio/robot_console.cpp" line="241"/>
         <source>Uploading…</source>
         <translation>アップロード中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="244"/>
+        <location filename="../app/studio/robot_console.cpp" line="248"/>
         <source>Upload refused: %1</source>
         <translation>アップロード拒否: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="261"/>
+        <location filename="../app/studio/robot_console.cpp" line="265"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>ミッション %1 をアップロードしました。読み戻し中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="273"/>
+        <location filename="../app/studio/robot_console.cpp" line="277"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>読み戻したダイジェストが読み戻したテキストと一致しません</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="275"/>
+        <location filename="../app/studio/robot_console.cpp" line="279"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>ロボットは送信したものと異なるミッションを保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="281"/>
+        <location filename="../app/studio/robot_console.cpp" line="285"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>ミッション %1 は検証されていません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="287"/>
+        <location filename="../app/studio/robot_console.cpp" line="291"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ ミッション %1 を検証しました: ロボットは送信内容を保持しています</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="292"/>
+        <location filename="../app/studio/robot_console.cpp" line="296"/>
         <source>Mission %1 verified but not started: %2</source>
         <translation>ミッション %1 は検証済みですが開始されていません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="295"/>
+        <location filename="../app/studio/robot_console.cpp" line="299"/>
         <source>Mission %1 verified and started.</source>
         <translation>ミッション %1 を検証して開始しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="298"/>
+        <location filename="../app/studio/robot_console.cpp" line="302"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>ミッション %1 をアップロードし検証しました。開始を押してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="65"/>
+        <location filename="../app/studio/robot_console.cpp" line="69"/>
         <source>Ceiling lights</source>
         <translation>天井照明</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="66"/>
+        <location filename="../app/studio/robot_console.cpp" line="70"/>
         <source>DataMatrix codes</source>
         <translation>DataMatrix コード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="83"/>
+        <location filename="../app/studio/robot_console.cpp" line="87"/>
         <source>observation point (empty: automatic)</source>
         <translation>観測点（空欄：自動）</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="85"/>
+        <location filename="../app/studio/robot_console.cpp" line="89"/>
         <source>Mark observation point</source>
         <translation>観測点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="129"/>
+        <location filename="../app/studio/robot_console.cpp" line="133"/>
         <source>Marker map received.</source>
         <translation>マーカー地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="153"/>
+        <location filename="../app/studio/robot_console.cpp" line="157"/>
         <source>Head sweep at the observation point…</source>
         <translation>観測点で頭部を旋回中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="156"/>
+        <location filename="../app/studio/robot_console.cpp" line="160"/>
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>観測点 %1 を地図化：コード %2 個。</translation>
     </message>

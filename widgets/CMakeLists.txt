@@ -18,6 +18,7 @@ add_library(waymark_widgets STATIC
   exposed_area.hpp
   map_scenes.hpp map_scenes.cpp
   marker_map_scene.hpp marker_map_scene.cpp
+  coverage_scene.hpp coverage_scene.cpp
   local_view_widget.hpp local_view_widget.cpp
   telemetry_plot.hpp telemetry_plot.cpp
   route_models.hpp route_models.cpp

@@ -15,6 +15,7 @@ add_library(waymark_studio_lib STATIC
   route_dock.hpp route_dock.cpp
   state_names.hpp state_names.cpp
   print_codes_dialog.hpp print_codes_dialog.cpp
+  code_placement_window.hpp code_placement_window.cpp
   marker_map_dock.hpp marker_map_dock.cpp
   topo_map_dock.hpp topo_map_dock.cpp
   studio_app.hpp studio_app.cpp

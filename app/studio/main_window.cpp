@@ -2,6 +2,7 @@
 
 #include "state_names.hpp"
 
+#include "code_placement_window.hpp"
 #include "demo_session.hpp"
 #include "help_texts.hpp"
 #include "live_learning.hpp"
@@ -387,6 +388,8 @@ void MainWindow::buildActions() {
     file->addSeparator();
     file->addAction(tr("&Print codes…"), this, [this] { PrintCodesDialog(this).exec(); })
         ->setObjectName(QStringLiteral("printCodesAction"));
+    file->addAction(tr("Plan code p&lacement…"), this, [this] { showCodePlacement(); })
+        ->setObjectName(QStringLiteral("codePlacementAction"));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -558,6 +561,17 @@ void MainWindow::updateTitle() {
         doc_->filePath().isEmpty() ? tr("untitled") : QFileInfo(doc_->filePath()).fileName();
     setWindowTitle(tr("%1[*] — Waymark").arg(name));
     setWindowModified(doc_->isModified());
+}
+
+CodePlacementWindow* MainWindow::showCodePlacement(const QString& world) {
+    if (!placement_)
+        placement_ = new CodePlacementWindow(this);
+    placement_->setWindowFlag(Qt::Window);
+    if (!world.isEmpty())
+        placement_->openWorld(world);
+    placement_->show();
+    placement_->raise();
+    return placement_;
 }
 
 void MainWindow::showMessage(const QString& text, bool error) {

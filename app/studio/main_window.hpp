@@ -24,6 +24,7 @@ class UserMapScene;
 
 namespace waymark::studio {
 
+class CodePlacementWindow;
 class DemoSession;
 class LiveLearning;
 class ViewLinker;
@@ -66,12 +67,16 @@ class MainWindow : public QMainWindow {
     void startDemo(double speed, const QString& scenario = QString());
     // The last error or notice shown in the status bar.
     QString lastMessage() const { return lastMessage_; }
+    // File → Plan code placement…: shows the placement window (one per studio), opening
+    // `world` in it when given. Returns the window.
+    CodePlacementWindow* showCodePlacement(const QString& world = QString());
 
   protected:
     void closeEvent(QCloseEvent* event) override;
     void showEvent(QShowEvent* event) override;
 
   private:
+    CodePlacementWindow* placement_ = nullptr;
     void buildActions();
     void buildDocks();
     // Puts every dock back where it starts: robot map left, local view right, the user map

@@ -69,7 +69,11 @@ int runStudio(int argc, char** argv) {
         QApplication::translate("main", "Run --demo on this scenario (a file, or a sample's name "
                                         "such as topo-doors) instead of tsukuba."),
         QStringLiteral("SCENARIO"));
-    parser.addOptions({demo, demoScenario, speed, langOpt, markerMap, topoMap});
+    const QCommandLineOption placeCodes(
+        QStringLiteral("place-codes"),
+        QApplication::translate("main", "Open the code placement window on this world file."),
+        QStringLiteral("WORLD"));
+    parser.addOptions({demo, demoScenario, speed, langOpt, markerMap, topoMap, placeCodes});
     parser.addPositionalArgument(QStringLiteral("project"),
                                  QApplication::translate("main", "A .waymark project to open."),
                                  QStringLiteral("[PROJECT.waymark]"));
@@ -109,6 +113,8 @@ int runStudio(int argc, char** argv) {
         window.markerMapDock()->openMarkerMap(parser.value(markerMap));
     if (parser.isSet(topoMap))
         window.topoMapDock()->openTopoMap(parser.value(topoMap));
+    if (parser.isSet(placeCodes))
+        window.showCodePlacement(parser.value(placeCodes));
     QString scenario;
     if (parser.isSet(demoScenario)) {
         scenario = parser.value(demoScenario);

@@ -175,7 +175,7 @@ std::optional<PlacedCode> snapToWall(const std::vector<PlacementWall>& walls,
         Eigen::Vector2d n(-e.y(), e.x());
         if (n.dot(p - q) < 0)
             n = -n;
-        best = PlacedCode{q, std::atan2(n.y(), n.x())};
+        best = PlacedCode{q, wrapAngle(std::atan2(n.y(), n.x()))};
     }
     return best;
 }
@@ -185,12 +185,6 @@ CodePlacement planCodePlacement(const std::vector<PlacementWall>& walls,
                                 const CodePlacementParams& params) {
     const auto bwalls = toB(walls);
     const int k = std::max(1, params.k);
-    // Planned with a hair's margin: places on a grid meet codes on a grid exactly at 45 degrees,
-    // where rounding (a yaw of pi read back as -pi) would decide; the plan never counts on it.
-    CodeVisibility strict = params.visibility;
-    strict.range_m -= 1e-3;
-    strict.min_range_m += 1e-3;
-    strict.max_angle -= 1e-3;
     // Candidates and the places each is read from.
     std::vector<PlacedCode> cands;
     std::vector<std::vector<int>> seenFrom;
@@ -207,11 +201,13 @@ CodePlacement planCodePlacement(const std::vector<PlacementWall>& walls,
         for (int i = 0; i < n; ++i) {
             const Eigen::Vector2d pos = w.a + (start + i * params.wall_step_m) * u;
             for (const double side : {1.0, -1.0}) {
-                const PlacedCode c{pos, std::atan2(side * u.x(), -side * u.y())};
+                // Yaw in [-pi, pi), as a world file reads it back: places on the grid meet
+                // candidates exactly at 45 degrees, where the sign of sin(pi) would decide.
+                const PlacedCode c{pos, wrapAngle(std::atan2(side * u.x(), -side * u.y()))};
                 std::vector<int> from;
                 double near = 0;
                 for (size_t p = 0; p < places.size(); ++p)
-                    if (readable(bwalls, places[p], c, strict)) {
+                    if (readable(bwalls, places[p], c, params.visibility)) {
                         from.push_back(int(p));
                         near += 1.0 / (1.0 + (places[p] - pos).norm());
                     }
@@ -260,7 +256,12 @@ CodePlacement planCodePlacement(const std::vector<PlacementWall>& walls,
     }
     for (int c : chosen)
         out.codes.push_back(cands[size_t(c)]);
-    out.counts = coverageCounts(walls, places, out.codes, params.visibility);
+    // Labels follow this order: left to right, then bottom to top, as a person reads the plan.
+    std::stable_sort(out.codes.begin(), out.codes.end(),
+                     [](const PlacedCode& a, const PlacedCode& b) {
+                         return a.position.x() != b.position.x() ? a.position.x() < b.position.x()
+                                                                 : a.position.y() < b.position.y();
+                     });
     out.covered =
         int(std::count_if(out.counts.begin(), out.counts.end(), [&](int n) { return n >= k; }));
     return out;

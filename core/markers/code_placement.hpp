@@ -33,7 +33,7 @@ CodeVisibility visibilityForCodeSize(double size_m);
 // A code on a wall: centre in the floor plane and the direction its printed face looks at.
 struct PlacedCode {
     Eigen::Vector2d position = Eigen::Vector2d::Zero();
-    double yaw = 0.0;
+    double yaw = 0.0; // [-pi, pi)
 };
 
 // Returns true when a robot at `place` reads `code`: within the range, the face turned toward
@@ -67,8 +67,8 @@ struct CodePlacementParams {
 };
 
 struct CodePlacement {
-    std::vector<PlacedCode> codes; // in the order they were chosen
-    std::vector<int> counts;       // codes read from each place (with the full visibility)
+    std::vector<PlacedCode> codes; // by x, then y (labels read left to right)
+    std::vector<int> counts;       // codes read from each place
     int covered = 0;               // places reading at least k codes
     // Returns covered / places (1 for no place).
     double coverage() const {

@@ -33,6 +33,7 @@ waymark_add_qt_test(marker_map_view_test marker_map_view_test.cpp)
 waymark_add_qt_test(read_back_test read_back_test.cpp)
 waymark_add_qt_test(topo_map_view_test topo_map_view_test.cpp)
 waymark_add_qt_test(wheel_guard_test wheel_guard_test.cpp)
+waymark_add_qt_test(code_placement_test code_placement_test.cpp)
 
 # translations/*.ts cover every tr() string of the studio and widgets, all translated.
 add_test(NAME studio.translations_complete

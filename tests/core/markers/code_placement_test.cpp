@@ -86,7 +86,7 @@ TEST(CodePlacement, CorridorIsCoveredByCodesAlternatingOnBothWalls) {
     const CodePlacement plan = planCodePlacement(walls, places, params);
     expectFullCover(walls, places, plan, params);
     EXPECT_GE(plan.codes.size(), 3u);
-    EXPECT_LE(plan.codes.size(), 10u); // within 25 % of the hand layout
+    EXPECT_LE(plan.codes.size(), 8u); // no more than the hand layout
     int bottom = 0, top = 0;
     for (const auto& c : plan.codes) {
         if (std::abs(c.position.y()) < 1e-9) {
