@@ -60,6 +60,7 @@ waymark_core_layer(markers
     markers/map_adjustment.cpp
     markers/head_geometry.cpp
     markers/local_map.cpp
+    markers/marker_explorer.cpp
     markers/marker_localization.cpp
     markers/marker_map_edit.cpp
     markers/marker_map_io.cpp

@@ -185,7 +185,7 @@ void ClientSession::handle(const protocol::Request& request) {
                     return fail(id, errc::kNoMap, "the robot has no map: learn one first");
                 reply(id, toFields(MapGetReply{robotMapToJson(*rt.map()), nullptr}));
             } else if constexpr (std::is_same_v<T, LearnStart>) {
-                done(rt.startLearning(body.modality));
+                done(rt.startLearning(body.modality, body.mode.value_or("")));
             } else if constexpr (std::is_same_v<T, LearnMark>) {
                 std::uint64_t ticket = 0;
                 if (const auto r = rt.mark(body, ticket))

@@ -57,6 +57,11 @@ bool readable(const std::vector<BSegment>& walls, const Eigen::Vector2d& place,
 
 } // namespace
 
+bool crossesWall(const std::vector<PlacementWall>& walls, const Eigen::Vector2d& a,
+                 const Eigen::Vector2d& b) {
+    return crossesWall(toB(walls), a, b);
+}
+
 CodeVisibility visibilityForCodeSize(double size_m) {
     CodeVisibility v;
     v.range_m = 2.5 * size_m / 0.08;

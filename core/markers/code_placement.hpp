@@ -36,6 +36,10 @@ struct PlacedCode {
     double yaw = 0.0; // [-pi, pi)
 };
 
+// Returns true when the segment from `a` to `b` touches a wall.
+bool crossesWall(const std::vector<PlacementWall>& walls, const Eigen::Vector2d& a,
+                 const Eigen::Vector2d& b);
+
 // Returns true when a robot at `place` reads `code`: within the range, the face turned toward
 // the place within the angle, and no wall across the line of sight.
 bool codeReadable(const std::vector<PlacementWall>& walls, const Eigen::Vector2d& place,

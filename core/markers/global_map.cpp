@@ -131,6 +131,10 @@ std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_map
                 if (v > u && shared[u][v])
                     g.links.emplace_back(m.observation_point, local_maps[v].observation_point);
         }
+        for (size_t u : order)
+            if (const std::string& from = local_maps[u].walked_from;
+                !from.empty() && g.observation_points.count(from))
+                g.passages.emplace_back(from, local_maps[u].observation_point);
         if (method == GlobalMapMethod::LeastSquares && adjustGlobalMap(g, local_maps) > 0.0) {
             g.annotations.clear(); // they move with their adjusted points
             for (size_t u : order)

@@ -33,6 +33,9 @@ struct Annotation {
 // is the origin, facing +x).
 struct LocalMap {
     std::string observation_point; // operator's name, or "P<n>" when automatic
+    // The point the robot walked here from in a straight line (automatic learning): the way
+    // between them is free. Empty when the operator brought the robot.
+    std::string walked_from;
     std::vector<MappedCode> codes;
     std::vector<Annotation> annotations;
 };
@@ -50,8 +53,12 @@ struct GlobalMap {
     std::map<std::string, Pose2> observation_points; // name -> pose in this map
     std::map<std::string, MappedCode> codes;         // label -> code in this map
     std::vector<Annotation> annotations;
-    // Observation-point pairs that see a common code (the navigation graph's edges).
+    // Observation-point pairs that see a common code.
     std::vector<std::pair<std::string, std::string>> links;
+    // Pairs the robot walked between in a straight line (walked_from): where it can go. When
+    // a map has any, they are the navigation graph's edges (a link may cross a wall); otherwise
+    // the links are.
+    std::vector<std::pair<std::string, std::string>> passages;
     std::vector<MapJoin> joins; // the spanning tree the points were placed with
 };
 

@@ -88,10 +88,26 @@ std::string knownPoint(const JsonCursor& c, const std::set<std::string>& points)
     return name;
 }
 
+// Optional `[point, point]` pairs of a global map's own points (links, passages).
+std::vector<std::pair<std::string, std::string>>
+parsePointPairs(const std::optional<JsonCursor>& array, const std::set<std::string>& own) {
+    std::vector<std::pair<std::string, std::string>> out;
+    if (!array)
+        return out;
+    for (const auto& l : array->items()) {
+        l.expectArray();
+        if (l.size() != 2)
+            l.fail("expected [point, point], got " + std::to_string(l.size()) + " values");
+        out.emplace_back(knownPoint(l.at(0), own), knownPoint(l.at(1), own));
+    }
+    return out;
+}
+
 GlobalMap parseGlobalMap(const JsonCursor& item, const std::set<std::string>& points,
                          std::set<std::string>& used_points) {
     item.expectObject();
-    item.rejectUnknownKeys({"id", "observation_points", "codes", "annotations", "links", "joins"});
+    item.rejectUnknownKeys(
+        {"id", "observation_points", "codes", "annotations", "links", "passages", "joins"});
     GlobalMap g;
     g.id = int(item.requireInteger("id"));
     for (const auto& p : item.requireArray("observation_points").items()) {
@@ -109,13 +125,8 @@ GlobalMap parseGlobalMap(const JsonCursor& item, const std::set<std::string>& po
     std::set<std::string> own;
     for (const auto& [name, pose] : g.observation_points)
         own.insert(name);
-    if (auto links = item.optionalArray("links"))
-        for (const auto& l : links->items()) {
-            l.expectArray();
-            if (l.size() != 2)
-                l.fail("expected [point, point], got " + std::to_string(l.size()) + " values");
-            g.links.emplace_back(knownPoint(l.at(0), own), knownPoint(l.at(1), own));
-        }
+    g.links = parsePointPairs(item.optionalArray("links"), own);
+    g.passages = parsePointPairs(item.optionalArray("passages"), own);
     if (auto joins = item.optionalArray("joins"))
         for (const auto& jn : joins->items()) {
             jn.expectObject();
@@ -136,6 +147,8 @@ nlohmann::ordered_json markerMapToJson(const MarkerMap& map) {
     for (const auto& m : map.local_maps) {
         nlohmann::ordered_json o;
         o["observation_point"] = m.observation_point;
+        if (!m.walked_from.empty())
+            o["walked_from"] = m.walked_from;
         auto& codes = o["codes"] = nlohmann::ordered_json::array();
         for (const auto& c : m.codes)
             codes.push_back(codeJson(c));
@@ -157,6 +170,11 @@ nlohmann::ordered_json markerMapToJson(const MarkerMap& map) {
         auto& links = o["links"] = nlohmann::ordered_json::array();
         for (const auto& [a, b] : g.links)
             links.push_back({a, b});
+        if (!g.passages.empty()) {
+            auto& passages = o["passages"] = nlohmann::ordered_json::array();
+            for (const auto& [a, b] : g.passages)
+                passages.push_back({a, b});
+        }
         auto& joins = o["joins"] = nlohmann::ordered_json::array();
         for (const auto& jn : g.joins)
             joins.push_back({{"from", jn.from}, {"to", jn.to}, {"code", jn.code}});
@@ -173,16 +191,24 @@ MarkerMap parseMarkerMap(const nlohmann::ordered_json& j, const std::string& sou
     std::set<std::string> points;
     for (const auto& item : root.requireArray("local_maps").items()) {
         item.expectObject();
-        item.rejectUnknownKeys({"observation_point", "codes", "annotations"});
+        item.rejectUnknownKeys({"observation_point", "walked_from", "codes", "annotations"});
         LocalMap m;
         m.observation_point = item.requireNonEmptyString("observation_point");
         if (!points.insert(m.observation_point).second)
             item.failAt("observation_point",
                         "duplicate observation point \"" + m.observation_point + "\"");
+        if (item.has("walked_from"))
+            m.walked_from = item.requireNonEmptyString("walked_from");
         m.codes = parseCodes(item.requireArray("codes"));
         m.annotations = parseAnnotations(item.optionalArray("annotations"));
         map.local_maps.push_back(std::move(m));
     }
+    for (size_t i = 0; i < map.local_maps.size(); ++i)
+        if (const auto& from = map.local_maps[i].walked_from; !from.empty() && !points.count(from))
+            root.child("local_maps")
+                .at(i)
+                .failAt("walked_from",
+                        "unknown observation point \"" + from + "\" (no local map has it)");
     if (auto globals = root.optionalArray("global_maps")) {
         std::set<int> ids;
         std::set<std::string> used_points;

@@ -51,7 +51,7 @@ std::vector<std::string> shortestObservationPath(const GlobalMap& map, const std
         names.push_back(name);
     }
     Graph g(names.size());
-    for (const auto& [a, b] : map.links) {
+    for (const auto& [a, b] : map.passages.empty() ? map.links : map.passages) {
         if (!index.count(a) || !index.count(b) || a == b)
             continue;
         const double len = (map.observation_points.at(a).t - map.observation_points.at(b).t).norm();
@@ -99,7 +99,9 @@ std::optional<MarkerPlan> planMarkerPath(const GlobalMap& map, const Pose2& robo
     size_t i = 0;
     while (i < plan.path.size() && (at(i) - robot.t).norm() <= reached_m)
         ++i;
-    if (i < plan.path.size() && causesTurnaround(robot, at(i), at(i + 1))) {
+    // Over walked passages every waypoint is kept: skipping one cuts a corner the robot never
+    // walked (through a door jamb).
+    if (map.passages.empty() && i < plan.path.size() && causesTurnaround(robot, at(i), at(i + 1))) {
         ++i;
         plan.turnaround_skip = true;
     }

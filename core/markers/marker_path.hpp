@@ -15,8 +15,9 @@ std::optional<std::string> closestObservationPoint(const GlobalMap& map,
                                                    const Eigen::Vector2d& position);
 
 // Returns the shortest chain of observation points from `from` to `to` (both included) over
-// the observation-point graph (an edge per map.links pair, weighted by the distance between
-// the points; Dijkstra), or an empty vector when they are not connected or unknown.
+// the observation-point graph (an edge per map.passages pair, or per map.links pair when the
+// map has no passage, weighted by the distance between the points; Dijkstra), or an empty
+// vector when they are not connected or unknown.
 std::vector<std::string> shortestObservationPath(const GlobalMap& map, const std::string& from,
                                                  const std::string& to);
 
@@ -37,7 +38,8 @@ struct MarkerPlan {
 // Plans from `robot` to `destination` (paper §III-D): p_1 nearest the robot, p_last nearest
 // the destination, the shortest path between them; the target is the first point of
 // [p_1, ..., p_last, destination] not yet reached (within `reached_m`), replaced by the next
-// one when it causes a turnaround. Nothing when the map has no point or p_1, p_last are not
+// one when it causes a turnaround (not over walked passages, where every waypoint is kept).
+// Nothing when the map has no point or p_1, p_last are not
 // connected.
 std::optional<MarkerPlan> planMarkerPath(const GlobalMap& map, const Pose2& robot,
                                          const Eigen::Vector2d& destination, double reached_m);

@@ -122,11 +122,17 @@ void readBody(const JsonCursor& c, MapGet&) {
 }
 
 void readBody(const JsonCursor& c, LearnStart& b) {
-    c.rejectUnknownKeys({"type", "id", "modality"});
+    c.rejectUnknownKeys({"type", "id", "modality", "mode"});
     const JsonCursor m = c.child("modality");
     b.modality = m.string();
     if (std::find(kModalities.begin(), kModalities.end(), b.modality) == kModalities.end())
         m.fail("expected one of " + joinNames(kModalities) + ", got " + m.value().dump());
+    if (c.has("mode")) {
+        const JsonCursor mode = c.child("mode");
+        b.mode = mode.string();
+        if (*b.mode != "supervised" && *b.mode != "auto")
+            mode.fail("expected \"supervised\" or \"auto\", got " + mode.value().dump());
+    }
 }
 
 void readBody(const JsonCursor& c, LearnMark& b) {
@@ -220,6 +226,8 @@ void writeBody(Json& j, const Hello& b) {
 }
 void writeBody(Json& j, const LearnStart& b) {
     j["modality"] = b.modality;
+    if (b.mode)
+        j["mode"] = *b.mode;
 }
 void writeBody(Json& j, const LearnMark& b) {
     if (b.crossing)

@@ -64,7 +64,8 @@ struct MapGet {
 struct LearnStart {
     static constexpr std::string_view kType = "learn.start";
     static constexpr bool kCommand = true;
-    std::string modality; // one of kModalities
+    std::string modality;            // one of kModalities
+    std::optional<std::string> mode; // "supervised" or "auto"; absent: the modality's default
     bool operator==(const LearnStart&) const = default;
 };
 // Both optional, each read by its modality: `crossing` labels the landmark under the robot

@@ -16,7 +16,7 @@ void LightsModality::trace(NavTraceEvent event) {
         navTrace_.push_back(std::move(event));
 }
 
-void LightsModality::startLearning() {
+void LightsModality::startLearning(std::string_view) {
     builder_ = std::make_unique<RobotMapBuilder>(host_.backend.camera(), host_.config.builder);
     builder_->addOdometry(host_.backend.time(), host_.backend.odometry());
     // The map being learned is in odometry coordinates: so is the pose telemetry reports while

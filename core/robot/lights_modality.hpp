@@ -21,7 +21,7 @@ class LightsModality final : public Modality {
     explicit LightsModality(ModalityHost host);
 
     std::string_view name() const override { return "lights"; }
-    void startLearning() override;
+    void startLearning(std::string_view mode) override;
     CommandResult mark(const protocol::LearnMark& request, std::uint64_t& ticket) override;
     void tourMark(const std::string& label) override { pendingMark_ = label; }
     CommandResult checkCarryWhileLearning() const override;

@@ -21,31 +21,58 @@ CommandResult MarkersModality::canLearn() const {
     return std::nullopt;
 }
 
-void MarkersModality::startLearning() {
+void MarkersModality::startLearning(std::string_view mode) {
     learning_ = MarkerMap{};
     sweep_.reset();
-    host_.log("info", "learning started (markers): put the robot at an observation point and "
-                      "send learn.mark");
+    auto_ = mode == "auto";
+    explored_ = turning_ = turnedAtStart_ = exploreWalk_ = standing_ = facing_ = toFrom_ =
+        returning_ = false;
+    at_.clear();
+    tried_.clear();
+    goal_.reset();
+    explorer_.reset();
+    exploreStart_.reset();
+    if (!auto_) {
+        host_.log("info", "learning started (markers): put the robot at an observation point "
+                          "and send learn.mark");
+        return;
+    }
+    host_.log("info", "automatic learning started (markers): the robot observes here, then "
+                      "walks toward the codes it sees until no new place is left");
+    startSweep(automaticObservationPointName(learning_.local_maps), "");
+}
+
+void MarkersModality::startSweep(const std::string& point, const std::string& walked_from) {
+    const HeadCameraInfo* head = host_.backend.headCamera();
+    const RuntimeConfig& config = host_.config;
+    sweep_ = std::make_unique<ObservationSweep>(point, sweepYaws(config.markers_nav),
+                                                config.images_per_code, config.code_size,
+                                                head->intrinsics, head->height_m);
+    sweepFrom_ = walked_from;
+    host_.log("info", "head sweep at observation point " + point);
+}
+
+std::optional<std::pair<double, double>> MarkersModality::learningDrive() {
+    // Learning on its own, the humanoid walks by move commands only: teleop is ignored.
+    if (auto_ && !explored_)
+        return std::pair{0.0, 0.0};
+    return std::nullopt;
 }
 
 CommandResult MarkersModality::mark(const protocol::LearnMark& request, std::uint64_t& ticket) {
     ticket = 0;
+    if (auto_)
+        return CommandError{"bad-state", "learn.mark: the robot learns on its own (mode "
+                                         "\"auto\") and chooses its observation points"};
     if (request.crossing && !request.observation_point)
         return CommandError{"bad-request", "learn.mark: markers learning names observation points "
                                            "(\"observation_point\"), not crossings"};
     if (sweep_)
         return CommandError{"bad-state", "a head sweep is already running at observation point " +
                                              sweep_->name()};
-    const HeadCameraInfo* head = host_.backend.headCamera();
     const std::string name = request.observation_point.value_or("");
-    const std::string point =
-        name.empty() ? automaticObservationPointName(learning_.local_maps) : name;
-    const RuntimeConfig& config = host_.config;
-    sweep_ = std::make_unique<ObservationSweep>(point, sweepYaws(config.markers_nav),
-                                                config.images_per_code, config.code_size,
-                                                head->intrinsics, head->height_m);
+    startSweep(name.empty() ? automaticObservationPointName(learning_.local_maps) : name, "");
     ticket = sweepTicket_ = nextTicket_++;
-    host_.log("info", "head sweep at observation point " + point);
     return std::nullopt;
 }
 
@@ -56,6 +83,8 @@ std::optional<std::string> MarkersModality::holdsStill() const {
 }
 
 CommandResult MarkersModality::checkCarryWhileLearning() const {
+    if (auto_ && !explored_)
+        return CommandError{"bad-state", "cannot carry the robot while it learns on its own"};
     if (sweep_)
         return CommandError{"bad-state", "cannot carry the robot during its head sweep"};
     return std::nullopt;
@@ -90,13 +119,19 @@ std::vector<CodeInBody> MarkersModality::codesInBody(const std::vector<DetectedC
 }
 
 void MarkersModality::tickLearning() {
-    if (!sweep_ || headBusy())
+    if (!sweep_) {
+        if (auto_ && !explored_)
+            tickExploring();
+        return;
+    }
+    if (headBusy())
         return;
     if (const auto yaw = sweep_->nextYaw()) {
         sweep_->addImage(lookWithHead(*yaw));
         return;
     }
     LocalMapBuild build = sweep_->finish();
+    build.map.walked_from = sweepFrom_;
     protocol::LearnMarkReply point;
     point.observation_point = sweep_->name();
     for (const auto& c : build.map.codes)
@@ -104,8 +139,15 @@ void MarkersModality::tickLearning() {
     for (const auto& r : build.rejected)
         point.rejected.push_back({r.label, r.reason});
     point.added = !build.map.codes.empty();
+    const size_t mapsBefore = learning_.global_maps.size();
     if (point.added)
         addLocalMap(learning_, build.map);
+    // Learning on its own, a step onto an unchecked line that reaches no mapped code is
+    // undone: the point would start a map of its own, and the robot would be lost in it.
+    const bool unlinked = auto_ && goal_ && goal_->check_line && !toFrom_ &&
+                          (!point.added || learning_.global_maps.size() > mapsBefore);
+    if (unlinked && point.added)
+        removeLocalMap(learning_, build.map.observation_point);
     point.images = std::int64_t(sweep_->images());
     point.global_maps = std::int64_t(learning_.global_maps.size());
     host_.events.push_back(protocol::LearnEvent{"observation-point", protocol::toFields(point)});
@@ -113,8 +155,203 @@ void MarkersModality::tickLearning() {
               "observation point " + sweep_->name() + ": " + std::to_string(point.codes.size()) +
                   " codes mapped, " + std::to_string(point.rejected.size()) + " rejected" +
                   (point.added ? "" : " (not added: no code mapped)"));
-    outcomes_.push_back({sweepTicket_, std::nullopt, std::move(point)});
+    if (!auto_)
+        outcomes_.push_back({sweepTicket_, std::nullopt, std::move(point)});
+    if (unlinked) {
+        host_.log("warning", "observation point " + sweep_->name() +
+                                 " reads no mapped code: discarded, walking back to " +
+                                 goal_->from_point);
+        sweep_.reset();
+        returning_ = true;
+        const Pose2 from = exploreMap_.observation_points.at(goal_->from_point);
+        const double back = (exploreStart_.value_or(Pose2(goal_->spot, 0.0)).t - from.t).norm();
+        // After the turn about and the walk back the robot faces away from the spot.
+        const Eigen::Vector2d away = from.t - goal_->spot;
+        exploreStart_ = Pose2(from.t, std::atan2(away.y(), away.x()));
+        at_ = goal_->from_point;
+        standing_ = false;
+        if (!host_.backend.walk(kPi, back))
+            finishExploring("the robot cannot walk back");
+        return;
+    }
+    if (point.added || at_.empty())
+        at_ = sweep_->name();
+    standing_ = point.added;
     sweep_.reset();
+    if (auto_ && !turnedAtStart_) {
+        // The head sees about 150 degrees either side: turn about once at the start, so that
+        // the first two points see all around.
+        turnedAtStart_ = turning_ = true;
+        if (!host_.backend.walk(kPi, 0.0))
+            finishExploring("the robot cannot turn in place");
+    }
+}
+
+std::optional<MarkerNavRequestKind> MarkersModality::driveNavigator(MarkerNavigator& nav,
+                                                                    bool& walkIssued) {
+    RobotBackend& robot = host_.backend;
+    if (robot.walking())
+        return std::nullopt;
+    if (walkIssued) {
+        walkIssued = false;
+        nav.walkDone();
+        pose_ = nav.estimate();
+    }
+    const MarkerNavRequest req = nav.request();
+    if (req.kind == MarkerNavRequestKind::Done || req.kind == MarkerNavRequestKind::Failed)
+        return req.kind;
+    if (headBusy())
+        return std::nullopt; // the last image is still being processed
+    if (req.kind == MarkerNavRequestKind::Walk) {
+        if (!robot.walk(req.turn, req.distance))
+            return MarkerNavRequestKind::Failed;
+        walkIssued = true;
+        return std::nullopt;
+    }
+    const size_t fixes = nav.result().estimates.size();
+    const auto seen = codesInBody(lookWithHead(req.head_yaw), req.head_yaw);
+    nav.lookResult(seen, robot.time());
+    if (nav.result().estimates.size() > fixes)
+        ++host_.corrections;
+    pose_ = nav.estimate();
+    return std::nullopt;
+}
+
+void MarkersModality::tickExploring() {
+    RobotBackend& robot = host_.backend;
+    if (turning_) {
+        if (robot.walking())
+            return;
+        turning_ = false;
+        startSweep(automaticObservationPointName(learning_.local_maps), at_);
+        return;
+    }
+    if (returning_) {
+        if (robot.walking())
+            return;
+        returning_ = false;
+        chooseGoal();
+        return;
+    }
+    if (facing_) {
+        if (robot.walking())
+            return;
+        facing_ = false;
+        checkLineAndGo();
+        return;
+    }
+    if (explorer_) {
+        const auto end = driveNavigator(*explorer_, exploreWalk_);
+        if (!end)
+            return;
+        exploreStart_ = explorer_->estimate();
+        const bool reached = *end == MarkerNavRequestKind::Done;
+        const std::string failure = explorer_->result().failure;
+        explorer_.reset();
+        standing_ = false;
+        if (reached && toFrom_) {
+            // At the goal's point: face the unchecked line, then let the sonars judge it.
+            toFrom_ = false;
+            at_ = goal_->from_point;
+            faceSpot();
+            return;
+        }
+        tried_.insert({goal_->from_point, goal_->code});
+        if (reached) {
+            startSweep(automaticObservationPointName(learning_.local_maps), goal_->from_point);
+            return;
+        }
+        host_.log("warning", "could not reach the place near code " + goal_->code + " from " +
+                                 goal_->from_point + ": " + failure);
+        if (exploreStart_)
+            if (const auto near = closestObservationPoint(exploreMap_, exploreStart_->t))
+                at_ = *near;
+    }
+    chooseGoal();
+}
+
+std::optional<Pose2> MarkersModality::explorePose() const {
+    // Standing at point at_ (just observed there), the robot's pose is that point's; else the
+    // last walk's estimate (none: the next navigator relocalizes with a sweep first).
+    if (standing_ && exploreMap_.observation_points.count(at_))
+        return exploreMap_.observation_points.at(at_);
+    return exploreStart_;
+}
+
+void MarkersModality::chooseGoal() {
+    if (at_.empty())
+        return finishExploring("no code seen from the start, either way");
+    const int limit = host_.config.markers_explore.max_points;
+    if (int(learning_.local_maps.size()) >= limit)
+        return finishExploring("the limit of " + std::to_string(limit) + " observation points");
+    goal_ = nextExploreGoal(learning_, at_, tried_, host_.config.markers_explore);
+    if (!goal_)
+        return finishExploring("");
+    exploreMap_ = learning_.global_maps[goal_->global_map];
+    toFrom_ = false;
+    if (goal_->check_line) {
+        if (standing_ && at_ == goal_->from_point)
+            return faceSpot();
+        toFrom_ = true; // first to the point the line starts from
+        startWalk(exploreMap_.observation_points.at(goal_->from_point).t);
+        return;
+    }
+    startWalk(goal_->spot);
+}
+
+void MarkersModality::startWalk(const Eigen::Vector2d& to) {
+    MarkerNavParams params = host_.config.markers_nav;
+    params.arrival_tolerance_m = std::max(params.arrival_tolerance_m, 0.3);
+    explorer_ = std::make_unique<MarkerNavigator>(exploreMap_, explorePose(), to, params,
+                                                  host_.backend.time());
+    exploreWalk_ = false;
+    host_.log("info", "walking from " + goal_->from_point + " toward " + goal_->code);
+}
+
+void MarkersModality::faceSpot() {
+    const std::optional<Pose2> pose = explorePose();
+    if (!pose) {
+        tried_.insert({goal_->from_point, goal_->code});
+        return chooseGoal();
+    }
+    const Eigen::Vector2d to = goal_->spot - pose->t;
+    const double turn = angleDiff(std::atan2(to.y(), to.x()), pose->theta);
+    exploreStart_ = Pose2(pose->t, pose->theta + turn);
+    standing_ = false;
+    facing_ = true;
+    if (!host_.backend.walk(turn, 0.0))
+        finishExploring("the robot cannot turn in place");
+}
+
+void MarkersModality::checkLineAndGo() {
+    const double line = (goal_->spot - exploreStart_->t).norm();
+    const std::optional<double> range = host_.backend.sonarRange();
+    if (!range || *range < line + 0.3) {
+        tried_.insert({goal_->from_point, goal_->code});
+        host_.log("info", range ? "the sonars hear an obstacle " + std::to_string(*range) +
+                                      " m ahead, toward " + goal_->code + ": not walking there"
+                                : "no sonar to check the way toward " + goal_->code);
+        return chooseGoal();
+    }
+    startWalk(goal_->spot);
+}
+
+void MarkersModality::finishExploring(const std::string& why) {
+    explored_ = true;
+    explorer_.reset();
+    size_t codes = 0;
+    for (const auto& g : learning_.global_maps)
+        codes += g.codes.size();
+    nlohmann::ordered_json fields{{"observation_points", learning_.local_maps.size()},
+                                  {"global_maps", learning_.global_maps.size()},
+                                  {"codes", codes}};
+    if (!why.empty())
+        fields["stopped"] = why;
+    host_.events.push_back(protocol::LearnEvent{"explored", fields});
+    host_.log(why.empty() ? "info" : "warning",
+              "automatic learning done: " + std::to_string(learning_.local_maps.size()) +
+                  " observation points, " + std::to_string(codes) + " codes" +
+                  (why.empty() ? " (no place left to observe from)" : " (stopped: " + why + ")"));
 }
 
 CommandResult MarkersModality::canStopLearning() const {
@@ -153,6 +390,8 @@ std::optional<MarkerNavResult> MarkersModality::navResult() const {
 }
 
 void MarkersModality::abandonLearning() {
+    explorer_.reset();
+    auto_ = explored_ = turning_ = facing_ = toFrom_ = returning_ = false;
     if (sweep_) {
         outcomes_.push_back({sweepTicket_,
                              CommandError{"bad-state", "emergency stop: the head sweep at " +
@@ -227,37 +466,16 @@ CommandResult MarkersModality::startMission(const std::string& id) {
 }
 
 std::optional<MissionEnd> MarkersModality::tickNavigating() {
-    RobotBackend& robot = host_.backend;
-    if (robot.walking())
-        return std::nullopt;
-    if (walkIssued_) {
-        walkIssued_ = false;
-        navigator_->walkDone();
-        pose_ = navigator_->estimate();
-    }
-    const MarkerNavRequest req = navigator_->request();
-    if (req.kind == MarkerNavRequestKind::Done)
-        return MissionEnd{protocol::MissionState::Done, ""};
-    if (req.kind == MarkerNavRequestKind::Failed)
-        return MissionEnd{protocol::MissionState::Failed, navigator_->result().failure};
-    if (headBusy())
-        return std::nullopt; // the last image is still being processed
-    if (req.kind == MarkerNavRequestKind::Walk) {
-        if (!robot.walk(req.turn, req.distance))
-            return MissionEnd{protocol::MissionState::Failed,
-                              "the robot cannot execute a move command"};
-        walkIssued_ = true;
-        return std::nullopt;
-    }
-    const size_t fixes = navigator_->result().estimates.size();
-    const auto seen = codesInBody(lookWithHead(req.head_yaw), req.head_yaw);
-    navigator_->lookResult(seen, robot.time());
-    if (navigator_->result().estimates.size() > fixes)
-        ++host_.corrections;
-    pose_ = navigator_->estimate();
+    const auto end = driveNavigator(*navigator_, walkIssued_);
     if (pose_ && startDistance_ == 0.0)
         startDistance_ = (pose_->t - navigator_->destination()).norm();
-    return std::nullopt;
+    if (!end)
+        return std::nullopt;
+    if (*end == MarkerNavRequestKind::Done)
+        return MissionEnd{protocol::MissionState::Done, ""};
+    const std::string& failure = navigator_->result().failure;
+    return MissionEnd{protocol::MissionState::Failed,
+                      failure.empty() ? "the robot cannot execute a move command" : failure};
 }
 
 void MarkersModality::endMission() {

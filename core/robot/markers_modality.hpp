@@ -1,6 +1,7 @@
 #pragma once
 
 #include "markers/code_detector.hpp"
+#include "markers/marker_explorer.hpp"
 #include "markers/marker_map.hpp"
 #include "markers/marker_mission.hpp"
 #include "markers/marker_navigation.hpp"
@@ -21,11 +22,13 @@ class MarkersModality final : public Modality {
 
     std::string_view name() const override { return "markers"; }
     CommandResult canLearn() const override;
-    void startLearning() override;
+    std::vector<std::string_view> learnModes() const override { return {"supervised", "auto"}; }
+    void startLearning(std::string_view mode) override;
     CommandResult mark(const protocol::LearnMark& request, std::uint64_t& ticket) override;
     std::optional<std::string> holdsStill() const override;
     CommandResult checkCarryWhileLearning() const override;
     void tickLearning() override;
+    std::optional<std::pair<double, double>> learningDrive() override;
     CommandResult canStopLearning() const override;
     CommandResult stopLearning(std::string& mapId) override;
     void abandonLearning() override;
@@ -48,7 +51,31 @@ class MarkersModality final : public Modality {
     // What the navigator did in the running mission, else in the last one; nothing before any.
     std::optional<MarkerNavResult> navResult() const;
 
+    // Automatic learning: whether it runs, and whether it has ended (no goal left).
+    bool learningAuto() const { return auto_; }
+    bool explored() const { return explored_; }
+
   private:
+    // Starts the head sweep at a new observation point; `walked_from` is the point the robot
+    // walked from in a straight line (empty: brought by the operator).
+    void startSweep(const std::string& point, const std::string& walked_from);
+    // One control period of automatic learning between sweeps: turn, walk, choose a goal.
+    void tickExploring();
+    // Picks the next goal and starts toward it, or ends the learning.
+    void chooseGoal();
+    // Starts the navigator toward `to` (the exploration map's frame) from explorePose().
+    void startWalk(const Eigen::Vector2d& to);
+    // Turns the robot toward the goal's spot (for the sonars).
+    void faceSpot();
+    // Walks to the goal's spot if the sonars find the line free, else tries another goal.
+    void checkLineAndGo();
+    // Where the robot is in the exploration map: its point's pose, or the last walk's estimate.
+    std::optional<Pose2> explorePose() const;
+    // Ends automatic learning (event "explored"), saying why.
+    void finishExploring(const std::string& why);
+    // Runs one request of `nav` (walk or look); returns the request kind once it is Done or
+    // Failed, nothing while it goes on.
+    std::optional<MarkerNavRequestKind> driveNavigator(MarkerNavigator& nav, bool& walkIssued);
     // Takes one head image at `yaw`; returns its decoded codes and charges the processing time.
     std::vector<DetectedCode> lookWithHead(double yaw);
     std::vector<CodeInBody> codesInBody(const std::vector<DetectedCode>& codes, double yaw) const;
@@ -69,6 +96,23 @@ class MarkersModality final : public Modality {
     bool walkIssued_ = false;
     double startDistance_ = 0.0;
     std::optional<Pose2> pose_; // last fix, carried by the moves since
+
+    // Automatic learning (learn.start mode "auto").
+    bool auto_ = false, explored_ = false;
+    bool turning_ = false; // the turn about at the start point is under way
+    bool turnedAtStart_ = false;
+    bool standing_ = false;  // at point at_ since its sweep (not walked off and lost)
+    bool facing_ = false;    // turning toward an unchecked line
+    bool toFrom_ = false;    // walking to the point an unchecked line starts from
+    bool returning_ = false; // walking back from a point that linked to nothing
+    std::string at_;         // the observation point the robot stands at (or last stood at)
+    std::string sweepFrom_;  // walked_from of the sweep running
+    ExploreTried tried_;
+    std::optional<MarkerExploreGoal> goal_;
+    GlobalMap exploreMap_; // the navigator's map while walking to goal_
+    std::unique_ptr<MarkerNavigator> explorer_;
+    bool exploreWalk_ = false;
+    std::optional<Pose2> exploreStart_; // where the next walk starts from (nothing: relocalize)
 };
 
 } // namespace waymark

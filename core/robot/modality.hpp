@@ -45,8 +45,12 @@ class Modality {
     // --- Learning
     // Refuses learning when this robot cannot learn this modality (e.g. it has no head camera).
     virtual CommandResult canLearn() const { return std::nullopt; }
-    // Begins a new map; the current map stays until stopLearning succeeds.
-    virtual void startLearning() = 0;
+    // The ways this modality learns (learn.start "mode"), the default first: "supervised" (the
+    // operator brings the robot to each place), "auto" (it explores by itself).
+    virtual std::vector<std::string_view> learnModes() const { return {"supervised"}; }
+    // Begins a new map in `mode` (one of learnModes); the current map stays until stopLearning
+    // succeeds.
+    virtual void startLearning(std::string_view mode) = 0;
     // learn.mark with the fields this modality names. `ticket` stays 0 when the command is done
     // at once; otherwise its outcome comes later from takeMarkOutcomes() under `ticket`.
     virtual CommandResult mark(const protocol::LearnMark& request, std::uint64_t& ticket) = 0;

@@ -91,6 +91,11 @@ class RobotBackend {
     }
     // Returns whether a move started by walk() is still under way.
     virtual bool walking() const { return false; }
+    // Returns the distance (m) to the nearest obstacle in the chest sonars' cone straight ahead
+    // (NAO: two sonars, readings 0.25-2.55 m), kSonarMax when nothing is in range; nothing
+    // when the robot has no sonar.
+    virtual std::optional<double> sonarRange() const { return std::nullopt; }
+    static constexpr double kSonarMax = 2.55;
     // Stops a move at once (emergency stop); the robot stays where it is.
     virtual void stopWalk() {}
 

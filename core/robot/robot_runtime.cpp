@@ -115,7 +115,7 @@ void RobotRuntime::makeCurrent(Modality* m) {
     current_ = m;
 }
 
-CommandResult RobotRuntime::startLearning(const std::string& modality) {
+CommandResult RobotRuntime::startLearning(const std::string& modality, const std::string& mode) {
     const auto it = std::find_if(modalities_.begin(), modalities_.end(),
                                  [&](const auto& m) { return m->name() == modality; });
     if (it == modalities_.end()) {
@@ -125,6 +125,14 @@ CommandResult RobotRuntime::startLearning(const std::string& modality) {
         return CommandError{"bad-request",
                             "modality \"" + modality + "\" is not supported (" + names + ")"};
     }
+    const auto modes = (*it)->learnModes();
+    if (!mode.empty() && std::find(modes.begin(), modes.end(), mode) == modes.end()) {
+        std::string names;
+        for (const auto m : modes)
+            names += (names.empty() ? "\"" : ", \"") + std::string(m) + "\"";
+        return CommandError{"bad-request",
+                            modality + " learns in mode " + names + ", not \"" + mode + "\""};
+    }
     if (const auto refused = (*it)->canLearn())
         return refused;
     if (state_ != RobotState::Idle && state_ != RobotState::Stopped)
@@ -132,7 +140,7 @@ CommandResult RobotRuntime::startLearning(const std::string& modality) {
                             "cannot start learning while " + std::string(toString(state_))};
     learning_ = it->get();
     tourRunning_ = false;
-    learning_->startLearning();
+    learning_->startLearning(mode.empty() ? modes.front() : std::string_view(mode));
     state_ = RobotState::Learning;
     return std::nullopt;
 }

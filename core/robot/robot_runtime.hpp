@@ -41,7 +41,7 @@ class RobotRuntime {
     void tick();
 
     // Starts learning a new map of `modality` ("lights", "markers").
-    CommandResult startLearning(const std::string& modality);
+    CommandResult startLearning(const std::string& modality, const std::string& mode = "");
     // learn.mark: the learning modality reads the field it names (a crossing label for lights,
     // an observation point for markers, whose sweep runs over the next ticks). When accepted,
     // `ticket` is 0 for a command done at once, else its outcome comes from takeMarkOutcomes();

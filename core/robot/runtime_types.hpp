@@ -3,6 +3,7 @@
 #include "geometry/pose2.hpp"
 #include "lights/robot_map_builder.hpp"
 #include "markers/code_detector.hpp"
+#include "markers/marker_explorer.hpp"
 #include "markers/marker_navigation.hpp"
 #include "nav/mission_executor.hpp"
 #include "protocol/messages.hpp"
@@ -41,6 +42,7 @@ struct RuntimeConfig {
     RobotMapBuilderParams builder;
     // Markers modality (a humanoid with a head camera).
     MarkerNavParams markers_nav; // move length, head yaw limit, sweep yaws
+    MarkerExploreParams markers_explore; // automatic learning: approach distance, point limit
     int images_per_code = 15;    // images averaged per code at an observation point (paper: 15)
     double code_size = 0.08;     // printed side of the codes, m
     double head_image_s = 0.25;  // robot time to process one head image

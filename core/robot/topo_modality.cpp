@@ -15,7 +15,7 @@ CommandResult TopoModality::canLearn() const {
     return std::nullopt;
 }
 
-void TopoModality::startLearning() {
+void TopoModality::startLearning(std::string_view) {
     explorer_ = std::make_unique<TopoExplorer>(host_.config.topo.explorer);
     exploreFrom_ = host_.travelled;
     exploredAll_ = false;

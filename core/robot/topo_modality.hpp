@@ -33,7 +33,8 @@ class TopoModality final : public Modality {
 
     std::string_view name() const override { return "topo"; }
     CommandResult canLearn() const override;
-    void startLearning() override;
+    std::vector<std::string_view> learnModes() const override { return {"auto"}; }
+    void startLearning(std::string_view mode) override;
     CommandResult mark(const protocol::LearnMark& request, std::uint64_t& ticket) override;
     void tickLearning() override {}
     std::optional<std::pair<double, double>> learningDrive() override;

@@ -34,6 +34,9 @@ MarkersCameraSpec parseCamera(const JsonCursor& c) {
     return cam;
 }
 
+// Reads the scenario's tasks into `spec` and returns it.
+MarkersSpec parseMarkersTasks(const JsonCursor& root, MarkersSpec spec);
+
 } // namespace
 
 MarkersSpec parseMarkersSpec(const JsonCursor& root, const World& world) {
@@ -73,11 +76,29 @@ MarkersSpec parseMarkersSpec(const JsonCursor& root, const World& world) {
     if (robot.wear.empty())
         robot.wear.push_back({"robot"}); // a robot without wear
     const JsonCursor learn = root.requireObject("learn");
-    learn.rejectUnknownKeys({"observation_points", "images_per_code"});
+    learn.rejectUnknownKeys({"mode", "start", "observation_points", "images_per_code"});
     const std::int64_t n = learn.optionalInteger("images_per_code", 15);
     if (n < 1 || n > 1000)
         learn.child("images_per_code").fail("must be between 1 and 1000, got " + std::to_string(n));
     spec.learn.images_per_code = static_cast<int>(n);
+    if (learn.has("mode")) {
+        const JsonCursor mode = learn.child("mode");
+        const std::string m = mode.string();
+        if (m != "supervised" && m != "auto")
+            mode.fail("expected \"supervised\" or \"auto\", got " + mode.value().dump());
+        spec.learn.automatic = m == "auto";
+    }
+    if (spec.learn.automatic) {
+        // The robot explores from where it stands; it chooses its observation points.
+        if (learn.has("observation_points"))
+            learn.child("observation_points")
+                .fail("automatic learning chooses its own observation points: leave them out");
+        spec.learn.start = readPose(learn.child("start"), true);
+        return parseMarkersTasks(root, spec);
+    }
+    if (learn.has("start"))
+        learn.child("start").fail("only automatic learning (\"mode\": \"auto\") starts "
+                                  "from a pose; supervised learning visits observation_points");
     const JsonCursor points = learn.requireArray("observation_points");
     if (points.size() == 0)
         points.fail("needs at least one observation point");
@@ -93,6 +114,12 @@ MarkersSpec parseMarkersSpec(const JsonCursor& root, const World& world) {
                         wrapAngle(p.optionalNumber("theta", 0.0)));
         spec.learn.observation_points.push_back(op);
     }
+    return parseMarkersTasks(root, spec);
+}
+
+namespace {
+
+MarkersSpec parseMarkersTasks(const JsonCursor& root, MarkersSpec spec) {
     const JsonCursor tasks = root.requireArray("tasks");
     for (const JsonCursor& t : tasks.items()) {
         t.expectObject();
@@ -110,5 +137,7 @@ MarkersSpec parseMarkersSpec(const JsonCursor& root, const World& world) {
     }
     return spec;
 }
+
+} // namespace
 
 } // namespace waymark

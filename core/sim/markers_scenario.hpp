@@ -45,7 +45,9 @@ struct ObservationPointSpec {
 };
 
 struct MarkersLearnSpec {
-    std::vector<ObservationPointSpec> observation_points;
+    bool automatic = false; // "mode": "auto": the robot explores from `start` by itself
+    Pose2 start;            // automatic learning's start pose
+    std::vector<ObservationPointSpec> observation_points; // supervised learning's points
     int images_per_code = 15; // the paper's 15
 };
 

@@ -4,6 +4,8 @@
 #include "markers/marker_mission.hpp"
 #include "markers/marker_navigation.hpp"
 #include "robot/robot_runtime.hpp"
+#include "sim/code_placement_world.hpp"
+#include "sim/corridor_walls.hpp"
 #include "sim/scenario_runtime_config.hpp"
 #include "sim/sim_backend.hpp"
 
@@ -71,6 +73,70 @@ protocol::LearnMarkReply learnPoint(SimRobot& robot, const ObservationPointSpec&
             }
     }
     throw std::runtime_error("the head sweep at " + point.name + " did not end");
+}
+
+// One observation point as the learning reply described it.
+Json pointReport(const protocol::LearnMarkReply& reply) {
+    Json codes = Json::array();
+    for (const auto& c : reply.codes)
+        codes.push_back(c);
+    return {{"name", reply.observation_point},
+            {"codes", codes},
+            {"rejected", reply.rejected.size()},
+            {"added", reply.added},
+            {"global_maps", reply.global_maps}};
+}
+
+// Lets the robot learn on its own (learn.start mode "auto") from `start` until it reports
+// "explored"; returns the points it made, in order, and why it stopped ("" when explored).
+Json learnAutomatically(SimRobot& robot, const Pose2& start, std::string& stopped,
+                        const MarkersProgressFn& say) {
+    RobotRuntime& rt = *robot.runtime;
+    carry(robot, start);
+    require(rt.startLearning("markers", "auto"), "learn.start (auto)");
+    Json points = Json::array();
+    // A day of robot time: far more than any building of the samples needs.
+    const double limit = rt.time() + 86400.0;
+    stopped = "no \"explored\" event within a day of robot time";
+    while (rt.time() < limit) {
+        rt.tick();
+        bool done = false;
+        for (const RuntimeEvent& event : rt.takeEvents())
+            if (const auto* log = std::get_if<protocol::LogEvent>(&event); log && say) {
+                say("  robot " + std::to_string(int(rt.time())) + " s: " + log->message);
+            } else if (const auto* ev = std::get_if<protocol::LearnEvent>(&event)) {
+                if (ev->state == "observation-point")
+                    points.push_back(pointReport(protocol::parseLearnMarkReply(ev->details)));
+                if (ev->state == "explored") {
+                    stopped = ev->details.value("stopped", "");
+                    done = true;
+                }
+            }
+        if (done)
+            break;
+    }
+    return points;
+}
+
+// Counts the times the robot's true path crossed a wall since robot time `from` (evaluation:
+// the simulated humanoid walks through walls; a learning that does is wrong), and the first.
+Json wallCrossings(const SimBackend& sim, double from) {
+    std::vector<PlacementWall> walls;
+    for (const auto& w : worldWalls(sim.world()))
+        walls.push_back({w.a, w.b});
+    int count = 0;
+    Json first = nullptr;
+    const auto& trace = sim.trueTrace();
+    for (size_t i = 1; i < trace.size(); ++i) {
+        if (trace[i].first < from)
+            continue;
+        const Eigen::Vector2d a = trace[i - 1].second.t, b = trace[i].second.t;
+        if ((a - b).norm() > 0 && crossesWall(walls, a, b)) {
+            if (count++ == 0)
+                first = {{"x", a.x()}, {"y", a.y()}, {"t", trace[i].first}};
+        }
+    }
+    return {{"count", count}, {"first_at", first}};
 }
 
 struct TaskDrive {
@@ -189,22 +255,32 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
     };
     MarkersRunOutput out;
 
-    // --- Learning: the operator carries the robot to each observation point and sends learn.mark.
+    // --- Learning: the operator carries the robot to each observation point and sends
+    // learn.mark, or the robot explores on its own.
     SimRobot learner = makeRobot(scenario, scenario.seed, 0);
     RobotRuntime& learning = *learner.runtime;
-    require(learning.startLearning("markers"), "learn.start");
     const double learnStart = learning.time();
     Json rejected = Json::array();
+    Json points = Json::array();
     std::int64_t images = 0;
-    for (const auto& point : spec.learn.observation_points) {
-        say("learning at observation point " + point.name);
-        const protocol::LearnMarkReply reply = learnPoint(learner, point);
-        for (const auto& r : reply.rejected)
-            rejected.push_back(
-                {{"observation_point", point.name}, {"label", r.label}, {"reason", r.reason}});
-        images += reply.images;
+    std::string stopped;
+    if (spec.learn.automatic) {
+        say("learning automatically");
+        points = learnAutomatically(learner, spec.learn.start, stopped, progress);
+    } else {
+        require(learning.startLearning("markers"), "learn.start");
+        for (const auto& point : spec.learn.observation_points) {
+            say("learning at observation point " + point.name);
+            const protocol::LearnMarkReply reply = learnPoint(learner, point);
+            for (const auto& r : reply.rejected)
+                rejected.push_back(
+                    {{"observation_point", point.name}, {"label", r.label}, {"reason", r.reason}});
+            images += reply.images;
+            points.push_back(pointReport(reply));
+        }
     }
     const double learnDuration = learning.time() - learnStart;
+    const Json crossings = wallCrossings(*learner.sim, learnStart);
     std::string mapId;
     // No point with a mapped code: the map stays empty and every task reports it.
     if (!learning.stopLearning(mapId))
@@ -228,10 +304,15 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                           {"codes_mapped", mapped.size()},
                           {"mean_code_error_m", errorCount ? errorSum / errorCount : 0.0},
                           {"global_maps", out.map.global_maps.size()},
-                          {"observation_points", spec.learn.observation_points.size()},
+                          {"observation_points", out.map.local_maps.size()},
                           {"images", images},
                           {"duration_s", learnDuration},
-                          {"rejected_codes", rejected}};
+                          {"rejected_codes", rejected},
+                          {"mode", spec.learn.automatic ? "auto" : "supervised"},
+                          {"points", points},
+                          {"wall_crossings", crossings}};
+    if (spec.learn.automatic && !stopped.empty())
+        report["learning"]["stopped"] = stopped;
 
     // --- Tasks.
     Json tasks = Json::array();

@@ -6,6 +6,7 @@
 #include "sim/learning_evaluation.hpp"
 #include "sim/learning_run.hpp"
 #include "sim/light_faults.hpp"
+#include "sim/wall_raycast.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -44,6 +45,7 @@ SimBackend::SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpe
         }
         steps_ = std::make_unique<StepModel>(steps, Gait{m->robot.walk_speed, m->robot.turn_speed},
                                              seed * 7919u + 13u);
+        walls_ = worldWalls(scenario_.world); // the sonars' echoes
     }
     if (const auto& t = scenario_.topo) {
         // The wheeled robot starts where exploration starts, facing its corridor.
@@ -57,6 +59,23 @@ SimBackend::SimBackend(const Scenario& scenario, unsigned seed, CeilingCameraSpe
     }
     robot_ = std::make_unique<DiffDriveRobot>(scenario_.robot, start, seed);
     truth_.push_back({0.0, start});
+}
+
+std::optional<double> SimBackend::sonarRange() const {
+    if (!steps_)
+        return std::nullopt;
+    // Nine rays over +-20 degrees, as the two overlapping cones of the chest sonars.
+    const Pose2 p = robot_->truePose();
+    const Eigen::Vector2d fwd(std::cos(p.theta), std::sin(p.theta)), right(fwd.y(), -fwd.x());
+    const double halfCone = 20.0 * kPi / 180.0;
+    std::vector<ColumnHit> hits;
+    castWallColumns(walls_, p.t, fwd, right, 9, 4.0, 4.0 / std::tan(halfCone), hits);
+    double nearest = kSonarMax;
+    for (size_t u = 0; u < hits.size(); ++u) {
+        const double off = (double(u) - 4.0) / (4.0 / std::tan(halfCone));
+        nearest = std::min(nearest, hits[u].depth * std::sqrt(1.0 + off * off));
+    }
+    return std::max(0.25, nearest);
 }
 
 DepthFrame SimBackend::captureDepth(int firstRow, int rows) {

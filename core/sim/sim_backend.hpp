@@ -33,6 +33,8 @@ class SimBackend : public RobotBackend, public SimulationFacet {
 
     // A markers scenario's humanoid: its head camera and moves (step model of its wear entry).
     const HeadCameraInfo* headCamera() const override { return head_ ? &headInfo_ : nullptr; }
+    // The humanoid's chest sonars: the nearest wall within 20 degrees of straight ahead.
+    std::optional<double> sonarRange() const override;
     HeadImage captureHead(double head_yaw) override;
     bool walk(double turn, double distance) override;
     bool walking() const override { return moving_; }
@@ -64,6 +66,8 @@ class SimBackend : public RobotBackend, public SimulationFacet {
     const std::set<std::string>& worldLightsPassed() const { return passed_; }
     double distanceTravelled() const { return robot_->distanceTravelled(); }
     const World& world() const { return scenario_.world; }
+    // The true pose at every drive step since start-up (robot time, pose).
+    const std::vector<std::pair<double, Pose2>>& trueTrace() const { return truth_; }
 
   private:
     Scenario scenario_;

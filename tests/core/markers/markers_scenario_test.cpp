@@ -118,3 +118,49 @@ TEST(MarkersScenario, HeadImagesUseTheRobotFrameDetector) {
     const MarkersRunOutput out = runMarkersScenario(s);
     EXPECT_EQ(out.report["learning"]["codes_mapped"], 0) << out.report["learning"].dump();
 }
+
+// Automatic learning (learn.mode "auto"): the robot starts at one end of the corridor and
+// chooses its own points; it maps every code, as the supervised tour does, in one global map,
+// without walking through a wall, and the map is good enough to reach the goal.
+TEST(MarkersScenario, AutomaticLearningMapsEveryCodeOfTheCorridor) {
+    auto j = nlohmann::ordered_json::parse(
+        std::ifstream(WAYMARK_TEST_DATA_DIR "/markers_scenarios/corridor-mini.scenario.json"));
+    j["learn"] = {{"mode", "auto"}, {"start", {0.5, 0.0, 0.0}}, {"images_per_code", 15}};
+    const Scenario s = parseScenario(j, WAYMARK_TEST_DATA_DIR "/markers_scenarios/auto.json",
+                                     WAYMARK_TEST_DATA_DIR "/markers_scenarios");
+    ASSERT_TRUE(s.markers->learn.automatic);
+    const MarkersRunOutput out = runMarkersScenario(s);
+    const auto& l = out.report["learning"];
+    EXPECT_EQ(l["mode"], "auto");
+    EXPECT_EQ(l["codes_mapped"], 7) << l.dump();
+    EXPECT_EQ(l["global_maps"], 1);
+    EXPECT_LT(l["mean_code_error_m"].get<double>(), 0.03);
+    EXPECT_EQ(l["wall_crossings"]["count"], 0) << l["wall_crossings"].dump();
+    EXPECT_FALSE(l.contains("stopped")) << l.dump(); // it ended because nothing was left
+    // Its own names, more than the start's two (the start and the turn about).
+    ASSERT_GE(l["points"].size(), 3u);
+    EXPECT_EQ(l["points"][0]["name"], "P1");
+    EXPECT_EQ(out.map.local_maps[1].walked_from, "P1");
+    ASSERT_FALSE(out.map.global_maps[0].passages.empty());
+    const auto& run = out.report["tasks"][0]["runs"][0];
+    EXPECT_TRUE(run["reached"].get<bool>()) << run.dump();
+}
+
+TEST(MarkersScenario, AutomaticLearningFieldsAreChecked) {
+    auto j = sampleJson();
+    j["learn"]["mode"] = "auto";
+    EXPECT_NE(parseError(j).find("/learn/observation_points: automatic learning chooses its own "
+                                 "observation points"),
+              std::string::npos)
+        << parseError(j);
+    j["learn"].erase("observation_points");
+    EXPECT_NE(parseError(j).find("/learn/start"), std::string::npos) << parseError(j);
+    j["learn"]["mode"] = "roaming";
+    EXPECT_NE(parseError(j).find("/learn/mode: expected \"supervised\" or \"auto\""),
+              std::string::npos)
+        << parseError(j);
+    j = sampleJson();
+    j["learn"]["start"] = {0, 0};
+    EXPECT_NE(parseError(j).find("/learn/start: only automatic learning"), std::string::npos)
+        << parseError(j);
+}

@@ -27,6 +27,7 @@ endforeach()
 waymark_add_test(marker_map_test core/markers/head_geometry_test.cpp
   core/markers/code_averaging_test.cpp core/markers/global_map_test.cpp
   core/markers/map_adjustment_test.cpp core/markers/code_placement_test.cpp
+  core/markers/marker_explorer_test.cpp
   core/markers/marker_localization_test.cpp core/markers/marker_path_test.cpp
   core/markers/marker_navigation_test.cpp core/markers/marker_map_io_test.cpp
   core/markers/observation_sweep_test.cpp

@@ -136,6 +136,8 @@ TEST(MessagesTest, FieldValidationMessages) {
          "learn.start: /modality: expected a string, got number"},
         {R"({"type":"learn.start","id":1,"modality":"sonar"})",
          "learn.start: /modality: expected one of lights, markers, topo, got \"sonar\""},
+        {R"({"type":"learn.start","id":1,"modality":"markers","mode":"roam"})",
+         "learn.start: /mode: expected \"supervised\" or \"auto\", got \"roam\""},
         // learn.mark
         {R"({"type":"learn.mark","id":1,"observation_point":""})",
          "learn.mark: /observation_point: must not be empty"},
@@ -218,6 +220,8 @@ TEST(MessagesTest, ParsesEveryRequest) {
         {R"({"type":"map.get","id":1})", MapGet{}},
         {R"({"type":"learn.start","id":1,"modality":"lights"})", LearnStart{"lights"}},
         {R"({"type":"learn.start","id":1,"modality":"markers"})", LearnStart{"markers"}},
+        {R"({"type":"learn.start","id":1,"modality":"markers","mode":"auto"})",
+         LearnStart{"markers", "auto"}},
         {R"({"type":"learn.mark","id":1,"crossing":"C"})", LearnMark{"C", std::nullopt}},
         {R"({"type":"learn.mark","id":1,"observation_point":"P1"})", LearnMark{std::nullopt, "P1"}},
         // Markers learning names the point itself ("P<n>").

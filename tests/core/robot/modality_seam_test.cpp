@@ -18,7 +18,7 @@ class CountingModality final : public Modality {
   public:
     explicit CountingModality(const ModalityHost& host) : host_(host) {}
     std::string_view name() const override { return "counting"; }
-    void startLearning() override { marks_ = 0, learnTicks = 0; }
+    void startLearning(std::string_view) override { marks_ = 0, learnTicks = 0; }
     CommandResult mark(const protocol::LearnMark& request, std::uint64_t& ticket) override {
         if (!request.crossing)
             return CommandError{"bad-request", "counting marks need a crossing"};
@@ -99,6 +99,13 @@ TEST(ModalitySeam, AThirdModalityIsLearnedMappedAndNavigatedThroughTheRuntime) {
     const auto topo = rt.startLearning("topo");
     ASSERT_TRUE(topo);
     EXPECT_EQ(topo->message, "topological learning needs a depth camera; this robot has none");
+    // A mode the modality does not learn in is refused by name, before anything starts.
+    const auto mode = rt.startLearning("lights", "auto");
+    ASSERT_TRUE(mode);
+    EXPECT_EQ(mode->code, "bad-request");
+    EXPECT_EQ(mode->message, "lights learns in mode \"supervised\", not \"auto\"");
+    EXPECT_EQ(rt.startLearning("topo", "supervised")->message,
+              "topo learns in mode \"auto\", not \"supervised\"");
 
     // Learning: the runtime hands marks and ticks to the modality it selected by name.
     ASSERT_FALSE(rt.startLearning("counting"));
