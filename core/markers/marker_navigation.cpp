@@ -120,6 +120,8 @@ void MarkerNavigator::decide() {
     action_ = nextMarkerAction(map_, estimate_, destination_, params_);
     switch (action_.kind) {
     case MarkerNavActionKind::Arrived:
+        if (params_.confirm_looks > 0 && !confirmed_)
+            return startConfirm();
         result_.reached = true;
         result_.arrived_blind = blind_ > 0;
         return finish(MarkerNavRequestKind::Done);
@@ -143,9 +145,54 @@ void MarkerNavigator::decide() {
     }
 }
 
+void MarkerNavigator::startConfirm() {
+    const auto code = bestCodeToLookAt(map_, *estimate_, params_);
+    if (!code) {
+        if (blind_ > 0)
+            return finish(MarkerNavRequestKind::Failed,
+                          "arrival not confirmed: on dead reckoning, and no mapped code is "
+                          "readable from the destination");
+        result_.reached = true; // the fix that said so is all there is
+        return finish(MarkerNavRequestKind::Done);
+    }
+    phase_ = Phase::Confirm;
+    confirmCode_ = code->label;
+    confirmFixes_.clear();
+    confirmLooks_ = 0;
+    request_ = {MarkerNavRequestKind::Look, code->head_yaw};
+}
+
+void MarkerNavigator::confirmLook(const std::vector<CodeInBody>& seen, double now) {
+    ++result_.looks;
+    ++confirmLooks_;
+    if (const auto f = localizeFromCodes(map_, seen))
+        confirmFixes_.push_back(f->pose);
+    const int wanted = params_.confirm_looks;
+    if (int(confirmFixes_.size()) < wanted && confirmLooks_ < wanted + 2)
+        return; // the same look again
+    if (confirmFixes_.empty())
+        return finish(MarkerNavRequestKind::Failed,
+                      "arrival not confirmed: no mapped code read in " +
+                          std::to_string(confirmLooks_) + " images at the destination");
+    Eigen::Vector2d t = Eigen::Vector2d::Zero();
+    double sx = 0, sy = 0;
+    for (const Pose2& p : confirmFixes_) {
+        t += p.t / double(confirmFixes_.size());
+        sx += std::cos(p.theta), sy += std::sin(p.theta);
+    }
+    estimate_ = Pose2(t, std::atan2(sy, sx));
+    if (!result_.estimates.empty())
+        result_.estimated_path_m += (estimate_->t - result_.estimates.back().pose.t).norm();
+    result_.estimates.push_back({result_.moves, result_.looks - 1, now, *estimate_, confirmCode_});
+    blind_ = 0;
+    confirmed_ = true; // until the next move: arrived now means done
+    decide();
+}
+
 void MarkerNavigator::walkDone() {
     if (phase_ != Phase::Walking)
         return;
+    confirmed_ = false;
     ++result_.moves;
     result_.commanded_path_m += action_.distance;
     estimate_ = action_.expected_pose; // dead reckoning until the next fix
@@ -156,6 +203,8 @@ void MarkerNavigator::walkDone() {
 void MarkerNavigator::lookResult(const std::vector<CodeInBody>& seen, double now) {
     if (request_.kind != MarkerNavRequestKind::Look || phase_ == Phase::Finished)
         return;
+    if (phase_ == Phase::Confirm)
+        return confirmLook(seen, now);
     const auto p = fix(seen, now);
     if (p) {
         estimate_ = p;

@@ -26,6 +26,10 @@ struct MarkerNavParams {
     std::vector<double> sweep_yaws;
     int max_moves = 200;     // the driver gives up after this many move commands
     int max_blind_moves = 2; // moves made on the commanded pose when a sweep finds no code
+    // Arrival is confirmed by this many images of the best code from the arrival pose,
+    // averaged (one image's pose is off by centimetres); 0: the first fix within the tolerance
+    // is arrival.
+    int confirm_looks = 4;
 };
 
 // The code to look at from a pose, and the head yaw that centres it.
@@ -79,7 +83,7 @@ struct MarkerPoseEstimate {
     int look = 0;   // look calls made before it (0-based index of the look it came from)
     double t = 0.0; // ClockFn's time, 0 without a clock
     Pose2 pose;
-    std::string label; // the code it came from; empty for the start estimate
+    std::string label; // the code it came from (an arrival's average too); empty for the start
 };
 
 struct MarkerNavResult {
@@ -133,7 +137,10 @@ class MarkerNavigator {
     const Eigen::Vector2d& destination() const { return destination_; }
 
   private:
-    enum class Phase { Relocalize, LookAfterMove, SweepAfterMove, Walking, Finished };
+    enum class Phase { Relocalize, LookAfterMove, SweepAfterMove, Walking, Confirm, Finished };
+    // The estimate is within the tolerance: look at the best code confirm_looks times.
+    void startConfirm();
+    void confirmLook(const std::vector<CodeInBody>& seen, double now);
     void decide();
     std::optional<Pose2> fix(const std::vector<CodeInBody>& seen, double now);
     void finish(MarkerNavRequestKind kind, const std::string& failure = {});
@@ -147,6 +154,10 @@ class MarkerNavigator {
     Phase phase_ = Phase::Relocalize;
     size_t sweepIndex_ = 0;
     int blind_ = 0;
+    bool confirmed_ = false;          // the estimate is an averaged confirmation, no move since
+    std::vector<Pose2> confirmFixes_; // the confirmation's fixes so far
+    int confirmLooks_ = 0;            // the confirmation's images so far
+    std::string confirmCode_;         // the code looked at
     MarkerNavRequest request_;
     MarkerNavResult result_;
 };

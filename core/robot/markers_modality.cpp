@@ -155,6 +155,13 @@ void MarkersModality::tickLearning() {
               "observation point " + sweep_->name() + ": " + std::to_string(point.codes.size()) +
                   " codes mapped, " + std::to_string(point.rejected.size()) + " rejected" +
                   (point.added ? "" : " (not added: no code mapped)"));
+    if (point.added && mapsBefore > 0 && learning_.global_maps.size() > mapsBefore)
+        // The operator's cue: without a shared code the maps cannot be joined.
+        host_.log("warning", "observation point " + sweep_->name() +
+                                 " shares no code with the points before it: it starts global "
+                                 "map " +
+                                 std::to_string(learning_.global_maps.size()) +
+                                 "; add a point between them that sees codes of both");
     if (!auto_)
         outcomes_.push_back({sweepTicket_, std::nullopt, std::move(point)});
     if (unlinked) {
@@ -302,6 +309,7 @@ void MarkersModality::chooseGoal() {
 void MarkersModality::startWalk(const Eigen::Vector2d& to) {
     MarkerNavParams params = host_.config.markers_nav;
     params.arrival_tolerance_m = std::max(params.arrival_tolerance_m, 0.3);
+    params.confirm_looks = 0; // a place to observe from needs no exactness: the sweep places it
     explorer_ = std::make_unique<MarkerNavigator>(exploreMap_, explorePose(), to, params,
                                                   host_.backend.time());
     exploreWalk_ = false;

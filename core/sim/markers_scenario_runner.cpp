@@ -55,7 +55,8 @@ void carry(SimRobot& robot, const Pose2& pose) {
 }
 
 // Sweeps the head at observation point `point` (learn.mark); returns the reply of the sweep.
-protocol::LearnMarkReply learnPoint(SimRobot& robot, const ObservationPointSpec& point) {
+protocol::LearnMarkReply learnPoint(SimRobot& robot, const ObservationPointSpec& point,
+                                    const MarkersProgressFn& say) {
     RobotRuntime& rt = *robot.runtime;
     carry(robot, point.pose);
     protocol::LearnMark request;
@@ -66,6 +67,10 @@ protocol::LearnMarkReply learnPoint(SimRobot& robot, const ObservationPointSpec&
     const double limit = rt.time() + 86400.0;
     while (rt.time() < limit) {
         rt.tick();
+        for (const RuntimeEvent& event : rt.takeEvents())
+            if (const auto* log = std::get_if<protocol::LogEvent>(&event);
+                log && say && log->level == protocol::LogLevel::Warning)
+                say("  robot: " + log->message); // e.g. a point that joins no earlier one
         for (MarkOutcome& o : rt.takeMarkOutcomes())
             if (o.ticket == ticket) {
                 require(o.error, "head sweep at " + point.name);
@@ -271,7 +276,7 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
         require(learning.startLearning("markers"), "learn.start");
         for (const auto& point : spec.learn.observation_points) {
             say("learning at observation point " + point.name);
-            const protocol::LearnMarkReply reply = learnPoint(learner, point);
+            const protocol::LearnMarkReply reply = learnPoint(learner, point, progress);
             for (const auto& r : reply.rejected)
                 rejected.push_back(
                     {{"observation_point", point.name}, {"label", r.label}, {"reason", r.reason}});
@@ -353,6 +358,9 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                 r["global_map"] = map->id;
                 r["destination"] = {goal.x(), goal.y()};
                 r["reached"] = finalError <= 0.3;
+                // The daemon's own promise: a mission is done within the arrival tolerance.
+                r["within_done_tolerance"] =
+                    finalError <= runtimeConfigFor(scenario).markers_nav.arrival_tolerance_m;
                 r["final_error_m"] = finalError;
                 r["duration_s"] = drive.duration_s;
                 r["path_error_pct"] =

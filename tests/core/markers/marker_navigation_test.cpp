@@ -168,3 +168,49 @@ TEST(MarkerNavigation, LostWhenNoCodeIsSeen) {
     EXPECT_NE(r.failure.find("lost"), std::string::npos);
     EXPECT_EQ(r.looks, int(sweepYaws(MarkerNavParams{}).size()));
 }
+
+// Arrival is confirmed: once a fix puts the robot within the tolerance, it looks at the best
+// code confirm_looks times from there and averages; only then is it done.
+TEST(MarkerNavigation, ArrivalIsConfirmedByAveragedImages) {
+    const GlobalMap map = corridorMap();
+    SimRobot robot;
+    robot.truth = Pose2(0.0, 0.0, 0.0);
+    MarkerNavParams params;
+    params.confirm_looks = 4;
+    const MarkerNavResult r = drive(robot, {5.0, 0.0}, params, map);
+    ASSERT_TRUE(r.reached) << r.failure;
+    // The last four images share one head yaw (the confirming code), after the last move.
+    ASSERT_GE(robot.head_yaws.size(), 5u);
+    const auto n = robot.head_yaws.size();
+    for (size_t i = n - 4; i < n; ++i)
+        EXPECT_EQ(robot.head_yaws[i], robot.head_yaws[n - 1]);
+    EXPECT_FALSE(r.estimates.back().label.empty());
+    EXPECT_EQ(r.estimates.back().move, r.moves);
+    // Without confirmation the first fix within the tolerance ends it: fewer images.
+    SimRobot quick;
+    quick.truth = Pose2(0.0, 0.0, 0.0);
+    params.confirm_looks = 0;
+    const MarkerNavResult q = drive(quick, {5.0, 0.0}, params, map);
+    ASSERT_TRUE(q.reached);
+    EXPECT_EQ(q.looks, r.looks - 4);
+}
+
+// A robot that can no longer read a code where the fixes put it within the tolerance fails:
+// a mission is never done on an unconfirmed arrival.
+TEST(MarkerNavigation, AnUnconfirmedArrivalFails) {
+    const GlobalMap map = corridorMap();
+    SimRobot robot;
+    robot.truth = Pose2(0.0, 0.0, 0.0);
+    const Eigen::Vector2d goal(5.0, 0.0);
+    const MarkerNavResult r = navigateMarkers(
+        map, std::nullopt, goal, MarkerNavParams{},
+        [&](double yaw) {
+            // Blind once near the goal (the light went out, say).
+            if ((robot.truth.t - goal).norm() < 0.5)
+                return std::vector<CodeInBody>{};
+            return robot.look(yaw);
+        },
+        [&](double turn, double d) { robot.move(turn, d); });
+    EXPECT_FALSE(r.reached);
+    EXPECT_NE(r.failure.find("arrival not confirmed"), std::string::npos) << r.failure;
+}
