@@ -69,7 +69,12 @@ MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2
         a.kind = MarkerNavActionKind::Arrived;
         return a;
     }
-    a.plan = planMarkerPath(map, *pose, destination, params.waypoint_tolerance_m);
+    if (params.direct) {
+        a.plan = MarkerPlan{};
+        a.plan->target = destination;
+    } else {
+        a.plan = planMarkerPath(map, *pose, destination, params.waypoint_tolerance_m);
+    }
     if (!a.plan) {
         a.kind = MarkerNavActionKind::NoPath;
         return a;

@@ -30,6 +30,9 @@ struct MarkerNavParams {
     // averaged (one image's pose is off by centimetres); 0: the first fix within the tolerance
     // is arrival.
     int confirm_looks = 4;
+    // Straight to the destination, no observation-point path (a leg known to be free, such as
+    // a walked passage or a line along which a code was read).
+    bool direct = false;
 };
 
 // The code to look at from a pose, and the head yaw that centres it.

@@ -256,6 +256,8 @@ void MarkersModality::tickExploring() {
         const std::string failure = explorer_->result().failure;
         explorer_.reset();
         standing_ = false;
+        if (reached && !legs_.empty())
+            return nextLeg();
         if (reached && toFrom_) {
             // At the goal's point: face the unchecked line, then let the sonars judge it.
             toFrom_ = false;
@@ -296,20 +298,33 @@ void MarkersModality::chooseGoal() {
         return finishExploring("");
     exploreMap_ = learning_.global_maps[goal_->global_map];
     toFrom_ = false;
+    // The way: the passages from the robot's point to the goal's, one straight leg each (a
+    // plan made afresh after every move could head for a point behind a wall), then the line.
+    legs_.clear();
+    for (const auto& p : shortestObservationPath(exploreMap_, at_, goal_->from_point))
+        if (p != at_ || !standing_)
+            legs_.push_back(exploreMap_.observation_points.at(p).t);
     if (goal_->check_line) {
-        if (standing_ && at_ == goal_->from_point)
+        if (legs_.empty())
             return faceSpot();
         toFrom_ = true; // first to the point the line starts from
-        startWalk(exploreMap_.observation_points.at(goal_->from_point).t);
-        return;
+    } else {
+        legs_.push_back(goal_->spot);
     }
-    startWalk(goal_->spot);
+    nextLeg();
+}
+
+void MarkersModality::nextLeg() {
+    const Eigen::Vector2d to = legs_.front();
+    legs_.erase(legs_.begin());
+    startWalk(to);
 }
 
 void MarkersModality::startWalk(const Eigen::Vector2d& to) {
     MarkerNavParams params = host_.config.markers_nav;
     params.arrival_tolerance_m = std::max(params.arrival_tolerance_m, 0.3);
     params.confirm_looks = 0; // a place to observe from needs no exactness: the sweep places it
+    params.direct = true;
     explorer_ = std::make_unique<MarkerNavigator>(exploreMap_, explorePose(), to, params,
                                                   host_.backend.time());
     exploreWalk_ = false;

@@ -63,6 +63,8 @@ class MarkersModality final : public Modality {
     void tickExploring();
     // Picks the next goal and starts toward it, or ends the learning.
     void chooseGoal();
+    // Starts the walk's next leg.
+    void nextLeg();
     // Starts the navigator toward `to` (the exploration map's frame) from explorePose().
     void startWalk(const Eigen::Vector2d& to);
     // Turns the robot toward the goal's spot (for the sonars).
@@ -111,6 +113,7 @@ class MarkersModality final : public Modality {
     std::optional<MarkerExploreGoal> goal_;
     GlobalMap exploreMap_; // the navigator's map while walking to goal_
     std::unique_ptr<MarkerNavigator> explorer_;
+    std::vector<Eigen::Vector2d> legs_; // the walk's targets after the current one
     bool exploreWalk_ = false;
     std::optional<Pose2> exploreStart_; // where the next walk starts from (nothing: relocalize)
 };

@@ -348,6 +348,7 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                 const Eigen::Vector2d goal = align[gi].world_from_map.inverse() * task.to;
                 // Generous: ten times the straight walk plus an hour of sweeps.
                 const double limit = 10.0 * straight / spec.robot.walk_speed + 3600.0;
+                const double taskStart = robot.runtime->time();
                 const TaskDrive drive = driveTask(*robot.runtime, task.name, map->id, goal, limit);
                 const MarkerNavResult& res = drive.nav;
                 const Pose2 truth = robot.sim->truePose();
@@ -369,6 +370,7 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                 r["moves"] = res.moves;
                 r["sweeps"] = res.sweeps;
                 r["navigator_arrived"] = res.reached;
+                r["wall_crossings"] = wallCrossings(*robot.sim, taskStart)["count"];
                 if (!drive.failure.empty())
                     r["failure"] = drive.failure;
                 runs.push_back(r);
