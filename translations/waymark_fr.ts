@@ -307,7 +307,7 @@
     <message>
         <location filename="../app/studio/code_placement_window.cpp" line="131"/>
         <source>&lt;span style=&apos;color:#e53935&apos;&gt;■&lt;/span&gt; no code &lt;span style=&apos;color:#fb8c00&apos;&gt;■&lt;/span&gt; too few &lt;span style=&apos;color:#43a047&apos;&gt;■&lt;/span&gt; enough — drag codes along the walls, double-click a wall to add one, Delete removes</source>
-        <translation>&lt;span style='color:#e53935'&gt;■&lt;/span&gt; aucun code &lt;span style='color:#fb8c00'&gt;■&lt;/span&gt; trop peu &lt;span style='color:#43a047'&gt;■&lt;/span&gt; assez — glissez les codes le long des murs, double-cliquez un mur pour en ajouter un, Suppr enlève</translation>
+        <translation>&lt;span style=&apos;color:#e53935&apos;&gt;■&lt;/span&gt; aucun code &lt;span style=&apos;color:#fb8c00&apos;&gt;■&lt;/span&gt; trop peu &lt;span style=&apos;color:#43a047&apos;&gt;■&lt;/span&gt; assez — glissez les codes le long des murs, double-cliquez un mur pour en ajouter un, Suppr enlève</translation>
     </message>
     <message>
         <location filename="../app/studio/code_placement_window.cpp" line="142"/>
@@ -315,42 +315,42 @@
         <translation>Côté des codes %1 cm</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="153"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="152"/>
         <source>Open a world file to see where its codes are read.</source>
         <translation>Ouvrez un fichier de monde pour voir où ses codes sont lus.</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="156"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="155"/>
         <source>Coverage %1 % of %2 places read %3 code(s) or more — %4 codes</source>
         <translation>Couverture : %1 % des %2 positions lisent %3 code(s) ou plus — %4 codes</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="175"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="174"/>
         <source>Cannot open %1: %2</source>
         <translation>Impossible d’ouvrir %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="193"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="192"/>
         <source>Code placement — %1</source>
         <translation>Placement des codes — %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="200"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="199"/>
         <source>Open a world first.</source>
         <translation>Ouvrez d’abord un monde.</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="217"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="216"/>
         <source>Cannot save %1: %2</source>
         <translation>Impossible d’enregistrer %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="221"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="220"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/code_placement_window.cpp" line="239"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="238"/>
         <source>Plan %n code(s)</source>
         <translation>
             <numerusform>Planifier %n code</numerusform>
@@ -358,17 +358,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="263"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="262"/>
         <source>Move code %1</source>
         <translation>Déplacer le code %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="271"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="270"/>
         <source>Add code %1</source>
         <translation>Ajouter le code %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="287"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="286"/>
         <source>Remove %1</source>
         <translation>Enlever %1</translation>
     </message>
@@ -1105,209 +1105,224 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="42"/>
+        <location filename="../app/studio/robot_console.cpp" line="43"/>
         <source>Connection</source>
         <translation>Connexion</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="51"/>
+        <location filename="../app/studio/robot_console.cpp" line="52"/>
         <source>none on loopback</source>
         <translation>aucun en boucle locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="52"/>
+        <location filename="../app/studio/robot_console.cpp" line="53"/>
         <source>Host</source>
         <translation>Hôte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="53"/>
+        <location filename="../app/studio/robot_console.cpp" line="54"/>
         <source>Port</source>
         <translation>Port</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="54"/>
+        <location filename="../app/studio/robot_console.cpp" line="55"/>
         <source>Token</source>
         <translation>Jeton</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="56"/>
+        <location filename="../app/studio/robot_console.cpp" line="57"/>
         <source>Connect</source>
         <translation>Connecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="57"/>
+        <location filename="../app/studio/robot_console.cpp" line="58"/>
         <source>Disconnect</source>
         <translation>Déconnecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="63"/>
+        <location filename="../app/studio/robot_console.cpp" line="64"/>
         <source>Learning</source>
         <translation>Apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="65"/>
+        <location filename="../app/studio/robot_console.cpp" line="66"/>
         <source>Start learning</source>
         <translation>Démarrer l’apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="66"/>
+        <location filename="../app/studio/robot_console.cpp" line="67"/>
         <source>Stop and fetch map</source>
         <translation>Arrêter et récupérer la carte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="71"/>
+        <location filename="../app/studio/robot_console.cpp" line="72"/>
         <source>Corridor junctions (topological)</source>
         <translation>Jonctions de couloirs (topologique)</translation>
     </message>
     <message>
         <location filename="../app/studio/robot_console.cpp" line="73"/>
-        <location filename="../app/studio/robot_console.cpp" line="88"/>
+        <source>The robot chooses its points</source>
+        <translation>Le robot choisit ses points</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="75"/>
+        <source>Markers: the robot explores on its own, stops where it reads codes and says when no place is left (learn.start mode auto)</source>
+        <translation>Codes : le robot explore seul, s’arrête là où il lit des codes et signale quand il ne reste aucun endroit (learn.start mode auto)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="79"/>
+        <location filename="../app/studio/robot_console.cpp" line="95"/>
         <source>crossing label</source>
         <translation>nom du croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="74"/>
-        <location filename="../app/studio/robot_console.cpp" line="89"/>
+        <location filename="../app/studio/robot_console.cpp" line="80"/>
+        <location filename="../app/studio/robot_console.cpp" line="96"/>
         <source>Mark crossing</source>
         <translation>Marquer le croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="80"/>
+        <location filename="../app/studio/robot_console.cpp" line="87"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>Téléopération : cliquez ici, puis conduisez avec les flèches.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="93"/>
+        <location filename="../app/studio/robot_console.cpp" line="105"/>
+        <source>The robot explored on its own: %1 observation points, %2 codes. Stop and fetch the map.</source>
+        <translation>Le robot a exploré seul : %1 points d’observation, %2 codes. Arrêtez et récupérez la carte.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="112"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="95"/>
+        <location filename="../app/studio/robot_console.cpp" line="114"/>
         <source>Robot is at route start</source>
         <translation>Le robot est au départ de l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="96"/>
+        <location filename="../app/studio/robot_console.cpp" line="115"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>Indiquer au robot que sa pose est le départ de la mission convertie</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="97"/>
+        <location filename="../app/studio/robot_console.cpp" line="116"/>
         <source>Upload</source>
         <translation>Envoyer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="98"/>
+        <location filename="../app/studio/robot_console.cpp" line="117"/>
         <source>Start</source>
         <translation>Démarrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="99"/>
+        <location filename="../app/studio/robot_console.cpp" line="118"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="100"/>
+        <location filename="../app/studio/robot_console.cpp" line="119"/>
         <source>Resume</source>
         <translation>Reprendre</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="101"/>
+        <location filename="../app/studio/robot_console.cpp" line="120"/>
         <source>Abort</source>
         <translation>Abandonner</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="140"/>
+        <location filename="../app/studio/robot_console.cpp" line="164"/>
         <source>Topological map received.</source>
         <translation>Carte topologique reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="144"/>
+        <location filename="../app/studio/robot_console.cpp" line="168"/>
         <source>Robot map received.</source>
         <translation>Carte du robot reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="241"/>
+        <location filename="../app/studio/robot_console.cpp" line="265"/>
         <source>Uploading…</source>
         <translation>Envoi…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="248"/>
+        <location filename="../app/studio/robot_console.cpp" line="272"/>
         <source>Upload refused: %1</source>
         <translation>Envoi refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="265"/>
+        <location filename="../app/studio/robot_console.cpp" line="289"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>Mission %1 envoyée ; relecture…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="277"/>
+        <location filename="../app/studio/robot_console.cpp" line="301"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>l’empreinte relue n’est pas celle du texte relu</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="279"/>
+        <location filename="../app/studio/robot_console.cpp" line="303"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>le robot a enregistré une autre mission que celle envoyée</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="285"/>
+        <location filename="../app/studio/robot_console.cpp" line="309"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>Mission %1 NON vérifiée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="291"/>
+        <location filename="../app/studio/robot_console.cpp" line="315"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ Mission %1 vérifiée : le robot détient ce qui a été envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="296"/>
+        <location filename="../app/studio/robot_console.cpp" line="320"/>
         <source>Mission %1 verified but not started: %2</source>
         <translation>Mission %1 vérifiée mais non démarrée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="299"/>
+        <location filename="../app/studio/robot_console.cpp" line="323"/>
         <source>Mission %1 verified and started.</source>
         <translation>Mission %1 vérifiée et démarrée.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="302"/>
+        <location filename="../app/studio/robot_console.cpp" line="326"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>Mission %1 envoyée et vérifiée ; appuyez sur Démarrer.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="69"/>
+        <location filename="../app/studio/robot_console.cpp" line="70"/>
         <source>Ceiling lights</source>
         <translation>Plafonniers</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="70"/>
+        <location filename="../app/studio/robot_console.cpp" line="71"/>
         <source>DataMatrix codes</source>
         <translation>Codes DataMatrix</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="87"/>
+        <location filename="../app/studio/robot_console.cpp" line="94"/>
         <source>observation point (empty: automatic)</source>
         <translation>point d&apos;observation (vide : automatique)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="89"/>
+        <location filename="../app/studio/robot_console.cpp" line="96"/>
         <source>Mark observation point</source>
         <translation>Marquer le point d&apos;observation</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="133"/>
+        <location filename="../app/studio/robot_console.cpp" line="157"/>
         <source>Marker map received.</source>
         <translation>Carte des codes reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="157"/>
+        <location filename="../app/studio/robot_console.cpp" line="181"/>
         <source>Head sweep at the observation point…</source>
         <translation>Balayage de la tête au point d&apos;observation…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="160"/>
+        <location filename="../app/studio/robot_console.cpp" line="184"/>
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>Point d&apos;observation %1 cartographié : %2 codes.</translation>
     </message>

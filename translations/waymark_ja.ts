@@ -307,7 +307,7 @@
     <message>
         <location filename="../app/studio/code_placement_window.cpp" line="131"/>
         <source>&lt;span style=&apos;color:#e53935&apos;&gt;■&lt;/span&gt; no code &lt;span style=&apos;color:#fb8c00&apos;&gt;■&lt;/span&gt; too few &lt;span style=&apos;color:#43a047&apos;&gt;■&lt;/span&gt; enough — drag codes along the walls, double-click a wall to add one, Delete removes</source>
-        <translation>&lt;span style='color:#e53935'&gt;■&lt;/span&gt; コードなし &lt;span style='color:#fb8c00'&gt;■&lt;/span&gt; 不足 &lt;span style='color:#43a047'&gt;■&lt;/span&gt; 十分 — コードは壁に沿ってドラッグ、壁をダブルクリックで追加、Delete で削除</translation>
+        <translation>&lt;span style=&apos;color:#e53935&apos;&gt;■&lt;/span&gt; コードなし &lt;span style=&apos;color:#fb8c00&apos;&gt;■&lt;/span&gt; 不足 &lt;span style=&apos;color:#43a047&apos;&gt;■&lt;/span&gt; 十分 — コードは壁に沿ってドラッグ、壁をダブルクリックで追加、Delete で削除</translation>
     </message>
     <message>
         <location filename="../app/studio/code_placement_window.cpp" line="142"/>
@@ -315,59 +315,59 @@
         <translation>コードの一辺 %1 cm</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="153"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="152"/>
         <source>Open a world file to see where its codes are read.</source>
         <translation>ワールドファイルを開くと、コードが読める場所が表示されます。</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="156"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="155"/>
         <source>Coverage %1 % of %2 places read %3 code(s) or more — %4 codes</source>
         <translation>カバー率：%2 地点の %1 % が %3 個以上のコードを読めます — コード %4 個</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="175"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="174"/>
         <source>Cannot open %1: %2</source>
         <translation>%1 を開けません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="193"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="192"/>
         <source>Code placement — %1</source>
         <translation>コード配置 — %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="200"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="199"/>
         <source>Open a world first.</source>
         <translation>先にワールドを開いてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="217"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="216"/>
         <source>Cannot save %1: %2</source>
         <translation>%1 を保存できません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="221"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="220"/>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/code_placement_window.cpp" line="239"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="238"/>
         <source>Plan %n code(s)</source>
         <translation>
             <numerusform>%n 個のコードを計画</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="263"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="262"/>
         <source>Move code %1</source>
         <translation>コード %1 を移動</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="271"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="270"/>
         <source>Add code %1</source>
         <translation>コード %1 を追加</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="287"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="286"/>
         <source>Remove %1</source>
         <translation>%1 を削除</translation>
     </message>
@@ -1104,209 +1104,224 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="42"/>
+        <location filename="../app/studio/robot_console.cpp" line="43"/>
         <source>Connection</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="51"/>
+        <location filename="../app/studio/robot_console.cpp" line="52"/>
         <source>none on loopback</source>
         <translation>ループバックでは不要</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="52"/>
+        <location filename="../app/studio/robot_console.cpp" line="53"/>
         <source>Host</source>
         <translation>ホスト</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="53"/>
+        <location filename="../app/studio/robot_console.cpp" line="54"/>
         <source>Port</source>
         <translation>ポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="54"/>
+        <location filename="../app/studio/robot_console.cpp" line="55"/>
         <source>Token</source>
         <translation>トークン</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="56"/>
+        <location filename="../app/studio/robot_console.cpp" line="57"/>
         <source>Connect</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="57"/>
+        <location filename="../app/studio/robot_console.cpp" line="58"/>
         <source>Disconnect</source>
         <translation>切断</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="63"/>
+        <location filename="../app/studio/robot_console.cpp" line="64"/>
         <source>Learning</source>
         <translation>学習</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="65"/>
+        <location filename="../app/studio/robot_console.cpp" line="66"/>
         <source>Start learning</source>
         <translation>学習を開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="66"/>
+        <location filename="../app/studio/robot_console.cpp" line="67"/>
         <source>Stop and fetch map</source>
         <translation>停止して地図を取得</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="71"/>
+        <location filename="../app/studio/robot_console.cpp" line="72"/>
         <source>Corridor junctions (topological)</source>
         <translation>通路の分岐点（トポロジカル）</translation>
     </message>
     <message>
         <location filename="../app/studio/robot_console.cpp" line="73"/>
-        <location filename="../app/studio/robot_console.cpp" line="88"/>
+        <source>The robot chooses its points</source>
+        <translation>ロボットが観測点を選ぶ</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="75"/>
+        <source>Markers: the robot explores on its own, stops where it reads codes and says when no place is left (learn.start mode auto)</source>
+        <translation>コード：ロボットが自ら探索し、コードが読める場所で止まり、残る場所がなくなると知らせます（learn.start mode auto）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="79"/>
+        <location filename="../app/studio/robot_console.cpp" line="95"/>
         <source>crossing label</source>
         <translation>交差点の名前</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="74"/>
-        <location filename="../app/studio/robot_console.cpp" line="89"/>
+        <location filename="../app/studio/robot_console.cpp" line="80"/>
+        <location filename="../app/studio/robot_console.cpp" line="96"/>
         <source>Mark crossing</source>
         <translation>交差点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="80"/>
+        <location filename="../app/studio/robot_console.cpp" line="87"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>遠隔操作：ここをクリックし、矢印キーで操縦します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="93"/>
+        <location filename="../app/studio/robot_console.cpp" line="105"/>
+        <source>The robot explored on its own: %1 observation points, %2 codes. Stop and fetch the map.</source>
+        <translation>ロボットが自ら探索しました：観測点 %1、コード %2。停止して地図を取得してください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="112"/>
         <source>Mission</source>
         <translation>ミッション</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="95"/>
+        <location filename="../app/studio/robot_console.cpp" line="114"/>
         <source>Robot is at route start</source>
         <translation>ロボットはルートの始点にいる</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="96"/>
+        <location filename="../app/studio/robot_console.cpp" line="115"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>変換したミッションの始点を現在の姿勢としてロボットに設定します</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="97"/>
+        <location filename="../app/studio/robot_console.cpp" line="116"/>
         <source>Upload</source>
         <translation>アップロード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="98"/>
+        <location filename="../app/studio/robot_console.cpp" line="117"/>
         <source>Start</source>
         <translation>開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="99"/>
+        <location filename="../app/studio/robot_console.cpp" line="118"/>
         <source>Pause</source>
         <translation>一時停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="100"/>
+        <location filename="../app/studio/robot_console.cpp" line="119"/>
         <source>Resume</source>
         <translation>再開</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="101"/>
+        <location filename="../app/studio/robot_console.cpp" line="120"/>
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="140"/>
+        <location filename="../app/studio/robot_console.cpp" line="164"/>
         <source>Topological map received.</source>
         <translation>トポロジカルマップを受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="144"/>
+        <location filename="../app/studio/robot_console.cpp" line="168"/>
         <source>Robot map received.</source>
         <translation>ロボット地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="241"/>
+        <location filename="../app/studio/robot_console.cpp" line="265"/>
         <source>Uploading…</source>
         <translation>アップロード中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="248"/>
+        <location filename="../app/studio/robot_console.cpp" line="272"/>
         <source>Upload refused: %1</source>
         <translation>アップロード拒否: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="265"/>
+        <location filename="../app/studio/robot_console.cpp" line="289"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>ミッション %1 をアップロードしました。読み戻し中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="277"/>
+        <location filename="../app/studio/robot_console.cpp" line="301"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>読み戻したダイジェストが読み戻したテキストと一致しません</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="279"/>
+        <location filename="../app/studio/robot_console.cpp" line="303"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>ロボットは送信したものと異なるミッションを保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="285"/>
+        <location filename="../app/studio/robot_console.cpp" line="309"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>ミッション %1 は検証されていません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="291"/>
+        <location filename="../app/studio/robot_console.cpp" line="315"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ ミッション %1 を検証しました: ロボットは送信内容を保持しています</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="296"/>
+        <location filename="../app/studio/robot_console.cpp" line="320"/>
         <source>Mission %1 verified but not started: %2</source>
         <translation>ミッション %1 は検証済みですが開始されていません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="299"/>
+        <location filename="../app/studio/robot_console.cpp" line="323"/>
         <source>Mission %1 verified and started.</source>
         <translation>ミッション %1 を検証して開始しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="302"/>
+        <location filename="../app/studio/robot_console.cpp" line="326"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>ミッション %1 をアップロードし検証しました。開始を押してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="69"/>
+        <location filename="../app/studio/robot_console.cpp" line="70"/>
         <source>Ceiling lights</source>
         <translation>天井照明</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="70"/>
+        <location filename="../app/studio/robot_console.cpp" line="71"/>
         <source>DataMatrix codes</source>
         <translation>DataMatrix コード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="87"/>
+        <location filename="../app/studio/robot_console.cpp" line="94"/>
         <source>observation point (empty: automatic)</source>
         <translation>観測点（空欄：自動）</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="89"/>
+        <location filename="../app/studio/robot_console.cpp" line="96"/>
         <source>Mark observation point</source>
         <translation>観測点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="133"/>
+        <location filename="../app/studio/robot_console.cpp" line="157"/>
         <source>Marker map received.</source>
         <translation>マーカー地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="157"/>
+        <location filename="../app/studio/robot_console.cpp" line="181"/>
         <source>Head sweep at the observation point…</source>
         <translation>観測点で頭部を旋回中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="160"/>
+        <location filename="../app/studio/robot_console.cpp" line="184"/>
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>観測点 %1 を地図化：コード %2 個。</translation>
     </message>

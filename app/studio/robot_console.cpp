@@ -13,6 +13,7 @@
 #include "topo/topo_map_io.hpp"
 #include "topo/topo_mission.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -69,17 +70,23 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     modality_->addItem(tr("Ceiling lights"), QStringLiteral("lights"));
     modality_->addItem(tr("DataMatrix codes"), QStringLiteral("markers"));
     modality_->addItem(tr("Corridor junctions (topological)"), QStringLiteral("topo"));
+    autoLearn_ = new QCheckBox(tr("The robot chooses its points"));
+    autoLearn_->setObjectName(QStringLiteral("autoLearnCheck"));
+    autoLearn_->setToolTip(tr("Markers: the robot explores on its own, stops where it reads "
+                              "codes and says when no place is left (learn.start mode auto)"));
+    autoLearn_->setEnabled(false);
     crossing_ = new QLineEdit;
     crossing_->setPlaceholderText(tr("crossing label"));
     mark_ = new QPushButton(tr("Mark crossing"));
     lg->addWidget(modality_, 0, 0, 1, 2);
-    lg->addWidget(learnStart_, 1, 0);
-    lg->addWidget(learnStop_, 1, 1);
-    lg->addWidget(crossing_, 2, 0);
-    lg->addWidget(mark_, 2, 1);
+    lg->addWidget(autoLearn_, 1, 0, 1, 2);
+    lg->addWidget(learnStart_, 2, 0);
+    lg->addWidget(learnStop_, 2, 1);
+    lg->addWidget(crossing_, 3, 0);
+    lg->addWidget(mark_, 3, 1);
     auto* hint = new QLabel(tr("Teleop: click here, then drive with the arrow keys."));
     hint->setWordWrap(true);
-    lg->addWidget(hint, 3, 0, 1, 2);
+    lg->addWidget(hint, 4, 0, 1, 2);
     // Markers learning marks observation points (a head sweep where the robot stands), not
     // crossings: the same field and button, relabelled.
     connect(modality_, &QComboBox::currentIndexChanged, this, [this] {
@@ -87,6 +94,18 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
         crossing_->setPlaceholderText(markers ? tr("observation point (empty: automatic)")
                                               : tr("crossing label"));
         mark_->setText(markers ? tr("Mark observation point") : tr("Mark crossing"));
+        autoLearn_->setEnabled(markers);
+        if (!markers)
+            autoLearn_->setChecked(false);
+    });
+    // Learning on its own, the robot says when it is done.
+    connect(link_, &RobotLink::learnEventReceived, this, [this](const LearnEvent& e) {
+        if (e.state != "explored" || !e.details.contains("codes"))
+            return;
+        emit message(tr("The robot explored on its own: %1 observation points, %2 codes. Stop "
+                        "and fetch the map.")
+                         .arg(e.details.value("observation_points", 0))
+                         .arg(e.details.value("codes", 0)));
     });
     layout->addWidget(learning);
 
@@ -117,8 +136,12 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
         link_->connectToRobot(host_->text(), static_cast<quint16>(port_->value()), token_->text());
     });
     connect(disconnect_, &QPushButton::clicked, link_, &RobotLink::disconnectFromRobot);
-    connect(learnStart_, &QPushButton::clicked, this,
-            [this] { link_->send(LearnStart{modality_->currentData().toString().toStdString()}); });
+    connect(learnStart_, &QPushButton::clicked, this, [this] {
+        LearnStart start{modality_->currentData().toString().toStdString()};
+        if (autoLearn_->isChecked())
+            start.mode = "auto";
+        link_->send(start);
+    });
     connect(learnStop_, &QPushButton::clicked, this, [this] {
         link_->send(LearnStop{}, [this](const Reply& r) {
             if (!r.ok)

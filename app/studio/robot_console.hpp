@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+class QCheckBox;
 class QComboBox;
 
 class QLabel;
@@ -79,7 +80,8 @@ class RobotConsole : public QWidget {
     QSpinBox* port_;
     QLineEdit* token_;
     QLineEdit* crossing_;
-    QComboBox* modality_; // what "Start learning" learns: lights, markers or topo
+    QComboBox* modality_;  // what "Start learning" learns: lights, markers or topo
+    QCheckBox* autoLearn_; // markers: the robot chooses its observation points (mode "auto")
     QPushButton *connect_, *disconnect_, *learnStart_, *learnStop_, *mark_, *setPose_, *upload_,
         *start_, *pause_, *resume_, *abort_;
     QTimer* teleopTimer_;

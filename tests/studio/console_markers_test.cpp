@@ -7,6 +7,7 @@
 #include "robot_link.hpp"
 
 #include "child_process.hpp"
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLineEdit>
 
@@ -28,6 +29,7 @@ class ConsoleMarkersTest : public QObject {
     void initTestCase();
     void cleanupTestCase();
     void learnTwoObservationPointsFromTheConsole();
+    void theRobotLearnsOnItsOwnFromTheConsole();
 
   private:
     QPushButton* button(QWidget& parent, const QString& text);
@@ -153,6 +155,50 @@ void ConsoleMarkersTest::learnTwoObservationPointsFromTheConsole() {
     QVERIFY(truth.has_value());
     QVERIFY2(std::hypot(truth->x - 1.5, truth->y) < 0.15, // 0.1 m arrival + localisation
              qPrintable(QStringLiteral("ended at %1, %2").arg(truth->x).arg(truth->y)));
+}
+
+// "The robot chooses its points": learn.start mode auto. The box is for markers only; the
+// robot explores, says so, and the fetched map has its own points, linked by walked passages.
+void ConsoleMarkersTest::theRobotLearnsOnItsOwnFromTheConsole() {
+    RobotLink link;
+    ProjectDocument doc;
+    RobotConsole console(&link, &doc);
+    console.setEndpoint(QStringLiteral("127.0.0.1"), port_);
+    console.show();
+    QSignalSpy connected(&link, &RobotLink::connected);
+    QTest::mouseClick(button(console, QStringLiteral("Connect")), Qt::LeftButton);
+    QVERIFY(connected.wait(20000));
+    auto* modality = console.findChild<QComboBox*>();
+    auto* autoLearn = console.findChild<QCheckBox*>(QStringLiteral("autoLearnCheck"));
+    QVERIFY(modality && autoLearn);
+    modality->setCurrentIndex(modality->findData(QStringLiteral("lights")));
+    QVERIFY(!autoLearn->isEnabled());
+    modality->setCurrentIndex(modality->findData(QStringLiteral("markers")));
+    QVERIFY(autoLearn->isEnabled());
+    QTest::mouseClick(autoLearn, Qt::LeftButton, {}, QPoint(8, autoLearn->height() / 2));
+    QVERIFY(autoLearn->isChecked());
+    QSignalSpy failed(&link, &RobotLink::requestFailed);
+    QSignalSpy messages(&console, &RobotConsole::message);
+    QTest::mouseClick(button(console, QStringLiteral("Start learning")), Qt::LeftButton);
+    const auto explored = [&] {
+        for (const auto& args : messages)
+            if (args.at(0).toString().startsWith(QStringLiteral("The robot explored on its own")))
+                return true;
+        return false;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(explored() || !failed.isEmpty(), 240000);
+    QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.at(0).at(2).toString()));
+    QSignalSpy received(&console, &RobotConsole::markerMapReceived);
+    QTest::mouseClick(button(console, QStringLiteral("Stop and fetch map")), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!received.isEmpty() || !failed.isEmpty(), 30000);
+    QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.at(0).at(2).toString()));
+    const auto map = received.at(0).at(0).value<MarkerMap>();
+    QVERIFY(map.local_maps.size() >= 3);
+    QCOMPARE(QString::fromStdString(map.local_maps[0].observation_point), QStringLiteral("P1"));
+    QCOMPARE(QString::fromStdString(map.local_maps[1].walked_from), QStringLiteral("P1"));
+    QCOMPARE(map.global_maps.size(), size_t(1));
+    QVERIFY(!map.global_maps[0].passages.empty());
+    QVERIFY(map.global_maps[0].codes.size() >= 5);
 }
 
 QTEST_MAIN(ConsoleMarkersTest)
