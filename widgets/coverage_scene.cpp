@@ -79,7 +79,7 @@ void PlacementCodeItem::mouseReleaseEvent(QGraphicsSceneMouseEvent* event) {
     CodeArrowItem::mouseReleaseEvent(event);
     if (owner_ && ((code_.position - pressed_.position).norm() > 1e-9 ||
                    std::abs(code_.yaw - pressed_.yaw) > 1e-9))
-        owner_->finishMove(index_, pressed_, code_);
+        owner_->finishMove(index_, code_);
 }
 
 // --- CoverageScene
@@ -166,8 +166,7 @@ void CoverageScene::previewMove(int index, const PlacedCode& code) {
     paintHeat();
 }
 
-void CoverageScene::finishMove(int index, const PlacedCode& from, const PlacedCode& to) {
-    (void)from;
+void CoverageScene::finishMove(int index, const PlacedCode& to) {
     // Queued: the owner's edit rebuilds the items, this one among them, whose release
     // handler is still running.
     QTimer::singleShot(0, this, [this, index, to] { emit codeMoveRequested(index, to); });

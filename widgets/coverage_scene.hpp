@@ -70,7 +70,7 @@ class CoverageScene : public QGraphicsScene {
     // A code item is being dragged to `code`: recolours the heat map for that layout.
     void previewMove(int index, const PlacedCode& code);
     // A drag of code `index` ended at `code` (queued: the owner may rebuild the items).
-    void finishMove(int index, const PlacedCode& from, const PlacedCode& to);
+    void finishMove(int index, const PlacedCode& to);
 
   signals:
     void codeMoveRequested(int index, waymark::PlacedCode to);

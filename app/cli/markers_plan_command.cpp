@@ -129,7 +129,10 @@ int markersPlanCommand(const std::vector<std::string>& words, Io io, bool plan) 
     const CodePlacement placement = planCodePlacement(site.walls, site.places, params);
     if (int(placement.codes.size()) / 99 + first > 'Z')
         throw UsageError("the plan needs more codes than labels A01..Z99 from --first-letter");
-    const World planned = worldWithPlacedCodes(world, placement.codes, size, 0.55, first);
+    std::vector<std::string> labels;
+    for (size_t i = 0; i < placement.codes.size(); ++i)
+        labels.push_back(placementLabel(int(i), first));
+    const World planned = worldWithPlacedCodes(world, placement.codes, labels, size);
     widgets::CodeSheet sheet;
     const auto sheetPath = args.get("--sheet");
     if (sheetPath) {

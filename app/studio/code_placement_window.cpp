@@ -179,10 +179,9 @@ bool CodePlacementWindow::openWorld(const QString& path) {
     path_ = path;
     lastError_.clear();
     CodeLayout layout;
-    for (const auto& c : world_.codes) {
-        layout.codes.push_back({Eigen::Vector2d(c.x, c.y), c.yaw});
+    layout.codes = placedCodesOf(world_);
+    for (const auto& c : world_.codes)
         layout.labels.push_back(QString::fromStdString(c.label));
-    }
     if (!world_.codes.empty())
         layout.size_m = world_.codes.front().size;
     undo_->clear();
@@ -199,17 +198,10 @@ bool CodePlacementWindow::saveWorld(const QString& path) {
         fail(tr("Open a world first."));
         return false;
     }
-    World out = world_;
-    out.codes.clear();
-    for (size_t i = 0; i < layout_.codes.size(); ++i) {
-        WorldCode c;
-        c.label = layout_.labels[i].toStdString();
-        c.x = layout_.codes[i].position.x();
-        c.y = layout_.codes[i].position.y();
-        c.yaw = layout_.codes[i].yaw;
-        c.size = layout_.size_m;
-        out.codes.push_back(c);
-    }
+    std::vector<std::string> labels;
+    for (const auto& l : layout_.labels)
+        labels.push_back(l.toStdString());
+    const World out = worldWithPlacedCodes(world_, layout_.codes, labels, layout_.size_m);
     try {
         writeJsonFileAtomic(path.toStdString(), worldToOrderedJson(out));
     } catch (const std::exception& e) {

@@ -1,5 +1,6 @@
 #include "markers/marker_explorer.hpp"
 
+#include "markers/code_placement.hpp"
 #include "markers/marker_path.hpp"
 
 #include <cmath>
@@ -96,15 +97,15 @@ std::optional<MarkerExploreGoal> nextExploreGoal(const MarkerMap& map, const std
     if (best)
         return best;
     // Round corners: a step from a point to where some mapped code should be readable.
+    // The robot knows no wall: readable as far as range and angle tell (code_placement's rule).
+    CodeVisibility vis;
+    vis.range_m = params.view_distance_m;
+    vis.min_range_m = 0.0;
+    vis.max_angle = params.view_angle;
     const auto readable = [&](const Eigen::Vector2d& p) {
-        for (const auto& [label, code] : g.codes) {
-            const Eigen::Vector2d to = p - code.pose.t;
-            const double d = to.norm();
-            const Eigen::Vector2d n(std::cos(code.pose.theta), std::sin(code.pose.theta));
-            if (d <= params.view_distance_m && d > 0 &&
-                to.dot(n) >= d * std::cos(params.view_angle))
+        for (const auto& [label, code] : g.codes)
+            if (codeReadable({}, p, PlacedCode{code.pose.t, code.pose.theta}, vis))
                 return true;
-        }
         return false;
     };
     for (const auto& [name, pose] : g.observation_points) {

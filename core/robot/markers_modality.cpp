@@ -25,8 +25,8 @@ void MarkersModality::startLearning(std::string_view mode) {
     learning_ = MarkerMap{};
     sweep_.reset();
     auto_ = mode == "auto";
-    explored_ = turning_ = turnedAtStart_ = exploreWalk_ = standing_ = facing_ = toFrom_ =
-        returning_ = false;
+    explored_ = turnedAtStart_ = exploreWalk_ = standing_ = toFrom_ = false;
+    afterMove_ = AfterMove::Nothing;
     at_.clear();
     tried_.clear();
     goal_.reset();
@@ -169,7 +169,7 @@ void MarkersModality::tickLearning() {
                                  " reads no mapped code: discarded, walking back to " +
                                  goal_->from_point);
         sweep_.reset();
-        returning_ = true;
+        afterMove_ = AfterMove::ChooseGoal;
         const Pose2 from = exploreMap_.observation_points.at(goal_->from_point);
         const double back = (exploreStart_.value_or(Pose2(goal_->spot, 0.0)).t - from.t).norm();
         // After the turn about and the walk back the robot faces away from the spot.
@@ -188,7 +188,8 @@ void MarkersModality::tickLearning() {
     if (auto_ && !turnedAtStart_) {
         // The head sees about 150 degrees either side: turn about once at the start, so that
         // the first two points see all around.
-        turnedAtStart_ = turning_ = true;
+        turnedAtStart_ = true;
+        afterMove_ = AfterMove::Sweep;
         if (!host_.backend.walk(kPi, 0.0))
             finishExploring("the robot cannot turn in place");
     }
@@ -226,25 +227,16 @@ std::optional<MarkerNavRequestKind> MarkersModality::driveNavigator(MarkerNaviga
 
 void MarkersModality::tickExploring() {
     RobotBackend& robot = host_.backend;
-    if (turning_) {
+    if (afterMove_ != AfterMove::Nothing) {
         if (robot.walking())
             return;
-        turning_ = false;
-        startSweep(automaticObservationPointName(learning_.local_maps), at_);
-        return;
-    }
-    if (returning_) {
-        if (robot.walking())
-            return;
-        returning_ = false;
-        chooseGoal();
-        return;
-    }
-    if (facing_) {
-        if (robot.walking())
-            return;
-        facing_ = false;
-        checkLineAndGo();
+        const AfterMove next = std::exchange(afterMove_, AfterMove::Nothing);
+        if (next == AfterMove::Sweep)
+            startSweep(automaticObservationPointName(learning_.local_maps), at_);
+        else if (next == AfterMove::ChooseGoal)
+            chooseGoal();
+        else
+            checkLineAndGo();
         return;
     }
     if (explorer_) {
@@ -341,7 +333,7 @@ void MarkersModality::faceSpot() {
     const double turn = angleDiff(std::atan2(to.y(), to.x()), pose->theta);
     exploreStart_ = Pose2(pose->t, pose->theta + turn);
     standing_ = false;
-    facing_ = true;
+    afterMove_ = AfterMove::CheckLine;
     if (!host_.backend.walk(turn, 0.0))
         finishExploring("the robot cannot turn in place");
 }
@@ -414,7 +406,8 @@ std::optional<MarkerNavResult> MarkersModality::navResult() const {
 
 void MarkersModality::abandonLearning() {
     explorer_.reset();
-    auto_ = explored_ = turning_ = facing_ = toFrom_ = returning_ = false;
+    auto_ = explored_ = toFrom_ = false;
+    afterMove_ = AfterMove::Nothing;
     if (sweep_) {
         outcomes_.push_back({sweepTicket_,
                              CommandError{"bad-state", "emergency stop: the head sweep at " +

@@ -101,14 +101,16 @@ class MarkersModality final : public Modality {
 
     // Automatic learning (learn.start mode "auto").
     bool auto_ = false, explored_ = false;
-    bool turning_ = false; // the turn about at the start point is under way
+    // What follows the single move under way: the sweep after the turn about at the start,
+    // a new goal after walking back from a point that linked to nothing, the sonar check after
+    // facing an unchecked line.
+    enum class AfterMove { Nothing, Sweep, ChooseGoal, CheckLine };
+    AfterMove afterMove_ = AfterMove::Nothing;
     bool turnedAtStart_ = false;
-    bool standing_ = false;  // at point at_ since its sweep (not walked off and lost)
-    bool facing_ = false;    // turning toward an unchecked line
-    bool toFrom_ = false;    // walking to the point an unchecked line starts from
-    bool returning_ = false; // walking back from a point that linked to nothing
-    std::string at_;         // the observation point the robot stands at (or last stood at)
-    std::string sweepFrom_;  // walked_from of the sweep running
+    bool standing_ = false; // at point at_ since its sweep (not walked off and lost)
+    bool toFrom_ = false;   // walking to the point an unchecked line starts from
+    std::string at_;        // the observation point the robot stands at (or last stood at)
+    std::string sweepFrom_; // walked_from of the sweep running
     ExploreTried tried_;
     std::optional<MarkerExploreGoal> goal_;
     GlobalMap exploreMap_; // the navigator's map while walking to goal_

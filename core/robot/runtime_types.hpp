@@ -41,12 +41,12 @@ struct RuntimeConfig {
     NavParams nav;
     RobotMapBuilderParams builder;
     // Markers modality (a humanoid with a head camera).
-    MarkerNavParams markers_nav; // move length, head yaw limit, sweep yaws
+    MarkerNavParams markers_nav;         // move length, head yaw limit, sweep yaws
     MarkerExploreParams markers_explore; // automatic learning: approach distance, point limit
-    int images_per_code = 15;    // images averaged per code at an observation point (paper: 15)
-    double code_size = 0.08;     // printed side of the codes, m
-    double head_image_s = 0.25;  // robot time to process one head image
-    double head_speed = 2.0;     // rad/s, the head's panning speed
+    int images_per_code = 15;   // images averaged per code at an observation point (paper: 15)
+    double code_size = 0.08;    // printed side of the codes, m
+    double head_image_s = 0.25; // robot time to process one head image
+    double head_speed = 2.0;    // rad/s, the head's panning speed
     // The detector run on every head image: the robot-frame settings unless a test says otherwise.
     CodeDetectorParams code_detector = CodeDetectorParams::forRobotFrames();
     TopoConfig topo;

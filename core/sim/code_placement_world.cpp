@@ -51,13 +51,13 @@ std::string placementLabel(int n, char first) {
     return buf;
 }
 
-World worldWithPlacedCodes(const World& world, const std::vector<PlacedCode>& codes, double size_m,
-                           double height_m, char first) {
+World worldWithPlacedCodes(const World& world, const std::vector<PlacedCode>& codes,
+                           const std::vector<std::string>& labels, double size_m, double height_m) {
     World out = world;
     out.codes.clear();
     for (size_t i = 0; i < codes.size(); ++i) {
         WorldCode c;
-        c.label = placementLabel(int(i), first);
+        c.label = labels.at(i);
         c.x = codes[i].position.x();
         c.y = codes[i].position.y();
         c.z = height_m;

@@ -27,9 +27,10 @@ std::vector<PlacedCode> placedCodesOf(const World& world);
 // the paper's 10x10 symbol), starting at letter `first`.
 std::string placementLabel(int n, char first = 'A');
 
-// Returns `world` with its codes replaced by `codes` (labels placementLabel from `first`), side
-// `size_m`, centre `height_m` above the floor.
-World worldWithPlacedCodes(const World& world, const std::vector<PlacedCode>& codes, double size_m,
-                           double height_m = 0.55, char first = 'A');
+// Returns `world` with its codes replaced by `codes`, labelled `labels` (same order and count),
+// side `size_m`, centre `height_m` above the floor.
+World worldWithPlacedCodes(const World& world, const std::vector<PlacedCode>& codes,
+                           const std::vector<std::string>& labels, double size_m,
+                           double height_m = 0.55);
 
 } // namespace waymark

@@ -48,7 +48,7 @@ struct MarkersLearnSpec {
     bool automatic = false; // "mode": "auto": the robot explores from `start` by itself
     Pose2 start;            // automatic learning's start pose
     std::vector<ObservationPointSpec> observation_points; // supervised learning's points
-    int images_per_code = 15; // the paper's 15
+    int images_per_code = 15;                             // the paper's 15
 };
 
 struct MarkersTask {
