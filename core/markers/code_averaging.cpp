@@ -1,6 +1,7 @@
 #include "markers/code_averaging.hpp"
 
 #include "markers/code_pose.hpp"
+#include "markers/code_visibility.hpp"
 #include "markers/head_geometry.hpp"
 
 #include <cmath>
@@ -95,6 +96,25 @@ AveragedCode averageCodeSamples(const std::string& label, const std::vector<Code
         sy += std::sin(p.theta);
     }
     mean /= double(poses.size());
+    const double face = std::atan2(sy, sx);
+    if (params.proven_view_margin > 0) {
+        CodeVisibility vis = visibilityForCodeSize(size_m);
+        vis.range_m *= params.proven_view_margin;
+        vis.max_angle *= params.proven_view_margin;
+        const double d = mean.norm();
+        const double view = d > 0 ? std::abs(angleDiff(std::atan2(-mean.y(), -mean.x()), face)) : 0;
+        std::ostringstream m;
+        m.precision(3);
+        if (d > vis.range_m) {
+            m << "beyond the proven range: " << d << " m away, " << vis.range_m << " m at most";
+            return reject(m.str());
+        }
+        if (view > vis.max_angle) {
+            m << "seen too obliquely: " << view * 180 / kPi << " deg from its face, "
+              << vis.max_angle * 180 / kPi << " deg at most";
+            return reject(m.str());
+        }
+    }
     double sq = 0.0;
     for (const auto& p : poses)
         sq += (p.t - mean).squaredNorm();
@@ -116,7 +136,7 @@ AveragedCode averageCodeSamples(const std::string& label, const std::vector<Code
     }
     MappedCode code;
     code.label = label;
-    code.pose = Pose2(mean, std::atan2(sy, sx));
+    code.pose = Pose2(mean, face);
     code.height_m = height_m;
     code.size_m = size_m;
     code.corner_sd_px = *spread;

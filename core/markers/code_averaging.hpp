@@ -33,6 +33,12 @@ struct CodeAveragingParams {
     // Per-image face yaws farther than this from the medoid yaw are left out of the yaw mean
     // (mirror solutions of the planar pose).
     double yaw_outlier_rad = 0.25;
+    // Codes read well beyond the detector's proven range or angle (visibilityForCodeSize, times
+    // this margin) are not mapped: such a read can pass the spread checks (its images agree) yet
+    // sit centimetres off, with a face yaw off by degrees that a join through it turns into
+    // decimetres. Just beyond, a read still links points (the adjustment weighs it by
+    // distance); 0: no limit.
+    double proven_view_margin = 1.2;
 };
 
 // The averaged code, or why it was rejected (then `code` is empty).
@@ -52,7 +58,8 @@ std::optional<double> cornerSpreadPx(const std::vector<CodeSample>& samples,
 
 // Returns the code's planar pose in the body frame averaged over the samples (mean position,
 // circular mean of the face yaw without outliers) with its confidence index, or the reason it is
-// rejected (too few samples, corner spread or position spread over the limits).
+// rejected (too few samples, beyond the proven view, corner spread or position spread over the
+// limits).
 AveragedCode averageCodeSamples(const std::string& label, const std::vector<CodeSample>& samples,
                                 double size_m, double height_m, const CameraIntrinsics& camera,
                                 double camera_height, const CodeAveragingParams& params = {});

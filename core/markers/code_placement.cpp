@@ -62,13 +62,6 @@ bool crossesWall(const std::vector<PlacementWall>& walls, const Eigen::Vector2d&
     return crossesWall(toB(walls), a, b);
 }
 
-CodeVisibility visibilityForCodeSize(double size_m) {
-    CodeVisibility v;
-    v.range_m = 2.5 * size_m / 0.08;
-    v.min_range_m = 0.3 * size_m / 0.08;
-    return v;
-}
-
 bool codeReadable(const std::vector<PlacementWall>& walls, const Eigen::Vector2d& place,
                   const PlacedCode& code, const CodeVisibility& vis) {
     return readable(toB(walls), place, code, vis);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "geometry/angles.hpp"
+#include "markers/code_visibility.hpp"
 
 #include <Eigen/Core>
 
@@ -17,18 +18,6 @@ namespace waymark {
 struct PlacementWall {
     Eigen::Vector2d a, b;
 };
-
-// When a robot reads a code: the detector's proven range and view angle (paper §III-A: 2.5 m
-// and pi/4 for 8 cm codes at 1280x960).
-struct CodeVisibility {
-    double range_m = 2.5;       // farthest readable distance, camera to code centre
-    double min_range_m = 0.3;   // nearer, the code fills too much of the image to be found
-    double max_angle = kPi / 4; // largest angle between the face's normal and the line of sight
-};
-
-// Returns the visibility of codes of side `size_m`: the range scales with the side (the
-// detector needs the same pixels per module), the angle stays pi/4.
-CodeVisibility visibilityForCodeSize(double size_m);
 
 // A code on a wall: centre in the floor plane and the direction its printed face looks at.
 struct PlacedCode {

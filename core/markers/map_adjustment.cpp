@@ -45,10 +45,19 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
         r.head<2>() = pos - code[size_t(k)].t;
         r(2) = wrapAngle(at.theta + m.pose.theta - code[size_t(k)].theta);
     };
-    auto weights = [&](const MappedCode& m) {
-        const double sd = p.position_sd_m + p.position_sd_per_m * m.pose.t.norm();
-        return Eigen::Vector3d(1.0 / (sd * sd), 1.0 / (sd * sd),
-                               1.0 / (p.angle_sd_rad * p.angle_sd_rad));
+    // The information of one measurement in the map frame: along and across its line of sight
+    // from point i, then the face direction.
+    auto weights = [&](size_t i, const MappedCode& m) {
+        const double d = m.pose.t.norm();
+        const double sr = p.position_sd_m + p.range_sd_per_m * d;
+        const double sl = p.position_sd_m + p.lateral_sd_per_m * d;
+        const Eigen::Vector2d u =
+            d > 0 ? Eigen::Vector2d(pose[i].rotation() * m.pose.t / d) : Eigen::Vector2d(1, 0);
+        const Eigen::Vector2d v(-u.y(), u.x());
+        Eigen::Matrix3d w = Eigen::Matrix3d::Zero();
+        w.topLeftCorner<2, 2>() = u * u.transpose() / (sr * sr) + v * v.transpose() / (sl * sl);
+        w(2, 2) = 1.0 / (p.angle_sd_rad * p.angle_sd_rad);
+        return w;
     };
 
     for (int it = 0; it < p.max_iterations; ++it) {
@@ -61,7 +70,7 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
                     continue;
                 Eigen::Vector3d r;
                 misfit(i, m, ci->second, r);
-                const Eigen::Vector3d w = weights(m);
+                const Eigen::Matrix3d w = weights(i, m);
                 // Jacobian of r over (point i's x, y, theta) and (the code's x, y, theta).
                 Eigen::Matrix<double, 3, 6> J = Eigen::Matrix<double, 3, 6>::Zero();
                 const double c = std::cos(pose[i].theta), s = std::sin(pose[i].theta);
@@ -71,8 +80,8 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
                 J(1, 2) = c * q.x() - s * q.y();
                 J(2, 2) = 1.0;
                 J.block<3, 3>(0, 3) = -Eigen::Matrix3d::Identity();
-                const Eigen::Matrix<double, 6, 6> Hb = J.transpose() * w.asDiagonal() * J;
-                const Eigen::Matrix<double, 6, 1> gb = J.transpose() * w.asDiagonal() * r;
+                const Eigen::Matrix<double, 6, 6> Hb = J.transpose() * w * J;
+                const Eigen::Matrix<double, 6, 1> gb = J.transpose() * w * r;
                 const int cols[2] = {i == 0 ? -1 : 3 * (int(i) - 1), 3 * (np + ci->second)};
                 for (int a = 0; a < 2; ++a) {
                     if (cols[a] < 0)

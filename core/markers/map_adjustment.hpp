@@ -7,11 +7,14 @@
 namespace waymark {
 
 // How much a local map's code measurement is trusted (map_adjustment): position noise grows
-// with the code's distance from the observation point, the face direction has its own.
+// with the code's distance from the observation point, faster along the line of sight than
+// across it (a small code's range comes from its apparent size, its bearing from where it is in
+// the image); the face direction is the least certain part of a code's pose.
 struct MapAdjustmentParams {
-    double position_sd_m = 0.004;     // at the point
-    double position_sd_per_m = 0.008; // more per metre of distance
-    double angle_sd_rad = 0.04;       // the face direction
+    double position_sd_m = 0.004;    // at the point
+    double range_sd_per_m = 0.012;   // along the line of sight, more per metre of distance
+    double lateral_sd_per_m = 0.004; // across it
+    double angle_sd_rad = 0.04;      // the face direction
     int max_iterations = 20;
     double tolerance = 1e-9; // stop when the step's squared norm is below
 };

@@ -104,15 +104,39 @@ MarkerNavigator::MarkerNavigator(const GlobalMap& map, const std::optional<Pose2
     decide();
 }
 
-std::optional<Pose2> MarkerNavigator::fix(const std::vector<CodeInBody>& seen, double now) {
-    const int index = result_.looks++;
-    const auto f = localizeFromCodes(map_, seen);
-    if (!f)
-        return std::nullopt;
+void MarkerNavigator::record(const MarkerFix& f, double now) {
     if (!result_.estimates.empty())
-        result_.estimated_path_m += (f->pose.t - result_.estimates.back().pose.t).norm();
-    result_.estimates.push_back({result_.moves, index, now, f->pose, f->label});
-    return f->pose;
+        result_.estimated_path_m += (f.pose.t - result_.estimates.back().pose.t).norm();
+    result_.estimates.push_back({result_.moves, result_.looks - 1, now, f.pose, f.label});
+}
+
+void MarkerNavigator::accept(const MarkerFix& f, double now) {
+    record(f, now);
+    estimate_ = f.pose;
+    if (phase_ != Phase::Relocalize)
+        blind_ = 0;
+    decide();
+}
+
+void MarkerNavigator::recheckLook(const std::vector<CodeInBody>& seen, double now) {
+    ++result_.looks;
+    ++result_.rechecks;
+    const MarkerFix first = *suspect_;
+    suspect_.reset();
+    phase_ = Phase::LookAfterMove;
+    const auto second = localizeFromCodes(map_, seen);
+    const Eigen::Vector2d expected = action_.expected_pose.t;
+    if (second && (second->pose.t - first.pose.t).norm() <= params_.fix_gate_m) {
+        // Two images agree: the robot is where they say (slipped, pushed), their mean.
+        MarkerFix mean = *second;
+        mean.pose.t = (first.pose.t + second->pose.t) / 2;
+        mean.pose.theta = first.pose.theta + angleDiff(second->pose.theta, first.pose.theta) / 2;
+        return accept(mean, now);
+    }
+    // They disagree: the one nearer where the move should have ended.
+    if (second && (second->pose.t - expected).norm() < (first.pose.t - expected).norm())
+        return accept(*second, now);
+    accept(first, now);
 }
 
 void MarkerNavigator::finish(MarkerNavRequestKind kind, const std::string& failure) {
@@ -210,12 +234,18 @@ void MarkerNavigator::lookResult(const std::vector<CodeInBody>& seen, double now
         return;
     if (phase_ == Phase::Confirm)
         return confirmLook(seen, now);
-    const auto p = fix(seen, now);
-    if (p) {
-        estimate_ = p;
-        if (phase_ != Phase::Relocalize)
-            blind_ = 0;
-        return decide();
+    if (phase_ == Phase::Recheck)
+        return recheckLook(seen, now);
+    ++result_.looks;
+    if (const auto f = localizeFromCodes(map_, seen)) {
+        const bool afterMove = phase_ == Phase::LookAfterMove || phase_ == Phase::SweepAfterMove;
+        if (afterMove && params_.fix_gate_m > 0 &&
+            (f->pose.t - action_.expected_pose.t).norm() > params_.fix_gate_m) {
+            suspect_ = f;
+            phase_ = Phase::Recheck; // the same look again
+            return;
+        }
+        return accept(*f, now);
     }
     if (phase_ == Phase::LookAfterMove) {
         ++result_.sweeps;

@@ -33,6 +33,10 @@ struct MarkerNavParams {
     // Straight to the destination, no observation-point path (a leg known to be free, such as
     // a walked passage or a line along which a code was read).
     bool direct = false;
+    // A fix after a move this far (m) from where the move should have ended is checked with a
+    // second image of the same view before it is believed: one image's face yaw can be off by
+    // degrees, which puts a robot 2 m from the code decimetres away. 0: no check.
+    double fix_gate_m = 0.3;
 };
 
 // The code to look at from a pose, and the head yaw that centres it.
@@ -100,6 +104,7 @@ struct MarkerNavResult {
     int looks = 0;
     int sweeps = 0; // relocalization sweeps started
     int blind_moves = 0;
+    int rechecks = 0; // fixes checked with a second image (fix_gate_m)
 };
 
 // What a MarkerNavigator wants done next.
@@ -140,12 +145,23 @@ class MarkerNavigator {
     const Eigen::Vector2d& destination() const { return destination_; }
 
   private:
-    enum class Phase { Relocalize, LookAfterMove, SweepAfterMove, Walking, Confirm, Finished };
+    enum class Phase {
+        Relocalize,
+        LookAfterMove,
+        SweepAfterMove,
+        Recheck,
+        Walking,
+        Confirm,
+        Finished
+    };
     // The estimate is within the tolerance: look at the best code confirm_looks times.
     void startConfirm();
     void confirmLook(const std::vector<CodeInBody>& seen, double now);
     void decide();
-    std::optional<Pose2> fix(const std::vector<CodeInBody>& seen, double now);
+    void record(const MarkerFix& f, double now);
+    // The second image of a fix that disagreed with the move (fix_gate_m).
+    void recheckLook(const std::vector<CodeInBody>& seen, double now);
+    void accept(const MarkerFix& f, double now);
     void finish(MarkerNavRequestKind kind, const std::string& failure = {});
 
     const GlobalMap& map_;
@@ -157,10 +173,11 @@ class MarkerNavigator {
     Phase phase_ = Phase::Relocalize;
     size_t sweepIndex_ = 0;
     int blind_ = 0;
-    bool confirmed_ = false;          // the estimate is an averaged confirmation, no move since
-    std::vector<Pose2> confirmFixes_; // the confirmation's fixes so far
-    int confirmLooks_ = 0;            // the confirmation's images so far
-    std::string confirmCode_;         // the code looked at
+    bool confirmed_ = false;           // the estimate is an averaged confirmation, no move since
+    std::vector<Pose2> confirmFixes_;  // the confirmation's fixes so far
+    int confirmLooks_ = 0;             // the confirmation's images so far
+    std::string confirmCode_;          // the code looked at
+    std::optional<MarkerFix> suspect_; // a fix awaiting its second image
     MarkerNavRequest request_;
     MarkerNavResult result_;
 };

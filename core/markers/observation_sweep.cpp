@@ -1,6 +1,8 @@
 #include "markers/observation_sweep.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace waymark {
 
@@ -16,17 +18,47 @@ ObservationSweep::ObservationSweep(std::string name, std::vector<double> sweep_y
 std::optional<double> ObservationSweep::nextYaw() const {
     if (sweepIndex_ < sweep_.size())
         return sweep_[sweepIndex_];
-    if (readIndex_ < readYaws_.size() && imagesPerCode_ > 0)
-        return readYaws_[readIndex_];
+    if (readIndex_ < readGroups_.size() && imagesPerCode_ > 0)
+        return readYaws_[readGroups_[readIndex_]];
     return std::nullopt;
 }
 
 void ObservationSweep::startReading() {
-    // Ascending yaw order, as a std::set gives it: one head pass from right to left.
-    std::set<double> yaws;
+    // Each code's centring yaw, kept inside the swept range (the head's).
+    double lo = 0, hi = 0;
+    if (!sweep_.empty()) {
+        lo = *std::min_element(sweep_.begin(), sweep_.end());
+        hi = *std::max_element(sweep_.begin(), sweep_.end());
+    }
+    std::vector<std::pair<double, std::string>> centred;
     for (const auto& [label, b] : bestYaw_)
-        yaws.insert(b.second);
-    readYaws_.assign(yaws.begin(), yaws.end());
+        centred.push_back({std::clamp(b.second, lo, hi), label});
+    std::sort(centred.begin(), centred.end());
+    // Groups in ascending yaw (one head pass from right to left), each at its span's middle.
+    for (size_t i = 0; i < centred.size();) {
+        size_t j = i;
+        while (j + 1 < centred.size() && centred[j + 1].first - centred[i].first <= kGroupSpan)
+            ++j;
+        const size_t g = readYaws_.size();
+        readYaws_.push_back((centred[i].first + centred[j].first) / 2);
+        readGroups_.push_back(g);
+        for (size_t k = i; k <= j; ++k)
+            groupOf_[centred[k].second] = g;
+        i = j + 1;
+    }
+}
+
+void ObservationSweep::startRetry() {
+    retried_ = true;
+    std::set<size_t> groups;
+    for (const auto& [label, g] : groupOf_) {
+        const auto o = obs_.find(label);
+        const int read = o == obs_.end() ? 0 : int(o->second.samples.size());
+        if (2 * read < imagesPerCode_)
+            groups.insert(g);
+    }
+    readGroups_.assign(groups.begin(), groups.end());
+    readIndex_ = 0;
 }
 
 void ObservationSweep::addImage(const std::vector<DetectedCode>& codes) {
@@ -41,17 +73,19 @@ void ObservationSweep::addImage(const std::vector<DetectedCode>& codes) {
                 mean += p.x() / 4.0;
             const double off = std::abs(mean - camera_.cx);
             auto it = bestYaw_.find(c.label);
+            // Image x grows to the right, head yaw to the left.
             if (it == bestYaw_.end() || off < it->second.first)
-                bestYaw_[c.label] = {off, *yaw};
+                bestYaw_[c.label] = {off, *yaw - std::atan((mean - camera_.cx) / camera_.fx)};
         }
         if (++sweepIndex_ == sweep_.size())
             startReading();
         return;
     }
+    const size_t group = readGroups_[readIndex_];
     for (const DetectedCode& c : codes) {
-        const auto b = bestYaw_.find(c.label);
-        if (b == bestYaw_.end() || b->second.second != *yaw)
-            continue; // this code is read at its own best yaw
+        const auto g = groupOf_.find(c.label);
+        if (g == groupOf_.end() || g->second != group)
+            continue; // this code is read in its own group's images
         CodeObservation& o = obs_[c.label];
         o.label = c.label;
         o.size_m = codeSize_;
@@ -59,6 +93,8 @@ void ObservationSweep::addImage(const std::vector<DetectedCode>& codes) {
     }
     if (++readCount_ >= imagesPerCode_)
         ++readIndex_, readCount_ = 0;
+    if (readIndex_ == readGroups_.size() && !retried_)
+        startRetry();
 }
 
 LocalMapBuild ObservationSweep::finish() const {

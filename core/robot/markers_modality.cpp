@@ -162,6 +162,28 @@ void MarkersModality::tickLearning() {
                                  "map " +
                                  std::to_string(learning_.global_maps.size()) +
                                  "; add a point between them that sees codes of both");
+    if (point.added && mapsBefore > 0 && learning_.global_maps.size() <= mapsBefore) {
+        // Joined through a single code, the point's angle rests on that code's face direction,
+        // the least certain part of a code's pose; two shared codes fix it by their positions.
+        size_t most = 0;
+        std::string via;
+        for (const LocalMap& m : learning_.local_maps) {
+            if (m.observation_point == build.map.observation_point)
+                continue;
+            std::vector<std::string> shared;
+            for (const MappedCode& a : m.codes)
+                for (const MappedCode& b : build.map.codes)
+                    if (a.label == b.label)
+                        shared.push_back(a.label);
+            if (shared.size() > most)
+                most = shared.size(), via = shared.front();
+        }
+        if (most == 1)
+            host_.log("warning", "observation point " + sweep_->name() + " shares only one code (" +
+                                     via +
+                                     ") with any point before it: a point that reads two of "
+                                     "their codes holds the map's angle better");
+    }
     if (!auto_)
         outcomes_.push_back({sweepTicket_, std::nullopt, std::move(point)});
     if (unlinked) {

@@ -196,6 +196,7 @@ struct MapAlignment {
     Pose2 world_from_map;
     double mean_error_m = 0.0;
     int codes = 0;
+    std::map<std::string, double> code_error_m; // label -> distance from its world position
 };
 
 // Aligns a global map to the world through its codes (evaluation: reads the world).
@@ -219,9 +220,15 @@ std::optional<MapAlignment> alignToWorld(const GlobalMap& map, const World& worl
     } else {
         out.world_from_map = rigidAlignment(from, to);
     }
-    for (size_t i = 0; i < from.size(); ++i)
-        out.mean_error_m +=
-            (out.world_from_map * from[i] - to[i]).norm() / static_cast<double>(from.size());
+    size_t i = 0;
+    for (const auto& [label, code] : map.codes) {
+        if (i == from.size() || code.pose.t != from[i])
+            continue; // not a world code
+        const double e = (out.world_from_map * from[i] - to[i]).norm();
+        out.code_error_m[label] = e;
+        out.mean_error_m += e / static_cast<double>(from.size());
+        ++i;
+    }
     out.codes = static_cast<int>(from.size());
     return out;
 }
@@ -294,13 +301,17 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
     std::set<std::string> mapped;
     double errorSum = 0;
     int errorCount = 0;
+    Json codeErrors = Json::object();
     for (const auto& g : out.map.global_maps) {
         const auto a = alignToWorld(g, scenario.world);
         align.push_back(a.value_or(MapAlignment{}));
         for (const auto& [label, c] : g.codes)
             mapped.insert(label);
-        if (a)
+        if (a) {
             errorSum += a->mean_error_m * a->codes, errorCount += a->codes;
+            for (const auto& [label, e] : a->code_error_m)
+                codeErrors[label] = e;
+        }
     }
     Json& report = out.report;
     report["scenario"] = scenario.name;
@@ -312,6 +323,7 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                           {"observation_points", out.map.local_maps.size()},
                           {"images", images},
                           {"duration_s", learnDuration},
+                          {"code_errors_m", codeErrors},
                           {"rejected_codes", rejected},
                           {"mode", spec.learn.automatic ? "auto" : "supervised"},
                           {"points", points},
@@ -369,8 +381,20 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                 r["pose_estimates"] = res.estimates.size();
                 r["moves"] = res.moves;
                 r["sweeps"] = res.sweeps;
+                r["rechecks"] = res.rechecks;
                 r["navigator_arrived"] = res.reached;
-                r["wall_crossings"] = wallCrossings(*robot.sim, taskStart)["count"];
+                const Json crossings = wallCrossings(*robot.sim, taskStart);
+                r["wall_crossings"] = crossings["count"];
+                if (crossings["count"].get<int>() > 0)
+                    r["first_wall_crossing"] = crossings["first_at"];
+                // The pose estimates carried into the world (evaluation), to read a detour.
+                Json track = Json::array();
+                for (const MarkerPoseEstimate& e : res.estimates) {
+                    const Eigen::Vector2d p = align[gi].world_from_map * e.pose.t;
+                    track.push_back(
+                        {std::round(p.x() * 1000) / 1000, std::round(p.y() * 1000) / 1000});
+                }
+                r["estimates_world"] = track;
                 if (!drive.failure.empty())
                     r["failure"] = drive.failure;
                 runs.push_back(r);

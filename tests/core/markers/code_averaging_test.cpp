@@ -102,15 +102,37 @@ TEST(CodeAveraging, RejectsLargeCornerSpread) {
 // position spread rejects it although the pixel index is within its limit.
 TEST(CodeAveraging, RejectsFarCodeByPositionSpread) {
     const CameraIntrinsics cam = pinholeHeadCamera();
+    CodeAveragingParams p;
+    p.proven_view_margin = 0; // the spread alone
     const auto near = averageCodeSamples("N", samples(Pose2(1.0, 0.0, kPi), {0.0}, 15, 0.5, 9),
-                                         0.08, 0.55, cam, kCameraHeight);
+                                         0.08, 0.55, cam, kCameraHeight, p);
     const auto far = averageCodeSamples("F", samples(Pose2(3.5, 0.0, kPi), {0.0}, 15, 0.5, 9), 0.08,
-                                        0.55, cam, kCameraHeight);
+                                        0.55, cam, kCameraHeight, p);
     ASSERT_TRUE(near.code) << near.rejection;
     EXPECT_FALSE(far.code);
     EXPECT_NE(far.rejection.find("position spread"), std::string::npos) << far.rejection;
     std::cout << "position sd at 1 m: " << near.position_sd_m
               << " m, at 3.5 m: " << far.position_sd_m << " m\n";
+}
+
+// A clean read from beyond the proven view (2.5 m and 45 deg for 8 cm, with the 1.2 margin: 3 m
+// and 54 deg) is not mapped, however well its images agree; just inside the margin it is.
+TEST(CodeAveraging, RejectsReadsBeyondTheProvenView) {
+    const CameraIntrinsics cam = pinholeHeadCamera();
+    const auto far = averageCodeSamples("F", samples(Pose2(3.2, 0.0, kPi), {0.0}, 15, 0.0, 1), 0.08,
+                                        0.55, cam, kCameraHeight);
+    EXPECT_FALSE(far.code);
+    EXPECT_EQ(far.rejection, "beyond the proven range: 3.2 m away, 3 m at most");
+    const double a60 = 60 * kPi / 180, a50 = 50 * kPi / 180;
+    const auto oblique =
+        averageCodeSamples("O", samples(Pose2(1.2, 0.0, kPi + a60), {0.0}, 15, 0.0, 1), 0.08, 0.55,
+                           cam, kCameraHeight);
+    EXPECT_FALSE(oblique.code);
+    EXPECT_EQ(oblique.rejection, "seen too obliquely: 60 deg from its face, 54 deg at most");
+    const auto inside =
+        averageCodeSamples("I", samples(Pose2(1.2, 0.0, kPi + a50), {0.0}, 15, 0.0, 1), 0.08, 0.55,
+                           cam, kCameraHeight);
+    EXPECT_TRUE(inside.code) << inside.rejection;
 }
 
 TEST(CodeAveraging, RejectsTooFewSamples) {

@@ -44,8 +44,10 @@ std::vector<LocalMap> noisyMaps(const std::vector<WorldCode>& world, const std::
     for (size_t i = 0; i < at.size(); ++i) {
         LocalMap m = localMapFromWorld("P" + std::to_string(i + 1), at[i], world, 3.5, 1.4);
         for (MappedCode& c : m.codes) {
-            const double sd = scale * (p.position_sd_m + p.position_sd_per_m * c.pose.t.norm());
-            c.pose.t += sd * Eigen::Vector2d(n(rng), n(rng));
+            const double d = c.pose.t.norm();
+            const Eigen::Vector2d u = c.pose.t / d, v(-u.y(), u.x());
+            c.pose.t += scale * ((p.position_sd_m + p.range_sd_per_m * d) * n(rng) * u +
+                                 (p.position_sd_m + p.lateral_sd_per_m * d) * n(rng) * v);
             c.pose.theta += scale * p.angle_sd_rad * n(rng);
         }
         maps.push_back(m);

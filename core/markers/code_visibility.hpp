@@ -1,0 +1,19 @@
+#pragma once
+
+#include "geometry/angles.hpp"
+
+namespace waymark {
+
+// When a robot reads a code: the detector's proven range and view angle (paper §III-A: 2.5 m
+// and pi/4 for 8 cm codes at 1280x960).
+struct CodeVisibility {
+    double range_m = 2.5;       // farthest readable distance, camera to code centre
+    double min_range_m = 0.3;   // nearer, the code fills too much of the image to be found
+    double max_angle = kPi / 4; // largest angle between the face's normal and the line of sight
+};
+
+// Returns the visibility of codes of side `size_m`: the range scales with the side (the
+// detector needs the same pixels per module), the angle stays pi/4.
+CodeVisibility visibilityForCodeSize(double size_m);
+
+} // namespace waymark
