@@ -2,7 +2,6 @@
 
 #include "markers/map_adjustment.hpp"
 
-#include <Eigen/Geometry>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/connected_components.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
@@ -50,24 +49,6 @@ Pose2 joinThroughCode(const LocalMap& a, const LocalMap& b, const std::string& l
         throw std::invalid_argument("code \"" + label + "\" is not in both local maps");
     // a_from_b = a_from_code * (b_from_code)^-1.
     return ca->pose * cb->pose.inverse();
-}
-
-Pose2 joinThroughPositions(const LocalMap& a, const LocalMap& b, const std::string& closest) {
-    std::vector<Eigen::Vector2d> pa, pb;
-    for (const auto& ca : a.codes)
-        if (const MappedCode* cb = findCode(b, ca.label))
-            pa.push_back(ca.pose.t), pb.push_back(cb->pose.t);
-    double spread = 0;
-    for (size_t i = 0; i < pb.size(); ++i)
-        for (size_t j = i + 1; j < pb.size(); ++j)
-            spread = std::max(spread, (pb[i] - pb[j]).norm());
-    if (spread < 0.5)
-        return joinThroughCode(a, b, closest);
-    Eigen::Matrix2Xd from(2, pb.size()), to(2, pa.size());
-    for (size_t i = 0; i < pb.size(); ++i)
-        from.col(Eigen::Index(i)) = pb[i], to.col(Eigen::Index(i)) = pa[i];
-    const Eigen::Matrix3d m = Eigen::umeyama(from, to, false);
-    return Pose2(m.topRightCorner<2, 1>(), std::atan2(m(1, 0), m(0, 0)));
 }
 
 std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_maps,
@@ -122,13 +103,7 @@ std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_map
                 if (placed[v])
                     continue;
                 const std::string& label = shared[u][v]->label;
-                // The paper joins through one code's pose; the adjustment starts from the
-                // shared codes' positions where they are apart (a face yaw can be a mirror
-                // solution, positions are not).
-                placed[v] =
-                    *placed[u] * (method == GlobalMapMethod::SpanningTree
-                                      ? joinThroughCode(local_maps[u], local_maps[v], label)
-                                      : joinThroughPositions(local_maps[u], local_maps[v], label));
+                placed[v] = *placed[u] * joinThroughCode(local_maps[u], local_maps[v], label);
                 g.joins.push_back(
                     {local_maps[u].observation_point, local_maps[v].observation_point, label});
                 queue.push_back(v);

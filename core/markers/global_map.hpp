@@ -23,11 +23,6 @@ std::optional<SharedCode> closestSharedCode(const LocalMap& a, const LocalMap& b
 // `label` seen in both (b's code placed exactly on a's).
 Pose2 joinThroughCode(const LocalMap& a, const LocalMap& b, const std::string& label);
 
-// Returns the pose of local map `b`'s observation point in `a`'s frame from the positions of
-// every code seen in both (best rigid fit), when those lie at least 0.5 m apart; otherwise
-// joinThroughCode through `closest`.
-Pose2 joinThroughPositions(const LocalMap& a, const LocalMap& b, const std::string& closest);
-
 // How the points of a global map are placed: along the spanning tree alone (each point through
 // one shared code), or that refined by least squares over every shared code (map_adjustment).
 enum class GlobalMapMethod { SpanningTree, LeastSquares };

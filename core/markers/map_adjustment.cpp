@@ -31,9 +31,6 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
         return 0.0;
 
     const int np = int(points.size()) - 1, nc = int(codeIndex.size());
-    std::vector<std::string> labelOf(static_cast<size_t>(nc));
-    for (const auto& [label, k] : codeIndex)
-        labelOf[size_t(k)] = label;
     const int n = 3 * (np + nc);
     std::vector<Pose2> pose(points.size());
     for (size_t i = 0; i < points.size(); ++i)
@@ -63,9 +60,6 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
         return w;
     };
 
-    // A face yaw this far from where the others put the code is a mirror solution of its
-    // planar pose (an oblique small code): its direction is left out, its position kept.
-    std::map<std::pair<size_t, std::string>, bool> yawOut;
     for (int it = 0; it < p.max_iterations; ++it) {
         Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
         Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
@@ -76,9 +70,7 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
                     continue;
                 Eigen::Vector3d r;
                 misfit(i, m, ci->second, r);
-                Eigen::Matrix3d w = weights(i, m);
-                if (yawOut[{i, m.label}])
-                    w(2, 2) = 0.0;
+                const Eigen::Matrix3d w = weights(i, m);
                 // Jacobian of r over (point i's x, y, theta) and (the code's x, y, theta).
                 Eigen::Matrix<double, 3, 6> J = Eigen::Matrix<double, 3, 6>::Zero();
                 const double c = std::cos(pose[i].theta), s = std::sin(pose[i].theta);
@@ -100,8 +92,6 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
                             H.block<3, 3>(cols[a], cols[b]) += Hb.block<3, 3>(3 * a, 3 * b);
                 }
             }
-        // A whisper of damping: a code whose every face yaw is out has no yaw information.
-        H.diagonal().array() += 1e-9;
         const Eigen::VectorXd step = H.ldlt().solve(-g);
         if (!step.allFinite())
             break;
@@ -113,40 +103,8 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
             code[size_t(k)].t += step.segment<2>(3 * (np + k));
             code[size_t(k)].theta = wrapAngle(code[size_t(k)].theta + step(3 * (np + k) + 2));
         }
-        // Settled: find the yaw outliers, then settle again without them. Each code's measured
-        // directions are compared with their medoid (two: their mean), not with the adjusted
-        // direction, which one mirror solution drags toward itself.
-        if (step.squaredNorm() < p.tolerance || it + 1 == p.max_iterations / 2) {
-            bool changed = false;
-            std::map<int, std::vector<std::pair<size_t, double>>> measured; // code -> (point, yaw)
-            for (size_t i = 0; i < points.size(); ++i)
-                for (const MappedCode& m : points[i]->codes)
-                    if (const auto ci = codeIndex.find(m.label); ci != codeIndex.end())
-                        measured[ci->second].push_back(
-                            {i, wrapAngle(pose[i].theta + m.pose.theta)});
-            for (const auto& [k, list] : measured) {
-                double ref = list.front().second;
-                if (list.size() == 2) {
-                    ref = wrapAngle(ref + angleDiff(list[1].second, ref) / 2);
-                } else {
-                    double best = 1e18;
-                    for (const auto& a : list) {
-                        double sum = 0;
-                        for (const auto& b : list)
-                            sum += std::abs(angleDiff(b.second, a.second));
-                        if (sum < best)
-                            best = sum, ref = a.second;
-                    }
-                }
-                for (const auto& [i, yaw] : list) {
-                    bool& out = yawOut[{i, labelOf[size_t(k)]}];
-                    if (!out && std::abs(angleDiff(yaw, ref)) > p.yaw_outlier_rad)
-                        out = changed = true;
-                }
-            }
-            if (!changed)
-                break;
-        }
+        if (step.squaredNorm() < p.tolerance)
+            break;
     }
 
     // Write back: the points, the adjusted codes, and the codes seen once from their point.

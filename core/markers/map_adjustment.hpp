@@ -15,11 +15,6 @@ struct MapAdjustmentParams {
     double range_sd_per_m = 0.012;   // along the line of sight, more per metre of distance
     double lateral_sd_per_m = 0.004; // across it
     double angle_sd_rad = 0.04;      // the face direction
-    // A measured face direction this far (rad) from the adjusted one is a mirror solution: it
-    // is left out (its position stays in) and the adjustment settles again. Averaged yaws are
-    // within a few degrees; mirror solutions tens of degrees off, and two measurements that
-    // disagree by those share the difference.
-    double yaw_outlier_rad = 0.15;
     int max_iterations = 20;
     double tolerance = 1e-9; // stop when the step's squared norm is below
 };

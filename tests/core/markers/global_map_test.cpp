@@ -158,23 +158,3 @@ TEST(MarkerMapEdit, AnnotationsAreCarriedIntoTheGlobalMap) {
     EXPECT_EQ(map.global_maps[0].annotations[0].text, "walk slowly");
     EXPECT_NEAR((map.global_maps[0].annotations[0].position - at).norm(), 0, 1e-9);
 }
-
-// Two shared codes 2 m apart fix the join by their positions, whatever their face yaws say;
-// one code's pose alone carries its yaw error into the join.
-TEST(GlobalMap, JoinThroughPositionsIgnoresTheFaceYaws) {
-    const std::vector<WorldCode> world = {{"L", Pose2(0.0, 1.0, -kPi / 2)},
-                                          {"R", Pose2(2.0, 1.0, -kPi / 2)}};
-    const Pose2 pa(0.5, 0.0, 0.1), pb(1.5, -0.2, -0.2);
-    const LocalMap a = localMapFromWorld("a", pa, world, 5.0, 1.5);
-    LocalMap b = localMapFromWorld("b", pb, world, 5.0, 1.5);
-    for (MappedCode& c : b.codes)
-        c.pose.theta += 0.5; // a mirror solution each
-    const Pose2 truth = pa.inverse() * pb;
-    expectPose(joinThroughPositions(a, b, "L"), truth);
-    EXPECT_GT((joinThroughCode(a, b, "L").t - truth.t).norm(), 0.2);
-    // One shared code (or two nearer than 0.5 m): through that code's pose.
-    LocalMap one = b;
-    one.codes.erase(one.codes.begin() + 1);
-    expectPose(joinThroughPositions(a, one, one.codes.front().label),
-               joinThroughCode(a, one, one.codes.front().label));
-}

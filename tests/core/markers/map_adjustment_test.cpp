@@ -135,25 +135,3 @@ TEST(MapAdjustment, NoisyCorridorIsNearerTheTruthThanTheTree) {
     EXPECT_LT(lsq, 0.6 * tree) << "tree " << tree << " m, least squares " << lsq << " m";
     EXPECT_GE(better, trials * 9 / 10);
 }
-
-// One local map holds a code's mirror solution (its face yaw 40 degrees off, its position
-// right): left in, that yaw turns the points around it; found and left out, the map stays
-// within millimetres of the truth.
-TEST(MapAdjustment, AMirroredFaceYawIsLeftOut) {
-    const auto world = straightCorridorCodes();
-    const auto at = straightCorridorPoints();
-    std::mt19937 rng(3);
-    auto maps = noisyMaps(world, at, rng, 0.1);
-    MappedCode& mirrored = maps[3].codes.front();
-    mirrored.pose.theta += 0.7;
-    const auto start = assembleGlobalMaps(maps, GlobalMapMethod::SpanningTree);
-    ASSERT_EQ(start.size(), 1u);
-    MapAdjustmentParams keep;
-    keep.yaw_outlier_rad = 10.0; // never an outlier
-    GlobalMap with = start[0], without = start[0];
-    adjustGlobalMap(with, maps, keep);
-    adjustGlobalMap(without, maps);
-    const double eWith = codeError(with, world), eWithout = codeError(without, world);
-    EXPECT_LT(eWithout, 0.005) << "mirrored yaw of " << mirrored.label << " at P4";
-    EXPECT_LT(eWithout, 0.5 * eWith) << "kept " << eWith << " m, left out " << eWithout << " m";
-}
