@@ -102,7 +102,7 @@ AveragedCode averageCodeSamples(const std::string& label, const std::vector<Code
         vis.range_m *= params.proven_view_margin;
         vis.max_angle *= params.proven_view_margin;
         const double d = mean.norm();
-        const double view = d > 0 ? std::abs(angleDiff(std::atan2(-mean.y(), -mean.x()), face)) : 0;
+        const double view = std::abs(codeViewAngle(mean, face));
         std::ostringstream m;
         m.precision(3);
         if (d > vis.range_m) {

@@ -2,6 +2,8 @@
 
 #include "geometry/angles.hpp"
 
+#include <Eigen/Core>
+
 namespace waymark {
 
 // When a robot reads a code: the detector's proven range and view angle (paper §III-A: 2.5 m
@@ -15,5 +17,10 @@ struct CodeVisibility {
 // Returns the visibility of codes of side `size_m`: the range scales with the side (the
 // detector needs the same pixels per module), the angle stays pi/4.
 CodeVisibility visibilityForCodeSize(double size_m);
+
+// Returns the signed angle between a code's face direction `face_yaw` and the line of sight
+// from the viewer back to it, `code_from_viewer` being the code's position relative to the
+// viewer (same frame as the yaw); 0 when the viewer is at the code.
+double codeViewAngle(const Eigen::Vector2d& code_from_viewer, double face_yaw);
 
 } // namespace waymark

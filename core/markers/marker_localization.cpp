@@ -1,5 +1,7 @@
 #include "markers/marker_localization.hpp"
 
+#include "markers/code_visibility.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -27,8 +29,7 @@ std::optional<MarkerFix> localizeFromCodes(const GlobalMap& map,
             continue;
         const double distance = s.pose.t.norm();
         // The robot (body origin) seen from the code: direction -t, against the face normal.
-        const double view =
-            distance > 0 ? angleDiff(std::atan2(-s.pose.y(), -s.pose.x()), s.pose.theta) : 0.0;
+        const double view = codeViewAngle(s.pose.t, s.pose.theta);
         const double cost = codeViewCost(distance, view);
         if (!(cost < best_cost))
             continue;

@@ -1,5 +1,7 @@
 #include "markers/marker_navigation.hpp"
 
+#include "markers/code_visibility.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +11,17 @@ namespace {
 
 double yawLimit(const MarkerNavParams& p) {
     return p.head_yaw_limit ? std::min(*p.head_yaw_limit, p.head_yaw_range) : p.head_yaw_range;
+}
+
+// Mean position and circular mean heading of `poses` (not empty).
+Pose2 meanPose(const std::vector<Pose2>& poses) {
+    Eigen::Vector2d t = Eigen::Vector2d::Zero();
+    double sx = 0, sy = 0;
+    for (const Pose2& p : poses) {
+        t += p.t / double(poses.size());
+        sx += std::cos(p.theta), sy += std::sin(p.theta);
+    }
+    return Pose2(t, std::atan2(sy, sx));
 }
 
 } // namespace
@@ -43,7 +56,7 @@ std::optional<CodeToLookAt> bestCodeToLookAt(const GlobalMap& map, const Pose2& 
         const double d = to_code.norm();
         if (d > params.max_view_distance_m || d == 0)
             continue;
-        const double view = angleDiff(std::atan2(-to_code.y(), -to_code.x()), code.pose.theta);
+        const double view = codeViewAngle(to_code, code.pose.theta);
         if (std::abs(view) > params.max_view_angle)
             continue;
         const double yaw = angleDiff(std::atan2(to_code.y(), to_code.x()), pose.theta);
@@ -104,14 +117,14 @@ MarkerNavigator::MarkerNavigator(const GlobalMap& map, const std::optional<Pose2
     decide();
 }
 
-void MarkerNavigator::record(const MarkerFix& f, double now) {
+void MarkerNavigator::record(const Pose2& pose, const std::string& label, double now) {
     if (!result_.estimates.empty())
-        result_.estimated_path_m += (f.pose.t - result_.estimates.back().pose.t).norm();
-    result_.estimates.push_back({result_.moves, result_.looks - 1, now, f.pose, f.label});
+        result_.estimated_path_m += (pose.t - result_.estimates.back().pose.t).norm();
+    result_.estimates.push_back({result_.moves, result_.looks - 1, now, pose, label});
 }
 
 void MarkerNavigator::accept(const MarkerFix& f, double now) {
-    record(f, now);
+    record(f.pose, f.label, now);
     estimate_ = f.pose;
     if (phase_ != Phase::Relocalize)
         blind_ = 0;
@@ -129,8 +142,7 @@ void MarkerNavigator::recheckLook(const std::vector<CodeInBody>& seen, double no
     if (second && (second->pose.t - first.pose.t).norm() <= params_.fix_gate_m) {
         // Two images agree: the robot is where they say (slipped, pushed), their mean.
         MarkerFix mean = *second;
-        mean.pose.t = (first.pose.t + second->pose.t) / 2;
-        mean.pose.theta = first.pose.theta + angleDiff(second->pose.theta, first.pose.theta) / 2;
+        mean.pose = meanPose({first.pose, second->pose});
         return accept(mean, now);
     }
     // They disagree: the one nearer where the move should have ended.
@@ -203,16 +215,8 @@ void MarkerNavigator::confirmLook(const std::vector<CodeInBody>& seen, double no
         return finish(MarkerNavRequestKind::Failed,
                       "arrival not confirmed: no mapped code read in " +
                           std::to_string(confirmLooks_) + " images at the destination");
-    Eigen::Vector2d t = Eigen::Vector2d::Zero();
-    double sx = 0, sy = 0;
-    for (const Pose2& p : confirmFixes_) {
-        t += p.t / double(confirmFixes_.size());
-        sx += std::cos(p.theta), sy += std::sin(p.theta);
-    }
-    estimate_ = Pose2(t, std::atan2(sy, sx));
-    if (!result_.estimates.empty())
-        result_.estimated_path_m += (estimate_->t - result_.estimates.back().pose.t).norm();
-    result_.estimates.push_back({result_.moves, result_.looks - 1, now, *estimate_, confirmCode_});
+    estimate_ = meanPose(confirmFixes_);
+    record(*estimate_, confirmCode_, now);
     blind_ = 0;
     confirmed_ = true; // until the next move: arrived now means done
     decide();

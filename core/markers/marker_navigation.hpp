@@ -158,7 +158,8 @@ class MarkerNavigator {
     void startConfirm();
     void confirmLook(const std::vector<CodeInBody>& seen, double now);
     void decide();
-    void record(const MarkerFix& f, double now);
+    // Appends a pose estimate (from the last look) to the result and its path length.
+    void record(const Pose2& pose, const std::string& label, double now);
     // The second image of a fix that disagreed with the move (fix_gate_m).
     void recheckLook(const std::vector<CodeInBody>& seen, double now);
     void accept(const MarkerFix& f, double now);

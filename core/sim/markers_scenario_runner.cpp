@@ -202,11 +202,13 @@ struct MapAlignment {
 // Aligns a global map to the world through its codes (evaluation: reads the world).
 std::optional<MapAlignment> alignToWorld(const GlobalMap& map, const World& world) {
     std::vector<Eigen::Vector2d> from, to;
+    std::vector<std::string> labels;
     for (const auto& [label, code] : map.codes)
         for (const auto& w : world.codes)
             if (w.label == label) {
                 from.push_back(code.pose.t);
                 to.emplace_back(w.x, w.y);
+                labels.push_back(label);
             }
     if (from.empty())
         return std::nullopt;
@@ -220,14 +222,10 @@ std::optional<MapAlignment> alignToWorld(const GlobalMap& map, const World& worl
     } else {
         out.world_from_map = rigidAlignment(from, to);
     }
-    size_t i = 0;
-    for (const auto& [label, code] : map.codes) {
-        if (i == from.size() || code.pose.t != from[i])
-            continue; // not a world code
+    for (size_t i = 0; i < from.size(); ++i) {
         const double e = (out.world_from_map * from[i] - to[i]).norm();
-        out.code_error_m[label] = e;
+        out.code_error_m[labels[i]] = e;
         out.mean_error_m += e / static_cast<double>(from.size());
-        ++i;
     }
     out.codes = static_cast<int>(from.size());
     return out;
