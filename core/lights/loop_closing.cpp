@@ -73,6 +73,54 @@ bool crossingsMirror(const RobotMap& map, const std::vector<size_t>& records) {
     return std::equal(labels.begin(), labels.begin() + labels.size() / 2, labels.rbegin());
 }
 
+// Row spans [s, e] of closed cycles.
+using Span = std::pair<size_t, size_t>;
+
+// A dead end with closed cycles inside it (spurs off its corridor, a loop at its far end),
+// seen as if those were not driven: the cycle's own records, and each one's odometry arc
+// length from the start with the inner cycles' arcs taken out. Mirroring arc lengths over
+// the inner cycles too would pair the way into one spur with the way out of another.
+struct ContractedCycle {
+    std::vector<size_t> records; // by row; records strictly inside an inner cycle left out
+    std::vector<double> at;      // contracted arc length of each, from the cycle's start
+    double length = 0;           // contracted arc length of the whole cycle
+};
+
+// Returns cycle [s, e] with the closed cycles it strictly contains (in `closed`) taken out;
+// `interior` holds the records between s and e by row.
+ContractedCycle contract(const RobotMap& map, const std::vector<double>& arc, size_t s, size_t e,
+                         const std::vector<size_t>& interior, const std::vector<Span>& closed) {
+    std::vector<Span> inner;
+    for (const auto& span : closed)
+        if (span.first >= s && span.second <= e && span != Span{s, e})
+            inner.push_back(span);
+    std::sort(inner.begin(), inner.end());
+    std::vector<Span> merged; // disjoint, outermost
+    for (const auto& span : inner)
+        if (!merged.empty() && span.first < merged.back().second)
+            merged.back().second = std::max(merged.back().second, span.second);
+        else
+            merged.push_back(span);
+    ContractedCycle out;
+    auto cut = [&](size_t row) { // arc of the inner cycles that end at or before `row`
+        double c = 0;
+        for (const auto& [a, b] : merged)
+            if (b <= row)
+                c += arc[b] - arc[a];
+        return c;
+    };
+    for (size_t i : interior) {
+        const size_t row = map.lights[i].index;
+        if (std::any_of(merged.begin(), merged.end(),
+                        [&](const Span& m) { return m.first < row && row < m.second; }))
+            continue;
+        out.records.push_back(i);
+        out.at.push_back(arc[row] - arc[s] - cut(row));
+    }
+    out.length = arc[e] - arc[s] - cut(e);
+    return out;
+}
+
 // Pairs the records of corridor legs driven more than once (see closeLoops).
 template <class Groups>
 void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
@@ -385,11 +433,8 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
     UserMap user;
     user.robot_map_id = map.map_id;
     UnionFind groups(map.lights.size());
-    struct DeadEnd {
-        size_t s, e;                  // the cycle's extremity rows
-        std::vector<size_t> interior; // the lights recorded between them, by row
-    };
-    std::vector<DeadEnd> deadEnds;
+    std::vector<ContractedCycle> deadEnds;
+    std::vector<Span> closedSpans;
     // Rows after the last closed cycle owe it a rigid motion; it is applied lazily, once per
     // row, so that N rows and C cycles cost O(N + sum of cycle lengths), not O(N C).
     Pose2 pending;
@@ -445,14 +490,16 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         const auto last =
             std::lower_bound(byRow.begin(), byRow.end(), e,
                              [&](size_t i, size_t row) { return map.lights[i].index < row; });
-        std::vector<size_t> interior(first, std::max(first, last));
+        const std::vector<size_t> interior(first, std::max(first, last));
+        ContractedCycle own = contract(map, arc, s, e, interior, closedSpans);
+        closedSpans.push_back({s, e});
         // Drift-free test for cycles the drift left wide open: the robot turned round halfway
         // and the crossings it labelled on the way back are those of the way out, reversed (a
         // loop with a dead-end spur also turns round halfway, but passes other crossings).
         if (flat ||
-            (turnsAroundHalfway(map, arc, s, e, params) && crossingsMirror(map, interior))) {
+            (turnsAroundHalfway(map, arc, s, e, params) && crossingsMirror(map, own.records))) {
             out.kind = CycleKind::DeadEnd;
-            deadEnds.push_back({s, e, std::move(interior)});
+            deadEnds.push_back(std::move(own));
         }
         user.cycles.push_back(out);
     }
@@ -469,11 +516,11 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
     // mirrored distances from the turn. Odometry distance drifts little (heading is what drifts),
     // so a record at arc length u from the cycle's start pairs with one at L - u on the way
     // back: this holds however far eq. 1-2 left the two legs apart.
-    for (const auto& [start, e, interior] : deadEnds) {
+    // Closed cycles inside a dead end are set aside (contract): its legs pair over them.
+    for (const auto& [interior, arcAt, length] : deadEnds) {
         if (interior.size() < 2)
             continue;
-        const double length = arc[e] - arc[start];
-        auto at = [&](size_t k) { return arc[map.lights[interior[k]].index] - arc[start]; };
+        auto at = [&](size_t k) { return arcAt[k]; };
         size_t i = 0, j = interior.size() - 1;
         while (i < j) {
             const double mismatch = at(i) + at(j) - length; // 0 for a light and its mirror

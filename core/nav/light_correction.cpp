@@ -8,10 +8,14 @@
 
 namespace waymark {
 
-Gate correctionGate(const GateParams& p, double sinceFixMetres) {
+Gate correctionGate(const GateParams& p, double sinceFixMetres, double mapSpanMetres) {
     const double d = std::max(0.0, sinceFixMetres);
+    // Two drifts part the estimate's heading from the one a light implies: the robot's since
+    // the fix, and the learning drive's between the two records (the map's own bend). Only
+    // the heading gate takes the second: a wider distance gate would reach the next light.
+    const double m = std::max(0.0, mapSpanMetres);
     return {std::min(p.max_distance, p.distance + p.distance_per_m * d),
-            std::min(p.max_angle, p.angle + p.angle_per_m * d)};
+            std::min(p.max_angle, p.angle + p.angle_per_m * d + p.angle_per_map_m * m)};
 }
 
 const char* toString(MatchVerdict verdict) {

@@ -14,15 +14,19 @@ namespace waymark {
 // error faster), so the gate widens with it, up to half the closest spacing of lights worth
 // telling apart.
 struct GateParams {
-    double distance = 0.8;        // m, right after a correction
-    double distance_per_m = 0.25; // m of gate per metre driven without a correction
-    double max_distance = 2.2;    // m: under half the spacing of lights (4-10 m)
-    double angle = 0.35;          // rad, right after a correction
-    double angle_per_m = 0.12;    // rad per metre driven without a correction
-    double max_angle = 1.2;       // rad: beyond this the heading's half-turn becomes ambiguous
-    double partial_along = 0.6;   // m more for a tube cut by the frame: its seen centroid may
-                                  // lie half a tube length from the tube\'s centre
-    double edge_gain = 0.6;       // share of an edge sighting's offset taken (position only)
+    double distance = 0.8;         // m, right after a correction
+    double distance_per_m = 0.25;  // m of gate per metre driven without a correction
+    double max_distance = 2.2;     // m: under half the spacing of lights (4-10 m)
+    double angle = 0.35;           // rad, right after a correction
+    double angle_per_m = 0.12;     // rad per metre driven without a correction
+    double angle_per_map_m = 0.12; // rad per metre of map between the record the estimate was
+                                   // last fixed on and the one sought: the learning drive's
+                                   // heading drifted over it too (outback at 2 %: 0.41 rad
+                                   // between two records 4 m apart, seen 0.74 rad off)
+    double max_angle = 1.2;        // rad: beyond this the heading's half-turn becomes ambiguous
+    double partial_along = 0.6;    // m more for a tube cut by the frame: its seen centroid may
+                                   // lie half a tube length from the tube\'s centre
+    double edge_gain = 0.6;        // share of an edge sighting's offset taken (position only)
 };
 
 // The gate in force after `sinceFixMetres` of driving without a correction.
@@ -30,8 +34,9 @@ struct Gate {
     double distance = 0.0, angle = 0.0;
 };
 
-// Returns the gate after `sinceFixMetres` metres driven since the last correction.
-Gate correctionGate(const GateParams& params, double sinceFixMetres);
+// Returns the gate after `sinceFixMetres` metres driven since the last correction, seeking a
+// record `mapSpanMetres` away in the map from the record of that correction.
+Gate correctionGate(const GateParams& params, double sinceFixMetres, double mapSpanMetres = 0.0);
 
 // What became of one detected light.
 enum class MatchVerdict { Accepted, OutsideGate, Ambiguous, NoCandidate };

@@ -52,6 +52,7 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
             std::isnan(jump->rotation) ? halfTurnDiff(lb.theta, la.theta) : jump->rotation;
         const Eigen::Vector2d t = lb.t - Eigen::Rotation2Dd(r) * la.t;
         estimator.applyTransform(Pose2(t, r));
+        anchor_ = *b;
         return;
     }
     const auto& seg = std::get<SegmentStep>(s);
@@ -63,6 +64,8 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
         for (const auto& id : seg.lights)
             if (const auto k = findLightIndex(map_, id))
                 candidates_.push_back(*k);
+        if (!anchor_ && !candidates_.empty())
+            anchor_ = candidates_.front(); // the operator put the robot at the first record
         return;
     }
     const Eigen::Vector2d d = seg.to - seg.from;

@@ -55,7 +55,11 @@ class MissionExecutor {
     void markFixed(size_t k) {
         markUsed(k);
         tracked_ = k;
+        anchor_ = k;
     }
+    // The record whose chart the estimate is in: the last one that fixed it, the target of
+    // the last jump, or the mission's first record; nothing before the first segment starts.
+    std::optional<size_t> anchor() const { return anchor_; }
     // Records that light `k` was seen cut by the frame's border: it stays wanted while the
     // estimate keeps it inside the camera's footprint, so that the robot, steered toward it,
     // sees it whole.
@@ -82,6 +86,7 @@ class MissionExecutor {
     std::unique_ptr<SegmentTracker> tracker_;
     std::vector<size_t> candidates_, used_, passed_;
     std::optional<size_t> tracked_; // the light that corrected the pose last on this segment
+    std::optional<size_t> anchor_;  // see anchor()
     double doneLength_ = 0, totalLength_ = 0, currentAlong_ = 0;
     std::optional<int> reached_;
     MissionState state_ = MissionState::Running;

@@ -22,6 +22,7 @@ struct NavTraceEvent {
     double since_fix_m = 0.0;      // odometry distance since the last correction
     double gate_m = 0.0;           // the distance gate in force
     std::string reason;
+    double gate_rad = 0.0; // the heading gate in force
 };
 
 } // namespace waymark

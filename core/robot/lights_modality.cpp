@@ -184,9 +184,13 @@ void LightsModality::useImage(PendingImage img) {
     if (!then)
         return;
     const double since = host_.travelled - fixTravelled_;
-    const Gate gate = correctionGate(nav.gate, since);
-    NavTraceEvent ev{img.t,         "", map_->lights[img.light].id, "", *then, std::nullopt, since,
-                     gate.distance, ""};
+    const auto anchor = executor_->anchor();
+    const double span =
+        anchor ? (map_->lights[img.light].pose.t - map_->lights[*anchor].pose.t).norm() : 0.0;
+    const Gate gate = correctionGate(nav.gate, since, span);
+    NavTraceEvent ev{
+        img.t, "",        map_->lights[img.light].id, "", *then, std::nullopt, since, gate.distance,
+        "",    gate.angle};
     if (!det.light && !det.partial) {
         if (det.edge) {
             // A tube cut short by the frame: too little for its axis, but it says which way
@@ -278,7 +282,8 @@ std::optional<MissionEnd> LightsModality::tickNavigating() {
     const double sinceFix = host_.travelled - fixTravelled_;
     for (size_t k : executor_->takePassed(pose, sinceFix))
         trace({now, "passed", map_->lights[k].id, "", pose, std::nullopt, sinceFix,
-               correctionGate(nav.gate, sinceFix).distance, "left behind without a correction"});
+               correctionGate(nav.gate, sinceFix).distance, "left behind without a correction",
+               correctionGate(nav.gate, sinceFix).angle});
     if (const auto wp = executor_->takeReachedWaypoint())
         host_.events.push_back(protocol::MissionEvent{
             activeMission_, protocol::MissionState::Running, "", std::int64_t(*wp)});

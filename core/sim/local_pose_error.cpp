@@ -5,10 +5,14 @@
 namespace waymark {
 
 std::optional<double> localPoseError(const Pose2& estimate, const Pose2& truth, const RobotMap& map,
-                                     const World& world) {
+                                     const World& world, const RobotMapLight* through) {
     const RobotMapLight* nearest = nullptr;
     const WorldLight* light = nullptr;
-    double best = std::numeric_limits<double>::infinity();
+    if (through && through->truth)
+        for (const auto& w : world.lights)
+            if (w.id == *through->truth)
+                nearest = through, light = &w;
+    double best = nearest ? -1.0 : std::numeric_limits<double>::infinity();
     for (const auto& record : map.lights) {
         if (!record.truth)
             continue;

@@ -15,8 +15,10 @@ namespace waymark {
 // (the rigid transform taking the record onto the light, the half-turn ambiguity of a tube
 // resolved by the robot's heading), and the result is compared with the true pose.
 // Returns nothing when no record of `map` has a world light (`truth`) found in `world`.
-// Evaluation code: simulation only.
+// `through`, when given and known to the world, is the record used instead of the nearest:
+// near a light driven several times the nearest record may be another pass's, whose chart
+// differs by that pass's drift. Evaluation code: simulation only.
 std::optional<double> localPoseError(const Pose2& estimate, const Pose2& truth, const RobotMap& map,
-                                     const World& world);
+                                     const World& world, const RobotMapLight* through = nullptr);
 
 } // namespace waymark

@@ -101,7 +101,13 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
         j["gate_m"] = e.gate_m;
         j["offset_m"] =
             e.measured ? nlohmann::ordered_json((e.measured->t - e.estimate.t).norm()) : nullptr;
-        const auto err = localPoseError(e.estimate, truth, map, scenario.world);
+        j["gate_rad"] = e.gate_rad;
+        j["heading_offset_rad"] =
+            e.measured
+                ? nlohmann::ordered_json(std::abs(angleDiff(e.measured->theta, e.estimate.theta)))
+                : nullptr;
+        // In the chart of the record concerned: the nearest record may be another pass's.
+        const auto err = localPoseError(e.estimate, truth, map, scenario.world, rec);
         j["pose_error_m"] = err ? nlohmann::ordered_json(*err) : nullptr;
         if (!e.reason.empty())
             j["reason"] = e.reason;

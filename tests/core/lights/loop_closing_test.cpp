@@ -566,3 +566,27 @@ TEST(LoopClosing, TwoCorridorsBetweenTheSameCrossingsStayApart) {
         EXPECT_EQ(u.lights.size(), 16u) << "seed " << seed;
     }
 }
+
+// A corridor A-B with two spurs of different lengths at B (B-C 32 m, B-D 12 m), driven
+// A, B, C, B, D, B, A: the outer cycle A..A is out and back and holds the two spur cycles.
+// Mirroring arc lengths over the whole outer cycle paired the way out to C with the way back
+// from D (same distance from the turn of the outer cycle): every second B-C light was merged
+// with a B-D light, two user lights for fifteen. The spurs must be set aside first.
+TEST(LoopClosing, ADeadEndHoldingTwoUnequalSpursPairsOnlyItsOwnLegs) {
+    syn::Corridors c;
+    c.spacing = 4.0;
+    c.node("A", 0, 0), c.node("B", 30, 0), c.node("C", 62, 0), c.node("D", 30, 12);
+    c.edge("A", "B"), c.edge("B", "C"), c.edge("B", "D");
+    for (double bias : {0.0, 0.004}) {
+        SCOPED_TRACE("bias " + std::to_string(bias));
+        syn::DriveParams params;
+        params.bias = bias;
+        params.crossings = {"A", "B", "C", "D"};
+        const syn::Drive d = syn::drive(c, {"A", "B", "C", "B", "D", "B", "A"}, params);
+        const UserMap u = closeLoops(d.map, cyclesFromCrossings(d.map));
+        ASSERT_EQ(u.cycles.size(), 3u);
+        for (const auto& cycle : u.cycles)
+            EXPECT_EQ(cycle.kind, CycleKind::DeadEnd) << cycle.from << " - " << cycle.to;
+        expectOneUserLightPerPhysicalLight(d, u);
+    }
+}

@@ -149,6 +149,31 @@ TEST(MatchLight, HeadingGateHoldsTwoPercentOdometryButNotACrossingTube) {
     EXPECT_EQ(crossing.verdict, MatchVerdict::OutsideGate);
 }
 
+// The map bends too: the learning drive's heading drifted between the record the estimate was
+// fixed on and the one sought. Outback at 2 %: records 4 m apart differed by 0.41 rad, and the
+// next tube, first seen 2.5 m after the last fix, was 0.74 rad off the estimate; a gate of
+// 0.35 + 0.12 x 2.5 = 0.65 rad rejected it until the robot had left the corridor. Hand-worked:
+// 0.35 + 0.12 x 2.5 + 0.12 x 4 = 1.13 rad; the distance gate does not take the map's span.
+TEST(CorrectionGate, TheHeadingGateAlsoWidensWithTheMapBetweenTheTwoRecords) {
+    const GateParams p;
+    const Gate own = correctionGate(p, 2.5);
+    const Gate withMap = correctionGate(p, 2.5, 4.0);
+    EXPECT_NEAR(own.angle, 0.65, 1e-12);
+    EXPECT_NEAR(withMap.angle, 1.13, 1e-12);
+    EXPECT_DOUBLE_EQ(withMap.distance, own.distance);
+    EXPECT_DOUBLE_EQ(correctionGate(p, 2.5, 1000.0).angle, p.max_angle);
+    EXPECT_DOUBLE_EQ(correctionGate(p, 2.5, -4.0).angle, own.angle);
+
+    const LineOfLights w;
+    const Pose2 truth(Eigen::Vector2d(5.0, 0.0), 0.0);
+    const LightDetection d = w.seenFrom(truth, 1);
+    const Pose2 estimate(Eigen::Vector2d(5.0, 0.0), 0.74);
+    EXPECT_EQ(matchLight(d, estimate, w.map, {1}, w.camera, own).verdict,
+              MatchVerdict::OutsideGate);
+    EXPECT_EQ(matchLight(d, estimate, w.map, {1}, w.camera, withMap).verdict,
+              MatchVerdict::Accepted);
+}
+
 // What is seen of a tube cut short by the frame's border (a corner of it, no axis) implies
 // the robot's position at the estimate's heading: the record's centre put where the seen part
 // is. Hand-worked: heading 0.3 rad, seen part 1.5 m to the left and 0.4 m ahead.

@@ -79,3 +79,32 @@ TEST(MissionExecutor, ALightSightedAtTheFramesBorderStaysWantedWhileTheCameraSee
     // Sighted is not used: it is still looked for, and a whole view fixes it.
     EXPECT_EQ(ex.wantedLight(Pose2(5.0, 0.0, 0.0)), 0u);
 }
+
+// The estimate's chart (which the heading gate measures the map's bend from): the mission's
+// first record, then each record that fixes the pose, then a jump's target.
+TEST(MissionExecutor, TheAnchorIsTheFirstRecordThenTheLastFixThenTheJumpsTarget) {
+    Corridor c;
+    c.map.lights.push_back({"l3", Pose2(10.0, 3.0, 0.0), 140, std::nullopt, std::nullopt});
+    JumpStep jump;
+    jump.from_light = "l2";
+    jump.to_light = "l3";
+    c.mission.steps.insert(
+        c.mission.steps.begin(),
+        SegmentStep{Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0), 0, {"l1", "l2"}});
+    c.mission.steps[1] = jump;
+    c.mission.steps.push_back(
+        SegmentStep{Eigen::Vector2d(10, 3), Eigen::Vector2d(12, 3), std::nullopt, {"l3"}});
+    MissionExecutor ex(c.mission, c.map);
+    PoseEstimator est;
+    EXPECT_FALSE(ex.anchor());
+    start(ex, est);
+    EXPECT_EQ(ex.anchor(), 0u);
+    ex.markFixed(1);
+    EXPECT_EQ(ex.anchor(), 1u);
+    ex.markUsed(0); // dealt with, not fixed: the chart stays
+    EXPECT_EQ(ex.anchor(), 1u);
+    est.addOdometry(1.0, Pose2(10, 0, 0));
+    ex.control(est); // arrives, jumps, starts the last segment
+    EXPECT_EQ(ex.step(), 2u);
+    EXPECT_EQ(ex.anchor(), 2u);
+}

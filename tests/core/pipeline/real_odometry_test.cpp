@@ -1,7 +1,8 @@
 // Issue "ceiling lights at real-world odometry": every shipped lights sample, learned, closed,
 // converted and driven at 1 % odometry noise (five times the samples' own), over two seeds, and
 // at 2 % over one or two, plus a ladder with 8 m between lights and the Tsukuba building with a
-// tenth of its lights off.
+// tenth of its lights off. "outback" (two spurs off one corridor, driven out and back) is the
+// long out-and-back corridor of the issue.
 // Each case is one whole pipeline run (40-70 s on two busy cores).
 #include "sim/scenario.hpp"
 #include "sim/scenario_runner.hpp"
@@ -35,6 +36,10 @@ const RealOdometryCase kCases[] = {
     {"Grid1pcSeedB", "grid", 0.01, 1, std::nullopt, 0.0},
     {"Nested1pcSeedA", "nested", 0.01, 0, std::nullopt, 0.0},
     {"Nested1pcSeedB", "nested", 0.01, 1, std::nullopt, 0.0},
+    // A corridor with two spurs of unequal length, driven out and back: the outer dead end's
+    // mirror pairing ran through the spurs and merged B-C lights with B-D ones (12 user
+    // lights for 20, 5.7 m rms, at any noise).
+    {"Outback1pcSeedA", "outback", 0.01, 0, std::nullopt, 0.0},
     {"Ladder8mSpacing", "ladder", 0.01, 2, 8.0, 0.0},
     {"TsukubaTenthOfLightsOff", "tsukuba", 0.01, 2, std::nullopt, 0.1},
     // At 2 %, seeds 8 and 10 drifted 1.9 m off the line within one gap: the next tube was only
@@ -44,6 +49,10 @@ const RealOdometryCase kCases[] = {
     {"Ladder2pcSeedA", "ladder", 0.02, 0, std::nullopt, 0.0},
     {"Grid2pcSeedA", "grid", 0.02, 0, std::nullopt, 0.0},
     {"Nested2pcSeedA", "nested", 0.02, 0, std::nullopt, 0.0},
+    // Outback at 2 %: the map bent 0.41 rad between two records 4 m apart, so the next tube
+    // was seen 0.74 rad off the estimate, beyond a heading gate that counted only the
+    // robot's own drift; rejected, the robot veered off the corridor (12 m off at C).
+    {"Outback2pcSeedA", "outback", 0.02, 0, std::nullopt, 0.0},
 };
 
 class RealOdometry : public ::testing::TestWithParam<RealOdometryCase> {};
