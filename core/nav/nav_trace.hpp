@@ -23,6 +23,7 @@ struct NavTraceEvent {
     double gate_m = 0.0;           // the distance gate in force
     std::string reason;
     double gate_rad = 0.0; // the heading gate in force
+    std::string chart;     // the record whose chart the estimate was in (the anchor)
 };
 
 } // namespace waymark

@@ -188,9 +188,17 @@ void LightsModality::useImage(PendingImage img) {
     const double span =
         anchor ? (map_->lights[img.light].pose.t - map_->lights[*anchor].pose.t).norm() : 0.0;
     const Gate gate = correctionGate(nav.gate, since, span);
-    NavTraceEvent ev{
-        img.t, "",        map_->lights[img.light].id, "", *then, std::nullopt, since, gate.distance,
-        "",    gate.angle};
+    NavTraceEvent ev{img.t,
+                     "",
+                     map_->lights[img.light].id,
+                     "",
+                     *then,
+                     std::nullopt,
+                     since,
+                     gate.distance,
+                     "",
+                     gate.angle,
+                     anchor ? map_->lights[*anchor].id : ""};
     if (!det.light && !det.partial) {
         if (det.edge) {
             // A tube cut short by the frame: too little for its axis, but it says which way
@@ -283,7 +291,8 @@ std::optional<MissionEnd> LightsModality::tickNavigating() {
     for (size_t k : executor_->takePassed(pose, sinceFix))
         trace({now, "passed", map_->lights[k].id, "", pose, std::nullopt, sinceFix,
                correctionGate(nav.gate, sinceFix).distance, "left behind without a correction",
-               correctionGate(nav.gate, sinceFix).angle});
+               correctionGate(nav.gate, sinceFix).angle,
+               executor_->anchor() ? map_->lights[*executor_->anchor()].id : ""});
     if (const auto wp = executor_->takeReachedWaypoint())
         host_.events.push_back(protocol::MissionEvent{
             activeMission_, protocol::MissionState::Running, "", std::int64_t(*wp)});

@@ -106,8 +106,11 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
             e.measured
                 ? nlohmann::ordered_json(std::abs(angleDiff(e.measured->theta, e.estimate.theta)))
                 : nullptr;
-        // In the chart of the record concerned: the nearest record may be another pass's.
-        const auto err = localPoseError(e.estimate, truth, map, scenario.world, rec);
+        // In the chart the estimate is in: a correction's record, else the anchor's (the
+        // nearest record may be another pass's, the sought one is still a light ahead).
+        const RobotMapLight* chart =
+            e.kind.rfind("corrected", 0) == 0 ? rec : map.findLight(e.chart);
+        const auto err = localPoseError(e.estimate, truth, map, scenario.world, chart);
         j["pose_error_m"] = err ? nlohmann::ordered_json(*err) : nullptr;
         if (!e.reason.empty())
             j["reason"] = e.reason;
