@@ -84,6 +84,18 @@ LightMatch matchLight(const LightDetection& detection, const Pose2& estimate, co
     return chooseMatch(implied, estimate, map, gate, ambiguity);
 }
 
+LightMatch matchLandmark(const LightDetection& detection, const Pose2& estimate,
+                         const RobotMap& map,
+                         const std::vector<std::pair<size_t, Pose2>>& landmarks,
+                         const CameraIntrinsics& camera, const Gate& gate, double ambiguity) {
+    std::vector<std::pair<size_t, Pose2>> implied;
+    for (const auto& [k, pose] : landmarks)
+        if (k < map.lights.size())
+            implied.emplace_back(
+                k, poseFromLight(pose, detection, camera, map.metres_per_pixel, estimate.theta));
+    return chooseMatch(implied, estimate, map, gate, ambiguity);
+}
+
 LightMatch matchEdge(const Eigen::Vector2d& centroidPx, const Pose2& estimate, const RobotMap& map,
                      const std::vector<size_t>& candidates, const CameraIntrinsics& camera,
                      const Gate& gate, double ambiguity) {

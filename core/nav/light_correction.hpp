@@ -61,6 +61,13 @@ LightMatch matchLight(const LightDetection& detection, const Pose2& estimate, co
                       const std::vector<size_t>& candidates, const CameraIntrinsics& camera,
                       const Gate& gate, double ambiguity = 1.0);
 
+// As matchLight, with each candidate's pose given (`landmarks`: record index and the pose to
+// measure against) instead of read from the map.
+LightMatch matchLandmark(const LightDetection& detection, const Pose2& estimate,
+                         const RobotMap& map,
+                         const std::vector<std::pair<size_t, Pose2>>& landmarks,
+                         const CameraIntrinsics& camera, const Gate& gate, double ambiguity = 1.0);
+
 // Associates the seen part of a tube cut short by the frame's border (its centroid, no axis)
 // with one of `candidates`: each implies a robot position at the estimate's heading (the
 // candidate's centre put where the seen part is, which under-corrects: the centre lies further

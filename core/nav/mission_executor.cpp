@@ -12,6 +12,15 @@ std::optional<size_t> findLightIndex(const RobotMap& map, const std::string& id)
     return std::nullopt;
 }
 
+namespace {
+
+// The rigid motion turning the plane by `angle` about `centre`.
+Pose2 turnAbout(const Eigen::Vector2d& centre, double angle) {
+    return Pose2(centre - Eigen::Rotation2Dd(angle) * centre, angle);
+}
+
+} // namespace
+
 MissionExecutor::MissionExecutor(const Mission& mission, const RobotMap& map, NavParams params)
     : mission_(mission), map_(map), params_(params), totalLength_(mission.length()) {
     if (mission_.steps.empty())
@@ -37,6 +46,7 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
     used_.clear();
     passed_.clear();
     tracked_.reset();
+    straight_ = false;
     const MissionStep& s = mission_.steps[step_];
     if (const auto* jump = std::get_if<JumpStep>(&s)) {
         const auto a = findLightIndex(map_, jump->from_light),
@@ -47,12 +57,16 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
         }
         const Pose2& la = map_.lights[*a].pose;
         const Pose2& lb = map_.lights[*b].pose;
+        // A straight segment left the estimate in a's chart turned along its line: back first.
+        if (anchor_ == *a)
+            estimator.applyTransform(turnAbout(la.t, halfTurnDiff(la.theta, anchorTheta_)));
         // The exact phase when the mission carries it, else the lights' difference modulo pi.
         const double r =
             std::isnan(jump->rotation) ? halfTurnDiff(lb.theta, la.theta) : jump->rotation;
         const Eigen::Vector2d t = lb.t - Eigen::Rotation2Dd(r) * la.t;
         estimator.applyTransform(Pose2(t, r));
         anchor_ = *b;
+        anchorTheta_ = lb.theta;
         return;
     }
     const auto& seg = std::get<SegmentStep>(s);
@@ -64,8 +78,25 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
         for (const auto& id : seg.lights)
             if (const auto k = findLightIndex(map_, id))
                 candidates_.push_back(*k);
-        if (!anchor_ && !candidates_.empty())
+        if (!anchor_ && !candidates_.empty()) {
             anchor_ = candidates_.front(); // the operator put the robot at the first record
+            anchorTheta_ = map_.lights[*anchor_].pose.theta;
+        }
+        const Eigen::Vector2d d = seg.to - seg.from;
+        lineTheta_ = std::atan2(d.y(), d.x());
+        straight_ = d.norm() > 0.5 && !candidates_.empty() &&
+                    std::all_of(candidates_.begin(), candidates_.end(), [&](size_t k) {
+                        return std::abs(halfTurnDiff(map_.lights[k].pose.theta, lineTheta_)) <=
+                               params_.straight_tolerance;
+                    });
+        // The estimate's chart follows the anchor as this segment measures it (see
+        // landmarkPose): turned about the robot, so that the line ahead is the corridor.
+        if (anchor_) {
+            const double theta = landmarkPose(*anchor_).theta;
+            const double turn = halfTurnDiff(theta, anchorTheta_);
+            estimator.applyTransform(turnAbout(estimator.pose().t, turn));
+            anchorTheta_ = theta;
+        }
         return;
     }
     const Eigen::Vector2d d = seg.to - seg.from;
@@ -104,6 +135,13 @@ TrackerOutput MissionExecutor::control(PoseEstimator& estimator) {
             state_ = MissionState::Done;
     }
     return {};
+}
+
+Pose2 MissionExecutor::landmarkPose(size_t k) const {
+    const Pose2& p = map_.lights[k].pose;
+    if (!straight_ || std::find(candidates_.begin(), candidates_.end(), k) == candidates_.end())
+        return p;
+    return Pose2(p.t, resolveHalfTurn(lineTheta_, p.theta));
 }
 
 std::optional<size_t> MissionExecutor::wantedLight(const Pose2& estimate, double sinceFix) const {

@@ -22,6 +22,9 @@ struct NavParams {
     double footprint_ahead = 1.2;    // m: half the camera's view of the ceiling, ahead and
     double footprint_side = 1.6;     //    aside (set from the camera and the map at start)
     double candidate_corridor = 1.5; // m: lights this close to a segment are its landmarks
+    double straight_tolerance = 0.6; // rad: a segment whose landmarks' tubes all lie within this
+                                     // of its line (modulo pi) runs down one corridor
+                                     // (see landmarkPose)
     double position_gain = 0.9;      // fusion gains of the absolute pose from a light
     double heading_gain = 0.9;
     GateParams gate; // how far a measurement may be from the estimate
@@ -48,6 +51,16 @@ class MissionExecutor {
     std::vector<size_t> takePassed(const Pose2& estimate, double sinceFix);
     // The current segment's landmarks (records a detection may be matched with).
     const std::vector<size_t>& candidates() const { return candidates_; }
+    // Returns the pose a detection of landmark `k` is measured against: on a segment down one
+    // corridor (straight()), the record turned about its centre to lie along the segment's
+    // line. The learning drive's heading drifted between two records of a straight corridor
+    // (0.5 rad over 5 m at 2 %), so a tube's mapped direction and the line to the next record
+    // part; steering the line with the tube's heading drove the robot across the corridor,
+    // off the next light. Measured against the line, the robot drives down the corridor and
+    // arrives under the next record. Elsewhere it is the map's pose.
+    Pose2 landmarkPose(size_t k) const;
+    // Whether the current segment runs down one corridor (see landmarkPose).
+    bool straight() const { return straight_; }
     // Records that light `k` was dealt with (it is not looked for again on this pass).
     void markUsed(size_t k) { used_.push_back(k); }
     // Records that light `k` corrected the pose: used, and still wanted while the estimate keeps
@@ -56,6 +69,7 @@ class MissionExecutor {
         markUsed(k);
         tracked_ = k;
         anchor_ = k;
+        anchorTheta_ = landmarkPose(k).theta;
     }
     // The record whose chart the estimate is in: the last one that fixed it, the target of
     // the last jump, or the mission's first record; nothing before the first segment starts.
@@ -87,6 +101,9 @@ class MissionExecutor {
     std::vector<size_t> candidates_, used_, passed_;
     std::optional<size_t> tracked_; // the light that corrected the pose last on this segment
     std::optional<size_t> anchor_;  // see anchor()
+    bool straight_ = false;         // see straight()
+    double anchorTheta_ = 0.0;      // the anchor's orientation in the estimate's chart
+    double lineTheta_ = 0.0;        // the current segment's direction
     double doneLength_ = 0, totalLength_ = 0, currentAlong_ = 0;
     std::optional<int> reached_;
     MissionState state_ = MissionState::Running;

@@ -229,8 +229,11 @@ void LightsModality::useImage(PendingImage img) {
     const bool partial = !det.light;
     const Gate matchGate =
         partial ? Gate{gate.distance + nav.gate.partial_along, gate.angle} : gate;
-    const LightMatch m = matchLight(partial ? *det.partial : *det.light, *then, *map_,
-                                    executor_->candidates(), host_.backend.camera(), matchGate);
+    std::vector<std::pair<size_t, Pose2>> landmarks;
+    for (size_t k : executor_->candidates())
+        landmarks.emplace_back(k, executor_->landmarkPose(k));
+    const LightMatch m = matchLandmark(partial ? *det.partial : *det.light, *then, *map_, landmarks,
+                                       host_.backend.camera(), matchGate);
     if (m.record)
         ev.record = map_->lights[*m.record].id;
     ev.measured = m.measured;
@@ -258,7 +261,8 @@ void LightsModality::useImage(PendingImage img) {
     if (partial) {
         // Heading and offset across the tube: what drifts fastest. The light stays wanted
         // for a whole view that fixes the position along it too.
-        const Pose2 across = acrossAxisOnly(*then, m.measured, map_->lights[*m.record].pose.theta);
+        const Pose2 across =
+            acrossAxisOnly(*then, m.measured, executor_->landmarkPose(*m.record).theta);
         estimator.fuse(img.t, across, nav.position_gain, nav.heading_gain);
         ev.measured = across;
         ev.kind = "corrected-partial";

@@ -108,3 +108,52 @@ TEST(MissionExecutor, TheAnchorIsTheFirstRecordThenTheLastFixThenTheJumpsTarget)
     EXPECT_EQ(ex.step(), 2u);
     EXPECT_EQ(ex.anchor(), 2u);
 }
+
+// A corridor whose map bends: the learning drive's heading drifted, so the tubes of two records
+// 5 m apart point 0.4 rad off the line between them (grid at 2 %: 0.51 rad). Measured against
+// its tube, the robot would steer the line 0.4 rad across the corridor and pass 2 m beside the
+// next light; the segment measures both records along its line instead, and turns the estimate
+// into that chart as the segment starts, so that the line ahead is the corridor.
+TEST(MissionExecutor, AStraightSegmentMeasuresItsLandmarksAlongItsLine) {
+    RobotMap map;
+    for (int i = 0; i <= 100; ++i)
+        map.trajectory.push_back({i * 0.25, Pose2(i * 0.05, 0.0, 0.0)});
+    map.lights.push_back({"l1", Pose2(0.0, 0.0, 0.4), 0, std::nullopt, std::nullopt});
+    map.lights.push_back({"l2", Pose2(5.0, 0.0, 0.4 - kPi), 100, std::nullopt, std::nullopt});
+    Mission mission;
+    mission.steps.push_back(
+        SegmentStep{Eigen::Vector2d(0, 0), Eigen::Vector2d(5, 0), 0, {"l1", "l2"}});
+    MissionExecutor ex(mission, map);
+    PoseEstimator est;
+    // Just fixed on l1: the estimate's heading is the corridor's as l1's tube gives it.
+    est.addOdometry(0.0, Pose2(0, 0, 0.4));
+    ex.control(est);
+    ASSERT_TRUE(ex.straight());
+    EXPECT_NEAR(ex.landmarkPose(0).theta, 0.0, 1e-12);
+    EXPECT_NEAR(ex.landmarkPose(1).theta, -kPi, 1e-12); // the tube's half-turn kept
+    EXPECT_EQ(ex.landmarkPose(1).t, map.lights[1].pose.t);
+    EXPECT_NEAR(est.pose().theta, 0.0, 1e-12); // turned by -0.4 about the robot
+    EXPECT_NEAR(est.pose().t.norm(), 0.0, 1e-12);
+    ex.markFixed(0); // a fix on l1 is now measured along the line: nothing more to turn
+    EXPECT_NEAR(ex.landmarkPose(0).theta, 0.0, 1e-12);
+}
+
+// Two records of crossing corridors (a corner between them): the line runs across both tubes,
+// so the map's poses are kept and the estimate is not turned.
+TEST(MissionExecutor, ASegmentRoundACornerKeepsTheMapsPoses) {
+    RobotMap map;
+    for (int i = 0; i <= 100; ++i)
+        map.trajectory.push_back({i * 0.25, Pose2(i * 0.05, 0.0, 0.0)});
+    map.lights.push_back({"l1", Pose2(0.0, 0.0, 0.0), 0, std::nullopt, std::nullopt});
+    map.lights.push_back({"l2", Pose2(4.0, 4.0, 0.5 * kPi), 100, std::nullopt, std::nullopt});
+    Mission mission;
+    mission.steps.push_back(
+        SegmentStep{Eigen::Vector2d(0, 0), Eigen::Vector2d(4, 4), 0, {"l1", "l2"}});
+    MissionExecutor ex(mission, map);
+    PoseEstimator est;
+    est.addOdometry(0.0, Pose2(0, 0, 0.0));
+    ex.control(est);
+    EXPECT_FALSE(ex.straight());
+    EXPECT_EQ(ex.landmarkPose(1).theta, map.lights[1].pose.theta);
+    EXPECT_NEAR(est.pose().theta, 0.0, 1e-12);
+}

@@ -53,6 +53,10 @@ const RealOdometryCase kCases[] = {
     // was seen 0.74 rad off the estimate, beyond a heading gate that counted only the
     // robot's own drift; rejected, the robot veered off the corridor (12 m off at C).
     {"Outback2pcSeedA", "outback", 0.02, 0, std::nullopt, 0.0},
+    // Grid at 2 %, seed 25: the map bent 0.51 rad between E:C2-C3:1 and N:C2, 5 m apart.
+    // Steering the line with the first tube's heading drove the robot 2.4 m across the
+    // corridor; it passed N:C2 unseen and fixed on the wrong lights (156 wrong corrections).
+    {"Grid2pcSeedC", "grid", 0.02, 2, std::nullopt, 0.0},
 };
 
 class RealOdometry : public ::testing::TestWithParam<RealOdometryCase> {};
