@@ -84,7 +84,11 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
         }
         const Eigen::Vector2d d = seg.to - seg.from;
         lineTheta_ = std::atan2(d.y(), d.x());
+        // Only between two records: a waypoint offset from a record is placed in that
+        // record's own chart, which turning it along the line would move.
         straight_ = d.norm() > 0.5 && !candidates_.empty() &&
+                    (map_.lights[candidates_.front()].pose.t - seg.from).norm() < 0.5 &&
+                    (map_.lights[candidates_.back()].pose.t - seg.to).norm() < 0.5 &&
                     std::all_of(candidates_.begin(), candidates_.end(), [&](size_t k) {
                         return std::abs(halfTurnDiff(map_.lights[k].pose.theta, lineTheta_)) <=
                                params_.straight_tolerance;

@@ -59,7 +59,8 @@ class MissionExecutor {
     // off the next light. Measured against the line, the robot drives down the corridor and
     // arrives under the next record. Elsewhere it is the map's pose.
     Pose2 landmarkPose(size_t k) const;
-    // Whether the current segment runs down one corridor (see landmarkPose).
+    // Whether the current segment runs down one corridor from one record to another (see
+    // landmarkPose).
     bool straight() const { return straight_; }
     // Records that light `k` was dealt with (it is not looked for again on this pass).
     void markUsed(size_t k) { used_.push_back(k); }
