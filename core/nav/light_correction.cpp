@@ -76,12 +76,11 @@ LightMatch chooseMatch(const std::vector<std::pair<size_t, Pose2>>& implied, con
 LightMatch matchLight(const LightDetection& detection, const Pose2& estimate, const RobotMap& map,
                       const std::vector<size_t>& candidates, const CameraIntrinsics& camera,
                       const Gate& gate, double ambiguity) {
-    std::vector<std::pair<size_t, Pose2>> implied;
+    std::vector<std::pair<size_t, Pose2>> landmarks;
     for (size_t k : candidates)
         if (k < map.lights.size())
-            implied.emplace_back(k, poseFromLight(map.lights[k].pose, detection, camera,
-                                                  map.metres_per_pixel, estimate.theta));
-    return chooseMatch(implied, estimate, map, gate, ambiguity);
+            landmarks.emplace_back(k, map.lights[k].pose);
+    return matchLandmark(detection, estimate, map, landmarks, camera, gate, ambiguity);
 }
 
 LightMatch matchLandmark(const LightDetection& detection, const Pose2& estimate,
