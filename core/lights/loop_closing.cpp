@@ -295,10 +295,11 @@ closeChain(const ChainInput& in, int maxHalfTurns,
     const size_t n = in.e - in.s;
     std::vector<Eigen::Vector2d> seg(n);
     std::vector<char> free(n);
-    double l = 0;
+    double l = 0, whole = 0;
     for (size_t i = 0; i < n; ++i) {
         seg[i] = P[in.s + i + 1] - P[in.s + i];
         free[i] = !(locked[in.s + i] && locked[in.s + i + 1]);
+        whole += seg[i].norm();
         if (free[i])
             l += seg[i].norm();
     }
@@ -328,7 +329,12 @@ closeChain(const ChainInput& in, int maxHalfTurns,
     // change is one odometry can produce, and always includes the least. Heading error grows as
     // a random walk, with the square root of the distance: a per-metre bound alone let a 120 m
     // grid loop at 1.5 % noise take 4.1 rad (p = 1) over the 1.0 rad it had drifted.
-    const double bound = std::min(in.maxDriftPerMetre * l, in.maxWalkPerSqrtMetre * std::sqrt(l));
+    // The bound runs over the whole cycle, locked segments included: their headings came from
+    // earlier closures that spread each loop's error evenly, so they carry a share of the walk
+    // too (grid at 2 %: a 120 m cycle, 40 m of it free, needed 1.91 rad; bounded by its free
+    // part to 1.90 rad it kept the wrong half turn, 58 m open, the user map 15 m rms).
+    const double bound =
+        std::min(in.maxDriftPerMetre * whole, in.maxWalkPerSqrtMetre * std::sqrt(whole));
     int bestP = 0;
     double bestOffset = INFINITY, leastRotation = INFINITY;
     int leastP = 0;

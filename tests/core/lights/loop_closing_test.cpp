@@ -590,3 +590,44 @@ TEST(LoopClosing, ADeadEndHoldingTwoUnequalSpursPairsOnlyItsOwnLegs) {
         expectOneUserLightPerPhysicalLight(d, u);
     }
 }
+
+TEST(LoopClosing, APhaseIsSoughtOverTheWholeCycleNotItsFreePartOnly) {
+    // A 20 m square whose first three sides (60 m) an earlier cycle closed and locked; the
+    // fourth side, driven afresh, drifted 0.095 rad/m: 1.9 rad at the end. The tubes' symmetry
+    // shows -1.24 rad (1.9 - pi), so only p = -1 undoes it. Bounded by the free 20 m
+    // (min(0.05 * 20, 0.3 * sqrt(20)) = 1.0 rad) p = -1 was not tried and eq. 2 had
+    // 24 m left to stretch away; over the whole 80 m cycle the bound is min(4.0, 0.3 * sqrt(80))
+    // = 2.68 rad.
+    std::vector<Eigen::Vector2d> points, truth;
+    std::vector<double> heading;
+    std::vector<char> locked;
+    const std::vector<Eigen::Vector2d> corners = {{0, 0}, {20, 0}, {20, 20}, {0, 20}};
+    for (size_t c = 0; c < 3; ++c)
+        for (int i = 0; i < 200; ++i) {
+            const Eigen::Vector2d d = (corners[c + 1] - corners[c]) / 200.0;
+            points.push_back(corners[c] + i * d);
+            heading.push_back(std::atan2(d.y(), d.x()));
+            locked.push_back(1);
+        }
+    const double bias = 0.095;
+    Eigen::Vector2d odo = corners[3];
+    for (int i = 0; i <= 200; ++i) {
+        const double drift = bias * 0.1 * i;
+        truth.push_back(corners[3] + Eigen::Vector2d(0, -0.1 * i));
+        points.push_back(odo);
+        heading.push_back(-kPi / 2 + drift);
+        locked.push_back(i == 0 ? 1 : 0);
+        odo += Eigen::Rotation2Dd(drift) * Eigen::Vector2d(0, -0.1);
+    }
+    const size_t e = points.size() - 1, s = 0;
+    ASSERT_GT(points[e].norm(), 10.0); // the drift left the square wide open
+    // The start's tube lies along the first side; the end sees it turned by the drift.
+    const ChainInput in{&points, &heading, &locked, s, e, 0.0, wrapHalfTurn(bias * 20.0)};
+    const auto closure = closeChain(in, 4, [](double) { return Eigen::Vector2d(0, 0); });
+    ASSERT_TRUE(closure);
+    EXPECT_EQ(closure->p, -1);
+    EXPECT_NEAR(closure->rotation, -1.9, 1e-9);
+    EXPECT_LT(closure->offset, 0.05);
+    for (size_t i = 0; i < truth.size(); ++i)
+        ASSERT_LT((points[600 + i] - truth[i]).norm(), 0.05) << "row " << 600 + i;
+}

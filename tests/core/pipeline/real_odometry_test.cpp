@@ -57,6 +57,10 @@ const RealOdometryCase kCases[] = {
     // Steering the line with the first tube's heading drove the robot 2.4 m across the
     // corridor; it passed N:C2 unseen and fixed on the wrong lights (156 wrong corrections).
     {"Grid2pcSeedC", "grid", 0.02, 2, std::nullopt, 0.0},
+    // Grid at 2 %, seed 26: the cycle C2..C2 (120 m, 80 m of it locked by the outer loop)
+    // needed 1.91 rad; its half-turn count was sought within a bound of the free 40 m only
+    // (1.90 rad), so it kept p = 0, 58 m open, and the user map ended 15 m rms off.
+    {"Grid2pcSeedD", "grid", 0.02, 3, std::nullopt, 0.0},
 };
 
 class RealOdometry : public ::testing::TestWithParam<RealOdometryCase> {};
