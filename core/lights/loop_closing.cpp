@@ -84,6 +84,7 @@ struct ContractedCycle {
     std::vector<size_t> records; // by row; records strictly inside an inner cycle left out
     std::vector<double> at;      // contracted arc length of each, from the cycle's start
     double length = 0;           // contracted arc length of the whole cycle
+    std::vector<Span> inner;     // the inner cycles taken out (disjoint, outermost)
 };
 
 // Returns cycle [s, e] with the closed cycles it strictly contains (in `closed`) taken out;
@@ -118,6 +119,7 @@ ContractedCycle contract(const RobotMap& map, const std::vector<double>& arc, si
         out.at.push_back(arc[row] - arc[s] - cut(row));
     }
     out.length = arc[e] - arc[s] - cut(e);
+    out.inner = std::move(merged);
     return out;
 }
 
@@ -241,24 +243,58 @@ void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
 } // namespace
 
 bool turnsAroundHalfway(const RobotMap& map, const std::vector<double>& arc, size_t s, size_t e,
-                        const LoopClosingParams& params) {
+                        const LoopClosingParams& params, const std::vector<Span>& inner,
+                        const std::vector<double>* heading) {
     if (e <= s || e >= map.trajectory.size())
         return false;
+    // The rows kept and their arc with the inner cycles taken out. Rows strictly inside an
+    // inner cycle are left out, and so are those of the turn_around_length before and after
+    // it: at its last record the robot still heads the way it came back from the inner cycle
+    // (south, back from a spur), not the way the outer cycle goes on (west, after the
+    // crossing's turn), and before its first it may already be cutting the corner into it.
+    // The rows on either side of what is left out are one step apart, of no length.
+    const double around = params.turn_around_length;
+    std::vector<size_t> rows;
+    std::vector<double> a;
+    bool skipped = false;
+    double resume = -1; // arc below which rows after an inner cycle are left out
+    for (size_t r = s; r <= e; ++r) {
+        const auto in = std::find_if(inner.begin(), inner.end(), [&](const Span& m) {
+            return m.first >= s && m.second <= e && m.first < r && r < m.second;
+        });
+        if (in != inner.end()) {
+            r = in->second;
+            resume = arc[r] + around;
+            skipped = true;
+        }
+        const bool arriving = std::any_of(inner.begin(), inner.end(), [&](const Span& m) {
+            return m.first >= s && m.second <= e && r <= m.first && arc[m.first] - arc[r] < around;
+        });
+        if ((arc[r] < resume || arriving) && r != e && r != s) {
+            skipped = true;
+            continue;
+        }
+        a.push_back(rows.empty() ? 0.0 : a.back() + (skipped ? 0.0 : arc[r] - arc[rows.back()]));
+        rows.push_back(r);
+        skipped = false;
+    }
     // Heading unwrapped along the cycle: over a few metres odometry heading is still good, so a
     // half turn there is the robot turning round, whatever drift the whole cycle gathered.
-    std::vector<double> h(e - s + 1, 0.0);
-    for (size_t i = s + 1; i <= e; ++i)
-        h[i - s] = h[i - s - 1] +
-                   angleDiff(map.trajectory[i].pose.theta, map.trajectory[i - 1].pose.theta);
-    const double length = arc[e] - arc[s];
-    size_t j = s;
-    for (size_t i = s; i <= e; ++i) {
+    // Across an inner cycle the step is the heading change from entering it to leaving it,
+    // wrapped (with `heading`, the inner cycle's drift closed away).
+    auto theta = [&](size_t r) { return heading ? (*heading)[r] : map.trajectory[r].pose.theta; };
+    std::vector<double> h(rows.size(), 0.0);
+    for (size_t i = 1; i < rows.size(); ++i)
+        h[i] = h[i - 1] + angleDiff(theta(rows[i]), theta(rows[i - 1]));
+    const double length = a.back();
+    size_t j = 0;
+    for (size_t i = 0; i < rows.size(); ++i) {
         j = std::max(j, i);
-        while (j + 1 <= e && arc[j + 1] - arc[i] <= params.turn_around_length)
+        while (j + 1 < rows.size() && a[j + 1] - a[i] <= params.turn_around_length)
             ++j;
         for (size_t k = i; k <= j; ++k)
-            if (std::abs(h[k - s] - h[i - s]) >= params.turn_around_angle) {
-                const double at = 0.5 * (arc[i] + arc[k]) - arc[s];
+            if (std::abs(h[k] - h[i]) >= params.turn_around_angle) {
+                const double at = 0.5 * (a[i] + a[k]);
                 return std::abs(at - 0.5 * length) <=
                        std::max(params.turn_around_length, 0.1 * length);
             }
@@ -502,8 +538,8 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
         // Drift-free test for cycles the drift left wide open: the robot turned round halfway
         // and the crossings it labelled on the way back are those of the way out, reversed (a
         // loop with a dead-end spur also turns round halfway, but passes other crossings).
-        if (flat ||
-            (turnsAroundHalfway(map, arc, s, e, params) && crossingsMirror(map, own.records))) {
+        if (flat || (turnsAroundHalfway(map, arc, s, e, params, own.inner, &H) &&
+                     crossingsMirror(map, own.records))) {
             out.kind = CycleKind::DeadEnd;
             deadEnds.push_back(std::move(own));
         }
@@ -523,7 +559,7 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
     // so a record at arc length u from the cycle's start pairs with one at L - u on the way
     // back: this holds however far eq. 1-2 left the two legs apart.
     // Closed cycles inside a dead end are set aside (contract): its legs pair over them.
-    for (const auto& [interior, arcAt, length] : deadEnds) {
+    for (const auto& [interior, arcAt, length, inner] : deadEnds) {
         if (interior.size() < 2)
             continue;
         auto at = [&](size_t k) { return arcAt[k]; };

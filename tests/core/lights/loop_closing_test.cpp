@@ -631,3 +631,37 @@ TEST(LoopClosing, APhaseIsSoughtOverTheWholeCycleNotItsFreePartOnly) {
     for (size_t i = 0; i < truth.size(); ++i)
         ASSERT_LT((points[600 + i] - truth[i]).norm(), 0.05) << "row " << 600 + i;
 }
+
+TEST(LoopClosing, ALoopHoldingASpurHalfwayRoundIsNoDeadEnd) {
+    // A loop A-B-C-D with a spur C-F driven out and back on the way: the robot turns round at
+    // F, halfway along the loop's arc, and the crossings it labels read C, C, the same
+    // backwards. Seen whole, the loop looked out and back: its way out was paired with its way
+    // back (10 false merges, 6.2 m rms, "no mapped light near node D"). With the spur set
+    // aside it turns a quarter (tee) or a third (zigzag, 120 degrees) at C, no half turn.
+    struct Shape {
+        const char* name;
+        Eigen::Vector2d b, c, d, f;
+    };
+    const Shape shapes[] = {{"tee", {36, 0}, {36, 18}, {0, 18}, {36, 40}},
+                            {"zigzag", {20, 0}, {30, 17}, {10, 17}, {49.7, 17}}};
+    for (const Shape& shape : shapes)
+        for (double bias : {0.0, 0.004}) {
+            SCOPED_TRACE(std::string(shape.name) + ", bias " + std::to_string(bias));
+            syn::Corridors c;
+            c.spacing = 4.5;
+            c.node("A", 0, 0), c.node("B", shape.b.x(), shape.b.y());
+            c.node("C", shape.c.x(), shape.c.y()), c.node("D", shape.d.x(), shape.d.y());
+            c.node("F", shape.f.x(), shape.f.y());
+            c.edge("A", "B"), c.edge("B", "C"), c.edge("C", "D"), c.edge("D", "A");
+            c.edge("C", "F");
+            syn::DriveParams params;
+            params.bias = bias;
+            params.crossings = {"A", "C"};
+            const syn::Drive d = syn::drive(c, {"A", "B", "C", "F", "C", "D", "A"}, params);
+            const UserMap u = closeLoops(d.map, cyclesFromCrossings(d.map));
+            ASSERT_EQ(u.cycles.size(), 2u);
+            EXPECT_EQ(u.cycles[0].kind, CycleKind::DeadEnd); // C .. C, the spur
+            EXPECT_EQ(u.cycles[1].kind, CycleKind::Loop);    // A .. A
+            expectOneUserLightPerPhysicalLight(d, u);
+        }
+}
