@@ -40,6 +40,10 @@ const RealOdometryCase kCases[] = {
     // mirror pairing ran through the spurs and merged B-C lights with B-D ones (12 user
     // lights for 20, 5.7 m rms, at any noise).
     {"Outback1pcSeedA", "outback", 0.01, 0, std::nullopt, 0.0},
+    // A loop with a spur driven out and back halfway round it: the robot turned round at the
+    // spur's end, halfway along the loop, and the loop was taken for a dead end (its way out
+    // merged with its way back: 10 false merges, "no mapped light near node D").
+    {"Teering1pcSeedA", "teering", 0.01, 0, std::nullopt, 0.0},
     {"Ladder8mSpacing", "ladder", 0.01, 2, 8.0, 0.0},
     {"TsukubaTenthOfLightsOff", "tsukuba", 0.01, 2, std::nullopt, 0.1},
     // At 2 %, seeds 8 and 10 drifted 1.9 m off the line within one gap: the next tube was only
