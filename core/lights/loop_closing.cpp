@@ -123,11 +123,15 @@ ContractedCycle contract(const RobotMap& map, const std::vector<double>& arc, si
     return out;
 }
 
-// Pairs the records of corridor legs driven more than once (see closeLoops).
+// Pairs the records of corridor legs driven more than once (see closeLoops). Legs run between
+// anchors: records of lights seen more than once, or, with `crossings`, only records of the
+// lights that close cycles (a dead end's mirror pairing also makes lights seen twice, and
+// those cut a leg driven a third time into pieces with nothing between their ends).
 template <class Groups>
 void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
                        const std::vector<Pose2>& rel, const std::vector<size_t>& byRow,
-                       Groups& groups, const LoopClosingParams& params) {
+                       Groups& groups, const LoopClosingParams& params,
+                       const std::vector<size_t>* crossings = nullptr) {
     const size_t rows = map.trajectory.size();
     std::vector<double> h(rows, 0.0); // unwrapped odometry heading
     for (size_t i = 1; i < rows; ++i)
@@ -135,10 +139,12 @@ void mergeRepeatedLegs(const RobotMap& map, const std::vector<double>& arc,
     std::map<size_t, int> groupSize;
     for (size_t i = 0; i < map.lights.size(); ++i)
         ++groupSize[groups.find(i)];
-    std::vector<size_t> anchors;
-    for (size_t i : byRow)
-        if (groupSize[groups.find(i)] > 1)
-            anchors.push_back(i);
+    if (crossings) { // only the groups of cycle extremities count as seen more than once
+        std::map<size_t, int> only;
+        for (size_t i : *crossings)
+            only[groups.find(i)] = groupSize[groups.find(i)];
+        groupSize = std::move(only);
+    }
     struct Leg {
         size_t p, q; // anchor records at its ends
         std::vector<size_t> interior;
@@ -476,6 +482,7 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
     user.robot_map_id = map.map_id;
     UnionFind groups(map.lights.size());
     std::vector<ContractedCycle> deadEnds;
+    std::vector<size_t> extremities; // records at the ends of closed cycles
     std::vector<Span> closedSpans;
     // Rows after the last closed cycle owe it a rigid motion; it is applied lazily, once per
     // row, so that N rows and C cycles cost O(N + sum of cycle lengths), not O(N C).
@@ -513,6 +520,7 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
             for (size_t i = s; i <= e; ++i)
                 locked[i] = 1;
             groups.unite(c.a, c.b);
+            extremities.push_back(c.a), extremities.push_back(c.b);
             pending = closure->suffix * pending;
         } else {
             throw std::runtime_error("cycle " + out.from + " - " + out.to +
@@ -587,6 +595,11 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
     // distance along each pass holds, so their records pair by arc length from the leg's ends,
     // as in dead ends. Legs run between consecutive anchors (records of lights seen twice).
     mergeRepeatedLegs(map, arc, rel, byRow, groups, params);
+    // A leg driven three times, the third time back out of a dead end (A-B out, round a loop,
+    // A-B again, then back B-A to the start): the dead end's pairs cut the second and third
+    // passes into empty pieces, and the first pass found no leg to pair with (grid of three
+    // blocks at 1.5 %: E:A-B:3 left twice). Between crossings only, the passes pair whole.
+    mergeRepeatedLegs(map, arc, rel, byRow, groups, params, &extremities);
     // Corridors driven twice in a cycle leave coinciding records: one light each.
     // A grid of merge_distance cells: only neighbouring cells can hold coinciding records.
     std::map<std::pair<long, long>, std::vector<size_t>> grid;

@@ -665,3 +665,39 @@ TEST(LoopClosing, ALoopHoldingASpurHalfwayRoundIsNoDeadEnd) {
             expectOneUserLightPerPhysicalLight(d, u);
         }
 }
+
+TEST(LoopClosing, ALegDrivenThreeTimesPairsWholeBetweenItsCrossings) {
+    // Three blocks in a row: A-B out, round the first block back to A, A-B again, round the
+    // second block back to B, then B-A home. The last cycle (A .. A) is out and back along
+    // A-B, and its mirror pairing makes the second and third passes' lights seen twice; as
+    // anchors they cut those passes into pieces with nothing between their ends, so the
+    // first pass found no leg to pair with and its lights stayed apart where the drift had
+    // left them over a metre off. Heading noise 0.075 rad/sqrt(m), what 1.5 % gives the
+    // simulated base: 5 lights left twice over these 12 seeds before.
+    syn::Corridors c;
+    c.node("A", 0, 0), c.node("B", 25, 0), c.node("C", 25, 20), c.node("D", 0, 20);
+    c.node("E", 50, 0), c.node("F", 50, 20);
+    c.edge("A", "B"), c.edge("B", "C"), c.edge("C", "D"), c.edge("D", "A");
+    c.edge("B", "E"), c.edge("E", "F"), c.edge("F", "C");
+    int left = 0;
+    for (unsigned seed = 1; seed <= 12; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        syn::DriveParams params;
+        params.heading_noise = 0.075;
+        params.seed = seed;
+        params.crossings = {"A", "B", "C"};
+        const syn::Drive d =
+            syn::drive(c, {"A", "B", "C", "D", "A", "B", "E", "F", "C", "B", "A"}, params);
+        const UserMap u = closeLoops(d.map, cyclesFromCrossings(d.map));
+        std::map<std::string, int> perLight;
+        for (const auto& l : u.lights) {
+            std::set<std::string> truths;
+            for (const auto& id : l.instances)
+                truths.insert(*d.map.lights[syn::indexOfRecord(d.map, id)].truth);
+            EXPECT_EQ(truths.size(), 1u) << l.id << " merges two lights";
+            for (const auto& t : truths)
+                left += perLight[t]++ > 0;
+        }
+    }
+    EXPECT_EQ(left, 0) << "duplicate lights left over 12 seeds";
+}
