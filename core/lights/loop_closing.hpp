@@ -39,8 +39,9 @@ struct LoopClosingParams {
 // turns round (turn_around_angle within turn_around_length of odometry arc) near the middle of
 // the cycle's arc length. `arc` holds the odometry arc length of every row. Unlike the area a
 // cycle encloses after closing, this holds at any heading drift. `inner` are closed cycles
-// (row spans, disjoint) inside this one: the cycle is seen as if they were not driven, their
-// arc taken out and each one a single step from its first row to its last. A turn round at
+// (row spans, disjoint) inside this one: the cycle is seen as if they were not driven, each
+// one and the turn_around_length of rows before and after it taken out, so that one step of
+// no length leads from the heading entering it to the heading leaving it. A turn round at
 // the end of a spur inside a loop is the spur's, not the loop's. `heading`, when given, holds
 // every row's heading with the inner cycles closed: the step over one is then free of the
 // drift gathered inside it (a 120 degree corner after a 44 m spur at 1 % read 2.63 rad).
