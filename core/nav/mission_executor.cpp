@@ -24,11 +24,11 @@ Pose2 turnAbout(const Eigen::Vector2d& centre, double angle) {
 MissionExecutor::MissionExecutor(const Mission& mission, const RobotMap& map, NavParams params)
     : mission_(mission), map_(map), params_(params), totalLength_(mission.length()) {
     if (mission_.steps.empty())
-        state_ = MissionState::Done;
+        state_ = ExecutorState::Done;
 }
 
 double MissionExecutor::progress() const {
-    if (state_ == MissionState::Done)
+    if (state_ == ExecutorState::Done)
         return 1.0;
     return totalLength_ > 0 ? std::clamp((doneLength_ + currentAlong_) / totalLength_, 0.0, 1.0)
                             : 0.0;
@@ -46,13 +46,14 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
     used_.clear();
     passed_.clear();
     tracked_.reset();
+    trackedInView_ = false;
     straight_ = false;
     const MissionStep& s = mission_.steps[step_];
     if (const auto* jump = std::get_if<JumpStep>(&s)) {
         const auto a = findLightIndex(map_, jump->from_light),
                    b = findLightIndex(map_, jump->to_light);
         if (!a || !b) {
-            state_ = MissionState::Failed;
+            state_ = ExecutorState::Failed;
             return;
         }
         const Pose2& la = map_.lights[*a].pose;
@@ -117,10 +118,10 @@ void MissionExecutor::beginStep(PoseEstimator& estimator) {
 
 TrackerOutput MissionExecutor::control(PoseEstimator& estimator) {
     TrackerOutput out;
-    while (state_ == MissionState::Running) {
+    while (state_ == ExecutorState::Running) {
         if (!stepStarted_)
             beginStep(estimator);
-        if (state_ != MissionState::Running)
+        if (state_ != ExecutorState::Running)
             break;
         const MissionStep& s = mission_.steps[step_];
         if (std::holds_alternative<SegmentStep>(s)) {
@@ -136,7 +137,7 @@ TrackerOutput MissionExecutor::control(PoseEstimator& estimator) {
         ++step_;
         stepStarted_ = false;
         if (step_ >= mission_.steps.size())
-            state_ = MissionState::Done;
+            state_ = ExecutorState::Done;
     }
     return {};
 }
@@ -149,7 +150,7 @@ Pose2 MissionExecutor::landmarkPose(size_t k) const {
 }
 
 std::optional<size_t> MissionExecutor::wantedLight(const Pose2& estimate, double sinceFix) const {
-    if (!params_.corrections || state_ != MissionState::Running)
+    if (!params_.corrections || state_ != ExecutorState::Running)
         return std::nullopt;
     // A mapped light is worth an image when the estimate puts it well inside the camera's view;
     // the further the robot drove on odometry alone, the less the estimate knows where that is.
@@ -168,7 +169,15 @@ std::optional<size_t> MissionExecutor::wantedLight(const Pose2& estimate, double
     }
     if (!best && tracked_) {
         const Eigen::Vector2d rel = toRobot * map_.lights[*tracked_].pose.t;
-        if (std::abs(rel.x()) <= params_.footprint_ahead &&
+        // Past the footprint only a tube down the robot's way: cut across its axis by the
+        // frame's back edge, what is left of it keeps an unbiased axis and offset across it.
+        // A tube across the way leaves as a thin strip along the edge, whose centroid is the
+        // frame's (seen at 2 %: the robot, turned at a crossing, was pulled 1.9 m off).
+        const bool alongWay =
+            std::abs(halfTurnDiff(estimate.theta, landmarkPose(*tracked_).theta)) <
+            params_.along_tube_angle;
+        const double reach = trackedInView_ && alongWay ? 2.0 : 1.0;
+        if (std::abs(rel.x()) <= reach * params_.footprint_ahead &&
             std::abs(rel.y()) <= params_.footprint_side)
             best = tracked_;
     }
@@ -183,7 +192,7 @@ std::pair<double, double> MissionExecutor::viewBox(double sinceFix) const {
 
 std::vector<size_t> MissionExecutor::takePassed(const Pose2& estimate, double sinceFix) {
     std::vector<size_t> out;
-    if (!params_.corrections || state_ != MissionState::Running)
+    if (!params_.corrections || state_ != ExecutorState::Running)
         return out;
     const double ahead = viewBox(sinceFix).first;
     const Pose2 toRobot = estimate.inverse();

@@ -6,6 +6,7 @@
 #include "nav/segment_tracker.hpp"
 #include "route/route.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -21,6 +22,8 @@ struct NavParams {
     double view_max = 1.6;           // m: the box's half-size at most
     double footprint_ahead = 1.2;    // m: half the camera's view of the ceiling, ahead and
     double footprint_side = 1.6;     //    aside (set from the camera and the map at start)
+    double along_tube_angle = 0.3;   // rad: a tube this close to the robot's heading (modulo
+                                     // pi) is watched past the footprint (see markInView)
     double candidate_corridor = 1.5; // m: lights this close to a segment are its landmarks
     double straight_tolerance = 0.6; // rad: a segment whose landmarks' tubes all lie within this
                                      // of its line (modulo pi) runs down one corridor
@@ -30,7 +33,9 @@ struct NavParams {
     GateParams gate; // how far a measurement may be from the estimate
 };
 
-enum class MissionState { Running, Done, Failed };
+// Where the executor stands on its steps. Not the protocol's MissionState: abort and pause are
+// the runtime's, which reports the mission's state on the wire.
+enum class ExecutorState { Running, Done, Failed };
 
 // Executes a mission's steps on the pose estimate (paper §5): segment tracking, jumps that
 // re-attach the estimate from one light record to another, and the choice of when an image is
@@ -44,7 +49,7 @@ class MissionExecutor {
     // Returns the map light an image should look for now, or nothing: a landmark of the current
     // segment, not used yet, inside the view box (grown by `sinceFix` metres of driving without
     // a correction) around the estimate; failing that, the last light fixed or sighted, while
-    // inside the camera's footprint.
+    // inside the camera's footprint (or beyond it while still seen, see markInView()).
     std::optional<size_t> wantedLight(const Pose2& estimate, double sinceFix = 0.0) const;
     // Returns the landmarks the estimate has left behind the view box without a correction
     // (each once): lights missed, dark or rejected.
@@ -69,6 +74,7 @@ class MissionExecutor {
     void markFixed(size_t k) {
         markUsed(k);
         tracked_ = k;
+        trackedInView_ = true;
         anchor_ = k;
         anchorTheta_ = landmarkPose(k).theta;
     }
@@ -79,10 +85,23 @@ class MissionExecutor {
     // estimate keeps it inside the camera's footprint, so that the robot, steered toward it,
     // sees it whole.
     void markSighted(size_t k) { tracked_ = k; }
+    // Records whether the last image of the tracked light still showed its axis (a partial
+    // view). While it does and the tube lies along the robot's heading, the light stays wanted
+    // past the footprint, up to twice it: a tube reaches half its length beyond its centre,
+    // and its heading and offset across it keep the robot on the line once it is left behind.
+    void markInView(size_t k, bool inView) {
+        if (tracked_ == k)
+            trackedInView_ = inView;
+    }
+    // Whether light `k` fixed the pose on this segment and is the one still looked at: an
+    // image of it now shows it leaving the view, cut short by the frame.
+    bool leaving(size_t k) const {
+        return tracked_ == k && std::find(used_.begin(), used_.end(), k) != used_.end();
+    }
     // Returns the waypoint index reached since the last call (segments carrying one).
     std::optional<int> takeReachedWaypoint();
 
-    MissionState state() const { return state_; }
+    ExecutorState state() const { return state_; }
     size_t step() const { return step_; }
     // Returns the fraction of segment length done, 0..1.
     double progress() const;
@@ -101,13 +120,14 @@ class MissionExecutor {
     std::unique_ptr<SegmentTracker> tracker_;
     std::vector<size_t> candidates_, used_, passed_;
     std::optional<size_t> tracked_; // the light that corrected the pose last on this segment
+    bool trackedInView_ = false;    // see markInView()
     std::optional<size_t> anchor_;  // see anchor()
     bool straight_ = false;         // see straight()
     double anchorTheta_ = 0.0;      // the anchor's orientation in the estimate's chart
     double lineTheta_ = 0.0;        // the current segment's direction
     double doneLength_ = 0, totalLength_ = 0, currentAlong_ = 0;
     std::optional<int> reached_;
-    MissionState state_ = MissionState::Running;
+    ExecutorState state_ = ExecutorState::Running;
 };
 
 // Returns the robot-map light whose id is `id`, as an index, or nothing.

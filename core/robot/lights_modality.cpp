@@ -200,6 +200,15 @@ void LightsModality::useImage(PendingImage img) {
                      gate.angle,
                      anchor ? map_->lights[*anchor].id : ""};
     if (!det.light && !det.partial) {
+        // Too little of a light left behind after its fix: its centroid is the frame's, not
+        // the tube's, so it says nothing; stop looking at it.
+        executor_->markInView(img.light, false);
+        if (det.edge && executor_->leaving(img.light)) {
+            ev.kind = "no-light";
+            ev.reason = "left the view";
+            trace(std::move(ev));
+            return;
+        }
         if (det.edge) {
             // A tube cut short by the frame: too little for its axis, but it says which way
             // the robot drifted. Pulling the position part way there brings the tube into
@@ -261,11 +270,25 @@ void LightsModality::useImage(PendingImage img) {
     if (partial) {
         // Heading and offset across the tube: what drifts fastest. The light stays wanted
         // for a whole view that fixes the position along it too.
-        const Pose2 across =
-            acrossAxisOnly(*then, m.measured, executor_->landmarkPose(*m.record).theta);
+        const Pose2 tube = executor_->landmarkPose(*m.record);
+        Pose2 across = acrossAxisOnly(*then, m.measured, tube.theta);
+        // A tube the estimate puts well inside the frame, seen cut by its border: the
+        // estimate is off along the tube. The cut tube's centroid lies nearer the frame's
+        // centre than the tube's, so its pose is pulled only part way (edge_gain), toward a
+        // whole view (grid at 2 %: the robot stopped 1.46 m short of its goal light, which it
+        // saw cut by the frame's front edge, never whole).
+        const Eigen::Vector2d rel = then->inverse() * tube.t;
+        if (!executor_->leaving(*m.record) &&
+            std::abs(rel.x()) < 0.5 * executor_->params().footprint_ahead) {
+            const Eigen::Vector2d axis(std::cos(tube.theta), std::sin(tube.theta));
+            across.t += nav.gate.edge_gain * axis * axis.dot(m.measured.t - then->t);
+            ev.kind = "corrected-partial-along";
+        } else {
+            ev.kind = "corrected-partial";
+        }
         estimator.fuse(img.t, across, nav.position_gain, nav.heading_gain);
+        executor_->markInView(*m.record, true);
         ev.measured = across;
-        ev.kind = "corrected-partial";
         // The gate stays as wide as the last whole fix left it: along the tube the error
         // is still that of odometry since then.
         trace(std::move(ev));
@@ -300,9 +323,9 @@ std::optional<MissionEnd> LightsModality::tickNavigating() {
     if (const auto wp = executor_->takeReachedWaypoint())
         host_.events.push_back(protocol::MissionEvent{
             activeMission_, protocol::MissionState::Running, "", std::int64_t(*wp)});
-    if (executor_->state() == MissionState::Done)
+    if (executor_->state() == ExecutorState::Done)
         return MissionEnd{protocol::MissionState::Done, ""};
-    if (executor_->state() == MissionState::Failed)
+    if (executor_->state() == ExecutorState::Failed)
         return MissionEnd{protocol::MissionState::Failed,
                           "a jump names a light the map does not hold"};
     if (now + 1e-9 >= nextCapture_) {

@@ -9,6 +9,8 @@
 #include "sim/scenario_runner.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include <cstdlib>
@@ -71,10 +73,15 @@ nlohmann::ordered_json shape(const nlohmann::ordered_json& j) {
         return out;
     }
     if (j.is_array()) {
-        // One element's shape: arrays of one kind of thing (events hold several kinds; the
-        // first is enough to pin the field names).
-        return j.empty() ? nlohmann::ordered_json::array()
-                         : nlohmann::ordered_json::array({shape(j.front())});
+        // Every distinct element shape, in order of first appearance: a field changed in
+        // any element shows, while the count of alike elements (events, rows) may vary.
+        nlohmann::ordered_json out = nlohmann::ordered_json::array();
+        for (const auto& e : j) {
+            nlohmann::ordered_json s = shape(e);
+            if (std::find(out.begin(), out.end(), s) == out.end())
+                out.push_back(std::move(s));
+        }
+        return out;
     }
     if (j.is_number())
         return "number";

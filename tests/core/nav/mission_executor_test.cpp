@@ -39,13 +39,38 @@ TEST(MissionExecutor, AFixedLightStaysWantedUntilTheRobotLeavesIt) {
     EXPECT_FALSE(ex.wantedLight(Pose2(5.0 - box - 0.1, 0, 0)));
     ASSERT_EQ(ex.wantedLight(Pose2(5.0 - box + 0.1, 0, 0)), 0u);
     ex.markFixed(0);
-    // Fixed, it stays wanted while the camera still sees it.
+    // Fixed, it stays wanted while the camera still sees it: inside the footprint, and past
+    // it while the images still show the tube's axis.
     const double seen = ex.params().footprint_ahead;
     EXPECT_EQ(ex.wantedLight(Pose2(5.0, 0, 0)), 0u);
+    EXPECT_EQ(ex.wantedLight(Pose2(5.0 + seen - 0.1, 0, 0)), 0u);
+    EXPECT_EQ(ex.wantedLight(Pose2(5.0 + seen + 0.1, 0, 0)), 0u);
+    EXPECT_FALSE(ex.wantedLight(Pose2(5.0 + 2 * seen + 0.1, 0, 0)));
+    EXPECT_TRUE(ex.leaving(0));
+    ex.markInView(0, false); // an image no longer shows its axis
     EXPECT_EQ(ex.wantedLight(Pose2(5.0 + seen - 0.1, 0, 0)), 0u);
     EXPECT_FALSE(ex.wantedLight(Pose2(5.0 + seen + 0.1, 0, 0)));
     // A light not fixed yet comes first: the next one once it is in view.
     ASSERT_EQ(ex.wantedLight(Pose2(10.0 - box + 0.1, 0, 0)), 1u);
+}
+
+// Tsukuba at 2 %, seeds 8 and 10: turned at a crossing, the robot went on watching the
+// crossing's tube, now across its way, as it left the frame's back edge as a thin strip; the
+// strip's centroid, the frame's and not the tube's, pulled the estimate 1.9 m off the line.
+TEST(MissionExecutor, ATubeAcrossTheWayIsNotWatchedPastTheFootprint) {
+    Corridor c;
+    MissionExecutor ex(c.mission, c.map);
+    PoseEstimator est;
+    start(ex, est);
+    ex.markFixed(0);
+    const double seen = ex.params().footprint_ahead;
+    // Heading up, across the tube (which lies along x): the tube behind the robot.
+    const Pose2 turned(5.0, seen + 0.1, kPi / 2);
+    EXPECT_FALSE(ex.wantedLight(turned));
+    EXPECT_EQ(ex.wantedLight(Pose2(5.0, seen - 0.1, kPi / 2)), 0u); // inside the footprint
+    // Down the tube's axis, either way round, it is watched.
+    EXPECT_EQ(ex.wantedLight(Pose2(5.0 + seen + 0.1, 0.0, 0.0)), 0u);
+    EXPECT_EQ(ex.wantedLight(Pose2(5.0 - seen - 0.1, 0.0, kPi)), 0u);
 }
 
 TEST(MissionExecutor, ALightOnlyDealtWithIsNotLookedForAgain) {

@@ -25,6 +25,7 @@ struct RealOdometryCase {
     unsigned seed_offset;
     std::optional<double> spacing;
     double lights_off_fraction;
+    double max_arrival_m = 0.3; // the target is 0.15 m; a few runs end 0.15-0.3 m away
 };
 
 const RealOdometryCase kCases[] = {
@@ -44,6 +45,11 @@ const RealOdometryCase kCases[] = {
     // spur's end, halfway along the loop, and the loop was taken for a dead end (its way out
     // merged with its way back: 10 false merges, "no mapped light near node D").
     {"Teering1pcSeedA", "teering", 0.01, 0, std::nullopt, 0.0},
+    // Ladder at 1.5 %, seed 15: the door, 2.5 m from either light, was reached 0.161 m off.
+    // Images of the last light stopped as its centre left the camera's footprint, while its
+    // tube, half of it still in view, held the heading: the blind stretch to the door is now
+    // 0.5 m shorter (1.36 m before).
+    {"Ladder15pcSeedE", "ladder", 0.015, 4, std::nullopt, 0.0, 0.15},
     {"Ladder8mSpacing", "ladder", 0.01, 2, 8.0, 0.0},
     {"TsukubaTenthOfLightsOff", "tsukuba", 0.01, 2, std::nullopt, 0.1},
     // At 2 %, seeds 8 and 10 drifted 1.9 m off the line within one gap: the next tube was only
@@ -61,6 +67,10 @@ const RealOdometryCase kCases[] = {
     // Steering the line with the first tube's heading drove the robot 2.4 m across the
     // corridor; it passed N:C2 unseen and fixed on the wrong lights (156 wrong corrections).
     {"Grid2pcSeedC", "grid", 0.02, 2, std::nullopt, 0.0},
+    // Grid at 2 %, seed 24, once the last light was watched out of the frame (Ladder15pcSeedE):
+    // the robot stopped 1.46 m short of its goal light and saw it only cut by the frame's front
+    // edge, which fixed the heading and the offset across, never the position along it.
+    {"Grid2pcSeedB", "grid", 0.02, 1, std::nullopt, 0.0},
     // Grid at 2 %, seed 26: the cycle C2..C2 (120 m, 80 m of it locked by the outer loop)
     // needed 1.91 rad; its half-turn count was sought within a bound of the free 40 m only
     // (1.90 rad), so it kept p = 0, 58 m open, and the user map ended 15 m rms off.
@@ -91,8 +101,7 @@ TEST_P(RealOdometry, EveryRouteIsReachedWithOneLightPerPhysicalLight) {
         SCOPED_TRACE(out.routes[i].route.name);
         EXPECT_EQ(r.end_state, "done");
         EXPECT_TRUE(r.reached) << "arrival error " << r.arrival_error_m;
-        // The target is 0.15 m; a few runs at this noise end 0.15-0.3 m away.
-        EXPECT_LT(r.arrival_error_m, 0.3);
+        EXPECT_LT(r.arrival_error_m, c.max_arrival_m);
         EXPECT_EQ(r.wrong_corrections, 0);
     }
 }
