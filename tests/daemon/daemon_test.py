@@ -309,8 +309,13 @@ def case_whole_or_nothing():
         m = learn(c)
         good = back_mission(c, m)
         expect(c.upload_mission(good) == "m1", "the first upload is m1", d)
+        # The refused missions differ in their steps too: a robot that stored one over m1
+        # would hand back other steps under m1.
         other = back_mission(c, m)
         other["name"] = "other"
+        target = m["lights"][-5]
+        other["steps"].append({"kind": "segment", "from": other["steps"][0]["to"],
+                               "to": [target["x"], target["y"]]})
         text = json.dumps(other)
         expect_error(lambda: c.request("mission.upload", mission_json=text, sha256="0" * 64),
                      "checksum", d)
@@ -336,6 +341,9 @@ def case_whole_or_nothing():
                        f"hello after the drop: {e.code}", d)
                 time.sleep(0.1)
         expect_error(lambda: c2.request("mission.start", mission_id="m2"), "unknown-mission", d)
+        stored = json.loads(c2.request("mission.get", mission_id="m1")["mission_json"])
+        expect(micrometres(stored) == micrometres(good),
+               f"m1 is no longer the good mission after the refused uploads: {stored}", d)
         c2.request("mission.start", mission_id="m1")
         st = c2.request("status")
         expect(st["state"] == "navigating" and (st["mission"] or {}).get("id") == "m1",

@@ -26,11 +26,11 @@ waymark_add_qt_test(robot_link_test robot_link_test.cpp TIMEOUT 420) # waits add
 add_dependencies(robot_link_test waymarkd)
 waymark_add_qt_test(console_test console_test.cpp TIMEOUT 600) # ~520 s
 add_dependencies(console_test waymarkd)
-waymark_add_qt_test(console_markers_test console_markers_test.cpp TIMEOUT 480) # ~400 s
+waymark_add_qt_test(console_markers_test console_markers_test.cpp TIMEOUT 900) # waits add up to ~810 s
 add_dependencies(console_markers_test waymarkd)
 waymark_add_qt_test(code_sheet_test code_sheet_test.cpp)
 waymark_add_qt_test(marker_map_view_test marker_map_view_test.cpp)
-waymark_add_qt_test(read_back_test read_back_test.cpp)
+waymark_add_qt_test(read_back_test read_back_test.cpp TIMEOUT 240) # waits add up to ~100 s
 waymark_add_qt_test(topo_map_view_test topo_map_view_test.cpp)
 waymark_add_qt_test(wheel_guard_test wheel_guard_test.cpp)
 waymark_add_qt_test(code_placement_test code_placement_test.cpp)
@@ -41,15 +41,17 @@ add_test(NAME studio.translations_complete
           --lupdate $<TARGET_FILE:Qt6::lupdate> --source-dir ${PROJECT_SOURCE_DIR})
 set_tests_properties(studio.translations_complete PROPERTIES LABELS studio TIMEOUT 120)
 
-# --lang really loads the compiled .qm files (from the resources): --help comes out translated.
+# --lang really loads the compiled .qm files (from the resources): --help comes out translated,
+# exit code 0, and not in English.
 foreach(lang_case IN ITEMS "fr|éditeur de cartes et console de mission" "ja|地図エディタとミッションコンソール"
                            "en|map editor and mission console")
   string(REPLACE "|" ";" parts "${lang_case}")
   list(GET parts 0 lang)
   list(GET parts 1 expected)
-  add_test(NAME studio.lang_${lang}_help COMMAND waymark --lang ${lang} --help)
-  set_tests_properties(studio.lang_${lang}_help PROPERTIES LABELS studio TIMEOUT 60
-    PASS_REGULAR_EXPRESSION "${expected}" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  add_test(NAME studio.lang_${lang}_help
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/lang_help_test.py
+            --studio $<TARGET_FILE:waymark> --lang ${lang} --expect "${expected}")
+  set_tests_properties(studio.lang_${lang}_help PROPERTIES LABELS studio TIMEOUT 60)
 endforeach()
 
 # The demo robot ends with the studio: after SIGTERM (a clean quit) and SIGKILL (parent-death

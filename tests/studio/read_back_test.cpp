@@ -7,6 +7,9 @@
 
 #include "main_window.hpp"
 #include "map_scenes.hpp"
+#include "map_view.hpp"
+#include "marker_map_dock.hpp"
+#include "marker_map_scene.hpp"
 #include "project_document.hpp"
 #include "robot_console.hpp"
 #include "robot_link.hpp"
@@ -123,6 +126,7 @@ class ReadBackTest : public QObject {
     void aMissionStoredOtherwiseIsAnErrorAndCannotStart() { run(true); }
     void theActiveStepIsThatOfTheConsolesVerifiedMission();
     void aTopologicalPlaceIsUploadedAndVerified();
+    void sendTheRobotHereUploadsTheClickedMarkerDestination();
 
   private:
     void run(bool lie) {
@@ -234,6 +238,68 @@ void ReadBackTest::aTopologicalPlaceIsUploadedAndVerified() {
     QCOMPARE(stored.map_id, std::string("corridors"));
     QVERIFY(stored.destination.has_value());
     QCOMPARE(*stored.destination, (TopoPlace{"n1", "n2", 2.5}));
+}
+
+void ReadBackTest::sendTheRobotHereUploadsTheClickedMarkerDestination() {
+    // The marker map's "Send the robot here", end to end through the main window: a click on
+    // the map sets the destination, the button uploads a marker mission to it through the
+    // console, and the robot stores that destination in that global map.
+    FakeRobot robot(false);
+    MainWindow window;
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy connected(window.link(), &RobotLink::connected);
+    window.link()->connectToRobot(QStringLiteral("127.0.0.1"), robot.port());
+    QVERIFY(connected.wait(10000));
+    auto* console = window.findChild<RobotConsole*>(QStringLiteral("robotConsole"));
+    QVERIFY(console);
+    MarkerMap map;
+    GlobalMap g;
+    g.id = 3;
+    g.observation_points = {{"P1", Pose2(0, 0, 0)}, {"P2", Pose2(4, 0, 0)}};
+    MappedCode c;
+    c.label = "A01";
+    c.pose = Pose2(2, 1, -M_PI / 2);
+    c.height_m = 0.55;
+    c.size_m = 0.08;
+    c.samples = 15;
+    g.codes[c.label] = c;
+    g.links = {{"P1", "P2"}};
+    g.joins = {{"P1", "P2", "A01"}};
+    map.global_maps = {g};
+    MarkerMapDock* dock = window.markerMapDock();
+    dock->show();
+    dock->raise();
+    dock->showMarkerMap(map, QStringLiteral("test"));
+    QTRY_VERIFY(dock->view()->isVisible() && dock->view()->viewport()->width() > 50);
+    const QPoint at = dock->view()->mapFromScene(dock->scene()->mapToScene(0, {3.0, 0.5}));
+    QVERIFY(dock->view()->viewport()->rect().contains(at));
+    // The map point that pixel stands for, as the view draws it.
+    const QPointF clicked = dock->view()->mapToScene(at);
+    QTest::mouseClick(dock->view()->viewport(), Qt::LeftButton, {}, at);
+    QPushButton* send = nullptr;
+    for (auto* b : dock->findChildren<QPushButton*>())
+        if (b->text() == QStringLiteral("Send the robot here"))
+            send = b;
+    QVERIFY(send);
+    QVERIFY(send->isEnabled());
+    QTest::mouseClick(send, Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(console->missionId(), QStringLiteral("m1"), 10000);
+    const MarkerMission stored =
+        parseMarkerMission(nlohmann::ordered_json::parse(robot.stored()), "stored");
+    QCOMPARE(stored.global_map, 3);
+    const auto hit = dock->scene()->sceneToMap(clicked);
+    QVERIFY(hit.has_value());
+    QCOMPARE(hit->first, 0);
+    const Eigen::Vector2d expected = hit->second;
+    QVERIFY2((stored.destination - expected).norm() < 1e-3,
+             qPrintable(QStringLiteral("stored %1, %2; clicked %3, %4")
+                            .arg(stored.destination.x())
+                            .arg(stored.destination.y())
+                            .arg(expected.x())
+                            .arg(expected.y())));
+    QVERIFY((stored.destination - Eigen::Vector2d(3.0, 0.5)).norm() < 0.2);
 }
 
 QTEST_MAIN(ReadBackTest)

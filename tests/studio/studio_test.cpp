@@ -585,15 +585,29 @@ void StudioTest::clickInLocalViewAddsAnchoredWaypoint() {
     QCOMPARE(window.routeTable()->model()->rowCount(), 2);
     const Eigen::Vector2d before = doc->view().centre;
     const QPoint from = lv->viewport()->rect().center();
+    // The map under the cursor follows it: the point at the window's centre moves against
+    // the drag, by the drag's length in map metres.
+    const QPointF centreBefore = lv->mapToScene(from);
+    const QPointF dragged = lv->mapToScene(from + QPoint(60, 30)) - centreBefore;
+    const double onePixel = (lv->mapToScene(from + QPoint(1, 0)) - centreBefore).manhattanLength();
     QTest::mousePress(lv->viewport(), Qt::LeftButton, Qt::NoModifier, from);
     for (int k = 1; k <= 6; ++k)
         QTest::mouseMove(lv->viewport(), from + QPoint(10 * k, 5 * k));
     QTest::mouseRelease(lv->viewport(), Qt::LeftButton, Qt::NoModifier, from + QPoint(60, 30));
     QCOMPARE(doc->currentRoute()->waypoints.size(), size_t(2));
-    QVERIFY2((doc->view().centre - before).norm() > 1e-6,
+    const Eigen::Vector2d after = doc->view().centre;
+    const Eigen::Vector2d expected(centreBefore.x() - dragged.x(), centreBefore.y() - dragged.y());
+    QVERIFY2((after - before).norm() > 1e-6,
              qPrintable(QStringLiteral("the drag left the observation point at %1, %2")
                             .arg(before.x())
                             .arg(before.y())));
+    QVERIFY2((after - expected).norm() < 3 * onePixel,
+             qPrintable(QStringLiteral("dragged to %1, %2; expected %3, %4 (a pixel is %5 m)")
+                            .arg(after.x())
+                            .arg(after.y())
+                            .arg(expected.x())
+                            .arg(expected.y())
+                            .arg(onePixel)));
 }
 
 void StudioTest::routeTableEditsOffsets() {

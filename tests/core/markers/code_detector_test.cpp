@@ -223,14 +223,23 @@ TEST(CodeDetector, SameImagesSameCodesUnderLoad) {
     // and the robot's settings give identical codes, corners and work counts whether the
     // machine is idle or every core is busy. With wall-clock budgets a loaded machine read
     // fewer codes.
-    std::vector<cv::Mat> images;
+    // The robot's settings also run on the whole zxing set and on the rendered head-camera
+    // frames the benchmark reads: what the robot itself sees.
+    std::vector<cv::Mat> images, robotImages;
     for (const auto& image : labelledImages("photos"))
         images.push_back(image.gray);
     std::sort(images.begin(), images.end(),
               [](const cv::Mat& a, const cv::Mat& b) { return a.total() < b.total(); });
     ASSERT_GE(images.size(), 5u);
+    robotImages = images;
+    for (const auto& image : labelledImages("zxing-datamatrix-3"))
+        robotImages.push_back(image.gray);
+    for (const auto& f : bench::markerBenchFrames())
+        robotImages.push_back(f.image);
+    ASSERT_GE(robotImages.size(), images.size() + 27 + 20);
     const CodeDetectorParams photos, robot = CodeDetectorParams::forRobotFrames();
-    const std::string idle = fingerprint(images, photos), idleRobot = fingerprint(images, robot);
+    const std::string idle = fingerprint(images, photos),
+                      idleRobot = fingerprint(robotImages, robot);
 
     std::atomic<bool> stop{false};
     std::vector<std::thread> load;
@@ -242,7 +251,8 @@ TEST(CodeDetector, SameImagesSameCodesUnderLoad) {
                 for (int i = 0; i < 100000; ++i)
                     x = x * 1.0000001 + 1e-9;
         });
-    const std::string busy = fingerprint(images, photos), busyRobot = fingerprint(images, robot);
+    const std::string busy = fingerprint(images, photos),
+                      busyRobot = fingerprint(robotImages, robot);
     stop = true;
     for (auto& t : load)
         t.join();
@@ -265,9 +275,41 @@ TEST(CodeDetector, NoWrongLabelOnTheWholeZxingSet) {
         for (const auto& c : res.codes)
             EXPECT_EQ(c.label, image.expected) << image.name << ": a wrong label";
         read += !res.codes.empty() ? 1 : 0;
+        // The robot's own settings (no whole-image pass) may read fewer, never another label.
+        for (const auto& c : detectCodes(image.gray, CodeDetectorParams::forRobotFrames()).codes)
+            EXPECT_EQ(c.label, image.expected) << image.name << ": a wrong label, robot settings";
     }
     EXPECT_EQ(images, 27);
     EXPECT_GE(read, 20);
+}
+
+TEST(CodeDetector, SymbolsOfOnePixelModulesReadRightOrNotAtAll) {
+    // A photographed symbol of 1-pixel modules read "c++" as "l+" and a control byte: at that
+    // size a module's ink spreads into its neighbours and libdmtx decodes a plausible wrong
+    // grid. Drawn at 1 to 2.5 px per module, slanted, blurred and noisy, such a symbol must
+    // read as its own text or not at all (below about 2 px per module none reads).
+    const SymbolImage sym = encodeSymbol("c++", DmtxSymbol10x10, 1);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> scale(1.0, 2.5), angle(-0.6, 0.6), blur(0.3, 0.8),
+        tilt(-1e-3, 1e-3), pos(-40, 40);
+    int wrong = 0, read = 0;
+    for (int i = 0; i < 12; ++i) {
+        const cv::Matx33d h = placement(sym, angle(rng), scale(rng),
+                                        {160 + pos(rng), 120 + pos(rng)}, tilt(rng), tilt(rng));
+        const RenderedCode r = renderSymbol(sym, h, {320, 240}, 2, blur(rng), 3.0, unsigned(i));
+        for (const CodeDetectorParams& params :
+             {CodeDetectorParams{}, CodeDetectorParams::forRobotFrames()})
+            for (const auto& c : detectCodes(r.image, params).codes) {
+                ++read;
+                if (c.label != "c++") {
+                    ++wrong;
+                    ADD_FAILURE() << "render " << i << ": read \"" << c.label << "\"";
+                }
+            }
+    }
+    EXPECT_EQ(wrong, 0);
+    EXPECT_GT(read, 0) << "no render read at all: the test would prove nothing";
+    RecordProperty("reads", std::to_string(read));
 }
 
 TEST(CodeDetector, ASymbolInStrongPerspectiveReadsOnceRectified) {

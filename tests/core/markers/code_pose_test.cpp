@@ -66,38 +66,45 @@ TEST(CodePose, ExactCornersGiveTheTruePose) {
 
 // Detected corners of rendered 8 cm 10x10 codes within the paper's accurate range (up to
 // 1.5 m, about 35 degrees off-axis) give the position within 1 cm and the orientation within
-// 1.5 degrees (up to 0.8 m) or 2.5 degrees (0.8 to 1.5 m).
+// 1.5 degrees (up to 0.8 m) or 2.5 degrees (0.8 to 1.5 m); with the robot's own settings
+// (candidates only, on a half-size edge image) within 1 cm and 2.5 degrees throughout.
 TEST(CodePose, DetectedCodesWithinOneCentimetreAndDegreesByDistance) {
     const CameraIntrinsics cam = headCamera();
     const SymbolImage sym = encodeSymbol("A01", DmtxSymbol10x10, 16);
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> dist(0.4, 1.5), yaw(-0.6, 0.6), roll(-3.1, 3.1),
-        side(-0.25, 0.25);
-    double worstM = 0, worstDeg = 0;
-    for (int i = 0; i < 25; ++i) {
-        const double d = dist(rng);
-        const Eigen::Isometry3d truth =
-            codeAhead(d, yaw(rng), roll(rng), side(rng) * d, 0.6 * side(rng) * d);
-        const RenderedCode r = renderSymbol(sym, codeHomography(sym, 0.08, truth, cam),
-                                            {cam.width, cam.height}, 2, 0.8, 3.0, unsigned(i));
-        const CodeDetectionResult det = detectCodes(r.image);
-        ASSERT_EQ(det.codes.size(), 1u) << "render " << i << " at " << d << " m";
-        const auto pose = estimateCodePose(det.codes[0].corners, 0.08, cam);
-        ASSERT_TRUE(pose.has_value());
-        const double errM = (pose->camera_from_code.translation() - truth.translation()).norm();
-        const double errDeg =
-            Eigen::AngleAxisd(pose->camera_from_code.linear().transpose() * truth.linear())
-                .angle() *
-            180 / CV_PI;
-        EXPECT_LT(errM, 0.01) << "render " << i << " at " << d << " m";
-        // Orientation from one small square is sensitive: 0.2 px of corner error on a 60 px
-        // code tilts it by about a degree. Within 2.5 degrees: the robot-frame detector
-        // (candidates on a half-size edge image) moved one render at 0.8 m from 1.4 to 2.0
-        // degrees; positions, which the maps use, stay within 1 cm.
-        EXPECT_LT(errDeg, 2.5) << "render " << i << " at " << d << " m";
-        worstM = std::max(worstM, errM);
-        worstDeg = std::max(worstDeg, errDeg);
+    for (const bool robot : {false, true}) {
+        SCOPED_TRACE(robot ? "robot-frame settings" : "photograph settings");
+        const CodeDetectorParams params =
+            robot ? CodeDetectorParams::forRobotFrames() : CodeDetectorParams{};
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<double> dist(0.4, 1.5), yaw(-0.6, 0.6), roll(-3.1, 3.1),
+            side(-0.25, 0.25);
+        double worstM = 0, worstDeg = 0;
+        for (int i = 0; i < 25; ++i) {
+            const double d = dist(rng);
+            const Eigen::Isometry3d truth =
+                codeAhead(d, yaw(rng), roll(rng), side(rng) * d, 0.6 * side(rng) * d);
+            const RenderedCode r = renderSymbol(sym, codeHomography(sym, 0.08, truth, cam),
+                                                {cam.width, cam.height}, 2, 0.8, 3.0, unsigned(i));
+            const CodeDetectionResult det = detectCodes(r.image, params);
+            ASSERT_EQ(det.codes.size(), 1u) << "render " << i << " at " << d << " m";
+            const auto pose = estimateCodePose(det.codes[0].corners, 0.08, cam);
+            ASSERT_TRUE(pose.has_value());
+            const double errM = (pose->camera_from_code.translation() - truth.translation()).norm();
+            const double errDeg =
+                Eigen::AngleAxisd(pose->camera_from_code.linear().transpose() * truth.linear())
+                    .angle() *
+                180 / CV_PI;
+            EXPECT_LT(errM, 0.01) << "render " << i << " at " << d << " m";
+            // Orientation from one small square is sensitive: 0.2 px of corner error on a 60 px
+            // code tilts it by about a degree. The robot-frame detector moved one render at
+            // 0.8 m from 1.4 to 2.0 degrees; positions, which the maps use, stay within 1 cm.
+            const double limitDeg = !robot && d <= 0.8 ? 1.5 : 2.5;
+            EXPECT_LT(errDeg, limitDeg) << "render " << i << " at " << d << " m";
+            worstM = std::max(worstM, errM);
+            worstDeg = std::max(worstDeg, errDeg);
+        }
+        const std::string tag = robot ? "_robot" : "";
+        RecordProperty("worst_position_error_m" + tag, std::to_string(worstM));
+        RecordProperty("worst_angle_error_deg" + tag, std::to_string(worstDeg));
     }
-    RecordProperty("worst_position_error_m", std::to_string(worstM));
-    RecordProperty("worst_angle_error_deg", std::to_string(worstDeg));
 }
