@@ -8,24 +8,29 @@
 #include <chrono>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 namespace waymark::cli {
 
 ScenarioOutcome runScenarioOnRobot(const Scenario& scenario, RobotClient& robot,
                                    const ProgressFn& progress) {
     using json = nlohmann::ordered_json;
+    namespace p = protocol;
     ScenarioOutcome out;
-    robot.request("hello", {{"protocol", 1}, {"client", "waymark-cli"}, {"role", "controller"}});
+    robot.request(p::Hello{p::kProtocolVersion, "waymark-cli", p::Role::Controller, {}});
     if (progress)
         progress(0.0, "learning on the robot");
-    robot.request("learn.start", {{"modality", scenario.modality}});
-    robot.request("learn.tour", {{"via", scenario.learn.tour}});
-    robot.waitEvent([](const json& e) {
-        return e["type"] == "event.learn" && e.value("state", "") == "tour-done";
+    robot.request(p::LearnStart{scenario.modality, {}});
+    robot.request(p::LearnTour{scenario.learn.tour});
+    robot.waitEvent([](const p::Event& e) {
+        const auto* learn = std::get_if<p::LearnEvent>(&e);
+        return learn && learn->state == "tour-done";
     });
-    robot.request("learn.stop");
-    const json mapJson = robot.request("map.get")["map"];
-    out.learning.map = parseRobotMap(mapJson, "map.get");
+    robot.request(p::LearnStop{});
+    const p::MapGetReply got = p::parseMapGetReply(robot.request(p::MapGet{}).fields);
+    if (got.map.is_null())
+        throw std::runtime_error("map.get: the robot holds no lights map after learning");
+    out.learning.map = parseRobotMap(got.map, "map.get");
     const RobotMap& map = out.learning.map;
 
     double distance = 0;
@@ -64,36 +69,32 @@ ScenarioOutcome runScenarioOnRobot(const Scenario& scenario, RobotClient& robot,
         const Eigen::Vector2d start = viaPoint(sr.via[0], scenario.world),
                               toward = viaPoint(sr.via[1], scenario.world);
         const Eigen::Vector2d goal = viaPoint(sr.via.back(), scenario.world);
-        robot.request("sim.place",
-                      {{"x", start.x()},
-                       {"y", start.y()},
-                       {"theta", std::atan2((toward - start).y(), (toward - start).x())}});
+        robot.request(p::SimPlace{start.x(), start.y(),
+                                  std::atan2((toward - start).y(), (toward - start).x())});
         const auto& first = std::get<SegmentStep>(cr.mission.steps.front());
-        robot.request("pose.set", {{"x", first.from.x()},
-                                   {"y", first.from.y()},
-                                   {"theta", std::atan2((first.to - first.from).y(),
-                                                        (first.to - first.from).x())}});
+        robot.request(
+            p::PoseSet{first.from.x(), first.from.y(),
+                       std::atan2((first.to - first.from).y(), (first.to - first.from).x())});
         const std::string text = missionToJson(cr.mission).dump();
-        const std::string id = robot.request(
-            "mission.upload", {{"mission_json", text}, {"sha256", sha256Hex(text)}})["mission_id"];
-        robot.request("telemetry.subscribe", {{"rate_hz", 2}});
-        robot.request("mission.start", {{"mission_id", id}});
-        const json end = robot.waitEvent([&](const json& e) {
-            const std::string s = e.value("state", "");
-            return e["type"] == "event.mission" && e.value("id", "") == id &&
-                   (s == "done" || s == "failed" || s == "aborted");
+        const std::string id = p::parseMissionUploadReply(
+                                   robot.request(p::MissionUpload{text, sha256Hex(text)}).fields)
+                                   .mission_id;
+        robot.request(p::TelemetrySubscribe{2});
+        robot.request(p::MissionStart{id});
+        const p::Event end = robot.waitEvent([&](const p::Event& e) {
+            const auto* m = std::get_if<p::MissionEvent>(&e);
+            return m && m->id == id && m->state != p::MissionState::Running;
         });
-        robot.request("telemetry.subscribe", {{"rate_hz", 50}});
-        const json tel =
-            robot.waitEvent([](const json& e) { return e["type"] == "event.telemetry"; });
-        robot.request("telemetry.subscribe", {{"rate_hz", 0}});
-        cr.with.end_state = end.value("state", "");
-        if (tel.contains("truth_pose") && tel["truth_pose"].is_object()) {
-            const Eigen::Vector2d truth(tel["truth_pose"]["x"].get<double>(),
-                                        tel["truth_pose"]["y"].get<double>());
-            cr.with.arrival_error_m = (truth - goal).norm();
-        }
-        cr.with.corrections = tel.value("corrections", 0);
+        robot.request(p::TelemetrySubscribe{50});
+        const p::Event tel = robot.waitEvent(
+            [](const p::Event& e) { return std::holds_alternative<p::TelemetryEvent>(e); });
+        robot.request(p::TelemetrySubscribe{0});
+        cr.with.end_state = std::string(p::toString(std::get<p::MissionEvent>(end).state));
+        const auto& telemetry = std::get<p::TelemetryEvent>(tel);
+        if (telemetry.truth_pose)
+            cr.with.arrival_error_m =
+                (Eigen::Vector2d(telemetry.truth_pose->x, telemetry.truth_pose->y) - goal).norm();
+        cr.with.corrections = static_cast<int>(telemetry.corrections.value_or(0));
         cr.with.reached = cr.with.end_state == "done" && cr.with.arrival_error_m <= 0.5;
         routes.push_back(routeReport(sr.name, cr, false, false));
         out.routes.push_back(std::move(cr));

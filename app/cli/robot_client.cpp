@@ -43,10 +43,21 @@ RobotClient::~RobotClient() {
         ::close(fd_);
 }
 
-nlohmann::ordered_json RobotClient::readMessage(std::chrono::steady_clock::time_point deadline) {
+std::variant<protocol::Reply, protocol::Event>
+RobotClient::readMessage(std::chrono::steady_clock::time_point deadline) {
     while (true) {
-        if (auto payload = decoder_.next())
-            return nlohmann::ordered_json::parse(*payload);
+        if (auto payload = decoder_.next()) {
+            auto parsed = protocol::parseServerMessage(*payload);
+            if (auto* reply = std::get_if<protocol::Reply>(&parsed))
+                return std::move(*reply);
+            if (auto* event = std::get_if<protocol::Event>(&parsed))
+                return std::move(*event);
+            const auto& e = std::get<protocol::ProtocolError>(parsed);
+            if (e.code == "unknown-type")
+                continue; // an event this client does not know (docs/protocol.md)
+            throw std::runtime_error("the robot sent a message the protocol cannot read (" +
+                                     e.code + "): " + e.message);
+        }
         if (decoder_.error())
             throw std::runtime_error("robot sent a bad frame: " + decoder_.error()->message);
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
@@ -64,13 +75,9 @@ nlohmann::ordered_json RobotClient::readMessage(std::chrono::steady_clock::time_
     }
 }
 
-nlohmann::ordered_json RobotClient::request(const std::string& type,
-                                            nlohmann::ordered_json fields) {
+protocol::Reply RobotClient::request(const protocol::RequestBody& body) {
     const std::int64_t id = nextId_++;
-    nlohmann::ordered_json msg{{"type", type}, {"id", id}};
-    for (auto& [k, v] : fields.items())
-        msg[k] = v;
-    const std::string frame = protocol::encodeFrame(msg.dump());
+    const std::string frame = protocol::encodeFrame(protocol::serializeRequest(id, body));
     for (size_t sent = 0; sent < frame.size();) {
         const ssize_t n = ::send(fd_, frame.data() + sent, frame.size() - sent, MSG_NOSIGNAL);
         if (n <= 0)
@@ -79,33 +86,33 @@ nlohmann::ordered_json RobotClient::request(const std::string& type,
     }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (true) {
-        nlohmann::ordered_json m = readMessage(deadline);
-        const std::string t = m.value("type", "");
-        if (t == "reply" && m.contains("re") && m["re"] == id) {
-            if (!m.value("ok", false))
-                throw RobotError(m["error"].value("code", "?"), m["error"].value("message", ""));
-            return m;
+        auto m = readMessage(deadline);
+        if (auto* event = std::get_if<protocol::Event>(&m)) {
+            events_.push_back(std::move(*event));
+            continue;
         }
-        if (t.rfind("event.", 0) == 0)
-            events_.push_back(std::move(m));
+        auto& reply = std::get<protocol::Reply>(m);
+        if (reply.re != id)
+            continue; // a late reply to an earlier request that timed out
+        if (!reply.ok)
+            throw RobotError(reply.error->code, reply.error->message);
+        return std::move(reply);
     }
 }
 
-nlohmann::ordered_json
-RobotClient::waitEvent(const std::function<bool(const nlohmann::ordered_json&)>& match,
-                       std::chrono::seconds timeout) {
+protocol::Event RobotClient::waitEvent(const std::function<bool(const protocol::Event&)>& match,
+                                       std::chrono::seconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (true) {
         for (size_t i = 0; i < events_.size(); ++i)
             if (match(events_[i])) {
-                nlohmann::ordered_json e = std::move(events_[i]);
+                protocol::Event e = std::move(events_[i]);
                 events_.erase(events_.begin() + static_cast<long>(i));
                 return e;
             }
         events_.clear();
-        nlohmann::ordered_json m = readMessage(deadline);
-        if (m.value("type", "").rfind("event.", 0) == 0)
-            events_.push_back(std::move(m));
+        if (auto m = readMessage(deadline); auto* event = std::get_if<protocol::Event>(&m))
+            events_.push_back(std::move(*event));
     }
 }
 

@@ -1,14 +1,14 @@
 #pragma once
 
 #include "protocol/frame_codec.hpp"
-
-#include <nlohmann/json.hpp>
+#include "protocol/messages.hpp"
 
 #include <chrono>
 #include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace waymark::cli {
@@ -21,7 +21,9 @@ struct RobotError : std::runtime_error {
 };
 
 // A blocking client of docs/protocol.md over a plain POSIX socket (the CLI and the benchmarks
-// stay Qt-free). Events that arrive while waiting for a reply are queued for waitEvent().
+// stay Qt-free), speaking through core/protocol's types: requests are serialised and every
+// message read is parsed by the protocol's own code, as the studio's RobotLink does. Events
+// that arrive while waiting for a reply are queued for waitEvent().
 class RobotClient {
   public:
     // Connects to "HOST:PORT"; throws std::runtime_error with the reason.
@@ -30,22 +32,22 @@ class RobotClient {
     RobotClient(const RobotClient&) = delete;
     RobotClient& operator=(const RobotClient&) = delete;
 
-    // Sends a request and returns the reply object; throws RobotError when it says ok: false.
-    nlohmann::ordered_json
-    request(const std::string& type,
-            nlohmann::ordered_json fields = nlohmann::ordered_json::object());
+    // Sends a request and returns its reply; throws RobotError when it says ok: false, and
+    // std::runtime_error when the robot sends what the protocol cannot read.
+    protocol::Reply request(const protocol::RequestBody& body);
     // Returns the first event (queued or new) for which `match` holds; throws on timeout.
-    nlohmann::ordered_json
-    waitEvent(const std::function<bool(const nlohmann::ordered_json&)>& match,
-              std::chrono::seconds timeout = std::chrono::seconds(600));
+    protocol::Event waitEvent(const std::function<bool(const protocol::Event&)>& match,
+                              std::chrono::seconds timeout = std::chrono::seconds(600));
 
   private:
-    nlohmann::ordered_json readMessage(std::chrono::steady_clock::time_point deadline);
+    // The next reply or event; unknown event types (a newer robot) are skipped.
+    std::variant<protocol::Reply, protocol::Event>
+    readMessage(std::chrono::steady_clock::time_point deadline);
 
     int fd_ = -1;
     protocol::FrameDecoder decoder_;
     std::int64_t nextId_ = 1;
-    std::vector<nlohmann::ordered_json> events_;
+    std::vector<protocol::Event> events_;
 };
 
 } // namespace waymark::cli

@@ -64,7 +64,8 @@ Daemon& daemon() {
 
 std::unique_ptr<cli::RobotClient> controller() {
     auto c = std::make_unique<cli::RobotClient>("127.0.0.1:" + daemon().port);
-    c->request("hello", {{"protocol", 1}, {"client", "bench"}, {"role", "controller"}});
+    c->request(
+        protocol::Hello{protocol::kProtocolVersion, "bench", protocol::Role::Controller, {}});
     return c;
 }
 
@@ -72,9 +73,9 @@ void ProtocolRoundTrip(benchmark::State& state) {
     if (daemon().port.empty())
         return state.SkipWithError("waymarkd did not start");
     auto c = std::make_unique<cli::RobotClient>("127.0.0.1:" + daemon().port);
-    c->request("hello", {{"protocol", 1}, {"client", "bench"}, {"role", "observer"}});
+    c->request(protocol::Hello{protocol::kProtocolVersion, "bench", protocol::Role::Observer, {}});
     for (auto _ : state)
-        benchmark::DoNotOptimize(c->request("status"));
+        benchmark::DoNotOptimize(c->request(protocol::StatusRequest{}));
 }
 BENCHMARK(ProtocolRoundTrip)->Unit(benchmark::kMicrosecond);
 
@@ -83,11 +84,14 @@ void MissionUpload(benchmark::State& state) {
         return state.SkipWithError("waymarkd did not start");
     auto c = controller();
     if (daemon().map.is_null()) {
-        c->request("learn.start", {{"modality", "lights"}});
-        c->request("learn.tour", {{"via", {"A", "B", "C", "B"}}});
-        c->waitEvent([](const auto& e) { return e["type"] == "event.learn"; });
-        c->request("learn.stop");
-        daemon().map = c->request("map.get")["map"];
+        c->request(protocol::LearnStart{"lights", {}});
+        c->request(protocol::LearnTour{{"A", "B", "C", "B"}});
+        c->waitEvent([](const protocol::Event& e) {
+            const auto* learn = std::get_if<protocol::LearnEvent>(&e);
+            return learn && learn->state == "tour-done";
+        });
+        c->request(protocol::LearnStop{});
+        daemon().map = protocol::parseMapGetReply(c->request(protocol::MapGet{}).fields).map;
     }
     Mission m;
     m.map_id = daemon().map["map_id"];
@@ -98,8 +102,7 @@ void MissionUpload(benchmark::State& state) {
     const std::string text = missionToJson(m).dump();
     const std::string digest = sha256Hex(text);
     for (auto _ : state)
-        benchmark::DoNotOptimize(
-            c->request("mission.upload", {{"mission_json", text}, {"sha256", digest}}));
+        benchmark::DoNotOptimize(c->request(protocol::MissionUpload{text, digest}));
     state.counters["bytes"] = static_cast<double>(text.size());
 }
 BENCHMARK(MissionUpload)->Arg(10000)->Unit(benchmark::kMillisecond);

@@ -8,10 +8,11 @@ add_test(NAME layers.catches_an_include_up
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
           ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/core)
 set_tests_properties(layers.core PROPERTIES LABELS unit TIMEOUT 60)
-# Exit 1 with both offences named: the include up, and Qt in core.
+# Exit 1 with every offence named: the include up (from core's root, in brackets, relative),
+# and Qt in core; a library header (opencv2) is none.
 set_tests_properties(layers.catches_an_include_up PROPERTIES LABELS unit TIMEOUT 60
   PASS_REGULAR_EXPRESSION
-  "lights/detector.hpp:5: layer 'lights' includes \"sim/world.hpp\" \\('sim' is above 'lights'\\).*sim/world.hpp:5: core includes Qt <QString>.*2 include")
+  "lights/detector.hpp:6: layer 'lights' includes \"sim/world.hpp\" \\('sim' is above 'lights'\\).*lights/detector.hpp:8: layer 'lights' includes <sim/world.hpp>.*lights/detector.hpp:9: layer 'lights' includes \"../sim/world.hpp\".*sim/world.hpp:5: core includes Qt <QString>.*4 include")
 # The runtime names no modality; the daemon has no dynamic_cast (check_seams.py).
 add_test(NAME layers.seams
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_seams.py ${PROJECT_SOURCE_DIR})

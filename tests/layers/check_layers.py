@@ -28,6 +28,26 @@ RANK = {name: rank for rank, names in enumerate(LAYERS) for name in names}
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
 
+def layer_of(core: pathlib.Path, source: pathlib.Path, target: str, quoted: bool):
+    """The layer an include lands in, or None outside core (system and library headers).
+
+    A quoted include may be relative to the including file ("../sim/world.hpp", "x.hpp"); any
+    include may name a layer from core's root, in quotes or brackets (<sim/world.hpp>): the
+    compiler finds both through the include path, so both count."""
+    if quoted:
+        beside = (source.parent / target).resolve()
+        try:
+            rel = beside.relative_to(core.resolve())
+        except ValueError:
+            rel = None
+        if rel is not None and (beside.exists() or target.startswith(".")):
+            return rel.parts[0] if len(rel.parts) > 1 and rel.parts[0] in RANK else None
+        if target.startswith("."):
+            return None  # leaves core: not a layer
+    first = pathlib.PurePosixPath(target).parts[0] if "/" in target else None
+    return first if first in RANK else None
+
+
 def check(core: pathlib.Path) -> list[str]:
     problems = []
     for layer_dir in sorted(p for p in core.iterdir() if p.is_dir()):
@@ -48,16 +68,15 @@ def check(core: pathlib.Path) -> list[str]:
                 if m.group(1) == "<" and re.match(r"Q[A-Za-z]", target):
                     problems.append(f"{where}: core includes Qt <{target}>")
                     continue
-                if m.group(1) != '"' or "/" not in target:
-                    continue
-                other = target.split("/", 1)[0]
-                if other == layer or other not in RANK:
+                other = layer_of(core, path, target, m.group(1) == '"')
+                named = f'"{target}"' if m.group(1) == '"' else f"<{target}>"
+                if other is None or other == layer:
                     continue
                 if RANK[other] > RANK[layer]:
-                    problems.append(f"{where}: layer '{layer}' includes \"{target}\" "
+                    problems.append(f"{where}: layer '{layer}' includes {named} "
                                     f"('{other}' is above '{layer}')")
                 elif RANK[other] == RANK[layer]:
-                    problems.append(f"{where}: layer '{layer}' includes \"{target}\" "
+                    problems.append(f"{where}: layer '{layer}' includes {named} "
                                     f"('{other}' is its peer)")
     return problems
 
