@@ -114,6 +114,7 @@ waymark_core_layer(nav
 waymark_core_layer(protocol
   SOURCES
     protocol/frame_codec.cpp
+    protocol/learn_events.cpp
     protocol/messages.cpp
   USES waymark_base)
 
@@ -139,30 +140,37 @@ waymark_core_layer(sim
     sim/depth_camera.cpp
     sim/diff_drive.cpp
     sim/head_camera.cpp
-    sim/learning_evaluation.cpp
-    sim/learning_run.cpp
     sim/light_faults.cpp
+    sim/light_truth.cpp
     sim/local_pose_error.cpp
     sim/markers_scenario.cpp
-    sim/markers_scenario_runner.cpp
     sim/odometry_model.cpp
-    sim/route_drive.cpp
-    sim/route_from_via.cpp
     sim/scenario.cpp
-    sim/scenario_runner.cpp
     sim/scenario_runtime_config.cpp
-    sim/scenario_sweep.cpp
     sim/sim_backend.cpp
     sim/step_model.cpp
     sim/topo_scenario.cpp
-    sim/topo_scenario_runner.cpp
-    sim/topo_sweep.cpp
-    sim/user_map_evaluation.cpp
     sim/wall_raycast.cpp
     sim/world.cpp
-  USES waymark_robot
+  USES waymark_robot)
+
+# Evaluation: the scenario runners (the daemon's runtime on the simulated robot), sweeps and the
+# figures measured against ground truth; what `waymark-cli scenario` reports.
+waymark_core_layer(eval
+  SOURCES
+    eval/learning_evaluation.cpp
+    eval/learning_run.cpp
+    eval/markers_scenario_runner.cpp
+    eval/route_drive.cpp
+    eval/route_from_via.cpp
+    eval/scenario_runner.cpp
+    eval/scenario_sweep.cpp
+    eval/topo_scenario_runner.cpp
+    eval/topo_sweep.cpp
+    eval/user_map_evaluation.cpp
+  USES waymark_sim
   PRIVATE Threads::Threads)
 
 
 add_library(waymark_core INTERFACE)
-target_link_libraries(waymark_core INTERFACE waymark_sim)
+target_link_libraries(waymark_core INTERFACE waymark_eval)

@@ -52,12 +52,14 @@ waymark_add_test(nav_test core/nav/pose_estimator_test.cpp core/nav/navigation_t
 waymark_add_test(robot_test core/robot/robot_runtime_test.cpp
   core/robot/robot_runtime_markers_test.cpp LABEL slow TIMEOUT 600)
 waymark_add_test(modality_seam_test core/robot/modality_seam_test.cpp)
-waymark_add_test(protocol_test core/protocol/frame_codec_test.cpp core/protocol/messages_test.cpp)
+waymark_add_test(protocol_test core/protocol/frame_codec_test.cpp core/protocol/messages_test.cpp
+  core/protocol/learn_events_test.cpp)
 include(core/markers/markers_tests.cmake) # markers_test (GoogleTest) and the markers CLI tests
 
 if(WAYMARK_BUILD_STUDIO)
   add_subdirectory(studio)
 endif()
+add_subdirectory(support) # a real daemon as a child process
 add_subdirectory(cli)
 add_subdirectory(layers) # the core layer order (check_layers.py)
 add_subdirectory(daemon)

@@ -482,28 +482,6 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="86"/>
-        <location filename="../app/studio/main_window.cpp" line="119"/>
-        <source>Disconnected</source>
-        <translation>Déconnecté</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="87"/>
-        <source>Robot: —</source>
-        <translation>Robot : —</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="91"/>
-        <location filename="../app/studio/main_window.cpp" line="190"/>
-        <source>Mission %p%</source>
-        <translation>Mission %p %</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="122"/>
-        <source>Connecting…</source>
-        <translation>Connexion…</translation>
-    </message>
-    <message>
         <location filename="../app/studio/main_window.cpp" line="125"/>
         <location filename="../app/studio/main_window.cpp" line="134"/>
         <source>Connected to %1</source>
@@ -533,11 +511,6 @@
         <location filename="../app/studio/main_window.cpp" line="147"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>Mission %1 : %2 (%3)</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="186"/>
-        <source>Robot: %1</source>
-        <translation>Robot : %1</translation>
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="211"/>
@@ -768,11 +741,6 @@
         <location filename="../app/studio/main_window.cpp" line="628"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="671"/>
-        <source>Learning %p%</source>
-        <translation>Apprentissage %p %</translation>
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="681"/>
@@ -1185,6 +1153,11 @@
         <location filename="../app/studio/robot_console.cpp" line="87"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>Téléopération : cliquez ici, puis conduisez avec les flèches.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="110"/>
+        <source>The robot&apos;s exploration report is unreadable: %1</source>
+        <translation>Le rapport d’exploration du robot est illisible : %1</translation>
     </message>
     <message>
         <location filename="../app/studio/robot_console.cpp" line="105"/>
@@ -1734,6 +1707,47 @@
         <location filename="../widgets/topo_belief_bars.cpp" line="82"/>
         <source>and %1 more states</source>
         <translation>et %1 autres états</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::RobotStatusBar</name>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="86"/>
+        <location filename="../app/studio/robot_status_bar.cpp" line="119"/>
+        <source>Disconnected</source>
+        <translation>Déconnecté</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="87"/>
+        <source>Robot: —</source>
+        <translation>Robot : —</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="91"/>
+        <location filename="../app/studio/robot_status_bar.cpp" line="190"/>
+        <source>Mission %p%</source>
+        <translation>Mission %p %</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="122"/>
+        <source>Connecting…</source>
+        <translation>Connexion…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="125"/>
+        <location filename="../app/studio/robot_status_bar.cpp" line="134"/>
+        <source>Connected to %1</source>
+        <translation>Connecté à %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="186"/>
+        <source>Robot: %1</source>
+        <translation>Robot : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="671"/>
+        <source>Learning %p%</source>
+        <translation>Apprentissage %p %</translation>
     </message>
 </context>
 </TS>

@@ -481,28 +481,6 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="86"/>
-        <location filename="../app/studio/main_window.cpp" line="119"/>
-        <source>Disconnected</source>
-        <translation>未接続</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="87"/>
-        <source>Robot: —</source>
-        <translation>ロボット：—</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="91"/>
-        <location filename="../app/studio/main_window.cpp" line="190"/>
-        <source>Mission %p%</source>
-        <translation>ミッション %p%</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="122"/>
-        <source>Connecting…</source>
-        <translation>接続中…</translation>
-    </message>
-    <message>
         <location filename="../app/studio/main_window.cpp" line="125"/>
         <location filename="../app/studio/main_window.cpp" line="134"/>
         <source>Connected to %1</source>
@@ -532,11 +510,6 @@
         <location filename="../app/studio/main_window.cpp" line="147"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>ミッション %1：%2（%3）</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="186"/>
-        <source>Robot: %1</source>
-        <translation>ロボット：%1</translation>
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="211"/>
@@ -767,11 +740,6 @@
         <location filename="../app/studio/main_window.cpp" line="628"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>ミッション：区間 %1、ジャンプ %2、%3 m</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/main_window.cpp" line="671"/>
-        <source>Learning %p%</source>
-        <translation>学習 %p%</translation>
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="681"/>
@@ -1184,6 +1152,11 @@
         <location filename="../app/studio/robot_console.cpp" line="87"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>遠隔操作：ここをクリックし、矢印キーで操縦します。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="110"/>
+        <source>The robot&apos;s exploration report is unreadable: %1</source>
+        <translation>ロボットの探索報告を読めません: %1</translation>
     </message>
     <message>
         <location filename="../app/studio/robot_console.cpp" line="105"/>
@@ -1733,6 +1706,47 @@
         <location filename="../widgets/topo_belief_bars.cpp" line="82"/>
         <source>and %1 more states</source>
         <translation>ほか %1 状態</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::RobotStatusBar</name>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="86"/>
+        <location filename="../app/studio/robot_status_bar.cpp" line="119"/>
+        <source>Disconnected</source>
+        <translation>未接続</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="87"/>
+        <source>Robot: —</source>
+        <translation>ロボット：—</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="91"/>
+        <location filename="../app/studio/robot_status_bar.cpp" line="190"/>
+        <source>Mission %p%</source>
+        <translation>ミッション %p%</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="122"/>
+        <source>Connecting…</source>
+        <translation>接続中…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="125"/>
+        <location filename="../app/studio/robot_status_bar.cpp" line="134"/>
+        <source>Connected to %1</source>
+        <translation>%1 に接続済み</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="186"/>
+        <source>Robot: %1</source>
+        <translation>ロボット：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="671"/>
+        <source>Learning %p%</source>
+        <translation>学習 %p%</translation>
     </message>
 </context>
 </TS>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sim/learning_run.hpp"
+#include "eval/learning_run.hpp"
 
 #include <iosfwd>
 #include <string>

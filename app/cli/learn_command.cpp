@@ -1,7 +1,8 @@
 #include "cli_app.hpp"
 #include "cli_args.hpp"
 
-#include "sim/learning_evaluation.hpp"
+#include "eval/learning_evaluation.hpp"
+#include "sim/light_truth.hpp"
 #include "sim/scenario.hpp"
 
 #include <iostream>

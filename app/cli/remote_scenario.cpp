@@ -1,9 +1,10 @@
 #include "remote_scenario.hpp"
 
 #include "base/sha256.hpp"
+#include "eval/route_from_via.hpp"
 #include "lights/loop_closing.hpp"
+#include "protocol/learn_events.hpp"
 #include "route/route_conversion.hpp"
-#include "sim/route_from_via.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -24,7 +25,7 @@ ScenarioOutcome runScenarioOnRobot(const Scenario& scenario, RobotClient& robot,
     robot.request(p::LearnTour{scenario.learn.tour});
     robot.waitEvent([](const p::Event& e) {
         const auto* learn = std::get_if<p::LearnEvent>(&e);
-        return learn && learn->state == "tour-done";
+        return learn && learn->state == protocol::kLearnTourDone;
     });
     robot.request(p::LearnStop{});
     const p::MapGetReply got = p::parseMapGetReply(robot.request(p::MapGet{}).fields);

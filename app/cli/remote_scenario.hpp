@@ -1,9 +1,9 @@
 #pragma once
 
+#include "eval/learning_run.hpp"
+#include "eval/scenario_runner.hpp"
 #include "robot_client.hpp"
-#include "sim/learning_run.hpp"
 #include "sim/scenario.hpp"
-#include "sim/scenario_runner.hpp"
 
 namespace waymark::cli {
 

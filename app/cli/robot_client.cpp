@@ -47,6 +47,8 @@ std::variant<protocol::Reply, protocol::Event>
 RobotClient::readMessage(std::chrono::steady_clock::time_point deadline) {
     while (true) {
         if (auto payload = decoder_.next()) {
+            if (observer_)
+                observer_(*payload);
             auto parsed = protocol::parseServerMessage(*payload);
             if (auto* reply = std::get_if<protocol::Reply>(&parsed))
                 return std::move(*reply);

@@ -38,6 +38,11 @@ class RobotClient {
     // Returns the first event (queued or new) for which `match` holds; throws on timeout.
     protocol::Event waitEvent(const std::function<bool(const protocol::Event&)>& match,
                               std::chrono::seconds timeout = std::chrono::seconds(600));
+    // Calls `observer` with the payload of every frame the robot sends, before it is parsed
+    // (for tests and traces of the wire).
+    void observePayloads(std::function<void(const std::string&)> observer) {
+        observer_ = std::move(observer);
+    }
 
   private:
     // The next reply or event; unknown event types (a newer robot) are skipped.
@@ -48,6 +53,7 @@ class RobotClient {
     protocol::FrameDecoder decoder_;
     std::int64_t nextId_ = 1;
     std::vector<protocol::Event> events_;
+    std::function<void(const std::string&)> observer_;
 };
 
 } // namespace waymark::cli

@@ -2,15 +2,15 @@
 #include "cli_args.hpp"
 
 #include "base/json_file.hpp"
+#include "eval/markers_scenario_runner.hpp"
+#include "eval/scenario_runner.hpp"
+#include "eval/scenario_sweep.hpp"
+#include "eval/topo_scenario_runner.hpp"
+#include "eval/topo_sweep.hpp"
 #include "markers/marker_map_io.hpp"
 #include "remote_scenario.hpp"
 #include "robot_client.hpp"
-#include "sim/markers_scenario_runner.hpp"
 #include "sim/scenario.hpp"
-#include "sim/scenario_runner.hpp"
-#include "sim/scenario_sweep.hpp"
-#include "sim/topo_scenario_runner.hpp"
-#include "sim/topo_sweep.hpp"
 #include "topo/topo_map_io.hpp"
 
 #include <cmath>

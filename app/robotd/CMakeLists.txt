@@ -5,7 +5,7 @@ add_library(waymark_robotd_lib STATIC
   client_session.cpp
 )
 target_include_directories(waymark_robotd_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(waymark_robotd_lib PUBLIC waymark_core waymark_app_common Qt6::Core Qt6::Network PRIVATE waymark_warnings)
+target_link_libraries(waymark_robotd_lib PUBLIC waymark_sim waymark_app_common Qt6::Core Qt6::Network PRIVATE waymark_warnings)
 
 add_executable(waymarkd main.cpp)
 target_link_libraries(waymarkd PRIVATE waymark_robotd_lib waymark_warnings)

@@ -1,9 +1,6 @@
 #include "client_session.hpp"
 
-#include "topo/topo_map_io.hpp"
-
 #include "base/sha256.hpp"
-#include "markers/marker_map_io.hpp"
 #include "protocol/error_codes.hpp"
 #include "robot_server.hpp"
 
@@ -174,16 +171,10 @@ void ClientSession::handle(const protocol::Request& request) {
                     status.map_id = rt.mapId();
                 reply(id, toFields(status));
             } else if constexpr (std::is_same_v<T, MapGet>) {
-                if (rt.markerMap())
-                    return reply(id,
-                                 toFields(MapGetReply{nullptr, markerMapToJson(*rt.markerMap())}));
-                if (rt.topoMap())
-                    return reply(id,
-                                 toFields(MapGetReply{nullptr, nullptr,
-                                                      topoMapToJson(*rt.topoMap(), rt.mapId())}));
-                if (!rt.map())
+                const std::optional<MapGetReply> map = rt.mapReply();
+                if (!map)
                     return fail(id, errc::kNoMap, "the robot has no map: learn one first");
-                reply(id, toFields(MapGetReply{robotMapToJson(*rt.map()), nullptr}));
+                reply(id, toFields(*map));
             } else if constexpr (std::is_same_v<T, LearnStart>) {
                 done(rt.startLearning(body.modality, body.mode.value_or("")));
             } else if constexpr (std::is_same_v<T, LearnMark>) {

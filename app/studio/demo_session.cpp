@@ -7,6 +7,7 @@
 #include "child_process.hpp"
 
 #include "base/input_error.hpp"
+#include "protocol/learn_events.hpp"
 #include "sim/corridor_graph.hpp"
 #include "sim/scenario.hpp"
 
@@ -143,13 +144,13 @@ bool DemoSession::start(const QString& scenarioPath, double speed, QString* erro
     });
     connect(link_, &RobotLink::learnEventReceived, this, [this](const LearnEvent& e) {
         if (learning_ && topo_) {
-            if (e.state == "junction")
+            if (e.state == protocol::LearnedJunction::kState)
                 ++junctions_;
-            if (e.state == "explored" || e.state == "exploration-limit")
+            if (e.state == protocol::kLearnExplored || e.state == protocol::kLearnExplorationLimit)
                 fetchTopoMap();
             return;
         }
-        if (!learning_ || e.state != "tour-done")
+        if (!learning_ || e.state != protocol::kLearnTourDone)
             return;
         stopAndFetch(tr("Tour done; building the robot map…"), [this](const MapGetReply& reply) {
             map_ = parseRobotMap(reply.map, "map.get");

@@ -2,6 +2,8 @@
 
 #include "robot_link.hpp"
 
+#include "base/input_error.hpp"
+#include "protocol/learn_events.hpp"
 #include "protocol/messages.hpp"
 
 #include <algorithm>
@@ -42,17 +44,17 @@ void LiveLearning::onTelemetry(const TelemetryEvent& e) {
 }
 
 void LiveLearning::onLearnEvent(const LearnEvent& e) {
-    if (e.state != "light" || !e.details.is_object() || !e.details.contains("id"))
+    if (e.state != protocol::LearnedLight::kState)
         return;
     if (!active_)
         begin();
     try {
-        const std::string id = e.details.at("id").get<std::string>();
+        const protocol::LearnedLight announced = *protocol::learnedLight(e);
+        const std::string id = announced.id;
         RobotMapLight light;
         light.id = id;
-        light.pose = Pose2(e.details.at("x").get<double>(), e.details.at("y").get<double>(), 0.0);
-        if (e.details.contains("crossing"))
-            light.crossing = e.details.at("crossing").get<std::string>();
+        light.pose = Pose2(announced.x, announced.y, 0.0);
+        light.crossing = announced.crossing;
         light.index = map_.trajectory.empty() ? 0 : map_.trajectory.size() - 1;
         auto it = std::find_if(map_.lights.begin(), map_.lights.end(),
                                [&](const RobotMapLight& l) { return l.id == id; });
@@ -62,7 +64,7 @@ void LiveLearning::onLearnEvent(const LearnEvent& e) {
         else
             it->crossing = light.crossing; // a label given after the announcement
         emit changed(added);
-    } catch (const nlohmann::json::exception&) {
+    } catch (const InputError&) {
         // A malformed announcement is a preview lost, not an error: learn.stop's map decides.
     }
 }

@@ -1,6 +1,7 @@
 #include "main_window.hpp"
 
 #include "state_names.hpp"
+#include "telemetry_views.hpp"
 
 #include "code_placement_window.hpp"
 #include "demo_session.hpp"
@@ -9,9 +10,11 @@
 #include "marker_map_dock.hpp"
 #include "print_codes_dialog.hpp"
 #include "project_document.hpp"
+#include "recent_files.hpp"
 #include "robot_console.hpp"
 #include "robot_link.hpp"
 #include "robot_map_dock.hpp"
+#include "robot_status_bar.hpp"
 #include "route_dock.hpp"
 #include "topo_map_dock.hpp"
 #include "view_linker.hpp"
@@ -62,7 +65,6 @@ namespace waymark::studio {
 using namespace waymark::protocol;
 
 namespace {
-constexpr int kMaxRecentFiles = 8;
 // Bumped when the default dock layout changes, so that a saved older layout is not restored.
 constexpr int kLayoutVersion = 2;
 QString fileFilter() {
@@ -83,18 +85,7 @@ MainWindow::MainWindow(QWidget* parent)
     buildDocks();
     buildActions();
 
-    connectionLabel_ = new QLabel(tr("Disconnected"));
-    stateLabel_ = new QLabel(tr("Robot: —"));
-    progress_ = new QProgressBar;
-    progress_->setRange(0, 100);
-    progress_->setMaximumWidth(220);
-    progress_->setFormat(tr("Mission %p%"));
-    progress_->setValue(0);
-    progress_->setObjectName(QStringLiteral("progressBar"));
-    progress_->setVisible(false); // shown while a mission runs (or the demo learns)
-    statusBar()->addPermanentWidget(connectionLabel_);
-    statusBar()->addPermanentWidget(stateLabel_);
-    statusBar()->addPermanentWidget(progress_);
+    robotStatus_ = new RobotStatusBar(statusBar(), link_, this);
 
     connect(doc_, &ProjectDocument::mapsChanged, this, &MainWindow::refreshMaps);
     connect(doc_, &ProjectDocument::routesChanged, this, &MainWindow::refreshRoute);
@@ -113,19 +104,6 @@ MainWindow::MainWindow(QWidget* parent)
             [this](QPointF p) { doc_->setObservationPoint(p); });
 
     // The robot.
-    connect(link_, &RobotLink::stateChanged, this, [this](RobotLink::State s) {
-        switch (s) {
-        case RobotLink::State::Disconnected:
-            connectionLabel_->setText(tr("Disconnected"));
-            break;
-        case RobotLink::State::Connecting:
-            connectionLabel_->setText(tr("Connecting…"));
-            break;
-        case RobotLink::State::Connected:
-            connectionLabel_->setText(tr("Connected to %1").arg(link_->serverName()));
-            break;
-        }
-    });
     connect(link_, &RobotLink::disconnected, this, [this](const QString& why) {
         log(QStringLiteral("info"), tr("Disconnected: %1").arg(why));
     });
@@ -146,50 +124,10 @@ MainWindow::MainWindow(QWidget* parent)
                 ? tr("Mission %1: %2").arg(QString::fromStdString(e.id), state)
                 : tr("Mission %1: %2 (%3)")
                       .arg(QString::fromStdString(e.id), state, QString::fromStdString(e.reason)));
-        if (e.state == MissionState::Done)
-            progress_->setValue(100);
     });
     connect(link_, &RobotLink::telemetryReceived, this, [this](const TelemetryEvent& e) {
-        const Pose2 estimate(e.pose.x, e.pose.y, e.pose.theta);
-        std::optional<Pose2> truth;
-        if (e.truth_pose)
-            truth = Pose2(e.truth_pose->x, e.truth_pose->y, e.truth_pose->theta);
-        // The robot's own error against the map near it (simulation only): the estimate and
-        // the world truth live in different frames, so the daemon compares them locally.
-        const std::optional<double> error = e.pose_error_m;
-        robotDock_->scene()->setRobotPose(estimate, truth);
-        markerDock_->setLivePose(estimate);
-        if (e.topo) {
-            // A topological mission: the robot's state on the graph, or what it believes.
-            std::optional<TopoState> state;
-            if (e.topo->state)
-                state = TopoState{int(e.topo->state->branch), int(e.topo->state->toward)};
-            topoDock_->setRobotState(state);
-            std::vector<std::pair<TopoState, double>> beliefs;
-            for (const auto& [s, p] : e.topo->belief)
-                beliefs.emplace_back(TopoState{int(s.branch), int(s.toward)}, p);
-            topoDock_->setBeliefs(beliefs);
-        }
-        // The robot in all three views: the local view carries it through its nearest record.
-        const bool learning = e.state == RobotState::Learning;
-        localView_->setRobotPose(doc_->robotMap() && !learning ? std::optional<Pose2>(estimate)
-                                                               : std::nullopt);
-        // The step being driven, when the robot drives the mission this console uploaded from
-        // the document (another's mission has another numbering).
-        const bool ours = e.mission && doc_->mission() &&
-                          QString::fromStdString(e.mission->id) == console_->missionId();
-        robotDock_->scene()->setActiveStep(
-            ours ? std::optional<size_t>(static_cast<size_t>(e.mission->step)) : std::nullopt);
-        userScene_->setRobotPose(doc_->robotPoseOnUserMap(estimate));
-        plot_->addSample(e.t, error, static_cast<double>(e.corrections.value_or(0)),
-                         std::abs(e.velocity.v));
-        stateLabel_->setText(tr("Robot: %1").arg(robotStateName(e.state)));
-        // No mission, no mission progress (the demo's learning shows its own).
-        progress_->setVisible(e.mission.has_value() || demoLearning_);
-        if (e.mission) {
-            progress_->setFormat(tr("Mission %p%"));
-            progress_->setValue(static_cast<int>(std::lround(100 * e.mission->progress)));
-        }
+        showTelemetry(
+            e, {doc_, console_, robotDock_, markerDock_, topoDock_, localView_, userScene_, plot_});
     });
     // Linked views: hovering a light in one map lights up the same light in the other; a
     // selected waypoint or mission step lights up its lights in both.
@@ -238,7 +176,6 @@ MainWindow::MainWindow(QWidget* parent)
     // layout, with the three views side by side, stays.
     layoutRestored_ =
         restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), kLayoutVersion);
-    rebuildRecentMenu();
     refreshMaps();
     refreshRoute();
     refreshMission();
@@ -363,7 +300,13 @@ void MainWindow::buildActions() {
             openProject(path);
     });
     openAct->setShortcut(QKeySequence::Open);
-    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    recent_ = new RecentFiles(
+        file->addMenu(tr("Open &Recent")),
+        [this](const QString& path) {
+            if (maybeSave())
+                openProject(path);
+        },
+        this);
     file->addAction(markerDock_->openAction());
     file->addAction(topoDock_->openAction());
     QAction* saveAct = file->addAction(tr("&Save"), this, [this] { save(); });
@@ -462,7 +405,7 @@ bool MainWindow::openProject(const QString& path) {
         showMessage(error, true);
         return false;
     }
-    addRecentFile(path);
+    recent_->add(path);
     showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
     userView_->fitToContent();
     robotDock_->view()->fitToContent();
@@ -485,7 +428,7 @@ bool MainWindow::saveProjectAs(const QString& path) {
         showMessage(error, true);
         return false;
     }
-    addRecentFile(path);
+    recent_->add(path);
     showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()));
     return true;
 }
@@ -526,34 +469,6 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/state"), saveState(kLayoutVersion));
     event->accept();
-}
-
-void MainWindow::addRecentFile(const QString& path) {
-    QSettings settings;
-    QStringList files = settings.value(QStringLiteral("recentFiles")).toStringList();
-    const QString abs = QFileInfo(path).absoluteFilePath();
-    files.removeAll(abs);
-    files.prepend(abs);
-    while (files.size() > kMaxRecentFiles)
-        files.removeLast();
-    settings.setValue(QStringLiteral("recentFiles"), files);
-    rebuildRecentMenu();
-}
-
-void MainWindow::rebuildRecentMenu() {
-    if (!recentMenu_)
-        return;
-    recentMenu_->clear();
-    const QStringList files = QSettings().value(QStringLiteral("recentFiles")).toStringList();
-    for (const QString& f : files)
-        recentMenu_
-            ->addAction(QFileInfo(f).fileName(), this,
-                        [this, f] {
-                            if (maybeSave())
-                                openProject(f);
-                        })
-            ->setToolTip(f);
-    recentMenu_->setEnabled(!files.isEmpty());
 }
 
 void MainWindow::updateTitle() {
@@ -668,23 +583,19 @@ void MainWindow::startDemo(double speed, const QString& scenarioPath) {
         scenarioPath.isEmpty()
             ? DemoSession::resourceDir() + QStringLiteral("/scenarios/tsukuba.scenario.json")
             : scenarioPath;
-    progress_->setFormat(tr("Learning %p%"));
-    progress_->setVisible(true);
-    demoLearning_ = true;
+    robotStatus_->beginLearning();
     connect(demo_, &DemoSession::progress, this, [this](int percent, const QString& text) {
-        progress_->setValue(percent);
+        robotStatus_->setLearningProgress(percent);
         statusBar()->showMessage(text);
     });
     connect(demo_, &DemoSession::failed, this, [this](const QString& m) {
-        demoLearning_ = false;
-        progress_->setVisible(false);
+        robotStatus_->endLearning();
         showMessage(tr("Demo: %1").arg(m), true);
     });
     connect(demo_, &DemoSession::mapLearned, this, [this] {
         doc_->setLearnedMap(demo_->robotMap());
         console_->setEndpoint(QStringLiteral("127.0.0.1"), demo_->port());
-        demoLearning_ = false;
-        progress_->setVisible(false);
+        robotStatus_->endLearning();
         showMessage(tr("Demo: map learned (%1 light records, %2 lights after loop closing). "
                        "Click in the local view to add waypoints.")
                         .arg(doc_->robotMap()->lights.size())
@@ -696,8 +607,7 @@ void MainWindow::startDemo(double speed, const QString& scenarioPath) {
                 topoDock_->show();
                 topoDock_->raise();
                 console_->setEndpoint(QStringLiteral("127.0.0.1"), demo_->port());
-                demoLearning_ = false;
-                progress_->setVisible(false);
+                robotStatus_->endLearning();
                 showMessage(tr("Demo: explored, %1 junctions. Click a branch in the topological "
                                "map to send the robot there.")
                                 .arg(map.nodes.size()));

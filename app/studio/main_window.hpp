@@ -30,7 +30,9 @@ class LiveLearning;
 class ViewLinker;
 class MarkerMapDock;
 class ProjectDocument;
+class RecentFiles;
 class RobotConsole;
+class RobotStatusBar;
 class RobotLink;
 class RobotMapDock;
 class RouteDock;
@@ -97,8 +99,6 @@ class MainWindow : public QMainWindow {
     bool maybeSave();
     bool save();
     bool saveAs();
-    void addRecentFile(const QString& path);
-    void rebuildRecentMenu();
 
     ProjectDocument* doc_;
     RobotLink* link_;
@@ -119,14 +119,11 @@ class MainWindow : public QMainWindow {
     QDockWidget* plotDock_;
     QDockWidget* logDock_;
     QPlainTextEdit* log_;
-    QLabel* connectionLabel_;
-    QLabel* stateLabel_;
-    QProgressBar* progress_;
-    QMenu* recentMenu_ = nullptr;
+    RobotStatusBar* robotStatus_ = nullptr;
+    RecentFiles* recent_ = nullptr;
     QString lastMessage_;
     bool layoutRestored_ = false; // the saved layout was restored (its sizes too)
     bool shown_ = false;
-    bool demoLearning_ = false; // the demo's learning tour runs: the bar shows its progress
 };
 
 } // namespace waymark::studio

@@ -5,10 +5,12 @@
 #include "project_document.hpp"
 #include "robot_link.hpp"
 
+#include "base/input_error.hpp"
 #include "base/json_file.hpp"
 #include "base/sha256.hpp"
 #include "markers/marker_map_io.hpp"
 #include "markers/marker_mission.hpp"
+#include "protocol/learn_events.hpp"
 #include "route/route.hpp"
 #include "topo/topo_map_io.hpp"
 #include "topo/topo_mission.hpp"
@@ -100,12 +102,20 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     });
     // Learning on its own, the robot says when it is done.
     connect(link_, &RobotLink::learnEventReceived, this, [this](const LearnEvent& e) {
-        if (e.state != "explored" || !e.details.contains("codes"))
+        std::optional<protocol::MarkersExplored> explored;
+        try {
+            explored = protocol::markersExplored(e);
+        } catch (const InputError& err) {
+            emit message(tr("The robot's exploration report is unreadable: %1")
+                             .arg(QString::fromStdString(err.what())));
+            return;
+        }
+        if (!explored)
             return;
         emit message(tr("The robot explored on its own: %1 observation points, %2 codes. Stop "
                         "and fetch the map.")
-                         .arg(e.details.value("observation_points", 0))
-                         .arg(e.details.value("codes", 0)));
+                         .arg(explored->observation_points)
+                         .arg(explored->codes));
     });
     layout->addWidget(learning);
 

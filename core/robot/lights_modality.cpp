@@ -3,6 +3,7 @@
 #include "base/input_error.hpp"
 #include "nav/light_correction.hpp"
 #include "nav/light_localizer.hpp"
+#include "protocol/learn_events.hpp"
 
 #include <cstdio>
 
@@ -28,11 +29,8 @@ void LightsModality::startLearning(std::string_view) {
 }
 
 void LightsModality::announceLight(const LiveLightRecord& r) {
-    nlohmann::ordered_json f{
-        {"id", r.id}, {"t", r.t}, {"x", r.position.x()}, {"y", r.position.y()}};
-    if (r.crossing)
-        f["crossing"] = *r.crossing;
-    host_.events.push_back(protocol::LearnEvent{"light", std::move(f)});
+    host_.events.push_back(protocol::learnEvent(
+        protocol::LearnedLight{r.id, r.t, r.position.x(), r.position.y(), r.crossing}));
 }
 
 CommandResult LightsModality::mark(const protocol::LearnMark& request, std::uint64_t& ticket) {
@@ -95,6 +93,12 @@ void LightsModality::setMap(const RobotMap& map) {
     map_ = map;
     missions_.clear();
     builder_.reset();
+}
+
+std::optional<protocol::MapGetReply> LightsModality::mapReply() const {
+    if (!map_)
+        return std::nullopt;
+    return protocol::MapGetReply{robotMapToJson(*map_), nullptr, nullptr};
 }
 
 void LightsModality::clearMap() {

@@ -20,7 +20,8 @@ class LightsModality final : public Modality {
   public:
     explicit LightsModality(ModalityHost host);
 
-    std::string_view name() const override { return "lights"; }
+    static constexpr std::string_view kName = "lights";
+    std::string_view name() const override { return kName; }
     void startLearning(std::string_view mode) override;
     CommandResult mark(const protocol::LearnMark& request, std::uint64_t& ticket) override;
     void tourMark(const std::string& label) override { pendingMark_ = label; }
@@ -30,6 +31,7 @@ class LightsModality final : public Modality {
     void abandonLearning() override { builder_.reset(); }
     std::string mapId() const override { return map_ ? map_->map_id : std::string(); }
     void clearMap() override;
+    std::optional<protocol::MapGetReply> mapReply() const override;
     bool readsMission(const nlohmann::ordered_json& doc) const override;
     CommandResult uploadMission(const nlohmann::ordered_json& doc, const std::string& id) override;
     bool hasMission(const std::string& id) const override { return missions_.count(id) > 0; }

@@ -7,6 +7,7 @@
 #include "markers/local_map.hpp"
 #include "markers/marker_map_edit.hpp"
 #include "markers/marker_map_io.hpp"
+#include "protocol/learn_events.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -150,7 +151,7 @@ void MarkersModality::tickLearning() {
         removeLocalMap(learning_, build.map.observation_point);
     point.images = std::int64_t(sweep_->images());
     point.global_maps = std::int64_t(learning_.global_maps.size());
-    host_.events.push_back(protocol::LearnEvent{"observation-point", protocol::toFields(point)});
+    host_.events.push_back(protocol::learnEvent(point));
     host_.log(point.added ? "info" : "warning",
               "observation point " + sweep_->name() + ": " + std::to_string(point.codes.size()) +
                   " codes mapped, " + std::to_string(point.rejected.size()) + " rejected" +
@@ -379,12 +380,12 @@ void MarkersModality::finishExploring(const std::string& why) {
     size_t codes = 0;
     for (const auto& g : learning_.global_maps)
         codes += g.codes.size();
-    nlohmann::ordered_json fields{{"observation_points", learning_.local_maps.size()},
-                                  {"global_maps", learning_.global_maps.size()},
-                                  {"codes", codes}};
+    protocol::MarkersExplored explored{std::int64_t(learning_.local_maps.size()),
+                                       std::int64_t(learning_.global_maps.size()),
+                                       std::int64_t(codes), std::nullopt};
     if (!why.empty())
-        fields["stopped"] = why;
-    host_.events.push_back(protocol::LearnEvent{"explored", fields});
+        explored.stopped = why;
+    host_.events.push_back(protocol::learnEvent(explored));
     host_.log(why.empty() ? "info" : "warning",
               "automatic learning done: " + std::to_string(learning_.local_maps.size()) +
                   " observation points, " + std::to_string(codes) + " codes" +
@@ -444,6 +445,12 @@ std::vector<MarkOutcome> MarkersModality::takeMarkOutcomes() {
     std::vector<MarkOutcome> out;
     out.swap(outcomes_);
     return out;
+}
+
+std::optional<protocol::MapGetReply> MarkersModality::mapReply() const {
+    if (!map_)
+        return std::nullopt;
+    return protocol::MapGetReply{nullptr, markerMapToJson(*map_), nullptr};
 }
 
 void MarkersModality::clearMap() {

@@ -20,7 +20,8 @@ class MarkersModality final : public Modality {
   public:
     explicit MarkersModality(ModalityHost host) : host_(host) {}
 
-    std::string_view name() const override { return "markers"; }
+    static constexpr std::string_view kName = "markers";
+    std::string_view name() const override { return kName; }
     CommandResult canLearn() const override;
     std::vector<std::string_view> learnModes() const override { return {"supervised", "auto"}; }
     void startLearning(std::string_view mode) override;
@@ -35,6 +36,7 @@ class MarkersModality final : public Modality {
     std::vector<MarkOutcome> takeMarkOutcomes() override;
     std::string mapId() const override { return map_ ? mapId_ : std::string(); }
     void clearMap() override;
+    std::optional<protocol::MapGetReply> mapReply() const override;
     bool readsMission(const nlohmann::ordered_json& doc) const override;
     CommandResult uploadMission(const nlohmann::ordered_json& doc, const std::string& id) override;
     bool hasMission(const std::string& id) const override { return missions_.count(id) > 0; }

@@ -82,6 +82,8 @@ class Modality {
     // --- Map
     // Returns the current map's id, empty when this modality has no map.
     virtual std::string mapId() const = 0;
+    // Returns the current map as map.get sends it, nothing when this modality has no map.
+    virtual std::optional<protocol::MapGetReply> mapReply() const = 0;
     // Another modality's map became current: drops this one's map and missions.
     virtual void clearMap() = 0;
 

@@ -1,9 +1,12 @@
 #include "robot/robot_runtime.hpp"
 
+#include "robot/lights_modality.hpp"
+#include "robot/markers_modality.hpp"
 #include "robot/topo_modality.hpp"
 
 #include "base/input_error.hpp"
 #include "base/json_file.hpp"
+#include "protocol/learn_events.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,25 +19,18 @@ RobotRuntime::RobotRuntime(std::unique_ptr<RobotBackend> backend, RuntimeConfig 
                                         travelled_, corrections_, events_} {
     estimator_.addOdometry(backend_->time(), backend_->odometry());
     lastOdometry_ = backend_->odometry();
-    auto lights = std::make_unique<LightsModality>(host_);
-    auto markers = std::make_unique<MarkersModality>(host_);
-    lights_ = lights.get(), markers_ = markers.get();
-    modalities_.push_back(std::move(lights));
-    modalities_.push_back(std::move(markers));
+    modalities_.push_back(std::make_unique<LightsModality>(host_));
+    modalities_.push_back(std::make_unique<MarkersModality>(host_));
     // The topological modality plugs in through the same seam a new modality would use.
-    addModality([this](const ModalityHost& host) {
-        auto m = std::make_unique<TopoModality>(host);
-        topo_ = m.get();
-        return m;
-    });
+    addModality([](const ModalityHost& host) { return std::make_unique<TopoModality>(host); });
 }
 
 void RobotRuntime::addModality(const ModalityFactory& make) {
     modalities_.push_back(make(host_));
 }
 
-const std::optional<TopoMap>& RobotRuntime::topoMap() const {
-    return topo_->map();
+std::optional<protocol::MapGetReply> RobotRuntime::mapReply() const {
+    return current_ ? current_->mapReply() : std::nullopt;
 }
 
 Modality* RobotRuntime::findModality(const std::string& name) const {
@@ -69,8 +65,7 @@ void RobotRuntime::tick() {
                 std::tie(v, w) = *cmd;
             } else {
                 tourRunning_ = false;
-                events_.push_back(
-                    protocol::LearnEvent{"tour-done", nlohmann::ordered_json::object()});
+                events_.push_back(protocol::learnEvent(protocol::kLearnTourDone));
                 host_.log("info", "learning tour done");
             }
             if (auto mark = sim->takeTourMark())
@@ -157,15 +152,6 @@ CommandResult RobotRuntime::mark(const protocol::LearnMark& request, std::uint64
     return std::nullopt;
 }
 
-CommandResult RobotRuntime::markCrossing(const std::string& label) {
-    std::uint64_t ticket = 0;
-    return mark(protocol::LearnMark{label, std::nullopt}, ticket);
-}
-
-CommandResult RobotRuntime::markObservationPoint(const std::string& name, std::uint64_t& ticket) {
-    return mark(protocol::LearnMark{std::nullopt, name}, ticket);
-}
-
 std::vector<MarkOutcome> RobotRuntime::takeMarkOutcomes() {
     std::vector<MarkOutcome> out;
     for (const auto& m : modalities_)
@@ -248,18 +234,6 @@ void RobotRuntime::leaveCurrentMap() {
     backend_->stopWalk();
     tourRunning_ = false;
     state_ = RobotState::Idle;
-}
-
-void RobotRuntime::setMap(const RobotMap& map) {
-    leaveCurrentMap();
-    lights_->setMap(map);
-    makeCurrent(lights_);
-}
-
-void RobotRuntime::setMarkerMap(const MarkerMap& map) {
-    leaveCurrentMap();
-    markers_->setMap(map);
-    makeCurrent(markers_);
 }
 
 CommandResult RobotRuntime::setPose(const Pose2& pose) {

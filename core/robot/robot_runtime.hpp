@@ -1,11 +1,8 @@
 #pragma once
 
-#include "robot/lights_modality.hpp"
-#include "robot/markers_modality.hpp"
 #include "robot/modality.hpp"
 #include "robot/robot_backend.hpp"
 #include "robot/runtime_types.hpp"
-#include "robot/topo_modality.hpp"
 
 #include <functional>
 #include <memory>
@@ -36,6 +33,21 @@ class RobotRuntime {
     void robotCarried();
     // Returns the modality named `name`, nullptr when there is none.
     Modality* findModality(const std::string& name) const;
+    // Returns the built-in modality of type M (LightsModality, MarkersModality, TopoModality):
+    // its own map, navigation results and traces are asked of it, not of the runtime.
+    template <class M> M& modality() const {
+        // The name is the type's (M::kName) and names are unique: the cast is exact.
+        return static_cast<M&>(*findModality(std::string(M::kName)));
+    }
+    // Installs a map learned elsewhere (a file, another run) into modality M with M::setMap's
+    // arguments, and makes it the current map: what runs on the current map ends first, a
+    // running mission is aborted, learning abandoned and every other modality's map dropped.
+    template <class M, class... Args> void installMap(Args&&... args) {
+        leaveCurrentMap();
+        M& m = modality<M>();
+        m.setMap(std::forward<Args>(args)...);
+        makeCurrent(&m);
+    }
 
     // Advances the robot by one control period.
     void tick();
@@ -47,12 +59,6 @@ class RobotRuntime {
     // `ticket` is 0 for a command done at once, else its outcome comes from takeMarkOutcomes();
     // a refusal leaves `ticket` as it was.
     CommandResult mark(const protocol::LearnMark& request, std::uint64_t& ticket);
-    // Lights learning: labels the light under the robot as crossing `label`.
-    CommandResult markCrossing(const std::string& label);
-    // Markers learning: starts the head sweep at the robot's position for observation point
-    // `name` (automatic "P<n>" when empty); its result comes from takeMarkOutcomes() under
-    // `ticket`.
-    CommandResult markObservationPoint(const std::string& name, std::uint64_t& ticket);
     // Returns the deferred marks (head sweeps) that ended since the last call.
     std::vector<MarkOutcome> takeMarkOutcomes();
     // Whether a person may carry the robot now (sim.place): not while it drives or sweeps, nor
@@ -62,11 +68,6 @@ class RobotRuntime {
     CommandResult startTour(const std::vector<std::string>& via);
     // Ends learning; on success `mapId` is the new map's id.
     CommandResult stopLearning(std::string& mapId);
-    // Installs a lights map learned elsewhere (e.g. loaded from a file); missions are cleared,
-    // a running mission is aborted and learning is abandoned.
-    void setMap(const RobotMap& map);
-    // Installs a marker map learned elsewhere, the same way.
-    void setMarkerMap(const MarkerMap& map);
     // Sets the pose estimate (the operator telling the robot where it stands); not while moving.
     CommandResult setPose(const Pose2& pose);
     // Verifies and stores a mission (checksum, schema, map id); `missionId` names it.
@@ -85,16 +86,8 @@ class RobotRuntime {
 
     RobotState state() const { return state_; }
     Telemetry telemetry() const;
-    // The current lights map, nothing when there is none (or the current map is another's).
-    const std::optional<RobotMap>& map() const { return lights_->map(); }
-    // The current marker map (after markers learning), nothing otherwise.
-    const std::optional<MarkerMap>& markerMap() const { return markers_->map(); }
-    // The current topological map (after topological learning), nothing otherwise.
-    const std::optional<TopoMap>& topoMap() const;
-    // The topological modality (its explorer, belief and state for telemetry and reports).
-    const TopoModality& topo() const { return *topo_; }
-    // What the markers navigator did during the current or last markers mission.
-    std::optional<MarkerNavResult> markerNavResult() const { return markers_->navResult(); }
+    // The current map as map.get sends it (its modality's), nothing before any map.
+    std::optional<protocol::MapGetReply> mapReply() const;
     // The current map's id (robot map or marker map), empty before any map.
     std::string mapId() const;
     // The modality being learned, or of the current map when not learning; empty: none.
@@ -103,11 +96,7 @@ class RobotRuntime {
     bool sweeping() const;
     std::vector<RuntimeEvent> takeEvents();
     RobotBackend& backend() { return *backend_; }
-    // Returns stored lights mission `id`, nullptr when there is none.
-    const Mission* mission(const std::string& id) const { return lights_->mission(id); }
     int corrections() const { return corrections_; }
-    // What the lights navigation did during the current or last mission (capped in length).
-    const std::vector<NavTraceEvent>& navTrace() const { return lights_->navTrace(); }
     double time() const { return backend_->time(); }
     bool tourRunning() const { return tourRunning_; }
 
@@ -137,9 +126,6 @@ class RobotRuntime {
     // The modalities, in the order their names are listed; lights first, whose mission parser
     // also names what is wrong with a document no modality claims.
     std::vector<std::unique_ptr<Modality>> modalities_;
-    LightsModality* lights_ = nullptr;
-    MarkersModality* markers_ = nullptr;
-    TopoModality* topo_ = nullptr;
     Modality* learning_ = nullptr; // the modality being learned, while learning
     Modality* current_ = nullptr;  // the modality of the current map
     Modality* active_ = nullptr;   // the modality of the running or paused mission

@@ -1,6 +1,7 @@
 #include "robot/topo_modality.hpp"
 
 #include "base/input_error.hpp"
+#include "protocol/learn_events.hpp"
 #include "topo/topo_map_io.hpp"
 
 #include <algorithm>
@@ -49,8 +50,7 @@ std::optional<std::pair<double, double>> TopoModality::learningDrive() {
         return std::make_pair(0.0, 0.0);
     if (host_.travelled - exploreFrom_ >= host_.config.topo.max_explore_m) {
         exploredAll_ = true;
-        host_.events.push_back(
-            protocol::LearnEvent{"exploration-limit", nlohmann::ordered_json::object()});
+        host_.events.push_back(protocol::learnEvent(protocol::kLearnExplorationLimit));
         host_.log("warning", "exploration stopped at its distance limit");
         return std::make_pair(0.0, 0.0);
     }
@@ -61,18 +61,16 @@ std::optional<std::pair<double, double>> TopoModality::learningDrive() {
         log_.push_back({host_.backend.time(), a->type, a->length, act,
                         driver_.classifier().observations(), a->odometry,
                         explorer_->currentNode()});
-        nlohmann::ordered_json fields = {{"junction", int(log_.size())},
-                                         {"type", corridorTypeName(a->type)},
-                                         {"action", turnActionName(act)},
-                                         {"nodes", explorer_->map().nodes.size()},
-                                         {"loop_closures", explorer_->closures().size()}};
-        host_.events.push_back(protocol::LearnEvent{"junction", fields});
+        host_.events.push_back(protocol::learnEvent(protocol::LearnedJunction{
+            std::int64_t(log_.size()), std::string(corridorTypeName(a->type)),
+            std::string(turnActionName(act)), std::int64_t(explorer_->map().nodes.size()),
+            std::int64_t(explorer_->closures().size())}));
         const bool far = host_.travelled - exploreFrom_ >= host_.config.topo.max_explore_m;
         if (explorer_->complete() || far) {
             exploredAll_ = true;
-            host_.events.push_back(
-                protocol::LearnEvent{explorer_->complete() ? "explored" : "exploration-limit",
-                                     nlohmann::ordered_json::object()});
+            host_.events.push_back(protocol::learnEvent(explorer_->complete()
+                                                            ? protocol::kLearnExplored
+                                                            : protocol::kLearnExplorationLimit));
             host_.log("info", explorer_->complete()
                                   ? "exploration complete: every corridor explored"
                                   : "exploration stopped at its distance limit");
@@ -114,6 +112,14 @@ CommandResult TopoModality::stopLearning(std::string& mapId) {
 void TopoModality::abandonLearning() {
     explorer_.reset();
     driver_.halt();
+}
+
+std::optional<protocol::MapGetReply> TopoModality::mapReply() const {
+    if (!map_)
+        return std::nullopt;
+    protocol::MapGetReply r;
+    r.topo_map = topoMapToJson(*map_, mapId_);
+    return r;
 }
 
 void TopoModality::clearMap() {

@@ -31,7 +31,8 @@ class TopoModality final : public Modality {
   public:
     explicit TopoModality(ModalityHost host) : host_(host) {}
 
-    std::string_view name() const override { return "topo"; }
+    static constexpr std::string_view kName = "topo";
+    std::string_view name() const override { return kName; }
     CommandResult canLearn() const override;
     std::vector<std::string_view> learnModes() const override { return {"auto"}; }
     void startLearning(std::string_view mode) override;
@@ -44,6 +45,7 @@ class TopoModality final : public Modality {
 
     std::string mapId() const override { return map_ ? mapId_ : std::string(); }
     void clearMap() override;
+    std::optional<protocol::MapGetReply> mapReply() const override;
 
     bool readsMission(const nlohmann::ordered_json& doc) const override;
     CommandResult uploadMission(const nlohmann::ordered_json& doc, const std::string& id) override;

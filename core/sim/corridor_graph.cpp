@@ -4,6 +4,8 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
 #include <algorithm>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 namespace waymark {
@@ -80,6 +82,17 @@ double edgeLength(const World& world, const std::string& a, const std::string& b
         if ((e.from == a && e.to == b) || (e.from == b && e.to == a))
             return (world.nodes.at(a) - world.nodes.at(b)).norm();
     return -1.0;
+}
+
+std::set<std::string> crossingNodes(const World& world, const std::vector<std::string>& walk) {
+    std::map<std::string, int> visits;
+    for (const auto& n : walk)
+        ++visits[n];
+    std::set<std::string> out;
+    for (const auto& [node, count] : visits)
+        if (count > 1 || world.neighbours(node).size() >= 3)
+            out.insert(node);
+    return out;
 }
 
 } // namespace waymark

@@ -2,6 +2,7 @@
 
 #include "sim/world.hpp"
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,9 @@ std::vector<std::string> expandWalk(const World& world, const std::vector<std::s
 
 // Returns the length of the corridor edge between two nodes, or a negative value when none.
 double edgeLength(const World& world, const std::string& a, const std::string& b);
+
+// Returns the nodes the simulated operator labels while learning: with mark_crossings, every
+// node of degree >= 3 or visited more than once by the walk.
+std::set<std::string> crossingNodes(const World& world, const std::vector<std::string>& walk);
 
 } // namespace waymark

@@ -3,9 +3,8 @@
 #include "sim/local_pose_error.hpp"
 
 #include "sim/corridor_graph.hpp"
-#include "sim/learning_evaluation.hpp"
-#include "sim/learning_run.hpp"
 #include "sim/light_faults.hpp"
+#include "sim/light_truth.hpp"
 #include "sim/wall_raycast.hpp"
 
 #include <algorithm>

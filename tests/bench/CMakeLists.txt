@@ -12,7 +12,8 @@ endif()
 target_include_directories(waymark-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
 target_compile_definitions(waymark-bench PRIVATE WAYMARKD_PATH="$<TARGET_FILE:waymarkd>"
   WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(waymark-bench PRIVATE waymark_core waymark_cli_lib benchmark::benchmark
+target_link_libraries(waymark-bench PRIVATE waymark_core waymark_cli_lib waymark_test_support
+  benchmark::benchmark
   benchmark::benchmark_main waymark_warnings)
 
 # The markers benchmark compares our detector with zxing-cpp (Debian's libzxing-dev); only the

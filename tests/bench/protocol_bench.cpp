@@ -1,60 +1,26 @@
 // ProtocolRoundTrip and MissionUpload/10000: a real waymarkd on loopback, spoken to with the
 // CLI's blocking client. The daemon is started once per process and learns the tiny scenario.
 #include "base/sha256.hpp"
+#include "daemon_child.hpp"
+#include "protocol/learn_events.hpp"
 #include "robot_client.hpp"
 #include "route/route.hpp"
 
 #include <benchmark/benchmark.h>
 
-#include <csignal>
-#include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <thread>
-#include <unistd.h>
 
 namespace {
 
 using namespace waymark;
 
-// A waymarkd child process on a free loopback port.
+// The daemon, learned map cached once per process.
 struct Daemon {
-    pid_t pid = -1;
-    std::string port;
+    test_support::DaemonChild child{WAYMARKD_PATH,
+                                    WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json", 200};
+    std::string port = child.address();
     nlohmann::ordered_json map;
-
-    Daemon() {
-        const std::string portFile = "/tmp/waymark-bench-port-" + std::to_string(::getpid());
-        std::remove(portFile.c_str());
-        const pid_t parent = ::getpid();
-        pid = ::fork();
-        if (pid == 0) {
-            // The daemon ends with the benchmark, even one killed (parent-death signal).
-            ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-            if (::getppid() != parent)
-                ::_exit(1);
-            std::freopen("/dev/null", "w", stderr);
-            ::execl(WAYMARKD_PATH, "waymarkd", "--sim",
-                    WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json", "--listen",
-                    "127.0.0.1:0", "--port-file", portFile.c_str(), "--speed", "200", nullptr);
-            ::_exit(127);
-        }
-        for (int i = 0; i < 300 && port.empty(); ++i) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            std::ifstream f(portFile);
-            std::getline(f, port);
-        }
-        std::remove(portFile.c_str());
-    }
-    ~Daemon() {
-        if (pid > 0) {
-            ::kill(pid, SIGTERM);
-            ::waitpid(pid, nullptr, 0);
-        }
-    }
 };
 
 Daemon& daemon() {
@@ -63,7 +29,7 @@ Daemon& daemon() {
 }
 
 std::unique_ptr<cli::RobotClient> controller() {
-    auto c = std::make_unique<cli::RobotClient>("127.0.0.1:" + daemon().port);
+    auto c = std::make_unique<cli::RobotClient>(daemon().port);
     c->request(
         protocol::Hello{protocol::kProtocolVersion, "bench", protocol::Role::Controller, {}});
     return c;
@@ -72,7 +38,7 @@ std::unique_ptr<cli::RobotClient> controller() {
 void ProtocolRoundTrip(benchmark::State& state) {
     if (daemon().port.empty())
         return state.SkipWithError("waymarkd did not start");
-    auto c = std::make_unique<cli::RobotClient>("127.0.0.1:" + daemon().port);
+    auto c = std::make_unique<cli::RobotClient>(daemon().port);
     c->request(protocol::Hello{protocol::kProtocolVersion, "bench", protocol::Role::Observer, {}});
     for (auto _ : state)
         benchmark::DoNotOptimize(c->request(protocol::StatusRequest{}));
@@ -88,7 +54,7 @@ void MissionUpload(benchmark::State& state) {
         c->request(protocol::LearnTour{{"A", "B", "C", "B"}});
         c->waitEvent([](const protocol::Event& e) {
             const auto* learn = std::get_if<protocol::LearnEvent>(&e);
-            return learn && learn->state == "tour-done";
+            return learn && learn->state == protocol::kLearnTourDone;
         });
         c->request(protocol::LearnStop{});
         daemon().map = protocol::parseMapGetReply(c->request(protocol::MapGet{}).fields).map;

@@ -33,3 +33,14 @@ add_test(NAME daemon.topo_exploration
     --scenario ${PROJECT_SOURCE_DIR}/resources/scenarios/topo-loop.scenario.json
     topo_exploration)
 set_tests_properties(daemon.topo_exploration PROPERTIES LABELS "daemon;slow" TIMEOUT 720)
+
+# Everything the daemon sends over whole sessions of each modality, read with core/protocol's
+# parser and written back byte for byte (daemon_traffic_test.cpp).
+add_executable(daemon_traffic_test daemon_traffic_test.cpp)
+target_link_libraries(daemon_traffic_test PRIVATE waymark_core waymark_cli_lib
+  waymark_test_support GTest::gtest_main waymark_warnings)
+target_compile_definitions(daemon_traffic_test PRIVATE WAYMARKD_PATH="$<TARGET_FILE:waymarkd>"
+  WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(daemon_traffic_test waymarkd)
+gtest_discover_tests(daemon_traffic_test DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS daemon TIMEOUT 600)

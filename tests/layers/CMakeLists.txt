@@ -17,3 +17,10 @@ set_tests_properties(layers.catches_an_include_up PROPERTIES LABELS unit TIMEOUT
 add_test(NAME layers.seams
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_seams.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers.seams PROPERTIES LABELS unit TIMEOUT 60)
+# ... and shown to fail on a fixture tree with one offence of each kind, comments excepted.
+add_test(NAME layers.seams_catch_a_cast
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_seams.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_seams)
+set_tests_properties(layers.seams_catch_a_cast PROPERTIES LABELS unit TIMEOUT 60
+  PASS_REGULAR_EXPRESSION
+  "robot_runtime.hpp:4: the runtime names a modality.*session.cpp:2: casts down.*runner.cpp:3: casts down.*runner.cpp:4: builds event.learn by hand.*4 offence")

@@ -23,6 +23,7 @@ LAYERS = [
     ["protocol"],           # the wire format
     ["robot"],              # the on-robot runtime and the backend interface
     ["sim"],                # the simulated world and backends, scenarios, ground truth
+    ["eval"],               # scenario runners, sweeps, figures against ground truth
 ]
 RANK = {name: rank for rank, names in enumerate(LAYERS) for name in names}
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The seams of docs/architecture.md, checked on the tree: the runtime names no modality (each
-is a robot/*_modality unit selected by its name), and the daemon reaches the simulator only
-through RobotBackend::simulation() (no dynamic_cast to a backend type).
+is a robot/*_modality unit selected by its name); neither core nor the daemon casts down
+(the simulator is reached through RobotBackend::simulation(), a modality through
+RobotRuntime::modality<M>()); and event.learn is built only from core/protocol's payload types
+(protocol/learn_events.hpp), never as a LearnEvent with hand-written fields.
 
 Usage: check_seams.py <source root>. Exit 0 when the seams hold, 1 with each offence named."""
 import pathlib
@@ -17,11 +19,18 @@ def offences(root: pathlib.Path):
         for n, line in enumerate(path.read_text().splitlines(), 1):
             if MODALITY_NAME.search(line.split("//")[0]):
                 yield f"{path.relative_to(root)}:{n}: the runtime names a modality: {line.strip()}"
-    for path in sorted((root / "app" / "robotd").glob("*.[ch]pp")):
+    code = sorted((root / "app" / "robotd").glob("*.[ch]pp")) + \
+        sorted((root / "core").rglob("*.[ch]pp"))
+    for path in code:
+        inside_protocol = path.parent.name == "protocol"
         for n, line in enumerate(path.read_text().splitlines(), 1):
-            if "dynamic_cast" in line.split("//")[0]:
-                yield f"{path.relative_to(root)}:{n}: the daemon casts instead of asking " \
-                      f"simulation(): {line.strip()}"
+            text = line.split("//")[0]
+            if "dynamic_cast" in text:
+                yield f"{path.relative_to(root)}:{n}: casts down instead of asking simulation() " \
+                      f"or modality<M>(): {line.strip()}"
+            if not inside_protocol and "LearnEvent{" in text:
+                yield f"{path.relative_to(root)}:{n}: builds event.learn by hand instead of " \
+                      f"protocol::learnEvent(): {line.strip()}"
 
 
 def main():

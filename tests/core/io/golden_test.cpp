@@ -2,11 +2,11 @@
 // with the project's own code and must come out byte for byte the same, so that a format
 // change is deliberate. WAYMARK_UPDATE_GOLDEN=1 rewrites them from what the code now writes.
 #include "base/json_file.hpp"
+#include "eval/scenario_runner.hpp"
 #include "lights/robot_map.hpp"
 #include "lights/user_map.hpp"
 #include "route/route.hpp"
 #include "sim/scenario.hpp"
-#include "sim/scenario_runner.hpp"
 
 #include <gtest/gtest.h>
 

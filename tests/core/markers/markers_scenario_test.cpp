@@ -1,7 +1,7 @@
 // The markers scenario: its file format (the corridor sample, precise errors) and a whole run
 // on a small corridor scenario (learning from rendered frames, then navigating a task).
 #include "base/input_error.hpp"
-#include "sim/markers_scenario_runner.hpp"
+#include "eval/markers_scenario_runner.hpp"
 #include "sim/scenario.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
+#include "eval/scenario_runner.hpp"
 #include "sim/scenario.hpp"
-#include "sim/scenario_runner.hpp"
 
 #include <gtest/gtest.h>
 

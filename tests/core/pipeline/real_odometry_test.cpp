@@ -4,9 +4,9 @@
 // tenth of its lights off. "outback" (two spurs off one corridor, driven out and back) is the
 // long out-and-back corridor of the issue.
 // Each case is one whole pipeline run (40-70 s on two busy cores).
+#include "eval/scenario_runner.hpp"
+#include "eval/scenario_sweep.hpp"
 #include "sim/scenario.hpp"
-#include "sim/scenario_runner.hpp"
-#include "sim/scenario_sweep.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,6 +2,8 @@
 // mapped and navigated through the same commands as lights and markers, which the runtime
 // never names.
 #include "base/sha256.hpp"
+#include "robot/lights_modality.hpp"
+#include "robot/markers_modality.hpp"
 #include "robot/robot_runtime.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sim_backend.hpp"
@@ -11,6 +13,15 @@
 using namespace waymark;
 
 namespace {
+
+// learn.mark as the daemon sends it: an observation point (markers) or a crossing (lights).
+CommandResult markPoint(RobotRuntime& rt, const std::string& name, std::uint64_t& ticket) {
+    return rt.mark(protocol::LearnMark{std::nullopt, name}, ticket);
+}
+CommandResult markCrossing(RobotRuntime& rt, const std::string& label) {
+    std::uint64_t ticket = 0;
+    return rt.mark(protocol::LearnMark{label, std::nullopt}, ticket);
+}
 
 // As small as a modality can be: learning counts crossing marks, the map is that count, and a
 // mission {"format": "counting-mission", "ticks": N} drives straight on for N control periods.
@@ -36,6 +47,11 @@ class CountingModality final : public Modality {
     }
     void abandonLearning() override { marks_ = 0; }
     std::string mapId() const override { return mapId_; }
+    std::optional<protocol::MapGetReply> mapReply() const override {
+        if (mapId_.empty())
+            return std::nullopt;
+        return protocol::MapGetReply{nlohmann::ordered_json{{"map_id", mapId_}}, nullptr, nullptr};
+    }
     void clearMap() override {
         mapId_.clear();
         missions_.clear();
@@ -111,10 +127,10 @@ TEST(ModalitySeam, AThirdModalityIsLearnedMappedAndNavigatedThroughTheRuntime) {
     ASSERT_FALSE(rt.startLearning("counting"));
     EXPECT_EQ(rt.modality(), "counting");
     std::uint64_t ticket = 7;
-    EXPECT_EQ(rt.markObservationPoint("O1", ticket)->code, "bad-request"); // its own refusal
-    EXPECT_EQ(ticket, 7u);                                                 // left alone
-    ASSERT_FALSE(rt.markCrossing("A"));
-    ASSERT_FALSE(rt.markCrossing("B"));
+    EXPECT_EQ(markPoint(rt, "O1", ticket)->code, "bad-request"); // its own refusal
+    EXPECT_EQ(ticket, 7u);                                       // left alone
+    ASSERT_FALSE(markCrossing(rt, "A"));
+    ASSERT_FALSE(markCrossing(rt, "B"));
     for (int i = 0; i < 5; ++i)
         rt.tick();
     EXPECT_EQ(counting->learnTicks, 5);
@@ -123,6 +139,9 @@ TEST(ModalitySeam, AThirdModalityIsLearnedMappedAndNavigatedThroughTheRuntime) {
     EXPECT_EQ(mapId, "count-2");
     EXPECT_EQ(rt.mapId(), "count-2");
     EXPECT_EQ(rt.modality(), "counting");
+    // map.get sends the current map's modality's own document.
+    ASSERT_TRUE(rt.mapReply());
+    EXPECT_EQ(rt.mapReply()->map, (nlohmann::ordered_json{{"map_id", "count-2"}}));
     EXPECT_EQ(rt.state(), RobotState::Idle);
 
     // Missions go to the modality whose format they claim; a lights mission finds no lights map.
@@ -156,9 +175,10 @@ TEST(ModalitySeam, AThirdModalityIsLearnedMappedAndNavigatedThroughTheRuntime) {
     RobotMap lights;
     lights.map_id = "lights-map";
     const int clearedBefore = counting->cleared;
-    rt.setMap(lights);
+    rt.installMap<LightsModality>(lights);
     EXPECT_EQ(counting->cleared, clearedBefore + 1);
     EXPECT_EQ(rt.mapId(), "lights-map");
     EXPECT_EQ(rt.modality(), "lights");
+    EXPECT_EQ(rt.mapReply()->map.at("format"), "waymark-robot-map"); // the lights map now
     EXPECT_EQ(rt.startMission("m1")->code, "unknown-mission");
 }

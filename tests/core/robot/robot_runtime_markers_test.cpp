@@ -1,10 +1,12 @@
 // The runtime's markers modality: learning at observation points over ticks, the marker map,
 // destination missions navigated from rendered head-camera images.
 #include "base/sha256.hpp"
+#include "eval/markers_scenario_runner.hpp"
 #include "markers/marker_mission.hpp"
 #include "markers/marker_navigation.hpp"
+#include "robot/lights_modality.hpp"
+#include "robot/markers_modality.hpp"
 #include "robot/robot_runtime.hpp"
-#include "sim/markers_scenario_runner.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_runtime_config.hpp"
 #include "sim/sim_backend.hpp"
@@ -14,6 +16,15 @@
 using namespace waymark;
 
 namespace {
+
+// learn.mark as the daemon sends it: an observation point (markers) or a crossing (lights).
+CommandResult markPoint(RobotRuntime& rt, const std::string& name, std::uint64_t& ticket) {
+    return rt.mark(protocol::LearnMark{std::nullopt, name}, ticket);
+}
+CommandResult markCrossing(RobotRuntime& rt, const std::string& label) {
+    std::uint64_t ticket = 0;
+    return rt.mark(protocol::LearnMark{label, std::nullopt}, ticket);
+}
 
 Scenario corridor() {
     return loadScenario(WAYMARK_SOURCE_DIR
@@ -51,7 +62,7 @@ void learnPoints(RobotRuntime& rt, const Scenario& s, const std::vector<std::str
         ASSERT_FALSE(rt.checkCarry());
         sim(rt).place(p->pose);
         std::uint64_t ticket = 0;
-        ASSERT_FALSE(rt.markObservationPoint(name, ticket));
+        ASSERT_FALSE(markPoint(rt, name, ticket));
         EXPECT_EQ(rt.teleop(0.1, 0)->code, "bad-state"); // it stands still while sweeping
         const MarkOutcome o = waitMark(rt, ticket);
         ASSERT_FALSE(o.error) << o.error->message;
@@ -93,7 +104,7 @@ TEST(RobotRuntimeMarkers, TheScenarioRunnerIsThisRuntime) {
     RuntimeConfig config = runtimeConfigFor(s);
     config.seed = seed;
     RobotRuntime rt(std::make_unique<SimBackend>(s, seed, CeilingCameraSpec{}, 0), config);
-    rt.setMarkerMap(out.map);
+    rt.installMap<MarkersModality>(out.map);
     const MarkersTask& task = s.markers->tasks.front();
     ASSERT_FALSE(rt.checkCarry());
     sim(rt).place(task.from);
@@ -110,7 +121,7 @@ TEST(RobotRuntimeMarkers, TheScenarioRunnerIsThisRuntime) {
     EXPECT_DOUBLE_EQ((sim(rt).truePose().t - task.to).norm(), run["final_error_m"].get<double>());
     const double periods = duration / config.dt;
     EXPECT_NEAR(periods, std::round(periods), 1e-6);
-    const auto nav = rt.markerNavResult();
+    const auto nav = rt.modality<MarkersModality>().navResult();
     ASSERT_TRUE(nav);
     EXPECT_EQ(nav->moves, run["moves"].get<int>());
     EXPECT_EQ(static_cast<int>(nav->estimates.size()), run["pose_estimates"].get<int>());
@@ -127,21 +138,21 @@ TEST(RobotRuntimeMarkers, InstallingAMapAbortsTheRunningMission) {
     ASSERT_FALSE(learner->stopLearning(learnedId));
 
     auto rt = runtime(s);
-    EXPECT_FALSE(rt->markerNavResult()); // no mission yet
-    rt->setMarkerMap(*learner->markerMap());
+    EXPECT_FALSE(rt->modality<MarkersModality>().navResult()); // no mission yet
+    rt->installMap<MarkersModality>(*learner->modality<MarkersModality>().map());
     EXPECT_EQ(rt->mapId(), learnedId); // the id is the map's content
     EXPECT_EQ(rt->modality(), "markers");
     const Pose2 o1 = s.markers->learn.observation_points.front().pose;
     std::string id;
     ASSERT_EQ(upload(*rt,
-                     {"x", learner->markerMap()->global_maps.front().id,
+                     {"x", learner->modality<MarkersModality>().map()->global_maps.front().id,
                       o1.inverse() * Eigen::Vector2d(3.0, 0.0)},
                      id),
               "");
     sim(*rt).place(o1);
     ASSERT_FALSE(rt->startMission(id));
     EXPECT_EQ(runMission(*rt, id, 200).state, protocol::MissionState::Running);
-    rt->setMarkerMap(*learner->markerMap());
+    rt->installMap<MarkersModality>(*learner->modality<MarkersModality>().map());
     bool aborted = false;
     for (const auto& e : rt->takeEvents())
         if (const auto* m = std::get_if<protocol::MissionEvent>(&e))
@@ -150,7 +161,7 @@ TEST(RobotRuntimeMarkers, InstallingAMapAbortsTheRunningMission) {
     EXPECT_TRUE(aborted);
     EXPECT_EQ(rt->state(), RobotState::Idle);
     EXPECT_FALSE(rt->backend().walking());
-    EXPECT_TRUE(rt->markerNavResult());                       // the aborted mission's, kept
+    EXPECT_TRUE(rt->modality<MarkersModality>().navResult()); // the aborted mission's, kept
     EXPECT_EQ(rt->startMission(id)->code, "unknown-mission"); // missions went with the old map
 }
 
@@ -188,15 +199,15 @@ TEST(RobotRuntimeMarkers, TwoObservationPointsMakeOneGlobalMap) {
     auto rt = runtime(s);
     ASSERT_FALSE(rt->startLearning("markers"));
     std::uint64_t ticket = 0;
-    EXPECT_EQ(rt->markCrossing("C")->code, "bad-request");
+    EXPECT_EQ(markCrossing(*rt, "C")->code, "bad-request");
     learnPoints(*rt, s, {"O1", "O2"});
     std::string mapId;
     ASSERT_FALSE(rt->stopLearning(mapId));
     EXPECT_EQ(mapId.size(), 64u);
     EXPECT_EQ(rt->mapId(), mapId);
-    ASSERT_TRUE(rt->markerMap());
-    EXPECT_FALSE(rt->map());
-    const MarkerMap& map = *rt->markerMap();
+    ASSERT_TRUE(rt->modality<MarkersModality>().map());
+    EXPECT_FALSE(rt->modality<LightsModality>().map());
+    const MarkerMap& map = *rt->modality<MarkersModality>().map();
     EXPECT_EQ(map.local_maps.size(), 2u);
     ASSERT_EQ(map.global_maps.size(), 1u);
     EXPECT_EQ(map.global_maps[0].observation_points.size(), 2u);
@@ -205,7 +216,7 @@ TEST(RobotRuntimeMarkers, TwoObservationPointsMakeOneGlobalMap) {
     EXPECT_NEAR(o2.x(), 1.5, 0.1);
     EXPECT_NEAR(o2.y(), 0.0, 0.1);
     EXPECT_EQ(rt->state(), RobotState::Idle);
-    EXPECT_EQ(rt->markObservationPoint("O3", ticket)->code, "bad-state"); // not learning
+    EXPECT_EQ(markPoint(*rt, "O3", ticket)->code, "bad-state"); // not learning
 }
 
 // Head images go through the detector the config names, and by default that is the robot-frame
@@ -221,7 +232,7 @@ TEST(RobotRuntimeMarkers, HeadImagesUseTheRobotFrameDetector) {
     ASSERT_FALSE(rt.startLearning("markers"));
     sim(rt).place(s.markers->learn.observation_points.at(0).pose);
     std::uint64_t ticket = 0;
-    ASSERT_FALSE(rt.markObservationPoint("O1", ticket));
+    ASSERT_FALSE(markPoint(rt, "O1", ticket));
     const MarkOutcome o = waitMark(rt, ticket);
     EXPECT_TRUE(o.reply.codes.empty()) << protocol::toFields(o.reply).dump();
 }
@@ -232,13 +243,13 @@ TEST(RobotRuntimeMarkers, AutomaticNamesAndEstopDuringASweep) {
     ASSERT_FALSE(rt->startLearning("markers"));
     sim(*rt).place(s.markers->learn.observation_points[0].pose);
     std::uint64_t ticket = 0;
-    ASSERT_FALSE(rt->markObservationPoint("", ticket));
-    EXPECT_EQ(rt->markObservationPoint("again", ticket)->code, "bad-state");
+    ASSERT_FALSE(markPoint(*rt, "", ticket));
+    EXPECT_EQ(markPoint(*rt, "again", ticket)->code, "bad-state");
     std::string mapId;
     EXPECT_EQ(rt->stopLearning(mapId)->code, "bad-state"); // wait for the sweep
     const MarkOutcome o = waitMark(*rt, ticket);
     EXPECT_EQ(o.reply.observation_point, "P1");
-    ASSERT_FALSE(rt->markObservationPoint("", ticket));
+    ASSERT_FALSE(markPoint(*rt, "", ticket));
     for (int i = 0; i < 10; ++i)
         rt->tick();
     rt->estop();
@@ -247,7 +258,7 @@ TEST(RobotRuntimeMarkers, AutomaticNamesAndEstopDuringASweep) {
     ASSERT_TRUE(outcomes[0].error);
     EXPECT_EQ(outcomes[0].error->code, "bad-state");
     EXPECT_EQ(rt->state(), RobotState::Stopped);
-    EXPECT_FALSE(rt->markerMap()); // learning abandoned
+    EXPECT_FALSE(rt->modality<MarkersModality>().map()); // learning abandoned
 }
 
 TEST(RobotRuntimeMarkers, MissionsNamingAnUnknownGlobalMapAreRefusedWhole) {
@@ -259,7 +270,7 @@ TEST(RobotRuntimeMarkers, MissionsNamingAnUnknownGlobalMapAreRefusedWhole) {
     learnPoints(*rt, s, {"O1"});
     std::string mapId;
     ASSERT_FALSE(rt->stopLearning(mapId));
-    const int known = rt->markerMap()->global_maps.front().id;
+    const int known = rt->modality<MarkersModality>().map()->global_maps.front().id;
     EXPECT_EQ(upload(*rt, {"x", known + 7, {1.0, 0.0}}, id), "map-mismatch");
     EXPECT_TRUE(id.empty());
     const std::string bad =
@@ -280,8 +291,8 @@ TEST(RobotRuntimeMarkers, DestinationMissionReachesTheGoal) {
     learnPoints(*rt, s, {"O1", "O2", "O3", "O4"});
     std::string mapId;
     ASSERT_FALSE(rt->stopLearning(mapId));
-    ASSERT_EQ(rt->markerMap()->global_maps.size(), 1u);
-    const GlobalMap& g = rt->markerMap()->global_maps.front();
+    ASSERT_EQ(rt->modality<MarkersModality>().map()->global_maps.size(), 1u);
+    const GlobalMap& g = rt->modality<MarkersModality>().map()->global_maps.front();
     // The global map's frame is O1's (the first local map): carry the world goal into it the
     // way an operator clicks the destination on the map beside the codes.
     const MarkersTask& task = s.markers->tasks.front();

@@ -1,5 +1,7 @@
 #include "base/sha256.hpp"
 #include "protocol/messages.hpp"
+#include "robot/lights_modality.hpp"
+#include "robot/markers_modality.hpp"
 #include "robot/robot_runtime.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sim_backend.hpp"
@@ -260,7 +262,7 @@ TEST(RobotRuntime, LearningAnnouncesEachLightOfTheMapAsItIsPassed) {
     collect();
     std::string mapId;
     ASSERT_FALSE(rt->stopLearning(mapId));
-    const RobotMap& map = *rt->map();
+    const RobotMap& map = *rt->modality<LightsModality>().map();
     ASSERT_GE(map.lights.size(), 4u);
     // All but the light under the robot at the end were announced while the tour still ran.
     EXPECT_GE(beforeTheEnd + 1, map.lights.size());

@@ -1,8 +1,8 @@
 #include "route/route_conversion.hpp"
 
+#include "eval/scenario_runner.hpp"
 #include "route/open_cycle_map.hpp"
 #include "sim/scenario.hpp"
-#include "sim/scenario_runner.hpp"
 
 #include <gtest/gtest.h>
 

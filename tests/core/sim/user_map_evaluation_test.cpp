@@ -1,4 +1,4 @@
-#include "sim/user_map_evaluation.hpp"
+#include "eval/user_map_evaluation.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

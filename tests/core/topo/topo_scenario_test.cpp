@@ -1,9 +1,9 @@
 // The topological samples driven end to end on RobotRuntime + SimBackend (exploration, kidnapped
 // starts, tasks), checked against the world's truth: the "done when" on every sample.
 
+#include "eval/topo_scenario_runner.hpp"
+#include "eval/topo_sweep.hpp"
 #include "sim/scenario.hpp"
-#include "sim/topo_scenario_runner.hpp"
-#include "sim/topo_sweep.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,11 @@
-#include "sim/scenario_runner.hpp"
+#include "eval/scenario_runner.hpp"
+#include "sim/light_truth.hpp"
 
+#include "eval/route_drive.hpp"
+#include "eval/route_from_via.hpp"
 #include "lights/user_map_builder.hpp"
 #include "route/route_conversion.hpp"
 #include "sim/light_faults.hpp"
-#include "sim/route_drive.hpp"
-#include "sim/route_from_via.hpp"
 
 #include <chrono>
 #include <stdexcept>

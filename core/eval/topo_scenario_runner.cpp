@@ -1,6 +1,7 @@
-#include "sim/topo_scenario_runner.hpp"
+#include "eval/topo_scenario_runner.hpp"
 
 #include "base/sha256.hpp"
+#include "protocol/learn_events.hpp"
 #include "robot/robot_runtime.hpp"
 #include "robot/topo_modality.hpp"
 #include "sim/corridor_graph.hpp"
@@ -117,7 +118,7 @@ TopoRunOutput runTopoScenario(const Scenario& scenario,
     auto backend = std::make_unique<SimBackend>(scenario, scenario.seed);
     SimBackend* sim = backend.get();
     RobotRuntime rt(std::move(backend), config);
-    auto* topo = dynamic_cast<TopoModality*>(rt.findModality("topo"));
+    TopoModality* topo = &rt.modality<TopoModality>();
     ClearanceMeter clearance;
     clearance.walls = corridorWalls(world);
     {
@@ -169,7 +170,8 @@ TopoRunOutput runTopoScenario(const Scenario& scenario,
         }
         for (const auto& e : rt.takeEvents())
             if (const auto* l = std::get_if<protocol::LearnEvent>(&e))
-                ended = ended || l->state == "explored" || l->state == "exploration-limit";
+                ended = ended || l->state == protocol::kLearnExplored ||
+                        l->state == protocol::kLearnExplorationLimit;
     }
     const TopoExplorer& ex = *topo->explorer();
     const std::vector<TopoJunctionLog> log = topo->junctions();
@@ -234,7 +236,7 @@ TopoRunOutput runTopoScenario(const Scenario& scenario,
     if (iso)
         for (size_t i = 0; i < out.map.nodes.size(); ++i)
             out.map.nodes[i].name = truth.nodes[size_t(toTruth[i])].name;
-    topo->setMap(out.map, mapId);
+    rt.installMap<TopoModality>(out.map, mapId);
 
     Json report;
     report["format"] = "waymark-topo-report";

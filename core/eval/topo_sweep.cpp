@@ -1,6 +1,6 @@
-#include "sim/topo_sweep.hpp"
+#include "eval/topo_sweep.hpp"
 
-#include "sim/topo_scenario_runner.hpp"
+#include "eval/topo_scenario_runner.hpp"
 
 #include <algorithm>
 #include <cstdio>

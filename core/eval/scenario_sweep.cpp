@@ -1,6 +1,6 @@
-#include "sim/scenario_sweep.hpp"
+#include "eval/scenario_sweep.hpp"
 
-#include "sim/scenario_runner.hpp"
+#include "eval/scenario_runner.hpp"
 
 #include <algorithm>
 #include <atomic>

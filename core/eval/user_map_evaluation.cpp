@@ -1,4 +1,4 @@
-#include "sim/user_map_evaluation.hpp"
+#include "eval/user_map_evaluation.hpp"
 
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>

@@ -1,5 +1,6 @@
-#include "sim/learning_run.hpp"
+#include "eval/learning_run.hpp"
 
+#include "robot/lights_modality.hpp"
 #include "robot/robot_runtime.hpp"
 #include "sim/corridor_graph.hpp"
 #include "sim/sim_backend.hpp"
@@ -8,17 +9,6 @@
 #include <stdexcept>
 
 namespace waymark {
-
-std::set<std::string> crossingNodes(const World& world, const std::vector<std::string>& walk) {
-    std::map<std::string, int> visits;
-    for (const auto& n : walk)
-        ++visits[n];
-    std::set<std::string> out;
-    for (const auto& [node, count] : visits)
-        if (count > 1 || world.neighbours(node).size() >= 3)
-            out.insert(node);
-    return out;
-}
 
 LearningRun runLearningSimulation(const Scenario& scenario, const SimulationSettings& settings,
                                   const ProgressFn& progress) {
@@ -68,7 +58,7 @@ LearningRun runLearningSimulation(const Scenario& scenario, const SimulationSett
     std::string mapId;
     if (auto e = runtime.stopLearning(mapId))
         throw std::runtime_error(e->message);
-    run.map = *runtime.map();
+    run.map = *runtime.modality<LightsModality>().map();
     for (const auto& row : run.map.trajectory)
         run.truth_rows.push_back(sim->truePoseAt(row.t));
     run.world_lights_passed = sim->worldLightsPassed();

@@ -1,10 +1,11 @@
-#include "sim/route_drive.hpp"
+#include "eval/route_drive.hpp"
 
 #include "base/sha256.hpp"
+#include "eval/route_from_via.hpp"
+#include "robot/lights_modality.hpp"
 #include "robot/robot_runtime.hpp"
 #include "sim/light_faults.hpp"
 #include "sim/local_pose_error.hpp"
-#include "sim/route_from_via.hpp"
 #include "sim/sim_backend.hpp"
 
 #include <nlohmann/json.hpp>
@@ -37,7 +38,7 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
     config.nav.corrections = corrections;
     config.nav.tracker.speed = scenario.robot.speed;
     RobotRuntime runtime(std::move(backend), config);
-    runtime.setMap(map);
+    runtime.installMap<LightsModality>(map);
 
     const SegmentStep* first = nullptr;
     for (const auto& s : mission.steps)
@@ -84,7 +85,7 @@ RouteDriveResult driveMissionInSimulation(const Scenario& scenario, const RobotM
     r.duration_s = runtime.time() - t0;
     // Ground truth beside each navigation event: what a failure needs to be read.
     const World lit = withLightsOff(scenario.world, darkLights);
-    for (const NavTraceEvent& e : runtime.navTrace()) {
+    for (const NavTraceEvent& e : runtime.modality<LightsModality>().navTrace()) {
         const Pose2 truth = sim->truePoseAt(e.t);
         const RobotMapLight* rec = map.findLight(e.record);
         std::optional<std::string> under;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sim/learning_run.hpp"
+#include "eval/learning_run.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -14,12 +14,6 @@ struct LearningFigures {
     int false_detections = 0;
     int missed_lights = 0;
 };
-
-// Sets each map light's `truth` to the world light it was made from: the light's position
-// relative to the robot, placed at the robot's true pose, lies within `maxDistance` of it.
-// Evaluation only: reads ground truth.
-void assignTruth(RobotMap& map, const std::vector<Pose2>& truthRows, const World& world,
-                 double maxDistance = 0.5);
 
 // Returns the learning figures of a run whose map has truth assigned.
 LearningFigures evaluateLearning(const LearningRun& run);

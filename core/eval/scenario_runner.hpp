@@ -1,11 +1,11 @@
 #pragma once
 
+#include "eval/learning_evaluation.hpp"
+#include "eval/learning_run.hpp"
+#include "eval/route_drive.hpp"
+#include "eval/user_map_evaluation.hpp"
 #include "lights/user_map.hpp"
 #include "route/route.hpp"
-#include "sim/learning_evaluation.hpp"
-#include "sim/learning_run.hpp"
-#include "sim/route_drive.hpp"
-#include "sim/user_map_evaluation.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-#include "sim/route_from_via.hpp"
+#include "eval/route_from_via.hpp"
 
 #include <limits>
 #include <stdexcept>

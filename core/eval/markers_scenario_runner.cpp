@@ -1,8 +1,10 @@
-#include "sim/markers_scenario_runner.hpp"
+#include "eval/markers_scenario_runner.hpp"
 
 #include "base/sha256.hpp"
 #include "markers/marker_mission.hpp"
 #include "markers/marker_navigation.hpp"
+#include "protocol/learn_events.hpp"
+#include "robot/markers_modality.hpp"
 #include "robot/robot_runtime.hpp"
 #include "sim/code_placement_world.hpp"
 #include "sim/corridor_walls.hpp"
@@ -110,10 +112,10 @@ Json learnAutomatically(SimRobot& robot, const Pose2& start, std::string& stoppe
             if (const auto* log = std::get_if<protocol::LogEvent>(&event); log && say) {
                 say("  robot " + std::to_string(int(rt.time())) + " s: " + log->message);
             } else if (const auto* ev = std::get_if<protocol::LearnEvent>(&event)) {
-                if (ev->state == "observation-point")
-                    points.push_back(pointReport(protocol::parseLearnMarkReply(ev->details)));
-                if (ev->state == "explored") {
-                    stopped = ev->details.value("stopped", "");
+                if (const auto point = protocol::learnedObservationPoint(*ev))
+                    points.push_back(pointReport(*point));
+                if (const auto explored = protocol::markersExplored(*ev)) {
+                    stopped = explored->stopped.value_or("");
                     done = true;
                 }
             }
@@ -178,7 +180,7 @@ TaskDrive driveTask(RobotRuntime& rt, const std::string& name, int mapId,
     if (running)
         rt.abort();
     out.duration_s = rt.time() - t0;
-    out.nav = rt.markerNavResult().value_or(MarkerNavResult{});
+    out.nav = rt.modality<MarkersModality>().navResult().value_or(MarkerNavResult{});
     return out;
 }
 
@@ -294,7 +296,7 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
     std::string mapId;
     // No point with a mapped code: the map stays empty and every task reports it.
     if (!learning.stopLearning(mapId))
-        out.map = *learning.markerMap();
+        out.map = *learning.modality<MarkersModality>().map();
     std::vector<MapAlignment> align;
     std::set<std::string> mapped;
     double errorSum = 0;
@@ -351,7 +353,7 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                     continue;
                 }
                 SimRobot robot = makeRobot(scenario, seed, wi);
-                robot.runtime->setMarkerMap(out.map);
+                robot.runtime->installMap<MarkersModality>(out.map);
                 carry(robot, task.from);
                 // The operator gives the destination on the map: the goal carried by the map's
                 // alignment to the world (what clicking on the map next to its codes does).

@@ -1,8 +1,8 @@
 #pragma once
 
+#include "eval/learning_run.hpp"
 #include "lights/robot_map.hpp"
 #include "route/route.hpp"
-#include "sim/learning_run.hpp"
 #include "sim/scenario.hpp"
 
 #include <set>

@@ -37,10 +37,6 @@ struct LearningRun {
     double duration_s = 0.0;
 };
 
-// Returns the nodes the simulated operator labels while learning: with mark_crossings, every
-// node of degree >= 3 or visited more than once by the walk.
-std::set<std::string> crossingNodes(const World& world, const std::vector<std::string>& walk);
-
 // Drives the scenario's learning tour in simulation and builds the robot map from odometry and
 // rendered ceiling images, labelling crossings as the operator would. Throws std::runtime_error
 // when learning fails (e.g. the camera could not be calibrated).
