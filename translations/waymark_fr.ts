@@ -153,6 +153,11 @@
         <source>Route 1</source>
         <translation>Itinéraire 1</translation>
     </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="145"/>
+        <source>Set topological map</source>
+        <translation>Définir la carte topologique</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1069,6 +1074,11 @@
         <source>Remove loop pair</source>
         <translation>Retirer la paire de boucle</translation>
     </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="181"/>
+        <source>Cannot name %1 “%2”: that is already the label of another node.</source>
+        <translation>Impossible de nommer %1 « %2 » : c’est déjà l’étiquette d’un autre nœud.</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::RobotConsole</name>
@@ -1454,16 +1464,6 @@
         <translation>Écrire la carte avec les noms de ses nœuds (JSON waymark-topo-map)</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="38"/>
-        <source>Undo</source>
-        <translation>Annuler</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="39"/>
-        <source>Redo</source>
-        <translation>Rétablir</translation>
-    </message>
-    <message>
         <location filename="../app/studio/topo_map_dock.cpp" line="40"/>
         <source>Send the robot here</source>
         <translation>Envoyer le robot ici</translation>
@@ -1535,11 +1535,6 @@
         <translation>Carte topologique %1 ouverte : %2 nœuds, %3 branches, %4 inexplorées. Cliquez sur une branche pour choisir une destination, double-cliquez sur un nœud pour le nommer.</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="181"/>
-        <source>Cannot name %1 “%2”: that is already the label of another node.</source>
-        <translation>Impossible de nommer %1 « %2 » : c’est déjà l’étiquette d’un autre nœud.</translation>
-    </message>
-    <message>
         <location filename="../app/studio/topo_map_dock.cpp" line="202"/>
         <source>No topological map. File → Open topological map… shows one learned in the topo modality.</source>
         <translation>Aucune carte topologique. Fichier → Ouvrir une carte topologique… en affiche une apprise dans la modalité topo.</translation>
@@ -1555,11 +1550,6 @@
         <translation>Disque : une jonction, un rayon par issue ; Yk : son type de couloir en arrivant vers l’est (+x). Tirets « ? » : inexploré. Flèche : le robot. Cliquez sur une branche pour choisir une destination ; double-cliquez sur un nœud pour le nommer.</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="223"/>
-        <source>Topological map — %1%2</source>
-        <translation>Carte topologique — %1%2</translation>
-    </message>
-    <message>
         <location filename="../app/studio/topo_map_dock.cpp" line="258"/>
         <source>Destination: %1 m from %2 toward %3. “Send the robot here” uploads it.</source>
         <translation>Destination : à %1 m de %2 en direction de %3. « Envoyer le robot ici » la téléverse.</translation>
@@ -1573,6 +1563,11 @@
         <location filename="../app/studio/topo_map_dock.cpp" line="268"/>
         <source>Name of %1 (empty: %2):</source>
         <translation>Nom de %1 (vide : %2) :</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="223"/>
+        <source>Topological map — %1</source>
+        <translation>Carte topologique — %1</translation>
     </message>
 </context>
 <context>

@@ -153,6 +153,11 @@
         <source>Route 1</source>
         <translation>ルート 1</translation>
     </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="145"/>
+        <source>Set topological map</source>
+        <translation>トポロジカルマップを設定</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1068,6 +1073,11 @@
         <source>Remove loop pair</source>
         <translation>ループの組を削除</translation>
     </message>
+    <message>
+        <location filename="../app/studio/project_document.cpp" line="181"/>
+        <source>Cannot name %1 “%2”: that is already the label of another node.</source>
+        <translation>%1 を「%2」と名付けられません: 別のノードのラベルとして使われています。</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::RobotConsole</name>
@@ -1453,16 +1463,6 @@
         <translation>ノード名付きでマップを書き出します（waymark-topo-map JSON）</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="38"/>
-        <source>Undo</source>
-        <translation>元に戻す</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="39"/>
-        <source>Redo</source>
-        <translation>やり直し</translation>
-    </message>
-    <message>
         <location filename="../app/studio/topo_map_dock.cpp" line="40"/>
         <source>Send the robot here</source>
         <translation>ロボットをここへ送る</translation>
@@ -1534,11 +1534,6 @@
         <translation>トポロジカルマップ %1 を開きました: ノード %2、枝 %3、未探索 %4。枝をクリックすると目的地を設定し、ノードをダブルクリックすると名前を付けます。</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="181"/>
-        <source>Cannot name %1 “%2”: that is already the label of another node.</source>
-        <translation>%1 を「%2」と名付けられません: 別のノードのラベルとして使われています。</translation>
-    </message>
-    <message>
         <location filename="../app/studio/topo_map_dock.cpp" line="202"/>
         <source>No topological map. File → Open topological map… shows one learned in the topo modality.</source>
         <translation>トポロジカルマップがありません。ファイル → トポロジカルマップを開く… で topo モダリティで学習したマップを表示します。</translation>
@@ -1554,11 +1549,6 @@
         <translation>円: 分岐点（出口ごとに1本の線）。Yk: 東向き（+x）に到着したときの通路タイプ。破線の「?」: 未探索。矢印: ロボット。枝をクリックすると目的地を設定し、ノードをダブルクリックすると名前を付けます。</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="223"/>
-        <source>Topological map — %1%2</source>
-        <translation>トポロジカルマップ — %1%2</translation>
-    </message>
-    <message>
         <location filename="../app/studio/topo_map_dock.cpp" line="258"/>
         <source>Destination: %1 m from %2 toward %3. “Send the robot here” uploads it.</source>
         <translation>目的地: %2 から %3 方向へ %1 m。「ロボットをここへ送る」でアップロードします。</translation>
@@ -1572,6 +1562,11 @@
         <location filename="../app/studio/topo_map_dock.cpp" line="268"/>
         <source>Name of %1 (empty: %2):</source>
         <translation>%1 の名前（空欄: %2）:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/topo_map_dock.cpp" line="223"/>
+        <source>Topological map — %1</source>
+        <translation>トポロジカルマップ — %1</translation>
     </message>
 </context>
 <context>

@@ -204,7 +204,7 @@ void MainWindow::buildDocks() {
     connect(robotDock_, &RobotMapDock::message, this, &MainWindow::showMessage);
     markerDock_ = new MarkerMapDock(doc_, this);
     connect(markerDock_, &MarkerMapDock::message, this, &MainWindow::showMessage);
-    topoDock_ = new TopoMapDock(this);
+    topoDock_ = new TopoMapDock(doc_, this);
     connect(topoDock_, &TopoMapDock::message, this, &MainWindow::showMessage);
 
     localView_ = new widgets::LocalViewWidget;

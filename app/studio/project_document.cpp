@@ -111,6 +111,10 @@ bool ProjectDocument::open(const QString& path, QString* error) {
         s.marker = std::make_shared<MarkerMap>(std::move(*data.marker_map));
         s.marker_origin = QFileInfo(path).fileName().toStdString();
     }
+    if (data.topo_map) {
+        s.topo = std::make_shared<ProjectTopoMap>(std::move(*data.topo_map));
+        s.topo_origin = QFileInfo(path).fileName().toStdString();
+    }
     undo_.clear();
     view_ = data.view;
     path_ = path;
@@ -154,6 +158,8 @@ bool ProjectDocument::save(const QString& path, QString* error) {
     data.view = view_;
     if (state_.marker)
         data.marker_map = *state_.marker;
+    if (state_.topo)
+        data.topo_map = *state_.topo;
     const std::string text = projectToJsonText(data);
     if (const QString why = writeAtomically(path, text); !why.isEmpty()) {
         if (error)
@@ -179,12 +185,15 @@ void ProjectDocument::applyState(const EditState& state) {
     const bool maps = state.robot != state_.robot || state.user != state_.user ||
                       state.loop_pairs.size() != state_.loop_pairs.size();
     const bool marker = state.marker != state_.marker;
+    const bool topo = state.topo != state_.topo;
     state_ = state;
     if (state_.current_route >= static_cast<int>(state_.routes.size()))
         state_.current_route = std::max(0, static_cast<int>(state_.routes.size()) - 1);
     rebuildDerived(maps);
     if (marker)
         emit markerMapChanged();
+    if (topo)
+        emit topoMapChanged();
 }
 
 void ProjectDocument::rebuildDerived(bool maps) {
@@ -383,6 +392,30 @@ void ProjectDocument::setLearnedMap(const RobotMap& robot) {
 
 void ProjectDocument::setMarkerMap(const MarkerMap& map, const std::string& origin) {
     push(new SetMarkerMapCommand(this, map, origin));
+}
+
+void ProjectDocument::setTopoMap(const TopoMap& map, const std::string& mapId,
+                                 const std::string& origin) {
+    push(new SetTopoMapCommand(this, map, mapId, origin));
+}
+
+bool ProjectDocument::renameTopoNode(int node, const QString& name, QString* error) {
+    const TopoMap* map = state_.topo ? &state_.topo->map : nullptr;
+    if (!map || node < 0 || node >= int(map->nodes.size()))
+        return false;
+    const std::string wanted = name.trimmed().toStdString();
+    if (wanted == map->nodes[size_t(node)].name)
+        return false;
+    // Places name nodes by label: two nodes answering to one name would make them ambiguous.
+    const int other = wanted.empty() ? -1 : map->findNode(wanted);
+    if (other >= 0 && other != node) {
+        if (error)
+            *error = tr("Cannot name %1 “%2”: that is already the label of another node.")
+                         .arg(QString::fromStdString(map->label(node)), name.trimmed());
+        return false;
+    }
+    push(new RenameTopoNodeCommand(this, node, wanted));
+    return true;
 }
 
 // --- Navigation

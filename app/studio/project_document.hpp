@@ -26,6 +26,8 @@ struct EditState {
     int current_route = 0;
     std::shared_ptr<const MarkerMap> marker; // the markers modality's map, beside the lights maps
     std::string marker_origin;               // where it came from, for the dock's title
+    std::shared_ptr<const ProjectTopoMap> topo; // the topological modality's map, its names
+    std::string topo_origin;                    // where it came from, for the dock's title
 };
 
 // The open project: robot map, user map, loop pairs, routes and view settings, with its file,
@@ -62,6 +64,9 @@ class ProjectDocument : public QObject {
     // The marker map (markers modality), null when the project has none.
     const MarkerMap* markerMap() const { return state_.marker.get(); }
     const std::string& markerMapOrigin() const { return state_.marker_origin; }
+    // The topological map (topo modality) with its names, null when the project has none.
+    const ProjectTopoMap* topoMap() const { return state_.topo.get(); }
+    const std::string& topoMapOrigin() const { return state_.topo_origin; }
 
     // --- Derived.
     const LocalView& localView() const { return localView_; }
@@ -98,6 +103,13 @@ class ProjectDocument : public QObject {
     void setLearnedMap(const RobotMap& robot);
     // Replaces the marker map (opened from a file or learned by the robot); `origin` names it.
     void setMarkerMap(const MarkerMap& map, const std::string& origin);
+    // Replaces the topological map (from a file or the robot) with id `mapId`; the robot knows
+    // its nodes by the labels they have now. `origin` names it.
+    void setTopoMap(const TopoMap& map, const std::string& mapId, const std::string& origin);
+    // Names node `node` of the topological map `name` (trimmed; empty clears it) as one undo
+    // step. Returns false, with `error` set, when the name is another node's label; false
+    // without one when there is nothing to change.
+    bool renameTopoNode(int node, const QString& name, QString* error);
 
     // --- Not edits: selection and navigation.
     void setCurrentRoute(int index);
@@ -111,6 +123,7 @@ class ProjectDocument : public QObject {
   signals:
     void mapsChanged(); // robot map, user map or loop pairs; everything else refreshes too
     void markerMapChanged();
+    void topoMapChanged();
     void routesChanged(); // the routes or the current route
     void missionChanged();
     void localViewChanged();

@@ -4,6 +4,7 @@
 #include "base/json_fields.hpp"
 #include "base/json_file.hpp"
 #include "markers/marker_map_io.hpp"
+#include "topo/topo_map_io.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -58,6 +59,10 @@ std::string projectToJsonText(const ProjectData& p) {
     j["local_view"] = view;
     if (p.marker_map) // optional: a lights-only project's file stays as it was
         j["marker_map"] = markerMapToJson(*p.marker_map);
+    if (p.topo_map) { // optional, like the marker map
+        j["topo_map"] = topoMapToJson(p.topo_map->map, p.topo_map->map_id);
+        j["topo_robot_labels"] = p.topo_map->robot_labels;
+    }
     return j.dump(2) + "\n";
 }
 
@@ -66,7 +71,8 @@ ProjectData parseProject(const std::string& text, const std::string& source) {
     checkFormat(j, source, "waymark-project", kProjectVersion);
     const JsonCursor root(j, source);
     root.rejectUnknownKeys({"format", "version", "robot_map", "user_map", "loop_pairs", "routes",
-                            "current_route", "local_view", "marker_map"});
+                            "current_route", "local_view", "marker_map", "topo_map",
+                            "topo_robot_labels"});
     ProjectData p;
     if (root.has("robot_map") && !j.at("robot_map").is_null())
         p.robot = embedded(source, "/robot_map",
@@ -125,6 +131,25 @@ ProjectData parseProject(const std::string& text, const std::string& source) {
     if (root.has("marker_map") && !j.at("marker_map").is_null())
         p.marker_map = embedded(source, "/marker_map",
                                 [&] { return parseMarkerMap(j.at("marker_map"), source); });
+    if (root.has("topo_map") && !j.at("topo_map").is_null()) {
+        ProjectTopoMap t;
+        t.map = embedded(source, "/topo_map",
+                         [&] { return parseTopoMap(j.at("topo_map"), source, t.map_id); });
+        // Absent: the robot knows the nodes by the labels they have (no name given since).
+        if (const auto labels = root.optionalArray("topo_robot_labels")) {
+            if (labels->size() != t.map.nodes.size())
+                root.failAt("topo_robot_labels", "expected one label per node of topo_map (" +
+                                                     std::to_string(t.map.nodes.size()) + ")");
+            for (const auto& item : labels->items())
+                t.robot_labels.push_back(item.string());
+        } else {
+            for (int n = 0; n < int(t.map.nodes.size()); ++n)
+                t.robot_labels.push_back(t.map.label(n));
+        }
+        p.topo_map = std::move(t);
+    } else if (root.has("topo_robot_labels")) {
+        root.failAt("topo_robot_labels", "labels without a topo_map");
+    }
     return p;
 }
 

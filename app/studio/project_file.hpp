@@ -5,6 +5,7 @@
 #include "lights/user_map.hpp"
 #include "markers/marker_map.hpp"
 #include "route/route.hpp"
+#include "topo/topo_map.hpp"
 
 #include <Eigen/Core>
 
@@ -21,6 +22,15 @@ struct ViewSettings {
     std::optional<std::string> anchor_instance;
 };
 
+// The topological map of a project: the map with the node names given in the studio, its id
+// on the robot, and the node labels the robot knows it by (mission places are sent in those:
+// the robot does not know names given since).
+struct ProjectTopoMap {
+    TopoMap map;
+    std::string map_id;
+    std::vector<std::string> robot_labels; // one per node
+};
+
 // Everything a `.waymark` project file holds.
 struct ProjectData {
     std::optional<RobotMap> robot;
@@ -29,7 +39,8 @@ struct ProjectData {
     std::vector<Route> routes;
     int current_route = 0;
     ViewSettings view;
-    std::optional<MarkerMap> marker_map; // the markers modality's map (opened or learned)
+    std::optional<MarkerMap> marker_map;    // the markers modality's map (opened or learned)
+    std::optional<ProjectTopoMap> topo_map; // the topological modality's map, with its names
 };
 
 inline constexpr int kProjectVersion = 1;

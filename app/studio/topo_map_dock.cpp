@@ -1,8 +1,8 @@
 #include "topo_map_dock.hpp"
 
+#include "project_document.hpp"
 #include "topo_belief_bars.hpp"
 #include "topo_map_view.hpp"
-#include "undo_commands.hpp"
 
 #include "base/json_file.hpp"
 #include "topo/topo_map_io.hpp"
@@ -15,11 +15,17 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QTimer>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 namespace waymark::studio {
 
-TopoMapDock::TopoMapDock(QWidget* parent) : QDockWidget(tr("Topological map"), parent) {
+namespace {
+const TopoMap kNoMap;
+} // namespace
+
+TopoMapDock::TopoMapDock(ProjectDocument* doc, QWidget* parent)
+    : QDockWidget(tr("Topological map"), parent), doc_(doc) {
     setObjectName(QStringLiteral("topoMapDock"));
     view_ = new widgets::TopoMapView;
     view_->setObjectName(QStringLiteral("topoMapView"));
@@ -35,14 +41,12 @@ TopoMapDock::TopoMapDock(QWidget* parent) : QDockWidget(tr("Topological map"), p
     auto* save = new QPushButton(tr("Save map…"));
     save->setObjectName(QStringLiteral("topoSaveButton"));
     save->setToolTip(tr("Write the map with its node names (waymark-topo-map JSON)"));
-    undoButton_ = new QPushButton(tr("Undo"));
-    redoButton_ = new QPushButton(tr("Redo"));
     send_ = new QPushButton(tr("Send the robot here"));
     send_->setObjectName(QStringLiteral("topoSendButton"));
     send_->setEnabled(false);
     send_->setToolTip(tr("Upload a topological mission to the place clicked on a branch"));
     auto* buttons = new QHBoxLayout;
-    for (QPushButton* b : {open, save, undoButton_, redoButton_})
+    for (QPushButton* b : {open, save})
         buttons->addWidget(b);
     buttons->addStretch(1);
     buttons->addWidget(send_);
@@ -72,40 +76,55 @@ TopoMapDock::TopoMapDock(QWidget* parent) : QDockWidget(tr("Topological map"), p
     saveAction_->setObjectName(QStringLiteral("saveTopoMapAction"));
     saveAction_->setToolTip(tr("Save the topological map with its node names"));
     connect(saveAction_, &QAction::triggered, this, [this] {
-        if (!hasMap_)
+        if (!hasMap())
             return;
         const QString path = QFileDialog::getSaveFileName(
-            this, tr("Save topological map"), path_.isEmpty() ? mapId_ + ".json" : path_,
+            this, tr("Save topological map"), path_.isEmpty() ? mapId() + ".json" : path_,
             tr("Topological maps (*.json);;All files (*)"));
         if (!path.isEmpty())
             saveTopoMap(path);
     });
     connect(open, &QPushButton::clicked, openAction_, &QAction::trigger);
     connect(save, &QPushButton::clicked, saveAction_, &QAction::trigger);
-    connect(undoButton_, &QPushButton::clicked, &undo_, &QUndoStack::undo);
-    connect(redoButton_, &QPushButton::clicked, &undo_, &QUndoStack::redo);
-    connect(&undo_, &QUndoStack::canUndoChanged, undoButton_, &QWidget::setEnabled);
-    connect(&undo_, &QUndoStack::canRedoChanged, redoButton_, &QWidget::setEnabled);
-    connect(&undo_, &QUndoStack::cleanChanged, this, &TopoMapDock::updateTitle);
+    connect(doc_, &ProjectDocument::topoMapChanged, this, &TopoMapDock::onDocumentChanged);
     connect(send_, &QPushButton::clicked, this, [this] {
         if (destination_)
-            emit destinationRequested(mapId_, QString::fromStdString(destination_->node),
+            emit destinationRequested(mapId(), QString::fromStdString(destination_->node),
                                       QString::fromStdString(destination_->toward),
                                       destination_->distance);
     });
     connect(view_, &widgets::TopoMapView::placeClicked, this, &TopoMapDock::onPlaceClicked);
     connect(view_, &widgets::TopoMapView::renameRequested, this, &TopoMapDock::onRenameRequested);
-    undoButton_->setEnabled(false);
-    redoButton_->setEnabled(false);
-    save->setEnabled(false);
-    saveAction_->setEnabled(false);
     connect(saveAction_, &QAction::changed, save,
             [this, save] { save->setEnabled(saveAction_->isEnabled()); });
-    refresh(true);
+    onDocumentChanged();
 }
 
-TopoMapDock::~TopoMapDock() {
-    undo_.clear(); // its commands refer to this dock
+bool TopoMapDock::hasMap() const {
+    return doc_->topoMap() != nullptr;
+}
+
+const TopoMap& TopoMapDock::topoMap() const {
+    return doc_->topoMap() ? doc_->topoMap()->map : kNoMap;
+}
+
+QString TopoMapDock::mapId() const {
+    return doc_->topoMap() ? QString::fromStdString(doc_->topoMap()->map_id) : QString();
+}
+
+QUndoStack* TopoMapDock::undoStack() const {
+    return doc_->undoStack();
+}
+
+void TopoMapDock::onDocumentChanged() {
+    const bool fresh = mapId() != shownId_; // another map, not a rename of the one shown
+    shownId_ = mapId();
+    if (fresh) {
+        robot_.reset();
+        bars_->setBeliefs({});
+    }
+    saveAction_->setEnabled(hasMap());
+    refresh(fresh);
 }
 
 bool TopoMapDock::openTopoMap(const QString& path) {
@@ -119,49 +138,36 @@ bool TopoMapDock::openTopoMap(const QString& path) {
                      true);
         return false;
     }
-    showTopoMap(loaded, QString::fromStdString(id), QFileInfo(path).fileName());
     path_ = path;
+    showTopoMap(loaded, QString::fromStdString(id), QFileInfo(path).fileName());
     return true;
 }
 
 bool TopoMapDock::saveTopoMap(const QString& path) {
-    if (!hasMap_)
+    if (!hasMap())
         return false;
     try {
-        writeJsonFileAtomic(path.toStdString(), topoMapToJson(map_, mapId_.toStdString()));
+        writeJsonFileAtomic(path.toStdString(), topoMapToJson(topoMap(), doc_->topoMap()->map_id));
     } catch (const std::exception& e) {
         emit message(tr("Cannot save the topological map: %1").arg(QString::fromUtf8(e.what())),
                      true);
         return false;
     }
     path_ = path;
-    origin_ = QFileInfo(path).fileName();
-    undo_.setClean();
-    updateTitle();
     emit message(tr("Saved the topological map to %1").arg(QFileInfo(path).fileName()), false);
     return true;
 }
 
 void TopoMapDock::showTopoMap(const TopoMap& map, const QString& mapId, const QString& origin) {
-    undo_.clear();
-    map_ = map;
-    hasMap_ = true;
-    mapId_ = mapId;
-    origin_ = origin;
-    path_.clear();
-    missionLabels_.clear();
-    for (int n = 0; n < int(map_.nodes.size()); ++n)
-        missionLabels_.push_back(map_.label(n));
-    robot_.reset();
-    bars_->setBeliefs({});
-    saveAction_->setEnabled(true);
-    refresh(true);
+    shownId_.clear(); // a map replaced by one of the same id is new too: fit it
+    doc_->setTopoMap(map, mapId.toStdString(), origin.toStdString());
+    const TopoMap& shown = topoMap();
     emit message(tr("Opened topological map %1: %2 nodes, %3 branches, %4 unexplored. Click a "
                     "branch to set a destination, double-click a node to name it.")
                      .arg(origin)
-                     .arg(map_.nodes.size())
-                     .arg(map_.branchCount() - map_.openStubs())
-                     .arg(map_.openStubs()),
+                     .arg(shown.nodes.size())
+                     .arg(shown.branchCount() - shown.openStubs())
+                     .arg(shown.openStubs()),
                  false);
     show();
     raise();
@@ -170,44 +176,31 @@ void TopoMapDock::showTopoMap(const TopoMap& map, const QString& mapId, const QS
 }
 
 bool TopoMapDock::renameNode(int node, const QString& name) {
-    if (!hasMap_ || node < 0 || node >= int(map_.nodes.size()))
-        return false;
-    const std::string wanted = name.trimmed().toStdString();
-    if (wanted == map_.nodes[size_t(node)].name)
-        return false;
-    // Places name nodes by label: two nodes answering to one name would make them ambiguous.
-    const int other = wanted.empty() ? -1 : map_.findNode(wanted);
-    if (other >= 0 && other != node) {
-        emit message(tr("Cannot name %1 “%2”: that is already the label of another node.")
-                         .arg(QString::fromStdString(map_.label(node)), name.trimmed()),
-                     true);
-        return false;
-    }
-    undo_.push(new RenameTopoNodeCommand(this, node, wanted));
-    return true;
-}
-
-void TopoMapDock::applyNodeName(int node, const std::string& name) {
-    map_.nodes.at(size_t(node)).name = name;
-    refresh(false);
+    QString error;
+    if (doc_->renameTopoNode(node, name, &error))
+        return true;
+    if (!error.isEmpty())
+        emit message(error, true);
+    return false;
 }
 
 void TopoMapDock::refresh(bool fit) {
     destination_.reset();
     send_->setEnabled(false);
-    view_->setMap(map_, fit);
+    const TopoMap& map = topoMap();
+    view_->setMap(map, fit);
     view_->setRobotState(robot_);
     updateTitle();
-    if (!hasMap_) {
+    if (!hasMap()) {
         legend_->setText(tr("No topological map. File → Open topological map… shows one learned "
                             "in the topo modality."));
         return;
     }
     legend_->setText(
         tr("%1 nodes, %2 branches, %3 unexplored stubs")
-            .arg(map_.nodes.size())
-            .arg(map_.branchCount() - map_.openStubs())
-            .arg(map_.openStubs()) +
+            .arg(map.nodes.size())
+            .arg(map.branchCount() - map.openStubs())
+            .arg(map.openStubs()) +
         QStringLiteral("<br><small>") +
         tr("Disc: a junction, one spoke per outlet; Yk: its corridor type arriving eastward "
            "(+x). Dashed “?”: unexplored. Arrow: the robot. Click a branch to set a destination; "
@@ -216,13 +209,13 @@ void TopoMapDock::refresh(bool fit) {
 }
 
 void TopoMapDock::updateTitle() {
-    if (!hasMap_) {
+    if (!hasMap()) {
         setWindowTitle(tr("Topological map"));
         return;
     }
-    setWindowTitle(tr("Topological map — %1%2")
-                       .arg(origin_.isEmpty() ? mapId_ : origin_)
-                       .arg(undo_.isClean() ? QString() : QStringLiteral(" *")));
+    const std::string& origin = doc_->topoMapOrigin();
+    setWindowTitle(
+        tr("Topological map — %1").arg(origin.empty() ? mapId() : QString::fromStdString(origin)));
 }
 
 void TopoMapDock::setRobotState(const std::optional<TopoState>& state) {
@@ -242,17 +235,22 @@ QString TopoMapDock::stateLabel(const TopoMap& map, const TopoState& s) {
 void TopoMapDock::setBeliefs(const std::vector<std::pair<TopoState, double>>& beliefs) {
     std::vector<std::pair<QString, double>> bars;
     for (const auto& [state, value] : beliefs)
-        if (hasMap_ && state.branch >= 0 && state.branch < int(map_.branches.size()))
-            bars.emplace_back(stateLabel(map_, state), value);
+        if (hasMap() && state.branch >= 0 && state.branch < int(topoMap().branches.size()))
+            bars.emplace_back(stateLabel(topoMap(), state), value);
     bars_->setBeliefs(std::move(bars));
 }
 
 void TopoMapDock::onPlaceClicked(const QString& node, const QString& toward, double distance,
                                  QPointF scenePos) {
-    const int a = map_.findNode(node.toStdString()), z = map_.findNode(toward.toStdString());
+    if (!hasMap())
+        return;
+    const TopoMap& map = topoMap();
+    const int a = map.findNode(node.toStdString()), z = map.findNode(toward.toStdString());
     if (a < 0 || z < 0)
         return;
-    destination_ = TopoPlace{missionLabels_.at(size_t(a)), missionLabels_.at(size_t(z)), distance};
+    // The robot resolves places by the labels it knows, not by names given here since.
+    const std::vector<std::string>& labels = doc_->topoMap()->robot_labels;
+    destination_ = TopoPlace{labels.at(size_t(a)), labels.at(size_t(z)), distance};
     view_->setDestinationMark(scenePos);
     send_->setEnabled(true);
     emit message(tr("Destination: %1 m from %2 toward %3. “Send the robot here” uploads it.")
@@ -266,9 +264,9 @@ void TopoMapDock::onRenameRequested(int node) {
     const QString name = QInputDialog::getText(
         this, tr("Name node"),
         tr("Name of %1 (empty: %2):")
-            .arg(QString::fromStdString(map_.label(node)))
+            .arg(QString::fromStdString(topoMap().label(node)))
             .arg(QStringLiteral("n%1").arg(node + 1)),
-        QLineEdit::Normal, QString::fromStdString(map_.nodes.at(size_t(node)).name), &ok);
+        QLineEdit::Normal, QString::fromStdString(topoMap().nodes.at(size_t(node)).name), &ok);
     if (ok)
         renameNode(node, name);
 }

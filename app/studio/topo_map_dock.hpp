@@ -6,7 +6,6 @@
 #include <QDockWidget>
 #include <QPointF>
 #include <QString>
-#include <QUndoStack>
 
 #include <optional>
 #include <string>
@@ -22,33 +21,35 @@ class TopoBeliefBars;
 class TopoMapView;
 } // namespace waymark::widgets
 
+class QUndoStack;
+
 namespace waymark::studio {
 
-// The topological map dock (topo modality): the map in a view, the live belief as bars, a
-// destination picked by clicking a branch and sent with "Send the robot here", and node names
-// given by double-clicking a node. The map is the dock's copy, not the project's: names are
-// kept by saving the map file ("Save map…"); renames are undoable on the dock's own stack.
-// It owns its open and save actions; the main window only places them.
+class ProjectDocument;
+
+// The topological map dock (topo modality): the project's topological map in a view, the live
+// belief as bars, a destination picked by clicking a branch and sent with "Send the robot
+// here", and node names given by double-clicking a node. The map is the project document's
+// (saved in the .waymark file, renames undone with every other edit); "Save map…" exports it
+// as a map file. It owns its open and save actions; the main window only places them.
 class TopoMapDock : public QDockWidget {
     Q_OBJECT
   public:
-    explicit TopoMapDock(QWidget* parent = nullptr);
-    ~TopoMapDock() override;
+    explicit TopoMapDock(ProjectDocument* doc, QWidget* parent = nullptr);
 
-    // Loads a waymark-topo-map file and shows it; on failure reports the error through
-    // message() and changes nothing. Returns whether it loaded.
+    // Loads a waymark-topo-map file into the project (one undo step); on failure reports the
+    // error through message() and changes nothing. Returns whether it loaded.
     bool openTopoMap(const QString& path);
-    // Writes the shown map with its names to `path` atomically; on failure reports the error
-    // through message(). Returns whether it wrote.
+    // Exports the project's topological map with its names to `path` atomically; on failure
+    // reports the error through message(). Returns whether it wrote.
     bool saveTopoMap(const QString& path);
-    // Shows `map` with id `mapId` (from the robot or a file; `origin` names it in the title),
-    // replacing the shown one and its undo history.
+    // Makes `map` with id `mapId` (from the robot or a file; `origin` names it in the title)
+    // the project's topological map, one undo step, and shows the dock.
     void showTopoMap(const TopoMap& map, const QString& mapId, const QString& origin);
-    // Names node `node` `name` (trimmed; empty clears the name) as one undo step. Refused with
-    // a message when the name is another node's label. Returns whether it was renamed.
+    // Names node `node` `name` (trimmed; empty clears the name) as one undo step of the
+    // project. Refused with a message when the name is another node's label. Returns whether
+    // it was renamed.
     bool renameNode(int node, const QString& name);
-    // For RenameTopoNodeCommand: sets the name of node `node` and redraws.
-    void applyNodeName(int node, const std::string& name);
 
     // The robot's state on the map, nothing when unknown.
     void setRobotState(const std::optional<TopoState>& state);
@@ -57,11 +58,13 @@ class TopoMapDock : public QDockWidget {
     // Returns "from→to" for state `s` (labels; "?" for an open end).
     static QString stateLabel(const TopoMap& map, const TopoState& s);
 
-    bool hasMap() const { return hasMap_; }
-    const TopoMap& topoMap() const { return map_; }
-    QString mapId() const { return mapId_; }
+    bool hasMap() const;
+    // The project's topological map (an empty one when it has none).
+    const TopoMap& topoMap() const;
+    QString mapId() const;
     QString filePath() const { return path_; }
-    QUndoStack* undoStack() { return &undo_; }
+    // The project's undo stack, where renames go.
+    QUndoStack* undoStack() const;
     // The destination picked last, as it will be sent (labels the robot knows), if any.
     const std::optional<TopoPlace>& destination() const { return destination_; }
     // File → Open topological map…: asks for a file, then openTopoMap.
@@ -85,22 +88,20 @@ class TopoMapDock : public QDockWidget {
     void onPlaceClicked(const QString& node, const QString& toward, double distance,
                         QPointF scenePos);
     void onRenameRequested(int node);
+    // Redraws from the document; the view is fitted when another map (id) came in.
+    void onDocumentChanged();
     void refresh(bool fit);
     void updateTitle();
 
-    TopoMap map_;
-    bool hasMap_ = false;
-    QString mapId_, origin_, path_;
-    // The labels as the map came (robot or file): the robot resolves mission places by those,
-    // it does not know names given here since.
-    std::vector<std::string> missionLabels_;
+    ProjectDocument* doc_;
+    QString path_;    // the map file opened or saved last
+    QString shownId_; // the id of the map drawn, to fit the view only for a new map
     std::optional<TopoState> robot_;
     std::optional<TopoPlace> destination_;
-    QUndoStack undo_;
     widgets::TopoMapView* view_;
     widgets::TopoBeliefBars* bars_;
     QLabel* legend_;
-    QPushButton *send_, *undoButton_, *redoButton_;
+    QPushButton* send_;
     QAction *openAction_, *saveAction_;
 };
 

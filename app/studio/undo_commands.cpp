@@ -1,7 +1,5 @@
 #include "undo_commands.hpp"
 
-#include "topo_map_dock.hpp"
-
 #include <QCoreApplication>
 
 namespace waymark::studio {
@@ -138,17 +136,25 @@ SetMarkerMapCommand::SetMarkerMapCommand(ProjectDocument* doc, const MarkerMap& 
     after_.marker_origin = origin;
 }
 
-RenameTopoNodeCommand::RenameTopoNodeCommand(TopoMapDock* dock, int node, const std::string& name)
-    : dock_(dock), node_(node), before_(dock->topoMap().nodes.at(size_t(node)).name), after_(name) {
-    setText(QCoreApplication::translate("UndoCommands", "Rename node %1")
-                .arg(QString::fromStdString(dock->topoMap().label(node))));
+SetTopoMapCommand::SetTopoMapCommand(ProjectDocument* doc, const TopoMap& map,
+                                     const std::string& mapId, const std::string& origin)
+    : EditStateCommand(doc, doc->state(),
+                       QCoreApplication::translate("UndoCommands", "Set topological map")) {
+    auto topo = std::make_shared<ProjectTopoMap>(ProjectTopoMap{map, mapId, {}});
+    for (int n = 0; n < int(map.nodes.size()); ++n)
+        topo->robot_labels.push_back(map.label(n));
+    after_.topo = std::move(topo);
+    after_.topo_origin = origin;
 }
 
-void RenameTopoNodeCommand::redo() {
-    dock_->applyNodeName(node_, after_);
-}
-void RenameTopoNodeCommand::undo() {
-    dock_->applyNodeName(node_, before_);
+RenameTopoNodeCommand::RenameTopoNodeCommand(ProjectDocument* doc, int node,
+                                             const std::string& name)
+    : EditStateCommand(doc, doc->state(),
+                       QCoreApplication::translate("UndoCommands", "Rename node %1")
+                           .arg(QString::fromStdString(doc->topoMap()->map.label(node)))) {
+    auto renamed = std::make_shared<ProjectTopoMap>(*doc->topoMap());
+    renamed->map.nodes.at(size_t(node)).name = name;
+    after_.topo = std::move(renamed);
 }
 
 } // namespace waymark::studio

@@ -6,8 +6,6 @@
 
 namespace waymark::studio {
 
-class TopoMapDock;
-
 // An edit of the project as the states before and after it; redo and undo install one or the
 // other. The subclasses below say what each edit is and build its "after" state.
 class EditStateCommand : public QUndoCommand {
@@ -84,18 +82,18 @@ class SetMarkerMapCommand : public EditStateCommand {
     SetMarkerMapCommand(ProjectDocument* doc, const MarkerMap& map, const std::string& origin);
 };
 
-// A node of the topological map dock's map is named (or its name cleared). The map is the
-// dock's, not the project's: the command goes on the dock's own undo stack.
-class RenameTopoNodeCommand : public QUndoCommand {
+// The topological map is replaced (opened from a file or learned by the robot); the robot
+// knows its nodes by the labels they have now.
+class SetTopoMapCommand : public EditStateCommand {
   public:
-    RenameTopoNodeCommand(TopoMapDock* dock, int node, const std::string& name);
-    void redo() override;
-    void undo() override;
+    SetTopoMapCommand(ProjectDocument* doc, const TopoMap& map, const std::string& mapId,
+                      const std::string& origin);
+};
 
-  private:
-    TopoMapDock* dock_;
-    int node_;
-    std::string before_, after_;
+// A node of the project's topological map is named (or its name cleared).
+class RenameTopoNodeCommand : public EditStateCommand {
+  public:
+    RenameTopoNodeCommand(ProjectDocument* doc, int node, const std::string& name);
 };
 
 } // namespace waymark::studio

@@ -1,10 +1,12 @@
 // The topological map view and dock: the items drawn for a hand-made map (three nodes, three
 // branches, one stub), a click on a branch that names the place, a double click that asks for
-// a name, renaming through the dock's undo stack, names kept by saving and reopening the map
-// file, a malformed file that leaves the dock unchanged, and the belief bars.
+// a name, renaming as an undoable edit of the project, names kept by exporting and reopening
+// the map file and by saving and reopening the project, a malformed file that leaves the dock
+// unchanged, and the belief bars.
 #include "test_support.hpp"
 
 #include "main_window.hpp"
+#include "project_document.hpp"
 #include "topo_belief_bars.hpp"
 #include "topo_map_dock.hpp"
 #include "topo_map_items.hpp"
@@ -71,6 +73,7 @@ class TopoMapViewTest : public QObject {
     void savingAndReopeningKeepsTheNames();
     void aMalformedFileLeavesTheMapUnchanged();
     void aPickedPlaceIsSentWithTheRobotsLabels();
+    void theProjectFileKeepsTheMapItsNamesAndTheRobotsLabels();
     void beliefBarsAreSortedLargestFirst();
     void theMainWindowOffersTheTopologicalMap();
 
@@ -177,12 +180,14 @@ void TopoMapViewTest::theRobotIsAnArrowOnItsBranch() {
 }
 
 void TopoMapViewTest::renamingIsUndoable() {
-    TopoMapDock dock;
+    ProjectDocument doc;
+    TopoMapDock dock(&doc);
     dock.showTopoMap(sampleTopoMap(), QStringLiteral("loop"), QStringLiteral("test"));
     QVERIFY(dock.renameNode(0, QStringLiteral("  lab ")));
     QCOMPARE(dock.topoMap().label(0), std::string("lab"));
     QCOMPARE(dock.view()->nodeItems()[0]->label(), QStringLiteral("lab · Y6"));
-    QVERIFY(dock.windowTitle().endsWith(QStringLiteral(" *")));
+    QVERIFY(doc.isModified()); // the project's edit: its title shows it
+    QCOMPARE(dock.undoStack(), doc.undoStack());
     dock.undoStack()->undo();
     QCOMPARE(dock.topoMap().label(0), std::string("n1"));
     QCOMPARE(dock.view()->nodeItems()[0]->label(), QStringLiteral("n1 · Y6"));
@@ -191,11 +196,21 @@ void TopoMapViewTest::renamingIsUndoable() {
     // An empty name gives the node its "n<k>" label back, also one step.
     QVERIFY(dock.renameNode(0, QString()));
     QCOMPARE(dock.topoMap().label(0), std::string("n1"));
-    QCOMPARE(dock.undoStack()->count(), 2);
+    QCOMPARE(dock.undoStack()->count(), 3); // the map, then two renames
+    // Undoing the map's arrival leaves the project without one.
+    dock.undoStack()->undo();
+    dock.undoStack()->undo();
+    dock.undoStack()->undo();
+    QVERIFY(!dock.hasMap());
+    QVERIFY(!doc.topoMap());
+    QCOMPARE(dock.view()->nodeItems().size(), size_t(0));
+    dock.undoStack()->redo();
+    QCOMPARE(dock.mapId(), QStringLiteral("loop"));
 }
 
 void TopoMapViewTest::aTakenNameIsRefused() {
-    TopoMapDock dock;
+    ProjectDocument doc;
+    TopoMapDock dock(&doc);
     dock.showTopoMap(sampleTopoMap(), QStringLiteral("loop"), QStringLiteral("test"));
     QVERIFY(dock.renameNode(0, QStringLiteral("lab")));
     QSignalSpy messages(&dock, &TopoMapDock::message);
@@ -204,20 +219,22 @@ void TopoMapViewTest::aTakenNameIsRefused() {
     QCOMPARE(messages.size(), 2);
     QVERIFY(messages[0][1].toBool());
     QCOMPARE(dock.topoMap().label(1), std::string("n2"));
-    QCOMPARE(dock.undoStack()->count(), 1);
+    QCOMPARE(dock.undoStack()->count(), 2); // the map and the one rename
 }
 
 void TopoMapViewTest::savingAndReopeningKeepsTheNames() {
-    TopoMapDock dock;
+    ProjectDocument doc;
+    TopoMapDock dock(&doc);
     dock.showTopoMap(sampleTopoMap(), QStringLiteral("loop"), QStringLiteral("test"));
     QVERIFY(dock.renameNode(0, QStringLiteral("lab")));
     QVERIFY(dock.renameNode(2, QStringLiteral("lift")));
     const QString path = dir_.filePath(QStringLiteral("named.json"));
     QVERIFY(dock.saveTopoMap(path));
-    QVERIFY(dock.undoStack()->isClean());
-    QVERIFY(!dock.windowTitle().endsWith(QStringLiteral(" *")));
+    // An export: the project itself is still unsaved.
+    QVERIFY(doc.isModified());
 
-    TopoMapDock other;
+    ProjectDocument otherDoc;
+    TopoMapDock other(&otherDoc);
     QVERIFY(other.openTopoMap(path));
     QCOMPARE(other.mapId(), QStringLiteral("loop"));
     QCOMPARE(other.topoMap().label(0), std::string("lab"));
@@ -234,7 +251,8 @@ void TopoMapViewTest::savingAndReopeningKeepsTheNames() {
 }
 
 void TopoMapViewTest::aMalformedFileLeavesTheMapUnchanged() {
-    TopoMapDock dock;
+    ProjectDocument doc;
+    TopoMapDock dock(&doc);
     dock.showTopoMap(sampleTopoMap(), QStringLiteral("loop"), QStringLiteral("test"));
     QVERIFY(dock.renameNode(0, QStringLiteral("lab")));
     // A port naming a branch that does not exist.
@@ -254,7 +272,7 @@ void TopoMapViewTest::aMalformedFileLeavesTheMapUnchanged() {
         QCOMPARE(dock.mapId(), QStringLiteral("loop"));
         QCOMPARE(dock.topoMap().label(0), std::string("lab"));
         QCOMPARE(dock.view()->nodeItems().size(), size_t(3));
-        QCOMPARE(dock.undoStack()->count(), 1);
+        QCOMPARE(dock.undoStack()->count(), 2);
     }
     QCOMPARE(messages.size(), 2);
     QVERIFY(messages[0][1].toBool());
@@ -265,7 +283,8 @@ void TopoMapViewTest::aMalformedFileLeavesTheMapUnchanged() {
 }
 
 void TopoMapViewTest::aPickedPlaceIsSentWithTheRobotsLabels() {
-    TopoMapDock dock;
+    ProjectDocument doc;
+    TopoMapDock dock(&doc);
     dock.resize(800, 700);
     dock.show();
     QVERIFY(QTest::qWaitForWindowExposed(&dock));
@@ -289,6 +308,38 @@ void TopoMapViewTest::aPickedPlaceIsSentWithTheRobotsLabels() {
     QVERIFY(std::abs(requests[0][3].toDouble() - 3.0) < 2.0 / dock.view()->pixelsPerMetre());
 }
 
+void TopoMapViewTest::theProjectFileKeepsTheMapItsNamesAndTheRobotsLabels() {
+    ProjectDocument doc;
+    TopoMapDock dock(&doc);
+    dock.showTopoMap(sampleTopoMap(), QStringLiteral("loop"), QStringLiteral("robot"));
+    QVERIFY(dock.renameNode(0, QStringLiteral("lab")));
+    const QString project = dir_.filePath(QStringLiteral("topo.waymark"));
+    QString error;
+    QVERIFY2(doc.save(project, &error), qPrintable(error));
+    QVERIFY(!doc.isModified());
+
+    ProjectDocument reopened;
+    TopoMapDock other(&reopened);
+    QVERIFY2(reopened.open(project, &error), qPrintable(error));
+    QVERIFY(other.hasMap());
+    QCOMPARE(other.mapId(), QStringLiteral("loop"));
+    QCOMPARE(other.topoMap().label(0), std::string("lab"));
+    QCOMPARE(other.view()->nodeItems()[0]->label(), QStringLiteral("lab · Y6"));
+    QCOMPARE(other.view()->branchItems().size(), size_t(3));
+    // The robot still knows node 0 as n1: the project kept the labels it was learned with.
+    QCOMPARE(reopened.topoMap()->robot_labels, (std::vector<std::string>{"n1", "n2", "n3"}));
+    QVERIFY(!reopened.isModified());
+
+    // A project whose robot labels do not match its map is refused whole, naming the field.
+    auto j = readOrderedJsonFile(project.toStdString());
+    j["topo_robot_labels"] = {"n1"};
+    const QString bad = dir_.filePath(QStringLiteral("bad-labels.waymark"));
+    writeJsonFileAtomic(bad.toStdString(), j);
+    QVERIFY(!reopened.open(bad, &error));
+    QVERIFY2(error.contains(QStringLiteral("topo_robot_labels")), qPrintable(error));
+    QCOMPARE(other.topoMap().label(0), std::string("lab")); // the open project is unchanged
+}
+
 void TopoMapViewTest::beliefBarsAreSortedLargestFirst() {
     TopoBeliefBars bars;
     bars.setBeliefs({{"a", 0.1}, {"b", 0.7}, {"c", 1.5}, {"d", -1}});
@@ -308,7 +359,8 @@ void TopoMapViewTest::beliefBarsAreSortedLargestFirst() {
     QVERIFY(bars.sizeHint().height() > 8 * bars.fontMetrics().height());
 
     // The dock labels states "from→toward".
-    TopoMapDock dock;
+    ProjectDocument doc;
+    TopoMapDock dock(&doc);
     dock.showTopoMap(sampleTopoMap(), QStringLiteral("loop"), QStringLiteral("test"));
     dock.setBeliefs({{TopoState{0, 1}, 0.25}, {TopoState{1, 0}, 0.75}, {TopoState{3, 1}, 0.0}});
     const auto& shown = dock.beliefBars()->beliefs();
