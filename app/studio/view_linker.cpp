@@ -23,10 +23,14 @@ ViewLinker::ViewLinker(ProjectDocument* doc, widgets::MapView* userView,
       robotScene_(robotScene), localView_(localView) {
     connect(userView_, &widgets::MapView::sceneHovered, this, &ViewLinker::onUserHover);
     connect(robotView_, &widgets::MapView::sceneHovered, this, &ViewLinker::onRobotHover);
-    connect(userView_, &widgets::MapView::hoverLeft, this, [this] { apply({}, {}); });
-    connect(robotView_, &widgets::MapView::hoverLeft, this, [this] { apply({}, {}); });
-    // New maps are drawn by new layers, without highlight: apply the next one in full.
-    connect(doc_, &ProjectDocument::mapsChanged, this, [this] { applied_ = false; });
+    connect(userView_, &widgets::MapView::hoverLeft, this, [this] { showSelection(); });
+    connect(robotView_, &widgets::MapView::hoverLeft, this, [this] { showSelection(); });
+    // New maps are drawn by new layers, without highlight, and the selection's ids may be
+    // gone: apply the next one in full, from nothing selected.
+    connect(doc_, &ProjectDocument::mapsChanged, this, [this] {
+        applied_ = false;
+        selection_ = {};
+    });
 }
 
 void ViewLinker::onUserHover(QPointF p) {
@@ -45,50 +49,69 @@ void ViewLinker::onRobotHover(QPointF p) {
         return; // a live map being learned: nothing to link yet
     const auto i = lights->lightAt(p, kHoverPx / std::max(1e-9, robotView_->pixelsPerMetre()));
     if (!i || *i >= robot->lights.size())
-        return apply({}, {});
+        return showSelection();
     highlightRecords({robot->lights[*i].id});
 }
 
-void ViewLinker::highlightUserLight(const std::string& userLight) {
+ViewLinker::Highlight ViewLinker::userLightHighlight(const std::string& userLight) const {
     const UserMap* user = doc_->userMap();
     const UserLight* light = user && !userLight.empty() ? user->findLight(userLight) : nullptr;
     if (!light)
-        return apply({}, {});
-    apply(light->instances, {light->id});
+        return {};
+    return {light->instances, {light->id}};
+}
+
+ViewLinker::Highlight ViewLinker::recordsHighlight(const std::vector<std::string>& records) const {
+    const UserMap* user = doc_->userMap();
+    Highlight h;
+    for (const auto& r : records)
+        if (const UserLight* l = user ? user->lightOfInstance(r) : nullptr) {
+            h.lights.push_back(l->id);
+            h.records.insert(h.records.end(), l->instances.begin(), l->instances.end());
+        }
+    if (h.lights.empty())
+        h.records = records;
+    return h;
+}
+
+void ViewLinker::highlightUserLight(const std::string& userLight) {
+    const Highlight h = userLightHighlight(userLight);
+    if (h.lights.empty())
+        return showSelection();
+    apply(h.records, h.lights);
 }
 
 void ViewLinker::highlightRecords(const std::vector<std::string>& records) {
-    const UserMap* user = doc_->userMap();
-    std::vector<std::string> lights, all;
-    for (const auto& r : records)
-        if (const UserLight* l = user ? user->lightOfInstance(r) : nullptr) {
-            lights.push_back(l->id);
-            all.insert(all.end(), l->instances.begin(), l->instances.end());
-        }
-    if (lights.empty())
-        all = records;
-    apply(all, lights);
+    const Highlight h = recordsHighlight(records);
+    if (h.records.empty())
+        return showSelection();
+    apply(h.records, h.lights);
+}
+
+void ViewLinker::select(Highlight h) {
+    selection_ = std::move(h);
+    showSelection();
 }
 
 void ViewLinker::highlightWaypoint(int row) {
     const Route* route = doc_->currentRoute();
     if (!route || row < 0 || static_cast<size_t>(row) >= route->waypoints.size())
-        return apply({}, {});
+        return select({});
     const Waypoint& w = route->waypoints[static_cast<size_t>(row)];
     if (w.instance)
-        return apply({*w.instance}, {w.light});
-    highlightUserLight(w.light);
+        return select({{*w.instance}, {w.light}});
+    select(userLightHighlight(w.light));
 }
 
 void ViewLinker::highlightMissionStep(int row) {
     const auto& mission = doc_->mission();
     if (!mission || row < 0 || static_cast<size_t>(row) >= mission->steps.size())
-        return apply({}, {});
+        return select({});
     const auto& step = mission->steps[static_cast<size_t>(row)];
     if (const auto* s = std::get_if<SegmentStep>(&step))
-        return highlightRecords(s->lights);
+        return select(recordsHighlight(s->lights));
     const auto& j = std::get<JumpStep>(step);
-    highlightRecords({j.from_light, j.to_light});
+    select(recordsHighlight({j.from_light, j.to_light}));
 }
 
 void ViewLinker::apply(const std::vector<std::string>& records,

@@ -493,6 +493,21 @@ void StudioTest::hoverAndSelectionLinkTheViews() {
     window.routeTable()->selectRow(1);
     QCOMPARE(robotLights->highlighted(), recordIndices({light.instances[0]}));
     QCOMPARE(userLights->highlighted(), std::vector<size_t>{twice});
+    // The selection stays while the cursor moves over empty parts of either map; hovering
+    // another light shows that one, and leaving it brings the selection back.
+    QTest::mouseMove(userView->viewport(), QPoint(2, 2));
+    QTest::mouseMove(robotView->viewport(), QPoint(3, 3));
+    QCOMPARE(robotLights->highlighted(), recordIndices({light.instances[0]}));
+    QCOMPARE(userLights->highlighted(), std::vector<size_t>{twice});
+    const size_t o = twice == 0 ? 1 : 0;
+    const UserLight& other = user.lights[o];
+    QTest::mouseMove(userView->viewport(),
+                     userView->mapFromScene(QPointF(other.pose.x(), other.pose.y())));
+    QCOMPARE(userLights->highlighted(), std::vector<size_t>{o});
+    QCOMPARE(robotLights->highlighted(), recordIndices(other.instances));
+    QTest::mouseMove(userView->viewport(), QPoint(2, 2));
+    QCOMPARE(robotLights->highlighted(), recordIndices({light.instances[0]}));
+    QCOMPARE(userLights->highlighted(), std::vector<size_t>{twice});
     // ... and in the local view, when it shows that light (the window moved there).
     window.document()->setObservationPoint(QPointF(light.pose.x(), light.pose.y()));
     QCOMPARE(window.localView()->highlightedLights(), std::vector<std::string>{light.id});
