@@ -44,6 +44,11 @@ double MapView::pixelsPerMetre() const {
     return std::hypot(transform().m11(), transform().m12());
 }
 
+void MapView::refitUnlessZoomed() {
+    if (followsContent())
+        fitToContent();
+}
+
 void MapView::fitToContent() {
     if (!scene())
         return;

@@ -16,6 +16,11 @@ class MapView : public QGraphicsView {
 
     // Scales and scrolls so that every item of the scene is visible, with a small margin.
     void fitToContent();
+    // The same content redrawn (a loop pair, a re-derived user map): fits again only while
+    // the user has not zoomed or panned since the last fit; their view is kept otherwise.
+    void refitUnlessZoomed();
+    // Whether the view still follows its content (no zoom or pan since the last fit).
+    bool followsContent() const { return autoFit_ || fitPending_; }
     // Returns the current zoom in pixels per metre.
     double pixelsPerMetre() const;
 

@@ -465,10 +465,14 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         event->ignore();
         return;
     }
+    saveLayout();
+    event->accept();
+}
+
+void MainWindow::saveLayout() {
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/state"), saveState(kLayoutVersion));
-    event->accept();
 }
 
 void MainWindow::updateTitle() {
@@ -513,9 +517,15 @@ void MainWindow::fitAllViews() {
 void MainWindow::refreshMaps() {
     userScene_->setMaps(doc_->userMap(), doc_->robotMap());
     refreshLocalViewOutline(); // the robot map's scene was rebuilt
-    userView_->fitToContent();
+    // A new map is fitted; the same map redrawn (a loop pair, undo) keeps the user's zoom.
+    const std::string id = doc_->robotMap() ? doc_->robotMap()->map_id : std::string();
+    if (id != fittedMapId_)
+        userView_->fitToContent();
+    else
+        userView_->refitUnlessZoomed();
+    fittedMapId_ = id;
     // Once more after the layout settled (docks may still be resizing).
-    QTimer::singleShot(0, this, [this] { userView_->fitToContent(); });
+    QTimer::singleShot(0, this, [this] { userView_->refitUnlessZoomed(); });
 }
 
 void MainWindow::refreshRoute() {

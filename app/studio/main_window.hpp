@@ -2,6 +2,8 @@
 
 #include <QMainWindow>
 
+#include <string>
+
 class QComboBox;
 class QDockWidget;
 class QLabel;
@@ -69,6 +71,8 @@ class MainWindow : public QMainWindow {
     void startDemo(double speed, const QString& scenario = QString());
     // The last error or notice shown in the status bar.
     QString lastMessage() const { return lastMessage_; }
+    // Writes the window's geometry and dock layout to QSettings (restored at the next start).
+    void saveLayout();
     // File → Plan code placement…: shows the placement window (one per studio), opening
     // `world` in it when given. Returns the window.
     CodePlacementWindow* showCodePlacement(const QString& world = QString());
@@ -78,6 +82,7 @@ class MainWindow : public QMainWindow {
     void showEvent(QShowEvent* event) override;
 
   private:
+    std::string fittedMapId_; // the map the user-map view was last fitted to
     CodePlacementWindow* placement_ = nullptr;
     void buildActions();
     void buildDocks();

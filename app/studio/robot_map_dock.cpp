@@ -71,9 +71,16 @@ RobotMapDock::RobotMapDock(ProjectDocument* doc, QWidget* parent)
 
 void RobotMapDock::refreshMaps() {
     scene_->setMaps(doc_->robotMap(), doc_->userMap());
-    view_->fitToContent();
+    // A new map is fitted; the same map redrawn (a loop pair, undo) keeps the user's zoom.
+    const std::string id = doc_->robotMap() ? doc_->robotMap()->map_id : std::string();
+    const bool fresh = id != fittedMapId_;
+    fittedMapId_ = id;
+    if (fresh)
+        view_->fitToContent();
+    else
+        view_->refitUnlessZoomed();
     // Once more after the layout settled (docks may still be resizing).
-    QTimer::singleShot(0, view_, [this] { view_->fitToContent(); });
+    QTimer::singleShot(0, view_, [this] { view_->refitUnlessZoomed(); });
     pairs_->clear();
     for (const auto& p : doc_->state().loop_pairs)
         pairs_->addItem(QStringLiteral("%1 ↔ %2").arg(QString::fromStdString(p.first),
@@ -81,6 +88,7 @@ void RobotMapDock::refreshMaps() {
 }
 
 void RobotMapDock::showDocumentMap() {
+    fittedMapId_.clear(); // the live map was shown: fit the document's again
     refreshMaps();
     refreshMission();
 }

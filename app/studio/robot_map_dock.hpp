@@ -4,6 +4,8 @@
 #include <QPointF>
 #include <QString>
 
+#include <string>
+
 class QLabel;
 class QListWidget;
 class QPushButton;
@@ -53,6 +55,7 @@ class RobotMapDock : public QDockWidget {
     void message(const QString& text, bool error);
 
   private:
+    std::string fittedMapId_; // the robot map the view was last fitted to
     void refreshMaps();
     void refreshMission();
     void onClicked(QPointF point);

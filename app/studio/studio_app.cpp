@@ -100,8 +100,10 @@ int runStudio(int argc, char** argv) {
     // SIGTERM, SIGINT, SIGHUP (a logout): leave the event loop, so that the window and its demo
     // robot are destroyed in order rather than the process vanishing with a child left behind.
     waymark::app::UnixSignals unixSignals;
-    QObject::connect(&unixSignals, &waymark::app::UnixSignals::terminate, &app, [](int sig) {
+    QObject::connect(&unixSignals, &waymark::app::UnixSignals::terminate, &app, [&window](int sig) {
         std::fprintf(stderr, "waymark: signal %d: quitting\n", sig);
+        // The layout is kept as on a normal quit (the project's unsaved edits are not).
+        window.saveLayout();
         // exit, not quit: quit closes the windows first, and an unsaved project would open a
         // dialog nobody answers (a logout).
         QCoreApplication::exit(0);

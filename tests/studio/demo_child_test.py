@@ -88,6 +88,11 @@ def main():
                     sys.exit(f"FAIL: the studio ended with {code} on SIGTERM, not 0:\n{err}")
                 if "signal 15: quitting" not in err:
                     sys.exit(f"FAIL: no quit message on stderr:\n{err}")
+                # A signal quits like the window's close: the layout is kept for the next start.
+                conf = os.path.join(tmp, "Waymark", "waymark.conf")
+                text = open(conf).read() if os.path.exists(conf) else ""
+                if "state=" not in text or "geometry=" not in text:
+                    sys.exit(f"FAIL: the layout was not saved on SIGTERM ({conf}):\n{text}")
             wait_for(f"the demo robot {child} outlived the studio",
                      lambda: not alive(child), 30)
             print("PASS: the demo robot ended with the studio")

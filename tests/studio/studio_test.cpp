@@ -31,6 +31,7 @@
 #include <QTableView>
 #include <QTest>
 #include <QUndoStack>
+#include <QWheelEvent>
 
 using namespace waymark;
 using namespace waymark::studio;
@@ -44,6 +45,7 @@ class StudioTest : public QObject {
     void corruptProjectLeavesTheDocumentUnchanged();
     void documentEditsUndoAndRedo();
     void loopPairsRecomputeTheUserMap();
+    void aRedrawnMapKeepsTheUsersZoom();
     void loopPairToolOfTheRobotMapView();
     void mainWindowSmoke();
     void threeViewsSideBySideAndResetLayout();
@@ -226,9 +228,52 @@ namespace {
 RobotMap withoutCrossings(RobotMap robot) {
     for (auto& l : robot.lights)
         l.crossing.reset();
+    robot.map_id = computeMapId(robot); // another map: the labels are part of its content
     return robot;
 }
 } // namespace
+
+// Zooms `view` in by two wheel notches at its centre, as a user does.
+static void zoomIn(QGraphicsView* view) {
+    const QPointF at = view->viewport()->rect().center();
+    QWheelEvent e(at, view->viewport()->mapToGlobal(at), QPoint(), QPoint(0, 240), Qt::NoButton,
+                  Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(view->viewport(), &e);
+}
+
+void StudioTest::aRedrawnMapKeepsTheUsersZoom() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const auto& sample = test_support::sampleMap();
+    ProjectDocument& doc = *window.document();
+    doc.setLearnedMap(withoutCrossings(sample.robot()));
+    QTest::qWait(0);
+    widgets::MapView* user = window.userMapView();
+    widgets::MapView* robot = window.robotMapDock()->view();
+    const double fittedUser = user->pixelsPerMetre(), fittedRobot = robot->pixelsPerMetre();
+    zoomIn(user);
+    zoomIn(robot);
+    const double zoomedUser = user->pixelsPerMetre(), zoomedRobot = robot->pixelsPerMetre();
+    QVERIFY(zoomedUser > 1.2 * fittedUser);
+    QVERIFY(zoomedRobot > 1.2 * fittedRobot);
+    // A loop pair redraws both maps (a new user map): the user's zoom stays, also after undo.
+    const auto records = sample.records("N:C");
+    QString error;
+    QVERIFY2(doc.addLoopPair({records[0], records[1]}, &error), qPrintable(error));
+    QTest::qWait(0);
+    QCOMPARE(user->pixelsPerMetre(), zoomedUser);
+    QCOMPARE(robot->pixelsPerMetre(), zoomedRobot);
+    doc.undoStack()->undo();
+    QTest::qWait(0);
+    QCOMPARE(user->pixelsPerMetre(), zoomedUser);
+    QCOMPARE(robot->pixelsPerMetre(), zoomedRobot);
+    // Another map is fitted again.
+    doc.setLearnedMap(sample.robot());
+    QTest::qWait(0);
+    QVERIFY(user->pixelsPerMetre() < zoomedUser);
+    QVERIFY(robot->pixelsPerMetre() < zoomedRobot);
+}
 
 void StudioTest::loopPairsRecomputeTheUserMap() {
     // The sample without its crossing labels: the block stays open until a pair is picked.
