@@ -770,6 +770,16 @@
         <source>from the robot</source>
         <translation>reçue du robot</translation>
     </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="350"/>
+        <source>Follow the &amp;robot in the local view</source>
+        <translation>Suivre le &amp;robot dans la vue locale</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="350"/>
+        <source>While a mission runs, the local view moves along before the robot leaves it</source>
+        <translation>Pendant une mission, la vue locale se déplace avant que le robot n’en sorte</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::MarkerMapDock</name>

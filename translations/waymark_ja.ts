@@ -769,6 +769,16 @@
         <source>from the robot</source>
         <translation>ロボットから</translation>
     </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="350"/>
+        <source>Follow the &amp;robot in the local view</source>
+        <translation>ローカルビューでロボットを追従(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="350"/>
+        <source>While a mission runs, the local view moves along before the robot leaves it</source>
+        <translation>ミッション中、ロボットが出る前にローカルビューが移動します</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::MarkerMapDock</name>

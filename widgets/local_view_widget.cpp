@@ -5,11 +5,13 @@
 #include "map_items.hpp"
 #include "trajectory_item.hpp"
 
+#include <QGraphicsLineItem>
 #include <QGraphicsRectItem>
 #include <QGraphicsScene>
 #include <QPen>
 
 #include <algorithm>
+#include <cmath>
 
 namespace waymark::widgets {
 
@@ -33,21 +35,56 @@ void LocalViewWidget::setRobotPose(const std::optional<Pose2>& robotMapPose) {
     placeRobot();
 }
 
-void LocalViewWidget::placeRobot() {
+std::optional<Pose2> LocalViewWidget::intoView(const Pose2& robotMapPose) const {
     constexpr double kReach = 20.0; // m: beyond, the robot is out of this window's neighbourhood
-    robotInView_.reset();
-    if (robotPose_) {
-        const LocalViewLight* best = nullptr;
-        double bestD = kReach;
-        for (const auto& l : view_.lights) {
-            // The record's place in the robot map: the view pose carried back.
-            const Eigen::Vector2d record = l.robot_to_view.inverse() * l.pose.t;
-            if (const double d = (record - robotPose_->t).norm(); d < bestD)
-                bestD = d, best = &l;
-        }
-        if (best)
-            robotInView_ = best->robot_to_view * *robotPose_;
+    const LocalViewLight* best = nullptr;
+    double bestD = kReach;
+    for (const auto& l : view_.lights) {
+        // The record's place in the robot map: the view pose carried back.
+        const Eigen::Vector2d record = l.robot_to_view.inverse() * l.pose.t;
+        if (const double d = (record - robotMapPose.t).norm(); d < bestD)
+            bestD = d, best = &l;
     }
+    if (!best)
+        return std::nullopt;
+    return best->robot_to_view * robotMapPose;
+}
+
+void LocalViewWidget::setActiveSegment(
+    const std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& ends) {
+    if (ends == activeEnds_)
+        return;
+    activeEnds_ = ends;
+    placeActiveSegment();
+}
+
+void LocalViewWidget::placeActiveSegment() {
+    delete active_;
+    active_ = nullptr;
+    activeInView_.reset();
+    if (!activeEnds_)
+        return;
+    const Eigen::Vector2d d = activeEnds_->second - activeEnds_->first;
+    const double heading = std::atan2(d.y(), d.x());
+    const auto a = intoView(Pose2(activeEnds_->first, heading));
+    const auto b = intoView(Pose2(activeEnds_->second, heading));
+    if (!a || !b)
+        return;
+    activeInView_ = std::make_pair(QPointF(a->x(), a->y()), QPointF(b->x(), b->y()));
+    auto* line = new QGraphicsLineItem(QLineF(activeInView_->first, activeInView_->second));
+    QPen pen(palette::kRobot, 6.0, Qt::SolidLine, Qt::RoundCap);
+    pen.setCosmetic(true);
+    line->setPen(pen);
+    line->setOpacity(0.6);
+    line->setZValue(4);
+    scene_->addItem(line);
+    active_ = line;
+}
+
+void LocalViewWidget::placeRobot() {
+    robotInView_.reset();
+    if (robotPose_)
+        robotInView_ = intoView(*robotPose_);
     if (!robotInView_) {
         if (robot_)
             robot_->setVisible(false);
@@ -97,6 +134,7 @@ void LocalViewWidget::showView(const LocalView& view, const InstanceGraph* graph
     view_ = view;
     scene_->clear();
     robot_ = nullptr; // cleared with the scene; placeRobot() adds it again
+    active_ = nullptr;
     rings_.clear();
     const QRectF frame(toQt(view.centre - view.half_size), toQt(view.centre + view.half_size));
     // Room to drag the window beyond its frame.
@@ -147,6 +185,7 @@ void LocalViewWidget::showView(const LocalView& view, const InstanceGraph* graph
     }
     placeHighlights();
     placeRobot();
+    placeActiveSegment();
 }
 
 std::optional<QPointF> LocalViewWidget::lightPosition(const std::string& userLight) const {

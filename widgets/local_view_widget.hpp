@@ -33,6 +33,11 @@ class LocalViewWidget : public MapView {
     void setRobotPose(const std::optional<Pose2>& robotMapPose);
     // Where the robot is drawn in the view, nothing when hidden.
     std::optional<Pose2> robotInView() const { return robotInView_; }
+    // Draws the mission segment being driven, its two ends in robot-map coordinates, each
+    // carried into the view like the robot (nothing: none; hidden when an end is out of reach).
+    void setActiveSegment(const std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& ends);
+    // Where the active segment is drawn in the view, nothing when hidden.
+    std::optional<std::pair<QPointF, QPointF>> activeSegmentInView() const { return activeInView_; }
     // Rings the shown lights of these user lights (linked views); empty: none. Kept across
     // showView.
     void setHighlightedLights(const std::vector<std::string>& userLights);
@@ -54,8 +59,15 @@ class LocalViewWidget : public MapView {
     QGraphicsScene* scene_;
     LocalView view_;
     QRectF shownFrame_;
+    // Returns `robotMapPose` carried into the view through the nearest shown record, nothing
+    // when no record is within reach.
+    std::optional<Pose2> intoView(const Pose2& robotMapPose) const;
     void placeRobot();
+    void placeActiveSegment();
     std::optional<Pose2> robotPose_, robotInView_;
+    std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> activeEnds_;
+    std::optional<std::pair<QPointF, QPointF>> activeInView_;
+    QGraphicsItem* active_ = nullptr; // owned by the scene
     void placeHighlights();
     std::vector<std::string> highlight_;
     std::vector<std::pair<std::string, QGraphicsItem*>> rings_; // owned by the scene

@@ -132,6 +132,21 @@ void UserMapScene::setJumps(const std::vector<QPointF>& places) {
     }
 }
 
+void UserMapScene::setActiveSegment(const std::optional<std::pair<QPointF, QPointF>>& ends) {
+    if (ends == activeEnds_ && (active_ != nullptr) == ends.has_value())
+        return;
+    activeEnds_ = ends;
+    delete active_;
+    active_ = nullptr;
+    if (!ends)
+        return;
+    auto* line = makePolyline({ends->first, ends->second}, palette::kRobot, 6.0);
+    line->setOpacity(0.6);
+    line->setZValue(5);
+    addItem(line);
+    active_ = line;
+}
+
 void UserMapScene::setRobotPose(const std::optional<Pose2>& pose) {
     robot_->setVisible(pose.has_value());
     if (pose)

@@ -34,6 +34,10 @@ class UserMapScene : public QGraphicsScene {
     // Places of the user lights where the converted mission jumps.
     void setJumps(const std::vector<QPointF>& places);
     void setRobotPose(const std::optional<Pose2>& pose);
+    // The mission segment being driven, its ends on the user map; nothing: none.
+    void setActiveSegment(const std::optional<std::pair<QPointF, QPointF>>& ends);
+    // The active segment's line, nullptr when none is drawn.
+    QGraphicsItem* activeSegmentItem() const { return active_; }
     LocalViewFrameItem* frame() const { return frame_; }
     TrajectoryItem* trajectory() const { return trajectory_; }
     LightsLayerItem* lights() const { return lights_; }
@@ -47,6 +51,8 @@ class UserMapScene : public QGraphicsScene {
     std::vector<QGraphicsItem*> route_, jumps_;
     LocalViewFrameItem* frame_ = nullptr;
     RobotPoseItem* robot_ = nullptr;
+    QGraphicsItem* active_ = nullptr;
+    std::optional<std::pair<QPointF, QPointF>> activeEnds_;
 };
 
 // Builds the robot-map scene (paper Fig. 6c): the raw odometry trajectory, every light record

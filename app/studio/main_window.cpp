@@ -126,8 +126,8 @@ MainWindow::MainWindow(QWidget* parent)
                       .arg(QString::fromStdString(e.id), state, QString::fromStdString(e.reason)));
     });
     connect(link_, &RobotLink::telemetryReceived, this, [this](const TelemetryEvent& e) {
-        showTelemetry(
-            e, {doc_, console_, robotDock_, markerDock_, topoDock_, localView_, userScene_, plot_});
+        showTelemetry(e, {doc_, followRobot_->isChecked(), console_, robotDock_, markerDock_,
+                          topoDock_, localView_, userScene_, plot_});
     });
     // Linked views: hovering a light in one map lights up the same light in the other; a
     // selected waypoint or mission step lights up its lights in both.
@@ -353,6 +353,12 @@ void MainWindow::buildActions() {
                         QTimer::singleShot(0, this, &MainWindow::fitAllViews);
                     })
         ->setObjectName(QStringLiteral("resetLayoutAction"));
+    followRobot_ = view->addAction(tr("Follow the &robot in the local view"));
+    followRobot_->setObjectName(QStringLiteral("followRobotAction"));
+    followRobot_->setCheckable(true);
+    followRobot_->setChecked(true);
+    followRobot_->setToolTip(
+        tr("While a mission runs, the local view moves along before the robot leaves it"));
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>())
         view->addAction(d->toggleViewAction());

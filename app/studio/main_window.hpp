@@ -4,6 +4,7 @@
 
 #include <string>
 
+class QAction;
 class QComboBox;
 class QDockWidget;
 class QLabel;
@@ -126,6 +127,7 @@ class MainWindow : public QMainWindow {
     QPlainTextEdit* log_;
     RobotStatusBar* robotStatus_ = nullptr;
     RecentFiles* recent_ = nullptr;
+    QAction* followRobot_ = nullptr;
     QString lastMessage_;
     bool layoutRestored_ = false; // the saved layout was restored (its sizes too)
     bool shown_ = false;

@@ -47,7 +47,33 @@ void showTelemetry(const TelemetryEvent& e, const TelemetryViews& v) {
                       QString::fromStdString(e.mission->id) == v.console->missionId();
     v.robotMap->scene()->setActiveStep(
         ours ? std::optional<size_t>(static_cast<size_t>(e.mission->step)) : std::nullopt);
-    v.userMap->setRobotPose(v.doc->robotPoseOnUserMap(estimate));
+    // The same segment in the local view and on the user map, carried like the robot.
+    std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> ends;
+    if (ours && static_cast<size_t>(e.mission->step) < v.doc->mission()->steps.size())
+        if (const auto* s = std::get_if<SegmentStep>(
+                &v.doc->mission()->steps[static_cast<size_t>(e.mission->step)]))
+            ends = std::make_pair(s->from, s->to);
+    v.localView->setActiveSegment(ends);
+    std::optional<std::pair<QPointF, QPointF>> onUserMap;
+    if (ends) {
+        const Eigen::Vector2d d = ends->second - ends->first;
+        const double heading = std::atan2(d.y(), d.x());
+        const auto a = v.doc->robotPoseOnUserMap(Pose2(ends->first, heading));
+        const auto b = v.doc->robotPoseOnUserMap(Pose2(ends->second, heading));
+        if (a && b)
+            onUserMap = std::make_pair(QPointF(a->x(), a->y()), QPointF(b->x(), b->y()));
+    }
+    v.userMap->setActiveSegment(onUserMap);
+    const std::optional<Pose2> onUser = v.doc->robotPoseOnUserMap(estimate);
+    v.userMap->setRobotPose(onUser);
+    // Following: recentre the local view before the robot leaves its window (60 % of the
+    // half size from the centre), not on every sample, so the operator can still look around.
+    if (v.followRobot && e.state == RobotState::Navigating && onUser && v.doc->userMap()) {
+        const LocalView& lv = v.doc->localView();
+        const Eigen::Vector2d off = (onUser->t - lv.centre).cwiseAbs();
+        if (off.x() > 0.6 * lv.half_size.x() || off.y() > 0.6 * lv.half_size.y())
+            v.doc->setObservationPoint(QPointF(onUser->x(), onUser->y()));
+    }
     v.plot->addSample(e.t, error, static_cast<double>(e.corrections.value_or(0)),
                       std::abs(e.velocity.v));
 }

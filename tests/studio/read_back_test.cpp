@@ -5,6 +5,7 @@
 // through the same upload and read-back.
 #include "test_support.hpp"
 
+#include "local_view_widget.hpp"
 #include "main_window.hpp"
 #include "map_scenes.hpp"
 #include "map_view.hpp"
@@ -194,11 +195,32 @@ void ReadBackTest::theActiveStepIsThatOfTheConsolesVerifiedMission() {
     protocol::TelemetryEvent e;
     e.state = protocol::RobotState::Navigating;
     e.mission = protocol::MissionProgress{"m1", 0, 0.2};
+    // The robot at the start of the first segment, which the local view shows (the route
+    // starts at the light the window is on).
+    const auto& first = std::get<SegmentStep>(doc.mission()->steps.front());
+    e.pose = {first.from.x(), first.from.y(), 0.0};
+    window.document()->setObservationPoint(
+        QPointF(user.lights[0].pose.x(), user.lights[0].pose.y()));
     emit window.link()->telemetryReceived(e);
     QVERIFY(window.robotMapDock()->scene()->activeStepItem() != nullptr);
+    // ... highlighted in the other two views as well, where they draw the segment's ends.
+    QVERIFY(window.userMapScene()->activeSegmentItem() != nullptr);
+    const auto onUser = doc.robotPoseOnUserMap(Pose2(first.from, 0.0));
+    QVERIFY(onUser.has_value());
+    const QRectF drawn = window.userMapScene()->activeSegmentItem()->boundingRect();
+    QVERIFY2(drawn.adjusted(-0.5, -0.5, 0.5, 0.5).contains(QPointF(onUser->x(), onUser->y())),
+             "the user-map segment starts where the robot's start is carried");
+    const auto inView = window.localView()->activeSegmentInView();
+    QVERIFY(inView.has_value());
+    const auto robotInView = window.localView()->robotInView();
+    QVERIFY(robotInView.has_value());
+    QVERIFY(std::hypot(inView->first.x() - robotInView->x(), inView->first.y() - robotInView->y()) <
+            1e-6);
     e.mission = protocol::MissionProgress{"m7", 0, 0.2};
     emit window.link()->telemetryReceived(e);
     QVERIFY(window.robotMapDock()->scene()->activeStepItem() == nullptr);
+    QVERIFY(window.userMapScene()->activeSegmentItem() == nullptr);
+    QVERIFY(!window.localView()->activeSegmentInView().has_value());
 }
 
 void ReadBackTest::aTopologicalPlaceIsUploadedAndVerified() {

@@ -592,6 +592,31 @@ void StudioTest::theLiveRobotIsInEveryViewWithItsActiveStep() {
     // A mission this studio did not upload (here: none was) has another numbering: no step is
     // highlighted for it (read_back_test shows the highlight for the console's own mission).
     QVERIFY(window.robotMapDock()->scene()->activeStepItem() == nullptr);
+
+    // Following: a navigating robot near the edge of the local view's window moves the window
+    // to it; with View → Follow the robot unchecked the window stays.
+    const UserLight& distant =
+        *std::max_element(doc.userMap()->lights.begin(), doc.userMap()->lights.end(),
+                          [&](const UserLight& a, const UserLight& b) {
+                              return (a.pose.t - doc.localView().centre).norm() <
+                                     (b.pose.t - doc.localView().centre).norm();
+                          });
+    const RobotMapLight& distantRecord = *doc.robotMap()->findLight(distant.instances.front());
+    auto* follow = window.findChild<QAction*>(QStringLiteral("followRobotAction"));
+    QVERIFY(follow && follow->isChecked());
+    const Eigen::Vector2d before = doc.localView().centre;
+    e.pose = {distantRecord.pose.x(), distantRecord.pose.y(), 0.0};
+    follow->setChecked(false);
+    emit window.link()->telemetryReceived(e);
+    QCOMPARE(doc.localView().centre, before);
+    follow->setChecked(true);
+    emit window.link()->telemetryReceived(e);
+    QVERIFY2((doc.localView().centre - distant.pose.t).norm() < 1.0,
+             qPrintable(QStringLiteral("%1 %2")
+                            .arg(doc.localView().centre.x())
+                            .arg(doc.localView().centre.y())));
+    QVERIFY(window.localView()->robotInView().has_value());
+
     e.mission.reset();
     e.state = protocol::RobotState::Idle;
     e.pose = {rec.pose.x() + 500.0, rec.pose.y(), 0.0}; // far from every record shown
