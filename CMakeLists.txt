@@ -39,6 +39,7 @@ add_subdirectory(app/cli)
 add_subdirectory(app/robotd)
 if(WAYMARK_BUILD_STUDIO)
   add_subdirectory(app/studio)
+  add_subdirectory(tools/screenshots) # the user guide's screenshots (waymark-screenshots)
 endif()
 
 if(WAYMARK_BUILD_TESTS)
