@@ -10,7 +10,7 @@ add_library(waymark_studio_lib STATIC
   live_learning.hpp live_learning.cpp
   help_texts.hpp help_texts.cpp
   view_linker.hpp view_linker.cpp
-  main_window.hpp main_window.cpp recent_files.hpp recent_files.cpp robot_status_bar.hpp
+  main_window.hpp main_window.cpp document_views.hpp document_views.cpp recent_files.hpp recent_files.cpp robot_status_bar.hpp
   robot_status_bar.cpp telemetry_views.hpp telemetry_views.cpp
   robot_map_dock.hpp robot_map_dock.cpp
   route_dock.hpp route_dock.cpp

@@ -5,6 +5,7 @@
 
 #include "code_placement_window.hpp"
 #include "demo_session.hpp"
+#include "document_views.hpp"
 #include "help_texts.hpp"
 #include "live_learning.hpp"
 #include "marker_map_dock.hpp"
@@ -87,10 +88,8 @@ MainWindow::MainWindow(QWidget* parent)
 
     robotStatus_ = new RobotStatusBar(statusBar(), link_, this);
 
-    connect(doc_, &ProjectDocument::mapsChanged, this, &MainWindow::refreshMaps);
-    connect(doc_, &ProjectDocument::routesChanged, this, &MainWindow::refreshRoute);
-    connect(doc_, &ProjectDocument::missionChanged, this, &MainWindow::refreshMission);
-    connect(doc_, &ProjectDocument::localViewChanged, this, &MainWindow::refreshLocalView);
+    views_ = new DocumentViews(doc_, userView_, userScene_, localView_, robotDock_->scene(), this);
+    connect(doc_, &ProjectDocument::missionChanged, this, &MainWindow::showMissionSummary);
     connect(doc_, &ProjectDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(doc_, &ProjectDocument::filePathChanged, this, &MainWindow::updateTitle);
 
@@ -153,7 +152,7 @@ MainWindow::MainWindow(QWidget* parent)
         // Back to the document's map: learning may have ended without a new lights map
         // (refused, abandoned, or a marker map); a learned one replaces it when it arrives.
         robotDock_->showDocumentMap();
-        refreshLocalViewOutline(); // it went with the scene's maps
+        views_->refreshLocalViewOutline(); // it went with the scene's maps
     });
     connect(console_, &RobotConsole::message, this, [this](const QString& m) { showMessage(m); });
     connect(console_, &RobotConsole::error, this,
@@ -176,10 +175,8 @@ MainWindow::MainWindow(QWidget* parent)
     // layout, with the three views side by side, stays.
     layoutRestored_ =
         restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), kLayoutVersion);
-    refreshMaps();
-    refreshRoute();
-    refreshMission();
-    refreshLocalView();
+    views_->refreshAll();
+    showMissionSummary();
     updateTitle();
 }
 
@@ -520,40 +517,8 @@ void MainWindow::fitAllViews() {
     topoDock_->view()->fitToContent();
 }
 
-void MainWindow::refreshMaps() {
-    userScene_->setMaps(doc_->userMap(), doc_->robotMap());
-    refreshLocalViewOutline(); // the robot map's scene was rebuilt
-    // A new map is fitted; the same map redrawn (a loop pair, undo) keeps the user's zoom.
-    const std::string id = doc_->robotMap() ? doc_->robotMap()->map_id : std::string();
-    if (id != fittedMapId_)
-        userView_->fitToContent();
-    else
-        userView_->refitUnlessZoomed();
-    fittedMapId_ = id;
-    // Once more after the layout settled (docks may still be resizing).
-    QTimer::singleShot(0, this, [this] { userView_->refitUnlessZoomed(); });
-}
-
-void MainWindow::refreshRoute() {
-    const Route* route = doc_->currentRoute();
-    std::vector<QPointF> points;
-    if (route)
-        for (const auto& w : route->waypoints)
-            if (auto p = doc_->waypointOnUserMap(w))
-                points.push_back(*p);
-    userScene_->setRoute(points);
-    localView_->showView(doc_->localView(), doc_->graph(), route);
-}
-
-void MainWindow::refreshMission() {
+void MainWindow::showMissionSummary() {
     const auto& mission = doc_->mission();
-    std::vector<QPointF> jumps;
-    if (mission && doc_->userMap())
-        for (const auto& step : mission->steps)
-            if (const auto* j = std::get_if<JumpStep>(&step))
-                if (const auto* l = doc_->userMap()->lightOfInstance(j->from_light))
-                    jumps.emplace_back(l->pose.x(), l->pose.y());
-    userScene_->setJumps(jumps);
     if (mission) {
         const auto [segments, nj] = mission->counts();
         statusBar()->showMessage(tr("Mission: %1 segments, %2 jumps, %3 m")
@@ -564,30 +529,6 @@ void MainWindow::refreshMission() {
         lastMessage_ = doc_->conversionError();
         statusBar()->showMessage(doc_->conversionError());
     }
-}
-
-void MainWindow::refreshLocalView() {
-    const LocalView& v = doc_->localView();
-    userScene_->frame()->setVisible(doc_->userMap() != nullptr);
-    userScene_->frame()->setFrame(QPointF(v.centre.x(), v.centre.y()),
-                                  QSizeF(v.half_size.x(), v.half_size.y()));
-    localView_->showView(v, doc_->graph(), doc_->currentRoute());
-    refreshLocalViewOutline();
-}
-
-void MainWindow::refreshLocalViewOutline() {
-    // The local view's window, seen in the robot map: the records it shows, and its anchor.
-    const LocalView& v = doc_->localView();
-    std::vector<QPointF> records;
-    std::optional<QPointF> anchor;
-    if (const RobotMap* robot = doc_->robotMap())
-        for (const LocalViewLight& l : v.lights)
-            if (const RobotMapLight* r = robot->findLight(l.instance_id)) {
-                records.emplace_back(r->pose.x(), r->pose.y());
-                if (l.instance_id == v.anchor_instance)
-                    anchor = records.back();
-            }
-    robotDock_->scene()->setLocalViewRecords(records, anchor);
 }
 
 // --- Demo

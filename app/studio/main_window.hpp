@@ -29,6 +29,7 @@ namespace waymark::studio {
 
 class CodePlacementWindow;
 class DemoSession;
+class DocumentViews;
 class LiveLearning;
 class ViewLinker;
 class MarkerMapDock;
@@ -83,7 +84,6 @@ class MainWindow : public QMainWindow {
     void showEvent(QShowEvent* event) override;
 
   private:
-    std::string fittedMapId_; // the map the user-map view was last fitted to
     CodePlacementWindow* placement_ = nullptr;
     void buildActions();
     void buildDocks();
@@ -93,12 +93,8 @@ class MainWindow : public QMainWindow {
     void sizeDefaultLayout();
     // Fits the user, robot, marker and topological map views to their content.
     void fitAllViews();
-    void refreshMaps();
-    void refreshRoute();
-    void refreshMission();
-    void refreshLocalView();
-    // Draws the local view's window in the robot map again (its scene clears it with its maps).
-    void refreshLocalViewOutline();
+    // The status line for the converted mission (counts and length, or why it is missing).
+    void showMissionSummary();
     void updateTitle();
     void showMessage(const QString& text, bool error = false);
     void log(const QString& level, const QString& text);
@@ -127,6 +123,7 @@ class MainWindow : public QMainWindow {
     QPlainTextEdit* log_;
     RobotStatusBar* robotStatus_ = nullptr;
     RecentFiles* recent_ = nullptr;
+    DocumentViews* views_ = nullptr;
     QAction* followRobot_ = nullptr;
     QString lastMessage_;
     bool layoutRestored_ = false; // the saved layout was restored (its sizes too)
