@@ -4,7 +4,9 @@
 // drives the mission to its end and saves what the window shows at each step:
 //   route-editing.png, linked-views.png, mission-driven.png, robot-map.png
 // With --lang fr|ja it saves only the learned demo as studio-<lang>.png (--qm DIR: where
-// waymark_<lang>.qm is, the build's app/studio). Run it under Xvfb (DISPLAY) for the real
+// waymark_<lang>.qm is, the build's app/studio). With --route-health it runs the dark-stretch
+// demo instead (a corridor whose lights are missing for 16 m) and saves route-health.png: the
+// sample's route drawn, the warned segment selected. Run it under Xvfb (DISPLAY) for the real
 // window system, or offscreen.
 //   waymark-screenshots --out docs/images [--lang fr --qm build/dev/app/studio]
 #include "eval/route_from_via.hpp"
@@ -88,7 +90,9 @@ int main(int argc, char** argv) {
                                   QStringLiteral("LANG"));
     const QCommandLineOption qm(QStringLiteral("qm"), QStringLiteral("Where waymark_LANG.qm is."),
                                 QStringLiteral("DIR"), QStringLiteral("."));
-    parser.addOptions({out, lang, qm});
+    const QCommandLineOption health(QStringLiteral("route-health"),
+                                    QStringLiteral("Only the route health picture."));
+    parser.addOptions({out, lang, qm, health});
     parser.process(app);
     // A saved layout of the user's must not change the pictures.
     QTemporaryDir settings;
@@ -111,7 +115,11 @@ int main(int argc, char** argv) {
     MainWindow window;
     window.resize(1600, 960);
     window.show();
-    window.startDemo(40.0);
+    const QString sample =
+        parser.isSet(health) ? QStringLiteral("dark-stretch") : QStringLiteral("tsukuba");
+    const QString scenarioPath = DemoSession::resourceDir() + QStringLiteral("/scenarios/") +
+                                 sample + QStringLiteral(".scenario.json");
+    window.startDemo(40.0, scenarioPath);
     ProjectDocument& doc = *window.document();
     if (!waitFor([&] { return doc.userMap() != nullptr; }, 600))
         return fail("the demo learned no map");
@@ -119,16 +127,15 @@ int main(int argc, char** argv) {
     if (parser.isSet(lang))
         return save(&window, dir, QStringLiteral("studio-%1.png").arg(parser.value(lang))) ? 0 : 1;
 
-    // The sample's route "L to F" (through the crossing M, held twice in the robot map).
-    const Scenario scenario = loadScenario(
-        (DemoSession::resourceDir() + QStringLiteral("/scenarios/tsukuba.scenario.json"))
-            .toStdString());
-    const ScenarioRoute* lToF = nullptr;
+    // tsukuba's route "L to F" (through the crossing M, held twice in the robot map), or the
+    // dark stretch's only route.
+    const Scenario scenario = loadScenario(scenarioPath.toStdString());
+    const ScenarioRoute* lToF = scenario.routes.empty() ? nullptr : &scenario.routes.front();
     for (const auto& r : scenario.routes)
         if (r.name == "L to F")
             lToF = &r;
     if (!lToF)
-        return fail("tsukuba has no route L to F");
+        return fail("the sample has no route");
     const Route route = routeFromVia(*lToF, scenario.world, *doc.robotMap(), *doc.userMap(), {});
     for (const Waypoint& w : route.waypoints)
         doc.addWaypoint(w);
@@ -136,6 +143,18 @@ int main(int argc, char** argv) {
         return fail("the route did not convert");
     const UserLight* second = doc.userMap()->findLight(route.waypoints.at(1).light);
     doc.setObservationPoint(QPointF(second->pose.x(), second->pose.y()));
+    if (parser.isSet(health)) {
+        // The first step the route health warns about, selected: lit in all three views.
+        const SegmentHealth* warned = nullptr;
+        if (doc.routeHealth())
+            for (const auto& seg : doc.routeHealth()->segments)
+                if (seg.warning && !warned)
+                    warned = &seg;
+        if (!warned)
+            return fail("no route health warning on the dark stretch");
+        window.robotMapDock()->stepsTable()->selectRow(static_cast<int>(warned->step));
+        return save(&window, dir, QStringLiteral("route-health.png")) ? 0 : 1;
+    }
     window.routeTable()->selectRow(1);
     if (!save(&window, dir, QStringLiteral("route-editing.png")))
         return 1;
