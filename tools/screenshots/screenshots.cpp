@@ -2,7 +2,8 @@
 // It opens the studio's main window, runs the tsukuba demo against a real simulated waymarkd
 // (WAYMARKD, as the studio), draws the sample's "L to F" route, hovers the crossing M, uploads,
 // drives the mission to its end and saves what the window shows at each step:
-//   route-editing.png, linked-views.png, mission-driven.png, robot-map.png
+//   learning-live.png, demo-learned.png, route-editing.png, linked-views.png,
+//   mission-driven.png, robot-map.png
 // With --lang fr|ja it saves only the learned demo as studio-<lang>.png (--qm DIR: where
 // waymark_<lang>.qm is, the build's app/studio). With --route-health it runs the dark-stretch
 // demo instead (a corridor whose lights are missing for 16 m) and saves route-health.png: the
@@ -13,6 +14,7 @@
 #include "sim/scenario.hpp"
 
 #include "demo_session.hpp"
+#include "live_learning.hpp"
 #include "local_view_widget.hpp"
 #include "main_window.hpp"
 #include "map_view.hpp"
@@ -121,11 +123,22 @@ int main(int argc, char** argv) {
                                  sample + QStringLiteral(".scenario.json");
     window.startDemo(40.0, scenarioPath);
     ProjectDocument& doc = *window.document();
+    const bool all = !parser.isSet(lang) && !parser.isSet(health);
+    // Learning in progress: the robot map grows in its view (17 records, about a quarter of
+    // the tour).
+    if (all) {
+        if (!waitFor([&] { return window.liveLearning()->map().lights.size() >= 17; }, 600))
+            return fail("no live map while learning");
+        if (!save(&window, dir, QStringLiteral("learning-live.png")))
+            return 1;
+    }
     if (!waitFor([&] { return doc.userMap() != nullptr; }, 600))
         return fail("the demo learned no map");
     QTest::qWait(1500); // the console reconnects to the demo robot
     if (parser.isSet(lang))
         return save(&window, dir, QStringLiteral("studio-%1.png").arg(parser.value(lang))) ? 0 : 1;
+    if (all && !save(&window, dir, QStringLiteral("demo-learned.png")))
+        return 1;
 
     // tsukuba's route "L to F" (through the crossing M, held twice in the robot map), or the
     // dark stretch's only route.
