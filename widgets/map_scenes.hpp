@@ -39,6 +39,8 @@ class UserMapScene : public QGraphicsScene {
     // The active segment's line, nullptr when none is drawn.
     QGraphicsItem* activeSegmentItem() const { return active_; }
     LocalViewFrameItem* frame() const { return frame_; }
+    // The robot's marker (hidden when the robot is not on this map).
+    RobotPoseItem* robotItem() const { return robot_; }
     TrajectoryItem* trajectory() const { return trajectory_; }
     LightsLayerItem* lights() const { return lights_; }
 

@@ -30,7 +30,7 @@ struct ModalityHost {
     void log(const std::string& level, const std::string& message) const;
 };
 
-// One way of learning a map and navigating it (lights, markers; later topological). The
+// One way of learning a map and navigating it (lights, markers, topo, or a new one). The
 // runtime selects one by name at learn.start and asks the current map's modality for missions;
 // it keeps the state machine, the watchdog, teleop, tours and telemetry's common part. The
 // runtime checks the state before each call: a modality is asked to learn only while learning
@@ -39,7 +39,7 @@ class Modality {
   public:
     virtual ~Modality() = default;
 
-    // The name learn.start selects it by ("lights", "markers").
+    // The name learn.start selects it by ("lights", "markers", "topo", ...); unique.
     virtual std::string_view name() const = 0;
 
     // --- Learning

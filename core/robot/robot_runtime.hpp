@@ -14,8 +14,8 @@ namespace waymark {
 
 // The on-robot runtime, Qt-free: the state machine learning / navigating / paused / stopped, one
 // control step per tick, the teleop watchdog, tours, missions accepted whole and telemetry. What
-// a map is and how it is learned and navigated is a modality's (robot/modality.hpp): lights and
-// markers, chosen by name at learn.start; missions go to the modality of the current map.
+// a map is and how it is learned and navigated is a modality's (robot/modality.hpp): lights,
+// markers and topo, chosen by name at learn.start; missions go to the current map's modality.
 class RobotRuntime {
   public:
     RobotRuntime(std::unique_ptr<RobotBackend> backend, RuntimeConfig config = {});
@@ -52,7 +52,7 @@ class RobotRuntime {
     // Advances the robot by one control period.
     void tick();
 
-    // Starts learning a new map of `modality` ("lights", "markers").
+    // Starts learning a new map of the modality named `modality`.
     CommandResult startLearning(const std::string& modality, const std::string& mode = "");
     // learn.mark: the learning modality reads the field it names (a crossing label for lights,
     // an observation point for markers, whose sweep runs over the next ticks). When accepted,

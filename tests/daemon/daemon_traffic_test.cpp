@@ -1,8 +1,10 @@
 // Everything a real waymarkd sends, read with the protocol's own parser: over whole sessions of
 // each modality (learning, map download, missions, refused requests, telemetry), every frame
 // parses as a reply or a known event, and serialising what was parsed gives back the frame's
-// bytes. A field the daemon built by hand beside the protocol's types (or a type it left out)
-// would be lost on the way and fail the comparison.
+// bytes. Typed events (telemetry, mission, log) are rebuilt from their types, so a field the
+// daemon added by hand would be lost and fail the comparison; a learn event is rebuilt from
+// its state's payload type (an unknown state, or a field beside the payload, fails); the
+// replies the test asks for itself are re-encoded through their typed form.
 #include "base/sha256.hpp"
 #include "daemon_child.hpp"
 #include "protocol/learn_events.hpp"
@@ -39,6 +41,25 @@ std::string reserialize(const p::ServerMessageParse& message) {
     return p::serializeEvent(std::get<p::Event>(message));
 }
 
+// Returns `e` rebuilt from the payload type of its state (docs/protocol.md), or an event with
+// state "unknown" when its state has none: what a client reading it with the protocol's types
+// sees of it.
+p::LearnEvent rebuiltFromPayload(const p::LearnEvent& e) {
+    if (const auto x = p::learnedLight(e))
+        return p::learnEvent(*x);
+    if (const auto x = p::learnedJunction(e))
+        return p::learnEvent(*x);
+    if (const auto x = p::markersExplored(e))
+        return p::learnEvent(*x);
+    if (const auto x = p::learnedObservationPoint(e))
+        return p::learnEvent(*x);
+    for (const std::string_view bare :
+         {p::kLearnTourDone, p::kLearnExplored, p::kLearnExplorationLimit})
+        if (e.state == bare)
+            return p::learnEvent(bare);
+    return p::LearnEvent{"unknown", {}};
+}
+
 // Checks every payload of `traffic` and returns how many of each wire type there were.
 std::map<std::string, int> checkAll(const Traffic& traffic) {
     std::map<std::string, int> kinds;
@@ -53,13 +74,7 @@ std::map<std::string, int> checkAll(const Traffic& traffic) {
             ++kinds[std::string(p::eventType(*event))];
             if (const auto* learn = std::get_if<p::LearnEvent>(event)) {
                 ++kinds["learn:" + learn->state];
-                // A state with a payload type reads as that type (throws on a missing field).
-                EXPECT_NO_THROW({
-                    (void)p::learnedLight(*learn);
-                    (void)p::learnedJunction(*learn);
-                    (void)p::markersExplored(*learn);
-                    (void)p::learnedObservationPoint(*learn);
-                }) << payload;
+                EXPECT_EQ(rebuiltFromPayload(*learn), *learn) << payload;
             }
         } else {
             ++kinds[std::get<p::Reply>(parsed).ok ? "reply" : "error"];

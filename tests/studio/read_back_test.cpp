@@ -126,6 +126,7 @@ class ReadBackTest : public QObject {
     void aMissionStoredAsSentIsVerified() { run(false); }
     void aMissionStoredOtherwiseIsAnErrorAndCannotStart() { run(true); }
     void theActiveStepIsThatOfTheConsolesVerifiedMission();
+    void aRouteMissionStoredOtherwiseIsAnError();
     void aTopologicalPlaceIsUploadedAndVerified();
     void sendTheRobotHereUploadsTheClickedMarkerDestination();
 
@@ -221,6 +222,44 @@ void ReadBackTest::theActiveStepIsThatOfTheConsolesVerifiedMission() {
     QVERIFY(window.robotMapDock()->scene()->activeStepItem() == nullptr);
     QVERIFY(window.userMapScene()->activeSegmentItem() == nullptr);
     QVERIFY(!window.localView()->activeSegmentInView().has_value());
+}
+
+void ReadBackTest::aRouteMissionStoredOtherwiseIsAnError() {
+    // The document's route uploaded from the console, stored by the robot with another name:
+    // the read-back says so as an error, and there is no mission to start.
+    FakeRobot robot(true);
+    MainWindow window;
+    window.show();
+    ProjectDocument& doc = *window.document();
+    doc.setLearnedMap(test_support::sampleMap().robot());
+    const UserMap& user = *doc.userMap();
+    doc.addWaypoint(Waypoint{user.lights[0].id, user.lights[0].instances[0], {}});
+    doc.addWaypoint(Waypoint{user.lights[2].id, user.lights[2].instances[0], {}});
+    QVERIFY(doc.mission().has_value());
+    QSignalSpy connected(window.link(), &RobotLink::connected);
+    window.link()->connectToRobot(QStringLiteral("127.0.0.1"), robot.port());
+    QVERIFY(connected.wait(10000));
+    auto* console = window.findChild<RobotConsole*>(QStringLiteral("robotConsole"));
+    QVERIFY(console);
+    QSignalSpy errors(console, &RobotConsole::error);
+    QPushButton *upload = nullptr, *start = nullptr;
+    for (auto* b : console->findChildren<QPushButton*>()) {
+        if (b->text() == QStringLiteral("Upload"))
+            upload = b;
+        if (b->text() == QStringLiteral("Start"))
+            start = b;
+    }
+    QVERIFY(upload && start);
+    QTRY_VERIFY_WITH_TIMEOUT(upload->isEnabled(), 10000);
+    QTest::mouseClick(upload, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!errors.isEmpty(), 10000);
+    QCOMPARE(errors.first().first().toString(),
+             QStringLiteral("Mission m1 NOT verified: the robot stored a different mission than "
+                            "the one sent"));
+    QVERIFY(robot.stored().find("(changed)") != std::string::npos);
+    QVERIFY(console->missionId().isEmpty());
+    QVERIFY(!start->isEnabled());
+    QVERIFY(window.lastMessage().contains(QStringLiteral("NOT verified")));
 }
 
 void ReadBackTest::aTopologicalPlaceIsUploadedAndVerified() {

@@ -6,6 +6,7 @@
 #include "lights_layer_item.hpp"
 #include "local_view_widget.hpp"
 #include "main_window.hpp"
+#include "map_items.hpp"
 #include "map_scenes.hpp"
 #include "map_view.hpp"
 #include "project_document.hpp"
@@ -49,6 +50,7 @@ class StudioTest : public QObject {
     void loopPairToolOfTheRobotMapView();
     void mainWindowSmoke();
     void threeViewsSideBySideAndResetLayout();
+    void theLayoutIsRestoredAtTheNextStart();
     void helpAboutShortcutsExportAndNoIdleProgress();
     void routeHealthWarnsOfATooLongSegment();
     void hoverAndSelectionLinkTheViews();
@@ -406,6 +408,28 @@ void StudioTest::threeViewsSideBySideAndResetLayout() {
     checkSideBySide();
 }
 
+void StudioTest::theLayoutIsRestoredAtTheNextStart() {
+    {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* telemetry = window.findChild<QDockWidget*>(QStringLiteral("telemetryDock"));
+        QVERIFY(telemetry && telemetry->isVisible());
+        telemetry->hide(); // the user closed it
+        window.saveLayout();
+    }
+    {
+        MainWindow next;
+        next.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&next));
+        auto* telemetry = next.findChild<QDockWidget*>(QStringLiteral("telemetryDock"));
+        QVERIFY(telemetry);
+        QVERIFY(!telemetry->isVisible()); // restored as it was left
+        QVERIFY(next.robotMapDock()->isVisible());
+    }
+    QSettings().remove(QStringLiteral("window")); // the other cases start from the default
+}
+
 void StudioTest::helpAboutShortcutsExportAndNoIdleProgress() {
     MainWindow window;
     window.show();
@@ -429,6 +453,21 @@ void StudioTest::helpAboutShortcutsExportAndNoIdleProgress() {
     for (const auto& feature : geo.at("features"))
         points += feature.at("geometry").at("type") == "Point";
     QCOMPARE(points, window.document()->userMap()->lights.size());
+    QVERIFY(!progress->isVisible());
+    // Telemetry of a robot with no mission (where "Mission 0%" used to show): still no bar;
+    // with a mission it shows its progress.
+    protocol::TelemetryEvent idle;
+    idle.state = protocol::RobotState::Idle;
+    emit window.link()->telemetryReceived(idle);
+    QVERIFY(!progress->isVisible());
+    idle.state = protocol::RobotState::Navigating;
+    idle.mission = protocol::MissionProgress{"m1", 0, 0.25};
+    emit window.link()->telemetryReceived(idle);
+    QVERIFY(progress->isVisible());
+    QCOMPARE(progress->value(), 25);
+    idle.mission.reset();
+    idle.state = protocol::RobotState::Idle;
+    emit window.link()->telemetryReceived(idle);
     QVERIFY(!progress->isVisible());
     // Help: the versions of the libraries, and the shortcuts of the menus.
     const QString about = aboutText();
@@ -553,6 +592,26 @@ void StudioTest::hoverAndSelectionLinkTheViews() {
     QTest::mouseMove(userView->viewport(), QPoint(2, 2));
     QCOMPARE(robotLights->highlighted(), recordIndices({light.instances[0]}));
     QCOMPARE(userLights->highlighted(), std::vector<size_t>{twice});
+    // A selected mission step: every record of its landmarks' lights in the robot map, the
+    // lights in the user map.
+    QVERIFY(doc.mission().has_value());
+    const auto& step0 = std::get<SegmentStep>(doc.mission()->steps.front());
+    QVERIFY(!step0.lights.empty());
+    std::vector<std::string> stepRecords;
+    std::vector<size_t> stepUser;
+    for (const auto& r : step0.lights) {
+        const UserLight* l = user.lightOfInstance(r);
+        QVERIFY(l);
+        stepRecords.insert(stepRecords.end(), l->instances.begin(), l->instances.end());
+        stepUser.push_back(static_cast<size_t>(l - user.lights.data()));
+    }
+    std::sort(stepUser.begin(), stepUser.end());
+    stepUser.erase(std::unique(stepUser.begin(), stepUser.end()), stepUser.end());
+    window.robotMapDock()->stepsTable()->selectRow(0);
+    QCOMPARE(robotLights->highlighted(), recordIndices(stepRecords));
+    QCOMPARE(userLights->highlighted(), stepUser);
+    window.routeTable()->selectRow(0);
+    window.routeTable()->selectRow(1);
     // ... and in the local view, when it shows that light (the window moved there).
     window.document()->setObservationPoint(QPointF(light.pose.x(), light.pose.y()));
     QCOMPARE(window.localView()->highlightedLights(), std::vector<std::string>{light.id});
@@ -587,6 +646,13 @@ void StudioTest::theLiveRobotIsInEveryViewWithItsActiveStep() {
     emit window.link()->telemetryReceived(e);
     const auto inView = window.localView()->robotInView();
     QVERIFY(inView.has_value());
+    // ... and on the user map, carried through the nearest record.
+    const auto onUser = doc.robotPoseOnUserMap(Pose2(rec.pose.x(), rec.pose.y(), 0.3));
+    QVERIFY(onUser.has_value());
+    const QGraphicsItem* robotOnUser = window.userMapScene()->robotItem();
+    QVERIFY(robotOnUser && robotOnUser->isVisible());
+    QVERIFY(std::hypot(robotOnUser->pos().x() - onUser->x(), robotOnUser->pos().y() - onUser->y()) <
+            1e-6);
     QVERIFY2((inView->t - shown.pose.t).norm() < 1e-6,
              qPrintable(QStringLiteral("%1 %2").arg(inView->x()).arg(inView->y())));
     // A mission this studio did not upload (here: none was) has another numbering: no step is
