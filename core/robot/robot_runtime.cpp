@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace waymark {
 
@@ -26,7 +27,15 @@ RobotRuntime::RobotRuntime(std::unique_ptr<RobotBackend> backend, RuntimeConfig 
 }
 
 void RobotRuntime::addModality(const ModalityFactory& make) {
-    modalities_.push_back(make(host_));
+    std::unique_ptr<Modality> m = make(host_);
+    if (!m)
+        throw std::invalid_argument("addModality: the factory made no modality");
+    // learn.start and modality<M>() find a modality by its name: two of one name would make
+    // the second unreachable (or the cast of modality<M>() wrong).
+    if (findModality(std::string(m->name())))
+        throw std::invalid_argument("addModality: a modality named \"" + std::string(m->name()) +
+                                    "\" is already there");
+    modalities_.push_back(std::move(m));
 }
 
 std::optional<protocol::MapGetReply> RobotRuntime::mapReply() const {

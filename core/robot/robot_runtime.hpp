@@ -25,8 +25,9 @@ class RobotRuntime {
 
     // Makes a modality from what the runtime shares with it.
     using ModalityFactory = std::function<std::unique_ptr<Modality>(const ModalityHost&)>;
-    // Adds a modality after lights and markers (a new modality plugs in here); learn.start
+    // Adds a modality after the built-in ones (a new modality plugs in here); learn.start
     // selects it by its name.
+    // Throws std::invalid_argument when the factory makes none or one whose name is taken.
     void addModality(const ModalityFactory& make);
 
     // A person carried the robot (sim.place): modalities forget where it was on their map.

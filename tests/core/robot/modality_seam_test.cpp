@@ -98,6 +98,26 @@ std::string sha(const std::string& text) {
 
 } // namespace
 
+TEST(ModalitySeam, AModalityNameIsTakenOnce) {
+    // learn.start and modality<M>() find modalities by name: a second "lights" is refused, the
+    // runtime keeps the first, and a factory that makes nothing is refused too.
+    const Scenario s = loadScenario(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json");
+    RobotRuntime rt(std::make_unique<SimBackend>(s, s.seed));
+    try {
+        rt.addModality(
+            [](const ModalityHost& host) { return std::make_unique<LightsModality>(host); });
+        FAIL() << "a second lights modality was added";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "addModality: a modality named \"lights\" is already there");
+    }
+    EXPECT_THROW(rt.addModality([](const ModalityHost&) { return std::unique_ptr<Modality>(); }),
+                 std::invalid_argument);
+    EXPECT_EQ(&rt.modality<LightsModality>(), rt.findModality("lights"));
+    EXPECT_EQ(rt.startLearning("sonar")->message,
+              "modality \"sonar\" is not supported (lights, markers, topo)");
+}
+
 TEST(ModalitySeam, AThirdModalityIsLearnedMappedAndNavigatedThroughTheRuntime) {
     const Scenario s = loadScenario(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json");
     RobotRuntime rt(std::make_unique<SimBackend>(s, s.seed));
