@@ -54,9 +54,9 @@ foreach(lang_case IN ITEMS "fr|éditeur de cartes et console de mission" "ja|地
   set_tests_properties(studio.lang_${lang}_help PROPERTIES LABELS studio TIMEOUT 60)
 endforeach()
 
-# The demo robot ends with the studio: after SIGTERM (a clean quit) and SIGKILL (parent-death
-# signal).
-foreach(sig IN ITEMS TERM KILL)
+# The demo robot ends with the studio: after SIGTERM, SIGINT and SIGHUP (a clean quit that keeps
+# the layout) and SIGKILL (parent-death signal).
+foreach(sig IN ITEMS TERM INT HUP KILL)
   add_test(NAME studio.demo_child_ends_on_${sig}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/demo_child_test.py
             --studio $<TARGET_FILE:waymark> --daemon $<TARGET_FILE:waymarkd> --signal ${sig})

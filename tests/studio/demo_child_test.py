@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """The studio's demo robot never outlives the studio: `waymark --demo` starts a `waymarkd`
-child; after SIGTERM (the studio quits cleanly) and after SIGKILL (it cannot clean up: the
+child; after SIGTERM, SIGINT or SIGHUP (the studio quits cleanly and keeps its layout) and after
+SIGKILL (it cannot clean up: the
 child's parent-death signal ends it) that child is gone.
 
-    demo_child_test.py --studio PATH/waymark --daemon PATH/waymarkd --signal TERM|KILL
+    demo_child_test.py --studio PATH/waymark --daemon PATH/waymarkd --signal TERM|INT|HUP|KILL
 
 Standard library only. Waits poll /proc with generous limits; nothing depends on timing.
 """
@@ -66,9 +67,10 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--studio", required=True)
     ap.add_argument("--daemon", required=True)
-    ap.add_argument("--signal", choices=["TERM", "KILL"], required=True)
+    ap.add_argument("--signal", choices=["TERM", "INT", "HUP", "KILL"], required=True)
     a = ap.parse_args()
-    sig = signal.SIGTERM if a.signal == "TERM" else signal.SIGKILL
+    sig = getattr(signal, "SIG" + a.signal)
+    clean = sig != signal.SIGKILL
     with tempfile.TemporaryDirectory() as tmp:
         env = dict(os.environ, QT_QPA_PLATFORM="offscreen", WAYMARKD=a.daemon,
                    XDG_CONFIG_HOME=tmp, HOME=tmp)
@@ -83,16 +85,16 @@ def main():
             code = studio.wait(timeout=60)
             err = studio.stderr.read()
             print(f"studio ended with {code}")
-            if sig == signal.SIGTERM:
+            if clean:
                 if code != 0:
-                    sys.exit(f"FAIL: the studio ended with {code} on SIGTERM, not 0:\n{err}")
-                if "signal 15: quitting" not in err:
+                    sys.exit(f"FAIL: the studio ended with {code} on SIG{a.signal}, not 0:\n{err}")
+                if f"signal {int(sig)}: quitting" not in err:
                     sys.exit(f"FAIL: no quit message on stderr:\n{err}")
                 # A signal quits like the window's close: the layout is kept for the next start.
                 conf = os.path.join(tmp, "Waymark", "waymark.conf")
                 text = open(conf).read() if os.path.exists(conf) else ""
                 if "state=" not in text or "geometry=" not in text:
-                    sys.exit(f"FAIL: the layout was not saved on SIGTERM ({conf}):\n{text}")
+                    sys.exit(f"FAIL: the layout was not saved on SIG{a.signal} ({conf}):\n{text}")
             wait_for(f"the demo robot {child} outlived the studio",
                      lambda: not alive(child), 30)
             print("PASS: the demo robot ended with the studio")
