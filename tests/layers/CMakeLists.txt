@@ -23,4 +23,4 @@ add_test(NAME layers.seams_catch_a_cast
           ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_seams)
 set_tests_properties(layers.seams_catch_a_cast PROPERTIES LABELS unit TIMEOUT 60
   PASS_REGULAR_EXPRESSION
-  "robot_runtime.hpp:4: the runtime names a modality.*session.cpp:2: casts down.*runner.cpp:3: casts down.*runner.cpp:4: builds event.learn by hand.*4 offence")
+  "robot_runtime.hpp:4: the runtime names a modality.*session.cpp:3: casts down.*runner.cpp:3: casts down.*runner.cpp:4: builds event.learn by hand.*4 offence")

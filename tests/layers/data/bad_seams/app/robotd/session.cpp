@@ -1,2 +1,4 @@
 // A fixture for check_seams.py.
-void place(RobotBackend& b) { dynamic_cast<SimBackend&>(b).place(pose); }
+void place(RobotBackend& b) {
+    dynamic_cast<SimBackend&>(b).place(pose);
+}
