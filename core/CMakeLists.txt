@@ -124,6 +124,7 @@ waymark_core_layer(robot
     robot/markers_modality.cpp
     robot/modality.cpp
     robot/robot_runtime.cpp
+    robot/runtime_state.cpp
     robot/topo_modality.cpp
   USES waymark_nav waymark_markers waymark_topo waymark_protocol)
 

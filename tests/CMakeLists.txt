@@ -52,6 +52,10 @@ waymark_add_test(nav_test core/nav/pose_estimator_test.cpp core/nav/navigation_t
 waymark_add_test(robot_test core/robot/robot_runtime_test.cpp
   core/robot/robot_runtime_markers_test.cpp LABEL slow TIMEOUT 600)
 waymark_add_test(modality_seam_test core/robot/modality_seam_test.cpp)
+# What a restart keeps: every modality's map and missions (robot/runtime_state).
+waymark_add_test(runtime_state_test core/robot/runtime_state_test.cpp
+  core/markers/synthetic_marker_world.cpp)
+target_include_directories(runtime_state_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/markers)
 waymark_add_test(protocol_test core/protocol/frame_codec_test.cpp core/protocol/messages_test.cpp
   core/protocol/learn_events_test.cpp)
 include(core/markers/markers_tests.cmake) # markers_test (GoogleTest) and the markers CLI tests

@@ -14,7 +14,7 @@ add_library(waymark_cli_lib STATIC
   markers_plan_command.cpp
 )
 target_include_directories(waymark_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(waymark_cli_lib PUBLIC waymark_core PRIVATE waymark_code_sheet Qt6::Core waymark_warnings)
+target_link_libraries(waymark_cli_lib PUBLIC waymark_core PRIVATE waymark_code_sheet waymark_app_common Qt6::Core waymark_warnings)
 
 add_executable(waymark-cli main.cpp)
 target_link_libraries(waymark-cli PRIVATE waymark_cli_lib waymark_warnings)

@@ -2,6 +2,7 @@
 
 #include "base/input_error.hpp"
 #include "cli_args.hpp"
+#include "version_text.hpp"
 
 #include <iostream>
 #include <memory>
@@ -38,7 +39,8 @@ commands:
   calibrate IMAGE... --board 9x6 --square 0.025 -o camera.yaml
         camera intrinsics from chessboard views, as OpenCV FileStorage YAML
 
-Run 'waymark-cli COMMAND --help' for a command's options.
+Run 'waymark-cli COMMAND --help' for a command's options, 'waymark-cli --version' for the
+version and the git commit it was built from.
 Exit status: 0 done, 1 failed at run time, 2 bad input or usage.
 )";
 
@@ -65,6 +67,10 @@ int runCli(const std::vector<std::string>& words, Io io) {
     try {
         if (command == "--help" || command == "-h" || command == "help") {
             io.out << kUsage;
+            return kExitOk;
+        }
+        if (command == "--version") {
+            io.out << app::versionText(QStringLiteral("waymark-cli")).toStdString() << '\n';
             return kExitOk;
         }
         if (command == "learn")

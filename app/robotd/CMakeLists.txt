@@ -1,6 +1,8 @@
 # waymarkd: a thin main over waymark_robotd_lib (Qt event loop + TCP server around core/robot).
 add_library(waymark_robotd_lib STATIC
   daemon_options.cpp
+  daemon_config.cpp
+  state_store.cpp
   robot_server.cpp
   client_session.cpp
 )

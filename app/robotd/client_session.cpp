@@ -131,6 +131,7 @@ void ClientSession::handle(const protocol::Request& request) {
     RobotRuntime& rt = server_->runtime();
     auto done = [&](const CommandResult& r,
                     nlohmann::ordered_json fields = nlohmann::ordered_json::object()) {
+        server_->keepState(); // a learned map or an accepted mission is on disk before "ok"
         if (r)
             fail(id, r->code, r->message);
         else

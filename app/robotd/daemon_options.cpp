@@ -1,17 +1,113 @@
 #include "daemon_options.hpp"
 
+#include "daemon_config.hpp"
+#include "version_text.hpp"
+
 #include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 
 namespace waymark::robotd {
 
+namespace {
+
+// Each value is checked by one function, whether it came from the command line or the file;
+// `what` names where it came from in the message.
+bool setListen(DaemonOptions& o, const QString& v, const QString& what, QString& error) {
+    const int colon = v.lastIndexOf(':');
+    bool ok = false;
+    const uint port = colon > 0 ? v.mid(colon + 1).toUInt(&ok) : 0;
+    QHostAddress address;
+    if (colon <= 0 || !ok || port > 65535 || !address.setAddress(v.left(colon))) {
+        error = what + ": expected HOST:PORT with a numeric address, got \"" + v + "\"";
+        return false;
+    }
+    o.address = address;
+    o.port = static_cast<quint16>(port);
+    return true;
+}
+
+bool setSpeed(DaemonOptions& o, const QString& v, const QString& what, QString& error) {
+    bool ok = false;
+    o.speed = v.toDouble(&ok);
+    if (!ok || !(o.speed > 0) || o.speed > 1000) {
+        error = what + ": expected a number in (0, 1000], got \"" + v + "\"";
+        return false;
+    }
+    return true;
+}
+
+bool readToken(DaemonOptions& o, const QString& what, QString& error) {
+    QFile f(o.tokenFile);
+    if (!f.open(QIODevice::ReadOnly)) {
+        error = what + ": " + o.tokenFile + ": " + f.errorString();
+        return false;
+    }
+    o.token = QString::fromUtf8(f.readAll()).trimmed();
+    if (o.token.isEmpty()) {
+        error = what + ": " + o.tokenFile + ": the file is empty";
+        return false;
+    }
+    return true;
+}
+
+// Applies the configuration file's entries to `o`.
+bool applyConfig(DaemonOptions& o, const QString& path, const QString& dataDir, QString& error) {
+    const auto entries = readDaemonConfig(path, error);
+    if (!entries)
+        return false;
+    for (const ConfigEntry& e : *entries) {
+        const QString what = path + ":" + QString::number(e.line) + ": " + e.key;
+        if (e.key == "listen") {
+            if (!setListen(o, e.value, what, error))
+                return false;
+        } else if (e.key == "speed") {
+            if (!setSpeed(o, e.value, what, error))
+                return false;
+        } else if (e.key == "backend") {
+            if (e.value != "sim") {
+                error = what + ": \"" + e.value +
+                        "\" is not a backend of this build (known: sim; real robot drivers plug "
+                        "in through the RobotBackend interface, docs/robot-backends.md)";
+                return false;
+            }
+        } else if (e.key == "sim_scenario") {
+            o.scenario = QFileInfo(e.value).isRelative() && !dataDir.isEmpty()
+                             ? QDir(dataDir).filePath(e.value)
+                             : e.value;
+        } else if (e.key == "token_file") {
+            o.tokenFile = e.value;
+        } else if (e.key == "state_dir") {
+            o.stateDir = e.value;
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+QString installedDataDir() {
+    return QDir::cleanPath(QCoreApplication::applicationDirPath() + "/../share/waymark");
+}
+
 std::optional<DaemonOptions> parseDaemonOptions(const QStringList& arguments, QString& error,
-                                                bool& help, QString& helpText) {
+                                                QString& output, const QString& dataDir) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
         "waymarkd: the Waymark robot core. Learns maps, accepts missions over TCP "
         "(docs/protocol.md) and navigates them. --sim runs the built-in simulated robot.");
     parser.addHelpOption();
+    const QCommandLineOption version("version", "Print the version and the git commit.");
+    const QCommandLineOption config("config",
+                                    "Read the settings from F (key = value lines; options given "
+                                    "here win). The service uses /etc/waymark/waymarkd.conf.",
+                                    "F");
+    const QCommandLineOption checkConfig(
+        "check-config",
+        "Validate the configuration (the --config file, else /etc/waymark/waymarkd.conf, and "
+        "the options) and the scenario it names, print the result and exit.");
     const QCommandLineOption sim("sim", "Simulate the robot of SCENARIO (a waymark-scenario file).",
                                  "SCENARIO");
     const QCommandLineOption listen("listen",
@@ -25,15 +121,26 @@ std::optional<DaemonOptions> parseDaemonOptions(const QStringList& arguments, QS
     const QCommandLineOption speed("speed", "Simulated seconds per wall-clock second (default 1).",
                                    "X");
     const QCommandLineOption portFile("port-file", "Write the port actually bound to F.", "F");
-    parser.addOptions({sim, listen, tokenFile, speed, portFile});
-    helpText = parser.helpText();
-    help = false;
+    const QCommandLineOption stateDir(
+        "state-dir",
+        "Keep the current map and the stored missions in D (written atomically after each "
+        "change, read back at start), so a restart or a crash loses nothing learned.",
+        "D");
+    parser.addOptions(
+        {version, config, checkConfig, sim, listen, tokenFile, speed, portFile, stateDir});
+    const QString exitStatus = "\nExit status: 0 done (or the configuration is valid), 1 the "
+                               "address cannot be bound, 2 bad usage, configuration or "
+                               "scenario.\n";
     if (!parser.parse(arguments)) {
         error = parser.errorText();
         return std::nullopt;
     }
     if (parser.isSet("help")) {
-        help = true;
+        output = parser.helpText() + exitStatus;
+        return std::nullopt;
+    }
+    if (parser.isSet(version)) {
+        output = app::versionText(QStringLiteral("waymarkd")) + "\n";
         return std::nullopt;
     }
     if (!parser.positionalArguments().isEmpty()) {
@@ -41,51 +148,37 @@ std::optional<DaemonOptions> parseDaemonOptions(const QStringList& arguments, QS
         return std::nullopt;
     }
     DaemonOptions o;
-    if (!parser.isSet(sim)) {
-        error = "no robot backend: give --sim SCENARIO.json (real robot drivers plug in through "
-                "the RobotBackend interface, docs/robot-backends.md)";
+    o.checkConfig = parser.isSet(checkConfig);
+    o.configFile = parser.isSet(config) ? parser.value(config)
+                   : o.checkConfig      ? QString::fromLatin1(kDefaultConfigFile)
+                                        : QString();
+    if (!o.configFile.isEmpty() &&
+        !applyConfig(o, o.configFile, dataDir.isEmpty() ? installedDataDir() : dataDir, error))
+        return std::nullopt;
+    if (parser.isSet(sim))
+        o.scenario = parser.value(sim);
+    if (o.scenario.isEmpty()) {
+        error = "no robot backend: give --sim SCENARIO.json or sim_scenario in the configuration "
+                "(real robot drivers plug in through the RobotBackend interface, "
+                "docs/robot-backends.md)";
         return std::nullopt;
     }
-    o.scenario = parser.value(sim);
-    if (parser.isSet(listen)) {
-        const QString v = parser.value(listen);
-        const int colon = v.lastIndexOf(':');
-        bool ok = false;
-        const uint port = colon > 0 ? v.mid(colon + 1).toUInt(&ok) : 0;
-        QHostAddress address;
-        if (colon <= 0 || !ok || port > 65535 || !address.setAddress(v.left(colon))) {
-            error = "--listen: expected HOST:PORT with a numeric address, got \"" + v + "\"";
-            return std::nullopt;
-        }
-        o.address = address;
-        o.port = static_cast<quint16>(port);
-    }
-    if (parser.isSet(speed)) {
-        bool ok = false;
-        o.speed = parser.value(speed).toDouble(&ok);
-        if (!ok || !(o.speed > 0) || o.speed > 1000) {
-            error = "--speed: expected a number in (0, 1000], got \"" + parser.value(speed) + "\"";
-            return std::nullopt;
-        }
-    }
-    if (parser.isSet(tokenFile)) {
+    if (parser.isSet(listen) && !setListen(o, parser.value(listen), "--listen", error))
+        return std::nullopt;
+    if (parser.isSet(speed) && !setSpeed(o, parser.value(speed), "--speed", error))
+        return std::nullopt;
+    if (parser.isSet(tokenFile))
         o.tokenFile = parser.value(tokenFile);
-        QFile f(o.tokenFile);
-        if (!f.open(QIODevice::ReadOnly)) {
-            error = "--token-file: " + o.tokenFile + ": " + f.errorString();
-            return std::nullopt;
-        }
-        o.token = QString::fromUtf8(f.readAll()).trimmed();
-        if (o.token.isEmpty()) {
-            error = "--token-file: " + o.tokenFile + ": the file is empty";
-            return std::nullopt;
-        }
-    }
+    if (!o.tokenFile.isEmpty() &&
+        !readToken(o, parser.isSet(tokenFile) ? "--token-file" : "token_file", error))
+        return std::nullopt;
     if (!o.address.isLoopback() && o.token.isEmpty()) {
         error = "listening beyond loopback (" + o.address.toString() +
                 ") requires --token-file: anyone on the network could drive the robot";
         return std::nullopt;
     }
+    if (parser.isSet(stateDir))
+        o.stateDir = parser.value(stateDir);
     o.portFile = parser.value(portFile);
     return o;
 }

@@ -8,20 +8,33 @@
 
 namespace waymark::robotd {
 
-// The command line of waymarkd (DESIGN.md §5).
+// Where the packaged service reads its configuration (packaging/waymarkd.conf).
+inline constexpr const char* kDefaultConfigFile = "/etc/waymark/waymarkd.conf";
+
+// The command line of waymarkd (DESIGN.md §5), merged over its configuration file
+// (docs/robot-service.md): an option on the command line wins over the file's key.
 struct DaemonOptions {
-    QString scenario; // --sim SCENARIO.json
+    QString scenario; // --sim SCENARIO.json / sim_scenario
     QHostAddress address = QHostAddress::LocalHost;
     quint16 port = 7600; // 0: any free port (see --port-file)
-    QString tokenFile;   // --token-file F
+    QString tokenFile;   // --token-file F / token_file
     QString token;       // read from tokenFile
-    double speed = 1.0;  // --speed X: simulated seconds per wall second
+    double speed = 1.0;  // --speed X / speed: simulated seconds per wall second
     QString portFile;    // --port-file F: the port actually bound is written there
+    QString stateDir;    // --state-dir D / state_dir: the map and missions kept across restarts
+    QString configFile;  // --config F, the file the keys came from (empty: none)
+    bool checkConfig = false; // --check-config: validate, print the result, exit
 };
 
-// Parses waymarkd's arguments. Returns the options, or nothing with `error` set (usage or a
-// bad value; exit status 2) — or with `error` empty and `help` true when --help was asked.
+// Parses waymarkd's arguments (and the configuration file --config names). Returns the
+// options, or nothing with `error` set (usage, a bad value, a bad file; exit status 2) — or
+// nothing with `error` empty and `output` set for --help and --version (exit status 0).
+// A relative sim_scenario in the file is taken from `dataDir` (<prefix>/share/waymark).
 std::optional<DaemonOptions> parseDaemonOptions(const QStringList& arguments, QString& error,
-                                                bool& help, QString& helpText);
+                                                QString& output,
+                                                const QString& dataDir = QString());
+
+// The installed data directory next to the program: <bin>/../share/waymark.
+QString installedDataDir();
 
 } // namespace waymark::robotd

@@ -14,8 +14,9 @@
 namespace waymark::robotd {
 
 RobotServer::RobotServer(std::unique_ptr<RobotRuntime> runtime, DaemonOptions options,
-                         QObject* parent)
-    : QObject(parent), runtime_(std::move(runtime)), options_(std::move(options)) {
+                         StateStore state, QObject* parent)
+    : QObject(parent), runtime_(std::move(runtime)), options_(std::move(options)),
+      state_(std::move(state)) {
     connect(&server_, &QTcpServer::newConnection, this, &RobotServer::onNewConnection);
     connect(&timer_, &QTimer::timeout, this, &RobotServer::step);
 }
@@ -46,6 +47,13 @@ void RobotServer::log(const QString& line) const {
     const QString stamp = QDateTime::currentDateTime().toString("hh:mm:ss.zzz");
     std::fprintf(stderr, "waymarkd %s %s\n", qPrintable(stamp), qPrintable(line));
     std::fflush(stderr);
+}
+
+void RobotServer::keepState() {
+    const QString error = state_.keep(*runtime_);
+    if (error != stateError_ && !error.isEmpty())
+        log(error);
+    stateError_ = error;
 }
 
 bool RobotServer::claimController(ClientSession* session) {
@@ -114,6 +122,7 @@ void RobotServer::step() {
     }
     if (ticks == 400)
         budget_ = 0; // the machine cannot keep up: drop the backlog
+    keepState();
 }
 
 } // namespace waymark::robotd

@@ -2,6 +2,7 @@
 
 #include "daemon_options.hpp"
 #include "robot/robot_runtime.hpp"
+#include "state_store.hpp"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -21,8 +22,9 @@ class ClientSession;
 class RobotServer : public QObject {
     Q_OBJECT
   public:
+    // `state` keeps the map and missions across restarts (a disabled store keeps nothing).
     RobotServer(std::unique_ptr<RobotRuntime> runtime, DaemonOptions options,
-                QObject* parent = nullptr);
+                StateStore state = StateStore(), QObject* parent = nullptr);
     ~RobotServer() override;
 
     // Starts listening; false with `error` set when the address cannot be bound.
@@ -39,6 +41,8 @@ class RobotServer : public QObject {
     void broadcast(const std::string& frame);
     // Writes a log line on stderr.
     void log(const QString& line) const;
+    // Writes the robot's kept state when it changed (before a reply says it is done).
+    void keepState();
 
   private:
     void onNewConnection();
@@ -54,6 +58,8 @@ class RobotServer : public QObject {
     qint64 lastMs_ = 0;
     QList<ClientSession*> sessions_;
     ClientSession* controller_ = nullptr;
+    StateStore state_;
+    QString stateError_; // the last write error logged, so a full disk logs once
 };
 
 } // namespace waymark::robotd

@@ -66,12 +66,13 @@ QString DemoSession::resourceDir() {
     const QString env = qEnvironmentVariable("WAYMARK_RESOURCE_DIR");
     if (!env.isEmpty() && QDir(env).exists())
         return env;
+    // Installed first: a packaged studio must not read the tree it was built from.
+    const QString installed = QCoreApplication::applicationDirPath() + "/../share/waymark";
+    if (QDir(installed + "/scenarios").exists())
+        return QDir(installed).canonicalPath();
     const QString source = QStringLiteral(WAYMARK_RESOURCE_DIR);
     if (!source.isEmpty() && QDir(source).exists())
         return source;
-    const QString installed = QCoreApplication::applicationDirPath() + "/../share/waymark";
-    if (QDir(installed).exists())
-        return QDir(installed).canonicalPath();
     return QStringLiteral(WAYMARK_INSTALL_DATA_DIR);
 }
 

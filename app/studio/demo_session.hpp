@@ -34,7 +34,7 @@ class DemoSession : public QObject {
     // Empty when none is found.
     static QString findDaemon();
     // Returns the directory of the bundled resources (worlds, scenarios): $WAYMARK_RESOURCE_DIR,
-    // the source tree's resources/ (build tree), or <prefix>/share/waymark.
+    // else <bin>/../share/waymark when installed there, else the source tree's resources/.
     static QString resourceDir();
 
     // Starts the daemon on `scenarioPath` and runs the learning; false with `error` when it

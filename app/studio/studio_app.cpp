@@ -5,6 +5,7 @@
 #include "marker_map_dock.hpp"
 #include "topo_map_dock.hpp"
 #include "unix_signals.hpp"
+#include "version_text.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -22,7 +23,9 @@ int runStudio(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Waymark"));
     QApplication::setApplicationName(QStringLiteral("waymark"));
-    QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+    // --version prints "waymark 0.1.0 (git …)": the name comes from the application name.
+    QApplication::setApplicationVersion(waymark::app::projectVersion() + " (git " +
+                                        waymark::app::gitCommit() + ")");
 
     // The language comes before the parser so that --help is translated too.
     QString lang;
@@ -36,9 +39,13 @@ int runStudio(int argc, char** argv) {
                    QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         QApplication::installTranslator(qtTr);
     auto* ours = new QTranslator(&app);
-    if (ours->load(locale, QStringLiteral("waymark"), QStringLiteral("_"),
-                   QStringLiteral(":/i18n")))
-        QApplication::installTranslator(ours);
+    // Installed: <prefix>/share/waymark/translations; in the build tree, next to the program.
+    const QString bin = QCoreApplication::applicationDirPath();
+    for (const QString& dir : {bin + "/../share/waymark/translations", bin})
+        if (ours->load(locale, QStringLiteral("waymark"), QStringLiteral("_"), dir)) {
+            QApplication::installTranslator(ours);
+            break;
+        }
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate(

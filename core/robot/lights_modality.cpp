@@ -101,6 +101,19 @@ std::optional<protocol::MapGetReply> LightsModality::mapReply() const {
     return protocol::MapGetReply{robotMapToJson(*map_), nullptr, nullptr};
 }
 
+void LightsModality::restoreMap(const protocol::MapGetReply& saved) {
+    if (saved.map.is_null())
+        throw InputError("saved map", "", "not a robot map (lights)");
+    setMap(parseRobotMap(saved.map, "the saved robot map"));
+}
+
+std::vector<std::string> LightsModality::missionIds() const {
+    std::vector<std::string> ids;
+    for (const auto& [id, mission] : missions_)
+        ids.push_back(id);
+    return ids;
+}
+
 void LightsModality::clearMap() {
     map_.reset();
     missions_.clear();

@@ -453,6 +453,19 @@ std::optional<protocol::MapGetReply> MarkersModality::mapReply() const {
     return protocol::MapGetReply{nullptr, markerMapToJson(*map_), nullptr};
 }
 
+void MarkersModality::restoreMap(const protocol::MapGetReply& saved) {
+    if (saved.marker_map.is_null())
+        throw InputError("saved map", "", "not a marker map (markers)");
+    setMap(parseMarkerMap(saved.marker_map, "the saved marker map"));
+}
+
+std::vector<std::string> MarkersModality::missionIds() const {
+    std::vector<std::string> ids;
+    for (const auto& [id, mission] : missions_)
+        ids.push_back(id);
+    return ids;
+}
+
 void MarkersModality::clearMap() {
     map_.reset();
     missions_.clear();

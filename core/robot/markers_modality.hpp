@@ -36,10 +36,12 @@ class MarkersModality final : public Modality {
     std::vector<MarkOutcome> takeMarkOutcomes() override;
     std::string mapId() const override { return map_ ? mapId_ : std::string(); }
     void clearMap() override;
+    void restoreMap(const protocol::MapGetReply& saved) override;
     std::optional<protocol::MapGetReply> mapReply() const override;
     bool readsMission(const nlohmann::ordered_json& doc) const override;
     CommandResult uploadMission(const nlohmann::ordered_json& doc, const std::string& id) override;
     bool hasMission(const std::string& id) const override { return missions_.count(id) > 0; }
+    std::vector<std::string> missionIds() const override;
     std::optional<nlohmann::ordered_json> missionDocument(const std::string& id) const override;
     CommandResult startMission(const std::string& id) override;
     std::optional<MissionEnd> tickNavigating() override;

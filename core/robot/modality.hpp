@@ -86,6 +86,10 @@ class Modality {
     virtual std::optional<protocol::MapGetReply> mapReply() const = 0;
     // Another modality's map became current: drops this one's map and missions.
     virtual void clearMap() = 0;
+    // Makes `saved` (what mapReply() returned before a restart) this modality's current map,
+    // with the same id and the same map.get bytes. Throws InputError when it is not this
+    // modality's map or does not parse; the map held before is then kept.
+    virtual void restoreMap(const protocol::MapGetReply& saved);
 
     // --- Missions
     // Returns whether `doc` claims this modality's mission format.
@@ -94,6 +98,8 @@ class Modality {
     virtual CommandResult uploadMission(const nlohmann::ordered_json& doc,
                                         const std::string& id) = 0;
     virtual bool hasMission(const std::string& id) const = 0;
+    // Returns the ids of the stored missions, in no particular order.
+    virtual std::vector<std::string> missionIds() const { return {}; }
     // Returns stored mission `id` as its file object (what mission.get sends back), nothing
     // when this modality does not store it.
     virtual std::optional<nlohmann::ordered_json> missionDocument(const std::string& id) const {

@@ -117,6 +117,7 @@ void RobotRuntime::makeCurrent(Modality* m) {
         if (other.get() != m)
             other->clearMap();
     current_ = m;
+    ++keptRevision_;
 }
 
 CommandResult RobotRuntime::startLearning(const std::string& modality, const std::string& mode) {
@@ -275,8 +276,56 @@ CommandResult RobotRuntime::uploadMission(const std::string& missionJson, const 
     if (const auto refused = owner->uploadMission(doc, id))
         return refused;
     ++nextMission_;
+    ++keptRevision_;
     missionId = id;
     return std::nullopt;
+}
+
+namespace {
+// The number of mission id "m<N>", 0 when it has another shape.
+int missionNumber(const std::string& id) {
+    if (id.size() < 2 || id[0] != 'm' ||
+        !std::all_of(id.begin() + 1, id.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
+        id.size() > 10)
+        return 0;
+    return std::stoi(id.substr(1));
+}
+} // namespace
+
+std::vector<std::string> RobotRuntime::missionIds() const {
+    std::vector<std::string> ids = current_ ? current_->missionIds() : std::vector<std::string>{};
+    std::sort(ids.begin(), ids.end(), [](const std::string& a, const std::string& b) {
+        return missionNumber(a) < missionNumber(b);
+    });
+    return ids;
+}
+
+void RobotRuntime::restoreMap(const std::string& name, const protocol::MapGetReply& saved) {
+    Modality* m = findModality(name);
+    if (!m)
+        throw InputError("saved state", "/modality", "no modality named \"" + name + "\"");
+    leaveCurrentMap();
+    m->restoreMap(saved); // throws before anything changed
+    makeCurrent(m);
+}
+
+void RobotRuntime::restoreMission(const std::string& id, const nlohmann::ordered_json& doc) {
+    const int number = missionNumber(id);
+    if (number == 0)
+        throw InputError("saved state", "/missions", "mission id \"" + id + "\" is not m<N>");
+    if (!current_)
+        throw InputError("saved state", "/missions",
+                         "mission " + id + ": there is no map to store it on");
+    if (missionOwner(id))
+        throw InputError("saved state", "/missions", "mission " + id + " is stored twice");
+    if (!current_->readsMission(doc))
+        throw InputError("saved state", "/missions",
+                         "mission " + id + " is not a " + std::string(current_->name()) +
+                             " mission");
+    if (const auto refused = current_->uploadMission(doc, id))
+        throw InputError("saved state", "/missions", "mission " + id + ": " + refused->message);
+    nextMission_ = std::max(nextMission_, number + 1);
+    ++keptRevision_;
 }
 
 Modality* RobotRuntime::missionOwner(const std::string& id) const {

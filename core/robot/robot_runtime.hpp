@@ -4,6 +4,8 @@
 #include "robot/robot_backend.hpp"
 #include "robot/runtime_types.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -101,6 +103,22 @@ class RobotRuntime {
     double time() const { return backend_->time(); }
     bool tourRunning() const { return tourRunning_; }
 
+    // --- What a restart keeps (robot/runtime_state.hpp writes and reads it)
+    // Counts the changes to what a restart must keep: the current map and its missions.
+    std::uint64_t keptRevision() const { return keptRevision_; }
+    // Returns the current map's stored mission ids, in the order they were uploaded.
+    std::vector<std::string> missionIds() const;
+    // The number the next uploaded mission gets ("m<N>").
+    int nextMissionNumber() const { return nextMission_; }
+    // Makes `saved` (a mapReply() before the restart) modality `name`'s current map, ending
+    // what runs. Throws InputError when no modality has that name or it refuses the map.
+    void restoreMap(const std::string& name, const protocol::MapGetReply& saved);
+    // Stores mission `doc` on the current map again under `id` (a number at least
+    // nextMissionNumber() afterwards). Throws InputError when the map refuses it.
+    void restoreMission(const std::string& id, const nlohmann::ordered_json& doc);
+    // Numbers the next uploaded mission at least `n`, so no id given before a restart returns.
+    void restoreNextMissionNumber(int n) { nextMission_ = std::max(nextMission_, n); }
+
   private:
     void finishMission(const MissionEnd& end);
     // Ends what runs on the current map (mission, learning, tour) before another replaces it.
@@ -117,6 +135,7 @@ class RobotRuntime {
     double teleopV_ = 0, teleopW_ = 0, teleopAt_ = -1e9;
     PoseEstimator estimator_;
     int nextMission_ = 1;
+    std::uint64_t keptRevision_ = 0;
     std::string activeMission_;
     int corrections_ = 0;
     double travelled_ = 0.0; // odometry distance driven, m

@@ -122,6 +122,21 @@ std::optional<protocol::MapGetReply> TopoModality::mapReply() const {
     return r;
 }
 
+void TopoModality::restoreMap(const protocol::MapGetReply& saved) {
+    if (saved.topo_map.is_null())
+        throw InputError("saved map", "", "not a topological map (topo)");
+    std::string id;
+    TopoMap map = parseTopoMap(saved.topo_map, "the saved topological map", id);
+    setMap(std::move(map), std::move(id));
+}
+
+std::vector<std::string> TopoModality::missionIds() const {
+    std::vector<std::string> ids;
+    for (const auto& [id, mission] : missions_)
+        ids.push_back(id);
+    return ids;
+}
+
 void TopoModality::clearMap() {
     map_.reset();
     mapId_.clear();

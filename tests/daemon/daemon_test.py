@@ -696,6 +696,106 @@ def case_topo_exploration():
         d.stop()
 
 
+def upload(c, doc):
+    text = json.dumps(doc)
+    return c.request("mission.upload", mission_json=text,
+                     sha256=hashlib.sha256(text.encode("utf-8")).hexdigest())["mission_id"]
+
+
+def case_state_survives_restart():
+    """--state-dir: a daemon killed without warning (SIGKILL) and started again on the same
+    directory serves the map and the missions it had, byte for byte, under the same ids; the
+    next upload gets a new id; a state file that cannot be read is kept aside and the robot
+    starts without a map, still serving."""
+    state = tempfile.mkdtemp(prefix="waymarkd-state-")
+    d = Daemon(extra=("--state-dir", state))
+    try:
+        c = d.client()
+        c.hello()
+        m = learn(c)
+        m1 = upload(c, back_mission(c, m))
+        m2 = upload(c, back_mission(c, m))
+        before_map = c.request_raw("map.get")
+        before = [c.request_raw("mission.get", mission_id=i) for i in (m1, m2)]
+        expect(os.path.exists(os.path.join(state, "robot-state.json")), "no state file written", d)
+        leftovers = [f for f in os.listdir(state) if f != "robot-state.json"]
+        expect(not leftovers, f"temporary files left in the state directory: {leftovers}", d)
+    finally:
+        d.proc.kill()  # a crash: no shutdown handler runs
+        d.proc.wait()
+    d = Daemon(extra=("--state-dir", state))
+    try:
+        expect("restored map " + m["map_id"] in d.output(), "the log does not say what it restored", d)
+        c = d.client()
+        c.hello()
+        expect(c.request("status").get("map_id") == m["map_id"], "status names another map", d)
+        expect(c.request_raw("map.get") == before_map, "map.get differs after the restart", d)
+        after = [c.request_raw("mission.get", mission_id=i) for i in (m1, m2)]
+        expect(after == before, "mission.get differs after the restart", d)
+        m3 = upload(c, back_mission(c, m))
+        expect(m3 not in (m1, m2), f"a new mission reuses an id: {m3}", d)
+        # Known and checked against the restored map (the simulated robot restarted at its start,
+        # far from the mission's first point): not unknown-mission.
+        expect_error(lambda: c.request("mission.start", mission_id=m1), "not-at-start", d)
+    finally:
+        d.stop()
+    # The file damaged (a disk error, a hand edit): kept as .bad, the robot serves without a map.
+    path = os.path.join(state, "robot-state.json")
+    with open(path, "r+") as f:
+        text = f.read()
+        f.seek(0)
+        f.write(text[: len(text) // 2])
+        f.truncate()
+    d = Daemon(extra=("--state-dir", state))
+    try:
+        expect("state unusable" in d.output() and os.path.exists(path + ".bad"),
+               "a damaged state file was not set aside", d)
+        c = d.client()
+        c.hello()
+        expect_error(lambda: c.request("map.get"), "no-map", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_config_file():
+    """--config: the file's keys run the daemon; a command-line option wins; --check-config says
+    what is wrong with a file, naming its line, and exits 2 (0 for a valid one)."""
+    tmp = tempfile.mkdtemp(prefix="waymarkd-conf-")
+    conf = os.path.join(tmp, "waymarkd.conf")
+    state = os.path.join(tmp, "state")
+    with open(conf, "w") as f:
+        f.write("# a comment\nlisten = 127.0.0.1:1\nbackend = sim\n"
+                f"sim_scenario = {os.path.abspath(ARGS.scenario)}\nstate_dir = {state}\n")
+    ok = subprocess.run([ARGS.daemon, "--check-config", "--config", conf], capture_output=True,
+                        text=True, timeout=60)
+    expect(ok.returncode == 0 and "is valid" in ok.stdout, f"valid file refused: {ok.stderr}")
+    bad_files = {
+        "listen = here\n": ":1: listen: expected HOST:PORT",
+        "lisen = 1\n": ':1: unknown key "lisen"',
+        "backend = sim\nbackend = sim\n": ':2: "backend" is given twice',
+        "backend = ros\n": ':1: backend: "ros" is not a backend',
+        "just words\n": ":1: expected key = value",
+        "listen = 192.0.2.1:7600\nsim_scenario = " + os.path.abspath(ARGS.scenario) + "\n":
+            "listening beyond loopback",
+    }
+    for text, message in bad_files.items():
+        with open(conf + ".bad", "w") as f:
+            f.write(text)
+        r = subprocess.run([ARGS.daemon, "--check-config", "--config", conf + ".bad"],
+                           capture_output=True, text=True, timeout=60)
+        expect(r.returncode == 2 and message in r.stderr,
+               f"{text!r}: expected exit 2 and {message!r}, got {r.returncode}: {r.stderr}")
+    # Run from the file; the command line's --listen (port 0, from Daemon) wins over port 1.
+    d = Daemon(extra=("--config", conf))
+    try:
+        expect(d.port != 1, "the command line did not win over the file", d)
+        expect(os.path.isdir(state), "state_dir from the file was not used", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 if __name__ == "__main__":

@@ -34,18 +34,37 @@ class Client:
         payload = json.dumps(obj).encode("utf-8")
         self.sock.sendall(struct.pack(">I", len(payload)) + payload)
 
-    def read_message(self):
-        """Returns the next message (dict), or None when the robot closed the connection."""
+    def read_payload(self):
+        """Returns the next frame's payload (bytes), or None when the robot closed."""
         while True:
             if len(self.buf) >= 4:
                 n = struct.unpack(">I", self.buf[:4])[0]
                 if len(self.buf) >= 4 + n:
                     payload, self.buf = self.buf[4:4 + n], self.buf[4 + n:]
-                    return json.loads(payload.decode("utf-8"))
+                    return payload
             chunk = self.sock.recv(65536)
             if not chunk:
                 return None
             self.buf += chunk
+
+    def read_message(self):
+        """Returns the next message (dict), or None when the robot closed the connection."""
+        payload = self.read_payload()
+        return None if payload is None else json.loads(payload.decode("utf-8"))
+
+    def request_raw(self, type_, rid=900000, **fields):
+        """Sends a request under id `rid` and returns its ok reply's frame payload, byte for
+        byte (so two sessions asking under the same id can compare what the robot sent)."""
+        self.send(dict(type=type_, id=rid, **fields))
+        while True:
+            payload = self.read_payload()
+            if payload is None:
+                raise ConnectionError("connection closed while waiting for the reply to " + type_)
+            msg = json.loads(payload.decode("utf-8"))
+            if msg.get("type") == "reply" and msg.get("re") == rid:
+                if not msg["ok"]:
+                    raise ProtocolError(msg["error"]["code"], msg["error"]["message"])
+                return payload
 
     def request(self, type_, **fields):
         """Sends a request and returns its reply's fields; raises ProtocolError on ok: false."""
