@@ -42,6 +42,8 @@ if(WAYMARK_BUILD_STUDIO)
   add_subdirectory(tools/screenshots) # the user guide's screenshots (waymark-screenshots)
 endif()
 
+add_subdirectory(packaging) # install rules, man pages and the Debian packages (CPack)
+
 if(WAYMARK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

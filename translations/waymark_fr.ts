@@ -206,6 +206,11 @@
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>Une carte de marqueurs (JSON waymark-marker-map) à afficher.</translation>
     </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="93"/>
+        <source>Exit status: 0 the studio was closed, 2 bad usage or a file that cannot be opened.</source>
+        <translation>Code de sortie : 0 le studio a été fermé, 2 mauvaise utilisation ou fichier impossible à ouvrir.</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::CodePlacementWindow</name>

@@ -206,6 +206,11 @@
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>表示するマーカーマップ（waymark-marker-map JSON）。</translation>
     </message>
+    <message>
+        <location filename="../app/studio/studio_app.cpp" line="93"/>
+        <source>Exit status: 0 the studio was closed, 2 bad usage or a file that cannot be opened.</source>
+        <translation>終了ステータス: 0 スタジオが閉じられた、2 使い方の誤りまたは開けないファイル。</translation>
+    </message>
 </context>
 <context>
     <name>waymark::studio::CodePlacementWindow</name>

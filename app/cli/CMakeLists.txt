@@ -18,4 +18,4 @@ target_link_libraries(waymark_cli_lib PUBLIC waymark_core PRIVATE waymark_code_s
 
 add_executable(waymark-cli main.cpp)
 target_link_libraries(waymark-cli PRIVATE waymark_cli_lib waymark_warnings)
-install(TARGETS waymark-cli RUNTIME DESTINATION bin)
+install(TARGETS waymark-cli RUNTIME DESTINATION bin COMPONENT tools)

@@ -11,4 +11,4 @@ target_link_libraries(waymark_robotd_lib PUBLIC waymark_sim waymark_app_common Q
 
 add_executable(waymarkd main.cpp)
 target_link_libraries(waymarkd PRIVATE waymark_robotd_lib waymark_warnings)
-install(TARGETS waymarkd RUNTIME DESTINATION bin)
+install(TARGETS waymarkd RUNTIME DESTINATION bin COMPONENT robot)

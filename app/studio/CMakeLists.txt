@@ -34,8 +34,6 @@ target_compile_definitions(waymark_studio_lib PRIVATE
 add_executable(waymark main.cpp)
 target_link_libraries(waymark PRIVATE waymark_studio_lib waymark_warnings)
 
-# Translations, embedded under :/i18n. `cmake --build . --target update_translations` runs
-# lupdate over the studio and widget sources.
 get_target_property(_studio_sources waymark_studio_lib SOURCES)
 get_target_property(_widget_sources waymark_widgets SOURCES)
 set(_lupdate_sources)
@@ -46,11 +44,14 @@ get_target_property(_code_sheet_sources waymark_code_sheet SOURCES)
 foreach(s IN LISTS _widget_sources _code_sheet_sources)
   list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/widgets/${s})
 endforeach()
+# Translations: waymark_LANG.qm next to the program in the build tree, installed under
+# <prefix>/share/waymark/translations (studio_app.cpp looks in both).
+# `cmake --build . --target update_translations` runs lupdate over the studio and widget sources.
 qt_add_translations(waymark
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/waymark_fr.ts
            ${PROJECT_SOURCE_DIR}/translations/waymark_ja.ts
-  SOURCES ${_lupdate_sources})
+  SOURCES ${_lupdate_sources}
+  QM_FILES_OUTPUT_VARIABLE _qm_files)
 
-install(TARGETS waymark RUNTIME DESTINATION bin)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/worlds ${PROJECT_SOURCE_DIR}/resources/scenarios
-        DESTINATION share/waymark)
+install(TARGETS waymark RUNTIME DESTINATION bin COMPONENT studio)
+install(FILES ${_qm_files} DESTINATION share/waymark/translations COMPONENT studio)

@@ -88,8 +88,16 @@ int runStudio(int argc, char** argv) {
         std::fprintf(stderr, "waymark: %s\n", qPrintable(parser.errorText()));
         return 2;
     }
-    if (parser.isSet(QStringLiteral("help")))
-        parser.showHelp(0);
+    if (parser.isSet(QStringLiteral("help"))) {
+        // The man page is made from this text (tools/manpages), exit status included.
+        std::fputs(qPrintable(parser.helpText() + "\n" +
+                              QApplication::translate(
+                                  "main", "Exit status: 0 the studio was closed, 2 bad usage or "
+                                          "a file that cannot be opened.") +
+                              "\n"),
+                   stdout);
+        return 0;
+    }
     if (parser.isSet(QStringLiteral("version")))
         parser.showVersion();
     bool ok = false;

@@ -48,6 +48,14 @@ void restoreRobotState(RobotRuntime& runtime, const nlohmann::ordered_json& stat
             throw InputError(source, std::string("/") + name, "missing");
         return state[name];
     };
+    // Unknown keys are errors (docs/formats.md): a misspelt key would lose what it holds.
+    const auto onlyKeys = [&](const nlohmann::ordered_json& obj, const std::string& at,
+                              std::initializer_list<const char*> keys) {
+        for (const auto& [key, value] : obj.items())
+            if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
+                throw InputError(source, at + "/" + key, "unknown key");
+    };
+    onlyKeys(state, "", {"format", "version", "modality", "next_mission", "map", "missions"});
     const auto& modality = field("modality");
     const auto& map = field("map");
     const auto& missions = field("missions");
@@ -67,6 +75,7 @@ void restoreRobotState(RobotRuntime& runtime, const nlohmann::ordered_json& stat
     }
     if (!map.is_object())
         throw InputError(source, "/map", "expected an object");
+    onlyKeys(map, "/map", {"map", "marker_map", "topo_map"});
     protocol::MapGetReply reply;
     nlohmann::ordered_json* members[] = {&reply.map, &reply.marker_map, &reply.topo_map};
     for (int k = 0; k < 3; ++k)
@@ -90,6 +99,7 @@ void restoreRobotState(RobotRuntime& runtime, const nlohmann::ordered_json& stat
         const std::string at = "/missions/" + std::to_string(i);
         if (!m.is_object() || !m.contains("id") || !m["id"].is_string() || !m.contains("mission"))
             throw InputError(source, at, "expected {\"id\": \"m<N>\", \"mission\": {...}}");
+        onlyKeys(m, at, {"id", "mission"});
         try {
             runtime.restoreMission(m["id"].get<std::string>(), m["mission"]);
         } catch (const InputError& e) {

@@ -169,6 +169,9 @@ TEST(RobotState, ADamagedDocumentIsRefusedNamingTheField) {
     s["missions"].push_back(s["missions"][0]);
     EXPECT_EQ(restoreError(s), "robot-state.json: /missions/1: mission m1 is stored twice");
     s = state;
+    s["mision"] = 1;
+    EXPECT_EQ(restoreError(s), "robot-state.json: /mision: unknown key");
+    s = state;
     s["next_mission"] = 0;
     EXPECT_EQ(restoreError(s), "robot-state.json: /next_mission: expected an integer >= 1");
 }
