@@ -33,6 +33,10 @@ target_compile_definitions(waymark_studio_lib PRIVATE
 
 add_executable(waymark main.cpp)
 target_link_libraries(waymark PRIVATE waymark_studio_lib waymark_warnings)
+# The window icon (the installed theme icon is preferred; this one serves the build tree).
+qt_add_resources(waymark studio_icon PREFIX /icons BASE ${PROJECT_SOURCE_DIR}/packaging/icons
+  FILES ${PROJECT_SOURCE_DIR}/packaging/icons/io.waymark.Studio-256.png
+        ${PROJECT_SOURCE_DIR}/packaging/icons/io.waymark.Studio-48.png)
 
 get_target_property(_studio_sources waymark_studio_lib SOURCES)
 get_target_property(_widget_sources waymark_widgets SOURCES)

@@ -10,6 +10,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
+#include <QIcon>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QTimer>
@@ -23,6 +24,11 @@ int runStudio(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Waymark"));
     QApplication::setApplicationName(QStringLiteral("waymark"));
+    // The desktop entry (packaging/desktop) and its icon: window managers match them by name.
+    QGuiApplication::setDesktopFileName(QStringLiteral("io.waymark.Studio"));
+    QIcon icon(QStringLiteral(":/icons/io.waymark.Studio-256.png"));
+    icon.addFile(QStringLiteral(":/icons/io.waymark.Studio-48.png"));
+    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("io.waymark.Studio"), icon));
     // --version prints "waymark 0.1.0 (git …)": the name comes from the application name.
     QApplication::setApplicationVersion(waymark::app::projectVersion() + " (git " +
                                         waymark::app::gitCommit() + ")");
