@@ -17,4 +17,8 @@ double codeViewAngle(const Eigen::Vector2d& code_from_viewer, double face_yaw) {
     return angleDiff(std::atan2(-code_from_viewer.y(), -code_from_viewer.x()), face_yaw);
 }
 
+double mirroredFaceYaw(const Eigen::Vector2d& code_from_viewer, double face_yaw) {
+    return wrapAngle(face_yaw + 2.0 * codeViewAngle(code_from_viewer, face_yaw));
+}
+
 } // namespace waymark

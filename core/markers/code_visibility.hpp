@@ -23,4 +23,10 @@ CodeVisibility visibilityForCodeSize(double size_m);
 // viewer (same frame as the yaw); 0 when the viewer is at the code.
 double codeViewAngle(const Eigen::Vector2d& code_from_viewer, double face_yaw);
 
+// Returns the face direction of a code's mirror pose: the face turned to the other side of the
+// line of sight, by twice the view angle. A small code seen at its own height has this second
+// planar (IPPE) solution almost as good as the true one, and noise makes it win in some views;
+// positions are the same under both.
+double mirroredFaceYaw(const Eigen::Vector2d& code_from_viewer, double face_yaw);
+
 } // namespace waymark

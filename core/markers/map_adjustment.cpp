@@ -1,9 +1,11 @@
 #include "markers/map_adjustment.hpp"
 
 #include "geometry/angles.hpp"
+#include "markers/code_visibility.hpp"
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -39,11 +41,56 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
     for (const auto& [label, k] : codeIndex)
         code[size_t(k)] = map.codes.at(label).pose;
 
+    // Each code's face starts where most of its measurements agree. Every measurement holds
+    // the true face as one of its two solutions (as measured or mirrored); the mirrors differ
+    // from point to point (by twice each view angle), so the face most of them share is the
+    // true one. The nearest point's face, the tree's start, may be a mirror: the max-mixture
+    // below would then keep the mirror and pull the other points' rotations toward it.
+    {
+        std::vector<std::vector<double>> faces(static_cast<size_t>(nc));
+        for (size_t i = 0; i < points.size(); ++i)
+            for (const MappedCode& m : points[i]->codes)
+                if (const auto ci = codeIndex.find(m.label); ci != codeIndex.end()) {
+                    auto& f = faces[size_t(ci->second)];
+                    f.push_back(wrapAngle(pose[i].theta + m.pose.theta));
+                    f.push_back(wrapAngle(pose[i].theta + mirroredFaceYaw(m.pose.t, m.pose.theta)));
+                }
+        for (int k = 0; k < nc; ++k) {
+            const auto& f = faces[size_t(k)]; // pairs: measured, mirrored
+            int bestSupport = -1;
+            double bestFace = code[size_t(k)].theta;
+            for (const double candidate : f) {
+                int support = 0;
+                double sx = 0.0, sy = 0.0;
+                for (size_t j = 0; j + 1 < f.size(); j += 2) {
+                    const double a = std::abs(angleDiff(f[j], candidate));
+                    const double b = std::abs(angleDiff(f[j + 1], candidate));
+                    const double near = a <= b ? f[j] : f[j + 1];
+                    if (std::min(a, b) <= p.face_agreement_rad) {
+                        ++support;
+                        sx += std::cos(near), sy += std::sin(near);
+                    }
+                }
+                if (support > bestSupport) {
+                    bestSupport = support;
+                    bestFace = std::atan2(sy, sx);
+                }
+            }
+            code[size_t(k)].theta = bestFace;
+        }
+    }
+
+    // The face misfit takes whichever of the measured face and its mirror (code_visibility) is
+    // nearer the code's current face: a mirrored measurement is then a good one of the other
+    // solution, not a 2x-view-angle pull (max-mixture; both have the same Jacobian).
     auto misfit = [&](size_t i, const MappedCode& m, int k, Eigen::Vector3d& r) {
         const Pose2& at = pose[i];
         const Eigen::Vector2d pos = at.rotation() * m.pose.t + at.t;
         r.head<2>() = pos - code[size_t(k)].t;
-        r(2) = wrapAngle(at.theta + m.pose.theta - code[size_t(k)].theta);
+        const double face = wrapAngle(at.theta + m.pose.theta - code[size_t(k)].theta);
+        const double mirror =
+            wrapAngle(at.theta + mirroredFaceYaw(m.pose.t, m.pose.theta) - code[size_t(k)].theta);
+        r(2) = std::abs(mirror) < std::abs(face) ? mirror : face;
     };
     // The information of one measurement in the map frame: along and across its line of sight
     // from point i, then the face direction.
@@ -56,7 +103,15 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
         const Eigen::Vector2d v(-u.y(), u.x());
         Eigen::Matrix3d w = Eigen::Matrix3d::Zero();
         w.topLeftCorner<2, 2>() = u * u.transpose() / (sr * sr) + v * v.transpose() / (sl * sl);
-        w(2, 2) = 1.0 / (p.angle_sd_rad * p.angle_sd_rad);
+        // A face seen head-on from afar is the least certain (a planar pose's tilt shows only
+        // in second order there): on the three supervised samples' 198 reads, head-on (within
+        // 3 deg) 1.0 deg RMS nearer than 1.8 m, 3.5 deg at 1.8-2.4 m, 5.4 deg beyond; from
+        // 8 deg on, 0.4-1.5 deg at any distance.
+        const double view = std::abs(codeViewAngle(m.pose.t, m.pose.theta));
+        const double sa = p.angle_sd_rad + p.frontal_angle_sd_rad *
+                                               std::exp(-view / p.frontal_view_rad) *
+                                               std::clamp(d - p.frontal_from_m, 0.0, 1.5);
+        w(2, 2) = 1.0 / (sa * sa);
         return w;
     };
 

@@ -11,10 +11,14 @@ namespace waymark {
 // across it (a small code's range comes from its apparent size, its bearing from where it is in
 // the image); the face direction is the least certain part of a code's pose.
 struct MapAdjustmentParams {
-    double position_sd_m = 0.004;    // at the point
-    double range_sd_per_m = 0.012;   // along the line of sight, more per metre of distance
-    double lateral_sd_per_m = 0.004; // across it
-    double angle_sd_rad = 0.04;      // the face direction
+    double position_sd_m = 0.004;      // at the point
+    double range_sd_per_m = 0.012;     // along the line of sight, more per metre of distance
+    double lateral_sd_per_m = 0.004;   // across it
+    double angle_sd_rad = 0.04;        // the face direction, seen obliquely
+    double frontal_angle_sd_rad = 0.2; // more per metre beyond frontal_from_m (at most 1.5 m)
+    double frontal_from_m = 1.5;       // for a face seen head-on from farther than this,
+    double frontal_view_rad = 0.15;    // fading as the view turns from head-on (e-fold)
+    double face_agreement_rad = 0.06;  // two measured faces this close are of one solution
     int max_iterations = 20;
     double tolerance = 1e-9; // stop when the step's squared norm is below
 };

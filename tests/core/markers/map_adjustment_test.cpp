@@ -2,6 +2,7 @@
 // exact measurements, and nearer the truth on noisy ones.
 #include "synthetic_marker_world.hpp"
 
+#include "markers/code_visibility.hpp"
 #include "markers/global_map.hpp"
 #include "markers/map_adjustment.hpp"
 
@@ -134,4 +135,60 @@ TEST(MapAdjustment, NoisyCorridorIsNearerTheTruthThanTheTree) {
     // Measured (40 trials, 8 points, 11 codes, 16 m): tree 16 cm RMS, least squares 2.7 cm.
     EXPECT_LT(lsq, 0.6 * tree) << "tree " << tree << " m, least squares " << lsq << " m";
     EXPECT_GE(better, trials * 9 / 10);
+}
+
+TEST(MapAdjustment, AMirroredFaceIsReadAsTheMirror) {
+    // Exact local maps of the corridor but one: P3 reads c3's face as its mirror (the face
+    // turned to the other side of the line of sight, 2 x the view angle off), as a small code
+    // seen near its own height does in some views. P3 is the point nearest c3, so the tree
+    // starts c3 at the mirror. The adjustment recognises the mirror and leaves the map exact;
+    // read as measured, the mirror bends the map (8 mm RMS over the codes here, and more where
+    // one code is all that joins two rooms).
+    const auto world = straightCorridorCodes();
+    const auto at = straightCorridorPoints();
+    std::mt19937 rng(1);
+    auto maps = noisyMaps(world, at, rng, 0.0);
+    double turned = 0.0;
+    for (MappedCode& c : maps[2].codes)
+        if (c.label == "c3") {
+            const double mirror = mirroredFaceYaw(c.pose.t, c.pose.theta);
+            turned = std::abs(std::remainder(mirror - c.pose.theta, 2 * kPi));
+            c.pose.theta = mirror;
+        }
+    ASSERT_GT(turned, 0.5); // seen 15+ degrees off its face: the mirror is far off
+    const auto g = assembleGlobalMaps(maps);
+    ASSERT_EQ(g.size(), 1u);
+    EXPECT_LT(codeError(g[0], world), 1e-6);
+    const Pose2 root = at[0].inverse();
+    for (size_t i = 0; i < at.size(); ++i) {
+        const Pose2 want = root * at[i];
+        const Pose2 got = g[0].observation_points.at("P" + std::to_string(i + 1));
+        EXPECT_NEAR((got.t - want.t).norm(), 0.0, 1e-6) << "P" << i + 1;
+    }
+}
+
+TEST(MapAdjustment, AHeadOnFaceWeighsLessThanAnObliqueOne) {
+    // P1 and P2 both read A and B; P2 sees A straight on from 2 m and reads its face 3 degrees off
+    // (what head-on reads do: 1-8 deg RMS on the samples), every other read exact. The
+    // oblique faces and the positions hold P2; the head-on face barely turns it.
+    const std::vector<WorldCode> world = {{"A", Pose2(2.0, 1.2, -kPi / 2)},
+                                          {"B", Pose2(0.5, 1.2, -kPi / 2)}};
+    LocalMap p1 = localMapFromWorld("P1", Pose2(-0.5, 0.0, 0.0), world, 5.0, 1.5);
+    LocalMap p2 = localMapFromWorld("P2", Pose2(2.0, -0.8, 0.0), world, 5.0, 1.5);
+    ASSERT_EQ(p1.codes.size(), 2u);
+    ASSERT_EQ(p2.codes.size(), 2u);
+    for (MappedCode& c : p2.codes)
+        if (c.label == "A")
+            c.pose.theta += 3.0 * kPi / 180;
+    const auto head_on = assembleGlobalMaps({p1, p2});
+    MapAdjustmentParams uniform;
+    uniform.frontal_angle_sd_rad = 0.0;
+    // The same adjustment with every face trusted alike, from the same start.
+    auto alike = assembleGlobalMaps({p1, p2}, GlobalMapMethod::SpanningTree);
+    adjustGlobalMap(alike[0], {p1, p2}, uniform);
+    const double want = (Pose2(-0.5, 0.0, 0.0).inverse() * Pose2(2.0, -0.8, 0.0)).theta;
+    const double err = std::abs(head_on[0].observation_points.at("P2").theta - want);
+    const double errAlike = std::abs(alike[0].observation_points.at("P2").theta - want);
+    EXPECT_LT(err, 0.5 * errAlike)
+        << "head-on weighed less: " << err << " rad, alike " << errAlike << " rad";
 }
