@@ -162,6 +162,7 @@ waymark_core_layer(eval
     eval/learning_evaluation.cpp
     eval/learning_run.cpp
     eval/markers_scenario_runner.cpp
+    eval/shortest_walk.cpp
     eval/route_drive.cpp
     eval/route_from_via.cpp
     eval/scenario_runner.cpp

@@ -1,6 +1,7 @@
 #include "eval/markers_scenario_runner.hpp"
 
 #include "base/sha256.hpp"
+#include "eval/shortest_walk.hpp"
 #include "markers/marker_mission.hpp"
 #include "markers/marker_navigation.hpp"
 #include "protocol/learn_events.hpp"
@@ -333,12 +334,23 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
 
     // --- Tasks.
     Json tasks = Json::array();
+    // The building as a robot walks it: each task's theoretical path goes through its doors.
+    std::optional<PlacementSite> site;
+    if (!spec.tasks.empty()) {
+        try {
+            site = placementSiteFor(scenario.world);
+        } catch (const std::invalid_argument&) {
+            // A world without nodes in free space: no walk to compare with.
+        }
+    }
     for (size_t ti = 0; ti < spec.tasks.size(); ++ti) {
         const MarkersTask& task = spec.tasks[ti];
         Json runs = Json::array();
         size_t gi = 0;
         const GlobalMap* map = mapForGoal(out.map, align, task.to, gi);
         const double straight = (task.to - task.from.t).norm();
+        const std::optional<double> walk =
+            site ? shortestWalk(*site, task.from.t, task.to) : std::nullopt;
         for (size_t wi = 0; wi < spec.robot.wear.size(); ++wi) {
             const MarkersWearSpec& w = spec.robot.wear[wi];
             for (int run = 1; run <= task.runs_per_robot; ++run) {
@@ -378,6 +390,8 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                 r["duration_s"] = drive.duration_s;
                 r["path_error_pct"] =
                     straight > 0 ? 100.0 * (res.estimated_path_m - straight) / straight : 0.0;
+                if (walk && *walk > 0)
+                    r["detour_pct"] = 100.0 * (res.estimated_path_m - *walk) / *walk;
                 r["pose_estimates"] = res.estimates.size();
                 r["moves"] = res.moves;
                 r["sweeps"] = res.sweeps;
@@ -400,7 +414,11 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                 runs.push_back(r);
             }
         }
-        tasks.push_back({{"name", task.name}, {"straight_m", straight}, {"runs", runs}});
+        Json t{{"name", task.name}, {"straight_m", straight}};
+        if (walk)
+            t["shortest_walk_m"] = *walk;
+        t["runs"] = runs;
+        tasks.push_back(t);
     }
     report["tasks"] = tasks;
     return out;
@@ -440,6 +458,21 @@ std::string markersSummary(const nlohmann::ordered_json& report) {
         std::snprintf(line, sizeof line, "  %-10s      %d/%zu      %12.2f  %14.2f\n", "avg.",
                       reached, t["runs"].size(), mean(d), mean(e));
         s << line;
+        // Path error is against the straight line (paper Table I); through rooms that runs
+        // through walls, so the detour over the shortest walk through the doors says more.
+        if (t.contains("shortest_walk_m") &&
+            std::abs(t["shortest_walk_m"].get<double>() - t["straight_m"].get<double>()) > 0.01) {
+            std::vector<double> detours;
+            for (const auto& r : t["runs"])
+                if (r.contains("detour_pct"))
+                    detours.push_back(r["detour_pct"].get<double>());
+            std::snprintf(line, sizeof line,
+                          "  shortest walk through the doors %.2f m (straight %.2f m): mean "
+                          "detour %.2f %%\n",
+                          t["shortest_walk_m"].get<double>(), t["straight_m"].get<double>(),
+                          mean(detours));
+            s << line;
+        }
     }
     return s.str();
 }
