@@ -35,8 +35,12 @@ install(FILES copyright DESTINATION share/doc/waymark-tools COMPONENT tools)
 
 # --- waymark-robot: the service and its simulated robot (the tsukuba sample, its world beside
 # it, so the package needs no other).
-file(READ ${PROJECT_SOURCE_DIR}/resources/scenarios/tsukuba.scenario.json _sim)
-string(REPLACE "\"../worlds/tsukuba.world.json\"" "\"tsukuba.world.json\"" _sim "${_sim}")
+file(READ ${PROJECT_SOURCE_DIR}/resources/scenarios/tsukuba.scenario.json _sim_source)
+string(REPLACE "\"../worlds/tsukuba.world.json\"" "\"tsukuba.world.json\"" _sim "${_sim_source}")
+if(_sim STREQUAL _sim_source)
+  message(FATAL_ERROR "packaging: tsukuba.scenario.json no longer names ../worlds/tsukuba.world.json; "
+                      "update the robot package's copy")
+endif()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sim.scenario.json "${_sim}")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sim.scenario.json
               ${PROJECT_SOURCE_DIR}/resources/worlds/tsukuba.world.json

@@ -106,8 +106,9 @@ std::optional<DaemonOptions> parseDaemonOptions(const QStringList& arguments, QS
                                     "F");
     const QCommandLineOption checkConfig(
         "check-config",
-        "Validate the configuration (the --config file, else /etc/waymark/waymarkd.conf, and "
-        "the options) and the scenario it names, print the result and exit.");
+        "Validate the configuration (the --config file, else /etc/waymark/waymarkd.conf unless "
+        "--sim is given, and the options) and the scenario it names, print the result and "
+        "exit.");
     const QCommandLineOption sim("sim", "Simulate the robot of SCENARIO (a waymark-scenario file).",
                                  "SCENARIO");
     const QCommandLineOption listen("listen",
@@ -149,8 +150,10 @@ std::optional<DaemonOptions> parseDaemonOptions(const QStringList& arguments, QS
     }
     DaemonOptions o;
     o.checkConfig = parser.isSet(checkConfig);
+    // --check-config alone checks the service's file; with --sim it checks the command line.
+    const bool serviceFile = o.checkConfig && !parser.isSet(sim);
     o.configFile = parser.isSet(config) ? parser.value(config)
-                   : o.checkConfig      ? QString::fromLatin1(kDefaultConfigFile)
+                   : serviceFile        ? QString::fromLatin1(kDefaultConfigFile)
                                         : QString();
     if (!o.configFile.isEmpty() &&
         !applyConfig(o, o.configFile, dataDir.isEmpty() ? installedDataDir() : dataDir, error))

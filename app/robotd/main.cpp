@@ -27,10 +27,15 @@ int checkConfig(const waymark::robotd::DaemonOptions& o) {
                          qPrintable(from), qPrintable(o.stateDir));
             return 2;
         }
-        state = o.stateDir + (dir.exists() ? (dir.isWritable() ? QString()
-                                                               : " (not writable by "
-                                                                 "this user)")
-                                           : QStringLiteral(" (created at start)"));
+        if (dir.exists() && !dir.isWritable()) {
+            std::fprintf(stderr,
+                         "waymarkd: %s: state_dir %s is not writable by this user (the service "
+                         "runs as waymark; under ProtectSystem=strict a directory other than "
+                         "/var/lib/waymark needs a ReadWritePaths= drop-in)\n",
+                         qPrintable(from), qPrintable(o.stateDir));
+            return 2;
+        }
+        state = o.stateDir + (dir.exists() ? QString() : QStringLiteral(" (created at start)"));
     }
     std::printf("waymarkd: %s is valid\n  listen    %s:%u (%s)\n  backend   sim, %s\n  speed     "
                 "x%g\n  state     %s\n",
@@ -84,11 +89,20 @@ int main(int argc, char** argv) {
     } catch (const InputError& e) {
         // A robot that cannot read its state still serves: it starts without a map and keeps
         // the file for a person to look at.
-        restored = QString("state unusable, the robot starts without a map (kept as %1): %2")
-                       .arg(state.setAside(), e.what());
+        const QString kept = state.setAside();
         runtime = makeRuntime();
-        state = robotd::StateStore(options->stateDir);
-        state.restore(*runtime);
+        if (kept.isEmpty()) {
+            // Not even renamed: keep nothing rather than overwrite what a person must read.
+            restored = QString("state unusable and not movable, the robot starts without a map "
+                               "and keeps nothing this run: %1")
+                           .arg(e.what());
+            state = robotd::StateStore();
+        } else {
+            restored = QString("state unusable, the robot starts without a map (kept as %1): %2")
+                           .arg(kept, e.what());
+            state = robotd::StateStore(options->stateDir);
+            state.restore(*runtime); // no file now: nothing to throw
+        }
     }
     robotd::RobotServer server(std::move(runtime), *options, std::move(state));
     if (!restored.isEmpty())

@@ -39,15 +39,14 @@ QString StateStore::restore(RobotRuntime& runtime) {
     restoreRobotState(runtime, state, path.toStdString());
     kept_ = runtime.keptRevision();
     return "state " + path + ": restored map " + QString::fromStdString(runtime.mapId()) + " (" +
-           QString::fromStdString(runtime.modality()) + ") and " +
+           QString::fromStdString(runtime.currentModality()) + ") and " +
            QString::number(runtime.missionIds().size()) + " mission(s)";
 }
 
 QString StateStore::setAside() const {
     const QString bad = filePath() + ".bad";
     QFile::remove(bad);
-    QFile::rename(filePath(), bad);
-    return bad;
+    return QFile::rename(filePath(), bad) ? bad : QString();
 }
 
 QString StateStore::keep(const RobotRuntime& runtime) {

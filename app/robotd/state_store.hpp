@@ -27,7 +27,7 @@ class StateStore {
     // the file exists but cannot be used (the runtime may then hold part of it).
     QString restore(RobotRuntime& runtime);
     // Renames an unusable file to robot-state.json.bad, so it is kept for a person to read
-    // and the next write does not replace it; returns the new name.
+    // and the next write does not replace it; returns the new name, empty when it cannot.
     QString setAside() const;
     // Writes the runtime's state when it changed since the last write or restore. Returns
     // an error message (the disk is full, the directory went away), empty when all is kept.

@@ -95,6 +95,8 @@ class RobotRuntime {
     std::string mapId() const;
     // The modality being learned, or of the current map when not learning; empty: none.
     std::string modality() const;
+    // The modality of the current map (also while another is learned); empty: no map.
+    std::string currentModality() const { return current_ ? std::string(current_->name()) : ""; }
     // Whether the robot stands still for a learning step (a head sweep).
     bool sweeping() const;
     std::vector<RuntimeEvent> takeEvents();

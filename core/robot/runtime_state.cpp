@@ -20,7 +20,7 @@ nlohmann::ordered_json robotStateToJson(const RobotRuntime& runtime) {
     j["format"] = kFormat;
     j["version"] = kVersion;
     const auto reply = runtime.mapReply();
-    j["modality"] = reply ? runtime.modality() : std::string();
+    j["modality"] = reply ? runtime.currentModality() : std::string();
     j["next_mission"] = runtime.nextMissionNumber();
     nlohmann::ordered_json map = nlohmann::ordered_json::object();
     if (reply) {

@@ -127,6 +127,10 @@ void TopoModality::restoreMap(const protocol::MapGetReply& saved) {
         throw InputError("saved map", "", "not a topological map (topo)");
     std::string id;
     TopoMap map = parseTopoMap(saved.topo_map, "the saved topological map", id);
+    // The next map learned must not take the restored one's id ("topo-N").
+    if (id.rfind("topo-", 0) == 0 && id.size() > 5 && id.size() < 15 &&
+        std::all_of(id.begin() + 5, id.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        mapCount_ = std::max(mapCount_, std::stoi(id.substr(5)));
     setMap(std::move(map), std::move(id));
 }
 

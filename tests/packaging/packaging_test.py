@@ -82,7 +82,9 @@ def check_package(name, deb):
     for path in contents(deb):
         if path.endswith("/"):
             continue
-        check(path.startswith(ALLOWED[name]), f"{name}: {path} is outside its places")
+        # An entry ending in "/" is a directory the package fills; any other names one file.
+        allowed = any(path.startswith(a) if a.endswith("/") else path == a for a in ALLOWED[name])
+        check(allowed, f"{name}: {path} is outside its places")
         check("/usr/local" not in path and "/build/" not in path, f"{name}: {path}")
     text = run(["dpkg-deb", "-I", deb]).stdout
     if name == "waymark-robot":
@@ -183,6 +185,12 @@ def main():
             check_package(name, deb)
             run(["dpkg-deb", "-x", deb, root])
         check_installed(root)
+        # The robot package alone: its configuration needs nothing from the others.
+        robot = os.path.join(tmp, "robot-only")
+        run(["dpkg-deb", "-x", debs["waymark-robot"], robot])
+        r = run([os.path.join(robot, "usr/bin/waymarkd"), "--check-config", "--config",
+                 os.path.join(robot, "etc/waymark/waymarkd.conf")], ok=(0, 2))
+        check(r.returncode == 0, f"waymark-robot alone: check-config: {r.stdout}{r.stderr}")
         for name, deb in sorted(debs.items()):
             print(f"{os.path.basename(deb)}  {os.path.getsize(deb)} bytes, "
                   f"installed {field(deb, 'Installed-Size')} KiB")

@@ -134,6 +134,29 @@ TEST(RobotState, ATopologicalMapComesBackWithItsId) {
     EXPECT_EQ(back->mapId(), "topo-1234");
 }
 
+TEST(RobotState, WhileAnotherModalityLearnsTheCurrentMapIsKept) {
+    // The robot holds a lights map and learns markers: a lights mission accepted now is kept
+    // with the lights map it belongs to, not under the modality being learned.
+    auto rt = runtime();
+    const RobotMap map = loadRobotMap(WAYMARK_SOURCE_DIR "/tests/data/golden/robot-map.json");
+    rt->installMap<LightsModality>(map);
+    ASSERT_FALSE(rt->startLearning("markers"));
+    ASSERT_EQ(rt->modality(), "markers");
+    const Eigen::Vector2d l = map.lights.front().pose.t;
+    upload(*rt, {{"format", "waymark-mission"},
+                 {"version", 1},
+                 {"map_id", map.map_id},
+                 {"name", "leg"},
+                 {"steps",
+                  {{{"kind", "segment"}, {"from", {l.x() + 1, l.y()}}, {"to", {l.x(), l.y()}}}}}});
+    const auto state = robotStateToJson(*rt);
+    EXPECT_EQ(state["modality"], "lights");
+    auto back = runtime();
+    restoreRobotState(*back, state, "state");
+    EXPECT_EQ(back->mapId(), map.map_id);
+    EXPECT_EQ(back->missionIds(), (std::vector<std::string>{"m1"}));
+}
+
 TEST(RobotState, NoMapIsKeptAsNoMap) {
     auto rt = runtime();
     const auto state = robotStateToJson(*rt);
