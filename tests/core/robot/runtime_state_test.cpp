@@ -42,6 +42,16 @@ std::string upload(RobotRuntime& rt, const nlohmann::ordered_json& doc) {
     return id;
 }
 
+// A lights mission of one segment from 1 m east of `p` to `p` on `map`.
+nlohmann::ordered_json legTo(const RobotMap& map, const Eigen::Vector2d& p) {
+    return {
+        {"format", "waymark-mission"},
+        {"version", 1},
+        {"map_id", map.map_id},
+        {"name", "leg"},
+        {"steps", {{{"kind", "segment"}, {"from", {p.x() + 1, p.y()}}, {"to", {p.x(), p.y()}}}}}};
+}
+
 std::string missionText(const RobotRuntime& rt, const std::string& id) {
     std::string text;
     EXPECT_FALSE(rt.missionText(id, text));
@@ -80,13 +90,7 @@ nlohmann::ordered_json lightsState() {
     auto rt = runtime();
     const RobotMap map = loadRobotMap(WAYMARK_SOURCE_DIR "/tests/data/golden/robot-map.json");
     rt->installMap<LightsModality>(map);
-    const Eigen::Vector2d l = map.lights.front().pose.t;
-    upload(*rt, {{"format", "waymark-mission"},
-                 {"version", 1},
-                 {"map_id", map.map_id},
-                 {"name", "to the first light"},
-                 {"steps",
-                  {{{"kind", "segment"}, {"from", {l.x() + 1, l.y()}}, {"to", {l.x(), l.y()}}}}}});
+    upload(*rt, legTo(map, map.lights.front().pose.t));
     return robotStateToJson(*rt);
 }
 
@@ -97,13 +101,7 @@ TEST(RobotState, ALightsMapAndItsMissionsComeBackByteForByte) {
     const RobotMap map = loadRobotMap(WAYMARK_SOURCE_DIR "/tests/data/golden/robot-map.json");
     rt->installMap<LightsModality>(map);
     for (const Eigen::Vector2d& p : {map.lights.front().pose.t, map.lights.back().pose.t})
-        upload(*rt,
-               {{"format", "waymark-mission"},
-                {"version", 1},
-                {"map_id", map.map_id},
-                {"name", "leg"},
-                {"steps",
-                 {{{"kind", "segment"}, {"from", {p.x() + 0.5, p.y()}}, {"to", {p.x(), p.y()}}}}}});
+        upload(*rt, legTo(map, p));
     ASSERT_EQ(rt->missionIds(), (std::vector<std::string>{"m1", "m2"}));
     auto back = restarted(*rt);
     // The next upload is numbered after the restored ones.
@@ -142,13 +140,7 @@ TEST(RobotState, WhileAnotherModalityLearnsTheCurrentMapIsKept) {
     rt->installMap<LightsModality>(map);
     ASSERT_FALSE(rt->startLearning("markers"));
     ASSERT_EQ(rt->modality(), "markers");
-    const Eigen::Vector2d l = map.lights.front().pose.t;
-    upload(*rt, {{"format", "waymark-mission"},
-                 {"version", 1},
-                 {"map_id", map.map_id},
-                 {"name", "leg"},
-                 {"steps",
-                  {{{"kind", "segment"}, {"from", {l.x() + 1, l.y()}}, {"to", {l.x(), l.y()}}}}}});
+    upload(*rt, legTo(map, map.lights.front().pose.t));
     const auto state = robotStateToJson(*rt);
     EXPECT_EQ(state["modality"], "lights");
     auto back = runtime();
