@@ -107,13 +107,6 @@ void LightsModality::restoreMap(const protocol::MapGetReply& saved) {
     setMap(parseRobotMap(saved.map, "the saved robot map"));
 }
 
-std::vector<std::string> LightsModality::missionIds() const {
-    std::vector<std::string> ids;
-    for (const auto& [id, mission] : missions_)
-        ids.push_back(id);
-    return ids;
-}
-
 void LightsModality::clearMap() {
     map_.reset();
     missions_.clear();

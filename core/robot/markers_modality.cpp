@@ -459,13 +459,6 @@ void MarkersModality::restoreMap(const protocol::MapGetReply& saved) {
     setMap(parseMarkerMap(saved.marker_map, "the saved marker map"));
 }
 
-std::vector<std::string> MarkersModality::missionIds() const {
-    std::vector<std::string> ids;
-    for (const auto& [id, mission] : missions_)
-        ids.push_back(id);
-    return ids;
-}
-
 void MarkersModality::clearMap() {
     map_.reset();
     missions_.clear();

@@ -15,6 +15,14 @@
 
 namespace waymark {
 
+// Returns the keys of a modality's mission store (std::map from mission id), for missionIds().
+template <class Map> std::vector<std::string> missionKeys(const Map& missions) {
+    std::vector<std::string> ids;
+    for (const auto& entry : missions)
+        ids.push_back(entry.first);
+    return ids;
+}
+
 // What a modality uses of the runtime that hosts it: the robot, the settings, the shared pose
 // estimate, the odometry distance, the mission's correction count and the event stream. The
 // runtime owns all of it; a modality keeps only its own maps, learning and navigation.

@@ -134,13 +134,6 @@ void TopoModality::restoreMap(const protocol::MapGetReply& saved) {
     setMap(std::move(map), std::move(id));
 }
 
-std::vector<std::string> TopoModality::missionIds() const {
-    std::vector<std::string> ids;
-    for (const auto& [id, mission] : missions_)
-        ids.push_back(id);
-    return ids;
-}
-
 void TopoModality::clearMap() {
     map_.reset();
     mapId_.clear();
