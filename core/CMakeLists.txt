@@ -53,6 +53,7 @@ waymark_core_layer(markers
     markers/code_labels.cpp
     markers/code_placement.cpp
     markers/code_visibility.cpp
+    markers/free_space.cpp
     markers/code_pose.cpp
     markers/code_read_check.cpp
     markers/code_rectify.cpp

@@ -12,6 +12,7 @@ add_library(waymark_cli_lib STATIC
   markers_command.cpp calibrate_command.cpp
   markers_sheet_command.cpp
   markers_plan_command.cpp
+  markers_free_floor_command.cpp
 )
 target_include_directories(waymark_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_cli_lib PUBLIC waymark_core PRIVATE waymark_code_sheet waymark_app_common Qt6::Core waymark_warnings)

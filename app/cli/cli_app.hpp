@@ -39,6 +39,8 @@ int markersCommand(const std::vector<std::string>& words, Io io);
 int markersSheetCommand(const std::vector<std::string>& words, Io io);
 // `waymark-cli markers plan WORLD -o PLANNED` (plan true) and `markers coverage WORLD`.
 int markersPlanCommand(const std::vector<std::string>& words, Io io, bool plan);
+// `waymark-cli markers free-floor MAP [--image PNG]`: the floor the navigator plans over.
+int markersFreeFloorCommand(const std::vector<std::string>& words, Io io);
 // `waymark-cli calibrate IMAGES... --board 9x6 --square 0.025 -o camera.yaml`.
 int calibrateCommand(const std::vector<std::string>& words, Io io);
 

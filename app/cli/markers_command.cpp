@@ -18,6 +18,7 @@ constexpr const char* kMarkersUsage =
                                  (see 'waymark-cli markers sheet --help')
        waymark-cli markers plan WORLD.json -o PLANNED.world.json [--size M] [--max-codes N]
        waymark-cli markers coverage WORLD.json    (see 'waymark-cli markers plan --help')
+       waymark-cli markers free-floor MAP.json    (see 'waymark-cli markers free-floor --help')
 
 Reads the DataMatrix codes of each image and prints one JSON line per image, in order:
   {"image": PATH, "codes": [{"label": TEXT, "corners": [[x, y], x4]}], "ms": TIME}
@@ -119,6 +120,8 @@ int markersCommand(const std::vector<std::string>& words, Io io) {
         return detectSubcommand({words.begin() + 1, words.end()}, io);
     if (words[0] == "sheet")
         return markersSheetCommand({words.begin() + 1, words.end()}, io);
+    if (words[0] == "free-floor")
+        return markersFreeFloorCommand({words.begin() + 1, words.end()}, io);
     if (words[0] == "plan" || words[0] == "coverage")
         return markersPlanCommand({words.begin() + 1, words.end()}, io, words[0] == "plan");
     throw UsageError("unknown markers subcommand '" + words[0] + "'");

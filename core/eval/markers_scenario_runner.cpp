@@ -397,6 +397,8 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                 r["sweeps"] = res.sweeps;
                 r["rechecks"] = res.rechecks;
                 r["navigator_arrived"] = res.reached;
+                r["planned_over_free_floor"] = res.free_floor;
+                r["estimated_drift"] = res.drift;
                 const Json crossings = wallCrossings(*robot.sim, taskStart);
                 r["wall_crossings"] = crossings["count"];
                 if (crossings["count"].get<int>() > 0)

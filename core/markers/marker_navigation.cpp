@@ -69,9 +69,22 @@ std::optional<CodeToLookAt> bestCodeToLookAt(const GlobalMap& map, const Pose2& 
     return best;
 }
 
+double adaptedMoveLength(const MarkerNavParams& params, const MarkerNavContext& context,
+                         const Eigen::Vector2d& from, const Eigen::Vector2d& target) {
+    if (!params.adapt_move_length || !context.free || context.drift <= 0)
+        return params.move_length;
+    const Eigen::Vector2d dir = target - from;
+    if (dir.norm() == 0)
+        return params.move_length;
+    const Eigen::Vector2d end = from + dir.normalized() * std::min(params.move_length, dir.norm());
+    const double room = segmentClearance(*context.free, from, end) - params.body_radius_m;
+    const double lo = std::min(params.min_move_length, params.move_length);
+    return std::clamp(room / context.drift, lo, params.move_length);
+}
+
 MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2>& pose,
-                                 const Eigen::Vector2d& destination,
-                                 const MarkerNavParams& params) {
+                                 const Eigen::Vector2d& destination, const MarkerNavParams& params,
+                                 const MarkerNavContext& context) {
     MarkerNavAction a;
     if (!pose) {
         a.kind = MarkerNavActionKind::Relocalize;
@@ -85,6 +98,15 @@ MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2
     if (params.direct) {
         a.plan = MarkerPlan{};
         a.plan->target = destination;
+    } else if (const auto way = context.free ? planThroughFreeSpace(*context.free, map, pose->t,
+                                                                    destination, params.clearance_m)
+                                             : std::nullopt) {
+        a.plan = MarkerPlan{};
+        a.plan->target = way->front();
+        a.plan->over_free_floor = true;
+        for (const auto& [name, p] : map.observation_points)
+            if (p.t == way->front() && way->size() > 1)
+                a.plan->target_point = name;
     } else {
         a.plan = planMarkerPath(map, *pose, destination, params.waypoint_tolerance_m);
     }
@@ -96,7 +118,7 @@ MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2
     const Eigen::Vector2d to_target = a.plan->target - pose->t;
     const double remaining = to_target.norm();
     a.turn = remaining > 0 ? angleDiff(std::atan2(to_target.y(), to_target.x()), pose->theta) : 0;
-    a.distance = std::min(params.move_length, remaining);
+    a.distance = std::min(adaptedMoveLength(params, context, pose->t, a.plan->target), remaining);
     const double heading = wrapAngle(pose->theta + a.turn);
     a.expected_pose = Pose2(
         pose->t + a.distance * Eigen::Vector2d(std::cos(heading), std::sin(heading)), heading);
@@ -109,9 +131,12 @@ MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2
 
 MarkerNavigator::MarkerNavigator(const GlobalMap& map, const std::optional<Pose2>& start_estimate,
                                  const Eigen::Vector2d& destination, const MarkerNavParams& params,
-                                 double now)
+                                 double now, std::optional<FreeSpace> free)
     : map_(map), destination_(destination), params_(params), sweep_(sweepYaws(params)),
-      estimate_(start_estimate) {
+      estimate_(start_estimate), free_(std::move(free)), drift_(params.initial_drift),
+      driftErr2_(std::pow(params.initial_drift * params.move_length, 2)),
+      driftWalk2_(std::pow(params.move_length, 2)) {
+    result_.drift = drift_;
     if (estimate_)
         result_.estimates.push_back({0, -1, now, *estimate_, ""});
     decide();
@@ -124,6 +149,23 @@ void MarkerNavigator::record(const Pose2& pose, const std::string& label, double
 }
 
 void MarkerNavigator::accept(const MarkerFix& f, double now) {
+    // How far the walks since the last fix carried the robot from where they should have: a
+    // running mean per metre (one image's fix is off by centimetres, so one move says little).
+    if (estimate_ && walkedSinceFix_ >= 0.1) {
+        // The fix's own error (fix_noise_m) taken out: err^2 = noise^2 + (drift * walked)^2.
+        // Least squares over every walk so far, err^2 = noise^2 + (drift * walked)^2 with the
+        // initial guess as one full move: short walks, where the noise is most of the error,
+        // weigh little.
+        // A fix farther than the gate is a slip or a misread, not drift.
+        const double err = std::min((f.pose.t - estimate_->t).norm(),
+                                    params_.fix_gate_m > 0 ? params_.fix_gate_m : 1.0);
+        const double noise = params_.fix_noise_m;
+        driftErr2_ += std::max(0.0, err * err - noise * noise);
+        driftWalk2_ += walkedSinceFix_ * walkedSinceFix_;
+        drift_ = std::sqrt(driftErr2_ / driftWalk2_);
+        result_.drift = drift_;
+    }
+    walkedSinceFix_ = 0.0;
     record(f.pose, f.label, now);
     estimate_ = f.pose;
     if (phase_ != Phase::Relocalize)
@@ -158,7 +200,10 @@ void MarkerNavigator::finish(MarkerNavRequestKind kind, const std::string& failu
 }
 
 void MarkerNavigator::decide() {
-    action_ = nextMarkerAction(map_, estimate_, destination_, params_);
+    action_ = nextMarkerAction(map_, estimate_, destination_, params_,
+                               {free_ ? &*free_ : nullptr, drift_});
+    if (action_.plan && action_.plan->over_free_floor)
+        result_.free_floor = true;
     switch (action_.kind) {
     case MarkerNavActionKind::Arrived:
         if (params_.confirm_looks > 0 && !confirmed_)
@@ -177,6 +222,12 @@ void MarkerNavigator::decide() {
         request_ = {MarkerNavRequestKind::Look, sweep_[0]};
         return;
     case MarkerNavActionKind::Move:
+        // Near the destination one image's fix is as far off as the move left to make: the
+        // last steps are made from averaged fixes, or the robot dithers around the goal.
+        if (params_.confirm_looks > 0 && !confirmed_ &&
+            (estimate_->t - destination_).norm() <= params_.approach_average_m &&
+            bestCodeToLookAt(map_, *estimate_, params_))
+            return startConfirm();
         if (result_.moves >= params_.max_moves)
             return finish(MarkerNavRequestKind::Failed,
                           "gave up after " + std::to_string(result_.moves) + " moves");
@@ -211,6 +262,11 @@ void MarkerNavigator::confirmLook(const std::vector<CodeInBody>& seen, double no
     const int wanted = params_.confirm_looks;
     if (int(confirmFixes_.size()) < wanted && confirmLooks_ < wanted + 2)
         return; // the same look again
+    const bool arriving = (estimate_->t - destination_).norm() <= params_.arrival_tolerance_m;
+    if (confirmFixes_.empty() && !arriving) {
+        confirmed_ = true; // an approach step: on the estimate it had
+        return decide();
+    }
     if (confirmFixes_.empty())
         return finish(MarkerNavRequestKind::Failed,
                       "arrival not confirmed: no mapped code read in " +
@@ -228,6 +284,7 @@ void MarkerNavigator::walkDone() {
     confirmed_ = false;
     ++result_.moves;
     result_.commanded_path_m += action_.distance;
+    walkedSinceFix_ += action_.distance;
     estimate_ = action_.expected_pose; // dead reckoning until the next fix
     phase_ = Phase::LookAfterMove;
     request_ = {MarkerNavRequestKind::Look, action_.head_yaw};
@@ -279,9 +336,10 @@ void MarkerNavigator::lookResult(const std::vector<CodeInBody>& seen, double now
 
 MarkerNavResult navigateMarkers(const GlobalMap& map, const std::optional<Pose2>& start_estimate,
                                 const Eigen::Vector2d& destination, const MarkerNavParams& params,
-                                const LookFn& look, const MoveFn& move, const ClockFn& clock) {
+                                const LookFn& look, const MoveFn& move, const ClockFn& clock,
+                                std::optional<FreeSpace> free) {
     const auto now = [&] { return clock ? clock() : 0.0; };
-    MarkerNavigator nav(map, start_estimate, destination, params, now());
+    MarkerNavigator nav(map, start_estimate, destination, params, now(), std::move(free));
     while (true) {
         const MarkerNavRequest r = nav.request();
         if (r.kind == MarkerNavRequestKind::Done || r.kind == MarkerNavRequestKind::Failed)

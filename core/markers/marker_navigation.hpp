@@ -1,5 +1,6 @@
 #pragma once
 
+#include "markers/free_space.hpp"
 #include "markers/marker_localization.hpp"
 #include "markers/marker_map.hpp"
 #include "markers/marker_path.hpp"
@@ -30,6 +31,8 @@ struct MarkerNavParams {
     // averaged (one image's pose is off by centimetres); 0: the first fix within the tolerance
     // is arrival.
     int confirm_looks = 4;
+    // Within this of the destination, the next move starts from such an average too.
+    double approach_average_m = 0.4;
     // Straight to the destination, no observation-point path (a leg known to be free, such as
     // a walked passage or a line along which a code was read).
     bool direct = false;
@@ -37,6 +40,17 @@ struct MarkerNavParams {
     // second image of the same view before it is believed: one image's face yaw can be off by
     // degrees, which puts a robot 2 m from the code decimetres away. 0: no check.
     double fix_gate_m = 0.3;
+    // Over the free floor the robot's images showed (free_space.hpp), when the navigator has
+    // it: the room a walk needs on either side of its line (half the body and a margin).
+    double clearance_m = 0.25;
+    bool free_floor = true; // plan over the free floor at all (false: the point graph alone)
+    // The paper's §V: the move shortened so the drift it brings stays inside the free room
+    // beside the line (lateral room / estimated drift), never under min_move_length.
+    bool adapt_move_length = false;
+    double min_move_length = 0.2;
+    double body_radius_m = 0.15; // the lateral room is the clearance less this
+    double initial_drift = 0.1;  // drift per metre walked assumed before the first fix
+    double fix_noise_m = 0.08;   // a fix's own position error, not counted as drift
 };
 
 // The code to look at from a pose, and the head yaw that centres it.
@@ -72,11 +86,26 @@ std::vector<double> sweepYaws(const MarkerNavParams& params);
 std::optional<CodeToLookAt> bestCodeToLookAt(const GlobalMap& map, const Pose2& pose,
                                              const MarkerNavParams& params);
 
+// How the robot's surroundings and its walk are known to the planner, beyond the map.
+struct MarkerNavContext {
+    const FreeSpace* free = nullptr; // the free floor; none: the observation-point graph alone
+    double drift = 0.0;              // estimated drift per metre walked (0: not adapted)
+};
+
 // Returns the next navigation step from the current pose estimate (none: relocalize). The plan
-// is made afresh on every call (paper §III-D: tolerant to kidnapping). A move heads for the
-// plan's target, at most move_length, and names the best code for the pose after the move.
+// is made afresh on every call (paper §III-D: tolerant to kidnapping): the shortest way over
+// the free floor when the context has it and it joins the robot to the destination, else the
+// observation-point path. A move heads for the plan's target, at most move_length (shortened
+// by the drift for the room beside the line), and names the best code for the pose after it.
 MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2>& pose,
-                                 const Eigen::Vector2d& destination, const MarkerNavParams& params);
+                                 const Eigen::Vector2d& destination, const MarkerNavParams& params,
+                                 const MarkerNavContext& context = {});
+
+// The move length for a walk from `from` toward `target` (paper §V): the lateral room along
+// the first move_length of the line (clearance less the body) over the drift per metre,
+// between min_move_length and move_length; move_length without free floor or drift.
+double adaptedMoveLength(const MarkerNavParams& params, const MarkerNavContext& context,
+                         const Eigen::Vector2d& from, const Eigen::Vector2d& target);
 
 // Returns the codes the robot sees with its head at `head_yaw` (planar poses in its body frame).
 using LookFn = std::function<std::vector<CodeInBody>(double head_yaw)>;
@@ -104,7 +133,9 @@ struct MarkerNavResult {
     int looks = 0;
     int sweeps = 0; // relocalization sweeps started
     int blind_moves = 0;
-    int rechecks = 0; // fixes checked with a second image (fix_gate_m)
+    int rechecks = 0;        // fixes checked with a second image (fix_gate_m)
+    double drift = 0.0;      // the drift per metre walked estimated at the end
+    bool free_floor = false; // the moves were planned over the free floor
 };
 
 // What a MarkerNavigator wants done next.
@@ -127,10 +158,11 @@ struct MarkerNavRequest {
 class MarkerNavigator {
   public:
     // Starts navigating `map` toward `destination` (map frame); without a start estimate the
-    // first requests are a relocalization sweep. `map` must outlive the navigator.
+    // first requests are a relocalization sweep. `map` must outlive the navigator; `free`, the
+    // free floor of `map` (none: the observation-point graph alone), is kept.
     MarkerNavigator(const GlobalMap& map, const std::optional<Pose2>& start_estimate,
                     const Eigen::Vector2d& destination, const MarkerNavParams& params,
-                    double now = 0.0);
+                    double now = 0.0, std::optional<FreeSpace> free = std::nullopt);
 
     // Returns what to do next (the same request until it is answered).
     const MarkerNavRequest& request() const { return request_; }
@@ -174,6 +206,10 @@ class MarkerNavigator {
     Phase phase_ = Phase::Relocalize;
     size_t sweepIndex_ = 0;
     int blind_ = 0;
+    std::optional<FreeSpace> free_;
+    double drift_ = 0.0; // per metre walked: how far fixes land from where moves should end
+    double walkedSinceFix_ = 0.0;
+    double driftErr2_ = 0.0, driftWalk2_ = 0.0; // sums of the drift's least squares
     bool confirmed_ = false;           // the estimate is an averaged confirmation, no move since
     std::vector<Pose2> confirmFixes_;  // the confirmation's fixes so far
     int confirmLooks_ = 0;             // the confirmation's images so far
@@ -188,6 +224,7 @@ class MarkerNavigator {
 // max_blind_moves times in a row) or max_moves.
 MarkerNavResult navigateMarkers(const GlobalMap& map, const std::optional<Pose2>& start_estimate,
                                 const Eigen::Vector2d& destination, const MarkerNavParams& params,
-                                const LookFn& look, const MoveFn& move, const ClockFn& clock = {});
+                                const LookFn& look, const MoveFn& move, const ClockFn& clock = {},
+                                std::optional<FreeSpace> free = std::nullopt);
 
 } // namespace waymark

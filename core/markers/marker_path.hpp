@@ -33,6 +33,7 @@ struct MarkerPlan {
     Eigen::Vector2d target = Eigen::Vector2d::Zero(); // where to head now
     std::optional<std::string> target_point; // the observation point targeted; empty: destination
     bool turnaround_skip = false;            // the turnaround rule skipped the first waypoint
+    bool over_free_floor = false;            // planned over the free floor (free_space.hpp)
 };
 
 // Plans from `robot` to `destination` (paper §III-D): p_1 nearest the robot, p_last nearest

@@ -508,8 +508,10 @@ CommandResult MarkersModality::startMission(const std::string& id) {
         if (g.id == mission.global_map)
             navMap_ = g;
     // The humanoid localizes itself with a head sweep first: no start pose is needed.
-    navigator_ = std::make_unique<MarkerNavigator>(navMap_, std::nullopt, mission.destination,
-                                                   host_.config.markers_nav, host_.backend.time());
+    const MarkerNavParams& params = host_.config.markers_nav;
+    navigator_ = std::make_unique<MarkerNavigator>(
+        navMap_, std::nullopt, mission.destination, params, host_.backend.time(),
+        params.free_floor ? std::optional(freeSpaceOf(*map_, navMap_)) : std::nullopt);
     walkIssued_ = false;
     pose_.reset();
     startDistance_ = 0.0;

@@ -46,8 +46,11 @@ MarkersSpec parseMarkersSpec(const JsonCursor& root, const World& world) {
     MarkersRobotSpec& robot = spec.robot;
     if (const auto r = root.optionalObject("robot")) {
         r->rejectUnknownKeys({"move_length", "walk_speed", "turn_speed", "image_ms",
-                              "head_yaw_limit_deg", "code_size", "camera", "wear"});
+                              "head_yaw_limit_deg", "code_size", "camera", "wear", "free_floor",
+                              "adapt_move_length"});
         robot.move_length = r->optionalPositive("move_length", robot.move_length);
+        robot.free_floor = r->optionalBool("free_floor", robot.free_floor);
+        robot.adapt_move_length = r->optionalBool("adapt_move_length", robot.adapt_move_length);
         robot.walk_speed = r->optionalPositive("walk_speed", robot.walk_speed);
         robot.turn_speed = r->optionalPositive("turn_speed", robot.turn_speed);
         robot.image_ms = r->optionalNonNegative("image_ms", robot.image_ms);

@@ -214,3 +214,18 @@ TEST(MarkerNavigation, AnUnconfirmedArrivalFails) {
     EXPECT_FALSE(r.reached);
     EXPECT_NE(r.failure.find("arrival not confirmed"), std::string::npos) << r.failure;
 }
+
+// Within approach_average_m of the goal, one image's fix is as far off as the move left: the
+// navigator averages confirm_looks images before it moves (else it dithers about the goal).
+TEST(MarkerNavigation, TheLastStepsStartFromAveragedFixes) {
+    const GlobalMap map = corridorMap();
+    MarkerNavParams p;
+    MarkerNavigator near(map, Pose2(4.7, 0.0, 0.0), {5.0, 0.0}, p);
+    EXPECT_EQ(near.request().kind, MarkerNavRequestKind::Look);
+    MarkerNavigator far(map, Pose2(4.0, 0.0, 0.0), {5.0, 0.0}, p);
+    EXPECT_EQ(far.request().kind, MarkerNavRequestKind::Walk);
+    p.approach_average_m = 0.0;
+    MarkerNavigator off(map, Pose2(4.7, 0.0, 0.0), {5.0, 0.0}, p);
+    EXPECT_EQ(off.request().kind, MarkerNavRequestKind::Walk);
+    EXPECT_NEAR(off.request().distance, 0.3, 1e-9);
+}

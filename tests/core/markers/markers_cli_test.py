@@ -256,6 +256,41 @@ def case_plan_bad_input(cli, data):
             check(not os.path.exists(out), f"{args}: wrote {out}")
 
 
+def case_free_floor(cli, data):
+    def code(label, x, y, yaw):
+        return {"label": label, "x": x, "y": y, "yaw": yaw, "z": 0.55, "size": 0.08,
+                "corner_sd_px": 0.05, "samples": 5}
+    # Two points 2 m apart in a corridor, each reading two codes on each wall.
+    up, down = 1.5707963, -1.5707963
+    def seen(dx):
+        return [code(l, x - dx, y, yaw) for l, x, y, yaw in
+                (("N1", 0.5, 1.5, down), ("N2", 1.5, 1.5, down),
+                 ("S1", 0.5, -1.5, up), ("S2", 1.5, -1.5, up))]
+    doc = {"format": "waymark-marker-map", "version": 1, "local_maps": [
+        {"observation_point": "P", "codes": seen(0.0)},
+        {"observation_point": "Q", "codes": seen(2.0)}]}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "marker-map.json")
+        with open(path, "w") as f:
+            json.dump(doc, f)
+        image = os.path.join(tmp, "free.png")
+        code_, out, err = run(cli, "markers", "free-floor", path, "--image", image)
+        check(code_ == EXIT_OK, f"exit {code_}: {err}")
+        summary = json.loads(out)
+        check(summary["global_map"] == 0 and summary["cell_m"] == 0.05, out)
+        # The corridor between the walls, 3 m wide, is open over most of the 2 m between P and Q.
+        check(4.0 < summary["free_area_m2"] < 12.0, out)
+        check(0.8 < summary["max_clearance_m"] <= 1.5, out)
+        with open(image, "rb") as f:
+            check(f.read(8) == b"\x89PNG\r\n\x1a\n", "not a PNG")
+        for args, message in [([path, "--global-map", "7"], "no global map 7"),
+                              ([os.path.join(tmp, "missing.json")], "missing.json"),
+                              ([], "give one MARKER-MAP.json")]:
+            code_, _, err = run(cli, "markers", "free-floor", *args)
+            check(code_ == EXIT_BAD_INPUT, f"{args}: exit {code_}: {err}")
+            check(message in err, f"{args}: expected {message!r} in: {err}")
+
+
 def case_sheet_help(cli, data):
     code, out, _ = run(cli, "markers", "sheet", "--help")
     check(code == EXIT_OK, code)

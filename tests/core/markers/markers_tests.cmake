@@ -15,7 +15,8 @@ target_include_directories(markers_test PRIVATE ${CMAKE_CURRENT_LIST_DIR}
 # output and exit statuses.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 foreach(case IN ITEMS detect_json_lines detect_unreadable_image detect_help calibrate_bad_input
-                     sheet_pdf_pages sheet_bad_input sheet_help plan_world plan_bad_input)
+                     sheet_pdf_pages sheet_bad_input sheet_help plan_world plan_bad_input
+                     free_floor)
   add_test(NAME markers.cli.${case}
     COMMAND Python3::Interpreter -O ${CMAKE_CURRENT_LIST_DIR}/markers_cli_test.py
             --cli $<TARGET_FILE:waymark-cli> --data ${CMAKE_CURRENT_SOURCE_DIR}/data/markers
@@ -31,6 +32,7 @@ waymark_add_test(marker_map_test core/markers/head_geometry_test.cpp
   core/markers/marker_localization_test.cpp core/markers/marker_path_test.cpp
   core/markers/marker_navigation_test.cpp core/markers/marker_map_io_test.cpp
   core/markers/observation_sweep_test.cpp core/markers/shortest_walk_test.cpp
+  core/markers/free_space_test.cpp
   core/markers/synthetic_marker_world.cpp)
 target_include_directories(marker_map_test PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 

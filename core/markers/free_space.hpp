@@ -1,0 +1,57 @@
+#pragma once
+
+#include "markers/marker_map.hpp"
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace waymark {
+
+// The floor the robot's own images showed to be open, in a global map's frame. A code read
+// from an observation point means the line between them is clear; two codes read from one
+// point on one wall (same face, same plane) bound a triangle with that point that is clear
+// up to the wall; two nearby points that read the same codes on both sides of the line between
+// them see each other across clear floor. The union of those triangles is the floor known free;
+// everything else is treated as a wall. It is how the planner knows a room from a corridor without
+// a floor plan.
+struct FreeSpace {
+    Eigen::Vector2d origin = Eigen::Vector2d::Zero(); // map position of cell (0, 0)'s corner
+    double cell_m = 0.05;
+    cv::Mat clearance; // CV_32F, metres from each cell to the nearest cell not known free
+};
+
+struct FreeSpaceParams {
+    double cell_m = 0.05;
+    double same_wall_angle = 0.35;    // rad: two faces this parallel can be on one wall
+    double same_wall_offset_m = 0.08; // and each this close to the other's plane
+    double max_chord_m = 4.0;         // wall stretches longer than this are not assumed whole
+    double max_pair_m = 3.0;          // two points farther apart are not joined by what both saw
+};
+
+// Builds the free floor of global map `g` from what each of its observation points saw
+// (`map.local_maps`, codes placed where `g` has them). Empty clearance when `g` has no point.
+FreeSpace freeSpaceOf(const MarkerMap& map, const GlobalMap& g, const FreeSpaceParams& p = {});
+
+// Returns the clearance (m) at `p`: 0 outside the known free floor.
+double clearanceAt(const FreeSpace& f, const Eigen::Vector2d& p);
+
+// Returns the smallest clearance along the segment a-b (sampled every cell).
+double segmentClearance(const FreeSpace& f, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
+// True when a robot needing `clearance_m` can walk straight from a to b: both ends are on the
+// known free floor and every point of the segment has that clearance, or within 0.6 m of an
+// end at least `end_clearance_m` rising to it (the robot's body leaving a door point).
+bool segmentIsFree(const FreeSpace& f, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                   double clearance_m, double end_clearance_m = 0.15);
+
+// The shortest way from `from` to `to` over straight free segments (segmentIsFree) through
+// observation points of `g` (a visibility graph, Dijkstra): the corners after `from`, ending
+// with `to`. Nothing when the free floor does not join them.
+std::optional<std::vector<Eigen::Vector2d>>
+planThroughFreeSpace(const FreeSpace& f, const GlobalMap& g, const Eigen::Vector2d& from,
+                     const Eigen::Vector2d& to, double clearance_m);
+
+} // namespace waymark
