@@ -2,6 +2,9 @@
 
 #include "markers/code_visibility.hpp"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -17,6 +20,66 @@ double codeViewCost(double distance_m, double view_angle) {
     if (c < 0.1)
         return std::numeric_limits<double>::infinity();
     return distance_m / c;
+}
+
+Pose2 refinePoseFromCodes(const GlobalMap& map, const std::vector<CodeInBody>& seen,
+                          const Pose2& start, const FixNoise& noise) {
+    struct Obs {
+        Eigen::Vector2d p; // code position in the body frame, as seen
+        double yaw;        // its face yaw in the body frame, as seen
+        Pose2 q;           // its mapped pose
+        Eigen::Matrix2d wp;
+        double wa;
+    };
+    std::vector<Obs> obs;
+    for (const auto& s : seen) {
+        auto it = map.codes.find(s.label);
+        if (it == map.codes.end())
+            continue;
+        const double d = s.pose.t.norm();
+        const double view = std::abs(codeViewAngle(s.pose.t, s.pose.theta));
+        if (d == 0 || !std::isfinite(codeViewCost(d, view)))
+            continue;
+        const Eigen::Vector2d u = s.pose.t / d, v(-u.y(), u.x());
+        const double sr = noise.position_sd_m + noise.range_sd_per_m * d;
+        const double sl = noise.position_sd_m + noise.lateral_sd_per_m * d;
+        const double sa = noise.angle_sd_rad + noise.frontal_angle_sd_rad *
+                                                   std::exp(-view / noise.frontal_view_rad) *
+                                                   std::clamp(d - noise.frontal_from_m, 0.0, 1.5);
+        obs.push_back({s.pose.t, s.pose.theta, it->second.pose,
+                       u * u.transpose() / (sr * sr) + v * v.transpose() / (sl * sl),
+                       1.0 / (sa * sa)});
+    }
+    if (obs.size() < 2)
+        return start;
+    Pose2 x = start;
+    for (int iter = 0; iter < 8; ++iter) {
+        const double c = std::cos(x.theta), sn = std::sin(x.theta);
+        Eigen::Matrix2d rt;
+        rt << c, sn, -sn, c; // R(theta)^T
+        Eigen::Matrix2d drt;
+        drt << -sn, c, -c, -sn; // its derivative
+        Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d g = Eigen::Vector3d::Zero();
+        for (const Obs& o : obs) {
+            const Eigen::Vector2d rel = o.q.t - x.t;
+            const Eigen::Vector2d rp = o.p - rt * rel;
+            Eigen::Matrix<double, 2, 3> jp;
+            jp.leftCols<2>() = -rt;
+            jp.col(2) = drt * rel;
+            const double ra = angleDiff(o.yaw, wrapAngle(o.q.theta - x.theta));
+            Eigen::RowVector3d ja(0, 0, -1);
+            h += jp.transpose() * o.wp * jp + ja.transpose() * o.wa * ja;
+            g += jp.transpose() * o.wp * rp + ja.transpose() * o.wa * ra;
+        }
+        const Eigen::Vector3d step = h.ldlt().solve(g);
+        if (!step.allFinite())
+            return start;
+        x = Pose2(x.t + step.head<2>(), wrapAngle(x.theta + step(2)));
+        if (step.squaredNorm() < 1e-12)
+            break;
+    }
+    return x;
 }
 
 std::optional<MarkerFix> localizeFromCodes(const GlobalMap& map,
@@ -36,6 +99,8 @@ std::optional<MarkerFix> localizeFromCodes(const GlobalMap& map,
         best_cost = cost;
         best = MarkerFix{robotPoseFromCode(s.pose, it->second.pose), s.label, distance, view};
     }
+    if (best)
+        best->pose = refinePoseFromCodes(map, seen, best->pose);
     return best;
 }
 

@@ -31,8 +31,28 @@ Pose2 robotPoseFromCode(const Pose2& code_in_body, const Pose2& code_in_map);
 // Infinite for a code seen from behind or edge-on.
 double codeViewCost(double distance_m, double view_angle);
 
+// How far one image's code measurement is from the truth (standard deviations): position
+// noise grows with distance, faster along the line of sight than across it; the face yaw is
+// the least certain part, most of all for a face seen head-on from afar (where it flips).
+struct FixNoise {
+    double position_sd_m = 0.01;
+    double range_sd_per_m = 0.03;
+    double lateral_sd_per_m = 0.01;
+    double angle_sd_rad = 0.06;
+    double frontal_angle_sd_rad = 0.3; // more per metre beyond frontal_from_m (at most 1.5 m)
+    double frontal_from_m = 1.5;
+    double frontal_view_rad = 0.15; // fading as the view turns from head-on (e-fold)
+};
+
+// Returns the robot pose that best explains every mapped code of one image (weighted least
+// squares over their positions and face yaws, Gauss-Newton from `start`); `start` itself
+// when fewer than two codes are usable.
+Pose2 refinePoseFromCodes(const GlobalMap& map, const std::vector<CodeInBody>& seen,
+                          const Pose2& start, const FixNoise& noise = {});
+
 // Returns the robot pose from the most reliable seen code that the map holds (lowest
-// codeViewCost), or nothing when none of them is mapped or all are seen from behind.
+// codeViewCost), refined by every other mapped code of the image (refinePoseFromCodes), or
+// nothing when none of them is mapped or all are seen from behind.
 std::optional<MarkerFix> localizeFromCodes(const GlobalMap& map,
                                            const std::vector<CodeInBody>& seen);
 

@@ -53,3 +53,60 @@ TEST(MarkerLocalization, ChoosesTheMostReliableMappedCode) {
     EXPECT_EQ(localizeFromCodes(g, seen)->label, "B");
     EXPECT_FALSE(localizeFromCodes(g, {{"unmapped", Pose2(0.5, 0.0, kPi)}}));
 }
+
+namespace {
+
+// Three codes on two walls of a room.
+GlobalMap roomCodes() {
+    GlobalMap g;
+    for (const auto& [label, pose] :
+         {std::pair<std::string, Pose2>{"N1", Pose2(1.0, 3.0, -kPi / 2)},
+          {"N2", Pose2(2.2, 3.0, -kPi / 2)},
+          {"E1", Pose2(3.5, 1.5, kPi)}}) {
+        MappedCode c;
+        c.label = label;
+        c.pose = pose;
+        g.codes[label] = c;
+    }
+    return g;
+}
+
+// What a robot at `robot` sees of the map's codes, exactly (in label order).
+std::vector<CodeInBody> seenFrom(const GlobalMap& g, const Pose2& robot) {
+    std::vector<CodeInBody> seen;
+    for (const auto& [label, c] : g.codes)
+        seen.push_back({label, robot.inverse() * c.pose});
+    return seen;
+}
+
+} // namespace
+
+// Exact measurements: from a start 0.2 m and 0.1 rad off, the refinement lands on the truth.
+TEST(MarkerLocalization, RefinementFromSeveralCodesFindsTheExactPose) {
+    const GlobalMap g = roomCodes();
+    const Pose2 truth(1.5, 1.0, 0.6);
+    const Pose2 r = refinePoseFromCodes(g, seenFrom(g, truth), Pose2(1.7, 0.9, 0.5));
+    EXPECT_NEAR(r.x(), truth.x(), 1e-6);
+    EXPECT_NEAR(r.y(), truth.y(), 1e-6);
+    EXPECT_NEAR(angleDiff(r.theta, truth.theta), 0.0, 1e-6);
+    // One code alone: nothing to refine with.
+    const std::vector<CodeInBody> one{seenFrom(g, truth)[0]};
+    EXPECT_EQ(refinePoseFromCodes(g, one, Pose2(1.7, 0.9, 0.5)).x(), 1.7);
+}
+
+// The best code's face read 5 degrees off (one image, head-on from afar): its fix alone is
+// decimetres away; the other codes' positions pull the fix back to within a few centimetres.
+TEST(MarkerLocalization, OtherCodesCorrectOneMisreadFace) {
+    const GlobalMap g = roomCodes();
+    const Pose2 truth(1.6, 1.2, 1.4);
+    std::vector<CodeInBody> seen = seenFrom(g, truth);
+    // E1, nearest and most head-on, is the one a single-code fix uses.
+    ASSERT_EQ(seen[0].label, "E1");
+    seen[0].pose.theta += 5.0 * kPi / 180;
+    const Pose2 single = robotPoseFromCode(seen[0].pose, g.codes.at("E1").pose);
+    EXPECT_GT((single.t - truth.t).norm(), 0.1);
+    const auto fix = localizeFromCodes(g, seen);
+    ASSERT_TRUE(fix);
+    EXPECT_EQ(fix->label, "E1");
+    EXPECT_LT((fix->pose.t - truth.t).norm(), 0.04);
+}
