@@ -83,7 +83,7 @@ Pose2 refinePoseFromCodes(const GlobalMap& map, const std::vector<CodeInBody>& s
 }
 
 std::optional<MarkerFix> localizeFromCodes(const GlobalMap& map,
-                                           const std::vector<CodeInBody>& seen) {
+                                           const std::vector<CodeInBody>& seen, bool refine) {
     std::optional<MarkerFix> best;
     double best_cost = std::numeric_limits<double>::infinity();
     for (const auto& s : seen) {
@@ -99,7 +99,7 @@ std::optional<MarkerFix> localizeFromCodes(const GlobalMap& map,
         best_cost = cost;
         best = MarkerFix{robotPoseFromCode(s.pose, it->second.pose), s.label, distance, view};
     }
-    if (best)
+    if (best && refine)
         best->pose = refinePoseFromCodes(map, seen, best->pose);
     return best;
 }

@@ -51,9 +51,9 @@ Pose2 refinePoseFromCodes(const GlobalMap& map, const std::vector<CodeInBody>& s
                           const Pose2& start, const FixNoise& noise = {});
 
 // Returns the robot pose from the most reliable seen code that the map holds (lowest
-// codeViewCost), refined by every other mapped code of the image (refinePoseFromCodes), or
-// nothing when none of them is mapped or all are seen from behind.
+// codeViewCost), refined (with `refine`) by every other mapped code of the image
+// (refinePoseFromCodes), or nothing when none of them is mapped or all are seen from behind.
 std::optional<MarkerFix> localizeFromCodes(const GlobalMap& map,
-                                           const std::vector<CodeInBody>& seen);
+                                           const std::vector<CodeInBody>& seen, bool refine = true);
 
 } // namespace waymark

@@ -179,7 +179,7 @@ void MarkerNavigator::recheckLook(const std::vector<CodeInBody>& seen, double no
     const MarkerFix first = *suspect_;
     suspect_.reset();
     phase_ = Phase::LookAfterMove;
-    const auto second = localizeFromCodes(map_, seen);
+    const auto second = localizeFromCodes(map_, seen, params_.refine_fixes);
     const Eigen::Vector2d expected = action_.expected_pose.t;
     if (second && (second->pose.t - first.pose.t).norm() <= params_.fix_gate_m) {
         // Two images agree: the robot is where they say (slipped, pushed), their mean.
@@ -257,7 +257,7 @@ void MarkerNavigator::startConfirm() {
 void MarkerNavigator::confirmLook(const std::vector<CodeInBody>& seen, double now) {
     ++result_.looks;
     ++confirmLooks_;
-    if (const auto f = localizeFromCodes(map_, seen))
+    if (const auto f = localizeFromCodes(map_, seen, params_.refine_fixes))
         confirmFixes_.push_back(f->pose);
     const int wanted = params_.confirm_looks;
     if (int(confirmFixes_.size()) < wanted && confirmLooks_ < wanted + 2)
@@ -298,7 +298,7 @@ void MarkerNavigator::lookResult(const std::vector<CodeInBody>& seen, double now
     if (phase_ == Phase::Recheck)
         return recheckLook(seen, now);
     ++result_.looks;
-    if (const auto f = localizeFromCodes(map_, seen)) {
+    if (const auto f = localizeFromCodes(map_, seen, params_.refine_fixes)) {
         const bool afterMove = phase_ == Phase::LookAfterMove || phase_ == Phase::SweepAfterMove;
         if (afterMove && params_.fix_gate_m > 0 &&
             (f->pose.t - action_.expected_pose.t).norm() > params_.fix_gate_m) {

@@ -40,6 +40,8 @@ struct MarkerNavParams {
     // second image of the same view before it is believed: one image's face yaw can be off by
     // degrees, which puts a robot 2 m from the code decimetres away. 0: no check.
     double fix_gate_m = 0.3;
+    // A fix from the best code refined by the image's other codes (localizeFromCodes).
+    bool refine_fixes = true;
     // Over the free floor the robot's images showed (free_space.hpp), when the navigator has
     // it: the room a walk needs on either side of its line (half the body and a margin).
     double clearance_m = 0.25;

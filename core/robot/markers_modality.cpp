@@ -340,6 +340,9 @@ void MarkersModality::startWalk(const Eigen::Vector2d& to) {
     params.arrival_tolerance_m = std::max(params.arrival_tolerance_m, 0.3);
     params.confirm_looks = 0; // a place to observe from needs no exactness: the sweep places it
     params.direct = true;
+    // Exploration keeps the paper's one-code fix: measured, the refined fix sends it elsewhere
+    // and two-rooms-auto then maps 11 of its 16 codes, not 16 (not understood yet).
+    params.refine_fixes = false;
     explorer_ = std::make_unique<MarkerNavigator>(exploreMap_, explorePose(), to, params,
                                                   host_.backend.time());
     exploreWalk_ = false;
