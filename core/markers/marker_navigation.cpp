@@ -200,8 +200,21 @@ void MarkerNavigator::finish(MarkerNavRequestKind kind, const std::string& failu
 }
 
 void MarkerNavigator::decide() {
-    action_ = nextMarkerAction(map_, estimate_, destination_, params_,
-                               {free_ ? &*free_ : nullptr, drift_});
+    // After an averaged fix, arrival means within the aim, not the tolerance: an average is
+    // still off by centimetres, and a robot done at 0.09 m by its estimate may stand at 0.15 m.
+    // A few tries, then the tolerance.
+    MarkerNavParams p = params_;
+    if (confirmed_ && aimTries_ < params_.arrival_aim_tries) {
+        p.arrival_tolerance_m = std::min(p.arrival_tolerance_m, params_.arrival_aim_m);
+        // Within the tolerance nothing stands between the robot and the goal: straight there.
+        if (estimate_ && (estimate_->t - destination_).norm() <= params_.arrival_tolerance_m)
+            p.direct = true;
+    }
+    action_ =
+        nextMarkerAction(map_, estimate_, destination_, p, {free_ ? &*free_ : nullptr, drift_});
+    if (confirmed_ && action_.kind == MarkerNavActionKind::Move &&
+        (estimate_->t - destination_).norm() <= params_.arrival_tolerance_m)
+        ++aimTries_;
     if (action_.plan && action_.plan->over_free_floor)
         result_.free_floor = true;
     switch (action_.kind) {

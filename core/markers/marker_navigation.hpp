@@ -33,6 +33,10 @@ struct MarkerNavParams {
     int confirm_looks = 4;
     // Within this of the destination, the next move starts from such an average too.
     double approach_average_m = 0.4;
+    // An averaged fix within the tolerance but farther than this from the destination: one
+    // more step, at most arrival_aim_tries times, so the truth ends within the tolerance.
+    double arrival_aim_m = 0.05;
+    int arrival_aim_tries = 2;
     // Straight to the destination, no observation-point path (a leg known to be free, such as
     // a walked passage or a line along which a code was read).
     bool direct = false;
@@ -208,6 +212,7 @@ class MarkerNavigator {
     Phase phase_ = Phase::Relocalize;
     size_t sweepIndex_ = 0;
     int blind_ = 0;
+    int aimTries_ = 0; // steps made from within the tolerance toward the aim
     std::optional<FreeSpace> free_;
     double drift_ = 0.0; // per metre walked: how far fixes land from where moves should end
     double walkedSinceFix_ = 0.0;

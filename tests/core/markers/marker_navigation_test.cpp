@@ -229,3 +229,45 @@ TEST(MarkerNavigation, TheLastStepsStartFromAveragedFixes) {
     EXPECT_EQ(off.request().kind, MarkerNavRequestKind::Walk);
     EXPECT_NEAR(off.request().distance, 0.3, 1e-9);
 }
+
+// An averaged fix 0.08 m from the goal is within the 0.1 m tolerance, but the truth may not
+// be: one more step toward the aim (0.05 m), then done; without the aim, done at once.
+TEST(MarkerNavigation, AnAveragedFixWithinTheToleranceStepsToTheAim) {
+    const GlobalMap map = corridorMap();
+    const auto run = [&](double aim) {
+        MarkerNavParams p;
+        p.arrival_aim_m = aim;
+        SimRobot robot;
+        robot.truth = Pose2(4.92, 0.0, 0.0);
+        MarkerNavigator nav(map, robot.truth, {5.0, 0.0}, p);
+        std::vector<MarkerNavRequest> asked;
+        for (int i = 0; i < 40; ++i) {
+            const MarkerNavRequest r = nav.request();
+            asked.push_back(r);
+            if (r.kind == MarkerNavRequestKind::Done || r.kind == MarkerNavRequestKind::Failed)
+                break;
+            if (r.kind == MarkerNavRequestKind::Walk) {
+                robot.move(r.turn, r.distance);
+                nav.walkDone();
+            } else {
+                nav.lookResult(robot.look(r.head_yaw));
+            }
+        }
+        return asked;
+    };
+    const auto walks = [](const std::vector<MarkerNavRequest>& asked) {
+        std::vector<double> d;
+        for (const auto& r : asked)
+            if (r.kind == MarkerNavRequestKind::Walk)
+                d.push_back(r.distance);
+        return d;
+    };
+    const auto aimed = run(0.05);
+    EXPECT_EQ(aimed.back().kind, MarkerNavRequestKind::Done);
+    const std::vector<double> steps = walks(aimed);
+    ASSERT_EQ(steps.size(), 1u);
+    EXPECT_NEAR(steps[0], 0.08, 0.01);
+    const auto plain = run(0.1);
+    EXPECT_EQ(plain.back().kind, MarkerNavRequestKind::Done);
+    EXPECT_TRUE(walks(plain).empty());
+}
