@@ -52,6 +52,9 @@ int markersFreeFloorCommand(const std::vector<std::string>& words, Io io) {
             throw UsageError(args.positional[0] + ": no global map " + *id);
     }
     const FreeSpace f = freeSpaceOf(map, *g);
+    if (f.clearance.empty())
+        throw UsageError(args.positional[0] + ": global map " + std::to_string(g->id) +
+                         " has no observation point with its local map");
     double maxClear = 0;
     cv::minMaxLoc(f.clearance, nullptr, &maxClear);
     const double area = cv::countNonZero(f.clearance > 0) * f.cell_m * f.cell_m;

@@ -72,6 +72,10 @@ FreeSpace freeSpaceOf(const MarkerMap& map, const GlobalMap& g, const FreeSpaceP
     f.origin = lo - Eigen::Vector2d::Constant(pad);
     const int cols = int(std::ceil((hi.x() - lo.x() + 2 * pad) / p.cell_m)) + 1;
     const int rows = int(std::ceil((hi.y() - lo.y() + 2 * pad) / p.cell_m)) + 1;
+    // A map spanning more than a few hundred metres (a code placed far off by a bad read)
+    // would need gigabytes: no free floor then, and the navigator keeps the point graph.
+    if (double(cols) * rows > 64e6)
+        return f;
     cv::Mat free = cv::Mat::zeros(rows, cols, CV_8U);
     const auto px = [&](const Eigen::Vector2d& q) {
         return cv::Point(int(std::floor((q.x() - f.origin.x()) / p.cell_m)),
@@ -155,9 +159,23 @@ bool segmentIsFree(const FreeSpace& f, const Eigen::Vector2d& a, const Eigen::Ve
     return true;
 }
 
+std::vector<std::pair<size_t, size_t>> freePointEdges(const FreeSpace& f, const GlobalMap& g,
+                                                      double clearance_m) {
+    std::vector<Eigen::Vector2d> at;
+    for (const auto& [name, pose] : g.observation_points)
+        at.push_back(pose.t);
+    std::vector<std::pair<size_t, size_t>> edges;
+    for (size_t i = 0; i < at.size(); ++i)
+        for (size_t j = i + 1; j < at.size(); ++j)
+            if (segmentIsFree(f, at[i], at[j], clearance_m))
+                edges.emplace_back(i, j);
+    return edges;
+}
+
 std::optional<std::vector<Eigen::Vector2d>>
 planThroughFreeSpace(const FreeSpace& f, const GlobalMap& g, const Eigen::Vector2d& from,
-                     const Eigen::Vector2d& to, double clearance_m) {
+                     const Eigen::Vector2d& to, double clearance_m,
+                     const std::vector<std::pair<size_t, size_t>>* point_edges) {
     using Graph =
         boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
                               boost::property<boost::edge_weight_t, double>>;
@@ -165,10 +183,18 @@ planThroughFreeSpace(const FreeSpace& f, const GlobalMap& g, const Eigen::Vector
     for (const auto& [name, pose] : g.observation_points)
         at.push_back(pose.t);
     Graph graph(at.size());
-    for (size_t i = 0; i < at.size(); ++i)
+    const auto edge = [&](size_t i, size_t j) {
+        boost::add_edge(i, j, (at[i] - at[j]).norm(), graph);
+    };
+    // The robot's and the goal's segments change with every plan; the points' do not.
+    for (size_t i = 0; i < 2; ++i)
         for (size_t j = i + 1; j < at.size(); ++j)
             if (segmentIsFree(f, at[i], at[j], clearance_m))
-                boost::add_edge(i, j, (at[i] - at[j]).norm(), graph);
+                edge(i, j);
+    const std::vector<std::pair<size_t, size_t>> own =
+        point_edges ? std::vector<std::pair<size_t, size_t>>{} : freePointEdges(f, g, clearance_m);
+    for (const auto& [i, j] : point_edges ? *point_edges : own)
+        edge(i + 2, j + 2);
     std::vector<Graph::vertex_descriptor> pred(at.size());
     std::vector<double> dist(at.size());
     boost::dijkstra_shortest_paths(graph, 0,

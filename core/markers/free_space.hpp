@@ -6,17 +6,17 @@
 #include <opencv2/core.hpp>
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace waymark {
 
-// The floor the robot's own images showed to be open, in a global map's frame. A code read
-// from an observation point means the line between them is clear; two codes read from one
-// point on one wall (same face, same plane) bound a triangle with that point that is clear
-// up to the wall; two nearby points that read the same codes on both sides of the line between
-// them see each other across clear floor. The union of those triangles is the floor known free;
-// everything else is treated as a wall. It is how the planner knows a room from a corridor without
-// a floor plan.
+// The floor the robot's own images showed to be open, in a global map's frame: the robot's
+// footprint at each observation point; two codes read from one point on one wall (same face, same
+// plane) bound a triangle with that point that is clear up to the wall; two nearby points that read
+// the same codes on both sides of the line between them see each other across clear floor. The
+// union of those triangles is the floor known free; everything else is treated as a wall. It is how
+// the planner knows a room from a corridor without a floor plan.
 struct FreeSpace {
     Eigen::Vector2d origin = Eigen::Vector2d::Zero(); // map position of cell (0, 0)'s corner
     double cell_m = 0.05;
@@ -43,15 +43,24 @@ double segmentClearance(const FreeSpace& f, const Eigen::Vector2d& a, const Eige
 
 // True when a robot needing `clearance_m` can walk straight from a to b: both ends are on the
 // known free floor and every point of the segment has that clearance, or within 0.6 m of an
-// end at least `end_clearance_m` rising to it (the robot's body leaving a door point).
+// end at least `end_clearance_m` rising to it (the robot's body leaving a door point); the
+// clearance counts from cell centres with one cell's grace, so up to 1.5 cells (7.5 cm) less
+// room is accepted.
 bool segmentIsFree(const FreeSpace& f, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                    double clearance_m, double end_clearance_m = 0.15);
 
+// The pairs of observation points of `g` (indices in name order) joined by a free segment
+// (segmentIsFree): the part of planThroughFreeSpace's graph that does not move with the robot.
+std::vector<std::pair<size_t, size_t>> freePointEdges(const FreeSpace& f, const GlobalMap& g,
+                                                      double clearance_m);
+
 // The shortest way from `from` to `to` over straight free segments (segmentIsFree) through
 // observation points of `g` (a visibility graph, Dijkstra): the corners after `from`, ending
-// with `to`. Nothing when the free floor does not join them.
+// with `to`. `point_edges`, when given, are freePointEdges(f, g, clearance_m) made once.
+// Nothing when the free floor does not join them.
 std::optional<std::vector<Eigen::Vector2d>>
 planThroughFreeSpace(const FreeSpace& f, const GlobalMap& g, const Eigen::Vector2d& from,
-                     const Eigen::Vector2d& to, double clearance_m);
+                     const Eigen::Vector2d& to, double clearance_m,
+                     const std::vector<std::pair<size_t, size_t>>* point_edges = nullptr);
 
 } // namespace waymark

@@ -98,10 +98,17 @@ MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2
     if (params.direct) {
         a.plan = MarkerPlan{};
         a.plan->target = destination;
-    } else if (const auto way = context.free ? planThroughFreeSpace(*context.free, map, pose->t,
-                                                                    destination, params.clearance_m)
-                                             : std::nullopt) {
+    } else if (auto way = context.free
+                              ? planThroughFreeSpace(*context.free, map, pose->t, destination,
+                                                     params.clearance_m, context.point_edges)
+                              : std::nullopt) {
         a.plan = MarkerPlan{};
+        // A corner already reached (within the waypoint tolerance): the next one, or a fix a few
+        // centimetres off would send the robot back to it in tiny moves.
+        size_t k = 0;
+        while (k + 1 < way->size() && ((*way)[k] - pose->t).norm() <= params.waypoint_tolerance_m)
+            ++k;
+        way->erase(way->begin(), way->begin() + long(k));
         a.plan->target = way->front();
         a.plan->over_free_floor = true;
         for (const auto& [name, p] : map.observation_points)
@@ -137,6 +144,8 @@ MarkerNavigator::MarkerNavigator(const GlobalMap& map, const std::optional<Pose2
       driftErr2_(std::pow(params.initial_drift * params.move_length, 2)),
       driftWalk2_(std::pow(params.move_length, 2)) {
     result_.drift = drift_;
+    if (free_)
+        pointEdges_ = freePointEdges(*free_, map_, params_.clearance_m);
     if (estimate_)
         result_.estimates.push_back({0, -1, now, *estimate_, ""});
     decide();
@@ -210,8 +219,8 @@ void MarkerNavigator::decide() {
         if (estimate_ && (estimate_->t - destination_).norm() <= params_.arrival_tolerance_m)
             p.direct = true;
     }
-    action_ =
-        nextMarkerAction(map_, estimate_, destination_, p, {free_ ? &*free_ : nullptr, drift_});
+    action_ = nextMarkerAction(map_, estimate_, destination_, p,
+                               {free_ ? &*free_ : nullptr, drift_, free_ ? &pointEdges_ : nullptr});
     if (confirmed_ && action_.kind == MarkerNavActionKind::Move &&
         (estimate_->t - destination_).norm() <= params_.arrival_tolerance_m)
         ++aimTries_;

@@ -96,6 +96,7 @@ std::optional<CodeToLookAt> bestCodeToLookAt(const GlobalMap& map, const Pose2& 
 struct MarkerNavContext {
     const FreeSpace* free = nullptr; // the free floor; none: the observation-point graph alone
     double drift = 0.0;              // estimated drift per metre walked (0: not adapted)
+    const std::vector<std::pair<size_t, size_t>>* point_edges = nullptr; // freePointEdges, once
 };
 
 // Returns the next navigation step from the current pose estimate (none: relocalize). The plan
@@ -214,6 +215,7 @@ class MarkerNavigator {
     int blind_ = 0;
     int aimTries_ = 0; // steps made from within the tolerance toward the aim
     std::optional<FreeSpace> free_;
+    std::vector<std::pair<size_t, size_t>> pointEdges_; // freePointEdges of free_, made once
     double drift_ = 0.0; // per metre walked: how far fixes land from where moves should end
     double walkedSinceFix_ = 0.0;
     double driftErr2_ = 0.0, driftWalk2_ = 0.0; // sums of the drift's least squares
