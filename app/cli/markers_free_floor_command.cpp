@@ -20,12 +20,13 @@ constexpr const char* kFreeFloorUsage =
     R"(usage: waymark-cli markers free-floor MARKER-MAP.json [--global-map ID] [--image FILE.png]
 
 Prints, for one global map of MARKER-MAP (default: the first), the floor its images show to be
-open: a code read from an observation point clears the line between them, and two codes read
-from one point on one wall clear the triangle between them and the point. The navigator plans
-over that floor (a walk keeps 0.25 m from anything not known open). Prints a JSON summary
-(cell size, free area in square metres, the largest clearance) on stdout; with --image, also
-writes the clearance as a grey image (white: 1 m or more; black: not known free; up is +y),
-observation points in blue and codes in red.
+open: the robot's footprint at each observation point (0.3 m); two codes read from one point
+on one wall clear the triangle between them and the point; two points within 3 m that read
+common codes on both sides of the line between them clear the triangles from that line to those
+codes. The navigator plans over that floor (a walk keeps 0.25 m from anything not known open).
+Prints a JSON summary (cell size, free area in square metres, the largest clearance) on stdout;
+with --image, also writes the clearance as a grey image (white: 1 m or more; black: not known
+free; up is +y), observation points in blue and codes in red.
 
 Exit status: 0 done, 1 the image could not be written, 2 bad map or options.
 )";
