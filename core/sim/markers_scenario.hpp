@@ -27,12 +27,12 @@ struct MarkersWearSpec {
 };
 
 struct MarkersRobotSpec {
-    double move_length = 0.75; // metres walked after each pose estimate
-    bool free_floor = true;        // plan over the free floor the images showed (free_space.hpp)
+    double move_length = 0.75;      // metres walked after each pose estimate
+    bool free_floor = true;         // plan over the free floor the images showed (free_space.hpp)
     bool adapt_move_length = false; // shorten moves by the drift and the room (paper §V)
-    double walk_speed = 0.1;   // m/s
-    double turn_speed = 0.5;   // rad/s
-    double image_ms = 250.0;   // robot time charged per processed image (reproducible runs)
+    double walk_speed = 0.1;        // m/s
+    double turn_speed = 0.5;        // rad/s
+    double image_ms = 250.0;        // robot time charged per processed image (reproducible runs)
     std::optional<double> head_yaw_limit; // radians; none: the head's mechanical range
     double code_size = 0.08;              // printed side the robot is told, metres
     MarkersCameraSpec camera;

@@ -2,6 +2,7 @@
 // across open floor and through doors, never through a wall; the paper's §V move length.
 #include "markers/free_space.hpp"
 #include "markers/marker_navigation.hpp"
+#include "synthetic_marker_world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,16 +10,8 @@ using namespace waymark;
 
 namespace {
 
-// A code at (x, y) whose face looks toward `yaw`, as one point saw it (in the map's frame:
-// every point below stands at its pose with theta 0, so body frame = map frame shifted).
-MappedCode code(const std::string& label, double x, double y, double yaw) {
-    MappedCode c;
-    c.label = label;
-    c.pose = Pose2(x, y, yaw);
-    c.size_m = 0.08;
-    c.samples = 5;
-    return c;
-}
+// A code at (x, y) whose face looks toward `yaw`, in the map's frame.
+const auto code = waymark::testing::mappedCode;
 
 // Adds point `name` at `at` (facing +x) that saw `codes` (map frame) to both the local maps
 // and the global map.

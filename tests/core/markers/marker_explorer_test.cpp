@@ -5,6 +5,7 @@
 #include "markers/marker_map_edit.hpp"
 #include "markers/marker_map_io.hpp"
 #include "markers/marker_path.hpp"
+#include "synthetic_marker_world.hpp"
 
 #include <algorithm>
 
@@ -13,14 +14,8 @@
 namespace waymark {
 namespace {
 
-MappedCode code(const std::string& label, double x, double y, double face) {
-    MappedCode c;
-    c.label = label;
-    c.pose = Pose2(x, y, face);
-    c.size_m = 0.08;
-    c.samples = 15;
-    return c;
-}
+using testing::mappedCode;
+const auto code = mappedCode;
 
 // One point at the origin facing +x that sees a code 3 m ahead (its face toward the point)
 // and one 1 m to its left.

@@ -74,4 +74,13 @@ std::vector<std::pair<std::string, Pose2>> corridorPoints() {
             {"P5", Pose2(4.5, 0.1, 0.3)},    {"end", Pose2(5.4, 0.0, 0.0)}};
 }
 
+MappedCode mappedCode(const std::string& label, double x, double y, double face) {
+    MappedCode c;
+    c.label = label;
+    c.pose = Pose2(x, y, face);
+    c.size_m = 0.08;
+    c.samples = 15;
+    return c;
+}
+
 } // namespace waymark::testing

@@ -39,6 +39,9 @@ std::vector<CodeInBody> codesSeen(const Pose2& robot, double head_yaw,
 // The paper's corridor (6 m x 2.2 m along +x from x = 0): 7 codes at 0.55 m on both walls and
 // at its end, and observation points on the centre line.
 std::vector<WorldCode> corridorCodes();
+
+// A mapped 8 cm code `label` at (x, y) whose face looks toward `face` (15 samples).
+MappedCode mappedCode(const std::string& label, double x, double y, double face);
 std::vector<std::pair<std::string, Pose2>> corridorPoints();
 
 } // namespace waymark::testing
