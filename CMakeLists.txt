@@ -17,7 +17,8 @@ endif()
 
 # Warnings are set per target through this interface library, never globally.
 add_library(waymark_warnings INTERFACE)
-target_compile_options(waymark_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
+target_compile_options(waymark_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>) # clang (preset fuzz) has no -Wshadow=local
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs)

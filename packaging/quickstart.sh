@@ -12,6 +12,9 @@ esac
 
 "$root/packaging/install-deps.sh"
 
+# Paths relative to the checkout, so that a fresh clone elsewhere hits the compiler cache.
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
+
 build="$root/build/quickstart"
 jobs="$(nproc 2>/dev/null || echo 2)"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
@@ -20,6 +23,8 @@ cmake --build "$build" -j "$jobs"
 if [ "$mode" = test ]; then
   export QT_QPA_PLATFORM=offscreen
   ctest --test-dir "$build" --output-on-failure -j "$jobs"
+  # The core and daemon tests again under ASan and UBSan, and the fuzz targets.
+  "$root/packaging/sanitizers.sh"
 elif [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
   # The studio starts a simulated robot (waymarkd --sim) and drives its learning tour.
   exec "$build/app/studio/waymark" --demo

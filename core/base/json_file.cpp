@@ -58,6 +58,20 @@ template <class Json> Json parseText(const std::string& text, const std::string&
         int line = 0, column = 0;
         lineAndColumn(text, e.byte, line, column);
         throw InputError(source, "", shortParseMessage(e.what()), line, column);
+    } catch (const nlohmann::json::out_of_range& e) {
+        // A number beyond double's range ("1e999"): nlohmann gives the token, not its place.
+        const std::string what = e.what();
+        const auto quote = what.find('\'');
+        int line = 0, column = 0;
+        if (quote != std::string::npos) {
+            const auto token = what.substr(quote + 1, what.size() - quote - 2);
+            const auto at = text.find(token);
+            if (at != std::string::npos)
+                lineAndColumn(text, at + token.size(), line, column);
+        }
+        const auto bracket = what.find("] ");
+        throw InputError(source, "", bracket == std::string::npos ? what : what.substr(bracket + 2),
+                         line, column);
     }
     if (!j.is_object())
         throw InputError(source, "",

@@ -53,27 +53,93 @@ std::string cameraYaml(const CalibrationResult& result) {
     return fs.releaseAndGetString();
 }
 
-CameraIntrinsics readCameraYaml(const std::string& path) {
-    cv::FileStorage fs;
+namespace {
+
+// Reads the small opencv-matrix `name`, checking its shape first: OpenCV allocates
+// rows x cols before it reads the data, so a corrupt "rows" would ask for gigabytes (found by
+// fuzzing). An absent node gives an empty matrix.
+cv::Mat readSmallMatrix(const cv::FileStorage& fs, const char* name, int maxElements,
+                        const std::string& source) {
+    cv::FileNode node, rows, cols, data;
+    cv::Mat m;
     try {
-        if (!fs.open(path, cv::FileStorage::READ))
-            throw InputError(path, "", "cannot open the file");
-    } catch (const cv::Exception& e) {
-        throw InputError(path, "", std::string("not OpenCV FileStorage YAML: ") + e.what());
+        node = fs[name];
+        if (node.empty() || node.isNone())
+            return m;
+        if (node.isMap()) {
+            rows = node["rows"];
+            cols = node["cols"];
+            data = node["data"];
+        }
+    } catch (const std::exception& e) { // cv::Exception, and std ones from its parser
+        throw InputError(source, name, std::string("not an OpenCV matrix: ") + e.what());
     }
-    cv::Mat k, dist;
-    fs["camera_matrix"] >> k;
-    fs["distortion_coefficients"] >> dist;
+    if (!node.isMap() || !rows.isInt() || !cols.isInt() || !data.isSeq())
+        throw InputError(source, name, "expected an opencv-matrix with rows, cols and data");
+    const long long n = static_cast<long long>(static_cast<int>(rows)) * static_cast<int>(cols);
+    if (static_cast<int>(rows) <= 0 || static_cast<int>(cols) <= 0 || n > maxElements ||
+        static_cast<long long>(data.size()) != n)
+        throw InputError(source, name,
+                         "expected at most " + std::to_string(maxElements) +
+                             " elements, as many in data as rows x cols");
+    try {
+        node >> m;
+    } catch (const std::exception& e) { // cv::Exception, and std ones from its parser
+        throw InputError(source, name, std::string("not an OpenCV matrix: ") + e.what());
+    }
+    return m;
+}
+
+// Reads the intrinsics from an open FileStorage; `source` names it in messages.
+CameraIntrinsics intrinsicsFromStorage(cv::FileStorage& fs, const std::string& source) {
+    cv::Mat k = readSmallMatrix(fs, "camera_matrix", 9, source);
+    cv::Mat dist = readSmallMatrix(fs, "distortion_coefficients", 5, source);
     if (k.rows != 3 || k.cols != 3)
-        throw InputError(path, "camera_matrix", "expected a 3x3 matrix");
+        throw InputError(source, "camera_matrix", "expected a 3x3 matrix");
     if (dist.total() < 4 || dist.total() > 5)
-        throw InputError(path, "distortion_coefficients", "expected 4 or 5 coefficients");
+        throw InputError(source, "distortion_coefficients", "expected 4 or 5 coefficients");
     k.convertTo(k, CV_64F);
     dist.convertTo(dist, CV_64F);
-    const cv::Size size{static_cast<int>(fs["image_width"]), static_cast<int>(fs["image_height"])};
+    if (!cv::checkRange(k) || !cv::checkRange(dist))
+        throw InputError(source, "camera_matrix", "expected finite numbers");
+    if (!(k.at<double>(0, 0) > 0) || !(k.at<double>(1, 1) > 0))
+        throw InputError(source, "camera_matrix", "expected positive focal lengths fx and fy");
+    const cv::FileNode w = fs["image_width"], h = fs["image_height"];
+    if (!w.isInt() || !h.isInt())
+        throw InputError(source, "image_width", "expected integer image_width and image_height");
+    const cv::Size size{static_cast<int>(w), static_cast<int>(h)};
     if (size.width <= 0 || size.height <= 0)
-        throw InputError(path, "image_width", "expected positive image_width and image_height");
+        throw InputError(source, "image_width", "expected positive image_width and image_height");
     return intrinsicsFromOpenCv(k, dist, size);
+}
+
+} // namespace
+
+CameraIntrinsics readCameraYaml(const std::string& path) {
+    cv::FileStorage fs;
+    bool opened = false;
+    try {
+        opened = fs.open(path, cv::FileStorage::READ);
+    } catch (const std::exception& e) { // cv::Exception, and std ones from its parser
+        throw InputError(path, "", std::string("not OpenCV FileStorage YAML: ") + e.what());
+    }
+    if (!opened)
+        throw InputError(path, "", "cannot open the file");
+    return intrinsicsFromStorage(fs, path);
+}
+
+CameraIntrinsics parseCameraYaml(const std::string& text, const std::string& source) {
+    cv::FileStorage fs;
+    bool opened = false;
+    try {
+        // FileStorage takes the text itself with MEMORY; the format is guessed from it.
+        opened = !text.empty() && fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    } catch (const std::exception& e) { // cv::Exception, and std ones from its parser
+        throw InputError(source, "", std::string("not OpenCV FileStorage YAML: ") + e.what());
+    }
+    if (!opened)
+        throw InputError(source, "", "not OpenCV FileStorage YAML");
+    return intrinsicsFromStorage(fs, source);
 }
 
 } // namespace waymark

@@ -42,4 +42,7 @@ std::string cameraYaml(const CalibrationResult& result);
 // InputError naming `path` when a field is missing or malformed.
 CameraIntrinsics readCameraYaml(const std::string& path);
 
+// Same as readCameraYaml for YAML text already in memory; `source` names it in messages.
+CameraIntrinsics parseCameraYaml(const std::string& text, const std::string& source);
+
 } // namespace waymark

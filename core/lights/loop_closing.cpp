@@ -570,7 +570,9 @@ UserMap closeLoops(const RobotMap& map, const std::vector<CyclePair>& pairs,
     for (const auto& [interior, arcAt, length, inner] : deadEnds) {
         if (interior.size() < 2)
             continue;
-        auto at = [&](size_t k) { return arcAt[k]; };
+        auto at = [&arcs = arcAt](size_t k) {
+            return arcs[k];
+        }; // clang 14 cannot capture a binding
         size_t i = 0, j = interior.size() - 1;
         while (i < j) {
             const double mismatch = at(i) + at(j) - length; // 0 for a light and its mirror

@@ -51,9 +51,11 @@ void restoreRobotState(RobotRuntime& runtime, const nlohmann::ordered_json& stat
     // Unknown keys are errors (docs/formats.md): a misspelt key would lose what it holds.
     const auto onlyKeys = [&](const nlohmann::ordered_json& obj, const std::string& at,
                               std::initializer_list<const char*> keys) {
-        for (const auto& [key, value] : obj.items())
+        for (const auto& item : obj.items()) {
+            const std::string& key = item.key();
             if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
                 throw InputError(source, at + "/" + key, "unknown key");
+        }
     };
     onlyKeys(state, "", {"format", "version", "modality", "next_mission", "map", "missions"});
     const auto& modality = field("modality");

@@ -93,10 +93,12 @@ nlohmann::ordered_json missionToJson(const Mission& m) {
             steps.push_back(std::move(o));
         } else {
             const auto& jump = std::get<JumpStep>(s);
-            steps.push_back({{"kind", "jump"},
-                             {"from_light", jump.from_light},
-                             {"to_light", jump.to_light},
-                             {"rotation", q(jump.rotation)}});
+            nlohmann::ordered_json o{
+                {"kind", "jump"}, {"from_light", jump.from_light}, {"to_light", jump.to_light}};
+            // Unknown (NaN) stays absent: nlohmann would write NaN as null (found by fuzzing).
+            if (std::isfinite(jump.rotation))
+                o["rotation"] = q(jump.rotation);
+            steps.push_back(std::move(o));
         }
     }
     return j;

@@ -1,3 +1,4 @@
+#include "base/input_error.hpp"
 #include "camera/camera_calibration.hpp"
 #include "code_render.hpp"
 #include "sim/chessboard_render.hpp"
@@ -79,4 +80,36 @@ TEST(CameraCalibration, RefusesMissingBoardsAndTooFewViews) {
     const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(128));
     EXPECT_FALSE(findChessboard(blank, {}).has_value());
     EXPECT_THROW(calibrateFromViews({}, {640, 480}, {}), std::invalid_argument);
+}
+
+// Bad calibration files are refused with the field named, before OpenCV allocates anything
+// (found by tests/fuzz/camera_yaml: a corrupt "rows" asked OpenCV for 48 GB).
+TEST(CameraCalibration, BadYamlNamesTheField) {
+    const std::string head = "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n";
+    const std::string dist = "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n"
+                             "   dt: d\n   data: [ -0.2, 0.05, 0., 0., 0. ]\n";
+    const auto matrix = [](const std::string& rows, const std::string& data) {
+        return "camera_matrix: !!opencv-matrix\n   rows: " + rows + "\n   cols: 3\n   dt: d\n" +
+               "   data: [ " + data + " ]\n";
+    };
+    const std::string good = "400., 0., 319.5, 0., 400., 239.5, 0., 0., 1.";
+    const auto message = [](const std::string& text) -> std::string {
+        try {
+            parseCameraYaml(text, "cam.yaml");
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "accepted";
+    };
+    EXPECT_DOUBLE_EQ(parseCameraYaml(head + matrix("3", good) + dist, "cam.yaml").fx, 400.0);
+    EXPECT_EQ(message(head + matrix("100000000", good) + dist),
+              "cam.yaml: camera_matrix: expected at most 9 elements, as many in data as rows x "
+              "cols");
+    EXPECT_EQ(message(head + matrix("3", ".nan, 0., 319.5, 0., 400., 239.5, 0., 0., 1.") + dist),
+              "cam.yaml: camera_matrix: expected finite numbers");
+    EXPECT_EQ(message(head + matrix("3", "-4., 0., 319.5, 0., 400., 239.5, 0., 0., 1.") + dist),
+              "cam.yaml: camera_matrix: expected positive focal lengths fx and fy");
+    EXPECT_EQ(message(""), "cam.yaml: not OpenCV FileStorage YAML");
+    EXPECT_EQ(message("%YAML:1.0\n---\n" + matrix("3", good) + dist),
+              "cam.yaml: image_width: expected integer image_width and image_height");
 }

@@ -40,6 +40,16 @@ TEST(MessagesTest, InvalidJsonIsBadJson) {
     EXPECT_FALSE(e.id);
 }
 
+// Found by tests/fuzz (messages): nlohmann throws out_of_range, not parse_error, for a number
+// beyond double's range; it escaped the parser and would have ended the daemon.
+TEST(MessagesTest, ANumberOutOfRangeIsBadJson) {
+    const auto e = parseFail(R"({"type":"status","id":1e999})");
+    EXPECT_EQ(e.code, errc::kBadJson);
+    EXPECT_EQ(e.message, "request: 1:27: number overflow parsing '1e999'");
+    EXPECT_EQ(parseFail("{\"type\":\"teleop\",\"id\":1,\n\"v\":-2E400}").message,
+              "request: 2:10: number overflow parsing '-2E400'");
+}
+
 TEST(MessagesTest, NonObjectJsonIsBadJson) {
     for (const std::string payload : {"[1, 2]", "42", "\"status\"", "null"}) {
         const auto e = parseFail(payload);

@@ -159,6 +159,8 @@ TEST(RouteIo, MissionJumpWithoutRotationLeavesItToTheRobot) {
     ASSERT_EQ(m.steps.size(), 1u);
     EXPECT_TRUE(std::isnan(std::get<JumpStep>(m.steps[0]).rotation));
     EXPECT_EQ(m.name, "");
+    // Written back without one (found by tests/fuzz: it was "rotation": null).
+    EXPECT_FALSE(missionToJson(m)["steps"][0].contains("rotation"));
 }
 
 TEST(RouteIo, BadMissionsNameTheField) {

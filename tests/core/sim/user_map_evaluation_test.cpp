@@ -78,8 +78,9 @@ TEST(UserMapEvaluation, CountsDuplicatesAndCycles) {
     // L3 mapped three times, L7 twice: three user lights too many.
     for (const auto& [truth, copies] : {std::pair{"L3", 2}, std::pair{"L7", 1}})
         for (int i = 0; i < copies; ++i) {
-            UserLight extra = *std::find_if(u.lights.begin(), u.lights.end(),
-                                            [&](const UserLight& l) { return l.truth == truth; });
+            UserLight extra =
+                *std::find_if(u.lights.begin(), u.lights.end(),
+                              [&t = truth](const UserLight& l) { return l.truth == t; });
             extra.id += "-copy" + std::to_string(i);
             extra.instances = {extra.id};
             u.lights.push_back(extra);

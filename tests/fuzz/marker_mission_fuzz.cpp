@@ -1,0 +1,14 @@
+// The markers mission reader: refuses with InputError or reads back what it writes.
+#include "fuzz_support.hpp"
+#include "markers/marker_mission.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    using namespace waymark;
+    fuzz::checkJsonReader(
+        fuzz::text(data, size),
+        [](const nlohmann::ordered_json& j, const std::string& source) {
+            return parseMarkerMission(j, source);
+        },
+        [](const auto& parsed) { return markerMissionToJson(parsed); });
+    return 0;
+}
