@@ -16,15 +16,42 @@ ClientSession::ClientSession(QTcpSocket* socket, RobotServer* server)
     connect(socket, &QTcpSocket::readyRead, this, &ClientSession::onReadyRead);
     connect(socket, &QTcpSocket::disconnected, this, &ClientSession::closed);
     connect(&telemetry_, &QTimer::timeout, this, &ClientSession::sendTelemetry);
+    // A connection that never says hello would hold a slot for ever (docs/protocol.md §4.6).
+    const double timeout = server->options().helloTimeout;
+    helloTimer_.setSingleShot(true);
+    connect(&helloTimer_, &QTimer::timeout, this, [this, timeout] {
+        if (!role_ && !closing_)
+            closeAfterError(errc::kHelloTimeout,
+                            "no hello within " + QString::number(timeout).toStdString() + " s");
+    });
+    helloTimer_.start(static_cast<int>(std::lround(timeout * 1000.0)));
 }
 
 ClientSession::~ClientSession() = default;
 
-void ClientSession::sendPayload(const std::string& payload) {
+void ClientSession::sendPayload(const std::string& payload, bool droppable) {
     if (!socket_ || closing_ || socket_->state() != QAbstractSocket::ConnectedState)
+        return;
+    const qint64 limit = server_->options().maxQueueBytes;
+    const bool controller = role_ == protocol::Role::Controller;
+    // The controller is never dropped: it loses telemetry frames while its reader lags.
+    if (controller && droppable && socket_->bytesToWrite() > limit)
         return;
     const std::string frame = protocol::encodeFrame(payload);
     socket_->write(frame.data(), static_cast<qint64>(frame.size()));
+    if (!controller && socket_->bytesToWrite() > limit) {
+        // No error frame: the queue that would carry it is what is full.
+        server_->log(
+            "dropping a client that reads too slowly: " + QString::number(socket_->bytesToWrite()) +
+            " bytes unsent, limit " + QString::number(limit));
+        closing_ = true;
+        telemetry_.stop();
+        socket_->abort(); // emits disconnected(): the server forgets the session
+    }
+}
+
+void ClientSession::refuse(std::string_view code, const std::string& message) {
+    closeAfterError(code, message);
 }
 
 void ClientSession::reply(std::int64_t id, const nlohmann::ordered_json& fields) {
@@ -122,7 +149,7 @@ void ClientSession::sendTelemetry() {
         e.truth_pose = wirePose(*t.truth_pose);
     e.pose_error_m = t.pose_error_m;
     e.topo = t.topo;
-    sendPayload(protocol::serializeEvent(e));
+    sendPayload(protocol::serializeEvent(e), /*droppable=*/true);
 }
 
 void ClientSession::handle(const protocol::Request& request) {
@@ -146,12 +173,19 @@ void ClientSession::handle(const protocol::Request& request) {
                         "this robot speaks protocol " + std::to_string(kProtocolVersion) +
                             ", not " + std::to_string(hello->protocol));
         const std::string& token = server_->options().token.toStdString();
-        if (!token.empty() && hello->token.value_or("") != token)
+        if (!token.empty() && !secretsEqual(hello->token.value_or(""), token))
             return fail(id, errc::kUnauthorized,
                         hello->token ? "wrong token" : "this robot requires a token");
+        if (hello->role == Role::Observer && !server_->observerSlotFree()) {
+            closeAfterError(errc::kTooManyClients,
+                            "all " + std::to_string(server_->options().maxClients - 1) +
+                                " observer slots are taken (the last is kept for a controller)");
+            return;
+        }
         if (hello->role == Role::Controller && !server_->claimController(this))
             return fail(id, errc::kBusy, "another controller is connected; connect as an observer");
         role_ = hello->role;
+        helloTimer_.stop();
         server_->log(QString::fromStdString("hello from \"" + hello->client + "\" as " +
                                             std::string(toString(hello->role))));
         return reply(id, toFields(HelloReply{kProtocolVersion, "waymarkd", hello->role,

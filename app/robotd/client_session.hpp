@@ -27,8 +27,14 @@ class ClientSession : public QObject {
     ~ClientSession() override;
 
     bool greeted() const { return role_.has_value(); }
-    // Sends one frame holding `payload` (JSON text).
-    void sendPayload(const std::string& payload);
+    // Whether this session said hello as an observer.
+    bool observer() const { return role_ == protocol::Role::Observer; }
+    // Sends one frame holding `payload` (JSON text). Past the daemon's queue limit an observer
+    // is dropped; the controller keeps everything but `droppable` frames (telemetry), which
+    // are skipped until its queue drains.
+    void sendPayload(const std::string& payload, bool droppable = false);
+    // Refuses the connection with error `code` and closes it (e.g. too many clients).
+    void refuse(std::string_view code, const std::string& message);
     // Delivers the end of a head sweep if this session asked for it (its `ticket`).
     void completeMark(const MarkOutcome& outcome);
 
@@ -52,6 +58,7 @@ class ClientSession : public QObject {
     protocol::FrameDecoder decoder_;
     std::optional<protocol::Role> role_;
     QTimer telemetry_;
+    QTimer helloTimer_; // closes the connection when no hello came in time
     bool closing_ = false;
     struct PendingReply {
         std::uint64_t ticket = 0; // 0: `payload` is ready

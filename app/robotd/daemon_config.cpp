@@ -7,7 +7,8 @@ namespace waymark::robotd {
 
 const QStringList& configKeys() {
     static const QStringList keys = {"listen",       "token_file", "backend",
-                                     "sim_scenario", "speed",      "state_dir"};
+                                     "sim_scenario", "speed",      "state_dir",
+                                     "max_clients",  "max_queue",  "hello_timeout"};
     return keys;
 }
 

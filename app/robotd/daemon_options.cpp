@@ -39,6 +39,39 @@ bool setSpeed(DaemonOptions& o, const QString& v, const QString& what, QString& 
     return true;
 }
 
+bool setMaxClients(DaemonOptions& o, const QString& v, const QString& what, QString& error) {
+    bool ok = false;
+    o.maxClients = v.toInt(&ok);
+    if (!ok || o.maxClients < 2 || o.maxClients > 10000) {
+        error = what +
+                ": expected a whole number from 2 to 10000 (one slot is kept for the "
+                "controller), got \"" +
+                v + "\"";
+        return false;
+    }
+    return true;
+}
+
+bool setMaxQueue(DaemonOptions& o, const QString& v, const QString& what, QString& error) {
+    bool ok = false;
+    o.maxQueueBytes = v.toLongLong(&ok);
+    if (!ok || o.maxQueueBytes < 65536 || o.maxQueueBytes > (qint64(1) << 32)) {
+        error = what + ": expected a byte count from 65536 to 4294967296, got \"" + v + "\"";
+        return false;
+    }
+    return true;
+}
+
+bool setHelloTimeout(DaemonOptions& o, const QString& v, const QString& what, QString& error) {
+    bool ok = false;
+    o.helloTimeout = v.toDouble(&ok);
+    if (!ok || !(o.helloTimeout >= 0.1) || o.helloTimeout > 3600) {
+        error = what + ": expected seconds from 0.1 to 3600, got \"" + v + "\"";
+        return false;
+    }
+    return true;
+}
+
 bool readToken(DaemonOptions& o, const QString& what, QString& error) {
     QFile f(o.tokenFile);
     if (!f.open(QIODevice::ReadOnly)) {
@@ -81,6 +114,15 @@ bool applyConfig(DaemonOptions& o, const QString& path, const QString& dataDir, 
             o.tokenFile = e.value;
         } else if (e.key == "state_dir") {
             o.stateDir = e.value;
+        } else if (e.key == "max_clients") {
+            if (!setMaxClients(o, e.value, what, error))
+                return false;
+        } else if (e.key == "max_queue") {
+            if (!setMaxQueue(o, e.value, what, error))
+                return false;
+        } else if (e.key == "hello_timeout") {
+            if (!setHelloTimeout(o, e.value, what, error))
+                return false;
         }
     }
     return true;
@@ -127,8 +169,21 @@ std::optional<DaemonOptions> parseDaemonOptions(const QStringList& arguments, QS
         "Keep the current map and the stored missions in D (written atomically after each "
         "change, read back at start), so a restart or a crash loses nothing learned.",
         "D");
-    parser.addOptions(
-        {version, config, checkConfig, sim, listen, tokenFile, speed, portFile, stateDir});
+    const QCommandLineOption maxClients(
+        "max-clients",
+        "At most N connections at once (default 64); observers get N - 1, the last is the "
+        "controller's.",
+        "N");
+    const QCommandLineOption maxQueue(
+        "max-queue",
+        "At most BYTES unsent to one client (default 8388608): a slower observer is dropped, "
+        "the controller's telemetry thinned.",
+        "BYTES");
+    const QCommandLineOption helloTimeout(
+        "hello-timeout",
+        "Close a connection that has not said hello within S seconds (default 10).", "S");
+    parser.addOptions({version, config, checkConfig, sim, listen, tokenFile, speed, portFile,
+                       stateDir, maxClients, maxQueue, helloTimeout});
     const QString exitStatus = "\nExit status: 0 done (or the configuration is valid), 1 the "
                                "address cannot be bound, 2 bad usage, configuration or "
                                "scenario.\n";
@@ -182,6 +237,14 @@ std::optional<DaemonOptions> parseDaemonOptions(const QStringList& arguments, QS
     }
     if (parser.isSet(stateDir))
         o.stateDir = parser.value(stateDir);
+    if (parser.isSet(maxClients) &&
+        !setMaxClients(o, parser.value(maxClients), "--max-clients", error))
+        return std::nullopt;
+    if (parser.isSet(maxQueue) && !setMaxQueue(o, parser.value(maxQueue), "--max-queue", error))
+        return std::nullopt;
+    if (parser.isSet(helloTimeout) &&
+        !setHelloTimeout(o, parser.value(helloTimeout), "--hello-timeout", error))
+        return std::nullopt;
     o.portFile = parser.value(portFile);
     return o;
 }

@@ -24,6 +24,10 @@ struct DaemonOptions {
     QString stateDir;    // --state-dir D / state_dir: the map and missions kept across restarts
     QString configFile;  // --config F, the file the keys came from (empty: none)
     bool checkConfig = false; // --check-config: validate, print the result, exit
+    // Limits that keep one client from hurting the others (docs/protocol.md §4.6).
+    int maxClients = 64;                    // --max-clients N / max_clients: connections at once
+    qint64 maxQueueBytes = 8 * 1024 * 1024; // --max-queue BYTES / max_queue: unsent per client
+    double helloTimeout = 10.0;             // --hello-timeout S / hello_timeout: s to say hello
 };
 
 // Parses waymarkd's arguments (and the configuration file --config names). Returns the

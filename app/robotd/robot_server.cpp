@@ -1,6 +1,7 @@
 #include "robot_server.hpp"
 
 #include "client_session.hpp"
+#include "protocol/error_codes.hpp"
 #include "protocol/messages.hpp"
 
 #include <QDateTime>
@@ -63,20 +64,33 @@ bool RobotServer::claimController(ClientSession* session) {
     return true;
 }
 
+bool RobotServer::observerSlotFree() const {
+    const auto observers = std::count_if(sessions_.begin(), sessions_.end(),
+                                         [](const ClientSession* s) { return s->observer(); });
+    return observers < options_.maxClients - 1;
+}
+
 void RobotServer::broadcast(const std::string& frame) {
-    for (ClientSession* s : sessions_)
+    // A copy: sending may drop a slow observer, which leaves sessions_ at once.
+    const QList<ClientSession*> sessions = sessions_;
+    for (ClientSession* s : sessions)
         if (s->greeted())
             s->sendPayload(frame);
 }
 
 void RobotServer::onNewConnection() {
     while (QTcpSocket* socket = server_.nextPendingConnection()) {
+        const bool full = sessions_.size() >= options_.maxClients;
         auto* session = new ClientSession(socket, this);
         sessions_.append(session);
         connect(session, &ClientSession::closed, this,
                 [this, session] { onSessionClosed(session); });
         log("connection from " + socket->peerAddress().toString() + ":" +
             QString::number(socket->peerPort()));
+        if (full)
+            session->refuse(protocol::errc::kTooManyClients,
+                            "the robot serves at most " + std::to_string(options_.maxClients) +
+                                " connections at once");
     }
 }
 
@@ -116,9 +130,11 @@ void RobotServer::step() {
                 log(QString::fromStdString(line->message));
             broadcast(protocol::serializeEvent(ev));
         }
-        for (const auto& outcome : runtime_->takeMarkOutcomes())
-            for (ClientSession* s : sessions_)
+        for (const auto& outcome : runtime_->takeMarkOutcomes()) {
+            const QList<ClientSession*> sessions = sessions_; // as in broadcast()
+            for (ClientSession* s : sessions)
                 s->completeMark(outcome);
+        }
     }
     if (ticks == 400)
         budget_ = 0; // the machine cannot keep up: drop the backlog

@@ -37,6 +37,8 @@ class RobotServer : public QObject {
     ClientSession* controller() const { return controller_; }
     // Claims the controller role for `session`; false when another session holds it.
     bool claimController(ClientSession* session);
+    // Whether another observer may join: observers take at most max_clients - 1 slots.
+    bool observerSlotFree() const;
     // Forwards runtime events to every session.
     void broadcast(const std::string& frame);
     // Writes a log line on stderr.

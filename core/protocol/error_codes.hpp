@@ -17,8 +17,10 @@ inline constexpr std::string_view kBadFrame = "bad-frame";            // length 
 inline constexpr std::string_view kNotHello = "not-hello";               // request before hello
 inline constexpr std::string_view kProtocolVersion = "protocol-version"; // unsupported version
 inline constexpr std::string_view kUnauthorized = "unauthorized";        // wrong or missing token
-inline constexpr std::string_view kBusy = "busy";           // a controller is connected
-inline constexpr std::string_view kForbidden = "forbidden"; // command from an observer
+inline constexpr std::string_view kBusy = "busy";                       // a controller is connected
+inline constexpr std::string_view kForbidden = "forbidden";             // command from an observer
+inline constexpr std::string_view kTooManyClients = "too-many-clients"; // connection limit
+inline constexpr std::string_view kHelloTimeout = "hello-timeout";      // no hello in time
 
 // --- Commands.
 inline constexpr std::string_view kBadState = "bad-state";             // not allowed in this state
@@ -33,10 +35,11 @@ inline constexpr std::string_view kLearningFailed = "learning-failed"; // learn.
 inline constexpr std::string_view kUnsupported = "unsupported"; // the robot lacks what it needs
 
 // All codes above, for checks and documentation tests.
-inline constexpr std::array<std::string_view, 20> kAll = {
-    kBadJson,        kBadRequest,      kUnknownType,  kFrameTooLarge,  kBadFrame,
-    kNotHello,       kProtocolVersion, kUnauthorized, kBusy,           kForbidden,
-    kBadState,       kNoMap,           kChecksum,     kBadMission,     kMapMismatch,
-    kUnknownMission, kNotAtStart,      kNotSimulated, kLearningFailed, kUnsupported};
+inline constexpr std::array<std::string_view, 22> kAll = {
+    kBadJson,        kBadRequest,      kUnknownType,    kFrameTooLarge, kBadFrame,
+    kNotHello,       kProtocolVersion, kUnauthorized,   kBusy,          kForbidden,
+    kTooManyClients, kHelloTimeout,    kBadState,       kNoMap,         kChecksum,
+    kBadMission,     kMapMismatch,     kUnknownMission, kNotAtStart,    kNotSimulated,
+    kLearningFailed, kUnsupported};
 
 } // namespace waymark::protocol::errc

@@ -230,6 +230,8 @@ def case_token_required():
         c = d.client()
         expect_error(lambda: c.hello(), "unauthorized", d)
         expect_error(lambda: c.hello(token="wrong"), "unauthorized", d)
+        expect_error(lambda: c.hello(token="s3cre"), "unauthorized", d)  # a prefix
+        expect_error(lambda: c.hello(token="s3cret2"), "unauthorized", d)  # an extension
         c.hello(token="s3cret")
         c.request("status")
     finally:
@@ -791,6 +793,101 @@ def case_config_file():
     try:
         expect(d.port != 1, "the command line did not win over the file", d)
         expect(os.path.isdir(state), "state_dir from the file was not used", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_client_limit():
+    """--max-clients 3: two observers fill the observers' slots (the last is the controller's), a
+    third observer is refused with too-many-clients and closed, the controller still gets in,
+    and a fourth connection is refused at once."""
+    d = Daemon(extra=["--max-clients", "3"])
+    try:
+        observers = [d.client() for _ in range(2)]
+        for i, o in enumerate(observers):
+            o.hello(role="observer", client=f"observer {i}")
+        third = d.client()
+        third.send({"type": "hello", "id": 1, "protocol": 1, "client": "third", "role": "observer"})
+        errs = read_close_error(third)
+        expect([e["error"]["code"] for e in errs] == ["too-many-clients"],
+               f"a third observer gets too-many-clients, then the connection closes: {errs}", d)
+        controller = d.client()
+        controller.hello(role="controller", client="controller")
+        expect(controller.request("status")["state"] == "idle", "the controller is served", d)
+        fourth = d.client()
+        errs = read_close_error(fourth)
+        expect(errs and errs[0]["error"]["code"] == "too-many-clients" and errs[0]["re"] is None,
+               f"a connection beyond 3 is refused before any request: {errs}", d)
+        expect("at most 3 connections" in errs[0]["error"]["message"], errs[0]["error"]["message"])
+        observers[0].close()
+        deadline = time.monotonic() + 30
+        while True:
+            try:
+                still_serves(d)
+                break
+            except (ProtocolError, ConnectionError, socket.timeout):
+                expect(time.monotonic() < deadline, "a slot frees when an observer leaves", d)
+                time.sleep(0.2)
+    finally:
+        d.stop()
+    for option, value in (("--max-clients", "1"), ("--max-queue", "100"), ("--hello-timeout", "0")):
+        p = subprocess.run([ARGS.daemon, "--sim", ARGS.scenario, option, value],
+                           capture_output=True, text=True, timeout=30)
+        expect(p.returncode == 2 and option + ": expected" in p.stderr, f"{option} {value}: {p.stderr}")
+
+
+def case_hello_timeout():
+    """A connection that says nothing gets hello-timeout and is closed; one that said hello
+    stays."""
+    d = Daemon(extra=["--hello-timeout", "0.5"])
+    try:
+        greeted = d.client()
+        greeted.hello(role="observer", client="greeted")
+        silent = d.client()
+        errs = read_close_error(silent)
+        expect([e["error"]["code"] for e in errs] == ["hello-timeout"],
+               f"silence gets hello-timeout, then close: {errs}", d)
+        expect(errs[0]["error"]["message"] == "no hello within 0.5 s", errs[0]["error"]["message"])
+        time.sleep(1.0)  # well past the timeout: the greeted connection must still be there
+        expect(greeted.request("status")["state"] == "idle", "a greeted client is kept", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_slow_observer_dropped():
+    """An observer that sends requests but never reads its replies is dropped once 64 KiB wait
+    unsent; the controller, connected all along, is served throughout, and so are new clients."""
+    d = Daemon(extra=["--max-queue", "65536"])
+    try:
+        controller = d.client()
+        controller.hello(role="controller", client="controller")
+        slow = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+        slow.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)  # a small window: Qt queues
+        slow.connect(("127.0.0.1", d.port))
+        def frame(obj):
+            b = json.dumps(obj).encode()
+            return struct.pack(">I", len(b)) + b
+        slow.sendall(frame({"type": "hello", "id": 1, "protocol": 1, "client": "slow",
+                            "role": "observer"}))
+        burst = b"".join(frame({"type": "status", "id": i}) for i in range(2, 5002))
+        dropped = False
+        for _ in range(200):  # at most 1M requests; each ~200-byte reply stays unread
+            try:
+                slow.sendall(burst)
+            except (BrokenPipeError, ConnectionResetError):
+                dropped = True
+                break
+            expect(controller.request("status")["state"] == "idle",
+                   "the controller is answered while an observer lags", d)
+            if "reads too slowly" in d.output():
+                dropped = True
+                break
+        expect(dropped, "the slow observer was dropped", d)
+        expect("dropping a client that reads too slowly" in d.output(), "the drop is logged", d)
+        expect(controller.request("status")["state"] == "idle", "the controller is still served", d)
+        slow.close()
         still_serves(d)
     finally:
         d.stop()

@@ -352,6 +352,16 @@ TEST(MessagesTest, KnownDigest) {
 
 // --- Replies and events.
 
+// The token check (waymarkd's hello) compares digests in constant time: equal only when equal.
+TEST(MessagesTest, SecretsEqualOnlyWhenEqual) {
+    EXPECT_TRUE(secretsEqual("s3cret", "s3cret"));
+    EXPECT_TRUE(secretsEqual("", ""));
+    EXPECT_FALSE(secretsEqual("s3cret", "s3cre"));
+    EXPECT_FALSE(secretsEqual("s3cret", "s3cret\n"));
+    EXPECT_FALSE(secretsEqual("s3cret", "S3cret"));
+    EXPECT_FALSE(secretsEqual("", "x"));
+}
+
 TEST(MessagesTest, MakeReplyAndError) {
     EXPECT_EQ(makeReply(3), R"({"type":"reply","re":3,"ok":true})");
     EXPECT_EQ(makeReply(4, Json{{"mission_id", "m1"}}),
