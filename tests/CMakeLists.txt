@@ -67,6 +67,7 @@ add_subdirectory(support) # a real daemon as a child process
 add_subdirectory(cli)
 add_subdirectory(layers) # the core layer order (check_layers.py)
 add_subdirectory(daemon)
+add_subdirectory(load) # waymark-load: the soak, and its short form as a test
 add_subdirectory(fuzz) # the parsers under libFuzzer, or their corpora replayed
 if(WAYMARK_BUILD_STUDIO)
   add_subdirectory(packaging) # the Debian packages, built and checked (needs the studio)

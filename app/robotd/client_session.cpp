@@ -16,6 +16,8 @@ ClientSession::ClientSession(QTcpSocket* socket, RobotServer* server)
     connect(socket, &QTcpSocket::readyRead, this, &ClientSession::onReadyRead);
     connect(socket, &QTcpSocket::disconnected, this, &ClientSession::closed);
     connect(&telemetry_, &QTimer::timeout, this, &ClientSession::sendTelemetry);
+    // A coarse timer may fire up to 5 % late, which would show as a lower telemetry rate.
+    telemetry_.setTimerType(Qt::PreciseTimer);
     // A connection that never says hello would hold a slot for ever (docs/protocol.md §4.6).
     const double timeout = server->options().helloTimeout;
     helloTimer_.setSingleShot(true);
