@@ -30,7 +30,8 @@ waymark_add_test(io_test core/io/world_test.cpp core/io/scenario_test.cpp core/i
 waymark_add_test(sim_test core/sim/odometry_model_test.cpp core/sim/autopilot_test.cpp
   core/sim/ceiling_camera_test.cpp core/sim/user_map_evaluation_test.cpp)
 # Evaluation: the pose error against the map near the robot.
-target_sources(sim_test PRIVATE core/sim/local_pose_error_test.cpp core/sim/light_faults_test.cpp)
+target_sources(sim_test PRIVATE core/sim/local_pose_error_test.cpp core/sim/light_faults_test.cpp
+  core/sim/sim_backend_test.cpp) # sim_backend: the truth trace a long daemon trims
 waymark_add_test(lights_test core/lights/light_detector_test.cpp core/lights/pixel_ratio_test.cpp
   core/lights/robot_map_test.cpp core/lights/loop_closing_test.cpp
   core/lights/least_squares_user_map_test.cpp)

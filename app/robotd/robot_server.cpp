@@ -138,6 +138,14 @@ void RobotServer::step() {
     }
     if (ticks == 400)
         budget_ = 0; // the machine cannot keep up: drop the backlog
+    // The simulator's ground-truth trace grows every tick; outside learning (whose map is
+    // labelled from it at learn.stop) the last 10 minutes of robot time are plenty.
+    if (SimulationFacet* sim = runtime_->backend().simulation();
+        sim && runtime_->state() != protocol::RobotState::Learning &&
+        runtime_->time() - truthTrimmedAt_ > 300.0) {
+        sim->forgetTruthBefore(runtime_->time() - 600.0);
+        truthTrimmedAt_ = runtime_->time();
+    }
     keepState();
 }
 

@@ -62,6 +62,7 @@ class RobotServer : public QObject {
     ClientSession* controller_ = nullptr;
     StateStore state_;
     QString stateError_; // the last write error logged, so a full disk logs once
+    double truthTrimmedAt_ = 0.0; // robot time of the last trim of the simulator's truth
 };
 
 } // namespace waymark::robotd

@@ -36,6 +36,7 @@ class LightsModality final : public Modality {
     bool readsMission(const nlohmann::ordered_json& doc) const override;
     CommandResult uploadMission(const nlohmann::ordered_json& doc, const std::string& id) override;
     bool hasMission(const std::string& id) const override { return missions_.count(id) > 0; }
+    void dropMission(const std::string& id) override { missions_.erase(id); }
     std::vector<std::string> missionIds() const override { return missionKeys(missions_); }
     std::optional<nlohmann::ordered_json> missionDocument(const std::string& id) const override;
     CommandResult startMission(const std::string& id) override;

@@ -106,6 +106,8 @@ class Modality {
     virtual CommandResult uploadMission(const nlohmann::ordered_json& doc,
                                         const std::string& id) = 0;
     virtual bool hasMission(const std::string& id) const = 0;
+    // Forgets stored mission `id` (not the running one: the runtime never asks for that).
+    virtual void dropMission(const std::string& id) = 0;
     // Returns the ids of the stored missions, in no particular order.
     virtual std::vector<std::string> missionIds() const { return {}; }
     // Returns stored mission `id` as its file object (what mission.get sends back), nothing

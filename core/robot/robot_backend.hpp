@@ -56,6 +56,9 @@ class SimulationFacet {
                                                  const RobotMap& map) const = 0;
     // Fills each light's `truth` (the world light it came from) in a map just learned.
     virtual void labelTruth(RobotMap& map) const = 0;
+    // Forgets the true-pose trace before robot time `t` (the pose at `t` stays known), so a
+    // daemon simulating for hours stays bounded; labelTruth() then cannot label older rows.
+    virtual void forgetTruthBefore(double t) { (void)t; }
 };
 
 // What the robot runtime needs from a robot: a way to drive, a clock, odometry and the ceiling

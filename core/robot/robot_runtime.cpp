@@ -278,6 +278,19 @@ CommandResult RobotRuntime::uploadMission(const std::string& missionJson, const 
     ++nextMission_;
     ++keptRevision_;
     missionId = id;
+    // Oldest first (by number); the running or paused mission stays.
+    const std::vector<std::string> ids = missionIds();
+    const auto keep = static_cast<std::size_t>(std::max(1, config_.max_stored_missions));
+    std::size_t excess = ids.size() > keep ? ids.size() - keep : 0;
+    for (const std::string& old : ids) {
+        if (excess == 0)
+            break;
+        if (old == activeMission_)
+            continue;
+        if (Modality* m = missionOwner(old))
+            m->dropMission(old);
+        --excess;
+    }
     return std::nullopt;
 }
 

@@ -37,6 +37,9 @@ struct RuntimeConfig {
     double delay_max = 0.20;
     double teleop_timeout = 0.5;  // s without teleop before the robot stops
     double start_tolerance = 1.0; // m: mission.start refuses when the estimate is further away
+    // Stored missions kept; an upload beyond forgets the oldest but the running one, so that
+    // missions sent back to back for hours do not grow the daemon (docs/protocol.md).
+    int max_stored_missions = 100;
     unsigned seed = 1;
     NavParams nav;
     RobotMapBuilderParams builder;

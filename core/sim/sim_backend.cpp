@@ -158,6 +158,16 @@ void SimBackend::place(const Pose2& truePose) {
     truth_.push_back({t, truePose});
 }
 
+void SimBackend::forgetTruthBefore(double t) {
+    // Keep the last sample at or before t: truePoseAt(t) must not change.
+    auto it = std::upper_bound(truth_.begin(), truth_.end(), t + 1e-9,
+                               [](double x, const auto& s) { return x < s.first; });
+    if (it != truth_.begin() && std::prev(it) != truth_.begin()) {
+        truth_.erase(truth_.begin(), std::prev(it));
+        truth_.shrink_to_fit();
+    }
+}
+
 Pose2 SimBackend::truePoseAt(double t) const {
     auto it = std::upper_bound(truth_.begin(), truth_.end(), t + 1e-9,
                                [](double x, const auto& s) { return x < s.first; });

@@ -53,6 +53,7 @@ class SimBackend : public RobotBackend, public SimulationFacet {
     std::optional<std::pair<double, double>> tourCommand() override;
     std::optional<std::string> takeTourMark() override;
     void labelTruth(RobotMap& map) const override;
+    void forgetTruthBefore(double t) override;
     std::optional<double> localPoseError(const Pose2& estimate, const RobotMap& map) const override;
 
     // Switches these world lights off (the camera no longer sees them); empty: all lit.

@@ -129,7 +129,10 @@ void LoadRun::controllerEvent(const Event& e) {
                 }
                 map_ = m.fields["map"];
                 learned_ = true;
-                rssStartKb_ = rssKb(); // after learning: what is left is the serving
+                // After learning and a warm-up (every client connected, buffers grown): what
+                // grows after that is the serving.
+                QTimer::singleShot(static_cast<int>(warmupS() * 1000), this,
+                                   [this] { rssStartKb_ = rssKb(); });
                 nextMission();
             });
         });
@@ -257,6 +260,10 @@ void LoadRun::tickStatus() {
     for (auto& o : observers_)
         if (o->subscribedNs >= 0 && o->link->isOpen())
             o->link->request(StatusRequest{});
+}
+
+double LoadRun::warmupS() const {
+    return std::min(60.0, options_.durationS / 4);
 }
 
 qint64 LoadRun::rssKb() const {

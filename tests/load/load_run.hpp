@@ -50,8 +50,8 @@ class LoadRun : public QObject {
     struct Observer {
         std::unique_ptr<LoadConnection> link;
         QTimer reconnect;
-        qint64 subscribedNs = -1; // when the current subscription began, -1: none
-        double subscribedS = 0;   // seconds subscribed in all
+        qint64 subscribedNs = -1;       // when the current subscription began, -1: none
+        double subscribedS = 0;         // seconds subscribed in all
         std::size_t telemetryAtEnd = 0; // events counted when the run ended (not in the grace)
         std::size_t reconnects = 0;
     };
@@ -67,6 +67,8 @@ class LoadRun : public QObject {
     void finish();
     void report();
     qint64 rssKb() const;
+    // Seconds after learning before the daemon's memory is first read.
+    double warmupS() const;
 
     LoadOptions options_;
     QElapsedTimer clock_;

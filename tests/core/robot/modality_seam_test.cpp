@@ -67,6 +67,7 @@ class CountingModality final : public Modality {
         return std::nullopt;
     }
     bool hasMission(const std::string& id) const override { return missions_.count(id) > 0; }
+    void dropMission(const std::string& id) override { missions_.erase(id); }
     CommandResult startMission(const std::string& id) override {
         left_ = missions_.at(id);
         driven_ = 0;

@@ -105,6 +105,26 @@ TEST(RobotRuntime, MissionsAreAcceptedWholeOrNotAtAll) {
     EXPECT_EQ(rt->state(), RobotState::Idle);
 }
 
+// Missions sent back to back for hours must not grow the robot: it keeps the last
+// max_stored_missions, never the running one.
+TEST(RobotRuntime, KeepsTheLastMissionsButTheRunningOne) {
+    const Scenario s = tiny();
+    RuntimeConfig config;
+    config.max_stored_missions = 3;
+    RobotRuntime rt(std::make_unique<SimBackend>(s, s.seed), config);
+    const std::string text = mission(rt, learn(rt, s));
+    std::string id;
+    ASSERT_FALSE(rt.uploadMission(text, sha256Hex(text), id));
+    ASSERT_FALSE(rt.startMission(id)); // m1 runs
+    for (int k = 0; k < 4; ++k)
+        ASSERT_FALSE(rt.uploadMission(text, sha256Hex(text), id));
+    EXPECT_EQ(id, "m5");
+    // Three kept: the running m1, which is never dropped, and the newest two.
+    EXPECT_EQ(rt.missionIds(), (std::vector<std::string>{"m1", "m4", "m5"}));
+    std::string back;
+    EXPECT_EQ(rt.missionText("m2", back)->code, "unknown-mission");
+}
+
 TEST(RobotRuntime, PauseResumeAbortAndEstop) {
     const Scenario s = tiny();
     auto rt = runtime(s);
