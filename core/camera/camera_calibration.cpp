@@ -5,6 +5,9 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <fstream>
+#include <iterator>
+#include <regex>
 #include <stdexcept>
 
 namespace waymark {
@@ -116,19 +119,69 @@ CameraIntrinsics intrinsicsFromStorage(cv::FileStorage& fs, const std::string& s
 } // namespace
 
 CameraIntrinsics readCameraYaml(const std::string& path) {
-    cv::FileStorage fs;
-    bool opened = false;
-    try {
-        opened = fs.open(path, cv::FileStorage::READ);
-    } catch (const std::exception& e) { // cv::Exception, and std ones from its parser
-        throw InputError(path, "", std::string("not OpenCV FileStorage YAML: ") + e.what());
-    }
-    if (!opened)
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
         throw InputError(path, "", "cannot open the file");
-    return intrinsicsFromStorage(fs, path);
+    const std::string text{std::istreambuf_iterator<char>(in), {}};
+    return parseCameraYaml(text, path);
 }
 
+namespace {
+
+// Whether `text` keeps to the calibration layout cameraYaml() writes (and OpenCV's sample):
+// a %YAML line, one ---, `key: scalar` lines, and opencv-matrix maps of rows, cols, dt and a
+// data list (which may run over lines). OpenCV 4.6's parser loops for ever on some malformed
+// text (tests/fuzz/camera_yaml found several shapes), so it only ever sees text like this.
+bool hasCalibrationLayout(const std::string& text, std::string& why) {
+    static const std::regex header(R"(%YAML[: ]1\.[0-9][ \t\r]*)");
+    static const std::regex marker(R"(---[ \t\r]*)");
+    static const std::regex blank(R"([ \t\r]*(#.*)?)");
+    static const std::regex scalar(
+        R"([A-Za-z_][A-Za-z0-9_]*:[ \t]*([-+0-9.eE]+|"[^"]*"|[A-Za-z0-9_.:-]*|!!opencv-matrix)[ \t\r]*)");
+    static const std::regex field(
+        R"([ \t]+(rows|cols):[ \t]*[0-9]+[ \t\r]*|[ \t]+dt:[ \t]*[a-z][ \t\r]*)");
+    static const std::regex dataStart(R"([ \t]+data:[ \t]*\[([-+0-9.eEnaifNAIF, \t]*)(\])?[ \t\r]*)");
+    static const std::regex dataMore(R"([ \t]+([-+0-9.eEnaifNAIF, \t]*)(\])?[ \t\r]*)");
+    std::size_t lineNo = 0, markers = 0;
+    bool inData = false;
+    for (std::size_t at = 0; at <= text.size(); ++lineNo) {
+        std::size_t end = text.find('\n', at);
+        if (end == std::string::npos)
+            end = text.size();
+        const std::string line = text.substr(at, end - at);
+        at = end + 1;
+        std::smatch m;
+        bool ok = false;
+        if (lineNo == 0) {
+            ok = std::regex_match(line, header);
+        } else if (inData) {
+            ok = std::regex_match(line, m, dataMore);
+            inData = ok && !m[2].matched;
+        } else if (std::regex_match(line, marker)) {
+            ok = ++markers == 1;
+        } else if (std::regex_match(line, m, dataStart)) {
+            ok = true;
+            inData = !m[2].matched;
+        } else {
+            ok = std::regex_match(line, blank) || std::regex_match(line, scalar) ||
+                 std::regex_match(line, field);
+        }
+        if (!ok) {
+            why = "line " + std::to_string(lineNo + 1) +
+                  (lineNo == 0 ? " is not a %YAML:1.x header" : " is not of a calibration file");
+            return false;
+        }
+    }
+    if (inData)
+        why = "a data list is not closed";
+    return !inData;
+}
+
+} // namespace
+
 CameraIntrinsics parseCameraYaml(const std::string& text, const std::string& source) {
+    if (std::string why; !hasCalibrationLayout(text, why))
+        throw InputError(source, "", "not a camera calibration: " + why);
     cv::FileStorage fs;
     bool opened = false;
     try {

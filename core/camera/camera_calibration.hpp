@@ -38,8 +38,9 @@ CalibrationResult calibrateFromViews(const std::vector<std::vector<cv::Point2f>>
 // distortion_coefficients (1x5), plus avg_reprojection_error and views.
 std::string cameraYaml(const CalibrationResult& result);
 
-// Reads a camera YAML written by cameraYaml (or OpenCV's calibration sample). Throws
-// InputError naming `path` when a field is missing or malformed.
+// Reads a camera YAML written by cameraYaml (or OpenCV's calibration sample: the same
+// layout). Throws InputError naming `path` when a field is missing or malformed, or when a
+// line is not of that layout (OpenCV's own parser hangs on some malformed text).
 CameraIntrinsics readCameraYaml(const std::string& path);
 
 // Same as readCameraYaml for YAML text already in memory; `source` names it in messages.

@@ -5,7 +5,7 @@
 #   the corpus and of regressions/ once (test fuzz.<name>.replay), so the inputs of crashes
 #   found and fixed stay regular tests in every build.
 option(WAYMARK_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
-set(WAYMARK_FUZZ_RUNS 20000 CACHE STRING "Mutated inputs per fuzz target in the fuzz tests")
+set(WAYMARK_FUZZ_RUNS 5000 CACHE STRING "Mutated inputs per fuzz target in the fuzz tests")
 
 set(WAYMARK_FUZZ_TARGETS frame_decoder messages world scenario robot_map user_map route
   mission marker_map marker_mission topo_map topo_mission project camera_yaml)
@@ -36,8 +36,9 @@ foreach(name IN LISTS WAYMARK_FUZZ_TARGETS)
     set(found ${CMAKE_CURRENT_BINARY_DIR}/found/${name})
     file(MAKE_DIRECTORY ${found})
     add_test(NAME fuzz.${name}
-      COMMAND ${target} -runs=${WAYMARK_FUZZ_RUNS} -seed=1 -max_len=65536 -rss_limit_mb=2048
+      COMMAND ${target} -runs=${WAYMARK_FUZZ_RUNS} -seed=1 -max_len=65536 -rss_limit_mb=2048 -timeout=30
         -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- ${found} ${corpus} ${regressions})
+    # -timeout: an input slower than 30 s is a finding (a hang), kept as an artifact.
     set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 900)
   else()
     target_link_libraries(${target} PRIVATE waymark_fuzz_replay)

@@ -109,7 +109,10 @@ TEST(CameraCalibration, BadYamlNamesTheField) {
               "cam.yaml: camera_matrix: expected finite numbers");
     EXPECT_EQ(message(head + matrix("3", "-4., 0., 319.5, 0., 400., 239.5, 0., 0., 1.") + dist),
               "cam.yaml: camera_matrix: expected positive focal lengths fx and fy");
-    EXPECT_EQ(message(""), "cam.yaml: not OpenCV FileStorage YAML");
+    EXPECT_EQ(message(""), "cam.yaml: not a camera calibration: line 1 is not a %YAML:1.x header");
+    // OpenCV 4.6 loops for ever on this one (found by tests/fuzz/camera_yaml).
+    EXPECT_EQ(message("%YAML:1.0\n---%YAML:0\n1.---\nimage_width: 128\n"),
+              "cam.yaml: not a camera calibration: line 2 is not of a calibration file");
     EXPECT_EQ(message("%YAML:1.0\n---\n" + matrix("3", good) + dist),
               "cam.yaml: image_width: expected integer image_width and image_height");
 }
