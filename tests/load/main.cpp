@@ -97,6 +97,10 @@ int main(int argc, char** argv) {
         o.token = QString::fromUtf8(f.readAll()).trimmed();
     }
 
+    // The started daemon's connection cap leaves room beyond the observers and the controller:
+    // the malformed client's random-byte connections wait out the 10 s hello timeout (up to 4
+    // at once), and a reconnecting observer's old connection may not be gone yet. With only 8
+    // spare, a 30-minute soak saw 7 connections refused with too-many-clients.
     QProcess child;
     QTemporaryDir dir;
     if (parser.isSet(daemon) == parser.isSet(robot))
@@ -108,7 +112,7 @@ int main(int argc, char** argv) {
         child.start(parser.value(daemon),
                     {"--sim", parser.value(scenario), "--listen", "127.0.0.1:0", "--port-file",
                      portFile, "--speed", parser.value(speed), "--max-clients",
-                     QString::number(o.observers + 8)});
+                     QString::number(o.observers + 40)});
         // Start-up, not a measurement: a sanitized daemon may take seconds.
         for (int i = 0; i < 600 && o.port == 0; ++i) {
             if (child.state() == QProcess::NotRunning)
