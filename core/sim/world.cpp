@@ -285,7 +285,14 @@ std::vector<WorldLight> placeAutomaticLights(const World& world) {
         const Eigen::Vector2d a = world.nodes.at(e.from);
         const Eigen::Vector2d d = world.nodes.at(e.to) - a;
         const double length = d.norm();
-        const long m = std::max(0L, std::lround(length / c.spacing) - 1);
+        // A far node or a tiny spacing would overflow lround and ask for billions of lights
+        // (found by tests/fuzz/world).
+        const double count = length / c.spacing;
+        if (!(count < 1e6))
+            throw InputError("world", "/edges",
+                             "edge " + e.from + "-" + e.to + " would hold " +
+                                 std::to_string(count) + " automatic lights (at most 1000000)");
+        const long m = std::max(0L, std::lround(count) - 1);
         const double theta = std::atan2(d.y(), d.x());
         for (long k = 1; k <= m; ++k) {
             const double f = static_cast<double>(k) / static_cast<double>(m + 1);
