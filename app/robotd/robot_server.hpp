@@ -61,7 +61,7 @@ class RobotServer : public QObject {
     QList<ClientSession*> sessions_;
     ClientSession* controller_ = nullptr;
     StateStore state_;
-    QString stateError_; // the last write error logged, so a full disk logs once
+    QString stateError_;          // the last write error logged, so a full disk logs once
     double truthTrimmedAt_ = 0.0; // robot time of the last trim of the simulator's truth
 };
 

@@ -140,7 +140,8 @@ bool hasCalibrationLayout(const std::string& text, std::string& why) {
         R"([A-Za-z_][A-Za-z0-9_]*:[ \t]*([-+0-9.eE]+|"[^"]*"|[A-Za-z0-9_.:-]*|!!opencv-matrix)[ \t\r]*)");
     static const std::regex field(
         R"([ \t]+(rows|cols):[ \t]*[0-9]+[ \t\r]*|[ \t]+dt:[ \t]*[a-z][ \t\r]*)");
-    static const std::regex dataStart(R"([ \t]+data:[ \t]*\[([-+0-9.eEnaifNAIF, \t]*)(\])?[ \t\r]*)");
+    static const std::regex dataStart(
+        R"([ \t]+data:[ \t]*\[([-+0-9.eEnaifNAIF, \t]*)(\])?[ \t\r]*)");
     static const std::regex dataMore(R"([ \t]+([-+0-9.eEnaifNAIF, \t]*)(\])?[ \t\r]*)");
     std::size_t lineNo = 0, markers = 0;
     bool inData = false;
