@@ -89,8 +89,9 @@ void ClientSession::completeMark(const MarkOutcome& outcome) {
     flushReplies();
 }
 
-void ClientSession::closeAfterError(std::string_view code, const std::string& message) {
-    fail(std::nullopt, code, message);
+void ClientSession::closeAfterError(std::string_view code, const std::string& message,
+                                    std::optional<std::int64_t> id) {
+    fail(id, code, message);
     server_->log("closing a connection: " +
                  QString::fromStdString(std::string(code) + ": " + message));
     closing_ = true;
@@ -181,7 +182,8 @@ void ClientSession::handle(const protocol::Request& request) {
         if (hello->role == Role::Observer && !server_->observerSlotFree()) {
             closeAfterError(errc::kTooManyClients,
                             "all " + std::to_string(server_->options().maxClients - 1) +
-                                " observer slots are taken (the last is kept for a controller)");
+                                " observer slots are taken (the last is kept for a controller)",
+                            id);
             return;
         }
         if (hello->role == Role::Controller && !server_->claimController(this))

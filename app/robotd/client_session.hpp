@@ -47,7 +47,9 @@ class ClientSession : public QObject {
     void reply(std::int64_t id,
                const nlohmann::ordered_json& fields = nlohmann::ordered_json::object());
     void fail(std::optional<std::int64_t> id, std::string_view code, const std::string& message);
-    void closeAfterError(std::string_view code, const std::string& message);
+    // Sends error `code` (as the reply to request `id`, if any), then closes the connection.
+    void closeAfterError(std::string_view code, const std::string& message,
+                         std::optional<std::int64_t> id = std::nullopt);
     void sendTelemetry();
     // Sends a reply now, or queues it behind a reply still pending.
     void sendReply(const std::string& payload);

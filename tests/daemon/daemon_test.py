@@ -810,8 +810,8 @@ def case_client_limit():
         third = d.client()
         third.send({"type": "hello", "id": 1, "protocol": 1, "client": "third", "role": "observer"})
         errs = read_close_error(third)
-        expect([e["error"]["code"] for e in errs] == ["too-many-clients"],
-               f"a third observer gets too-many-clients, then the connection closes: {errs}", d)
+        expect([(e["error"]["code"], e["re"]) for e in errs] == [("too-many-clients", 1)],
+               f"a third observer's hello gets too-many-clients, then the connection closes: {errs}", d)
         controller = d.client()
         controller.hello(role="controller", client="controller")
         expect(controller.request("status")["state"] == "idle", "the controller is served", d)
