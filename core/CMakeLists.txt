@@ -23,6 +23,7 @@ waymark_core_layer(base
     base/json_fields.cpp
     base/json_file.cpp
     base/sha256.cpp
+    base/tls_identity.cpp
   USES Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS} Boost::headers
   PRIVATE OpenSSL::Crypto)
 
@@ -115,6 +116,7 @@ waymark_core_layer(nav
 waymark_core_layer(protocol
   SOURCES
     protocol/frame_codec.cpp
+    protocol/known_robots.cpp
     protocol/learn_events.cpp
     protocol/messages.cpp
   USES waymark_base)

@@ -58,7 +58,7 @@ waymark_add_test(runtime_state_test core/robot/runtime_state_test.cpp
   core/markers/synthetic_marker_world.cpp)
 target_include_directories(runtime_state_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/markers)
 waymark_add_test(protocol_test core/protocol/frame_codec_test.cpp core/protocol/messages_test.cpp
-  core/protocol/learn_events_test.cpp)
+  core/protocol/learn_events_test.cpp core/protocol/tls_test.cpp)
 include(core/markers/markers_tests.cmake) # markers_test (GoogleTest) and the markers CLI tests
 
 if(WAYMARK_BUILD_STUDIO)

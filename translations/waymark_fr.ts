@@ -45,17 +45,17 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="69"/>
+        <location filename="../app/studio/main_window.cpp" line="61"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Projets Waymark (*.waymark);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="210"/>
+        <location filename="../widgets/map_scenes.cpp" line="225"/>
         <source>%1 m without a mapped light (limit %2 m)</source>
         <translation>%1 m sans lampe cartographiée (limite %2 m)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="313"/>
+        <location filename="../widgets/map_scenes.cpp" line="328"/>
         <source>The local view&apos;s window in the robot map</source>
         <translation>La fenêtre de la vue locale dans la carte du robot</translation>
     </message>
@@ -99,62 +99,62 @@
 <context>
     <name>UndoCommands</name>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="45"/>
+        <location filename="../app/studio/undo_commands.cpp" line="43"/>
         <source>Add waypoint</source>
         <translation>Ajouter un point de passage</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="53"/>
+        <location filename="../app/studio/undo_commands.cpp" line="51"/>
         <source>Move waypoint %1</source>
         <translation>Déplacer le point de passage %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="69"/>
+        <location filename="../app/studio/undo_commands.cpp" line="67"/>
         <source>Delete waypoint %1</source>
         <translation>Supprimer le point de passage %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="76"/>
+        <location filename="../app/studio/undo_commands.cpp" line="74"/>
         <source>Reorder waypoints</source>
         <translation>Réordonner les points de passage</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="85"/>
+        <location filename="../app/studio/undo_commands.cpp" line="83"/>
         <source>Rename route</source>
         <translation>Renommer l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="91"/>
+        <location filename="../app/studio/undo_commands.cpp" line="89"/>
         <source>Add route</source>
         <translation>Ajouter un itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="98"/>
+        <location filename="../app/studio/undo_commands.cpp" line="96"/>
         <source>Delete route</source>
         <translation>Supprimer l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="118"/>
+        <location filename="../app/studio/undo_commands.cpp" line="116"/>
         <source>Use learned map</source>
         <translation>Utiliser la carte apprise</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="136"/>
+        <location filename="../app/studio/undo_commands.cpp" line="134"/>
         <source>Set marker map</source>
         <translation>Définir la carte des codes</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="143"/>
+        <location filename="../app/studio/undo_commands.cpp" line="153"/>
         <source>Rename node %1</source>
         <translation>Renommer le nœud %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="124"/>
+        <location filename="../app/studio/undo_commands.cpp" line="122"/>
         <source>Route 1</source>
         <translation>Itinéraire 1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="145"/>
+        <location filename="../app/studio/undo_commands.cpp" line="142"/>
         <source>Set topological map</source>
         <translation>Définir la carte topologique</translation>
     </message>
@@ -162,52 +162,52 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="44"/>
+        <location filename="../app/studio/studio_app.cpp" line="57"/>
         <source>Waymark studio: map editor and mission console for landmark robots.</source>
         <translation>Waymark studio : éditeur de cartes et console de mission pour robots à amers.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="50"/>
+        <location filename="../app/studio/studio_app.cpp" line="63"/>
         <source>Start a simulated robot, learn its map and connect.</source>
         <translation>Démarrer un robot simulé, apprendre sa carte et se connecter.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="53"/>
+        <location filename="../app/studio/studio_app.cpp" line="66"/>
         <source>Simulation speed-up for --demo (default 10).</source>
         <translation>Accélération de la simulation pour --demo (10 par défaut).</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="57"/>
+        <location filename="../app/studio/studio_app.cpp" line="70"/>
         <source>User interface language (fr, ja, en).</source>
         <translation>Langue de l’interface (fr, ja, en).</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="65"/>
+        <location filename="../app/studio/studio_app.cpp" line="78"/>
         <source>A topological map (waymark-topo-map JSON) to show.</source>
         <translation>Une carte topologique (JSON waymark-topo-map) à afficher.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="69"/>
+        <location filename="../app/studio/studio_app.cpp" line="82"/>
         <source>Run --demo on this scenario (a file, or a sample&apos;s name such as topo-doors) instead of tsukuba.</source>
         <translation>Lancer --demo sur ce scénario (un fichier, ou le nom d&apos;un exemple comme topo-doors) au lieu de tsukuba.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="74"/>
+        <location filename="../app/studio/studio_app.cpp" line="87"/>
         <source>Open the code placement window on this world file.</source>
         <translation>Ouvrir la fenêtre de placement des codes sur ce fichier de monde.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="78"/>
+        <location filename="../app/studio/studio_app.cpp" line="91"/>
         <source>A .waymark project to open.</source>
         <translation>Un projet .waymark à ouvrir.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="61"/>
+        <location filename="../app/studio/studio_app.cpp" line="74"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>Une carte de marqueurs (JSON waymark-marker-map) à afficher.</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="93"/>
+        <location filename="../app/studio/studio_app.cpp" line="100"/>
         <source>Exit status: 0 the studio was closed, 2 bad usage or a file that cannot be opened.</source>
         <translation>Code de sortie : 0 le studio a été fermé, 2 mauvaise utilisation ou fichier impossible à ouvrir.</translation>
     </message>
@@ -340,27 +340,27 @@
         <translation>Impossible d’ouvrir %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="192"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="191"/>
         <source>Code placement — %1</source>
         <translation>Placement des codes — %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="199"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="198"/>
         <source>Open a world first.</source>
         <translation>Ouvrez d’abord un monde.</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="216"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="208"/>
         <source>Cannot save %1: %2</source>
         <translation>Impossible d’enregistrer %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="220"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="212"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/code_placement_window.cpp" line="238"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="230"/>
         <source>Plan %n code(s)</source>
         <translation>
             <numerusform>Planifier %n code</numerusform>
@@ -368,17 +368,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="262"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="254"/>
         <source>Move code %1</source>
         <translation>Déplacer le code %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="270"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="262"/>
         <source>Add code %1</source>
         <translation>Ajouter le code %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="286"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="278"/>
         <source>Remove %1</source>
         <translation>Enlever %1</translation>
     </message>
@@ -386,97 +386,97 @@
 <context>
     <name>waymark::studio::DemoSession</name>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="97"/>
+        <location filename="../app/studio/demo_session.cpp" line="99"/>
         <source>waymarkd not found (looked next to waymark, in ../robotd and on PATH; set WAYMARKD to its path)</source>
         <translation>waymarkd introuvable (cherché à côté de waymark, dans ../robotd et dans le PATH ; indiquez son chemin dans WAYMARKD)</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="108"/>
+        <location filename="../app/studio/demo_session.cpp" line="110"/>
         <source>the simulated robot stopped (exit status %1)</source>
         <translation>le robot simulé s’est arrêté (code de sortie %1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="117"/>
+        <location filename="../app/studio/demo_session.cpp" line="119"/>
         <source>cannot start %1: %2</source>
         <translation>impossible de démarrer %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="120"/>
+        <location filename="../app/studio/demo_session.cpp" line="122"/>
         <source>Starting the simulated robot…</source>
         <translation>Démarrage du robot simulé…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="135"/>
+        <location filename="../app/studio/demo_session.cpp" line="137"/>
         <source>Exploring: %1 m driven, %2 junctions reached (at most %3 m)</source>
         <translation>Exploration : %1 m parcourus, %2 intersections atteintes (au plus %3 m)</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="140"/>
+        <location filename="../app/studio/demo_session.cpp" line="142"/>
         <source>Learning the map: %1 of %2 m driven</source>
         <translation>Apprentissage de la carte : %1 m parcourus sur %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="154"/>
+        <location filename="../app/studio/demo_session.cpp" line="156"/>
         <source>Tour done; building the robot map…</source>
         <translation>Parcours terminé ; construction de la carte du robot…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="188"/>
+        <location filename="../app/studio/demo_session.cpp" line="190"/>
         <source>learning failed: %1</source>
         <translation>échec de l’apprentissage : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="192"/>
+        <location filename="../app/studio/demo_session.cpp" line="194"/>
         <source>cannot fetch the map: %1</source>
         <translation>impossible de récupérer la carte : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="157"/>
+        <location filename="../app/studio/demo_session.cpp" line="159"/>
         <source>Map learned: %1 light records</source>
         <translation>Carte apprise : %1 enregistrements de lampes</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="168"/>
+        <location filename="../app/studio/demo_session.cpp" line="170"/>
         <source>the simulated robot did not start listening</source>
         <translation>le robot simulé n’a pas commencé à écouter</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="178"/>
+        <location filename="../app/studio/demo_session.cpp" line="180"/>
         <source>Connecting to the simulated robot on port %1…</source>
         <translation>Connexion au robot simulé sur le port %1…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="203"/>
+        <location filename="../app/studio/demo_session.cpp" line="205"/>
         <source>Explored; fetching the topological map…</source>
         <translation>Exploration terminée ; récupération de la carte topologique…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="205"/>
+        <location filename="../app/studio/demo_session.cpp" line="207"/>
         <source>the robot returned no topological map</source>
         <translation>le robot n&apos;a renvoyé aucune carte topologique</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="209"/>
+        <location filename="../app/studio/demo_session.cpp" line="211"/>
         <source>Explored: %1 junctions</source>
         <translation>Exploré : %1 intersections</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="221"/>
+        <location filename="../app/studio/demo_session.cpp" line="223"/>
         <source>learn.start refused: %1</source>
         <translation>learn.start refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="223"/>
+        <location filename="../app/studio/demo_session.cpp" line="225"/>
         <source>Exploring…</source>
         <translation>Exploration…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="223"/>
+        <location filename="../app/studio/demo_session.cpp" line="225"/>
         <source>Learning the map…</source>
         <translation>Apprentissage de la carte…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="229"/>
+        <location filename="../app/studio/demo_session.cpp" line="231"/>
         <source>learn.tour refused: %1</source>
         <translation>learn.tour refusé : %1</translation>
     </message>
@@ -492,296 +492,295 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="125"/>
-        <location filename="../app/studio/main_window.cpp" line="134"/>
+        <location filename="../app/studio/main_window.cpp" line="100"/>
         <source>Connected to %1</source>
         <translation>Connecté à %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="130"/>
+        <location filename="../app/studio/main_window.cpp" line="96"/>
         <source>Disconnected: %1</source>
         <translation>Déconnecté : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="133"/>
+        <location filename="../app/studio/main_window.cpp" line="99"/>
         <source>Connected to %1 (simulation)</source>
         <translation>Connecté à %1 (simulation)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="139"/>
+        <location filename="../app/studio/main_window.cpp" line="105"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 refusé (%2) : %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="146"/>
+        <location filename="../app/studio/main_window.cpp" line="112"/>
         <source>Mission %1: %2</source>
         <translation>Mission %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="147"/>
+        <location filename="../app/studio/main_window.cpp" line="113"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>Mission %1 : %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="211"/>
+        <location filename="../app/studio/main_window.cpp" line="137"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>Carte du robot — apprentissage : %1 enregistrements de lampes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="214"/>
+        <location filename="../app/studio/main_window.cpp" line="140"/>
         <source>Robot map</source>
         <translation>Carte du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="276"/>
+        <location filename="../app/studio/main_window.cpp" line="199"/>
         <source>Local view</source>
         <translation>Vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="287"/>
+        <location filename="../app/studio/main_window.cpp" line="210"/>
         <source>Robot console</source>
         <translation>Console du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="290"/>
+        <location filename="../app/studio/main_window.cpp" line="213"/>
         <source>Telemetry</source>
         <translation>Télémétrie</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="294"/>
+        <location filename="../app/studio/main_window.cpp" line="217"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="351"/>
+        <location filename="../app/studio/main_window.cpp" line="274"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="352"/>
+        <location filename="../app/studio/main_window.cpp" line="275"/>
         <source>&amp;New</source>
         <translation>&amp;Nouveau</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="357"/>
+        <location filename="../app/studio/main_window.cpp" line="280"/>
         <source>&amp;Open…</source>
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="361"/>
+        <location filename="../app/studio/main_window.cpp" line="284"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="366"/>
+        <location filename="../app/studio/main_window.cpp" line="290"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="369"/>
+        <location filename="../app/studio/main_window.cpp" line="298"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="371"/>
+        <location filename="../app/studio/main_window.cpp" line="300"/>
         <source>Save &amp;As…</source>
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="373"/>
+        <location filename="../app/studio/main_window.cpp" line="302"/>
         <source>&amp;Export</source>
         <translation>E&amp;xporter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="375"/>
+        <location filename="../app/studio/main_window.cpp" line="304"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="378"/>
+        <location filename="../app/studio/main_window.cpp" line="307"/>
         <source>Export GeoJSON</source>
         <translation>Exporter en GeoJSON</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="379"/>
+        <location filename="../app/studio/main_window.cpp" line="308"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="389"/>
+        <location filename="../app/studio/main_window.cpp" line="318"/>
         <source>&amp;Print codes…</source>
         <translation>&amp;Imprimer des codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="391"/>
+        <location filename="../app/studio/main_window.cpp" line="320"/>
         <source>Plan code p&amp;lacement…</source>
         <translation>P&amp;lacer les codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="394"/>
+        <location filename="../app/studio/main_window.cpp" line="323"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="397"/>
+        <location filename="../app/studio/main_window.cpp" line="326"/>
         <source>&amp;Edit</source>
         <translation>É&amp;dition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="398"/>
+        <location filename="../app/studio/main_window.cpp" line="327"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="400"/>
+        <location filename="../app/studio/main_window.cpp" line="329"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="405"/>
+        <location filename="../app/studio/main_window.cpp" line="334"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="406"/>
+        <location filename="../app/studio/main_window.cpp" line="335"/>
         <source>&amp;Fit maps</source>
         <translation>&amp;Ajuster les cartes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="407"/>
+        <location filename="../app/studio/main_window.cpp" line="336"/>
         <source>&amp;Reset layout</source>
         <translation>&amp;Réinitialiser la disposition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="417"/>
+        <location filename="../app/studio/main_window.cpp" line="352"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="418"/>
+        <location filename="../app/studio/main_window.cpp" line="353"/>
         <source>E-STOP</source>
         <translation>ARRÊT D’URGENCE</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="420"/>
+        <location filename="../app/studio/main_window.cpp" line="355"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>Arrêt d’urgence : le robot s’arrête immédiatement (Échap)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="423"/>
+        <location filename="../app/studio/main_window.cpp" line="358"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>Arrêt d’urgence : aucun robot connecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="425"/>
+        <location filename="../app/studio/main_window.cpp" line="360"/>
         <source>E-STOP sent</source>
         <translation>Arrêt d’urgence envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="429"/>
+        <location filename="../app/studio/main_window.cpp" line="364"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="430"/>
+        <location filename="../app/studio/main_window.cpp" line="365"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>&amp;Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="431"/>
+        <location filename="../app/studio/main_window.cpp" line="366"/>
         <source>Keyboard shortcuts</source>
         <translation>Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="436"/>
+        <location filename="../app/studio/main_window.cpp" line="371"/>
         <source>&amp;About Waymark</source>
         <translation>À &amp;propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="437"/>
+        <location filename="../app/studio/main_window.cpp" line="372"/>
         <source>About Waymark</source>
         <translation>À propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="439"/>
+        <location filename="../app/studio/main_window.cpp" line="374"/>
         <source>Main</source>
         <translation>Principale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="466"/>
+        <location filename="../app/studio/main_window.cpp" line="401"/>
         <source>Opened %1</source>
         <translation>%1 ouvert</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="478"/>
+        <location filename="../app/studio/main_window.cpp" line="413"/>
         <source>Exported %1</source>
         <translation>%1 exporté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="489"/>
+        <location filename="../app/studio/main_window.cpp" line="424"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="501"/>
+        <location filename="../app/studio/main_window.cpp" line="436"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="513"/>
+        <location filename="../app/studio/main_window.cpp" line="448"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="513"/>
+        <location filename="../app/studio/main_window.cpp" line="448"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Le projet a des modifications non enregistrées. Les enregistrer ?</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="561"/>
+        <location filename="../app/studio/main_window.cpp" line="472"/>
         <source>untitled</source>
         <translation>sans titre</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="562"/>
+        <location filename="../app/studio/main_window.cpp" line="473"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="628"/>
+        <location filename="../app/studio/main_window.cpp" line="513"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="681"/>
-        <location filename="../app/studio/main_window.cpp" line="707"/>
+        <location filename="../app/studio/main_window.cpp" line="539"/>
+        <location filename="../app/studio/main_window.cpp" line="563"/>
         <source>Demo: %1</source>
         <translation>Démo : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="688"/>
+        <location filename="../app/studio/main_window.cpp" line="545"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="701"/>
+        <location filename="../app/studio/main_window.cpp" line="557"/>
         <source>Demo: explored, %1 junctions. Click a branch in the topological map to send the robot there.</source>
         <translation>Démo : exploration terminée, %1 intersections. Cliquez sur une branche de la carte topologique pour y envoyer le robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="226"/>
-        <location filename="../app/studio/main_window.cpp" line="232"/>
-        <location filename="../app/studio/main_window.cpp" line="695"/>
+        <location filename="../app/studio/main_window.cpp" line="152"/>
+        <location filename="../app/studio/main_window.cpp" line="158"/>
+        <location filename="../app/studio/main_window.cpp" line="552"/>
         <source>from the robot</source>
         <translation>reçue du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="350"/>
+        <location filename="../app/studio/main_window.cpp" line="342"/>
         <source>Follow the &amp;robot in the local view</source>
         <translation>Suivre le &amp;robot dans la vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="350"/>
+        <location filename="../app/studio/main_window.cpp" line="347"/>
         <source>While a mission runs, the local view moves along before the robot leaves it</source>
         <translation>Pendant une mission, la vue locale se déplace avant que le robot n’en sorte</translation>
     </message>
@@ -1024,73 +1023,73 @@
         <translation>%1 : /user_map : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="126"/>
+        <location filename="../app/studio/project_document.cpp" line="130"/>
         <source>Nothing to export: learn or open a map first</source>
         <translation>Rien à exporter : apprenez ou ouvrez d’abord une carte</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="134"/>
+        <location filename="../app/studio/project_document.cpp" line="138"/>
         <source>Cannot export: %1</source>
         <translation>Export impossible : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="139"/>
+        <location filename="../app/studio/project_document.cpp" line="143"/>
         <source>%1: cannot export: %2</source>
         <translation>%1 : export impossible : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="160"/>
+        <location filename="../app/studio/project_document.cpp" line="166"/>
         <source>%1: cannot save: %2</source>
         <translation>%1 : impossible d’enregistrer : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="224"/>
+        <location filename="../app/studio/project_document.cpp" line="233"/>
         <source>No map yet: learn one or open a project.</source>
         <translation>Pas encore de carte : apprenez-en une ou ouvrez un projet.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="226"/>
+        <location filename="../app/studio/project_document.cpp" line="235"/>
         <source>No route.</source>
         <translation>Pas d’itinéraire.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="228"/>
+        <location filename="../app/studio/project_document.cpp" line="237"/>
         <source>Route &quot;%1&quot;: click at least two waypoints in the local view.</source>
         <translation>Itinéraire « %1 » : cliquez au moins deux points de passage dans la vue locale.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="235"/>
-        <location filename="../app/studio/project_document.cpp" line="237"/>
+        <location filename="../app/studio/project_document.cpp" line="244"/>
+        <location filename="../app/studio/project_document.cpp" line="246"/>
         <source>Cannot convert the route: %1</source>
         <translation>Impossible de convertir l’itinéraire : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="294"/>
+        <location filename="../app/studio/project_document.cpp" line="303"/>
         <source>Route %1</source>
         <translation>Itinéraire %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="344"/>
+        <location filename="../app/studio/project_document.cpp" line="353"/>
         <source>No robot map.</source>
         <translation>Pas de carte du robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="349"/>
+        <location filename="../app/studio/project_document.cpp" line="358"/>
         <source>Pick two different light records.</source>
         <translation>Choisissez deux enregistrements de lampe différents.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="357"/>
+        <location filename="../app/studio/project_document.cpp" line="366"/>
         <source>Close loop %1–%2</source>
         <translation>Fermer la boucle %1–%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="373"/>
+        <location filename="../app/studio/project_document.cpp" line="382"/>
         <source>Remove loop pair</source>
         <translation>Retirer la paire de boucle</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="181"/>
+        <location filename="../app/studio/project_document.cpp" line="413"/>
         <source>Cannot name %1 “%2”: that is already the label of another node.</source>
         <translation>Impossible de nommer %1 « %2 » : c’est déjà l’étiquette d’un autre nœud.</translation>
     </message>
@@ -1098,229 +1097,260 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="43"/>
+        <location filename="../app/studio/robot_console.cpp" line="46"/>
         <source>Connection</source>
         <translation>Connexion</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="52"/>
+        <location filename="../app/studio/robot_console.cpp" line="55"/>
         <source>none on loopback</source>
         <translation>aucun en boucle locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="53"/>
+        <location filename="../app/studio/robot_console.cpp" line="56"/>
         <source>Host</source>
         <translation>Hôte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="54"/>
+        <location filename="../app/studio/robot_console.cpp" line="57"/>
         <source>Port</source>
         <translation>Port</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="55"/>
+        <location filename="../app/studio/robot_console.cpp" line="58"/>
         <source>Token</source>
         <translation>Jeton</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="57"/>
+        <location filename="../app/studio/robot_console.cpp" line="59"/>
+        <source>TLS (pin the robot&apos;s certificate)</source>
+        <translation>TLS (épingler le certificat du robot)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="61"/>
+        <source>Encrypt the connection; the first time, compare the robot&apos;s certificate fingerprint with the one waymarkd logs, then it is remembered</source>
+        <translation>Chiffrer la connexion ; la première fois, comparez l&apos;empreinte du certificat du robot avec celle que waymarkd journalise, elle est ensuite mémorisée</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="65"/>
         <source>Connect</source>
         <translation>Connecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="58"/>
+        <location filename="../app/studio/robot_console.cpp" line="66"/>
         <source>Disconnect</source>
         <translation>Déconnecter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="64"/>
+        <location filename="../app/studio/robot_console.cpp" line="72"/>
         <source>Learning</source>
         <translation>Apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="66"/>
+        <location filename="../app/studio/robot_console.cpp" line="74"/>
         <source>Start learning</source>
         <translation>Démarrer l’apprentissage</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="67"/>
+        <location filename="../app/studio/robot_console.cpp" line="75"/>
         <source>Stop and fetch map</source>
         <translation>Arrêter et récupérer la carte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="72"/>
+        <location filename="../app/studio/robot_console.cpp" line="80"/>
         <source>Corridor junctions (topological)</source>
         <translation>Jonctions de couloirs (topologique)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="73"/>
+        <location filename="../app/studio/robot_console.cpp" line="81"/>
         <source>The robot chooses its points</source>
         <translation>Le robot choisit ses points</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="75"/>
+        <location filename="../app/studio/robot_console.cpp" line="83"/>
         <source>Markers: the robot explores on its own, stops where it reads codes and says when no place is left (learn.start mode auto)</source>
         <translation>Codes : le robot explore seul, s’arrête là où il lit des codes et signale quand il ne reste aucun endroit (learn.start mode auto)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="79"/>
-        <location filename="../app/studio/robot_console.cpp" line="95"/>
+        <location filename="../app/studio/robot_console.cpp" line="87"/>
+        <location filename="../app/studio/robot_console.cpp" line="103"/>
         <source>crossing label</source>
         <translation>nom du croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="80"/>
-        <location filename="../app/studio/robot_console.cpp" line="96"/>
+        <location filename="../app/studio/robot_console.cpp" line="88"/>
+        <location filename="../app/studio/robot_console.cpp" line="104"/>
         <source>Mark crossing</source>
         <translation>Marquer le croisement</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="87"/>
+        <location filename="../app/studio/robot_console.cpp" line="95"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>Téléopération : cliquez ici, puis conduisez avec les flèches.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="110"/>
+        <location filename="../app/studio/robot_console.cpp" line="115"/>
         <source>The robot&apos;s exploration report is unreadable: %1</source>
         <translation>Le rapport d’exploration du robot est illisible : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="105"/>
+        <location filename="../app/studio/robot_console.cpp" line="121"/>
         <source>The robot explored on its own: %1 observation points, %2 codes. Stop and fetch the map.</source>
         <translation>Le robot a exploré seul : %1 points d’observation, %2 codes. Arrêtez et récupérez la carte.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="112"/>
+        <location filename="../app/studio/robot_console.cpp" line="128"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="114"/>
+        <location filename="../app/studio/robot_console.cpp" line="130"/>
         <source>Robot is at route start</source>
         <translation>Le robot est au départ de l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="115"/>
+        <location filename="../app/studio/robot_console.cpp" line="131"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>Indiquer au robot que sa pose est le départ de la mission convertie</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="116"/>
+        <location filename="../app/studio/robot_console.cpp" line="132"/>
         <source>Upload</source>
         <translation>Envoyer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="117"/>
+        <location filename="../app/studio/robot_console.cpp" line="133"/>
         <source>Start</source>
         <translation>Démarrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="118"/>
+        <location filename="../app/studio/robot_console.cpp" line="134"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="119"/>
+        <location filename="../app/studio/robot_console.cpp" line="135"/>
         <source>Resume</source>
         <translation>Reprendre</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="120"/>
+        <location filename="../app/studio/robot_console.cpp" line="136"/>
         <source>Abort</source>
         <translation>Abandonner</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="164"/>
+        <location filename="../app/studio/robot_console.cpp" line="183"/>
         <source>Topological map received.</source>
         <translation>Carte topologique reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="168"/>
+        <location filename="../app/studio/robot_console.cpp" line="187"/>
         <source>Robot map received.</source>
         <translation>Carte du robot reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="265"/>
+        <location filename="../app/studio/robot_console.cpp" line="284"/>
         <source>Uploading…</source>
         <translation>Envoi…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="272"/>
+        <location filename="../app/studio/robot_console.cpp" line="291"/>
         <source>Upload refused: %1</source>
         <translation>Envoi refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="289"/>
+        <location filename="../app/studio/robot_console.cpp" line="308"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>Mission %1 envoyée ; relecture…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="301"/>
+        <location filename="../app/studio/robot_console.cpp" line="320"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>l’empreinte relue n’est pas celle du texte relu</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="303"/>
+        <location filename="../app/studio/robot_console.cpp" line="322"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>le robot a enregistré une autre mission que celle envoyée</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="309"/>
+        <location filename="../app/studio/robot_console.cpp" line="328"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>Mission %1 NON vérifiée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="315"/>
+        <location filename="../app/studio/robot_console.cpp" line="334"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ Mission %1 vérifiée : le robot détient ce qui a été envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="320"/>
+        <location filename="../app/studio/robot_console.cpp" line="339"/>
         <source>Mission %1 verified but not started: %2</source>
         <translation>Mission %1 vérifiée mais non démarrée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="323"/>
+        <location filename="../app/studio/robot_console.cpp" line="342"/>
         <source>Mission %1 verified and started.</source>
         <translation>Mission %1 vérifiée et démarrée.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="326"/>
+        <location filename="../app/studio/robot_console.cpp" line="345"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>Mission %1 envoyée et vérifiée ; appuyez sur Démarrer.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="70"/>
+        <location filename="../app/studio/robot_console.cpp" line="434"/>
+        <source>Unknown robot</source>
+        <translation>Robot inconnu</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="435"/>
+        <source>The robot %1 is not in your list of known robots.</source>
+        <translation>Le robot %1 n&apos;est pas dans votre liste de robots connus.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="439"/>
+        <source>Its certificate&apos;s SHA-256 fingerprint is
+%1
+
+Compare it with the one the robot shows (waymarkd logs it when it starts). Trust this robot and remember it?</source>
+        <translation>L&apos;empreinte SHA-256 de son certificat est
+%1
+
+Comparez-la avec celle qu&apos;affiche le robot (waymarkd la journalise au démarrage). Faire confiance à ce robot et le mémoriser ?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="78"/>
         <source>Ceiling lights</source>
         <translation>Plafonniers</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="71"/>
+        <location filename="../app/studio/robot_console.cpp" line="79"/>
         <source>DataMatrix codes</source>
         <translation>Codes DataMatrix</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="94"/>
+        <location filename="../app/studio/robot_console.cpp" line="102"/>
         <source>observation point (empty: automatic)</source>
         <translation>point d&apos;observation (vide : automatique)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="96"/>
+        <location filename="../app/studio/robot_console.cpp" line="104"/>
         <source>Mark observation point</source>
         <translation>Marquer le point d&apos;observation</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="157"/>
+        <location filename="../app/studio/robot_console.cpp" line="176"/>
         <source>Marker map received.</source>
         <translation>Carte des codes reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="181"/>
+        <location filename="../app/studio/robot_console.cpp" line="200"/>
         <source>Head sweep at the observation point…</source>
         <translation>Balayage de la tête au point d&apos;observation…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="184"/>
+        <location filename="../app/studio/robot_console.cpp" line="203"/>
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>Point d&apos;observation %1 cartographié : %2 codes.</translation>
     </message>
@@ -1328,33 +1358,63 @@
 <context>
     <name>waymark::studio::RobotLink</name>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="26"/>
+        <location filename="../app/studio/robot_link.cpp" line="75"/>
         <source>robot refused hello: %1</source>
         <translation>le robot a refusé hello : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="35"/>
+        <location filename="../app/studio/robot_link.cpp" line="84"/>
         <source>bad hello reply: %1</source>
         <translation>réponse à hello invalide : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="45"/>
+        <location filename="../app/studio/robot_link.cpp" line="31"/>
         <source>connection closed by the robot</source>
         <translation>connexion fermée par le robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="88"/>
-        <location filename="../app/studio/robot_link.cpp" line="96"/>
+        <location filename="../app/studio/robot_link.cpp" line="44"/>
+        <source>TLS handshake failed (%1): is the robot serving TLS? A plain robot is reached with the TLS box unticked</source>
+        <translation>échec de la négociation TLS (%1) : le robot sert-il TLS ? Un robot sans TLS se joint avec la case TLS décochée</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="128"/>
+        <source>the robot %1 sent no certificate</source>
+        <translation>le robot %1 n&apos;a envoyé aucun certificat</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="139"/>
+        <source>cannot read the known robots: %1</source>
+        <translation>impossible de lire les robots connus : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="145"/>
+        <source>the certificate of %1 has CHANGED: %2 trusts SHA-256 %3, the robot now shows %4. Someone may be impersonating the robot; if it was given a new certificate, remove its line from that file.</source>
+        <translation>le certificat de %1 a CHANGÉ : %2 fait confiance au SHA-256 %3, le robot montre maintenant %4. Quelqu&apos;un se fait peut-être passer pour le robot ; s&apos;il a reçu un nouveau certificat, supprimez sa ligne de ce fichier.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="154"/>
+        <source>the robot %1 was not trusted (certificate SHA-256 %2)</source>
+        <translation>le robot %1 n&apos;a pas été approuvé (certificat SHA-256 %2)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="162"/>
+        <source>trusted for this session, but not remembered: %1</source>
+        <translation>approuvé pour cette session, mais non mémorisé : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="178"/>
+        <location filename="../app/studio/robot_link.cpp" line="186"/>
         <source>disconnected</source>
         <translation>déconnecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="134"/>
+        <location filename="../app/studio/robot_link.cpp" line="224"/>
         <source>unreadable data from the robot: %1</source>
         <translation>données illisibles du robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="143"/>
+        <location filename="../app/studio/robot_link.cpp" line="233"/>
         <source>robot error: %1</source>
         <translation>erreur du robot : %1</translation>
     </message>
@@ -1382,39 +1442,94 @@
         <translation>Retirer la paire</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="104"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="112"/>
         <source>Route health: at most %1 m without a mapped light (limit %2 m)</source>
         <translation>Santé de l’itinéraire : au plus %1 m sans lampe cartographiée (limite %2 m)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="113"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="121"/>
         <source>⚠ segment %1 (step %2): %3 m without a mapped light (limit %4 m), %5 lights passed</source>
         <translation>⚠ segment %1 (étape %2) : %3 m sans lampe cartographiée (limite %4 m), %5 lampes passées</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="127"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="135"/>
         <source>Click the first record of the light in the robot map.</source>
         <translation>Cliquez le premier enregistrement de la lampe dans la carte du robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="135"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="143"/>
         <source>No light record there; click closer to a light.</source>
         <translation>Aucun enregistrement de lampe ici ; cliquez plus près d’une lampe.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="140"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="148"/>
         <source>First record %1; now click the other record of the same light.</source>
         <translation>Premier enregistrement %1 ; cliquez maintenant l’autre enregistrement de la même lampe.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="147"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="155"/>
         <source>Loop %1–%2 closed; user map recomputed.</source>
         <translation>Boucle %1–%2 fermée ; carte utilisateur recalculée.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="149"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="157"/>
         <source>Cannot close the loop %1–%2: %3</source>
         <translation>Impossible de fermer la boucle %1–%2 : %3</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::RobotStatusBar</name>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="17"/>
+        <location filename="../app/studio/robot_status_bar.cpp" line="32"/>
+        <source>Disconnected</source>
+        <translation>Déconnecté</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="18"/>
+        <source>Robot: —</source>
+        <translation>Robot : —</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="21"/>
+        <location filename="../app/studio/robot_status_bar.cpp" line="57"/>
+        <source>Mission %p%</source>
+        <translation>Mission %p %</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="35"/>
+        <source>Connecting…</source>
+        <translation>Connexion…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="39"/>
+        <source>Connected to %1</source>
+        <translation>Connecté à %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="40"/>
+        <source>Connected to %1 over TLS</source>
+        <translation>Connecté à %1 en TLS</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="43"/>
+        <source>Plain TCP: not encrypted</source>
+        <translation>TCP simple : non chiffré</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="44"/>
+        <source>Certificate SHA-256 %1</source>
+        <translation>Certificat SHA-256 %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="53"/>
+        <source>Robot: %1</source>
+        <translation>Robot : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="65"/>
+        <source>Learning %p%</source>
+        <translation>Apprentissage %p %</translation>
     </message>
 </context>
 <context>
@@ -1458,129 +1573,129 @@
 <context>
     <name>waymark::studio::TopoMapDock</name>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="22"/>
-        <location filename="../app/studio/topo_map_dock.cpp" line="220"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="28"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="213"/>
         <source>Topological map</source>
         <translation>Carte topologique</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="34"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="40"/>
         <source>Open…</source>
         <translation>Ouvrir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="35"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="41"/>
         <source>Save map…</source>
         <translation>Enregistrer la carte…</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="37"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="43"/>
         <source>Write the map with its node names (waymark-topo-map JSON)</source>
         <translation>Écrire la carte avec les noms de ses nœuds (JSON waymark-topo-map)</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="40"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="44"/>
         <source>Send the robot here</source>
         <translation>Envoyer le robot ici</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="43"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="47"/>
         <source>Upload a topological mission to the place clicked on a branch</source>
         <translation>Téléverser une mission topologique vers l’endroit cliqué sur une branche</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="55"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="59"/>
         <source>&lt;b&gt;Belief&lt;/b&gt; (localisation, one bar per state)</source>
         <translation>&lt;b&gt;Croyance&lt;/b&gt; (localisation, une barre par état)</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="61"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="65"/>
         <source>Open &amp;topological map…</source>
         <translation>Ouvrir une carte &amp;topologique…</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="63"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="67"/>
         <source>Show a learned topological map (waymark-topo-map JSON)</source>
         <translation>Afficher une carte topologique apprise (JSON waymark-topo-map)</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="66"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="70"/>
         <source>Open topological map</source>
         <translation>Ouvrir une carte topologique</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="67"/>
-        <location filename="../app/studio/topo_map_dock.cpp" line="79"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="71"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="83"/>
         <source>Topological maps (*.json);;All files (*)</source>
         <translation>Cartes topologiques (*.json);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="71"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="75"/>
         <source>&amp;Topological map…</source>
         <translation>Carte &amp;topologique…</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="73"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="77"/>
         <source>Save the topological map with its node names</source>
         <translation>Enregistrer la carte topologique avec les noms de ses nœuds</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="78"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="82"/>
         <source>Save topological map</source>
         <translation>Enregistrer la carte topologique</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="118"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="137"/>
         <source>Cannot open the topological map: %1</source>
         <translation>Impossible d’ouvrir la carte topologique : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="133"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="152"/>
         <source>Cannot save the topological map: %1</source>
         <translation>Impossible d’enregistrer la carte topologique : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="141"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="157"/>
         <source>Saved the topological map to %1</source>
         <translation>Carte topologique enregistrée dans %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="159"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="165"/>
         <source>Opened topological map %1: %2 nodes, %3 branches, %4 unexplored. Click a branch to set a destination, double-click a node to name it.</source>
         <translation>Carte topologique %1 ouverte : %2 nœuds, %3 branches, %4 inexplorées. Cliquez sur une branche pour choisir une destination, double-cliquez sur un nœud pour le nommer.</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="202"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="195"/>
         <source>No topological map. File → Open topological map… shows one learned in the topo modality.</source>
         <translation>Aucune carte topologique. Fichier → Ouvrir une carte topologique… en affiche une apprise dans la modalité topo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="207"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="200"/>
         <source>%1 nodes, %2 branches, %3 unexplored stubs</source>
         <translation>%1 nœuds, %2 branches, %3 amorces inexplorées</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="212"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="205"/>
         <source>Disc: a junction, one spoke per outlet; Yk: its corridor type arriving eastward (+x). Dashed “?”: unexplored. Arrow: the robot. Click a branch to set a destination; double-click a node to name it.</source>
         <translation>Disque : une jonction, un rayon par issue ; Yk : son type de couloir en arrivant vers l’est (+x). Tirets « ? » : inexploré. Flèche : le robot. Cliquez sur une branche pour choisir une destination ; double-cliquez sur un nœud pour le nommer.</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="258"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="256"/>
         <source>Destination: %1 m from %2 toward %3. “Send the robot here” uploads it.</source>
         <translation>Destination : à %1 m de %2 en direction de %3. « Envoyer le robot ici » la téléverse.</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="267"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="265"/>
         <source>Name node</source>
         <translation>Nommer le nœud</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="268"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="266"/>
         <source>Name of %1 (empty: %2):</source>
         <translation>Nom de %1 (vide : %2) :</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="223"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="218"/>
         <source>Topological map — %1</source>
         <translation>Carte topologique — %1</translation>
     </message>
@@ -1588,7 +1703,7 @@
 <context>
     <name>waymark::widgets::LocalViewWidget</name>
     <message>
-        <location filename="../widgets/local_view_widget.cpp" line="123"/>
+        <location filename="../widgets/local_view_widget.cpp" line="161"/>
         <source>%1 (record %2)</source>
         <translation>%1 (enregistrement %2)</translation>
     </message>
@@ -1717,47 +1832,6 @@
         <location filename="../widgets/topo_belief_bars.cpp" line="82"/>
         <source>and %1 more states</source>
         <translation>et %1 autres états</translation>
-    </message>
-</context>
-<context>
-    <name>waymark::studio::RobotStatusBar</name>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="86"/>
-        <location filename="../app/studio/robot_status_bar.cpp" line="119"/>
-        <source>Disconnected</source>
-        <translation>Déconnecté</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="87"/>
-        <source>Robot: —</source>
-        <translation>Robot : —</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="91"/>
-        <location filename="../app/studio/robot_status_bar.cpp" line="190"/>
-        <source>Mission %p%</source>
-        <translation>Mission %p %</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="122"/>
-        <source>Connecting…</source>
-        <translation>Connexion…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="125"/>
-        <location filename="../app/studio/robot_status_bar.cpp" line="134"/>
-        <source>Connected to %1</source>
-        <translation>Connecté à %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="186"/>
-        <source>Robot: %1</source>
-        <translation>Robot : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="671"/>
-        <source>Learning %p%</source>
-        <translation>Apprentissage %p %</translation>
     </message>
 </context>
 </TS>

@@ -45,17 +45,17 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="69"/>
+        <location filename="../app/studio/main_window.cpp" line="61"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Waymark プロジェクト (*.waymark);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="210"/>
+        <location filename="../widgets/map_scenes.cpp" line="225"/>
         <source>%1 m without a mapped light (limit %2 m)</source>
         <translation>地図上の照明なしで %1 m(上限 %2 m)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="313"/>
+        <location filename="../widgets/map_scenes.cpp" line="328"/>
         <source>The local view&apos;s window in the robot map</source>
         <translation>ロボット地図上のローカルビューの範囲</translation>
     </message>
@@ -99,62 +99,62 @@
 <context>
     <name>UndoCommands</name>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="45"/>
+        <location filename="../app/studio/undo_commands.cpp" line="43"/>
         <source>Add waypoint</source>
         <translation>経由点を追加</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="53"/>
+        <location filename="../app/studio/undo_commands.cpp" line="51"/>
         <source>Move waypoint %1</source>
         <translation>経由点 %1 を移動</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="69"/>
+        <location filename="../app/studio/undo_commands.cpp" line="67"/>
         <source>Delete waypoint %1</source>
         <translation>経由点 %1 を削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="76"/>
+        <location filename="../app/studio/undo_commands.cpp" line="74"/>
         <source>Reorder waypoints</source>
         <translation>経由点を並べ替え</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="85"/>
+        <location filename="../app/studio/undo_commands.cpp" line="83"/>
         <source>Rename route</source>
         <translation>ルート名を変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="91"/>
+        <location filename="../app/studio/undo_commands.cpp" line="89"/>
         <source>Add route</source>
         <translation>ルートを追加</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="98"/>
+        <location filename="../app/studio/undo_commands.cpp" line="96"/>
         <source>Delete route</source>
         <translation>ルートを削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="118"/>
+        <location filename="../app/studio/undo_commands.cpp" line="116"/>
         <source>Use learned map</source>
         <translation>学習した地図を使用</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="136"/>
+        <location filename="../app/studio/undo_commands.cpp" line="134"/>
         <source>Set marker map</source>
         <translation>マーカー地図を設定</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="143"/>
+        <location filename="../app/studio/undo_commands.cpp" line="153"/>
         <source>Rename node %1</source>
         <translation>ノード %1 の名前を変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="124"/>
+        <location filename="../app/studio/undo_commands.cpp" line="122"/>
         <source>Route 1</source>
         <translation>ルート 1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="145"/>
+        <location filename="../app/studio/undo_commands.cpp" line="142"/>
         <source>Set topological map</source>
         <translation>トポロジカルマップを設定</translation>
     </message>
@@ -162,52 +162,52 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="44"/>
+        <location filename="../app/studio/studio_app.cpp" line="57"/>
         <source>Waymark studio: map editor and mission console for landmark robots.</source>
         <translation>Waymark スタジオ：ランドマーク型ロボットの地図エディタとミッションコンソール。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="50"/>
+        <location filename="../app/studio/studio_app.cpp" line="63"/>
         <source>Start a simulated robot, learn its map and connect.</source>
         <translation>模擬ロボットを起動し、地図を学習して接続します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="53"/>
+        <location filename="../app/studio/studio_app.cpp" line="66"/>
         <source>Simulation speed-up for --demo (default 10).</source>
         <translation>--demo のシミュレーション倍速（既定値 10）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="57"/>
+        <location filename="../app/studio/studio_app.cpp" line="70"/>
         <source>User interface language (fr, ja, en).</source>
         <translation>表示言語（fr、ja、en）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="65"/>
+        <location filename="../app/studio/studio_app.cpp" line="78"/>
         <source>A topological map (waymark-topo-map JSON) to show.</source>
         <translation>表示するトポロジカルマップ（waymark-topo-map JSON）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="69"/>
+        <location filename="../app/studio/studio_app.cpp" line="82"/>
         <source>Run --demo on this scenario (a file, or a sample&apos;s name such as topo-doors) instead of tsukuba.</source>
         <translation>tsukuba の代わりにこのシナリオ（ファイル、または topo-doors などのサンプル名）で --demo を実行します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="74"/>
+        <location filename="../app/studio/studio_app.cpp" line="87"/>
         <source>Open the code placement window on this world file.</source>
         <translation>このワールドファイルでコード配置ウィンドウを開く。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="78"/>
+        <location filename="../app/studio/studio_app.cpp" line="91"/>
         <source>A .waymark project to open.</source>
         <translation>開く .waymark プロジェクト。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="61"/>
+        <location filename="../app/studio/studio_app.cpp" line="74"/>
         <source>A marker map (waymark-marker-map JSON) to show.</source>
         <translation>表示するマーカーマップ（waymark-marker-map JSON）。</translation>
     </message>
     <message>
-        <location filename="../app/studio/studio_app.cpp" line="93"/>
+        <location filename="../app/studio/studio_app.cpp" line="100"/>
         <source>Exit status: 0 the studio was closed, 2 bad usage or a file that cannot be opened.</source>
         <translation>終了ステータス: 0 スタジオが閉じられた、2 使い方の誤りまたは開けないファイル。</translation>
     </message>
@@ -340,44 +340,44 @@
         <translation>%1 を開けません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="192"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="191"/>
         <source>Code placement — %1</source>
         <translation>コード配置 — %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="199"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="198"/>
         <source>Open a world first.</source>
         <translation>先にワールドを開いてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="216"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="208"/>
         <source>Cannot save %1: %2</source>
         <translation>%1 を保存できません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="220"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="212"/>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/code_placement_window.cpp" line="238"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="230"/>
         <source>Plan %n code(s)</source>
         <translation>
             <numerusform>%n 個のコードを計画</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="262"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="254"/>
         <source>Move code %1</source>
         <translation>コード %1 を移動</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="270"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="262"/>
         <source>Add code %1</source>
         <translation>コード %1 を追加</translation>
     </message>
     <message>
-        <location filename="../app/studio/code_placement_window.cpp" line="286"/>
+        <location filename="../app/studio/code_placement_window.cpp" line="278"/>
         <source>Remove %1</source>
         <translation>%1 を削除</translation>
     </message>
@@ -385,97 +385,97 @@
 <context>
     <name>waymark::studio::DemoSession</name>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="97"/>
+        <location filename="../app/studio/demo_session.cpp" line="99"/>
         <source>waymarkd not found (looked next to waymark, in ../robotd and on PATH; set WAYMARKD to its path)</source>
         <translation>waymarkd が見つかりません（waymark と同じ場所、../robotd、PATH を探しました。WAYMARKD にパスを設定してください）</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="108"/>
+        <location filename="../app/studio/demo_session.cpp" line="110"/>
         <source>the simulated robot stopped (exit status %1)</source>
         <translation>模擬ロボットが停止しました（終了コード %1）</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="117"/>
+        <location filename="../app/studio/demo_session.cpp" line="119"/>
         <source>cannot start %1: %2</source>
         <translation>%1 を起動できません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="120"/>
+        <location filename="../app/studio/demo_session.cpp" line="122"/>
         <source>Starting the simulated robot…</source>
         <translation>模擬ロボットを起動中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="135"/>
+        <location filename="../app/studio/demo_session.cpp" line="137"/>
         <source>Exploring: %1 m driven, %2 junctions reached (at most %3 m)</source>
         <translation>探索中：%1 m 走行、%2 個の分岐点に到達（最大 %3 m）</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="140"/>
+        <location filename="../app/studio/demo_session.cpp" line="142"/>
         <source>Learning the map: %1 of %2 m driven</source>
         <translation>地図を学習中：%2 m 中 %1 m 走行</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="154"/>
+        <location filename="../app/studio/demo_session.cpp" line="156"/>
         <source>Tour done; building the robot map…</source>
         <translation>走行完了。ロボット地図を作成中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="188"/>
+        <location filename="../app/studio/demo_session.cpp" line="190"/>
         <source>learning failed: %1</source>
         <translation>学習に失敗しました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="192"/>
+        <location filename="../app/studio/demo_session.cpp" line="194"/>
         <source>cannot fetch the map: %1</source>
         <translation>地図を取得できません：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="157"/>
+        <location filename="../app/studio/demo_session.cpp" line="159"/>
         <source>Map learned: %1 light records</source>
         <translation>地図を学習しました：照明の記録 %1 件</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="168"/>
+        <location filename="../app/studio/demo_session.cpp" line="170"/>
         <source>the simulated robot did not start listening</source>
         <translation>模擬ロボットが待ち受けを開始しませんでした</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="178"/>
+        <location filename="../app/studio/demo_session.cpp" line="180"/>
         <source>Connecting to the simulated robot on port %1…</source>
         <translation>ポート %1 の模擬ロボットに接続中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="203"/>
+        <location filename="../app/studio/demo_session.cpp" line="205"/>
         <source>Explored; fetching the topological map…</source>
         <translation>探索完了。トポロジカルマップを取得しています…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="205"/>
+        <location filename="../app/studio/demo_session.cpp" line="207"/>
         <source>the robot returned no topological map</source>
         <translation>ロボットはトポロジカルマップを返しませんでした</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="209"/>
+        <location filename="../app/studio/demo_session.cpp" line="211"/>
         <source>Explored: %1 junctions</source>
         <translation>探索完了：分岐点 %1 個</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="221"/>
+        <location filename="../app/studio/demo_session.cpp" line="223"/>
         <source>learn.start refused: %1</source>
         <translation>learn.start が拒否されました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="223"/>
+        <location filename="../app/studio/demo_session.cpp" line="225"/>
         <source>Exploring…</source>
         <translation>探索中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="223"/>
+        <location filename="../app/studio/demo_session.cpp" line="225"/>
         <source>Learning the map…</source>
         <translation>地図を学習中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/demo_session.cpp" line="229"/>
+        <location filename="../app/studio/demo_session.cpp" line="231"/>
         <source>learn.tour refused: %1</source>
         <translation>learn.tour が拒否されました：%1</translation>
     </message>
@@ -491,296 +491,295 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="125"/>
-        <location filename="../app/studio/main_window.cpp" line="134"/>
+        <location filename="../app/studio/main_window.cpp" line="100"/>
         <source>Connected to %1</source>
         <translation>%1 に接続済み</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="130"/>
+        <location filename="../app/studio/main_window.cpp" line="96"/>
         <source>Disconnected: %1</source>
         <translation>切断されました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="133"/>
+        <location filename="../app/studio/main_window.cpp" line="99"/>
         <source>Connected to %1 (simulation)</source>
         <translation>%1 に接続済み（シミュレーション）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="139"/>
+        <location filename="../app/studio/main_window.cpp" line="105"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 が拒否されました（%2）：%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="146"/>
+        <location filename="../app/studio/main_window.cpp" line="112"/>
         <source>Mission %1: %2</source>
         <translation>ミッション %1：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="147"/>
+        <location filename="../app/studio/main_window.cpp" line="113"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>ミッション %1：%2（%3）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="211"/>
+        <location filename="../app/studio/main_window.cpp" line="137"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>ロボット地図 — 学習中: 照明記録 %1 件</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="214"/>
+        <location filename="../app/studio/main_window.cpp" line="140"/>
         <source>Robot map</source>
         <translation>ロボット地図</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="276"/>
+        <location filename="../app/studio/main_window.cpp" line="199"/>
         <source>Local view</source>
         <translation>ローカルビュー</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="287"/>
+        <location filename="../app/studio/main_window.cpp" line="210"/>
         <source>Robot console</source>
         <translation>ロボットコンソール</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="290"/>
+        <location filename="../app/studio/main_window.cpp" line="213"/>
         <source>Telemetry</source>
         <translation>テレメトリ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="294"/>
+        <location filename="../app/studio/main_window.cpp" line="217"/>
         <source>Log</source>
         <translation>ログ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="351"/>
+        <location filename="../app/studio/main_window.cpp" line="274"/>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="352"/>
+        <location filename="../app/studio/main_window.cpp" line="275"/>
         <source>&amp;New</source>
         <translation>新規(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="357"/>
+        <location filename="../app/studio/main_window.cpp" line="280"/>
         <source>&amp;Open…</source>
         <translation>開く(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="361"/>
+        <location filename="../app/studio/main_window.cpp" line="284"/>
         <source>Open project</source>
         <translation>プロジェクトを開く</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="366"/>
+        <location filename="../app/studio/main_window.cpp" line="290"/>
         <source>Open &amp;Recent</source>
         <translation>最近使ったファイル(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="369"/>
+        <location filename="../app/studio/main_window.cpp" line="298"/>
         <source>&amp;Save</source>
         <translation>保存(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="371"/>
+        <location filename="../app/studio/main_window.cpp" line="300"/>
         <source>Save &amp;As…</source>
         <translation>名前を付けて保存(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="373"/>
+        <location filename="../app/studio/main_window.cpp" line="302"/>
         <source>&amp;Export</source>
         <translation>エクスポート(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="375"/>
+        <location filename="../app/studio/main_window.cpp" line="304"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="378"/>
+        <location filename="../app/studio/main_window.cpp" line="307"/>
         <source>Export GeoJSON</source>
         <translation>GeoJSON をエクスポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="379"/>
+        <location filename="../app/studio/main_window.cpp" line="308"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="389"/>
+        <location filename="../app/studio/main_window.cpp" line="318"/>
         <source>&amp;Print codes…</source>
         <translation>コードを印刷(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="391"/>
+        <location filename="../app/studio/main_window.cpp" line="320"/>
         <source>Plan code p&amp;lacement…</source>
         <translation>コード配置を計画(&amp;L)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="394"/>
+        <location filename="../app/studio/main_window.cpp" line="323"/>
         <source>&amp;Quit</source>
         <translation>終了(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="397"/>
+        <location filename="../app/studio/main_window.cpp" line="326"/>
         <source>&amp;Edit</source>
         <translation>編集(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="398"/>
+        <location filename="../app/studio/main_window.cpp" line="327"/>
         <source>&amp;Undo</source>
         <translation>元に戻す(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="400"/>
+        <location filename="../app/studio/main_window.cpp" line="329"/>
         <source>&amp;Redo</source>
         <translation>やり直し(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="405"/>
+        <location filename="../app/studio/main_window.cpp" line="334"/>
         <source>&amp;View</source>
         <translation>表示(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="406"/>
+        <location filename="../app/studio/main_window.cpp" line="335"/>
         <source>&amp;Fit maps</source>
         <translation>地図を全体表示(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="407"/>
+        <location filename="../app/studio/main_window.cpp" line="336"/>
         <source>&amp;Reset layout</source>
         <translation>レイアウトをリセット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="417"/>
+        <location filename="../app/studio/main_window.cpp" line="352"/>
         <source>&amp;Robot</source>
         <translation>ロボット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="418"/>
+        <location filename="../app/studio/main_window.cpp" line="353"/>
         <source>E-STOP</source>
         <translation>非常停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="420"/>
+        <location filename="../app/studio/main_window.cpp" line="355"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>非常停止：ロボットを直ちに停止します（Esc）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="423"/>
+        <location filename="../app/studio/main_window.cpp" line="358"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>非常停止：ロボットに接続されていません</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="425"/>
+        <location filename="../app/studio/main_window.cpp" line="360"/>
         <source>E-STOP sent</source>
         <translation>非常停止を送信しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="429"/>
+        <location filename="../app/studio/main_window.cpp" line="364"/>
         <source>&amp;Help</source>
         <translation>ヘルプ(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="430"/>
+        <location filename="../app/studio/main_window.cpp" line="365"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>キーボードショートカット(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="431"/>
+        <location filename="../app/studio/main_window.cpp" line="366"/>
         <source>Keyboard shortcuts</source>
         <translation>キーボードショートカット</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="436"/>
+        <location filename="../app/studio/main_window.cpp" line="371"/>
         <source>&amp;About Waymark</source>
         <translation>Waymark について(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="437"/>
+        <location filename="../app/studio/main_window.cpp" line="372"/>
         <source>About Waymark</source>
         <translation>Waymark について</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="439"/>
+        <location filename="../app/studio/main_window.cpp" line="374"/>
         <source>Main</source>
         <translation>メイン</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="466"/>
+        <location filename="../app/studio/main_window.cpp" line="401"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="478"/>
+        <location filename="../app/studio/main_window.cpp" line="413"/>
         <source>Exported %1</source>
         <translation>%1 をエクスポートしました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="489"/>
+        <location filename="../app/studio/main_window.cpp" line="424"/>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="501"/>
+        <location filename="../app/studio/main_window.cpp" line="436"/>
         <source>Save project</source>
         <translation>プロジェクトを保存</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="513"/>
+        <location filename="../app/studio/main_window.cpp" line="448"/>
         <source>Unsaved changes</source>
         <translation>未保存の変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="513"/>
+        <location filename="../app/studio/main_window.cpp" line="448"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>プロジェクトに未保存の変更があります。保存しますか？</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="561"/>
+        <location filename="../app/studio/main_window.cpp" line="472"/>
         <source>untitled</source>
         <translation>無題</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="562"/>
+        <location filename="../app/studio/main_window.cpp" line="473"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="628"/>
+        <location filename="../app/studio/main_window.cpp" line="513"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>ミッション：区間 %1、ジャンプ %2、%3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="681"/>
-        <location filename="../app/studio/main_window.cpp" line="707"/>
+        <location filename="../app/studio/main_window.cpp" line="539"/>
+        <location filename="../app/studio/main_window.cpp" line="563"/>
         <source>Demo: %1</source>
         <translation>デモ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="688"/>
+        <location filename="../app/studio/main_window.cpp" line="545"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="701"/>
+        <location filename="../app/studio/main_window.cpp" line="557"/>
         <source>Demo: explored, %1 junctions. Click a branch in the topological map to send the robot there.</source>
         <translation>デモ：探索完了、分岐点 %1 個。トポロジカルマップの枝をクリックすると、ロボットをそこへ送ります。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="226"/>
-        <location filename="../app/studio/main_window.cpp" line="232"/>
-        <location filename="../app/studio/main_window.cpp" line="695"/>
+        <location filename="../app/studio/main_window.cpp" line="152"/>
+        <location filename="../app/studio/main_window.cpp" line="158"/>
+        <location filename="../app/studio/main_window.cpp" line="552"/>
         <source>from the robot</source>
         <translation>ロボットから</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="350"/>
+        <location filename="../app/studio/main_window.cpp" line="342"/>
         <source>Follow the &amp;robot in the local view</source>
         <translation>ローカルビューでロボットを追従(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="350"/>
+        <location filename="../app/studio/main_window.cpp" line="347"/>
         <source>While a mission runs, the local view moves along before the robot leaves it</source>
         <translation>ミッション中、ロボットが出る前にローカルビューが移動します</translation>
     </message>
@@ -1023,73 +1022,73 @@
         <translation>%1：/user_map：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="126"/>
+        <location filename="../app/studio/project_document.cpp" line="130"/>
         <source>Nothing to export: learn or open a map first</source>
         <translation>エクスポートするものがありません: まず地図を学習するか開いてください</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="134"/>
+        <location filename="../app/studio/project_document.cpp" line="138"/>
         <source>Cannot export: %1</source>
         <translation>エクスポートできません: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="139"/>
+        <location filename="../app/studio/project_document.cpp" line="143"/>
         <source>%1: cannot export: %2</source>
         <translation>%1: エクスポートできません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="160"/>
+        <location filename="../app/studio/project_document.cpp" line="166"/>
         <source>%1: cannot save: %2</source>
         <translation>%1：保存できません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="224"/>
+        <location filename="../app/studio/project_document.cpp" line="233"/>
         <source>No map yet: learn one or open a project.</source>
         <translation>地図がありません。学習するかプロジェクトを開いてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="226"/>
+        <location filename="../app/studio/project_document.cpp" line="235"/>
         <source>No route.</source>
         <translation>ルートがありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="228"/>
+        <location filename="../app/studio/project_document.cpp" line="237"/>
         <source>Route &quot;%1&quot;: click at least two waypoints in the local view.</source>
         <translation>ルート「%1」：ローカルビューで経由点を 2 つ以上クリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="235"/>
-        <location filename="../app/studio/project_document.cpp" line="237"/>
+        <location filename="../app/studio/project_document.cpp" line="244"/>
+        <location filename="../app/studio/project_document.cpp" line="246"/>
         <source>Cannot convert the route: %1</source>
         <translation>ルートを変換できません：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="294"/>
+        <location filename="../app/studio/project_document.cpp" line="303"/>
         <source>Route %1</source>
         <translation>ルート %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="344"/>
+        <location filename="../app/studio/project_document.cpp" line="353"/>
         <source>No robot map.</source>
         <translation>ロボット地図がありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="349"/>
+        <location filename="../app/studio/project_document.cpp" line="358"/>
         <source>Pick two different light records.</source>
         <translation>異なる照明の記録を 2 つ選んでください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="357"/>
+        <location filename="../app/studio/project_document.cpp" line="366"/>
         <source>Close loop %1–%2</source>
         <translation>ループ %1–%2 を閉じる</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="373"/>
+        <location filename="../app/studio/project_document.cpp" line="382"/>
         <source>Remove loop pair</source>
         <translation>ループの組を削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="181"/>
+        <location filename="../app/studio/project_document.cpp" line="413"/>
         <source>Cannot name %1 “%2”: that is already the label of another node.</source>
         <translation>%1 を「%2」と名付けられません: 別のノードのラベルとして使われています。</translation>
     </message>
@@ -1097,229 +1096,260 @@
 <context>
     <name>waymark::studio::RobotConsole</name>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="43"/>
+        <location filename="../app/studio/robot_console.cpp" line="46"/>
         <source>Connection</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="52"/>
+        <location filename="../app/studio/robot_console.cpp" line="55"/>
         <source>none on loopback</source>
         <translation>ループバックでは不要</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="53"/>
+        <location filename="../app/studio/robot_console.cpp" line="56"/>
         <source>Host</source>
         <translation>ホスト</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="54"/>
+        <location filename="../app/studio/robot_console.cpp" line="57"/>
         <source>Port</source>
         <translation>ポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="55"/>
+        <location filename="../app/studio/robot_console.cpp" line="58"/>
         <source>Token</source>
         <translation>トークン</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="57"/>
+        <location filename="../app/studio/robot_console.cpp" line="59"/>
+        <source>TLS (pin the robot&apos;s certificate)</source>
+        <translation>TLS（ロボットの証明書を固定）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="61"/>
+        <source>Encrypt the connection; the first time, compare the robot&apos;s certificate fingerprint with the one waymarkd logs, then it is remembered</source>
+        <translation>接続を暗号化します。初回はロボットの証明書のフィンガープリントを waymarkd のログと比較してください。以後は記憶されます</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="65"/>
         <source>Connect</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="58"/>
+        <location filename="../app/studio/robot_console.cpp" line="66"/>
         <source>Disconnect</source>
         <translation>切断</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="64"/>
+        <location filename="../app/studio/robot_console.cpp" line="72"/>
         <source>Learning</source>
         <translation>学習</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="66"/>
+        <location filename="../app/studio/robot_console.cpp" line="74"/>
         <source>Start learning</source>
         <translation>学習を開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="67"/>
+        <location filename="../app/studio/robot_console.cpp" line="75"/>
         <source>Stop and fetch map</source>
         <translation>停止して地図を取得</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="72"/>
+        <location filename="../app/studio/robot_console.cpp" line="80"/>
         <source>Corridor junctions (topological)</source>
         <translation>通路の分岐点（トポロジカル）</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="73"/>
+        <location filename="../app/studio/robot_console.cpp" line="81"/>
         <source>The robot chooses its points</source>
         <translation>ロボットが観測点を選ぶ</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="75"/>
+        <location filename="../app/studio/robot_console.cpp" line="83"/>
         <source>Markers: the robot explores on its own, stops where it reads codes and says when no place is left (learn.start mode auto)</source>
         <translation>コード：ロボットが自ら探索し、コードが読める場所で止まり、残る場所がなくなると知らせます（learn.start mode auto）</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="79"/>
-        <location filename="../app/studio/robot_console.cpp" line="95"/>
+        <location filename="../app/studio/robot_console.cpp" line="87"/>
+        <location filename="../app/studio/robot_console.cpp" line="103"/>
         <source>crossing label</source>
         <translation>交差点の名前</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="80"/>
-        <location filename="../app/studio/robot_console.cpp" line="96"/>
+        <location filename="../app/studio/robot_console.cpp" line="88"/>
+        <location filename="../app/studio/robot_console.cpp" line="104"/>
         <source>Mark crossing</source>
         <translation>交差点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="87"/>
+        <location filename="../app/studio/robot_console.cpp" line="95"/>
         <source>Teleop: click here, then drive with the arrow keys.</source>
         <translation>遠隔操作：ここをクリックし、矢印キーで操縦します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="110"/>
+        <location filename="../app/studio/robot_console.cpp" line="115"/>
         <source>The robot&apos;s exploration report is unreadable: %1</source>
         <translation>ロボットの探索報告を読めません: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="105"/>
+        <location filename="../app/studio/robot_console.cpp" line="121"/>
         <source>The robot explored on its own: %1 observation points, %2 codes. Stop and fetch the map.</source>
         <translation>ロボットが自ら探索しました：観測点 %1、コード %2。停止して地図を取得してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="112"/>
+        <location filename="../app/studio/robot_console.cpp" line="128"/>
         <source>Mission</source>
         <translation>ミッション</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="114"/>
+        <location filename="../app/studio/robot_console.cpp" line="130"/>
         <source>Robot is at route start</source>
         <translation>ロボットはルートの始点にいる</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="115"/>
+        <location filename="../app/studio/robot_console.cpp" line="131"/>
         <source>Tell the robot its pose is the start of the converted mission</source>
         <translation>変換したミッションの始点を現在の姿勢としてロボットに設定します</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="116"/>
+        <location filename="../app/studio/robot_console.cpp" line="132"/>
         <source>Upload</source>
         <translation>アップロード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="117"/>
+        <location filename="../app/studio/robot_console.cpp" line="133"/>
         <source>Start</source>
         <translation>開始</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="118"/>
+        <location filename="../app/studio/robot_console.cpp" line="134"/>
         <source>Pause</source>
         <translation>一時停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="119"/>
+        <location filename="../app/studio/robot_console.cpp" line="135"/>
         <source>Resume</source>
         <translation>再開</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="120"/>
+        <location filename="../app/studio/robot_console.cpp" line="136"/>
         <source>Abort</source>
         <translation>中止</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="164"/>
+        <location filename="../app/studio/robot_console.cpp" line="183"/>
         <source>Topological map received.</source>
         <translation>トポロジカルマップを受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="168"/>
+        <location filename="../app/studio/robot_console.cpp" line="187"/>
         <source>Robot map received.</source>
         <translation>ロボット地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="265"/>
+        <location filename="../app/studio/robot_console.cpp" line="284"/>
         <source>Uploading…</source>
         <translation>アップロード中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="272"/>
+        <location filename="../app/studio/robot_console.cpp" line="291"/>
         <source>Upload refused: %1</source>
         <translation>アップロード拒否: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="289"/>
+        <location filename="../app/studio/robot_console.cpp" line="308"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>ミッション %1 をアップロードしました。読み戻し中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="301"/>
+        <location filename="../app/studio/robot_console.cpp" line="320"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>読み戻したダイジェストが読み戻したテキストと一致しません</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="303"/>
+        <location filename="../app/studio/robot_console.cpp" line="322"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>ロボットは送信したものと異なるミッションを保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="309"/>
+        <location filename="../app/studio/robot_console.cpp" line="328"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>ミッション %1 は検証されていません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="315"/>
+        <location filename="../app/studio/robot_console.cpp" line="334"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ ミッション %1 を検証しました: ロボットは送信内容を保持しています</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="320"/>
+        <location filename="../app/studio/robot_console.cpp" line="339"/>
         <source>Mission %1 verified but not started: %2</source>
         <translation>ミッション %1 は検証済みですが開始されていません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="323"/>
+        <location filename="../app/studio/robot_console.cpp" line="342"/>
         <source>Mission %1 verified and started.</source>
         <translation>ミッション %1 を検証して開始しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="326"/>
+        <location filename="../app/studio/robot_console.cpp" line="345"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>ミッション %1 をアップロードし検証しました。開始を押してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="70"/>
+        <location filename="../app/studio/robot_console.cpp" line="434"/>
+        <source>Unknown robot</source>
+        <translation>不明なロボット</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="435"/>
+        <source>The robot %1 is not in your list of known robots.</source>
+        <translation>ロボット %1 は既知のロボットの一覧にありません。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="439"/>
+        <source>Its certificate&apos;s SHA-256 fingerprint is
+%1
+
+Compare it with the one the robot shows (waymarkd logs it when it starts). Trust this robot and remember it?</source>
+        <translation>証明書の SHA-256 フィンガープリントは
+%1
+
+ロボットが示すもの（waymarkd が起動時にログに出します）と比較してください。このロボットを信頼して記憶しますか？</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_console.cpp" line="78"/>
         <source>Ceiling lights</source>
         <translation>天井照明</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="71"/>
+        <location filename="../app/studio/robot_console.cpp" line="79"/>
         <source>DataMatrix codes</source>
         <translation>DataMatrix コード</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="94"/>
+        <location filename="../app/studio/robot_console.cpp" line="102"/>
         <source>observation point (empty: automatic)</source>
         <translation>観測点（空欄：自動）</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="96"/>
+        <location filename="../app/studio/robot_console.cpp" line="104"/>
         <source>Mark observation point</source>
         <translation>観測点を記録</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="157"/>
+        <location filename="../app/studio/robot_console.cpp" line="176"/>
         <source>Marker map received.</source>
         <translation>マーカー地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="181"/>
+        <location filename="../app/studio/robot_console.cpp" line="200"/>
         <source>Head sweep at the observation point…</source>
         <translation>観測点で頭部を旋回中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="184"/>
+        <location filename="../app/studio/robot_console.cpp" line="203"/>
         <source>Observation point %1 mapped: %2 codes.</source>
         <translation>観測点 %1 を地図化：コード %2 個。</translation>
     </message>
@@ -1327,33 +1357,63 @@
 <context>
     <name>waymark::studio::RobotLink</name>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="26"/>
+        <location filename="../app/studio/robot_link.cpp" line="75"/>
         <source>robot refused hello: %1</source>
         <translation>ロボットが hello を拒否しました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="35"/>
+        <location filename="../app/studio/robot_link.cpp" line="84"/>
         <source>bad hello reply: %1</source>
         <translation>hello の応答が不正です：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="45"/>
+        <location filename="../app/studio/robot_link.cpp" line="31"/>
         <source>connection closed by the robot</source>
         <translation>ロボットが接続を閉じました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="88"/>
-        <location filename="../app/studio/robot_link.cpp" line="96"/>
+        <location filename="../app/studio/robot_link.cpp" line="44"/>
+        <source>TLS handshake failed (%1): is the robot serving TLS? A plain robot is reached with the TLS box unticked</source>
+        <translation>TLS ハンドシェイクに失敗しました（%1）。ロボットは TLS を提供していますか？ TLS なしのロボットには TLS のチェックを外して接続します</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="128"/>
+        <source>the robot %1 sent no certificate</source>
+        <translation>ロボット %1 は証明書を送りませんでした</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="139"/>
+        <source>cannot read the known robots: %1</source>
+        <translation>既知のロボットを読めません: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="145"/>
+        <source>the certificate of %1 has CHANGED: %2 trusts SHA-256 %3, the robot now shows %4. Someone may be impersonating the robot; if it was given a new certificate, remove its line from that file.</source>
+        <translation>%1 の証明書が変わりました: %2 が信頼する SHA-256 は %3 ですが、ロボットは現在 %4 を示しています。誰かがロボットになりすましている可能性があります。新しい証明書を与えた場合は、そのファイルから該当行を削除してください。</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="154"/>
+        <source>the robot %1 was not trusted (certificate SHA-256 %2)</source>
+        <translation>ロボット %1 は信頼されませんでした（証明書 SHA-256 %2）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="162"/>
+        <source>trusted for this session, but not remembered: %1</source>
+        <translation>このセッションでは信頼しましたが、記憶できませんでした: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_link.cpp" line="178"/>
+        <location filename="../app/studio/robot_link.cpp" line="186"/>
         <source>disconnected</source>
         <translation>切断されました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="134"/>
+        <location filename="../app/studio/robot_link.cpp" line="224"/>
         <source>unreadable data from the robot: %1</source>
         <translation>ロボットから読めないデータ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="143"/>
+        <location filename="../app/studio/robot_link.cpp" line="233"/>
         <source>robot error: %1</source>
         <translation>ロボットのエラー：%1</translation>
     </message>
@@ -1381,39 +1441,94 @@
         <translation>組を削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="104"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="112"/>
         <source>Route health: at most %1 m without a mapped light (limit %2 m)</source>
         <translation>経路の健全性: 地図上の照明なしの区間は最大 %1 m(上限 %2 m)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="113"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="121"/>
         <source>⚠ segment %1 (step %2): %3 m without a mapped light (limit %4 m), %5 lights passed</source>
         <translation>⚠ 区間 %1(ステップ %2): 地図上の照明なしで %3 m(上限 %4 m)、通過する照明 %5 個</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="127"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="135"/>
         <source>Click the first record of the light in the robot map.</source>
         <translation>ロボット地図で照明の 1 つ目の記録をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="135"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="143"/>
         <source>No light record there; click closer to a light.</source>
         <translation>そこには照明の記録がありません。照明の近くをクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="140"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="148"/>
         <source>First record %1; now click the other record of the same light.</source>
         <translation>1 つ目の記録は %1 です。同じ照明のもう一方の記録をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="147"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="155"/>
         <source>Loop %1–%2 closed; user map recomputed.</source>
         <translation>ループ %1–%2 を閉じ、ユーザー地図を再計算しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_map_dock.cpp" line="149"/>
+        <location filename="../app/studio/robot_map_dock.cpp" line="157"/>
         <source>Cannot close the loop %1–%2: %3</source>
         <translation>ループ %1–%2 を閉じられません：%3</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::RobotStatusBar</name>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="17"/>
+        <location filename="../app/studio/robot_status_bar.cpp" line="32"/>
+        <source>Disconnected</source>
+        <translation>未接続</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="18"/>
+        <source>Robot: —</source>
+        <translation>ロボット：—</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="21"/>
+        <location filename="../app/studio/robot_status_bar.cpp" line="57"/>
+        <source>Mission %p%</source>
+        <translation>ミッション %p%</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="35"/>
+        <source>Connecting…</source>
+        <translation>接続中…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="39"/>
+        <source>Connected to %1</source>
+        <translation>%1 に接続済み</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="40"/>
+        <source>Connected to %1 over TLS</source>
+        <translation>%1 に TLS で接続しました</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="43"/>
+        <source>Plain TCP: not encrypted</source>
+        <translation>平文の TCP：暗号化されていません</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="44"/>
+        <source>Certificate SHA-256 %1</source>
+        <translation>証明書 SHA-256 %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="53"/>
+        <source>Robot: %1</source>
+        <translation>ロボット：%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robot_status_bar.cpp" line="65"/>
+        <source>Learning %p%</source>
+        <translation>学習 %p%</translation>
     </message>
 </context>
 <context>
@@ -1457,129 +1572,129 @@
 <context>
     <name>waymark::studio::TopoMapDock</name>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="22"/>
-        <location filename="../app/studio/topo_map_dock.cpp" line="220"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="28"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="213"/>
         <source>Topological map</source>
         <translation>トポロジカルマップ</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="34"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="40"/>
         <source>Open…</source>
         <translation>開く…</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="35"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="41"/>
         <source>Save map…</source>
         <translation>マップを保存…</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="37"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="43"/>
         <source>Write the map with its node names (waymark-topo-map JSON)</source>
         <translation>ノード名付きでマップを書き出します（waymark-topo-map JSON）</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="40"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="44"/>
         <source>Send the robot here</source>
         <translation>ロボットをここへ送る</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="43"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="47"/>
         <source>Upload a topological mission to the place clicked on a branch</source>
         <translation>枝でクリックした場所へのトポロジカルミッションをアップロード</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="55"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="59"/>
         <source>&lt;b&gt;Belief&lt;/b&gt; (localisation, one bar per state)</source>
         <translation>&lt;b&gt;信念&lt;/b&gt;（自己位置推定、状態ごとに1本のバー）</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="61"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="65"/>
         <source>Open &amp;topological map…</source>
         <translation>トポロジカルマップを開く(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="63"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="67"/>
         <source>Show a learned topological map (waymark-topo-map JSON)</source>
         <translation>学習済みトポロジカルマップを表示します（waymark-topo-map JSON）</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="66"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="70"/>
         <source>Open topological map</source>
         <translation>トポロジカルマップを開く</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="67"/>
-        <location filename="../app/studio/topo_map_dock.cpp" line="79"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="71"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="83"/>
         <source>Topological maps (*.json);;All files (*)</source>
         <translation>トポロジカルマップ (*.json);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="71"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="75"/>
         <source>&amp;Topological map…</source>
         <translation>トポロジカルマップ(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="73"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="77"/>
         <source>Save the topological map with its node names</source>
         <translation>ノード名付きでトポロジカルマップを保存</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="78"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="82"/>
         <source>Save topological map</source>
         <translation>トポロジカルマップを保存</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="118"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="137"/>
         <source>Cannot open the topological map: %1</source>
         <translation>トポロジカルマップを開けません: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="133"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="152"/>
         <source>Cannot save the topological map: %1</source>
         <translation>トポロジカルマップを保存できません: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="141"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="157"/>
         <source>Saved the topological map to %1</source>
         <translation>トポロジカルマップを %1 に保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="159"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="165"/>
         <source>Opened topological map %1: %2 nodes, %3 branches, %4 unexplored. Click a branch to set a destination, double-click a node to name it.</source>
         <translation>トポロジカルマップ %1 を開きました: ノード %2、枝 %3、未探索 %4。枝をクリックすると目的地を設定し、ノードをダブルクリックすると名前を付けます。</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="202"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="195"/>
         <source>No topological map. File → Open topological map… shows one learned in the topo modality.</source>
         <translation>トポロジカルマップがありません。ファイル → トポロジカルマップを開く… で topo モダリティで学習したマップを表示します。</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="207"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="200"/>
         <source>%1 nodes, %2 branches, %3 unexplored stubs</source>
         <translation>ノード %1、枝 %2、未探索の枝先 %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="212"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="205"/>
         <source>Disc: a junction, one spoke per outlet; Yk: its corridor type arriving eastward (+x). Dashed “?”: unexplored. Arrow: the robot. Click a branch to set a destination; double-click a node to name it.</source>
         <translation>円: 分岐点（出口ごとに1本の線）。Yk: 東向き（+x）に到着したときの通路タイプ。破線の「?」: 未探索。矢印: ロボット。枝をクリックすると目的地を設定し、ノードをダブルクリックすると名前を付けます。</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="258"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="256"/>
         <source>Destination: %1 m from %2 toward %3. “Send the robot here” uploads it.</source>
         <translation>目的地: %2 から %3 方向へ %1 m。「ロボットをここへ送る」でアップロードします。</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="267"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="265"/>
         <source>Name node</source>
         <translation>ノードに名前を付ける</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="268"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="266"/>
         <source>Name of %1 (empty: %2):</source>
         <translation>%1 の名前（空欄: %2）:</translation>
     </message>
     <message>
-        <location filename="../app/studio/topo_map_dock.cpp" line="223"/>
+        <location filename="../app/studio/topo_map_dock.cpp" line="218"/>
         <source>Topological map — %1</source>
         <translation>トポロジカルマップ — %1</translation>
     </message>
@@ -1587,7 +1702,7 @@
 <context>
     <name>waymark::widgets::LocalViewWidget</name>
     <message>
-        <location filename="../widgets/local_view_widget.cpp" line="123"/>
+        <location filename="../widgets/local_view_widget.cpp" line="161"/>
         <source>%1 (record %2)</source>
         <translation>%1（記録 %2）</translation>
     </message>
@@ -1716,47 +1831,6 @@
         <location filename="../widgets/topo_belief_bars.cpp" line="82"/>
         <source>and %1 more states</source>
         <translation>ほか %1 状態</translation>
-    </message>
-</context>
-<context>
-    <name>waymark::studio::RobotStatusBar</name>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="86"/>
-        <location filename="../app/studio/robot_status_bar.cpp" line="119"/>
-        <source>Disconnected</source>
-        <translation>未接続</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="87"/>
-        <source>Robot: —</source>
-        <translation>ロボット：—</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="91"/>
-        <location filename="../app/studio/robot_status_bar.cpp" line="190"/>
-        <source>Mission %p%</source>
-        <translation>ミッション %p%</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="122"/>
-        <source>Connecting…</source>
-        <translation>接続中…</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="125"/>
-        <location filename="../app/studio/robot_status_bar.cpp" line="134"/>
-        <source>Connected to %1</source>
-        <translation>%1 に接続済み</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="186"/>
-        <source>Robot: %1</source>
-        <translation>ロボット：%1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/robot_status_bar.cpp" line="671"/>
-        <source>Learning %p%</source>
-        <translation>学習 %p%</translation>
     </message>
 </context>
 </TS>

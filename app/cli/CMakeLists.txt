@@ -8,6 +8,9 @@ add_library(waymark_cli_lib STATIC
   route_command.cpp
   export_command.cpp
   robot_client.cpp
+  tls_channel.cpp
+  robot_access.cpp
+  robot_command.cpp
   remote_scenario.cpp
   markers_command.cpp calibrate_command.cpp
   markers_sheet_command.cpp
@@ -15,7 +18,7 @@ add_library(waymark_cli_lib STATIC
   markers_free_floor_command.cpp
 )
 target_include_directories(waymark_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(waymark_cli_lib PUBLIC waymark_core PRIVATE waymark_code_sheet waymark_app_common Qt6::Core waymark_warnings)
+target_link_libraries(waymark_cli_lib PUBLIC waymark_core PRIVATE OpenSSL::SSL waymark_code_sheet waymark_app_common Qt6::Core waymark_warnings)
 
 add_executable(waymark-cli main.cpp)
 target_link_libraries(waymark-cli PRIVATE waymark_cli_lib waymark_warnings)

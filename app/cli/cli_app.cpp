@@ -36,6 +36,8 @@ commands:
         propose code positions on the walls so every reachable place reads K codes
   markers coverage WORLD.json
         the share of reachable places that read a code of the world's own layout
+  robot status --robot HOST:PORT [--tls] [--token-file F]
+        reach a running robot as an observer and print its status (and TLS fingerprint)
   calibrate IMAGE... --board 9x6 --square 0.025 -o camera.yaml
         camera intrinsics from chessboard views, as OpenCV FileStorage YAML
 
@@ -87,6 +89,8 @@ int runCli(const std::vector<std::string>& words, Io io) {
             return markersCommand(rest, io);
         if (command == "calibrate")
             return calibrateCommand(rest, io);
+        if (command == "robot")
+            return robotCommand(rest, io);
         io.err << "waymark-cli: unknown command '" << command << "'\n" << kUsage;
         return kExitBadInput;
     } catch (const UsageError& e) {

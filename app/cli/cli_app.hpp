@@ -41,6 +41,8 @@ int markersSheetCommand(const std::vector<std::string>& words, Io io);
 int markersPlanCommand(const std::vector<std::string>& words, Io io, bool plan);
 // `waymark-cli markers free-floor MAP [--image PNG]`: the floor the navigator plans over.
 int markersFreeFloorCommand(const std::vector<std::string>& words, Io io);
+// `waymark-cli robot status --robot HOST:PORT [--tls ...]`.
+int robotCommand(const std::vector<std::string>& words, Io io);
 // `waymark-cli calibrate IMAGES... --board 9x6 --square 0.025 -o camera.yaml`.
 int calibrateCommand(const std::vector<std::string>& words, Io io);
 

@@ -14,11 +14,12 @@
 namespace waymark::cli {
 
 ScenarioOutcome runScenarioOnRobot(const Scenario& scenario, RobotClient& robot,
-                                   const ProgressFn& progress) {
+                                   const ProgressFn& progress,
+                                   const std::optional<std::string>& token) {
     using json = nlohmann::ordered_json;
     namespace p = protocol;
     ScenarioOutcome out;
-    robot.request(p::Hello{p::kProtocolVersion, "waymark-cli", p::Role::Controller, {}});
+    robot.request(p::Hello{p::kProtocolVersion, "waymark-cli", p::Role::Controller, token});
     if (progress)
         progress(0.0, "learning on the robot");
     robot.request(p::LearnStart{scenario.modality, {}});

@@ -12,7 +12,9 @@ namespace waymark::cli {
 // robot at the route's start (sim.place), tells it its pose (pose.set), uploads and drives.
 // Figures that need ground truth the robot does not send (world lights passed, odometry-only
 // drives) are null in the report.
+// `token` goes in hello.
 ScenarioOutcome runScenarioOnRobot(const Scenario& scenario, RobotClient& robot,
-                                   const ProgressFn& progress);
+                                   const ProgressFn& progress,
+                                   const std::optional<std::string>& token = std::nullopt);
 
 } // namespace waymark::cli

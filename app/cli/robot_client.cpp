@@ -1,5 +1,9 @@
 #include "robot_client.hpp"
 
+#include "base/input_error.hpp"
+#include "protocol/known_robots.hpp"
+#include "tls_channel.hpp"
+
 #include <arpa/inet.h>
 #include <netdb.h>
 #include <poll.h>
@@ -11,7 +15,28 @@
 
 namespace waymark::cli {
 
-RobotClient::RobotClient(const std::string& hostPort) {
+RobotClient::RobotClient(const std::string& hostPort, const TlsOptions& tls) {
+    // After a person trusted a new robot the connection may have outlived the robot's hello
+    // timeout: connect again, to a robot that is known now.
+    if (open(hostPort, tls)) {
+        const std::string trusted = tls_->peerFingerprint();
+        closeConnection();
+        // The person already said yes to this certificate: the list is not asked again (it
+        // may not have been writable), and another certificate is refused.
+        TlsOptions pinned = tls;
+        pinned.fingerprint = trusted;
+        open(hostPort, pinned);
+    }
+}
+
+void RobotClient::closeConnection() {
+    tls_.reset();
+    if (fd_ >= 0)
+        ::close(fd_);
+    fd_ = -1;
+}
+
+bool RobotClient::open(const std::string& hostPort, const TlsOptions& tls) {
     const auto colon = hostPort.rfind(':');
     if (colon == std::string::npos || colon == 0)
         throw std::runtime_error("expected HOST:PORT, got \"" + hostPort + "\"");
@@ -36,11 +61,69 @@ RobotClient::RobotClient(const std::string& hostPort) {
     freeaddrinfo(res);
     if (fd_ < 0)
         throw std::runtime_error("cannot connect to " + hostPort + ": " + lastError);
+    if (!tls.enabled)
+        return false;
+    try {
+        tls_ = std::make_unique<TlsChannel>(fd_, host, hostPort);
+        return checkCertificate(hostPort, tls);
+    } catch (...) {
+        closeConnection();
+        throw;
+    }
+}
+
+bool RobotClient::checkCertificate(const std::string& hostPort, const TlsOptions& tls) {
+    const std::string got = tls_->peerFingerprint();
+    if (!tls.fingerprint.empty()) {
+        if (protocol::normalizeFingerprint(tls.fingerprint) != got)
+            throw std::runtime_error(
+                "the certificate of " + hostPort + " has SHA-256 " + got + ", not the " +
+                protocol::normalizeFingerprint(tls.fingerprint) + " given: not connecting");
+        return false;
+    }
+    const std::string list =
+        tls.knownRobots.empty() ? protocol::defaultKnownRobotsPath() : tls.knownRobots;
+    std::string expected;
+    switch (protocol::checkPin(protocol::readKnownRobots(list), hostPort, got, &expected)) {
+    case protocol::PinCheck::Trusted:
+        return false;
+    case protocol::PinCheck::Changed:
+        throw std::runtime_error(
+            "the certificate of " + hostPort + " has CHANGED: " + list + " trusts SHA-256 " +
+            expected + ", the robot now shows " + got +
+            ". Someone may be impersonating the robot; if it was given a new certificate, "
+            "remove its line from " +
+            list + " and connect again");
+    case protocol::PinCheck::Unknown:
+        if (!tls.trustNew || !tls.trustNew(hostPort, got))
+            throw std::runtime_error(
+                "the robot " + hostPort + " is not in " + list + "; its certificate has SHA-256 " +
+                got +
+                ". Compare it with the robot's (waymarkd logs it at start), then connect "
+                "with --accept-new to trust it, or --fingerprint to pin it for this run");
+        protocol::rememberRobot(list, hostPort, got);
+        return true;
+    }
+    return false;
+}
+
+std::string RobotClient::peerFingerprint() const {
+    return tls_ ? tls_->peerFingerprint() : std::string();
+}
+
+void RobotClient::sendAll(const std::string& bytes) {
+    if (tls_)
+        return tls_->write(bytes.data(), bytes.size());
+    for (size_t sent = 0; sent < bytes.size();) {
+        const ssize_t n = ::send(fd_, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
+        if (n <= 0)
+            throw std::runtime_error(std::string("send failed: ") + std::strerror(errno));
+        sent += static_cast<size_t>(n);
+    }
 }
 
 RobotClient::~RobotClient() {
-    if (fd_ >= 0)
-        ::close(fd_);
+    closeConnection();
 }
 
 std::variant<protocol::Reply, protocol::Event>
@@ -66,11 +149,15 @@ RobotClient::readMessage(std::chrono::steady_clock::time_point deadline) {
             deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0)
             throw std::runtime_error("timed out waiting for the robot");
-        pollfd p{fd_, POLLIN, 0};
-        if (::poll(&p, 1, static_cast<int>(left.count())) <= 0)
-            continue;
+        if (!tls_ || !tls_->pending()) {
+            pollfd p{fd_, POLLIN, 0};
+            if (::poll(&p, 1, static_cast<int>(left.count())) <= 0)
+                continue;
+        }
         char buf[65536];
-        const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+        const ssize_t n = tls_ ? tls_->read(buf, sizeof buf) : ::recv(fd_, buf, sizeof buf, 0);
+        if (n == TlsChannel::kNothingYet)
+            continue;
         if (n <= 0)
             throw std::runtime_error("the robot closed the connection");
         decoder_.feed(buf, static_cast<std::size_t>(n));
@@ -79,13 +166,7 @@ RobotClient::readMessage(std::chrono::steady_clock::time_point deadline) {
 
 protocol::Reply RobotClient::request(const protocol::RequestBody& body) {
     const std::int64_t id = nextId_++;
-    const std::string frame = protocol::encodeFrame(protocol::serializeRequest(id, body));
-    for (size_t sent = 0; sent < frame.size();) {
-        const ssize_t n = ::send(fd_, frame.data() + sent, frame.size() - sent, MSG_NOSIGNAL);
-        if (n <= 0)
-            throw std::runtime_error(std::string("send failed: ") + std::strerror(errno));
-        sent += static_cast<size_t>(n);
-    }
+    sendAll(protocol::encodeFrame(protocol::serializeRequest(id, body)));
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (true) {
         auto m = readMessage(deadline);
@@ -94,6 +175,10 @@ protocol::Reply RobotClient::request(const protocol::RequestBody& body) {
             continue;
         }
         auto& reply = std::get<protocol::Reply>(m);
+        // An error without `re` is about the connection (tls-required, too-many-clients,
+        // bad-json): the robot closes it, so no reply to this request will come.
+        if (!reply.re && !reply.ok && reply.error)
+            throw RobotError(reply.error->code, reply.error->message);
         if (reply.re != id)
             continue; // a late reply to an earlier request that timed out
         if (!reply.ok)

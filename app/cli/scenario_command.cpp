@@ -9,6 +9,7 @@
 #include "eval/topo_sweep.hpp"
 #include "markers/marker_map_io.hpp"
 #include "remote_scenario.hpp"
+#include "robot_access.hpp"
 #include "robot_client.hpp"
 #include "sim/scenario.hpp"
 #include "topo/topo_map_io.hpp"
@@ -34,7 +35,8 @@ Runs a whole scenario in simulation and measures it against ground truth.
                   simulation (figures that need ground truth the robot keeps are null)
   --out DIR       also write robot-map.json, user-map.json, route-N.json and mission-N.json
                   into DIR (created if missing); markers scenarios write marker-map.json
-A markers scenario (modality "markers") learns its observation points, runs every task
+With --robot:
+%ROBOT%A markers scenario (modality "markers") learns its observation points, runs every task
 for every robot wear and prints a Table-I-like summary on stderr. A topological scenario
 (modality "topo") explores, localises from each kidnapped start and runs every task; --out
 writes topo-map.json.
@@ -170,12 +172,17 @@ int sweepCommand(const Args& args, Io io) {
 } // namespace
 
 int scenarioCommand(const std::vector<std::string>& words, Io io) {
-    const Args args = parseArgs(words, {"--report", "--out", "--robot", "--noise", "--seeds",
-                                        "--spacing", "--lights-off", "--jobs", "--rules"});
+    std::vector<std::string> valueOptions = {"--report",     "--out",   "--robot",
+                                             "--noise",      "--seeds", "--spacing",
+                                             "--lights-off", "--jobs",  "--rules"};
+    valueOptions.insert(valueOptions.end(), kRobotValueOptions.begin(), kRobotValueOptions.end());
+    const Args args = parseArgs(words, valueOptions, kRobotFlagOptions);
     if (args.help || args.positional.empty()) {
         if (!args.help)
             throw UsageError("expected 'run'");
-        io.out << kScenarioUsage;
+        std::string usage = kScenarioUsage;
+        usage.replace(usage.find("%ROBOT%"), 7, kRobotUsage);
+        io.out << usage;
         return kExitOk;
     }
     if (args.positional[0] == "sweep")
@@ -218,10 +225,16 @@ int scenarioCommand(const std::vector<std::string>& words, Io io) {
         io.err << markersSummary(run.report);
         return kExitOk;
     }
+    if (!args.get("--robot"))
+        for (const auto& o : {kRobotValueOptions, kRobotFlagOptions})
+            for (const std::string& name : o)
+                if (args.options.count(name))
+                    throw UsageError(name + " needs --robot");
     ScenarioOutcome outcome;
     if (const auto robot = args.get("--robot")) {
-        RobotClient client(*robot);
-        outcome = runScenarioOnRobot(scenario, client, progressPrinter(io.err));
+        const RobotAccess access = robotAccess(args, *robot, io);
+        RobotClient client(access.address, access.tls);
+        outcome = runScenarioOnRobot(scenario, client, progressPrinter(io.err), access.token);
     } else {
         outcome = runScenario(scenario, {}, progressPrinter(io.err));
     }

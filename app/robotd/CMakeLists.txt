@@ -5,6 +5,7 @@ add_library(waymark_robotd_lib STATIC
   state_store.cpp
   robot_server.cpp
   client_session.cpp
+  tls_server.cpp
 )
 target_include_directories(waymark_robotd_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_robotd_lib PUBLIC waymark_sim waymark_app_common Qt6::Core Qt6::Network PRIVATE waymark_warnings)

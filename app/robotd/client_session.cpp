@@ -3,6 +3,9 @@
 #include "base/sha256.hpp"
 #include "protocol/error_codes.hpp"
 #include "robot_server.hpp"
+#include "tls_server.hpp"
+
+#include <QSslSocket>
 
 #include <cmath>
 
@@ -27,6 +30,24 @@ ClientSession::ClientSession(QTcpSocket* socket, RobotServer* server)
                             "no hello within " + QString::number(timeout).toStdString() + " s");
     });
     helloTimer_.start(static_cast<int>(std::lround(timeout * 1000.0)));
+    if (auto* ssl = qobject_cast<QSslSocket*>(socket)) {
+        awaitingTls_ = true;
+        connect(ssl, &QSslSocket::encrypted, this,
+                [this] { server_->log("TLS established with " + peerName()); });
+        connect(ssl, &QSslSocket::errorOccurred, this, [this, ssl](QAbstractSocket::SocketError e) {
+            if (e == QAbstractSocket::RemoteHostClosedError || closing_)
+                return;
+            server_->log("closing a TLS connection from " + peerName() + ": " + ssl->errorString());
+            closing_ = true;
+            telemetry_.stop();
+            ssl->abort();
+        });
+    }
+}
+
+QString ClientSession::peerName() const {
+    return socket_ ? socket_->peerAddress().toString() + ":" + QString::number(socket_->peerPort())
+                   : QStringLiteral("a closed connection");
 }
 
 ClientSession::~ClientSession() = default;
@@ -37,14 +58,14 @@ void ClientSession::sendPayload(const std::string& payload, bool droppable) {
     const qint64 limit = server_->options().maxQueueBytes;
     const bool controller = role_ == protocol::Role::Controller;
     // The controller is never dropped: it loses telemetry frames while its reader lags.
-    if (controller && droppable && socket_->bytesToWrite() > limit)
+    if (controller && droppable && unsentBytes(*socket_) > limit)
         return;
     const std::string frame = protocol::encodeFrame(payload);
     socket_->write(frame.data(), static_cast<qint64>(frame.size()));
-    if (!controller && socket_->bytesToWrite() > limit) {
+    if (!controller && unsentBytes(*socket_) > limit) {
         // No error frame: the queue that would carry it is what is full.
         server_->log(
-            "dropping a client that reads too slowly: " + QString::number(socket_->bytesToWrite()) +
+            "dropping a client that reads too slowly: " + QString::number(unsentBytes(*socket_)) +
             " bytes unsent, limit " + QString::number(limit));
         closing_ = true;
         telemetry_.stop();
@@ -53,6 +74,24 @@ void ClientSession::sendPayload(const std::string& payload, bool droppable) {
 }
 
 void ClientSession::refuse(std::string_view code, const std::string& message) {
+    // A TLS client could not read a plain error: it is sent once the handshake is done (a
+    // plain client to a TLS port gets tls-required instead).
+    if (auto* ssl = qobject_cast<QSslSocket*>(socket_.data()); ssl && !ssl->isEncrypted()) {
+        connect(ssl, &QSslSocket::encrypted, this, [this, c = std::string(code), message] {
+            if (!closing_)
+                closeAfterError(c, message);
+        });
+        // A refused client gets 2 s for its handshake, not the whole hello timeout: idle
+        // connections beyond the limit must not pile up.
+        QTimer::singleShot(2000, this, [this] {
+            if (closing_ || !socket_)
+                return;
+            closing_ = true;
+            telemetry_.stop();
+            socket_->abort();
+        });
+        return;
+    }
     closeAfterError(code, message);
 }
 
@@ -91,6 +130,17 @@ void ClientSession::completeMark(const MarkOutcome& outcome) {
 
 void ClientSession::closeAfterError(std::string_view code, const std::string& message,
                                     std::optional<std::int64_t> id) {
+    if (auto* ssl = qobject_cast<QSslSocket*>(socket_.data());
+        ssl && ssl->mode() != QSslSocket::UnencryptedMode && !ssl->isEncrypted()) {
+        // Mid-handshake nothing readable can be sent, and a graceful close would wait for a
+        // handshake that may never end.
+        server_->log("closing a connection during its TLS handshake: " +
+                     QString::fromStdString(std::string(code) + ": " + message));
+        closing_ = true;
+        telemetry_.stop();
+        ssl->abort();
+        return;
+    }
     fail(id, code, message);
     server_->log("closing a connection: " +
                  QString::fromStdString(std::string(code) + ": " + message));
@@ -100,9 +150,26 @@ void ClientSession::closeAfterError(std::string_view code, const std::string& me
         socket_->disconnectFromHost(); // flushes the error reply first
 }
 
+void ClientSession::startTlsIfAsked() {
+    auto* ssl = qobject_cast<QSslSocket*>(socket_.data());
+    // peek() leaves the bytes for the handshake to read.
+    const QByteArray first = ssl->peek(2);
+    if (first.size() < 2)
+        return; // wait for a second byte
+    awaitingTls_ = false;
+    if (!looksLikeTlsHello(first))
+        return closeAfterError(errc::kTlsRequired,
+                               "this robot accepts TLS connections only: connect with TLS "
+                               "(waymark-cli --tls, the studio's TLS box)");
+    // What follows arrives decrypted, in later readyRead signals.
+    ssl->startServerEncryption();
+}
+
 void ClientSession::onReadyRead() {
     if (!socket_ || closing_)
         return;
+    if (awaitingTls_)
+        return startTlsIfAsked();
     const QByteArray bytes = socket_->readAll();
     decoder_.feed(bytes.constData(), static_cast<std::size_t>(bytes.size()));
     while (!closing_) {

@@ -33,7 +33,8 @@ class ClientSession : public QObject {
     // is dropped; the controller keeps everything but `droppable` frames (telemetry), which
     // are skipped until its queue drains.
     void sendPayload(const std::string& payload, bool droppable = false);
-    // Refuses the connection with error `code` and closes it (e.g. too many clients).
+    // Refuses the connection with error `code` and closes it (e.g. too many clients); on a TLS
+    // connection once its handshake is done, so the client can read why.
     void refuse(std::string_view code, const std::string& message);
     // Delivers the end of a head sweep if this session asked for it (its `ticket`).
     void completeMark(const MarkOutcome& outcome);
@@ -43,6 +44,10 @@ class ClientSession : public QObject {
 
   private:
     void onReadyRead();
+    // On a TLS server, looks at the first bytes: a TLS hello starts the handshake, anything
+    // else gets `tls-required` and the connection closes.
+    void startTlsIfAsked();
+    QString peerName() const;
     void handle(const protocol::Request& request);
     void reply(std::int64_t id,
                const nlohmann::ordered_json& fields = nlohmann::ordered_json::object());
@@ -62,6 +67,7 @@ class ClientSession : public QObject {
     QTimer telemetry_;
     QTimer helloTimer_; // closes the connection when no hello came in time
     bool closing_ = false;
+    bool awaitingTls_ = false; // a TLS server's connection whose first bytes are not read yet
     struct PendingReply {
         std::uint64_t ticket = 0; // 0: `payload` is ready
         std::int64_t id = 0;

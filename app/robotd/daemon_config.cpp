@@ -6,9 +6,9 @@
 namespace waymark::robotd {
 
 const QStringList& configKeys() {
-    static const QStringList keys = {"listen",       "token_file", "backend",
-                                     "sim_scenario", "speed",      "state_dir",
-                                     "max_clients",  "max_queue",  "hello_timeout"};
+    static const QStringList keys = {"listen",        "token_file", "backend",     "sim_scenario",
+                                     "speed",         "state_dir",  "max_clients", "max_queue",
+                                     "hello_timeout", "tls_cert",   "tls_key",     "insecure"};
     return keys;
 }
 

@@ -1,6 +1,8 @@
 #include "daemon_options.hpp"
 
 #include "daemon_config.hpp"
+
+#include "base/input_error.hpp"
 #include "version_text.hpp"
 
 #include <QCommandLineParser>
@@ -8,6 +10,9 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QSslCertificate>
+#include <QSslKey>
+#include <QSslSocket>
 
 namespace waymark::robotd {
 
@@ -86,6 +91,47 @@ bool readToken(DaemonOptions& o, const QString& what, QString& error) {
     return true;
 }
 
+bool setInsecure(DaemonOptions& o, const QString& v, const QString& what, QString& error) {
+    if (v != "true" && v != "false") {
+        error = what + ": expected true or false, got \"" + v + "\"";
+        return false;
+    }
+    o.insecure = v == "true";
+    return true;
+}
+
+// Reads the certificate and key; both or neither must be given.
+bool readTls(DaemonOptions& o, QString& error) {
+    if (o.tlsCert.isEmpty() && o.tlsKey.isEmpty())
+        return true;
+    if (o.tlsCert.isEmpty() || o.tlsKey.isEmpty()) {
+        error = o.tlsCert.isEmpty() ? "--tls-key needs --tls-cert (or tls_cert)"
+                                    : "--tls-cert needs --tls-key (or tls_key)";
+        return false;
+    }
+    if (!QSslSocket::supportsSsl()) {
+        error = "--tls-cert: this Qt has no TLS backend (" + QSslSocket::sslLibraryVersionString() +
+                ")";
+        return false;
+    }
+    try {
+        o.tls = loadTlsIdentity(o.tlsCert.toStdString(), o.tlsKey.toStdString());
+    } catch (const InputError& e) {
+        error = QString::fromStdString(e.what());
+        return false;
+    }
+    // Qt parses the files again when it serves them: refuse now what it would not read.
+    const QSslKey key(QByteArray::fromStdString(o.tls->key_pem),
+                      o.tls->key_algorithm == "ec" ? QSsl::Ec : QSsl::Rsa, QSsl::Pem);
+    const QSslCertificate cert(QByteArray::fromStdString(o.tls->certificate_pem), QSsl::Pem);
+    if (key.isNull() || cert.isNull()) {
+        error = (key.isNull() ? o.tlsKey : o.tlsCert) + ": Qt's TLS backend cannot read it";
+        o.tls.reset();
+        return false;
+    }
+    return true;
+}
+
 // Applies the configuration file's entries to `o`.
 bool applyConfig(DaemonOptions& o, const QString& path, const QString& dataDir, QString& error) {
     const auto entries = readDaemonConfig(path, error);
@@ -122,6 +168,13 @@ bool applyConfig(DaemonOptions& o, const QString& path, const QString& dataDir, 
                 return false;
         } else if (e.key == "hello_timeout") {
             if (!setHelloTimeout(o, e.value, what, error))
+                return false;
+        } else if (e.key == "tls_cert") {
+            o.tlsCert = e.value;
+        } else if (e.key == "tls_key") {
+            o.tlsKey = e.value;
+        } else if (e.key == "insecure") {
+            if (!setInsecure(o, e.value, what, error))
                 return false;
         }
     }
@@ -182,8 +235,16 @@ std::optional<DaemonOptions> parseDaemonOptions(const QStringList& arguments, QS
     const QCommandLineOption helloTimeout(
         "hello-timeout",
         "Close a connection that has not said hello within S seconds (default 10).", "S");
+    const QCommandLineOption tlsCert(
+        "tls-cert",
+        "Serve TLS with the PEM certificate F (with --tls-key); clients pin its fingerprint.", "F");
+    const QCommandLineOption tlsKey("tls-key", "The certificate's unencrypted PEM private key.",
+                                    "F");
+    const QCommandLineOption insecure(
+        "insecure", "Allow a plain (unencrypted) listener beyond loopback: the token and "
+                    "missions then travel in clear text.");
     parser.addOptions({version, config, checkConfig, sim, listen, tokenFile, speed, portFile,
-                       stateDir, maxClients, maxQueue, helloTimeout});
+                       stateDir, maxClients, maxQueue, helloTimeout, tlsCert, tlsKey, insecure});
     const QString exitStatus = "\nExit status: 0 done (or the configuration is valid), 1 the "
                                "address cannot be bound, 2 bad usage, configuration or "
                                "scenario.\n";
@@ -233,6 +294,20 @@ std::optional<DaemonOptions> parseDaemonOptions(const QStringList& arguments, QS
     if (!o.address.isLoopback() && o.token.isEmpty()) {
         error = "listening beyond loopback (" + o.address.toString() +
                 ") requires --token-file: anyone on the network could drive the robot";
+        return std::nullopt;
+    }
+    if (parser.isSet(tlsCert))
+        o.tlsCert = parser.value(tlsCert);
+    if (parser.isSet(tlsKey))
+        o.tlsKey = parser.value(tlsKey);
+    if (parser.isSet(insecure))
+        o.insecure = true;
+    if (!readTls(o, error))
+        return std::nullopt;
+    if (!o.address.isLoopback() && !o.tls && !o.insecure) {
+        error = "listening beyond loopback (" + o.address.toString() +
+                ") without TLS sends the token and missions in clear text: give --tls-cert and "
+                "--tls-key, or --insecure on a network you trust";
         return std::nullopt;
     }
     if (parser.isSet(stateDir))

@@ -37,11 +37,14 @@ int checkConfig(const waymark::robotd::DaemonOptions& o) {
         }
         state = o.stateDir + (dir.exists() ? QString() : QStringLiteral(" (created at start)"));
     }
-    std::printf("waymarkd: %s is valid\n  listen    %s:%u (%s)\n  backend   sim, %s\n  speed     "
-                "x%g\n  state     %s\n",
+    const std::string tls = o.tls        ? "certificate SHA-256 " + o.tls->fingerprint
+                            : o.insecure ? std::string("none: plain TCP (--insecure)")
+                                         : std::string("none: plain TCP");
+    std::printf("waymarkd: %s is valid\n  listen    %s:%u (%s)\n  tls       %s\n  backend   sim, "
+                "%s\n  speed     x%g\n  state     %s\n",
                 qPrintable(from), qPrintable(o.address.toString()), unsigned(o.port),
-                o.token.isEmpty() ? "no token" : "token required", qPrintable(o.scenario), o.speed,
-                qPrintable(state));
+                o.token.isEmpty() ? "no token" : "token required", tls.c_str(),
+                qPrintable(o.scenario), o.speed, qPrintable(state));
     return 0;
 }
 

@@ -17,7 +17,7 @@ namespace waymark::robotd {
 RobotServer::RobotServer(std::unique_ptr<RobotRuntime> runtime, DaemonOptions options,
                          StateStore state, QObject* parent)
     : QObject(parent), runtime_(std::move(runtime)), options_(std::move(options)),
-      state_(std::move(state)) {
+      server_(options_.tls), state_(std::move(state)) {
     connect(&server_, &QTcpServer::newConnection, this, &RobotServer::onNewConnection);
     connect(&timer_, &QTimer::timeout, this, &RobotServer::step);
 }
@@ -36,8 +36,11 @@ bool RobotServer::listen(QString& error) {
             f.write(QByteArray::number(port()) + "\n");
     }
     log("listening on " + options_.address.toString() + ":" + QString::number(port()) +
-        (options_.token.isEmpty() ? " (no token)" : " (token required)") + ", speed x" +
-        QString::number(options_.speed));
+        (options_.token.isEmpty() ? " (no token)" : " (token required)") +
+        (options_.tls
+             ? ", TLS, certificate SHA-256 " + QString::fromStdString(options_.tls->fingerprint)
+             : QString(", plain TCP")) +
+        ", speed x" + QString::number(options_.speed));
     clock_.start();
     lastMs_ = 0;
     timer_.start(20);
@@ -80,6 +83,13 @@ void RobotServer::broadcast(const std::string& frame) {
 
 void RobotServer::onNewConnection() {
     while (QTcpSocket* socket = server_.nextPendingConnection()) {
+        // Far beyond the limit not even a refusal is sent: a flood of connections must not
+        // use up the daemon's file descriptors while each waits for its error frame.
+        if (sessions_.size() >= 2 * options_.maxClients) {
+            socket->abort();
+            socket->deleteLater();
+            continue;
+        }
         const bool full = sessions_.size() >= options_.maxClients;
         auto* session = new ClientSession(socket, this);
         sessions_.append(session);

@@ -3,10 +3,10 @@
 #include "daemon_options.hpp"
 #include "robot/robot_runtime.hpp"
 #include "state_store.hpp"
+#include "tls_server.hpp"
 
 #include <QElapsedTimer>
 #include <QObject>
-#include <QTcpServer>
 #include <QTimer>
 
 #include <memory>
@@ -53,7 +53,7 @@ class RobotServer : public QObject {
 
     std::unique_ptr<RobotRuntime> runtime_;
     DaemonOptions options_;
-    QTcpServer server_;
+    TlsServer server_;
     QTimer timer_;
     QElapsedTimer clock_;
     double budget_ = 0.0;

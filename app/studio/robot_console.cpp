@@ -23,6 +23,7 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTimer>
@@ -55,6 +56,11 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     form->addRow(tr("Host"), host_);
     form->addRow(tr("Port"), port_);
     form->addRow(tr("Token"), token_);
+    tls_ = new QCheckBox(tr("TLS (pin the robot's certificate)"));
+    tls_->setObjectName(QStringLiteral("tlsCheck"));
+    tls_->setToolTip(tr("Encrypt the connection; the first time, compare the robot's certificate "
+                        "fingerprint with the one waymarkd logs, then it is remembered"));
+    form->addRow(QString(), tls_);
     auto* buttons = new QHBoxLayout;
     connect_ = new QPushButton(tr("Connect"));
     disconnect_ = new QPushButton(tr("Disconnect"));
@@ -143,7 +149,11 @@ RobotConsole::RobotConsole(RobotLink* link, ProjectDocument* doc, QWidget* paren
     layout->addStretch(1);
 
     connect(connect_, &QPushButton::clicked, this, [this] {
-        link_->connectToRobot(host_->text(), static_cast<quint16>(port_->value()), token_->text());
+        link_->connectToRobot(host_->text(), static_cast<quint16>(port_->value()), token_->text(),
+                              Role::Controller, tls_->isChecked());
+    });
+    link_->setTrustPrompt([this](const QString& address, const QString& fingerprint) {
+        return askTrust(address, fingerprint);
     });
     connect(disconnect_, &QPushButton::clicked, link_, &RobotLink::disconnectFromRobot);
     connect(learnStart_, &QPushButton::clicked, this, [this] {
@@ -418,6 +428,19 @@ void RobotConsole::stopTeleop() {
     teleopTimer_->stop();
     v_ = w_ = 0;
     link_->send(Teleop{0, 0});
+}
+
+bool RobotConsole::askTrust(const QString& address, const QString& fingerprint) {
+    QMessageBox box(QMessageBox::Question, tr("Unknown robot"),
+                    tr("The robot %1 is not in your list of known robots.").arg(address),
+                    QMessageBox::Yes | QMessageBox::No, this);
+    box.setObjectName(QStringLiteral("trustRobotBox"));
+    box.setInformativeText(
+        tr("Its certificate's SHA-256 fingerprint is\n%1\n\nCompare it with the one the robot "
+           "shows (waymarkd logs it when it starts). Trust this robot and remember it?")
+            .arg(fingerprint.left(47) + "\n" + fingerprint.mid(48))); // 16 pairs a line
+    box.setDefaultButton(QMessageBox::No);
+    return box.exec() == QMessageBox::Yes;
 }
 
 } // namespace waymark::studio

@@ -60,6 +60,8 @@ class RobotConsole : public QWidget {
     void focusOutEvent(QFocusEvent* event) override;
 
   private:
+    // Asks whether to trust a TLS robot the known-robots list does not hold (a modal box).
+    bool askTrust(const QString& address, const QString& fingerprint);
     void updateEnabled();
     void sendTeleop();
     void stopTeleop();
@@ -79,6 +81,7 @@ class RobotConsole : public QWidget {
     QLineEdit* host_;
     QSpinBox* port_;
     QLineEdit* token_;
+    QCheckBox* tls_; // connect with TLS, pinning the robot's certificate
     QLineEdit* crossing_;
     QComboBox* modality_;  // what "Start learning" learns: lights, markers or topo
     QCheckBox* autoLearn_; // markers: the robot chooses its observation points (mode "auto")

@@ -3,6 +3,7 @@
 #include "protocol/frame_codec.hpp"
 #include "protocol/messages.hpp"
 
+#include <QHash>
 #include <QMetaType>
 #include <QObject>
 #include <QString>
@@ -10,7 +11,7 @@
 #include <functional>
 #include <map>
 
-class QTcpSocket;
+class QSslSocket;
 
 Q_DECLARE_METATYPE(waymark::protocol::TelemetryEvent)
 Q_DECLARE_METATYPE(waymark::protocol::MissionEvent)
@@ -31,9 +32,21 @@ class RobotLink : public QObject {
     explicit RobotLink(QObject* parent = nullptr);
     ~RobotLink() override;
 
-    // Connects and says hello; connected() follows once the robot accepted it.
+    // Asked about a TLS robot the known-robots list does not hold: true trusts it (and adds it
+    // to the list). Unset: such a robot is refused.
+    using TrustPrompt = std::function<bool(const QString& address, const QString& fingerprint)>;
+
+    // Connects and says hello; connected() follows once the robot accepted it. With `tls` the
+    // connection is encrypted and the robot's certificate must match the known-robots list
+    // (or be trusted through the prompt) before hello, and so the token, is sent.
     void connectToRobot(const QString& host, quint16 port, const QString& token = {},
-                        protocol::Role role = protocol::Role::Controller);
+                        protocol::Role role = protocol::Role::Controller, bool tls = false);
+    void setTrustPrompt(TrustPrompt prompt) { trustPrompt_ = std::move(prompt); }
+    // The list of trusted robots (default protocol::defaultKnownRobotsPath()).
+    void setKnownRobotsFile(const QString& path) { knownRobots_ = path; }
+    QString knownRobotsFile() const { return knownRobots_; }
+    // The fingerprint of the TLS robot connected (empty on a plain connection).
+    QString peerFingerprint() const { return fingerprint_; }
     void disconnectFromRobot();
     State state() const { return state_; }
     bool isSimulation() const { return simulation_; }
@@ -55,12 +68,15 @@ class RobotLink : public QObject {
 
   private:
     void setState(State s);
+    void sayHello();
+    // After the TLS handshake: the certificate against the list; false when refused.
+    bool checkCertificate();
     void onReadyRead();
     void handle(const std::string& payload);
     void dropConnection(const QString& reason);
     qint64 sendRaw(const protocol::RequestBody& body, ReplyHandler onReply);
 
-    QTcpSocket* socket_;
+    QSslSocket* socket_;
     protocol::FrameDecoder decoder_;
     State state_ = State::Disconnected;
     std::int64_t nextId_ = 1;
@@ -74,6 +90,15 @@ class RobotLink : public QObject {
     QString server_;
     bool simulation_ = false;
     QString dropReason_;
+    bool tls_ = false;
+    QString host_;
+    quint16 port_ = 0;
+    QString address_; // "HOST:PORT" as given, the key in the known-robots list
+    QString fingerprint_;
+    QString knownRobots_;
+    TrustPrompt trustPrompt_;
+    int generation_ = 0;                         // counts connectToRobot calls
+    QHash<QString, QString> trustedThisSession_; // address -> fingerprint a person accepted
 };
 
 } // namespace waymark::studio

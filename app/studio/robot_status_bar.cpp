@@ -35,7 +35,13 @@ RobotStatusBar::RobotStatusBar(QStatusBar* bar, RobotLink* link, QObject* parent
             connection_->setText(tr("Connecting…"));
             break;
         case RobotLink::State::Connected:
-            connection_->setText(tr("Connected to %1").arg(link_->serverName()));
+            connection_->setText(link_->peerFingerprint().isEmpty()
+                                     ? tr("Connected to %1").arg(link_->serverName())
+                                     : tr("Connected to %1 over TLS").arg(link_->serverName()));
+            connection_->setToolTip(
+                link_->peerFingerprint().isEmpty()
+                    ? tr("Plain TCP: not encrypted")
+                    : tr("Certificate SHA-256 %1").arg(link_->peerFingerprint()));
             break;
         }
     });

@@ -21,6 +21,7 @@ inline constexpr std::string_view kBusy = "busy";                       // a con
 inline constexpr std::string_view kForbidden = "forbidden";             // command from an observer
 inline constexpr std::string_view kTooManyClients = "too-many-clients"; // connection limit
 inline constexpr std::string_view kHelloTimeout = "hello-timeout";      // no hello in time
+inline constexpr std::string_view kTlsRequired = "tls-required";        // plain client, TLS port
 
 // --- Commands.
 inline constexpr std::string_view kBadState = "bad-state";             // not allowed in this state
@@ -35,11 +36,10 @@ inline constexpr std::string_view kLearningFailed = "learning-failed"; // learn.
 inline constexpr std::string_view kUnsupported = "unsupported"; // the robot lacks what it needs
 
 // All codes above, for checks and documentation tests.
-inline constexpr std::array<std::string_view, 22> kAll = {
-    kBadJson,        kBadRequest,      kUnknownType,    kFrameTooLarge, kBadFrame,
-    kNotHello,       kProtocolVersion, kUnauthorized,   kBusy,          kForbidden,
-    kTooManyClients, kHelloTimeout,    kBadState,       kNoMap,         kChecksum,
-    kBadMission,     kMapMismatch,     kUnknownMission, kNotAtStart,    kNotSimulated,
-    kLearningFailed, kUnsupported};
+inline constexpr std::array<std::string_view, 23> kAll = {
+    kBadJson,         kBadRequest,   kUnknownType,  kFrameTooLarge,  kBadFrame,       kNotHello,
+    kProtocolVersion, kUnauthorized, kBusy,         kForbidden,      kTooManyClients, kHelloTimeout,
+    kTlsRequired,     kBadState,     kNoMap,        kChecksum,       kBadMission,     kMapMismatch,
+    kUnknownMission,  kNotAtStart,   kNotSimulated, kLearningFailed, kUnsupported};
 
 } // namespace waymark::protocol::errc

@@ -7,7 +7,7 @@ set(WAYMARK_DAEMON_CASES
   not_at_start controller_disconnect_stops twenty_observers full_mission cli_scenario_over_tcp
   whole_or_nothing error_codes controller_loss_aborts sim_bad_scenario
   converted_mission_with_report mission_read_back state_survives_restart config_file
-  client_limit hello_timeout slow_observer_dropped)
+  client_limit hello_timeout slow_observer_dropped tls_session tls_refusal tls_pinning tls_options)
 foreach(case IN LISTS WAYMARK_DAEMON_CASES)
   add_test(NAME daemon.${case}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/daemon_test.py

@@ -52,8 +52,8 @@ class Daemon:
         self.log.seek(0)
         return self.log.read()
 
-    def client(self):
-        return Client("127.0.0.1", self.port)
+    def client(self, tls=False):
+        return Client("127.0.0.1", self.port, tls=tls)
 
     def stop(self):
         self.proc.terminate()
@@ -891,6 +891,169 @@ def case_slow_observer_dropped():
         still_serves(d)
     finally:
         d.stop()
+
+TLS_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "tls")
+# `openssl x509 -noout -fingerprint -sha256 -in tests/data/tls/robot.crt`
+ROBOT_SHA256 = ("38:BA:6F:3C:6A:C9:F9:E5:14:84:EF:15:9A:E3:19:1B:F7:6A:2F:A6:98:63:EB:E8:6A:79:"
+                "5C:6D:12:9A:C6:D8")
+
+
+def tls_args(name="robot"):
+    return ("--tls-cert", os.path.join(TLS_DIR, name + ".crt"),
+            "--tls-key", os.path.join(TLS_DIR, name + ".key"))
+
+
+def cli_status(d, *extra):
+    """Runs `waymark-cli robot status` against daemon `d` with stdin not a terminal."""
+    return subprocess.run([ARGS.cli, "robot", "status", "--robot", f"127.0.0.1:{d.port}", *extra],
+                          capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL)
+
+
+def case_tls_session():
+    """A TLS robot: a TLS client is served (the token inside the encryption) and sees the
+    certificate the daemon logs; a plain client gets tls-required in plain text."""
+    token = os.path.join(tempfile.mkdtemp(prefix="waymark-tls-"), "token")
+    with open(token, "w") as f:
+        f.write("s3cret\n")
+    d = Daemon(extra=(*tls_args(), "--token-file", token, "--hello-timeout", "2"))
+    try:
+        # A client that starts a handshake and stalls is cut off at the hello timeout.
+        stall = socket.create_connection(("127.0.0.1", d.port), timeout=30)
+        stall.sendall(b"\x16\x03\x01\x00\x40")  # a TLS record header, no body
+        expect(stall.recv(100) == b"", "a stalled handshake is closed", d)
+        expect("closing a connection during its TLS handshake: hello-timeout" in d.output(),
+               "the stalled handshake is logged", d)
+        stall.close()
+        expect("TLS, certificate SHA-256 " + ROBOT_SHA256 in d.output(),
+               "the daemon logs its certificate's fingerprint", d)
+        c = d.client(tls=True)
+        expect(c.certificate_sha256 == ROBOT_SHA256, f"served {c.certificate_sha256}", d)
+        expect_error(lambda: c.hello(token="wrong"), "unauthorized", d)
+        c.hello(token="s3cret")
+        expect(c.request("status")["state"] == "idle", "status over TLS", d)
+        # Telemetry flows over TLS too.
+        c.request("telemetry.subscribe", rate_hz=20)
+        c.wait_event(lambda e: e["type"] == "event.telemetry", timeout=30)
+        c.close()
+        # A plain client: a readable error, not a reset.
+        plain = d.client()
+        plain.send({"type": "hello", "id": 1, "protocol": 1, "client": "plain", "role": "observer"})
+        errors = read_close_error(plain)
+        expect(len(errors) == 1 and errors[0]["error"]["code"] == "tls-required" and
+               errors[0]["re"] is None and "TLS connections only" in errors[0]["error"]["message"],
+               f"plain client to a TLS port: {errors}", d)
+        expect(d.proc.poll() is None, "the daemon still runs", d)
+        c = d.client(tls=True)
+        c.hello(role="observer", token="s3cret")
+        c.request("status")
+    finally:
+        d.stop()
+
+
+def case_tls_refusal():
+    """Over the connection limit a TLS client is refused after its handshake, so it can read
+    too-many-clients instead of meeting a plain frame in the middle of TLS."""
+    d = Daemon(extra=(*tls_args(), "--max-clients", "2"))
+    try:
+        idle = [socket.create_connection(("127.0.0.1", d.port), timeout=30) for _ in range(2)]
+        c = d.client(tls=True)
+        errors = read_close_error(c)
+        expect(len(errors) == 1 and errors[0]["error"]["code"] == "too-many-clients",
+               f"a TLS client over the limit: {errors}", d)
+        for s_ in idle:
+            s_.close()
+        still_serves_tls = d.client(tls=True)
+        still_serves_tls.hello(role="observer")
+        still_serves_tls.request("status")
+    finally:
+        d.stop()
+
+
+def case_tls_pinning():
+    """waymark-cli pins the robot's certificate like ssh: an unknown robot is refused in a
+    script, trusted with --accept-new and remembered; a changed certificate is refused; a wrong
+    --fingerprint is refused; plain against TLS and TLS against plain say what is wrong."""
+    d = Daemon(extra=tls_args())
+    work = tempfile.mkdtemp(prefix="waymark-pin-")
+    known = os.path.join(work, "conf", "known_robots")
+    address = f"127.0.0.1:{d.port}"
+    try:
+        r = cli_status(d, "--tls", "--known-robots", known)
+        expect(r.returncode == 1 and f"the robot {address} is not in {known}" in r.stderr and
+               ROBOT_SHA256 in r.stderr and "--accept-new" in r.stderr,
+               f"unknown robot in a script: {r.returncode} {r.stderr}", d)
+        expect(not os.path.exists(known), "nothing was remembered", d)
+
+        r = cli_status(d, "--tls", "--accept-new", "--known-robots", known)
+        expect(r.returncode == 0, f"--accept-new: {r.stderr}", d)
+        out = json.loads(r.stdout)
+        expect(out["certificate_sha256"] == ROBOT_SHA256 and out["status"]["state"] == "idle",
+               f"status over TLS: {r.stdout}", d)
+        expect(f"{address} {ROBOT_SHA256}" in open(known).read(), "the robot was remembered", d)
+
+        r = cli_status(d, "--tls", "--known-robots", known)
+        expect(r.returncode == 0, f"a known robot: {r.stderr}", d)
+
+        r = cli_status(d, "--fingerprint", ROBOT_SHA256.replace(":", "").lower())
+        expect(r.returncode == 0, f"--fingerprint, right: {r.stderr}", d)
+        wrong = "00" + ROBOT_SHA256[2:]
+        r = cli_status(d, "--fingerprint", wrong)
+        expect(r.returncode == 1 and "not connecting" in r.stderr, f"--fingerprint, wrong: {r.stderr}", d)
+        r = cli_status(d, "--fingerprint", "abc")
+        expect(r.returncode == 2 and "expected 64 hex digits" in r.stderr, f"bad --fingerprint: {r.stderr}", d)
+
+        r = cli_status(d)
+        expect(r.returncode == 1 and "tls-required" in r.stderr, f"plain CLI to TLS: {r.stderr}", d)
+    finally:
+        d.stop()
+    # The same address, another certificate (re-keyed, or someone else): refused, list kept.
+    d = Daemon(extra=(*tls_args("other"), "--listen", address))
+    try:
+        r = cli_status(d, "--tls", "--accept-new", "--known-robots", known)
+        expect(r.returncode == 1 and "has CHANGED" in r.stderr and ROBOT_SHA256 in r.stderr,
+               f"changed certificate: {r.stderr}", d)
+        expect(f"{address} {ROBOT_SHA256}" in open(known).read(), "the list was not changed", d)
+    finally:
+        d.stop()
+    d = Daemon()
+    try:
+        r = cli_status(d, "--tls", "--accept-new", "--known-robots", known)
+        expect(r.returncode == 1 and "TLS handshake" in r.stderr and "without --tls" in r.stderr,
+               f"TLS CLI to a plain robot: {r.stderr}", d)
+        still_serves(d)
+    finally:
+        d.stop()
+
+
+def case_tls_options():
+    """Beyond loopback a plain listener needs --insecure; TLS options are checked at start."""
+    token = os.path.join(tempfile.mkdtemp(prefix="waymark-tlsopt-"), "token")
+    with open(token, "w") as f:
+        f.write("s3cret\n")
+    base = [ARGS.daemon, "--check-config", "--sim", ARGS.scenario, "--token-file", token]
+
+    def check(*extra):
+        return subprocess.run([*base, *extra], capture_output=True, text=True, timeout=60)
+
+    r = check("--listen", "0.0.0.0:7600")
+    expect(r.returncode == 2 and "without TLS" in r.stderr and "--insecure" in r.stderr,
+           f"plain beyond loopback: {r.stderr}")
+    r = check("--listen", "0.0.0.0:7600", "--insecure")
+    expect(r.returncode == 0 and "plain" in r.stdout, f"--insecure: {r.stdout} {r.stderr}")
+    r = check("--listen", "0.0.0.0:7600", *tls_args())
+    expect(r.returncode == 0 and ROBOT_SHA256 in r.stdout, f"TLS: {r.stdout} {r.stderr}")
+    r = check("--tls-cert", os.path.join(TLS_DIR, "robot.crt"))
+    expect(r.returncode == 2 and "--tls-cert needs --tls-key" in r.stderr, r.stderr)
+    r = check("--tls-cert", os.path.join(TLS_DIR, "robot.crt"),
+              "--tls-key", os.path.join(TLS_DIR, "other.key"))
+    expect(r.returncode == 2 and "does not belong to the certificate" in r.stderr, r.stderr)
+    conf = os.path.join(os.path.dirname(token), "waymarkd.conf")
+    with open(conf, "w") as f:
+        f.write(f"listen = 0.0.0.0:7600\ntoken_file = {token}\n"
+                f"sim_scenario = {os.path.abspath(ARGS.scenario)}\ninsecure = maybe\n")
+    r = subprocess.run([ARGS.daemon, "--check-config", "--config", conf], capture_output=True,
+                       text=True, timeout=60)
+    expect(r.returncode == 2 and ":4: insecure: expected true or false" in r.stderr, r.stderr)
 
 
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}

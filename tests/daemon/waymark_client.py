@@ -6,6 +6,7 @@ Frames are a 4-byte big-endian length and that many bytes of UTF-8 JSON; every r
 import hashlib
 import json
 import socket
+import ssl
 import struct
 import time
 
@@ -18,8 +19,18 @@ class ProtocolError(Exception):
 
 
 class Client:
-    def __init__(self, host, port, timeout=30.0):
+    def __init__(self, host, port, timeout=30.0, tls=False):
         self.sock = socket.create_connection((host, port), timeout=timeout)
+        self.certificate_sha256 = None
+        if tls:
+            # A robot's certificate is self-signed: the client pins its SHA-256 instead of
+            # verifying it (docs/protocol.md §4.7).
+            ctx = ssl.SSLContext(ssl.PROTOCOL_TLS_CLIENT)
+            ctx.check_hostname = False
+            ctx.verify_mode = ssl.CERT_NONE
+            self.sock = ctx.wrap_socket(self.sock, server_hostname=host)
+            der = self.sock.getpeercert(binary_form=True)
+            self.certificate_sha256 = ":".join(f"{b:02X}" for b in hashlib.sha256(der).digest())
         self.buf = b""
         self.next_id = 1
         self.events = []

@@ -26,6 +26,8 @@ waymark_add_qt_test(robot_link_test robot_link_test.cpp TIMEOUT 420) # waits add
 add_dependencies(robot_link_test waymarkd)
 waymark_add_qt_test(console_test console_test.cpp TIMEOUT 600) # ~520 s
 add_dependencies(console_test waymarkd)
+waymark_add_qt_test(tls_link_test tls_link_test.cpp TIMEOUT 300) # waits add up to ~230 s
+add_dependencies(tls_link_test waymarkd)
 waymark_add_qt_test(console_markers_test console_markers_test.cpp TIMEOUT 900) # waits add up to ~810 s
 add_dependencies(console_markers_test waymarkd)
 waymark_add_qt_test(code_sheet_test code_sheet_test.cpp)
