@@ -20,7 +20,7 @@ build="$root/build/fuzz-campaign"
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   mapfile -t targets < <(sed -n '/^set(WAYMARK_FUZZ_TARGETS/,/)/p' "$root/tests/fuzz/CMakeLists.txt" |
-    tr -d '()' | tr ' ' '\n' | grep -v -e '^set$' -e '^WAYMARK_FUZZ_TARGETS$' -e '^$')
+    sed 's/set(WAYMARK_FUZZ_TARGETS//; s/)//' | tr ' ' '\n' | grep -v '^$')
 fi
 cmake -S "$root" --preset fuzz-campaign -B "$build" >/dev/null
 cmake --build "$build" --target "${targets[@]/%/_fuzz}" >/dev/null
