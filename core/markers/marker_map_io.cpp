@@ -7,6 +7,7 @@
 #include "markers/global_map.hpp"
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace waymark {
@@ -48,8 +49,10 @@ MappedCode parseCode(const JsonCursor& item) {
     c.size_m = item.optionalPositive("size", 0.08);
     c.corner_sd_px = item.optionalNonNegative("corner_sd_px", 0.0);
     const auto samples = item.optionalInteger("samples", 0);
-    if (samples < 0)
-        item.failAt("samples", "expected an integer >= 0, got " + std::to_string(samples));
+    // An int field: a value beyond it would be stored wrapped (found by fuzzing).
+    if (samples < 0 || samples > std::numeric_limits<int>::max())
+        item.failAt("samples",
+                    "expected an integer from 0 to 2147483647, got " + std::to_string(samples));
     c.samples = int(samples);
     return c;
 }
@@ -109,7 +112,10 @@ GlobalMap parseGlobalMap(const JsonCursor& item, const std::set<std::string>& po
     item.rejectUnknownKeys(
         {"id", "observation_points", "codes", "annotations", "links", "passages", "joins"});
     GlobalMap g;
-    g.id = int(item.requireInteger("id"));
+    const std::int64_t id = item.requireInteger("id");
+    if (id < std::numeric_limits<int>::min() || id > std::numeric_limits<int>::max())
+        item.failAt("id", "expected an integer that fits 32 bits, got " + std::to_string(id));
+    g.id = int(id);
     for (const auto& p : item.requireArray("observation_points").items()) {
         p.expectObject();
         p.rejectUnknownKeys({"name", "x", "y", "theta"});

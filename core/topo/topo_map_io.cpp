@@ -4,6 +4,7 @@
 #include "base/json_file.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace waymark {
 namespace {
@@ -99,7 +100,11 @@ TopoMap parseTopoMap(const nlohmann::ordered_json& j, const std::string& source,
         }
         if (b.has("length") && !b.value()["length"].is_null())
             br.length = b.requirePositive("length");
-        br.traversals = int(b.optionalInteger("traversals", 0));
+        const std::int64_t traversals = b.optionalInteger("traversals", 0);
+        if (traversals < 0 || traversals > std::numeric_limits<int>::max())
+            b.failAt("traversals",
+                     "expected an integer from 0 to 2147483647, got " + std::to_string(traversals));
+        br.traversals = int(traversals);
         map.branches.push_back(br);
     }
     // Every port must be matched by its branch's end.
