@@ -101,6 +101,14 @@ std::int64_t JsonCursor::integer() const {
     return value_->get<std::int64_t>();
 }
 
+int JsonCursor::integerIn(int lo, int hi) const {
+    const std::int64_t v = integer();
+    if (v < lo || v > hi)
+        fail("expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
+             ", got " + std::to_string(v));
+    return static_cast<int>(v);
+}
+
 std::string JsonCursor::string() const {
     if (!value_->is_string())
         fail(expected("a string", *value_));
@@ -192,6 +200,15 @@ std::int64_t JsonCursor::requireInteger(std::string_view key) const {
 std::int64_t JsonCursor::optionalInteger(std::string_view key, std::int64_t fallback) const {
     const auto c = optionalChild(key);
     return c ? c->integer() : fallback;
+}
+
+int JsonCursor::requireIntegerIn(std::string_view key, int lo, int hi) const {
+    return child(key).integerIn(lo, hi);
+}
+
+int JsonCursor::optionalIntegerIn(std::string_view key, int fallback, int lo, int hi) const {
+    const auto c = optionalChild(key);
+    return c ? c->integerIn(lo, hi) : fallback;
 }
 
 std::string JsonCursor::requireString(std::string_view key) const {

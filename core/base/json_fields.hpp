@@ -59,6 +59,9 @@ class JsonCursor {
     double nonNegative() const;
     // Returns this value as an integer (a JSON number without fraction or exponent).
     std::int64_t integer() const;
+    // Returns this value as an integer in [lo, hi]; one outside fails "expected an integer from
+    // lo to hi", so a value for an int field is never stored wrapped.
+    int integerIn(int lo, int hi) const;
     // Returns this value as a string.
     std::string string() const;
     // Returns this value as a boolean.
@@ -97,6 +100,10 @@ class JsonCursor {
     std::int64_t requireInteger(std::string_view key) const;
     // Returns integer member `key`, or `fallback` when absent.
     std::int64_t optionalInteger(std::string_view key, std::int64_t fallback) const;
+    // Returns integer member `key`, which must lie in [lo, hi] (required).
+    int requireIntegerIn(std::string_view key, int lo, int hi) const;
+    // Returns integer member `key`, which must lie in [lo, hi], or `fallback` when absent.
+    int optionalIntegerIn(std::string_view key, int fallback, int lo, int hi) const;
     // Returns string member `key` (required).
     std::string requireString(std::string_view key) const;
     // Returns string member `key`, which must not be empty (required).

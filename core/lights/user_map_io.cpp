@@ -6,6 +6,7 @@
 #include "lights/user_map.hpp"
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace waymark {
@@ -135,7 +136,8 @@ UserMap parseUserMap(const nlohmann::ordered_json& j, const std::string& source)
                 c.kind = CycleKind::DeadEnd;
             else
                 item.failAt("kind", "expected \"loop\" or \"dead-end\", got \"" + kind + "\"");
-            c.p = static_cast<int>(item.optionalInteger("p", 0));
+            c.p = item.optionalIntegerIn("p", 0, std::numeric_limits<int>::min(),
+                                         std::numeric_limits<int>::max());
             c.heading_change = item.optionalNumber("heading_change", 0.0);
             c.offset_m = item.optionalNonNegative("offset_m", 0.0);
             map.cycles.push_back(c);

@@ -48,12 +48,8 @@ MappedCode parseCode(const JsonCursor& item) {
     c.height_m = item.optionalNonNegative("z", 0.55);
     c.size_m = item.optionalPositive("size", 0.08);
     c.corner_sd_px = item.optionalNonNegative("corner_sd_px", 0.0);
-    const auto samples = item.optionalInteger("samples", 0);
-    // An int field: a value beyond it would be stored wrapped (found by fuzzing).
-    if (samples < 0 || samples > std::numeric_limits<int>::max())
-        item.failAt("samples",
-                    "expected an integer from 0 to 2147483647, got " + std::to_string(samples));
-    c.samples = int(samples);
+    // An int field: a value beyond it was once stored wrapped (found by fuzzing).
+    c.samples = item.optionalIntegerIn("samples", 0, 0, std::numeric_limits<int>::max());
     return c;
 }
 
@@ -112,10 +108,8 @@ GlobalMap parseGlobalMap(const JsonCursor& item, const std::set<std::string>& po
     item.rejectUnknownKeys(
         {"id", "observation_points", "codes", "annotations", "links", "passages", "joins"});
     GlobalMap g;
-    const std::int64_t id = item.requireInteger("id");
-    if (id < std::numeric_limits<int>::min() || id > std::numeric_limits<int>::max())
-        item.failAt("id", "expected an integer that fits 32 bits, got " + std::to_string(id));
-    g.id = int(id);
+    g.id = item.requireIntegerIn("id", std::numeric_limits<int>::min(),
+                                 std::numeric_limits<int>::max());
     for (const auto& p : item.requireArray("observation_points").items()) {
         p.expectObject();
         p.rejectUnknownKeys({"name", "x", "y", "theta"});

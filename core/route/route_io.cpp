@@ -5,6 +5,7 @@
 #include "route/route.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace waymark {
 namespace {
@@ -129,10 +130,8 @@ Mission parseMission(const nlohmann::ordered_json& j, const std::string& source)
                 for (const auto& l : lights->items())
                     seg.lights.push_back(l.string());
             if (item.has("waypoint")) {
-                const auto w = item.requireInteger("waypoint");
-                if (w < 0)
-                    item.failAt("waypoint", "must be >= 0, got " + std::to_string(w));
-                seg.waypoint = static_cast<int>(w);
+                seg.waypoint =
+                    item.requireIntegerIn("waypoint", 0, std::numeric_limits<int>::max());
             }
             m.steps.push_back(seg);
         } else if (kind == "jump") {

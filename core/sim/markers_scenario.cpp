@@ -1,6 +1,7 @@
 #include "sim/markers_scenario.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
 
@@ -23,8 +24,9 @@ MarkersCameraSpec parseCamera(const JsonCursor& c) {
     MarkersCameraSpec cam;
     // The field list names `height` twice (image rows and mounting height): the
     // image keeps `height`, the mounting height above the floor is `height_m`.
-    cam.width = static_cast<int>(c.optionalInteger("width", cam.width));
-    cam.height = static_cast<int>(c.optionalInteger("height", cam.height));
+    // An image beyond 65536 pixels a side is no camera; an unchecked cast would wrap it.
+    cam.width = c.optionalIntegerIn("width", cam.width, 0, 65536);
+    cam.height = c.optionalIntegerIn("height", cam.height, 0, 65536);
     if (cam.width < 16 || cam.height < 16)
         c.fail("the image must be at least 16x16 pixels");
     cam.hfov_deg = c.optionalPositive("hfov_deg", cam.hfov_deg);

@@ -2,6 +2,7 @@
 
 #include "sim/corridor_graph.hpp"
 
+#include <limits>
 #include <set>
 
 namespace waymark {
@@ -34,8 +35,9 @@ TopoSpec parseTopoSpec(const JsonCursor& root, const World& world) {
                                   "max_range", "height_m", "noise_base", "noise_quad",
                                   "grazing_deg", "edge_gap_px", "dropout", "noise"});
             DepthCameraSpec& c = spec.depth;
-            c.width = int(d->optionalInteger("width", c.width));
-            c.height = int(d->optionalInteger("height", c.height));
+            // Bounded so that an unchecked cast cannot wrap a huge value into a valid one.
+            c.width = d->optionalIntegerIn("width", c.width, 0, 65536);
+            c.height = d->optionalIntegerIn("height", c.height, 0, 65536);
             c.hfov_deg = d->optionalPositive("hfov_deg", c.hfov_deg);
             c.vfov_deg = d->optionalPositive("vfov_deg", c.vfov_deg);
             c.min_range = d->optionalPositive("min_range", c.min_range);
@@ -44,7 +46,7 @@ TopoSpec parseTopoSpec(const JsonCursor& root, const World& world) {
             c.noise_base = d->optionalNonNegative("noise_base", c.noise_base);
             c.noise_quad = d->optionalNonNegative("noise_quad", c.noise_quad);
             c.grazing_deg = d->optionalPositive("grazing_deg", c.grazing_deg);
-            c.edge_gap_px = int(d->optionalInteger("edge_gap_px", c.edge_gap_px));
+            c.edge_gap_px = d->optionalIntegerIn("edge_gap_px", c.edge_gap_px, 0, 65536);
             c.dropout = d->optionalNonNegative("dropout", c.dropout);
             c.noise = d->optionalBool("noise", c.noise);
             if (c.width < 16 || c.height < 16)

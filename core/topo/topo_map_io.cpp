@@ -100,11 +100,7 @@ TopoMap parseTopoMap(const nlohmann::ordered_json& j, const std::string& source,
         }
         if (b.has("length") && !b.value()["length"].is_null())
             br.length = b.requirePositive("length");
-        const std::int64_t traversals = b.optionalInteger("traversals", 0);
-        if (traversals < 0 || traversals > std::numeric_limits<int>::max())
-            b.failAt("traversals",
-                     "expected an integer from 0 to 2147483647, got " + std::to_string(traversals));
-        br.traversals = int(traversals);
+        br.traversals = b.optionalIntegerIn("traversals", 0, 0, std::numeric_limits<int>::max());
         map.branches.push_back(br);
     }
     // Every port must be matched by its branch's end.

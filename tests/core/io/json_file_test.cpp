@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -234,6 +235,26 @@ TEST(JsonCursorTest, TypedAccess) {
               "f: /p/arr: index 5 out of range (2 items)");
     EXPECT_EQ(errorOf([&] { c.child("s").requireNumber("x"); }),
               "f: /p/s: expected an object, got string");
+}
+
+// An int field reads through a range check: a 64-bit value is never stored wrapped (the
+// marker_map fuzz campaign found samples 3333733333 stored as -961233963).
+TEST(JsonCursorTest, IntegerInRange) {
+    const Json j = Json::parse(R"({"big": 3333733333, "neg": -1, "i": 7, "f": 1.5})");
+    const JsonCursor c(j, "f", "/p");
+    EXPECT_EQ(c.requireIntegerIn("i", 0, 7), 7);
+    EXPECT_EQ(c.requireIntegerIn("neg", -1, 0), -1);
+    EXPECT_EQ(c.optionalIntegerIn("missing", 42, 0, 10), 42); // the fallback is not checked
+    EXPECT_EQ(errorOf([&] { c.requireIntegerIn("big", 0, std::numeric_limits<int>::max()); }),
+              "f: /p/big: expected an integer from 0 to 2147483647, got 3333733333");
+    EXPECT_EQ(errorOf([&] { c.optionalIntegerIn("neg", 0, 0, 5); }),
+              "f: /p/neg: expected an integer from 0 to 5, got -1");
+    EXPECT_EQ(errorOf([&] { c.requireIntegerIn("i", 8, 9); }),
+              "f: /p/i: expected an integer from 8 to 9, got 7");
+    EXPECT_EQ(errorOf([&] { c.requireIntegerIn("f", 0, 9); }),
+              "f: /p/f: expected an integer, got 1.5");
+    EXPECT_EQ(errorOf([&] { c.requireIntegerIn("missing", 0, 9); }),
+              "f: /p/missing: missing required field");
 }
 
 TEST(JsonCursorTest, RejectUnknownKeys) {

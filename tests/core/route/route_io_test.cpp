@@ -196,7 +196,7 @@ TEST(RouteIo, BadMissionsNameTheField) {
         missionError(
             "{" + h +
             R"(, "steps": [{"kind": "segment", "from": [0, 0], "to": [1, 0], "waypoint": -1}]})"),
-        "m.json: /steps/0/waypoint: must be >= 0, got -1");
+        "m.json: /steps/0/waypoint: expected an integer from 0 to 2147483647, got -1");
     EXPECT_EQ(
         missionError(
             "{" + h +
