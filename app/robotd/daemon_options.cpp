@@ -5,11 +5,13 @@
 #include "base/input_error.hpp"
 #include "version_text.hpp"
 
+#include "tls_server.hpp"
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+
 #include <QSslCertificate>
 #include <QSslKey>
 #include <QSslSocket>
@@ -120,7 +122,8 @@ bool readTls(DaemonOptions& o, QString& error) {
         error = QString::fromStdString(e.what());
         return false;
     }
-    // Qt parses the files again when it serves them: refuse now what it would not read.
+    // Qt parses the files again to serve them: refuse now what it would not read, and keep
+    // what it read so the server uses the very objects checked here.
     const QSslKey key(QByteArray::fromStdString(o.tls->key_pem),
                       o.tls->key_algorithm == "ec" ? QSsl::Ec : QSsl::Rsa, QSsl::Pem);
     const QSslCertificate cert(QByteArray::fromStdString(o.tls->certificate_pem), QSsl::Pem);
@@ -129,6 +132,7 @@ bool readTls(DaemonOptions& o, QString& error) {
         o.tls.reset();
         return false;
     }
+    o.tlsConfig = serverTlsConfiguration(cert, key);
     return true;
 }
 

@@ -3,6 +3,7 @@
 #include "base/tls_identity.hpp"
 
 #include <QHostAddress>
+#include <QSslConfiguration>
 #include <QString>
 #include <QStringList>
 
@@ -31,9 +32,10 @@ struct DaemonOptions {
     qint64 maxQueueBytes = 8 * 1024 * 1024; // --max-queue BYTES / max_queue: unsent per client
     double helloTimeout = 10.0;             // --hello-timeout S / hello_timeout: s to say hello
     // TLS (docs/protocol.md §4.7): with a certificate and key every connection is encrypted.
-    QString tlsCert, tlsKey;        // --tls-cert F / tls_cert, --tls-key F / tls_key
-    std::optional<TlsIdentity> tls; // read from them
-    bool insecure = false;          // --insecure / insecure = true: plain beyond loopback
+    QString tlsCert, tlsKey;                    // --tls-cert F / tls_cert, --tls-key F / tls_key
+    std::optional<TlsIdentity> tls;             // read from them
+    std::optional<QSslConfiguration> tlsConfig; // the server's configuration built from them
+    bool insecure = false; // --insecure / insecure = true: plain beyond loopback
 };
 
 // Parses waymarkd's arguments (and the configuration file --config names). Returns the

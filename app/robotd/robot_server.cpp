@@ -17,7 +17,7 @@ namespace waymark::robotd {
 RobotServer::RobotServer(std::unique_ptr<RobotRuntime> runtime, DaemonOptions options,
                          StateStore state, QObject* parent)
     : QObject(parent), runtime_(std::move(runtime)), options_(std::move(options)),
-      server_(options_.tls), state_(std::move(state)) {
+      server_(options_.tlsConfig), state_(std::move(state)) {
     connect(&server_, &QTcpServer::newConnection, this, &RobotServer::onNewConnection);
     connect(&timer_, &QTimer::timeout, this, &RobotServer::step);
 }

@@ -6,21 +6,24 @@
 
 #include <unistd.h>
 
+#include <utility>
+
 namespace waymark::robotd {
 
-TlsServer::TlsServer(const std::optional<TlsIdentity>& identity, QObject* parent)
-    : QTcpServer(parent), tls_(identity.has_value()) {
-    if (!identity)
-        return;
-    config_ = QSslConfiguration::defaultConfiguration();
-    config_.setLocalCertificate(
-        QSslCertificate(QByteArray::fromStdString(identity->certificate_pem), QSsl::Pem));
-    const QSsl::KeyAlgorithm algorithm = identity->key_algorithm == "ec" ? QSsl::Ec : QSsl::Rsa;
-    config_.setPrivateKey(
-        QSslKey(QByteArray::fromStdString(identity->key_pem), algorithm, QSsl::Pem));
+TlsServer::TlsServer(std::optional<QSslConfiguration> config, QObject* parent)
+    : QTcpServer(parent), tls_(config.has_value()) {
+    if (config)
+        config_ = std::move(*config);
+}
+
+QSslConfiguration serverTlsConfiguration(const QSslCertificate& certificate, const QSslKey& key) {
+    QSslConfiguration config = QSslConfiguration::defaultConfiguration();
+    config.setLocalCertificate(certificate);
+    config.setPrivateKey(key);
     // Clients are known by their token, not by certificates.
-    config_.setPeerVerifyMode(QSslSocket::VerifyNone);
-    config_.setProtocol(QSsl::TlsV1_2OrLater);
+    config.setPeerVerifyMode(QSslSocket::VerifyNone);
+    config.setProtocol(QSsl::TlsV1_2OrLater);
+    return config;
 }
 
 void TlsServer::incomingConnection(qintptr descriptor) {

@@ -1,12 +1,12 @@
 #pragma once
 
-#include "base/tls_identity.hpp"
-
 #include <QSslConfiguration>
 #include <QTcpServer>
 
 #include <optional>
 
+class QSslCertificate;
+class QSslKey;
 class QSslSocket;
 class QTcpSocket;
 
@@ -19,8 +19,8 @@ namespace waymark::robotd {
 class TlsServer : public QTcpServer {
     Q_OBJECT
   public:
-    // `identity` empty: a plain server.
-    explicit TlsServer(const std::optional<TlsIdentity>& identity, QObject* parent = nullptr);
+    // `config` empty: a plain server.
+    explicit TlsServer(std::optional<QSslConfiguration> config, QObject* parent = nullptr);
     bool tls() const { return tls_; }
 
   protected:
@@ -30,6 +30,10 @@ class TlsServer : public QTcpServer {
     bool tls_ = false;
     QSslConfiguration config_;
 };
+
+// Returns the configuration a robot serves with: its certificate and key, TLS 1.2 or later, no
+// client certificates (clients are known by their token).
+QSslConfiguration serverTlsConfiguration(const QSslCertificate& certificate, const QSslKey& key);
 
 // Whether the first bytes a client sent open a TLS handshake record (content type 22, major
 // version 3); a Waymark frame's length prefix never starts so (it would exceed the frame limit).
