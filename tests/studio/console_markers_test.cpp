@@ -6,7 +6,7 @@
 #include "robot_console.hpp"
 #include "robot_link.hpp"
 
-#include "child_process.hpp"
+#include "sim_daemon.hpp"
 #include <QCheckBox>
 #include <QComboBox>
 #include <QLineEdit>
@@ -46,29 +46,17 @@ QPushButton* ConsoleMarkersTest::button(QWidget& parent, const QString& text) {
 }
 
 void ConsoleMarkersTest::initTestCase() {
-    const QString exe = qEnvironmentVariable("WAYMARKD");
-    QVERIFY2(!exe.isEmpty(), "WAYMARKD not set");
-    const QString portFile = dir_.filePath(QStringLiteral("port"));
-    daemon_.setProcessChannelMode(QProcess::ForwardedChannels);
-    app::endWithParent(daemon_); // no daemon left behind by a crashed or killed test
-    daemon_.start(exe, {QStringLiteral("--sim"),
-                        QStringLiteral(WAYMARK_SOURCE_DIR
-                                       "/tests/data/markers_scenarios/corridor-mini.scenario.json"),
-                        QStringLiteral("--listen"), QStringLiteral("127.0.0.1:0"),
-                        QStringLiteral("--port-file"), portFile, QStringLiteral("--speed"),
-                        QStringLiteral("200")});
-    QVERIFY(daemon_.waitForStarted(10000));
-    QTRY_VERIFY_WITH_TIMEOUT(QFile(portFile).size() > 0, 30000);
-    QFile f(portFile);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    port_ = static_cast<quint16>(f.readAll().trimmed().toUInt());
+    QVERIFY2(!qEnvironmentVariable("WAYMARKD").isEmpty(), "WAYMARKD not set");
+    port_ = test_support::startSimDaemon(
+        daemon_,
+        QStringLiteral(WAYMARK_SOURCE_DIR
+                       "/tests/data/markers_scenarios/corridor-mini.scenario.json"),
+        dir_.filePath(QStringLiteral("port")), {QStringLiteral("--speed"), QStringLiteral("200")});
+    QVERIFY(port_ > 0);
 }
 
 void ConsoleMarkersTest::cleanupTestCase() {
-    if (daemon_.state() != QProcess::NotRunning) {
-        daemon_.terminate();
-        daemon_.waitForFinished(10000);
-    }
+    test_support::stopSimDaemon(daemon_);
 }
 
 void ConsoleMarkersTest::learnTwoObservationPointsFromTheConsole() {

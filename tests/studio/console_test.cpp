@@ -6,7 +6,7 @@
 #include "robot_console.hpp"
 #include "robot_link.hpp"
 
-#include "child_process.hpp"
+#include "sim_daemon.hpp"
 
 #include <QProcess>
 
@@ -48,28 +48,15 @@ QPushButton* ConsoleTest::button(QWidget& parent, const QString& text) {
 }
 
 void ConsoleTest::initTestCase() {
-    const QString exe = qEnvironmentVariable("WAYMARKD");
-    QVERIFY2(!exe.isEmpty(), "WAYMARKD not set");
-    const QString portFile = dir_.filePath(QStringLiteral("port"));
-    daemon_.setProcessChannelMode(QProcess::ForwardedChannels);
-    app::endWithParent(daemon_); // no daemon left behind by a crashed or killed test
-    daemon_.start(exe, {QStringLiteral("--sim"),
-                        QStringLiteral(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json"),
-                        QStringLiteral("--listen"), QStringLiteral("127.0.0.1:0"),
-                        QStringLiteral("--port-file"), portFile, QStringLiteral("--speed"),
-                        QStringLiteral("50")});
-    QVERIFY(daemon_.waitForStarted(10000));
-    QTRY_VERIFY_WITH_TIMEOUT(QFile(portFile).size() > 0, 30000);
-    QFile f(portFile);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    port_ = static_cast<quint16>(f.readAll().trimmed().toUInt());
+    QVERIFY2(!qEnvironmentVariable("WAYMARKD").isEmpty(), "WAYMARKD not set");
+    port_ = test_support::startSimDaemon(
+        daemon_, QStringLiteral(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json"),
+        dir_.filePath(QStringLiteral("port")), {QStringLiteral("--speed"), QStringLiteral("50")});
+    QVERIFY(port_ > 0);
 }
 
 void ConsoleTest::cleanupTestCase() {
-    if (daemon_.state() != QProcess::NotRunning) {
-        daemon_.terminate();
-        daemon_.waitForFinished(10000);
-    }
+    test_support::stopSimDaemon(daemon_);
 }
 
 void ConsoleTest::learnUploadAndDriveFromTheConsole() {

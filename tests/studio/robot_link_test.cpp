@@ -4,7 +4,7 @@
 #include "robot_link.hpp"
 #include "test_support.hpp"
 
-#include "child_process.hpp"
+#include "sim_daemon.hpp"
 
 #include <QProcess>
 #include <QSignalSpy>
@@ -32,31 +32,16 @@ class RobotLinkTest : public QObject {
 };
 
 void RobotLinkTest::initTestCase() {
-    const QString exe = qEnvironmentVariable("WAYMARKD");
-    if (exe.isEmpty())
-        QSKIP("WAYMARKD not set");
-    const QString portFile = dir_.filePath(QStringLiteral("port"));
-    daemon_.setProcessChannelMode(QProcess::ForwardedChannels);
-    app::endWithParent(daemon_); // no daemon left behind by a crashed or killed test
-    daemon_.start(exe,
-                  {QStringLiteral("--sim"),
-                   QStringLiteral(WAYMARK_SOURCE_DIR "/resources/scenarios/ladder.scenario.json"),
-                   QStringLiteral("--listen"), QStringLiteral("127.0.0.1:0"),
-                   QStringLiteral("--port-file"), portFile});
-    QVERIFY(daemon_.waitForStarted(10000));
-    // The port file appears once the daemon listens.
-    QTRY_VERIFY_WITH_TIMEOUT(QFile(portFile).size() > 0, 30000);
-    QFile f(portFile);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    port_ = static_cast<quint16>(f.readAll().trimmed().toUInt());
+    // A skipped robot-link test would pass unseen: without WAYMARKD it fails.
+    QVERIFY2(!qEnvironmentVariable("WAYMARKD").isEmpty(), "WAYMARKD not set");
+    port_ = test_support::startSimDaemon(
+        daemon_, QStringLiteral(WAYMARK_SOURCE_DIR "/resources/scenarios/ladder.scenario.json"),
+        dir_.filePath(QStringLiteral("port")));
     QVERIFY(port_ > 0);
 }
 
 void RobotLinkTest::cleanupTestCase() {
-    if (daemon_.state() != QProcess::NotRunning) {
-        daemon_.kill();
-        daemon_.waitForFinished(5000);
-    }
+    test_support::stopSimDaemon(daemon_);
 }
 
 void RobotLinkTest::helloStatusAndTelemetry() {
@@ -134,13 +119,13 @@ void RobotLinkTest::estopByClickAndByEsc() {
     };
     QTRY_VERIFY_WITH_TIMEOUT(state().has_value(), 20000);
     // Learning (not stopped) before each E-STOP, so that "stopped" is the E-STOP's doing.
-    link->send(LearnStart{"lights"});
+    link->send(LearnStart{"lights", std::nullopt});
     QTRY_VERIFY_WITH_TIMEOUT(state() == RobotState::Learning, 20000);
     QWidget* button = window.findChild<QWidget*>(QStringLiteral("estopButton"));
     QVERIFY(button);
     QTest::mouseClick(button, Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(state() == RobotState::Stopped, 20000);
-    link->send(LearnStart{"lights"});
+    link->send(LearnStart{"lights", std::nullopt});
     QTRY_VERIFY_WITH_TIMEOUT(state() == RobotState::Learning, 20000);
     QTest::keyClick(&window, Qt::Key_Escape);
     QTRY_VERIFY_WITH_TIMEOUT(state() == RobotState::Stopped, 20000);

@@ -6,7 +6,7 @@
 #include "robot_console.hpp"
 #include "robot_link.hpp"
 
-#include "child_process.hpp"
+#include "sim_daemon.hpp"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -59,31 +59,14 @@ class TlsLinkTest : public QObject {
 
 quint16 TlsLinkTest::startDaemon(QProcess& daemon, const QString& name, const QStringList& extra,
                                  bool tls) {
-    const QString exe = qEnvironmentVariable("WAYMARKD");
-    if (exe.isEmpty())
-        return 0;
-    const QString portFile = dir_.filePath(name + ".port");
-    daemon.setProcessChannelMode(QProcess::ForwardedChannels);
-    app::endWithParent(daemon);
     const QString dir = QStringLiteral(WAYMARK_SOURCE_DIR "/tests/data/tls/");
-    QStringList args{QStringLiteral("--sim"),
-                     QStringLiteral(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json"),
-                     QStringLiteral("--listen"),
-                     QStringLiteral("127.0.0.1:0"),
-                     QStringLiteral("--port-file"),
-                     portFile};
+    QStringList args;
     if (tls)
         args << QStringLiteral("--tls-cert") << dir + "robot.crt" << QStringLiteral("--tls-key")
              << dir + "robot.key";
-    daemon.start(exe, args + extra);
-    if (!daemon.waitForStarted(10000))
-        return 0;
-    QFile f(portFile);
-    for (int i = 0; i < 600 && f.size() <= 0; ++i)
-        QTest::qWait(50); // the port file appears once the daemon listens
-    if (!f.open(QIODevice::ReadOnly))
-        return 0;
-    return static_cast<quint16>(f.readAll().trimmed().toUInt());
+    return test_support::startSimDaemon(
+        daemon, QStringLiteral(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json"),
+        dir_.filePath(name + ".port"), args + extra);
 }
 
 void TlsLinkTest::initTestCase() {
@@ -94,10 +77,7 @@ void TlsLinkTest::initTestCase() {
 }
 
 void TlsLinkTest::cleanupTestCase() {
-    if (daemon_.state() != QProcess::NotRunning) {
-        daemon_.terminate();
-        daemon_.waitForFinished(10000);
-    }
+    test_support::stopSimDaemon(daemon_);
 }
 
 void TlsLinkTest::theConsoleAsksOnceThenRemembersTheRobot() {
