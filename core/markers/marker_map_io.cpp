@@ -15,6 +15,9 @@ namespace {
 
 constexpr const char* kFormat = "waymark-marker-map";
 
+// The smallest code side a map holds, in metres.
+constexpr double kMinCodeSize_m = 0.001;
+
 // A micrometre / microradian: compact files, and a map read back writes the same text.
 double q(double v) {
     return std::round(v * 1e6) / 1e6;
@@ -47,6 +50,11 @@ MappedCode parseCode(const JsonCursor& item) {
     c.pose = Pose2(item.requireNumber("x"), item.requireNumber("y"), item.requireNumber("yaw"));
     c.height_m = item.optionalNonNegative("z", 0.55);
     c.size_m = item.optionalPositive("size", 0.08);
+    // Below a millimetre no camera reads a code, and the micrometre rounding of the writer could
+    // turn the size into 0, which this reader refuses (found by fuzzing).
+    if (c.size_m < kMinCodeSize_m)
+        item.failAt("size",
+                    "a code is at least 0.001 m wide, got " + item.child("size").value().dump());
     c.corner_sd_px = item.optionalNonNegative("corner_sd_px", 0.0);
     // An int field: a value beyond it was once stored wrapped (found by fuzzing).
     c.samples = item.optionalIntegerIn("samples", 0, 0, std::numeric_limits<int>::max());

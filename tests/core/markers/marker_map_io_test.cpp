@@ -97,4 +97,14 @@ TEST(MarkerMapIo, MalformedFilesNameTheField) {
     const std::string typo = parseError(R"({"format": "waymark-marker-map", "version": 1,
         "local_maps": [{"observation_point": "P1", "codez": []}]})");
     EXPECT_NE(typo.find("/local_maps/0/codez: unknown field"), std::string::npos) << typo;
+    // A positive size that the writer's micrometre rounding would turn into 0 (found by fuzzing).
+    EXPECT_EQ(parseError(R"({"format": "waymark-marker-map", "version": 1, "local_maps": [
+        {"observation_point": "P1", "codes": [
+            {"label": "A01", "x": 1, "y": 0, "yaw": 3.1, "size": 8e-52}]}]})"),
+              "m.json: /local_maps/0/codes/0/size: a code is at least 0.001 m wide, got 8e-52");
+    EXPECT_EQ(parseError(R"({"format": "waymark-marker-map", "version": 1, "local_maps": [
+        {"observation_point": "P1", "codes": [
+            {"label": "A01", "x": 1, "y": 0, "yaw": 3.1, "samples": 3333733333}]}]})"),
+              "m.json: /local_maps/0/codes/0/samples: expected an integer from 0 to 2147483647, "
+              "got 3333733333");
 }
