@@ -132,6 +132,9 @@ namespace {
 // a %YAML line, one ---, `key: scalar` lines, and opencv-matrix maps of rows, cols, dt and a
 // data list (which may run over lines). OpenCV 4.6's parser loops for ever on some malformed
 // text (tests/fuzz/camera_yaml found several shapes), so it only ever sees text like this.
+// The longest line a calibration file may have; OpenCV wraps its data lists far shorter.
+constexpr std::size_t kMaxCalibrationLine = 2048;
+
 bool hasCalibrationLayout(const std::string& text, std::string& why) {
     static const std::regex header(R"(%YAML[: ]1\.[0-9][ \t\r]*)");
     static const std::regex marker(R"(---[ \t\r]*)");
@@ -149,6 +152,13 @@ bool hasCalibrationLayout(const std::string& text, std::string& why) {
         std::size_t end = text.find('\n', at);
         if (end == std::string::npos)
             end = text.size();
+        // libstdc++'s std::regex recurses once per character: a 30 kB line overflowed the
+        // stack (found by tests/fuzz/camera_yaml), so longer lines never reach it.
+        if (end - at > kMaxCalibrationLine) {
+            why = "line " + std::to_string(lineNo + 1) + " is longer than " +
+                  std::to_string(kMaxCalibrationLine) + " characters";
+            return false;
+        }
         const std::string line = text.substr(at, end - at);
         at = end + 1;
         std::smatch m;

@@ -115,4 +115,11 @@ TEST(CameraCalibration, BadYamlNamesTheField) {
               "cam.yaml: not a camera calibration: line 2 is not of a calibration file");
     EXPECT_EQ(message("%YAML:1.0\n---\n" + matrix("3", good) + dist),
               "cam.yaml: image_width: expected integer image_width and image_height");
+    // A 30 kB comment overflowed std::regex's recursion (found by tests/fuzz/camera_yaml); a
+    // line of 2048 characters is still read.
+    const std::string longest = "#" + std::string(2047, 'x') + "\n";
+    EXPECT_DOUBLE_EQ(parseCameraYaml(head + longest + matrix("3", good) + dist, "cam.yaml").fx,
+                     400.0);
+    EXPECT_EQ(message(head + "#" + std::string(30000, 'x') + "\n" + matrix("3", good) + dist),
+              "cam.yaml: not a camera calibration: line 5 is longer than 2048 characters");
 }
