@@ -136,7 +136,7 @@ Json wallCrossings(const SimBackend& sim, double from) {
     Json first = nullptr;
     const auto& trace = sim.trueTrace();
     for (size_t i = 1; i < trace.size(); ++i) {
-        if (trace[i].first < from)
+        if (trace[i].first < from || sim.carriedTo(i))
             continue;
         const Eigen::Vector2d a = trace[i - 1].second.t, b = trace[i].second.t;
         if ((a - b).norm() > 0 && crossesWall(walls, a, b)) {
@@ -145,6 +145,17 @@ Json wallCrossings(const SimBackend& sim, double from) {
         }
     }
     return {{"count", count}, {"first_at", first}};
+}
+
+// Returns the length of the robot's true walk since time `from` (evaluation only): the path
+// error of the estimates also counts their scatter, this is what the robot walked.
+double trueWalk(const SimBackend& sim, double from) {
+    double length = 0.0;
+    const auto& trace = sim.trueTrace();
+    for (size_t i = 1; i < trace.size(); ++i)
+        if (trace[i].first >= from && !sim.carriedTo(i))
+            length += (trace[i].second.t - trace[i - 1].second.t).norm();
+    return length;
 }
 
 struct TaskDrive {
@@ -396,6 +407,11 @@ MarkersRunOutput runMarkersScenario(const Scenario& scenario, const MarkersProgr
                 r["moves"] = res.moves;
                 r["sweeps"] = res.sweeps;
                 r["rechecks"] = res.rechecks;
+                r["fused_confirmations"] = res.fused;
+                const double walked = trueWalk(*robot.sim, taskStart);
+                r["true_path_m"] = walked;
+                if (walk && *walk > 0)
+                    r["true_detour_pct"] = 100.0 * (walked - *walk) / *walk;
                 r["navigator_arrived"] = res.reached;
                 r["planned_over_free_floor"] = res.free_floor;
                 r["estimated_drift"] = res.drift;

@@ -293,7 +293,20 @@ void MarkerNavigator::confirmLook(const std::vector<CodeInBody>& seen, double no
         return finish(MarkerNavRequestKind::Failed,
                       "arrival not confirmed: no mapped code read in " +
                           std::to_string(confirmLooks_) + " images at the destination");
-    estimate_ = meanPose(confirmFixes_);
+    Pose2 mean = meanPose(confirmFixes_);
+    double var = params_.fix_noise_m * params_.fix_noise_m;
+    if (params_.fuse_confirmations && carriedBelief_ && carriedBelief_->moves == result_.moves) {
+        const double vc = carriedBelief_->var;
+        // Farther apart than three standard deviations: a slip or a push, the images win.
+        if ((mean.t - carriedBelief_->pose.t).norm() <= 3.0 * std::sqrt(vc + var)) {
+            mean.t = (mean.t * vc + carriedBelief_->pose.t * var) / (vc + var);
+            var = vc * var / (vc + var);
+            ++result_.fused;
+        }
+    }
+    carriedBelief_.reset();
+    confirmedBelief_ = Belief{mean, var, result_.moves};
+    estimate_ = mean;
     record(*estimate_, confirmCode_, now);
     blind_ = 0;
     confirmed_ = true; // until the next move: arrived now means done
@@ -304,6 +317,13 @@ void MarkerNavigator::walkDone() {
     if (phase_ != Phase::Walking)
         return;
     confirmed_ = false;
+    // Dead reckoning from a confirmation made at this stop: its error grows with the drift.
+    carriedBelief_.reset();
+    if (confirmedBelief_ && confirmedBelief_->moves == result_.moves) {
+        const double e = drift_ * action_.distance;
+        carriedBelief_ =
+            Belief{action_.expected_pose, confirmedBelief_->var + e * e, result_.moves + 1};
+    }
     ++result_.moves;
     result_.commanded_path_m += action_.distance;
     walkedSinceFix_ += action_.distance;

@@ -37,6 +37,11 @@ struct MarkerNavParams {
     // more step, at most arrival_aim_tries times, so the truth ends within the tolerance.
     double arrival_aim_m = 0.05;
     int arrival_aim_tries = 2;
+    // A confirmation made one move after another is fused with that one carried by the move
+    // (inverse-variance weights: fix_noise_m for the images, the drift times the move for dead
+    // reckoning): averaged fixes of different codes scatter by decimetres where the map holds
+    // a code a few centimetres off, and a robot trusting each alone dithers about the goal.
+    bool fuse_confirmations = true;
     // Straight to the destination, no observation-point path (a leg known to be free, such as
     // a walked passage or a line along which a code was read).
     bool direct = false;
@@ -141,6 +146,7 @@ struct MarkerNavResult {
     int sweeps = 0; // relocalization sweeps started
     int blind_moves = 0;
     int rechecks = 0;        // fixes checked with a second image (fix_gate_m)
+    int fused = 0;           // confirmations fused with the one before (fuse_confirmations)
     double drift = 0.0;      // the drift per metre walked estimated at the end
     bool free_floor = false; // the moves were planned over the free floor
 };
@@ -224,6 +230,14 @@ class MarkerNavigator {
     int confirmLooks_ = 0;             // the confirmation's images so far
     std::string confirmCode_;          // the code looked at
     std::optional<MarkerFix> suspect_; // a fix awaiting its second image
+    // A confirmed estimate with its variance (m^2) and the move count it holds for.
+    struct Belief {
+        Pose2 pose;
+        double var = 0.0;
+        int moves = 0;
+    };
+    std::optional<Belief> confirmedBelief_; // the last confirmation
+    std::optional<Belief> carriedBelief_;   // ... carried through the one move since
     MarkerNavRequest request_;
     MarkerNavResult result_;
 };

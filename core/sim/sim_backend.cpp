@@ -155,6 +155,7 @@ void SimBackend::place(const Pose2& truePose) {
     robot_->setOdometryPose(odo);
     // Keep the clock running from where it was.
     robot_->advanceClock(t);
+    carried_.insert(truth_.size() + forgotten_);
     truth_.push_back({t, truePose});
 }
 
@@ -163,8 +164,11 @@ void SimBackend::forgetTruthBefore(double t) {
     auto it = std::upper_bound(truth_.begin(), truth_.end(), t + 1e-9,
                                [](double x, const auto& s) { return x < s.first; });
     if (it != truth_.begin() && std::prev(it) != truth_.begin()) {
+        const auto dropped = static_cast<size_t>(std::prev(it) - truth_.begin());
         truth_.erase(truth_.begin(), std::prev(it));
         truth_.shrink_to_fit();
+        forgotten_ += dropped;
+        carried_.erase(carried_.begin(), carried_.lower_bound(forgotten_));
     }
 }
 

@@ -69,6 +69,9 @@ class SimBackend : public RobotBackend, public SimulationFacet {
     const World& world() const { return scenario_.world; }
     // The true pose at every drive step since start-up (robot time, pose).
     const std::vector<std::pair<double, Pose2>>& trueTrace() const { return truth_; }
+    // Whether trueTrace()[i] is where place() carried the robot: the step from i - 1 to i was
+    // no walk (a carry through a wall is no wall crossing, nor part of a path).
+    bool carriedTo(size_t i) const { return carried_.count(i + forgotten_) > 0; }
 
   private:
     Scenario scenario_;
@@ -79,6 +82,8 @@ class SimBackend : public RobotBackend, public SimulationFacet {
     std::set<std::string> crossings_;
     std::optional<std::string> pendingMark_;
     std::vector<std::pair<double, Pose2>> truth_;
+    std::set<size_t> carried_; // indices of truth_ that place() appended, counting forgotten
+    size_t forgotten_ = 0;     // samples forgetTruthBefore() dropped
     std::set<std::string> passed_;
     // Topological scenarios only.
     std::optional<DepthCameraSpec> depth_;

@@ -271,3 +271,41 @@ TEST(MarkerNavigation, AnAveragedFixWithinTheToleranceStepsToTheAim) {
     EXPECT_EQ(plain.back().kind, MarkerNavRequestKind::Done);
     EXPECT_TRUE(walks(plain).empty());
 }
+
+// Averaged fixes that scatter by stop (a code the map holds 0.14 m off, then another 0.14 m
+// off the other way) make a robot that trusts each one walk back and forth past the goal;
+// fused with the confirmation before, carried by the move, it settles.
+TEST(MarkerNavigation, ConfirmationsAreFusedWithTheOneBefore) {
+    const GlobalMap map = corridorMap();
+    const Eigen::Vector2d goal(5.0, 0.0);
+    const auto run = [&](bool fuse) {
+        MarkerNavParams p;
+        p.fuse_confirmations = fuse;
+        p.max_moves = 30;
+        SimRobot robot;
+        robot.truth = Pose2(4.0, 0.0, 0.0);
+        int stop = 0;
+        const MarkerNavResult r = navigateMarkers(
+            map, robot.truth, goal, p,
+            [&](double yaw) {
+                // Every image of one stop is off the same way; the next stop the other way.
+                const Eigen::Vector2d off(stop % 2 == 0 ? 0.14 : -0.14, 0.0);
+                SimRobot shifted = robot;
+                shifted.truth = Pose2(robot.truth.t + off, robot.truth.theta);
+                return shifted.look(yaw);
+            },
+            [&](double turn, double d) {
+                robot.move(turn, d);
+                ++stop;
+            });
+        return std::make_pair(r, (robot.truth.t - goal).norm());
+    };
+    const auto [fused, fusedError] = run(true);
+    const auto [plain, plainError] = run(false);
+    ASSERT_TRUE(fused.reached) << fused.failure;
+    EXPECT_GT(fused.fused, 0);
+    EXPECT_LE(fusedError, 0.1);
+    EXPECT_EQ(plain.fused, 0);
+    EXPECT_GT(plain.moves, fused.moves + 3) << "plain " << plain.moves << ", fused " << fused.moves;
+    EXPECT_GT(plain.estimated_path_m, fused.estimated_path_m);
+}

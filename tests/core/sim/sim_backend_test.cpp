@@ -27,3 +27,27 @@ TEST(SimBackend, ForgettingOldTruthKeepsTheRecentPoses) {
     EXPECT_EQ(sim.trueTrace().size(), 1u);
     EXPECT_EQ(sim.truePoseAt(10.0).t, sim.truePose().t);
 }
+
+// A carried robot did not walk: the step to where place() put it is marked, also after old
+// truth is forgotten, so evaluation counts neither a path nor a wall crossing for it.
+TEST(SimBackend, CarriesAreMarkedInTheTrace) {
+    const Scenario s = loadScenario(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json");
+    SimBackend sim(s, s.seed);
+    for (int i = 0; i < 20; ++i)
+        sim.drive(0.4, 0.0, 0.05);
+    sim.place(Pose2(5.0, 5.0, 0.0));
+    const size_t carry = sim.trueTrace().size() - 1;
+    for (int i = 0; i < 20; ++i)
+        sim.drive(0.4, 0.0, 0.05);
+    EXPECT_TRUE(sim.carriedTo(carry));
+    for (size_t i = 1; i < sim.trueTrace().size(); ++i)
+        EXPECT_EQ(sim.carriedTo(i), i == carry) << i;
+    sim.forgetTruthBefore(0.5);
+    const size_t dropped = carry - (sim.trueTrace().size() - 1 - 20);
+    size_t marked = 0;
+    for (size_t i = 0; i < sim.trueTrace().size(); ++i)
+        marked += sim.carriedTo(i);
+    EXPECT_EQ(marked, 1u);
+    EXPECT_TRUE(sim.carriedTo(carry - dropped));
+    EXPECT_EQ(sim.trueTrace()[carry - dropped].second.t, Eigen::Vector2d(5.0, 5.0));
+}
