@@ -126,6 +126,15 @@ Json learnAutomatically(SimRobot& robot, const Pose2& start, std::string& stoppe
     return points;
 }
 
+// Calls step(a, b, t) for every step the robot truly walked since robot time `from`, from a to
+// b arriving at t; a carry (SimBackend::place) is no step.
+template <class Step> void forEachWalkedStep(const SimBackend& sim, double from, Step step) {
+    const auto& trace = sim.trueTrace();
+    for (size_t i = 1; i < trace.size(); ++i)
+        if (trace[i].first >= from && !sim.carriedTo(i))
+            step(trace[i - 1].second.t, trace[i].second.t, trace[i].first);
+}
+
 // Counts the times the robot's true path crossed a wall since robot time `from` (evaluation:
 // the simulated humanoid walks through walls; a learning that does is wrong), and the first.
 Json wallCrossings(const SimBackend& sim, double from) {
@@ -134,16 +143,10 @@ Json wallCrossings(const SimBackend& sim, double from) {
         walls.push_back({w.a, w.b});
     int count = 0;
     Json first = nullptr;
-    const auto& trace = sim.trueTrace();
-    for (size_t i = 1; i < trace.size(); ++i) {
-        if (trace[i].first < from || sim.carriedTo(i))
-            continue;
-        const Eigen::Vector2d a = trace[i - 1].second.t, b = trace[i].second.t;
-        if ((a - b).norm() > 0 && crossesWall(walls, a, b)) {
-            if (count++ == 0)
-                first = {{"x", a.x()}, {"y", a.y()}, {"t", trace[i].first}};
-        }
-    }
+    forEachWalkedStep(sim, from, [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double t) {
+        if ((a - b).norm() > 0 && crossesWall(walls, a, b) && count++ == 0)
+            first = {{"x", a.x()}, {"y", a.y()}, {"t", t}};
+    });
     return {{"count", count}, {"first_at", first}};
 }
 
@@ -151,10 +154,9 @@ Json wallCrossings(const SimBackend& sim, double from) {
 // error of the estimates also counts their scatter, this is what the robot walked.
 double trueWalk(const SimBackend& sim, double from) {
     double length = 0.0;
-    const auto& trace = sim.trueTrace();
-    for (size_t i = 1; i < trace.size(); ++i)
-        if (trace[i].first >= from && !sim.carriedTo(i))
-            length += (trace[i].second.t - trace[i - 1].second.t).norm();
+    forEachWalkedStep(sim, from, [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double) {
+        length += (b - a).norm();
+    });
     return length;
 }
 
