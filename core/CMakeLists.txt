@@ -121,6 +121,17 @@ waymark_core_layer(protocol
     protocol/messages.cpp
   USES waymark_base)
 
+# VDA 5050 (the fleet interface): orders checked and kept by the spec's rules, turned into
+# Waymark routes on the user map, and the messages a vehicle publishes (app/vda5050).
+waymark_core_layer(vda5050
+  SOURCES
+    vda5050/order_book.cpp
+    vda5050/order_route.cpp
+    vda5050/vda_error.cpp
+    vda5050/vda_messages.cpp
+    vda5050/vda_order.cpp
+  USES waymark_route)
+
 waymark_core_layer(robot
   SOURCES
     robot/lights_modality.cpp
@@ -178,4 +189,4 @@ waymark_core_layer(eval
 
 
 add_library(waymark_core INTERFACE)
-target_link_libraries(waymark_core INTERFACE waymark_eval)
+target_link_libraries(waymark_core INTERFACE waymark_eval waymark_vda5050)

@@ -68,6 +68,9 @@ add_subdirectory(support) # a real daemon as a child process
 add_subdirectory(cli)
 add_subdirectory(layers) # the core layer order (check_layers.py)
 add_subdirectory(daemon)
+if(WAYMARK_BUILD_VDA5050)
+  add_subdirectory(vda5050) # the fleet bridge with a real broker
+endif()
 add_subdirectory(load) # waymark-load: the soak, and its short form as a test
 add_subdirectory(fuzz) # the parsers under libFuzzer, or their corpora replayed
 if(WAYMARK_BUILD_STUDIO)
@@ -77,3 +80,6 @@ endif()
 if(WAYMARK_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# VDA 5050: orders by the spec's rules, routes from user-map nodes, the published messages.
+waymark_add_test(vda5050_test core/vda5050/vda5050_test.cpp)
+target_include_directories(vda5050_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)

@@ -45,17 +45,17 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="61"/>
+        <location filename="../app/studio/main_window.cpp" line="62"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Projets Waymark (*.waymark);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="225"/>
+        <location filename="../widgets/map_scenes.cpp" line="245"/>
         <source>%1 m without a mapped light (limit %2 m)</source>
         <translation>%1 m sans lampe cartographiée (limite %2 m)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="328"/>
+        <location filename="../widgets/map_scenes.cpp" line="348"/>
         <source>The local view&apos;s window in the robot map</source>
         <translation>La fenêtre de la vue locale dans la carte du robot</translation>
     </message>
@@ -130,31 +130,41 @@
     </message>
     <message>
         <location filename="../app/studio/undo_commands.cpp" line="96"/>
+        <source>Add robot %1</source>
+        <translation>Ajouter le robot %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="103"/>
+        <source>Remove robot %1</source>
+        <translation>Retirer le robot %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="110"/>
         <source>Delete route</source>
         <translation>Supprimer l’itinéraire</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="116"/>
+        <location filename="../app/studio/undo_commands.cpp" line="130"/>
         <source>Use learned map</source>
         <translation>Utiliser la carte apprise</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="134"/>
+        <location filename="../app/studio/undo_commands.cpp" line="148"/>
         <source>Set marker map</source>
         <translation>Définir la carte des codes</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="153"/>
+        <location filename="../app/studio/undo_commands.cpp" line="167"/>
         <source>Rename node %1</source>
         <translation>Renommer le nœud %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="122"/>
+        <location filename="../app/studio/undo_commands.cpp" line="136"/>
         <source>Route 1</source>
         <translation>Itinéraire 1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="142"/>
+        <location filename="../app/studio/undo_commands.cpp" line="156"/>
         <source>Set topological map</source>
         <translation>Définir la carte topologique</translation>
     </message>
@@ -492,295 +502,300 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="100"/>
+        <location filename="../app/studio/main_window.cpp" line="101"/>
         <source>Connected to %1</source>
         <translation>Connecté à %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="96"/>
+        <location filename="../app/studio/main_window.cpp" line="97"/>
         <source>Disconnected: %1</source>
         <translation>Déconnecté : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="99"/>
+        <location filename="../app/studio/main_window.cpp" line="100"/>
         <source>Connected to %1 (simulation)</source>
         <translation>Connecté à %1 (simulation)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="105"/>
+        <location filename="../app/studio/main_window.cpp" line="106"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 refusé (%2) : %3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="112"/>
+        <location filename="../app/studio/main_window.cpp" line="113"/>
         <source>Mission %1: %2</source>
         <translation>Mission %1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="113"/>
+        <location filename="../app/studio/main_window.cpp" line="114"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>Mission %1 : %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="137"/>
+        <location filename="../app/studio/main_window.cpp" line="138"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>Carte du robot — apprentissage : %1 enregistrements de lampes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="140"/>
+        <location filename="../app/studio/main_window.cpp" line="141"/>
         <source>Robot map</source>
         <translation>Carte du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="199"/>
+        <location filename="../app/studio/main_window.cpp" line="200"/>
         <source>Local view</source>
         <translation>Vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="210"/>
+        <location filename="../app/studio/main_window.cpp" line="211"/>
         <source>Robot console</source>
         <translation>Console du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="213"/>
+        <location filename="../app/studio/main_window.cpp" line="215"/>
+        <source>Robots</source>
+        <translation>Robots</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="225"/>
         <source>Telemetry</source>
         <translation>Télémétrie</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="217"/>
+        <location filename="../app/studio/main_window.cpp" line="229"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="274"/>
+        <location filename="../app/studio/main_window.cpp" line="287"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="275"/>
+        <location filename="../app/studio/main_window.cpp" line="288"/>
         <source>&amp;New</source>
         <translation>&amp;Nouveau</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="280"/>
+        <location filename="../app/studio/main_window.cpp" line="293"/>
         <source>&amp;Open…</source>
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="284"/>
+        <location filename="../app/studio/main_window.cpp" line="297"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="290"/>
+        <location filename="../app/studio/main_window.cpp" line="303"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="298"/>
+        <location filename="../app/studio/main_window.cpp" line="311"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="300"/>
+        <location filename="../app/studio/main_window.cpp" line="313"/>
         <source>Save &amp;As…</source>
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="302"/>
+        <location filename="../app/studio/main_window.cpp" line="315"/>
         <source>&amp;Export</source>
         <translation>E&amp;xporter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="304"/>
+        <location filename="../app/studio/main_window.cpp" line="317"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="307"/>
+        <location filename="../app/studio/main_window.cpp" line="320"/>
         <source>Export GeoJSON</source>
         <translation>Exporter en GeoJSON</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="308"/>
+        <location filename="../app/studio/main_window.cpp" line="321"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="318"/>
+        <location filename="../app/studio/main_window.cpp" line="331"/>
         <source>&amp;Print codes…</source>
         <translation>&amp;Imprimer des codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="320"/>
+        <location filename="../app/studio/main_window.cpp" line="333"/>
         <source>Plan code p&amp;lacement…</source>
         <translation>P&amp;lacer les codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="323"/>
+        <location filename="../app/studio/main_window.cpp" line="336"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="326"/>
+        <location filename="../app/studio/main_window.cpp" line="339"/>
         <source>&amp;Edit</source>
         <translation>É&amp;dition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="327"/>
+        <location filename="../app/studio/main_window.cpp" line="340"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="329"/>
+        <location filename="../app/studio/main_window.cpp" line="342"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="334"/>
+        <location filename="../app/studio/main_window.cpp" line="347"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="335"/>
+        <location filename="../app/studio/main_window.cpp" line="348"/>
         <source>&amp;Fit maps</source>
         <translation>&amp;Ajuster les cartes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="336"/>
+        <location filename="../app/studio/main_window.cpp" line="349"/>
         <source>&amp;Reset layout</source>
         <translation>&amp;Réinitialiser la disposition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="352"/>
+        <location filename="../app/studio/main_window.cpp" line="365"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="353"/>
+        <location filename="../app/studio/main_window.cpp" line="366"/>
         <source>E-STOP</source>
         <translation>ARRÊT D’URGENCE</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="355"/>
+        <location filename="../app/studio/main_window.cpp" line="368"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>Arrêt d’urgence : le robot s’arrête immédiatement (Échap)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="358"/>
+        <location filename="../app/studio/main_window.cpp" line="371"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>Arrêt d’urgence : aucun robot connecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="360"/>
+        <location filename="../app/studio/main_window.cpp" line="373"/>
         <source>E-STOP sent</source>
         <translation>Arrêt d’urgence envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="364"/>
+        <location filename="../app/studio/main_window.cpp" line="377"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="365"/>
+        <location filename="../app/studio/main_window.cpp" line="378"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>&amp;Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="366"/>
+        <location filename="../app/studio/main_window.cpp" line="379"/>
         <source>Keyboard shortcuts</source>
         <translation>Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="371"/>
+        <location filename="../app/studio/main_window.cpp" line="384"/>
         <source>&amp;About Waymark</source>
         <translation>À &amp;propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="372"/>
+        <location filename="../app/studio/main_window.cpp" line="385"/>
         <source>About Waymark</source>
         <translation>À propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="374"/>
+        <location filename="../app/studio/main_window.cpp" line="387"/>
         <source>Main</source>
         <translation>Principale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="401"/>
+        <location filename="../app/studio/main_window.cpp" line="414"/>
         <source>Opened %1</source>
         <translation>%1 ouvert</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="413"/>
+        <location filename="../app/studio/main_window.cpp" line="426"/>
         <source>Exported %1</source>
         <translation>%1 exporté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="424"/>
+        <location filename="../app/studio/main_window.cpp" line="437"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="436"/>
+        <location filename="../app/studio/main_window.cpp" line="449"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="448"/>
+        <location filename="../app/studio/main_window.cpp" line="461"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="448"/>
+        <location filename="../app/studio/main_window.cpp" line="461"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Le projet a des modifications non enregistrées. Les enregistrer ?</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="472"/>
+        <location filename="../app/studio/main_window.cpp" line="485"/>
         <source>untitled</source>
         <translation>sans titre</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="473"/>
+        <location filename="../app/studio/main_window.cpp" line="486"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="513"/>
+        <location filename="../app/studio/main_window.cpp" line="526"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="539"/>
-        <location filename="../app/studio/main_window.cpp" line="563"/>
+        <location filename="../app/studio/main_window.cpp" line="552"/>
+        <location filename="../app/studio/main_window.cpp" line="576"/>
         <source>Demo: %1</source>
         <translation>Démo : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="545"/>
+        <location filename="../app/studio/main_window.cpp" line="558"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="557"/>
+        <location filename="../app/studio/main_window.cpp" line="570"/>
         <source>Demo: explored, %1 junctions. Click a branch in the topological map to send the robot there.</source>
         <translation>Démo : exploration terminée, %1 intersections. Cliquez sur une branche de la carte topologique pour y envoyer le robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="152"/>
-        <location filename="../app/studio/main_window.cpp" line="158"/>
-        <location filename="../app/studio/main_window.cpp" line="552"/>
+        <location filename="../app/studio/main_window.cpp" line="153"/>
+        <location filename="../app/studio/main_window.cpp" line="159"/>
+        <location filename="../app/studio/main_window.cpp" line="565"/>
         <source>from the robot</source>
         <translation>reçue du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="342"/>
+        <location filename="../app/studio/main_window.cpp" line="355"/>
         <source>Follow the &amp;robot in the local view</source>
         <translation>Suivre le &amp;robot dans la vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="347"/>
+        <location filename="../app/studio/main_window.cpp" line="360"/>
         <source>While a mission runs, the local view moves along before the robot leaves it</source>
         <translation>Pendant une mission, la vue locale se déplace avant que le robot n’en sorte</translation>
     </message>
@@ -1023,73 +1038,73 @@
         <translation>%1 : /user_map : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="130"/>
+        <location filename="../app/studio/project_document.cpp" line="131"/>
         <source>Nothing to export: learn or open a map first</source>
         <translation>Rien à exporter : apprenez ou ouvrez d’abord une carte</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="138"/>
+        <location filename="../app/studio/project_document.cpp" line="139"/>
         <source>Cannot export: %1</source>
         <translation>Export impossible : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="143"/>
+        <location filename="../app/studio/project_document.cpp" line="144"/>
         <source>%1: cannot export: %2</source>
         <translation>%1 : export impossible : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="166"/>
+        <location filename="../app/studio/project_document.cpp" line="168"/>
         <source>%1: cannot save: %2</source>
         <translation>%1 : impossible d’enregistrer : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="233"/>
+        <location filename="../app/studio/project_document.cpp" line="238"/>
         <source>No map yet: learn one or open a project.</source>
         <translation>Pas encore de carte : apprenez-en une ou ouvrez un projet.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="235"/>
+        <location filename="../app/studio/project_document.cpp" line="240"/>
         <source>No route.</source>
         <translation>Pas d’itinéraire.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="237"/>
+        <location filename="../app/studio/project_document.cpp" line="242"/>
         <source>Route &quot;%1&quot;: click at least two waypoints in the local view.</source>
         <translation>Itinéraire « %1 » : cliquez au moins deux points de passage dans la vue locale.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="244"/>
-        <location filename="../app/studio/project_document.cpp" line="246"/>
+        <location filename="../app/studio/project_document.cpp" line="249"/>
+        <location filename="../app/studio/project_document.cpp" line="251"/>
         <source>Cannot convert the route: %1</source>
         <translation>Impossible de convertir l’itinéraire : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="303"/>
+        <location filename="../app/studio/project_document.cpp" line="301"/>
         <source>Route %1</source>
         <translation>Itinéraire %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="353"/>
+        <location filename="../app/studio/project_document.cpp" line="366"/>
         <source>No robot map.</source>
         <translation>Pas de carte du robot.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="358"/>
+        <location filename="../app/studio/project_document.cpp" line="371"/>
         <source>Pick two different light records.</source>
         <translation>Choisissez deux enregistrements de lampe différents.</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="366"/>
+        <location filename="../app/studio/project_document.cpp" line="379"/>
         <source>Close loop %1–%2</source>
         <translation>Fermer la boucle %1–%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="382"/>
+        <location filename="../app/studio/project_document.cpp" line="395"/>
         <source>Remove loop pair</source>
         <translation>Retirer la paire de boucle</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="413"/>
+        <location filename="../app/studio/project_document.cpp" line="426"/>
         <source>Cannot name %1 “%2”: that is already the label of another node.</source>
         <translation>Impossible de nommer %1 « %2 » : c’est déjà l’étiquette d’un autre nœud.</translation>
     </message>
@@ -1249,67 +1264,67 @@
         <translation>Carte du robot reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="284"/>
+        <location filename="../app/studio/robot_console.cpp" line="292"/>
         <source>Uploading…</source>
         <translation>Envoi…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="291"/>
+        <location filename="../app/studio/robot_console.cpp" line="299"/>
         <source>Upload refused: %1</source>
         <translation>Envoi refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="308"/>
+        <location filename="../app/studio/robot_console.cpp" line="316"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>Mission %1 envoyée ; relecture…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="320"/>
+        <location filename="../app/studio/robot_console.cpp" line="328"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>l’empreinte relue n’est pas celle du texte relu</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="322"/>
+        <location filename="../app/studio/robot_console.cpp" line="330"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>le robot a enregistré une autre mission que celle envoyée</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="328"/>
+        <location filename="../app/studio/robot_console.cpp" line="336"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>Mission %1 NON vérifiée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="334"/>
+        <location filename="../app/studio/robot_console.cpp" line="342"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ Mission %1 vérifiée : le robot détient ce qui a été envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="339"/>
+        <location filename="../app/studio/robot_console.cpp" line="347"/>
         <source>Mission %1 verified but not started: %2</source>
         <translation>Mission %1 vérifiée mais non démarrée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="342"/>
+        <location filename="../app/studio/robot_console.cpp" line="350"/>
         <source>Mission %1 verified and started.</source>
         <translation>Mission %1 vérifiée et démarrée.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="345"/>
+        <location filename="../app/studio/robot_console.cpp" line="353"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>Mission %1 envoyée et vérifiée ; appuyez sur Démarrer.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="434"/>
+        <location filename="../app/studio/robot_console.cpp" line="442"/>
         <source>Unknown robot</source>
         <translation>Robot inconnu</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="435"/>
+        <location filename="../app/studio/robot_console.cpp" line="443"/>
         <source>The robot %1 is not in your list of known robots.</source>
         <translation>Le robot %1 n&apos;est pas dans votre liste de robots connus.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="439"/>
+        <location filename="../app/studio/robot_console.cpp" line="447"/>
         <source>Its certificate&apos;s SHA-256 fingerprint is
 %1
 
@@ -1358,63 +1373,63 @@ Comparez-la avec celle qu&apos;affiche le robot (waymarkd la journalise au déma
 <context>
     <name>waymark::studio::RobotLink</name>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="75"/>
+        <location filename="../app/link/robot_link.cpp" line="79"/>
         <source>robot refused hello: %1</source>
         <translation>le robot a refusé hello : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="84"/>
+        <location filename="../app/link/robot_link.cpp" line="87"/>
         <source>bad hello reply: %1</source>
         <translation>réponse à hello invalide : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="31"/>
+        <location filename="../app/link/robot_link.cpp" line="39"/>
         <source>connection closed by the robot</source>
         <translation>connexion fermée par le robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="44"/>
+        <location filename="../app/link/robot_link.cpp" line="52"/>
         <source>TLS handshake failed (%1): is the robot serving TLS? A plain robot is reached with the TLS box unticked</source>
         <translation>échec de la négociation TLS (%1) : le robot sert-il TLS ? Un robot sans TLS se joint avec la case TLS décochée</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="128"/>
+        <location filename="../app/link/robot_link.cpp" line="132"/>
         <source>the robot %1 sent no certificate</source>
         <translation>le robot %1 n&apos;a envoyé aucun certificat</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="139"/>
+        <location filename="../app/link/robot_link.cpp" line="143"/>
         <source>cannot read the known robots: %1</source>
         <translation>impossible de lire les robots connus : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="145"/>
+        <location filename="../app/link/robot_link.cpp" line="153"/>
         <source>the certificate of %1 has CHANGED: %2 trusts SHA-256 %3, the robot now shows %4. Someone may be impersonating the robot; if it was given a new certificate, remove its line from that file.</source>
         <translation>le certificat de %1 a CHANGÉ : %2 fait confiance au SHA-256 %3, le robot montre maintenant %4. Quelqu&apos;un se fait peut-être passer pour le robot ; s&apos;il a reçu un nouveau certificat, supprimez sa ligne de ce fichier.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="154"/>
+        <location filename="../app/link/robot_link.cpp" line="164"/>
         <source>the robot %1 was not trusted (certificate SHA-256 %2)</source>
         <translation>le robot %1 n&apos;a pas été approuvé (certificat SHA-256 %2)</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="162"/>
+        <location filename="../app/link/robot_link.cpp" line="172"/>
         <source>trusted for this session, but not remembered: %1</source>
         <translation>approuvé pour cette session, mais non mémorisé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="178"/>
-        <location filename="../app/studio/robot_link.cpp" line="186"/>
+        <location filename="../app/link/robot_link.cpp" line="192"/>
+        <location filename="../app/link/robot_link.cpp" line="200"/>
         <source>disconnected</source>
         <translation>déconnecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="224"/>
+        <location filename="../app/link/robot_link.cpp" line="238"/>
         <source>unreadable data from the robot: %1</source>
         <translation>données illisibles du robot : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="233"/>
+        <location filename="../app/link/robot_link.cpp" line="247"/>
         <source>robot error: %1</source>
         <translation>erreur du robot : %1</translation>
     </message>
@@ -1530,6 +1545,100 @@ Comparez-la avec celle qu&apos;affiche le robot (waymarkd la journalise au déma
         <location filename="../app/studio/robot_status_bar.cpp" line="65"/>
         <source>Learning %p%</source>
         <translation>Apprentissage %p %</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::RobotsDock</name>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="29"/>
+        <source>name</source>
+        <translation>nom</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="32"/>
+        <source>host:port, e.g. 127.0.0.1:7600</source>
+        <translation>hôte:port, par ex. 127.0.0.1:7600</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="33"/>
+        <source>Add</source>
+        <translation>Ajouter</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="35"/>
+        <source>Remove</source>
+        <translation>Retirer</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="37"/>
+        <source>Drive this robot</source>
+        <translation>Piloter ce robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="39"/>
+        <source>Connect the robot console to the selected robot as its controller: missions go to it</source>
+        <translation>Connecter la console du robot au robot choisi comme contrôleur : les missions lui sont envoyées</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>Address</source>
+        <translation>Adresse</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>Link</source>
+        <translation>Liaison</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>State</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>Mission</source>
+        <translation>Mission</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="126"/>
+        <source>Give a name and HOST:PORT</source>
+        <translation>Donnez un nom et HÔTE:PORT</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="131"/>
+        <source>A robot of this name is listed already</source>
+        <translation>Un robot de ce nom est déjà dans la liste</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="161"/>
+        <source>connected</source>
+        <translation>connecté</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="162"/>
+        <location filename="../app/studio/robots_dock.cpp" line="214"/>
+        <source>connecting</source>
+        <translation>connexion</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="221"/>
+        <source>no map</source>
+        <translation>pas de carte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="223"/>
+        <source>another map</source>
+        <translation>une autre carte</translation>
     </message>
 </context>
 <context>

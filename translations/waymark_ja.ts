@@ -45,17 +45,17 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="61"/>
+        <location filename="../app/studio/main_window.cpp" line="62"/>
         <source>Waymark projects (*.waymark);;All files (*)</source>
         <translation>Waymark プロジェクト (*.waymark);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="225"/>
+        <location filename="../widgets/map_scenes.cpp" line="245"/>
         <source>%1 m without a mapped light (limit %2 m)</source>
         <translation>地図上の照明なしで %1 m(上限 %2 m)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="328"/>
+        <location filename="../widgets/map_scenes.cpp" line="348"/>
         <source>The local view&apos;s window in the robot map</source>
         <translation>ロボット地図上のローカルビューの範囲</translation>
     </message>
@@ -130,31 +130,41 @@
     </message>
     <message>
         <location filename="../app/studio/undo_commands.cpp" line="96"/>
+        <source>Add robot %1</source>
+        <translation>ロボット %1 を追加</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="103"/>
+        <source>Remove robot %1</source>
+        <translation>ロボット %1 を削除</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/undo_commands.cpp" line="110"/>
         <source>Delete route</source>
         <translation>ルートを削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="116"/>
+        <location filename="../app/studio/undo_commands.cpp" line="130"/>
         <source>Use learned map</source>
         <translation>学習した地図を使用</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="134"/>
+        <location filename="../app/studio/undo_commands.cpp" line="148"/>
         <source>Set marker map</source>
         <translation>マーカー地図を設定</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="153"/>
+        <location filename="../app/studio/undo_commands.cpp" line="167"/>
         <source>Rename node %1</source>
         <translation>ノード %1 の名前を変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="122"/>
+        <location filename="../app/studio/undo_commands.cpp" line="136"/>
         <source>Route 1</source>
         <translation>ルート 1</translation>
     </message>
     <message>
-        <location filename="../app/studio/undo_commands.cpp" line="142"/>
+        <location filename="../app/studio/undo_commands.cpp" line="156"/>
         <source>Set topological map</source>
         <translation>トポロジカルマップを設定</translation>
     </message>
@@ -491,295 +501,300 @@
 <context>
     <name>waymark::studio::MainWindow</name>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="100"/>
+        <location filename="../app/studio/main_window.cpp" line="101"/>
         <source>Connected to %1</source>
         <translation>%1 に接続済み</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="96"/>
+        <location filename="../app/studio/main_window.cpp" line="97"/>
         <source>Disconnected: %1</source>
         <translation>切断されました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="99"/>
+        <location filename="../app/studio/main_window.cpp" line="100"/>
         <source>Connected to %1 (simulation)</source>
         <translation>%1 に接続済み（シミュレーション）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="105"/>
+        <location filename="../app/studio/main_window.cpp" line="106"/>
         <source>%1 refused (%2): %3</source>
         <translation>%1 が拒否されました（%2）：%3</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="112"/>
+        <location filename="../app/studio/main_window.cpp" line="113"/>
         <source>Mission %1: %2</source>
         <translation>ミッション %1：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="113"/>
+        <location filename="../app/studio/main_window.cpp" line="114"/>
         <source>Mission %1: %2 (%3)</source>
         <translation>ミッション %1：%2（%3）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="137"/>
+        <location filename="../app/studio/main_window.cpp" line="138"/>
         <source>Robot map — learning: %1 light records</source>
         <translation>ロボット地図 — 学習中: 照明記録 %1 件</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="140"/>
+        <location filename="../app/studio/main_window.cpp" line="141"/>
         <source>Robot map</source>
         <translation>ロボット地図</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="199"/>
+        <location filename="../app/studio/main_window.cpp" line="200"/>
         <source>Local view</source>
         <translation>ローカルビュー</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="210"/>
+        <location filename="../app/studio/main_window.cpp" line="211"/>
         <source>Robot console</source>
         <translation>ロボットコンソール</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="213"/>
+        <location filename="../app/studio/main_window.cpp" line="215"/>
+        <source>Robots</source>
+        <translation>ロボット</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/main_window.cpp" line="225"/>
         <source>Telemetry</source>
         <translation>テレメトリ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="217"/>
+        <location filename="../app/studio/main_window.cpp" line="229"/>
         <source>Log</source>
         <translation>ログ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="274"/>
+        <location filename="../app/studio/main_window.cpp" line="287"/>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="275"/>
+        <location filename="../app/studio/main_window.cpp" line="288"/>
         <source>&amp;New</source>
         <translation>新規(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="280"/>
+        <location filename="../app/studio/main_window.cpp" line="293"/>
         <source>&amp;Open…</source>
         <translation>開く(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="284"/>
+        <location filename="../app/studio/main_window.cpp" line="297"/>
         <source>Open project</source>
         <translation>プロジェクトを開く</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="290"/>
+        <location filename="../app/studio/main_window.cpp" line="303"/>
         <source>Open &amp;Recent</source>
         <translation>最近使ったファイル(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="298"/>
+        <location filename="../app/studio/main_window.cpp" line="311"/>
         <source>&amp;Save</source>
         <translation>保存(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="300"/>
+        <location filename="../app/studio/main_window.cpp" line="313"/>
         <source>Save &amp;As…</source>
         <translation>名前を付けて保存(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="302"/>
+        <location filename="../app/studio/main_window.cpp" line="315"/>
         <source>&amp;Export</source>
         <translation>エクスポート(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="304"/>
+        <location filename="../app/studio/main_window.cpp" line="317"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="307"/>
+        <location filename="../app/studio/main_window.cpp" line="320"/>
         <source>Export GeoJSON</source>
         <translation>GeoJSON をエクスポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="308"/>
+        <location filename="../app/studio/main_window.cpp" line="321"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="318"/>
+        <location filename="../app/studio/main_window.cpp" line="331"/>
         <source>&amp;Print codes…</source>
         <translation>コードを印刷(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="320"/>
+        <location filename="../app/studio/main_window.cpp" line="333"/>
         <source>Plan code p&amp;lacement…</source>
         <translation>コード配置を計画(&amp;L)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="323"/>
+        <location filename="../app/studio/main_window.cpp" line="336"/>
         <source>&amp;Quit</source>
         <translation>終了(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="326"/>
+        <location filename="../app/studio/main_window.cpp" line="339"/>
         <source>&amp;Edit</source>
         <translation>編集(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="327"/>
+        <location filename="../app/studio/main_window.cpp" line="340"/>
         <source>&amp;Undo</source>
         <translation>元に戻す(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="329"/>
+        <location filename="../app/studio/main_window.cpp" line="342"/>
         <source>&amp;Redo</source>
         <translation>やり直し(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="334"/>
+        <location filename="../app/studio/main_window.cpp" line="347"/>
         <source>&amp;View</source>
         <translation>表示(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="335"/>
+        <location filename="../app/studio/main_window.cpp" line="348"/>
         <source>&amp;Fit maps</source>
         <translation>地図を全体表示(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="336"/>
+        <location filename="../app/studio/main_window.cpp" line="349"/>
         <source>&amp;Reset layout</source>
         <translation>レイアウトをリセット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="352"/>
+        <location filename="../app/studio/main_window.cpp" line="365"/>
         <source>&amp;Robot</source>
         <translation>ロボット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="353"/>
+        <location filename="../app/studio/main_window.cpp" line="366"/>
         <source>E-STOP</source>
         <translation>非常停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="355"/>
+        <location filename="../app/studio/main_window.cpp" line="368"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>非常停止：ロボットを直ちに停止します（Esc）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="358"/>
+        <location filename="../app/studio/main_window.cpp" line="371"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>非常停止：ロボットに接続されていません</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="360"/>
+        <location filename="../app/studio/main_window.cpp" line="373"/>
         <source>E-STOP sent</source>
         <translation>非常停止を送信しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="364"/>
+        <location filename="../app/studio/main_window.cpp" line="377"/>
         <source>&amp;Help</source>
         <translation>ヘルプ(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="365"/>
+        <location filename="../app/studio/main_window.cpp" line="378"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>キーボードショートカット(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="366"/>
+        <location filename="../app/studio/main_window.cpp" line="379"/>
         <source>Keyboard shortcuts</source>
         <translation>キーボードショートカット</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="371"/>
+        <location filename="../app/studio/main_window.cpp" line="384"/>
         <source>&amp;About Waymark</source>
         <translation>Waymark について(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="372"/>
+        <location filename="../app/studio/main_window.cpp" line="385"/>
         <source>About Waymark</source>
         <translation>Waymark について</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="374"/>
+        <location filename="../app/studio/main_window.cpp" line="387"/>
         <source>Main</source>
         <translation>メイン</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="401"/>
+        <location filename="../app/studio/main_window.cpp" line="414"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="413"/>
+        <location filename="../app/studio/main_window.cpp" line="426"/>
         <source>Exported %1</source>
         <translation>%1 をエクスポートしました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="424"/>
+        <location filename="../app/studio/main_window.cpp" line="437"/>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="436"/>
+        <location filename="../app/studio/main_window.cpp" line="449"/>
         <source>Save project</source>
         <translation>プロジェクトを保存</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="448"/>
+        <location filename="../app/studio/main_window.cpp" line="461"/>
         <source>Unsaved changes</source>
         <translation>未保存の変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="448"/>
+        <location filename="../app/studio/main_window.cpp" line="461"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>プロジェクトに未保存の変更があります。保存しますか？</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="472"/>
+        <location filename="../app/studio/main_window.cpp" line="485"/>
         <source>untitled</source>
         <translation>無題</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="473"/>
+        <location filename="../app/studio/main_window.cpp" line="486"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="513"/>
+        <location filename="../app/studio/main_window.cpp" line="526"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>ミッション：区間 %1、ジャンプ %2、%3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="539"/>
-        <location filename="../app/studio/main_window.cpp" line="563"/>
+        <location filename="../app/studio/main_window.cpp" line="552"/>
+        <location filename="../app/studio/main_window.cpp" line="576"/>
         <source>Demo: %1</source>
         <translation>デモ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="545"/>
+        <location filename="../app/studio/main_window.cpp" line="558"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="557"/>
+        <location filename="../app/studio/main_window.cpp" line="570"/>
         <source>Demo: explored, %1 junctions. Click a branch in the topological map to send the robot there.</source>
         <translation>デモ：探索完了、分岐点 %1 個。トポロジカルマップの枝をクリックすると、ロボットをそこへ送ります。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="152"/>
-        <location filename="../app/studio/main_window.cpp" line="158"/>
-        <location filename="../app/studio/main_window.cpp" line="552"/>
+        <location filename="../app/studio/main_window.cpp" line="153"/>
+        <location filename="../app/studio/main_window.cpp" line="159"/>
+        <location filename="../app/studio/main_window.cpp" line="565"/>
         <source>from the robot</source>
         <translation>ロボットから</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="342"/>
+        <location filename="../app/studio/main_window.cpp" line="355"/>
         <source>Follow the &amp;robot in the local view</source>
         <translation>ローカルビューでロボットを追従(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="347"/>
+        <location filename="../app/studio/main_window.cpp" line="360"/>
         <source>While a mission runs, the local view moves along before the robot leaves it</source>
         <translation>ミッション中、ロボットが出る前にローカルビューが移動します</translation>
     </message>
@@ -1022,73 +1037,73 @@
         <translation>%1：/user_map：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="130"/>
+        <location filename="../app/studio/project_document.cpp" line="131"/>
         <source>Nothing to export: learn or open a map first</source>
         <translation>エクスポートするものがありません: まず地図を学習するか開いてください</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="138"/>
+        <location filename="../app/studio/project_document.cpp" line="139"/>
         <source>Cannot export: %1</source>
         <translation>エクスポートできません: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="143"/>
+        <location filename="../app/studio/project_document.cpp" line="144"/>
         <source>%1: cannot export: %2</source>
         <translation>%1: エクスポートできません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="166"/>
+        <location filename="../app/studio/project_document.cpp" line="168"/>
         <source>%1: cannot save: %2</source>
         <translation>%1：保存できません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="233"/>
+        <location filename="../app/studio/project_document.cpp" line="238"/>
         <source>No map yet: learn one or open a project.</source>
         <translation>地図がありません。学習するかプロジェクトを開いてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="235"/>
+        <location filename="../app/studio/project_document.cpp" line="240"/>
         <source>No route.</source>
         <translation>ルートがありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="237"/>
+        <location filename="../app/studio/project_document.cpp" line="242"/>
         <source>Route &quot;%1&quot;: click at least two waypoints in the local view.</source>
         <translation>ルート「%1」：ローカルビューで経由点を 2 つ以上クリックしてください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="244"/>
-        <location filename="../app/studio/project_document.cpp" line="246"/>
+        <location filename="../app/studio/project_document.cpp" line="249"/>
+        <location filename="../app/studio/project_document.cpp" line="251"/>
         <source>Cannot convert the route: %1</source>
         <translation>ルートを変換できません：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="303"/>
+        <location filename="../app/studio/project_document.cpp" line="301"/>
         <source>Route %1</source>
         <translation>ルート %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="353"/>
+        <location filename="../app/studio/project_document.cpp" line="366"/>
         <source>No robot map.</source>
         <translation>ロボット地図がありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="358"/>
+        <location filename="../app/studio/project_document.cpp" line="371"/>
         <source>Pick two different light records.</source>
         <translation>異なる照明の記録を 2 つ選んでください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="366"/>
+        <location filename="../app/studio/project_document.cpp" line="379"/>
         <source>Close loop %1–%2</source>
         <translation>ループ %1–%2 を閉じる</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="382"/>
+        <location filename="../app/studio/project_document.cpp" line="395"/>
         <source>Remove loop pair</source>
         <translation>ループの組を削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/project_document.cpp" line="413"/>
+        <location filename="../app/studio/project_document.cpp" line="426"/>
         <source>Cannot name %1 “%2”: that is already the label of another node.</source>
         <translation>%1 を「%2」と名付けられません: 別のノードのラベルとして使われています。</translation>
     </message>
@@ -1248,67 +1263,67 @@
         <translation>ロボット地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="284"/>
+        <location filename="../app/studio/robot_console.cpp" line="292"/>
         <source>Uploading…</source>
         <translation>アップロード中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="291"/>
+        <location filename="../app/studio/robot_console.cpp" line="299"/>
         <source>Upload refused: %1</source>
         <translation>アップロード拒否: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="308"/>
+        <location filename="../app/studio/robot_console.cpp" line="316"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>ミッション %1 をアップロードしました。読み戻し中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="320"/>
+        <location filename="../app/studio/robot_console.cpp" line="328"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>読み戻したダイジェストが読み戻したテキストと一致しません</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="322"/>
+        <location filename="../app/studio/robot_console.cpp" line="330"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>ロボットは送信したものと異なるミッションを保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="328"/>
+        <location filename="../app/studio/robot_console.cpp" line="336"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>ミッション %1 は検証されていません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="334"/>
+        <location filename="../app/studio/robot_console.cpp" line="342"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ ミッション %1 を検証しました: ロボットは送信内容を保持しています</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="339"/>
+        <location filename="../app/studio/robot_console.cpp" line="347"/>
         <source>Mission %1 verified but not started: %2</source>
         <translation>ミッション %1 は検証済みですが開始されていません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="342"/>
+        <location filename="../app/studio/robot_console.cpp" line="350"/>
         <source>Mission %1 verified and started.</source>
         <translation>ミッション %1 を検証して開始しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="345"/>
+        <location filename="../app/studio/robot_console.cpp" line="353"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>ミッション %1 をアップロードし検証しました。開始を押してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="434"/>
+        <location filename="../app/studio/robot_console.cpp" line="442"/>
         <source>Unknown robot</source>
         <translation>不明なロボット</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="435"/>
+        <location filename="../app/studio/robot_console.cpp" line="443"/>
         <source>The robot %1 is not in your list of known robots.</source>
         <translation>ロボット %1 は既知のロボットの一覧にありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="439"/>
+        <location filename="../app/studio/robot_console.cpp" line="447"/>
         <source>Its certificate&apos;s SHA-256 fingerprint is
 %1
 
@@ -1357,63 +1372,63 @@ Compare it with the one the robot shows (waymarkd logs it when it starts). Trust
 <context>
     <name>waymark::studio::RobotLink</name>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="75"/>
+        <location filename="../app/link/robot_link.cpp" line="79"/>
         <source>robot refused hello: %1</source>
         <translation>ロボットが hello を拒否しました：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="84"/>
+        <location filename="../app/link/robot_link.cpp" line="87"/>
         <source>bad hello reply: %1</source>
         <translation>hello の応答が不正です：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="31"/>
+        <location filename="../app/link/robot_link.cpp" line="39"/>
         <source>connection closed by the robot</source>
         <translation>ロボットが接続を閉じました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="44"/>
+        <location filename="../app/link/robot_link.cpp" line="52"/>
         <source>TLS handshake failed (%1): is the robot serving TLS? A plain robot is reached with the TLS box unticked</source>
         <translation>TLS ハンドシェイクに失敗しました（%1）。ロボットは TLS を提供していますか？ TLS なしのロボットには TLS のチェックを外して接続します</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="128"/>
+        <location filename="../app/link/robot_link.cpp" line="132"/>
         <source>the robot %1 sent no certificate</source>
         <translation>ロボット %1 は証明書を送りませんでした</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="139"/>
+        <location filename="../app/link/robot_link.cpp" line="143"/>
         <source>cannot read the known robots: %1</source>
         <translation>既知のロボットを読めません: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="145"/>
+        <location filename="../app/link/robot_link.cpp" line="153"/>
         <source>the certificate of %1 has CHANGED: %2 trusts SHA-256 %3, the robot now shows %4. Someone may be impersonating the robot; if it was given a new certificate, remove its line from that file.</source>
         <translation>%1 の証明書が変わりました: %2 が信頼する SHA-256 は %3 ですが、ロボットは現在 %4 を示しています。誰かがロボットになりすましている可能性があります。新しい証明書を与えた場合は、そのファイルから該当行を削除してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="154"/>
+        <location filename="../app/link/robot_link.cpp" line="164"/>
         <source>the robot %1 was not trusted (certificate SHA-256 %2)</source>
         <translation>ロボット %1 は信頼されませんでした（証明書 SHA-256 %2）</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="162"/>
+        <location filename="../app/link/robot_link.cpp" line="172"/>
         <source>trusted for this session, but not remembered: %1</source>
         <translation>このセッションでは信頼しましたが、記憶できませんでした: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="178"/>
-        <location filename="../app/studio/robot_link.cpp" line="186"/>
+        <location filename="../app/link/robot_link.cpp" line="192"/>
+        <location filename="../app/link/robot_link.cpp" line="200"/>
         <source>disconnected</source>
         <translation>切断されました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="224"/>
+        <location filename="../app/link/robot_link.cpp" line="238"/>
         <source>unreadable data from the robot: %1</source>
         <translation>ロボットから読めないデータ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_link.cpp" line="233"/>
+        <location filename="../app/link/robot_link.cpp" line="247"/>
         <source>robot error: %1</source>
         <translation>ロボットのエラー：%1</translation>
     </message>
@@ -1529,6 +1544,100 @@ Compare it with the one the robot shows (waymarkd logs it when it starts). Trust
         <location filename="../app/studio/robot_status_bar.cpp" line="65"/>
         <source>Learning %p%</source>
         <translation>学習 %p%</translation>
+    </message>
+</context>
+<context>
+    <name>waymark::studio::RobotsDock</name>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="29"/>
+        <source>name</source>
+        <translation>名前</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="32"/>
+        <source>host:port, e.g. 127.0.0.1:7600</source>
+        <translation>ホスト:ポート（例 127.0.0.1:7600）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="33"/>
+        <source>Add</source>
+        <translation>追加</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="35"/>
+        <source>Remove</source>
+        <translation>削除</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="37"/>
+        <source>Drive this robot</source>
+        <translation>このロボットを操作</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="39"/>
+        <source>Connect the robot console to the selected robot as its controller: missions go to it</source>
+        <translation>ロボットコンソールを選択したロボットにコントローラとして接続します：ミッションはそのロボットに送られます</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>Robot</source>
+        <translation>ロボット</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>Address</source>
+        <translation>アドレス</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>Link</source>
+        <translation>接続</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>State</source>
+        <translation>状態</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>Position</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <source>Mission</source>
+        <translation>ミッション</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="126"/>
+        <source>Give a name and HOST:PORT</source>
+        <translation>名前と ホスト:ポート を入力してください</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="131"/>
+        <source>A robot of this name is listed already</source>
+        <translation>この名前のロボットはすでに一覧にあります</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="161"/>
+        <source>connected</source>
+        <translation>接続済み</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="162"/>
+        <location filename="../app/studio/robots_dock.cpp" line="214"/>
+        <source>connecting</source>
+        <translation>接続中</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="221"/>
+        <source>no map</source>
+        <translation>地図なし</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="223"/>
+        <source>another map</source>
+        <translation>別の地図</translation>
     </message>
 </context>
 <context>

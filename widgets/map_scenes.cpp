@@ -5,6 +5,7 @@
 #include "trajectory_item.hpp"
 #include <QGraphicsEllipseItem>
 #include <QGraphicsPolygonItem>
+#include <QGraphicsSimpleTextItem>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -145,6 +146,25 @@ void UserMapScene::setActiveSegment(const std::optional<std::pair<QPointF, QPoin
     line->setZValue(5);
     addItem(line);
     active_ = line;
+}
+
+void UserMapScene::setFleetPoses(const std::vector<std::pair<QString, Pose2>>& poses) {
+    clearLayer(fleet_);
+    for (const auto& [name, pose] : poses) {
+        auto* marker = new RobotPoseItem(false);
+        marker->setPose(pose.x(), pose.y(), pose.theta);
+        marker->setZValue(55);
+        addItem(marker);
+        // The label keeps its size on screen, beside the marker, upright in the y-up view.
+        auto* label = new QGraphicsSimpleTextItem(name);
+        label->setFlag(QGraphicsItem::ItemIgnoresTransformations, true);
+        label->setPos(pose.x() + 0.4, pose.y() + 0.4);
+        label->setBrush(QColor(20, 20, 20));
+        label->setZValue(56);
+        addItem(label);
+        fleet_.push_back(marker);
+        fleet_.push_back(label);
+    }
 }
 
 void UserMapScene::setRobotPose(const std::optional<Pose2>& pose) {

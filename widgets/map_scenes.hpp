@@ -8,6 +8,7 @@
 
 #include <QGraphicsScene>
 #include <QPointF>
+#include <QString>
 
 #include <optional>
 #include <vector>
@@ -34,6 +35,11 @@ class UserMapScene : public QGraphicsScene {
     // Places of the user lights where the converted mission jumps.
     void setJumps(const std::vector<QPointF>& places);
     void setRobotPose(const std::optional<Pose2>& pose);
+    // The other robots of the building (the Robots dock), each a marker labelled with its name,
+    // at user-map poses; empty: none.
+    void setFleetPoses(const std::vector<std::pair<QString, Pose2>>& poses);
+    // The fleet layer's items: a marker and a label per robot.
+    const std::vector<QGraphicsItem*>& fleetItems() const { return fleet_; }
     // The mission segment being driven, its ends on the user map; nothing: none.
     void setActiveSegment(const std::optional<std::pair<QPointF, QPointF>>& ends);
     // The active segment's line, nullptr when none is drawn.
@@ -50,7 +56,7 @@ class UserMapScene : public QGraphicsScene {
 
     TrajectoryItem* trajectory_ = nullptr;
     LightsLayerItem* lights_ = nullptr;
-    std::vector<QGraphicsItem*> route_, jumps_;
+    std::vector<QGraphicsItem*> route_, jumps_, fleet_;
     LocalViewFrameItem* frame_ = nullptr;
     RobotPoseItem* robot_ = nullptr;
     QGraphicsItem* active_ = nullptr;

@@ -38,6 +38,8 @@ commands:
         the share of reachable places that read a code of the world's own layout
   robot status --robot HOST:PORT [--tls] [--token-file F]
         reach a running robot as an observer and print its status (and TLS fingerprint)
+  robot learn --robot HOST:PORT --scenario S.json -o robot-map.json [--user-map U]
+        learn a lights map on a simulated robot by the scenario's tour and write it
   calibrate IMAGE... --board 9x6 --square 0.025 -o camera.yaml
         camera intrinsics from chessboard views, as OpenCV FileStorage YAML
 

@@ -13,6 +13,21 @@
 
 namespace waymark::cli {
 
+RobotMap learnLightsOnRobot(RobotClient& robot, const std::vector<std::string>& tour) {
+    namespace p = protocol;
+    robot.request(p::LearnStart{"lights", {}});
+    robot.request(p::LearnTour{tour});
+    robot.waitEvent([](const p::Event& e) {
+        const auto* learn = std::get_if<p::LearnEvent>(&e);
+        return learn && learn->state == protocol::kLearnTourDone;
+    });
+    robot.request(p::LearnStop{});
+    const p::MapGetReply got = p::parseMapGetReply(robot.request(p::MapGet{}).fields);
+    if (got.map.is_null())
+        throw std::runtime_error("map.get: the robot holds no lights map after learning");
+    return parseRobotMap(got.map, "map.get");
+}
+
 ScenarioOutcome runScenarioOnRobot(const Scenario& scenario, RobotClient& robot,
                                    const ProgressFn& progress,
                                    const std::optional<std::string>& token) {
@@ -22,17 +37,7 @@ ScenarioOutcome runScenarioOnRobot(const Scenario& scenario, RobotClient& robot,
     robot.request(p::Hello{p::kProtocolVersion, "waymark-cli", p::Role::Controller, token});
     if (progress)
         progress(0.0, "learning on the robot");
-    robot.request(p::LearnStart{scenario.modality, {}});
-    robot.request(p::LearnTour{scenario.learn.tour});
-    robot.waitEvent([](const p::Event& e) {
-        const auto* learn = std::get_if<p::LearnEvent>(&e);
-        return learn && learn->state == protocol::kLearnTourDone;
-    });
-    robot.request(p::LearnStop{});
-    const p::MapGetReply got = p::parseMapGetReply(robot.request(p::MapGet{}).fields);
-    if (got.map.is_null())
-        throw std::runtime_error("map.get: the robot holds no lights map after learning");
-    out.learning.map = parseRobotMap(got.map, "map.get");
+    out.learning.map = learnLightsOnRobot(robot, scenario.learn.tour);
     const RobotMap& map = out.learning.map;
 
     double distance = 0;

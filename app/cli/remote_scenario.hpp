@@ -7,6 +7,11 @@
 
 namespace waymark::cli {
 
+// Learns a lights map on the robot (already greeted as its controller) by driving `tour`
+// (learn.start, learn.tour, learn.stop) and returns the map it then holds (map.get). Throws
+// RobotError or std::runtime_error.
+RobotMap learnLightsOnRobot(RobotClient& robot, const std::vector<std::string>& tour);
+
 // Runs a scenario against a running `waymarkd --sim` over TCP, as an operator at the studio
 // would: learns the tour, downloads the map, closes loops, converts every route, places the
 // robot at the route's start (sim.place), tells it its pose (pose.set), uploads and drives.

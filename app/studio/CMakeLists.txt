@@ -4,9 +4,8 @@ add_library(waymark_studio_lib STATIC
   project_file.hpp project_file.cpp
   project_document.hpp project_document.cpp
   undo_commands.hpp undo_commands.cpp
-  robot_link.hpp robot_link.cpp
   demo_session.hpp demo_session.cpp
-  robot_console.hpp robot_console.cpp studio_metatypes.hpp wheel_guard.hpp wheel_guard.cpp
+  robot_console.hpp robot_console.cpp robots_dock.hpp robots_dock.cpp studio_metatypes.hpp wheel_guard.hpp wheel_guard.cpp
   live_learning.hpp live_learning.cpp
   help_texts.hpp help_texts.cpp
   view_linker.hpp view_linker.cpp
@@ -23,7 +22,7 @@ add_library(waymark_studio_lib STATIC
 )
 target_include_directories(waymark_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(waymark_studio_lib
-  PUBLIC waymark_widgets waymark_core waymark_app_common Qt6::Widgets Qt6::Network Qt6::PrintSupport
+  PUBLIC waymark_widgets waymark_core waymark_app_common waymark_robot_link Qt6::Widgets Qt6::Network Qt6::PrintSupport
   PRIVATE waymark_warnings)
 # Bundled worlds and scenarios: the source tree while developing, <prefix>/share/waymark when
 # installed (DemoSession::resourceDir).
@@ -44,6 +43,7 @@ set(_lupdate_sources)
 foreach(s IN LISTS _studio_sources)
   list(APPEND _lupdate_sources ${CMAKE_CURRENT_SOURCE_DIR}/${s})
 endforeach()
+list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/app/link/robot_link.cpp)
 get_target_property(_code_sheet_sources waymark_code_sheet SOURCES)
 foreach(s IN LISTS _widget_sources _code_sheet_sources)
   list(APPEND _lupdate_sources ${PROJECT_SOURCE_DIR}/widgets/${s})

@@ -16,6 +16,7 @@
 #include "robot_link.hpp"
 #include "robot_map_dock.hpp"
 #include "robot_status_bar.hpp"
+#include "robots_dock.hpp"
 #include "route_dock.hpp"
 #include "topo_map_dock.hpp"
 #include "view_linker.hpp"
@@ -56,7 +57,7 @@ using namespace waymark::protocol;
 
 namespace {
 // Bumped when the default dock layout changes, so that a saved older layout is not restored.
-constexpr int kLayoutVersion = 2;
+constexpr int kLayoutVersion = 3; // 3: the Robots dock
 QString fileFilter() {
     return QObject::tr("Waymark projects (*.waymark);;All files (*)");
 }
@@ -208,6 +209,17 @@ void MainWindow::buildDocks() {
     consoleScroll->setWidgetResizable(true);
     consoleScroll->setFrameShape(QFrame::NoFrame);
     consoleDock_ = dock(tr("Robot console"), QStringLiteral("consoleDock"), consoleScroll);
+    // The building's robots, each watched; the one chosen here is the console's.
+    robots_ = new RobotsDock(doc_);
+    robots_->setObjectName(QStringLiteral("robotsPanel"));
+    robotsDock_ = dock(tr("Robots"), QStringLiteral("robotsDock"), robots_);
+    connect(robots_, &RobotsDock::driveRequested, console_, &RobotConsole::connectTo);
+    connect(robots_, &RobotsDock::posesChanged, this, [this](const std::vector<FleetPose>& poses) {
+        std::vector<std::pair<QString, Pose2>> onMap;
+        for (const auto& p : poses)
+            onMap.emplace_back(p.name, p.pose);
+        userScene_->setFleetPoses(onMap);
+    });
 
     plot_ = new widgets::TelemetryPlot;
     plotDock_ = dock(tr("Telemetry"), QStringLiteral("telemetryDock"), plot_);
@@ -225,8 +237,8 @@ void MainWindow::applyDefaultLayout() {
     // below them.
     QDockWidget* robotDock = robotDock_;
     QDockWidget* routeDock = routeDock_;
-    const QList<QDockWidget*> docks{robotDock, markerDock_,  topoDock_, localDock_,
-                                    routeDock, consoleDock_, plotDock_, logDock_};
+    const QList<QDockWidget*> docks{robotDock,    markerDock_, topoDock_, localDock_, routeDock,
+                                    consoleDock_, robotsDock_, plotDock_, logDock_};
     for (QDockWidget* d : docks) {
         removeDockWidget(d);
         d->setFloating(false);
@@ -241,6 +253,7 @@ void MainWindow::applyDefaultLayout() {
     addDockWidget(Qt::BottomDockWidgetArea, routeDock);
     splitDockWidget(routeDock, plotDock_, Qt::Horizontal);
     tabifyDockWidget(routeDock, consoleDock_);
+    tabifyDockWidget(consoleDock_, robotsDock_);
     tabifyDockWidget(plotDock_, logDock_);
     for (QDockWidget* d : docks)
         d->show();

@@ -57,6 +57,9 @@ class MainWindow : public QMainWindow {
     widgets::LocalViewWidget* localView() const { return localView_; }
     widgets::MapView* userMapView() const { return userView_; }
     widgets::UserMapScene* userMapScene() const { return userScene_; }
+    class RobotsDock* robotsDock() const {
+        return robots_;
+    }
     MarkerMapDock* markerMapDock() const { return markerDock_; }
     TopoMapDock* topoMapDock() const { return topoDock_; }
     RobotMapDock* robotMapDock() const { return robotDock_; }
@@ -118,6 +121,8 @@ class MainWindow : public QMainWindow {
     RouteDock* routeDock_;
     QDockWidget* localDock_;
     QDockWidget* consoleDock_;
+    class RobotsDock* robots_;
+    QDockWidget* robotsDock_;
     QDockWidget* plotDock_;
     QDockWidget* logDock_;
     QPlainTextEdit* log_;

@@ -105,6 +105,7 @@ bool ProjectDocument::open(const QString& path, QString* error) {
         }
     }
     s.loop_pairs = std::move(data.loop_pairs);
+    s.robots = std::move(data.robots);
     s.routes = std::move(data.routes);
     s.current_route = data.current_route;
     if (data.marker_map) {
@@ -153,6 +154,7 @@ bool ProjectDocument::save(const QString& path, QString* error) {
     if (state_.user)
         data.user = *state_.user;
     data.loop_pairs = state_.loop_pairs;
+    data.robots = state_.robots;
     data.routes = state_.routes;
     data.current_route = state_.current_route;
     data.view = view_;
@@ -186,6 +188,7 @@ void ProjectDocument::applyState(const EditState& state) {
                       state.loop_pairs.size() != state_.loop_pairs.size();
     const bool marker = state.marker != state_.marker;
     const bool topo = state.topo != state_.topo;
+    const bool robots = state.robots != state_.robots;
     state_ = state;
     if (state_.current_route >= static_cast<int>(state_.routes.size()))
         state_.current_route = std::max(0, static_cast<int>(state_.routes.size()) - 1);
@@ -194,6 +197,8 @@ void ProjectDocument::applyState(const EditState& state) {
         emit markerMapChanged();
     if (topo)
         emit topoMapChanged();
+    if (robots)
+        emit robotsChanged();
 }
 
 void ProjectDocument::rebuildDerived(bool maps) {
@@ -278,16 +283,9 @@ std::string ProjectDocument::nearestRecord(const QPointF& point, double maxDista
 }
 
 std::optional<Pose2> ProjectDocument::robotPoseOnUserMap(const Pose2& pose) const {
-    if (!graph_ || graph_->size() == 0)
+    if (!graph_)
         return std::nullopt;
-    size_t best = 0;
-    double bestD = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < graph_->size(); ++k) {
-        const double d = (graph_->pose(k).t - pose.t).squaredNorm();
-        if (d < bestD)
-            bestD = d, best = k;
-    }
-    return graph_->toUserMap(best) * pose;
+    return waymark::robotPoseOnUserMap(*graph_, pose);
 }
 
 // --- Edits
@@ -339,6 +337,21 @@ void ProjectDocument::addRoute(const QString& name) {
     if (name.trimmed().isEmpty())
         return;
     push(new AddRouteCommand(this, name));
+}
+
+void ProjectDocument::addRobot(const ProjectRobot& robot) {
+    if (robot.name.empty() || robot.host.empty() || robot.port < 1 || robot.port > 65535)
+        return;
+    for (const auto& r : state_.robots)
+        if (r.name == robot.name)
+            return;
+    push(new AddRobotCommand(this, robot));
+}
+
+void ProjectDocument::removeRobot(int index) {
+    if (index < 0 || index >= static_cast<int>(state_.robots.size()))
+        return;
+    push(new RemoveRobotCommand(this, index));
 }
 
 void ProjectDocument::deleteRoute(int index) {

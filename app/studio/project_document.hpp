@@ -28,6 +28,7 @@ struct EditState {
     std::string marker_origin;               // where it came from, for the dock's title
     std::shared_ptr<const ProjectTopoMap> topo; // the topological modality's map, its names
     std::string topo_origin;                    // where it came from, for the dock's title
+    std::vector<ProjectRobot> robots;           // the Robots dock's robots
 };
 
 // The open project: robot map, user map, loop pairs, routes and view settings, with its file,
@@ -88,6 +89,8 @@ class ProjectDocument : public QObject {
     // Throws std::invalid_argument for a bad pair.
     static UserMap computeUserMap(const RobotMap& robot, const std::vector<CyclePair>& pairs);
 
+    const std::vector<ProjectRobot>& robots() const { return state_.robots; }
+
     // --- Edits (each pushes one undo command; nothing happens for an invalid request).
     void addWaypoint(const Waypoint& waypoint);
     void setWaypointOffset(int row, const Eigen::Vector2d& offset);
@@ -95,6 +98,10 @@ class ProjectDocument : public QObject {
     void moveWaypoint(int from, int to);
     void renameRoute(const QString& name);
     void addRoute(const QString& name);
+    // Adds a robot to the Robots dock (refused: an empty name or host, a name already used).
+    void addRobot(const ProjectRobot& robot);
+    // Removes robot `index` of robots().
+    void removeRobot(int index);
     void deleteRoute(int index);
     // Returns false with `error` set when the pair is refused (not two records of the map).
     bool addLoopPair(const CyclePair& pair, QString* error);
@@ -123,6 +130,7 @@ class ProjectDocument : public QObject {
   signals:
     void mapsChanged(); // robot map, user map or loop pairs; everything else refreshes too
     void markerMapChanged();
+    void robotsChanged(); // the robots of the Robots dock
     void topoMapChanged();
     void routesChanged(); // the routes or the current route
     void missionChanged();

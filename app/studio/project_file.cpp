@@ -63,6 +63,12 @@ std::string projectToJsonText(const ProjectData& p) {
         j["topo_map"] = topoMapToJson(p.topo_map->map, p.topo_map->map_id);
         j["topo_robot_labels"] = p.topo_map->robot_labels;
     }
+    if (!p.robots.empty()) {
+        auto& robots = j["robots"] = ordered_json::array();
+        for (const auto& r : p.robots)
+            robots.push_back(
+                {{"name", r.name}, {"host", r.host}, {"port", r.port}, {"tls", r.tls}});
+    }
     return j.dump(2) + "\n";
 }
 
@@ -72,7 +78,7 @@ ProjectData parseProject(const std::string& text, const std::string& source) {
     const JsonCursor root(j, source);
     root.rejectUnknownKeys({"format", "version", "robot_map", "user_map", "loop_pairs", "routes",
                             "current_route", "local_view", "marker_map", "topo_map",
-                            "topo_robot_labels"});
+                            "topo_robot_labels", "robots"});
     ProjectData p;
     if (root.has("robot_map") && !j.at("robot_map").is_null())
         p.robot = embedded(source, "/robot_map",
@@ -149,6 +155,19 @@ ProjectData parseProject(const std::string& text, const std::string& source) {
         p.topo_map = std::move(t);
     } else if (root.has("topo_robot_labels")) {
         root.failAt("topo_robot_labels", "labels without a topo_map");
+    }
+    if (const auto robots = root.optionalArray("robots")) {
+        for (const auto& item : robots->items()) {
+            item.expectObject();
+            item.rejectUnknownKeys({"name", "host", "port", "tls"});
+            ProjectRobot r{item.requireNonEmptyString("name"), item.requireNonEmptyString("host"),
+                           item.requireIntegerIn("port", 1, 65535),
+                           item.optionalBool("tls", false)};
+            for (const auto& other : p.robots)
+                if (other.name == r.name)
+                    item.failAt("name", "a second robot named \"" + r.name + "\"");
+            p.robots.push_back(std::move(r));
+        }
     }
     return p;
 }

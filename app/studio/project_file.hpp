@@ -31,6 +31,16 @@ struct ProjectTopoMap {
     std::vector<std::string> robot_labels; // one per node
 };
 
+// A robot the project watches (the Robots dock): where to reach it, what to call it. Tokens
+// are not saved (a project file is shared; a token is a secret).
+struct ProjectRobot {
+    std::string name;
+    std::string host;
+    int port = 7600;
+    bool tls = false;
+    bool operator==(const ProjectRobot&) const = default;
+};
+
 // Everything a `.waymark` project file holds.
 struct ProjectData {
     std::optional<RobotMap> robot;
@@ -41,6 +51,7 @@ struct ProjectData {
     ViewSettings view;
     std::optional<MarkerMap> marker_map;    // the markers modality's map (opened or learned)
     std::optional<ProjectTopoMap> topo_map; // the topological modality's map, with its names
+    std::vector<ProjectRobot> robots;       // the robots of this building, in the Robots dock
 };
 
 inline constexpr int kProjectVersion = 1;

@@ -236,6 +236,14 @@ void RobotConsole::setEndpoint(const QString& host, quint16 port) {
     port_->setValue(port);
 }
 
+void RobotConsole::connectTo(const QString& host, quint16 port, bool tls) {
+    setEndpoint(host, port);
+    tls_->setChecked(tls);
+    if (link_->state() != RobotLink::State::Disconnected)
+        link_->disconnectFromRobot();
+    link_->connectToRobot(host, port, token_->text(), Role::Controller, tls);
+}
+
 void RobotConsole::updateEnabled() {
     const bool on = link_->state() == RobotLink::State::Connected;
     const bool idle = link_->state() == RobotLink::State::Disconnected;

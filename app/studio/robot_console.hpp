@@ -36,6 +36,9 @@ class RobotConsole : public QWidget {
     // the robot stored something else).
     QString missionId() const { return missionId_; }
     void setEndpoint(const QString& host, quint16 port);
+    // Connects to the robot at host:port as its controller (ending the link to another first):
+    // what the Robots dock's "Drive this robot" asks. The token field is kept.
+    void connectTo(const QString& host, quint16 port, bool tls);
 
     // Uploads a markers mission to `destination` in global map `globalMapId`; on success the
     // console's Start starts it.

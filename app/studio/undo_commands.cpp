@@ -91,6 +91,20 @@ AddRouteCommand::AddRouteCommand(ProjectDocument* doc, const QString& name)
     after_.current_route = static_cast<int>(after_.routes.size()) - 1;
 }
 
+AddRobotCommand::AddRobotCommand(ProjectDocument* doc, const ProjectRobot& robot)
+    : EditStateCommand(doc, doc->state(),
+                       QCoreApplication::translate("UndoCommands", "Add robot %1")
+                           .arg(QString::fromStdString(robot.name))) {
+    after_.robots.push_back(robot);
+}
+
+RemoveRobotCommand::RemoveRobotCommand(ProjectDocument* doc, int index)
+    : EditStateCommand(doc, doc->state(),
+                       QCoreApplication::translate("UndoCommands", "Remove robot %1")
+                           .arg(QString::fromStdString(doc->robots()[size_t(index)].name))) {
+    after_.robots.erase(after_.robots.begin() + index);
+}
+
 DeleteRouteCommand::DeleteRouteCommand(ProjectDocument* doc, int index)
     : EditStateCommand(doc, doc->state(),
                        QCoreApplication::translate("UndoCommands", "Delete route")) {

@@ -55,6 +55,16 @@ class AddRouteCommand : public EditStateCommand {
     AddRouteCommand(ProjectDocument* doc, const QString& name);
 };
 
+class AddRobotCommand : public EditStateCommand {
+  public:
+    AddRobotCommand(ProjectDocument* doc, const ProjectRobot& robot);
+};
+
+class RemoveRobotCommand : public EditStateCommand {
+  public:
+    RemoveRobotCommand(ProjectDocument* doc, int index);
+};
+
 class DeleteRouteCommand : public EditStateCommand {
   public:
     DeleteRouteCommand(ProjectDocument* doc, int index);

@@ -1,6 +1,7 @@
 #include "route/instance_graph.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -83,6 +84,24 @@ Pose2 InstanceGraph::jumpTransform(size_t from, size_t to) const {
     const double r = jumpRotation(from, to);
     const Eigen::Vector2d t = pose(to).t - Eigen::Rotation2Dd(r) * pose(from).t;
     return {t, r};
+}
+
+size_t nearestInstance(const InstanceGraph& graph, const Eigen::Vector2d& point) {
+    size_t best = InstanceGraph::npos;
+    double bestD = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < graph.size(); ++k) {
+        const double d = (graph.pose(k).t - point).squaredNorm();
+        if (d < bestD)
+            bestD = d, best = k;
+    }
+    return best;
+}
+
+std::optional<Pose2> robotPoseOnUserMap(const InstanceGraph& graph, const Pose2& pose) {
+    const size_t k = nearestInstance(graph, pose.t);
+    if (k == InstanceGraph::npos)
+        return std::nullopt;
+    return graph.toUserMap(k) * pose;
 }
 
 } // namespace waymark

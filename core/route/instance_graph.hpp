@@ -3,6 +3,7 @@
 #include "lights/robot_map.hpp"
 #include "lights/user_map.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,5 +53,13 @@ class InstanceGraph {
     std::vector<std::vector<Edge>> adjacency_;
     std::vector<std::string> userOf_;
 };
+
+// Returns the record nearest `point` (robot-map coordinates); npos for an empty graph.
+size_t nearestInstance(const InstanceGraph& graph, const Eigen::Vector2d& point);
+
+// Returns a robot-map pose carried onto the user map by the correction of its nearest record
+// (where the studio draws the robot, where a fleet manager is told it is); nothing for an empty
+// graph.
+std::optional<Pose2> robotPoseOnUserMap(const InstanceGraph& graph, const Pose2& pose);
 
 } // namespace waymark

@@ -8,7 +8,8 @@ option(WAYMARK_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
 set(WAYMARK_FUZZ_RUNS 5000 CACHE STRING "Mutated inputs per fuzz target in the fuzz tests")
 
 set(WAYMARK_FUZZ_TARGETS frame_decoder messages world scenario robot_map user_map route
-  mission marker_map marker_mission topo_map topo_mission project camera_yaml known_robots)
+  mission marker_map marker_mission topo_map topo_mission project camera_yaml known_robots
+  vda_order)
 
 if(WAYMARK_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "WAYMARK_FUZZ needs clang (libFuzzer): use the preset 'fuzz'")

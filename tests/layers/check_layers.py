@@ -20,7 +20,7 @@ LAYERS = [
     ["lights", "markers", "topo"],  # the modalities' algorithms and their formats
     ["route"],              # routes, local view, conversion to robot routes, GeoJSON
     ["nav"],                # on-robot navigation
-    ["protocol"],           # the wire format
+    ["protocol", "vda5050"],  # the wire format; VDA 5050 orders and states (the fleet bridge)
     ["robot"],              # the on-robot runtime and the backend interface
     ["sim"],                # the simulated world and backends, scenarios, ground truth
     ["eval"],               # scenario runners, sweeps, figures against ground truth

@@ -47,7 +47,7 @@ ALLOWED = {
                        "/usr/share/metainfo/", "/usr/share/mime/packages/",
                        "/usr/share/waymark/translations/", "/usr/share/doc/waymark-studio/",
                        "/usr/share/man/man1/waymark.1.gz"),
-    "waymark-robot": ("/usr/bin/waymarkd", "/etc/waymark/waymarkd.conf",
+    "waymark-robot": ("/usr/bin/waymarkd", "/usr/bin/waymark-vda5050", "/etc/waymark/waymarkd.conf",
                       "/lib/systemd/system/waymarkd.service", "/usr/share/waymark/robot/",
                       "/usr/share/doc/waymark-robot/", "/usr/share/man/man1/waymarkd.1.gz"),
     "waymark-tools": ("/usr/bin/waymark-cli", "/usr/share/waymark/worlds/",
@@ -58,7 +58,7 @@ ALLOWED = {
 NEEDS = {
     "waymark-studio": ("libqt6widgets6", "libqcustomplot2.1-qt6", "libopencv-core", "libdmtx0b",
                        "qt6-qpa-plugins"),
-    "waymark-robot": ("libqt6network6", "libopencv-core", "libdmtx0b", "adduser"),
+    "waymark-robot": ("libqt6network6", "libopencv-core", "libdmtx0b", "adduser", "libmosquitto1"),
     "waymark-tools": ("libqt6core6", "libopencv-core", "libdmtx0b"),
 }
 
@@ -107,7 +107,7 @@ def check_installed(root):
     bin_ = os.path.join(root, "usr/bin")
     share = os.path.join(root, "usr/share")
     # --version names the version and a commit.
-    for program in ("waymark-cli", "waymarkd", "waymark"):
+    for program in ("waymark-cli", "waymarkd", "waymark", "waymark-vda5050"):
         v = run([os.path.join(bin_, program), "--version"], env=env).stdout.strip()
         check(re.fullmatch(re.escape(program) + " " + re.escape(ARGS.version) + r" \(git \S+\)", v)
               is not None, f"{program} --version: {v!r}")

@@ -30,6 +30,9 @@ waymark_add_qt_test(tls_link_test tls_link_test.cpp TIMEOUT 300) # waits add up 
 add_dependencies(tls_link_test waymarkd)
 waymark_add_qt_test(console_markers_test console_markers_test.cpp TIMEOUT 900) # waits add up to ~810 s
 add_dependencies(console_markers_test waymarkd)
+# Several robots in one studio: the Robots dock over two simulated robots.
+waymark_add_qt_test(robots_dock_test robots_dock_test.cpp TIMEOUT 300)
+add_dependencies(robots_dock_test waymarkd)
 waymark_add_qt_test(code_sheet_test code_sheet_test.cpp)
 waymark_add_qt_test(marker_map_view_test marker_map_view_test.cpp)
 waymark_add_qt_test(read_back_test read_back_test.cpp TIMEOUT 240) # waits add up to ~100 s

@@ -25,6 +25,7 @@ def main():
     a = ap.parse_args()
     root = a.source_dir
     sources = sorted(glob.glob(os.path.join(root, "app", "studio", "*.cpp")) +
+                     glob.glob(os.path.join(root, "app", "link", "*.cpp")) +
                      glob.glob(os.path.join(root, "widgets", "*.cpp")))
     problems = []
     with tempfile.TemporaryDirectory() as tmp:

@@ -66,7 +66,7 @@ RobotLink::RobotLink(QObject* parent)
 
 void RobotLink::sayHello() {
     Hello hello;
-    hello.client = "waymark-studio " + QCoreApplication::applicationVersion().toStdString();
+    hello.client = (clientName_ + ' ' + QCoreApplication::applicationVersion()).toStdString();
     hello.role = role_;
     if (!token_.isEmpty())
         hello.token = token_.toStdString();

@@ -19,9 +19,9 @@ Q_DECLARE_METATYPE(waymark::protocol::LearnEvent)
 
 namespace waymark::studio {
 
-// The studio's client of the robot protocol (docs/protocol.md): one TCP connection, hello as
-// controller (or observer), numbered requests whose replies are matched by id, events turned
-// into signals.
+// The studio's (and the VDA 5050 bridge's) client of the robot protocol (docs/protocol.md): one TCP
+// connection, hello as controller (or observer), numbered requests whose replies are matched by id,
+// events turned into signals.
 class RobotLink : public QObject {
     Q_OBJECT
   public:
@@ -42,6 +42,8 @@ class RobotLink : public QObject {
     void connectToRobot(const QString& host, quint16 port, const QString& token = {},
                         protocol::Role role = protocol::Role::Controller, bool tls = false);
     void setTrustPrompt(TrustPrompt prompt) { trustPrompt_ = std::move(prompt); }
+    // The name hello gives the robot, for its logs (default "waymark-studio").
+    void setClientName(const QString& name) { clientName_ = name; }
     // The list of trusted robots (default protocol::defaultKnownRobotsPath()).
     void setKnownRobotsFile(const QString& path) { knownRobots_ = path; }
     QString knownRobotsFile() const { return knownRobots_; }
@@ -97,6 +99,7 @@ class RobotLink : public QObject {
     QString fingerprint_;
     QString knownRobots_;
     TrustPrompt trustPrompt_;
+    QString clientName_ = QStringLiteral("waymark-studio");
     int generation_ = 0;                         // counts connectToRobot calls
     QHash<QString, QString> trustedThisSession_; // address -> fingerprint a person accepted
 };
