@@ -61,22 +61,28 @@ def main():
     end = time.time() + 600
     while len(done) < len(robots) and time.time() < end:
         time.sleep(0.2)
-        for _, topic, m in observer.since(min(starts.values())):
+        for received, topic, m in observer.since(min(starts.values())):
             parts = topic.split("/")
             if parts[-1] == "state" and isinstance(m, dict) and m["orderId"].startswith("fleet-") \
                     and not m["nodeStates"] and not m["driving"] and parts[3] not in done:
-                done[parts[3]] = time.time() - starts[parts[3]]
+                done[parts[3]] = received - starts[parts[3]]
     window_end = time.time()
     per_robot = []
     for i in range(len(robots)):
         serial = f"sim{i + 1}"
-        st = [m for m in observer.since(starts[serial])
-              if m[1] == f"uagv/v2/Waymark/{serial}/state" and m[0] <= window_end]
+        mine = [m for m in observer.since(starts[serial]) if m[0] <= window_end]
+        st = [m for m in mine if m[1] == f"uagv/v2/Waymark/{serial}/state"]
+        vis = [m for m in mine if m[1] == f"uagv/v2/Waymark/{serial}/visualization"]
         span = window_end - starts[serial]
         gaps = [b2[0] - a[0] for a, b2 in zip(st, st[1:])]
-        per_robot.append({"robot": serial, "states": len(st), "states_per_s": round(len(st) / span, 2),
-                          "longest_state_gap_s": round(max(gaps), 2) if gaps else None,
-                          "order_completed_s": round(done[serial], 1) if serial in done else None})
+        during = [m for m in st if m[0] <= starts[serial] + done.get(serial, span)]
+        per_robot.append({
+            "robot": serial,
+            "order_completed_s": round(done[serial], 1) if serial in done else None,
+            "states_during_order": len(during),
+            "states": len(st), "window_s": round(span, 1),
+            "longest_state_gap_s": round(max(gaps), 2) if gaps else None,
+            "visualization_hz": round(len(vis) / span, 2)})
     report = {"robots": len(robots), "scenario": os.path.basename(args.scenario),
               "sim_speed": args.speed, "learning_all_s": round(learnt, 1),
               "orders_completed": len(done),

@@ -148,23 +148,41 @@ void UserMapScene::setActiveSegment(const std::optional<std::pair<QPointF, QPoin
     active_ = line;
 }
 
-void UserMapScene::setFleetPoses(const std::vector<std::pair<QString, Pose2>>& poses) {
-    clearLayer(fleet_);
-    for (const auto& [name, pose] : poses) {
+namespace {
+
+// Replaces `layer` (items of `scene`) with a marker and a name label per robot at `poses`.
+void drawFleet(QGraphicsScene& scene, std::vector<QGraphicsItem*>& layer,
+               const std::vector<std::pair<QString, Pose2>>& poses) {
+    for (QGraphicsItem* item : layer)
+        delete item;
+    layer.clear();
+    for (size_t i = 0; i < poses.size(); ++i) {
+        const auto& [name, pose] = poses[i];
+        // Robots standing together: their labels stack instead of overprinting.
+        int below = 0;
+        for (size_t j = 0; j < i; ++j)
+            below += (poses[j].second.t - pose.t).norm() < 1.0;
         auto* marker = new RobotPoseItem(false);
         marker->setPose(pose.x(), pose.y(), pose.theta);
         marker->setZValue(55);
-        addItem(marker);
+        scene.addItem(marker);
         // The label keeps its size on screen, beside the marker, upright in the y-up view.
         auto* label = new QGraphicsSimpleTextItem(name);
         label->setFlag(QGraphicsItem::ItemIgnoresTransformations, true);
         label->setPos(pose.x() + 0.4, pose.y() + 0.4);
+        label->setTransform(QTransform::fromTranslate(0, 14.0 * below));
         label->setBrush(QColor(20, 20, 20));
         label->setZValue(56);
-        addItem(label);
-        fleet_.push_back(marker);
-        fleet_.push_back(label);
+        scene.addItem(label);
+        layer.push_back(marker);
+        layer.push_back(label);
     }
+}
+
+} // namespace
+
+void UserMapScene::setFleetPoses(const std::vector<std::pair<QString, Pose2>>& poses) {
+    drawFleet(*this, fleet_, poses);
 }
 
 void UserMapScene::setRobotPose(const std::optional<Pose2>& pose) {
@@ -357,6 +375,10 @@ void RobotMapScene::setLocalViewRecords(const std::vector<QPointF>& records,
         addItem(ring);
         localAnchor_ = ring;
     }
+}
+
+void RobotMapScene::setFleetPoses(const std::vector<std::pair<QString, Pose2>>& poses) {
+    drawFleet(*this, fleet_, poses);
 }
 
 void RobotMapScene::setRobotPose(const std::optional<Pose2>& estimate,

@@ -82,6 +82,9 @@ class RobotMapScene : public QGraphicsScene {
     // The warning overlays drawn for the current mission (one per flagged segment).
     size_t healthWarningItems() const { return warnings_; }
     void setRobotPose(const std::optional<Pose2>& estimate, const std::optional<Pose2>& truth);
+    // The other robots holding this map (the Robots dock), at robot-map poses, each labelled.
+    void setFleetPoses(const std::vector<std::pair<QString, Pose2>>& poses);
+    const std::vector<QGraphicsItem*>& fleetItems() const { return fleet_; }
     LightsLayerItem* lights() const { return lights_; }
     // Outlines, in the robot map, the records the local view shows (`records`) and rings its
     // anchor record: where the local view's window falls in the distorted map. Empty: none.
@@ -105,6 +108,7 @@ class RobotMapScene : public QGraphicsScene {
     RobotPoseItem* ghost_ = nullptr;
     QGraphicsItem* localOutline_ = nullptr;
     QGraphicsItem* localAnchor_ = nullptr;
+    std::vector<QGraphicsItem*> fleet_;
 };
 
 // Returns the trajectory rows as points.

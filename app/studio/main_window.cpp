@@ -215,10 +215,13 @@ void MainWindow::buildDocks() {
     robotsDock_ = dock(tr("Robots"), QStringLiteral("robotsDock"), robots_);
     connect(robots_, &RobotsDock::driveRequested, console_, &RobotConsole::connectTo);
     connect(robots_, &RobotsDock::posesChanged, this, [this](const std::vector<FleetPose>& poses) {
-        std::vector<std::pair<QString, Pose2>> onMap;
-        for (const auto& p : poses)
-            onMap.emplace_back(p.name, p.pose);
-        userScene_->setFleetPoses(onMap);
+        std::vector<std::pair<QString, Pose2>> onUser, onRobot;
+        for (const auto& p : poses) {
+            onUser.emplace_back(p.name, p.user_map);
+            onRobot.emplace_back(p.name, p.robot_map);
+        }
+        userScene_->setFleetPoses(onUser);
+        robotDock_->scene()->setFleetPoses(onRobot);
     });
 
     plot_ = new widgets::TelemetryPlot;

@@ -243,8 +243,9 @@ void RobotsDock::emitPoses() {
             w->telemetry->state == RobotState::Learning)
             continue;
         const auto& p = w->telemetry->pose;
-        if (const auto onUser = doc_->robotPoseOnUserMap(Pose2(p.x, p.y, p.theta)))
-            poses.push_back({QString::fromStdString(w->robot.name), *onUser});
+        const Pose2 estimate(p.x, p.y, p.theta);
+        if (const auto onUser = doc_->robotPoseOnUserMap(estimate))
+            poses.push_back({QString::fromStdString(w->robot.name), estimate, *onUser});
     }
     emit posesChanged(poses);
 }

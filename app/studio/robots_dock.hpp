@@ -20,10 +20,12 @@ namespace waymark::studio {
 class ProjectDocument;
 class RobotLink;
 
-// A watched robot's place on the user map, for the map views.
+// A watched robot's place, for the map views: its estimate in the robot map it shares with the
+// project, and where that falls on the user map.
 struct FleetPose {
     QString name;
-    Pose2 pose;
+    Pose2 robot_map; // the robot's own estimate (telemetry)
+    Pose2 user_map;
 };
 
 // The Robots dock: the project's robots (an undoable list, saved with the project), each
@@ -45,7 +47,7 @@ class RobotsDock : public QWidget {
   signals:
     // The operator picked the robot to drive: the console connects to it as the controller.
     void driveRequested(const QString& host, quint16 port, bool tls);
-    // Where the watched robots stand on the user map (those that hold its map).
+    // Where the watched robots stand (those that hold the project's map).
     void posesChanged(const std::vector<waymark::studio::FleetPose>& poses);
 
   private:

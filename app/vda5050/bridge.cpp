@@ -335,6 +335,7 @@ void Bridge::onRobotDisconnected(const QString& reason) {
 
 void Bridge::onTelemetry(const p::TelemetryEvent& e) {
     const bool first = !robotPose_;
+    const bool wasLocalized = view_.pose_on_user_map.has_value();
     robotPose_ = Pose2(e.pose.x, e.pose.y, e.pose.theta);
     view_.pose_on_user_map = graph_ && e.state != p::RobotState::Learning
                                  ? robotPoseOnUserMap(*graph_, *robotPose_)
@@ -342,7 +343,9 @@ void Bridge::onTelemetry(const p::TelemetryEvent& e) {
     view_.vx = e.velocity.v;
     view_.omega = e.velocity.w;
     const bool driving = e.state == p::RobotState::Navigating;
-    const bool changed = driving != view_.driving;
+    // positionInitialized changing is a change a fleet manager waits for (it may send orders).
+    const bool changed =
+        driving != view_.driving || wasLocalized != view_.pose_on_user_map.has_value();
     view_.driving = driving;
     view_.paused = paused_ || e.state == p::RobotState::Paused;
     if (changed)

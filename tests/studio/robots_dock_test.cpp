@@ -7,6 +7,7 @@
 #include "project_document.hpp"
 #include "robot_console.hpp"
 #include "robot_link.hpp"
+#include "robot_map_dock.hpp"
 #include "robots_dock.hpp"
 #include "sim_daemon.hpp"
 #include "test_support.hpp"
@@ -130,6 +131,8 @@ void RobotsDockTest::twoRobotsWatchedAndTheSelectedOneDriven() {
         dynamic_cast<QGraphicsSimpleTextItem*>(window.userMapScene()->fleetItems()[1]);
     QVERIFY(label);
     QCOMPARE(label->text(), QStringLiteral("alpha"));
+    // And on the robot map, at the robot's own estimate.
+    QCOMPARE(window.robotMapDock()->scene()->fleetItems().size(), size_t(2));
 
     // The list is an edit: undone and redone, saved and reopened.
     doc.undoStack()->undo();
@@ -172,6 +175,7 @@ void RobotsDockTest::twoRobotsWatchedAndTheSelectedOneDriven() {
     QCOMPARE(dock.table()->rowCount(), 1);
     QCOMPARE(cell(dock, 0, RobotsDock::Name), QStringLiteral("beta"));
     QTRY_COMPARE_WITH_TIMEOUT(window.userMapScene()->fleetItems().size(), size_t(0), 10000);
+    QCOMPARE(window.robotMapDock()->scene()->fleetItems().size(), size_t(0));
 }
 
 QTEST_MAIN(RobotsDockTest)

@@ -44,15 +44,17 @@ def load_schemas(folder):
 
 
 class Fleet:
-    def __init__(self, args):
+    def __init__(self, args, via_proxy=False):
         self.args = args
         self.work = tempfile.mkdtemp(prefix="waymark-vda-")
         self.schemas = load_schemas(args.schemas)
         self.broker = fh.Broker(args.mosquitto, self.work)
         self.robot = fh.Robot(args.daemon, args.cli, args.scenario, self.work, "r1")
         self.observer = fh.Observer(self.broker.port)
+        self.proxy = fh.Proxy(self.robot.port) if via_proxy else None
         self.bridge = fh.Bridge(args.bridge, self.broker, self.robot, SERIAL,
-                                ["--state-interval", "2", "--visualization-hz", "2"])
+                                ["--state-interval", "2", "--visualization-hz", "2"],
+                                robot_port=self.proxy.port if self.proxy else None)
         self.map_id = self.robot.user["robot_map_id"]
         self.header_id = 0
         self.sent = 0.0  # when the test last published an order or instant actions
@@ -206,6 +208,28 @@ def case_cancel_stops(fleet):
     print(f"cancelOrder stopped the robot after node {s['lastNodeId']}")
 
 
+def case_pause_and_resume(fleet):
+    pts = fleet.route(4)
+    fleet.send_order(pts, 4, "o-pause")
+    fleet.state(lambda s: s["orderId"] == "o-pause" and s["driving"], 60, "driving",
+                after=fleet.sent)
+    fleet.send_actions(("startPause", "p1"))
+    s = fleet.state(lambda s: s["paused"] and not s["driving"], 30, "paused and standing",
+                    after=fleet.sent)
+    check(any(a["actionId"] == "p1" and a["actionStatus"] == "FINISHED" for a in s["actionStates"]),
+          f"startPause: {s['actionStates']}")
+    check(s["nodeStates"], "the order ended while paused")
+    time.sleep(2.0)
+    s = fleet.state(lambda s: True, 5, "a state")
+    check(s["paused"] and not s["driving"] and s["lastNodeId"] != "n3", "the robot drove on paused")
+    held = s["lastNodeId"]
+    fleet.send_actions(("stopPause", "p2"))
+    s = fleet.state(done_with("o-pause", "n3"), 300, "the order completed after stopPause",
+                    after=fleet.sent)
+    check(not s["paused"], "still paused")
+    print(f"paused after node {held}, resumed and completed")
+
+
 def case_unreachable_node_rejected(fleet):
     pts = fleet.route(3)
     far = (pts[-1][0] + 500.0, pts[-1][1] + 500.0)
@@ -285,6 +309,27 @@ def case_broker_restart_mid_order(fleet):
     print(f"broker killed for 3 s mid-order; the order completed, {len(states)} states since")
 
 
+def case_robot_link_lost_mid_order(fleet):
+    """The bridge's link to the robot is cut while it drives (the robot stops: its controller
+    went); the bridge reconnects and drives the rest of the order from where the robot stands."""
+    pts = fleet.route(4)
+    fleet.send_order(pts, 4, "o-link")
+    fleet.state(lambda s: s["orderId"] == "o-link" and s["driving"], 60, "driving",
+                after=fleet.sent)
+    t1 = time.time()
+    fleet.proxy.cut()
+    s = fleet.state(lambda s: s["operatingMode"] == "SERVICE", 20, "the robot reported lost",
+                    after=t1)
+    check(s["nodeStates"], "the order was dropped with the robot link")
+    s = fleet.state(done_with("o-link", "n3"), 300, "the order completed after the link came back",
+                    after=t1)
+    check(dist((s["agvPosition"]["x"], s["agvPosition"]["y"]), pts[-1]) < 0.6, "not at n3")
+    check(s["operatingMode"] == "AUTOMATIC", s["operatingMode"])
+    check(not any(e["errorType"] == "driveError" for e in s["errors"]),
+          f"errors: {s['errors']}")
+    print("robot link cut mid-order; the bridge reconnected and the order completed")
+
+
 def case_shutdown_offline(fleet):
     t0 = time.time()
     fleet.bridge.child.stop()
@@ -311,7 +356,7 @@ def main():
         ap.add_argument("--" + a, required=True)
     ap.add_argument("case", choices=sorted(CASES))
     args = ap.parse_args()
-    fleet = Fleet(args)
+    fleet = Fleet(args, via_proxy=args.case == "robot_link_lost_mid_order")
     ok = False
     try:
         CASES[args.case](fleet)

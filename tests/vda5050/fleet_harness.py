@@ -103,12 +103,68 @@ class Robot:
             self.robot = json.load(f)
 
 
+class Proxy:
+    """A TCP relay on loopback whose connections can be cut on purpose: a robot link lost
+    (a Wi-Fi drop) without the robot or the bridge noticing anything but the socket."""
+
+    def __init__(self, target_port):
+        self.target = target_port
+        self.server = socket.socket()
+        self.server.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        self.server.bind(("127.0.0.1", 0))
+        self.server.listen(8)
+        self.port = self.server.getsockname()[1]
+        self.pairs = []
+        self.lock = threading.Lock()
+        threading.Thread(target=self._accept, daemon=True).start()
+
+    def _accept(self):
+        while True:
+            try:
+                a, _ = self.server.accept()
+            except OSError:
+                return
+            b = socket.create_connection(("127.0.0.1", self.target))
+            with self.lock:
+                self.pairs.append((a, b))
+            for src, dst in ((a, b), (b, a)):
+                threading.Thread(target=self._pump, args=(src, dst), daemon=True).start()
+
+    @staticmethod
+    def _pump(src, dst):
+        try:
+            while True:
+                data = src.recv(65536)
+                if not data:
+                    break
+                dst.sendall(data)
+        except OSError:
+            pass
+        for s in (src, dst):
+            try:
+                s.shutdown(socket.SHUT_RDWR)
+            except OSError:
+                pass
+
+    def cut(self):
+        """Closes every relayed connection (new ones are relayed again)."""
+        with self.lock:
+            pairs, self.pairs = self.pairs, []
+        for a, b in pairs:
+            for s in (a, b):
+                try:
+                    s.shutdown(socket.SHUT_RDWR)
+                    s.close()
+                except OSError:
+                    pass
+
+
 class Bridge:
-    def __init__(self, bridge, broker, robot, serial, extra=()):
+    def __init__(self, bridge, broker, robot, serial, extra=(), robot_port=None):
         self.serial = serial
         self.argv = [bridge, "--broker", f"mqtt://127.0.0.1:{broker.port}", "--robot",
-                     f"127.0.0.1:{robot.port}", "--user-map", robot.user_map, "--serial", serial,
-                     *extra]
+                     f"127.0.0.1:{robot_port or robot.port}", "--user-map", robot.user_map,
+                     "--serial", serial, *extra]
         self.child = Child(self.argv, os.path.join(robot.work, f"bridge-{serial}.log"))
 
 
