@@ -9,7 +9,8 @@ set(WAYMARK_VDA5050_SCHEMAS "${PROJECT_SOURCE_DIR}/tests/data/vda5050-2.0" CACHE
     "The VDA 5050 2.0.0 JSON schemas")
 set(WAYMARK_VDA5050_CASES
   order_drives_to_last_node order_update_extends cancel_stops pause_and_resume unreachable_node_rejected
-  instant_requests broker_restart_mid_order robot_link_lost_mid_order shutdown_offline last_will)
+  instant_requests broker_restart_mid_order robot_link_lost_mid_order tls_and_credentials
+  shutdown_offline last_will)
 foreach(case IN LISTS WAYMARK_VDA5050_CASES)
   add_test(NAME vda5050.${case}
     COMMAND ${WAYMARK_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bridge_test.py

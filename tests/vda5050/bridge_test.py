@@ -44,13 +44,13 @@ def load_schemas(folder):
 
 
 class Fleet:
-    def __init__(self, args, via_proxy=False):
+    def __init__(self, args, via_proxy=False, secure=False):
         self.args = args
         self.work = tempfile.mkdtemp(prefix="waymark-vda-")
         self.schemas = load_schemas(args.schemas)
-        self.broker = fh.Broker(args.mosquitto, self.work)
+        self.broker = fh.Broker(args.mosquitto, self.work, secure=secure)
         self.robot = fh.Robot(args.daemon, args.cli, args.scenario, self.work, "r1")
-        self.observer = fh.Observer(self.broker.port)
+        self.observer = fh.Observer(self.broker.port, broker=self.broker)
         self.proxy = fh.Proxy(self.robot.port) if via_proxy else None
         self.bridge = fh.Bridge(args.bridge, self.broker, self.robot, SERIAL,
                                 ["--state-interval", "2", "--visualization-hz", "2"],
@@ -330,6 +330,25 @@ def case_robot_link_lost_mid_order(fleet):
     print("robot link cut mid-order; the bridge reconnected and the order completed")
 
 
+def case_tls_and_credentials(fleet):
+    """A broker that speaks only TLS and refuses anonymous clients: the bridge connects with
+    --mqtt-ca and its user and password file, and orders are driven as before."""
+    case_order_drives_to_last_node(fleet)
+    # Without the password the broker refuses the bridge: no ONLINE from a second vehicle.
+    t0 = time.time()
+    other = fh.Child([fleet.args.bridge, "--broker", f"mqtts://127.0.0.1:{fleet.broker.port}",
+                      "--mqtt-ca", fleet.broker.ca, "--robot", f"127.0.0.1:{fleet.robot.port}",
+                      "--user-map", fleet.robot.user_map, "--serial", "intruder"],
+                     os.path.join(fleet.work, "intruder.log"))
+    time.sleep(4)
+    other.stop()
+    heard = [m for m in fleet.observer.since(t0) if "/intruder/" in m[1]]
+    check(not heard, f"an anonymous client published: {heard[:1]}")
+    check("not authorised" in other.text().lower() or "refused" in other.text().lower(),
+          f"the refused bridge says: {other.text()[-300:]}")
+    print("TLS with credentials: driven; an anonymous bridge refused")
+
+
 def case_shutdown_offline(fleet):
     t0 = time.time()
     fleet.bridge.child.stop()
@@ -356,7 +375,8 @@ def main():
         ap.add_argument("--" + a, required=True)
     ap.add_argument("case", choices=sorted(CASES))
     args = ap.parse_args()
-    fleet = Fleet(args, via_proxy=args.case == "robot_link_lost_mid_order")
+    fleet = Fleet(args, via_proxy=args.case == "robot_link_lost_mid_order",
+                  secure=args.case == "tls_and_credentials")
     ok = False
     try:
         CASES[args.case](fleet)

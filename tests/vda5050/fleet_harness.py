@@ -4,6 +4,7 @@ process (Linux parent-death signal). Shared by the bridge tests and `tools/fleet
 import ctypes
 import json
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -60,12 +61,36 @@ class Child:
 
 
 class Broker:
-    def __init__(self, mosquitto, work, port=None):
+    """mosquitto on a loopback port; with `secure`, TLS (a certificate made for 127.0.0.1, its
+    own authority: `self.ca`) and one user (`self.user`, `self.password`), anonymous refused."""
+
+    def __init__(self, mosquitto, work, port=None, secure=False):
         self.mosquitto, self.work = mosquitto, work
         self.port = port or free_port()
         self.conf = os.path.join(work, "mosquitto.conf")
+        lines = [f"listener {self.port} 127.0.0.1", "persistence false"]
+        self.ca = self.user = self.password = None
+        if secure:
+            key, self.ca = os.path.join(work, "broker.key"), os.path.join(work, "broker.crt")
+            subprocess.run(["openssl", "req", "-x509", "-newkey", "ec", "-pkeyopt",
+                            "ec_paramgen_curve:prime256v1", "-nodes", "-keyout", key, "-out",
+                            self.ca, "-days", "2", "-subj", "/CN=127.0.0.1", "-addext",
+                            "subjectAltName=IP:127.0.0.1"], check=True, capture_output=True)
+            self.user, self.password = "fleet", "s3cret-word"
+            pw = os.path.join(work, "passwords")
+            passwd = shutil.which("mosquitto_passwd") or "/usr/bin/mosquitto_passwd"
+            subprocess.run([passwd, "-b", "-c", pw, self.user, self.password], check=True,
+                           capture_output=True)
+            lines += [f"certfile {self.ca}", f"keyfile {key}", "allow_anonymous false",
+                      f"password_file {pw}"]
+            # Started as root, mosquitto reads its files as the user "mosquitto".
+            os.chmod(work, 0o755)
+            for f in (key, self.ca, pw):
+                os.chmod(f, 0o644)
+        else:
+            lines.append("allow_anonymous true")
         with open(self.conf, "w") as f:
-            f.write(f"listener {self.port} 127.0.0.1\nallow_anonymous true\npersistence false\n")
+            f.write("\n".join(lines) + "\n")
         self.child = None
         self.start()
 
@@ -162,20 +187,30 @@ class Proxy:
 class Bridge:
     def __init__(self, bridge, broker, robot, serial, extra=(), robot_port=None):
         self.serial = serial
-        self.argv = [bridge, "--broker", f"mqtt://127.0.0.1:{broker.port}", "--robot",
+        scheme = "mqtts" if broker.ca else "mqtt"
+        self.argv = [bridge, "--broker", f"{scheme}://127.0.0.1:{broker.port}", "--robot",
                      f"127.0.0.1:{robot_port or robot.port}", "--user-map", robot.user_map,
                      "--serial", serial, *extra]
+        if broker.ca:
+            secret = os.path.join(robot.work, "mqtt-password")
+            with open(secret, "w") as f:
+                f.write(broker.password + "\n")
+            self.argv += ["--mqtt-ca", broker.ca, "--mqtt-user", broker.user,
+                          "--mqtt-password-file", secret]
         self.child = Child(self.argv, os.path.join(robot.work, f"bridge-{serial}.log"))
 
 
 class Observer:
     """An MQTT client that records every message of the vehicles' topics (reconnecting)."""
 
-    def __init__(self, port, topic="uagv/v2/#"):
+    def __init__(self, port, topic="uagv/v2/#", broker=None):
         self.messages = []  # (receive time, topic, parsed JSON or the raw bytes)
         self.lock = threading.Condition()
         self.client = mqtt.Client(client_id=f"observer-{os.getpid()}-{time.time()}",
                                   clean_session=True)
+        if broker is not None and broker.ca:
+            self.client.tls_set(ca_certs=broker.ca)
+            self.client.username_pw_set(broker.user, broker.password)
         self.client.on_connect = lambda c, u, f, rc: c.subscribe(topic, qos=1)
         self.client.on_message = self._on_message
         self.client.reconnect_delay_set(1, 2)
