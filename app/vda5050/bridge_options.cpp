@@ -89,7 +89,10 @@ std::optional<BridgeOptions> parseBridgeOptions(const QStringList& arguments, QS
         return std::nullopt;
     }
     if (parser.isSet(QStringLiteral("help"))) {
-        output = parser.helpText();
+        output = parser.helpText() +
+                 "\nExit status: 0 stopped by SIGTERM or SIGINT (OFFLINE published), 1 the MQTT "
+                 "client cannot start, 2 bad usage or an unreadable user map, token or password "
+                 "file.\n";
         return std::nullopt;
     }
     if (parser.isSet(version)) {

@@ -49,7 +49,8 @@ ALLOWED = {
                        "/usr/share/man/man1/waymark.1.gz"),
     "waymark-robot": ("/usr/bin/waymarkd", "/usr/bin/waymark-vda5050", "/etc/waymark/waymarkd.conf",
                       "/lib/systemd/system/waymarkd.service", "/usr/share/waymark/robot/",
-                      "/usr/share/doc/waymark-robot/", "/usr/share/man/man1/waymarkd.1.gz"),
+                      "/usr/share/doc/waymark-robot/", "/usr/share/man/man1/waymarkd.1.gz",
+                      "/usr/share/man/man1/waymark-vda5050.1.gz"),
     "waymark-tools": ("/usr/bin/waymark-cli", "/usr/share/waymark/worlds/",
                       "/usr/share/waymark/scenarios/", "/usr/share/doc/waymark-tools/",
                       "/usr/share/man/man1/waymark-cli.1.gz"),
@@ -142,7 +143,7 @@ def check_installed(root):
         check(os.path.exists(os.path.join(share, f"icons/hicolor/{size}x{size}/apps/io.waymark.Studio.png")),
               f"icon {size}")
     # Man pages: one per program, each subcommand of waymark-cli in it.
-    for page in ("waymark", "waymarkd", "waymark-cli"):
+    for page in ("waymark", "waymarkd", "waymark-cli", "waymark-vda5050"):
         text = gzip.open(os.path.join(share, f"man/man1/{page}.1.gz")).read().decode("utf-8")
         check(text.startswith(f'.TH "{page.upper()}" 1'), f"{page}.1 header")
         check(".SH EXIT STATUS" in text, f"{page}.1 has no exit status")

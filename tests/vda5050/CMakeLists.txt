@@ -32,3 +32,9 @@ foreach(sample dark-stretch ladder nested outback teering tsukuba)
       order_drives_to_last_node)
   set_tests_properties(vda5050.order_cycle.${sample} PROPERTIES LABELS fleet TIMEOUT 900)
 endforeach()
+
+# The command line (Qt-only, no broker).
+add_executable(bridge_options_test bridge_options_test.cpp)
+target_link_libraries(bridge_options_test PRIVATE waymark_vda5050_lib GTest::gtest_main waymark_warnings)
+target_compile_definitions(bridge_options_test PRIVATE WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(bridge_options_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 60)
