@@ -10,6 +10,7 @@ printed as JSON: state messages per second per robot, order completion times.
 look at); the broker's port is printed first.
 """
 import argparse
+import concurrent.futures
 import json
 import os
 import statistics
@@ -40,8 +41,10 @@ def main():
     broker = fh.Broker(args.mosquitto, work)
     print(json.dumps({"broker": f"mqtt://127.0.0.1:{broker.port}", "work": work}), flush=True)
     t0 = time.time()
-    robots = [fh.Robot(daemon, cli, args.scenario, work, f"r{i + 1}", args.speed)
-              for i in range(args.robots)]
+    # The robots learn their maps at once (each is its own process).
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.robots) as pool:
+        robots = list(pool.map(lambda i: fh.Robot(daemon, cli, args.scenario, work, f"r{i + 1}",
+                                                  args.speed), range(args.robots)))
     learnt = time.time() - t0
     observer = fh.Observer(broker.port)
     bridges = [fh.Bridge(bridge, broker, r, f"sim{i + 1}") for i, r in enumerate(robots)]

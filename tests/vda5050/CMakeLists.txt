@@ -38,3 +38,10 @@ add_executable(bridge_options_test bridge_options_test.cpp)
 target_link_libraries(bridge_options_test PRIVATE waymark_vda5050_lib GTest::gtest_main waymark_warnings)
 target_compile_definitions(bridge_options_test PRIVATE WAYMARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(bridge_options_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 60)
+
+# The fleet simulation script (tools/fleet_sim.py) end to end with two robots: both orders
+# complete (its exit status).
+add_test(NAME vda5050.fleet_sim_two_robots
+  COMMAND ${WAYMARK_DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/fleet_sim.py --robots 2
+    --build ${CMAKE_BINARY_DIR} --mosquitto ${MOSQUITTO_EXECUTABLE})
+set_tests_properties(vda5050.fleet_sim_two_robots PROPERTIES LABELS fleet TIMEOUT 900)
