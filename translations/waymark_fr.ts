@@ -50,12 +50,12 @@
         <translation>Projets Waymark (*.waymark);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="245"/>
+        <location filename="../widgets/map_scenes.cpp" line="263"/>
         <source>%1 m without a mapped light (limit %2 m)</source>
         <translation>%1 m sans lampe cartographiée (limite %2 m)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="348"/>
+        <location filename="../widgets/map_scenes.cpp" line="366"/>
         <source>The local view&apos;s window in the robot map</source>
         <translation>La fenêtre de la vue locale dans la carte du robot</translation>
     </message>
@@ -557,245 +557,245 @@
         <translation>Robots</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="225"/>
+        <location filename="../app/studio/main_window.cpp" line="228"/>
         <source>Telemetry</source>
         <translation>Télémétrie</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="229"/>
+        <location filename="../app/studio/main_window.cpp" line="232"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="287"/>
+        <location filename="../app/studio/main_window.cpp" line="290"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="288"/>
+        <location filename="../app/studio/main_window.cpp" line="291"/>
         <source>&amp;New</source>
         <translation>&amp;Nouveau</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="293"/>
+        <location filename="../app/studio/main_window.cpp" line="296"/>
         <source>&amp;Open…</source>
         <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="297"/>
+        <location filename="../app/studio/main_window.cpp" line="300"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="303"/>
+        <location filename="../app/studio/main_window.cpp" line="306"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="311"/>
+        <location filename="../app/studio/main_window.cpp" line="314"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="313"/>
+        <location filename="../app/studio/main_window.cpp" line="316"/>
         <source>Save &amp;As…</source>
         <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="315"/>
+        <location filename="../app/studio/main_window.cpp" line="318"/>
         <source>&amp;Export</source>
         <translation>E&amp;xporter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="317"/>
+        <location filename="../app/studio/main_window.cpp" line="320"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="320"/>
+        <location filename="../app/studio/main_window.cpp" line="323"/>
         <source>Export GeoJSON</source>
         <translation>Exporter en GeoJSON</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="321"/>
+        <location filename="../app/studio/main_window.cpp" line="324"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="331"/>
+        <location filename="../app/studio/main_window.cpp" line="334"/>
         <source>&amp;Print codes…</source>
         <translation>&amp;Imprimer des codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="333"/>
+        <location filename="../app/studio/main_window.cpp" line="336"/>
         <source>Plan code p&amp;lacement…</source>
         <translation>P&amp;lacer les codes…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="336"/>
+        <location filename="../app/studio/main_window.cpp" line="339"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="339"/>
+        <location filename="../app/studio/main_window.cpp" line="342"/>
         <source>&amp;Edit</source>
         <translation>É&amp;dition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="340"/>
+        <location filename="../app/studio/main_window.cpp" line="343"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="342"/>
+        <location filename="../app/studio/main_window.cpp" line="345"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="347"/>
+        <location filename="../app/studio/main_window.cpp" line="350"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="348"/>
+        <location filename="../app/studio/main_window.cpp" line="351"/>
         <source>&amp;Fit maps</source>
         <translation>&amp;Ajuster les cartes</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="349"/>
+        <location filename="../app/studio/main_window.cpp" line="352"/>
         <source>&amp;Reset layout</source>
         <translation>&amp;Réinitialiser la disposition</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="365"/>
+        <location filename="../app/studio/main_window.cpp" line="368"/>
         <source>&amp;Robot</source>
         <translation>&amp;Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="366"/>
+        <location filename="../app/studio/main_window.cpp" line="369"/>
         <source>E-STOP</source>
         <translation>ARRÊT D’URGENCE</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="368"/>
+        <location filename="../app/studio/main_window.cpp" line="371"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>Arrêt d’urgence : le robot s’arrête immédiatement (Échap)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="371"/>
+        <location filename="../app/studio/main_window.cpp" line="374"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>Arrêt d’urgence : aucun robot connecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="373"/>
+        <location filename="../app/studio/main_window.cpp" line="376"/>
         <source>E-STOP sent</source>
         <translation>Arrêt d’urgence envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="377"/>
+        <location filename="../app/studio/main_window.cpp" line="380"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="378"/>
+        <location filename="../app/studio/main_window.cpp" line="381"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>&amp;Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="379"/>
+        <location filename="../app/studio/main_window.cpp" line="382"/>
         <source>Keyboard shortcuts</source>
         <translation>Raccourcis clavier</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="384"/>
+        <location filename="../app/studio/main_window.cpp" line="387"/>
         <source>&amp;About Waymark</source>
         <translation>À &amp;propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="385"/>
+        <location filename="../app/studio/main_window.cpp" line="388"/>
         <source>About Waymark</source>
         <translation>À propos de Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="387"/>
+        <location filename="../app/studio/main_window.cpp" line="390"/>
         <source>Main</source>
         <translation>Principale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="414"/>
+        <location filename="../app/studio/main_window.cpp" line="417"/>
         <source>Opened %1</source>
         <translation>%1 ouvert</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="426"/>
+        <location filename="../app/studio/main_window.cpp" line="429"/>
         <source>Exported %1</source>
         <translation>%1 exporté</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="437"/>
+        <location filename="../app/studio/main_window.cpp" line="440"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="449"/>
+        <location filename="../app/studio/main_window.cpp" line="452"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="461"/>
+        <location filename="../app/studio/main_window.cpp" line="464"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="461"/>
+        <location filename="../app/studio/main_window.cpp" line="464"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Le projet a des modifications non enregistrées. Les enregistrer ?</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="485"/>
+        <location filename="../app/studio/main_window.cpp" line="488"/>
         <source>untitled</source>
         <translation>sans titre</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="486"/>
+        <location filename="../app/studio/main_window.cpp" line="489"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="526"/>
+        <location filename="../app/studio/main_window.cpp" line="529"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>Mission : %1 segments, %2 sauts, %3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="552"/>
-        <location filename="../app/studio/main_window.cpp" line="576"/>
+        <location filename="../app/studio/main_window.cpp" line="555"/>
+        <location filename="../app/studio/main_window.cpp" line="579"/>
         <source>Demo: %1</source>
         <translation>Démo : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="558"/>
+        <location filename="../app/studio/main_window.cpp" line="561"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>Démo : carte apprise (%1 enregistrements de lampes, %2 lampes après fermeture des boucles). Cliquez dans la vue locale pour ajouter des points de passage.</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="570"/>
+        <location filename="../app/studio/main_window.cpp" line="573"/>
         <source>Demo: explored, %1 junctions. Click a branch in the topological map to send the robot there.</source>
         <translation>Démo : exploration terminée, %1 intersections. Cliquez sur une branche de la carte topologique pour y envoyer le robot.</translation>
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="153"/>
         <location filename="../app/studio/main_window.cpp" line="159"/>
-        <location filename="../app/studio/main_window.cpp" line="565"/>
+        <location filename="../app/studio/main_window.cpp" line="568"/>
         <source>from the robot</source>
         <translation>reçue du robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="355"/>
+        <location filename="../app/studio/main_window.cpp" line="358"/>
         <source>Follow the &amp;robot in the local view</source>
         <translation>Suivre le &amp;robot dans la vue locale</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="360"/>
+        <location filename="../app/studio/main_window.cpp" line="363"/>
         <source>While a mission runs, the local view moves along before the robot leaves it</source>
         <translation>Pendant une mission, la vue locale se déplace avant que le robot n’en sorte</translation>
     </message>
@@ -1264,67 +1264,67 @@
         <translation>Carte du robot reçue.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="292"/>
+        <location filename="../app/studio/robot_console.cpp" line="294"/>
         <source>Uploading…</source>
         <translation>Envoi…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="299"/>
+        <location filename="../app/studio/robot_console.cpp" line="301"/>
         <source>Upload refused: %1</source>
         <translation>Envoi refusé : %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="316"/>
+        <location filename="../app/studio/robot_console.cpp" line="318"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>Mission %1 envoyée ; relecture…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="328"/>
+        <location filename="../app/studio/robot_console.cpp" line="330"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>l’empreinte relue n’est pas celle du texte relu</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="330"/>
+        <location filename="../app/studio/robot_console.cpp" line="332"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>le robot a enregistré une autre mission que celle envoyée</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="336"/>
+        <location filename="../app/studio/robot_console.cpp" line="338"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>Mission %1 NON vérifiée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="342"/>
+        <location filename="../app/studio/robot_console.cpp" line="344"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ Mission %1 vérifiée : le robot détient ce qui a été envoyé</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="347"/>
+        <location filename="../app/studio/robot_console.cpp" line="349"/>
         <source>Mission %1 verified but not started: %2</source>
         <translation>Mission %1 vérifiée mais non démarrée : %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="350"/>
+        <location filename="../app/studio/robot_console.cpp" line="352"/>
         <source>Mission %1 verified and started.</source>
         <translation>Mission %1 vérifiée et démarrée.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="353"/>
+        <location filename="../app/studio/robot_console.cpp" line="355"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>Mission %1 envoyée et vérifiée ; appuyez sur Démarrer.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="442"/>
+        <location filename="../app/studio/robot_console.cpp" line="444"/>
         <source>Unknown robot</source>
         <translation>Robot inconnu</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="443"/>
+        <location filename="../app/studio/robot_console.cpp" line="445"/>
         <source>The robot %1 is not in your list of known robots.</source>
         <translation>Le robot %1 n&apos;est pas dans votre liste de robots connus.</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="447"/>
+        <location filename="../app/studio/robot_console.cpp" line="449"/>
         <source>Its certificate&apos;s SHA-256 fingerprint is
 %1
 
@@ -1560,83 +1560,93 @@ Comparez-la avec celle qu&apos;affiche le robot (waymarkd la journalise au déma
         <translation>hôte:port, par ex. 127.0.0.1:7600</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="33"/>
+        <location filename="../app/studio/robots_dock.cpp" line="36"/>
+        <source>token (not saved)</source>
+        <translation>jeton (non enregistré)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="37"/>
+        <source>The robot&apos;s token, when it requires one: kept until the studio closes, never written to the project</source>
+        <translation>Le jeton du robot, s’il en exige un : gardé jusqu’à la fermeture du studio, jamais écrit dans le projet</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="39"/>
         <source>Add</source>
         <translation>Ajouter</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="35"/>
+        <location filename="../app/studio/robots_dock.cpp" line="41"/>
         <source>Remove</source>
         <translation>Retirer</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="37"/>
+        <location filename="../app/studio/robots_dock.cpp" line="43"/>
         <source>Drive this robot</source>
         <translation>Piloter ce robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="39"/>
+        <location filename="../app/studio/robots_dock.cpp" line="45"/>
         <source>Connect the robot console to the selected robot as its controller: missions go to it</source>
         <translation>Connecter la console du robot au robot choisi comme contrôleur : les missions lui sont envoyées</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>Address</source>
         <translation>Adresse</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>Link</source>
         <translation>Liaison</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>State</source>
         <translation>État</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>Position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="126"/>
+        <location filename="../app/studio/robots_dock.cpp" line="135"/>
         <source>Give a name and HOST:PORT</source>
         <translation>Donnez un nom et HÔTE:PORT</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="131"/>
+        <location filename="../app/studio/robots_dock.cpp" line="140"/>
         <source>A robot of this name is listed already</source>
         <translation>Un robot de ce nom est déjà dans la liste</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="161"/>
+        <location filename="../app/studio/robots_dock.cpp" line="175"/>
         <source>connected</source>
         <translation>connecté</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="162"/>
-        <location filename="../app/studio/robots_dock.cpp" line="214"/>
+        <location filename="../app/studio/robots_dock.cpp" line="176"/>
+        <location filename="../app/studio/robots_dock.cpp" line="228"/>
         <source>connecting</source>
         <translation>connexion</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="221"/>
+        <location filename="../app/studio/robots_dock.cpp" line="235"/>
         <source>no map</source>
         <translation>pas de carte</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="223"/>
+        <location filename="../app/studio/robots_dock.cpp" line="237"/>
         <source>another map</source>
         <translation>une autre carte</translation>
     </message>

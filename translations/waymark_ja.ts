@@ -50,12 +50,12 @@
         <translation>Waymark プロジェクト (*.waymark);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="245"/>
+        <location filename="../widgets/map_scenes.cpp" line="263"/>
         <source>%1 m without a mapped light (limit %2 m)</source>
         <translation>地図上の照明なしで %1 m(上限 %2 m)</translation>
     </message>
     <message>
-        <location filename="../widgets/map_scenes.cpp" line="348"/>
+        <location filename="../widgets/map_scenes.cpp" line="366"/>
         <source>The local view&apos;s window in the robot map</source>
         <translation>ロボット地図上のローカルビューの範囲</translation>
     </message>
@@ -556,245 +556,245 @@
         <translation>ロボット</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="225"/>
+        <location filename="../app/studio/main_window.cpp" line="228"/>
         <source>Telemetry</source>
         <translation>テレメトリ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="229"/>
+        <location filename="../app/studio/main_window.cpp" line="232"/>
         <source>Log</source>
         <translation>ログ</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="287"/>
+        <location filename="../app/studio/main_window.cpp" line="290"/>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="288"/>
+        <location filename="../app/studio/main_window.cpp" line="291"/>
         <source>&amp;New</source>
         <translation>新規(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="293"/>
+        <location filename="../app/studio/main_window.cpp" line="296"/>
         <source>&amp;Open…</source>
         <translation>開く(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="297"/>
+        <location filename="../app/studio/main_window.cpp" line="300"/>
         <source>Open project</source>
         <translation>プロジェクトを開く</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="303"/>
+        <location filename="../app/studio/main_window.cpp" line="306"/>
         <source>Open &amp;Recent</source>
         <translation>最近使ったファイル(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="311"/>
+        <location filename="../app/studio/main_window.cpp" line="314"/>
         <source>&amp;Save</source>
         <translation>保存(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="313"/>
+        <location filename="../app/studio/main_window.cpp" line="316"/>
         <source>Save &amp;As…</source>
         <translation>名前を付けて保存(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="315"/>
+        <location filename="../app/studio/main_window.cpp" line="318"/>
         <source>&amp;Export</source>
         <translation>エクスポート(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="317"/>
+        <location filename="../app/studio/main_window.cpp" line="320"/>
         <source>&amp;GeoJSON…</source>
         <translation>&amp;GeoJSON…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="320"/>
+        <location filename="../app/studio/main_window.cpp" line="323"/>
         <source>Export GeoJSON</source>
         <translation>GeoJSON をエクスポート</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="321"/>
+        <location filename="../app/studio/main_window.cpp" line="324"/>
         <source>GeoJSON (*.geojson);;All files (*)</source>
         <translation>GeoJSON (*.geojson);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="331"/>
+        <location filename="../app/studio/main_window.cpp" line="334"/>
         <source>&amp;Print codes…</source>
         <translation>コードを印刷(&amp;P)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="333"/>
+        <location filename="../app/studio/main_window.cpp" line="336"/>
         <source>Plan code p&amp;lacement…</source>
         <translation>コード配置を計画(&amp;L)…</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="336"/>
+        <location filename="../app/studio/main_window.cpp" line="339"/>
         <source>&amp;Quit</source>
         <translation>終了(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="339"/>
+        <location filename="../app/studio/main_window.cpp" line="342"/>
         <source>&amp;Edit</source>
         <translation>編集(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="340"/>
+        <location filename="../app/studio/main_window.cpp" line="343"/>
         <source>&amp;Undo</source>
         <translation>元に戻す(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="342"/>
+        <location filename="../app/studio/main_window.cpp" line="345"/>
         <source>&amp;Redo</source>
         <translation>やり直し(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="347"/>
+        <location filename="../app/studio/main_window.cpp" line="350"/>
         <source>&amp;View</source>
         <translation>表示(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="348"/>
+        <location filename="../app/studio/main_window.cpp" line="351"/>
         <source>&amp;Fit maps</source>
         <translation>地図を全体表示(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="349"/>
+        <location filename="../app/studio/main_window.cpp" line="352"/>
         <source>&amp;Reset layout</source>
         <translation>レイアウトをリセット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="365"/>
+        <location filename="../app/studio/main_window.cpp" line="368"/>
         <source>&amp;Robot</source>
         <translation>ロボット(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="366"/>
+        <location filename="../app/studio/main_window.cpp" line="369"/>
         <source>E-STOP</source>
         <translation>非常停止</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="368"/>
+        <location filename="../app/studio/main_window.cpp" line="371"/>
         <source>Emergency stop: the robot stops at once (Esc)</source>
         <translation>非常停止：ロボットを直ちに停止します（Esc）</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="371"/>
+        <location filename="../app/studio/main_window.cpp" line="374"/>
         <source>E-STOP: not connected to a robot</source>
         <translation>非常停止：ロボットに接続されていません</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="373"/>
+        <location filename="../app/studio/main_window.cpp" line="376"/>
         <source>E-STOP sent</source>
         <translation>非常停止を送信しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="377"/>
+        <location filename="../app/studio/main_window.cpp" line="380"/>
         <source>&amp;Help</source>
         <translation>ヘルプ(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="378"/>
+        <location filename="../app/studio/main_window.cpp" line="381"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>キーボードショートカット(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="379"/>
+        <location filename="../app/studio/main_window.cpp" line="382"/>
         <source>Keyboard shortcuts</source>
         <translation>キーボードショートカット</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="384"/>
+        <location filename="../app/studio/main_window.cpp" line="387"/>
         <source>&amp;About Waymark</source>
         <translation>Waymark について(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="385"/>
+        <location filename="../app/studio/main_window.cpp" line="388"/>
         <source>About Waymark</source>
         <translation>Waymark について</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="387"/>
+        <location filename="../app/studio/main_window.cpp" line="390"/>
         <source>Main</source>
         <translation>メイン</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="414"/>
+        <location filename="../app/studio/main_window.cpp" line="417"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="426"/>
+        <location filename="../app/studio/main_window.cpp" line="429"/>
         <source>Exported %1</source>
         <translation>%1 をエクスポートしました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="437"/>
+        <location filename="../app/studio/main_window.cpp" line="440"/>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="449"/>
+        <location filename="../app/studio/main_window.cpp" line="452"/>
         <source>Save project</source>
         <translation>プロジェクトを保存</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="461"/>
+        <location filename="../app/studio/main_window.cpp" line="464"/>
         <source>Unsaved changes</source>
         <translation>未保存の変更</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="461"/>
+        <location filename="../app/studio/main_window.cpp" line="464"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>プロジェクトに未保存の変更があります。保存しますか？</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="485"/>
+        <location filename="../app/studio/main_window.cpp" line="488"/>
         <source>untitled</source>
         <translation>無題</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="486"/>
+        <location filename="../app/studio/main_window.cpp" line="489"/>
         <source>%1[*] — Waymark</source>
         <translation>%1[*] — Waymark</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="526"/>
+        <location filename="../app/studio/main_window.cpp" line="529"/>
         <source>Mission: %1 segments, %2 jumps, %3 m</source>
         <translation>ミッション：区間 %1、ジャンプ %2、%3 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="552"/>
-        <location filename="../app/studio/main_window.cpp" line="576"/>
+        <location filename="../app/studio/main_window.cpp" line="555"/>
+        <location filename="../app/studio/main_window.cpp" line="579"/>
         <source>Demo: %1</source>
         <translation>デモ：%1</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="558"/>
+        <location filename="../app/studio/main_window.cpp" line="561"/>
         <source>Demo: map learned (%1 light records, %2 lights after loop closing). Click in the local view to add waypoints.</source>
         <translation>デモ：地図を学習しました（照明の記録 %1 件、ループ閉合後の照明 %2 個）。ローカルビューをクリックして経由点を追加してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="570"/>
+        <location filename="../app/studio/main_window.cpp" line="573"/>
         <source>Demo: explored, %1 junctions. Click a branch in the topological map to send the robot there.</source>
         <translation>デモ：探索完了、分岐点 %1 個。トポロジカルマップの枝をクリックすると、ロボットをそこへ送ります。</translation>
     </message>
     <message>
         <location filename="../app/studio/main_window.cpp" line="153"/>
         <location filename="../app/studio/main_window.cpp" line="159"/>
-        <location filename="../app/studio/main_window.cpp" line="565"/>
+        <location filename="../app/studio/main_window.cpp" line="568"/>
         <source>from the robot</source>
         <translation>ロボットから</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="355"/>
+        <location filename="../app/studio/main_window.cpp" line="358"/>
         <source>Follow the &amp;robot in the local view</source>
         <translation>ローカルビューでロボットを追従(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../app/studio/main_window.cpp" line="360"/>
+        <location filename="../app/studio/main_window.cpp" line="363"/>
         <source>While a mission runs, the local view moves along before the robot leaves it</source>
         <translation>ミッション中、ロボットが出る前にローカルビューが移動します</translation>
     </message>
@@ -1263,67 +1263,67 @@
         <translation>ロボット地図を受信しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="292"/>
+        <location filename="../app/studio/robot_console.cpp" line="294"/>
         <source>Uploading…</source>
         <translation>アップロード中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="299"/>
+        <location filename="../app/studio/robot_console.cpp" line="301"/>
         <source>Upload refused: %1</source>
         <translation>アップロード拒否: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="316"/>
+        <location filename="../app/studio/robot_console.cpp" line="318"/>
         <source>Mission %1 uploaded; reading it back…</source>
         <translation>ミッション %1 をアップロードしました。読み戻し中…</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="328"/>
+        <location filename="../app/studio/robot_console.cpp" line="330"/>
         <source>the read-back digest is not that of the read-back text</source>
         <translation>読み戻したダイジェストが読み戻したテキストと一致しません</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="330"/>
+        <location filename="../app/studio/robot_console.cpp" line="332"/>
         <source>the robot stored a different mission than the one sent</source>
         <translation>ロボットは送信したものと異なるミッションを保存しました</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="336"/>
+        <location filename="../app/studio/robot_console.cpp" line="338"/>
         <source>Mission %1 NOT verified: %2</source>
         <translation>ミッション %1 は検証されていません: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="342"/>
+        <location filename="../app/studio/robot_console.cpp" line="344"/>
         <source>✔ Mission %1 verified: the robot holds what was sent</source>
         <translation>✔ ミッション %1 を検証しました: ロボットは送信内容を保持しています</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="347"/>
+        <location filename="../app/studio/robot_console.cpp" line="349"/>
         <source>Mission %1 verified but not started: %2</source>
         <translation>ミッション %1 は検証済みですが開始されていません：%2</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="350"/>
+        <location filename="../app/studio/robot_console.cpp" line="352"/>
         <source>Mission %1 verified and started.</source>
         <translation>ミッション %1 を検証して開始しました。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="353"/>
+        <location filename="../app/studio/robot_console.cpp" line="355"/>
         <source>Mission %1 uploaded and verified; press Start.</source>
         <translation>ミッション %1 をアップロードし検証しました。開始を押してください。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="442"/>
+        <location filename="../app/studio/robot_console.cpp" line="444"/>
         <source>Unknown robot</source>
         <translation>不明なロボット</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="443"/>
+        <location filename="../app/studio/robot_console.cpp" line="445"/>
         <source>The robot %1 is not in your list of known robots.</source>
         <translation>ロボット %1 は既知のロボットの一覧にありません。</translation>
     </message>
     <message>
-        <location filename="../app/studio/robot_console.cpp" line="447"/>
+        <location filename="../app/studio/robot_console.cpp" line="449"/>
         <source>Its certificate&apos;s SHA-256 fingerprint is
 %1
 
@@ -1559,83 +1559,93 @@ Compare it with the one the robot shows (waymarkd logs it when it starts). Trust
         <translation>ホスト:ポート（例 127.0.0.1:7600）</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="33"/>
+        <location filename="../app/studio/robots_dock.cpp" line="36"/>
+        <source>token (not saved)</source>
+        <translation>トークン（保存されません）</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="37"/>
+        <source>The robot&apos;s token, when it requires one: kept until the studio closes, never written to the project</source>
+        <translation>ロボットが必要とする場合のトークン：スタジオを閉じるまで保持され、プロジェクトには書き込まれません</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/robots_dock.cpp" line="39"/>
         <source>Add</source>
         <translation>追加</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="35"/>
+        <location filename="../app/studio/robots_dock.cpp" line="41"/>
         <source>Remove</source>
         <translation>削除</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="37"/>
+        <location filename="../app/studio/robots_dock.cpp" line="43"/>
         <source>Drive this robot</source>
         <translation>このロボットを操作</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="39"/>
+        <location filename="../app/studio/robots_dock.cpp" line="45"/>
         <source>Connect the robot console to the selected robot as its controller: missions go to it</source>
         <translation>ロボットコンソールを選択したロボットにコントローラとして接続します：ミッションはそのロボットに送られます</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>Robot</source>
         <translation>ロボット</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>Address</source>
         <translation>アドレス</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>Link</source>
         <translation>接続</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>State</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>Position</source>
         <translation>位置</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="44"/>
+        <location filename="../app/studio/robots_dock.cpp" line="50"/>
         <source>Mission</source>
         <translation>ミッション</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="126"/>
+        <location filename="../app/studio/robots_dock.cpp" line="135"/>
         <source>Give a name and HOST:PORT</source>
         <translation>名前と ホスト:ポート を入力してください</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="131"/>
+        <location filename="../app/studio/robots_dock.cpp" line="140"/>
         <source>A robot of this name is listed already</source>
         <translation>この名前のロボットはすでに一覧にあります</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="161"/>
+        <location filename="../app/studio/robots_dock.cpp" line="175"/>
         <source>connected</source>
         <translation>接続済み</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="162"/>
-        <location filename="../app/studio/robots_dock.cpp" line="214"/>
+        <location filename="../app/studio/robots_dock.cpp" line="176"/>
+        <location filename="../app/studio/robots_dock.cpp" line="228"/>
         <source>connecting</source>
         <translation>接続中</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="221"/>
+        <location filename="../app/studio/robots_dock.cpp" line="235"/>
         <source>no map</source>
         <translation>地図なし</translation>
     </message>
     <message>
-        <location filename="../app/studio/robots_dock.cpp" line="223"/>
+        <location filename="../app/studio/robots_dock.cpp" line="237"/>
         <source>another map</source>
         <translation>別の地図</translation>
     </message>

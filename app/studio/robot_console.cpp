@@ -236,9 +236,11 @@ void RobotConsole::setEndpoint(const QString& host, quint16 port) {
     port_->setValue(port);
 }
 
-void RobotConsole::connectTo(const QString& host, quint16 port, bool tls) {
+void RobotConsole::connectTo(const QString& host, quint16 port, bool tls, const QString& token) {
     setEndpoint(host, port);
     tls_->setChecked(tls);
+    if (!token.isEmpty())
+        token_->setText(token);
     if (link_->state() != RobotLink::State::Disconnected)
         link_->disconnectFromRobot();
     link_->connectToRobot(host, port, token_->text(), Role::Controller, tls);

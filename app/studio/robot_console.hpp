@@ -37,8 +37,9 @@ class RobotConsole : public QWidget {
     QString missionId() const { return missionId_; }
     void setEndpoint(const QString& host, quint16 port);
     // Connects to the robot at host:port as its controller (ending the link to another first):
-    // what the Robots dock's "Drive this robot" asks. The token field is kept.
-    void connectTo(const QString& host, quint16 port, bool tls);
+    // what the Robots dock's "Drive this robot" asks. A non-empty `token` replaces the token
+    // field's.
+    void connectTo(const QString& host, quint16 port, bool tls, const QString& token = {});
 
     // Uploads a markers mission to `destination` in global map `globalMapId`; on success the
     // console's Start starts it.

@@ -30,6 +30,12 @@ RobotsDock::RobotsDock(ProjectDocument* doc, QWidget* parent) : QWidget(parent),
     address_ = new QLineEdit;
     address_->setObjectName(QStringLiteral("robotAddress"));
     address_->setPlaceholderText(tr("host:port, e.g. 127.0.0.1:7600"));
+    token_ = new QLineEdit;
+    token_->setObjectName(QStringLiteral("robotToken"));
+    token_->setEchoMode(QLineEdit::Password);
+    token_->setPlaceholderText(tr("token (not saved)"));
+    token_->setToolTip(tr("The robot's token, when it requires one: kept until the studio "
+                          "closes, never written to the project"));
     add_ = new QPushButton(tr("Add"));
     add_->setObjectName(QStringLiteral("addRobot"));
     remove_ = new QPushButton(tr("Remove"));
@@ -51,6 +57,7 @@ RobotsDock::RobotsDock(ProjectDocument* doc, QWidget* parent) : QWidget(parent),
     auto* form = new QHBoxLayout;
     form->addWidget(name_, 1);
     form->addWidget(address_, 2);
+    form->addWidget(token_, 1);
     form->addWidget(add_);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(drive_);
@@ -73,7 +80,9 @@ RobotsDock::RobotsDock(ProjectDocument* doc, QWidget* parent) : QWidget(parent),
         if (row < 0 || row >= int(watched_.size()))
             return;
         const ProjectRobot& r = watched_[size_t(row)]->robot;
-        emit driveRequested(QString::fromStdString(r.host), quint16(r.port), r.tls);
+        const auto t = tokens_.find(r.name);
+        emit driveRequested(QString::fromStdString(r.host), quint16(r.port), r.tls,
+                            t == tokens_.end() ? QString() : t->second);
     });
     connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
         const bool any = table_->currentRow() >= 0;
@@ -131,15 +140,19 @@ void RobotsDock::addFromForm() {
             name_->setToolTip(tr("A robot of this name is listed already"));
             return;
         }
+    if (!token_->text().isEmpty())
+        tokens_[name.toStdString()] = token_->text();
     doc_->addRobot(
         ProjectRobot{name.toStdString(), address.left(colon).toStdString(), port, false});
     name_->clear();
     address_->clear();
+    token_->clear();
 }
 
 void RobotsDock::connectWatched(Watched& w) {
-    w.link->connectToRobot(QString::fromStdString(w.robot.host), quint16(w.robot.port), {},
-                           Role::Observer, w.robot.tls);
+    const auto t = tokens_.find(w.robot.name);
+    w.link->connectToRobot(QString::fromStdString(w.robot.host), quint16(w.robot.port),
+                           t == tokens_.end() ? QString() : t->second, Role::Observer, w.robot.tls);
 }
 
 void RobotsDock::syncWithDocument() {

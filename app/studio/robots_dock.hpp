@@ -7,6 +7,7 @@
 #include <QTimer>
 #include <QWidget>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -45,8 +46,9 @@ class RobotsDock : public QWidget {
     enum Column { Name, Address, Link, State, Position, Mission, ColumnCount };
 
   signals:
-    // The operator picked the robot to drive: the console connects to it as the controller.
-    void driveRequested(const QString& host, quint16 port, bool tls);
+    // The operator picked the robot to drive: the console connects to it as the controller
+    // (with `token` when one was given here, else the console's own).
+    void driveRequested(const QString& host, quint16 port, bool tls, const QString& token);
     // Where the watched robots stand (those that hold the project's map).
     void posesChanged(const std::vector<waymark::studio::FleetPose>& poses);
 
@@ -61,6 +63,8 @@ class RobotsDock : public QWidget {
     ProjectDocument* doc_;
     QLineEdit* name_;
     QLineEdit* address_;
+    QLineEdit* token_; // a robot's token, kept for this session only (never saved)
+    std::map<std::string, QString> tokens_; // robot name -> token given this session
     QPushButton *add_, *remove_, *drive_;
     QTableWidget* table_;
     std::vector<std::unique_ptr<Watched>> watched_;

@@ -12,6 +12,7 @@
 #include "sim_daemon.hpp"
 #include "test_support.hpp"
 
+#include <QFile>
 #include <QGraphicsSimpleTextItem>
 #include <QLineEdit>
 #include <QProcess>
@@ -46,7 +47,14 @@ void RobotsDockTest::initTestCase() {
         QStringLiteral(WAYMARK_SOURCE_DIR "/tests/cli/data/tiny.scenario.json");
     const QStringList fast{QStringLiteral("--speed"), QStringLiteral("50")};
     alphaPort_ = test_support::startSimDaemon(alpha_, scenario, dir_.filePath("alpha"), fast);
-    betaPort_ = test_support::startSimDaemon(beta_, scenario, dir_.filePath("beta"), fast);
+    // Beta requires a token: the dock must give it (typed in, never saved).
+    QFile token(dir_.filePath("token"));
+    QVERIFY(token.open(QIODevice::WriteOnly));
+    token.write("beta-secret\n");
+    token.close();
+    betaPort_ = test_support::startSimDaemon(
+        beta_, scenario, dir_.filePath("beta"),
+        fast + QStringList{QStringLiteral("--token-file"), dir_.filePath("token")});
     QVERIFY(alphaPort_ > 0 && betaPort_ > 0);
 }
 
@@ -57,11 +65,13 @@ void RobotsDockTest::cleanupTestCase() {
 
 namespace {
 
-void addRobot(RobotsDock& dock, const QString& name, quint16 port) {
+void addRobot(RobotsDock& dock, const QString& name, quint16 port, const QString& token = {}) {
     auto* nameEdit = dock.findChild<QLineEdit*>(QStringLiteral("robotName"));
     auto* address = dock.findChild<QLineEdit*>(QStringLiteral("robotAddress"));
     QTest::keyClicks(nameEdit, name);
     QTest::keyClicks(address, QStringLiteral("127.0.0.1:%1").arg(port));
+    if (!token.isEmpty())
+        QTest::keyClicks(dock.findChild<QLineEdit*>(QStringLiteral("robotToken")), token);
     QTest::mouseClick(dock.findChild<QPushButton*>(QStringLiteral("addRobot")), Qt::LeftButton);
 }
 
@@ -113,7 +123,7 @@ void RobotsDockTest::twoRobotsWatchedAndTheSelectedOneDriven() {
     QVERIFY(doc.userMap());
 
     addRobot(dock, QStringLiteral("alpha"), alphaPort_);
-    addRobot(dock, QStringLiteral("beta"), betaPort_);
+    addRobot(dock, QStringLiteral("beta"), betaPort_, QStringLiteral("beta-secret"));
     QCOMPARE(dock.table()->rowCount(), 2);
     QCOMPARE(cell(dock, 0, RobotsDock::Name), QStringLiteral("alpha"));
     QCOMPARE(cell(dock, 1, RobotsDock::Address), QStringLiteral("127.0.0.1:%1").arg(betaPort_));
@@ -142,6 +152,9 @@ void RobotsDockTest::twoRobotsWatchedAndTheSelectedOneDriven() {
     const QString path = dir_.filePath("fleet.waymark");
     QString error;
     QVERIFY2(doc.save(path, &error), qPrintable(error));
+    QFile saved(path);
+    QVERIFY(saved.open(QIODevice::ReadOnly));
+    QVERIFY(!saved.readAll().contains("beta-secret")); // the token stays out of the file
     doc.newProject();
     QCOMPARE(dock.table()->rowCount(), 0);
     QVERIFY2(doc.open(path, &error), qPrintable(error));
