@@ -41,19 +41,22 @@ def main():
     broker = fh.Broker(args.mosquitto, work)
     print(json.dumps({"broker": f"mqtt://127.0.0.1:{broker.port}", "work": work}), flush=True)
     t0 = time.time()
-    # The robots learn their maps at once (each is its own process).
+    # The robots learn their maps at once (each is its own process); the daemons are started
+    # here, in the main thread, which their parent-death signal follows.
+    robots = [fh.Robot(daemon, cli, args.scenario, work, f"r{i + 1}", args.speed, learn=False)
+              for i in range(args.robots)]
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.robots) as pool:
-        robots = list(pool.map(lambda i: fh.Robot(daemon, cli, args.scenario, work, f"r{i + 1}",
-                                                  args.speed), range(args.robots)))
+        list(pool.map(lambda r: r.learn(), robots))
     learnt = time.time() - t0
     observer = fh.Observer(broker.port)
+    t_bridges = time.time()
     bridges = [fh.Bridge(bridge, broker, r, f"sim{i + 1}") for i, r in enumerate(robots)]
     starts = {}
     for i, r in enumerate(robots):
         serial = f"sim{i + 1}"
         s = observer.wait(lambda t, m, s=serial: t == f"uagv/v2/Waymark/{s}/state"
                           and m.get("agvPosition", {}).get("positionInitialized"), 60,
-                          f"{serial}'s position")[2]
+                          f"{serial}'s position", after=t_bridges)[2]
         here = (s["agvPosition"]["x"], s["agvPosition"]["y"])
         pts = fh.route_back(r.user, r.robot, args.nodes)
         pts = [here] + pts[1:]

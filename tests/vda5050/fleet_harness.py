@@ -103,9 +103,11 @@ class Broker:
 
 
 class Robot:
-    """waymarkd --sim on a scenario, its lights map learnt by the scenario's tour."""
+    """waymarkd --sim on a scenario, its lights map learnt by the scenario's tour (at once, or
+    by learn() when `learn` is false: several robots may learn in parallel threads, but the
+    daemon must be started by the main thread, whose end its parent-death signal follows)."""
 
-    def __init__(self, daemon, cli, scenario, work, name, speed=20):
+    def __init__(self, daemon, cli, scenario, work, name, speed=20, learn=True):
         self.work = os.path.join(work, name)
         os.makedirs(self.work, exist_ok=True)
         port_file = os.path.join(self.work, "port")
@@ -119,9 +121,14 @@ class Robot:
         self.port = int(open(port_file).read())
         self.robot_map = os.path.join(self.work, "robot-map.json")
         self.user_map = os.path.join(self.work, "user-map.json")
-        subprocess.run([cli, "robot", "learn", "--robot", f"127.0.0.1:{self.port}", "--scenario",
-                        scenario, "-o", self.robot_map, "--user-map", self.user_map],
-                       check=True, timeout=600, capture_output=True, text=True)
+        self.cli, self.scenario = cli, scenario
+        if learn:
+            self.learn()
+
+    def learn(self):
+        subprocess.run([self.cli, "robot", "learn", "--robot", f"127.0.0.1:{self.port}",
+                        "--scenario", self.scenario, "-o", self.robot_map, "--user-map",
+                        self.user_map], check=True, timeout=600, capture_output=True, text=True)
         with open(self.user_map) as f:
             self.user = json.load(f)
         with open(self.robot_map) as f:
