@@ -13,6 +13,7 @@ add_library(waymark_app_common STATIC
   unix_signals.hpp unix_signals.cpp
   child_process.hpp child_process.cpp
   version_text.hpp version_text.cpp
+  secret_file.hpp secret_file.cpp
 )
 add_dependencies(waymark_app_common waymark_git_version)
 target_include_directories(waymark_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -3,6 +3,7 @@
 #include "daemon_config.hpp"
 
 #include "base/input_error.hpp"
+#include "secret_file.hpp"
 #include "version_text.hpp"
 
 #include "tls_server.hpp"
@@ -80,17 +81,10 @@ bool setHelloTimeout(DaemonOptions& o, const QString& v, const QString& what, QS
 }
 
 bool readToken(DaemonOptions& o, const QString& what, QString& error) {
-    QFile f(o.tokenFile);
-    if (!f.open(QIODevice::ReadOnly)) {
-        error = what + ": " + o.tokenFile + ": " + f.errorString();
-        return false;
-    }
-    o.token = QString::fromUtf8(f.readAll()).trimmed();
-    if (o.token.isEmpty()) {
-        error = what + ": " + o.tokenFile + ": the file is empty";
-        return false;
-    }
-    return true;
+    const auto token = app::readSecretFile(o.tokenFile, what, error);
+    if (token)
+        o.token = *token;
+    return token.has_value();
 }
 
 bool setInsecure(DaemonOptions& o, const QString& v, const QString& what, QString& error) {

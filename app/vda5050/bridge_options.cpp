@@ -1,28 +1,14 @@
 #include "bridge_options.hpp"
 
 #include "base/input_error.hpp"
+#include "secret_file.hpp"
 #include "version_text.hpp"
 
 #include <QCommandLineParser>
-#include <QFile>
 #include <QUrl>
 
 namespace waymark::vda5050 {
 namespace {
-
-std::optional<QString> readSecret(const QString& path, const QString& what, QString& error) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        error = what + ": " + path + ": " + f.errorString();
-        return std::nullopt;
-    }
-    const QString s = QString::fromUtf8(f.readAll()).trimmed();
-    if (s.isEmpty()) {
-        error = what + ": " + path + ": the file is empty";
-        return std::nullopt;
-    }
-    return s;
-}
 
 bool positiveNumber(const QString& text, const QString& what, double min, double& out,
                     QString& error) {
@@ -118,7 +104,8 @@ std::optional<BridgeOptions> parseBridgeOptions(const QStringList& arguments, QS
     if (parser.isSet(mqttUser))
         o.mqtt.username = parser.value(mqttUser);
     if (parser.isSet(mqttPassword)) {
-        const auto s = readSecret(parser.value(mqttPassword), "--mqtt-password-file", error);
+        const auto s =
+            app::readSecretFile(parser.value(mqttPassword), "--mqtt-password-file", error);
         if (!s)
             return std::nullopt;
         o.mqtt.password = *s;
@@ -136,7 +123,7 @@ std::optional<BridgeOptions> parseBridgeOptions(const QStringList& arguments, QS
     o.robotHost = r.left(colon);
     o.robotPort = quint16(port);
     if (parser.isSet(tokenFile)) {
-        const auto s = readSecret(parser.value(tokenFile), "--token-file", error);
+        const auto s = app::readSecretFile(parser.value(tokenFile), "--token-file", error);
         if (!s)
             return std::nullopt;
         o.robotToken = *s;
