@@ -10,6 +10,7 @@
 #include <deque>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -68,6 +69,24 @@ std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_map
             if (shared[i][j])
                 boost::add_edge(i, j, shared[i][j]->distance_sum_m, graph);
         }
+    // Dead-reckoned joins (walked_pose), only where no code is shared: their weight puts them
+    // after every code join, so the tree takes one only to reach a group codes cannot.
+    std::map<std::string, size_t> index;
+    for (size_t i = 0; i < n; ++i)
+        index[local_maps[i].observation_point] = i;
+    const auto walkedParent = [&](size_t v) -> std::optional<size_t> {
+        const LocalMap& m = local_maps[v];
+        if (!m.walked_pose)
+            return std::nullopt;
+        const auto u = index.find(m.walked_from);
+        if (u == index.end() || u->second == v)
+            return std::nullopt;
+        return u->second;
+    };
+    constexpr double kWalkedJoinWeight = 1e6;
+    for (size_t v = 0; v < n; ++v)
+        if (const auto u = walkedParent(v); u && !shared[*u][v])
+            boost::add_edge(*u, v, kWalkedJoinWeight, graph);
     std::vector<int> component(n);
     const int count = n ? boost::connected_components(graph, component.data()) : 0;
 
@@ -102,10 +121,18 @@ std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_map
             for (size_t v : next) {
                 if (placed[v])
                     continue;
-                const std::string& label = shared[u][v]->label;
-                placed[v] = *placed[u] * joinThroughCode(local_maps[u], local_maps[v], label);
-                g.joins.push_back(
-                    {local_maps[u].observation_point, local_maps[v].observation_point, label});
+                if (shared[u][v]) {
+                    const std::string& label = shared[u][v]->label;
+                    placed[v] = *placed[u] * joinThroughCode(local_maps[u], local_maps[v], label);
+                    g.joins.push_back(
+                        {local_maps[u].observation_point, local_maps[v].observation_point, label});
+                } else {
+                    placed[v] = walkedParent(v) == u
+                                    ? *placed[u] * *local_maps[v].walked_pose
+                                    : *placed[u] * local_maps[u].walked_pose->inverse();
+                    g.joins.push_back({local_maps[u].observation_point,
+                                       local_maps[v].observation_point, "", true});
+                }
                 queue.push_back(v);
             }
         }

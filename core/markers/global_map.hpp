@@ -34,8 +34,10 @@ enum class GlobalMapMethod { SpanningTree, LeastSquares };
 // joins. A code seen from several points keeps the estimate of the nearest point (its
 // measurement is the most accurate; averaging would mix in the far ones). With LeastSquares
 // (the default) that placement is the start of adjustGlobalMap: then a code seen from several
-// points is where all its measurements, weighted by distance, put it. Throws
-// std::invalid_argument when two local maps have the same observation-point name.
+// points is where all its measurements, weighted by distance, put it. A local map with a
+// walked_pose that shares no code with its walked_from joins through that pose, after every
+// code join (it is the least certain). Throws std::invalid_argument when two local maps have
+// the same observation-point name.
 std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_maps,
                                           GlobalMapMethod method = GlobalMapMethod::LeastSquares);
 

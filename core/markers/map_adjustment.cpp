@@ -2,6 +2,7 @@
 
 #include "geometry/angles.hpp"
 #include "markers/code_visibility.hpp"
+#include "markers/global_map.hpp"
 
 #include <Eigen/Dense>
 
@@ -29,7 +30,19 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
     for (const auto& [label, n] : seen)
         if (n >= 2 && map.codes.count(label))
             codeIndex.emplace(label, int(codeIndex.size()));
-    if (codeIndex.empty())
+    // Dead-reckoned poses between two points of this map: (from, to, to's pose in from's frame).
+    struct Walked {
+        size_t from, to;
+        Pose2 rel;
+    };
+    std::vector<Walked> walked;
+    for (size_t i = 0; i < points.size(); ++i)
+        if (points[i]->walked_pose)
+            for (size_t k = 0; k < points.size(); ++k)
+                if (points[k]->observation_point == points[i]->walked_from && k != i &&
+                    !closestSharedCode(*points[k], *points[i])) // a shared code holds them
+                    walked.push_back({k, i, *points[i]->walked_pose});
+    if (codeIndex.empty() && walked.empty())
         return 0.0;
 
     const int np = int(points.size()) - 1, nc = int(codeIndex.size());
@@ -147,6 +160,37 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
                             H.block<3, 3>(cols[a], cols[b]) += Hb.block<3, 3>(3 * a, 3 * b);
                 }
             }
+        for (const Walked& wk : walked) {
+            // r = (from * rel) - to, over (from's x, y, theta) and (to's x, y, theta).
+            const Pose2& a = pose[wk.from];
+            const Pose2& b = pose[wk.to];
+            const Eigen::Vector2d& q = wk.rel.t;
+            Eigen::Vector3d r;
+            r.head<2>() = a.rotation() * q + a.t - b.t;
+            r(2) = wrapAngle(a.theta + wk.rel.theta - b.theta);
+            const double c = std::cos(a.theta), s = std::sin(a.theta);
+            Eigen::Matrix<double, 3, 6> J = Eigen::Matrix<double, 3, 6>::Zero();
+            J.block<2, 2>(0, 0).setIdentity();
+            J(0, 2) = -s * q.x() - c * q.y();
+            J(1, 2) = c * q.x() - s * q.y();
+            J(2, 2) = 1.0;
+            J.block<3, 3>(0, 3) = -Eigen::Matrix3d::Identity();
+            const double sp = p.walked_sd_m + p.walked_sd_per_m * q.norm();
+            const Eigen::Vector3d w(1.0 / (sp * sp), 1.0 / (sp * sp),
+                                    1.0 / (p.walked_heading_sd_rad * p.walked_heading_sd_rad));
+            const Eigen::Matrix<double, 6, 6> Hb = J.transpose() * w.asDiagonal() * J;
+            const Eigen::Matrix<double, 6, 1> gb = J.transpose() * w.asDiagonal() * r;
+            const int cols[2] = {wk.from == 0 ? -1 : 3 * (int(wk.from) - 1),
+                                 wk.to == 0 ? -1 : 3 * (int(wk.to) - 1)};
+            for (int x = 0; x < 2; ++x) {
+                if (cols[x] < 0)
+                    continue;
+                g.segment<3>(cols[x]) += gb.segment<3>(3 * x);
+                for (int y = 0; y < 2; ++y)
+                    if (cols[y] >= 0)
+                        H.block<3, 3>(cols[x], cols[y]) += Hb.block<3, 3>(3 * x, 3 * y);
+            }
+        }
         const Eigen::VectorXd step = H.ldlt().solve(-g);
         if (!step.allFinite())
             break;

@@ -19,6 +19,10 @@ struct MapAdjustmentParams {
     double frontal_from_m = 1.5;       // for a face seen head-on from farther than this,
     double frontal_view_rad = 0.15;    // fading as the view turns from head-on (e-fold)
     double face_agreement_rad = 0.06;  // two measured faces this close are of one solution
+    // A walked_pose (dead reckoning between two points): its position and heading noise.
+    double walked_sd_m = 0.03;
+    double walked_sd_per_m = 0.05;
+    double walked_heading_sd_rad = 0.04;
     int max_iterations = 20;
     double tolerance = 1e-9; // stop when the step's squared norm is below
 };
@@ -26,7 +30,8 @@ struct MapAdjustmentParams {
 // Refines `map` (assembled from `locals`, each point placed along a spanning tree) by weighted
 // least squares over every code seen from two or more of its observation points: the points'
 // poses (the first of `locals` in the map held fixed) and those codes' poses minimise the
-// misfit of every measurement (Gauss-Newton). Codes seen once are placed from their point.
+// misfit of every measurement (Gauss-Newton); a walked_pose between two of its points that
+// share no code is a measurement too. Codes seen once are placed from their point.
 // Returns the root-mean-square position misfit after adjustment (m), 0 with nothing to adjust.
 double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
                        const MapAdjustmentParams& params = {});

@@ -3,6 +3,7 @@
 #include "markers/code_placement.hpp"
 #include "markers/marker_path.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -20,7 +21,8 @@ double pathLength(const GlobalMap& g, const std::vector<std::string>& path) {
 
 std::optional<MarkerExploreGoal> nextExploreGoal(const MarkerMap& map, const std::string& at,
                                                  const ExploreTried& tried,
-                                                 const MarkerExploreParams& params) {
+                                                 const MarkerExploreParams& params,
+                                                 const SonarScans& scans) {
     size_t gi = 0;
     while (gi < map.global_maps.size() && !map.global_maps[gi].observation_points.count(at))
         ++gi;
@@ -124,6 +126,40 @@ std::optional<MarkerExploreGoal> nextExploreGoal(const MarkerMap& map, const std
             if (way.empty())
                 break;
             const double len = pathLength(g, way) + params.step_m;
+            if (!best || len < best->path_m)
+                best = MarkerExploreGoal{gi, name, key, spot, len, true};
+        }
+    }
+    if (best)
+        return best;
+    // Last, into the openings the sonars found: the way through a door no code is seen through.
+    for (const auto& [name, scan] : scans) {
+        const auto o = g.observation_points.find(name);
+        if (o == g.observation_points.end())
+            continue;
+        std::vector<std::string> way;
+        const size_t n = scan.ranges.size();
+        for (size_t j = 0; j < n; ++j) {
+            const std::string key = "open/" + std::to_string(j);
+            const double r = scan.ranges[j];
+            // Farther than both neighbours: the sonars' cone (+-20 degrees) fills a door seen
+            // from a metre away, so a door shows as the wall being farther there.
+            const double left = scan.ranges[(j + n - 1) % n], right = scan.ranges[(j + 1) % n];
+            const bool farther =
+                r >= left && r >= right && r >= std::min(left, right) + params.open_bump_m;
+            if ((r < params.open_range_m && !farther) || tried.count({name, key}))
+                continue;
+            const double a = o->second.theta + 2.0 * kPi * double(j) / double(n);
+            const double s = std::min(r - params.open_margin_m, params.open_step_m);
+            const Eigen::Vector2d spot =
+                o->second.t + s * Eigen::Vector2d(std::cos(a), std::sin(a));
+            if (!clearOfPoints(spot))
+                continue;
+            if (way.empty())
+                way = shortestObservationPath(g, at, name);
+            if (way.empty())
+                break;
+            const double len = pathLength(g, way) + s;
             if (!best || len < best->path_m)
                 best = MarkerExploreGoal{gi, name, key, spot, len, true};
         }

@@ -36,6 +36,10 @@ struct LocalMap {
     // The point the robot walked here from in a straight line (automatic learning): the way
     // between them is free. Empty when the operator brought the robot.
     std::string walked_from;
+    // This point's pose in walked_from's frame by dead reckoning (automatic learning, set when
+    // the point shares no code with the map: past a door the robot sees only the new room).
+    // The map is joined through it then, with odometry's uncertainty.
+    std::optional<Pose2> walked_pose;
     std::vector<MappedCode> codes;
     std::vector<Annotation> annotations;
 };
@@ -44,6 +48,7 @@ struct LocalMap {
 // from `from`'s point too (the shared code closest to the two points).
 struct MapJoin {
     std::string from, to, code;
+    bool walked = false; // joined by `to`'s or `from`'s walked_pose instead (code empty)
 };
 
 // Local maps joined rigidly: every observation point's pose and every code in one frame (the

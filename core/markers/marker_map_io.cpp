@@ -138,9 +138,12 @@ GlobalMap parseGlobalMap(const JsonCursor& item, const std::set<std::string>& po
     if (auto joins = item.optionalArray("joins"))
         for (const auto& jn : joins->items()) {
             jn.expectObject();
-            jn.rejectUnknownKeys({"from", "to", "code"});
-            g.joins.push_back({knownPoint(jn.child("from"), own), knownPoint(jn.child("to"), own),
-                               jn.requireNonEmptyString("code")});
+            jn.rejectUnknownKeys({"from", "to", "code", "walked"});
+            MapJoin join{knownPoint(jn.child("from"), own), knownPoint(jn.child("to"), own), "",
+                         jn.has("walked") && jn.requireBool("walked")};
+            if (!join.walked)
+                join.code = jn.requireNonEmptyString("code");
+            g.joins.push_back(std::move(join));
         }
     return g;
 }
@@ -157,6 +160,10 @@ nlohmann::ordered_json markerMapToJson(const MarkerMap& map) {
         o["observation_point"] = m.observation_point;
         if (!m.walked_from.empty())
             o["walked_from"] = m.walked_from;
+        if (m.walked_pose)
+            o["walked_pose"] = {{"x", q(m.walked_pose->x())},
+                                {"y", q(m.walked_pose->y())},
+                                {"theta", q(m.walked_pose->theta)}};
         auto& codes = o["codes"] = nlohmann::ordered_json::array();
         for (const auto& c : m.codes)
             codes.push_back(codeJson(c));
@@ -185,7 +192,10 @@ nlohmann::ordered_json markerMapToJson(const MarkerMap& map) {
         }
         auto& joins = o["joins"] = nlohmann::ordered_json::array();
         for (const auto& jn : g.joins)
-            joins.push_back({{"from", jn.from}, {"to", jn.to}, {"code", jn.code}});
+            joins.push_back(
+                jn.walked
+                    ? nlohmann::ordered_json{{"from", jn.from}, {"to", jn.to}, {"walked", true}}
+                    : nlohmann::ordered_json{{"from", jn.from}, {"to", jn.to}, {"code", jn.code}});
         globals.push_back(std::move(o));
     }
     return j;
@@ -199,7 +209,8 @@ MarkerMap parseMarkerMap(const nlohmann::ordered_json& j, const std::string& sou
     std::set<std::string> points;
     for (const auto& item : root.requireArray("local_maps").items()) {
         item.expectObject();
-        item.rejectUnknownKeys({"observation_point", "walked_from", "codes", "annotations"});
+        item.rejectUnknownKeys(
+            {"observation_point", "walked_from", "walked_pose", "codes", "annotations"});
         LocalMap m;
         m.observation_point = item.requireNonEmptyString("observation_point");
         if (!points.insert(m.observation_point).second)
@@ -207,6 +218,16 @@ MarkerMap parseMarkerMap(const nlohmann::ordered_json& j, const std::string& sou
                         "duplicate observation point \"" + m.observation_point + "\"");
         if (item.has("walked_from"))
             m.walked_from = item.requireNonEmptyString("walked_from");
+        if (item.has("walked_pose")) {
+            if (m.walked_from.empty())
+                item.failAt("walked_pose", "a walked pose needs walked_from (the point it is "
+                                           "relative to)");
+            const JsonCursor w = item.child("walked_pose");
+            w.expectObject();
+            w.rejectUnknownKeys({"x", "y", "theta"});
+            m.walked_pose =
+                Pose2(w.requireNumber("x"), w.requireNumber("y"), w.requireNumber("theta"));
+        }
         m.codes = parseCodes(item.requireArray("codes"));
         m.annotations = parseAnnotations(item.optionalArray("annotations"));
         map.local_maps.push_back(std::move(m));

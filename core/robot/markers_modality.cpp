@@ -33,6 +33,9 @@ void MarkersModality::startLearning(std::string_view mode) {
     goal_.reset();
     explorer_.reset();
     exploreStart_.reset();
+    scans_.clear();
+    scanRanges_.clear();
+    halfway_ = false;
     if (!auto_) {
         host_.log("info", "learning started (markers): put the robot at an observation point "
                           "and send learn.mark");
@@ -40,7 +43,27 @@ void MarkersModality::startLearning(std::string_view mode) {
     }
     host_.log("info", "automatic learning started (markers): the robot observes here, then "
                       "walks toward the codes it sees until no new place is left");
-    startSweep(automaticObservationPointName(learning_.local_maps), "");
+    observeHere("");
+}
+
+void MarkersModality::observeHere(const std::string& walked_from) {
+    startSweep(automaticObservationPointName(learning_.local_maps), walked_from);
+}
+
+void MarkersModality::scanStep() {
+    const size_t n = size_t(std::max(1, host_.config.markers_explore.scan_directions));
+    scanRanges_.push_back(host_.backend.sonarRange().value_or(0.0));
+    if (scanRanges_.size() < n) {
+        afterMove_ = AfterMove::Scan;
+        if (!host_.backend.walk(2.0 * kPi / double(n), 0.0))
+            finishExploring("the robot cannot turn in place");
+        return;
+    }
+    scans_[scanPoint_] = SonarScan{std::exchange(scanRanges_, {})};
+    // Every turn brings its own heading error: the next walk starts by finding a code again.
+    standing_ = false;
+    exploreStart_.reset();
+    chooseGoal();
 }
 
 void MarkersModality::startSweep(const std::string& point, const std::string& walked_from) {
@@ -145,10 +168,37 @@ void MarkersModality::tickLearning() {
         addLocalMap(learning_, build.map);
     // Learning on its own, a step onto an unchecked line that reaches no mapped code is
     // undone: the point would start a map of its own, and the robot would be lost in it.
-    const bool unlinked = auto_ && goal_ && goal_->check_line && !toFrom_ &&
-                          (!point.added || learning_.global_maps.size() > mapsBefore);
-    if (unlinked && point.added)
+    bool unlinked = auto_ && goal_ && goal_->check_line && !toFrom_ &&
+                    (!point.added || learning_.global_maps.size() > mapsBefore);
+    // The second point at the start, turned about in place, may see none of the first's codes:
+    // the turn joins them (dead reckoning of a turn alone).
+    if (auto_ && !goal_ && point.added && mapsBefore > 0 &&
+        learning_.global_maps.size() > mapsBefore && !build.map.walked_from.empty()) {
         removeLocalMap(learning_, build.map.observation_point);
+        build.map.walked_pose = Pose2(0.0, 0.0, kPi);
+        addLocalMap(learning_, build.map);
+        host_.log("info", "observation point " + sweep_->name() + " shares no code with " +
+                              build.map.walked_from + ": joined by the turn about");
+    }
+    if (unlinked && point.added) {
+        removeLocalMap(learning_, build.map.observation_point);
+        // A point past a door sees only the room beyond: it joins the map by dead reckoning
+        // from the point it walked from (the way there is known, its codes are not).
+        if (exploreStart_ && build.map.walked_from == goal_->from_point &&
+            exploreMap_.observation_points.count(goal_->from_point)) {
+            build.map.walked_pose =
+                exploreMap_.observation_points.at(goal_->from_point).inverse() * *exploreStart_;
+            addLocalMap(learning_, build.map);
+            unlinked = learning_.global_maps.size() > mapsBefore;
+            if (unlinked)
+                removeLocalMap(learning_, build.map.observation_point);
+            else
+                host_.log("info", "observation point " + sweep_->name() +
+                                      " shares no code with the map: joined by dead reckoning "
+                                      "from " +
+                                      goal_->from_point);
+        }
+    }
     point.images = std::int64_t(sweep_->images());
     point.global_maps = std::int64_t(learning_.global_maps.size());
     host_.events.push_back(protocol::learnEvent(point));
@@ -156,7 +206,7 @@ void MarkersModality::tickLearning() {
               "observation point " + sweep_->name() + ": " + std::to_string(point.codes.size()) +
                   " codes mapped, " + std::to_string(point.rejected.size()) + " rejected" +
                   (point.added ? "" : " (not added: no code mapped)"));
-    if (point.added && mapsBefore > 0 && learning_.global_maps.size() > mapsBefore)
+    if (point.added && !unlinked && mapsBefore > 0 && learning_.global_maps.size() > mapsBefore)
         // The operator's cue: without a shared code the maps cannot be joined.
         host_.log("warning", "observation point " + sweep_->name() +
                                  " shares no code with the points before it: it starts global "
@@ -192,15 +242,26 @@ void MarkersModality::tickLearning() {
                                  " reads no mapped code: discarded, walking back to " +
                                  goal_->from_point);
         sweep_.reset();
-        afterMove_ = AfterMove::ChooseGoal;
         const Pose2 from = exploreMap_.observation_points.at(goal_->from_point);
-        const double back = (exploreStart_.value_or(Pose2(goal_->spot, 0.0)).t - from.t).norm();
+        const Eigen::Vector2d here = exploreStart_.value_or(Pose2(goal_->spot, 0.0)).t;
+        const double back = (here - from.t).norm();
         // After the turn about and the walk back the robot faces away from the spot.
         const Eigen::Vector2d away = from.t - goal_->spot;
-        exploreStart_ = Pose2(from.t, std::atan2(away.y(), away.x()));
+        const double awayYaw = std::atan2(away.y(), away.x());
+        // Past a door the robot sees only the room beyond; in the doorway it sees both: back
+        // halfway and look again before giving the line up.
+        const bool lookHalfway = !halfway_ && back >= 2.0 * 0.35;
+        // From halfway the robot already faces the point: no second turn about.
+        const double turn = halfway_ ? 0.0 : kPi;
+        halfway_ = lookHalfway;
         at_ = goal_->from_point;
         standing_ = false;
-        if (!host_.backend.walk(kPi, back))
+        afterMove_ = lookHalfway ? AfterMove::Sweep : AfterMove::ChooseGoal;
+        exploreStart_ =
+            Pose2(lookHalfway ? Eigen::Vector2d(0.5 * (here + from.t)) : from.t, awayYaw);
+        if (lookHalfway)
+            host_.log("info", "looking again halfway back to " + goal_->from_point);
+        if (!host_.backend.walk(turn, lookHalfway ? 0.5 * back : back))
             finishExploring("the robot cannot walk back");
         return;
     }
@@ -215,6 +276,11 @@ void MarkersModality::tickLearning() {
         afterMove_ = AfterMove::Sweep;
         if (!host_.backend.walk(kPi, 0.0))
             finishExploring("the robot cannot turn in place");
+    } else if (auto_ && point.added && host_.backend.sonarRange()) {
+        // The sonars round the point find its openings (a door no code is seen through).
+        scanPoint_ = at_;
+        scanRanges_.clear();
+        scanStep();
     }
 }
 
@@ -255,9 +321,11 @@ void MarkersModality::tickExploring() {
             return;
         const AfterMove next = std::exchange(afterMove_, AfterMove::Nothing);
         if (next == AfterMove::Sweep)
-            startSweep(automaticObservationPointName(learning_.local_maps), at_);
+            observeHere(at_);
         else if (next == AfterMove::ChooseGoal)
             chooseGoal();
+        else if (next == AfterMove::Scan)
+            scanStep();
         else
             checkLineAndGo();
         return;
@@ -282,7 +350,7 @@ void MarkersModality::tickExploring() {
         }
         tried_.insert({goal_->from_point, goal_->code});
         if (reached) {
-            startSweep(automaticObservationPointName(learning_.local_maps), goal_->from_point);
+            observeHere(goal_->from_point);
             return;
         }
         host_.log("warning", "could not reach the place near code " + goal_->code + " from " +
@@ -308,7 +376,8 @@ void MarkersModality::chooseGoal() {
     const int limit = host_.config.markers_explore.max_points;
     if (int(learning_.local_maps.size()) >= limit)
         return finishExploring("the limit of " + std::to_string(limit) + " observation points");
-    goal_ = nextExploreGoal(learning_, at_, tried_, host_.config.markers_explore);
+    halfway_ = false;
+    goal_ = nextExploreGoal(learning_, at_, tried_, host_.config.markers_explore, scans_);
     if (!goal_)
         return finishExploring("");
     exploreMap_ = learning_.global_maps[goal_->global_map];

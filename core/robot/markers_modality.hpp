@@ -64,6 +64,11 @@ class MarkersModality final : public Modality {
     // Starts the head sweep at a new observation point; `walked_from` is the point the robot
     // walked from in a straight line (empty: brought by the operator).
     void startSweep(const std::string& point, const std::string& walked_from);
+    // Learning on its own: the sweep at a new automatically named point.
+    void observeHere(const std::string& walked_from);
+    // The sonar scan after a point's sweep (turns in place, one reading per heading): takes the
+    // next reading and turns on, or keeps the scan and chooses the next goal after the last.
+    void scanStep();
     // One control period of automatic learning between sweeps: turn, walk, choose a goal.
     void tickExploring();
     // Picks the next goal and starts toward it, or ends the learning.
@@ -108,8 +113,8 @@ class MarkersModality final : public Modality {
     bool auto_ = false, explored_ = false;
     // What follows the single move under way: the sweep after the turn about at the start,
     // a new goal after walking back from a point that linked to nothing, the sonar check after
-    // facing an unchecked line.
-    enum class AfterMove { Nothing, Sweep, ChooseGoal, CheckLine };
+    // facing an unchecked line, the next sonar reading of a scan.
+    enum class AfterMove { Nothing, Sweep, ChooseGoal, CheckLine, Scan };
     AfterMove afterMove_ = AfterMove::Nothing;
     bool turnedAtStart_ = false;
     bool standing_ = false; // at point at_ since its sweep (not walked off and lost)
@@ -123,6 +128,10 @@ class MarkersModality final : public Modality {
     std::vector<Eigen::Vector2d> legs_; // the walk's targets after the current one
     bool exploreWalk_ = false;
     std::optional<Pose2> exploreStart_; // where the next walk starts from (nothing: relocalize)
+    SonarScans scans_;                  // the scans of the points kept
+    std::vector<double> scanRanges_;    // the scan before the coming sweep
+    std::string scanPoint_;             // the point scanned
+    bool halfway_ = false; // back halfway from a spot that linked to nothing, to look again
 };
 
 } // namespace waymark

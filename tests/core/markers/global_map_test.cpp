@@ -158,3 +158,42 @@ TEST(MarkerMapEdit, AnnotationsAreCarriedIntoTheGlobalMap) {
     EXPECT_EQ(map.global_maps[0].annotations[0].text, "walk slowly");
     EXPECT_NEAR((map.global_maps[0].annotations[0].position - at).norm(), 0, 1e-9);
 }
+
+// A point past a door sees only the room beyond (automatic learning): its walked_pose, dead
+// reckoning from the point it walked from, joins it when no code is shared, and the room's
+// codes follow it.
+TEST(GlobalMap, AWalkedPoseJoinsAPointThatSharesNoCode) {
+    const std::vector<WorldCode> hall = {{"H1", Pose2(1.0, 1.0, -kPi / 2)}};
+    const std::vector<WorldCode> room = {{"R1", Pose2(2.0, -2.0, kPi / 2)}};
+    const Pose2 h(0.5, 0, 0), r(1.5, -1.0, -kPi / 2);
+    LocalMap past = localMapFromWorld("r", r, room);
+    past.walked_from = "h";
+    past.walked_pose = h.inverse() * r;
+    const auto g = assembleGlobalMaps({localMapFromWorld("h", h, hall), past});
+    ASSERT_EQ(g.size(), 1u);
+    expectPose(g[0].observation_points.at("r"), h.inverse() * r);
+    expectPose(g[0].codes.at("R1").pose, h.inverse() * Pose2(2.0, -2.0, kPi / 2));
+    ASSERT_EQ(g[0].joins.size(), 1u);
+    EXPECT_TRUE(g[0].joins[0].walked);
+    EXPECT_EQ(g[0].joins[0].code, "");
+    EXPECT_FALSE(hasLink(g[0], "h", "r")); // no code seen from both
+    // Without it the room is a map of its own.
+    past.walked_pose.reset();
+    EXPECT_EQ(assembleGlobalMaps({localMapFromWorld("h", h, hall), past}).size(), 2u);
+}
+
+// A shared code wins over a walked pose: dead reckoning drifts, the code does not.
+TEST(GlobalMap, ASharedCodeIsPreferredToAWalkedPose) {
+    const std::vector<WorldCode> codes = {{"C1", Pose2(1.0, 1.0, -kPi / 2)}};
+    const Pose2 a(0.5, 0, 0), b(1.5, 0, 0.2);
+    LocalMap second = localMapFromWorld("b", b, codes);
+    second.walked_from = "a";
+    second.walked_pose = Pose2(1.3, 0.2, 0.0); // 0.2 m and 0.2 rad off
+    const auto g = assembleGlobalMaps({localMapFromWorld("a", a, codes), second});
+    ASSERT_EQ(g.size(), 1u);
+    ASSERT_EQ(g[0].joins.size(), 1u);
+    EXPECT_FALSE(g[0].joins[0].walked);
+    EXPECT_EQ(g[0].joins[0].code, "C1");
+    // The adjustment weighs the walked pose against C1 seen from both: C1 holds it.
+    expectPose(g[0].observation_points.at("b"), a.inverse() * b, 0.01);
+}

@@ -1,6 +1,6 @@
 // Automatic learning's choice of the next place (marker_explorer): along the free line that
-// saw a code, else in front of a code, else a step round a corner; each tried once. And the
-// walked passages the plans follow.
+// saw a code, else in front of a code, else a step round a corner, else into an opening the
+// sonars found; each tried once. And the walked passages the plans follow.
 #include "markers/marker_explorer.hpp"
 #include "markers/marker_map_edit.hpp"
 #include "markers/marker_map_io.hpp"
@@ -78,6 +78,48 @@ TEST(MarkerExplorer, ThenStepsWhereAMappedCodeIsReadable) {
         tried.insert({"P1", "step/" + std::to_string(k)});
     EXPECT_FALSE(nextExploreGoal(map, "P1", tried));
     EXPECT_FALSE(nextExploreGoal(map, "nowhere", {}));
+}
+
+// Last, the openings of the point's sonar scan: a direction free beyond open_range_m (1.6),
+// stepped into 1.2 m at most, or one farther than both its neighbours by 0.2 m (a door the
+// +-20 degree cone cannot pass from afar), stepped into up to 0.5 m short of the echo; a spot
+// nearer a point than 0.7 m is not worth a stop. Each tried once.
+TEST(MarkerExplorer, LastIntoTheOpeningsTheSonarsFound) {
+    const MarkerMap map = onePoint();
+    ExploreTried tried{{"P1", "FAR"}, {"P1", "FAR/front"}};
+    for (int k = 0; k < 8; ++k)
+        tried.insert({"P1", "step/" + std::to_string(k)});
+    SonarScans scans;
+    scans["P1"].ranges.assign(16, 0.8);
+    scans["P1"].ranges[12] = 2.55; // 270 degrees: free
+    scans["P1"].ranges[2] = 1.3;   // 45 degrees: farther than its neighbours (0.8)
+    scans["P1"].ranges[6] = 1.0;   // 135 degrees: farther too, but a stop 0.5 m from P1
+    const MarkerExploreParams params;
+    auto goal = nextExploreGoal(map, "P1", tried, params, scans);
+    ASSERT_TRUE(goal);
+    EXPECT_EQ(goal->code, "open/2"); // the nearer spot: 0.8 m
+    EXPECT_TRUE(goal->check_line);
+    EXPECT_NEAR(goal->spot.x(), 0.8 * std::cos(kPi / 4), 1e-9);
+    EXPECT_NEAR(goal->spot.y(), 0.8 * std::sin(kPi / 4), 1e-9);
+    tried.insert({"P1", "open/2"});
+    goal = nextExploreGoal(map, "P1", tried, params, scans);
+    ASSERT_TRUE(goal);
+    EXPECT_EQ(goal->code, "open/12");
+    EXPECT_NEAR(goal->spot.x(), 0.0, 1e-9);
+    EXPECT_NEAR(goal->spot.y(), -1.2, 1e-9);
+    EXPECT_NEAR(goal->path_m, 1.2, 1e-9);
+    tried.insert({"P1", "open/12"});
+    EXPECT_FALSE(nextExploreGoal(map, "P1", tried, params, scans));
+    // The scan's headings turn with the point: P1 facing +y puts 270 degrees at +x.
+    MarkerMap turned;
+    LocalMap p1 = map.local_maps[0];
+    addLocalMap(turned, p1);
+    turned.global_maps[0].observation_points["P1"].theta = kPi / 2;
+    tried.erase({"P1", "open/12"});
+    goal = nextExploreGoal(turned, "P1", tried, params, scans);
+    ASSERT_TRUE(goal);
+    EXPECT_NEAR(goal->spot.x(), 1.2, 1e-9);
+    EXPECT_NEAR(goal->spot.y(), 0.0, 1e-9);
 }
 
 TEST(MarkerExplorer, PlacesNearAPointAreNotWorthAStop) {

@@ -75,6 +75,35 @@ TEST(MarkerMapIo, GlobalMapsAssembledWhenAbsent) {
     }
 }
 
+// A point joined by dead reckoning keeps its walked pose, and its global map says which join
+// was walked.
+TEST(MarkerMapIo, WalkedPosesAndWalkedJoinsRoundTrip) {
+    MarkerMap map;
+    addLocalMap(map,
+                localMapFromWorld("hall", Pose2(0.5, 0, 0), {{"H1", Pose2(1.0, 1.0, -kPi / 2)}}));
+    LocalMap room =
+        localMapFromWorld("room", Pose2(1.5, -1.0, -kPi / 2), {{"R1", Pose2(2.0, -2.0, kPi / 2)}});
+    room.walked_from = "hall";
+    room.walked_pose = Pose2(1.0, -1.0, -kPi / 2);
+    addLocalMap(map, room);
+    ASSERT_EQ(map.global_maps.size(), 1u);
+    const auto j = markerMapToJson(map);
+    EXPECT_EQ(j["local_maps"][1]["walked_pose"]["x"], 1.0);
+    EXPECT_EQ(j["global_maps"][0]["joins"][0]["walked"], true);
+    EXPECT_FALSE(j["global_maps"][0]["joins"][0].contains("code"));
+    const MarkerMap back = parseMarkerMap(j, "m.json");
+    ASSERT_TRUE(back.local_maps[1].walked_pose);
+    EXPECT_NEAR(back.local_maps[1].walked_pose->theta, -kPi / 2, 1e-6);
+    ASSERT_EQ(back.global_maps[0].joins.size(), 1u);
+    EXPECT_TRUE(back.global_maps[0].joins[0].walked);
+    EXPECT_EQ(markerMapToJson(back), j);
+    EXPECT_EQ(parseError(R"({"format": "waymark-marker-map", "version": 1, "local_maps": [
+        {"observation_point": "P1", "codes": [],
+         "walked_pose": {"x": 1, "y": 0, "theta": 0}}]})"),
+              "m.json: /local_maps/0/walked_pose: a walked pose needs walked_from (the point it "
+              "is relative to)");
+}
+
 TEST(MarkerMapIo, MalformedFilesNameTheField) {
     EXPECT_EQ(parseError(R"({"format": "waymark-marker-map", "version": 1, "local_maps": [
         {"observation_point": "P1", "codes": [
