@@ -4,6 +4,8 @@
 #include "eval/markers_scenario_runner.hpp"
 #include "sim/scenario.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -142,6 +144,28 @@ TEST(MarkersScenario, AutomaticLearningMapsEveryCodeOfTheCorridor) {
     EXPECT_EQ(l["points"][0]["name"], "P1");
     EXPECT_EQ(out.map.local_maps[1].walked_from, "P1");
     ASSERT_FALSE(out.map.global_maps[0].passages.empty());
+    const auto& run = out.report["tasks"][0]["runs"][0];
+    EXPECT_TRUE(run["reached"].get<bool>()) << run.dump();
+}
+
+// Two rooms joined by a 0.8 m door, no code of the second readable from the first: the robot
+// finds the door with its sonar scan, steps through, and the point past it, reading none of
+// the map's codes, joins the map by dead reckoning. Every code mapped, one map, no wall
+// crossed, and the map leads from room to room. (Without the scan it mapped the first room's
+// 4 codes and stopped.)
+TEST(MarkersScenario, AutomaticLearningFindsTheDoorToARoomNoCodeIsSeenInto) {
+    const Scenario s =
+        loadScenario(WAYMARK_TEST_DATA_DIR "/markers_scenarios/door-mini-auto.scenario.json");
+    const MarkersRunOutput out = runMarkersScenario(s);
+    const auto& l = out.report["learning"];
+    EXPECT_EQ(l["codes_mapped"], 8) << l.dump();
+    EXPECT_EQ(l["global_maps"], 1);
+    EXPECT_LT(l["mean_code_error_m"].get<double>(), 0.06);
+    EXPECT_EQ(l["wall_crossings"]["count"], 0) << l["wall_crossings"].dump();
+    EXPECT_FALSE(l.contains("stopped")) << l.dump();
+    const auto walked = std::count_if(out.map.local_maps.begin(), out.map.local_maps.end(),
+                                      [](const LocalMap& m) { return m.walked_pose.has_value(); });
+    EXPECT_GE(walked, 1);
     const auto& run = out.report["tasks"][0]["runs"][0];
     EXPECT_TRUE(run["reached"].get<bool>()) << run.dump();
 }
