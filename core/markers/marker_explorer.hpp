@@ -40,7 +40,11 @@ struct MarkerExploreParams {
     double open_range_m = 1.6;  // a direction the sonars find free this far is an opening ...
     double open_margin_m = 0.5; // ... stepped into this far short of the echo ...
     double open_step_m = 1.2;   // ... and at most this far
-    double open_bump_m = 0.2;   // or a direction this much farther than a neighbour, both nearer
+    // A new point its codes place farther than this from where the robot's own estimate walked
+    // it (from the point it walked from) is a wrong join and discarded.
+    double join_check_m = 0.6;
+    double join_check_rad = 0.35;
+    double open_bump_m = 0.2; // or a direction this much farther than a neighbour, both nearer
 };
 
 // The sonars' free range around an observation point: ranges[j] along the heading

@@ -180,6 +180,44 @@ void MarkersModality::tickLearning() {
         host_.log("info", "observation point " + sweep_->name() + " shares no code with " +
                               build.map.walked_from + ": joined by the turn about");
     }
+    // Learning on its own, a point joined through a single code that places it far from where
+    // the robot walked is a wrong join (that code's face read as its mirror turns the whole
+    // point): discarded like one that links to nothing. Two shared codes fix the point by their
+    // positions.
+    size_t sharedCodes = 0;
+    for (const MappedCode& c : build.map.codes)
+        for (const LocalMap& m : learning_.local_maps)
+            if (m.observation_point != build.map.observation_point &&
+                std::any_of(m.codes.begin(), m.codes.end(),
+                            [&](const MappedCode& o) { return o.label == c.label; })) {
+                ++sharedCodes;
+                break;
+            }
+    if (auto_ && goal_ && !toFrom_ && point.added && !unlinked && exploreStart_ &&
+        sharedCodes == 1 && learning_.global_maps.size() == mapsBefore &&
+        exploreMap_.observation_points.count(goal_->from_point)) {
+        for (const GlobalMap& g : learning_.global_maps) {
+            const auto at = g.observation_points.find(build.map.observation_point);
+            const auto from = g.observation_points.find(goal_->from_point);
+            if (at == g.observation_points.end() || from == g.observation_points.end())
+                continue;
+            const Pose2 joined = from->second.inverse() * at->second;
+            const Pose2 walked =
+                exploreMap_.observation_points.at(goal_->from_point).inverse() * *exploreStart_;
+            const double off = (joined.t - walked.t).norm();
+            const double turned = std::abs(angleDiff(joined.theta, walked.theta));
+            const auto& lim = host_.config.markers_explore;
+            if (off > lim.join_check_m || turned > lim.join_check_rad) {
+                host_.log("warning", "observation point " + sweep_->name() + ": its codes put it " +
+                                         std::to_string(off).substr(0, 4) + " m and " +
+                                         std::to_string(turned).substr(0, 4) +
+                                         " rad from where it walked: a wrong join, discarded");
+                removeLocalMap(learning_, build.map.observation_point);
+                unlinked = true;
+                point.added = false;
+            }
+        }
+    }
     if (unlinked && point.added) {
         removeLocalMap(learning_, build.map.observation_point);
         // A point past a door sees only the room beyond: it joins the map by dead reckoning
