@@ -128,9 +128,38 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
         return w;
     };
 
+    // Jacobian of a misfit (at * q) - other over (at's x, y, theta) and (other's x, y, theta):
+    // a code measured from a point, or a walked pose's end from its start.
+    const auto jacobian = [](const Pose2& at, const Eigen::Vector2d& q) {
+        Eigen::Matrix<double, 3, 6> J = Eigen::Matrix<double, 3, 6>::Zero();
+        const double c = std::cos(at.theta), s = std::sin(at.theta);
+        J.block<2, 2>(0, 0).setIdentity();
+        J(0, 2) = -s * q.x() - c * q.y();
+        J(1, 2) = c * q.x() - s * q.y();
+        J(2, 2) = 1.0;
+        J.block<3, 3>(0, 3) = -Eigen::Matrix3d::Identity();
+        return J;
+    };
+    const auto pointColumn = [](size_t i) { return i == 0 ? -1 : 3 * (int(i) - 1); };
+
     for (int it = 0; it < p.max_iterations; ++it) {
         Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
         Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
+        // Adds one measurement's normal equations at unknown columns (-1: held fixed, the root).
+        const auto accumulate = [&](const Eigen::Matrix<double, 3, 6>& J, const Eigen::Matrix3d& w,
+                                    const Eigen::Vector3d& r, int colA, int colB) {
+            const Eigen::Matrix<double, 6, 6> Hb = J.transpose() * w * J;
+            const Eigen::Matrix<double, 6, 1> gb = J.transpose() * w * r;
+            const int cols[2] = {colA, colB};
+            for (int a = 0; a < 2; ++a) {
+                if (cols[a] < 0)
+                    continue;
+                g.segment<3>(cols[a]) += gb.segment<3>(3 * a);
+                for (int b = 0; b < 2; ++b)
+                    if (cols[b] >= 0)
+                        H.block<3, 3>(cols[a], cols[b]) += Hb.block<3, 3>(3 * a, 3 * b);
+            }
+        };
         for (size_t i = 0; i < points.size(); ++i)
             for (const MappedCode& m : points[i]->codes) {
                 const auto ci = codeIndex.find(m.label);
@@ -138,58 +167,22 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
                     continue;
                 Eigen::Vector3d r;
                 misfit(i, m, ci->second, r);
-                const Eigen::Matrix3d w = weights(i, m);
-                // Jacobian of r over (point i's x, y, theta) and (the code's x, y, theta).
-                Eigen::Matrix<double, 3, 6> J = Eigen::Matrix<double, 3, 6>::Zero();
-                const double c = std::cos(pose[i].theta), s = std::sin(pose[i].theta);
-                const Eigen::Vector2d& q = m.pose.t;
-                J.block<2, 2>(0, 0).setIdentity();
-                J(0, 2) = -s * q.x() - c * q.y();
-                J(1, 2) = c * q.x() - s * q.y();
-                J(2, 2) = 1.0;
-                J.block<3, 3>(0, 3) = -Eigen::Matrix3d::Identity();
-                const Eigen::Matrix<double, 6, 6> Hb = J.transpose() * w * J;
-                const Eigen::Matrix<double, 6, 1> gb = J.transpose() * w * r;
-                const int cols[2] = {i == 0 ? -1 : 3 * (int(i) - 1), 3 * (np + ci->second)};
-                for (int a = 0; a < 2; ++a) {
-                    if (cols[a] < 0)
-                        continue; // the root is held fixed
-                    g.segment<3>(cols[a]) += gb.segment<3>(3 * a);
-                    for (int b = 0; b < 2; ++b)
-                        if (cols[b] >= 0)
-                            H.block<3, 3>(cols[a], cols[b]) += Hb.block<3, 3>(3 * a, 3 * b);
-                }
+                accumulate(jacobian(pose[i], m.pose.t), weights(i, m), r, pointColumn(i),
+                           3 * (np + ci->second));
             }
         for (const Walked& wk : walked) {
-            // r = (from * rel) - to, over (from's x, y, theta) and (to's x, y, theta).
+            // r = (from * rel) - to.
             const Pose2& a = pose[wk.from];
             const Pose2& b = pose[wk.to];
-            const Eigen::Vector2d& q = wk.rel.t;
             Eigen::Vector3d r;
-            r.head<2>() = a.rotation() * q + a.t - b.t;
+            r.head<2>() = a.rotation() * wk.rel.t + a.t - b.t;
             r(2) = wrapAngle(a.theta + wk.rel.theta - b.theta);
-            const double c = std::cos(a.theta), s = std::sin(a.theta);
-            Eigen::Matrix<double, 3, 6> J = Eigen::Matrix<double, 3, 6>::Zero();
-            J.block<2, 2>(0, 0).setIdentity();
-            J(0, 2) = -s * q.x() - c * q.y();
-            J(1, 2) = c * q.x() - s * q.y();
-            J(2, 2) = 1.0;
-            J.block<3, 3>(0, 3) = -Eigen::Matrix3d::Identity();
-            const double sp = p.walked_sd_m + p.walked_sd_per_m * q.norm();
-            const Eigen::Vector3d w(1.0 / (sp * sp), 1.0 / (sp * sp),
-                                    1.0 / (p.walked_heading_sd_rad * p.walked_heading_sd_rad));
-            const Eigen::Matrix<double, 6, 6> Hb = J.transpose() * w.asDiagonal() * J;
-            const Eigen::Matrix<double, 6, 1> gb = J.transpose() * w.asDiagonal() * r;
-            const int cols[2] = {wk.from == 0 ? -1 : 3 * (int(wk.from) - 1),
-                                 wk.to == 0 ? -1 : 3 * (int(wk.to) - 1)};
-            for (int x = 0; x < 2; ++x) {
-                if (cols[x] < 0)
-                    continue;
-                g.segment<3>(cols[x]) += gb.segment<3>(3 * x);
-                for (int y = 0; y < 2; ++y)
-                    if (cols[y] >= 0)
-                        H.block<3, 3>(cols[x], cols[y]) += Hb.block<3, 3>(3 * x, 3 * y);
-            }
+            const double sp = p.walked_sd_m + p.walked_sd_per_m * wk.rel.t.norm();
+            const Eigen::Matrix3d w =
+                Eigen::Vector3d(1.0 / (sp * sp), 1.0 / (sp * sp),
+                                1.0 / (p.walked_heading_sd_rad * p.walked_heading_sd_rad))
+                    .asDiagonal();
+            accumulate(jacobian(a, wk.rel.t), w, r, pointColumn(wk.from), pointColumn(wk.to));
         }
         const Eigen::VectorXd step = H.ldlt().solve(-g);
         if (!step.allFinite())

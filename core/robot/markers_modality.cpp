@@ -180,6 +180,12 @@ void MarkersModality::tickLearning() {
         host_.log("info", "observation point " + sweep_->name() + " shares no code with " +
                               build.map.walked_from + ": joined by the turn about");
     }
+    // Where the robot's own estimate puts this point, relative to the point its goal's walk
+    // began from (dead reckoning since its last fix).
+    std::optional<Pose2> walkedFromStart;
+    if (auto_ && goal_ && exploreStart_ && exploreMap_.observation_points.count(goal_->from_point))
+        walkedFromStart =
+            relativePose(exploreMap_.observation_points.at(goal_->from_point), *exploreStart_);
     // Learning on its own, a point joined through a single code that places it far from where
     // the robot walked is a wrong join (that code's face read as its mirror turns the whole
     // point): discarded like one that links to nothing. Two shared codes fix the point by their
@@ -193,17 +199,15 @@ void MarkersModality::tickLearning() {
                 ++sharedCodes;
                 break;
             }
-    if (auto_ && goal_ && !toFrom_ && point.added && !unlinked && exploreStart_ &&
-        sharedCodes == 1 && learning_.global_maps.size() == mapsBefore &&
-        exploreMap_.observation_points.count(goal_->from_point)) {
+    if (auto_ && goal_ && !toFrom_ && point.added && !unlinked && walkedFromStart &&
+        sharedCodes == 1 && learning_.global_maps.size() == mapsBefore) {
         for (const GlobalMap& g : learning_.global_maps) {
             const auto at = g.observation_points.find(build.map.observation_point);
             const auto from = g.observation_points.find(goal_->from_point);
             if (at == g.observation_points.end() || from == g.observation_points.end())
                 continue;
             const Pose2 joined = from->second.inverse() * at->second;
-            const Pose2 walked =
-                exploreMap_.observation_points.at(goal_->from_point).inverse() * *exploreStart_;
+            const Pose2 walked = *walkedFromStart;
             const double off = (joined.t - walked.t).norm();
             const double turned = std::abs(angleDiff(joined.theta, walked.theta));
             const auto& lim = host_.config.markers_explore;
@@ -222,10 +226,8 @@ void MarkersModality::tickLearning() {
         removeLocalMap(learning_, build.map.observation_point);
         // A point past a door sees only the room beyond: it joins the map by dead reckoning
         // from the point it walked from (the way there is known, its codes are not).
-        if (exploreStart_ && build.map.walked_from == goal_->from_point &&
-            exploreMap_.observation_points.count(goal_->from_point)) {
-            build.map.walked_pose =
-                exploreMap_.observation_points.at(goal_->from_point).inverse() * *exploreStart_;
+        if (walkedFromStart && build.map.walked_from == goal_->from_point) {
+            build.map.walked_pose = walkedFromStart;
             addLocalMap(learning_, build.map);
             unlinked = learning_.global_maps.size() > mapsBefore;
             if (unlinked)
