@@ -59,7 +59,7 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
     // from point to point (by twice each view angle), so the face most of them share is the
     // true one. The nearest point's face, the tree's start, may be a mirror: the max-mixture
     // below would then keep the mirror and pull the other points' rotations toward it.
-    {
+    const auto chooseFaces = [&] {
         std::vector<std::vector<double>> faces(static_cast<size_t>(nc));
         for (size_t i = 0; i < points.size(); ++i)
             for (const MappedCode& m : points[i]->codes)
@@ -91,7 +91,7 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
             }
             code[size_t(k)].theta = bestFace;
         }
-    }
+    };
 
     // The face misfit takes whichever of the measured face and its mirror (code_visibility) is
     // nearer the code's current face: a mirrored measurement is then a good one of the other
@@ -142,61 +142,69 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
     };
     const auto pointColumn = [](size_t i) { return i == 0 ? -1 : 3 * (int(i) - 1); };
 
-    for (int it = 0; it < p.max_iterations; ++it) {
-        Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-        Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
-        // Adds one measurement's normal equations at unknown columns (-1: held fixed, the root).
-        const auto accumulate = [&](const Eigen::Matrix<double, 3, 6>& J, const Eigen::Matrix3d& w,
-                                    const Eigen::Vector3d& r, int colA, int colB) {
-            const Eigen::Matrix<double, 6, 6> Hb = J.transpose() * w * J;
-            const Eigen::Matrix<double, 6, 1> gb = J.transpose() * w * r;
-            const int cols[2] = {colA, colB};
-            for (int a = 0; a < 2; ++a) {
-                if (cols[a] < 0)
-                    continue;
-                g.segment<3>(cols[a]) += gb.segment<3>(3 * a);
-                for (int b = 0; b < 2; ++b)
-                    if (cols[b] >= 0)
-                        H.block<3, 3>(cols[a], cols[b]) += Hb.block<3, 3>(3 * a, 3 * b);
-            }
-        };
-        for (size_t i = 0; i < points.size(); ++i)
-            for (const MappedCode& m : points[i]->codes) {
-                const auto ci = codeIndex.find(m.label);
-                if (ci == codeIndex.end())
-                    continue;
+    // The faces are chosen twice: on the tree's rotations, where a point joined through one
+    // code's face can be turned by 0.1 rad and so split a true face's support, then on the
+    // adjusted ones, which every shared code's position holds.
+    for (int round = 0; round < 2; ++round) {
+        chooseFaces();
+        for (int it = 0; it < p.max_iterations; ++it) {
+            Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+            Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
+            // Adds one measurement's normal equations at unknown columns (-1: held fixed, the
+            // root).
+            const auto accumulate = [&](const Eigen::Matrix<double, 3, 6>& J,
+                                        const Eigen::Matrix3d& w, const Eigen::Vector3d& r,
+                                        int colA, int colB) {
+                const Eigen::Matrix<double, 6, 6> Hb = J.transpose() * w * J;
+                const Eigen::Matrix<double, 6, 1> gb = J.transpose() * w * r;
+                const int cols[2] = {colA, colB};
+                for (int a = 0; a < 2; ++a) {
+                    if (cols[a] < 0)
+                        continue;
+                    g.segment<3>(cols[a]) += gb.segment<3>(3 * a);
+                    for (int b = 0; b < 2; ++b)
+                        if (cols[b] >= 0)
+                            H.block<3, 3>(cols[a], cols[b]) += Hb.block<3, 3>(3 * a, 3 * b);
+                }
+            };
+            for (size_t i = 0; i < points.size(); ++i)
+                for (const MappedCode& m : points[i]->codes) {
+                    const auto ci = codeIndex.find(m.label);
+                    if (ci == codeIndex.end())
+                        continue;
+                    Eigen::Vector3d r;
+                    misfit(i, m, ci->second, r);
+                    accumulate(jacobian(pose[i], m.pose.t), weights(i, m), r, pointColumn(i),
+                               3 * (np + ci->second));
+                }
+            for (const Walked& wk : walked) {
+                // r = (from * rel) - to.
+                const Pose2& a = pose[wk.from];
+                const Pose2& b = pose[wk.to];
                 Eigen::Vector3d r;
-                misfit(i, m, ci->second, r);
-                accumulate(jacobian(pose[i], m.pose.t), weights(i, m), r, pointColumn(i),
-                           3 * (np + ci->second));
+                r.head<2>() = a.rotation() * wk.rel.t + a.t - b.t;
+                r(2) = wrapAngle(a.theta + wk.rel.theta - b.theta);
+                const double sp = p.walked_sd_m + p.walked_sd_per_m * wk.rel.t.norm();
+                const Eigen::Matrix3d w =
+                    Eigen::Vector3d(1.0 / (sp * sp), 1.0 / (sp * sp),
+                                    1.0 / (p.walked_heading_sd_rad * p.walked_heading_sd_rad))
+                        .asDiagonal();
+                accumulate(jacobian(a, wk.rel.t), w, r, pointColumn(wk.from), pointColumn(wk.to));
             }
-        for (const Walked& wk : walked) {
-            // r = (from * rel) - to.
-            const Pose2& a = pose[wk.from];
-            const Pose2& b = pose[wk.to];
-            Eigen::Vector3d r;
-            r.head<2>() = a.rotation() * wk.rel.t + a.t - b.t;
-            r(2) = wrapAngle(a.theta + wk.rel.theta - b.theta);
-            const double sp = p.walked_sd_m + p.walked_sd_per_m * wk.rel.t.norm();
-            const Eigen::Matrix3d w =
-                Eigen::Vector3d(1.0 / (sp * sp), 1.0 / (sp * sp),
-                                1.0 / (p.walked_heading_sd_rad * p.walked_heading_sd_rad))
-                    .asDiagonal();
-            accumulate(jacobian(a, wk.rel.t), w, r, pointColumn(wk.from), pointColumn(wk.to));
+            const Eigen::VectorXd step = H.ldlt().solve(-g);
+            if (!step.allFinite())
+                break;
+            for (int i = 1; i <= np; ++i) {
+                pose[size_t(i)].t += step.segment<2>(3 * (i - 1));
+                pose[size_t(i)].theta = wrapAngle(pose[size_t(i)].theta + step(3 * (i - 1) + 2));
+            }
+            for (int k = 0; k < nc; ++k) {
+                code[size_t(k)].t += step.segment<2>(3 * (np + k));
+                code[size_t(k)].theta = wrapAngle(code[size_t(k)].theta + step(3 * (np + k) + 2));
+            }
+            if (step.squaredNorm() < p.tolerance)
+                break;
         }
-        const Eigen::VectorXd step = H.ldlt().solve(-g);
-        if (!step.allFinite())
-            break;
-        for (int i = 1; i <= np; ++i) {
-            pose[size_t(i)].t += step.segment<2>(3 * (i - 1));
-            pose[size_t(i)].theta = wrapAngle(pose[size_t(i)].theta + step(3 * (i - 1) + 2));
-        }
-        for (int k = 0; k < nc; ++k) {
-            code[size_t(k)].t += step.segment<2>(3 * (np + k));
-            code[size_t(k)].theta = wrapAngle(code[size_t(k)].theta + step(3 * (np + k) + 2));
-        }
-        if (step.squaredNorm() < p.tolerance)
-            break;
     }
 
     // Write back: the points, the adjusted codes, and the codes seen once from their point.

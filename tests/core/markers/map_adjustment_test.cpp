@@ -192,3 +192,32 @@ TEST(MapAdjustment, AHeadOnFaceWeighsLessThanAnObliqueOne) {
     EXPECT_LT(err, 0.5 * errAlike)
         << "head-on weighed less: " << err << " rad, alike " << errAlike << " rad";
 }
+
+TEST(MapAdjustment, AFaceIsChosenAgainOnTheAdjustedRotations) {
+    // P2 is joined to P1 through A, whose face P2 reads 0.09 rad off, so the tree turns P2 by
+    // that much. M is read by both: P1, first in order, reads M's mirror. On the tree's
+    // rotations P2's read and the mirror of P1's are 0.09 rad apart, more than the 0.06 of one
+    // solution, so the support ties and P1's mirror is chosen (office-wing's A37 ended 1.07 rad
+    // off so). B and C's positions turn P2 back; the faces chosen again on that agree.
+    const std::vector<WorldCode> world = {{"A", Pose2(1.0, 1.2, -kPi / 2)},
+                                          {"B", Pose2(0.2, 1.2, -kPi / 2)},
+                                          {"C", Pose2(1.8, 1.2, -kPi / 2)},
+                                          {"M", Pose2(0.6, -1.3, kPi / 2)}};
+    LocalMap p1 = localMapFromWorld("P1", Pose2(0.0, 0.0, 0.0), world, 5.0, 1.3);
+    LocalMap p2 = localMapFromWorld("P2", Pose2(2.0, 0.0, 0.0), world, 5.0, 1.3);
+    ASSERT_EQ(p1.codes.size(), 4u);
+    ASSERT_EQ(p2.codes.size(), 4u);
+    for (MappedCode& c : p1.codes)
+        if (c.label == "M")
+            c.pose.theta = mirroredFaceYaw(c.pose.t, c.pose.theta);
+    for (MappedCode& c : p2.codes)
+        if (c.label == "A")
+            c.pose.theta += 0.09;
+    const auto tree = assembleGlobalMaps({p1, p2}, GlobalMapMethod::SpanningTree);
+    ASSERT_GT(std::abs(tree[0].observation_points.at("P2").theta), 0.08); // turned by A's face
+    const auto g = assembleGlobalMaps({p1, p2});
+    ASSERT_EQ(g.size(), 1u);
+    EXPECT_NEAR(std::remainder(g[0].codes.at("M").pose.theta - kPi / 2, 2 * kPi), 0.0, 0.03);
+    EXPECT_NEAR(g[0].observation_points.at("P2").theta, 0.0, 0.03);
+    EXPECT_NEAR((g[0].codes.at("M").pose.t - Eigen::Vector2d(0.6, -1.3)).norm(), 0.0, 0.01);
+}
