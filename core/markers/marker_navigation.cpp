@@ -47,10 +47,10 @@ std::vector<double> sweepYaws(const MarkerNavParams& params) {
     return yaws;
 }
 
-std::optional<CodeToLookAt> bestCodeToLookAt(const GlobalMap& map, const Pose2& pose,
-                                             const MarkerNavParams& params) {
+std::vector<CodeToLookAt> codesToLookAt(const GlobalMap& map, const Pose2& pose,
+                                        const MarkerNavParams& params) {
     const double limit = yawLimit(params);
-    std::optional<CodeToLookAt> best;
+    std::vector<CodeToLookAt> codes;
     for (const auto& [label, code] : map.codes) {
         const Eigen::Vector2d to_code = code.pose.t - pose.t;
         const double d = to_code.norm();
@@ -62,11 +62,38 @@ std::optional<CodeToLookAt> bestCodeToLookAt(const GlobalMap& map, const Pose2& 
         const double yaw = angleDiff(std::atan2(to_code.y(), to_code.x()), pose.theta);
         if (std::abs(yaw) > limit)
             continue;
-        const double cost = codeViewCost(d, view);
-        if (!best || cost < best->cost)
-            best = CodeToLookAt{label, yaw, cost};
+        codes.push_back(CodeToLookAt{label, yaw, codeViewCost(d, view)});
     }
-    return best;
+    // Stable: equal costs keep the map's label order, so a plan is the same on every run.
+    std::stable_sort(codes.begin(), codes.end(),
+                     [](const CodeToLookAt& a, const CodeToLookAt& b) { return a.cost < b.cost; });
+    return codes;
+}
+
+std::optional<CodeToLookAt> bestCodeToLookAt(const GlobalMap& map, const Pose2& pose,
+                                             const MarkerNavParams& params) {
+    auto codes = codesToLookAt(map, pose, params);
+    if (codes.empty())
+        return std::nullopt;
+    return codes.front();
+}
+
+std::vector<double> confirmationYaws(const GlobalMap& map, const Pose2& pose,
+                                     const MarkerNavParams& params) {
+    std::vector<double> views;
+    for (const CodeToLookAt& c : codesToLookAt(map, pose, params)) {
+        if (int(views.size()) >= std::max(1, params.confirm_views))
+            break;
+        const bool apart = std::all_of(views.begin(), views.end(), [&](double y) {
+            return std::abs(y - c.head_yaw) >= params.confirm_view_separation;
+        });
+        if (apart)
+            views.push_back(c.head_yaw);
+    }
+    std::vector<double> yaws;
+    for (int i = 0; i < params.confirm_looks && !views.empty(); ++i)
+        yaws.push_back(views[size_t(i) % views.size()]);
+    return yaws;
 }
 
 double adaptedMoveLength(const MarkerNavParams& params, const MarkerNavContext& context,
@@ -272,18 +299,29 @@ void MarkerNavigator::startConfirm() {
     phase_ = Phase::Confirm;
     confirmCode_ = code->label;
     confirmFixes_.clear();
+    confirmSeen_.clear();
+    confirmYaws_ = confirmationYaws(map_, *estimate_, params_);
+    if (confirmYaws_.empty())
+        confirmYaws_.push_back(code->head_yaw);
     confirmLooks_ = 0;
-    request_ = {MarkerNavRequestKind::Look, code->head_yaw};
+    request_ = {MarkerNavRequestKind::Look, confirmYaws_.front()};
 }
 
 void MarkerNavigator::confirmLook(const std::vector<CodeInBody>& seen, double now) {
     ++result_.looks;
     ++confirmLooks_;
-    if (const auto f = localizeFromCodes(map_, seen, params_.refine_fixes))
+    if (const auto f = localizeFromCodes(map_, seen, params_.refine_fixes)) {
         confirmFixes_.push_back(f->pose);
+        for (const CodeInBody& c : seen)
+            if (map_.codes.count(c.label))
+                confirmSeen_.push_back(c);
+    }
     const int wanted = params_.confirm_looks;
-    if (int(confirmFixes_.size()) < wanted && confirmLooks_ < wanted + 2)
-        return; // the same look again
+    if (int(confirmFixes_.size()) < wanted && confirmLooks_ < wanted + 2) {
+        // The next view (the robot stands still, so every image's codes are in one body frame).
+        request_.head_yaw = confirmYaws_[size_t(confirmLooks_) % confirmYaws_.size()];
+        return;
+    }
     const bool arriving = (estimate_->t - destination_).norm() <= params_.arrival_tolerance_m;
     if (confirmFixes_.empty() && !arriving) {
         confirmed_ = true; // an approach step: on the estimate it had
@@ -293,7 +331,12 @@ void MarkerNavigator::confirmLook(const std::vector<CodeInBody>& seen, double no
         return finish(MarkerNavRequestKind::Failed,
                       "arrival not confirmed: no mapped code read in " +
                           std::to_string(confirmLooks_) + " images at the destination");
+    // Every image's codes in one solve: the views' positions hold the heading that one code's
+    // face leaves a degree or two off. Without refinement, the images' fixes averaged.
     Pose2 mean = meanPose(confirmFixes_);
+    if (params_.refine_fixes)
+        if (const auto f = localizeFromCodes(map_, confirmSeen_, true))
+            mean = f->pose;
     double var = params_.fix_noise_m * params_.fix_noise_m;
     if (params_.fuse_confirmations && carriedBelief_ && carriedBelief_->moves == result_.moves) {
         const double vc = carriedBelief_->var;

@@ -31,6 +31,12 @@ struct MarkerNavParams {
     // averaged (one image's pose is off by centimetres); 0: the first fix within the tolerance
     // is arrival.
     int confirm_looks = 4;
+    // ... spread over up to this many codes at head yaws this far apart (rad), best first, and
+    // solved as one pose over every code they read: one code's face yaw turns the fix by a degree
+    // or two, which is centimetres at the code's distance; the positions of codes in different
+    // directions hold the heading. 1: the best code alone.
+    int confirm_views = 3;
+    double confirm_view_separation = 0.5;
     // Within this of the destination, the next move starts from such an average too.
     double approach_average_m = 0.4;
     // An averaged fix within the tolerance but farther than this from the destination: one
@@ -90,6 +96,16 @@ struct MarkerNavAction {
 
 // Returns the sweep's head yaws for `params` (params.sweep_yaws when given).
 std::vector<double> sweepYaws(const MarkerNavParams& params);
+
+// Returns every mapped code readable from `pose` (as bestCodeToLookAt), lowest cost first.
+std::vector<CodeToLookAt> codesToLookAt(const GlobalMap& map, const Pose2& pose,
+                                        const MarkerNavParams& params);
+
+// Returns the head yaws of an arrival confirmation from `pose`: confirm_looks images over the
+// confirm_views best codes at head yaws confirm_view_separation apart, in turn; empty when no
+// mapped code is readable.
+std::vector<double> confirmationYaws(const GlobalMap& map, const Pose2& pose,
+                                     const MarkerNavParams& params);
 
 // Returns the best mapped code to look at from `pose`: within the view distance, its face
 // turned toward the pose within max_view_angle, reachable within the head yaw limit, lowest
@@ -225,11 +241,13 @@ class MarkerNavigator {
     double drift_ = 0.0; // per metre walked: how far fixes land from where moves should end
     double walkedSinceFix_ = 0.0;
     double driftErr2_ = 0.0, driftWalk2_ = 0.0; // sums of the drift's least squares
-    bool confirmed_ = false;           // the estimate is an averaged confirmation, no move since
-    std::vector<Pose2> confirmFixes_;  // the confirmation's fixes so far
-    int confirmLooks_ = 0;             // the confirmation's images so far
-    std::string confirmCode_;          // the code looked at
-    std::optional<MarkerFix> suspect_; // a fix awaiting its second image
+    bool confirmed_ = false;              // the estimate is an averaged confirmation, no move since
+    std::vector<Pose2> confirmFixes_;     // the confirmation's fixes so far
+    std::vector<CodeInBody> confirmSeen_; // every mapped code its images read (one standstill)
+    std::vector<double> confirmYaws_;     // confirmationYaws at its start
+    int confirmLooks_ = 0;                // the confirmation's images so far
+    std::string confirmCode_;             // the code looked at
+    std::optional<MarkerFix> suspect_;    // a fix awaiting its second image
     // A confirmed estimate with its variance (m^2) and the move count it holds for.
     struct Belief {
         Pose2 pose;

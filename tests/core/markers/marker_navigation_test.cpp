@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 using namespace waymark;
@@ -177,9 +178,11 @@ TEST(MarkerNavigation, ArrivalIsConfirmedByAveragedImages) {
     robot.truth = Pose2(0.0, 0.0, 0.0);
     MarkerNavParams params;
     params.confirm_looks = 4;
+    params.confirm_views = 1;
     const MarkerNavResult r = drive(robot, {5.0, 0.0}, params, map);
     ASSERT_TRUE(r.reached) << r.failure;
-    // The last four images share one head yaw (the confirming code), after the last move.
+    // One view: the last four images share one head yaw (the confirming code), after the last
+    // move.
     ASSERT_GE(robot.head_yaws.size(), 5u);
     const auto n = robot.head_yaws.size();
     for (size_t i = n - 4; i < n; ++i)
@@ -193,6 +196,43 @@ TEST(MarkerNavigation, ArrivalIsConfirmedByAveragedImages) {
     const MarkerNavResult q = drive(quick, {5.0, 0.0}, params, map);
     ASSERT_TRUE(q.reached);
     EXPECT_EQ(q.looks, r.looks - 4);
+}
+
+// Every code's face read 3 degrees turned (a bias one image's fix carries into its heading, and
+// the heading into the position at the code's distance): a confirmation over three views at
+// different head yaws is held by the codes' positions, one view is not.
+TEST(MarkerNavigation, ArrivalIsConfirmedOverSeveralViews) {
+    const GlobalMap map = corridorMap();
+    const Eigen::Vector2d goal(5.0, 0.0);
+    const auto arrivalError = [&](int views, std::vector<double>* yaws) {
+        SimRobot robot;
+        robot.truth = Pose2(0.0, 0.0, 0.0);
+        MarkerNavParams params;
+        params.confirm_views = views;
+        const MarkerNavResult r = navigateMarkers(
+            map, std::nullopt, goal, params,
+            [&](double yaw) {
+                auto seen = robot.look(yaw);
+                for (CodeInBody& c : seen)
+                    c.pose.theta += 3.0 * kPi / 180;
+                return seen;
+            },
+            [&](double turn, double d) { robot.move(turn, d); });
+        EXPECT_TRUE(r.reached) << r.failure;
+        if (yaws)
+            *yaws = robot.head_yaws;
+        return (r.estimates.back().pose.t - robot.truth.t).norm();
+    };
+    std::vector<double> yaws;
+    const double one = arrivalError(1, nullptr);
+    const double three = arrivalError(3, &yaws);
+    // The last confirmation looked where confirmationYaws says, in turn.
+    ASSERT_GE(yaws.size(), 4u);
+    const std::vector<double> last(yaws.end() - 4, yaws.end());
+    EXPECT_GE(std::abs(*std::max_element(last.begin(), last.end()) -
+                       *std::min_element(last.begin(), last.end())),
+              0.5);
+    EXPECT_LT(three, 0.5 * one) << "three views " << three << " m, one view " << one << " m";
 }
 
 // A robot that can no longer read a code where the fixes put it within the tolerance fails:
