@@ -2,6 +2,7 @@
 
 #include "markers/map_adjustment.hpp"
 
+#include <Eigen/Geometry>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/connected_components.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
@@ -50,6 +51,29 @@ Pose2 joinThroughCode(const LocalMap& a, const LocalMap& b, const std::string& l
         throw std::invalid_argument("code \"" + label + "\" is not in both local maps");
     // a_from_b = a_from_code * (b_from_code)^-1.
     return ca->pose * cb->pose.inverse();
+}
+
+std::optional<Pose2> joinThroughCodePositions(const LocalMap& a, const LocalMap& b,
+                                              double min_spread_m) {
+    std::vector<Eigen::Vector2d> pa, pb;
+    for (const auto& ca : a.codes)
+        if (const MappedCode* cb = findCode(b, ca.label)) {
+            pa.push_back(ca.pose.t);
+            pb.push_back(cb->pose.t);
+        }
+    double spread = 0.0;
+    for (size_t i = 0; i < pa.size(); ++i)
+        for (size_t j = i + 1; j < pa.size(); ++j)
+            spread = std::max(spread, (pa[i] - pa[j]).norm());
+    if (spread < min_spread_m)
+        return std::nullopt;
+    Eigen::Matrix2Xd src(2, long(pb.size())), dst(2, long(pa.size()));
+    for (size_t i = 0; i < pa.size(); ++i) {
+        src.col(long(i)) = pb[i];
+        dst.col(long(i)) = pa[i];
+    }
+    const Eigen::Matrix3d t = Eigen::umeyama(src, dst, false);
+    return Pose2(Eigen::Vector2d(t.topRightCorner<2, 1>()), std::atan2(t(1, 0), t(0, 0)));
 }
 
 std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_maps,
@@ -123,7 +147,15 @@ std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_map
                     continue;
                 if (shared[u][v]) {
                     const std::string& label = shared[u][v]->label;
-                    placed[v] = *placed[u] * joinThroughCode(local_maps[u], local_maps[v], label);
+                    // The paper's join through one code; the adjustment starts from the
+                    // codes' positions where they hold the angle.
+                    const auto byPositions =
+                        method == GlobalMapMethod::LeastSquares
+                            ? joinThroughCodePositions(local_maps[u], local_maps[v], 0.5)
+                            : std::nullopt;
+                    placed[v] =
+                        *placed[u] *
+                        byPositions.value_or(joinThroughCode(local_maps[u], local_maps[v], label));
                     g.joins.push_back(
                         {local_maps[u].observation_point, local_maps[v].observation_point, label});
                 } else {

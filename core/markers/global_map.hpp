@@ -23,6 +23,15 @@ std::optional<SharedCode> closestSharedCode(const LocalMap& a, const LocalMap& b
 // `label` seen in both (b's code placed exactly on a's).
 Pose2 joinThroughCode(const LocalMap& a, const LocalMap& b, const std::string& label);
 
+// Returns `b`'s observation point in `a`'s frame from the positions of the codes both read (a
+// rigid fit), when two of them are at least `min_spread_m` apart; nothing otherwise. A code's
+// position is read to a centimetre or two, its face often not: a small code's face flips to its
+// mirror, twice the view angle off (office-wing seed 14 had mirrored faces at 8 of its 23
+// points), and a join through one face turns everything beyond it by as much. The least-squares
+// map starts from these joins.
+std::optional<Pose2> joinThroughCodePositions(const LocalMap& a, const LocalMap& b,
+                                              double min_spread_m);
+
 // How the points of a global map are placed: along the spanning tree alone (each point through
 // one shared code), or that refined by least squares over every shared code (map_adjustment).
 enum class GlobalMapMethod { SpanningTree, LeastSquares };

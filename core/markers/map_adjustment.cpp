@@ -174,7 +174,13 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
                         continue;
                     Eigen::Vector3d r;
                     misfit(i, m, ci->second, r);
-                    accumulate(jacobian(pose[i], m.pose.t), weights(i, m), r, pointColumn(i),
+                    Eigen::Matrix3d w = weights(i, m);
+                    // A face neither as measured nor mirrored (a misread: door-c-in read
+                    // office-wing's A37 0.75 rad off) weighs less the farther it is (Cauchy,
+                    // re-weighted every iteration): at its full weight it turns the point.
+                    const double sa = 1.0 / std::sqrt(w(2, 2));
+                    w(2, 2) /= 1.0 + std::pow(r(2) / (p.face_outlier_sd * sa), 2);
+                    accumulate(jacobian(pose[i], m.pose.t), w, r, pointColumn(i),
                                3 * (np + ci->second));
                 }
             for (const Walked& wk : walked) {

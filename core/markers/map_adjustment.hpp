@@ -19,6 +19,7 @@ struct MapAdjustmentParams {
     double frontal_from_m = 1.5;       // for a face seen head-on from farther than this,
     double frontal_view_rad = 0.15;    // fading as the view turns from head-on (e-fold)
     double face_agreement_rad = 0.06;  // two measured faces this close are of one solution
+    double face_outlier_sd = 3.0;      // a face misfit this many sd off weighs half (Cauchy)
     // A walked_pose (dead reckoning between two points): its position and heading noise.
     double walked_sd_m = 0.03;
     double walked_sd_per_m = 0.05;

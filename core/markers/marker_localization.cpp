@@ -53,6 +53,21 @@ Pose2 refinePoseFromCodes(const GlobalMap& map, const std::vector<CodeInBody>& s
     if (obs.size() < 2)
         return start;
     Pose2 x = start;
+    // Codes at least half a metre apart: start from their positions (a rigid fit), which hold
+    // the heading better than the one face `start` came from, when that face is a mirror most.
+    double spread = 0.0;
+    for (size_t i = 0; i < obs.size(); ++i)
+        for (size_t j = i + 1; j < obs.size(); ++j)
+            spread = std::max(spread, (obs[i].q.t - obs[j].q.t).norm());
+    if (spread >= 0.5) {
+        Eigen::Matrix2Xd body(2, long(obs.size())), mapped(2, long(obs.size()));
+        for (size_t i = 0; i < obs.size(); ++i) {
+            body.col(long(i)) = obs[i].p;
+            mapped.col(long(i)) = obs[i].q.t;
+        }
+        const Eigen::Matrix3d t = Eigen::umeyama(body, mapped, false);
+        x = Pose2(Eigen::Vector2d(t.topRightCorner<2, 1>()), std::atan2(t(1, 0), t(0, 0)));
+    }
     for (int iter = 0; iter < 8; ++iter) {
         const double c = std::cos(x.theta), sn = std::sin(x.theta);
         Eigen::Matrix2d rt;
@@ -67,10 +82,19 @@ Pose2 refinePoseFromCodes(const GlobalMap& map, const std::vector<CodeInBody>& s
             Eigen::Matrix<double, 2, 3> jp;
             jp.leftCols<2>() = -rt;
             jp.col(2) = drt * rel;
-            const double ra = angleDiff(o.yaw, wrapAngle(o.q.theta - x.theta));
+            // The face as read or as its mirror, whichever is nearer (a small code's face flips
+            // to the other side of the line of sight); one that fits neither weighs less the
+            // farther it is (Cauchy): at full weight a flipped face turns the fix, and a
+            // centimetre per metre of the codes' distance with it.
+            const double expected = wrapAngle(o.q.theta - x.theta);
+            const double asRead = angleDiff(o.yaw, expected);
+            const double mirrored = angleDiff(mirroredFaceYaw(o.p, o.yaw), expected);
+            const double ra = std::abs(mirrored) < std::abs(asRead) ? mirrored : asRead;
+            const double wa =
+                o.wa / (1.0 + ra * ra * o.wa / (noise.face_outlier_sd * noise.face_outlier_sd));
             Eigen::RowVector3d ja(0, 0, -1);
-            h += jp.transpose() * o.wp * jp + ja.transpose() * o.wa * ja;
-            g += jp.transpose() * o.wp * rp + ja.transpose() * o.wa * ra;
+            h += jp.transpose() * o.wp * jp + ja.transpose() * wa * ja;
+            g += jp.transpose() * o.wp * rp + ja.transpose() * wa * ra;
         }
         const Eigen::Vector3d step = h.ldlt().solve(g);
         if (!step.allFinite())

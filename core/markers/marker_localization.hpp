@@ -42,6 +42,7 @@ struct FixNoise {
     double frontal_angle_sd_rad = 0.3; // more per metre beyond frontal_from_m (at most 1.5 m)
     double frontal_from_m = 1.5;
     double frontal_view_rad = 0.15; // fading as the view turns from head-on (e-fold)
+    double face_outlier_sd = 3.0;   // a face misfit this many sd off weighs half (Cauchy)
 };
 
 // Returns the robot pose that best explains every mapped code of one image (weighted least

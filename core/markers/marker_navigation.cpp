@@ -47,6 +47,19 @@ std::vector<double> sweepYaws(const MarkerNavParams& params) {
     return yaws;
 }
 
+std::vector<double> learningSweepYaws(const MarkerNavParams& params) {
+    std::vector<double> yaws = sweepYaws(params);
+    std::sort(yaws.begin(), yaws.end());
+    yaws.erase(std::unique(yaws.begin(), yaws.end()), yaws.end());
+    std::vector<double> dense;
+    for (size_t i = 0; i < yaws.size(); ++i) {
+        if (i > 0)
+            dense.push_back(0.5 * (yaws[i - 1] + yaws[i]));
+        dense.push_back(yaws[i]);
+    }
+    return dense;
+}
+
 std::vector<CodeToLookAt> codesToLookAt(const GlobalMap& map, const Pose2& pose,
                                         const MarkerNavParams& params) {
     const double limit = yawLimit(params);
@@ -142,7 +155,8 @@ MarkerNavAction nextMarkerAction(const GlobalMap& map, const std::optional<Pose2
             if (p.t == way->front() && way->size() > 1)
                 a.plan->target_point = name;
     } else {
-        a.plan = planMarkerPath(map, *pose, destination, params.waypoint_tolerance_m);
+        a.plan = planMarkerPath(map, *pose, destination, params.waypoint_tolerance_m,
+                                params.first_point_slack_m);
     }
     if (!a.plan) {
         a.kind = MarkerNavActionKind::NoPath;

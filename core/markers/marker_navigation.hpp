@@ -15,9 +15,12 @@
 namespace waymark {
 
 struct MarkerNavParams {
-    double move_length = 0.75;            // the paper's move command length (m)
-    double arrival_tolerance_m = 0.1;     // estimated pose this close to the destination: arrived
-    double waypoint_tolerance_m = 0.25;   // an observation point this close counts as passed
+    double move_length = 0.75;          // the paper's move command length (m)
+    double arrival_tolerance_m = 0.1;   // estimated pose this close to the destination: arrived
+    double waypoint_tolerance_m = 0.25; // an observation point this close counts as passed
+    // Over the point graph, the first point may be this much farther than the nearest when its
+    // way on is shorter (planMarkerPath; 0: the paper's nearest point).
+    double first_point_slack_m = 0.5;
     std::optional<double> head_yaw_limit; // |head yaw| at most this (paper §V suggests pi/4)
     double head_yaw_range = 2.0857;       // the head's mechanical range without a limit (NAO)
     double max_view_distance_m = 2.5;     // codes farther are not read (paper §III-A)
@@ -96,6 +99,12 @@ struct MarkerNavAction {
 
 // Returns the sweep's head yaws for `params` (params.sweep_yaws when given).
 std::vector<double> sweepYaws(const MarkerNavParams& params);
+
+// Returns the head yaws of an observation point's sweep: sweepYaws' in one pan from right to
+// left with a yaw halfway between each two, so every direction is in two images' views (a
+// marginal code that one image misses at its edge is then still found; two-rooms seed 12
+// split into two maps over one such miss).
+std::vector<double> learningSweepYaws(const MarkerNavParams& params);
 
 // Returns every mapped code readable from `pose` (as bestCodeToLookAt), lowest cost first.
 std::vector<CodeToLookAt> codesToLookAt(const GlobalMap& map, const Pose2& pose,

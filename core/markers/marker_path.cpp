@@ -83,13 +83,36 @@ bool causesTurnaround(const Pose2& robot, const Eigen::Vector2d& p_i,
 }
 
 std::optional<MarkerPlan> planMarkerPath(const GlobalMap& map, const Pose2& robot,
-                                         const Eigen::Vector2d& destination, double reached_m) {
-    const auto first = closestObservationPoint(map, robot.t);
+                                         const Eigen::Vector2d& destination, double reached_m,
+                                         double first_slack_m) {
+    const auto nearest = closestObservationPoint(map, robot.t);
     const auto last = closestObservationPoint(map, destination);
-    if (!first || !last)
+    if (!nearest || !last)
         return std::nullopt;
     MarkerPlan plan;
-    plan.path = shortestObservationPath(map, *first, *last);
+    // p_1: of the points at most first_slack_m farther than the nearest, the one with the
+    // shortest way on. Walked passages zigzag as the exploration did, and the nearest point's
+    // way can first walk back past the next one; chosen afresh at every fix, the nearest
+    // alternates between the two and the robot walks to and fro.
+    const double near = (map.observation_points.at(*nearest).t - robot.t).norm();
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& [name, pose] : map.observation_points) {
+        const double d = (pose.t - robot.t).norm();
+        if (name != *nearest && d > near + first_slack_m)
+            continue;
+        std::vector<std::string> path = shortestObservationPath(map, name, *last);
+        if (path.empty())
+            continue;
+        double len = d;
+        for (size_t k = 1; k < path.size(); ++k)
+            len += (map.observation_points.at(path[k]).t - map.observation_points.at(path[k - 1]).t)
+                       .norm();
+        // Ties (and the paper's rule, slack 0) keep the nearest point.
+        if (len < best - 1e-9 || (name == *nearest && len <= best + 1e-9)) {
+            best = len;
+            plan.path = std::move(path);
+        }
+    }
     if (plan.path.empty())
         return std::nullopt;
     // The sequence to follow: the waypoints, then the destination (index == path.size()).

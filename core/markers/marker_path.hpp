@@ -36,13 +36,15 @@ struct MarkerPlan {
     bool over_free_floor = false;            // planned over the free floor (free_space.hpp)
 };
 
-// Plans from `robot` to `destination` (paper §III-D): p_1 nearest the robot, p_last nearest
-// the destination, the shortest path between them; the target is the first point of
+// Plans from `robot` to `destination` (paper §III-D): p_1 nearest the robot (or, of the points
+// at most `first_slack_m` farther, the one whose distance plus shortest path is least), p_last
+// nearest the destination, the shortest path between them; the target is the first point of
 // [p_1, ..., p_last, destination] not yet reached (within `reached_m`), replaced by the next
 // one when it causes a turnaround (not over walked passages, where every waypoint is kept).
 // Nothing when the map has no point or p_1, p_last are not
 // connected.
 std::optional<MarkerPlan> planMarkerPath(const GlobalMap& map, const Pose2& robot,
-                                         const Eigen::Vector2d& destination, double reached_m);
+                                         const Eigen::Vector2d& destination, double reached_m,
+                                         double first_slack_m = 0.0);
 
 } // namespace waymark

@@ -69,7 +69,7 @@ void MarkersModality::scanStep() {
 void MarkersModality::startSweep(const std::string& point, const std::string& walked_from) {
     const HeadCameraInfo* head = host_.backend.headCamera();
     const RuntimeConfig& config = host_.config;
-    sweep_ = std::make_unique<ObservationSweep>(point, sweepYaws(config.markers_nav),
+    sweep_ = std::make_unique<ObservationSweep>(point, learningSweepYaws(config.markers_nav),
                                                 config.images_per_code, config.code_size,
                                                 head->intrinsics, head->height_m);
     sweepFrom_ = walked_from;

@@ -197,3 +197,36 @@ TEST(GlobalMap, ASharedCodeIsPreferredToAWalkedPose) {
     // The adjustment weighs the walked pose against C1 seen from both: C1 holds it.
     expectPose(g[0].observation_points.at("b"), a.inverse() * b, 0.01);
 }
+
+// The closest shared code's face read 1.2 rad off from the second point (a misread: neither the
+// face nor its mirror; positions are read to a centimetre, faces are not). The paper's tree joins
+// through that face and turns the point by as much; the join through the shared codes' positions
+// is exact; the least-squares map weighs the face that fits neither solution down (at full
+// weight it leaves the point 1 cm and 0.009 rad off) and ends within millimetres.
+TEST(GlobalMap, AFaceThatFitsNeitherSolutionWeighsLittle) {
+    const std::vector<WorldCode> world = {{"A", Pose2(1.0, 1.0, -kPi / 2)},
+                                          {"B", Pose2(0.2, 1.0, -kPi / 2)},
+                                          {"C", Pose2(1.8, 1.0, -kPi / 2)},
+                                          {"D", Pose2(1.0, -1.5, kPi / 2)}};
+    const Pose2 p1(0, 0, 0), p2(2.0, 0.0, 0.3);
+    LocalMap a = localMapFromWorld("one", p1, world, 5.0, 1.5);
+    LocalMap b = localMapFromWorld("two", p2, world, 5.0, 1.5);
+    ASSERT_EQ(a.codes.size(), 4u);
+    ASSERT_EQ(b.codes.size(), 4u);
+    for (auto& c : b.codes)
+        if (c.label == "A")
+            c.pose.theta += 1.2;
+    ASSERT_EQ(closestSharedCode(a, b)->label, "A");
+    const auto byPositions = joinThroughCodePositions(a, b, 0.5);
+    ASSERT_TRUE(byPositions);
+    expectPose(*byPositions, p2, 1e-9);
+    EXPECT_FALSE(joinThroughCodePositions(a, b, 2.7)); // B and D, farthest apart: 2.62 m
+    const auto tree = assembleGlobalMaps({a, b}, GlobalMapMethod::SpanningTree);
+    EXPECT_NEAR(std::abs(angleDiff(tree[0].observation_points.at("two").theta, p2.theta)), 1.2,
+                1e-9);
+    const auto g = assembleGlobalMaps({a, b});
+    ASSERT_EQ(g.size(), 1u);
+    // The misread still pulls a little (Cauchy-weighted): millimetres.
+    expectPose(g[0].observation_points.at("two"), p2, 5e-3);
+    expectPose(g[0].codes.at("D").pose, world[3].pose, 5e-3);
+}

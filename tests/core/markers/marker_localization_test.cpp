@@ -1,3 +1,4 @@
+#include "markers/code_visibility.hpp"
 #include "markers/marker_localization.hpp"
 
 #include <gtest/gtest.h>
@@ -109,4 +110,23 @@ TEST(MarkerLocalization, OtherCodesCorrectOneMisreadFace) {
     ASSERT_TRUE(fix);
     EXPECT_EQ(fix->label, "E1");
     EXPECT_LT((fix->pose.t - truth.t).norm(), 0.04);
+}
+
+// N1's face read as its mirror (turned to the other side of the line of sight, 2 x its 14-degree
+// view angle off), as a small code's face flips in some images. The fix starts from the three
+// codes' positions and reads the mirror as a mirror: exact. Taken as read, the mirror turned the
+// fix and moved it by centimetres.
+TEST(MarkerLocalization, AMirroredFaceIsReadAsItsMirror) {
+    const GlobalMap g = roomCodes();
+    const Pose2 truth(1.5, 1.0, 0.6);
+    std::vector<CodeInBody> seen = seenFrom(g, truth);
+    ASSERT_EQ(seen[0].label, "E1");
+    ASSERT_EQ(seen[1].label, "N1");
+    const double read = seen[1].pose.theta;
+    seen[1].pose.theta = mirroredFaceYaw(seen[1].pose.t, read);
+    ASSERT_NEAR(std::abs(angleDiff(seen[1].pose.theta, read)), 0.49, 0.01);
+    const Pose2 r =
+        refinePoseFromCodes(g, seen, robotPoseFromCode(seen[1].pose, g.codes.at("N1").pose));
+    EXPECT_NEAR((r.t - truth.t).norm(), 0.0, 1e-6);
+    EXPECT_NEAR(angleDiff(r.theta, truth.theta), 0.0, 1e-6);
 }

@@ -349,3 +349,17 @@ TEST(MarkerNavigation, ConfirmationsAreFusedWithTheOneBefore) {
     EXPECT_GT(plain.moves, fused.moves + 3) << "plain " << plain.moves << ", fused " << fused.moves;
     EXPECT_GT(plain.estimated_path_m, fused.estimated_path_m);
 }
+
+// A learning sweep pans once from right to left, and every direction the head can turn to is
+// well inside two of its images (the 60.9 deg camera, 0.1 rad from either edge).
+TEST(MarkerNavigation, ALearningSweepSeesEveryDirectionTwice) {
+    const MarkerNavParams p;
+    const std::vector<double> yaws = learningSweepYaws(p);
+    EXPECT_TRUE(std::is_sorted(yaws.begin(), yaws.end()));
+    EXPECT_EQ(yaws.size(), 2 * sweepYaws(p).size() - 1);
+    for (double d = -p.head_yaw_range; d <= p.head_yaw_range; d += 0.01) {
+        const auto n = std::count_if(yaws.begin(), yaws.end(),
+                                     [&](double y) { return std::abs(y - d) <= kHfov / 2 - 0.1; });
+        EXPECT_GE(n, 2) << "direction " << d;
+    }
+}

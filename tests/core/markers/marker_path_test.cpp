@@ -82,3 +82,28 @@ TEST(MarkerPath, PlanTargetsTheFirstWaypointThenSkipsOnTurnaround) {
     // Disconnected: no plan.
     EXPECT_FALSE(planMarkerPath(g, Pose2(0, 0, 0), {9, 9.5}, 0.25));
 }
+
+// Walked passages zigzag as the exploration did: from P7, the nearest point, the way on first
+// walks back through P8 and P9 to P10, which is only 0.08 m farther from the robot. The paper's
+// rule (slack 0) targets P7; at the next fix, nearer P10, the plan targets P10, then P7 again:
+// two-rooms-auto's robots walked to and fro so for 200 moves. With a slack, P10 from here.
+TEST(MarkerPath, TheFirstPointIsTheOneWithTheShortestWayOn) {
+    GlobalMap g;
+    g.observation_points = {{"P7", Pose2(0.3, 0.0, 0.0)},
+                            {"P8", Pose2(0.3, -1.0, 0.0)},
+                            {"P9", Pose2(1.0, -1.5, 0.0)},
+                            {"P10", Pose2(1.5, 0.0, 0.0)},
+                            {"P12", Pose2(3.0, 0.0, 0.0)}};
+    g.passages = {{"P7", "P8"}, {"P8", "P9"}, {"P9", "P10"}, {"P10", "P12"}};
+    const Pose2 robot(0.85, 0.5, 0.0);
+    const Eigen::Vector2d goal(3.2, 0.0);
+    const auto paper = planMarkerPath(g, robot, goal, 0.25);
+    ASSERT_TRUE(paper);
+    EXPECT_EQ(paper->path, (std::vector<std::string>{"P7", "P8", "P9", "P10", "P12"}));
+    const auto slack = planMarkerPath(g, robot, goal, 0.25, 0.5);
+    ASSERT_TRUE(slack);
+    EXPECT_EQ(slack->path, (std::vector<std::string>{"P10", "P12"}));
+    EXPECT_EQ(*slack->target_point, "P10");
+    // Beyond the slack the nearest point is kept.
+    EXPECT_EQ(planMarkerPath(g, robot, goal, 0.25, 0.05)->path.front(), "P7");
+}
