@@ -90,6 +90,16 @@ FreeSpace freeSpaceOf(const MarkerMap& map, const GlobalMap& g, const FreeSpaceP
                     cv::fillConvexPoly(free, tri, 3, 255);
                 }
     }
+    // A walk between two points (a passage: the robot learning on its own walked from one to
+    // the other in a straight line) swept its body along the line: as free as the footprint
+    // it stood on at either end. Without it an automatic map's rooms meet only where a door
+    // point's footprint does, and plans fall back to the zigzag of the exploration.
+    for (const auto& [from, to] : g.passages) {
+        const auto a = g.observation_points.find(from), b = g.observation_points.find(to);
+        if (a != g.observation_points.end() && b != g.observation_points.end())
+            cv::line(free, px(a->second.t), px(b->second.t), 255,
+                     2 * int(std::round(kStandingRadius / p.cell_m)));
+    }
     // Two points that read the same codes on both sides of the line between them: the
     // triangles from that line to those codes are clear (a wall crossing the line would have
     // to cross a line of sight on one side or the other, unless it floats: a pillar).
@@ -191,6 +201,17 @@ planThroughFreeSpace(const FreeSpace& f, const GlobalMap& g, const Eigen::Vector
         for (size_t j = i + 1; j < at.size(); ++j)
             if (segmentIsFree(f, at[i], at[j], clearance_m))
                 edge(i, j);
+    // A robot or a goal off the known floor (a goal in a corner no image cleared, a robot a
+    // drift away from it) is joined to its nearest point, as the point graph joins them: else
+    // the floor is given up for the point graph, whose walks zigzag as the exploration did.
+    for (size_t i = 0; i < 2 && at.size() > 2; ++i)
+        if (boost::out_degree(i, graph) == 0) {
+            size_t nearest = 2;
+            for (size_t j = 3; j < at.size(); ++j)
+                if ((at[j] - at[i]).norm() < (at[nearest] - at[i]).norm())
+                    nearest = j;
+            edge(i, nearest);
+        }
     const std::vector<std::pair<size_t, size_t>> own =
         point_edges ? std::vector<std::pair<size_t, size_t>>{} : freePointEdges(f, g, clearance_m);
     for (const auto& [i, j] : point_edges ? *point_edges : own)

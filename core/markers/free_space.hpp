@@ -15,8 +15,9 @@ namespace waymark {
 // footprint at each observation point; two codes read from one point on one wall (same face, same
 // plane) bound a triangle with that point that is clear up to the wall; two nearby points that read
 // the same codes on both sides of the line between them see each other across clear floor. The
-// union of those triangles is the floor known free; everything else is treated as a wall. It is how
-// the planner knows a room from a corridor without a floor plan.
+// union of those triangles, and of the swaths the robot's body swept walking between two points
+// (map passages, automatic learning), is the floor known free; everything else is treated as a
+// wall. It is how the planner knows a room from a corridor without a floor plan.
 struct FreeSpace {
     Eigen::Vector2d origin = Eigen::Vector2d::Zero(); // map position of cell (0, 0)'s corner
     double cell_m = 0.05;
@@ -56,8 +57,9 @@ std::vector<std::pair<size_t, size_t>> freePointEdges(const FreeSpace& f, const 
 
 // The shortest way from `from` to `to` over straight free segments (segmentIsFree) through
 // observation points of `g` (a visibility graph, Dijkstra): the corners after `from`, ending
-// with `to`. `point_edges`, when given, are freePointEdges(f, g, clearance_m) made once.
-// Nothing when the free floor does not join them.
+// with `to`. `from` or `to` with no free segment to anything is joined straight to its nearest
+// observation point (as the point graph joins them). `point_edges`, when given, are
+// freePointEdges(f, g, clearance_m) made once. Nothing when the free floor does not join them.
 std::optional<std::vector<Eigen::Vector2d>>
 planThroughFreeSpace(const FreeSpace& f, const GlobalMap& g, const Eigen::Vector2d& from,
                      const Eigen::Vector2d& to, double clearance_m,

@@ -2,7 +2,6 @@
 
 #include "geometry/angles.hpp"
 #include "markers/code_visibility.hpp"
-#include "markers/global_map.hpp"
 
 #include <Eigen/Dense>
 
@@ -39,8 +38,7 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
     for (size_t i = 0; i < points.size(); ++i)
         if (points[i]->walked_pose)
             for (size_t k = 0; k < points.size(); ++k)
-                if (points[k]->observation_point == points[i]->walked_from && k != i &&
-                    !closestSharedCode(*points[k], *points[i])) // a shared code holds them
+                if (points[k]->observation_point == points[i]->walked_from && k != i)
                     walked.push_back({k, i, *points[i]->walked_pose});
     if (codeIndex.empty() && walked.empty())
         return 0.0;
@@ -191,7 +189,13 @@ double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
                 r.head<2>() = a.rotation() * wk.rel.t + a.t - b.t;
                 r(2) = wrapAngle(a.theta + wk.rel.theta - b.theta);
                 const double sp = p.walked_sd_m + p.walked_sd_per_m * wk.rel.t.norm();
+                // A walk whose estimate went wrong (a misread fix before it) weighs less the
+                // farther it is from what the codes say (Cauchy, as a face that fits neither).
+                const double z2 = r.head<2>().squaredNorm() / (sp * sp) +
+                                  std::pow(r(2) / p.walked_heading_sd_rad, 2);
+                const double robust = 1.0 / (1.0 + z2 / (p.face_outlier_sd * p.face_outlier_sd));
                 const Eigen::Matrix3d w =
+                    robust *
                     Eigen::Vector3d(1.0 / (sp * sp), 1.0 / (sp * sp),
                                     1.0 / (p.walked_heading_sd_rad * p.walked_heading_sd_rad))
                         .asDiagonal();

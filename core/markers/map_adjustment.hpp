@@ -31,9 +31,10 @@ struct MapAdjustmentParams {
 // Refines `map` (assembled from `locals`, each point placed along a spanning tree) by weighted
 // least squares over every code seen from two or more of its observation points: the points'
 // poses (the first of `locals` in the map held fixed) and those codes' poses minimise the
-// misfit of every measurement (Gauss-Newton); a walked_pose between two of its points that
-// share no code is a measurement too. Codes seen once are placed from their point.
-// Returns the root-mean-square position misfit after adjustment (m), 0 with nothing to adjust.
+// misfit of every measurement (Gauss-Newton); a walked_pose between two of its points is a
+// measurement too (it holds the angle of a point joined through one code's face). Codes seen once
+// are placed from their point. Returns the root-mean-square position misfit after adjustment (m), 0
+// with nothing to adjust.
 double adjustGlobalMap(GlobalMap& map, const std::vector<LocalMap>& locals,
                        const MapAdjustmentParams& params = {});
 

@@ -20,7 +20,7 @@ struct MarkerNavParams {
     double waypoint_tolerance_m = 0.25; // an observation point this close counts as passed
     // Over the point graph, the first point may be this much farther than the nearest when its
     // way on is shorter (planMarkerPath; 0: the paper's nearest point).
-    double first_point_slack_m = 0.5;
+    double first_point_slack_m = 1.0;
     std::optional<double> head_yaw_limit; // |head yaw| at most this (paper §V suggests pi/4)
     double head_yaw_range = 2.0857;       // the head's mechanical range without a limit (NAO)
     double max_view_distance_m = 2.5;     // codes farther are not read (paper §III-A)

@@ -222,6 +222,14 @@ void MarkersModality::tickLearning() {
             }
         }
     }
+    // A kept point records its walk too: the adjustment weighs it with the codes, and it holds
+    // the angle of a point joined through one code (whose face may be read degrees off).
+    if (!unlinked && point.added && walkedFromStart && !build.map.walked_pose &&
+        build.map.walked_from == goal_->from_point) {
+        removeLocalMap(learning_, build.map.observation_point);
+        build.map.walked_pose = walkedFromStart;
+        addLocalMap(learning_, build.map);
+    }
     if (unlinked && point.added) {
         removeLocalMap(learning_, build.map.observation_point);
         // A point past a door sees only the room beyond: it joins the map by dead reckoning

@@ -135,8 +135,13 @@ TEST(FreeSpace, TheWayFromRoomToHallGoesThroughTheDoor) {
         EXPECT_GE(x, 1.6);
         EXPECT_LE(x, 2.4);
     }
-    // No way beyond what was seen.
-    EXPECT_FALSE(planThroughFreeSpace(f, b.g, start, {8, 5}, 0.15));
+    // A goal beyond what was seen is reached from the point nearest it, H2, as over the point
+    // graph: the floor up to H2, then straight on.
+    const auto beyond = planThroughFreeSpace(f, b.g, start, {8, 5}, 0.15);
+    ASSERT_TRUE(beyond);
+    ASSERT_GE(beyond->size(), 2u);
+    EXPECT_EQ(beyond->back(), Eigen::Vector2d(8, 5));
+    EXPECT_EQ((*beyond)[beyond->size() - 2], b.g.observation_points.at("H2").t);
 }
 
 TEST(FreeSpace, TheNavigatorCrossesOpenFloorStraight) {
@@ -172,4 +177,20 @@ TEST(FreeSpace, MoveLengthIsTheRoomOverTheDrift) {
     EXPECT_DOUBLE_EQ(adaptedMoveLength(p, {nullptr, 0.8}, from, to), 0.75);
     p.adapt_move_length = false;
     EXPECT_DOUBLE_EQ(adaptedMoveLength(p, {&f, 0.8}, from, to), 0.75);
+}
+
+// P and Q, 2 m apart, read only N (north of the line): nothing joins them. A passage between
+// them (the robot learning on its own walked from P to Q) is the swath its body swept, as wide
+// as the footprint it stood on: the walk back is free with the navigator's 0.25 m.
+TEST(FreeSpace, AWalkedPassageIsFree) {
+    MarkerMap m;
+    GlobalMap g;
+    see(m, g, "P", {0, 0}, {code("N", 1, 2, kDown)});
+    see(m, g, "Q", {2, 0}, {code("N", 1, 2, kDown)});
+    EXPECT_FALSE(segmentIsFree(freeSpaceOf(m, g), {0, 0}, {2, 0}, 0.25));
+    g.passages = {{"P", "Q"}};
+    const FreeSpace f = freeSpaceOf(m, g);
+    EXPECT_TRUE(segmentIsFree(f, {0, 0}, {2, 0}, 0.25));
+    EXPECT_NEAR(clearanceAt(f, {1, 0}), 0.3, 0.05);
+    EXPECT_EQ(clearanceAt(f, {1, 0.4}), 0.0);
 }

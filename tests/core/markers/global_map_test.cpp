@@ -194,8 +194,10 @@ TEST(GlobalMap, ASharedCodeIsPreferredToAWalkedPose) {
     ASSERT_EQ(g[0].joins.size(), 1u);
     EXPECT_FALSE(g[0].joins[0].walked);
     EXPECT_EQ(g[0].joins[0].code, "C1");
-    // The adjustment weighs the walked pose against C1 seen from both: C1 holds it.
-    expectPose(g[0].observation_points.at("b"), a.inverse() * b, 0.01);
+    // The adjustment weighs the walked pose against C1 seen from both: one code's face is as
+    // uncertain as a walk's heading (0.04 rad), but a walk 5 sd off weighs a fifth (Cauchy), so
+    // b ends within 0.05 m and 0.05 rad of the truth, the walk 0.2 off.
+    expectPose(g[0].observation_points.at("b"), a.inverse() * b, 0.05);
 }
 
 // The closest shared code's face read 1.2 rad off from the second point (a misread: neither the
@@ -229,4 +231,29 @@ TEST(GlobalMap, AFaceThatFitsNeitherSolutionWeighsLittle) {
     // The misread still pulls a little (Cauchy-weighted): millimetres.
     expectPose(g[0].observation_points.at("two"), p2, 5e-3);
     expectPose(g[0].codes.at("D").pose, world[3].pose, 5e-3);
+}
+
+// b shares one code with a, and reads its face 0.15 rad off (head-on from afar, where faces
+// are read worst): joined through that face alone, b is turned by as much, and so is everything
+// b sees. The walk from a to b (an automatic map's walked_pose, exact here) is weighed with
+// the face and holds b's angle.
+TEST(GlobalMap, AWalkHoldsTheAngleOfAPointJoinedThroughOneCode) {
+    const std::vector<WorldCode> codes = {{"C1", Pose2(1.0, 1.0, -kPi / 2)},
+                                          {"R1", Pose2(3.5, -2.0, kPi / 2)}};
+    const Pose2 a(0.5, 0, 0), b(1.5, 0, 0.2);
+    const LocalMap first = localMapFromWorld("a", a, {codes[0]});
+    LocalMap second = localMapFromWorld("b", b, codes, 3.0, 1.4);
+    ASSERT_EQ(second.codes.size(), 2u);
+    for (MappedCode& c : second.codes)
+        if (c.label == "C1")
+            c.pose.theta += 0.15;
+    const auto turn = [&](const LocalMap& m) {
+        const auto g = assembleGlobalMaps({first, m});
+        return std::abs(
+            angleDiff(g.at(0).observation_points.at("b").theta, (a.inverse() * b).theta));
+    };
+    EXPECT_NEAR(turn(second), 0.15, 1e-6); // the face alone
+    second.walked_from = "a";
+    second.walked_pose = a.inverse() * b;
+    EXPECT_LT(turn(second), 0.05); // 0.04: the face, a misfit of 3.7 sd, still pulls
 }
