@@ -211,6 +211,11 @@ planThroughFreeSpace(const FreeSpace& f, const GlobalMap& g, const Eigen::Vector
                 if ((at[j] - at[i]).norm() < (at[nearest] - at[i]).norm())
                     nearest = j;
             edge(i, nearest);
+            // A goal off the floor is walked to straight from where the robot stands when that
+            // is no farther than from its nearest point: else the robot, next to its goal,
+            // walks back to the point and out again.
+            if (i == 1 && (at[0] - at[1]).norm() <= (at[nearest] - at[1]).norm())
+                edge(0, 1);
         }
     const std::vector<std::pair<size_t, size_t>> own =
         point_edges ? std::vector<std::pair<size_t, size_t>>{} : freePointEdges(f, g, clearance_m);

@@ -58,7 +58,8 @@ std::vector<std::pair<size_t, size_t>> freePointEdges(const FreeSpace& f, const 
 // The shortest way from `from` to `to` over straight free segments (segmentIsFree) through
 // observation points of `g` (a visibility graph, Dijkstra): the corners after `from`, ending
 // with `to`. `from` or `to` with no free segment to anything is joined straight to its nearest
-// observation point (as the point graph joins them). `point_edges`, when given, are
+// observation point (as the point graph joins them); such a `to` also to `from` when `from` is
+// no farther from it than that point. `point_edges`, when given, are
 // freePointEdges(f, g, clearance_m) made once. Nothing when the free floor does not join them.
 std::optional<std::vector<Eigen::Vector2d>>
 planThroughFreeSpace(const FreeSpace& f, const GlobalMap& g, const Eigen::Vector2d& from,

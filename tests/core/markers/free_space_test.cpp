@@ -142,6 +142,10 @@ TEST(FreeSpace, TheWayFromRoomToHallGoesThroughTheDoor) {
     ASSERT_GE(beyond->size(), 2u);
     EXPECT_EQ(beyond->back(), Eigen::Vector2d(8, 5));
     EXPECT_EQ((*beyond)[beyond->size() - 2], b.g.observation_points.at("H2").t);
+    // Standing beyond H2 already, the robot walks on straight, not back to H2.
+    const auto on = planThroughFreeSpace(f, b.g, {4.0, 4.6}, {8, 5}, 0.15);
+    ASSERT_TRUE(on);
+    EXPECT_EQ(*on, std::vector<Eigen::Vector2d>{Eigen::Vector2d(8, 5)});
 }
 
 TEST(FreeSpace, TheNavigatorCrossesOpenFloorStraight) {
