@@ -1,8 +1,8 @@
 #include "markers/global_map.hpp"
 
+#include "geometry/rigid_fit.hpp"
 #include "markers/map_adjustment.hpp"
 
-#include <Eigen/Geometry>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/connected_components.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
@@ -61,19 +61,7 @@ std::optional<Pose2> joinThroughCodePositions(const LocalMap& a, const LocalMap&
             pa.push_back(ca.pose.t);
             pb.push_back(cb->pose.t);
         }
-    double spread = 0.0;
-    for (size_t i = 0; i < pa.size(); ++i)
-        for (size_t j = i + 1; j < pa.size(); ++j)
-            spread = std::max(spread, (pa[i] - pa[j]).norm());
-    if (spread < min_spread_m)
-        return std::nullopt;
-    Eigen::Matrix2Xd src(2, long(pb.size())), dst(2, long(pa.size()));
-    for (size_t i = 0; i < pa.size(); ++i) {
-        src.col(long(i)) = pb[i];
-        dst.col(long(i)) = pa[i];
-    }
-    const Eigen::Matrix3d t = Eigen::umeyama(src, dst, false);
-    return Pose2(Eigen::Vector2d(t.topRightCorner<2, 1>()), std::atan2(t(1, 0), t(0, 0)));
+    return rigidFit(pb, pa, min_spread_m);
 }
 
 std::vector<GlobalMap> assembleGlobalMaps(const std::vector<LocalMap>& local_maps,

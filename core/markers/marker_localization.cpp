@@ -1,5 +1,6 @@
 #include "markers/marker_localization.hpp"
 
+#include "geometry/rigid_fit.hpp"
 #include "markers/code_visibility.hpp"
 
 #include <Eigen/Geometry>
@@ -55,19 +56,13 @@ Pose2 refinePoseFromCodes(const GlobalMap& map, const std::vector<CodeInBody>& s
     Pose2 x = start;
     // Codes at least half a metre apart: start from their positions (a rigid fit), which hold
     // the heading better than the one face `start` came from, when that face is a mirror most.
-    double spread = 0.0;
-    for (size_t i = 0; i < obs.size(); ++i)
-        for (size_t j = i + 1; j < obs.size(); ++j)
-            spread = std::max(spread, (obs[i].q.t - obs[j].q.t).norm());
-    if (spread >= 0.5) {
-        Eigen::Matrix2Xd body(2, long(obs.size())), mapped(2, long(obs.size()));
-        for (size_t i = 0; i < obs.size(); ++i) {
-            body.col(long(i)) = obs[i].p;
-            mapped.col(long(i)) = obs[i].q.t;
-        }
-        const Eigen::Matrix3d t = Eigen::umeyama(body, mapped, false);
-        x = Pose2(Eigen::Vector2d(t.topRightCorner<2, 1>()), std::atan2(t(1, 0), t(0, 0)));
+    std::vector<Eigen::Vector2d> body, mapped;
+    for (const Obs& o : obs) {
+        body.push_back(o.p);
+        mapped.push_back(o.q.t);
     }
+    if (const auto fit = rigidFit(body, mapped, 0.5))
+        x = *fit;
     for (int iter = 0; iter < 8; ++iter) {
         const double c = std::cos(x.theta), sn = std::sin(x.theta);
         Eigen::Matrix2d rt;
