@@ -48,6 +48,7 @@ waymark_core_layer(lights
 waymark_core_layer(markers
   SOURCES
     markers/code_averaging.cpp
+    markers/code_pose_fit.cpp
     markers/code_corner_refiner.cpp
     markers/code_detector.cpp
     markers/code_encoder.cpp

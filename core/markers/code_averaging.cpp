@@ -1,6 +1,7 @@
 #include "markers/code_averaging.hpp"
 
 #include "markers/code_pose.hpp"
+#include "markers/code_pose_fit.hpp"
 #include "markers/code_visibility.hpp"
 #include "markers/head_geometry.hpp"
 
@@ -96,13 +97,25 @@ AveragedCode averageCodeSamples(const std::string& label, const std::vector<Code
         sy += std::sin(p.theta);
     }
     mean /= double(poses.size());
-    const double face = std::atan2(sy, sx);
+    double face = std::atan2(sy, sx);
+    Eigen::Vector2d centre = mean;
+    if (params.fit_over_images) {
+        // One pose for all images, from the mean's face and from its mirror twin: the twin
+        // that reprojects every image's corners better is the face.
+        const CodePoseFit a =
+            fitCodeOverImages(used, Pose2(mean, face), height_m, size_m, camera, camera_height);
+        const CodePoseFit b = fitCodeOverImages(used, Pose2(mean, mirroredFaceYaw(mean, face)),
+                                                height_m, size_m, camera, camera_height);
+        const CodePoseFit& best = b.rms_px < a.rms_px ? b : a;
+        centre = best.pose.t;
+        face = best.pose.theta;
+    }
     if (params.proven_view_margin > 0) {
         CodeVisibility vis = visibilityForCodeSize(size_m);
         vis.range_m *= params.proven_view_margin;
         vis.max_angle *= params.proven_view_margin;
-        const double d = mean.norm();
-        const double view = std::abs(codeViewAngle(mean, face));
+        const double d = centre.norm();
+        const double view = std::abs(codeViewAngle(centre, face));
         std::ostringstream m;
         m.precision(3);
         if (d > vis.range_m) {
@@ -136,7 +149,7 @@ AveragedCode averageCodeSamples(const std::string& label, const std::vector<Code
     }
     MappedCode code;
     code.label = label;
-    code.pose = Pose2(mean, face);
+    code.pose = Pose2(centre, face);
     code.height_m = height_m;
     code.size_m = size_m;
     code.corner_sd_px = *spread;

@@ -39,6 +39,9 @@ struct CodeAveragingParams {
     // decimetres. Just beyond, a read still links points (the adjustment weighs it by
     // distance); 0: no limit.
     double proven_view_margin = 1.2;
+    // The pose is fitted to all images' corners at once (fitCodeOverImages), from the averaged
+    // one and from its mirror; false: the per-image average.
+    bool fit_over_images = true;
 };
 
 // The averaged code, or why it was rejected (then `code` is empty).

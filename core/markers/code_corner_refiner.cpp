@@ -57,11 +57,23 @@ std::optional<Eigen::Vector2d> edgePoint(const cv::Mat& gray, const cv::Matx33d&
             best = i;
     if (grad[best] < 8.0 || best == 0 || best + 1 == grad.size())
         return std::nullopt;
-    // Parabola through the peak and its neighbours for the sub-sample position.
-    const double l = grad[best - 1], c = grad[best], r = grad[best + 1];
-    const double denom = l - 2 * c + r;
-    const double offset = std::abs(denom) > 1e-9 ? 0.5 * (l - r) / denom : 0.0;
-    return p + n * ((double(best) - half + offset) * step);
+    // The edge is the centroid of the gradient's lobe around the peak. Linear interpolation
+    // between pixel centres makes the gradient peak at half-integer pixel positions, so a
+    // parabola through the peak pulls every edge toward them (up to a quarter pixel, the same in
+    // every image of a still scene); the lobe's centroid does not move with the pixel phase
+    // (a pixel's grey is the light over its area, so the lobe's sum keeps where the step is).
+    const double floor = 0.5 * grad[best];
+    size_t lo = best, hi = best;
+    while (lo > 0 && grad[lo - 1] > floor)
+        --lo;
+    while (hi + 1 < grad.size() && grad[hi + 1] > floor)
+        ++hi;
+    double sum = 0.0, moment = 0.0;
+    for (size_t i = lo; i <= hi; ++i) {
+        sum += grad[i];
+        moment += grad[i] * double(i);
+    }
+    return p + n * ((moment / sum - half) * step);
 }
 
 // Fits a line to the edge points of one side; nothing when too few points were found.

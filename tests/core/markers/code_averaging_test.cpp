@@ -180,3 +180,32 @@ TEST(LocalMap, AutomaticNames) {
     EXPECT_EQ(automaticObservationPointName(maps), "P4");
     EXPECT_EQ(automaticObservationPointName({}), "P1");
 }
+
+// Near head-on, each image's planar pose has a mirror twin a few degrees away that noise makes
+// win in some images: averaged image by image, the face is pulled toward the twins (or the
+// medoid's side of them). One pose fitted to every image's corners is not.
+TEST(CodeAveraging, AHeadOnFaceIsFittedOverAllImages) {
+    const CameraIntrinsics cam = pinholeHeadCamera();
+    CodeAveragingParams perImage;
+    perImage.fit_over_images = false;
+    double sqFit = 0.0, sqPerImage = 0.0;
+    int n = 0;
+    for (unsigned seed = 1; seed <= 10; ++seed)
+        for (const double viewDeg : {2.0, 5.0, 9.0, 13.0})
+            for (const double d : {1.5, 2.0, 2.4}) {
+                const double view = viewDeg * kPi / 180;
+                const Pose2 truth(d, 0.0, kPi + view);
+                const auto s = samples(truth, {-0.1, 0.1}, 8, 0.15, seed * 100 + unsigned(viewDeg));
+                const auto fit = averageCodeSamples("H", s, 0.08, 0.55, cam, kCameraHeight);
+                const auto avg =
+                    averageCodeSamples("H", s, 0.08, 0.55, cam, kCameraHeight, perImage);
+                ASSERT_TRUE(fit.code && avg.code) << fit.rejection << avg.rejection;
+                sqFit += std::pow(angleDiff(fit.code->pose.theta, truth.theta), 2);
+                sqPerImage += std::pow(angleDiff(avg.code->pose.theta, truth.theta), 2);
+                ++n;
+            }
+    const double rmsFit = std::sqrt(sqFit / n), rmsPerImage = std::sqrt(sqPerImage / n);
+    std::cout << "head-on face error RMS over " << n << " reads: fitted " << rmsFit * 180 / kPi
+              << " deg, per-image average " << rmsPerImage * 180 / kPi << " deg\n";
+    EXPECT_LT(rmsFit, 0.5 * rmsPerImage);
+}

@@ -5,6 +5,7 @@ waymark_add_test(markers_test core/markers/code_detector_test.cpp
   core/markers/codeword_symbol.cpp core/markers/code_pose_test.cpp
   core/markers/camera_calibration_test.cpp core/markers/code_render.cpp
   core/markers/encoder_round_trip_test.cpp core/markers/head_camera_test.cpp
+  core/markers/code_corner_refiner_test.cpp
   core/sim/step_model_test.cpp core/markers/code_labels_test.cpp
   bench/marker_frames.cpp # the benchmark's rendered frames, for the false-read test
   LABEL slow TIMEOUT 600) # the 27 zxing images take ~20 s
