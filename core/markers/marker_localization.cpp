@@ -123,4 +123,19 @@ std::optional<MarkerFix> localizeFromCodes(const GlobalMap& map,
     return best;
 }
 
+std::optional<MarkerFix> mirroredFix(const GlobalMap& map, const std::vector<CodeInBody>& seen,
+                                     const MarkerFix& fix, bool refine) {
+    const auto it = map.codes.find(fix.label);
+    const auto s = std::find_if(seen.begin(), seen.end(),
+                                [&](const CodeInBody& c) { return c.label == fix.label; });
+    if (it == map.codes.end() || s == seen.end())
+        return std::nullopt;
+    const Pose2 twin(s->pose.t, mirroredFaceYaw(s->pose.t, s->pose.theta));
+    MarkerFix out{robotPoseFromCode(twin, it->second.pose), fix.label, fix.distance_m,
+                  codeViewAngle(twin.t, twin.theta)};
+    if (refine)
+        out.pose = refinePoseFromCodes(map, seen, out.pose);
+    return out;
+}
+
 } // namespace waymark

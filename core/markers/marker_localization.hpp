@@ -57,4 +57,10 @@ Pose2 refinePoseFromCodes(const GlobalMap& map, const std::vector<CodeInBody>& s
 std::optional<MarkerFix> localizeFromCodes(const GlobalMap& map,
                                            const std::vector<CodeInBody>& seen, bool refine = true);
 
+// Returns the fix `fix` would be with its code's face read as its mirror twin (the other
+// solution of a small code's planar pose, turned by twice the view angle about the line of
+// sight), refined as localizeFromCodes does; nothing when that code is not among `seen`.
+std::optional<MarkerFix> mirroredFix(const GlobalMap& map, const std::vector<CodeInBody>& seen,
+                                     const MarkerFix& fix, bool refine = true);
+
 } // namespace waymark

@@ -223,13 +223,30 @@ void MarkerNavigator::accept(const MarkerFix& f, double now) {
     decide();
 }
 
+std::optional<MarkerFix> MarkerNavigator::nearerTwin(std::optional<MarkerFix> fix,
+                                                     const std::vector<CodeInBody>& seen) const {
+    // A fix beyond the gate whose code's mirror twin puts the robot within it: the image chose
+    // the wrong solution of the code's planar pose. Its twin turns the fix about the code by
+    // twice the view angle (metres at 2 m and 40 deg), and a second image from the same place
+    // tends to choose the same, so the recheck alone would confirm the wrong one.
+    if (!fix || params_.fix_gate_m <= 0)
+        return fix;
+    const Eigen::Vector2d expected = action_.expected_pose.t;
+    if ((fix->pose.t - expected).norm() <= params_.fix_gate_m)
+        return fix;
+    const auto twin = mirroredFix(map_, seen, *fix, params_.refine_fixes);
+    if (twin && (twin->pose.t - expected).norm() <= params_.fix_gate_m)
+        return twin;
+    return fix;
+}
+
 void MarkerNavigator::recheckLook(const std::vector<CodeInBody>& seen, double now) {
     ++result_.looks;
     ++result_.rechecks;
     const MarkerFix first = *suspect_;
     suspect_.reset();
     phase_ = Phase::LookAfterMove;
-    const auto second = localizeFromCodes(map_, seen, params_.refine_fixes);
+    const auto second = nearerTwin(localizeFromCodes(map_, seen, params_.refine_fixes), seen);
     const Eigen::Vector2d expected = action_.expected_pose.t;
     if (second && (second->pose.t - first.pose.t).norm() <= params_.fix_gate_m) {
         // Two images agree: the robot is where they say (slipped, pushed), their mean.
@@ -397,8 +414,11 @@ void MarkerNavigator::lookResult(const std::vector<CodeInBody>& seen, double now
     if (phase_ == Phase::Recheck)
         return recheckLook(seen, now);
     ++result_.looks;
-    if (const auto f = localizeFromCodes(map_, seen, params_.refine_fixes)) {
-        const bool afterMove = phase_ == Phase::LookAfterMove || phase_ == Phase::SweepAfterMove;
+    const bool afterMove = phase_ == Phase::LookAfterMove || phase_ == Phase::SweepAfterMove;
+    auto fix = localizeFromCodes(map_, seen, params_.refine_fixes);
+    if (afterMove)
+        fix = nearerTwin(fix, seen);
+    if (const auto f = fix) {
         if (afterMove && params_.fix_gate_m > 0 &&
             (f->pose.t - action_.expected_pose.t).norm() > params_.fix_gate_m) {
             suspect_ = f;

@@ -232,6 +232,10 @@ class MarkerNavigator {
     void record(const Pose2& pose, const std::string& label, double now);
     // The second image of a fix that disagreed with the move (fix_gate_m).
     void recheckLook(const std::vector<CodeInBody>& seen, double now);
+    // `fix`, or its code's mirror twin when only the twin lies within fix_gate_m of where the
+    // move should have ended.
+    std::optional<MarkerFix> nearerTwin(std::optional<MarkerFix> fix,
+                                        const std::vector<CodeInBody>& seen) const;
     void accept(const MarkerFix& f, double now);
     void finish(MarkerNavRequestKind kind, const std::string& failure = {});
 

@@ -1,3 +1,4 @@
+#include "markers/code_visibility.hpp"
 #include "markers/global_map.hpp"
 #include "markers/marker_navigation.hpp"
 #include "synthetic_marker_world.hpp"
@@ -362,4 +363,39 @@ TEST(MarkerNavigation, ALearningSweepSeesEveryDirectionTwice) {
                                      [&](double y) { return std::abs(y - d) <= kHfov / 2 - 0.1; });
         EXPECT_GE(n, 2) << "direction " << d;
     }
+}
+
+// After a move, the image and the recheck from the same place read every code's face as its
+// mirror twin (the other solution of a small code's planar pose: near head-on, noise makes it
+// win, and from one place it tends to win again). Both fixes agree, so the recheck alone
+// accepts them: the estimate jumps by twice the view angle about the code. The twin that lies
+// where the move should have ended is the fix instead.
+TEST(MarkerNavigation, AFixReadAsItsMirrorTwinIsTurnedBack) {
+    const GlobalMap map = corridorMap();
+    SimRobot robot;
+    robot.truth = Pose2(0.0, 0.0, 0.0);
+    int moves = 0, mirrored = 0;
+    const MarkerNavResult r = navigateMarkers(
+        map, std::nullopt, {5.0, 0.0}, MarkerNavParams{},
+        [&](double yaw) {
+            auto seen = robot.look(yaw);
+            if (moves == 3 && mirrored < 2) {
+                ++mirrored;
+                for (CodeInBody& c : seen)
+                    c.pose.theta = mirroredFaceYaw(c.pose.t, c.pose.theta);
+            }
+            return seen;
+        },
+        [&](double turn, double d) {
+            robot.move(turn, d);
+            ++moves;
+        });
+    ASSERT_TRUE(r.reached) << r.failure;
+    EXPECT_GE(mirrored, 1);
+    EXPECT_EQ(r.rechecks, 0); // the twin was taken at once
+    double worstJump = 0.0;
+    for (size_t i = 1; i < r.estimates.size(); ++i)
+        worstJump = std::max(worstJump, (r.estimates[i].pose.t - r.estimates[i - 1].pose.t).norm());
+    EXPECT_LT(worstJump, 1.0);
+    EXPECT_LT((robot.truth.t - Eigen::Vector2d(5.0, 0.0)).norm(), 0.1);
 }
