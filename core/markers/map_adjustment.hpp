@@ -20,10 +20,13 @@ struct MapAdjustmentParams {
     double frontal_view_rad = 0.15;    // fading as the view turns from head-on (e-fold)
     double face_agreement_rad = 0.06;  // two measured faces this close are of one solution
     double face_outlier_sd = 3.0;      // a face misfit this many sd off weighs half (Cauchy)
-    // A walked_pose (dead reckoning between two points): its position and heading noise.
-    double walked_sd_m = 0.03;
-    double walked_sd_per_m = 0.05;
-    double walked_heading_sd_rad = 0.04;
+    // A walked_pose (dead reckoning between two points): its position and heading noise. A
+    // worn humanoid turns up to 0.1 rad off per move and walks 12 % short; weighed tighter, a
+    // walk turned the faces' joins (re-assembling the automatic samples' maps: two-rooms-auto
+    // seed 13 from 7.0 to 3.8 cm, seed 11 from 1.9 to 1.2; seed 12 from 1.2 to 1.5).
+    double walked_sd_m = 0.05;
+    double walked_sd_per_m = 0.2;
+    double walked_heading_sd_rad = 0.15;
     int max_iterations = 20;
     double tolerance = 1e-9; // stop when the step's squared norm is below
 };

@@ -236,7 +236,9 @@ TEST(GlobalMap, AFaceThatFitsNeitherSolutionWeighsLittle) {
 // b shares one code with a, and reads its face 0.15 rad off (head-on from afar, where faces
 // are read worst): joined through that face alone, b is turned by as much, and so is everything
 // b sees. The walk from a to b (an automatic map's walked_pose, exact here) is weighed with
-// the face and holds b's angle.
+// the face by its own noise: a walk's heading is good to about 0.15 rad (a worn humanoid turns
+// 0.1 rad off per move), a face seen head-on from 2.5 m to about 0.1, so the walk pulls b part
+// of the way back.
 TEST(GlobalMap, AWalkHoldsTheAngleOfAPointJoinedThroughOneCode) {
     const std::vector<WorldCode> codes = {{"C1", Pose2(1.0, 1.0, -kPi / 2)},
                                           {"R1", Pose2(3.5, -2.0, kPi / 2)}};
@@ -255,5 +257,7 @@ TEST(GlobalMap, AWalkHoldsTheAngleOfAPointJoinedThroughOneCode) {
     EXPECT_NEAR(turn(second), 0.15, 1e-6); // the face alone
     second.walked_from = "a";
     second.walked_pose = a.inverse() * b;
-    EXPECT_LT(turn(second), 0.05); // 0.04: the face, a misfit of 3.7 sd, still pulls
+    const double held = turn(second);
+    EXPECT_LT(held, 0.135); // 0.126
+    EXPECT_GT(held, 0.05);  // the walk is not trusted over the face
 }
