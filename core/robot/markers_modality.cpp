@@ -10,6 +10,7 @@
 #include "protocol/learn_events.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -35,7 +36,10 @@ void MarkersModality::startLearning(std::string_view mode) {
     exploreStart_.reset();
     scans_.clear();
     scanRanges_.clear();
-    halfway_ = false;
+    halfway_ = deeper_ = false;
+    aimStep_ = 0;
+    aimOffset_ = 0.0;
+    lineFree_ = 0.0;
     if (!auto_) {
         host_.log("info", "learning started (markers): put the robot at an observation point "
                           "and send learn.mark");
@@ -250,10 +254,14 @@ void MarkersModality::tickLearning() {
     point.images = std::int64_t(sweep_->images());
     point.global_maps = std::int64_t(learning_.global_maps.size());
     host_.events.push_back(protocol::learnEvent(point));
+    // The first rejections' reasons: a point that maps nothing says why.
+    std::string why;
+    for (size_t i = 0; i < point.rejected.size() && i < 3; ++i)
+        why += (i ? "; " : ": ") + point.rejected[i].label + " " + point.rejected[i].reason;
     host_.log(point.added ? "info" : "warning",
               "observation point " + sweep_->name() + ": " + std::to_string(point.codes.size()) +
                   " codes mapped, " + std::to_string(point.rejected.size()) + " rejected" +
-                  (point.added ? "" : " (not added: no code mapped)"));
+                  (point.added ? "" : " (not added: no code mapped)") + why);
     if (point.added && !unlinked && mapsBefore > 0 && learning_.global_maps.size() > mapsBefore)
         // The operator's cue: without a shared code the maps cannot be joined.
         host_.log("warning", "observation point " + sweep_->name() +
@@ -285,6 +293,8 @@ void MarkersModality::tickLearning() {
     }
     if (!auto_)
         outcomes_.push_back({sweepTicket_, std::nullopt, std::move(point)});
+    if (unlinked && !point.added && stepDeeper(point))
+        return;
     if (unlinked) {
         host_.log("warning", "observation point " + sweep_->name() +
                                  " reads no mapped code: discarded, walking back to " +
@@ -330,6 +340,33 @@ void MarkersModality::tickLearning() {
         scanRanges_.clear();
         scanStep();
     }
+}
+
+bool MarkersModality::stepDeeper(const protocol::LearnMarkReply& point) {
+    // Just past a door the room's codes may all be beyond the proven range (the step into an
+    // opening stops open_step_m on): farther in along the same line the robot looks again.
+    // From the doorway the jambs cut the sonars' cone; past them it sees the room, so the line
+    // on is checked from here (faceSpot).
+    if (deeper_ || halfway_ || !goal_ || goal_->code.rfind("open/", 0) != 0 || lineFree_ <= 0)
+        return false;
+    const bool tooFar =
+        std::any_of(point.rejected.begin(), point.rejected.end(), [](const auto& r) {
+            return r.reason.find("beyond the proven range") != std::string::npos;
+        });
+    const Eigen::Vector2d line = goal_->spot - lineFrom_;
+    const double walked = line.norm();
+    if (!tooFar || walked <= 0)
+        return false;
+    const double step = host_.config.markers_explore.open_step_m;
+    deeper_ = true;
+    host_.log("info", "observation point " + sweep_->name() + ": its codes are too far; " +
+                          std::to_string(step).substr(0, 4) + " m farther in to look again");
+    sweep_.reset();
+    goal_->spot = lineFrom_ + line * ((walked + step) / walked);
+    at_ = goal_->from_point;
+    standing_ = false;
+    faceSpot();
+    return true;
 }
 
 std::optional<MarkerNavRequestKind> MarkersModality::driveNavigator(MarkerNavigator& nav,
@@ -424,7 +461,10 @@ void MarkersModality::chooseGoal() {
     const int limit = host_.config.markers_explore.max_points;
     if (int(learning_.local_maps.size()) >= limit)
         return finishExploring("the limit of " + std::to_string(limit) + " observation points");
-    halfway_ = false;
+    halfway_ = deeper_ = false;
+    aimStep_ = 0;
+    aimOffset_ = 0.0;
+    lineFree_ = 0.0;
     goal_ = nextExploreGoal(learning_, at_, tried_, host_.config.markers_explore, scans_);
     if (!goal_)
         return finishExploring("");
@@ -484,14 +524,41 @@ void MarkersModality::faceSpot() {
 void MarkersModality::checkLineAndGo() {
     const double line = (goal_->spot - exploreStart_->t).norm();
     const std::optional<double> range = host_.backend.sonarRange();
-    if (!range || *range < line + 0.3) {
-        tried_.insert({goal_->from_point, goal_->code});
-        host_.log("info", range ? "the sonars hear an obstacle " + std::to_string(*range) +
-                                      " m ahead, toward " + goal_->code + ": not walking there"
-                                : "no sonar to check the way toward " + goal_->code);
-        return chooseGoal();
+    if (range && *range >= line + 0.3) {
+        if (aimOffset_ != 0.0) {
+            // Found turned off the scan's direction: the spot lies that way now.
+            const double a = exploreStart_->theta;
+            goal_->spot = exploreStart_->t + line * Eigen::Vector2d(std::cos(a), std::sin(a));
+            host_.log("info", "the way toward " + goal_->code + " is free " +
+                                  std::to_string(aimOffset_).substr(0, 4) +
+                                  " rad off the scan's direction");
+        }
+        aimStep_ = 0;
+        aimOffset_ = 0.0;
+        lineFrom_ = exploreStart_->t;
+        lineFree_ = *range;
+        return startWalk(goal_->spot);
     }
-    startWalk(goal_->spot);
+    // A door the scan found fills the sonars' cone by a few degrees only, and the turns since
+    // (the scan's own, the walk back, facing the spot) each bring heading error: look about
+    // before giving the opening up.
+    static constexpr std::array<double, 4> kAim = {0.2, 0.4, -0.2, -0.4};
+    if (range && goal_->code.rfind("open/", 0) == 0 && aimStep_ < kAim.size()) {
+        const double turn = kAim[aimStep_++] - aimOffset_;
+        aimOffset_ += turn;
+        exploreStart_ = Pose2(exploreStart_->t, exploreStart_->theta + turn);
+        afterMove_ = AfterMove::CheckLine;
+        if (!host_.backend.walk(turn, 0.0))
+            finishExploring("the robot cannot turn in place");
+        return;
+    }
+    aimStep_ = 0;
+    aimOffset_ = 0.0;
+    tried_.insert({goal_->from_point, goal_->code});
+    host_.log("info", range ? "the sonars hear an obstacle " + std::to_string(*range) +
+                                  " m ahead, toward " + goal_->code + ": not walking there"
+                            : "no sonar to check the way toward " + goal_->code);
+    chooseGoal();
 }
 
 void MarkersModality::finishExploring(const std::string& why) {

@@ -81,6 +81,10 @@ class MarkersModality final : public Modality {
     void faceSpot();
     // Walks to the goal's spot if the sonars find the line free, else tries another goal.
     void checkLineAndGo();
+    // After a sweep past an opening that mapped nothing because its codes were beyond the
+    // proven range: walks on along the line (once, where the sonars find it free) to sweep
+    // again; false if not.
+    bool stepDeeper(const protocol::LearnMarkReply& point);
     // Where the robot is in the exploration map: its point's pose, or the last walk's estimate.
     std::optional<Pose2> explorePose() const;
     // Ends automatic learning (event "explored"), saying why.
@@ -131,7 +135,12 @@ class MarkersModality final : public Modality {
     SonarScans scans_;                  // the scans of the points kept
     std::vector<double> scanRanges_;    // the scan before the coming sweep
     std::string scanPoint_;             // the point scanned
-    bool halfway_ = false; // back halfway from a spot that linked to nothing, to look again
+    bool halfway_ = false;   // back halfway from a spot that linked to nothing, to look again
+    bool deeper_ = false;    // stepped on past an opening whose codes were all too far
+    size_t aimStep_ = 0;     // looking about for an opening the sonars missed: the next turn
+    double aimOffset_ = 0.0; // and how far the robot is turned from the spot's direction
+    Eigen::Vector2d lineFrom_ = Eigen::Vector2d::Zero(); // the checked line's start ...
+    double lineFree_ = 0.0; // ... and how far the sonars found it free (0: not checked yet)
 };
 
 } // namespace waymark

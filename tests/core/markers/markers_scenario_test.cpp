@@ -170,6 +170,38 @@ TEST(MarkersScenario, AutomaticLearningFindsTheDoorToARoomNoCodeIsSeenInto) {
     EXPECT_TRUE(run["reached"].get<bool>()) << run.dump();
 }
 
+// The same two rooms learned by a robot that veers 0.05 rad every move: the 16 turns of its
+// sonar scan leave the door's direction about 0.4 rad off when it comes back to step through,
+// and the sonars hear the wall beside the door. It looks about (0.2 and 0.4 rad either way), finds
+// the door and maps both rooms. (Giving the opening up at once, it mapped the first room's 4
+// codes and stopped.)
+TEST(MarkersScenario, AutomaticLearningLooksAboutForADoorItsTurnsMissed) {
+    const Scenario s = loadScenario(WAYMARK_TEST_DATA_DIR
+                                    "/markers_scenarios/door-mini-veering-auto.scenario.json");
+    const MarkersRunOutput out = runMarkersScenario(s);
+    const auto& l = out.report["learning"];
+    EXPECT_EQ(l["codes_mapped"], 8) << l.dump();
+    EXPECT_EQ(l["global_maps"], 1);
+    EXPECT_LT(l["mean_code_error_m"].get<double>(), 0.08) << l.dump();
+}
+
+// The second room is 5 m deep and its codes stand on its far walls: from the first place past
+// the door they are all beyond the proven range (3 m). The robot walks on into the room along
+// the same line and looks again, and joins it by dead reckoning: 7/7 codes at 0.10 m mean.
+// (Walking back instead, it came through at the fourth try after five discarded points, and
+// the codes sat 0.45 m off, room b's up to 0.60 m.)
+TEST(MarkersScenario, AutomaticLearningWalksOnWhereARoomsCodesAreTooFar) {
+    const Scenario s =
+        loadScenario(WAYMARK_TEST_DATA_DIR "/markers_scenarios/door-deep-auto.scenario.json");
+    const MarkersRunOutput out = runMarkersScenario(s);
+    const auto& l = out.report["learning"];
+    EXPECT_EQ(l["codes_mapped"], 7) << l.dump();
+    EXPECT_EQ(l["global_maps"], 1);
+    EXPECT_LT(l["mean_code_error_m"].get<double>(), 0.15) << l.dump();
+    for (const char* b : {"B1", "B2", "B3"})
+        EXPECT_LT(l["code_errors_m"][b].get<double>(), 0.2) << b;
+}
+
 TEST(MarkersScenario, AutomaticLearningFieldsAreChecked) {
     auto j = sampleJson();
     j["learn"]["mode"] = "auto";
