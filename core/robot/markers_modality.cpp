@@ -38,6 +38,7 @@ void MarkersModality::startLearning(std::string_view mode) {
     scanRanges_.clear();
     halfway_ = deeper_ = false;
     aimStep_ = 0;
+    returnTo_.clear();
     aimOffset_ = 0.0;
     lineFree_ = 0.0;
     if (!auto_) {
@@ -244,11 +245,13 @@ void MarkersModality::tickLearning() {
             unlinked = learning_.global_maps.size() > mapsBefore;
             if (unlinked)
                 removeLocalMap(learning_, build.map.observation_point);
-            else
+            else {
                 host_.log("info", "observation point " + sweep_->name() +
                                       " shares no code with the map: joined by dead reckoning "
                                       "from " +
                                       goal_->from_point);
+                returnTo_ = goal_->from_point;
+            }
         }
     }
     point.images = std::int64_t(sweep_->images());
@@ -334,12 +337,45 @@ void MarkersModality::tickLearning() {
         afterMove_ = AfterMove::Sweep;
         if (!host_.backend.walk(kPi, 0.0))
             finishExploring("the robot cannot turn in place");
+    } else if (auto_ && point.added && !returnTo_.empty()) {
+        walkBack(at_, std::exchange(returnTo_, {}));
     } else if (auto_ && point.added && host_.backend.sonarRange()) {
         // The sonars round the point find its openings (a door no code is seen through).
         scanPoint_ = at_;
         scanRanges_.clear();
         scanStep();
     }
+}
+
+void MarkersModality::walkBack(const std::string& room, const std::string& from) {
+    // A room joined by one walk takes that walk's heading error, and the point it was walked
+    // from may itself rest on one code's face. Straight back over the same line by dead
+    // reckoning alone (no fix on the way: the room's codes are placed by the first walk), a new
+    // point beside `from` reads the map's codes there and records this second walk: the
+    // adjustment then weighs the two walks against each other.
+    size_t gi = 0;
+    while (gi < learning_.global_maps.size() &&
+           !learning_.global_maps[gi].observation_points.count(room))
+        ++gi;
+    if (gi == learning_.global_maps.size() ||
+        !learning_.global_maps[gi].observation_points.count(from))
+        return chooseGoal();
+    exploreMap_ = learning_.global_maps[gi];
+    const Pose2 r = exploreMap_.observation_points.at(room);
+    const Eigen::Vector2d to = exploreMap_.observation_points.at(from).t - r.t;
+    const double turn = angleDiff(std::atan2(to.y(), to.x()), r.theta);
+    goal_ = MarkerExploreGoal{gi, room, "back/" + from, r.t + to, to.norm(), false};
+    tried_.insert({room, goal_->code});
+    exploreStart_ = Pose2(r.t + to, r.theta + turn);
+    legs_.clear();
+    toFrom_ = false;
+    at_ = room;
+    standing_ = false;
+    afterMove_ = AfterMove::Sweep;
+    host_.log("info", "walking back from " + room + " to " + from +
+                          " by dead reckoning, to join the two by a second walk");
+    if (!host_.backend.walk(turn, to.norm()))
+        finishExploring("the robot cannot walk back");
 }
 
 bool MarkersModality::stepDeeper(const protocol::LearnMarkReply& point) {
@@ -463,6 +499,7 @@ void MarkersModality::chooseGoal() {
         return finishExploring("the limit of " + std::to_string(limit) + " observation points");
     halfway_ = deeper_ = false;
     aimStep_ = 0;
+    returnTo_.clear();
     aimOffset_ = 0.0;
     lineFree_ = 0.0;
     goal_ = nextExploreGoal(learning_, at_, tried_, host_.config.markers_explore, scans_);

@@ -85,6 +85,9 @@ class MarkersModality final : public Modality {
     // proven range: walks on along the line (once, where the sonars find it free) to sweep
     // again; false if not.
     bool stepDeeper(const protocol::LearnMarkReply& point);
+    // After `room` joined the map by a walk from `from`: walks straight back by dead reckoning
+    // and sweeps there, so that the map holds a second walk between them.
+    void walkBack(const std::string& room, const std::string& from);
     // Where the robot is in the exploration map: its point's pose, or the last walk's estimate.
     std::optional<Pose2> explorePose() const;
     // Ends automatic learning (event "explored"), saying why.
@@ -140,6 +143,7 @@ class MarkersModality final : public Modality {
     size_t aimStep_ = 0;     // looking about for an opening the sonars missed: the next turn
     double aimOffset_ = 0.0; // and how far the robot is turned from the spot's direction
     Eigen::Vector2d lineFrom_ = Eigen::Vector2d::Zero(); // the checked line's start ...
+    std::string returnTo_;  // the point a room just joined by dead reckoning was walked from
     double lineFree_ = 0.0; // ... and how far the sonars found it free (0: not checked yet)
 };
 

@@ -150,9 +150,9 @@ TEST(MarkersScenario, AutomaticLearningMapsEveryCodeOfTheCorridor) {
 
 // Two rooms joined by a 0.8 m door, no code of the second readable from the first: the robot
 // finds the door with its sonar scan, steps through, and the point past it, reading none of
-// the map's codes, joins the map by dead reckoning. Every code mapped, one map, no wall
-// crossed, and the map leads from room to room. (Without the scan it mapped the first room's
-// 4 codes and stopped.)
+// the map's codes, joins the map by dead reckoning, and the robot walks straight back to join
+// the two rooms by a second walk. Every code mapped, one map, no wall crossed, and the map
+// leads from room to room. (Without the scan it mapped the first room's 4 codes and stopped.)
 TEST(MarkersScenario, AutomaticLearningFindsTheDoorToARoomNoCodeIsSeenInto) {
     const Scenario s =
         loadScenario(WAYMARK_TEST_DATA_DIR "/markers_scenarios/door-mini-auto.scenario.json");
@@ -166,6 +166,21 @@ TEST(MarkersScenario, AutomaticLearningFindsTheDoorToARoomNoCodeIsSeenInto) {
     const auto walked = std::count_if(out.map.local_maps.begin(), out.map.local_maps.end(),
                                       [](const LocalMap& m) { return m.walked_pose.has_value(); });
     EXPECT_GE(walked, 1);
+    // The first point past the door (only room b's codes) is walked back from by dead
+    // reckoning: a point that reads room a's codes holds that second walk.
+    const auto roomB = [](const LocalMap& m) {
+        return !m.codes.empty() && std::all_of(m.codes.begin(), m.codes.end(),
+                                               [](const auto& c) { return c.label[0] == 'B'; });
+    };
+    const auto past = std::find_if(out.map.local_maps.begin(), out.map.local_maps.end(),
+                                   [&](const LocalMap& m) { return roomB(m) && m.walked_pose; });
+    ASSERT_NE(past, out.map.local_maps.end());
+    EXPECT_TRUE(
+        std::any_of(out.map.local_maps.begin(), out.map.local_maps.end(), [&](const auto& m) {
+            return m.walked_from == past->observation_point && m.walked_pose &&
+                   std::any_of(m.codes.begin(), m.codes.end(),
+                               [](const auto& c) { return c.label[0] == 'A'; });
+        }));
     const auto& run = out.report["tasks"][0]["runs"][0];
     EXPECT_TRUE(run["reached"].get<bool>()) << run.dump();
 }
