@@ -142,8 +142,8 @@ class MarkersModality final : public Modality {
     bool deeper_ = false;    // stepped on past an opening whose codes were all too far
     size_t aimStep_ = 0;     // looking about for an opening the sonars missed: the next turn
     double aimOffset_ = 0.0; // and how far the robot is turned from the spot's direction
+    std::string returnTo_;   // the point a room just joined by dead reckoning was walked from
     Eigen::Vector2d lineFrom_ = Eigen::Vector2d::Zero(); // the checked line's start ...
-    std::string returnTo_;  // the point a room just joined by dead reckoning was walked from
     double lineFree_ = 0.0; // ... and how far the sonars found it free (0: not checked yet)
 };
 
