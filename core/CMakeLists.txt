@@ -49,6 +49,7 @@ waymark_core_layer(markers
   SOURCES
     markers/code_averaging.cpp
     markers/code_pose_fit.cpp
+    markers/link_spot.cpp
     markers/code_corner_refiner.cpp
     markers/code_detector.cpp
     markers/code_encoder.cpp

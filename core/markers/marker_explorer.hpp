@@ -45,6 +45,9 @@ struct MarkerExploreParams {
     double join_check_m = 0.6;
     double join_check_rad = 0.35;
     double open_bump_m = 0.2; // or a direction this much farther than a neighbour, both nearer
+    // A room joined weakly (by a walk, or through one code) is walked back from in steps of at
+    // most this much, with a sweep at each stop: the stops by the door read codes of both sides.
+    double link_step_m = 0.5;
 };
 
 // The sonars' free range around an observation point: ranges[j] along the heading

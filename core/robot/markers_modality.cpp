@@ -2,8 +2,11 @@
 
 #include "base/input_error.hpp"
 #include "base/sha256.hpp"
+#include "markers/code_averaging.hpp"
 #include "markers/code_pose.hpp"
+#include "markers/code_visibility.hpp"
 #include "markers/head_geometry.hpp"
+#include "markers/link_spot.hpp"
 #include "markers/local_map.hpp"
 #include "markers/marker_map_edit.hpp"
 #include "markers/marker_map_io.hpp"
@@ -36,11 +39,7 @@ void MarkersModality::startLearning(std::string_view mode) {
     exploreStart_.reset();
     scans_.clear();
     scanRanges_.clear();
-    halfway_ = deeper_ = false;
-    aimStep_ = 0;
-    returnTo_.clear();
-    aimOffset_ = 0.0;
-    lineFree_ = 0.0;
+    resetGoalState();
     if (!auto_) {
         host_.log("info", "learning started (markers): put the robot at an observation point "
                           "and send learn.mark");
@@ -204,7 +203,10 @@ void MarkersModality::tickLearning() {
                 ++sharedCodes;
                 break;
             }
-    if (auto_ && goal_ && !toFrom_ && point.added && !unlinked && walkedFromStart &&
+    // Not on the walk back from a room: its stops' walks count from a join by dead reckoning,
+    // which may itself be the one off (the adjustment weighs the two against each other).
+    const bool backStop = goal_ && goal_->code.rfind("back/", 0) == 0;
+    if (auto_ && goal_ && !backStop && !toFrom_ && point.added && !unlinked && walkedFromStart &&
         sharedCodes == 1 && learning_.global_maps.size() == mapsBefore) {
         for (const GlobalMap& g : learning_.global_maps) {
             const auto at = g.observation_points.find(build.map.observation_point);
@@ -234,6 +236,19 @@ void MarkersModality::tickLearning() {
         removeLocalMap(learning_, build.map.observation_point);
         build.map.walked_pose = walkedFromStart;
         addLocalMap(learning_, build.map);
+    }
+    // Past an opening or round a corner, a point that shares one code with the map and brings
+    // new ones starts a region whose angle rests on that code's face: walked back from like a
+    // room joined by a walk.
+    const bool entering =
+        goal_ && (goal_->code.rfind("open/", 0) == 0 || goal_->code.rfind("step/", 0) == 0);
+    if (auto_ && entering && !unlinked && point.added && walkedFromStart && sharedCodes == 1 &&
+        build.map.codes.size() >= 3 && build.map.walked_from == goal_->from_point &&
+        walkedFromStart->t.norm() >= 1.5 * host_.config.markers_explore.link_step_m) {
+        host_.log("info", "observation point " + sweep_->name() +
+                              " joins the map through one code: walking back to " +
+                              goal_->from_point + " to link it better");
+        returnTo_ = goal_->from_point;
     }
     if (unlinked && point.added) {
         removeLocalMap(learning_, build.map.observation_point);
@@ -296,6 +311,10 @@ void MarkersModality::tickLearning() {
     }
     if (!auto_)
         outcomes_.push_back({sweepTicket_, std::nullopt, std::move(point)});
+    if (auto_ && !unlinked && nextBackStep(sweep_->name(), point.added)) {
+        sweep_.reset();
+        return;
+    }
     if (unlinked && !point.added && stepDeeper(point))
         return;
     if (unlinked) {
@@ -347,12 +366,23 @@ void MarkersModality::tickLearning() {
     }
 }
 
+void MarkersModality::resetGoalState() {
+    halfway_ = deeper_ = false;
+    aimStep_ = 0;
+    returnTo_.clear();
+    aimOffset_ = 0.0;
+    lineFree_ = 0.0;
+    backLeft_ = backStep_ = 0.0;
+    backStops_.clear();
+    backRoom_.clear();
+}
+
 void MarkersModality::walkBack(const std::string& room, const std::string& from) {
-    // A room joined by one walk takes that walk's heading error, and the point it was walked
-    // from may itself rest on one code's face. Straight back over the same line by dead
-    // reckoning alone (no fix on the way: the room's codes are placed by the first walk), a new
-    // point beside `from` reads the map's codes there and records this second walk: the
-    // adjustment then weighs the two walks against each other.
+    // A room joined by one walk takes that walk's heading error, and one joined through one code
+    // takes that code's face error. Straight back over the same line by dead reckoning alone (no
+    // fix on the way: the room's codes are placed by the join), the robot stops every
+    // link_step_m to sweep: by the door a stop may read codes of both sides, which fix the
+    // room by their positions, and the last, beside `from`, closes a second walk.
     size_t gi = 0;
     while (gi < learning_.global_maps.size() &&
            !learning_.global_maps[gi].observation_points.count(room))
@@ -363,19 +393,115 @@ void MarkersModality::walkBack(const std::string& room, const std::string& from)
     exploreMap_ = learning_.global_maps[gi];
     const Pose2 r = exploreMap_.observation_points.at(room);
     const Eigen::Vector2d to = exploreMap_.observation_points.at(from).t - r.t;
+    const double dist = to.norm();
     const double turn = angleDiff(std::atan2(to.y(), to.x()), r.theta);
-    goal_ = MarkerExploreGoal{gi, room, "back/" + from, r.t + to, to.norm(), false};
+    const double link = std::max(0.1, host_.config.markers_explore.link_step_m);
+    const int steps = std::max(1, int(std::ceil(dist / link - 1e-6)));
+    backStep_ = dist / steps;
+    backLeft_ = dist - backStep_;
+    backStops_ = {room};
+    backRoom_.clear();
+    for (const LocalMap& m : learning_.local_maps)
+        if (m.observation_point == room)
+            for (const MappedCode& c : m.codes)
+                backRoom_.insert(c.label);
+    for (const LocalMap& m : learning_.local_maps)
+        if (m.observation_point != room)
+            for (const MappedCode& c : m.codes)
+                backRoom_.erase(c.label);
+    goal_ = MarkerExploreGoal{gi, room, "back/" + from, r.t + to, dist, false};
     tried_.insert({room, goal_->code});
-    exploreStart_ = Pose2(r.t + to, r.theta + turn);
+    exploreStart_ = Pose2(r.t + to * (backStep_ / std::max(dist, 1e-9)), r.theta + turn);
     legs_.clear();
     toFrom_ = false;
     at_ = room;
     standing_ = false;
     afterMove_ = AfterMove::Sweep;
-    host_.log("info", "walking back from " + room + " to " + from +
-                          " by dead reckoning, to join the two by a second walk");
-    if (!host_.backend.walk(turn, to.norm()))
+    host_.log("info", "walking back from " + room + " to " + from + " by dead reckoning, " +
+                          std::to_string(steps) + " stops " +
+                          std::to_string(backStep_).substr(0, 4) +
+                          " m apart, to link the two by their codes and a second walk");
+    if (!host_.backend.walk(turn, backStep_))
         finishExploring("the robot cannot walk back");
+}
+
+bool MarkersModality::nextBackStep(const std::string& stop, bool added) {
+    if (!goal_ || goal_->code.rfind("back/", 0) != 0 || !exploreStart_)
+        return false;
+    if (added)
+        backStops_.push_back(stop);
+    if (backLeft_ <= 1e-3) {
+        backLeft_ = 0.0;
+        if (added)
+            at_ = stop;
+        standing_ = added;
+        return goLink();
+    }
+    if (added) {
+        // The next stop's walk counts from this one, from where dead reckoning put it.
+        exploreMap_.observation_points[stop] = *exploreStart_;
+        goal_->from_point = stop;
+        at_ = stop;
+    }
+    const double d = std::min(backStep_, backLeft_);
+    backLeft_ -= d;
+    const double a = exploreStart_->theta;
+    exploreStart_ = Pose2(exploreStart_->t + d * Eigen::Vector2d(std::cos(a), std::sin(a)), a);
+    standing_ = false;
+    afterMove_ = AfterMove::Sweep;
+    if (!host_.backend.walk(0.0, d))
+        finishExploring("the robot cannot walk back");
+    return true;
+}
+
+bool MarkersModality::goLink() {
+    const std::vector<std::string> stops = std::exchange(backStops_, {});
+    const std::set<std::string> room = std::exchange(backRoom_, {});
+    if (stops.size() < 2 || room.empty())
+        return false;
+    size_t gi = 0;
+    while (gi < learning_.global_maps.size() &&
+           !learning_.global_maps[gi].observation_points.count(stops.front()))
+        ++gi;
+    if (gi == learning_.global_maps.size())
+        return false;
+    const GlobalMap& g = learning_.global_maps[gi];
+    std::vector<LinkStop> walked;
+    for (const std::string& name : stops) {
+        const auto at = g.observation_points.find(name);
+        if (at == g.observation_points.end())
+            continue;
+        LinkStop s{name, at->second.t, {}};
+        for (const LocalMap& m : learning_.local_maps)
+            if (m.observation_point == name)
+                for (const MappedCode& c : m.codes)
+                    s.codes.insert(c.label);
+        walked.push_back(std::move(s));
+    }
+    // Predicted near the sweep's own limits (the proven view, times the averaging's margin):
+    // a door shows few codes of both sides, and a spot that misses costs one sweep.
+    LinkSpotParams params;
+    const CodeVisibility vis = visibilityForCodeSize(host_.config.code_size);
+    const double margin = 0.95 * CodeAveragingParams{}.proven_view_margin;
+    params.view_distance_m = margin * vis.range_m;
+    params.view_angle = margin * vis.max_angle;
+    params.door_half_m = 0.4; // a door 0.8 m wide, the walk through its middle
+    const auto link = findLinkSpot(walked, room, g.codes, params);
+    const std::string key = "link/" + stops.front();
+    if (!link || tried_.count({link->near_stop, key}))
+        return false;
+    const auto list = [](const std::vector<std::string>& labels) {
+        std::string out;
+        for (const auto& l : labels)
+            out += (out.empty() ? "" : ", ") + l;
+        return out;
+    };
+    host_.log("info", "no stop of the walk back read codes of both sides of the door: beside " +
+                          link->near_stop + " the robot should read " + list(link->room) +
+                          " of room " + stops.front() + " with " + list(link->others));
+    goal_ = MarkerExploreGoal{gi, link->near_stop, key, link->spot, 0.0, true};
+    startGoal();
+    return true;
 }
 
 bool MarkersModality::stepDeeper(const protocol::LearnMarkReply& point) {
@@ -497,14 +623,14 @@ void MarkersModality::chooseGoal() {
     const int limit = host_.config.markers_explore.max_points;
     if (int(learning_.local_maps.size()) >= limit)
         return finishExploring("the limit of " + std::to_string(limit) + " observation points");
-    halfway_ = deeper_ = false;
-    aimStep_ = 0;
-    returnTo_.clear();
-    aimOffset_ = 0.0;
-    lineFree_ = 0.0;
+    resetGoalState();
     goal_ = nextExploreGoal(learning_, at_, tried_, host_.config.markers_explore, scans_);
     if (!goal_)
         return finishExploring("");
+    startGoal();
+}
+
+void MarkersModality::startGoal() {
     exploreMap_ = learning_.global_maps[goal_->global_map];
     toFrom_ = false;
     // The way: the passages from the robot's point to the goal's, one straight leg each (a
@@ -531,7 +657,14 @@ void MarkersModality::nextLeg() {
 
 void MarkersModality::startWalk(const Eigen::Vector2d& to) {
     MarkerNavParams params = host_.config.markers_nav;
-    params.arrival_tolerance_m = std::max(params.arrival_tolerance_m, 0.3);
+    // A place to observe from needs no exactness (the sweep places it), but the spot that reads
+    // both sides of a door through it does, and so does the point an opening is stepped into
+    // from: the scan's direction holds from where the scan was made (0.3 m to the side, the
+    // door's jamb stood in the way: office-wing-auto seed 17 lost room b so).
+    const bool link = !toFrom_ && goal_ && goal_->code.rfind("link/", 0) == 0;
+    const bool scanned = toFrom_ && legs_.empty() && goal_ && goal_->code.rfind("open/", 0) == 0;
+    if (!link && !scanned)
+        params.arrival_tolerance_m = std::max(params.arrival_tolerance_m, 0.3);
     params.confirm_looks = 0; // a place to observe from needs no exactness: the sweep places it
     params.direct = true;
     // Exploration keeps the paper's one-code fix: measured, the refined fix sends it elsewhere
@@ -562,9 +695,10 @@ void MarkersModality::checkLineAndGo() {
     const double line = (goal_->spot - exploreStart_->t).norm();
     const std::optional<double> range = host_.backend.sonarRange();
     if (range && *range >= line + 0.3) {
-        if (aimOffset_ != 0.0) {
+        const bool turned = aimOffset_ != 0.0;
+        const double a = exploreStart_->theta;
+        if (turned) {
             // Found turned off the scan's direction: the spot lies that way now.
-            const double a = exploreStart_->theta;
             goal_->spot = exploreStart_->t + line * Eigen::Vector2d(std::cos(a), std::sin(a));
             host_.log("info", "the way toward " + goal_->code + " is free " +
                                   std::to_string(aimOffset_).substr(0, 4) +
@@ -574,12 +708,27 @@ void MarkersModality::checkLineAndGo() {
         aimOffset_ = 0.0;
         lineFrom_ = exploreStart_->t;
         lineFree_ = *range;
-        return startWalk(goal_->spot);
+        if (!turned)
+            return startWalk(goal_->spot);
+        // Walked as the sonars checked it, by dead reckoning: the navigator's re-aim after a
+        // fix would leave that line, and the door is a few degrees wide (corridor-mini's
+        // learner, found free 0.42 rad off, walked through the wall so).
+        tried_.insert({goal_->from_point, goal_->code});
+        exploreStart_ = Pose2(goal_->spot, a);
+        at_ = goal_->from_point;
+        standing_ = false;
+        afterMove_ = AfterMove::Sweep;
+        if (!host_.backend.walk(0.0, line))
+            finishExploring("the robot cannot walk");
+        return;
     }
     // A door the scan found fills the sonars' cone by a few degrees only, and the turns since
     // (the scan's own, the walk back, facing the spot) each bring heading error: look about
     // before giving the opening up.
-    static constexpr std::array<double, 4> kAim = {0.2, 0.4, -0.2, -0.4};
+    // The cone passes a door a metre off only when aimed within a few degrees of its middle:
+    // 0.07 rad steps, nearest first (0.2 rad steps missed office-wing-auto seed 13's room c).
+    static constexpr std::array<double, 12> kAim = {0.07, -0.07, 0.14, -0.14, 0.21, -0.21,
+                                                    0.28, -0.28, 0.35, -0.35, 0.42, -0.42};
     if (range && goal_->code.rfind("open/", 0) == 0 && aimStep_ < kAim.size()) {
         const double turn = kAim[aimStep_++] - aimOffset_;
         aimOffset_ += turn;

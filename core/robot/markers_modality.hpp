@@ -85,9 +85,21 @@ class MarkersModality final : public Modality {
     // proven range: walks on along the line (once, where the sonars find it free) to sweep
     // again; false if not.
     bool stepDeeper(const protocol::LearnMarkReply& point);
-    // After `room` joined the map by a walk from `from`: walks straight back by dead reckoning
-    // and sweeps there, so that the map holds a second walk between them.
+    // After `room` joined the map weakly (by a walk, or through one code) from `from`: walks
+    // straight back by dead reckoning in steps of link_step_m, sweeping at every stop, the last
+    // beside `from`; the stops link the two sides by their codes and by a second walk.
     void walkBack(const std::string& room, const std::string& from);
+    // The walk back's next step after a stop's sweep (`added`: the stop was kept), or after the
+    // last stop the walk to a spot that reads both sides of the door (goLink); false when
+    // neither follows.
+    bool nextBackStep(const std::string& stop, bool added);
+    // After the walk back: where no stop read codes of both sides, walks to the spot beside
+    // the door that should (findLinkSpot) to observe there; false if there is none.
+    bool goLink();
+    // Starts toward goal_ from at_: the passages to its point, then its line.
+    void startGoal();
+    // Forgets what the last goal left behind (before a new goal or a new learning).
+    void resetGoalState();
     // Where the robot is in the exploration map: its point's pose, or the last walk's estimate.
     std::optional<Pose2> explorePose() const;
     // Ends automatic learning (event "explored"), saying why.
@@ -142,7 +154,11 @@ class MarkersModality final : public Modality {
     bool deeper_ = false;    // stepped on past an opening whose codes were all too far
     size_t aimStep_ = 0;     // looking about for an opening the sonars missed: the next turn
     double aimOffset_ = 0.0; // and how far the robot is turned from the spot's direction
-    std::string returnTo_;   // the point a room just joined by dead reckoning was walked from
+    std::string returnTo_;   // the point a room just joined weakly was walked from
+    double backLeft_ = 0.0;  // the walk back: what is left of it after the current step ...
+    double backStep_ = 0.0;  // ... in steps this long
+    std::vector<std::string> backStops_; // the room's point and the stops kept, in walk order
+    std::set<std::string> backRoom_;     // the codes the room brought to the map
     Eigen::Vector2d lineFrom_ = Eigen::Vector2d::Zero(); // the checked line's start ...
     double lineFree_ = 0.0; // ... and how far the sonars found it free (0: not checked yet)
 };

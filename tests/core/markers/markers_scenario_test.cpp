@@ -5,6 +5,7 @@
 #include "sim/scenario.hpp"
 
 #include <algorithm>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -150,9 +151,10 @@ TEST(MarkersScenario, AutomaticLearningMapsEveryCodeOfTheCorridor) {
 
 // Two rooms joined by a 0.8 m door, no code of the second readable from the first: the robot
 // finds the door with its sonar scan, steps through, and the point past it, reading none of
-// the map's codes, joins the map by dead reckoning, and the robot walks straight back to join
-// the two rooms by a second walk. Every code mapped, one map, no wall crossed, and the map
-// leads from room to room. (Without the scan it mapped the first room's 4 codes and stopped.)
+// the map's codes, joins the map by dead reckoning, and the robot walks straight back in short
+// steps, sweeping at each, to join the two rooms by a second walk. Every code mapped, one map, no
+// wall crossed, and the map leads from room to room. (Without the scan it mapped the first room's 4
+// codes and stopped.)
 TEST(MarkersScenario, AutomaticLearningFindsTheDoorToARoomNoCodeIsSeenInto) {
     const Scenario s =
         loadScenario(WAYMARK_TEST_DATA_DIR "/markers_scenarios/door-mini-auto.scenario.json");
@@ -167,7 +169,8 @@ TEST(MarkersScenario, AutomaticLearningFindsTheDoorToARoomNoCodeIsSeenInto) {
                                       [](const LocalMap& m) { return m.walked_pose.has_value(); });
     EXPECT_GE(walked, 1);
     // The first point past the door (only room b's codes) is walked back from by dead
-    // reckoning: a point that reads room a's codes holds that second walk.
+    // reckoning, in stops at most 0.5 m apart, each walked from the one before: one of them
+    // reads room a's codes, and so holds the second walk.
     const auto roomB = [](const LocalMap& m) {
         return !m.codes.empty() && std::all_of(m.codes.begin(), m.codes.end(),
                                                [](const auto& c) { return c.label[0] == 'B'; });
@@ -175,21 +178,25 @@ TEST(MarkersScenario, AutomaticLearningFindsTheDoorToARoomNoCodeIsSeenInto) {
     const auto past = std::find_if(out.map.local_maps.begin(), out.map.local_maps.end(),
                                    [&](const LocalMap& m) { return roomB(m) && m.walked_pose; });
     ASSERT_NE(past, out.map.local_maps.end());
-    EXPECT_TRUE(
-        std::any_of(out.map.local_maps.begin(), out.map.local_maps.end(), [&](const auto& m) {
-            return m.walked_from == past->observation_point && m.walked_pose &&
-                   std::any_of(m.codes.begin(), m.codes.end(),
-                               [](const auto& c) { return c.label[0] == 'A'; });
-        }));
+    std::set<std::string> chain = {past->observation_point};
+    bool readsA = false;
+    for (auto m = std::next(past); m != out.map.local_maps.end(); ++m)
+        if (m->walked_pose && chain.count(m->walked_from) && m->walked_pose->t.norm() <= 0.51) {
+            chain.insert(m->observation_point);
+            readsA = readsA || std::any_of(m->codes.begin(), m->codes.end(),
+                                           [](const auto& c) { return c.label[0] == 'A'; });
+        }
+    EXPECT_GE(chain.size(), 3u); // the room's point and two stops at least
+    EXPECT_TRUE(readsA);
     const auto& run = out.report["tasks"][0]["runs"][0];
     EXPECT_TRUE(run["reached"].get<bool>()) << run.dump();
 }
 
 // The same two rooms learned by a robot that veers 0.05 rad every move: the 16 turns of its
 // sonar scan leave the door's direction about 0.4 rad off when it comes back to step through,
-// and the sonars hear the wall beside the door. It looks about (0.2 and 0.4 rad either way), finds
-// the door and maps both rooms. (Giving the opening up at once, it mapped the first room's 4
-// codes and stopped.)
+// and the sonars hear the wall beside the door. It looks about (in 0.07 rad steps up to 0.42
+// either way), finds the door and maps both rooms. (Giving the opening up at once, it mapped
+// the first room's 4 codes and stopped.)
 TEST(MarkersScenario, AutomaticLearningLooksAboutForADoorItsTurnsMissed) {
     const Scenario s = loadScenario(WAYMARK_TEST_DATA_DIR
                                     "/markers_scenarios/door-mini-veering-auto.scenario.json");

@@ -33,7 +33,7 @@ waymark_add_test(marker_map_test core/markers/head_geometry_test.cpp
   core/markers/marker_localization_test.cpp core/markers/marker_path_test.cpp
   core/markers/marker_navigation_test.cpp core/markers/marker_map_io_test.cpp
   core/markers/observation_sweep_test.cpp core/markers/shortest_walk_test.cpp
-  core/markers/free_space_test.cpp
+  core/markers/free_space_test.cpp core/markers/link_spot_test.cpp
   core/markers/synthetic_marker_world.cpp)
 target_include_directories(marker_map_test PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 

@@ -1,0 +1,56 @@
+#pragma once
+
+// Automatic learning through a door: where a robot that walked from a room back out through
+// the door should stand to read codes of both sides, so that the room is fixed to the rest of
+// the map by code positions rather than by the walk alone.
+
+#include "markers/marker_map.hpp"
+
+#include <Eigen/Core>
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace waymark {
+
+struct LinkSpotParams {
+    double view_distance_m = 2.5;           // a code is readable within this distance ...
+    double min_range_m = 0.3;               // ... and beyond this one ...
+    double view_angle = 0.7853981633974483; // ... and this angle off its face (pi/4)
+    // The robot knows no wall: the door is taken as a gap this wide either side of where the
+    // walk crossed it, in the wall of a mapped code beside it (within wall_code_m, its face
+    // along the walk), else in a wall square to the walk.
+    double door_half_m = 0.3;
+    double wall_code_m = 1.5;
+    std::vector<double> away_m = {0.35, 0.6, 0.9};                        // spots off the wall ...
+    std::vector<double> along_m = {0.0, 0.3, -0.3, 0.6, -0.6, 0.9, -0.9}; // ... and along it
+};
+
+// One stop of the walk out of the room: where the map puts it and the codes it read.
+struct LinkStop {
+    std::string name;
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    std::set<std::string> codes;
+};
+
+struct LinkSpot {
+    Eigen::Vector2d spot = Eigen::Vector2d::Zero();
+    std::string near_stop;                 // the stop nearest the spot, on its side of the door
+    std::vector<std::string> room, others; // the codes expected readable there, either side
+};
+
+// Returns the spot either side of the door that should read the most codes, at least one of
+// the room's (`room`) and one of the rest that a stop beyond the door read (ties: the one
+// nearest its stop); `stops` run from the room out, in the order walked, and `codes` are the
+// map's. Nothing when a stop already
+// read three codes of both sides together, no door shows between the stops (none reads only
+// the room's codes before one reads the rest's), or no spot beats the best stop.
+std::optional<LinkSpot> findLinkSpot(const std::vector<LinkStop>& stops,
+                                     const std::set<std::string>& room,
+                                     const std::map<std::string, MappedCode>& codes,
+                                     const LinkSpotParams& params = {});
+
+} // namespace waymark
