@@ -962,8 +962,16 @@ def case_tls_refusal():
                f"a TLS client over the limit: {errors}", d)
         for s_ in idle:
             s_.close()
-        still_serves_tls = d.client(tls=True)
-        still_serves_tls.hello(role="observer")
+        # Served again once the daemon has seen the two closes, which may come after the next
+        # connection (sanitizer CI: refused once so): a refused client tries again.
+        for _ in range(200):
+            still_serves_tls = d.client(tls=True)
+            try:
+                still_serves_tls.hello(role="observer")
+                break
+            except ConnectionError:
+                still_serves_tls.close()
+                time.sleep(0.05)
         still_serves_tls.request("status")
     finally:
         d.stop()
