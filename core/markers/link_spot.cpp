@@ -3,6 +3,8 @@
 #include "markers/code_placement.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace waymark {
 
@@ -20,40 +22,59 @@ Counts countSides(const std::set<std::string>& read, const std::set<std::string>
     return c;
 }
 
+// Returns true when none of the sonars' rays from `from` toward `to`, out to `margin` beyond
+// it, meets a wall (nine rays over the cone, as the chest sonars).
+bool sonarsFree(const std::vector<PlacementWall>& walls, const Eigen::Vector2d& from,
+                const Eigen::Vector2d& to, const LinkSpotParams& params) {
+    const Eigen::Vector2d d = to - from;
+    const double reach = d.norm() + params.sonar_margin_m;
+    const double heading = std::atan2(d.y(), d.x());
+    for (int k = -4; k <= 4; ++k) {
+        const double a = heading + params.sonar_half_cone * k / 4.0;
+        if (crossesWall(walls, from, from + reach * Eigen::Vector2d(std::cos(a), std::sin(a))))
+            return false;
+    }
+    return true;
+}
+
+// Returns the distance from `p` to the nearest of `walls`.
+double wallDistance(const std::vector<PlacementWall>& walls, const Eigen::Vector2d& p) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const PlacementWall& w : walls) {
+        const Eigen::Vector2d d = w.b - w.a;
+        const double t = std::clamp((p - w.a).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
+        nearest = std::min(nearest, (w.a + t * d - p).norm());
+    }
+    return nearest;
+}
+
 } // namespace
 
-std::optional<LinkSpot> findLinkSpot(const std::vector<LinkStop>& stops,
-                                     const std::set<std::string>& room,
-                                     const std::map<std::string, MappedCode>& codes,
-                                     const LinkSpotParams& params) {
+std::vector<LinkSpot> findLinkSpots(const std::vector<LinkStop>& stops,
+                                    const std::set<std::string>& room,
+                                    const std::map<std::string, MappedCode>& codes,
+                                    const LinkSpotParams& params) {
     int bestStop = 0;
     for (const LinkStop& s : stops)
         bestStop = std::max(bestStop, countSides(s.codes, room).both());
     if (bestStop >= 3)
-        return std::nullopt;
+        return {};
     // The door: between the first stop that reads the rest's codes and the last before it
     // that reads the room's.
     size_t out = 0;
     while (out < stops.size() && countSides(stops[out].codes, room).others == 0)
         ++out;
     if (out == 0 || out == stops.size())
-        return std::nullopt;
+        return {};
     size_t in = out;
     while (in > 0 && countSides(stops[in - 1].codes, room).room == 0)
         --in;
     if (in == 0)
-        return std::nullopt;
+        return {};
     --in;
-    // The rest's codes that count: those a stop beyond the door read (the robot knows no other
-    // wall, and a code it mapped from elsewhere may hang behind one).
-    std::set<std::string> outside;
-    for (size_t k = out; k < stops.size(); ++k)
-        for (const auto& label : stops[k].codes)
-            if (!room.count(label))
-                outside.insert(label);
     const Eigen::Vector2d a = stops[in].position, b = stops[out].position;
     if ((b - a).norm() < 1e-6)
-        return std::nullopt;
+        return {};
     const Eigen::Vector2d u = (b - a).normalized(); // out of the room
     const Eigen::Vector2d mid = 0.5 * (a + b);
     Eigen::Vector2d door = mid;
@@ -64,12 +85,33 @@ std::optional<LinkSpot> findLinkSpot(const std::vector<LinkStop>& stops,
     for (const auto& [label, code] : codes) {
         const Eigen::Vector2d f(std::cos(code.pose.theta), std::sin(code.pose.theta));
         const double d = (code.pose.t - mid).norm();
-        if (d < nearest && std::abs(f.dot(u)) > 0.5 &&
-            std::abs((mid - code.pose.t).dot(f)) < 2.0 * params.door_half_m) {
+        // The walk crossed the code's wall between the two stops (either may stand in the
+        // doorway, a little short of it).
+        const double da = (a - code.pose.t).dot(f), db = (b - code.pose.t).dot(f);
+        const bool crossed = std::min(da, db) <= 0.1 && std::max(da, db) >= -0.1;
+        if (d < nearest && std::abs(f.dot(u)) > 0.5 && crossed) {
             nearest = d;
             normal = f.dot(u) > 0 ? f : Eigen::Vector2d(-f);
-            door = mid - (mid - code.pose.t).dot(normal) * normal;
+            // Where the walk crossed that wall (a slanting walk crosses it off its stops'
+            // middle).
+            const double t = (code.pose.t - a).dot(normal) / (b - a).dot(normal);
+            door = a + std::clamp(t, 0.0, 1.0) * (b - a);
+            door -= (door - code.pose.t).dot(normal) * normal;
         }
+    }
+    // The codes beyond the door: those a stop out there read, and those the map places past
+    // the door's wall or on it facing out (a code on the room's side that is not the room's,
+    // mapped from elsewhere, may hang behind a wall the robot does not know).
+    std::set<std::string> outside;
+    for (size_t k = out; k < stops.size(); ++k)
+        for (const auto& label : stops[k].codes)
+            if (!room.count(label))
+                outside.insert(label);
+    for (const auto& [label, code] : codes) {
+        const double beyond = (code.pose.t - door).dot(normal);
+        const Eigen::Vector2d f(std::cos(code.pose.theta), std::sin(code.pose.theta));
+        if (!room.count(label) && (beyond > 0.1 || (beyond > -0.1 && f.dot(normal) > 0.5)))
+            outside.insert(label);
     }
     const Eigen::Vector2d along(-normal.y(), normal.x());
     const double far = 2.0 * params.view_distance_m + 1.0;
@@ -80,22 +122,29 @@ std::optional<LinkSpot> findLinkSpot(const std::vector<LinkStop>& stops,
     vis.range_m = params.view_distance_m;
     vis.min_range_m = params.min_range_m;
     vis.max_angle = params.view_angle;
-    std::optional<LinkSpot> best;
-    int bestScore = bestStop;
-    double bestWalk = 0.0;
+    struct Ranked {
+        LinkSpot spot;
+        int score;
+        double walk;
+    };
+    std::vector<Ranked> ranked;
     for (const double sideSign : {1.0, -1.0}) {
         const Eigen::Vector2d away = sideSign * normal;
-        // The stop the robot sets out from: the nearest on this side.
-        const LinkStop* from = nullptr;
-        for (const LinkStop& s : stops)
-            if ((s.position - door).dot(away) > 0 &&
-                (!from || (s.position - door).norm() < (from->position - door).norm()))
-                from = &s;
-        if (!from)
-            continue;
         for (const double off : params.away_m)
             for (const double side : params.along_m) {
                 const Eigen::Vector2d p = door + off * away + side * along;
+                // The stop the robot sets out from: the nearest on this side clear of the wall
+                // with a free way (one in the doorway hears the jamb, and the robot reaches it
+                // to within the navigator's tolerance only).
+                const LinkStop* from = nullptr;
+                for (const LinkStop& s : stops)
+                    if ((s.position - door).dot(away) > 0 &&
+                        wallDistance(walls, s.position) >= params.stop_clear_m &&
+                        sonarsFree(walls, s.position, p, params) &&
+                        (!from || (s.position - p).norm() < (from->position - p).norm()))
+                        from = &s;
+                if (!from || (p - from->position).norm() > params.max_walk_m)
+                    continue;
                 LinkSpot s{p, from->name, {}, {}};
                 for (const auto& [label, code] : codes)
                     if ((room.count(label) || outside.count(label)) &&
@@ -103,15 +152,17 @@ std::optional<LinkSpot> findLinkSpot(const std::vector<LinkStop>& stops,
                         (room.count(label) ? s.room : s.others).push_back(label);
                 const int score =
                     !s.room.empty() && !s.others.empty() ? int(s.room.size() + s.others.size()) : 0;
-                const double walk = (p - from->position).norm();
-                if (score > bestScore || (best && score == bestScore && walk < bestWalk)) {
-                    best = s;
-                    bestScore = score;
-                    bestWalk = walk;
-                }
+                if (score > bestStop)
+                    ranked.push_back({std::move(s), score, (p - from->position).norm()});
             }
     }
-    return best;
+    std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& x, const Ranked& y) {
+        return x.score != y.score ? x.score > y.score : x.walk < y.walk;
+    });
+    std::vector<LinkSpot> spots;
+    for (Ranked& r : ranked)
+        spots.push_back(std::move(r.spot));
+    return spots;
 }
 
 } // namespace waymark

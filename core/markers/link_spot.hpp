@@ -9,7 +9,6 @@
 #include <Eigen/Core>
 
 #include <map>
-#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -27,6 +26,12 @@ struct LinkSpotParams {
     double wall_code_m = 1.5;
     std::vector<double> away_m = {0.35, 0.6, 0.9};                        // spots off the wall ...
     std::vector<double> along_m = {0.0, 0.3, -0.3, 0.6, -0.6, 0.9, -0.9}; // ... and along it
+    // A spot is walked to from a stop whose sonars (a cone this wide either side) would find
+    // the way free of the door's wall this much beyond the spot: the robot checks its way so.
+    double sonar_half_cone = 0.3490658503988659; // 20 degrees
+    double sonar_margin_m = 0.2;                 // more than the 0.15 m the robot's check asks
+    double max_walk_m = 2.15;                    // the sonars read 2.55 m at most
+    double stop_clear_m = 0.25; // and from a stop this far from the door's wall (jambs included)
 };
 
 // One stop of the walk out of the room: where the map puts it and the codes it read.
@@ -42,15 +47,16 @@ struct LinkSpot {
     std::vector<std::string> room, others; // the codes expected readable there, either side
 };
 
-// Returns the spot either side of the door that should read the most codes, at least one of
-// the room's (`room`) and one of the rest that a stop beyond the door read (ties: the one
-// nearest its stop); `stops` run from the room out, in the order walked, and `codes` are the
-// map's. Nothing when a stop already
-// read three codes of both sides together, no door shows between the stops (none reads only
-// the room's codes before one reads the rest's), or no spot beats the best stop.
-std::optional<LinkSpot> findLinkSpot(const std::vector<LinkStop>& stops,
-                                     const std::set<std::string>& room,
-                                     const std::map<std::string, MappedCode>& codes,
-                                     const LinkSpotParams& params = {});
+// Returns the spots either side of the door that read more codes than the best stop, at least
+// one of the room's (`room`) and one beyond the door (read there by a stop, or mapped past the
+// door's wall), best first (most codes, then the shortest walk from its stop); each is walked
+// to from the nearest stop on its side whose sonars find the way free. `stops` run from the
+// room out, in the order walked, and `codes` are the map's. Empty when a stop already read
+// three codes of both sides together, or no door shows between the stops (none reads only the
+// room's codes before one reads the rest's).
+std::vector<LinkSpot> findLinkSpots(const std::vector<LinkStop>& stops,
+                                    const std::set<std::string>& room,
+                                    const std::map<std::string, MappedCode>& codes,
+                                    const LinkSpotParams& params = {});
 
 } // namespace waymark

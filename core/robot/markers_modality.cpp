@@ -6,7 +6,6 @@
 #include "markers/code_pose.hpp"
 #include "markers/code_visibility.hpp"
 #include "markers/head_geometry.hpp"
-#include "markers/link_spot.hpp"
 #include "markers/local_map.hpp"
 #include "markers/marker_map_edit.hpp"
 #include "markers/marker_map_io.hpp"
@@ -18,6 +17,34 @@
 #include <utility>
 
 namespace waymark {
+
+namespace {
+
+// Link spots tried for one door at most.
+constexpr size_t kLinkTries = 4;
+
+} // namespace
+
+bool MarkersModality::goalIs(std::string_view kind) const {
+    return goal_ && goal_->code.starts_with(kind);
+}
+
+size_t MarkersModality::mapHolding(const std::string& point) const {
+    size_t gi = 0;
+    while (gi < learning_.global_maps.size() &&
+           !learning_.global_maps[gi].observation_points.count(point))
+        ++gi;
+    return gi;
+}
+
+std::set<std::string> MarkersModality::labelsAt(const std::string& point) const {
+    std::set<std::string> labels;
+    for (const LocalMap& m : learning_.local_maps)
+        if (m.observation_point == point)
+            for (const MappedCode& c : m.codes)
+                labels.insert(c.label);
+    return labels;
+}
 
 CommandResult MarkersModality::canLearn() const {
     if (!host_.backend.headCamera())
@@ -205,7 +232,7 @@ void MarkersModality::tickLearning() {
             }
     // Not on the walk back from a room: its stops' walks count from a join by dead reckoning,
     // which may itself be the one off (the adjustment weighs the two against each other).
-    const bool backStop = goal_ && goal_->code.rfind("back/", 0) == 0;
+    const bool backStop = goalIs("back/");
     if (auto_ && goal_ && !backStop && !toFrom_ && point.added && !unlinked && walkedFromStart &&
         sharedCodes == 1 && learning_.global_maps.size() == mapsBefore) {
         for (const GlobalMap& g : learning_.global_maps) {
@@ -240,8 +267,7 @@ void MarkersModality::tickLearning() {
     // Past an opening or round a corner, a point that shares one code with the map and brings
     // new ones starts a region whose angle rests on that code's face: walked back from like a
     // room joined by a walk.
-    const bool entering =
-        goal_ && (goal_->code.rfind("open/", 0) == 0 || goal_->code.rfind("step/", 0) == 0);
+    const bool entering = goalIs("open/") || goalIs("step/");
     if (auto_ && entering && !unlinked && point.added && walkedFromStart && sharedCodes == 1 &&
         build.map.codes.size() >= 3 && build.map.walked_from == goal_->from_point &&
         walkedFromStart->t.norm() >= 1.5 * host_.config.markers_explore.link_step_m) {
@@ -315,6 +341,21 @@ void MarkersModality::tickLearning() {
         sweep_.reset();
         return;
     }
+    const auto roomCode = [&](const std::string& l) { return linkRoomCodes_.count(l) > 0; };
+    if (auto_ && goalIs("link/") && !linkSpots_.empty() &&
+        (std::none_of(point.codes.begin(), point.codes.end(), roomCode) ||
+         std::all_of(point.codes.begin(), point.codes.end(), roomCode))) {
+        // The spot missed a side (the door is narrower or elsewhere than the walk showed).
+        host_.log("info", "observation point " + sweep_->name() +
+                              " did not read codes of both sides of the door");
+        if (point.added && !unlinked)
+            at_ = sweep_->name();
+        standing_ = point.added && !unlinked;
+        sweep_.reset();
+        if (nextLinkSpot())
+            return;
+        return chooseGoal();
+    }
     if (unlinked && !point.added && stepDeeper(point))
         return;
     if (unlinked) {
@@ -375,6 +416,7 @@ void MarkersModality::resetGoalState() {
     backLeft_ = backStep_ = 0.0;
     backStops_.clear();
     backRoom_.clear();
+    linkSpots_.clear();
 }
 
 void MarkersModality::walkBack(const std::string& room, const std::string& from) {
@@ -383,10 +425,7 @@ void MarkersModality::walkBack(const std::string& room, const std::string& from)
     // fix on the way: the room's codes are placed by the join), the robot stops every
     // link_step_m to sweep: by the door a stop may read codes of both sides, which fix the
     // room by their positions, and the last, beside `from`, closes a second walk.
-    size_t gi = 0;
-    while (gi < learning_.global_maps.size() &&
-           !learning_.global_maps[gi].observation_points.count(room))
-        ++gi;
+    const size_t gi = mapHolding(room);
     if (gi == learning_.global_maps.size() ||
         !learning_.global_maps[gi].observation_points.count(from))
         return chooseGoal();
@@ -400,11 +439,7 @@ void MarkersModality::walkBack(const std::string& room, const std::string& from)
     backStep_ = dist / steps;
     backLeft_ = dist - backStep_;
     backStops_ = {room};
-    backRoom_.clear();
-    for (const LocalMap& m : learning_.local_maps)
-        if (m.observation_point == room)
-            for (const MappedCode& c : m.codes)
-                backRoom_.insert(c.label);
+    backRoom_ = labelsAt(room);
     for (const LocalMap& m : learning_.local_maps)
         if (m.observation_point != room)
             for (const MappedCode& c : m.codes)
@@ -426,7 +461,7 @@ void MarkersModality::walkBack(const std::string& room, const std::string& from)
 }
 
 bool MarkersModality::nextBackStep(const std::string& stop, bool added) {
-    if (!goal_ || goal_->code.rfind("back/", 0) != 0 || !exploreStart_)
+    if (!goalIs("back/") || !exploreStart_)
         return false;
     if (added)
         backStops_.push_back(stop);
@@ -459,10 +494,7 @@ bool MarkersModality::goLink() {
     const std::set<std::string> room = std::exchange(backRoom_, {});
     if (stops.size() < 2 || room.empty())
         return false;
-    size_t gi = 0;
-    while (gi < learning_.global_maps.size() &&
-           !learning_.global_maps[gi].observation_points.count(stops.front()))
-        ++gi;
+    const size_t gi = mapHolding(stops.front());
     if (gi == learning_.global_maps.size())
         return false;
     const GlobalMap& g = learning_.global_maps[gi];
@@ -471,12 +503,7 @@ bool MarkersModality::goLink() {
         const auto at = g.observation_points.find(name);
         if (at == g.observation_points.end())
             continue;
-        LinkStop s{name, at->second.t, {}};
-        for (const LocalMap& m : learning_.local_maps)
-            if (m.observation_point == name)
-                for (const MappedCode& c : m.codes)
-                    s.codes.insert(c.label);
-        walked.push_back(std::move(s));
+        walked.push_back({name, at->second.t, labelsAt(name)});
     }
     // Predicted near the sweep's own limits (the proven view, times the averaging's margin):
     // a door shows few codes of both sides, and a spot that misses costs one sweep.
@@ -485,21 +512,55 @@ bool MarkersModality::goLink() {
     const double margin = 0.95 * CodeAveragingParams{}.proven_view_margin;
     params.view_distance_m = margin * vis.range_m;
     params.view_angle = margin * vis.max_angle;
-    params.door_half_m = 0.4; // a door 0.8 m wide, the walk through its middle
-    const auto link = findLinkSpot(walked, room, g.codes, params);
+    // The gap only as wide as the walk through it shows for sure (the robot's width and the
+    // map's error), not a door's usual 0.8 m: a walk may cross off the door's middle, and a
+    // line of sight through the gap's unseen side then meets the jamb (office-wing-auto seed
+    // 12: the spot read the hall's code only).
+    params.door_half_m = 0.25;
+    params.along_m = {0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45, 0.6, -0.6, 0.75, -0.75, 0.9, -0.9};
     const std::string key = "link/" + stops.front();
-    if (!link || tried_.count({link->near_stop, key}))
+    if (std::any_of(tried_.begin(), tried_.end(), [&](const auto& t) { return t.second == key; }))
         return false;
+    linkSpots_ = findLinkSpots(walked, room, g.codes, params);
+    // A few tries: a spot the sonars find blocked, or whose sweep misses a side, gives way to
+    // the next.
+    if (linkSpots_.size() > kLinkTries)
+        linkSpots_.resize(kLinkTries);
+    linkMap_ = gi;
+    linkRoom_ = stops.front();
+    linkRoomCodes_ = room;
+    if (!linkSpots_.empty())
+        host_.log("info", "no stop of the walk back read codes of both sides of the door: " +
+                              std::to_string(linkSpots_.size()) + " spots beside it should");
+    return nextLinkSpot();
+}
+
+bool MarkersModality::nextLinkSpot() {
+    if (linkSpots_.empty())
+        return false;
+    const LinkSpot link = linkSpots_.front();
+    linkSpots_.erase(linkSpots_.begin());
     const auto list = [](const std::vector<std::string>& labels) {
         std::string out;
         for (const auto& l : labels)
             out += (out.empty() ? "" : ", ") + l;
         return out;
     };
-    host_.log("info", "no stop of the walk back read codes of both sides of the door: beside " +
-                          link->near_stop + " the robot should read " + list(link->room) +
-                          " of room " + stops.front() + " with " + list(link->others));
-    goal_ = MarkerExploreGoal{gi, link->near_stop, key, link->spot, 0.0, true};
+    host_.log("info", "beside " + link.near_stop + " the robot should read " + list(link.room) +
+                          " of room " + linkRoom_ + " with " + list(link.others));
+    goal_ = MarkerExploreGoal{linkMap_, link.near_stop, "link/" + linkRoom_, link.spot, 0.0, true};
+    // The codes it should read lie on both sides of it, and the head sees about 150 degrees
+    // either way: it sweeps facing their middle (office-wing-auto seed 12 arrived facing away
+    // from the room's code and read the hall's only).
+    Eigen::Vector2d toward = Eigen::Vector2d::Zero();
+    const auto& codes = learning_.global_maps[linkMap_].codes;
+    for (const auto* side : {&link.room, &link.others})
+        for (const std::string& label : *side)
+            if (const auto c = codes.find(label); c != codes.end())
+                toward += (c->second.pose.t - link.spot).normalized();
+    linkFacing_.reset();
+    if (toward.norm() > 1e-6)
+        linkFacing_ = std::atan2(toward.y(), toward.x());
     startGoal();
     return true;
 }
@@ -509,7 +570,7 @@ bool MarkersModality::stepDeeper(const protocol::LearnMarkReply& point) {
     // opening stops open_step_m on): farther in along the same line the robot looks again.
     // From the doorway the jambs cut the sonars' cone; past them it sees the room, so the line
     // on is checked from here (faceSpot).
-    if (deeper_ || halfway_ || !goal_ || goal_->code.rfind("open/", 0) != 0 || lineFree_ <= 0)
+    if (deeper_ || halfway_ || !goalIs("open/") || lineFree_ <= 0)
         return false;
     const bool tooFar =
         std::any_of(point.rejected.begin(), point.rejected.end(), [](const auto& r) {
@@ -596,6 +657,15 @@ void MarkersModality::tickExploring() {
             return;
         }
         tried_.insert({goal_->from_point, goal_->code});
+        if (reached && goalIs("link/") && linkFacing_ && exploreStart_) {
+            const double turn = angleDiff(*linkFacing_, exploreStart_->theta);
+            exploreStart_ = Pose2(exploreStart_->t, *linkFacing_);
+            at_ = goal_->from_point;
+            afterMove_ = AfterMove::Sweep;
+            if (!robot.walk(turn, 0.0))
+                finishExploring("the robot cannot turn in place");
+            return;
+        }
         if (reached) {
             observeHere(goal_->from_point);
             return;
@@ -661,8 +731,8 @@ void MarkersModality::startWalk(const Eigen::Vector2d& to) {
     // both sides of a door through it does, and so does the point an opening is stepped into
     // from: the scan's direction holds from where the scan was made (0.3 m to the side, the
     // door's jamb stood in the way: office-wing-auto seed 17 lost room b so).
-    const bool link = !toFrom_ && goal_ && goal_->code.rfind("link/", 0) == 0;
-    const bool scanned = toFrom_ && legs_.empty() && goal_ && goal_->code.rfind("open/", 0) == 0;
+    const bool link = goalIs("link/") && (!toFrom_ || legs_.empty());
+    const bool scanned = toFrom_ && legs_.empty() && goalIs("open/");
     if (!link && !scanned)
         params.arrival_tolerance_m = std::max(params.arrival_tolerance_m, 0.3);
     params.confirm_looks = 0; // a place to observe from needs no exactness: the sweep places it
@@ -694,7 +764,10 @@ void MarkersModality::faceSpot() {
 void MarkersModality::checkLineAndGo() {
     const double line = (goal_->spot - exploreStart_->t).norm();
     const std::optional<double> range = host_.backend.sonarRange();
-    if (range && *range >= line + 0.3) {
+    // Beyond the line the sonars must find room to stop; a link spot is chosen 0.35 m or more
+    // off the door's wall, on the mapped side of it, and needs less.
+    const double beyond = goalIs("link/") ? 0.15 : 0.3;
+    if (range && *range >= line + beyond) {
         const bool turned = aimOffset_ != 0.0;
         const double a = exploreStart_->theta;
         if (turned) {
@@ -729,7 +802,7 @@ void MarkersModality::checkLineAndGo() {
     // 0.07 rad steps, nearest first (0.2 rad steps missed office-wing-auto seed 13's room c).
     static constexpr std::array<double, 12> kAim = {0.07, -0.07, 0.14, -0.14, 0.21, -0.21,
                                                     0.28, -0.28, 0.35, -0.35, 0.42, -0.42};
-    if (range && goal_->code.rfind("open/", 0) == 0 && aimStep_ < kAim.size()) {
+    if (range && goalIs("open/") && aimStep_ < kAim.size()) {
         const double turn = kAim[aimStep_++] - aimOffset_;
         aimOffset_ += turn;
         exploreStart_ = Pose2(exploreStart_->t, exploreStart_->theta + turn);
@@ -744,6 +817,8 @@ void MarkersModality::checkLineAndGo() {
     host_.log("info", range ? "the sonars hear an obstacle " + std::to_string(*range) +
                                   " m ahead, toward " + goal_->code + ": not walking there"
                             : "no sonar to check the way toward " + goal_->code);
+    if (goalIs("link/") && nextLinkSpot())
+        return;
     chooseGoal();
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "markers/code_detector.hpp"
+#include "markers/link_spot.hpp"
 #include "markers/marker_explorer.hpp"
 #include "markers/marker_map.hpp"
 #include "markers/marker_mission.hpp"
@@ -10,6 +11,8 @@
 
 #include <map>
 #include <memory>
+#include <optional>
+#include <set>
 
 namespace waymark {
 
@@ -93,9 +96,20 @@ class MarkersModality final : public Modality {
     // last stop the walk to a spot that reads both sides of the door (goLink); false when
     // neither follows.
     bool nextBackStep(const std::string& stop, bool added);
-    // After the walk back: where no stop read codes of both sides, walks to the spot beside
-    // the door that should (findLinkSpot) to observe there; false if there is none.
+    // After the walk back: where no stop read codes of both sides, works out the spots beside
+    // the door that should (findLinkSpots) and walks to the best; false if there is none.
     bool goLink();
+    // Walks to the next link spot left (after one the sonars found blocked, or whose sweep
+    // read no code of one side); false when none is left.
+    bool nextLinkSpot();
+    // Returns whether the goal walked to is of this kind (its code's prefix: "back/", "open/",
+    // "step/", "link/").
+    bool goalIs(std::string_view kind) const;
+    // Returns the index of the global map being learned that holds `point` (the count of maps
+    // when none does).
+    size_t mapHolding(const std::string& point) const;
+    // Returns the labels of the codes `point`'s local map holds.
+    std::set<std::string> labelsAt(const std::string& point) const;
     // Starts toward goal_ from at_: the passages to its point, then its line.
     void startGoal();
     // Forgets what the last goal left behind (before a new goal or a new learning).
@@ -157,8 +171,13 @@ class MarkersModality final : public Modality {
     std::string returnTo_;   // the point a room just joined weakly was walked from
     double backLeft_ = 0.0;  // the walk back: what is left of it after the current step ...
     double backStep_ = 0.0;  // ... in steps this long
-    std::vector<std::string> backStops_; // the room's point and the stops kept, in walk order
-    std::set<std::string> backRoom_;     // the codes the room brought to the map
+    std::vector<std::string> backStops_;  // the room's point and the stops kept, in walk order
+    std::set<std::string> backRoom_;      // the codes the room brought to the map
+    std::vector<LinkSpot> linkSpots_;     // the link spots not tried yet, best first ...
+    size_t linkMap_ = 0;                  // ... in this global map ...
+    std::string linkRoom_;                // ... for the room of this point ...
+    std::set<std::string> linkRoomCodes_; // ... and its codes
+    std::optional<double> linkFacing_;    // the heading to sweep at the link spot walked to
     Eigen::Vector2d lineFrom_ = Eigen::Vector2d::Zero(); // the checked line's start ...
     double lineFree_ = 0.0; // ... and how far the sonars found it free (0: not checked yet)
 };

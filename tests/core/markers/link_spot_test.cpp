@@ -33,19 +33,46 @@ std::vector<LinkStop> walkOut() {
             {"S3", {0.0, 1.2}, {"H1", "H2"}}};
 }
 
+// The best spot found, nothing when none is.
+std::optional<LinkSpot> best(const std::vector<LinkStop>& stops,
+                             const std::map<std::string, MappedCode>& c) {
+    const auto spots = findLinkSpots(stops, kRoom, c);
+    if (spots.empty())
+        return std::nullopt;
+    return spots.front();
+}
+
 TEST(LinkSpot, StandsWhereTheDoorShowsARoomCodeBesideTheHalls) {
-    const auto spot = findLinkSpot(walkOut(), kRoom, codes());
+    const auto spot = best(walkOut(), codes());
     ASSERT_TRUE(spot);
     // Hand-worked: no code lies in the door's wall, so the wall is square to the walk (y = 0)
     // with the gap |x| < 0.3. From (x, y) RA's line of sight crosses y = 0 at
     // -1 + (x + 1) 0.6 / (y + 0.6): from (0.3, 0.35) at -0.18, inside, 1.61 m off and 36 deg
     // from its face, with H1 and H2 2.2 m ahead. Of the spots reading those three (four read
-    // no more: RB is 2.85 m from the nearest), it lies nearest S2 (0.39 m).
+    // no more: RB is 2.85 m from the nearest), it lies nearest S2 (0.39 m). The sonars' ray
+    // 20 deg right of that walk meets the wall 0.69 m out, beyond the 0.59 m they must find
+    // free (the walk and 0.2 m).
     EXPECT_NEAR(spot->spot.x(), 0.3, 1e-9);
     EXPECT_NEAR(spot->spot.y(), 0.35, 1e-9);
     EXPECT_EQ(spot->near_stop, "S2");
     EXPECT_EQ(spot->room, std::vector<std::string>{"RA"});
     EXPECT_EQ(spot->others, (std::vector<std::string>{"H1", "H2"}));
+}
+
+TEST(LinkSpot, PassesOverASpotTheSonarsWouldFindBlocked) {
+    // Asking the sonars for 0.4 m beyond the spot, the way to (0.3, 0.35) is blocked (the ray
+    // meets the wall 0.69 m out, within 0.79 m). From (0.6, 0.6) RA's line crosses y = 0 at
+    // -0.2, 2.0 m off and 37 deg from its face, with H1 and H2 1.99 and 1.94 m ahead; walked
+    // 0.6 m due east from S2, the nearest ray meets y = 0 1.75 m out. No other spot reading
+    // three is walked to as briefly.
+    LinkSpotParams params;
+    params.sonar_margin_m = 0.4;
+    const auto spots = findLinkSpots(walkOut(), kRoom, codes(), params);
+    ASSERT_FALSE(spots.empty());
+    EXPECT_NEAR(spots.front().spot.x(), 0.6, 1e-9);
+    EXPECT_NEAR(spots.front().spot.y(), 0.6, 1e-9);
+    EXPECT_EQ(spots.front().near_stop, "S2");
+    EXPECT_EQ(spots.front().others, (std::vector<std::string>{"H1", "H2"}));
 }
 
 TEST(LinkSpot, TakesTheWallFromACodeBesideTheDoorWhenTheWalkCrossedAtASlant) {
@@ -56,7 +83,7 @@ TEST(LinkSpot, TakesTheWallFromACodeBesideTheDoorWhenTheWalkCrossedAtASlant) {
                                          {"S1", {-0.3, -0.4}, {"RB"}},
                                          {"S2", {0.3, 0.4}, {"H1"}},
                                          {"S3", {0.6, 0.8}, {"H1", "H2", "W1"}}};
-    const auto spot = findLinkSpot(stops, kRoom, c);
+    const auto spot = best(stops, c);
     ASSERT_TRUE(spot);
     // The wall is W1's (y = 0), not square to the walk: from (0.6, 0.6) RA's line crosses it
     // at -0.2, inside the gap, and W1 is 0.72 m off, 34 deg from its face: four codes, and of
@@ -68,30 +95,85 @@ TEST(LinkSpot, TakesTheWallFromACodeBesideTheDoorWhenTheWalkCrossedAtASlant) {
     EXPECT_EQ(spot->others, (std::vector<std::string>{"H1", "H2", "W1"}));
 }
 
-TEST(LinkSpot, CountsOnlyTheRestsCodesAStopBeyondTheDoorRead) {
-    // H2 is mapped (from elsewhere, maybe behind a wall the robot does not know) but no stop
-    // beyond the door read it: the spot counts RA and H1 only.
+TEST(LinkSpot, CentresTheDoorWhereTheWalkCrossedTheWall) {
+    // A slanting walk from (-0.7, -0.3) to (0.5, 0.5) crosses W1's wall (y = 0) at x = -0.25,
+    // 0.15 m from below its stops' middle (-0.1, 0.1): the door is centred there, and every
+    // spot lies a multiple of 0.3 m along the wall from it.
+    auto c = codes();
+    c["W1"] = mappedCode("W1", 1.0, 0.0, kPi / 2);
+    const std::vector<LinkStop> stops = {{"S0", {-0.7, -0.3}, {"RB"}}, {"S1", {0.5, 0.5}, {"H1"}}};
+    const auto spots = findLinkSpots(stops, kRoom, c);
+    ASSERT_FALSE(spots.empty());
+    for (const LinkSpot& s : spots) {
+        const double steps = (s.spot.x() + 0.25) / 0.3;
+        EXPECT_NEAR(steps, std::round(steps), 1e-9) << s.spot.transpose();
+    }
+}
+
+TEST(LinkSpot, CountsTheMapsCodesBeyondTheDoorsWallButNotOthersOnTheRoomsSide) {
+    // H2 is mapped past the door's wall although no stop beyond the door read it: it counts.
+    // X1, mapped from elsewhere on the room's side but not the room's (behind a wall the robot
+    // does not know, maybe), does not, though the spot's line to it is clear.
     auto stops = walkOut();
     stops[3].codes = {"H1"};
-    const auto spot = findLinkSpot(stops, kRoom, codes());
+    auto c = codes();
+    c["X1"] = mappedCode("X1", 1.4, -0.8, kPi);
+    const auto spot = best(stops, c);
     ASSERT_TRUE(spot);
     EXPECT_EQ(spot->room, std::vector<std::string>{"RA"});
-    EXPECT_EQ(spot->others, std::vector<std::string>{"H1"});
+    EXPECT_EQ(spot->others, (std::vector<std::string>{"H1", "H2"}));
+    // The codes that count beyond the door are the same with or without X1.
+    const auto without = best(stops, codes());
+    ASSERT_TRUE(without);
+    EXPECT_EQ(without->spot, spot->spot);
+}
+
+TEST(LinkSpot, SetsOutFromAStopClearOfTheDoorsWall) {
+    // D, in the doorway 0.05 m out, is nearer the best spot (0.3, 0.35) than S2 (0.32 m to
+    // 0.39 m), and its sonars' way there is free (every ray heads away from the wall), but it
+    // stands 0.11 m from the gap's east end (0.3, 0), within the jamb's reach of a robot sent
+    // there: the robot sets out from S2.
+    auto stops = walkOut();
+    stops.insert(stops.begin() + 2, LinkStop{"D", {0.2, 0.05}, {}});
+    const auto spot = best(stops, codes());
+    ASSERT_TRUE(spot);
+    EXPECT_EQ(spot->near_stop, "S2");
+    EXPECT_NEAR(spot->spot.x(), 0.3, 1e-9);
+    EXPECT_NEAR(spot->spot.y(), 0.35, 1e-9);
+    // Without the clearance D is taken.
+    LinkSpotParams anywhere;
+    anywhere.stop_clear_m = 0.0;
+    const auto spots = findLinkSpots(stops, kRoom, codes(), anywhere);
+    ASSERT_FALSE(spots.empty());
+    EXPECT_EQ(spots.front().near_stop, "D");
+}
+
+TEST(LinkSpot, RanksEverySpotThatBeatsTheBestStopBestFirst) {
+    const auto spots = findLinkSpots(walkOut(), kRoom, codes());
+    ASSERT_GE(spots.size(), 2u);
+    for (size_t k = 0; k < spots.size(); ++k) {
+        EXPECT_FALSE(spots[k].room.empty());
+        EXPECT_FALSE(spots[k].others.empty());
+        if (k > 0) {
+            EXPECT_GE(spots[k - 1].room.size() + spots[k - 1].others.size(),
+                      spots[k].room.size() + spots[k].others.size());
+        }
+    }
 }
 
 TEST(LinkSpot, NothingWhenAStopAlreadyReadBothSides) {
     auto stops = walkOut();
     stops[2].codes = {"RB", "H1", "H2"};
-    EXPECT_FALSE(findLinkSpot(stops, kRoom, codes()));
+    EXPECT_TRUE(findLinkSpots(stops, kRoom, codes()).empty());
 }
 
 TEST(LinkSpot, NothingWithoutADoorBetweenTheStops) {
     auto stops = walkOut();
     stops[2].codes = stops[3].codes = {"RB"}; // never out of the room
-    EXPECT_FALSE(findLinkSpot(stops, kRoom, codes()));
+    EXPECT_TRUE(findLinkSpots(stops, kRoom, codes()).empty());
     stops = walkOut();
     stops[0].codes = stops[1].codes = {"H1"}; // never in it
-    EXPECT_FALSE(findLinkSpot(stops, kRoom, codes()));
+    EXPECT_TRUE(findLinkSpots(stops, kRoom, codes()).empty());
 }
 
 TEST(LinkSpot, ASpotMustBeatTheBestStop) {
@@ -99,13 +181,13 @@ TEST(LinkSpot, ASpotMustBeatTheBestStop) {
     auto stops = walkOut();
     stops[2].codes = {"H1", "H2"};
     stops[3].codes = {"RB", "H1"};
-    const auto spot = findLinkSpot(stops, kRoom, codes());
+    const auto spot = best(stops, codes());
     ASSERT_TRUE(spot);
     EXPECT_EQ(spot->room.size() + spot->others.size(), 3u);
     // With RA gone from the map no spot reads a room code: nothing.
     auto fewer = codes();
     fewer.erase("RA");
-    EXPECT_FALSE(findLinkSpot(walkOut(), kRoom, fewer));
+    EXPECT_TRUE(findLinkSpots(walkOut(), kRoom, fewer).empty());
 }
 
 } // namespace
