@@ -22,21 +22,6 @@ Counts countSides(const std::set<std::string>& read, const std::set<std::string>
     return c;
 }
 
-// Returns true when none of the sonars' rays from `from` toward `to`, out to `margin` beyond
-// it, meets a wall (nine rays over the cone, as the chest sonars).
-bool sonarsFree(const std::vector<PlacementWall>& walls, const Eigen::Vector2d& from,
-                const Eigen::Vector2d& to, const LinkSpotParams& params) {
-    const Eigen::Vector2d d = to - from;
-    const double reach = d.norm() + params.sonar_margin_m;
-    const double heading = std::atan2(d.y(), d.x());
-    for (int k = -4; k <= 4; ++k) {
-        const double a = heading + params.sonar_half_cone * k / 4.0;
-        if (crossesWall(walls, from, from + reach * Eigen::Vector2d(std::cos(a), std::sin(a))))
-            return false;
-    }
-    return true;
-}
-
 // Returns the distance from `p` to the nearest of `walls`.
 double wallDistance(const std::vector<PlacementWall>& walls, const Eigen::Vector2d& p) {
     double nearest = std::numeric_limits<double>::infinity();
@@ -133,31 +118,54 @@ std::vector<LinkSpot> findLinkSpots(const std::vector<LinkStop>& stops,
         for (const double off : params.away_m)
             for (const double side : params.along_m) {
                 const Eigen::Vector2d p = door + off * away + side * along;
+                const Eigen::Vector2d approach = p + params.approach_m * away;
                 // The stop the robot sets out from: the nearest on this side clear of the wall
-                // with a free way (one in the doorway hears the jamb, and the robot reaches it
-                // to within the navigator's tolerance only).
+                // (one in the doorway stands in the jamb's reach, and the robot reaches it to
+                // within the navigator's tolerance only).
                 const LinkStop* from = nullptr;
                 for (const LinkStop& s : stops)
                     if ((s.position - door).dot(away) > 0 &&
                         wallDistance(walls, s.position) >= params.stop_clear_m &&
-                        sonarsFree(walls, s.position, p, params) &&
-                        (!from || (s.position - p).norm() < (from->position - p).norm()))
+                        (!from ||
+                         (s.position - approach).norm() < (from->position - approach).norm()))
                         from = &s;
-                if (!from || (p - from->position).norm() > params.max_walk_m)
+                if (!from)
                     continue;
-                LinkSpot s{p, from->name, {}, {}};
+                LinkSpot s{p, approach, from->name, {}, {}};
                 for (const auto& [label, code] : codes)
                     if ((room.count(label) || outside.count(label)) &&
                         codeReadable(walls, p, PlacedCode{code.pose.t, code.pose.theta}, vis))
                         (room.count(label) ? s.room : s.others).push_back(label);
                 const int score =
                     !s.room.empty() && !s.others.empty() ? int(s.room.size() + s.others.size()) : 0;
-                if (score > bestStop)
-                    ranked.push_back({std::move(s), score, (p - from->position).norm()});
+                if (score <= bestStop)
+                    continue;
+                // How far inside the gap's ends its lines of sight through the door pass: the
+                // room's codes are placed by the join still to be made, and the door's ends are
+                // not known.
+                s.gap_margin_m = params.door_half_m;
+                for (const auto* labels : {&s.room, &s.others})
+                    for (const std::string& label : *labels) {
+                        const Eigen::Vector2d c = codes.at(label).pose.t;
+                        const double dp = (p - door).dot(away), dc = (c - door).dot(away);
+                        if (dc > -0.05)
+                            continue; // on the spot's side
+                        const Eigen::Vector2d q = p + dp / (dp - dc) * (c - p);
+                        s.gap_margin_m = std::min(
+                            s.gap_margin_m, params.door_half_m - std::abs((q - door).dot(along)));
+                    }
+                const double walk = (approach - from->position).norm() + params.approach_m;
+                ranked.push_back({std::move(s), score, walk});
             }
     }
-    std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& x, const Ranked& y) {
-        return x.score != y.score ? x.score > y.score : x.walk < y.walk;
+    // Most codes first, then the widest margin (in 5 cm steps), then the shortest walk.
+    const auto step = [](const Ranked& r) { return std::floor(r.spot.gap_margin_m / 0.05 + 1e-9); };
+    std::stable_sort(ranked.begin(), ranked.end(), [&](const Ranked& x, const Ranked& y) {
+        if (x.score != y.score)
+            return x.score > y.score;
+        if (step(x) != step(y))
+            return step(x) > step(y);
+        return x.walk < y.walk;
     });
     std::vector<LinkSpot> spots;
     for (Ranked& r : ranked)

@@ -26,12 +26,11 @@ struct LinkSpotParams {
     double wall_code_m = 1.5;
     std::vector<double> away_m = {0.35, 0.6, 0.9};                        // spots off the wall ...
     std::vector<double> along_m = {0.0, 0.3, -0.3, 0.6, -0.6, 0.9, -0.9}; // ... and along it
-    // A spot is walked to from a stop whose sonars (a cone this wide either side) would find
-    // the way free of the door's wall this much beyond the spot: the robot checks its way so.
-    double sonar_half_cone = 0.3490658503988659; // 20 degrees
-    double sonar_margin_m = 0.2;                 // more than the 0.15 m the robot's check asks
-    double max_walk_m = 2.15;                    // the sonars read 2.55 m at most
-    double stop_clear_m = 0.25; // and from a stop this far from the door's wall (jambs included)
+    // A spot is walked to from the nearest stop this far from the door's wall (jambs included)
+    // by way of the point approach_m straight out from it: walked at head on, the wall stands
+    // ahead of the sonars, which find the way free, and not beside it, which they would hear.
+    double stop_clear_m = 0.25;
+    double approach_m = 0.5;
 };
 
 // One stop of the walk out of the room: where the map puts it and the codes it read.
@@ -43,15 +42,18 @@ struct LinkStop {
 
 struct LinkSpot {
     Eigen::Vector2d spot = Eigen::Vector2d::Zero();
-    std::string near_stop;                 // the stop nearest the spot, on its side of the door
+    Eigen::Vector2d approach = Eigen::Vector2d::Zero(); // straight out from it, walked through
+    std::string near_stop;                 // the stop nearest the approach, on its side of the door
     std::vector<std::string> room, others; // the codes expected readable there, either side
+    double gap_margin_m = 0.0; // its lines of sight through the door pass this far inside the gap
 };
 
 // Returns the spots either side of the door that read more codes than the best stop, at least
 // one of the room's (`room`) and one beyond the door (read there by a stop, or mapped past the
-// door's wall), best first (most codes, then the shortest walk from its stop); each is walked
-// to from the nearest stop on its side whose sonars find the way free. `stops` run from the
-// room out, in the order walked, and `codes` are the map's. Empty when a stop already read
+// door's wall), best first (most codes, then the widest gap margin in 5 cm steps, then the
+// shortest walk from its stop); each is walked
+// to from the nearest stop on its side clear of the wall, through its approach. `stops` run from
+// the room out, in the order walked, and `codes` are the map's. Empty when a stop already read
 // three codes of both sides together, or no door shows between the stops (none reads only the
 // room's codes before one reads the rest's).
 std::vector<LinkSpot> findLinkSpots(const std::vector<LinkStop>& stops,

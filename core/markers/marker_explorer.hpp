@@ -66,6 +66,9 @@ struct MarkerExploreGoal {
     Eigen::Vector2d spot = Eigen::Vector2d::Zero();
     double path_m = 0.0; // the walk: passages from the robot's point to from_point, then to spot
     bool check_line = false; // the line from from_point is not known free: sonar first
+    // Walked to after from_point; the line to spot starts here instead (a spot by a wall is
+    // approached head on, where the sonars judge the way by the wall ahead, not beside it).
+    std::optional<Eigen::Vector2d> approach;
 };
 
 // The (point, code) pairs already tried (reached or given up).

@@ -512,11 +512,11 @@ bool MarkersModality::goLink() {
     const double margin = 0.95 * CodeAveragingParams{}.proven_view_margin;
     params.view_distance_m = margin * vis.range_m;
     params.view_angle = margin * vis.max_angle;
-    // The gap only as wide as the walk through it shows for sure (the robot's width and the
-    // map's error), not a door's usual 0.8 m: a walk may cross off the door's middle, and a
-    // line of sight through the gap's unseen side then meets the jamb (office-wing-auto seed
-    // 12: the spot read the hall's code only).
-    params.door_half_m = 0.25;
+    // The gap only as wide as the walk through it shows for sure (the robot's width), not a
+    // door's usual 0.8 m: a walk may cross a door off its middle, and a line of sight through
+    // the gap's unseen side then meets the jamb (office-wing-auto seed 16, at 0.25 m either
+    // side: three spots read the hall's code only).
+    params.door_half_m = 0.15;
     params.along_m = {0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45, 0.6, -0.6, 0.75, -0.75, 0.9, -0.9};
     const std::string key = "link/" + stops.front();
     if (std::any_of(tried_.begin(), tried_.end(), [&](const auto& t) { return t.second == key; }))
@@ -532,6 +532,10 @@ bool MarkersModality::goLink() {
     if (!linkSpots_.empty())
         host_.log("info", "no stop of the walk back read codes of both sides of the door: " +
                               std::to_string(linkSpots_.size()) + " spots beside it should");
+    else if (!walked.empty())
+        host_.log("info", "no link spot for room " + stops.front() +
+                              ": a stop read three codes of both sides, no door shows between the "
+                              "stops, or no spot beside it should read more");
     return nextLinkSpot();
 }
 
@@ -549,6 +553,7 @@ bool MarkersModality::nextLinkSpot() {
     host_.log("info", "beside " + link.near_stop + " the robot should read " + list(link.room) +
                           " of room " + linkRoom_ + " with " + list(link.others));
     goal_ = MarkerExploreGoal{linkMap_, link.near_stop, "link/" + linkRoom_, link.spot, 0.0, true};
+    goal_->approach = link.approach;
     // The codes it should read lie on both sides of it, and the head sees about 150 degrees
     // either way: it sweeps facing their middle (office-wing-auto seed 12 arrived facing away
     // from the room's code and read the hall's only).
@@ -710,6 +715,8 @@ void MarkersModality::startGoal() {
         if (p != at_ || !standing_)
             legs_.push_back(exploreMap_.observation_points.at(p).t);
     if (goal_->check_line) {
+        if (goal_->approach)
+            legs_.push_back(*goal_->approach);
         if (legs_.empty())
             return faceSpot();
         toFrom_ = true; // first to the point the line starts from

@@ -47,32 +47,28 @@ TEST(LinkSpot, StandsWhereTheDoorShowsARoomCodeBesideTheHalls) {
     ASSERT_TRUE(spot);
     // Hand-worked: no code lies in the door's wall, so the wall is square to the walk (y = 0)
     // with the gap |x| < 0.3. From (x, y) RA's line of sight crosses y = 0 at
-    // -1 + (x + 1) 0.6 / (y + 0.6): from (0.3, 0.35) at -0.18, inside, 1.61 m off and 36 deg
-    // from its face, with H1 and H2 2.2 m ahead. Of the spots reading those three (four read
-    // no more: RB is 2.85 m from the nearest), it lies nearest S2 (0.39 m). The sonars' ray
-    // 20 deg right of that walk meets the wall 0.69 m out, beyond the 0.59 m they must find
-    // free (the walk and 0.2 m).
-    EXPECT_NEAR(spot->spot.x(), 0.3, 1e-9);
+    // -1 + (x + 1) 0.6 / (y + 0.6). Four spots read RA, H1 and H2 (none reads more: RB is
+    // 2.85 m from the nearest). From (0.6, 0.35) RA's line crosses at 0.01, 0.29 m inside the
+    // gap's ends, RA 1.86 m off and 31 deg from its face, H1 and H2 2.23 and 2.19 m ahead; the
+    // others' lines pass nearer an end: (0.9, 0.6) 0.25 m, (0.3, 0.35) 0.12 m, (0.6, 0.6)
+    // 0.1 m. Its approach, 0.5 m straight out, (0.6, 0.85), lies nearest S2 (0.65 m).
+    EXPECT_NEAR(spot->spot.x(), 0.6, 1e-9);
     EXPECT_NEAR(spot->spot.y(), 0.35, 1e-9);
+    EXPECT_NEAR(spot->gap_margin_m, 0.3 - (-1.0 + 1.6 * 0.6 / 0.95), 1e-9);
     EXPECT_EQ(spot->near_stop, "S2");
     EXPECT_EQ(spot->room, std::vector<std::string>{"RA"});
     EXPECT_EQ(spot->others, (std::vector<std::string>{"H1", "H2"}));
 }
 
-TEST(LinkSpot, PassesOverASpotTheSonarsWouldFindBlocked) {
-    // Asking the sonars for 0.4 m beyond the spot, the way to (0.3, 0.35) is blocked (the ray
-    // meets the wall 0.69 m out, within 0.79 m). From (0.6, 0.6) RA's line crosses y = 0 at
-    // -0.2, 2.0 m off and 37 deg from its face, with H1 and H2 1.99 and 1.94 m ahead; walked
-    // 0.6 m due east from S2, the nearest ray meets y = 0 1.75 m out. No other spot reading
-    // three is walked to as briefly.
-    LinkSpotParams params;
-    params.sonar_margin_m = 0.4;
-    const auto spots = findLinkSpots(walkOut(), kRoom, codes(), params);
-    ASSERT_FALSE(spots.empty());
-    EXPECT_NEAR(spots.front().spot.x(), 0.6, 1e-9);
-    EXPECT_NEAR(spots.front().spot.y(), 0.6, 1e-9);
-    EXPECT_EQ(spots.front().near_stop, "S2");
-    EXPECT_EQ(spots.front().others, (std::vector<std::string>{"H1", "H2"}));
+TEST(LinkSpot, IsApproachedHeadOnFromOutOfTheWall) {
+    // Straight out from the spot, 0.5 m farther from the wall: the line to the spot heads at
+    // the wall, which stands ahead of the sonars 0.35 m past it, not beside the way.
+    for (const LinkSpot& s : findLinkSpots(walkOut(), kRoom, codes())) {
+        const Eigen::Vector2d out = s.approach - s.spot;
+        EXPECT_NEAR(out.norm(), 0.5, 1e-9);
+        EXPECT_NEAR(out.x(), 0.0, 1e-9) << s.spot.transpose();
+        EXPECT_GT(out.y() * s.spot.y(), 0.0) << s.spot.transpose(); // away from y = 0
+    }
 }
 
 TEST(LinkSpot, TakesTheWallFromACodeBesideTheDoorWhenTheWalkCrossedAtASlant) {
@@ -85,12 +81,15 @@ TEST(LinkSpot, TakesTheWallFromACodeBesideTheDoorWhenTheWalkCrossedAtASlant) {
                                          {"S3", {0.6, 0.8}, {"H1", "H2", "W1"}}};
     const auto spot = best(stops, c);
     ASSERT_TRUE(spot);
-    // The wall is W1's (y = 0), not square to the walk: from (0.6, 0.6) RA's line crosses it
-    // at -0.2, inside the gap, and W1 is 0.72 m off, 34 deg from its face: four codes, and of
-    // the spots that read four ((0.9, 0.6) does too) it lies nearest S2. A wall square to the
-    // walk has no spot there at all.
-    EXPECT_NEAR(spot->spot.x(), 0.6, 1e-9);
+    // The wall is W1's (y = 0), not square to the walk, the gap centred where the walk
+    // crossed it, (0, 0). From (0.9, 0.6) RA's line crosses it at -0.05, 0.25 m inside the
+    // gap's ends, and W1 is 0.61 m off, 9 deg from its face: four codes, through the gap
+    // farther from its ends than from any other spot reading four ((0.6, 0.6): 0.1 m). Its
+    // approach, (0.9, 1.1), lies nearest S3 (0.42 m). A wall square to the walk has no spot there
+    // at all.
+    EXPECT_NEAR(spot->spot.x(), 0.9, 1e-9);
     EXPECT_NEAR(spot->spot.y(), 0.6, 1e-9);
+    EXPECT_EQ(spot->near_stop, "S3");
     EXPECT_EQ(spot->room, std::vector<std::string>{"RA"});
     EXPECT_EQ(spot->others, (std::vector<std::string>{"H1", "H2", "W1"}));
 }
@@ -129,16 +128,16 @@ TEST(LinkSpot, CountsTheMapsCodesBeyondTheDoorsWallButNotOthersOnTheRoomsSide) {
 }
 
 TEST(LinkSpot, SetsOutFromAStopClearOfTheDoorsWall) {
-    // D, in the doorway 0.05 m out, is nearer the best spot (0.3, 0.35) than S2 (0.32 m to
-    // 0.39 m), and its sonars' way there is free (every ray heads away from the wall), but it
-    // stands 0.11 m from the gap's east end (0.3, 0), within the jamb's reach of a robot sent
-    // there: the robot sets out from S2.
+    // D, 0.22 m out from the wall east of the gap, is nearer the best spot's approach
+    // (0.6, 0.85) than S2 (0.63 m to 0.65 m), but a robot sent there stands within the wall's
+    // reach (and reaches a point to within the navigator's tolerance only): the robot sets out
+    // from S2.
     auto stops = walkOut();
-    stops.insert(stops.begin() + 2, LinkStop{"D", {0.2, 0.05}, {}});
+    stops.insert(stops.begin() + 2, LinkStop{"D", {0.6, 0.22}, {}});
     const auto spot = best(stops, codes());
     ASSERT_TRUE(spot);
     EXPECT_EQ(spot->near_stop, "S2");
-    EXPECT_NEAR(spot->spot.x(), 0.3, 1e-9);
+    EXPECT_NEAR(spot->spot.x(), 0.6, 1e-9);
     EXPECT_NEAR(spot->spot.y(), 0.35, 1e-9);
     // Without the clearance D is taken.
     LinkSpotParams anywhere;
@@ -154,9 +153,15 @@ TEST(LinkSpot, RanksEverySpotThatBeatsTheBestStopBestFirst) {
     for (size_t k = 0; k < spots.size(); ++k) {
         EXPECT_FALSE(spots[k].room.empty());
         EXPECT_FALSE(spots[k].others.empty());
+        EXPECT_GT(spots[k].gap_margin_m, 0.0);
         if (k > 0) {
-            EXPECT_GE(spots[k - 1].room.size() + spots[k - 1].others.size(),
-                      spots[k].room.size() + spots[k].others.size());
+            const size_t before = spots[k - 1].room.size() + spots[k - 1].others.size();
+            const size_t here = spots[k].room.size() + spots[k].others.size();
+            EXPECT_GE(before, here);
+            // Among as many codes, the wider margin first (5 cm steps).
+            if (before == here) {
+                EXPECT_GT(spots[k - 1].gap_margin_m, spots[k].gap_margin_m - 0.05);
+            }
         }
     }
 }
