@@ -345,7 +345,8 @@ void MarkersModality::tickLearning() {
     if (auto_ && goalIs("link/") && !linkSpots_.empty() &&
         (std::none_of(point.codes.begin(), point.codes.end(), roomCode) ||
          std::all_of(point.codes.begin(), point.codes.end(), roomCode))) {
-        // The spot missed a side (the door is narrower or elsewhere than the walk showed).
+        // The spot missed a side: the door is narrower or elsewhere than the walk showed, or
+        // the room's codes are, placed by the join still to be made.
         host_.log("info", "observation point " + sweep_->name() +
                               " did not read codes of both sides of the door");
         if (point.added && !unlinked)

@@ -224,6 +224,53 @@ TEST(MarkersScenario, AutomaticLearningWalksOnWhereARoomsCodesAreTooFar) {
         EXPECT_LT(l["code_errors_m"][b].get<double>(), 0.2) << b;
 }
 
+// A room off a hall like office-wing's room b: from the doorway the hall's codes on the door's
+// wall are in line with it, and the hall's far wall is 4 m off, so no stop of the walk back
+// from the room (joined by dead reckoning) reads codes of both sides. The robot works out a
+// spot in the hall that should read a room code through the door with hall codes, walks there
+// head on and sweeps: the room is then fixed by code positions, 19/19 codes at 0.2 cm mean,
+// the room's within 0.4 cm. (Without the link spot the room hung on its walks: 1.8 cm mean,
+// the room's codes up to 3.3 cm off.)
+TEST(MarkersScenario, AutomaticLearningLinksARoomAtASpotBesideItsDoor) {
+    const Scenario s =
+        loadScenario(WAYMARK_TEST_DATA_DIR "/markers_scenarios/door-link-auto.scenario.json");
+    const MarkersRunOutput out = runMarkersScenario(s);
+    const auto& l = out.report["learning"];
+    EXPECT_EQ(l["codes_mapped"], 19) << l.dump();
+    EXPECT_EQ(l["global_maps"], 1);
+    EXPECT_LT(l["mean_code_error_m"].get<double>(), 0.01) << l.dump();
+    for (const char* r : {"R1", "R2", "R3", "R4", "R5"})
+        EXPECT_LT(l["code_errors_m"][r].get<double>(), 0.015) << r;
+    const auto room = [](const auto& c) { return c.label[0] == 'R'; };
+    const auto bothSides = [&](const LocalMap& m) {
+        return std::any_of(m.codes.begin(), m.codes.end(), room) &&
+               !std::all_of(m.codes.begin(), m.codes.end(), room);
+    };
+    // The room's point joined by dead reckoning, and the stops walked back from it (at most
+    // 0.5 m apart, each walked from the one before): none reads both sides ...
+    const auto past =
+        std::find_if(out.map.local_maps.begin(), out.map.local_maps.end(), [&](const LocalMap& m) {
+            return !m.codes.empty() && m.walked_pose &&
+                   std::all_of(m.codes.begin(), m.codes.end(), room);
+        });
+    ASSERT_NE(past, out.map.local_maps.end());
+    std::set<std::string> chain = {past->observation_point};
+    auto m = std::next(past);
+    for (; m != out.map.local_maps.end() && m->walked_pose && chain.count(m->walked_from) &&
+           m->walked_pose->t.norm() <= 0.51;
+         ++m) {
+        chain.insert(m->observation_point);
+        EXPECT_FALSE(bothSides(*m)) << m->observation_point;
+    }
+    EXPECT_GE(chain.size(), 3u);
+    // ... the next point, at the link spot walked to from one of them, does.
+    ASSERT_NE(m, out.map.local_maps.end());
+    EXPECT_TRUE(chain.count(m->walked_from)) << m->observation_point << " from " << m->walked_from;
+    EXPECT_TRUE(bothSides(*m)) << m->observation_point;
+    const auto& run = out.report["tasks"][0]["runs"][0];
+    EXPECT_TRUE(run["within_done_tolerance"].get<bool>()) << run.dump();
+}
+
 TEST(MarkersScenario, AutomaticLearningFieldsAreChecked) {
     auto j = sampleJson();
     j["learn"]["mode"] = "auto";
