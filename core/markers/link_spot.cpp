@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace waymark {
 
@@ -20,17 +19,6 @@ Counts countSides(const std::set<std::string>& read, const std::set<std::string>
     for (const auto& label : read)
         ++(room.count(label) ? c.room : c.others);
     return c;
-}
-
-// Returns the distance from `p` to the nearest of `walls`.
-double wallDistance(const std::vector<PlacementWall>& walls, const Eigen::Vector2d& p) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const PlacementWall& w : walls) {
-        const Eigen::Vector2d d = w.b - w.a;
-        const double t = std::clamp((p - w.a).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
-        nearest = std::min(nearest, (w.a + t * d - p).norm());
-    }
-    return nearest;
 }
 
 } // namespace
@@ -125,7 +113,8 @@ std::vector<LinkSpot> findLinkSpots(const std::vector<LinkStop>& stops,
                 const LinkStop* from = nullptr;
                 for (const LinkStop& s : stops)
                     if ((s.position - door).dot(away) > 0 &&
-                        wallDistance(walls, s.position) >= params.stop_clear_m &&
+                        (snapToWall(walls, s.position)->position - s.position).norm() >=
+                            params.stop_clear_m &&
                         (!from ||
                          (s.position - approach).norm() < (from->position - approach).norm()))
                         from = &s;
